@@ -1,0 +1,52 @@
+# drumseg — DEM of a vertically vibrating drum, checked against the closed-form
+# theory of Li et al. (filling-fraction-driven segregation). One library per
+# folder; the `drumseg` executable in app/ is a thin layer over them.
+cmake_minimum_required(VERSION 3.20)
+project(drumseg VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DRUMSEG_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+option(DRUMSEG_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DRUMSEG_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options iostreams)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Warnings and optimisation flags, applied PRIVATE to every target of ours.
+add_library(drumseg_options INTERFACE)
+target_compile_options(drumseg_options INTERFACE -Wall -Wextra -Wpedantic)
+if(DRUMSEG_NATIVE)
+  target_compile_options(drumseg_options INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-march=native>)
+endif()
+
+# HDF5's C++ API as one imported target.
+add_library(drumseg_hdf5 INTERFACE)
+target_include_directories(drumseg_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(drumseg_hdf5 INTERFACE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRARIES})
+target_compile_definitions(drumseg_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+
+add_subdirectory(theory)
+
+
+add_subdirectory(plots)
+add_subdirectory(app)
+
+if(DRUMSEG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DRUMSEG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,54 @@
+// Shared plumbing of the drumseg subcommands: option parsing from the command
+// line and an INI file (--config), range checks that name the key, and the
+// exception type main() turns into a one-line error and exit code 2.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace drumseg::app {
+
+namespace po = boost::program_options;
+
+// Bad input from the user: main() prints "drumseg CMD: error: what()" and exits 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Result of parsing one subcommand's arguments.
+struct Parsed {
+  po::variables_map vm;
+  bool help = false;
+};
+
+// Parses the arguments after the subcommand name. Adds --help and --config.
+// Values on the command line override those of the INI file given by
+// --config; unknown options or keys, in either place, throw UsageError naming
+// them. `positional` may be null.
+Parsed parse_command(const std::vector<std::string>& args,
+                     const po::options_description& opts,
+                     const po::positional_options_description* positional = nullptr);
+
+// Prints "usage: drumseg CMD ..." and the option table.
+void print_help(std::ostream& out, const std::string& usage,
+                const po::options_description& opts);
+
+// Throws UsageError unless lo <= value <= hi, naming the key and the range.
+template <class T>
+void check_range(const std::string& key, T value, T lo, T hi) {
+  if (!(value >= lo && value <= hi)) {
+    std::ostringstream msg;
+    msg << key << " = " << value << " is out of range; allowed: [" << lo << ", " << hi << "]";
+    throw UsageError(msg.str());
+  }
+}
+
+// Parses a comma list "a,b,c" or a range "start:stop:step" (stop included
+// when it lies on the step grid) into doubles, in the given order. `key` names
+// the option in errors.
+std::vector<double> parse_number_list(const std::string& key, const std::string& text);
+
+}  // namespace drumseg::app

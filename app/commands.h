@@ -1,0 +1,14 @@
+// The drumseg subcommands. Each takes the arguments after its name and
+// returns the process exit code; bad input throws UsageError (exit 2).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace drumseg::app {
+
+using Args = std::vector<std::string>;
+
+int run_theory(const Args& args);
+
+}  // namespace drumseg::app

@@ -1,0 +1,1 @@
+# Benchmarks (Google Benchmark and plain timing drivers). Never run by ctest.

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages drumseg needs, only those that are missing.
+# Runs as root, or through sudo when available. Idempotent and quiet when all
+# is present.
+set -euo pipefail
+pkgs=(build-essential cmake pkg-config libeigen3-dev libgsl-dev
+      libboost-program-options-dev libboost-iostreams-dev libhdf5-dev zlib1g-dev
+      gnuplot-nox libgnuplot-iostream-dev libgtest-dev libbenchmark-dev
+      nlohmann-json3-dev)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
