@@ -38,6 +38,7 @@ target_link_libraries(drumseg_hdf5 INTERFACE ${HDF5_CXX_LIBRARIES} ${HDF5_LIBRAR
 target_compile_definitions(drumseg_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 
 add_subdirectory(theory)
+add_subdirectory(sim)
 
 
 add_subdirectory(plots)

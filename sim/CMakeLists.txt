@@ -1,0 +1,13 @@
+# sim/: the vibrating-drum DEM (contact law, walls, neighbour list,
+# integrator, initial fill, HDF5 trajectory output).
+add_library(drumseg_sim
+  contact.cpp
+  config.cpp
+  neighbor_list.cpp
+  simulation.cpp
+  initial_fill.cpp
+)
+add_library(drumseg::sim ALIAS drumseg_sim)
+target_include_directories(drumseg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(drumseg_sim PUBLIC Eigen3::Eigen Boost::program_options OpenMP::OpenMP_CXX
+                      PRIVATE drumseg_options)

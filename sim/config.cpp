@@ -1,0 +1,200 @@
+#include "config.h"
+
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+#include <variant>
+#include <vector>
+
+namespace drumseg::sim {
+
+namespace po = boost::program_options;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// One scalar key: where it lives in SimConfig and its allowed range.
+struct Field {
+  const char* key;
+  const char* help;
+  std::variant<double*, int*, unsigned long*> ptr;
+  double lo, hi;
+  bool lo_open;  // range excludes lo
+};
+
+std::vector<Field> fields(SimConfig& c) {
+  return {
+      {"drum.radius", "drum inner radius R [m]", &c.drum_radius, 0.0, 10.0, true},
+      {"drum.thickness", "drum thickness T_c (plate gap) [m]", &c.drum_thickness, 0.0, 10.0, true},
+      {"vibration.frequency", "vibration frequency f [Hz]", &c.frequency, 0.0, 1e4, true},
+      {"vibration.gamma", "dimensionless acceleration A(2 pi f)^2/g", &c.gamma, 0.0, 100.0, false},
+      {"vibration.g", "gravitational acceleration [m/s^2]", &c.g, 0.0, 1e3, false},
+      {"light.count", "number of light grains", &c.light.count, 0, 1e8, false},
+      {"light.diameter", "light grain diameter [m]", &c.light.diameter, 0.0, 1.0, true},
+      {"light.density", "light grain density [kg/m^3]", &c.light.density, 0.0, 1e6, true},
+      {"light.youngs", "light grain Young's modulus [Pa]", &c.light.material.youngs_modulus, 0.0, 1e13, true},
+      {"light.poisson", "light grain Poisson ratio", &c.light.material.poisson_ratio, -1.0, 0.4999, true},
+      {"heavy.count", "number of heavy grains", &c.heavy.count, 0, 1e8, false},
+      {"heavy.diameter", "heavy grain diameter [m]", &c.heavy.diameter, 0.0, 1.0, true},
+      {"heavy.density", "heavy grain density [kg/m^3]", &c.heavy.density, 0.0, 1e6, true},
+      {"heavy.youngs", "heavy grain Young's modulus [Pa]", &c.heavy.material.youngs_modulus, 0.0, 1e13, true},
+      {"heavy.poisson", "heavy grain Poisson ratio", &c.heavy.material.poisson_ratio, -1.0, 0.4999, true},
+      {"wall.youngs", "wall Young's modulus [Pa]", &c.wall.youngs_modulus, 0.0, 1e13, true},
+      {"wall.poisson", "wall Poisson ratio", &c.wall.poisson_ratio, -1.0, 0.4999, true},
+      {"contact.restitution", "coefficient of restitution e (all contacts)", &c.restitution, 0.0, 1.0, true},
+      {"contact.friction", "grain-grain friction coefficient mu", &c.friction, 0.0, 10.0, false},
+      {"contact.wall_friction", "grain-wall friction coefficient (default: contact.friction)", &c.wall_friction, 0.0, 10.0, false},
+      {"contact.impact_speed", "impact speed [m/s] that dt must resolve with >= 20 steps", &c.impact_speed, 0.0, 100.0, true},
+      {"run.dt", "time step [s]", &c.dt, 0.0, 1.0, true},
+      {"run.duration", "simulated time of vibration [s]", &c.duration, 0.0, 1e6, false},
+      {"run.seed", "random seed of the initial fill", &c.seed, 0.0, 1.8e19, false},
+      {"run.skin", "Verlet-list skin [m]", &c.skin, 0.0, 1.0, true},
+      {"run.settle_velocity", "rms speed [m/s] below which the poured bed is settled", &c.settle_velocity, 0.0, 100.0, true},
+      {"run.settle_max_time", "longest settling time [s]", &c.settle_max_time, 0.0, 1e4, true},
+      {"output.frame_interval", "simulated time between frames [s]", &c.frame_interval, 0.0, 1e6, true},
+      {"output.wall_sample_interval", "simulated time between wall-contact samples [s] (0: none)", &c.wall_sample_interval, 0.0, 1e6, false},
+      {"output.checkpoint_interval", "wall-clock time between checkpoints [s]", &c.checkpoint_interval, 0.0, 1e6, true},
+  };
+}
+
+double value_of(const Field& f) {
+  return std::visit([](auto* p) { return static_cast<double>(*p); }, f.ptr);
+}
+
+std::string text_of(const Field& f) {
+  return std::visit([](auto* p) {
+    std::ostringstream s;
+    s << std::setprecision(17) << *p;
+    return s.str();
+  }, f.ptr);
+}
+
+std::string format_value(double v) {
+  std::ostringstream s;
+  s << std::setprecision(17) << v;
+  return s.str();
+}
+
+std::string range_text(const Field& f) {
+  std::ostringstream s;
+  s << (f.lo_open ? "(" : "[") << f.lo << ", " << f.hi << "]";
+  return s.str();
+}
+
+[[noreturn]] void out_of_range(const std::string& key, double v, const std::string& allowed) {
+  throw std::invalid_argument(key + " = " + format_value(v) + " is out of range; allowed: " + allowed);
+}
+
+const char* to_string(TangentialStiffness t) {
+  return t == TangentialStiffness::paper ? "paper" : "mindlin";
+}
+
+}  // namespace
+
+double SimConfig::amplitude() const { return gamma * g / (omega() * omega()); }
+double SimConfig::omega() const { return 2.0 * std::numbers::pi * frequency; }
+
+double hertz_contact_time(const SimConfig& c, const SpeciesConfig& s, bool wall, double v) {
+  const double r = s.diameter / 2.0;
+  const double m = s.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  const double r_star = wall ? r : r / 2.0;
+  const double m_star = wall ? m : m / 2.0;
+  const double e_star = effective_youngs(s.material, wall ? c.wall : s.material);
+  return 2.8683 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2);
+}
+
+void validate(const SimConfig& config) {
+  SimConfig c = config;
+  for (const auto& f : fields(c)) {
+    const double v = value_of(f);
+    const bool lo_ok = f.lo_open ? v > f.lo : v >= f.lo;
+    if (!(lo_ok && v <= f.hi)) out_of_range(f.key, v, range_text(f));
+  }
+  if (c.total_grains() < 1) throw std::invalid_argument("light.count + heavy.count = 0; need at least one grain");
+  for (const auto* s : {&c.light, &c.heavy}) {
+    const char* name = s == &c.light ? "light.diameter" : "heavy.diameter";
+    if (s->diameter >= c.drum_thickness)
+      out_of_range(name, s->diameter, "(0, drum.thickness = " + format_value(c.drum_thickness) + ")");
+  }
+  // Grains that cannot fit: their volume at random close packing (0.64) must
+  // fit in the drum's volume.
+  const double v_drum = std::numbers::pi * c.drum_radius * c.drum_radius * c.drum_thickness;
+  const double v_grains = std::numbers::pi / 6.0 *
+                          (c.light.count * std::pow(c.light.diameter, 3) +
+                           c.heavy.count * std::pow(c.heavy.diameter, 3));
+  if (v_grains > 0.64 * v_drum) {
+    std::ostringstream s;
+    s << "light.count + heavy.count = " << c.total_grains()
+      << " grains cannot fit the drum (their volume " << v_grains / v_drum
+      << " of the drum's exceeds random close packing 0.64)";
+    throw std::invalid_argument(s.str());
+  }
+  // dt must resolve the shortest Hertz contact with at least 20 steps.
+  double t_min = kInf;
+  for (const auto* s : {&c.light, &c.heavy}) {
+    if (s->count == 0) continue;
+    t_min = std::min({t_min, hertz_contact_time(c, *s, false, c.impact_speed),
+                      hertz_contact_time(c, *s, true, c.impact_speed)});
+  }
+  if (c.dt > t_min / 20.0)
+    out_of_range("run.dt", c.dt,
+                 "(0, " + format_value(t_min / 20.0) +
+                     "] (a Hertz contact at contact.impact_speed lasts " + format_value(t_min) +
+                     " s and needs >= 20 steps)");
+  if (c.skin > c.light.diameter || c.skin > c.heavy.diameter)
+    out_of_range("run.skin", c.skin, "(0, smallest diameter]");
+}
+
+po::options_description sim_options(SimConfig& c) {
+  po::options_description d("Simulation parameters (INI section.key, or --section.key on the command line)");
+  for (const auto& f : fields(c)) {
+    std::visit([&](auto* p) {
+      using T = std::remove_pointer_t<decltype(p)>;
+      d.add_options()(f.key, po::value<T>(p)->default_value(*p), f.help);
+    }, f.ptr);
+  }
+  d.add_options()("contact.tangential", po::value<std::string>()->default_value("paper"),
+                  "tangential stiffness: paper (S_t = 8 E* sqrt(R* d)) or mindlin (8 G* sqrt(R* d))");
+  return d;
+}
+
+void finish_options(SimConfig& c, const po::variables_map& vm) {
+  if (vm.count("contact.tangential")) {
+    const auto t = vm["contact.tangential"].as<std::string>();
+    if (t == "paper") c.tangential = TangentialStiffness::paper;
+    else if (t == "mindlin") c.tangential = TangentialStiffness::mindlin;
+    else throw std::invalid_argument("contact.tangential = " + t + " is not allowed; allowed: paper, mindlin");
+  }
+  if (!vm.count("contact.wall_friction") || vm["contact.wall_friction"].defaulted())
+    c.wall_friction = c.friction;
+}
+
+std::map<std::string, std::string> to_key_values(const SimConfig& config) {
+  SimConfig c = config;
+  std::map<std::string, std::string> kv;
+  for (const auto& f : fields(c)) kv[f.key] = text_of(f);
+  kv["contact.tangential"] = to_string(c.tangential);
+  return kv;
+}
+
+SimConfig from_key_values(const std::map<std::string, std::string>& kv) {
+  SimConfig c;
+  for (auto& f : fields(c)) {
+    const auto it = kv.find(f.key);
+    if (it == kv.end()) continue;
+    std::visit([&](auto* p) {
+      using T = std::remove_pointer_t<decltype(p)>;
+      if constexpr (std::is_integral_v<T>) *p = static_cast<T>(std::stoull(it->second));
+      else *p = std::stod(it->second);
+    }, f.ptr);
+  }
+  if (const auto it = kv.find("contact.tangential"); it != kv.end())
+    c.tangential = it->second == "mindlin" ? TangentialStiffness::mindlin : TangentialStiffness::paper;
+  return c;
+}
+
+}  // namespace drumseg::sim

@@ -1,0 +1,84 @@
+// SimConfig: every parameter of a drum simulation, with the defaults of
+// ../shared/reference/parameters.md, its INI keys (section.key) and its
+// validation. Validation happens once, here, at the config boundary; an error
+// names the key and its allowed range. SI units throughout.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include <boost/program_options.hpp>
+
+#include "contact.h"
+
+namespace drumseg::sim {
+
+struct SpeciesConfig {
+  int count;
+  double diameter;  // [m]
+  double density;   // [kg/m^3]
+  Material material;
+};
+
+struct SimConfig {
+  // [drum]
+  double drum_radius = 0.05;     // R [m]
+  double drum_thickness = 0.02;  // T_c [m]
+  // [vibration]
+  double frequency = 20.0;  // f [Hz]
+  double gamma = 2.4;       // Gamma = A (2 pi f)^2 / g
+  double g = 9.8;           // [m/s^2]
+  // [grains]: species 0 = light (glass), 1 = heavy (steel)
+  SpeciesConfig light{1200, 0.004, 2500.0, {1e7, 0.22}};
+  SpeciesConfig heavy{1200, 0.004, 7900.0, {1e7, 0.30}};
+  // [wall]
+  Material wall{1e7, 0.30};
+  // [contact]
+  double restitution = 0.9;
+  double friction = 0.28;       // grain-grain
+  double wall_friction = 0.28;  // grain-wall
+  TangentialStiffness tangential = TangentialStiffness::paper;
+  double impact_speed = 0.5;  // [m/s] speed at which dt must resolve a collision
+  // [run]
+  double dt = 1e-5;                 // [s]
+  double duration = 2.0;            // [s] of vibration after settling
+  unsigned long seed = 1;
+  double skin = 0.0004;             // Verlet skin [m]
+  double settle_velocity = 0.01;    // rms speed [m/s] below which the bed counts as settled
+  double settle_max_time = 3.0;     // [s] of settling at most
+  // [output]
+  double frame_interval = 0.01;        // [s] between trajectory frames
+  double wall_sample_interval = 0.0;   // [s] between wall-contact samples (0: off)
+  double checkpoint_interval = 60.0;   // [s] of wall-clock time between checkpoints
+
+  double amplitude() const;          // A = Gamma g / (2 pi f)^2
+  double omega() const;              // 2 pi f
+  int total_grains() const { return light.count + heavy.count; }
+};
+
+// Throws std::invalid_argument("KEY = VALUE is out of range; allowed: ...")
+// for the first invalid key, including a dt that resolves the Hertz contact at
+// impact_speed with fewer than 20 steps and grain counts that cannot fit.
+void validate(const SimConfig& c);
+
+// Hertz contact duration [s] of a head-on impact at relative speed v of two
+// grains of one species (or, with wall = true, of one grain onto a wall);
+// elastic (e = 1) closed form 2.87 (m*^2 / (R* E*^2 v))^{1/5}.
+double hertz_contact_time(const SimConfig& c, const SpeciesConfig& s, bool wall, double v);
+
+// The INI / command-line options for every key, bound to `c` (its current
+// values are the defaults). Keys: drum.radius, vibration.gamma, light.count,
+// heavy.density, contact.tangential (paper|mindlin), run.dt, output.frame_interval, ...
+boost::program_options::options_description sim_options(SimConfig& c);
+
+// Completes a SimConfig after the options were parsed: converts strings
+// (contact.tangential) and copies defaults that depend on others.
+void finish_options(SimConfig& c, const boost::program_options::variables_map& vm);
+
+// Every key and its value as text, for HDF5 attributes and reports.
+std::map<std::string, std::string> to_key_values(const SimConfig& c);
+
+// Reads an INI text (as written by to_key_values) back into a SimConfig.
+SimConfig from_key_values(const std::map<std::string, std::string>& kv);
+
+}  // namespace drumseg::sim

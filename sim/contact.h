@@ -1,0 +1,98 @@
+// Contact law of the paper's Eqs. 1-2: Hertz normal force with velocity
+// damping, and a tangential spring with memory, damping and a Coulomb cap.
+//
+//   F_n  = 4/3 E* sqrt(R*) d_n^{3/2} - 2 sqrt(5/6) beta sqrt(S_n m*) V_n     (Eq. 1)
+//   F_t  = -min(S_t d_t - 2 sqrt(5/6) beta sqrt(S_t m*) V_t, mu F_n) sign(d_t) (Eq. 2)
+//   beta = ln e / sqrt(ln^2 e + pi^2),  S_n = 2 E* sqrt(R* d_n),
+//   S_t  = 8 E* sqrt(R* d_n) (paper)  or  8 G* sqrt(R* d_n) (Mindlin).
+//
+// A wall is a partner of infinite mass and infinite radius: R* = r_i, m* = m_i.
+// The law is a pure function of the contact geometry, the relative velocity
+// at the contact point and the tangential spring (its only history).
+// SI units throughout.
+#pragma once
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+
+namespace drumseg::sim {
+
+using Vec3 = Eigen::Vector3d;
+
+enum class TangentialStiffness { paper, mindlin };
+
+struct Material {
+  double youngs_modulus;  // E [Pa]
+  double poisson_ratio;   // nu
+};
+
+// Per-pair constants, computed once at set-up (pair_constants()).
+struct PairConstants {
+  double hertz;       // 4/3 E* sqrt(R*)  [N m^-3/2]
+  double sn_coeff;    // S_n / sqrt(d_n) = 2 E* sqrt(R*)
+  double st_coeff;    // S_t / sqrt(d_n) = 8 E* sqrt(R*) or 8 G* sqrt(R*)
+  double damping;     // -2 sqrt(5/6) beta sqrt(m*) (>= 0); damping force = damping sqrt(S) V
+  double mu;          // Coulomb friction coefficient
+};
+
+// beta of Eq. 1 from the restitution coefficient e in (0, 1].
+double beta_from_restitution(double e);
+
+// 1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j.
+double effective_youngs(const Material& a, const Material& b);
+// 1/G* = 2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j (Mindlin).
+double effective_shear(const Material& a, const Material& b);
+
+// Constants for a pair of grains of radii r_i, r_j and masses m_i, m_j.
+// A wall is given by r_j = m_j = +infinity. Throws std::invalid_argument on
+// non-positive radii, masses or moduli, e outside (0, 1] or mu < 0.
+PairConstants pair_constants(const Material& a, double r_i, double m_i, const Material& b,
+                             double r_j, double m_j, double restitution, double mu,
+                             TangentialStiffness stiffness);
+
+// Result of one contact evaluation, acting on grain i (j gets the opposite).
+struct ContactForce {
+  Vec3 force;        // total force on i
+  Vec3 tangential;   // tangential part of force (for torques)
+  double normal;     // F_n (positive = repulsive)
+};
+
+// Evaluates Eqs. 1-2. `n` is the unit normal pointing from j to i, `overlap`
+// d_n > 0, `v_rel` the velocity of i's contact point relative to j's. The
+// spring holds the tangential displacement d_t; it is rotated into the
+// current tangent plane, advanced by v_t dt and truncated so that
+// |F_t| <= mu F_n.
+inline ContactForce hertz_contact(const Vec3& n, double overlap, const Vec3& v_rel,
+                                  const PairConstants& c, double dt, Vec3& spring) {
+  const double sqrt_d = std::sqrt(overlap);
+  const double vn = v_rel.dot(n);
+  const Vec3 vt = v_rel - vn * n;
+  const double sn = c.sn_coeff * sqrt_d;
+  const double fn = c.hertz * overlap * sqrt_d - c.damping * std::sqrt(sn) * vn;
+
+  // Keep the spring in the tangent plane, preserving its length (rotation).
+  const double len2 = spring.squaredNorm();
+  if (len2 > 0.0) {
+    spring -= spring.dot(n) * n;
+    const double new2 = spring.squaredNorm();
+    if (new2 > 0.0) spring *= std::sqrt(len2 / new2);
+  }
+  spring += vt * dt;
+
+  const double st = c.st_coeff * sqrt_d;
+  const double gt = c.damping * std::sqrt(st);
+  Vec3 ft = -st * spring - gt * vt;
+  const double f_max = c.mu * std::max(fn, 0.0);
+  const double ft2 = ft.squaredNorm();
+  if (ft2 > f_max * f_max) {
+    // Coulomb sliding: cap |F_t| and set the spring to the value that gives it.
+    const double scale = f_max / std::sqrt(ft2);
+    ft *= scale;
+    spring = st > 0.0 ? Vec3(-(ft + gt * vt) / st) : Vec3::Zero();
+  }
+  return {fn * n + ft, ft, fn};
+}
+
+}  // namespace drumseg::sim

@@ -1,0 +1,134 @@
+#include "initial_fill.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace drumseg::sim {
+
+std::vector<Vec3> lattice_sites(const DrumGeometry& drum, double diameter, double spacing) {
+  const double r = diameter / 2.0;
+  const double gap = 1e-3 * diameter;  // keeps sites off the walls
+  // Layers in y may be closer than d because alternate layers are shifted by
+  // half a spacing in x: neighbours in adjacent layers are then
+  // sqrt(dy^2 + spacing^2/4) >= d apart.
+  const double span = drum.thickness - diameter - 2 * gap;
+  const double min_dy = std::sqrt(std::max(0.0, diameter * diameter - spacing * spacing / 4.0));
+  const int ny = min_dy > 0.0 ? std::max(1, static_cast<int>(span / min_dy) + 1) : 1;
+  const double dy = ny > 1 ? span / (ny - 1) : 0.0;
+  const double row = spacing * std::sqrt(3.0) / 2.0;
+  if (ny > 1 && dy * dy + row * row < diameter * diameter)
+    throw std::invalid_argument("lattice_sites: spacing too small for the drum thickness");
+  std::vector<Vec3> sites;
+  for (int k = 0; k < ny; ++k) {
+    const double y = ny > 1 ? r + gap + k * dy : drum.thickness / 2.0;
+    const double shift = (k % 2) * spacing / 2.0;
+    for (int iz = 0;; ++iz) {
+      const double z = r + gap + iz * row;
+      if (z > 2.0 * drum.radius - r) break;
+      const double offset = shift + (iz % 2) * spacing / 2.0;
+      const int nx = static_cast<int>(drum.radius / spacing) + 2;
+      for (int ix = -nx; ix <= nx; ++ix) {
+        const Vec3 p(ix * spacing + offset, y, z);
+        const double rho = std::hypot(p.x(), p.z() - drum.radius);
+        if (rho + r + gap <= drum.radius) sites.push_back(p);
+      }
+    }
+  }
+  std::sort(sites.begin(), sites.end(), [](const Vec3& a, const Vec3& b) {
+    if (a.z() != b.z()) return a.z() < b.z();
+    if (a.x() != b.x()) return a.x() < b.x();
+    return a.y() < b.y();
+  });
+  return sites;
+}
+
+namespace {
+
+// The lowest `count` sites at least `clearance` away from every grain.
+std::vector<Vec3> free_sites(const std::vector<Vec3>& sites, const Simulation& sim, double clearance,
+                             int count) {
+  std::vector<Vec3> out;
+  const auto& x = sim.positions();
+  const auto& rad = sim.radius();
+  for (const auto& s : sites) {
+    if (static_cast<int>(out.size()) == count) break;
+    bool free = true;
+    for (size_t i = 0; i < x.size() && free; ++i) {
+      const double c = clearance / 2.0 + rad[i];
+      free = (x[i] - s).squaredNorm() >= c * c;
+    }
+    if (free) out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::string&)>& progress) {
+  if (sim.size() != 0 || sim.vibrating())
+    throw std::invalid_argument("pour_and_settle needs an empty simulation without vibration");
+  const SimConfig& c = sim.config();
+  const DrumGeometry drum{c.drum_radius, c.drum_thickness};
+  std::mt19937_64 rng(c.seed);
+  std::uniform_real_distribution<double> jitter(-1.0, 1.0);
+  const double t0 = sim.time();
+  const long batch_steps = std::max(1L, static_cast<long>(0.08 / c.dt));  // 80 ms of fall per batch
+  FillReport report{0.0, 0.0, false, 0};
+
+  for (const Species s : {kLight, kHeavy}) {
+    const SpeciesConfig& sc = s == kLight ? c.light : c.heavy;
+    const double d = sc.diameter;
+    const auto sites = lattice_sites(drum, d, 1.04 * d);
+    int left = sc.count;
+    int idle = 0;
+    while (left > 0) {
+      auto batch = free_sites(sites, sim, 1.01 * d, left);
+      for (auto& p : batch) {  // jitter in the x-z plane, within the lattice's slack
+        p.x() += 0.02 * d * jitter(rng);
+        p.z() += 0.02 * d * jitter(rng);
+      }
+      if (batch.empty()) {
+        if (++idle > 50) {
+          std::ostringstream msg;
+          msg << "cannot fit " << left << " more " << (s == kLight ? "light" : "heavy")
+              << " grains into the drum (light.count/heavy.count too large for the drum)";
+          throw std::invalid_argument(msg.str());
+        }
+      } else {
+        idle = 0;
+        sim.add_grains(s, batch);
+        left -= static_cast<int>(batch.size());
+        ++report.batches;
+      }
+      sim.run(batch_steps);
+      if (progress) {
+        std::ostringstream msg;
+        msg << "pouring " << (s == kLight ? "light" : "heavy") << " grains: " << sc.count - left << "/"
+            << sc.count << " in, t = " << sim.time() - t0 << " s";
+        progress(msg.str());
+      }
+    }
+  }
+  // Settle: check the rms speed every 10 ms.
+  const long check_steps = std::max(1L, static_cast<long>(0.01 / c.dt));
+  const double t_poured = sim.time();
+  while (sim.time() - t_poured < c.settle_max_time) {
+    sim.run(check_steps);
+    if (sim.rms_speed() < c.settle_velocity) break;
+  }
+  report.settle_time = sim.time() - t0;
+  report.rms_speed = sim.rms_speed();
+  report.settled = report.rms_speed < c.settle_velocity;
+  if (progress) {
+    std::ostringstream msg;
+    msg << "settled " << sim.size() << " grains in " << report.settle_time << " s (rms speed "
+        << report.rms_speed << " m/s" << (report.settled ? ")" : ", limit run.settle_max_time reached)");
+    progress(msg.str());
+  }
+  return report;
+}
+
+}  // namespace drumseg::sim

@@ -1,0 +1,37 @@
+// Initial state of the paper (Section 2): light grains poured first at the
+// bottom, heavy grains on top (the reverse Brazil-nut state, RBNE), settled
+// under gravity without vibration.
+//
+// Pouring: grains are placed at the lowest free sites of a loose hexagonal
+// lattice filling the drum (free: no overlap with any grain already there),
+// with a small random jitter from the seed; the batch falls for a while and
+// the next batch goes into the sites freed above it, until every grain of the
+// species is in. After both species, the bed settles until the rms speed is
+// below run.settle_velocity (or run.settle_max_time has passed).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "simulation.h"
+
+namespace drumseg::sim {
+
+// Lattice sites for grains of diameter d in the drum, in ascending z (then x,
+// then y). Spacing `spacing` >= d in the x-z plane, layers in y spaced >= d.
+std::vector<Vec3> lattice_sites(const DrumGeometry& drum, double diameter, double spacing);
+
+struct FillReport {
+  double settle_time;  // [s] simulated, pouring and settling
+  double rms_speed;    // [m/s] at the end
+  bool settled;        // rms_speed < settle_velocity
+  int batches;
+};
+
+// Pours config.light.count light and then config.heavy.count heavy grains
+// into an empty simulation and settles them. `progress` (may be empty) gets
+// a line of text now and then.
+FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::string&)>& progress = {});
+
+}  // namespace drumseg::sim

@@ -1,0 +1,272 @@
+#include "simulation.h"
+
+#include <omp.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace drumseg::sim {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double sphere_mass(const SpeciesConfig& s) {
+  const double r = s.diameter / 2.0;
+  return s.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
+Box drum_box(const SimConfig& c) {
+  return {Vec3(-c.drum_radius, 0.0, 0.0), Vec3(c.drum_radius, c.drum_thickness, 2.0 * c.drum_radius)};
+}
+}  // namespace
+
+Simulation::Simulation(const SimConfig& config, int threads)
+    : config_((validate(config), config)),
+      threads_(threads),
+      drum_{config.drum_radius, config.drum_thickness},
+      nlist_(drum_box(config), std::max(config.light.diameter, config.heavy.diameter), config.skin) {
+  if (threads < 1 || threads > 1024)
+    throw std::invalid_argument("threads = " + std::to_string(threads) + " is out of range; allowed: [1, 1024]");
+  const std::array<const SpeciesConfig*, 2> sp{&config_.light, &config_.heavy};
+  for (int a = 0; a < 2; ++a) {
+    species_radius_[a] = sp[a]->diameter / 2.0;
+    species_mass_[a] = sphere_mass(*sp[a]);
+  }
+  for (int a = 0; a < 2; ++a) {
+    for (int b = 0; b < 2; ++b)
+      pair_[a * 2 + b] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a],
+                                        sp[b]->material, species_radius_[b], species_mass_[b],
+                                        config_.restitution, config_.friction, config_.tangential);
+    wall_[a] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a], config_.wall, kInf,
+                              kInf, config_.restitution, config_.wall_friction, config_.tangential);
+  }
+  thread_f_.resize(threads_);
+  thread_torque_.resize(threads_);
+}
+
+void Simulation::add_grains(Species s, const std::vector<Vec3>& positions) {
+  const double r = species_radius_[s], m = species_mass_[s];
+  for (const auto& p : positions) {
+    species_.push_back(s);
+    radius_.push_back(r);
+    mass_.push_back(m);
+    inv_mass_.push_back(1.0 / m);
+    inv_inertia_.push_back(1.0 / (0.4 * m * r * r));
+    x_.push_back(p);
+    v_.push_back(Vec3::Zero());
+    w_.push_back(Vec3::Zero());
+    f_.push_back(Vec3::Zero());
+    torque_.push_back(Vec3::Zero());
+    for (int k = 0; k < kWallCount; ++k) wall_spring_.push_back(Vec3::Zero());
+    wall_fn_.push_back(0.0);
+    wall_ftau_.push_back(0.0);
+  }
+  compute_forces();
+}
+
+void Simulation::start_vibration() {
+  vibrating_ = true;
+  time_ = 0.0;
+  step_ = 0;
+  compute_forces();
+}
+
+double Simulation::drum_position() const {
+  return vibrating_ ? config_.amplitude() * std::sin(config_.omega() * time_) : 0.0;
+}
+double Simulation::drum_velocity() const {
+  return vibrating_ ? config_.amplitude() * config_.omega() * std::cos(config_.omega() * time_) : 0.0;
+}
+double Simulation::phase() const {
+  const double p = std::fmod(config_.omega() * time_, 2.0 * std::numbers::pi);
+  return p < 0.0 ? p + 2.0 * std::numbers::pi : p;
+}
+double Simulation::gravity_z() const {
+  const double w = config_.omega();
+  return -config_.g + (vibrating_ ? config_.amplitude() * w * w * std::sin(w * time_) : 0.0);
+}
+
+void Simulation::step() {
+  const double dt = config_.dt;
+  const int n = size();
+  for (int i = 0; i < n; ++i) {
+    v_[i] += 0.5 * dt * inv_mass_[i] * f_[i];
+    w_[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+    x_[i] += dt * v_[i];
+  }
+  ++step_;
+  time_ = vibrating_ ? static_cast<double>(step_) * dt : time_ + dt;
+  compute_forces();
+  for (int i = 0; i < n; ++i) {
+    v_[i] += 0.5 * dt * inv_mass_[i] * f_[i];
+    w_[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+  }
+}
+
+void Simulation::compute_forces() {
+  const int n = size();
+  if (nlist_.needs_rebuild(x_)) nlist_.build(x_, radius_);
+  const double dt = config_.dt;
+  const double gz = gravity_z();
+  const int nt = threads_;
+
+#pragma omp parallel num_threads(nt)
+  {
+    const int t = omp_get_thread_num();
+    std::vector<Vec3>& f = nt == 1 ? f_ : thread_f_[t];
+    std::vector<Vec3>& tq = nt == 1 ? torque_ : thread_torque_[t];
+    f.assign(n, Vec3::Zero());
+    tq.assign(n, Vec3::Zero());
+
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const Vec3 xi = x_[i], vi = v_[i], wi = w_[i];
+      const double ri = radius_[i];
+      const int si = species_[i];
+      for (int k = nlist_.row_begin(i); k < nlist_.row_end(i); ++k) {
+        const int j = nlist_.partner(k);
+        const Vec3 d = xi - x_[j];
+        const double cut = ri + radius_[j];
+        const double dist2 = d.squaredNorm();
+        Vec3& spring = nlist_.spring(k);
+        if (dist2 >= cut * cut) {
+          spring.setZero();
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        const Vec3 nrm = d / dist;
+        const double rj = radius_[j];
+        const Vec3 v_rel = vi - v_[j] - (ri * wi + rj * w_[j]).cross(nrm);
+        const ContactForce c =
+            hertz_contact(nrm, cut - dist, v_rel, pair_[si * 2 + species_[j]], dt, spring);
+        f[i] += c.force;
+        f[j] -= c.force;
+        const Vec3 nxt = nrm.cross(c.tangential);
+        tq[i] -= ri * nxt;
+        tq[j] -= rj * nxt;
+      }
+    }
+    // (implicit barrier) Sum the thread buffers in a fixed order, then add
+    // gravity and the walls; each grain is touched by one thread only.
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      if (nt > 1) {
+        Vec3 fs = thread_f_[0][i], ts = thread_torque_[0][i];
+        for (int u = 1; u < nt; ++u) {
+          fs += thread_f_[u][i];
+          ts += thread_torque_[u][i];
+        }
+        f_[i] = fs;
+        torque_[i] = ts;
+      }
+      f_[i].z() += mass_[i] * gz;
+      add_wall_forces(i);
+    }
+  }
+}
+
+void Simulation::add_wall_forces(int i) {
+  const double r = radius_[i];
+  const PairConstants& pc = wall_[species_[i]];
+  Vec3 nrm;
+  wall_fn_[i] = 0.0;
+  wall_ftau_[i] = 0.0;
+  auto apply = [&](int wall, double overlap) {
+    Vec3& spring = wall_spring_[3 * i + wall];
+    if (overlap <= 0.0) {
+      spring.setZero();
+      return;
+    }
+    const Vec3 v_rel = v_[i] - r * w_[i].cross(nrm);
+    const ContactForce c = hertz_contact(nrm, overlap, v_rel, pc, config_.dt, spring);
+    f_[i] += c.force;
+    torque_[i] -= r * nrm.cross(c.tangential);
+    if (wall == kCylinder && record_wall_) {
+      // CCW tangent (cos theta, 0, sin theta) = (n_z, 0, -n_x) with n inward.
+      wall_fn_[i] = c.normal;
+      wall_ftau_[i] = c.tangential.x() * nrm.z() - c.tangential.z() * nrm.x();
+    }
+  };
+  apply(kCylinder, drum_.cylinder_overlap(x_[i], r, nrm));
+  apply(kFrontPlate, drum_.front_overlap(x_[i], r, nrm));
+  apply(kBackPlate, drum_.back_overlap(x_[i], r, nrm));
+}
+
+std::vector<WallContact> Simulation::wall_contacts() const {
+  std::vector<WallContact> out;
+  for (int i = 0; i < size(); ++i)
+    if (wall_fn_[i] != 0.0 || wall_ftau_[i] != 0.0)
+      out.push_back({i, drum_.wall_angle(x_[i]), wall_fn_[i], wall_ftau_[i]});
+  return out;
+}
+
+double Simulation::kinetic_energy() const {
+  double e = 0.0;
+  for (int i = 0; i < size(); ++i)
+    e += 0.5 * mass_[i] * v_[i].squaredNorm() + 0.5 / inv_inertia_[i] * w_[i].squaredNorm();
+  return e;
+}
+
+double Simulation::rms_speed() const {
+  if (size() == 0) return 0.0;
+  double s = 0.0;
+  for (const auto& v : v_) s += v.squaredNorm();
+  return std::sqrt(s / size());
+}
+
+double Simulation::gravitational_energy() const {
+  double e = 0.0;
+  for (int i = 0; i < size(); ++i) e += mass_[i] * config_.g * x_[i].z();
+  return e;
+}
+
+double Simulation::elastic_energy() const {
+  double e = 0.0;
+  auto hertz_energy = [](const PairConstants& c, double d) { return 0.4 * c.hertz * d * d * std::sqrt(d); };
+  for (int i = 0; i < size(); ++i) {
+    for (int k = nlist_.row_begin(i); k < nlist_.row_end(i); ++k) {
+      const int j = nlist_.partner(k);
+      const double d = radius_[i] + radius_[j] - (x_[i] - x_[j]).norm();
+      if (d > 0.0) e += hertz_energy(pair_[species_[i] * 2 + species_[j]], d);
+    }
+    Vec3 nrm;
+    for (double d : {drum_.cylinder_overlap(x_[i], radius_[i], nrm), drum_.front_overlap(x_[i], radius_[i], nrm),
+                     drum_.back_overlap(x_[i], radius_[i], nrm)})
+      if (d > 0.0) e += hertz_energy(wall_[species_[i]], d);
+  }
+  return e;
+}
+
+DynamicState Simulation::save() const {
+  return {step_, time_, vibrating_, species_, x_, v_, w_, f_, torque_, wall_spring_, nlist_.save()};
+}
+
+void Simulation::restore(const DynamicState& s) {
+  if (s.x.size() != s.species.size() || s.v.size() != s.x.size() || s.wall_spring.size() != 3 * s.x.size())
+    throw std::invalid_argument("checkpoint: inconsistent array sizes");
+  *this = Simulation(config_, threads_);
+  for (size_t i = 0; i < s.species.size(); ++i) {
+    const int sp = s.species[i];
+    if (sp != kLight && sp != kHeavy) throw std::invalid_argument("checkpoint: bad species");
+    species_.push_back(sp);
+    radius_.push_back(species_radius_[sp]);
+    mass_.push_back(species_mass_[sp]);
+    inv_mass_.push_back(1.0 / species_mass_[sp]);
+    inv_inertia_.push_back(1.0 / (0.4 * species_mass_[sp] * species_radius_[sp] * species_radius_[sp]));
+  }
+  step_ = s.step;
+  time_ = s.time;
+  vibrating_ = s.vibrating;
+  x_ = s.x;
+  v_ = s.v;
+  w_ = s.w;
+  f_ = s.f;
+  torque_ = s.torque;
+  wall_spring_ = s.wall_spring;
+  wall_fn_.assign(x_.size(), 0.0);
+  wall_ftau_.assign(x_.size(), 0.0);
+  nlist_.restore(s.neighbors);
+}
+
+}  // namespace drumseg::sim

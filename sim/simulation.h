@@ -1,0 +1,123 @@
+// Simulation: the state of the grains in the drum frame and the velocity
+// Verlet step (half kick, drift, forces, half kick) with a fixed dt.
+//
+// The drum frame moves with z_vib = A sin(2 pi f t); integrating in it adds
+// the inertial acceleration -z_vib'' = A (2 pi f)^2 sin(2 pi f t) to gravity,
+// and keeps the walls at rest. Lab-frame quantities are z + z_vib and
+// v_z + z_vib'. Contacts: grain-grain from a Verlet list (half list, forces
+// accumulated per thread and summed in a fixed order, so that a run is
+// bitwise reproducible for a given thread count), grain-wall for the
+// cylinder and the two plates, each wall a partner of infinite mass and
+// radius. Torques from the tangential forces, I = 2/5 m r^2.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "config.h"
+#include "contact.h"
+#include "drum.h"
+#include "neighbor_list.h"
+
+namespace drumseg::sim {
+
+enum Species { kLight = 0, kHeavy = 1 };
+
+// Everything that evolves, for checkpoints: restoring it continues a run
+// bitwise identically.
+struct DynamicState {
+  long step = 0;
+  double time = 0.0;
+  bool vibrating = false;
+  std::vector<int> species;
+  std::vector<Vec3> x, v, w, f, torque;
+  std::vector<Vec3> wall_spring;  // 3 per grain, in WallId order
+  NeighborList::State neighbors;
+};
+
+// One grain touching the cylindrical wall (DESIGN.md signs: F_n inward,
+// F_tau counterclockwise).
+struct WallContact {
+  int grain;
+  double theta;
+  double fn;
+  double ftau;
+};
+
+class Simulation {
+ public:
+  // Validates the config (throws std::invalid_argument) and starts empty,
+  // without vibration, at t = 0.
+  explicit Simulation(const SimConfig& config, int threads = 1);
+
+  // Appends grains at rest (drum frame).
+  void add_grains(Species s, const std::vector<Vec3>& positions);
+  // Switches the vibration on and restarts the clock: t = 0, step = 0.
+  void start_vibration();
+
+  void step();
+  void run(long steps) {
+    for (long k = 0; k < steps; ++k) step();
+  }
+
+  const SimConfig& config() const { return config_; }
+  int size() const { return static_cast<int>(x_.size()); }
+  long step_count() const { return step_; }
+  double time() const { return time_; }
+  bool vibrating() const { return vibrating_; }
+  double drum_position() const;  // z_vib [m]
+  double drum_velocity() const;  // z_vib' [m/s]
+  double phase() const;          // psi = 2 pi f t mod 2 pi
+
+  const std::vector<int>& species() const { return species_; }
+  const std::vector<double>& radius() const { return radius_; }
+  const std::vector<double>& mass() const { return mass_; }
+  const std::vector<Vec3>& positions() const { return x_; }
+  const std::vector<Vec3>& velocities() const { return v_; }  // drum frame
+  const std::vector<Vec3>& angular_velocities() const { return w_; }
+  const std::vector<Vec3>& forces() const { return f_; }
+  const NeighborList& neighbors() const { return nlist_; }
+
+  // Kinetic energy (translation + rotation) in the drum frame [J].
+  double kinetic_energy() const;
+  // Elastic Hertz energy of all contacts (2/5 of 4/3 E* sqrt(R*) d^{5/2}) [J].
+  double elastic_energy() const;
+  // Gravitational energy m g z (meaningful without vibration) [J].
+  double gravitational_energy() const;
+  double rms_speed() const;
+
+  // Cylinder contacts of the last force evaluation; recorded only for steps
+  // after set_record_wall_contacts(true).
+  void set_record_wall_contacts(bool on) { record_wall_ = on; }
+  std::vector<WallContact> wall_contacts() const;
+
+  DynamicState save() const;
+  void restore(const DynamicState& s);
+
+ private:
+  SimConfig config_;
+  int threads_;
+  DrumGeometry drum_;
+  std::array<PairConstants, 4> pair_;  // [species_i * 2 + species_j]
+  std::array<PairConstants, 2> wall_;  // [species]
+  std::array<double, 2> species_radius_, species_mass_;
+
+  long step_ = 0;
+  double time_ = 0.0;
+  bool vibrating_ = false;
+  bool record_wall_ = false;
+
+  std::vector<int> species_;
+  std::vector<double> radius_, mass_, inv_mass_, inv_inertia_;
+  std::vector<Vec3> x_, v_, w_, f_, torque_;
+  std::vector<Vec3> wall_spring_;
+  std::vector<double> wall_fn_, wall_ftau_;
+  NeighborList nlist_;
+  std::vector<std::vector<Vec3>> thread_f_, thread_torque_;
+
+  double gravity_z() const;  // effective gravity in the drum frame at time_
+  void compute_forces();
+  void add_wall_forces(int i);
+};
+
+}  // namespace drumseg::sim
