@@ -14,5 +14,11 @@ endfunction()
 drumseg_add_test(theory_geometry_test LIBS drumseg::theory)
 drumseg_add_test(theory_wall_drive_test LIBS drumseg::theory GSL::gsl)
 drumseg_add_test(theory_buoyancy_test LIBS drumseg::theory)
+# --- plots/ ---
+drumseg_add_test(plots_terminal_test LIBS drumseg::plots)
+drumseg_add_test(plots_fig8b_test LIBS drumseg::plots)
 # --- app (end-to-end CLI tests) ---
+drumseg_add_test(app_theory_cli_test LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(app_theory_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
+add_dependencies(app_theory_cli_test drumseg)
 # --- sim/ ---
