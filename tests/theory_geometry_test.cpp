@@ -32,13 +32,13 @@ TEST(TheoryGeometry, FillHeightLimits) {
 }
 
 TEST(TheoryGeometry, RoundTripPhiToHeightAndBack) {
-  for (int i = 0; i <= 100; ++i) {
-    const double Phi = i / 100.0;
+  for (int i = 0; i <= 1000; ++i) {
+    const double Phi = i / 1000.0;
     const double phi = filling_angle(Phi);
     const double H = fill_height(phi, kR);
     const double back = filling_fraction(filling_angle_from_height(H, kR));
-    // acos loses precision near its ends (phi -> 0, pi): ~sqrt(eps) there.
-    EXPECT_NEAR(back, Phi, 1e-7) << "Phi = " << Phi;
+    // 1 - cos phi and acos lose a few digits near phi = 0 and pi.
+    EXPECT_NEAR(back, Phi, 1e-12) << "Phi = " << Phi;
   }
   EXPECT_NEAR(filling_fraction(filling_angle_from_height(fill_height(filling_angle(0.37), kR), kR)),
               0.37, 1e-13);
