@@ -47,7 +47,7 @@ std::vector<Field> fields(SimConfig& c) {
       {"wall.poisson", "wall Poisson ratio", &c.wall.poisson_ratio, -1.0, 0.4999, true},
       {"contact.restitution", "coefficient of restitution e (all contacts)", &c.restitution, 0.0, 1.0, true},
       {"contact.friction", "grain-grain friction coefficient mu", &c.friction, 0.0, 10.0, false},
-      {"contact.wall_friction", "grain-wall friction coefficient (default: contact.friction)", &c.wall_friction, 0.0, 10.0, false},
+      {"contact.wall_friction", "grain-wall friction coefficient (-1: same as contact.friction)", &c.wall_friction, -1.0, 10.0, false},
       {"contact.impact_speed", "impact speed [m/s] that dt must resolve with >= 20 steps", &c.impact_speed, 0.0, 100.0, true},
       {"run.dt", "time step [s]", &c.dt, 0.0, 1.0, true},
       {"run.duration", "simulated time of vibration [s]", &c.duration, 0.0, 1e6, false},
@@ -114,6 +114,8 @@ void validate(const SimConfig& config) {
     const bool lo_ok = f.lo_open ? v > f.lo : v >= f.lo;
     if (!(lo_ok && v <= f.hi)) out_of_range(f.key, v, range_text(f));
   }
+  if (c.wall_friction < 0.0 && c.wall_friction != -1.0)
+    out_of_range("contact.wall_friction", c.wall_friction, "-1 (same as contact.friction) or [0, 10]");
   if (c.total_grains() < 1) throw std::invalid_argument("light.count + heavy.count = 0; need at least one grain");
   for (const auto* s : {&c.light, &c.heavy}) {
     const char* name = s == &c.light ? "light.diameter" : "heavy.diameter";
@@ -169,8 +171,6 @@ void finish_options(SimConfig& c, const po::variables_map& vm) {
     else if (t == "mindlin") c.tangential = TangentialStiffness::mindlin;
     else throw std::invalid_argument("contact.tangential = " + t + " is not allowed; allowed: paper, mindlin");
   }
-  if (!vm.count("contact.wall_friction") || vm["contact.wall_friction"].defaulted())
-    c.wall_friction = c.friction;
 }
 
 std::map<std::string, std::string> to_key_values(const SimConfig& config) {

@@ -36,7 +36,7 @@ struct SimConfig {
   // [contact]
   double restitution = 0.9;
   double friction = 0.28;       // grain-grain
-  double wall_friction = 0.28;  // grain-wall
+  double wall_friction = -1.0;  // grain-wall; < 0: same as friction
   TangentialStiffness tangential = TangentialStiffness::paper;
   double impact_speed = 0.5;  // [m/s] speed at which dt must resolve a collision
   // [run]
@@ -53,6 +53,7 @@ struct SimConfig {
 
   double amplitude() const;          // A = Gamma g / (2 pi f)^2
   double omega() const;              // 2 pi f
+  double grain_wall_friction() const { return wall_friction < 0.0 ? friction : wall_friction; }
   int total_grains() const { return light.count + heavy.count; }
 };
 

@@ -39,7 +39,7 @@ Simulation::Simulation(const SimConfig& config, int threads)
                                         sp[b]->material, species_radius_[b], species_mass_[b],
                                         config_.restitution, config_.friction, config_.tangential);
     wall_[a] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a], config_.wall, kInf,
-                              kInf, config_.restitution, config_.wall_friction, config_.tangential);
+                              kInf, config_.restitution, config_.grain_wall_friction(), config_.tangential);
   }
   thread_f_.resize(threads_);
   thread_torque_.resize(threads_);
