@@ -22,3 +22,6 @@ drumseg_add_test(app_theory_cli_test LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(app_theory_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_theory_cli_test drumseg)
 # --- sim/ ---
+drumseg_add_test(sim_contact_test LIBS drumseg::sim)
+drumseg_add_test(sim_neighbor_list_test LIBS drumseg::sim)
+drumseg_add_test(sim_simulation_test LIBS drumseg::sim)
