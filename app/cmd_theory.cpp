@@ -44,15 +44,15 @@ po::options_description theory_options() {
   opts.add_options()
       ("mu", po::value<std::vector<std::string>>()->default_value({"0.28"}, "0.28"),
        "grain-wall friction coefficient(s), each in [0, 10]; repeat the option or give a comma "
-       "list; the table uses the first, --plot draws all")
-      ("gamma", po::value<double>()->default_value(2.4),
+       "list; the table uses the first, --plot draws all (without --mu: the paper's 0.1 and 0.28)")
+      ("gamma", po::value<double>()->default_value(2.4, "2.4"),
        "dimensionless vibration acceleration Gamma = A (2 pi f)^2 / g, in (0, 100]")
       ("Phi", po::value<std::string>()->default_value("0:1:0.01"),
        "filling fractions, comma list a,b,c or range start:stop:step, each in [0, 1]")
       ("rho-heavy", po::value<double>()->default_value(7900), "heavy grain density [kg/m^3], in [1, 1e5]")
       ("rho-light", po::value<double>()->default_value(2500), "light grain density [kg/m^3], in [1, 1e5]")
-      ("diameter", po::value<double>()->default_value(0.004), "grain diameter [m], in [1e-6, 0.1]")
-      ("g", po::value<double>()->default_value(9.8), "gravitational acceleration [m/s^2], in [0.1, 100]")
+      ("diameter", po::value<double>()->default_value(0.004, "0.004"), "grain diameter [m], in [1e-6, 0.1]")
+      ("g", po::value<double>()->default_value(9.8, "9.8"), "gravitational acceleration [m/s^2], in [0.1, 100]")
       ("json", po::bool_switch(), "print one JSON object instead of the table")
       ("plot", po::value<std::string>(), "write Fig. 8b to this file (.png, .pdf or .svg)");
   return opts;
