@@ -1,0 +1,56 @@
+// The HDF5 layout of a drumseg trajectory: the one place that names its
+// groups and datasets, shared by the writer (sim/) and the readers
+// (analysis/). It follows H5MD 1.1 (https://www.nongnu.org/h5md/):
+//
+//   /h5md                                   version = [1, 1]; author/, creator/
+//   /particles/grains/box                   dimension = 3, boundary = none x 3, edges
+//   /particles/grains/position/{step,time,value}          value [frames][N][3] float32, drum frame [m]
+//   /particles/grains/velocity/{step,time,value}          drum frame [m/s]
+//   /particles/grains/angular_velocity/{step,time,value}  [rad/s]
+//   /particles/grains/species  [N] int32 (0 light, 1 heavy)
+//   /particles/grains/radius   [N] float64 [m]
+//   /particles/grains/mass     [N] float64 [kg]
+//   /observables/drum_position/{step,time,value}  z_vib [m] per frame
+//   /observables/drum_phase/{step,time,value}     psi = 2 pi f t mod 2 pi per frame
+//   /observables/wall_contacts/{time,phase,theta,fn,ftau,grain}  one row per
+//        grain touching the cylinder at each sampled step (F_n inward,
+//        F_tau counterclockwise, [N])
+//   /parameters                             one string attribute per config key
+//   /checkpoint                             full float64 state for --resume
+//
+// Lab-frame positions are z + drum_position; lab-frame vertical velocities
+// are v_z + z_vib' (z_vib' = A 2 pi f cos(2 pi f t)). Time t = 0 is the start
+// of the vibration, after the poured bed has settled.
+#pragma once
+
+namespace drumseg::sim::layout {
+
+inline constexpr const char* kGrains = "/particles/grains";
+inline constexpr const char* kPosition = "/particles/grains/position";
+inline constexpr const char* kVelocity = "/particles/grains/velocity";
+inline constexpr const char* kAngularVelocity = "/particles/grains/angular_velocity";
+inline constexpr const char* kSpecies = "/particles/grains/species";
+inline constexpr const char* kRadius = "/particles/grains/radius";
+inline constexpr const char* kMass = "/particles/grains/mass";
+inline constexpr const char* kBox = "/particles/grains/box";
+inline constexpr const char* kDrumPosition = "/observables/drum_position";
+inline constexpr const char* kDrumPhase = "/observables/drum_phase";
+inline constexpr const char* kWallContacts = "/observables/wall_contacts";
+inline constexpr const char* kParameters = "/parameters";
+inline constexpr const char* kCheckpoint = "/checkpoint";
+
+// Inside each time series group (H5MD "time-dependent data element").
+inline constexpr const char* kStep = "step";
+inline constexpr const char* kTime = "time";
+inline constexpr const char* kValue = "value";
+
+// Columns of /observables/wall_contacts.
+inline constexpr const char* kWallColumns[] = {"time", "phase", "theta", "fn", "ftau", "grain"};
+
+// Attributes of the root group.
+inline constexpr const char* kFormatAttr = "drumseg_format";  // = kFormatVersion
+inline constexpr int kFormatVersion = 1;
+inline constexpr const char* kFrameAttr = "frame";            // = "drum"
+inline constexpr const char* kCompleteAttr = "complete";      // 1 when the run finished
+
+}  // namespace drumseg::sim::layout

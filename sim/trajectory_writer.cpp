@@ -1,0 +1,420 @@
+#include "trajectory_writer.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "trajectory_layout.h"
+
+namespace drumseg::sim {
+
+namespace {
+
+using H5::PredType;
+
+H5::Group ensure_group(H5::H5File& f, const std::string& path) {
+  std::string partial;
+  std::istringstream in(path);
+  std::string part;
+  while (std::getline(in, part, '/')) {
+    if (part.empty()) continue;
+    partial += "/" + part;
+    if (!f.nameExists(partial)) f.createGroup(partial).close();
+  }
+  return f.openGroup(path);
+}
+
+// A chunked dataset whose first dimension grows: shape [rows][cols...].
+H5::DataSet make_growing(H5::Group& g, const std::string& name, const H5::DataType& type,
+                         std::vector<hsize_t> inner, hsize_t chunk_rows) {
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{chunk_rows};
+  for (auto d : inner) {
+    dims.push_back(d);
+    maxdims.push_back(d);
+    chunk.push_back(std::max<hsize_t>(d, 1));
+  }
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data(), maxdims.data());
+  H5::DSetCreatPropList props;
+  props.setChunk(static_cast<int>(chunk.size()), chunk.data());
+  return g.createDataSet(name, type, space, props);
+}
+
+std::vector<hsize_t> dims_of(const H5::DataSet& ds) {
+  const H5::DataSpace s = ds.getSpace();
+  std::vector<hsize_t> d(s.getSimpleExtentNdims());
+  s.getSimpleExtentDims(d.data());
+  return d;
+}
+
+void append_rows(H5::DataSet& ds, const void* data, hsize_t rows, const H5::DataType& mem_type) {
+  std::vector<hsize_t> dims = dims_of(ds);
+  const hsize_t start = dims[0];
+  dims[0] += rows;
+  ds.extend(dims.data());
+  if (rows == 0) return;
+  H5::DataSpace file_space = ds.getSpace();
+  std::vector<hsize_t> offset(dims.size(), 0), count = dims;
+  offset[0] = start;
+  count[0] = rows;
+  file_space.selectHyperslab(H5S_SELECT_SET, count.data(), offset.data());
+  H5::DataSpace mem_space(static_cast<int>(count.size()), count.data());
+  ds.write(data, mem_type, mem_space, file_space);
+}
+
+void truncate_rows(H5::DataSet ds, hsize_t rows) {
+  std::vector<hsize_t> dims = dims_of(ds);
+  dims[0] = std::min(dims[0], rows);
+  ds.extend(dims.data());
+}
+
+// Replaces the whole content of a resizable [rows][cols] dataset.
+void write_resizable(H5::Group& g, const std::string& name, const void* data, hsize_t rows, hsize_t cols,
+                     const H5::DataType& file_type, const H5::DataType& mem_type) {
+  H5::DataSet ds = g.nameExists(name) ? g.openDataSet(name)
+                                      : make_growing(g, name, file_type, {cols}, 1024);
+  std::vector<hsize_t> dims{rows, cols};
+  ds.extend(dims.data());
+  if (rows > 0) ds.write(data, mem_type);
+}
+
+template <class T>
+std::vector<T> read_all(const H5::DataSet& ds, const H5::DataType& mem_type) {
+  hsize_t total = 1;
+  for (auto d : dims_of(ds)) total *= d;
+  std::vector<T> out(total);
+  if (total > 0) ds.read(out.data(), mem_type);
+  return out;
+}
+
+std::vector<Vec3> to_vec3(const std::vector<double>& flat) {
+  std::vector<Vec3> v(flat.size() / 3);
+  for (size_t i = 0; i < v.size(); ++i) v[i] = Vec3(flat[3 * i], flat[3 * i + 1], flat[3 * i + 2]);
+  return v;
+}
+
+template <class T>
+void set_attr(H5::H5Object& obj, const std::string& name, const T& value, const H5::DataType& type) {
+  H5::Attribute a = obj.attrExists(name) ? obj.openAttribute(name)
+                                         : obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+  a.write(type, &value);
+}
+
+void set_str_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
+  const H5::StrType type(PredType::C_S1, H5T_VARIABLE);
+  if (obj.attrExists(name)) obj.removeAttr(name);
+  obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value);
+}
+
+template <class T>
+T get_attr(const H5::H5Object& obj, const std::string& name, const H5::DataType& type) {
+  T v{};
+  obj.openAttribute(name).read(type, &v);
+  return v;
+}
+
+// Creates a H5MD time series group with step, time and value[frames][inner...].
+void make_series(H5::H5File& f, const std::string& path, const H5::DataType& type, std::vector<hsize_t> inner) {
+  H5::Group g = ensure_group(f, path);
+  make_growing(g, layout::kStep, PredType::STD_I64LE, {}, 256);
+  make_growing(g, layout::kTime, PredType::IEEE_F64LE, {}, 256);
+  make_growing(g, layout::kValue, type, inner, inner.empty() ? 256 : 1);
+}
+
+void append_series(H5::H5File& f, const std::string& path, long step, double time, const void* value,
+                   const H5::DataType& mem_type) {
+  H5::Group g = f.openGroup(path);
+  H5::DataSet s = g.openDataSet(layout::kStep), t = g.openDataSet(layout::kTime), v = g.openDataSet(layout::kValue);
+  const int64_t st = step;
+  append_rows(s, &st, 1, PredType::NATIVE_INT64);
+  append_rows(t, &time, 1, PredType::NATIVE_DOUBLE);
+  append_rows(v, value, 1, mem_type);
+}
+
+void truncate_series(H5::H5File& f, const std::string& path, hsize_t rows) {
+  H5::Group g = f.openGroup(path);
+  for (const char* name : {layout::kStep, layout::kTime, layout::kValue}) truncate_rows(g.openDataSet(name), rows);
+}
+
+std::vector<float> to_float(const std::vector<Vec3>& v) {
+  std::vector<float> out(3 * v.size());
+  for (size_t i = 0; i < v.size(); ++i)
+    for (int k = 0; k < 3; ++k) out[3 * i + k] = static_cast<float>(v[i][k]);
+  return out;
+}
+
+std::string slot_name(long seq) { return std::string(layout::kCheckpoint) + "/slot" + std::to_string(seq % 2); }
+
+template <class F>
+auto with_hdf5_errors(const std::string& path, F&& f) {
+  try {
+    H5::Exception::dontPrint();
+    return f();
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(path + ": HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg());
+  }
+}
+
+}  // namespace
+
+TrajectoryWriter::TrajectoryWriter(std::string path, H5::H5File file, int n)
+    : path_(std::move(path)), file_(std::move(file)), n_(n) {}
+
+TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, const std::vector<int>& species,
+                                   const std::vector<double>& radius, const std::vector<double>& mass,
+                                   bool overwrite, const std::map<std::string, std::string>& extra)
+    : path_(path), n_(static_cast<int>(species.size())) {
+  if (radius.size() != species.size() || mass.size() != species.size())
+    throw std::invalid_argument("TrajectoryWriter: species, radius and mass differ in length");
+  if (!overwrite && std::filesystem::exists(path))
+    throw std::invalid_argument("output " + path + " exists; pass --force to overwrite it or --resume to continue it");
+  with_hdf5_errors(path, [&] {
+    file_ = H5::H5File(path, H5F_ACC_TRUNC);
+    const hsize_t n = static_cast<hsize_t>(n_);
+    H5::Group root = file_.openGroup("/");
+    set_attr(root, layout::kFormatAttr, layout::kFormatVersion, PredType::NATIVE_INT);
+    set_str_attr(root, layout::kFrameAttr, "drum");
+    set_attr(root, layout::kCompleteAttr, 0, PredType::NATIVE_INT);
+
+    H5::Group h5md = ensure_group(file_, "/h5md");
+    const int version[2] = {1, 1};
+    const hsize_t two = 2;
+    h5md.createAttribute("version", PredType::NATIVE_INT, H5::DataSpace(1, &two)).write(PredType::NATIVE_INT, version);
+    H5::Group author = ensure_group(file_, "/h5md/author");
+    set_str_attr(author, "name", "drumseg user");
+    H5::Group creator = ensure_group(file_, "/h5md/creator");
+    set_str_attr(creator, "name", "drumseg");
+    set_str_attr(creator, "version", "0.1.0");
+
+    H5::Group box = ensure_group(file_, layout::kBox);
+    set_attr(box, "dimension", 3, PredType::NATIVE_INT);
+    const H5::StrType fixed(PredType::C_S1, 5);
+    const hsize_t three = 3;
+    const char boundary[3][5] = {"none", "none", "none"};
+    box.createAttribute("boundary", fixed, H5::DataSpace(1, &three)).write(fixed, boundary);
+    const double edges[3] = {2 * c.drum_radius, c.drum_thickness, 2 * c.drum_radius};
+    box.createDataSet("edges", PredType::IEEE_F64LE, H5::DataSpace(1, &three)).write(edges, PredType::NATIVE_DOUBLE);
+
+    make_series(file_, layout::kPosition, PredType::IEEE_F32LE, {n, 3});
+    make_series(file_, layout::kVelocity, PredType::IEEE_F32LE, {n, 3});
+    make_series(file_, layout::kAngularVelocity, PredType::IEEE_F32LE, {n, 3});
+    make_series(file_, layout::kDrumPosition, PredType::IEEE_F64LE, {});
+    make_series(file_, layout::kDrumPhase, PredType::IEEE_F64LE, {});
+
+    H5::Group grains = file_.openGroup(layout::kGrains);
+    grains.createDataSet("species", PredType::STD_I32LE, H5::DataSpace(1, &n)).write(species.data(), PredType::NATIVE_INT);
+    grains.createDataSet("radius", PredType::IEEE_F64LE, H5::DataSpace(1, &n)).write(radius.data(), PredType::NATIVE_DOUBLE);
+    grains.createDataSet("mass", PredType::IEEE_F64LE, H5::DataSpace(1, &n)).write(mass.data(), PredType::NATIVE_DOUBLE);
+
+    H5::Group walls = ensure_group(file_, layout::kWallContacts);
+    for (const char* col : layout::kWallColumns)
+      make_growing(walls, col, std::string(col) == "grain" ? PredType::STD_I32LE : PredType::IEEE_F64LE, {}, 4096);
+
+    H5::Group params = ensure_group(file_, layout::kParameters);
+    for (const auto& [k, v] : to_key_values(c)) set_str_attr(params, k, v);
+    for (const auto& [k, v] : extra) set_str_attr(params, k, v);
+    ensure_group(file_, layout::kCheckpoint);
+    flush();
+  });
+}
+
+TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& sim) {
+  return with_hdf5_errors(path, [&] {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    // The newest slot whose seq attribute is valid (>= 0).
+    long best = -1;
+    for (int s = 0; s < 2; ++s) {
+      const std::string name = std::string(layout::kCheckpoint) + "/slot" + std::to_string(s);
+      if (!f.nameExists(name)) continue;
+      H5::Group g = f.openGroup(name);
+      if (!g.attrExists("seq")) continue;
+      best = std::max(best, get_attr<long>(g, "seq", PredType::NATIVE_LONG));
+    }
+    if (best < 0) throw std::runtime_error(path + ": no valid checkpoint to resume from");
+    H5::Group g = f.openGroup(slot_name(best));
+    DynamicState s;
+    s.step = get_attr<long>(g, "step", PredType::NATIVE_LONG);
+    s.time = get_attr<double>(g, "time", PredType::NATIVE_DOUBLE);
+    s.vibrating = get_attr<int>(g, "vibrating", PredType::NATIVE_INT) != 0;
+    s.species = read_all<int>(g.openDataSet("species"), PredType::NATIVE_INT);
+    auto vec = [&](const char* name) { return to_vec3(read_all<double>(g.openDataSet(name), PredType::NATIVE_DOUBLE)); };
+    s.x = vec("x");
+    s.v = vec("v");
+    s.w = vec("w");
+    s.f = vec("f");
+    s.torque = vec("torque");
+    s.wall_spring = vec("wall_spring");
+    s.neighbors.offset = read_all<int>(g.openDataSet("nl_offset"), PredType::NATIVE_INT);
+    s.neighbors.partner = read_all<int>(g.openDataSet("nl_partner"), PredType::NATIVE_INT);
+    s.neighbors.spring = vec("nl_spring");
+    s.neighbors.x_ref = vec("nl_xref");
+    sim.restore(s);
+
+    const long frames = get_attr<long>(g, "frames", PredType::NATIVE_LONG);
+    const long wall_rows = get_attr<long>(g, "wall_rows", PredType::NATIVE_LONG);
+    for (const char* p : {layout::kPosition, layout::kVelocity, layout::kAngularVelocity, layout::kDrumPosition,
+                          layout::kDrumPhase})
+      truncate_series(f, p, frames);
+    H5::Group walls = f.openGroup(layout::kWallContacts);
+    for (const char* col : layout::kWallColumns) truncate_rows(walls.openDataSet(col), wall_rows);
+    H5::Group root = f.openGroup("/");
+    set_attr(root, layout::kCompleteAttr, 0, PredType::NATIVE_INT);
+
+    TrajectoryWriter w(path, f, sim.size());
+    w.wall_rows_ = wall_rows;
+    w.checkpoint_seq_ = best + 1;
+    w.frame_times_ = read_all<double>(f.openGroup(layout::kPosition).openDataSet(layout::kTime), PredType::NATIVE_DOUBLE);
+    w.flush();
+    return w;
+  });
+}
+
+void TrajectoryWriter::append_frame(const Frame& fr) {
+  if (static_cast<int>(fr.x.size()) != n_ || static_cast<int>(fr.v.size()) != n_ || static_cast<int>(fr.w.size()) != n_)
+    throw std::invalid_argument("TrajectoryWriter: frame size differs from the number of grains");
+  with_hdf5_errors(path_, [&] {
+    const long step = fr.step;
+    const double t = fr.time;
+    const auto x = to_float(fr.x), v = to_float(fr.v), w = to_float(fr.w);
+    append_series(file_, layout::kPosition, step, t, x.data(), PredType::NATIVE_FLOAT);
+    append_series(file_, layout::kVelocity, step, t, v.data(), PredType::NATIVE_FLOAT);
+    append_series(file_, layout::kAngularVelocity, step, t, w.data(), PredType::NATIVE_FLOAT);
+    const double z = fr.drum_position, psi = fr.phase;
+    append_series(file_, layout::kDrumPosition, step, t, &z, PredType::NATIVE_DOUBLE);
+    append_series(file_, layout::kDrumPhase, step, t, &psi, PredType::NATIVE_DOUBLE);
+    frame_times_.push_back(t);
+    flush();
+  });
+}
+
+void TrajectoryWriter::append_wall_contacts(double t, double psi, const std::vector<WallContact>& contacts) {
+  const size_t k = contacts.size();
+  std::vector<double> time(k, t), phase(k, psi), theta(k), fn(k), ftau(k);
+  std::vector<int> grain(k);
+  for (size_t i = 0; i < k; ++i) {
+    theta[i] = contacts[i].theta;
+    fn[i] = contacts[i].fn;
+    ftau[i] = contacts[i].ftau;
+    grain[i] = contacts[i].grain;
+  }
+  with_hdf5_errors(path_, [&] {
+    H5::Group g = file_.openGroup(layout::kWallContacts);
+    const std::vector<double>* cols[] = {&time, &phase, &theta, &fn, &ftau};
+    for (int c = 0; c < 5; ++c) {
+      H5::DataSet ds = g.openDataSet(layout::kWallColumns[c]);
+      append_rows(ds, cols[c]->data(), k, PredType::NATIVE_DOUBLE);
+    }
+    H5::DataSet ds = g.openDataSet("grain");
+    append_rows(ds, grain.data(), k, PredType::NATIVE_INT);
+  });
+  wall_rows_ += static_cast<long>(k);
+}
+
+void TrajectoryWriter::write_checkpoint(const Simulation& sim) {
+  with_hdf5_errors(path_, [&] {
+    const DynamicState s = sim.save();
+    H5::Group g = ensure_group(file_, slot_name(checkpoint_seq_));
+    set_attr(g, "seq", -1L, PredType::NATIVE_LONG);  // invalid while being written
+    flush();
+    const H5::DataType& f64 = PredType::IEEE_F64LE;
+    auto put_vec = [&](const char* name, const std::vector<Vec3>& v) {
+      write_resizable(g, name, v.data(), v.size(), 3, f64, PredType::NATIVE_DOUBLE);
+    };
+    put_vec("x", s.x);
+    put_vec("v", s.v);
+    put_vec("w", s.w);
+    put_vec("f", s.f);
+    put_vec("torque", s.torque);
+    put_vec("wall_spring", s.wall_spring);
+    put_vec("nl_spring", s.neighbors.spring);
+    put_vec("nl_xref", s.neighbors.x_ref);
+    write_resizable(g, "species", s.species.data(), s.species.size(), 1, PredType::STD_I32LE, PredType::NATIVE_INT);
+    write_resizable(g, "nl_offset", s.neighbors.offset.data(), s.neighbors.offset.size(), 1, PredType::STD_I32LE,
+                    PredType::NATIVE_INT);
+    write_resizable(g, "nl_partner", s.neighbors.partner.data(), s.neighbors.partner.size(), 1, PredType::STD_I32LE,
+                    PredType::NATIVE_INT);
+    set_attr(g, "step", s.step, PredType::NATIVE_LONG);
+    set_attr(g, "time", s.time, PredType::NATIVE_DOUBLE);
+    set_attr(g, "vibrating", s.vibrating ? 1 : 0, PredType::NATIVE_INT);
+    set_attr(g, "frames", frames(), PredType::NATIVE_LONG);
+    set_attr(g, "wall_rows", wall_rows_, PredType::NATIVE_LONG);
+    flush();
+    set_attr(g, "seq", checkpoint_seq_, PredType::NATIVE_LONG);
+    flush();
+  });
+  ++checkpoint_seq_;
+}
+
+void TrajectoryWriter::set_attribute(const std::string& key, const std::string& value) {
+  with_hdf5_errors(path_, [&] {
+    H5::Group params = file_.openGroup(layout::kParameters);
+    set_str_attr(params, key, value);
+  });
+}
+
+void TrajectoryWriter::mark_complete() {
+  with_hdf5_errors(path_, [&] {
+    H5::Group root = file_.openGroup("/");
+    set_attr(root, layout::kCompleteAttr, 1, PredType::NATIVE_INT);
+    flush();
+  });
+}
+
+void TrajectoryWriter::flush() { file_.flush(H5F_SCOPE_GLOBAL); }
+
+void TrajectoryWriter::write_xdmf(const std::string& xdmf_path) const {
+  const std::string h5 = std::filesystem::path(path_).filename().string();
+  std::ofstream out(xdmf_path);
+  if (!out) throw std::runtime_error("cannot write " + xdmf_path);
+  out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+      << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n<Domain>\n"
+      << "<Grid Name=\"grains\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  auto slab = [&](const char* dataset, long frame, int width) {
+    std::ostringstream s;
+    s << "<DataItem ItemType=\"HyperSlab\" Dimensions=\"" << n_ << " " << width << "\" Type=\"HyperSlab\">\n"
+      << "  <DataItem Dimensions=\"3 3\" Format=\"XML\">" << frame << " 0 0  1 1 1  1 " << n_ << " " << width
+      << "</DataItem>\n"
+      << "  <DataItem Dimensions=\"" << frames() << " " << n_ << " " << width
+      << "\" NumberType=\"Float\" Precision=\"4\" Format=\"HDF\">" << h5 << ":" << dataset << "</DataItem>\n"
+      << "</DataItem>\n";
+    return s.str();
+  };
+  const std::string pos = std::string(layout::kPosition) + "/" + layout::kValue;
+  const std::string vel = std::string(layout::kVelocity) + "/" + layout::kValue;
+  for (long k = 0; k < frames(); ++k) {
+    out << "<Grid Name=\"frame" << k << "\" GridType=\"Uniform\">\n"
+        << "<Time Value=\"" << frame_times_[k] << "\"/>\n"
+        << "<Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n_ << "\"/>\n"
+        << "<Geometry GeometryType=\"XYZ\">\n" << slab(pos.c_str(), k, 3) << "</Geometry>\n"
+        << "<Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\">\n" << slab(vel.c_str(), k, 3)
+        << "</Attribute>\n"
+        << "<Attribute Name=\"species\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+        << "<DataItem Dimensions=\"" << n_ << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << h5 << ":"
+        << layout::kSpecies << "</DataItem>\n</Attribute>\n"
+        << "<Attribute Name=\"radius\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+        << "<DataItem Dimensions=\"" << n_ << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << h5 << ":"
+        << layout::kRadius << "</DataItem>\n</Attribute>\n"
+        << "</Grid>\n";
+  }
+  out << "</Grid>\n</Domain>\n</Xdmf>\n";
+}
+
+std::map<std::string, std::string> read_parameters(const std::string& path) {
+  return with_hdf5_errors(path, [&] {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    H5::Group g = f.openGroup(layout::kParameters);
+    std::map<std::string, std::string> kv;
+    const H5::StrType type(PredType::C_S1, H5T_VARIABLE);
+    for (int i = 0; i < g.getNumAttrs(); ++i) {
+      H5::Attribute a = g.openAttribute(static_cast<unsigned>(i));
+      std::string v;
+      a.read(type, v);
+      kv[a.getName()] = v;
+    }
+    return kv;
+  });
+}
+
+SimConfig read_config(const std::string& path) { return from_key_values(read_parameters(path)); }
+
+}  // namespace drumseg::sim

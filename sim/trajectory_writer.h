@@ -1,0 +1,77 @@
+// TrajectoryWriter: writes a run to HDF5 in the layout of
+// trajectory_layout.h (H5MD), flushing after every frame so that a killed
+// run leaves a readable file with every frame written so far, and keeps two
+// alternating checkpoint slots (a slot is marked valid only after its data is
+// on disk) from which --resume continues the run bitwise identically.
+// write_xdmf() writes the XDMF sidecar that ParaView and OVITO open.
+#pragma once
+
+#include <H5Cpp.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "config.h"
+#include "simulation.h"
+
+namespace drumseg::sim {
+
+class TrajectoryWriter {
+ public:
+  // Creates `path` (overwriting it only when `overwrite`; otherwise an
+  // existing file throws) with the grains' static data and the config, plus
+  // `extra` attributes of /parameters (e.g. the fill report).
+  TrajectoryWriter(const std::string& path, const SimConfig& config, const std::vector<int>& species,
+                   const std::vector<double>& radius, const std::vector<double>& mass, bool overwrite,
+                   const std::map<std::string, std::string>& extra = {});
+  TrajectoryWriter(const std::string& path, const Simulation& sim, bool overwrite,
+                   const std::map<std::string, std::string>& extra = {})
+      : TrajectoryWriter(path, sim.config(), sim.species(), sim.radius(), sim.mass(), overwrite, extra) {}
+
+  // Opens a file written by an interrupted run, restores its newest valid
+  // checkpoint into `sim` (built from the file's config) and drops the frames
+  // and wall records written after that checkpoint.
+  static TrajectoryWriter resume(const std::string& path, Simulation& sim);
+
+  // One frame: drum-frame positions, velocities and angular velocities.
+  struct Frame {
+    long step;
+    double time, drum_position, phase;
+    const std::vector<Vec3>& x;
+    const std::vector<Vec3>& v;
+    const std::vector<Vec3>& w;
+  };
+  void append_frame(const Frame& f);
+  void append_frame(const Simulation& sim) {
+    append_frame({sim.step_count(), sim.time(), sim.drum_position(), sim.phase(), sim.positions(),
+                  sim.velocities(), sim.angular_velocities()});
+  }
+  void append_wall_contacts(double time, double phase, const std::vector<WallContact>& contacts);
+  void append_wall_contacts(const Simulation& sim) { append_wall_contacts(sim.time(), sim.phase(), sim.wall_contacts()); }
+  void write_checkpoint(const Simulation& sim);
+  void set_attribute(const std::string& key, const std::string& value);
+  void mark_complete();
+
+  long frames() const { return static_cast<long>(frame_times_.size()); }
+  const std::string& path() const { return path_; }
+  void write_xdmf(const std::string& xdmf_path) const;
+
+ private:
+  TrajectoryWriter(std::string path, H5::H5File file, int n);
+  void flush();
+
+  std::string path_;
+  H5::H5File file_;
+  int n_;
+  long wall_rows_ = 0;
+  long checkpoint_seq_ = 0;
+  std::vector<double> frame_times_;
+};
+
+// The config stored in a trajectory's /parameters.
+SimConfig read_config(const std::string& path);
+// All string attributes of /parameters.
+std::map<std::string, std::string> read_parameters(const std::string& path);
+
+}  // namespace drumseg::sim
