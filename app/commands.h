@@ -10,5 +10,6 @@ namespace drumseg::app {
 using Args = std::vector<std::string>;
 
 int run_theory(const Args& args);
+int run_simulate(const Args& args);
 
 }  // namespace drumseg::app

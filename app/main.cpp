@@ -22,7 +22,7 @@ struct Command {
 
 constexpr Command kCommands[] = {
     {"theory", "tables and plots of Eq. 4 (wall drive) and Eq. 5 (buoyancy)", drumseg::app::run_theory},
-    {"simulate", "run the vibrating-drum DEM and write an HDF5 trajectory", nullptr},
+    {"simulate", "run the vibrating-drum DEM and write an HDF5 trajectory", drumseg::app::run_simulate},
     {"analyze", "measures of a trajectory: mass centres, flow rates, wall-force maps", nullptr},
     {"classify", "segregation pattern of trajectory files", nullptr},
     {"plot", "draw one of the paper's figures from runs or analysis outputs", nullptr},
