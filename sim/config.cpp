@@ -1,5 +1,6 @@
 #include "config.h"
 
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -28,6 +29,7 @@ struct Field {
 
 std::vector<Field> fields(SimConfig& c) {
   return {
+      {"case.nominal_Phi", "the paper's filling fraction of this case (-1: none)", &c.nominal_phi, -1.0, 1.0, false},
       {"drum.radius", "drum inner radius R [m]", &c.drum_radius, 0.0, 10.0, true},
       {"drum.thickness", "drum thickness T_c (plate gap) [m]", &c.drum_thickness, 0.0, 10.0, true},
       {"vibration.frequency", "vibration frequency f [Hz]", &c.frequency, 0.0, 1e4, true},
@@ -65,11 +67,12 @@ double value_of(const Field& f) {
   return std::visit([](auto* p) { return static_cast<double>(*p); }, f.ptr);
 }
 
+// Shortest text that reads back to the same value.
 std::string text_of(const Field& f) {
   return std::visit([](auto* p) {
-    std::ostringstream s;
-    s << std::setprecision(17) << *p;
-    return s.str();
+    char buf[64];
+    const auto end = std::to_chars(buf, buf + sizeof buf, *p).ptr;
+    return std::string(buf, end);
   }, f.ptr);
 }
 
@@ -114,6 +117,8 @@ void validate(const SimConfig& config) {
     const bool lo_ok = f.lo_open ? v > f.lo : v >= f.lo;
     if (!(lo_ok && v <= f.hi)) out_of_range(f.key, v, range_text(f));
   }
+  if (c.nominal_phi < 0.0 && c.nominal_phi != -1.0)
+    out_of_range("case.nominal_Phi", c.nominal_phi, "-1 (none) or [0, 1]");
   if (c.wall_friction < 0.0 && c.wall_friction != -1.0)
     out_of_range("contact.wall_friction", c.wall_friction, "-1 (same as contact.friction) or [0, 10]");
   if (c.total_grains() < 1) throw std::invalid_argument("light.count + heavy.count = 0; need at least one grain");
@@ -159,6 +164,7 @@ po::options_description sim_options(SimConfig& c) {
       d.add_options()(f.key, po::value<T>(p)->default_value(*p), f.help);
     }, f.ptr);
   }
+  d.add_options()("case.name", po::value<std::string>(&c.name)->default_value(c.name), "name of the case");
   d.add_options()("contact.tangential", po::value<std::string>()->default_value("paper"),
                   "tangential stiffness: paper (S_t = 8 E* sqrt(R* d)) or mindlin (8 G* sqrt(R* d))");
   return d;
@@ -178,6 +184,7 @@ std::map<std::string, std::string> to_key_values(const SimConfig& config) {
   std::map<std::string, std::string> kv;
   for (const auto& f : fields(c)) kv[f.key] = text_of(f);
   kv["contact.tangential"] = to_string(c.tangential);
+  kv["case.name"] = c.name;
   return kv;
 }
 
@@ -192,6 +199,7 @@ SimConfig from_key_values(const std::map<std::string, std::string>& kv) {
       else *p = std::stod(it->second);
     }, f.ptr);
   }
+  if (const auto it = kv.find("case.name"); it != kv.end()) c.name = it->second;
   if (const auto it = kv.find("contact.tangential"); it != kv.end())
     c.tangential = it->second == "mindlin" ? TangentialStiffness::mindlin : TangentialStiffness::paper;
   return c;

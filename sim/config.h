@@ -21,6 +21,9 @@ struct SpeciesConfig {
 };
 
 struct SimConfig {
+  // [case]
+  std::string name = "drum";   // label in reports
+  double nominal_phi = -1.0;   // the paper's Phi for this case; < 0: none
   // [drum]
   double drum_radius = 0.05;     // R [m]
   double drum_thickness = 0.02;  // T_c [m]

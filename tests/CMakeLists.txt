@@ -28,3 +28,12 @@ drumseg_add_test(sim_simulation_test LIBS drumseg::sim)
 drumseg_add_test(app_simulate_cli_test LIBS drumseg::sim)
 target_compile_definitions(app_simulate_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_simulate_cli_test drumseg)
+# h5py and the XDMF XML, as an outside user reads them (Python 3 + h5py).
+add_test(NAME h5md_file_setup
+         COMMAND drumseg simulate --light.count 50 --heavy.count 50 --duration 0.05 --quiet --force
+                 --output.wall_sample_interval 0.005 --out ${CMAKE_CURRENT_BINARY_DIR}/h5md_check.h5)
+set_tests_properties(h5md_file_setup PROPERTIES FIXTURES_SETUP h5md_file)
+add_test(NAME h5md_read_by_h5py
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_h5md.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/h5md_check.h5 ${CMAKE_CURRENT_BINARY_DIR}/h5md_check.xdmf)
+set_tests_properties(h5md_read_by_h5py PROPERTIES FIXTURES_REQUIRED h5md_file)
