@@ -62,14 +62,14 @@ void Simulation::add_grains(Species s, const std::vector<Vec3>& positions) {
     wall_fn_.push_back(0.0);
     wall_ftau_.push_back(0.0);
   }
-  compute_forces();
+  compute_forces(false);
 }
 
 void Simulation::start_vibration() {
   vibrating_ = true;
   time_ = 0.0;
   step_ = 0;
-  compute_forces();
+  compute_forces(false);
 }
 
 double Simulation::drum_position() const {
@@ -88,23 +88,20 @@ double Simulation::gravity_z() const {
 }
 
 void Simulation::step() {
-  const double dt = config_.dt;
+  const double half = 0.5 * config_.dt, dt = config_.dt;
   const int n = size();
+#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
   for (int i = 0; i < n; ++i) {
-    v_[i] += 0.5 * dt * inv_mass_[i] * f_[i];
-    w_[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+    v_[i] += half * inv_mass_[i] * f_[i];
+    w_[i] += half * inv_inertia_[i] * torque_[i];
     x_[i] += dt * v_[i];
   }
   ++step_;
   time_ = vibrating_ ? static_cast<double>(step_) * dt : time_ + dt;
-  compute_forces();
-  for (int i = 0; i < n; ++i) {
-    v_[i] += 0.5 * dt * inv_mass_[i] * f_[i];
-    w_[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
-  }
+  compute_forces(true);
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(bool kick) {
   const int n = size();
   if (nlist_.needs_rebuild(x_)) nlist_.build(x_, radius_);
   const double dt = config_.dt;
@@ -162,6 +159,10 @@ void Simulation::compute_forces() {
       }
       f_[i].z() += mass_[i] * gz;
       add_wall_forces(i);
+      if (kick) {  // second half kick of velocity Verlet
+        v_[i] += 0.5 * dt * inv_mass_[i] * f_[i];
+        w_[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
+      }
     }
   }
 }

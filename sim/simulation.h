@@ -116,7 +116,9 @@ class Simulation {
   std::vector<std::vector<Vec3>> thread_f_, thread_torque_;
 
   double gravity_z() const;  // effective gravity in the drum frame at time_
-  void compute_forces();
+  // Forces and torques at the current positions; with `kick`, also the
+  // second half kick of the step.
+  void compute_forces(bool kick);
   void add_wall_forces(int i);
 };
 
