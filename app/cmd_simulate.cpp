@@ -16,6 +16,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "sim/initial_fill.h"
+#include "sim/observables.h"
 #include "sim/simulation.h"
 #include "sim/trajectory_writer.h"
 
@@ -113,8 +114,9 @@ int run_simulate(const Args& args) {
   sim::Simulation simulation(config, threads);
   Progress progress(quiet, std::lround(config.duration / config.dt), config.total_grains());
   std::optional<sim::TrajectoryWriter> writer;
+  sim::Averages averages(config);
   if (resume) {
-    writer.emplace(sim::TrajectoryWriter::resume(out, simulation));
+    writer.emplace(sim::TrajectoryWriter::resume(out, simulation, averages));
     writer->set_attribute("run.duration", sim::to_key_values(config).at("run.duration"));
     progress.note("resuming " + out + " at t = " + std::to_string(simulation.time()) + " s");
   } else {
@@ -132,7 +134,7 @@ int run_simulate(const Args& args) {
                        {"run.threads", std::to_string(threads)}});
     simulation.start_vibration();
     writer->append_frame(simulation);
-    writer->write_checkpoint(simulation);
+    writer->write_checkpoint(simulation, averages);
   }
 
   const long total = std::lround(config.duration / config.dt);
@@ -147,12 +149,17 @@ int run_simulate(const Args& args) {
   while (simulation.step_count() < total && !g_stop_requested) {
     const long next = simulation.step_count() + 1;
     const bool sample = wall_every > 0 && next % wall_every == 0;
-    simulation.set_record_wall_contacts(sample);
+    const bool average = sim::Averages::sampled(config, next, static_cast<double>(next) * config.dt);
+    simulation.set_record_wall_contacts(sample || average);
     simulation.step();
     if (sample) writer->append_wall_contacts(simulation);
+    if (average) {
+      averages.flow.add(simulation);
+      averages.map.add(simulation.phase(), simulation.wall_contacts());
+    }
     if (next % frame_every == 0) writer->append_frame(simulation);
     if (seconds_since(last_checkpoint) >= config.checkpoint_interval) {
-      writer->write_checkpoint(simulation);
+      writer->write_checkpoint(simulation, averages);
       writer->write_xdmf(xdmf_path_for(out));
       last_checkpoint = Clock::now();
     }
@@ -160,7 +167,7 @@ int run_simulate(const Args& args) {
   }
   progress.update(simulation.step_count(), simulation.time(), config.duration, true);
   progress.done();
-  writer->write_checkpoint(simulation);
+  writer->write_checkpoint(simulation, averages);
   writer->write_xdmf(xdmf_path_for(out));
   if (g_stop_requested) {
     progress.note("interrupted at t = " + std::to_string(simulation.time()) + " s; continue with --resume");

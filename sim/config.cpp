@@ -60,6 +60,11 @@ std::vector<Field> fields(SimConfig& c) {
       {"output.frame_interval", "simulated time between frames [s]", &c.frame_interval, 0.0, 1e6, true},
       {"output.wall_sample_interval", "simulated time between wall-contact samples [s] (0: none)", &c.wall_sample_interval, 0.0, 1e6, false},
       {"output.checkpoint_interval", "wall-clock time between checkpoints [s]", &c.checkpoint_interval, 0.0, 1e6, true},
+      {"output.average_from", "start of the in-situ averages (flow rates, wall maps) [s]", &c.average_from, 0.0, 1e7, false},
+      {"output.average_every", "steps between samples of the averages", &c.average_every, 1, 1e6, false},
+      {"output.block_time", "block length for standard errors of the averages [s]", &c.block_time, 0.0, 1e6, true},
+      {"output.map_theta_bins", "wall-force map bins in theta", &c.map_theta_bins, 1, 3600, false},
+      {"output.map_phase_bins", "wall-force map bins in phase", &c.map_phase_bins, 1, 3600, false},
   };
 }
 

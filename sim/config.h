@@ -53,6 +53,11 @@ struct SimConfig {
   double frame_interval = 0.01;        // [s] between trajectory frames
   double wall_sample_interval = 0.0;   // [s] between wall-contact samples (0: off)
   double checkpoint_interval = 60.0;   // [s] of wall-clock time between checkpoints
+  double average_from = 0.0;   // [s] in-situ averages (flow rates, wall maps) from this time on
+  int average_every = 7;       // steps between samples of the averages (coprime to steps per period)
+  double block_time = 1.0;     // [s] block length for standard errors
+  int map_theta_bins = 72;     // wall-force map bins in theta
+  int map_phase_bins = 40;     // wall-force map bins in phase
 
   double amplitude() const;          // A = Gamma g / (2 pi f)^2
   double omega() const;              // 2 pi f

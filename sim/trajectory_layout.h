@@ -15,6 +15,13 @@
 //   /observables/wall_contacts/{time,phase,theta,fn,ftau,grain}  one row per
 //        grain touching the cylinder at each sampled step (F_n inward,
 //        F_tau counterclockwise, [N])
+//   /observables/flow_rate/{mean,block_means}     in-situ Q_z,j [1/s]: mean [25] and per-block
+//        means [blocks][25] over the averaging window; attributes samples,
+//        first_time, last_time, lx, lz, block_time (sim/observables.h)
+//   /observables/wall_force_map/{sum_fn,sum_ftau,count,phase_samples}  in-situ
+//        sums over cylinder contacts in [theta_bins][phase_bins] (theta from
+//        -pi, phase from 0, uniform bins) and sampled steps per phase bin;
+//        attribute samples
 //   /parameters                             one string attribute per config key
 //   /checkpoint                             full float64 state for --resume
 //
@@ -36,6 +43,8 @@ inline constexpr const char* kBox = "/particles/grains/box";
 inline constexpr const char* kDrumPosition = "/observables/drum_position";
 inline constexpr const char* kDrumPhase = "/observables/drum_phase";
 inline constexpr const char* kWallContacts = "/observables/wall_contacts";
+inline constexpr const char* kFlowRate = "/observables/flow_rate";
+inline constexpr const char* kWallMap = "/observables/wall_force_map";
 inline constexpr const char* kParameters = "/parameters";
 inline constexpr const char* kCheckpoint = "/checkpoint";
 

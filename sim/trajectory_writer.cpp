@@ -155,6 +155,76 @@ auto with_hdf5_errors(const std::string& path, F&& f) {
   }
 }
 
+
+void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols = 1) {
+  write_resizable(g, name, v.data(), cols > 0 ? v.size() / cols : 0, cols, PredType::IEEE_F64LE, PredType::NATIVE_DOUBLE);
+}
+std::vector<double> get_doubles(const H5::Group& g, const std::string& name) {
+  return read_all<double>(g.openDataSet(name), PredType::NATIVE_DOUBLE);
+}
+std::vector<double> flatten(const std::vector<std::vector<double>>& rows) {
+  std::vector<double> out;
+  for (const auto& r : rows) out.insert(out.end(), r.begin(), r.end());
+  return out;
+}
+
+// The full state of the averages, inside a checkpoint slot.
+void write_averages(H5::Group& g, const Averages& a) {
+  const auto f = a.flow.save();
+  const hsize_t bins = static_cast<hsize_t>(a.flow.grid().bins);
+  put_doubles(g, "flow_sum", f.sum);
+  put_doubles(g, "flow_block_sum", f.block_sum);
+  put_doubles(g, "flow_blocks", flatten(f.blocks), bins);
+  const std::vector<double> scalars{static_cast<double>(f.samples), static_cast<double>(f.block_samples),
+                                    f.first_time, f.last_time, f.block_start,
+                                    static_cast<double>(a.map.samples())};
+  put_doubles(g, "averages_scalars", scalars);
+  put_doubles(g, "map_fn", a.map.sum_fn());
+  put_doubles(g, "map_ftau", a.map.sum_ftau());
+  put_doubles(g, "map_count", a.map.count());
+  put_doubles(g, "map_phase_samples", a.map.phase_samples());
+}
+
+void read_averages(const H5::Group& g, Averages& a) {
+  const auto sc = get_doubles(g, "averages_scalars");
+  if (sc.size() != 6) throw std::runtime_error("checkpoint: bad averages_scalars");
+  FlowRateAccumulator::State f;
+  f.samples = static_cast<long>(sc[0]);
+  f.block_samples = static_cast<long>(sc[1]);
+  f.first_time = sc[2];
+  f.last_time = sc[3];
+  f.block_start = sc[4];
+  f.sum = get_doubles(g, "flow_sum");
+  f.block_sum = get_doubles(g, "flow_block_sum");
+  const auto flat = get_doubles(g, "flow_blocks");
+  const size_t bins = static_cast<size_t>(a.flow.grid().bins);
+  for (size_t k = 0; k + bins <= flat.size(); k += bins) f.blocks.emplace_back(flat.begin() + k, flat.begin() + k + bins);
+  a.flow.restore(f);
+  a.map.restore(static_cast<long>(sc[5]), get_doubles(g, "map_fn"), get_doubles(g, "map_ftau"),
+                get_doubles(g, "map_count"), get_doubles(g, "map_phase_samples"));
+}
+
+// The results of the averages, where readers look for them.
+void write_results(H5::H5File& f, const Averages& a) {
+  H5::Group flow = ensure_group(f, layout::kFlowRate);
+  const hsize_t bins = static_cast<hsize_t>(a.flow.grid().bins);
+  put_doubles(flow, "mean", a.flow.mean());
+  put_doubles(flow, "block_means", flatten(a.flow.block_means()), bins);
+  set_attr(flow, "samples", a.flow.samples(), PredType::NATIVE_LONG);
+  set_attr(flow, "first_time", a.flow.first_time(), PredType::NATIVE_DOUBLE);
+  set_attr(flow, "last_time", a.flow.last_time(), PredType::NATIVE_DOUBLE);
+  set_attr(flow, "lx", a.flow.grid().lx, PredType::NATIVE_DOUBLE);
+  set_attr(flow, "lz", a.flow.grid().lz, PredType::NATIVE_DOUBLE);
+  set_attr(flow, "block_time", a.flow.block_time(), PredType::NATIVE_DOUBLE);
+  H5::Group map = ensure_group(f, layout::kWallMap);
+  const hsize_t np = static_cast<hsize_t>(a.map.phase_bins());
+  put_doubles(map, "sum_fn", a.map.sum_fn(), np);
+  put_doubles(map, "sum_ftau", a.map.sum_ftau(), np);
+  put_doubles(map, "count", a.map.count(), np);
+  put_doubles(map, "phase_samples", a.map.phase_samples());
+  set_attr(map, "samples", a.map.samples(), PredType::NATIVE_LONG);
+}
+
 }  // namespace
 
 TrajectoryWriter::TrajectoryWriter(std::string path, H5::H5File file, int n)
@@ -218,7 +288,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
   });
 }
 
-TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& sim) {
+TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& sim, Averages& averages) {
   return with_hdf5_errors(path, [&] {
     H5::H5File f(path, H5F_ACC_RDWR);
     // The newest slot whose seq attribute is valid (>= 0).
@@ -249,6 +319,7 @@ TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& s
     s.neighbors.spring = vec("nl_spring");
     s.neighbors.x_ref = vec("nl_xref");
     sim.restore(s);
+    read_averages(g, averages);
 
     const long frames = get_attr<long>(g, "frames", PredType::NATIVE_LONG);
     const long wall_rows = get_attr<long>(g, "wall_rows", PredType::NATIVE_LONG);
@@ -310,8 +381,9 @@ void TrajectoryWriter::append_wall_contacts(double t, double psi, const std::vec
   wall_rows_ += static_cast<long>(k);
 }
 
-void TrajectoryWriter::write_checkpoint(const Simulation& sim) {
+void TrajectoryWriter::write_checkpoint(const Simulation& sim, const Averages& averages) {
   with_hdf5_errors(path_, [&] {
+    write_results(file_, averages);
     const DynamicState s = sim.save();
     H5::Group g = ensure_group(file_, slot_name(checkpoint_seq_));
     set_attr(g, "seq", -1L, PredType::NATIVE_LONG);  // invalid while being written
@@ -333,6 +405,7 @@ void TrajectoryWriter::write_checkpoint(const Simulation& sim) {
                     PredType::NATIVE_INT);
     write_resizable(g, "nl_partner", s.neighbors.partner.data(), s.neighbors.partner.size(), 1, PredType::STD_I32LE,
                     PredType::NATIVE_INT);
+    write_averages(g, averages);
     set_attr(g, "step", s.step, PredType::NATIVE_LONG);
     set_attr(g, "time", s.time, PredType::NATIVE_DOUBLE);
     set_attr(g, "vibrating", s.vibrating ? 1 : 0, PredType::NATIVE_INT);

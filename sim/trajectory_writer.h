@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "config.h"
+#include "observables.h"
 #include "simulation.h"
 
 namespace drumseg::sim {
@@ -32,7 +33,7 @@ class TrajectoryWriter {
   // Opens a file written by an interrupted run, restores its newest valid
   // checkpoint into `sim` (built from the file's config) and drops the frames
   // and wall records written after that checkpoint.
-  static TrajectoryWriter resume(const std::string& path, Simulation& sim);
+  static TrajectoryWriter resume(const std::string& path, Simulation& sim, Averages& averages);
 
   // One frame: drum-frame positions, velocities and angular velocities.
   struct Frame {
@@ -49,7 +50,9 @@ class TrajectoryWriter {
   }
   void append_wall_contacts(double time, double phase, const std::vector<WallContact>& contacts);
   void append_wall_contacts(const Simulation& sim) { append_wall_contacts(sim.time(), sim.phase(), sim.wall_contacts()); }
-  void write_checkpoint(const Simulation& sim);
+  // Writes the averages' results (/observables/flow_rate, wall_force_map)
+  // and a checkpoint of the simulation and the averages.
+  void write_checkpoint(const Simulation& sim, const Averages& averages);
   void set_attribute(const std::string& key, const std::string& value);
   void mark_complete();
 

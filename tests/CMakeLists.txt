@@ -30,6 +30,7 @@ add_dependencies(app_theory_cli_test drumseg)
 drumseg_add_test(sim_contact_test LIBS drumseg::sim)
 drumseg_add_test(sim_neighbor_list_test LIBS drumseg::sim)
 drumseg_add_test(sim_simulation_test LIBS drumseg::sim)
+drumseg_add_test(sim_observables_test LIBS drumseg::sim)
 drumseg_add_test(app_simulate_cli_test LIBS drumseg::sim)
 target_compile_definitions(app_simulate_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_simulate_cli_test drumseg)
@@ -42,3 +43,5 @@ add_test(NAME h5md_read_by_h5py
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_h5md.py
                  ${CMAKE_CURRENT_BINARY_DIR}/h5md_check.h5 ${CMAKE_CURRENT_BINARY_DIR}/h5md_check.xdmf)
 set_tests_properties(h5md_read_by_h5py PROPERTIES FIXTURES_REQUIRED h5md_file)
+# --- analysis/ ---
+drumseg_add_test(analysis_classify_test LIBS drumseg::analysis ZLIB::ZLIB)

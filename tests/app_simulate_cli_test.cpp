@@ -140,6 +140,14 @@ TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
   EXPECT_EQ(last_positions(cut, &frames_cut), last_positions(ref, &frames_ref));
   EXPECT_EQ(frames_cut, frames_ref);
   EXPECT_EQ(frames_ref, 301);
+  // The in-situ averages are continued, not restarted.
+  auto flow_mean = [](const std::string& path) {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    std::vector<double> m(25);
+    f.openDataSet(std::string(sim::layout::kFlowRate) + "/mean").read(m.data(), H5::PredType::NATIVE_DOUBLE);
+    return m;
+  };
+  EXPECT_EQ(flow_mean(cut), flow_mean(ref));
 }
 
 }  // namespace

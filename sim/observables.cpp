@@ -1,0 +1,108 @@
+#include "observables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace drumseg::sim {
+
+FlowRateAccumulator::FlowRateAccumulator(FlowRateGrid grid, double block_time)
+    : grid_(grid), block_time_(block_time), sum_(grid.bins, 0.0), block_sum_(grid.bins, 0.0) {
+  if (grid.bins < 1 || !(grid.lx > 0) || !(grid.lz > 0) || !(block_time > 0))
+    throw std::invalid_argument("FlowRateAccumulator: bins, lx, lz and block_time must be > 0");
+}
+
+std::vector<double> FlowRateAccumulator::sample(const Simulation& sim) const {
+  std::vector<double> q(grid_.bins, 0.0);
+  const double half = grid_.lx / 2.0, vz_drum = sim.drum_velocity();
+  const auto& x = sim.positions();
+  const auto& v = sim.velocities();
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (std::abs(x[i].x()) >= half || x[i].z() < 0.0) continue;
+    const auto j = static_cast<long>(x[i].z() / grid_.lz);
+    if (j < grid_.bins) q[j] += (v[i].z() + vz_drum) / grid_.lz;
+  }
+  return q;
+}
+
+void FlowRateAccumulator::add(const Simulation& sim) {
+  const double t = sim.time();
+  if (samples_ == 0) first_time_ = block_start_ = t;
+  const auto q = sample(sim);
+  for (int j = 0; j < grid_.bins; ++j) {
+    sum_[j] += q[j];
+    block_sum_[j] += q[j];
+  }
+  ++samples_;
+  ++block_samples_;
+  last_time_ = t;
+  if (t - block_start_ >= block_time_) {
+    std::vector<double> m(grid_.bins);
+    for (int j = 0; j < grid_.bins; ++j) m[j] = block_sum_[j] / static_cast<double>(block_samples_);
+    blocks_.push_back(m);
+    block_sum_.assign(grid_.bins, 0.0);
+    block_samples_ = 0;
+    block_start_ = t;
+  }
+}
+
+std::vector<double> FlowRateAccumulator::mean() const {
+  std::vector<double> m(grid_.bins, 0.0);
+  if (samples_ > 0)
+    for (int j = 0; j < grid_.bins; ++j) m[j] = sum_[j] / static_cast<double>(samples_);
+  return m;
+}
+
+FlowRateAccumulator::State FlowRateAccumulator::save() const {
+  return {samples_, block_samples_, first_time_, last_time_, block_start_, sum_, block_sum_, blocks_};
+}
+
+void FlowRateAccumulator::restore(const State& s) {
+  if (s.sum.size() != sum_.size() || s.block_sum.size() != sum_.size())
+    throw std::invalid_argument("FlowRateAccumulator: checkpoint has a different number of bins");
+  samples_ = s.samples;
+  block_samples_ = s.block_samples;
+  first_time_ = s.first_time;
+  last_time_ = s.last_time;
+  block_start_ = s.block_start;
+  sum_ = s.sum;
+  block_sum_ = s.block_sum;
+  blocks_ = s.blocks;
+}
+
+WallMapAccumulator::WallMapAccumulator(int theta_bins, int phase_bins)
+    : nt_(theta_bins), np_(phase_bins) {
+  if (nt_ < 1 || np_ < 1) throw std::invalid_argument("WallMapAccumulator: bins must be >= 1");
+  fn_.assign(static_cast<size_t>(nt_) * np_, 0.0);
+  ft_ = count_ = fn_;
+  phase_samples_.assign(np_, 0.0);
+}
+
+void WallMapAccumulator::add(double phase, const std::vector<WallContact>& contacts) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  const int p = std::min(np_ - 1, static_cast<int>(phase / two_pi * np_));
+  phase_samples_[p] += 1.0;
+  for (const auto& c : contacts) {
+    const int t = std::clamp(static_cast<int>((c.theta + std::numbers::pi) / two_pi * nt_), 0, nt_ - 1);
+    const size_t k = static_cast<size_t>(t) * np_ + p;
+    fn_[k] += c.fn;
+    ft_[k] += c.ftau;
+    count_[k] += 1.0;
+  }
+  ++samples_;
+}
+
+void WallMapAccumulator::restore(long samples, std::vector<double> fn, std::vector<double> ft,
+                                 std::vector<double> count, std::vector<double> phase_samples) {
+  if (fn.size() != fn_.size() || ft.size() != fn_.size() || count.size() != fn_.size() ||
+      phase_samples.size() != phase_samples_.size())
+    throw std::invalid_argument("WallMapAccumulator: checkpoint has a different number of bins");
+  samples_ = samples;
+  fn_ = std::move(fn);
+  ft_ = std::move(ft);
+  count_ = std::move(count);
+  phase_samples_ = std::move(phase_samples);
+}
+
+}  // namespace drumseg::sim

@@ -1,0 +1,98 @@
+// In-situ averages, accumulated during the run so that means over hundreds
+// of periods are taken uniformly over the phase (DESIGN.md, "Measuring Q̄"):
+//
+// - FlowRateAccumulator: the local flow rates of the paper's Section 3,
+//   Q_z,j = sum_i v_z,i / L_z over the grains i whose centre lies in
+//   subregion j; 25 subregions L_x x L_y x L_z = 20 x 20 x 5 mm stacked from
+//   the drum's bottom along its vertical centre line (|x| < L_x/2, all y,
+//   5j mm <= z < 5(j+1) mm in the drum frame); v_z in the lab frame
+//   (v_z + z_vib'). Means per block of `block_time` seconds give the
+//   standard error.
+// - WallMapAccumulator: sums of F_n, F_tau and counts of cylinder contacts
+//   in (theta, phase) bins, theta in [-pi, pi), phase psi in [0, 2 pi).
+#pragma once
+
+#include <vector>
+
+#include "simulation.h"
+
+namespace drumseg::sim {
+
+struct FlowRateGrid {
+  int bins = 25;
+  double lx = 0.020;  // [m]
+  double lz = 0.005;  // [m]
+};
+
+class FlowRateAccumulator {
+ public:
+  FlowRateAccumulator(FlowRateGrid grid, double block_time);
+
+  // Q_z,j of the current state [1/s].
+  std::vector<double> sample(const Simulation& sim) const;
+  void add(const Simulation& sim);
+
+  const FlowRateGrid& grid() const { return grid_; }
+  double block_time() const { return block_time_; }
+  long samples() const { return samples_; }
+  double first_time() const { return first_time_; }
+  double last_time() const { return last_time_; }
+  // Mean Q_z,j over all samples.
+  std::vector<double> mean() const;
+  // Means of Q_z,j over each completed block: [blocks][bins].
+  const std::vector<std::vector<double>>& block_means() const { return blocks_; }
+
+  // State for checkpoints: flat [sum..., block_sum..., blocks...].
+  struct State {
+    long samples, block_samples;
+    double first_time, last_time, block_start;
+    std::vector<double> sum, block_sum;
+    std::vector<std::vector<double>> blocks;
+  };
+  State save() const;
+  void restore(const State& s);
+
+ private:
+  FlowRateGrid grid_;
+  double block_time_;
+  long samples_ = 0, block_samples_ = 0;
+  double first_time_ = 0.0, last_time_ = 0.0, block_start_ = 0.0;
+  std::vector<double> sum_, block_sum_;
+  std::vector<std::vector<double>> blocks_;
+};
+
+class WallMapAccumulator {
+ public:
+  WallMapAccumulator(int theta_bins, int phase_bins);
+  void add(double phase, const std::vector<WallContact>& contacts);
+  int theta_bins() const { return nt_; }
+  int phase_bins() const { return np_; }
+  long samples() const { return samples_; }
+  // Row-major [theta][phase].
+  const std::vector<double>& sum_fn() const { return fn_; }
+  const std::vector<double>& sum_ftau() const { return ft_; }
+  const std::vector<double>& count() const { return count_; }
+  // Number of steps sampled in each phase bin (to turn sums into means per step).
+  const std::vector<double>& phase_samples() const { return phase_samples_; }
+  void restore(long samples, std::vector<double> fn, std::vector<double> ft, std::vector<double> count,
+               std::vector<double> phase_samples);
+
+ private:
+  int nt_, np_;
+  long samples_ = 0;
+  std::vector<double> fn_, ft_, count_, phase_samples_;
+};
+
+// Both accumulators of a run, as configured by the output.* keys.
+struct Averages {
+  explicit Averages(const SimConfig& c)
+      : flow(FlowRateGrid{}, c.block_time), map(c.map_theta_bins, c.map_phase_bins) {}
+  FlowRateAccumulator flow;
+  WallMapAccumulator map;
+  // Whether the step about to be taken (number `next`, ending at time t) is sampled.
+  static bool sampled(const SimConfig& c, long next, double t) {
+    return t >= c.average_from && next % c.average_every == 0;
+  }
+};
+
+}  // namespace drumseg::sim
