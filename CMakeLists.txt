@@ -39,6 +39,7 @@ target_compile_definitions(drumseg_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 
 add_subdirectory(theory)
 add_subdirectory(sim)
+add_subdirectory(analysis)
 
 
 add_subdirectory(plots)

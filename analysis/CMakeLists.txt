@@ -1,0 +1,22 @@
+# drumseg::analysis — readers for drumseg HDF5 trajectories and LAMMPS /
+# LIGGGHTS text dumps (plain or gzip), streaming one frame at a time, and
+# pure measures on the frames: mass centres, local flow rates Q_z,j and Q̄
+# (frame and stroboscopic estimates), wall-force maps, segregation indices,
+# measured filling, and the pattern classifier.
+add_library(drumseg_analysis
+  drum_description.cpp
+  hdf5_reader.cpp
+  dump_reader.cpp
+  open_trajectory.cpp
+  bed_measures.cpp
+  flow_rate.cpp
+  segregation.cpp
+  wall_forces.cpp
+  classify.cpp
+  analyze.cpp
+)
+add_library(drumseg::analysis ALIAS drumseg_analysis)
+target_include_directories(drumseg_analysis PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(drumseg_analysis
+  PUBLIC drumseg::theory drumseg::sim drumseg_hdf5 nlohmann_json::nlohmann_json
+  PRIVATE ZLIB::ZLIB drumseg_options)

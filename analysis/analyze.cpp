@@ -1,0 +1,217 @@
+#include "analyze.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "hdf5_reader.h"
+#include "theory/geometry.h"
+#include "sim/trajectory_writer.h"
+#include "theory/wall_drive.h"
+
+namespace drumseg::analysis {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+nlohmann::ordered_json json_number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
+
+nlohmann::ordered_json flow_json(const FlowRateEstimate& e) {
+  nlohmann::ordered_json j;
+  j["Qbar"] = json_number(e.q_bar);
+  j["Qbar_plus"] = json_number(e.q_plus);
+  j["Qbar_minus"] = json_number(e.q_minus);
+  j["std_error"] = json_number(e.std_error);
+  j["samples"] = e.samples;
+  j["column_grains"] = json_number(e.column_grains);
+  nlohmann::ordered_json per = nlohmann::ordered_json::array();
+  for (const double v : e.mean) per.push_back(json_number(v));
+  j["Qbar_j"] = std::move(per);
+  return j;
+}
+
+}  // namespace
+
+AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const AnalysisOptions& o,
+                       const ClassifierThresholds& thresholds, const FrameObserver& observer) {
+  validate(thresholds);
+  if (o.blocks < 2) throw std::invalid_argument("blocks = " + std::to_string(o.blocks) + " must be >= 2");
+  const GrainTable& grains = src.grains();
+  const DrumDescription& drum = src.drum();
+  AnalysisResult r;
+  r.path = src.path();
+  r.format = dynamic_cast<Hdf5FrameSource*>(&src) ? "drumseg-hdf5" : "lammps-dump";
+  r.grains = static_cast<long>(grains.size());
+  r.heavy = static_cast<long>(grains.count(kHeavy));
+  r.light = static_cast<long>(grains.count(kLight));
+  r.thresholds = thresholds;
+  r.gamma = drum.gamma;
+
+  FlowRegions regions = o.regions;
+  if (regions.y_min == FlowRegions{}.y_min && regions.y_max == FlowRegions{}.y_max) regions.y_max = drum.thickness;
+  validate(regions);
+  SegregationGeometry seg = o.segregation;
+  seg.drum_radius = drum.radius;
+
+  r.t_from = o.t_from;
+  r.t_to = o.t_to;
+  if (std::isnan(r.t_from) || std::isnan(r.t_to)) {
+    const TimeRange range = src.time_range();
+    r.t_first = range.first;
+    r.t_last = range.last;
+    if (std::isnan(r.t_from)) r.t_from = 0.5 * (range.first + range.last);
+    if (std::isnan(r.t_to)) r.t_to = range.last;
+  }
+  if (r.t_to < r.t_from)
+    throw std::invalid_argument("the window [" + std::to_string(r.t_from) + ", " + std::to_string(r.t_to) +
+                                "] s is empty (--to before --from)");
+
+  r.mu = o.wall_friction;
+  if (std::isnan(r.mu)) {
+    r.mu = 0.28;
+    if (r.format == "drumseg-hdf5") r.mu = sim::read_config(r.path).grain_wall_friction();
+  }
+  r.nominal_Phi = nominal_filling_fraction(grains.radius, drum.radius, drum.thickness, o.packing);
+
+  FlowRateAverage frames_avg(regions.count);
+  StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
+  Frame fr;
+  std::vector<double> q;
+  double sum_c[4] = {0, 0, 0, 0};
+  double sum_ix[4] = {0, 0, 0, 0};
+  double sum_fill[3] = {0, 0, 0};
+  long fill_frames = 0;
+  bool first = true;
+  while (src.next(fr)) {
+    if (fr.size() != grains.size())
+      throw std::runtime_error(r.path + ": frame " + std::to_string(r.frames) + " has " + std::to_string(fr.size()) +
+                               " grains, expected " + std::to_string(grains.size()));
+    if (first) r.t_first = fr.time;
+    first = false;
+    r.t_last = fr.time;
+    ++r.frames;
+    const MassCentres c = mass_centres(grains.species, fr.x, fr.z);
+    const long inside = local_flow_rates(regions, fr.x, fr.y, fr.z, o.lab_velocity ? fr.vz_lab : fr.vz, q);
+    const bool in_window = fr.time >= r.t_from && fr.time <= r.t_to;
+    SegregationIndices ix;
+    MeasuredFilling fill{kNaN, kNaN, kNaN, 0};
+    if (in_window || observer) {
+      ix = segregation_indices(grains.species, fr.x, fr.z, grains.radius, seg);
+      fill = measured_filling(fr.x, fr.z, grains.radius, drum.radius, o.wall_band);
+    }
+    if (in_window) {
+      ++r.window_frames;
+      frames_avg.add(q, inside);
+      strobe.add(fr);
+      const double cs[4] = {c.z_heavy, c.z_light, c.x_heavy, c.x_light};
+      for (int k = 0; k < 4; ++k) sum_c[k] += cs[k];
+      const double is[4] = {ix.vertical, ix.radial, ix.eyes, ix.eye_symmetry};
+      for (int k = 0; k < 4; ++k) sum_ix[k] += is[k];
+      if (std::isfinite(fill.height)) {
+        sum_fill[0] += fill.height;
+        sum_fill[1] += static_cast<double>(fill.wall_grains);
+        ++fill_frames;
+      }
+    }
+    if (observer) observer(FrameMeasures{fr, c, q, ix, fill, in_window});
+  }
+  if (r.frames == 0) throw std::runtime_error(r.path + ": no frames");
+  if (r.window_frames == 0)
+    throw std::invalid_argument(r.path + ": no frame in the window [" + std::to_string(r.t_from) + ", " +
+                                std::to_string(r.t_to) + "] s (file spans " + std::to_string(r.t_first) + " to " +
+                                std::to_string(r.t_last) + " s)");
+  const double w = static_cast<double>(r.window_frames);
+  r.centres = MassCentres{sum_c[0] / w, sum_c[1] / w, sum_c[2] / w, sum_c[3] / w, r.heavy, r.light};
+  r.indices = SegregationIndices{sum_ix[0] / w, sum_ix[1] / w, sum_ix[2] / w, sum_ix[3] / w};
+  r.filling = MeasuredFilling{kNaN, kNaN, kNaN, 0};
+  if (fill_frames > 0) {
+    r.filling.height = sum_fill[0] / static_cast<double>(fill_frames);
+    r.filling.wall_grains = std::lround(sum_fill[1] / static_cast<double>(fill_frames));
+    r.filling.phi = theory::filling_angle_from_height(std::clamp(r.filling.height, 0.0, 2 * drum.radius), drum.radius);
+    r.filling.Phi = theory::filling_fraction(r.filling.phi);
+    r.eq4_drive_over_mg = theory::mean_tangential_drive_over_mg(r.filling.phi, r.mu, std::max(drum.gamma, 1e-12));
+  }
+  r.flow_frames = frames_avg.result(o.blocks);
+  r.flow_strobe = strobe.result(o.blocks);
+  const bool use_strobe = r.flow_strobe.samples > 0 && r.flow_strobe.std_error < r.flow_frames.std_error;
+  r.flow_used = use_strobe ? "stroboscopic" : "frames";
+  const FlowRateEstimate& used = use_strobe ? r.flow_strobe : r.flow_frames;
+
+  if (walls) {
+    WallForceMap map = make_wall_force_map(o.theta_bins, o.phase_bins, drum.frequency);
+    WallContactBlock block;
+    while (walls->next(block)) accumulate_wall_contacts(map, block, r.t_from, r.t_to, grains.mass, drum.g);
+    if (map.rows > 0) {
+      r.drive = wall_drive(map);
+      r.wall_map = std::move(map);
+    }
+  }
+
+  FlowEvidence evidence;
+  evidence.q_bar = used.q_bar;
+  evidence.std_error = used.std_error;
+  evidence.column_grains = used.column_grains;
+  evidence.box_height = regions.height;
+  evidence.source = r.flow_used;
+  r.classification = classify(r.indices, evidence, thresholds);
+  return r;
+}
+
+nlohmann::ordered_json to_json(const AnalysisResult& r) {
+  using Json = nlohmann::ordered_json;
+  const FlowRateEstimate& used = r.flow_used == "stroboscopic" ? r.flow_strobe : r.flow_frames;
+  Json j;
+  j["file"] = r.path;
+  j["format"] = r.format;
+  j["pattern"] = r.classification.label;
+  j["reason"] = r.classification.reason;
+  j["Qbar"] = json_number(used.q_bar);
+  j["Qbar_std_error"] = json_number(used.std_error);
+  j["Qbar_source"] = r.flow_used;
+  j["convection"] = r.classification.convection;
+  j["column_speed_m_s"] = json_number(r.classification.column_speed);
+  j["Qbar_significance"] = json_number(r.classification.significance);
+  j["indices"] = {{"vertical", r.indices.vertical},
+                  {"radial", r.indices.radial},
+                  {"eyes", r.indices.eyes},
+                  {"eye_symmetry", r.indices.eye_symmetry}};
+  j["grains"] = {{"total", r.grains}, {"heavy", r.heavy}, {"light", r.light}};
+  j["frames"] = {{"read", r.frames}, {"in_window", r.window_frames}};
+  j["time"] = {{"first", r.t_first}, {"last", r.t_last}, {"from", r.t_from}, {"to", r.t_to}};
+  j["mass_centres_m"] = {{"z_heavy", json_number(r.centres.z_heavy)},
+                         {"z_light", json_number(r.centres.z_light)},
+                         {"x_heavy", json_number(r.centres.x_heavy)},
+                         {"x_light", json_number(r.centres.x_light)}};
+  j["filling"] = {{"H_f_m", json_number(r.filling.height)},
+                  {"phi_rad", json_number(r.filling.phi)},
+                  {"Phi_measured", json_number(r.filling.Phi)},
+                  {"Phi_nominal_from_volume", json_number(r.nominal_Phi)},
+                  {"wall_grains", r.filling.wall_grains}};
+  j["flow_frames"] = flow_json(r.flow_frames);
+  j["flow_stroboscopic"] = flow_json(r.flow_strobe);
+  Json t;
+  t["vertical"] = r.thresholds.vertical;
+  t["radial"] = r.thresholds.radial;
+  t["eyes"] = r.thresholds.eyes;
+  t["significance"] = r.thresholds.significance;
+  t["min_column_speed_m_s"] = r.thresholds.min_column_speed;
+  t["min_qbar"] = r.thresholds.min_qbar;
+  j["thresholds"] = std::move(t);
+  Json theory;
+  theory["mu"] = r.mu;
+  theory["Gamma"] = r.gamma;
+  theory["eq4_drive_over_mg_at_measured_phi"] = json_number(r.eq4_drive_over_mg);
+  if (r.drive) theory["measured_right_half_total_over_mg"] = json_number(r.drive->right_half_total_over_mg);
+  j["wall_drive"] = std::move(theory);
+  if (r.wall_map) {
+    j["wall_map"] = {{"rows", r.wall_map->rows},
+                     {"samples", r.wall_map->samples},
+                     {"periods", r.wall_map->periods()},
+                     {"theta_bins", r.wall_map->theta_bins},
+                     {"phase_bins", r.wall_map->phase_bins}};
+  }
+  return j;
+}
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,87 @@
+// The analysis of one trajectory in one streaming pass: every frame gives
+// its mass centres, Q_z,j, segregation indices and measured filling (handed
+// to an optional observer, e.g. to write time series); frames with
+// t_from <= t <= t_to are averaged (window; default: the last half of the
+// file, t_from = (t_first + t_last)/2) into the frame and stroboscopic
+// estimates of Q̄, the mean indices and filling; wall contacts in the window
+// (drumseg files) give the wall-force map and the measured drive. The
+// classifier uses the Q̄ estimate with the smaller standard error (frames on
+// a tie or when neither has one).
+//
+// Eq. 4 for comparison is evaluated at the measured phi with mu = the file's
+// grain-wall friction (drumseg files) or AnalysisOptions::wall_friction
+// (default 0.28, the paper's) and the drum's Gamma.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bed_measures.h"
+#include "classify.h"
+#include "flow_rate.h"
+#include "frame.h"
+#include "segregation.h"
+#include "wall_forces.h"
+
+namespace drumseg::analysis {
+
+struct AnalysisOptions {
+  double t_from = std::numeric_limits<double>::quiet_NaN();  // NaN: middle of the file
+  double t_to = std::numeric_limits<double>::quiet_NaN();    // NaN: end of the file
+  FlowRegions regions;             // y range reset to [0, T_c] of the drum unless y_max was changed
+  bool lab_velocity = true;        // Q_z,j from lab (true) or drum-frame (false) v_z
+  int blocks = 10;                 // for the standard errors
+  StroboscopicOptions strobe;
+  SegregationGeometry segregation; // drum_radius taken from the source
+  double wall_band = 1.5;          // grain diameters, for the measured filling
+  int theta_bins = 36;
+  int phase_bins = 24;
+  double wall_friction = std::numeric_limits<double>::quiet_NaN();  // NaN: the file's, else 0.28
+  double packing = 0.6;            // for the nominal Phi from the grain volume
+};
+
+// What the observer sees of each frame.
+struct FrameMeasures {
+  const Frame& frame;
+  const MassCentres& centres;
+  const std::vector<double>& q;  // Q_z,j of this frame
+  const SegregationIndices& indices;
+  const MeasuredFilling& filling;
+  bool in_window;
+};
+using FrameObserver = std::function<void(const FrameMeasures&)>;
+
+struct AnalysisResult {
+  std::string path;
+  std::string format;  // "drumseg-hdf5" or "lammps-dump"
+  long grains = 0, heavy = 0, light = 0;
+  long frames = 0, window_frames = 0;
+  double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
+  MassCentres centres{};        // window means
+  SegregationIndices indices;   // window means
+  MeasuredFilling filling{};    // window means (frames with a finite H_f)
+  double nominal_Phi = 0;
+  FlowRateEstimate flow_frames, flow_strobe;
+  std::string flow_used;        // "frames" or "stroboscopic"
+  std::optional<WallForceMap> wall_map;
+  std::optional<WallDrive> drive;
+  double mu = 0.28;
+  double gamma = 0;
+  double eq4_drive_over_mg = 0;  // Eq. 4 at the measured phi
+  ClassifierThresholds thresholds;
+  Classification classification;
+};
+
+// Throws std::invalid_argument for bad options (naming them) or an empty
+// window; reader errors propagate.
+AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const AnalysisOptions& options,
+                       const ClassifierThresholds& thresholds = {}, const FrameObserver& observer = {});
+
+// summary.json content.
+nlohmann::ordered_json to_json(const AnalysisResult& r);
+
+}  // namespace drumseg::analysis

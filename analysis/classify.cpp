@@ -1,0 +1,74 @@
+#include "classify.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace drumseg::analysis {
+
+void validate(const ClassifierThresholds& t) {
+  auto check = [](const char* name, double v, double lo, double hi) {
+    if (!(v >= lo && v <= hi)) {
+      std::ostringstream msg;
+      msg << name << " = " << v << " is out of range; allowed: [" << lo << ", " << hi << "]";
+      throw std::invalid_argument(msg.str());
+    }
+  };
+  check("vertical-threshold", t.vertical, 0.0, 1.0);
+  check("radial-threshold", t.radial, 0.0, 1.0);
+  check("eyes-threshold", t.eyes, 0.0, 1.0);
+  check("significance", t.significance, 0.0, 1e6);
+  check("min-column-speed", t.min_column_speed, 0.0, 1e3);
+  check("min-qbar", t.min_qbar, 0.0, 1e9);
+}
+
+Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, const ClassifierThresholds& t) {
+  Classification c;
+  const double q = flow.q_bar;
+  c.significance = flow.std_error > 0 ? std::abs(q) / flow.std_error : (q != 0 ? INFINITY : 0.0);
+  c.column_speed = flow.column_grains > 0 ? q * flow.box_height / flow.column_grains : 0.0;
+  c.convection = std::isfinite(q) && c.significance >= t.significance &&
+                 std::abs(c.column_speed) >= t.min_column_speed && std::abs(q) >= t.min_qbar;
+  std::ostringstream why;
+  why.precision(3);
+  why << "Qbar = " << q << " +- " << flow.std_error << " s^-1 (" << flow.source << ", " << c.significance
+      << " sigma, u_c = " << c.column_speed << " m/s): "
+      << (c.convection ? (q < 0 ? "significant counterclockwise" : "significant clockwise") : "weak") << " convection; "
+      << "I_v = " << ix.vertical << ", I_r = " << ix.radial << ", I_e = " << ix.eyes << " -> ";
+  if (c.convection && q < 0) {
+    if (ix.eyes >= t.eyes) {
+      c.label = "ccw-two-eye";
+      why << "I_e >= " << t.eyes << " (heavy eyes)";
+    } else if (ix.radial >= t.radial) {
+      c.label = "ccw-two-eye";
+      why << "I_r >= " << t.radial << " (heavy core)";
+    } else {
+      c.label = "mixed";
+      why << "no heavy eyes or core (I_e < " << t.eyes << ", I_r < " << t.radial << ")";
+    }
+  } else if (c.convection) {
+    if (ix.eyes >= t.eyes) {
+      c.label = "cw-two-eye";
+      why << "I_e >= " << t.eyes << " (heavy eyes)";
+    } else {
+      c.label = "mixed";
+      why << "no heavy eyes (I_e < " << t.eyes << ")";
+    }
+  } else if (ix.vertical >= t.vertical) {
+    c.label = "bne";
+    why << "I_v >= " << t.vertical << " (light on top)";
+  } else if (ix.vertical <= -t.vertical) {
+    c.label = "rbne";
+    why << "I_v <= -" << t.vertical << " (heavy on top)";
+  } else if (ix.radial >= t.radial) {
+    c.label = "dumpling";
+    why << "I_r >= " << t.radial << " (heavy core)";
+  } else {
+    c.label = "mixed";
+    why << "no layering or core (|I_v| < " << t.vertical << ", I_r < " << t.radial << ")";
+  }
+  c.reason = why.str();
+  return c;
+}
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,61 @@
+// Pattern classifier: one of bne, rbne, ccw-two-eye, dumpling, cw-two-eye,
+// mixed, from the time-averaged segregation indices (segregation.h) and the
+// sign and strength of Q̄ (flow_rate.h) over the analysis window.
+//
+// Convection is significant when all of
+//   |Q̄| >= significance * se(Q̄)          (not noise),
+//   |u_c| >= min_column_speed, u_c = Q̄ L_z / N_c   (N_c = mean number of
+//        grains in the flow boxes: u_c is their mean vertical speed [m/s]),
+//   |Q̄| >= min_qbar [s^-1].
+// Sign conventions (paper, DESIGN.md): Q̄ > 0 = up the centre = clockwise
+// convection on the right half; Q̄ < 0 = counterclockwise.
+// Rule, first match wins:
+//   significant, Q̄ < 0: ccw-two-eye if I_e >= eyes or I_r >= radial, else mixed
+//   significant, Q̄ > 0: cw-two-eye  if I_e >= eyes, else mixed
+//   weak:  I_v >= vertical -> bne;  I_v <= -vertical -> rbne;
+//          I_r >= radial -> dumpling;  else mixed.
+// Defaults: vertical 0.35, radial 0.15, eyes 0.15, significance 3,
+// min_column_speed 2.5e-5 m/s (between the paper's weak cases, |u_c| <~ 2e-5,
+// and its convecting ones, |u_c| >~ 3.5e-5, with N_c from a packed column),
+// min_qbar 0.
+#pragma once
+
+#include <string>
+
+#include "segregation.h"
+
+namespace drumseg::analysis {
+
+struct ClassifierThresholds {
+  double vertical = 0.35;
+  double radial = 0.15;
+  double eyes = 0.15;
+  double significance = 3.0;
+  double min_column_speed = 2.5e-5;  // [m/s]
+  double min_qbar = 0.0;             // [s^-1]
+};
+
+// Throws std::invalid_argument naming a threshold out of range.
+void validate(const ClassifierThresholds& t);
+
+// The flow evidence the classifier uses.
+struct FlowEvidence {
+  double q_bar = 0.0;          // [s^-1]
+  double std_error = 0.0;      // [s^-1]
+  double column_grains = 0.0;  // N_c
+  double box_height = 0.005;   // L_z [m]
+  std::string source;          // "frames" or "stroboscopic"
+};
+
+struct Classification {
+  std::string label;
+  std::string reason;   // the deciding numbers, in words
+  bool convection = false;
+  double column_speed = 0.0;  // u_c [m/s]
+  double significance = 0.0;  // |Q̄| / se
+};
+
+Classification classify(const SegregationIndices& indices, const FlowEvidence& flow,
+                        const ClassifierThresholds& thresholds = {});
+
+}  // namespace drumseg::analysis

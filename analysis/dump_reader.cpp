@@ -1,0 +1,430 @@
+#include "dump_reader.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <set>
+#include <stdexcept>
+#include <string_view>
+
+namespace drumseg::analysis {
+
+// Buffered line reader over zlib's gzFile (which reads plain files as they
+// are). Lines are string_views valid until the next call.
+class LineReader {
+ public:
+  explicit LineReader(const std::string& path) : path_(path), buffer_(1 << 20) {
+    file_ = gzopen(path.c_str(), "rb");
+    if (!file_) throw std::runtime_error(path + ": cannot open");
+    gzbuffer(file_, 1 << 18);
+  }
+  ~LineReader() {
+    if (file_) gzclose(file_);
+  }
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+
+  // False at the end of the file. `terminated` is false for a last line
+  // without its newline.
+  bool next(std::string_view& line, bool& terminated) {
+    for (;;) {
+      const char* start = buffer_.data() + begin_;
+      const char* nl = static_cast<const char*>(std::memchr(start, '\n', end_ - begin_));
+      if (nl) {
+        size_t len = static_cast<size_t>(nl - start);
+        if (len > 0 && start[len - 1] == '\r') --len;
+        line = std::string_view(start, len);
+        begin_ += static_cast<size_t>(nl - start) + 1;
+        terminated = true;
+        ++line_number_;
+        return true;
+      }
+      if (eof_) {
+        if (begin_ == end_) return false;
+        line = std::string_view(start, end_ - begin_);
+        begin_ = end_;
+        terminated = false;
+        ++line_number_;
+        return true;
+      }
+      fill();
+    }
+  }
+  long line_number() const { return line_number_; }
+
+ private:
+  void fill() {
+    if (begin_ > 0) {
+      std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
+      end_ -= begin_;
+      begin_ = 0;
+    }
+    if (end_ == buffer_.size()) buffer_.resize(2 * buffer_.size());
+    const int got = gzread(file_, buffer_.data() + end_, static_cast<unsigned>(buffer_.size() - end_));
+    int err = Z_OK;
+    const char* msg = gzerror(file_, &err);
+    if (got < 0 || (err != Z_OK && err != Z_BUF_ERROR))
+      throw std::runtime_error(path_ + ": corrupt gzip data after line " + std::to_string(line_number_) + " (" +
+                               (msg ? msg : "zlib error") + ")");
+    if (err == Z_BUF_ERROR)
+      throw std::runtime_error(path_ + ": gzip stream ends early (truncated file) after line " +
+                               std::to_string(line_number_));
+    end_ += static_cast<size_t>(got);
+    if (got == 0) eof_ = true;
+  }
+
+  std::string path_;
+  gzFile file_ = nullptr;
+  std::vector<char> buffer_;
+  size_t begin_ = 0, end_ = 0;
+  bool eof_ = false;
+  long line_number_ = 0;
+};
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+// Splits on blanks into at most `max` fields; returns the number of fields
+// (counting beyond max).
+int split(std::string_view s, std::string_view* out, int max) {
+  int n = 0;
+  size_t i = 0;
+  const size_t len = s.size();
+  while (i < len) {
+    while (i < len && (s[i] == ' ' || s[i] == '\t')) ++i;
+    if (i >= len) break;
+    const size_t b = i;
+    while (i < len && s[i] != ' ' && s[i] != '\t') ++i;
+    if (n < max) out[n] = s.substr(b, i - b);
+    ++n;
+  }
+  return n;
+}
+
+bool parse(std::string_view s, double& v) {
+  const char* end = s.data() + s.size();
+  const auto r = std::from_chars(s.data(), end, v);
+  return r.ec == std::errc() && r.ptr == end && std::isfinite(v);
+}
+
+bool parse(std::string_view s, long& v) {
+  const char* end = s.data() + s.size();
+  const auto r = std::from_chars(s.data(), end, v);
+  return r.ec == std::errc() && r.ptr == end;
+}
+
+DumpFrameSource::Columns parse_columns(std::string_view header) {
+  DumpFrameSource::Columns c;
+  std::vector<std::string_view> names(256);
+  const int n = split(header, names.data(), 256);
+  if (n > 256) throw std::invalid_argument("more than 256 columns");
+  c.count = n;
+  for (int k = 0; k < n; ++k) {
+    const std::string_view name = names[k];
+    int* slot = nullptr;
+    if (name == "id") slot = &c.id;
+    else if (name == "type") slot = &c.type;
+    else if (name == "x" || name == "xu") slot = &c.x;
+    else if (name == "y" || name == "yu") slot = &c.y;
+    else if (name == "z" || name == "zu") slot = &c.z;
+    else if (name == "vx") slot = &c.vx;
+    else if (name == "vy") slot = &c.vy;
+    else if (name == "vz") slot = &c.vz;
+    else if (name == "mass") slot = &c.mass;
+    else if (name == "radius") slot = &c.radius;
+    else if (name == "diameter") slot = &c.diameter;
+    if (slot && *slot < 0) *slot = k;
+  }
+  std::string missing;
+  const std::pair<const char*, int> required[] = {{"id", c.id}, {"type", c.type}, {"x", c.x},   {"y", c.y},
+                                                  {"z", c.z},   {"vx", c.vx},     {"vy", c.vy}, {"vz", c.vz}};
+  for (const auto& [name, index] : required)
+    if (index < 0) missing += std::string(missing.empty() ? "" : ", ") + name;
+  if (!missing.empty()) throw std::invalid_argument("ITEM: ATOMS lacks the required column(s) " + missing);
+  return c;
+}
+
+}  // namespace
+
+DumpFrameSource::DumpFrameSource(const std::string& path, DumpOptions options, WarningSink warn)
+    : path_(path), options_(std::move(options)), warn_(std::move(warn)) {
+  validate(options_.drum);
+  if (!std::isnan(options_.dt) && !(options_.dt > 0))
+    throw std::invalid_argument("dt = " + std::to_string(options_.dt) + " must be > 0");
+  reader_ = std::make_unique<LineReader>(path);
+  const Status s = read_raw(raw_);
+  if (s == Status::end) throw std::runtime_error(path + ": no frame in the file (empty dump?)");
+  if (s == Status::truncated) throw std::runtime_error(path + ": the first frame is incomplete (truncated file)");
+  set_up_grains(raw_);
+  have_pending_ = true;
+}
+
+DumpFrameSource::~DumpFrameSource() = default;
+
+DumpFrameSource::Status DumpFrameSource::read_raw(Raw& raw) {
+  LineReader& in = *reader_;
+  std::string_view line;
+  bool terminated = true;
+  const long frame = frame_count_;
+  auto where = [&] { return path_ + ": frame " + std::to_string(frame) + ", line " + std::to_string(in.line_number()); };
+  auto fail = [&](const std::string& what) { throw std::runtime_error(where() + ": " + what); };
+  // Next line; false when the file ends (mid-frame: truncated).
+  auto next_line = [&]() { return in.next(line, terminated); };
+
+  // Skip blank lines before the frame.
+  do {
+    if (!next_line()) return Status::end;
+  } while (trim(line).empty());
+  raw.first_line = in.line_number();
+  raw.time = std::numeric_limits<double>::quiet_NaN();
+  if (trim(line) != "ITEM: TIMESTEP") {
+    if (!terminated) return Status::truncated;
+    fail("expected 'ITEM: TIMESTEP', got '" + std::string(line.substr(0, 60)) + "'");
+  }
+  // The value line after an ITEM; false when the file ends there.
+  auto value_line = [&]() { return next_line() && terminated; };
+  if (!value_line()) return Status::truncated;
+  if (!parse(trim(line), raw.step)) fail("bad ITEM: TIMESTEP value '" + std::string(line.substr(0, 60)) + "'");
+  long atoms = -1;
+  for (;;) {
+    if (!next_line()) return Status::truncated;
+    const std::string_view item = trim(line);
+    if (!terminated) return Status::truncated;
+    if (item.substr(0, 6) != "ITEM: ") fail("expected an ITEM: line, got '" + std::string(item.substr(0, 60)) + "'");
+    const std::string_view what = item.substr(6);
+    if (what == "TIMESTEP") {
+      fail("ITEM: TIMESTEP before the ATOMS of the previous frame");
+    } else if (what == "TIME") {
+      if (!value_line()) return Status::truncated;
+      if (!parse(trim(line), raw.time)) fail("bad ITEM: TIME value '" + std::string(line.substr(0, 60)) + "'");
+    } else if (what == "UNITS") {
+      if (!value_line()) return Status::truncated;
+    } else if (what == "NUMBER OF ATOMS") {
+      if (!value_line()) return Status::truncated;
+      if (!parse(trim(line), atoms) || atoms < 0)
+        fail("bad ITEM: NUMBER OF ATOMS value '" + std::string(line.substr(0, 60)) + "'");
+    } else if (what.substr(0, 10) == "BOX BOUNDS") {
+      for (int k = 0; k < 3; ++k)
+        if (!value_line()) return Status::truncated;
+    } else if (what.substr(0, 5) == "ATOMS") {
+      if (atoms < 0) fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
+      try {
+        raw.columns = parse_columns(what.substr(5));
+      } catch (const std::invalid_argument& e) {
+        fail(e.what());
+      }
+      break;
+    } else {
+      fail("unknown item '" + std::string(item.substr(0, 60)) + "'");
+    }
+  }
+  const Columns& c = raw.columns;
+  const size_t n = static_cast<size_t>(atoms);
+  raw.id.resize(n);
+  raw.type.resize(n);
+  for (auto* v : {&raw.x, &raw.y, &raw.z, &raw.vx, &raw.vy, &raw.vz}) v->resize(n);
+  raw.mass.resize(c.mass >= 0 ? n : 0);
+  raw.radius.resize(c.radius >= 0 || c.diameter >= 0 ? n : 0);
+  std::vector<std::string_view> f(static_cast<size_t>(c.count));
+  for (size_t i = 0; i < n; ++i) {
+    if (!next_line()) return Status::truncated;
+    const int got = split(line, f.data(), c.count);
+    if (!terminated) return Status::truncated;
+    if (got != c.count)
+      fail("expected " + std::to_string(c.count) + " columns, got " + std::to_string(got) + " (atom " +
+           std::to_string(i + 1) + " of " + std::to_string(n) + ")");
+    long id = 0, type = 0;
+    if (!parse(f[c.id], id)) fail("bad id '" + std::string(f[c.id]) + "'");
+    if (!parse(f[c.type], type)) fail("bad type '" + std::string(f[c.type]) + "'");
+    raw.id[i] = id;
+    raw.type[i] = static_cast<int>(type);
+    const std::pair<int, std::vector<double>*> cols[] = {{c.x, &raw.x},   {c.y, &raw.y},   {c.z, &raw.z},
+                                                         {c.vx, &raw.vx}, {c.vy, &raw.vy}, {c.vz, &raw.vz}};
+    for (const auto& [k, v] : cols)
+      if (!parse(f[k], (*v)[i])) fail("bad number '" + std::string(f[k].substr(0, 40)) + "'");
+    if (c.mass >= 0 && !parse(f[c.mass], raw.mass[i])) fail("bad mass '" + std::string(f[c.mass]) + "'");
+    if (c.radius >= 0) {
+      if (!parse(f[c.radius], raw.radius[i])) fail("bad radius '" + std::string(f[c.radius]) + "'");
+    } else if (c.diameter >= 0) {
+      if (!parse(f[c.diameter], raw.radius[i])) fail("bad diameter '" + std::string(f[c.diameter]) + "'");
+      raw.radius[i] *= 0.5;
+    }
+  }
+  return Status::ok;
+}
+
+void DumpFrameSource::set_up_grains(const Raw& raw) {
+  const size_t n = raw.id.size();
+  if (n == 0) throw std::runtime_error(path_ + ": the first frame has no atoms");
+  std::vector<size_t> perm(n);
+  for (size_t i = 0; i < n; ++i) perm[i] = i;
+  std::sort(perm.begin(), perm.end(), [&](size_t a, size_t b) { return raw.id[a] < raw.id[b]; });
+  grains_.id.resize(n);
+  for (size_t k = 0; k < n; ++k) grains_.id[k] = raw.id[perm[k]];
+  for (size_t k = 1; k < n; ++k)
+    if (grains_.id[k] == grains_.id[k - 1])
+      throw std::runtime_error(path_ + ": frame 0: atom id " + std::to_string(grains_.id[k]) + " appears twice");
+  min_id_ = grains_.id.front();
+  contiguous_ids_ = grains_.id.back() - min_id_ == static_cast<long>(n) - 1;
+  if (!contiguous_ids_)
+    for (size_t k = 0; k < n; ++k) id_index_[grains_.id[k]] = static_cast<long>(k);
+
+  grains_.radius.assign(n, 0.5 * options_.drum.grain_diameter);
+  if (!raw.radius.empty())
+    for (size_t k = 0; k < n; ++k) grains_.radius[k] = raw.radius[perm[k]];
+  grains_.mass.assign(n, std::numeric_limits<double>::quiet_NaN());
+  if (!raw.mass.empty())
+    for (size_t k = 0; k < n; ++k) grains_.mass[k] = raw.mass[perm[k]];
+
+  grains_.species.assign(n, kLight);
+  const auto& heavy = options_.heavy_types;
+  const auto& light = options_.light_types;
+  if (!heavy.empty() || !light.empty()) {
+    for (const int t : heavy)
+      if (std::find(light.begin(), light.end(), t) != light.end())
+        throw std::invalid_argument("type " + std::to_string(t) + " is in both --heavy-types and --light-types");
+    for (size_t k = 0; k < n; ++k) {
+      const int t = raw.type[perm[k]];
+      const bool is_heavy = std::find(heavy.begin(), heavy.end(), t) != heavy.end();
+      const bool is_light = std::find(light.begin(), light.end(), t) != light.end();
+      if (!heavy.empty() && !light.empty() && !is_heavy && !is_light)
+        throw std::invalid_argument(path_ + ": atom type " + std::to_string(t) +
+                                    " is in neither --heavy-types nor --light-types");
+      grains_.species[k] = (is_heavy || (heavy.empty() && !is_light)) ? kHeavy : kLight;
+    }
+    return;
+  }
+  std::vector<double> key(n);
+  std::string basis;
+  if (!raw.mass.empty()) {
+    basis = raw.radius.empty() ? "mass" : "density";
+    for (size_t k = 0; k < n; ++k) {
+      const double r = grains_.radius[k];
+      key[k] = raw.radius.empty() ? grains_.mass[k] : grains_.mass[k] / (4.0 / 3.0 * std::numbers::pi * r * r * r);
+    }
+  } else if (!raw.radius.empty()) {
+    basis = "radius";
+    key = grains_.radius;
+  } else {
+    throw std::invalid_argument(path_ +
+                                ": cannot tell heavy from light grains: no mass or radius column; pass "
+                                "--heavy-types and/or --light-types");
+  }
+  const auto [lo, hi] = std::minmax_element(key.begin(), key.end());
+  if (!(*hi - *lo > 1e-9 * std::abs(*hi)))
+    throw std::invalid_argument(path_ + ": cannot tell heavy from light grains: every grain has the same " + basis +
+                                "; pass --heavy-types and/or --light-types");
+  const double split_value = 0.5 * (*lo + *hi);
+  for (size_t k = 0; k < n; ++k) grains_.species[k] = key[k] > split_value ? kHeavy : kLight;
+  if (basis == "radius" && warn_)
+    warn_(path_ + ": no mass column: the larger grains are taken as heavy (one material density assumed); pass "
+                  "--heavy-types/--light-types to say otherwise");
+}
+
+long DumpFrameSource::index_of(long id) const {
+  if (contiguous_ids_) {
+    const long k = id - min_id_;
+    return k >= 0 && k < static_cast<long>(grains_.size()) ? k : -1;
+  }
+  const auto it = id_index_.find(id);
+  return it == id_index_.end() ? -1 : it->second;
+}
+
+bool DumpFrameSource::next(Frame& fr) {
+  if (!have_pending_) {
+    const Status s = read_raw(raw_);
+    if (s == Status::end) return false;
+    if (s == Status::truncated) {
+      if (warn_)
+        warn_(path_ + ": the last frame (frame " + std::to_string(frame_count_) + ", from line " +
+              std::to_string(raw_.first_line) + ") is incomplete; skipped");
+      return false;
+    }
+  }
+  have_pending_ = false;
+  const long frame = frame_count_;
+  const size_t n = grains_.size();
+  auto fail = [&](const std::string& what) {
+    throw std::runtime_error(path_ + ": frame " + std::to_string(frame) + " (from line " +
+                             std::to_string(raw_.first_line) + "): " + what);
+  };
+  if (raw_.id.size() != n)
+    fail("NUMBER OF ATOMS = " + std::to_string(raw_.id.size()) + " differs from " + std::to_string(n) +
+         " in the first frame");
+  if (std::isnan(raw_.time)) {
+    if (std::isnan(options_.dt)) fail("the dump has no ITEM: TIME; pass --dt (seconds per timestep)");
+    raw_.time = static_cast<double>(raw_.step) * options_.dt;
+  }
+  const DrumDescription& d = options_.drum;
+  fr.step = raw_.step;
+  fr.time = raw_.time;
+  fr.drum_position = d.drum_position(fr.time);
+  fr.drum_velocity = d.drum_velocity(fr.time);
+  fr.phase = d.phase(fr.time);
+  fr.resize(n);
+  order_.assign(n, -1);
+  for (size_t r = 0; r < n; ++r) {
+    const long k = index_of(raw_.id[r]);
+    if (k < 0) fail("atom id " + std::to_string(raw_.id[r]) + " is not in the first frame");
+    if (order_[static_cast<size_t>(k)] >= 0) fail("atom id " + std::to_string(raw_.id[r]) + " appears twice");
+    order_[static_cast<size_t>(k)] = static_cast<long>(r);
+    const DrumFrameState s = to_drum_frame(d, fr.drum_position, fr.drum_velocity, raw_.x[r], raw_.y[r], raw_.z[r],
+                                           raw_.vx[r], raw_.vy[r], raw_.vz[r]);
+    const size_t i = static_cast<size_t>(k);
+    fr.x[i] = s.x;
+    fr.y[i] = s.y;
+    fr.z[i] = s.z;
+    fr.vx[i] = s.vx;
+    fr.vy[i] = s.vy;
+    fr.vz[i] = s.vz;
+    fr.vz_lab[i] = s.vz_lab;
+  }
+  ++frame_count_;
+  return true;
+}
+
+TimeRange DumpFrameSource::time_range() {
+  LineReader in(path_);
+  std::string_view line;
+  bool terminated = true;
+  TimeRange r;
+  bool first = true;
+  auto value = [&](double& v) {
+    if (!in.next(line, terminated) || !terminated) return false;
+    return parse(trim(line), v);
+  };
+  double pending_step = 0.0;
+  bool have_step = false;
+  auto close_frame = [&](double t) {
+    if (first) r.first = t;
+    r.last = t;
+    first = false;
+    ++r.frames;
+  };
+  double time = std::numeric_limits<double>::quiet_NaN();
+  while (in.next(line, terminated)) {
+    if (line.size() < 6 || line[0] != 'I' || line.substr(0, 6) != "ITEM: ") continue;
+    const std::string_view item = trim(line);
+    if (item == "ITEM: TIMESTEP") {
+      if (have_step) close_frame(std::isnan(time) ? pending_step * options_.dt : time);
+      time = std::numeric_limits<double>::quiet_NaN();
+      have_step = value(pending_step);
+    } else if (item == "ITEM: TIME") {
+      double t = 0;
+      if (value(t)) time = t;
+    }
+  }
+  if (have_step) close_frame(std::isnan(time) ? pending_step * options_.dt : time);
+  return r;
+}
+
+}  // namespace drumseg::analysis

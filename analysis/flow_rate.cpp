@@ -1,0 +1,159 @@
+#include "flow_rate.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace drumseg::analysis {
+
+void validate(const FlowRegions& r) {
+  if (r.count < 1 || r.count > 100000) throw std::invalid_argument("flow regions: count must be in [1, 100000]");
+  if (!(r.half_width > 0) || !(r.height > 0) || !(r.y_max > r.y_min))
+    throw std::invalid_argument("flow regions: need half_width > 0, height > 0 and y_max > y_min");
+}
+
+long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const std::vector<double>& y,
+                      const std::vector<double>& z, const std::vector<double>& vz, std::vector<double>& q) {
+  const size_t n = x.size();
+  if (y.size() != n || z.size() != n || vz.size() != n)
+    throw std::invalid_argument("local_flow_rates: x, y, z and vz differ in length");
+  q.assign(static_cast<size_t>(r.count), 0.0);
+  long inside = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const int j = flow_region_index(r, x[i], y[i], z[i]);
+    if (j < 0) continue;
+    q[static_cast<size_t>(j)] += vz[i];
+    ++inside;
+  }
+  const double inv = 1.0 / r.height;
+  for (double& v : q) v *= inv;
+  return inside;
+}
+
+double block_standard_error(const std::vector<double>& series, int blocks) {
+  const long n = static_cast<long>(series.size());
+  if (blocks > n) blocks = static_cast<int>(n);
+  if (n < 2 || blocks < 2) return std::numeric_limits<double>::infinity();
+  std::vector<double> means(static_cast<size_t>(blocks), 0.0);
+  const long base = n / blocks, extra = n % blocks;
+  long at = 0;
+  for (int b = 0; b < blocks; ++b) {
+    const long len = base + (b >= blocks - extra ? 1 : 0);
+    double s = 0;
+    for (long k = 0; k < len; ++k) s += series[static_cast<size_t>(at + k)];
+    means[static_cast<size_t>(b)] = s / static_cast<double>(len);
+    at += len;
+  }
+  double mean = 0;
+  for (const double m : means) mean += m;
+  mean /= blocks;
+  double var = 0;
+  for (const double m : means) var += (m - mean) * (m - mean);
+  var /= (blocks - 1);
+  return std::sqrt(var / blocks);
+}
+
+void split_signs(FlowRateEstimate& e) {
+  e.q_plus = e.q_minus = 0.0;
+  for (const double v : e.mean) (v > 0 ? e.q_plus : e.q_minus) += v;
+  e.q_bar = e.q_plus + e.q_minus;
+}
+
+FlowRateAverage::FlowRateAverage(int regions) : sum_(static_cast<size_t>(regions), 0.0) {}
+
+void FlowRateAverage::add(const std::vector<double>& q, long grains_in_boxes) {
+  if (q.size() != sum_.size()) throw std::invalid_argument("FlowRateAverage: wrong number of subregions");
+  double total = 0;
+  for (size_t j = 0; j < q.size(); ++j) {
+    sum_[j] += q[j];
+    total += q[j];
+  }
+  total_.push_back(total);
+  grains_ += static_cast<double>(grains_in_boxes);
+}
+
+FlowRateEstimate FlowRateAverage::result(int blocks) const {
+  FlowRateEstimate e;
+  e.samples = static_cast<long>(total_.size());
+  e.mean.assign(sum_.size(), 0.0);
+  if (e.samples > 0) {
+    for (size_t j = 0; j < sum_.size(); ++j) e.mean[j] = sum_[j] / static_cast<double>(e.samples);
+    e.column_grains = grains_ / static_cast<double>(e.samples);
+  }
+  split_signs(e);
+  e.std_error = block_standard_error(total_, blocks);
+  return e;
+}
+
+StroboscopicFlowRate::StroboscopicFlowRate(const FlowRegions& regions, double frequency,
+                                           const StroboscopicOptions& options)
+    : regions_(regions), frequency_(frequency), options_(options),
+      sum_(static_cast<size_t>(regions.count), 0.0), pair_q_(static_cast<size_t>(regions.count), 0.0) {
+  validate(regions);
+  if (!(frequency > 0)) throw std::invalid_argument("StroboscopicFlowRate: frequency must be > 0");
+  if (!(options.phase_tolerance > 0) || options.history < 1 || !(options.min_elapsed_periods >= 0))
+    throw std::invalid_argument(
+        "StroboscopicFlowRate: need phase_tolerance > 0, history >= 1, min_elapsed_periods >= 0");
+}
+
+void StroboscopicFlowRate::add(const Frame& fr) {
+  const size_t n = fr.size();
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double min_dt = options_.min_elapsed_periods / frequency_;
+  const Kept* partner = nullptr;
+  for (auto it = kept_.rbegin(); it != kept_.rend(); ++it) {
+    if (fr.time - it->time < min_dt || fr.time - it->time <= 0) continue;
+    double d = std::fmod(std::abs(fr.phase - it->phase), two_pi);
+    d = std::min(d, two_pi - d);
+    if (d <= options_.phase_tolerance) {
+      partner = &*it;
+      break;
+    }
+  }
+  if (partner && partner->z.size() == n) {
+    std::fill(pair_q_.begin(), pair_q_.end(), 0.0);
+    for (size_t i = 0; i < n; ++i) {
+      const int j = partner->box[i];
+      if (j >= 0) pair_q_[static_cast<size_t>(j)] += fr.z[i] - partner->z[i];
+    }
+    const double scale = 1.0 / ((fr.time - partner->time) * regions_.height);
+    double total = 0;
+    for (size_t j = 0; j < pair_q_.size(); ++j) {
+      sum_[j] += pair_q_[j] * scale;
+      total += pair_q_[j] * scale;
+    }
+    total_.push_back(total);
+    grains_ += static_cast<double>(partner->in_boxes);
+  }
+  Kept k;
+  if (static_cast<int>(kept_.size()) >= options_.history) {
+    k = std::move(kept_.front());
+    kept_.pop_front();
+  }
+  k.time = fr.time;
+  k.phase = fr.phase;
+  k.z.assign(fr.z.begin(), fr.z.end());
+  k.box.resize(n);
+  long inside = 0;
+  for (size_t i = 0; i < n; ++i) {
+    k.box[i] = flow_region_index(regions_, fr.x[i], fr.y[i], fr.z[i]);
+    inside += k.box[i] >= 0 ? 1 : 0;
+  }
+  k.in_boxes = inside;
+  kept_.push_back(std::move(k));
+}
+
+FlowRateEstimate StroboscopicFlowRate::result(int blocks) const {
+  FlowRateEstimate e;
+  e.samples = static_cast<long>(total_.size());
+  e.mean.assign(sum_.size(), 0.0);
+  if (e.samples > 0) {
+    for (size_t j = 0; j < sum_.size(); ++j) e.mean[j] = sum_[j] / static_cast<double>(e.samples);
+    e.column_grains = grains_ / static_cast<double>(e.samples);
+  }
+  split_signs(e);
+  e.std_error = block_standard_error(total_, blocks);
+  return e;
+}
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,123 @@
+// Local flow rates along the drum's vertical centre line (paper, Eq. 6 and
+// Figs. 7-9; DESIGN.md "Measuring Q̄ without drowning in the vibration").
+//
+// Subregions: `count` boxes (default 25) of L_x x L_y x L_z = 20 x 20 x 5 mm
+// stacked from the drum bottom, x in [-half_width, half_width), y in
+// [y_min, y_max) (default the full thickness [0, 0.02)), z in
+// [bottom + j L_z, bottom + (j+1) L_z), all in the drum frame (they move
+// with the drum). Q_z,j = sum_i v_z,i / L_z over the grains i in box j
+// [s^-1]; v_z is the lab-frame vertical velocity by default.
+//
+// Time averages: Q̄_j = mean over frames of Q_z,j, Q̄⁺ = sum of the
+// positive Q̄_j, Q̄⁻ = sum of the negative ones, Q̄ = Q̄⁺ + Q̄⁻ = sum_j Q̄_j.
+// Standard error of Q̄ from block averages: the samples (in time order) are
+// cut into `blocks` contiguous blocks of equal length (the remainder goes to
+// the last blocks), Q̄ is computed per block and
+// se = sd(block values) / sqrt(blocks). Samples must span many vibration
+// periods per block; frames written at a fixed fraction of the period alias
+// the bounce into the mean, which no error bar shows — hence:
+//
+// Stroboscopic estimate (frame files): for each frame b, the newest earlier
+// frame a of the last `history` frames whose phase equals b's within
+// phase_tolerance (circularly) and which is at least min_elapsed_periods
+// periods older is its partner; the pair's estimate is
+// Q_j = sum over grains i in box j at frame a of (z_i(b) - z_i(a)) / (t_b - t_a) / L_z
+// (drum-frame z: at equal phase the drum displacement is zero). It removes the
+// vibration exactly. Pairs are averaged like frames; the error comes from
+// blocks of pairs. column_grains is the mean number of grains in all boxes
+// (per frame, or per pair's first frame).
+#pragma once
+
+#include <deque>
+#include <limits>
+#include <vector>
+
+#include "frame.h"
+
+namespace drumseg::analysis {
+
+struct FlowRegions {
+  int count = 25;
+  double half_width = 0.010;  // L_x / 2 [m]
+  double y_min = 0.0;         // [m]
+  double y_max = 0.020;       // [m]
+  double height = 0.005;      // L_z [m]
+  double bottom = 0.0;        // z of the lowest box's floor [m]
+};
+
+// Throws std::invalid_argument for a non-positive size or count.
+void validate(const FlowRegions& r);
+
+// Box index of a drum-frame point, or -1 outside every box.
+inline int flow_region_index(const FlowRegions& r, double x, double y, double z) {
+  if (!(x >= -r.half_width && x < r.half_width && y >= r.y_min && y < r.y_max)) return -1;
+  const double s = (z - r.bottom) / r.height;
+  if (!(s >= 0.0 && s < r.count)) return -1;
+  return static_cast<int>(s);
+}
+
+// Q_z,j of one frame into q (resized to r.count); returns the number of
+// grains inside the boxes.
+long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const std::vector<double>& y,
+                      const std::vector<double>& z, const std::vector<double>& vz, std::vector<double>& q);
+
+// Standard error of the mean of `series` from `blocks` contiguous blocks
+// (see above); +infinity with fewer than 2 samples or blocks < 2.
+double block_standard_error(const std::vector<double>& series, int blocks);
+
+struct FlowRateEstimate {
+  std::vector<double> mean;  // Q̄_j [s^-1]
+  double q_plus = 0.0;       // Q̄⁺ [s^-1]
+  double q_minus = 0.0;      // Q̄⁻ [s^-1]
+  double q_bar = 0.0;        // Q̄ [s^-1]
+  double std_error = std::numeric_limits<double>::infinity();  // of Q̄ [s^-1]
+  long samples = 0;          // frames or frame pairs
+  double column_grains = 0;  // mean grains in the boxes
+};
+
+// Q̄⁺, Q̄⁻, Q̄ of a list of Q̄_j.
+void split_signs(FlowRateEstimate& e);
+
+// Time average of per-frame Q_z,j (the frame estimate).
+class FlowRateAverage {
+ public:
+  explicit FlowRateAverage(int regions);
+  void add(const std::vector<double>& q, long grains_in_boxes);
+  FlowRateEstimate result(int blocks) const;
+
+ private:
+  std::vector<double> sum_;
+  std::vector<double> total_;  // sum_j Q_z,j per sample, for the block error
+  double grains_ = 0;
+};
+
+struct StroboscopicOptions {
+  double phase_tolerance = 0.05;     // [rad]
+  int history = 64;                  // frames kept as candidate partners
+  double min_elapsed_periods = 0.5;  // partner at least this many periods older
+};
+
+class StroboscopicFlowRate {
+ public:
+  StroboscopicFlowRate(const FlowRegions& regions, double frequency, const StroboscopicOptions& options = {});
+  // Uses the frame's time, phase and drum-frame x, y, z.
+  void add(const Frame& frame);
+  FlowRateEstimate result(int blocks) const;
+
+ private:
+  struct Kept {
+    double time, phase;
+    std::vector<double> z;
+    std::vector<int> box;
+    long in_boxes;
+  };
+  FlowRegions regions_;
+  double frequency_;
+  StroboscopicOptions options_;
+  std::deque<Kept> kept_;
+  std::vector<double> sum_, pair_q_;
+  std::vector<double> total_;
+  double grains_ = 0;
+};
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,234 @@
+#include "hdf5_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <stdexcept>
+
+#include "sim/trajectory_layout.h"
+#include "sim/trajectory_writer.h"
+
+namespace drumseg::analysis {
+
+namespace layout = drumseg::sim::layout;
+using H5::PredType;
+
+namespace {
+
+constexpr long kScalarBlock = 4096;
+
+std::vector<hsize_t> dims_of(const H5::DataSet& ds) {
+  const H5::DataSpace s = ds.getSpace();
+  std::vector<hsize_t> d(s.getSimpleExtentNdims());
+  s.getSimpleExtentDims(d.data());
+  return d;
+}
+
+template <class T>
+std::vector<T> read_1d(const H5::DataSet& ds, const H5::DataType& mem, hsize_t first, hsize_t count) {
+  std::vector<T> out(count);
+  if (count == 0) return out;
+  H5::DataSpace file_space = ds.getSpace();
+  file_space.selectHyperslab(H5S_SELECT_SET, &count, &first);
+  H5::DataSpace mem_space(1, &count);
+  ds.read(out.data(), mem, mem_space, file_space);
+  return out;
+}
+
+template <class F>
+auto with_hdf5_errors(const std::string& path, const std::string& where, F&& f) {
+  try {
+    H5::Exception::dontPrint();
+    return f();
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(path + ": " + where + ": HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg());
+  }
+}
+
+}  // namespace
+
+WarningSink stderr_warnings() {
+  return [](const std::string& message) { std::cerr << "warning: " << message << "\n"; };
+}
+
+bool is_hdf5_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char sig[8] = {};
+  in.read(sig, 8);
+  return in.gcount() == 8 && std::memcmp(sig, "\x89HDF\r\n\x1a\n", 8) == 0;
+}
+
+Hdf5FrameSource::Hdf5FrameSource(const std::string& path, WarningSink warn) : path_(path) {
+  with_hdf5_errors(path, "opening", [&] {
+    file_ = H5::H5File(path, H5F_ACC_RDONLY);
+    H5::Group root = file_.openGroup("/");
+    if (!root.attrExists(layout::kFormatAttr))
+      throw std::runtime_error(path + ": not a drumseg trajectory (no '" + std::string(layout::kFormatAttr) +
+                               "' attribute)");
+    int complete = 0;
+    if (root.attrExists(layout::kCompleteAttr))
+      root.openAttribute(layout::kCompleteAttr).read(PredType::NATIVE_INT, &complete);
+    complete_ = complete != 0;
+
+    for (const char* name : {layout::kSpecies, layout::kRadius, layout::kMass, layout::kPosition, layout::kVelocity,
+                             layout::kDrumPosition, layout::kDrumPhase})
+      if (!file_.nameExists(name)) throw std::runtime_error(path + ": missing " + std::string(name));
+
+    const H5::DataSet species = file_.openDataSet(layout::kSpecies);
+    const hsize_t n = dims_of(species).at(0);
+    grains_.species = read_1d<int>(species, PredType::NATIVE_INT, 0, n);
+    const H5::DataSet radius = file_.openDataSet(layout::kRadius), mass = file_.openDataSet(layout::kMass);
+    if (dims_of(radius).at(0) != n || dims_of(mass).at(0) != n)
+      throw std::runtime_error(path + ": species, radius and mass differ in length");
+    grains_.radius = read_1d<double>(radius, PredType::NATIVE_DOUBLE, 0, n);
+    grains_.mass = read_1d<double>(mass, PredType::NATIVE_DOUBLE, 0, n);
+    grains_.id.resize(n);
+    for (hsize_t i = 0; i < n; ++i) {
+      grains_.id[i] = static_cast<long>(i);
+      if (grains_.species[i] != kLight && grains_.species[i] != kHeavy)
+        throw std::runtime_error(path + ": species of grain " + std::to_string(i) + " is " +
+                                 std::to_string(grains_.species[i]) + " (allowed: 0 light, 1 heavy)");
+    }
+
+    const std::string pos(layout::kPosition), vel(layout::kVelocity);
+    position_ = file_.openDataSet(pos + "/" + layout::kValue);
+    velocity_ = file_.openDataSet(vel + "/" + layout::kValue);
+    time_ = file_.openDataSet(pos + "/" + layout::kTime);
+    step_ = file_.openDataSet(pos + "/" + layout::kStep);
+    drum_position_ = file_.openDataSet(std::string(layout::kDrumPosition) + "/" + layout::kValue);
+    phase_ = file_.openDataSet(std::string(layout::kDrumPhase) + "/" + layout::kValue);
+
+    for (const H5::DataSet* ds : {&position_, &velocity_}) {
+      const auto d = dims_of(*ds);
+      if (d.size() != 3 || d[1] != n || d[2] != 3)
+        throw std::runtime_error(path + ": " + (ds == &position_ ? pos : vel) +
+                                 "/value has the wrong shape (expected [frames][" + std::to_string(n) + "][3])");
+    }
+    long lo = std::numeric_limits<long>::max(), hi = 0;
+    for (const H5::DataSet* ds : {&position_, &velocity_, &time_, &step_, &drum_position_, &phase_}) {
+      const long f = static_cast<long>(dims_of(*ds).at(0));
+      lo = std::min(lo, f);
+      hi = std::max(hi, f);
+    }
+    if (hi - lo > 1)
+      throw std::runtime_error(path + ": inconsistent frame counts (" + std::to_string(lo) + " to " +
+                               std::to_string(hi) + ") across position, velocity, time and drum series");
+    if (hi != lo && warn)
+      warn(path + ": frame " + std::to_string(lo) + " is only partly written (run killed?); skipped");
+    frames_ = lo;
+  });
+
+  const sim::SimConfig config = sim::read_config(path);
+  drum_.centre_x = 0.0;
+  drum_.centre_y = 0.5 * config.drum_thickness;
+  drum_.centre_z = config.drum_radius;
+  drum_.radius = config.drum_radius;
+  drum_.thickness = config.drum_thickness;
+  drum_.lab_frame = false;
+  drum_.frequency = config.frequency;
+  drum_.gamma = config.gamma;
+  drum_.g = config.g;
+  drum_.grain_diameter = 2.0 * (grains_.radius.empty() ? 0.002 : grains_.radius.front());
+  validate(drum_);
+}
+
+void Hdf5FrameSource::load_block(long first) {
+  const hsize_t count = static_cast<hsize_t>(std::min(kScalarBlock, frames_ - first));
+  const hsize_t f = static_cast<hsize_t>(first);
+  block_time_ = read_1d<double>(time_, PredType::NATIVE_DOUBLE, f, count);
+  block_step_ = read_1d<long>(step_, PredType::NATIVE_LONG, f, count);
+  block_drum_position_ = read_1d<double>(drum_position_, PredType::NATIVE_DOUBLE, f, count);
+  block_phase_ = read_1d<double>(phase_, PredType::NATIVE_DOUBLE, f, count);
+  block_first_ = first;
+}
+
+bool Hdf5FrameSource::next(Frame& fr) {
+  if (cursor_ >= frames_) return false;
+  const long k = cursor_;
+  with_hdf5_errors(path_, "frame " + std::to_string(k), [&] {
+    if (block_first_ < 0 || k < block_first_ || k >= block_first_ + static_cast<long>(block_time_.size()))
+      load_block(k);
+    const size_t j = static_cast<size_t>(k - block_first_);
+    fr.time = block_time_[j];
+    fr.step = block_step_[j];
+    fr.drum_position = block_drum_position_[j];
+    fr.phase = block_phase_[j];
+    fr.drum_velocity = drum_.amplitude() * drum_.omega() * std::cos(fr.phase);
+    if (!std::isfinite(fr.time) || !std::isfinite(fr.phase) || !std::isfinite(fr.drum_position))
+      throw std::runtime_error(path_ + ": frame " + std::to_string(k) + ": time, phase or drum position is not finite");
+
+    const size_t n = grains_.size();
+    fr.resize(n);
+    buffer_.resize(3 * n);
+    hsize_t offset[3] = {static_cast<hsize_t>(k), 0, 0};
+    hsize_t count[3] = {1, static_cast<hsize_t>(n), 3};
+    H5::DataSpace mem_space(3, count);
+    const auto read_vec = [&](const H5::DataSet& ds, std::vector<double>& a, std::vector<double>& b,
+                              std::vector<double>& c) {
+      H5::DataSpace file_space = ds.getSpace();
+      file_space.selectHyperslab(H5S_SELECT_SET, count, offset);
+      ds.read(buffer_.data(), PredType::NATIVE_FLOAT, mem_space, file_space);
+      const float* p = buffer_.data();
+      for (size_t i = 0; i < n; ++i) {
+        a[i] = p[3 * i];
+        b[i] = p[3 * i + 1];
+        c[i] = p[3 * i + 2];
+      }
+    };
+    read_vec(position_, fr.x, fr.y, fr.z);
+    read_vec(velocity_, fr.vx, fr.vy, fr.vz);
+    const double vvib = fr.drum_velocity;
+    for (size_t i = 0; i < n; ++i) fr.vz_lab[i] = fr.vz[i] + vvib;
+  });
+  ++cursor_;
+  return true;
+}
+
+TimeRange Hdf5FrameSource::time_range() {
+  TimeRange r;
+  r.frames = frames_;
+  if (frames_ == 0) return r;
+  with_hdf5_errors(path_, "reading times", [&] {
+    r.first = read_1d<double>(time_, PredType::NATIVE_DOUBLE, 0, 1).at(0);
+    r.last = read_1d<double>(time_, PredType::NATIVE_DOUBLE, static_cast<hsize_t>(frames_ - 1), 1).at(0);
+  });
+  return r;
+}
+
+Hdf5WallContactSource::Hdf5WallContactSource(const std::string& path, long block_rows)
+    : path_(path), block_rows_(std::max(1L, block_rows)) {
+  with_hdf5_errors(path, "opening wall contacts", [&] {
+    file_ = H5::H5File(path, H5F_ACC_RDONLY);
+    if (!file_.nameExists(layout::kWallContacts)) return;
+    H5::Group g = file_.openGroup(layout::kWallContacts);
+    long lo = std::numeric_limits<long>::max();
+    for (const char* col : layout::kWallColumns) {
+      if (!g.nameExists(col))
+        throw std::runtime_error(path + ": missing " + std::string(layout::kWallContacts) + "/" + col);
+      columns_.push_back(g.openDataSet(col));
+      lo = std::min(lo, static_cast<long>(dims_of(columns_.back()).at(0)));
+    }
+    rows_ = lo;
+  });
+}
+
+bool Hdf5WallContactSource::next(WallContactBlock& b) {
+  if (cursor_ >= rows_) return false;
+  const hsize_t first = static_cast<hsize_t>(cursor_);
+  const hsize_t count = static_cast<hsize_t>(std::min(block_rows_, rows_ - cursor_));
+  with_hdf5_errors(path_, "wall contact rows from " + std::to_string(cursor_), [&] {
+    b.time = read_1d<double>(columns_[0], PredType::NATIVE_DOUBLE, first, count);
+    b.phase = read_1d<double>(columns_[1], PredType::NATIVE_DOUBLE, first, count);
+    b.theta = read_1d<double>(columns_[2], PredType::NATIVE_DOUBLE, first, count);
+    b.fn = read_1d<double>(columns_[3], PredType::NATIVE_DOUBLE, first, count);
+    b.ftau = read_1d<double>(columns_[4], PredType::NATIVE_DOUBLE, first, count);
+    b.grain = read_1d<int>(columns_[5], PredType::NATIVE_INT, first, count);
+  });
+  cursor_ += static_cast<long>(count);
+  return true;
+}
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,76 @@
+// Readers of drumseg HDF5 trajectories (H5MD layout, names from
+// sim/trajectory_layout.h). Hdf5FrameSource streams one frame at a time (a
+// hyperslab of position and velocity per frame, the scalar series in blocks),
+// so its memory does not depend on the number of frames. Positions and
+// velocities in the file are in the drum frame; the lab vertical velocity is
+// v_z + z_vib' with z_vib' = A 2 pi f cos(psi), A = Gamma g / (2 pi f)^2 from
+// /parameters (vibration.gamma, vibration.frequency, vibration.g) and psi the
+// stored drum phase. A run killed while writing a frame may leave one series
+// a frame longer than the others: that partial frame is skipped with a
+// warning; larger mismatches, wrong shapes or unreadable data throw
+// std::runtime_error naming the file (and the frame).
+#pragma once
+
+#include <H5Cpp.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "frame.h"
+
+namespace drumseg::analysis {
+
+using WarningSink = std::function<void(const std::string&)>;
+// Writes "warning: MESSAGE" to std::cerr.
+WarningSink stderr_warnings();
+
+// True when the file starts with the HDF5 signature.
+bool is_hdf5_file(const std::string& path);
+
+class Hdf5FrameSource : public FrameSource {
+ public:
+  explicit Hdf5FrameSource(const std::string& path, WarningSink warn = stderr_warnings());
+  bool next(Frame& frame) override;
+  const GrainTable& grains() const override { return grains_; }
+  const DrumDescription& drum() const override { return drum_; }
+  const std::string& path() const override { return path_; }
+  TimeRange time_range() override;
+  long frames() const { return frames_; }
+  bool complete() const { return complete_; }
+
+ private:
+  void load_block(long first);
+
+  std::string path_;
+  H5::H5File file_;
+  H5::DataSet position_, velocity_, time_, step_, drum_position_, phase_;
+  GrainTable grains_;
+  DrumDescription drum_;
+  long frames_ = 0;
+  long cursor_ = 0;
+  bool complete_ = false;
+  long block_first_ = -1;
+  std::vector<double> block_time_, block_drum_position_, block_phase_;
+  std::vector<long> block_step_;
+  std::vector<float> buffer_;
+};
+
+// Rows of /observables/wall_contacts in blocks of `block_rows`.
+class Hdf5WallContactSource : public WallContactSource {
+ public:
+  explicit Hdf5WallContactSource(const std::string& path, long block_rows = 1 << 16);
+  bool next(WallContactBlock& block) override;
+  long rows() const { return rows_; }
+
+ private:
+  std::string path_;
+  H5::H5File file_;
+  std::vector<H5::DataSet> columns_;  // in layout::kWallColumns order
+  long rows_ = 0;
+  long cursor_ = 0;
+  long block_rows_;
+};
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,25 @@
+#include "open_trajectory.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace drumseg::analysis {
+
+FileFormat detect_format(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw std::invalid_argument(path + ": no such file");
+  return is_hdf5_file(path) ? FileFormat::drumseg_hdf5 : FileFormat::lammps_dump;
+}
+
+std::unique_ptr<FrameSource> open_frames(const std::string& path, const DumpOptions& dump_options, WarningSink warn) {
+  if (detect_format(path) == FileFormat::drumseg_hdf5) return std::make_unique<Hdf5FrameSource>(path, warn);
+  return std::make_unique<DumpFrameSource>(path, dump_options, warn);
+}
+
+std::unique_ptr<WallContactSource> open_wall_contacts(const std::string& path) {
+  if (detect_format(path) != FileFormat::drumseg_hdf5) return nullptr;
+  auto source = std::make_unique<Hdf5WallContactSource>(path);
+  if (source->rows() == 0) return nullptr;
+  return source;
+}
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,28 @@
+// Opens a trajectory file by its content: drumseg HDF5 (the HDF5 signature)
+// or a LAMMPS / LIGGGHTS text dump, plain or gzip (anything else). Dump
+// options (drum description, dt, species types) apply to dumps only: a
+// drumseg file carries its own drum and species.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dump_reader.h"
+#include "frame.h"
+#include "hdf5_reader.h"
+
+namespace drumseg::analysis {
+
+enum class FileFormat { drumseg_hdf5, lammps_dump };
+
+// Throws std::invalid_argument when the file does not exist.
+FileFormat detect_format(const std::string& path);
+
+std::unique_ptr<FrameSource> open_frames(const std::string& path, const DumpOptions& dump_options,
+                                         WarningSink warn = stderr_warnings());
+
+// The wall-contact rows of a drumseg file; null for a dump or a file without
+// them.
+std::unique_ptr<WallContactSource> open_wall_contacts(const std::string& path);
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,167 @@
+// Classifier tests: the rule on hand-picked indices and flow evidence, and
+// synthetic trajectories of each of the six labels (analysis_synthetic.h),
+// written both as drumseg HDF5 and as a gzip LAMMPS dump, classify right.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+
+#include "analysis/analyze.h"
+#include "analysis/classify.h"
+#include "analysis/open_trajectory.h"
+#include "analysis_synthetic.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace drumseg::analysis;
+using synthetic::Pattern;
+
+FlowEvidence flow(double q, double se, double column = 100) {
+  FlowEvidence f;
+  f.q_bar = q;
+  f.std_error = se;
+  f.column_grains = column;
+  f.source = "frames";
+  return f;
+}
+
+SegregationIndices indices(double v, double r, double e) {
+  SegregationIndices ix;
+  ix.vertical = v;
+  ix.radial = r;
+  ix.eyes = e;
+  return ix;
+}
+
+TEST(ClassifyRule, WeakConvectionLabels) {
+  EXPECT_EQ(classify(indices(0.6, 0.3, 0.0), flow(0.5, 1.0)).label, "bne");
+  EXPECT_EQ(classify(indices(-0.6, 0.3, 0.0), flow(0.5, 1.0)).label, "rbne");
+  EXPECT_EQ(classify(indices(0.1, 0.3, -0.2), flow(0.5, 1.0)).label, "dumpling");
+  EXPECT_EQ(classify(indices(0.1, 0.05, 0.0), flow(0.5, 1.0)).label, "mixed");
+}
+
+TEST(ClassifyRule, ConvectionNeedsSignificanceAndSpeed) {
+  // 4 sigma, u_c = 40 * 0.005 / 100 = 2e-3 m/s: convection.
+  const Classification c = classify(indices(0.0, 0.0, 0.3), flow(40, 10));
+  EXPECT_TRUE(c.convection);
+  EXPECT_EQ(c.label, "cw-two-eye");
+  EXPECT_DOUBLE_EQ(c.column_speed, 40 * 0.005 / 100);
+  EXPECT_DOUBLE_EQ(c.significance, 4.0);
+  // 2 sigma: weak, so the layering decides.
+  EXPECT_EQ(classify(indices(0.6, 0.0, 0.3), flow(20, 10)).label, "bne");
+  // Significant but slow (u_c = 1e-5 m/s < 2.5e-5): weak.
+  EXPECT_FALSE(classify(indices(0.0, 0.0, 0.3), flow(0.2, 0.01)).convection);
+  ClassifierThresholds t;
+  t.min_column_speed = 0;
+  EXPECT_TRUE(classify(indices(0.0, 0.0, 0.3), flow(0.2, 0.01), t).convection);
+}
+
+TEST(ClassifyRule, ConvectionDirectionAndHeavyArrangement) {
+  EXPECT_EQ(classify(indices(0.0, 0.0, 0.3), flow(-40, 5)).label, "ccw-two-eye");
+  EXPECT_EQ(classify(indices(0.0, 0.3, -0.1), flow(-40, 5)).label, "ccw-two-eye");  // heavy core
+  EXPECT_EQ(classify(indices(0.0, 0.3, -0.1), flow(40, 5)).label, "mixed");        // cw needs eyes
+  EXPECT_EQ(classify(indices(0.8, 0.0, 0.0), flow(-40, 5)).label, "mixed");
+  const Classification c = classify(indices(0.0, 0.0, 0.3), flow(-40, 5));
+  EXPECT_NE(c.reason.find("Qbar = -40"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("I_e = 0.3"), std::string::npos) << c.reason;
+}
+
+TEST(ClassifyRule, ThresholdsAreValidated) {
+  ClassifierThresholds t;
+  t.vertical = 1.5;
+  EXPECT_THROW(validate(t), std::invalid_argument);
+  t = {};
+  t.significance = -1;
+  EXPECT_THROW(validate(t), std::invalid_argument);
+}
+
+class SyntheticPatterns : public ::testing::TestWithParam<Pattern> {
+ protected:
+  static fs::path dir() {
+    static const fs::path d = [] {
+      std::random_device seed;
+      const fs::path p = fs::temp_directory_path() / ("drumseg-classify-" + std::to_string(seed()));
+      fs::create_directories(p);
+      return p;
+    }();
+    return d;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir()); }
+
+  static synthetic::Spec spec(Pattern p) {
+    synthetic::Spec s;
+    s.pattern = p;
+    s.seed = 11 + static_cast<unsigned>(p);
+    // The layered and core patterns at lower fill, like the paper's cases.
+    if (p == Pattern::bne || p == Pattern::rbne) s.Phi = 0.48;
+    if (p == Pattern::dumpling) s.Phi = 0.87;
+    if (p == Pattern::cw_two_eye) s.Phi = 0.95;
+    return s;
+  }
+
+  static AnalysisResult run(const std::string& path) {
+    DumpOptions dump;  // defaults: the paper's drum, lab frame, species from the mass column
+    auto frames = open_frames(path, dump, [](const std::string& w) { ADD_FAILURE() << "warning: " << w; });
+    return analyze(*frames, nullptr, AnalysisOptions{});
+  }
+};
+
+TEST_P(SyntheticPatterns, Hdf5) {
+  synthetic::Trajectory t(spec(GetParam()));
+  const std::string path = (dir() / (std::string(synthetic::label_of(GetParam())) + ".h5")).string();
+  synthetic::write_hdf5(t, path);
+  const AnalysisResult r = run(path);
+  EXPECT_EQ(r.classification.label, synthetic::label_of(GetParam())) << r.classification.reason;
+  EXPECT_EQ(r.format, "drumseg-hdf5");
+  EXPECT_EQ(r.frames, t.frames());
+  // Window: the last half.
+  EXPECT_NEAR(r.t_from, 0.5 * t.spec().duration, 1e-9);
+}
+
+TEST_P(SyntheticPatterns, GzipDump) {
+  synthetic::Trajectory t(spec(GetParam()));
+  const std::string path = (dir() / (std::string(synthetic::label_of(GetParam())) + ".dump.gz")).string();
+  synthetic::DumpStyle style;
+  style.gzip = true;
+  synthetic::write_dump(t, path, style);
+  const AnalysisResult r = run(path);
+  EXPECT_EQ(r.classification.label, synthetic::label_of(GetParam())) << r.classification.reason;
+  EXPECT_EQ(r.format, "lammps-dump");
+  EXPECT_EQ(r.heavy, t.spec().grains / 2);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSix, SyntheticPatterns,
+                         ::testing::Values(Pattern::bne, Pattern::rbne, Pattern::ccw_two_eye, Pattern::dumpling,
+                                           Pattern::cw_two_eye, Pattern::mixed),
+                         [](const auto& info) {
+                           std::string s = synthetic::label_of(info.param);
+                           std::replace(s.begin(), s.end(), '-', '_');
+                           return s;
+                         });
+
+// The sign of Q̄ follows the roll direction, both estimates agree, and the
+// stroboscopic one is the more precise (the frame one carries the bounce).
+TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
+  for (const Pattern p : {Pattern::cw_two_eye, Pattern::ccw_two_eye}) {
+    synthetic::Spec s;
+    s.pattern = p;
+    synthetic::Trajectory t(s);
+    const fs::path path = fs::temp_directory_path() / ("drumseg-flow-sign-" + std::to_string(static_cast<int>(p)) + ".h5");
+    synthetic::write_hdf5(t, path.string());
+    Hdf5FrameSource src(path.string());
+    const AnalysisResult r = analyze(src, nullptr, AnalysisOptions{});
+    fs::remove(path);
+    const double sign = p == Pattern::cw_two_eye ? 1.0 : -1.0;
+    EXPECT_GT(sign * r.flow_frames.q_bar, 10 * r.flow_frames.std_error);
+    EXPECT_GT(sign * r.flow_strobe.q_bar, 10 * r.flow_strobe.std_error);
+    // The two estimates agree within 3 combined standard errors (the frame
+    // estimate carries the drum's bounce, N_in(t) A 2 pi f cos psi / L_z).
+    EXPECT_NEAR(r.flow_strobe.q_bar, r.flow_frames.q_bar,
+                3 * std::hypot(r.flow_strobe.std_error, r.flow_frames.std_error));
+    EXPECT_LT(r.flow_strobe.std_error, r.flow_frames.std_error);
+    EXPECT_EQ(r.flow_used, "stroboscopic");
+  }
+}
+
+}  // namespace
