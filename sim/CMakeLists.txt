@@ -10,7 +10,7 @@ add_library(drumseg_sim
 )
 add_library(drumseg::sim ALIAS drumseg_sim)
 target_include_directories(drumseg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(drumseg_sim PUBLIC Eigen3::Eigen Boost::program_options OpenMP::OpenMP_CXX
+target_link_libraries(drumseg_sim PUBLIC Eigen3::Eigen Boost::program_options OpenMP::OpenMP_CXX drumseg::theory
                       PRIVATE drumseg_options)
 target_sources(drumseg_sim PRIVATE trajectory_writer.cpp)
 target_link_libraries(drumseg_sim PUBLIC drumseg_hdf5)

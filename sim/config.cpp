@@ -30,6 +30,7 @@ struct Field {
 std::vector<Field> fields(SimConfig& c) {
   return {
       {"case.nominal_Phi", "the paper's filling fraction of this case (-1: none)", &c.nominal_phi, -1.0, 1.0, false},
+      {"case.target_Phi", "fill to this measured Phi, choosing N at 1:1 (-1: use light.count, heavy.count)", &c.target_phi, -1.0, 0.999, false},
       {"drum.radius", "drum inner radius R [m]", &c.drum_radius, 0.0, 10.0, true},
       {"drum.thickness", "drum thickness T_c (plate gap) [m]", &c.drum_thickness, 0.0, 10.0, true},
       {"vibration.frequency", "vibration frequency f [Hz]", &c.frequency, 0.0, 1e4, true},
@@ -124,6 +125,8 @@ void validate(const SimConfig& config) {
   }
   if (c.nominal_phi < 0.0 && c.nominal_phi != -1.0)
     out_of_range("case.nominal_Phi", c.nominal_phi, "-1 (none) or [0, 1]");
+  if (c.target_phi <= 0.0 && c.target_phi != -1.0)
+    out_of_range("case.target_Phi", c.target_phi, "-1 (use the counts) or (0, 0.999]");
   if (c.wall_friction < 0.0 && c.wall_friction != -1.0)
     out_of_range("contact.wall_friction", c.wall_friction, "-1 (same as contact.friction) or [0, 10]");
   if (c.total_grains() < 1) throw std::invalid_argument("light.count + heavy.count = 0; need at least one grain");

@@ -24,6 +24,7 @@ struct SimConfig {
   // [case]
   std::string name = "drum";   // label in reports
   double nominal_phi = -1.0;   // the paper's Phi for this case; < 0: none
+  double target_phi = -1.0;    // fill to this measured Phi (choosing N, 1:1); < 0: use the counts
   // [drum]
   double drum_radius = 0.05;     // R [m]
   double drum_thickness = 0.02;  // T_c [m]

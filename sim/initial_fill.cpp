@@ -4,7 +4,10 @@
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <numbers>
 #include <stdexcept>
+
+#include "theory/geometry.h"
 
 namespace drumseg::sim {
 
@@ -129,6 +132,44 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
     progress(msg.str());
   }
   return report;
+}
+
+TargetFill fill_to_target(const SimConfig& config, int threads, double target, double tolerance,
+                          const std::function<double(const Simulation&)>& measure, int max_attempts,
+                          const std::function<void(const std::string&)>& progress) {
+  if (!(target > 0.0 && target < 1.0))
+    throw std::invalid_argument("case.target_Phi = " + std::to_string(target) + " is out of range; allowed: (0, 1)");
+  const double r_l = config.light.diameter / 2, r_h = config.heavy.diameter / 2;
+  const double v_pair = 4.0 / 3.0 * std::numbers::pi * (r_l * r_l * r_l + r_h * r_h * r_h);
+  const double drum_area = std::numbers::pi * config.drum_radius * config.drum_radius;
+  const double area_target = theory::filled_area_fraction(theory::filling_angle(target));
+  auto pairs_for = [&](double area_fraction, double packing) {
+    return std::max(1, static_cast<int>(std::lround(packing * area_fraction * drum_area * config.drum_thickness / v_pair)));
+  };
+  int n = pairs_for(area_target, 0.56);
+  double best_error = 1e9;
+  for (int attempt = 1; attempt <= max_attempts; ++attempt) {
+    SimConfig c = config;
+    c.light.count = c.heavy.count = n;
+    Simulation sim(c, threads);
+    const FillReport fill = pour_and_settle(sim);
+    const double phi = measure(sim);
+    if (progress) {
+      std::ostringstream msg;
+      msg << "target Phi = " << target << ": attempt " << attempt << " with " << n << " + " << n
+          << " grains settled to Phi = " << phi;
+      progress(msg.str());
+    }
+    if (std::abs(phi - target) <= tolerance) return {std::move(sim), n, phi, attempt, fill};
+    best_error = std::min(best_error, std::abs(phi - target));
+    const double area = theory::filled_area_fraction(theory::filling_angle(std::clamp(phi, 1e-3, 1.0)));
+    const int next = std::max(1, static_cast<int>(std::lround(n * area_target / area)));
+    n = next == n ? n + (phi < target ? 1 : -1) * std::max(1, n / 100) : next;
+  }
+  std::ostringstream msg;
+  msg << "case.target_Phi = " << target << " not reached within " << tolerance << " after " << max_attempts
+      << " attempts (closest: " << best_error << " away)";
+  throw std::runtime_error(msg.str());
 }
 
 }  // namespace drumseg::sim

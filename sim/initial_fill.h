@@ -34,4 +34,22 @@ struct FillReport {
 // a line of text now and then.
 FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::string&)>& progress = {});
 
+// Filling to a target filling fraction (issue 6): chooses the number of
+// grains, 1:1 light:heavy, so that the settled bed's Phi — as given by
+// `measure` (analysis::measured_filling in the app) — is within `tolerance`
+// of `target`. The first guess takes a bed packing fraction of 0.56 (what
+// 1200 + 1200 grains of 4 mm give, reference/parameters.md); each further
+// attempt scales N by the ratio of the filled area fractions
+// A(target) / A(measured). Throws std::runtime_error after `max_attempts`.
+struct TargetFill {
+  Simulation sim;        // settled, not vibrating
+  int count_per_species;
+  double measured_phi;
+  int attempts;
+  FillReport fill;
+};
+TargetFill fill_to_target(const SimConfig& config, int threads, double target, double tolerance,
+                          const std::function<double(const Simulation&)>& measure, int max_attempts = 6,
+                          const std::function<void(const std::string&)>& progress = {});
+
 }  // namespace drumseg::sim
