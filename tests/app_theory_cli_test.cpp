@@ -14,43 +14,17 @@
 #include <sstream>
 #include <string>
 
+#include "cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using drumseg::testing::Result;
+using drumseg::testing::slurp;
 
 class TheoryCli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    std::random_device seed;
-    dir_ = fs::temp_directory_path() / ("drumseg-cli-test-" + std::to_string(seed()) + std::to_string(seed()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  // Runs `drumseg <args>` through the shell; args must be shell-safe.
-  Result run(const std::string& args) const {
-    const auto out = dir_ / "stdout", err = dir_ / "stderr";
-    const std::string cmd = std::string("'") + DRUMSEG_EXE + "' " + args + " >'" + out.string() + "' 2>'" +
-                            err.string() + "'";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
-  }
+  Result run(const std::string& args) const { return drumseg::testing::run_drumseg(tmp_, args); }
 
   fs::path write_config(const std::string& text) const {
     const auto path = dir_ / "theory.ini";
@@ -62,7 +36,8 @@ class TheoryCli : public ::testing::Test {
     return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
   }
 
-  fs::path dir_;
+  drumseg::testing::TempDir tmp_;
+  const fs::path& dir_ = tmp_.path();
 };
 
 TEST_F(TheoryCli, JsonGivesThePaperNumbers) {
