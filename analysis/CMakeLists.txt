@@ -8,15 +8,17 @@ add_library(drumseg_analysis
   hdf5_reader.cpp
   dump_reader.cpp
   open_trajectory.cpp
+  in_situ.cpp
   bed_measures.cpp
   flow_rate.cpp
   segregation.cpp
   wall_forces.cpp
   classify.cpp
   analyze.cpp
+  options.cpp
 )
 add_library(drumseg::analysis ALIAS drumseg_analysis)
 target_include_directories(drumseg_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumseg_analysis
-  PUBLIC drumseg::theory drumseg::sim drumseg_hdf5 nlohmann_json::nlohmann_json
+  PUBLIC drumseg::theory drumseg::sim drumseg_hdf5 nlohmann_json::nlohmann_json Boost::program_options
   PRIVATE ZLIB::ZLIB drumseg_options)

@@ -73,6 +73,22 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
     if (r.format == "drumseg-hdf5") r.mu = sim::read_config(r.path).grain_wall_friction();
   }
   r.nominal_Phi = nominal_filling_fraction(grains.radius, drum.radius, drum.thickness, o.packing);
+  r.nominal_Phi_source = "grain volume";
+  if (r.format == "drumseg-hdf5") {
+    const auto params = sim::read_parameters(r.path);
+    const auto it = params.find("case.nominal_Phi");
+    if (it != params.end()) {
+      try {
+        const double v = std::stod(it->second);
+        if (v > 0 && v <= 1) {
+          r.nominal_Phi = v;
+          r.nominal_Phi_source = "case.nominal_Phi";
+        }
+      } catch (const std::exception&) {
+      }
+    }
+    r.flow_in_situ = read_in_situ_flow_rate(r.path);
+  }
 
   FlowRateAverage frames_avg(regions.count);
   StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
@@ -134,24 +150,42 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   }
   r.flow_frames = frames_avg.result(o.blocks);
   r.flow_strobe = strobe.result(o.blocks);
-  const bool use_strobe = r.flow_strobe.samples > 0 && r.flow_strobe.std_error < r.flow_frames.std_error;
-  r.flow_used = use_strobe ? "stroboscopic" : "frames";
-  const FlowRateEstimate& used = use_strobe ? r.flow_strobe : r.flow_frames;
+  const FlowRateEstimate* used = &r.flow_frames;
+  r.flow_used = "frames";
+  if (r.flow_strobe.samples > 0 && r.flow_strobe.std_error < used->std_error) {
+    used = &r.flow_strobe;
+    r.flow_used = "stroboscopic";
+  }
+  if (r.flow_in_situ) {
+    r.flow_in_situ->estimate.column_grains = r.flow_frames.column_grains;
+    if (r.flow_in_situ->estimate.std_error < used->std_error) {
+      used = &r.flow_in_situ->estimate;
+      r.flow_used = "in-situ";
+    }
+  }
 
   if (walls) {
     WallForceMap map = make_wall_force_map(o.theta_bins, o.phase_bins, drum.frequency);
     WallContactBlock block;
     while (walls->next(block)) accumulate_wall_contacts(map, block, r.t_from, r.t_to, grains.mass, drum.g);
     if (map.rows > 0) {
-      r.drive = wall_drive(map);
       r.wall_map = std::move(map);
+      r.wall_map_source = "wall contacts";
     }
   }
+  if (!r.wall_map && r.format == "drumseg-hdf5") {
+    double mean_mass = 0;
+    for (const double m : grains.mass) mean_mass += m;
+    mean_mass /= static_cast<double>(std::max<size_t>(1, grains.size()));
+    r.wall_map = read_in_situ_wall_map(r.path, drum.frequency, mean_mass, drum.g);
+    if (r.wall_map) r.wall_map_source = "in-situ";
+  }
+  if (r.wall_map) r.drive = wall_drive(*r.wall_map);
 
   FlowEvidence evidence;
-  evidence.q_bar = used.q_bar;
-  evidence.std_error = used.std_error;
-  evidence.column_grains = used.column_grains;
+  evidence.q_bar = used->q_bar;
+  evidence.std_error = used->std_error;
+  evidence.column_grains = used->column_grains;
   evidence.box_height = regions.height;
   evidence.source = r.flow_used;
   r.classification = classify(r.indices, evidence, thresholds);
@@ -160,7 +194,9 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
 
 nlohmann::ordered_json to_json(const AnalysisResult& r) {
   using Json = nlohmann::ordered_json;
-  const FlowRateEstimate& used = r.flow_used == "stroboscopic" ? r.flow_strobe : r.flow_frames;
+  const FlowRateEstimate& used = r.flow_used == "stroboscopic" ? r.flow_strobe
+                                 : r.flow_used == "in-situ"    ? r.flow_in_situ->estimate
+                                                               : r.flow_frames;
   Json j;
   j["file"] = r.path;
   j["format"] = r.format;
@@ -186,10 +222,18 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   j["filling"] = {{"H_f_m", json_number(r.filling.height)},
                   {"phi_rad", json_number(r.filling.phi)},
                   {"Phi_measured", json_number(r.filling.Phi)},
-                  {"Phi_nominal_from_volume", json_number(r.nominal_Phi)},
+                  {"Phi_nominal", json_number(r.nominal_Phi)},
+                  {"Phi_nominal_source", r.nominal_Phi_source},
                   {"wall_grains", r.filling.wall_grains}};
   j["flow_frames"] = flow_json(r.flow_frames);
   j["flow_stroboscopic"] = flow_json(r.flow_strobe);
+  if (r.flow_in_situ) {
+    Json in_situ = flow_json(r.flow_in_situ->estimate);
+    in_situ["first_time"] = r.flow_in_situ->first_time;
+    in_situ["last_time"] = r.flow_in_situ->last_time;
+    in_situ["blocks"] = r.flow_in_situ->blocks;
+    j["flow_in_situ"] = std::move(in_situ);
+  }
   Json t;
   t["vertical"] = r.thresholds.vertical;
   t["radial"] = r.thresholds.radial;
@@ -205,7 +249,8 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   if (r.drive) theory["measured_right_half_total_over_mg"] = json_number(r.drive->right_half_total_over_mg);
   j["wall_drive"] = std::move(theory);
   if (r.wall_map) {
-    j["wall_map"] = {{"rows", r.wall_map->rows},
+    j["wall_map"] = {{"source", r.wall_map_source},
+                     {"rows", r.wall_map->rows},
                      {"samples", r.wall_map->samples},
                      {"periods", r.wall_map->periods()},
                      {"theta_bins", r.wall_map->theta_bins},

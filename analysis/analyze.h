@@ -4,9 +4,14 @@
 // t_from <= t <= t_to are averaged (window; default: the last half of the
 // file, t_from = (t_first + t_last)/2) into the frame and stroboscopic
 // estimates of Q̄, the mean indices and filling; wall contacts in the window
-// (drumseg files) give the wall-force map and the measured drive. The
-// classifier uses the Q̄ estimate with the smaller standard error (frames on
-// a tie or when neither has one).
+// (drumseg files) give the wall-force map and the measured drive, else the
+// file's in-situ map (in_situ.h). A drumseg file's in-situ Q̄ (over the run's
+// own averaging window) is a third estimate. The classifier uses the Q̄
+// estimate with the smallest standard error (frames on a tie or when none
+// has one); N_c for the in-situ one is the frames' mean box count.
+//
+// Nominal Phi: the file's case.nominal_Phi when a drumseg file has it, else
+// nominal_filling_fraction() of the grain volume at AnalysisOptions::packing.
 //
 // Eq. 4 for comparison is evaluated at the measured phi with mu = the file's
 // grain-wall friction (drumseg files) or AnalysisOptions::wall_friction
@@ -24,6 +29,7 @@
 #include "classify.h"
 #include "flow_rate.h"
 #include "frame.h"
+#include "in_situ.h"
 #include "segregation.h"
 #include "wall_forces.h"
 
@@ -65,9 +71,12 @@ struct AnalysisResult {
   SegregationIndices indices;   // window means
   MeasuredFilling filling{};    // window means (frames with a finite H_f)
   double nominal_Phi = 0;
+  std::string nominal_Phi_source;  // "case.nominal_Phi" (drumseg file) or "grain volume"
   FlowRateEstimate flow_frames, flow_strobe;
-  std::string flow_used;        // "frames" or "stroboscopic"
+  std::optional<InSituFlowRate> flow_in_situ;  // drumseg files with in-situ averages
+  std::string flow_used;        // "frames", "stroboscopic" or "in-situ"
   std::optional<WallForceMap> wall_map;
+  std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 
   std::optional<WallDrive> drive;
   double mu = 0.28;
   double gamma = 0;

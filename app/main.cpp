@@ -23,8 +23,8 @@ struct Command {
 constexpr Command kCommands[] = {
     {"theory", "tables and plots of Eq. 4 (wall drive) and Eq. 5 (buoyancy)", drumseg::app::run_theory},
     {"simulate", "run the vibrating-drum DEM and write an HDF5 trajectory", drumseg::app::run_simulate},
-    {"analyze", "measures of a trajectory: mass centres, flow rates, wall-force maps", nullptr},
-    {"classify", "segregation pattern of trajectory files", nullptr},
+    {"analyze", "measures of a trajectory: mass centres, flow rates, wall-force maps", drumseg::app::run_analyze},
+    {"classify", "segregation pattern of trajectory files", drumseg::app::run_classify},
     {"plot", "draw one of the paper's figures from runs or analysis outputs", nullptr},
     {"report", "theory-vs-simulation report (Markdown and HTML)", nullptr},
     {"reproduce", "the main job: the paper's four cases, figures and report", nullptr},

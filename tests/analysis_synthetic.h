@@ -46,6 +46,7 @@ struct Spec {
   double roll_period = 2.0;         // [s]
   double eye_x = 0.022;             // [m] eyes at (+-eye_x, bed centroid z)
   double roll_radius = 0.018;       // [m] grains nearer than this to an eye orbit it
+  double axis_light = 0.012;        // [m] two-eye patterns: grains with |x| below this start light
   double bounce = 3e-4;             // [m] bed bounce in the drum frame
   double position_noise = 3e-5;     // [m]
   double velocity_noise = 0.01;     // [m/s]
@@ -84,7 +85,9 @@ class Trajectory {
         case Pattern::rbne: key[i] = -z0_[i]; break;
         case Pattern::dumpling: key[i] = std::hypot(x0_[i], z0_[i] - zc); break;
         case Pattern::cw_two_eye:
-        case Pattern::ccw_two_eye: key[i] = eye_distance(i); break;
+        case Pattern::ccw_two_eye:  // heavy eyes, light up the centre line
+          key[i] = eye_distance(i) + (std::abs(x0_[i]) < s.axis_light ? 1.0 : 0.0);
+          break;
         case Pattern::mixed: key[i] = std::uniform_real_distribution<double>(0, 1)(rng_); break;
       }
     }

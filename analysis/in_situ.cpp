@@ -1,0 +1,120 @@
+#include "in_situ.h"
+
+#include <H5Cpp.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/trajectory_layout.h"
+
+namespace drumseg::analysis {
+
+namespace layout = drumseg::sim::layout;
+using H5::PredType;
+
+namespace {
+
+std::vector<double> read_doubles(const H5::Group& g, const char* name, std::vector<hsize_t>& dims) {
+  const H5::DataSet ds = g.openDataSet(name);
+  const H5::DataSpace s = ds.getSpace();
+  dims.assign(static_cast<size_t>(s.getSimpleExtentNdims()), 0);
+  s.getSimpleExtentDims(dims.data());
+  hsize_t total = 1;
+  for (const auto d : dims) total *= d;
+  std::vector<double> out(total);
+  if (total > 0) ds.read(out.data(), PredType::NATIVE_DOUBLE);
+  return out;
+}
+
+template <class T>
+T attribute(const H5::Group& g, const char* name, const H5::DataType& type) {
+  T v{};
+  if (g.attrExists(name)) g.openAttribute(name).read(type, &v);
+  return v;
+}
+
+template <class F>
+auto guarded(const std::string& path, F&& f) {
+  try {
+    H5::Exception::dontPrint();
+    return f();
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(path + ": in-situ averages: HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg());
+  }
+}
+
+}  // namespace
+
+std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path) {
+  return guarded(path, [&]() -> std::optional<InSituFlowRate> {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    if (!f.nameExists(layout::kFlowRate)) return std::nullopt;
+    H5::Group g = f.openGroup(layout::kFlowRate);
+    if (!g.nameExists("mean")) return std::nullopt;
+    const long samples = attribute<long>(g, "samples", PredType::NATIVE_LONG);
+    if (samples <= 0) return std::nullopt;
+    InSituFlowRate r;
+    std::vector<hsize_t> dims;
+    r.estimate.mean = read_doubles(g, "mean", dims);
+    r.estimate.samples = samples;
+    split_signs(r.estimate);
+    r.first_time = attribute<double>(g, "first_time", PredType::NATIVE_DOUBLE);
+    r.last_time = attribute<double>(g, "last_time", PredType::NATIVE_DOUBLE);
+    r.block_time = attribute<double>(g, "block_time", PredType::NATIVE_DOUBLE);
+    if (g.nameExists("block_means")) {
+      const std::vector<double> flat = read_doubles(g, "block_means", dims);
+      const size_t bins = r.estimate.mean.size();
+      std::vector<double> totals;
+      for (size_t k = 0; bins > 0 && k + bins <= flat.size(); k += bins) {
+        double s = 0;
+        for (size_t j = 0; j < bins; ++j) s += flat[k + j];
+        totals.push_back(s);
+      }
+      r.blocks = static_cast<long>(totals.size());
+      r.estimate.std_error = block_standard_error(totals, static_cast<int>(totals.size()));
+    }
+    return r;
+  });
+}
+
+std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, double frequency, double mean_mass,
+                                                  double g) {
+  return guarded(path, [&]() -> std::optional<WallForceMap> {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    if (!f.nameExists(layout::kWallMap)) return std::nullopt;
+    H5::Group grp = f.openGroup(layout::kWallMap);
+    const long samples = attribute<long>(grp, "samples", PredType::NATIVE_LONG);
+    if (samples <= 0 || !grp.nameExists("count")) return std::nullopt;
+    std::vector<hsize_t> dims;
+    const std::vector<double> count = read_doubles(grp, "count", dims);
+    if (dims.size() != 2) throw std::runtime_error(path + ": " + layout::kWallMap + "/count is not [theta][phase]");
+    const int nt = static_cast<int>(dims[0]), np = static_cast<int>(dims[1]);
+    std::vector<hsize_t> d2;
+    const std::vector<double> fn = read_doubles(grp, "sum_fn", d2);
+    const std::vector<double> ft = read_doubles(grp, "sum_ftau", d2);
+    if (fn.size() != count.size() || ft.size() != count.size())
+      throw std::runtime_error(path + ": " + layout::kWallMap + " sums and counts differ in shape");
+    WallForceMap m = make_wall_force_map(nt, np, frequency);
+    m.g = g;
+    m.samples = samples;
+    for (size_t k = 0; k < count.size(); ++k) {
+      m.sum_fn[k] = fn[k];
+      m.sum_ftau[k] = ft[k];
+      m.count[k] = std::lround(count[k]);
+      m.rows += m.count[k];
+      const size_t i = k / static_cast<size_t>(np);
+      m.theta_ftau[i] += ft[k];
+      m.theta_ftau_over_mg[i] += ft[k] / (mean_mass * g);
+      m.theta_mass[i] += count[k] * mean_mass;
+      m.theta_count[i] += m.count[k];
+    }
+    if (f.nameExists(layout::kFlowRate)) {
+      H5::Group flow = f.openGroup(layout::kFlowRate);
+      m.t_first = attribute<double>(flow, "first_time", PredType::NATIVE_DOUBLE);
+      m.t_last = attribute<double>(flow, "last_time", PredType::NATIVE_DOUBLE);
+    }
+    return m;
+  });
+}
+
+}  // namespace drumseg::analysis

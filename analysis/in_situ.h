@@ -1,0 +1,38 @@
+// The in-situ averages a drumseg run stores (sim/observables.h, names from
+// sim/trajectory_layout.h): /observables/flow_rate (mean Q_z,j over the
+// run's averaging window, sampled every few steps uniformly over the phase,
+// and the means per block of block_time seconds) and
+// /observables/wall_force_map (sums of F_n, F_tau and counts per
+// [theta][phase] bin). They cover the run's own window (attributes
+// first_time .. last_time), not the analysis window.
+//
+// Flow: Q̄_j = mean, Q̄± and Q̄ as in flow_rate.h, se(Q̄) = sd over blocks of
+// sum_j (block mean)_j / sqrt(blocks) (+infinity with fewer than 2 blocks);
+// column_grains is not stored (0). Map: the sums as a WallForceMap (t_first,
+// t_last from the flow group; per-theta drive sums use the mean grain mass,
+// the in-situ map not knowing which grain touched).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "flow_rate.h"
+#include "wall_forces.h"
+
+namespace drumseg::analysis {
+
+struct InSituFlowRate {
+  FlowRateEstimate estimate;
+  double first_time = 0.0, last_time = 0.0, block_time = 0.0;
+  long blocks = 0;
+};
+
+// Nothing when the file has no in-situ flow rates or they hold no sample.
+std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path);
+
+// Nothing when the file has no in-situ map or it holds no sample.
+std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, double frequency, double mean_mass,
+                                                  double g);
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,36 @@
+// Command-line / INI options shared by `drumseg analyze` and `drumseg
+// classify`, bound with Boost.Program_options (as sim/config.h does for the
+// simulation): the dump reader's options (drum description, dt, species
+// types), the analysis window and settings, and the classifier thresholds.
+// Conversion validates once, here; bad values throw std::invalid_argument
+// naming the option.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <vector>
+
+#include "analyze.h"
+#include "classify.h"
+#include "dump_reader.h"
+
+namespace drumseg::analysis {
+
+// --dt, --heavy-types, --light-types, --drum FILE, --drum-centre,
+// --drum-radius, --drum-thickness, --drum-axis, --frame, --frequency,
+// --gamma, --g, --phase0, --grain-diameter.
+boost::program_options::options_description reader_options();
+DumpOptions dump_options_from(const boost::program_options::variables_map& vm);
+
+// --from, --to, --velocity lab|drum, --blocks, --theta-bins, --phase-bins, --mu.
+boost::program_options::options_description analysis_options();
+AnalysisOptions analysis_options_from(const boost::program_options::variables_map& vm);
+
+// --vertical-threshold, --radial-threshold, --eyes-threshold, --significance,
+// --min-column-speed, --min-qbar (defaults: ClassifierThresholds).
+boost::program_options::options_description classifier_options();
+ClassifierThresholds thresholds_from(const boost::program_options::variables_map& vm);
+
+// "1,2,5" -> {1, 2, 5}; `key` names the option in errors.
+std::vector<long> parse_id_list(const std::string& key, const std::string& text);
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,168 @@
+// drumseg analyze: the measures of one trajectory (drumseg HDF5 or a LAMMPS /
+// LIGGGHTS dump) in one streaming pass, written to a directory:
+//   summary.json       pattern, Q̄ (frame, stroboscopic, in-situ estimates),
+//                      indices, filling, mass centres, wall drive vs Eq. 4
+//   mass_centres.csv   t, z̄_h, z̄_l, x̄_h, x̄_l per frame
+//   indices.csv        t, I_v, I_r, I_e, H_f, Phi per frame
+//   flow_rates.csv     t, z_vib, sum_j Q_z,j, Q_z,0 .. Q_z,24 per frame [1/s]
+//   flow_summary.csv   per subregion: Q̄_j of each estimate, then Q̄+, Q̄-, Q̄, se
+//   trajectories.csv   t, id, species, x, y, z of the tracked grains
+//   wall_map.csv       theta, psi, mean F_n, mean F_tau, count (drumseg files)
+//   wall_drive.csv     theta, measured drive / (m g), per contact, rows, Eq. 4
+// An existing non-empty DIR is refused without --force.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "analysis/analyze.h"
+#include "analysis/open_trajectory.h"
+#include "analysis/options.h"
+#include "cli.h"
+#include "commands.h"
+
+namespace drumseg::app {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace drumseg::analysis;
+
+std::ofstream open_csv(const fs::path& path) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+  out << std::setprecision(10);
+  return out;
+}
+
+void write_flow_summary(const fs::path& path, const AnalysisResult& r, const FlowRegions& regions) {
+  std::ofstream out = open_csv(path);
+  const bool in_situ = r.flow_in_situ.has_value();
+  out << "j,z_low_m,z_high_m,Qbar_frames,Qbar_stroboscopic" << (in_situ ? ",Qbar_in_situ" : "") << "\n";
+  for (int j = 0; j < regions.count; ++j) {
+    const size_t k = static_cast<size_t>(j);
+    out << j << "," << regions.bottom + j * regions.height << "," << regions.bottom + (j + 1) * regions.height << ","
+        << r.flow_frames.mean[k] << "," << r.flow_strobe.mean[k];
+    if (in_situ) out << "," << (k < r.flow_in_situ->estimate.mean.size() ? r.flow_in_situ->estimate.mean[k] : NAN);
+    out << "\n";
+  }
+  out << "\n# estimate,Qbar_plus,Qbar_minus,Qbar,std_error,samples\n";
+  auto row = [&](const char* name, const FlowRateEstimate& e) {
+    out << "# " << name << "," << e.q_plus << "," << e.q_minus << "," << e.q_bar << "," << e.std_error << ","
+        << e.samples << "\n";
+  };
+  row("frames", r.flow_frames);
+  row("stroboscopic", r.flow_strobe);
+  if (in_situ) row("in-situ", r.flow_in_situ->estimate);
+}
+
+}  // namespace
+
+int run_analyze(const Args& args) {
+  po::options_description opts("analyze options");
+  opts.add_options()("file", po::value<std::string>(), "trajectory file (drumseg .h5, or a LAMMPS dump, plain or gzip)")(
+      "out", po::value<std::string>(), "output directory (created)")(
+      "force", po::bool_switch(), "overwrite the files of an existing output directory")(
+      "track", po::value<std::string>(), "ids of grains whose trajectories to write (default: first heavy and light)");
+  opts.add(analysis_options()).add(classifier_options()).add(reader_options());
+  po::positional_options_description positional;
+  positional.add("file", 1);
+  const Parsed parsed = parse_command(args, opts, &positional);
+  if (parsed.help) {
+    print_help(std::cout, "drumseg analyze FILE --out DIR [--from T] [--to T] [--force] [options]", opts);
+    return 0;
+  }
+  const auto& vm = parsed.vm;
+  if (!vm.count("file")) throw UsageError("no trajectory file given (drumseg analyze FILE --out DIR)");
+  if (!vm.count("out")) throw UsageError("--out DIR is required");
+  const std::string file = vm["file"].as<std::string>();
+  const fs::path out_dir = vm["out"].as<std::string>();
+  const DumpOptions dump = dump_options_from(vm);
+  const AnalysisOptions options = analysis_options_from(vm);
+  const ClassifierThresholds thresholds = thresholds_from(vm);
+  if (!fs::exists(file)) throw UsageError(file + ": no such file");
+  if (fs::exists(out_dir) && !fs::is_directory(out_dir)) throw UsageError("--out " + out_dir.string() + " is not a directory");
+  if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !vm["force"].as<bool>())
+    throw UsageError("output directory " + out_dir.string() + " exists and is not empty; pass --force to overwrite its files");
+  fs::create_directories(out_dir);
+
+  auto frames = open_frames(file, dump);
+  auto walls = open_wall_contacts(file);
+  const GrainTable& grains = frames->grains();
+  std::vector<size_t> tracked;
+  if (vm.count("track")) {
+    for (const long id : parse_id_list("track", vm["track"].as<std::string>())) {
+      size_t k = 0;
+      while (k < grains.size() && grains.id[k] != id) ++k;
+      if (k == grains.size()) throw UsageError("track: no grain with id " + std::to_string(id) + " in " + file);
+      tracked.push_back(k);
+    }
+  } else {
+    for (const int s : {kHeavy, kLight}) {
+      for (size_t k = 0; k < grains.size(); ++k) {
+        if (grains.species[k] != s) continue;
+        tracked.push_back(k);
+        break;
+      }
+    }
+  }
+
+  std::ofstream centres = open_csv(out_dir / "mass_centres.csv");
+  std::ofstream indices = open_csv(out_dir / "indices.csv");
+  std::ofstream flows = open_csv(out_dir / "flow_rates.csv");
+  std::ofstream tracks = open_csv(out_dir / "trajectories.csv");
+  centres << "time_s,z_heavy_m,z_light_m,x_heavy_m,x_light_m\n";
+  indices << "time_s,vertical,radial,eyes,H_f_m,Phi_measured\n";
+  flows << "time_s,drum_position_m,Q_sum";
+  for (int j = 0; j < options.regions.count; ++j) flows << ",Q_" << j;
+  flows << "\n";
+  tracks << "time_s,id,species,x_m,y_m,z_m\n";
+  const auto observer = [&](const FrameMeasures& m) {
+    const double t = m.frame.time;
+    centres << t << "," << m.centres.z_heavy << "," << m.centres.z_light << "," << m.centres.x_heavy << ","
+            << m.centres.x_light << "\n";
+    indices << t << "," << m.indices.vertical << "," << m.indices.radial << "," << m.indices.eyes << ","
+            << m.filling.height << "," << m.filling.Phi << "\n";
+    double sum = 0;
+    for (const double q : m.q) sum += q;
+    flows << t << "," << m.frame.drum_position << "," << sum;
+    for (const double q : m.q) flows << "," << q;
+    flows << "\n";
+    for (const size_t k : tracked)
+      tracks << t << "," << grains.id[k] << "," << (grains.species[k] == kHeavy ? "heavy" : "light") << ","
+             << m.frame.x[k] << "," << m.frame.y[k] << "," << m.frame.z[k] << "\n";
+  };
+  const AnalysisResult r = analyze(*frames, walls.get(), options, thresholds, observer);
+  for (std::ofstream* s : {&centres, &indices, &flows, &tracks})
+    if (!s->flush()) throw std::runtime_error("writing the time series in " + out_dir.string() + " failed");
+
+  FlowRegions regions = options.regions;
+  write_flow_summary(out_dir / "flow_summary.csv", r, regions);
+  if (r.wall_map) {
+    const WallForceMap& m = *r.wall_map;
+    std::ofstream map = open_csv(out_dir / "wall_map.csv");
+    map << "theta_rad,phase_rad,mean_fn_N,mean_ftau_N,count\n";
+    for (int i = 0; i < m.theta_bins; ++i)
+      for (int j = 0; j < m.phase_bins; ++j)
+        map << m.theta_centre(i) << "," << m.phase_centre(j) << "," << m.mean_fn(i, j) << "," << m.mean_ftau(i, j)
+            << "," << m.count[static_cast<size_t>(i * m.phase_bins + j)] << "\n";
+    std::ofstream drive = open_csv(out_dir / "wall_drive.csv");
+    drive << "theta_rad,total_over_mg,per_contact_over_mg,rows,eq4_over_mg_at_measured_phi\n";
+    for (size_t k = 0; k < r.drive->theta.size(); ++k)
+      drive << r.drive->theta[k] << "," << r.drive->total_over_mg[k] << "," << r.drive->per_contact_over_mg[k] << ","
+            << r.drive->rows[k] << "," << r.eq4_drive_over_mg << "\n";
+  }
+  std::ofstream summary(out_dir / "summary.json");
+  summary << to_json(r).dump(2) << "\n";
+  if (!summary) throw std::runtime_error("cannot write " + (out_dir / "summary.json").string());
+
+  std::cout << file << ": " << r.classification.label << " (" << r.classification.reason << ")\n"
+            << "wrote " << out_dir.string() << "/{summary.json, mass_centres.csv, indices.csv, flow_rates.csv, "
+            << "flow_summary.csv, trajectories.csv" << (r.wall_map ? ", wall_map.csv, wall_drive.csv" : "") << "}\n";
+  return 0;
+}
+
+}  // namespace drumseg::app

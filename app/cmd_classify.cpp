@@ -1,0 +1,82 @@
+// drumseg classify: the segregation pattern of each trajectory file (drumseg
+// HDF5 or LAMMPS / LIGGGHTS dump), one line per file — file, label, Q̄ with
+// its standard error and source, the indices — or, with --json, a JSON array
+// of objects {file, pattern, Qbar [1/s], Qbar_std_error, Qbar_source,
+// convection, column_speed_m_s, indices{vertical, radial, eyes}, reason}.
+// A file that cannot be read gets an error line (or {"file", "error"}) and
+// the exit code becomes 1; the other files are still classified.
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/analyze.h"
+#include "analysis/open_trajectory.h"
+#include "analysis/options.h"
+#include "cli.h"
+#include "commands.h"
+
+namespace drumseg::app {
+
+using namespace drumseg::analysis;
+
+int run_classify(const Args& args) {
+  po::options_description opts("classify options");
+  opts.add_options()("file", po::value<std::vector<std::string>>(), "trajectory files")(
+      "json", po::bool_switch(), "print a JSON array instead of one line per file");
+  opts.add(analysis_options()).add(classifier_options()).add(reader_options());
+  po::positional_options_description positional;
+  positional.add("file", -1);
+  const Parsed parsed = parse_command(args, opts, &positional);
+  if (parsed.help) {
+    print_help(std::cout, "drumseg classify FILE... [--from T] [--json] [options]", opts);
+    return 0;
+  }
+  const auto& vm = parsed.vm;
+  if (!vm.count("file")) throw UsageError("no trajectory file given (drumseg classify FILE...)");
+  const auto files = vm["file"].as<std::vector<std::string>>();
+  const DumpOptions dump = dump_options_from(vm);
+  const AnalysisOptions options = analysis_options_from(vm);
+  const ClassifierThresholds thresholds = thresholds_from(vm);
+  const bool json = vm["json"].as<bool>();
+
+  int code = 0;
+  nlohmann::ordered_json array = nlohmann::ordered_json::array();
+  for (const auto& file : files) {
+    try {
+      auto frames = open_frames(file, dump);
+      const AnalysisResult r = analyze(*frames, nullptr, options, thresholds);
+      const nlohmann::ordered_json full = to_json(r);
+      if (json) {
+        nlohmann::ordered_json j;
+        for (const char* key : {"file", "pattern", "Qbar", "Qbar_std_error", "Qbar_source", "convection",
+                                "column_speed_m_s", "indices", "reason"})
+          j[key] = full[key];
+        j["window_s"] = {r.t_from, r.t_to};
+        array.push_back(std::move(j));
+      } else {
+        const FlowRateEstimate& e = r.flow_used == "stroboscopic" ? r.flow_strobe
+                                    : r.flow_used == "in-situ"    ? r.flow_in_situ->estimate
+                                                                  : r.flow_frames;
+        std::ostringstream line;
+        line << std::setprecision(4) << file << "  " << r.classification.label << "  Qbar = " << e.q_bar << " +- "
+             << e.std_error << " 1/s (" << r.flow_used << ")  I_v = " << r.indices.vertical
+             << "  I_r = " << r.indices.radial << "  I_e = " << r.indices.eyes;
+        std::cout << line.str() << "\n";
+      }
+    } catch (const std::exception& e) {
+      code = 1;
+      if (json) {
+        array.push_back({{"file", file}, {"error", e.what()}});
+      } else {
+        std::cerr << "drumseg classify: error: " << e.what() << "\n";
+      }
+    }
+  }
+  if (json) std::cout << array.dump(2) << "\n";
+  return code;
+}
+
+}  // namespace drumseg::app
