@@ -1,0 +1,120 @@
+#include "run.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "initial_fill.h"
+#include "observables.h"
+#include "trajectory_writer.h"
+
+namespace drumseg::sim {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+std::string text(double v) {
+  std::ostringstream s;
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+}  // namespace
+
+std::string xdmf_path_for(const std::string& h5_path) {
+  return std::filesystem::path(h5_path).replace_extension(".xdmf").string();
+}
+
+RunResult run_case(SimConfig config, const RunOptions& o) {
+  auto note = [&](const std::string& s) {
+    if (o.note) o.note(s);
+  };
+  const bool exists = std::filesystem::exists(o.out);
+  if (o.resume && o.force) throw std::invalid_argument("--resume and --force exclude each other");
+  if (o.resume && !exists) throw std::invalid_argument("--resume: " + o.out + " does not exist");
+  if (!o.resume && !o.force && exists)
+    throw std::invalid_argument("output " + o.out + " exists; pass --force to overwrite it or --resume to continue it");
+  validate(config);
+
+  std::optional<Simulation> simulation;
+  std::optional<TrajectoryWriter> writer;
+  Averages averages(config);
+  if (o.resume) {
+    simulation.emplace(config, o.threads);
+    writer.emplace(TrajectoryWriter::resume(o.out, *simulation, averages));
+    writer->set_attribute("run.duration", to_key_values(config).at("run.duration"));
+    note("resuming " + o.out + " at t = " + text(simulation->time()) + " s");
+  } else {
+    const auto t_fill = Clock::now();
+    std::map<std::string, std::string> fill_attrs;
+    FillReport fill{};
+    if (config.target_phi > 0.0) {
+      if (!o.measure_phi) throw std::invalid_argument("case.target_Phi needs a filling measure");
+      TargetFill t = fill_to_target(config, o.threads, config.target_phi, 0.02, o.measure_phi, 6, note);
+      config.light.count = config.heavy.count = t.count_per_species;
+      fill = t.fill;
+      fill_attrs["fill.attempts"] = std::to_string(t.attempts);
+      simulation.emplace(std::move(t.sim));
+    } else {
+      simulation.emplace(config, o.threads);
+      fill = pour_and_settle(*simulation, note);
+    }
+    if (o.measure_phi) fill_attrs["fill.measured_Phi"] = text(o.measure_phi(*simulation));
+    double z_top = 0.0;
+    for (const auto& x : simulation->positions()) z_top = std::max(z_top, x.z());
+    fill_attrs["fill.settle_time"] = text(fill.settle_time);
+    fill_attrs["fill.rms_speed"] = text(fill.rms_speed);
+    fill_attrs["fill.settled"] = fill.settled ? "1" : "0";
+    fill_attrs["fill.top_grain_z"] = text(z_top);
+    fill_attrs["fill.wall_seconds"] = text(seconds_since(t_fill));
+    fill_attrs["run.threads"] = std::to_string(o.threads);
+    writer.emplace(o.out, *simulation, o.force, fill_attrs);
+    simulation->start_vibration();
+    writer->append_frame(*simulation);
+    writer->write_checkpoint(*simulation, averages);
+  }
+
+  Simulation& sim = *simulation;
+  const long total = std::lround(config.duration / config.dt);
+  const long frame_every = std::max(1L, std::lround(config.frame_interval / config.dt));
+  const long wall_every =
+      config.wall_sample_interval > 0 ? std::max(1L, std::lround(config.wall_sample_interval / config.dt)) : 0;
+  const long first = sim.step_count();
+  auto last_checkpoint = Clock::now();
+  const auto t_run = Clock::now();
+  while (sim.step_count() < total && !(o.stop && *o.stop)) {
+    const long next = sim.step_count() + 1;
+    const bool sample = wall_every > 0 && next % wall_every == 0;
+    const bool average = Averages::sampled(config, next, static_cast<double>(next) * config.dt);
+    sim.set_record_wall_contacts(sample || average);
+    sim.step();
+    if (sample) writer->append_wall_contacts(sim);
+    if (average) {
+      averages.flow.add(sim);
+      averages.map.add(sim.phase(), sim.wall_contacts());
+    }
+    if (next % frame_every == 0) writer->append_frame(sim);
+    if (seconds_since(last_checkpoint) >= config.checkpoint_interval) {
+      writer->write_checkpoint(sim, averages);
+      writer->write_xdmf(xdmf_path_for(o.out));
+      last_checkpoint = Clock::now();
+    }
+    if (o.progress) o.progress(next, total, sim.time());
+  }
+  writer->write_checkpoint(sim, averages);
+  writer->write_xdmf(xdmf_path_for(o.out));
+  const double wall = seconds_since(t_run);
+  const double rate = wall > 0 ? static_cast<double>(sim.step_count() - first) * sim.size() / wall : 0.0;
+  const bool completed = sim.step_count() >= total;
+  if (completed) {
+    writer->set_attribute("run.particle_steps_per_second", text(rate));
+    writer->set_attribute("run.wall_seconds", text(wall));
+    writer->mark_complete();
+  }
+  return {completed, writer->frames(), sim.time(), wall, rate};
+}
+
+}  // namespace drumseg::sim

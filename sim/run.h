@@ -1,0 +1,44 @@
+// run_case: one whole drum run as `drumseg simulate` does it — pour and
+// settle (to the grain counts, or to case.target_Phi), vibrate for
+// run.duration, write the trajectory, the in-situ averages and checkpoints,
+// or continue an interrupted file (resume). Shared by simulate, reproduce
+// and sweep.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+
+#include "config.h"
+#include "simulation.h"
+
+namespace drumseg::sim {
+
+struct RunOptions {
+  std::string out;       // HDF5 trajectory; the XDMF sidecar goes beside it
+  int threads = 1;
+  bool resume = false;   // continue `out` from its last checkpoint
+  bool force = false;    // overwrite `out`
+  // Phi of a settled bed, needed with case.target_Phi (analysis::measured_filling).
+  std::function<double(const Simulation&)> measure_phi;
+  std::function<void(const std::string&)> note;                      // a line of news
+  std::function<void(long step, long total, double time)> progress;  // every step
+  const std::atomic<bool>* stop = nullptr;  // set: checkpoint and return early
+};
+
+struct RunResult {
+  bool completed;            // false: stopped early (resumable)
+  long frames;
+  double time;               // simulated time reached [s]
+  double wall_seconds;       // of the vibration loop
+  double particle_steps_per_second;
+};
+
+// Throws std::invalid_argument for a bad config or an existing output
+// without force/resume, std::runtime_error for I/O failures.
+RunResult run_case(SimConfig config, const RunOptions& options);
+
+// The .xdmf path beside an .h5 path.
+std::string xdmf_path_for(const std::string& h5_path);
+
+}  // namespace drumseg::sim
