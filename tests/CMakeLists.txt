@@ -46,3 +46,5 @@ add_test(NAME h5md_read_by_h5py
 set_tests_properties(h5md_read_by_h5py PROPERTIES FIXTURES_REQUIRED h5md_file)
 # --- analysis/ ---
 drumseg_add_test(analysis_classify_test LIBS drumseg::analysis ZLIB::ZLIB)
+drumseg_add_test(analysis_measures_test LIBS drumseg::analysis)
+drumseg_add_test(analysis_readers_test LIBS drumseg::analysis ZLIB::ZLIB)

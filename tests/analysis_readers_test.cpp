@@ -1,0 +1,326 @@
+// Readers: drumseg HDF5 round trip through sim::TrajectoryWriter (drum-frame
+// positions, lab vertical velocity, wall contacts), LAMMPS dumps plain and
+// gzip (columns by header, atoms sorted by id, ITEM: TIME or TIMESTEP x dt,
+// lab to drum frame, species from types, mass, radius), and bad files:
+// missing columns, inconsistent atom counts, duplicate ids, a truncated gzip,
+// a truncated last frame (skipped with a warning), no species information.
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <H5Cpp.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include "analysis/dump_reader.h"
+#include "analysis/hdf5_reader.h"
+#include "analysis/open_trajectory.h"
+#include "analysis_synthetic.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace drumseg::analysis;
+constexpr double kPi = std::numbers::pi;
+
+class Readers : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::random_device seed;
+    dir_ = fs::temp_directory_path() / ("drumseg-readers-" + std::to_string(seed()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  std::string write(const std::string& name, const std::string& text, bool gzip = false) const {
+    const std::string path = file(name);
+    if (gzip) {
+      gzFile gz = gzopen(path.c_str(), "wb");
+      gzwrite(gz, text.data(), static_cast<unsigned>(text.size()));
+      gzclose(gz);
+    } else {
+      std::ofstream(path, std::ios::binary) << text;
+    }
+    return path;
+  }
+  // A warning sink that records.
+  WarningSink recorder() {
+    return [this](const std::string& w) { warnings_.push_back(w); };
+  }
+  std::vector<std::string> warnings_;
+  fs::path dir_;
+};
+
+// A three-atom dump frame; atoms listed in the order given.
+std::string frame_text(long step, const std::string& header, const std::vector<std::string>& atoms,
+                       double time = -1) {
+  std::ostringstream s;
+  s << "ITEM: TIMESTEP\n" << step << "\n";
+  if (time >= 0) s << "ITEM: TIME\n" << time << "\n";
+  s << "ITEM: NUMBER OF ATOMS\n" << atoms.size() << "\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n"
+    << "ITEM: ATOMS " << header << "\n";
+  for (const auto& a : atoms) s << a << "\n";
+  return s.str();
+}
+
+TEST_F(Readers, Hdf5RoundTripInTheDrumFrame) {
+  drumseg::sim::SimConfig c;
+  c.light.count = 1;
+  c.heavy.count = 2;
+  const std::vector<int> species{1, 0, 1};
+  const std::vector<double> radius{0.002, 0.002, 0.0021}, mass{2.6e-4, 8.4e-5, 2.9e-4};
+  const std::string path = file("run.h5");
+  {
+    drumseg::sim::TrajectoryWriter w(path, c, species, radius, mass, false);
+    std::vector<drumseg::sim::Vec3> x(3), v(3), om(3, drumseg::sim::Vec3::Zero());
+    for (int k = 0; k < 5; ++k) {
+      const double t = 0.01 * k, psi = std::fmod(2 * kPi * c.frequency * t, 2 * kPi);
+      for (int i = 0; i < 3; ++i) {
+        x[i] = drumseg::sim::Vec3(0.001 * i, 0.01, 0.003 + 0.001 * k);
+        v[i] = drumseg::sim::Vec3(0.0, 0.0, 0.1 * i);
+      }
+      w.append_frame({k, t, c.amplitude() * std::sin(psi), psi, x, v, om});
+      w.append_wall_contacts(t, psi, {{0, 0.25, 1.5, -0.5}, {2, -0.25, 1.0, 0.5}});
+    }
+    w.mark_complete();
+  }
+  EXPECT_TRUE(is_hdf5_file(path));
+  EXPECT_EQ(detect_format(path), FileFormat::drumseg_hdf5);
+  Hdf5FrameSource src(path, recorder());
+  EXPECT_TRUE(src.complete());
+  EXPECT_EQ(src.frames(), 5);
+  EXPECT_EQ(src.grains().species, species);
+  EXPECT_EQ(src.grains().mass, mass);
+  EXPECT_FALSE(src.drum().lab_frame);
+  const TimeRange range = src.time_range();
+  EXPECT_DOUBLE_EQ(range.last, 0.04);
+  Frame fr;
+  int k = 0;
+  while (src.next(fr)) {
+    const double A = c.gamma * c.g / std::pow(2 * kPi * c.frequency, 2);
+    EXPECT_NEAR(fr.drum_velocity, A * 2 * kPi * c.frequency * std::cos(2 * kPi * c.frequency * fr.time), 1e-12);
+    EXPECT_NEAR(fr.z[1], 0.003 + 0.001 * k, 1e-8);
+    EXPECT_NEAR(fr.x[2], 0.002, 1e-9);
+    EXPECT_NEAR(fr.vz_lab[2], 0.2 + fr.drum_velocity, 1e-7);
+    ++k;
+  }
+  EXPECT_EQ(k, 5);
+  EXPECT_TRUE(warnings_.empty());
+  Hdf5WallContactSource walls(path, 4);
+  EXPECT_EQ(walls.rows(), 10);
+  WallContactBlock b;
+  long rows = 0;
+  while (walls.next(b)) {
+    EXPECT_LE(b.size(), 4u);
+    rows += static_cast<long>(b.size());
+  }
+  EXPECT_EQ(rows, 10);
+}
+
+TEST_F(Readers, Hdf5NotADrumsegFile) {
+  const std::string path = file("other.h5");
+  H5::H5File(path, H5F_ACC_TRUNC).close();
+  try {
+    Hdf5FrameSource src(path);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": not a drumseg trajectory"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Readers, DumpColumnsOrderTimeAndFrames) {
+  // Columns in an unusual order plus ignored ones; ids not contiguous, shuffled.
+  const std::string header = "type id vz x y z vx vy radius mass fx";
+  const double t1 = 0.0125;
+  DrumDescription drum;  // lab frame
+  const double z1 = drum.drum_position(t1), v1 = drum.drum_velocity(t1);
+  std::ostringstream a30, a10, a20;
+  a30.precision(17);
+  a30 << "2 30 " << 0.5 + v1 << " 0.003 0.01 " << 0.04 + z1 << " 0 0 0.002 2.6e-4 9";
+  const std::string text =
+      frame_text(0, header, {"2 30 0.5 0.003 0.01 0.04 0 0 0.002 2.6e-4 9", "1 10 -0.1 -0.01 0.005 0.01 0 0 0.002 8.4e-5 9",
+                             "1 20 0 0 0.01 0.02 0 0 0.002 8.4e-5 9"}, 0.0) +
+      frame_text(1250, header, {"1 20 0 0 0.01 0.02 0 0 0.002 8.4e-5 9", a30.str(),
+                                "1 10 -0.1 -0.01 0.005 0.01 0 0 0.002 8.4e-5 9"}, t1);
+  for (const bool gz : {false, true}) {
+    const std::string path = write(gz ? "d.dump.gz" : "d.dump", text, gz);
+    EXPECT_EQ(detect_format(path), FileFormat::lammps_dump);
+    DumpFrameSource src(path, DumpOptions{}, recorder());
+    EXPECT_EQ(src.grains().id, (std::vector<long>{10, 20, 30}));
+    EXPECT_EQ(src.grains().species, (std::vector<int>{0, 0, 1}));  // from the density
+    Frame fr;
+    ASSERT_TRUE(src.next(fr));
+    EXPECT_DOUBLE_EQ(fr.time, 0.0);
+    EXPECT_NEAR(fr.z[0], 0.01, 1e-15);
+    EXPECT_NEAR(fr.vz_lab[2], 0.5, 1e-15);
+    ASSERT_TRUE(src.next(fr));
+    EXPECT_DOUBLE_EQ(fr.time, t1);
+    EXPECT_NEAR(fr.phase, kPi / 2, 1e-12);
+    EXPECT_NEAR(fr.z[2], 0.04, 1e-12);      // lab z minus the drum position
+    EXPECT_NEAR(fr.vz[2], 0.5, 1e-12);      // lab v_z minus the drum velocity
+    EXPECT_NEAR(fr.vz_lab[2], 0.5 + v1, 1e-12);
+    EXPECT_NEAR(fr.x[0], -0.01, 1e-15);
+    EXPECT_FALSE(src.next(fr));
+    const TimeRange r = src.time_range();
+    EXPECT_EQ(r.frames, 2);
+    EXPECT_DOUBLE_EQ(r.last, t1);
+  }
+  EXPECT_TRUE(warnings_.empty());
+}
+
+TEST_F(Readers, DumpTimeFromTimestepAndDt) {
+  const std::string header = "id type x y z vx vy vz";
+  const std::string path = write("dt.dump", frame_text(0, header, {"1 1 0 0.01 0.02 0 0 0", "2 2 0 0.01 0.03 0 0 0"}) +
+                                                frame_text(2000, header, {"1 1 0 0.01 0.02 0 0 0", "2 2 0 0.01 0.03 0 0 0"}));
+  DumpOptions o;
+  o.heavy_types = {2};
+  {
+    DumpFrameSource src(path, o);
+    EXPECT_EQ(src.grains().species, (std::vector<int>{0, 1}));
+    Frame fr;
+    try {
+      src.next(fr);
+      ADD_FAILURE() << "no throw";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("--dt"), std::string::npos) << e.what();
+    }
+  }
+  o.dt = 1e-5;
+  DumpFrameSource src(path, o);
+  Frame fr;
+  ASSERT_TRUE(src.next(fr));
+  ASSERT_TRUE(src.next(fr));
+  EXPECT_DOUBLE_EQ(fr.time, 0.02);
+  EXPECT_DOUBLE_EQ(src.time_range().last, 0.02);
+  // Light types alone: the others are heavy.
+  o.heavy_types.clear();
+  o.light_types = {2};
+  EXPECT_EQ(DumpFrameSource(path, o).grains().species, (std::vector<int>{1, 0}));
+  o.heavy_types = {1};
+  o.light_types = {3};
+  EXPECT_THROW(DumpFrameSource(path, o), std::invalid_argument);  // type 2 in neither
+}
+
+TEST_F(Readers, DumpSpeciesNeedInformation) {
+  const std::string plain = write("plain.dump", frame_text(0, "id type x y z vx vy vz", {"1 1 0 0 0 0 0 0", "2 2 0 0 0 0 0 0"}));
+  try {
+    DumpFrameSource src(plain, DumpOptions{});
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("--heavy-types"), std::string::npos) << e.what();
+  }
+  const std::string equal =
+      write("equal.dump", frame_text(0, "id type x y z vx vy vz radius", {"1 1 0 0 0 0 0 0 0.002", "2 2 0 0 0 0 0 0 0.002"}));
+  try {
+    DumpFrameSource src(equal, DumpOptions{});
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("same radius"), std::string::npos) << e.what();
+  }
+  const std::string sizes = write(
+      "sizes.dump", frame_text(0, "id type x y z vx vy vz diameter", {"1 1 0 0 0 0 0 0 0.004", "2 2 0 0 0 0 0 0 0.006"}));
+  DumpFrameSource src(sizes, DumpOptions{}, recorder());
+  EXPECT_EQ(src.grains().species, (std::vector<int>{0, 1}));
+  EXPECT_DOUBLE_EQ(src.grains().radius[1], 0.003);
+  ASSERT_EQ(warnings_.size(), 1u);
+  EXPECT_NE(warnings_[0].find("larger grains are taken as heavy"), std::string::npos);
+}
+
+// Expects the constructor or the frames to throw std::runtime_error whose
+// message contains every piece.
+void expect_bad(const std::string& path, const std::vector<std::string>& pieces) {
+  try {
+    DumpOptions o;
+    o.dt = 1e-5;
+    o.heavy_types = {2};
+    DumpFrameSource src(path, o, [](const std::string&) {});
+    Frame fr;
+    while (src.next(fr)) {
+    }
+    ADD_FAILURE() << path << ": no throw";
+  } catch (const std::runtime_error& e) {
+    for (const auto& p : pieces) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(Readers, BadDumpsFailCleanly) {
+  const std::string h = "id type x y z vx vy vz";
+  const std::vector<std::string> two{"1 1 0 0 0 0 0 0", "2 2 0 0 0 0 0 0"};
+  const std::string missing = write("missing.dump", frame_text(0, "id type x y z vx vy", {"1 1 0 0 0 0 0"}));
+  expect_bad(missing, {missing, "frame 0", "line 9", "lacks the required column(s) vz"});
+  const std::string count =
+      write("count.dump", frame_text(0, h, two) + frame_text(10, h, {"1 1 0 0 0 0 0 0", "2 2 0 0 0 0 0 0", "3 1 0 0 0 0 0 0"}));
+  expect_bad(count, {count, "frame 1", "NUMBER OF ATOMS = 3 differs from 2"});
+  const std::string dup = write("dup.dump", frame_text(0, h, two) + frame_text(10, h, {"1 1 0 0 0 0 0 0", "1 2 0 0 0 0 0 0"}));
+  expect_bad(dup, {dup, "frame 1", "atom id 1 appears twice"});
+  const std::string num = write("num.dump", frame_text(0, h, {"1 1 0 0 zero 0 0 0", "2 2 0 0 0 0 0 0"}));
+  expect_bad(num, {num, "frame 0, line 10", "bad number 'zero'"});
+  const std::string cols = write("cols.dump", frame_text(0, h, {"1 1 0 0 0 0 0", "2 2 0 0 0 0 0 0"}));
+  expect_bad(cols, {cols, "line 10", "expected 8 columns, got 7"});
+  // A truncated gzip: the compressed stream cut in its middle.
+  std::string big;
+  for (int k = 0; k < 200; ++k) big += frame_text(10 * k, h, two);
+  const std::string gz = write("cut.dump.gz", big, true);
+  const auto size = fs::file_size(gz);
+  fs::resize_file(gz, size / 2);
+  expect_bad(gz, {gz, "gzip stream ends early (truncated file)"});
+  const std::string empty = write("empty.dump", "");
+  expect_bad(empty, {empty, "no frame"});
+}
+
+TEST_F(Readers, TruncatedLastFrameIsSkippedWithAWarning) {
+  const std::string h = "id type x y z vx vy vz";
+  const std::vector<std::string> two{"1 1 0 0 0.01 0 0 0", "2 2 0 0 0.02 0 0 0"};
+  std::string text = frame_text(0, h, two) + frame_text(10, h, two) + frame_text(20, h, two);
+  text.resize(text.size() - 12);  // cut inside the last atom line
+  const std::string path = write("cut.dump", text);
+  DumpOptions o;
+  o.dt = 1e-5;
+  o.heavy_types = {2};
+  DumpFrameSource src(path, o, recorder());
+  Frame fr;
+  int frames = 0;
+  while (src.next(fr)) ++frames;
+  EXPECT_EQ(frames, 2);
+  ASSERT_EQ(warnings_.size(), 1u);
+  EXPECT_NE(warnings_[0].find(path + ": the last frame (frame 2, from line 23) is incomplete; skipped"),
+            std::string::npos)
+      << warnings_[0];
+}
+
+// A synthetic trajectory written both ways reads back the same in the drum frame.
+TEST_F(Readers, SyntheticHdf5AndDumpAgree) {
+  synthetic::Spec s;
+  s.grains = 60;
+  s.duration = 0.1;
+  s.pattern = synthetic::Pattern::cw_two_eye;
+  synthetic::Trajectory a(s), b(s);
+  synthetic::write_hdf5(a, file("s.h5"));
+  synthetic::DumpStyle style;
+  style.gzip = true;
+  style.id_offset = 101;
+  synthetic::write_dump(b, file("s.dump.gz"), style);
+  auto h = open_frames(file("s.h5"), DumpOptions{});
+  auto d = open_frames(file("s.dump.gz"), DumpOptions{});
+  EXPECT_EQ(h->grains().species, d->grains().species);
+  Frame fh, fd;
+  int frames = 0;
+  while (h->next(fh)) {
+    ASSERT_TRUE(d->next(fd));
+    EXPECT_NEAR(fh.time, fd.time, 1e-9);
+    for (size_t i = 0; i < fh.size(); ++i) {
+      ASSERT_NEAR(fh.z[i], fd.z[i], 1e-7) << i;
+      ASSERT_NEAR(fh.x[i], fd.x[i], 1e-7) << i;
+      ASSERT_NEAR(fh.vz_lab[i], fd.vz_lab[i], 1e-6) << i;
+    }
+    ++frames;
+  }
+  EXPECT_FALSE(d->next(fd));
+  EXPECT_EQ(frames, a.frames());
+}
+
+}  // namespace
