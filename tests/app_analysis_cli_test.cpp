@@ -1,0 +1,141 @@
+// End-to-end tests of `drumseg analyze` and `drumseg classify`: runs the
+// built executable (DRUMSEG_EXE) on synthetic files and checks exit codes,
+// the files written, summary.json, --force, the JSON array of classify, and
+// the one-line errors for bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+
+#include "analysis_synthetic.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace drumseg::analysis;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class AnalysisCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    std::random_device seed;
+    dir_ = fs::temp_directory_path() / ("drumseg-analysis-cli-" + std::to_string(seed()));
+    fs::create_directories(dir_);
+    synthetic::Spec s;
+    s.pattern = synthetic::Pattern::ccw_two_eye;
+    s.grains = 300;
+    s.duration = 3.0;
+    synthetic::Trajectory a(s), b(s);
+    synthetic::write_hdf5(a, (dir_ / "ccw.h5").string());
+    synthetic::DumpStyle style;
+    style.gzip = true;
+    style.mass_column = false;
+    style.radius_column = false;
+    synthetic::write_dump(b, (dir_ / "ccw.dump.gz").string(), style);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  static Result run(const std::string& args) {
+    const auto out = dir_ / "stdout", err = dir_ / "stderr";
+    const std::string cmd = std::string("cd '") + dir_.string() + "' && '" + DRUMSEG_EXE + "' " + args + " >'" +
+                            out.string() + "' 2>'" + err.string() + "'";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+  }
+  static fs::path dir_;
+};
+
+fs::path AnalysisCli::dir_;
+
+TEST_F(AnalysisCli, AnalyzeWritesSummaryAndSeriesAndRefusesToOverwrite) {
+  const Result r = run("analyze ccw.h5 --out res");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"summary.json", "mass_centres.csv", "indices.csv", "flow_rates.csv", "flow_summary.csv",
+                        "trajectories.csv"})
+    EXPECT_TRUE(fs::exists(dir_ / "res" / f)) << f;
+  const auto j = nlohmann::json::parse(slurp(dir_ / "res" / "summary.json"));
+  EXPECT_EQ(j["pattern"], "ccw-two-eye");
+  EXPECT_LT(j["Qbar"].get<double>(), 0);
+  EXPECT_EQ(j["flow_frames"]["Qbar_j"].size(), 25u);
+  EXPECT_DOUBLE_EQ(j["time"]["from"].get<double>(), 1.5);
+  // One line per frame plus the header; 25 subregions plus t, z_vib, sum.
+  std::ifstream flows(dir_ / "res" / "flow_rates.csv");
+  std::string header, line;
+  std::getline(flows, header);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 27);
+  int lines = 0;
+  while (std::getline(flows, line)) ++lines;
+  EXPECT_EQ(lines, 241);
+
+  const Result again = run("analyze ccw.h5 --out res");
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("pass --force"), std::string::npos) << again.err;
+  const Result forced = run("analyze ccw.h5 --out res --force --from 2.0 --to 3.0");
+  EXPECT_EQ(forced.code, 0) << forced.err;
+  const auto k = nlohmann::json::parse(slurp(dir_ / "res" / "summary.json"));
+  EXPECT_EQ(k["frames"]["in_window"], 81);
+}
+
+TEST_F(AnalysisCli, ClassifyJsonArrayForBothFormats) {
+  const Result r = run("classify ccw.h5 ccw.dump.gz --heavy-types 2 --json");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  for (const auto& e : j) {
+    EXPECT_EQ(e["pattern"], "ccw-two-eye") << e.dump();
+    EXPECT_LT(e["Qbar"].get<double>(), 0);
+    EXPECT_TRUE(e["indices"].contains("vertical"));
+    EXPECT_TRUE(e["indices"].contains("radial"));
+    EXPECT_TRUE(e["indices"].contains("eyes"));
+  }
+  EXPECT_EQ(j[0]["file"], "ccw.h5");
+  EXPECT_EQ(j[1]["file"], "ccw.dump.gz");
+  // The two formats agree (float32 in HDF5, 9 digits in the dump).
+  EXPECT_NEAR(j[0]["Qbar"].get<double>(), j[1]["Qbar"].get<double>(), 1e-3 * std::abs(j[0]["Qbar"].get<double>()));
+
+  const Result text = run("classify ccw.h5");
+  EXPECT_EQ(text.code, 0) << text.err;
+  EXPECT_EQ(text.out.rfind("ccw.h5  ccw-two-eye  Qbar = -", 0), 0u) << text.out;
+}
+
+TEST_F(AnalysisCli, BadInputGivesOneClearLine) {
+  // No species information in the dump: a clear error, other files still done.
+  const Result r = run("classify ccw.dump.gz ccw.h5");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("ccw.dump.gz: cannot tell heavy from light grains"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("ccw.h5  ccw-two-eye"), std::string::npos) << r.out;
+  const Result missing = run("analyze nothing.h5 --out x");
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("nothing.h5: no such file"), std::string::npos) << missing.err;
+  const Result bad_option = run("classify ccw.h5 --frame sideways");
+  EXPECT_EQ(bad_option.code, 2);
+  EXPECT_NE(bad_option.err.find("frame"), std::string::npos) << bad_option.err;
+  const Result threshold = run("classify ccw.h5 --vertical-threshold 2");
+  EXPECT_EQ(threshold.code, 2);
+  EXPECT_NE(threshold.err.find("vertical-threshold = 2 is out of range"), std::string::npos) << threshold.err;
+  std::ofstream(dir_ / "junk.dump") << "hello\n";
+  const Result junk = run("classify junk.dump --heavy-types 2");
+  EXPECT_EQ(junk.code, 1);
+  EXPECT_NE(junk.err.find("junk.dump: frame 0, line 1: expected 'ITEM: TIMESTEP'"), std::string::npos) << junk.err;
+}
+
+}  // namespace
