@@ -1,3 +1,7 @@
 # Benchmarks (plain timing drivers and Google Benchmark). Never run by ctest.
 add_executable(drum_bench drum_bench.cpp)
 target_link_libraries(drum_bench PRIVATE drumseg::sim drumseg_options)
+# Analysis throughput (grain-frames/s) on synthetic HDF5 and gzip dumps.
+add_executable(analysis_throughput analysis_throughput.cpp)
+target_include_directories(analysis_throughput PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(analysis_throughput PRIVATE drumseg::analysis ZLIB::ZLIB drumseg_options)
