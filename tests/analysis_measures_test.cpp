@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <random>
 
 #include "analysis/bed_measures.h"
 #include "analysis/drum_description.h"
@@ -347,7 +348,8 @@ TEST(Drum, LabAndDrumFrames) {
 }
 
 TEST(Drum, IniFile) {
-  const auto path = std::filesystem::temp_directory_path() / "drumseg-drum-test.ini";
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("drumseg-drum-test-" + std::to_string(std::random_device{}()) + ".ini");
   std::ofstream(path) << "# a LIGGGHTS drum\n[drum]\ncentre = 0.1, 0.01, 0.15\nradius = 0.1\nframe = drum ; moving\n"
                          "axis = x\nfrequency = 15\n";
   const DrumDescription d = read_drum_file(path.string());
