@@ -152,7 +152,13 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   r.flow_strobe = strobe.result(o.blocks);
   const FlowRateEstimate* used = &r.flow_frames;
   r.flow_used = "frames";
-  if (r.flow_strobe.samples > 0 && r.flow_strobe.std_error < used->std_error) {
+  // Frames at a few fixed phases alias the bounce into a biased mean with a
+  // small error bar; a disagreement beyond 3 combined errors with the
+  // stroboscopic estimate (which removes the bounce exactly) exposes it.
+  r.frames_aliased = r.flow_strobe.samples > 0 && std::isfinite(r.flow_strobe.std_error) &&
+                     std::abs(r.flow_frames.q_bar - r.flow_strobe.q_bar) >
+                         3.0 * std::hypot(r.flow_frames.std_error, r.flow_strobe.std_error);
+  if (r.flow_strobe.samples > 0 && (r.frames_aliased || r.flow_strobe.std_error < used->std_error)) {
     used = &r.flow_strobe;
     r.flow_used = "stroboscopic";
   }
@@ -205,6 +211,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   j["Qbar"] = json_number(used.q_bar);
   j["Qbar_std_error"] = json_number(used.std_error);
   j["Qbar_source"] = r.flow_used;
+  j["frames_estimate_aliased"] = r.frames_aliased;
   j["convection"] = r.classification.convection;
   j["column_speed_m_s"] = json_number(r.classification.column_speed);
   j["Qbar_significance"] = json_number(r.classification.significance);

@@ -8,7 +8,10 @@
 // file's in-situ map (in_situ.h). A drumseg file's in-situ Q̄ (over the run's
 // own averaging window) is a third estimate. The classifier uses the Q̄
 // estimate with the smallest standard error (frames on a tie or when none
-// has one); N_c for the in-situ one is the frames' mean box count.
+// has one); N_c for the in-situ one is the frames' mean box count. Exception:
+// when the frame and stroboscopic estimates differ by more than 3 combined
+// standard errors, the frame one is taken as aliased (frames at a few fixed
+// phases; its error bar cannot show that) and is not used (frames_aliased).
 //
 // Nominal Phi: the file's case.nominal_Phi when a drumseg file has it, else
 // nominal_filling_fraction() of the grain volume at AnalysisOptions::packing.
@@ -75,6 +78,7 @@ struct AnalysisResult {
   FlowRateEstimate flow_frames, flow_strobe;
   std::optional<InSituFlowRate> flow_in_situ;  // drumseg files with in-situ averages
   std::string flow_used;        // "frames", "stroboscopic" or "in-situ"
+  bool frames_aliased = false;  // see above
   std::optional<WallForceMap> wall_map;
   std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 
   std::optional<WallDrive> drive;

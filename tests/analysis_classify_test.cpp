@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <numbers>
 #include <random>
 
 #include "analysis/analyze.h"
@@ -162,6 +163,73 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
     EXPECT_LT(r.flow_strobe.std_error, r.flow_frames.std_error);
     EXPECT_EQ(r.flow_used, "stroboscopic");
   }
+}
+
+// Frames from memory.
+class VectorSource : public FrameSource {
+ public:
+  VectorSource(std::vector<Frame> frames, GrainTable grains) : frames_(std::move(frames)), grains_(std::move(grains)) {}
+  bool next(Frame& f) override {
+    if (k_ >= frames_.size()) return false;
+    f = frames_[k_++];
+    return true;
+  }
+  const GrainTable& grains() const override { return grains_; }
+  const DrumDescription& drum() const override { return drum_; }
+  const std::string& path() const override { return path_; }
+  TimeRange time_range() override { return {frames_.front().time, frames_.back().time, static_cast<long>(frames_.size())}; }
+
+ private:
+  std::vector<Frame> frames_;
+  GrainTable grains_;
+  DrumDescription drum_;
+  std::string path_ = "memory";
+  size_t k_ = 0;
+};
+
+// A still, mixed bed bouncing with a 4th harmonic, written every 3/4 period
+// (cos 4 psi = 1 in every frame): the frame mean of v_z is a large, precise,
+// wrong Q̄. The analysis must see the disagreement, use the stroboscopic
+// estimate and call the bed mixed, not convecting.
+TEST(SyntheticFlow, AliasedFramesAreNotTrusted) {
+  const double f = 20, w = 2 * std::numbers::pi * f, B = 3e-4;
+  const int n = 200;
+  GrainTable g;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<double> x0(n), z0(n), y0(n);
+  for (int i = 0; i < n; ++i) {
+    g.id.push_back(i);
+    g.species.push_back(i % 2);
+    g.radius.push_back(0.002);
+    g.mass.push_back(1e-4);
+    x0[i] = -0.03 + 0.06 * u(rng);
+    z0[i] = 0.005 + 0.05 * u(rng);
+    y0[i] = 0.002 + 0.016 * u(rng);
+  }
+  std::normal_distribution<double> noise(0, 1e-5);
+  std::vector<Frame> frames;
+  for (int k = 0; k < 400; ++k) {
+    Frame fr;
+    fr.time = k * 0.75 / f;
+    fr.phase = std::fmod(w * fr.time, 2 * std::numbers::pi);
+    fr.resize(n);
+    for (int i = 0; i < n; ++i) {
+      fr.x[i] = x0[i];
+      fr.y[i] = y0[i];
+      fr.z[i] = z0[i] + B * std::sin(4 * w * fr.time) + noise(rng);
+      fr.vz[i] = fr.vz_lab[i] = 4 * B * w * std::cos(4 * w * fr.time);
+    }
+    frames.push_back(std::move(fr));
+  }
+  VectorSource src(std::move(frames), g);
+  const AnalysisResult r = analyze(src, nullptr, AnalysisOptions{});
+  EXPECT_GT(r.flow_frames.q_bar, 1000.0);                          // the alias: N 4 B omega / L_z
+  EXPECT_LT(r.flow_frames.std_error, r.flow_strobe.std_error);     // with a smaller error bar
+  EXPECT_TRUE(r.frames_aliased);
+  EXPECT_EQ(r.flow_used, "stroboscopic");
+  EXPECT_LT(std::abs(r.flow_strobe.q_bar), 3 * r.flow_strobe.std_error + 1e-9);
+  EXPECT_EQ(r.classification.label, "mixed") << r.classification.reason;
 }
 
 }  // namespace
