@@ -38,13 +38,24 @@ std::string error_lines(const std::string& log) {
 
 }  // namespace
 
-void render_to_file(const std::string& path, const std::function<void(std::ostream&)>& write_script) {
-  const Terminal terminal = terminal_for_path(path);
+void render_to_file(const std::string& path, const std::function<void(std::ostream&)>& write_script,
+                    CanvasSize size) {
+  render_with_terminal(path, terminal_for_path(path, size), write_script);
+}
+
+void render_with_terminal(const std::string& path, const Terminal& terminal,
+                          const std::function<void(std::ostream&)>& write_script) {
   const auto log_path = message_log_path();
   // Fail here, with one clear message, if the file cannot be written.
   if (!std::ofstream(path, std::ios::binary | std::ios::trunc))
     throw std::runtime_error("cannot write the plot file '" + path + "'");
-  {
+  std::error_code ec;
+  // A failed render leaves neither the plot file nor the message log.
+  const auto discard = [&] {
+    std::filesystem::remove(path, ec);
+    std::filesystem::remove(log_path, ec);
+  };
+  try {
     // gnuplot's stdout goes nowhere (it would get the image should
     // `set output` fail), its messages into the log.
     Gnuplot gp("gnuplot >/dev/null 2>" + log_path.string());
@@ -53,7 +64,11 @@ void render_to_file(const std::string& path, const std::function<void(std::ostre
        << "set output " << gnuplot_quote(path) << "\n";
     write_script(gp);
     gp << "unset output\n";
-  }  // closing the pipe waits for gnuplot to finish
+    // Leaving this scope closes the pipe and waits for gnuplot to finish.
+  } catch (...) {
+    discard();
+    throw;
+  }
 
   std::string log;
   {
@@ -62,12 +77,15 @@ void render_to_file(const std::string& path, const std::function<void(std::ostre
     text << in.rdbuf();
     log = text.str();
   }
-  std::error_code ec;
   std::filesystem::remove(log_path, ec);
-  if (const auto errors = error_lines(log); !errors.empty())
+  if (const auto errors = error_lines(log); !errors.empty()) {
+    discard();
     throw std::runtime_error("gnuplot failed on '" + path + "': " + errors);
-  if (!std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0)
+  }
+  if (!std::filesystem::exists(path, ec) || std::filesystem::file_size(path, ec) == 0) {
+    discard();
     throw std::runtime_error("gnuplot did not write '" + path + "'" + (log.empty() ? "" : ": " + log));
+  }
 }
 
 }  // namespace drumseg::plots

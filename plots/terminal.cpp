@@ -41,31 +41,37 @@ std::vector<std::string> available_terminals() {
   return names;
 }
 
-Terminal choose_terminal(ImageFormat format, const std::vector<std::string>& available) {
+Terminal choose_terminal(ImageFormat format, const std::vector<std::string>& available, CanvasSize size) {
+  if (size.width < 100 || size.width > 10000 || size.height < 100 || size.height > 10000)
+    throw std::invalid_argument("canvas size " + std::to_string(size.width) + " x " +
+                                std::to_string(size.height) + ": each side must be 100..10000 pixels");
   auto has = [&](const std::string& name) {
     return std::find(available.begin(), available.end(), name) != available.end();
   };
+  const std::string pixels = "size " + std::to_string(size.width) + "," + std::to_string(size.height);
   switch (format) {
     case ImageFormat::png:
-      if (has("pngcairo"))
-        return {"pngcairo", "size 1200,800 enhanced font 'DejaVu Sans,13' linewidth 1.5"};
-      if (has("png")) return {"png", "size 1200,800 enhanced font 'DejaVuSans,13' linewidth 1.5"};
+      if (has("pngcairo")) return {"pngcairo", pixels + " enhanced font 'DejaVu Sans,13' linewidth 1.5"};
+      if (has("png")) return {"png", pixels + " enhanced font 'DejaVuSans,13' linewidth 1.5"};
       throw std::runtime_error("gnuplot offers neither the pngcairo nor the png terminal");
     case ImageFormat::pdf:
-      if (has("pdfcairo"))
-        return {"pdfcairo", "size 7.5in,5in enhanced font 'DejaVu Sans,10' linewidth 1.5"};
+      if (has("pdfcairo")) {
+        std::ostringstream inches;
+        inches << "size " << size.width / 160.0 << "in," << size.height / 160.0 << "in";
+        return {"pdfcairo", inches.str() + " enhanced font 'DejaVu Sans,10' linewidth 1.5"};
+      }
       throw std::runtime_error("gnuplot does not offer the pdfcairo terminal");
     case ImageFormat::svg:
       if (has("svg"))
-        return {"svg", "size 1200,800 enhanced font 'DejaVu Sans,13' linewidth 1.5 background rgb 'white'"};
+        return {"svg", pixels + " enhanced font 'DejaVu Sans,13' linewidth 1.5 background rgb 'white'"};
       throw std::runtime_error("gnuplot does not offer the svg terminal");
   }
   throw std::invalid_argument("format: not an ImageFormat value");
 }
 
-Terminal terminal_for_path(const std::string& path) {
+Terminal terminal_for_path(const std::string& path, CanvasSize size) {
   const ImageFormat format = image_format_for_path(path);
-  return choose_terminal(format, available_terminals());
+  return choose_terminal(format, available_terminals(), size);
 }
 
 std::string gnuplot_quote(const std::string& text) {

@@ -16,6 +16,14 @@ enum class ImageFormat { png, pdf, svg };
 // path and the allowed extensions.
 ImageFormat image_format_for_path(const std::string& path);
 
+// Canvas size in pixels for PNG and SVG; PDF gets the same shape at 160
+// pixels per inch (the default 1200 x 800 is 7.5 x 5 in). Fonts keep their
+// size, so a larger canvas holds more panels at the same text size.
+struct CanvasSize {
+  int width = 1200;
+  int height = 800;
+};
+
 // A gnuplot terminal: `set terminal <name> <options>`.
 struct Terminal {
   std::string name;
@@ -28,11 +36,13 @@ std::vector<std::string> available_terminals();
 
 // Best terminal for `format` among `available` (see above for the order of
 // preference), with size and font settings; throws std::runtime_error if none
-// of the candidates is available.
-Terminal choose_terminal(ImageFormat format, const std::vector<std::string>& available);
+// of the candidates is available and std::invalid_argument for a canvas
+// dimension outside 100..10000 pixels.
+Terminal choose_terminal(ImageFormat format, const std::vector<std::string>& available,
+                         CanvasSize size = {});
 
-// choose_terminal(image_format_for_path(path), available_terminals()).
-Terminal terminal_for_path(const std::string& path);
+// choose_terminal(image_format_for_path(path), available_terminals(), size).
+Terminal terminal_for_path(const std::string& path, CanvasSize size = {});
 
 // Quotes `text` as a gnuplot single-quoted string ('' stands for ').
 std::string gnuplot_quote(const std::string& text);

@@ -51,3 +51,5 @@ drumseg_add_test(analysis_readers_test LIBS drumseg::analysis ZLIB::ZLIB)
 drumseg_add_test(app_analysis_cli_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)
 target_compile_definitions(app_analysis_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_analysis_cli_test drumseg)
+# --- plots/ figures ---
+drumseg_add_test(plots_figures_test LIBS drumseg::plots)
