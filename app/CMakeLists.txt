@@ -1,5 +1,13 @@
 # The drumseg executable: a thin layer of subcommands over the libraries.
-add_executable(drumseg main.cpp cli.cpp cmd_theory.cpp cmd_simulate.cpp cmd_analyze.cpp cmd_classify.cpp)
+add_executable(drumseg main.cpp cli.cpp cmd_theory.cpp cmd_simulate.cpp run_support.cpp cmd_analyze.cpp cmd_classify.cpp)
 target_include_directories(drumseg PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drumseg PRIVATE drumseg::theory drumseg::sim drumseg::analysis drumseg::plots Boost::program_options
                       nlohmann_json::nlohmann_json drumseg_options)
+
+# drumseg export lammps: the pure part (constants, deck, data file) is a small
+# library of its own so that its unit test can link it.
+add_library(drumseg_lammps_export STATIC lammps_export.cpp)
+add_library(drumseg::lammps_export ALIAS drumseg_lammps_export)
+target_link_libraries(drumseg_lammps_export PUBLIC drumseg::sim PRIVATE drumseg_options)
+target_sources(drumseg PRIVATE cmd_export.cpp)
+target_link_libraries(drumseg PRIVATE drumseg::lammps_export)

@@ -1,0 +1,83 @@
+#include "run_support.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <csignal>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include "analysis/bed_measures.h"
+
+namespace drumseg::app {
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop = true; }
+}  // namespace
+
+const std::atomic<bool>& stop_requested() { return g_stop; }
+
+void install_stop_handlers() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+}
+
+Progress::Progress(std::string prefix, bool quiet, long total_steps, int grains)
+    : prefix_(std::move(prefix)), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), total_(total_steps),
+      grains_(grains) {}
+
+void Progress::update(long step, double sim_time, double duration, bool force) {
+  if (quiet_) return;
+  if (!started_) {  // the rate counts from the first vibrated step
+    t0_ = last_ = Clock::now();
+    step0_ = step - 1;
+    started_ = true;
+  }
+  const double since_last = std::chrono::duration<double>(Clock::now() - last_).count();
+  if (!force && since_last < (tty_ ? 1.0 : 10.0)) return;
+  last_ = Clock::now();
+  const double wall = std::chrono::duration<double>(last_ - t0_).count();
+  const double rate = wall > 0 ? static_cast<double>(step - step0_) / wall : 0.0;
+  const double eta = rate > 0 ? static_cast<double>(total_ - step) / rate : 0.0;
+  std::ostringstream s;
+  s << prefix_ << ": " << std::fixed << std::setprecision(1) << 100.0 * step / std::max(1L, total_) << "%  t = "
+    << std::setprecision(3) << sim_time << " / " << duration << " s  " << std::scientific << std::setprecision(2)
+    << rate * grains_ << " particle-steps/s  ETA " << std::fixed << std::setprecision(0) << eta << " s";
+  std::cerr << (tty_ ? "\r" : "") << s.str() << (tty_ ? "   " : "\n") << std::flush;
+}
+
+void Progress::done() {
+  if (!quiet_ && tty_ && started_) std::cerr << "\n";
+}
+
+void Progress::note(const std::string& line) const {
+  if (!quiet_) std::cerr << prefix_ << ": " << line << "\n";
+}
+
+double measured_phi(const sim::Simulation& s) {
+  std::vector<double> x, z;
+  for (const auto& p : s.positions()) {
+    x.push_back(p.x());
+    z.push_back(p.z());
+  }
+  return analysis::measured_filling(x, z, s.radius(), s.config().drum_radius).Phi;
+}
+
+sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions options, const std::string& prefix,
+                                 bool quiet) {
+  Progress progress(prefix, quiet, std::lround(config.duration / config.dt),
+                    config.target_phi > 0 ? 0 : config.total_grains());
+  options.note = [&](const std::string& s) { progress.note(s); };
+  options.progress = [&](long step, long, double t) { progress.update(step, t, config.duration); };
+  options.measure_phi = measured_phi;
+  options.stop = &stop_requested();
+  const sim::RunResult r = sim::run_case(config, options);
+  progress.update(std::lround(r.time / config.dt), r.time, config.duration, true);
+  progress.done();
+  return r;
+}
+
+}  // namespace drumseg::app

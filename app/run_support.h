@@ -1,0 +1,45 @@
+// What the commands that run simulations (simulate, reproduce, sweep) share:
+// a progress line on stderr, the SIGINT/SIGTERM stop flag, the filling
+// measure handed to sim::run_case, and run_case wired to all three.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <string>
+
+#include "sim/run.h"
+
+namespace drumseg::app {
+
+// Progress on stderr: percent, simulated time, particle-steps/s, ETA; a
+// refreshed line on a terminal, a line every 10 s otherwise.
+class Progress {
+ public:
+  Progress(std::string prefix, bool quiet, long total_steps, int grains);
+  void update(long step, double sim_time, double duration, bool force = false);
+  void done();
+  void note(const std::string& line) const;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::string prefix_;
+  bool quiet_, tty_;
+  long total_;
+  int grains_;
+  long step0_ = 0;
+  bool started_ = false;
+  Clock::time_point t0_, last_;
+};
+
+// Set by SIGINT/SIGTERM once install_stop_handlers() ran: runs checkpoint and stop.
+const std::atomic<bool>& stop_requested();
+void install_stop_handlers();
+
+// Phi of a settled bed from its grains (analysis::measured_filling).
+double measured_phi(const sim::Simulation& s);
+
+// sim::run_case with progress, notes, the stop flag and measured_phi.
+sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions options, const std::string& prefix,
+                                 bool quiet);
+
+}  // namespace drumseg::app
