@@ -13,5 +13,6 @@ int run_theory(const Args& args);
 int run_simulate(const Args& args);
 int run_analyze(const Args& args);
 int run_classify(const Args& args);
+int run_export(const Args& args);
 
 }  // namespace drumseg::app

@@ -29,7 +29,7 @@ constexpr Command kCommands[] = {
     {"report", "theory-vs-simulation report (Markdown and HTML)", nullptr},
     {"reproduce", "the main job: the paper's four cases, figures and report", nullptr},
     {"sweep", "the Q(Phi) sweep of the paper's Fig. 10", nullptr},
-    {"export", "write an input deck for another code (LAMMPS)", nullptr},
+    {"export", "write an input deck for another code (LAMMPS)", drumseg::app::run_export},
 };
 
 void print_usage(std::ostream& out) {

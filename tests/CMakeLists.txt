@@ -53,3 +53,7 @@ target_compile_definitions(app_analysis_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_F
 add_dependencies(app_analysis_cli_test drumseg)
 # --- plots/ figures ---
 drumseg_add_test(plots_figures_test LIBS drumseg::plots)
+# --- export ---
+drumseg_add_test(app_export_test LIBS drumseg::lammps_export nlohmann_json::nlohmann_json)
+target_compile_definitions(app_export_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
+add_dependencies(app_export_test drumseg)

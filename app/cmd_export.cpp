@@ -1,0 +1,131 @@
+// drumseg export lammps: the same drum as a LAMMPS input deck. Pours and
+// settles the case's bed with drumseg (as simulate does, including
+// case.target_Phi) and writes into --out DIR:
+//   drum.in          the deck (lammps_export.h: constants with their reasoning,
+//                    region wall, vibration, nve/sphere, thermo, dump, run)
+//   drum.data        the settled bed (atom_style sphere, with velocities)
+//   drum.ini         the drum description for drumseg classify/analyze --drum
+//   case.ini         the config it came from (to_key_values)
+//   README.txt       the commands to run it and classify its dump
+// Existing files of these names in DIR are never overwritten without --force.
+#include <omp.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "analysis/bed_measures.h"
+#include "cli.h"
+#include "commands.h"
+#include "lammps_export.h"
+#include "sim/initial_fill.h"
+
+namespace drumseg::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kFiles[] = {"drum.in", "drum.data", "drum.ini", "case.ini", "README.txt"};
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+std::string config_ini(const sim::SimConfig& c) {
+  std::ostringstream s;
+  s << "# drumseg config of the exported case (drumseg simulate --config case.ini runs it in drumseg)\n";
+  for (const auto& [key, value] : sim::to_key_values(c)) s << key << " = " << value << "\n";
+  return s.str();
+}
+
+double measured_phi(const sim::Simulation& s) {
+  std::vector<double> x, z;
+  for (const auto& p : s.positions()) {
+    x.push_back(p.x());
+    z.push_back(p.z());
+  }
+  return analysis::measured_filling(x, z, s.radius(), s.config().drum_radius).Phi;
+}
+
+}  // namespace
+
+int run_export(const Args& args) {
+  sim::SimConfig config;
+  std::string out;
+  int threads = 1;
+  po::options_description run("Export options");
+  run.add_options()("out,o", po::value<std::string>(&out), "directory for the deck (required; created if missing)")(
+      "force", "overwrite the files of an earlier export in --out")(
+      "duration", po::value<double>(), "simulated time of vibration in the deck [s] (default: run.duration)")(
+      "dump-interval", po::value<double>(),
+      "simulated time between dump frames [s] (default: output.frame_interval, 0.01)")(
+      "threads", po::value<int>(&threads)->default_value(1), "OpenMP threads for drumseg's pour and settle")(
+      "quiet,q", "no progress output on stderr");
+  po::options_description all;
+  all.add(run).add(sim::sim_options(config));
+  const std::string usage =
+      "drumseg export lammps --config CASE.ini --out DIR [--force] [--duration S] [--dump-interval S] "
+      "[--threads N] [sim options]";
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    print_help(std::cout, usage, all);
+    return 0;
+  }
+  if (args.empty()) throw UsageError("no export target given; usage: " + usage);
+  if (args[0] != "lammps") throw UsageError("unknown export target '" + args[0] + "'; allowed: lammps");
+  const Parsed p = parse_command(Args(args.begin() + 1, args.end()), all);
+  if (p.help) {
+    print_help(std::cout, usage, all);
+    return 0;
+  }
+  if (out.empty()) throw UsageError("--out is required");
+  check_range("--threads", threads, 1, 1024);
+  sim::finish_options(config, p.vm);
+  DeckOptions deck;
+  deck.duration = p.vm.count("duration") ? p.vm["duration"].as<double>() : config.duration;
+  deck.dump_interval = p.vm.count("dump-interval") ? p.vm["dump-interval"].as<double>() : config.frame_interval;
+  const bool quiet = p.vm.count("quiet") > 0;
+
+  // Everything that can be checked is checked before the (slow) pour.
+  const LammpsConstants constants = lammps_constants(config);
+  (void)deck_text(config, constants, deck);
+  const fs::path dir(out);
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw UsageError("--out " + out + " exists and is not a directory");
+  if (!p.vm.count("force"))
+    for (const char* name : kFiles)
+      if (fs::exists(dir / name))
+        throw UsageError("--out " + out + " already holds " + name + "; pass --force to overwrite");
+
+  auto note = [&](const std::string& line) {
+    if (!quiet) std::cerr << "export: " << line << "\n";
+  };
+  omp_set_dynamic(0);
+  std::optional<sim::Simulation> simulation;
+  if (config.target_phi > 0.0) {
+    sim::TargetFill t = sim::fill_to_target(config, threads, config.target_phi, 0.02, measured_phi, 6, note);
+    config.light.count = config.heavy.count = t.count_per_species;
+    simulation.emplace(std::move(t.sim));
+  } else {
+    simulation.emplace(config, threads);
+    sim::pour_and_settle(*simulation, note);
+  }
+  Bed bed{simulation->species(), simulation->positions(), simulation->velocities(),
+          simulation->angular_velocities()};
+
+  fs::create_directories(dir);
+  write_file(dir / "drum.in", deck_text(config, constants, deck));
+  write_file(dir / "drum.data", data_text(config, bed));
+  write_file(dir / "drum.ini", drum_ini_text(config));
+  write_file(dir / "case.ini", config_ini(config));
+  write_file(dir / "README.txt", readme_text(config, deck, out));
+  note("wrote " + (dir / "drum.in").string() + " (" + std::to_string(bed.species.size()) +
+       " grains in drum.data); run it with: cd " + out + " && lmp -in drum.in");
+  return 0;
+}
+
+}  // namespace drumseg::app

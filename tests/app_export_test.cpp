@@ -1,0 +1,434 @@
+// Tests of `drumseg export lammps` (app/lammps_export.h and the command):
+// the tsuji inversion (alpha(e_in) = sqrt(5)|beta(e)|, 0.86212 for e = 0.9);
+// the deck's constants for a known config (k_t, x_gamma_t, E_wall, the
+// region line) against the values worked out in bench/peers/lammps; the data
+// file of a bed; one-line errors and no overwriting without --force; and, when
+// `lmp` is installed, an end-to-end run of an exported small case (no lost
+// atoms, `drumseg classify` reads its dump) plus head-on collisions with the
+// exported coefficients that give e = 0.9.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "app/lammps_export.h"
+#include "cli_runner.h"
+#include "sim/simulation.h"
+
+namespace drumseg {
+namespace {
+
+using app::LammpsConstants;
+using testing::Result;
+using testing::TempDir;
+using testing::run_drumseg;
+using testing::slurp;
+namespace fs = std::filesystem;
+
+double beta_of(double e) {
+  const double l = std::log(e);
+  return l / std::sqrt(l * l + std::numbers::pi * std::numbers::pi);
+}
+
+// The tokens of the first line of `text` that starts with `prefix`.
+std::vector<std::string> line_tokens(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::istringstream words(line);
+    std::vector<std::string> out;
+    for (std::string w; words >> w;) out.push_back(w);
+    return out;
+  }
+  return {};
+}
+
+std::string first_line_with(const std::string& text, const std::string& prefix) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(prefix, 0) == 0) return line;
+  return "";
+}
+
+// The number after `word` in a token list (the first occurrence).
+double after(const std::vector<std::string>& t, const std::string& word, int offset = 1) {
+  for (size_t i = 0; i + offset < t.size(); ++i)
+    if (t[i] == word) return std::stod(t[i + offset]);
+  ADD_FAILURE() << "no '" << word << "' in the line";
+  return NAN;
+}
+
+// ---- (1) tsuji inversion -------------------------------------------------
+
+TEST(ExportTsuji, PointNineGivesTheCorrectedInput) {
+  EXPECT_NEAR(app::tsuji_input_for_restitution(0.9), 0.86212, 1e-4);
+  EXPECT_NEAR(app::tsuji_target_alpha(0.9), 0.074950, 1e-6);  // bench/peers/README.md
+  EXPECT_NEAR(app::tsuji_alpha(0.9), 0.0529, 1e-4) << "passing e itself damps too little";
+}
+
+TEST(ExportTsuji, InputGivesSqrt5BetaForAnyRestitution) {
+  for (double e : {1e-3, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.8, 0.9, 0.95, 0.99, 0.9999, 1.0}) {
+    const double e_in = app::tsuji_input_for_restitution(e);
+    EXPECT_NEAR(app::tsuji_alpha(e_in), std::sqrt(5.0) * std::abs(beta_of(e)), 1e-10) << "e = " << e;
+  }
+  // Outside [0, 1] where the polynomial cannot reach the target on it.
+  EXPECT_LT(app::tsuji_input_for_restitution(0.05), 0.0);
+  EXPECT_GT(app::tsuji_input_for_restitution(1.0), 1.0);
+}
+
+TEST(ExportTsuji, RejectsRestitutionOutsideZeroOne) {
+  EXPECT_THROW(app::tsuji_input_for_restitution(0.0), std::invalid_argument);
+  EXPECT_THROW(app::tsuji_input_for_restitution(1.2), std::invalid_argument);
+  EXPECT_THROW(app::tsuji_input_for_restitution(NAN), std::invalid_argument);
+}
+
+// ---- (2) deck constants and data file -------------------------------------
+
+// The drum-2400 materials of bench/peers: E = 1e7, nu = 0.3 everywhere.
+sim::SimConfig peers_config(sim::TangentialStiffness t) {
+  sim::SimConfig c;
+  c.light.material = c.heavy.material = c.wall = {1e7, 0.3};
+  c.tangential = t;
+  return c;
+}
+
+TEST(ExportDeck, MindlinConstantsMatchThePeerDecks) {
+  const sim::SimConfig c = peers_config(sim::TangentialStiffness::mindlin);
+  const LammpsConstants k = app::lammps_constants(c);
+  const std::string deck = app::deck_text(c, k, {});
+  for (const char* pair : {"pair_coeff      1 1 ", "pair_coeff      1 2 ", "pair_coeff      2 2 "}) {
+    const auto t = line_tokens(deck, pair);
+    ASSERT_FALSE(t.empty()) << pair;
+    EXPECT_DOUBLE_EQ(after(t, "hertz/material"), 1e7);
+    EXPECT_NEAR(after(t, "hertz/material", 2), 0.86212, 1e-5);
+    EXPECT_DOUBLE_EQ(after(t, "hertz/material", 3), 0.3);
+    EXPECT_NEAR(after(t, "mindlin"), 9.049774e6, 1.0);  // 8 G*, G* = E/(4(1+nu)(2-nu))
+    EXPECT_NEAR(after(t, "mindlin", 2), 0.907485, 1e-6);  // sqrt(2(1-nu)/(2-nu))
+    EXPECT_DOUBLE_EQ(after(t, "mindlin", 3), 0.28);
+  }
+  for (const char* fix : {"fix             wall_light light wall/gran/region granular",
+                          "fix             wall_heavy heavy wall/gran/region granular"}) {
+    const auto t = line_tokens(deck, fix);
+    ASSERT_FALSE(t.empty()) << fix;
+    EXPECT_NEAR(after(t, "hertz/material"), 1e7 / 1.3, 1e-3);  // E_wall = E/(1 + nu)
+    EXPECT_NEAR(after(t, "hertz/material", 2), 0.86212, 1e-5);
+    EXPECT_NEAR(after(t, "mindlin"), 9.049774e6, 1.0);
+    EXPECT_NEAR(after(t, "mindlin", 2), 0.907485, 1e-6);
+    EXPECT_EQ(t.back(), "drum");
+  }
+  EXPECT_EQ(first_line_with(deck, "region          drum"),
+            "region          drum cylinder y 0 ${R} ${R} 0 ${Tc} side in move NULL NULL v_zvib units box");
+  EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        R "), "equal"), 0.05);
+  EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        Tc "), "equal"), 0.02);
+  EXPECT_NEAR(after(line_tokens(deck, "variable        A "), "equal"), 1.48942e-3, 1e-8);
+  EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        f "), "equal"), 20.0);
+  EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        dt "), "equal"), 1e-5);
+  EXPECT_NE(deck.find("variable        zvib equal v_A*sin(2*PI*v_f*step*dt)"), std::string::npos);
+  EXPECT_NE(deck.find("fix             integ all nve/sphere"), std::string::npos);
+  EXPECT_NE(deck.find("fix             grav all gravity ${g} vector 0 0 -1"), std::string::npos);
+  EXPECT_NE(deck.find("dump            traj all custom ${dumpevery} dump.lammpstrj id type x y z vx vy vz radius mass"),
+            std::string::npos);
+  EXPECT_NE(deck.find("dump_modify     traj sort id"), std::string::npos);
+  EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        nsteps "), "index"), 200000);  // 2 s
+  EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        dumpevery "), "index"), 1000);  // 0.01 s
+  // exactly one run, after the wall fixes (the tsuji re-conversion bug)
+  EXPECT_EQ(deck.find("\nrun "), deck.rfind("\nrun "));
+  EXPECT_LT(deck.find("wall_heavy heavy"), deck.find("\nrun "));
+}
+
+TEST(ExportDeck, PaperTangentialAndMixedMaterials) {
+  sim::SimConfig c;  // defaults: light nu 0.22, heavy and wall nu 0.30, paper S_t = 8 E* a
+  c.wall_friction = 0.1;
+  const LammpsConstants k = app::lammps_constants(c);
+  const double es_ll = 1e7 / (2 * (1 - 0.22 * 0.22));
+  const double es_lh = 1.0 / ((1 - 0.22 * 0.22) / 1e7 + (1 - 0.3 * 0.3) / 1e7);
+  EXPECT_NEAR(k.pair[0].e_star, es_ll, 1e-6);
+  EXPECT_NEAR(k.pair[1].e_star, es_lh, 1e-6);
+  // What LAMMPS makes of the inputs, E/(2(1 - nu^2)) for pairs, E/(2(1 - nu)) for walls, is E*.
+  for (const auto& p : k.pair) {
+    EXPECT_NEAR(p.youngs / (2 * (1 - p.poisson * p.poisson)), p.e_star, 1e-6 * p.e_star);
+    EXPECT_NEAR(p.kt, 8 * p.e_star, 1e-6 * p.kt);
+    EXPECT_DOUBLE_EQ(p.x_gamma_t, 2.0);
+    EXPECT_DOUBLE_EQ(p.mu, 0.28);
+  }
+  EXPECT_NEAR(k.wall[0].e_star, es_lh, 1e-6);  // glass onto a steel-like wall
+  for (const auto& w : k.wall) {
+    EXPECT_NEAR(w.youngs / (2 * (1 - w.poisson)), w.e_star, 1e-6 * w.e_star);
+    EXPECT_DOUBLE_EQ(w.x_gamma_t, 2.0);
+    EXPECT_DOUBLE_EQ(w.mu, 0.1);
+  }
+  EXPECT_NEAR(k.wall[1].youngs, 1e7 / 1.3, 1e-3);
+  const std::string deck = app::deck_text(c, k, {0.5, 0.02});
+  const auto t = line_tokens(deck, "pair_coeff      1 1 ");
+  EXPECT_DOUBLE_EQ(after(t, "hertz/material"), 1e7);
+  EXPECT_DOUBLE_EQ(after(t, "hertz/material", 3), 0.22);
+  EXPECT_NEAR(after(t, "mindlin"), 8 * es_ll, 1e-3);
+  EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        nsteps "), "index"), 50000);
+  EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        dumpevery "), "index"), 2000);
+  EXPECT_NE(deck.find("contact.tangential = paper"), std::string::npos);
+}
+
+TEST(ExportDeck, RejectsBadTimesAndConfigs) {
+  const sim::SimConfig c;
+  const LammpsConstants k = app::lammps_constants(c);
+  EXPECT_THROW(app::deck_text(c, k, {0.0, 0.01}), std::invalid_argument);
+  EXPECT_THROW(app::deck_text(c, k, {1.0, -0.01}), std::invalid_argument);
+  EXPECT_THROW(app::deck_text(c, k, {0.01, 0.1}), std::invalid_argument);
+  sim::SimConfig bad;
+  bad.restitution = 1.5;
+  EXPECT_THROW(app::lammps_constants(bad), std::invalid_argument);
+}
+
+// Parsed Atoms section of a data file: id -> {type, diameter, density, x, y, z}.
+struct DataAtom {
+  int type;
+  double diameter, density, x, y, z, vz;
+};
+std::map<long, DataAtom> parse_data(const std::string& text, long* declared) {
+  std::istringstream in(text);
+  std::string line;
+  std::map<long, DataAtom> atoms;
+  enum { header, atoms_sec, velocities } where = header;
+  *declared = -1;
+  while (std::getline(in, line)) {
+    if (line.rfind("Atoms", 0) == 0) { where = atoms_sec; continue; }
+    if (line.rfind("Velocities", 0) == 0) { where = velocities; continue; }
+    std::istringstream w(line);
+    if (where == header) {
+      long n;
+      std::string word;
+      if (w >> n >> word && word == "atoms") *declared = n;
+      continue;
+    }
+    long id;
+    if (!(w >> id)) continue;
+    if (where == atoms_sec) {
+      DataAtom a{};
+      w >> a.type >> a.diameter >> a.density >> a.x >> a.y >> a.z;
+      atoms[id] = a;
+    } else {
+      double vx, vy;
+      w >> vx >> vy >> atoms[id].vz;
+    }
+  }
+  return atoms;
+}
+
+TEST(ExportData, AtomsVelocitiesAndBox) {
+  sim::SimConfig c;
+  c.heavy.diameter = 0.005;
+  app::Bed bed;
+  bed.species = {sim::kLight, sim::kHeavy, sim::kLight};
+  bed.x = {{0, 0.01, 0.002}, {0.01, 0.01, 0.003}, {-0.02, 0.005, 0.01}};
+  bed.v = {{0, 0, 0}, {0, 0, 0.001}, {0, 0, 0}};
+  bed.w = {{0, 0, 0}, {0, 1, 0}, {0, 0, 0}};
+  const std::string text = app::data_text(c, bed);
+  long declared = 0;
+  const auto atoms = parse_data(text, &declared);
+  EXPECT_EQ(declared, 3);
+  ASSERT_EQ(atoms.size(), 3u);
+  EXPECT_EQ(atoms.at(1).type, 1);
+  EXPECT_EQ(atoms.at(2).type, 2);
+  EXPECT_DOUBLE_EQ(atoms.at(2).diameter, 0.005);
+  EXPECT_DOUBLE_EQ(atoms.at(2).density, 7900.0);
+  EXPECT_DOUBLE_EQ(atoms.at(3).density, 2500.0);
+  EXPECT_DOUBLE_EQ(atoms.at(3).x, -0.02);
+  const double v_drum = c.amplitude() * c.omega();  // lab = drum frame + z_vib'(0)
+  EXPECT_NEAR(atoms.at(1).vz, v_drum, 1e-15);
+  EXPECT_NEAR(atoms.at(2).vz, 0.001 + v_drum, 1e-15);
+  EXPECT_NE(text.find("2 atom types"), std::string::npos);
+  EXPECT_NE(text.find("Atoms # sphere"), std::string::npos);
+  const double pad = 0.005, a = c.amplitude();  // the box: the drum, +-A in z, one diameter around
+  EXPECT_NE(text.find(app::number(-0.05 - pad) + " " + app::number(0.05 + pad) + " xlo xhi"), std::string::npos);
+  EXPECT_NE(text.find(app::number(-a - pad) + " " + app::number(0.1 + a + pad) + " zlo zhi"), std::string::npos);
+  bed.w.pop_back();
+  EXPECT_THROW(app::data_text(c, bed), std::invalid_argument);
+}
+
+// ---- the command ------------------------------------------------------------
+
+bool has_lmp() { return std::system("command -v lmp >/dev/null 2>&1") == 0; }
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char ch : s) n += ch == '\n';
+  return n;
+}
+
+TEST(ExportCli, BadInputIsOneLineAndExitTwo) {
+  TempDir dir;
+  const std::string out = (dir / "deck").string();
+  for (const std::string& args : std::vector<std::string>{"export lammps --quiet --out " + out + " --contact.restitution 1.5",
+                                 "export lammps --quiet --out " + out + " --dump-interval -1",
+                                 "export lammps --quiet --out " + out + " --duration 0",
+                                 "export lammps --quiet --out " + out + " --run.dt 1e-3",
+                                 "export lammps --quiet --out " + out + " --bogus 1",
+                                 "export lammps --quiet",
+                                 "export fluent --out " + out,
+                                 "export"}) {
+    const Result r = run_drumseg(dir, args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+  }
+  EXPECT_NE(run_drumseg(dir, "export lammps --out " + out + " --contact.restitution 1.5").err.find("contact.restitution"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "deck"));
+  const Result help = run_drumseg(dir, "export lammps --help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("--dump-interval"), std::string::npos);
+  EXPECT_NE(help.out.find("light.count"), std::string::npos);
+}
+
+TEST(ExportCli, NeverOverwritesWithoutForce) {
+  TempDir dir;
+  fs::create_directories(dir / "deck");
+  std::ofstream(dir / "deck" / "drum.in") << "precious";
+  const Result r = run_drumseg(dir, "export lammps --quiet --light.count 5 --heavy.count 5 --out " +
+                                        (dir / "deck").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(dir / "deck" / "drum.in"), "precious");
+  EXPECT_FALSE(fs::exists(dir / "deck" / "drum.data"));
+}
+
+// Runs lmp in `dir` on `deck_file`; returns the exit code, stdout in `out`.
+int run_lmp(const fs::path& dir, const std::string& deck_file, std::string& out) {
+  const std::string cmd = "cd '" + dir.string() + "' && lmp -in '" + deck_file + "' -log none > lmp.out 2>&1";
+  const int status = std::system(cmd.c_str());
+  out = slurp(dir / "lmp.out");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// A head-on collision at 0.5 m/s with the exported coefficients; returns e.
+// `coeff` is the part after "hertz/material"; wall: one grain onto a plane
+// through the fix wall/gran/region arguments.
+double lammps_restitution(const fs::path& dir, const std::string& coeff, double density, bool wall) {
+  std::ostringstream d;
+  d << "units si\natom_style sphere\natom_modify map array\nboundary f f f\ncomm_modify vel yes\n"
+    << "region box block -0.02 0.02 -0.02 0.02 -0.02 0.02 units box\ncreate_box 1 box\n";
+  if (wall)
+    d << "create_atoms 1 single 0 0 0.0022025 units box\n";
+  else
+    d << "create_atoms 1 single -0.00210125 0 0 units box\ncreate_atoms 1 single 0.00210125 0 0 units box\n";
+  d << "set type 1 diameter 0.004\nset type 1 density " << density << "\n";
+  if (wall)
+    d << "set atom 1 vz -0.5\n";
+  else
+    d << "set atom 1 vx 0.25\nset atom 2 vx -0.25\n";
+  d << "pair_style granular\n";
+  if (wall)
+    d << "pair_coeff * * hertz/material 1e7 0.5 0.3 tangential linear_nohistory 0 0\n"
+      << "region plate plane 0 0 0 0 0 1 units box\n"
+      << "fix plate all wall/gran/region granular hertz/material " << coeff << " region plate\n";
+  else
+    d << "pair_coeff * * hertz/material " << coeff << "\n";
+  d << "neighbor 0.001 bin\nneigh_modify delay 0 every 1 check yes\nfix integ all nve/sphere\ntimestep 1e-5\n"
+    << "thermo 1000\nrun 300\n";
+  if (wall)
+    d << "print \"VOUT $(vz[1]:%.10g)\"\n";
+  else
+    d << "print \"VOUT $((vx[2]-vx[1]):%.10g)\"\n";
+  std::ofstream(dir / "collision.in") << d.str();
+  std::string out;
+  EXPECT_EQ(run_lmp(dir, "collision.in", out), 0) << out;
+  const auto pos = out.find("\nVOUT ");
+  if (pos == std::string::npos) {
+    ADD_FAILURE() << out;
+    return NAN;
+  }
+  return std::stod(out.substr(pos + 6)) / 0.5;
+}
+
+// The coefficients after "hertz/material" (up to "region" for a wall fix).
+std::string coefficients_of(const std::string& line) {
+  auto b = line.find("hertz/material ");
+  auto e = line.find(" region ");
+  return line.substr(b + 15, e == std::string::npos ? std::string::npos : e - b - 15);
+}
+
+TEST(ExportLammps, SmallCaseRunsAndClassifies) {
+  TempDir dir;
+  const fs::path deck = dir / "deck";
+  const Result r = run_drumseg(dir, "export lammps --quiet --light.count 100 --heavy.count 100 --duration 0.05 "
+                                    "--dump-interval 0.005 --run.settle_max_time 0.5 --threads 1 --out " +
+                                        deck.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"drum.in", "drum.data", "drum.ini", "case.ini", "README.txt"})
+    EXPECT_TRUE(fs::exists(deck / f)) << f;
+
+  // The data file: 200 grains of the right types, sizes and densities, inside the drum.
+  long declared = 0;
+  const auto atoms = parse_data(slurp(deck / "drum.data"), &declared);
+  EXPECT_EQ(declared, 200);
+  ASSERT_EQ(atoms.size(), 200u);
+  int light = 0, heavy = 0;
+  for (const auto& [id, a] : atoms) {
+    (a.type == 1 ? light : heavy) += 1;
+    EXPECT_TRUE(a.type == 1 || a.type == 2);
+    EXPECT_DOUBLE_EQ(a.diameter, 0.004);
+    EXPECT_DOUBLE_EQ(a.density, a.type == 1 ? 2500.0 : 7900.0);
+    const double r_grain = a.diameter / 2, tol = 1e-4;  // settled grains press into the wall by < 0.1 mm
+    EXPECT_LE(std::hypot(a.x, a.z - 0.05) + r_grain, 0.05 + tol) << "grain " << id;
+    EXPECT_GE(a.y - r_grain, -tol) << "grain " << id;
+    EXPECT_LE(a.y + r_grain, 0.02 + tol) << "grain " << id;
+  }
+  EXPECT_EQ(light, 100);
+  EXPECT_EQ(heavy, 100);
+  const std::string readme = slurp(deck / "README.txt");
+  EXPECT_NE(readme.find("lmp -in drum.in"), std::string::npos);
+  EXPECT_NE(readme.find("mpirun -np N lmp -in drum.in"), std::string::npos);
+  EXPECT_NE(readme.find("drumseg classify " + deck.string() + "/dump.lammpstrj"), std::string::npos);
+  // --force overwrites; without it the export is refused
+  EXPECT_EQ(run_drumseg(dir, "export lammps --quiet --light.count 10 --heavy.count 10 --out " + deck.string()).code, 2);
+
+  if (!has_lmp()) GTEST_SKIP() << "lmp not installed: skipped";
+  std::string out;
+  ASSERT_EQ(run_lmp(deck, "drum.in", out), 0) << out.substr(out.size() > 3000 ? out.size() - 3000 : 0);
+  EXPECT_NE(out.find("Loop time of"), std::string::npos);
+  EXPECT_NE(out.find("for 5000 steps with 200 atoms"), std::string::npos) << "atoms lost";
+  const std::string dump = slurp(deck / "dump.lammpstrj");
+  const auto last = dump.rfind("ITEM: NUMBER OF ATOMS\n");
+  ASSERT_NE(last, std::string::npos);
+  EXPECT_EQ(std::stol(dump.substr(last + 22)), 200);
+  EXPECT_NE(dump.find("ITEM: TIMESTEP\n5000\n"), std::string::npos) << "last frame at t = 0.05 s";
+
+  const Result c = run_drumseg(dir, "classify --json " + (deck / "dump.lammpstrj").string() + " --dt 1e-5 --drum " +
+                                        (deck / "drum.ini").string() + " --heavy-types 2");
+  ASSERT_EQ(c.code, 0) << c.err << c.out;
+  const auto j = nlohmann::json::parse(c.out);
+  ASSERT_TRUE(j.is_array());
+  ASSERT_EQ(j.size(), 1u);
+  const std::set<std::string> labels{"bne", "rbne", "ccw-two-eye", "dumpling", "cw-two-eye", "mixed"};
+  EXPECT_TRUE(labels.count(j[0]["pattern"].get<std::string>())) << j[0]["pattern"];
+
+  // Head-on collisions with the deck's own coefficients give e = 0.9.
+  const std::string text = slurp(deck / "drum.in");
+  const double e_ll = lammps_restitution(dir.path(), coefficients_of(first_line_with(text, "pair_coeff      1 1 ")),
+                                         2500.0, false);
+  const double e_hh = lammps_restitution(dir.path(), coefficients_of(first_line_with(text, "pair_coeff      2 2 ")),
+                                         7900.0, false);
+  const double e_lw = lammps_restitution(
+      dir.path(), coefficients_of(first_line_with(text, "fix             wall_light")), 2500.0, true);
+  EXPECT_NEAR(e_ll, 0.9, 0.005);
+  EXPECT_NEAR(e_hh, 0.9, 0.005);
+  EXPECT_NEAR(e_lw, 0.9, 0.005);
+
+  const Result forced = run_drumseg(
+      dir, "export lammps --quiet --light.count 10 --heavy.count 10 --force --out " + deck.string());
+  ASSERT_EQ(forced.code, 0) << forced.err;
+  EXPECT_EQ(parse_data(slurp(deck / "drum.data"), &declared).size(), 20u);
+}
+
+}  // namespace
+}  // namespace drumseg
