@@ -27,7 +27,7 @@ constexpr Command kCommands[] = {
     {"classify", "segregation pattern of trajectory files", drumseg::app::run_classify},
     {"plot", "draw one of the paper's figures from runs or analysis outputs", nullptr},
     {"report", "theory-vs-simulation report (Markdown and HTML)", nullptr},
-    {"reproduce", "the main job: the paper's four cases, figures and report", nullptr},
+    {"reproduce", "the main job: the paper's four cases, figures and report", drumseg::app::run_reproduce},
     {"sweep", "the Q(Phi) sweep of the paper's Fig. 10", nullptr},
     {"export", "write an input deck for another code (LAMMPS)", drumseg::app::run_export},
 };

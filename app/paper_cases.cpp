@@ -1,0 +1,24 @@
+#include "paper_cases.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace drumseg::app {
+
+std::string case_name(double phi, double mu) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "phi%03ld_mu%03ld", std::lround(phi * 100), std::lround(mu * 100));
+  return buf;
+}
+
+sim::SimConfig paper_case_config(const PaperCase& c, double mu, const sim::SimConfig& base) {
+  sim::SimConfig s = base;
+  s.name = case_name(c.nominal_phi, mu);
+  s.nominal_phi = c.nominal_phi;
+  s.light.count = s.heavy.count = c.count_per_species;
+  s.friction = mu;
+  s.wall_friction = -1.0;
+  return s;
+}
+
+}  // namespace drumseg::app
