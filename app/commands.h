@@ -14,6 +14,8 @@ int run_simulate(const Args& args);
 int run_reproduce(const Args& args);
 int run_analyze(const Args& args);
 int run_classify(const Args& args);
+int run_plot(const Args& args);
+int run_report(const Args& args);
 int run_export(const Args& args);
 
 }  // namespace drumseg::app

@@ -57,3 +57,7 @@ drumseg_add_test(plots_figures_test LIBS drumseg::plots)
 drumseg_add_test(app_export_test LIBS drumseg::lammps_export nlohmann_json::nlohmann_json)
 target_compile_definitions(app_export_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_export_test drumseg)
+# --- report ---
+drumseg_add_test(app_report_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)
+target_compile_definitions(app_report_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
+add_dependencies(app_report_test drumseg)

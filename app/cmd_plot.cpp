@@ -1,0 +1,196 @@
+// drumseg plot FIGURE --out FILE [inputs...]: draws one of the paper's
+// figures to FILE (.png, .pdf or .svg; .gif for the animation):
+//   fig8b      Eq. 4 drive vs phi, from --mu LIST (default 0.1,0.28), --gamma (2.4)
+//   fig3b      last frame of each RUN (at most 8)
+//   fig5       mass centres and grain tracks of each RUN (at most 6)
+//   fig6       wall-force maps of each RUN that has one (at most 6)
+//   fig9       Q_z,j of the bottom, middle, top subregions of each RUN (at most 8)
+//   fig10      Q̄ vs measured Phi, from RUN files and/or report.json files
+//   animation  GIF of one RUN (--frames, --delay)
+// RUN files are drumseg HDF5 trajectories or LAMMPS dumps (reader options as
+// for analyze, window --from/--to as for analyze). An existing FILE is
+// refused without --force.
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "analysis/options.h"
+#include "cli.h"
+#include "commands.h"
+#include "plots/animation.h"
+#include "plots/fig8b.h"
+#include "plots/terminal.h"
+#include "report.h"
+
+namespace drumseg::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kFigures = "fig8b, fig3b, fig5, fig6, fig9, fig10, animation";
+constexpr const char* kUsage = "drumseg plot FIGURE --out FILE [RUN...] [options]   (FIGURE: fig8b, fig3b, fig5, "
+                               "fig6, fig9, fig10, animation)";
+
+void check_out(const std::string& figure, const std::string& out, bool force) {
+  if (figure == "animation") {
+    std::string ext = fs::path(out).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext != ".gif") throw UsageError("--out " + out + ": the animation is a GIF (use a .gif file)");
+  } else {
+    try {
+      plots::image_format_for_path(out);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--out: ") + e.what());
+    }
+  }
+  if (fs::exists(out) && !force) throw UsageError("--out " + out + " exists; pass --force to overwrite it");
+  const fs::path parent = fs::path(out).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent)) throw UsageError("--out " + out + ": no directory " + parent.string());
+}
+
+int plot_fig8b(const Args& args) {
+  po::options_description opts("plot fig8b options");
+  opts.add_options()("figure", po::value<std::string>(), "fig8b")("out", po::value<std::string>(), "output file")(
+      "mu", po::value<std::string>()->default_value("0.1,0.28"), "friction coefficients, comma list (1 to 6)")(
+      "gamma", po::value<double>()->default_value(2.4, "2.4"), "Gamma = A (2 pi f)^2 / g")(
+      "force", po::bool_switch(), "overwrite an existing output file");
+  po::positional_options_description positional;
+  positional.add("figure", 1);
+  const Parsed parsed = parse_command(args, opts, &positional);
+  if (parsed.help) {
+    print_help(std::cout, "drumseg plot fig8b --out FILE [--mu 0.1,0.28] [--gamma 2.4]", opts);
+    return 0;
+  }
+  const auto& vm = parsed.vm;
+  if (!vm.count("out")) throw UsageError("--out FILE is required");
+  const std::string out = vm["out"].as<std::string>();
+  check_out("fig8b", out, vm["force"].as<bool>());
+  const std::vector<double> mus = parse_number_list("mu", vm["mu"].as<std::string>());
+  if (mus.empty() || mus.size() > 6) throw UsageError("mu: give 1 to 6 values");
+  for (const double m : mus) check_range("mu", m, 0.0, 10.0);
+  const double gamma = vm["gamma"].as<double>();
+  check_range("gamma", gamma, 1e-6, 100.0);
+  plots::plot_fig8b(out, mus, gamma);
+  std::cout << "wrote " << out << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int run_plot(const Args& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << "usage: " << kUsage << "\n(drumseg plot FIGURE --help lists the options of one figure)\n";
+    if (args.empty()) throw UsageError(std::string("no figure given; one of: ") + kFigures);
+    return 0;
+  }
+  const std::string figure = args[0];
+  if (figure == "fig8b") return plot_fig8b(args);
+  const std::vector<std::string> known = {"fig3b", "fig5", "fig6", "fig9", "fig10", "animation"};
+  if (std::find(known.begin(), known.end(), figure) == known.end())
+    throw UsageError("unknown figure '" + figure + "'; one of: " + kFigures);
+
+  po::options_description opts("plot options");
+  opts.add_options()("figure", po::value<std::string>(), "the figure")(
+      "run", po::value<std::vector<std::string>>(),
+      figure == "fig10" ? "runs: trajectories or report.json files" : "trajectory files")(
+      "out", po::value<std::string>(), "output file (.png, .pdf, .svg; .gif for animation)")(
+      "force", po::bool_switch(), "overwrite an existing output file")(
+      "frames", po::value<int>()->default_value(48), "animation: at most this many frames, in [1, 2000]")(
+      "delay", po::value<double>()->default_value(0.1, "0.1"), "animation: seconds per frame, in [0.01, 600]");
+  opts.add(analysis::analysis_options()).add(analysis::classifier_options()).add(analysis::reader_options());
+  po::positional_options_description positional;
+  positional.add("figure", 1).add("run", -1);
+  const Parsed parsed = parse_command(args, opts, &positional);
+  if (parsed.help) {
+    print_help(std::cout, "drumseg plot " + figure + " --out FILE RUN... [options]", opts);
+    return 0;
+  }
+  const auto& vm = parsed.vm;
+  if (!vm.count("out")) throw UsageError("--out FILE is required");
+  if (!vm.count("run")) throw UsageError("no input given (drumseg plot " + figure + " --out FILE RUN...)");
+  const std::string out = vm["out"].as<std::string>();
+  check_out(figure, out, vm["force"].as<bool>());
+  const auto runs = vm["run"].as<std::vector<std::string>>();
+  for (const auto& r : runs)
+    if (!fs::exists(r)) throw UsageError(r + ": no such file");
+  ReportOptions o;
+  o.dump = analysis::dump_options_from(vm);
+  o.analysis = analysis::analysis_options_from(vm);
+  o.thresholds = analysis::thresholds_from(vm);
+  o.animation_frames = vm["frames"].as<int>();
+  check_range("frames", o.animation_frames, 1, 2000);
+  o.animation_delay = vm["delay"].as<double>();
+  check_range("delay", o.animation_delay, 0.01, 600.0);
+
+  auto limit = [&](size_t n) {
+    if (runs.size() > n)
+      throw UsageError(figure + " draws at most " + std::to_string(n) + " runs, got " + std::to_string(runs.size()));
+  };
+  auto trajectories = [&]() {
+    std::vector<RunData> data;
+    for (const auto& r : runs) {
+      if (looks_like_json(r))
+        throw UsageError(r + ": " + figure + " needs trajectory files (only fig10 reads report.json)");
+      data.push_back(collect_run(r, o, figure == "animation"));
+    }
+    return data;
+  };
+  if (figure == "fig3b") {
+    limit(8);
+    std::vector<plots::Snapshot> panels;
+    const auto data = trajectories();
+    for (const auto& d : data) panels.push_back(d.last_frame);
+    plots::plot_snapshots(out, panels, data.front().drum_radius);
+  } else if (figure == "fig5") {
+    limit(6);
+    const auto data = trajectories();
+    std::vector<plots::MassCentreSeries> series;
+    std::vector<std::vector<plots::GrainTrack>> tracks;
+    for (const auto& d : data) {
+      if (d.centres.t.size() < 2) throw UsageError(d.summary.path + ": fewer than 2 frames with both species");
+      series.push_back(d.centres);
+      tracks.push_back(d.tracks);
+    }
+    plots::plot_mass_centres(out, series, tracks, data.front().drum_radius);
+  } else if (figure == "fig6") {
+    limit(6);
+    std::vector<plots::WallForceMap> maps;
+    for (const auto& d : trajectories()) {
+      if (!d.wall_map)
+        throw UsageError(d.summary.path + ": no wall-force map (drumseg files with wall samples or in-situ maps only)");
+      maps.push_back(*d.wall_map);
+    }
+    plots::plot_wall_force_maps(out, maps);
+  } else if (figure == "fig9") {
+    limit(8);
+    std::vector<plots::FlowRateSeries> series;
+    for (const auto& d : trajectories()) {
+      if (!d.flow) throw UsageError(d.summary.path + ": fewer than 2 frames in the window");
+      series.push_back(*d.flow);
+    }
+    plots::plot_flow_rates(out, series);
+  } else if (figure == "fig10") {
+    std::vector<RunSummary> summaries;
+    for (const auto& r : runs) {
+      if (looks_like_json(r)) {
+        for (auto& s : read_report_json(r)) summaries.push_back(std::move(s));
+      } else {
+        summaries.push_back(collect_run(r, o, false).summary);
+      }
+    }
+    const auto curves = qbar_curves(summaries);
+    if (curves.empty()) throw UsageError("fig10: no run with a finite Q̄ and Phi");
+    if (curves.size() > 6) throw UsageError("fig10 draws at most 6 values of mu, got " + std::to_string(curves.size()));
+    plots::plot_qbar_vs_phi(out, curves, qbar_letters(summaries));
+  } else {
+    limit(1);
+    const auto data = trajectories();
+    plots::animate_snapshots(out, data.front().animation, data.front().drum_radius, o.animation_delay);
+  }
+  std::cout << "wrote " << out << "\n";
+  return 0;
+}
+
+}  // namespace drumseg::app

@@ -1,0 +1,50 @@
+// drumseg report: the theory-vs-simulation report (report.h) of one or more
+// runs — drumseg HDF5 trajectories, LAMMPS / LIGGGHTS dumps (reader options
+// as for analyze), or report.json files of earlier reports — written to DIR:
+// report.md, report.html (self-contained), report.json, figures/. An
+// existing non-empty DIR is refused without --force.
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "analysis/options.h"
+#include "cli.h"
+#include "commands.h"
+#include "report.h"
+
+namespace drumseg::app {
+
+int run_report(const Args& args) {
+  po::options_description opts("report options");
+  opts.add_options()("run", po::value<std::vector<std::string>>(),
+                     "runs: drumseg .h5 files, LAMMPS dumps (plain or gzip) or report.json files")(
+      "out", po::value<std::string>(), "output directory (created)")(
+      "force", po::bool_switch(), "overwrite the files of an existing output directory")(
+      "no-animation", po::bool_switch(), "do not write the GIF animation of the first run")(
+      "quiet", po::bool_switch(), "no progress lines");
+  opts.add(analysis::analysis_options()).add(analysis::classifier_options()).add(analysis::reader_options());
+  po::positional_options_description positional;
+  positional.add("run", -1);
+  const Parsed parsed = parse_command(args, opts, &positional);
+  if (parsed.help) {
+    print_help(std::cout, "drumseg report RUN... --out DIR [--force] [--from T] [--to T] [options]", opts);
+    return 0;
+  }
+  const auto& vm = parsed.vm;
+  if (!vm.count("run")) throw UsageError("no run given (drumseg report RUN... --out DIR)");
+  if (!vm.count("out")) throw UsageError("--out DIR is required");
+  ReportOptions o;
+  o.dump = analysis::dump_options_from(vm);
+  o.analysis = analysis::analysis_options_from(vm);
+  o.thresholds = analysis::thresholds_from(vm);
+  o.force = vm["force"].as<bool>();
+  o.animation = !vm["no-animation"].as<bool>();
+  if (!vm["quiet"].as<bool>()) o.note = [](const std::string& m) { std::cerr << m << "\n"; };
+  const auto runs = vm["run"].as<std::vector<std::string>>();
+  const std::string out = vm["out"].as<std::string>();
+  write_report(runs, out, o);
+  std::cout << "wrote " << out << "/{report.md, report.html, report.json, figures/}\n";
+  return 0;
+}
+
+}  // namespace drumseg::app

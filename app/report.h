@@ -1,0 +1,153 @@
+// The theory-vs-simulation report (`drumseg report`): every run (a drumseg
+// HDF5 trajectory or a LAMMPS / LIGGGHTS dump) goes through one streaming
+// analysis::analyze pass (window default: the last half of the file) that
+// also collects what the figures need; then out_dir gets
+//   report.md     tables and text, figures linked from figures/
+//   report.html   the same, self-contained (figures as base64 data URIs)
+//   report.json   every number of the tables (read back by read_report_json,
+//                 so `drumseg report old/report.json new.h5` and `drumseg plot
+//                 fig10 report.json` rebuild from it without the trajectories)
+//   figures/      PNG + SVG of each figure the data allows: fig3b (last
+//                 frame of each run), fig5 (mass centres, grain tracks), fig6
+//                 (wall-force maps, runs with a map), fig8b (Eq. 4 at the
+//                 runs' mu and Gamma), fig9 (Q_z,j of the bottom, middle and
+//                 top subregions), fig10 (Q̄ vs measured Phi per mu, with
+//                 the theory's zero crossings), animation.gif (first run).
+//
+// Per run: nominal and measured Phi, mu, Gamma, Eq. 4 F̄τ/(m g) at the
+// measured phi and its direction (theory/wall_drive.h), the drive/buoyancy
+// ratio (theory/buoyancy.h, mean grain mass), Q̄ ± se of the estimate the
+// classifier used, Q̄⁺, Q̄⁻, label and reason, and the verdict:
+//   theory ccw and significant Q̄ < 0, or theory cw and significant Q̄ > 0:
+//     "agree"; the opposite sign: "disagree"; no significant Q̄ (the
+//     classifier's convection test, analysis/classify.h): "no convection
+//     measured"; theory none (phi on a zero crossing): "theory predicts no drive".
+// Magnitudes are reported as measured, not tuned (DESIGN.md "Magnitudes");
+// the paper's reference values (pattern, Q̄) stand next to a run whose
+// nominal Phi is within 0.005 of a paper case.
+//
+// Libraries throw; std::invalid_argument for bad input (an existing non-empty
+// out_dir without force, unreadable runs), std::runtime_error otherwise. A
+// figure that gnuplot fails to draw is named in the report and in `warn`,
+// and the rest is still written.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/analyze.h"
+#include "analysis/dump_reader.h"
+#include "plots/fig10.h"
+#include "plots/fig3b.h"
+#include "plots/fig5.h"
+#include "plots/fig6.h"
+#include "plots/fig9.h"
+
+namespace drumseg::app {
+
+struct ReportOptions {
+  analysis::DumpOptions dump;            // LAMMPS dumps only
+  analysis::AnalysisOptions analysis;    // window, bins, mu override
+  analysis::ClassifierThresholds thresholds;
+  bool force = false;                    // write into an existing non-empty out_dir
+  bool animation = true;                 // animation.gif of the first run
+  int animation_frames = 48;             // at most this many frames, evenly spaced
+  double animation_delay = 0.1;          // [s] per frame
+  int tracks = 4;                        // grain tracks per run in Fig. 5 (half heavy)
+  std::function<void(const std::string&)> warn;  // warnings (null: stderr)
+  std::function<void(const std::string&)> note;  // progress (null: silent)
+};
+
+// One paper case (shared/reference/paper_values.json).
+struct PaperReference {
+  char letter;         // Fig. 10's A-D
+  double Phi;
+  int n_heavy, n_light;
+  const char* pattern;
+  const char* convection;  // "none", "ccw", "cw"
+  double qbar;             // [1/s]
+};
+const std::vector<PaperReference>& paper_references();
+// The paper case within 0.005 of Phi, if any.
+const PaperReference* paper_reference_near(double nominal_Phi);
+
+// Everything the report's tables say about one run (report.json "runs").
+struct RunSummary {
+  std::string path, format, name;
+  long heavy = 0, light = 0, frames = 0, window_frames = 0;
+  double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
+  double nominal_Phi = 0;
+  std::string nominal_Phi_source;
+  double Phi = 0, phi = 0, fill_height = 0;  // measured (NaN: no wall grains)
+  double mu = 0, gamma = 0, frequency = 0, g = 9.8;
+  double rho_heavy = 0, rho_light = 0;
+  std::string density_source;
+  double eq4_over_mg = 0;            // at the measured phi
+  std::string theory_direction;      // ccw, cw, none
+  double drive_buoyancy_ratio = 0;
+  double qbar = 0, qbar_se = 0, qbar_plus = 0, qbar_minus = 0;
+  std::string qbar_source;
+  struct Estimate {
+    std::string name;
+    double qbar, se, plus, minus;
+    long samples;
+  };
+  std::vector<Estimate> estimates;   // frames, stroboscopic, in-situ
+  bool frames_aliased = false;
+  std::string label, reason;
+  bool convection = false;
+  double significance = 0, column_speed = 0;
+  std::string measured_direction;    // ccw, cw, none
+  std::string verdict;               // see above
+  double vertical = 0, radial = 0, eyes = 0;
+  double z_heavy = 0, z_light = 0, x_heavy = 0, x_light = 0;
+  // Measured wall drive (analysis/wall_forces.h), when the run has a map.
+  bool has_drive = false;
+  std::string wall_map_source;
+  double wall_periods = 0, drive_right_half_total = 0;
+  std::vector<double> drive_theta, drive_total, drive_per_contact;
+  std::vector<long> drive_rows;
+  std::map<std::string, std::string> parameters;  // /parameters (drumseg files)
+  std::string drumseg_version, file_date;
+  std::string paper_case;  // "A".."D" or empty
+};
+
+nlohmann::ordered_json to_json(const RunSummary& s);
+RunSummary run_summary_from_json(const nlohmann::json& j);
+
+// The runs of a report.json; throws std::invalid_argument naming the file
+// when it is not one.
+std::vector<RunSummary> read_report_json(const std::string& path);
+// True when `path` holds JSON (its first non-blank byte is '{').
+bool looks_like_json(const std::string& path);
+
+// What one analysis pass collects for the figures, beside the summary.
+struct RunData {
+  RunSummary summary;
+  plots::Snapshot last_frame;
+  plots::MassCentreSeries centres;
+  std::vector<plots::GrainTrack> tracks;
+  std::optional<plots::FlowRateSeries> flow;  // needs >= 2 window frames
+  int box_bottom = 0, box_middle = 0, box_top = 0;
+  std::optional<plots::WallForceMap> wall_map;  // theta, phase bins >= 2
+  std::vector<plots::Snapshot> animation;
+  double drum_radius = 0.05;
+};
+
+// Analyses one trajectory; animation frames only when `with_animation`.
+RunData collect_run(const std::string& path, const ReportOptions& options, bool with_animation);
+
+// Fig. 10's curves (runs grouped by mu, measured Phi, the theory's zero
+// crossings at each group's Gamma) and its letters (runs at a paper case).
+std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs);
+std::vector<std::pair<std::string, double>> qbar_letters(const std::vector<RunSummary>& runs);
+
+// See the top of this file. Runs that are report.json files contribute
+// their rows (and Fig. 8b, Fig. 10 points) but no trajectory figures.
+void write_report(const std::vector<std::string>& runs, const std::string& out_dir, const ReportOptions& options);
+
+}  // namespace drumseg::app
