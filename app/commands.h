@@ -12,6 +12,7 @@ using Args = std::vector<std::string>;
 int run_theory(const Args& args);
 int run_simulate(const Args& args);
 int run_reproduce(const Args& args);
+int run_sweep(const Args& args);
 int run_analyze(const Args& args);
 int run_classify(const Args& args);
 int run_plot(const Args& args);

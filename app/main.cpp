@@ -28,7 +28,7 @@ constexpr Command kCommands[] = {
     {"plot", "draw one of the paper's figures from runs or analysis outputs", drumseg::app::run_plot},
     {"report", "theory-vs-simulation report (Markdown and HTML)", drumseg::app::run_report},
     {"reproduce", "the main job: the paper's four cases, figures and report", drumseg::app::run_reproduce},
-    {"sweep", "the Q(Phi) sweep of the paper's Fig. 10", nullptr},
+    {"sweep", "the Q(Phi) sweep of the paper's Fig. 10", drumseg::app::run_sweep},
     {"export", "write an input deck for another code (LAMMPS)", drumseg::app::run_export},
 };
 

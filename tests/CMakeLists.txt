@@ -35,6 +35,9 @@ drumseg_add_test(sim_target_fill_test LIBS drumseg::sim drumseg::analysis)
 drumseg_add_test(app_simulate_cli_test LIBS drumseg::sim)
 target_compile_definitions(app_simulate_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_simulate_cli_test drumseg)
+drumseg_add_test(app_sweep_cli_test LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(app_sweep_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
+add_dependencies(app_sweep_cli_test drumseg)
 # h5py and the XDMF XML, as an outside user reads them (Python 3 + h5py).
 add_test(NAME h5md_file_setup
          COMMAND drumseg simulate --light.count 50 --heavy.count 50 --duration 0.05 --quiet --force

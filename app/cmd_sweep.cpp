@@ -1,0 +1,186 @@
+// drumseg sweep: the Q̄(Phi) sweep of the paper's Fig. 10. One run per
+// (Phi, mu), filled to the target Phi (case.target_Phi); runs already
+// complete are skipped and interrupted ones resumed; --jobs runs several at
+// once; --emit-jobs prints one `drumseg simulate` command per run that is
+// still to do (for GNU parallel or a Slurm array) instead of running them.
+// Ends with sweep.json: measured Phi, Q̄ ± error, Q̄±, label per run.
+#include <omp.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "analysis/analyze.h"
+#include "analysis/open_trajectory.h"
+#include "cli.h"
+#include "commands.h"
+#include "paper_cases.h"
+#include "run_support.h"
+#include "sim/trajectory_writer.h"
+
+namespace drumseg::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct SweepRun {
+  double phi, mu;
+  std::string name, path;
+};
+
+bool complete(const std::string& path) {
+  try {
+    return sim::read_parameters(path).count("run.wall_seconds") > 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string self_exe() {
+  std::error_code ec;
+  const auto p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? "drumseg" : p.string();
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+}  // namespace
+
+int run_sweep(const Args& args) {
+  sim::SimConfig base;
+  std::string out, phi_text, mu_text;
+  double duration = 0, average_from = 0;
+  int jobs = 1, threads = 1;
+  po::options_description opts("Sweep options");
+  opts.add_options()("out,o", po::value<std::string>(&out), "output directory (required)")(
+      "Phi", po::value<std::string>(&phi_text)->default_value("0.3:0.98:0.05"),
+      "target filling fractions: a,b,c or start:stop:step")(
+      "mu", po::value<std::string>(&mu_text)->default_value("0.1,0.28"), "friction coefficients")(
+      "duration", po::value<double>(&duration)->default_value(4.0), "simulated seconds per run")(
+      "average-from", po::value<double>(&average_from)->default_value(1.0), "start of the averages [s]")(
+      "jobs", po::value<int>(&jobs)->default_value(1), "runs at once")(
+      "threads", po::value<int>(&threads)->default_value(1), "OpenMP threads per run")(
+      "emit-jobs", "print one command per run still to do, and run nothing")("quiet,q", "no progress output");
+  po::options_description all;
+  all.add(opts).add(sim::sim_options(base));
+  const Parsed p = parse_command(args, all);
+  if (p.help) {
+    print_help(std::cout, "drumseg sweep --Phi 0.3:0.98:0.05 --mu 0.1,0.28 [--duration S] [--jobs N] --out DIR [--emit-jobs]", all);
+    return 0;
+  }
+  if (out.empty()) throw UsageError("--out is required");
+  sim::finish_options(base, p.vm);
+  check_range("--duration", duration, 0.05, 1e5);
+  check_range("--average-from", average_from, 0.0, duration * (1 - 1e-9));
+  check_range("--jobs", jobs, 1, 256);
+  check_range("--threads", threads, 1, 1024);
+  const auto phis = parse_number_list("--Phi", phi_text), mus = parse_number_list("--mu", mu_text);
+  for (double v : phis) check_range("--Phi", v, 0.05, 0.99);
+  for (double v : mus) check_range("--mu", v, 0.0, 10.0);
+  const bool quiet = p.vm.count("quiet") > 0;
+
+  fs::create_directories(out);
+  std::vector<SweepRun> runs;
+  for (double mu : mus)
+    for (double phi : phis) {
+      const std::string name = case_name(phi, mu);
+      runs.push_back({phi, mu, name, (fs::path(out) / (name + ".h5")).string()});
+    }
+  auto config_of = [&](const SweepRun& r) {
+    sim::SimConfig c = base;
+    c.name = r.name;
+    c.target_phi = r.phi;
+    c.friction = r.mu;
+    c.wall_friction = -1.0;
+    c.duration = duration;
+    c.average_from = average_from;
+    c.block_time = std::min(c.block_time, (duration - average_from) / 10.0);
+    c.wall_sample_interval = 0.0;
+    return c;
+  };
+
+  if (p.vm.count("emit-jobs")) {
+    const std::string exe = self_exe();
+    for (const auto& r : runs) {
+      if (complete(r.path)) continue;
+      const sim::SimConfig c = config_of(r);
+      std::ostringstream cmd;
+      cmd << shell_quote(exe) << " simulate";
+      if (p.vm.count("config")) cmd << " --config " << shell_quote(p.vm["config"].as<std::string>());
+      cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --contact.friction " << r.mu
+          << " --contact.wall_friction -1 --run.duration " << c.duration << " --output.average_from "
+          << c.average_from << " --output.block_time " << c.block_time << " --output.wall_sample_interval 0"
+          << " --threads " << threads << " --quiet" << (fs::exists(r.path) ? " --resume" : "")
+          << " --out " << shell_quote(r.path);
+      std::cout << cmd.str() << "\n";
+    }
+    return 0;
+  }
+
+  omp_set_dynamic(0);
+  install_stop_handlers();
+  std::mutex log_mutex;
+  std::atomic<size_t> next{0};
+  std::atomic<int> failures{0};
+  auto worker = [&] {
+    for (size_t k = next++; k < runs.size() && !stop_requested(); k = next++) {
+      const SweepRun& r = runs[k];
+      if (complete(r.path)) {
+        std::lock_guard<std::mutex> lock(log_mutex);
+        if (!quiet) std::cerr << "sweep: " << r.name << " already complete, skipped\n";
+        continue;
+      }
+      sim::RunOptions o;
+      o.out = r.path;
+      o.threads = threads;
+      o.resume = fs::exists(r.path);
+      try {
+        const sim::RunResult res = run_with_progress(config_of(r), o, "sweep " + r.name, quiet || jobs > 1);
+        std::lock_guard<std::mutex> lock(log_mutex);
+        if (!quiet) std::cerr << "sweep: " << r.name << (res.completed ? " done" : " interrupted") << "\n";
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(log_mutex);
+        std::cerr << "sweep: " << r.name << ": error: " << e.what() << "\n";
+        ++failures;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (stop_requested()) {
+    std::cerr << "sweep: interrupted; rerun the same command to continue\n";
+    return 130;
+  }
+
+  nlohmann::ordered_json table = nlohmann::ordered_json::array();
+  for (const auto& r : runs) {
+    if (!complete(r.path)) continue;
+    auto frames = analysis::open_frames(r.path, {});
+    auto walls = analysis::open_wall_contacts(r.path);
+    const analysis::AnalysisResult a = analysis::analyze(*frames, walls.get(), {});
+    const auto& est = a.flow_used == "in-situ" && a.flow_in_situ ? a.flow_in_situ->estimate
+                      : a.flow_used == "stroboscopic"             ? a.flow_strobe
+                                                                  : a.flow_frames;
+    table.push_back({{"name", r.name}, {"file", r.path}, {"target_Phi", r.phi}, {"mu", r.mu},
+                     {"measured_Phi", a.filling.Phi}, {"grains", a.grains}, {"Qbar", est.q_bar},
+                     {"Qbar_std_error", est.std_error}, {"Qbar_plus", est.q_plus}, {"Qbar_minus", est.q_minus},
+                     {"Qbar_source", a.flow_used}, {"pattern", a.classification.label}});
+    std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f  Qbar %9.3f +- %-8.3f %s\n", r.name.c_str(), a.filling.Phi,
+                r.phi, r.mu, est.q_bar, est.std_error, a.classification.label.c_str());
+  }
+  std::ofstream(fs::path(out) / "sweep.json") << table.dump(2) << "\n";
+  return failures > 0 ? 1 : 0;
+}
+
+}  // namespace drumseg::app

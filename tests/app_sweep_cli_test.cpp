@@ -1,0 +1,69 @@
+// End-to-end tests of `drumseg sweep` and `drumseg reproduce`: the job list,
+// skipping finished runs, the summary table, bad input.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_runner.h"
+
+namespace drumseg {
+namespace {
+
+using testing::Result;
+using testing::TempDir;
+using testing::run_drumseg;
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);)
+    if (!l.empty()) out.push_back(l);
+  return out;
+}
+
+TEST(SweepCli, EmitJobsPrintsOneCommandPerRun) {
+  TempDir dir;
+  const Result r = run_drumseg(dir, "sweep --Phi 0.3:0.5:0.1 --mu 0.1,0.28 --duration 2 --emit-jobs --out " +
+                                        (dir / "sw").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto cmds = lines(r.out);
+  ASSERT_EQ(cmds.size(), 6u);
+  EXPECT_NE(cmds[0].find("--case.target_Phi 0.3 --contact.friction 0.1 "), std::string::npos) << cmds[0];
+  EXPECT_NE(cmds[5].find("--case.target_Phi 0.5 --contact.friction 0.28 "), std::string::npos) << cmds[5];
+  EXPECT_NE(cmds[5].find("phi050_mu028.h5"), std::string::npos) << cmds[5];
+  for (const auto& c : cmds) EXPECT_NE(c.find(" simulate "), std::string::npos);
+}
+
+TEST(SweepCli, BadInputIsOneLine) {
+  TempDir dir;
+  for (const std::string args : {"--Phi 1.5", "--mu -1", "--jobs 0", "--Phi 0.3:0.2:0.1"}) {
+    const Result r = run_drumseg(dir, "sweep --emit-jobs --out " + (dir / "sw").string() + " " + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err).size(), 1u) << args << ": " << r.err;
+  }
+}
+
+TEST(SweepCliSlow, RunsSkipsWhatIsDoneAndWritesTheTable) {
+  TempDir dir;
+  const std::string args = "sweep --Phi 0.3 --mu 0.28 --duration 0.1 --average-from 0.02 --quiet --out " +
+                           (dir / "sw").string();
+  const Result first = run_drumseg(dir, args);
+  ASSERT_EQ(first.code, 0) << first.err;
+  ASSERT_EQ(lines(first.out).size(), 1u) << first.out;
+  const auto table = nlohmann::json::parse(testing::slurp(dir / "sw" / "sweep.json"));
+  ASSERT_EQ(table.size(), 1u);
+  EXPECT_EQ(table[0].at("name"), "phi030_mu028");
+  EXPECT_NEAR(table[0].at("target_Phi").get<double>(), 0.3, 1e-12);
+  EXPECT_GT(table[0].at("grains").get<int>(), 200);
+  EXPECT_TRUE(table[0].at("Qbar").is_number());
+  // Nothing left to do: no job emitted, and a rerun skips the finished run.
+  const Result emit = run_drumseg(dir, args + " --emit-jobs");
+  EXPECT_TRUE(lines(emit.out).empty()) << emit.out;
+  const Result again = run_drumseg(dir, "sweep --Phi 0.3 --mu 0.28 --duration 0.1 --average-from 0.02 --out " +
+                                            (dir / "sw").string());
+  EXPECT_NE(again.err.find("already complete, skipped"), std::string::npos) << again.err;
+}
+
+}  // namespace
+}  // namespace drumseg
