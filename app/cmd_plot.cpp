@@ -80,9 +80,9 @@ int plot_fig8b(const Args& args) {
 }  // namespace
 
 int run_plot(const Args& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+  if (args.empty()) throw UsageError(std::string("no figure given; one of: ") + kFigures);
+  if (args[0] == "--help" || args[0] == "-h") {
     std::cout << "usage: " << kUsage << "\n(drumseg plot FIGURE --help lists the options of one figure)\n";
-    if (args.empty()) throw UsageError(std::string("no figure given; one of: ") + kFigures);
     return 0;
   }
   const std::string figure = args[0];
