@@ -1,8 +1,8 @@
 // drumseg reproduce: the main job. Runs the paper's four cases (mu = 0.28)
 // — by default for a few seconds each, with --full for the paper's
-// durations (hours; checkpoints, rerun to resume) — then analyses them and
-// prints one line per case. Runs already complete are skipped; interrupted
-// ones are resumed.
+// durations (hours; checkpoints, rerun to resume) — then analyses them,
+// prints one line per case and writes the report with every figure
+// (DIR/report). Runs already complete are skipped; interrupted ones resumed.
 #include <omp.h>
 
 #include <filesystem>
@@ -13,6 +13,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "paper_cases.h"
+#include "report.h"
 #include "run_support.h"
 #include "sim/trajectory_writer.h"
 
@@ -105,6 +106,13 @@ int run_reproduce(const Args& args) {
     std::printf("%-15s %-12.2f %-13.3f %-13s %8.3f +- %-8.3f %s\n", fs::path(path).stem().c_str(), r.nominal_Phi,
                 r.filling.Phi, r.classification.label.c_str(), est.q_bar, est.std_error, r.flow_used.c_str());
   }
+
+  ReportOptions report;
+  report.force = true;  // the report is rebuilt from the runs every time
+  if (!quiet) report.note = [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; };
+  const std::string report_dir = (fs::path(out) / "report").string();
+  write_report(runs, report_dir, report);
+  if (!quiet) std::cerr << "reproduce: report in " << report_dir << "/report.html (and report.md, figures/)\n";
   return 0;
 }
 
