@@ -90,7 +90,7 @@ double Simulation::gravity_z() const {
 void Simulation::step() {
   const double half = 0.5 * config_.dt, dt = config_.dt;
   const int n = size();
-#pragma omp parallel for schedule(static) num_threads(threads_) if (threads_ > 1)
+#pragma omp parallel for schedule(static) num_threads(active_threads()) if (active_threads() > 1)
   for (int i = 0; i < n; ++i) {
     v_[i] += half * inv_mass_[i] * f_[i];
     w_[i] += half * inv_inertia_[i] * torque_[i];
@@ -106,9 +106,9 @@ void Simulation::compute_forces(bool kick) {
   if (nlist_.needs_rebuild(x_)) nlist_.build(x_, radius_);
   const double dt = config_.dt;
   const double gz = gravity_z();
-  const int nt = threads_;
+  const int nt = active_threads();
 
-#pragma omp parallel num_threads(nt)
+#pragma omp parallel num_threads(nt) if (nt > 1)
   {
     const int t = omp_get_thread_num();
     std::vector<Vec3>& f = nt == 1 ? f_ : thread_f_[t];

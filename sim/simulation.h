@@ -8,7 +8,8 @@
 // accumulated per thread and summed in a fixed order, so that a run is
 // bitwise reproducible for a given thread count), grain-wall for the
 // cylinder and the two plates, each wall a partner of infinite mass and
-// radius. Torques from the tangential forces, I = 2/5 m r^2.
+// radius. Torques from the tangential forces, I = 2/5 m r^2. Systems of
+// fewer than 1000 grains run on one thread whatever `threads` says.
 #pragma once
 
 #include <array>
@@ -115,6 +116,10 @@ class Simulation {
   NeighborList nlist_;
   std::vector<std::vector<Vec3>> thread_f_, thread_torque_;
 
+  // Threads used for the current size: small systems run serially, as a
+  // step of a few hundred grains is shorter than the threads' barriers.
+  int active_threads() const { return size() < kMinGrainsPerThread * 2 ? 1 : threads_; }
+  static constexpr int kMinGrainsPerThread = 500;
   double gravity_z() const;  // effective gravity in the drum frame at time_
   // Forces and torques at the current positions; with `kick`, also the
   // second half kick of the step.

@@ -96,6 +96,7 @@ Simulation random_gas(SimConfig c, int n, unsigned seed, int threads = 1) {
   const DrumGeometry drum{c.drum_radius, c.drum_thickness};
   auto sites = lattice_sites(drum, c.light.diameter, 1.6 * c.light.diameter);
   std::mt19937 rng(seed);
+  if (static_cast<int>(sites.size()) < n) throw std::logic_error("random_gas: not enough lattice sites");
   std::shuffle(sites.begin(), sites.end(), rng);
   sites.resize(n);
   sim.add_grains(kLight, std::vector<Vec3>(sites.begin(), sites.begin() + n / 2));
@@ -164,10 +165,11 @@ TEST(Simulation, WallContactSignsOnTheRightOfTheBottom) {
 
 TEST(Simulation, SameInputsGiveBitwiseIdenticalRuns) {
   SimConfig c;
+  // 1200 grains: fewer than 1000 would run on one thread whatever is asked.
   for (int threads : {1, 2}) {
-    Simulation a = random_gas(c, 300, 3, threads), b = random_gas(c, 300, 3, threads);
-    a.run(3000);
-    b.run(3000);
+    Simulation a = random_gas(c, 1200, 3, threads), b = random_gas(c, 1200, 3, threads);
+    a.run(1000);
+    b.run(1000);
     for (int i = 0; i < a.size(); ++i) {
       ASSERT_EQ(a.positions()[i], b.positions()[i]) << "threads " << threads << " grain " << i;
       ASSERT_EQ(a.angular_velocities()[i], b.angular_velocities()[i]);
