@@ -55,6 +55,8 @@ class LineReader {
     }
   }
   long line_number() const { return line_number_; }
+  // True when the gzip stream ended early (truncated file).
+  bool stream_cut() const { return stream_cut_; }
 
  private:
   void fill() {
@@ -70,15 +72,16 @@ class LineReader {
     if (got < 0 || (err != Z_OK && err != Z_BUF_ERROR))
       throw std::runtime_error(path_ + ": corrupt gzip data after line " + std::to_string(line_number_) + " (" +
                                (msg ? msg : "zlib error") + ")");
-    if (err == Z_BUF_ERROR)
-      throw std::runtime_error(path_ + ": gzip stream ends early (truncated file) after line " +
-                               std::to_string(line_number_));
+    // A gzip stream cut short (a killed run): keep what was decompressed and
+    // end there, so that only the last, incomplete frame is lost.
+    if (err == Z_BUF_ERROR) stream_cut_ = true;
     end_ += static_cast<size_t>(got);
-    if (got == 0) eof_ = true;
+    if (got == 0 || stream_cut_) eof_ = true;
   }
 
   std::string path_;
   gzFile file_ = nullptr;
+  bool stream_cut_ = false;
   std::vector<char> buffer_;
   size_t begin_ = 0, end_ = 0;
   bool eof_ = false;
@@ -186,12 +189,19 @@ DumpFrameSource::Status DumpFrameSource::read_raw(Raw& raw) {
   } while (trim(line).empty());
   raw.first_line = in.line_number();
   raw.time = std::numeric_limits<double>::quiet_NaN();
+  // The value line after an ITEM; false when the file ends there.
+  auto value_line = [&]() { return next_line() && terminated; };
+  // LAMMPS 2021 with dump_modify time/units yes writes these before TIMESTEP.
+  while (terminated && (trim(line) == "ITEM: TIME" || trim(line) == "ITEM: UNITS")) {
+    const bool is_time = trim(line) == "ITEM: TIME";
+    if (!value_line()) return Status::truncated;
+    if (is_time && !parse(trim(line), raw.time)) fail("bad ITEM: TIME value '" + std::string(line.substr(0, 60)) + "'");
+    if (!next_line()) return Status::truncated;
+  }
   if (trim(line) != "ITEM: TIMESTEP") {
     if (!terminated) return Status::truncated;
     fail("expected 'ITEM: TIMESTEP', got '" + std::string(line.substr(0, 60)) + "'");
   }
-  // The value line after an ITEM; false when the file ends there.
-  auto value_line = [&]() { return next_line() && terminated; };
   if (!value_line()) return Status::truncated;
   if (!parse(trim(line), raw.step)) fail("bad ITEM: TIMESTEP value '" + std::string(line.substr(0, 60)) + "'");
   long atoms = -1;
@@ -342,11 +352,15 @@ long DumpFrameSource::index_of(long id) const {
 bool DumpFrameSource::next(Frame& fr) {
   if (!have_pending_) {
     const Status s = read_raw(raw_);
-    if (s == Status::end) return false;
+    const std::string cut = reader_->stream_cut() ? " (gzip stream cut short: truncated file)" : "";
+    if (s == Status::end) {
+      if (warn_ && !cut.empty()) warn_(path_ + ": the file ends after frame " + std::to_string(frame_count_ - 1) + cut);
+      return false;
+    }
     if (s == Status::truncated) {
       if (warn_)
         warn_(path_ + ": the last frame (frame " + std::to_string(frame_count_) + ", from line " +
-              std::to_string(raw_.first_line) + ") is incomplete; skipped");
+              std::to_string(raw_.first_line) + ") is incomplete; skipped" + cut);
       return false;
     }
   }
@@ -410,17 +424,22 @@ TimeRange DumpFrameSource::time_range() {
     first = false;
     ++r.frames;
   };
-  double time = std::numeric_limits<double>::quiet_NaN();
+  double time = std::numeric_limits<double>::quiet_NaN(), next_time = time;
+  bool atoms_seen = false;  // the current frame's ATOMS item has passed
   while (in.next(line, terminated)) {
     if (line.size() < 6 || line[0] != 'I' || line.substr(0, 6) != "ITEM: ") continue;
     const std::string_view item = trim(line);
     if (item == "ITEM: TIMESTEP") {
       if (have_step) close_frame(std::isnan(time) ? pending_step * options_.dt : time);
-      time = std::numeric_limits<double>::quiet_NaN();
+      time = next_time;  // an ITEM: TIME before this TIMESTEP belongs to it
+      next_time = std::numeric_limits<double>::quiet_NaN();
+      atoms_seen = false;
       have_step = value(pending_step);
     } else if (item == "ITEM: TIME") {
       double t = 0;
-      if (value(t)) time = t;
+      if (value(t)) (atoms_seen || !have_step ? next_time : time) = t;
+    } else if (item.substr(0, 11) == "ITEM: ATOMS") {
+      atoms_seen = true;
     }
   }
   if (have_step) close_frame(std::isnan(time) ? pending_step * options_.dt : time);

@@ -21,10 +21,11 @@
 // these, throw std::invalid_argument saying what to pass.
 //
 // Errors throw std::runtime_error naming the file, frame and line: missing
-// columns, bad numbers, a changing atom count or id set, duplicate ids, a
-// corrupt or truncated gzip stream. A plain dump whose last frame is cut
-// short (a run still writing or killed) is reported through the warning sink
-// and that frame is skipped.
+// columns, bad numbers, a changing atom count or id set, duplicate ids,
+// corrupt gzip data. A dump whose last frame is cut short (a run still
+// writing or killed; for gzip, a stream that ends early) is reported through
+// the warning sink and that frame is skipped. ITEM: TIME and ITEM: UNITS may
+// come before ITEM: TIMESTEP (LAMMPS 2021 with dump_modify time/units yes).
 #pragma once
 
 #include <cstdint>

@@ -2,8 +2,8 @@
 // positions, lab vertical velocity, wall contacts), LAMMPS dumps plain and
 // gzip (columns by header, atoms sorted by id, ITEM: TIME or TIMESTEP x dt,
 // lab to drum frame, species from types, mass, radius), and bad files:
-// missing columns, inconsistent atom counts, duplicate ids, a truncated gzip,
-// a truncated last frame (skipped with a warning), no species information.
+// missing columns, inconsistent atom counts, duplicate ids, a truncated last
+// frame or gzip stream (skipped with a warning), no species information.
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -205,6 +205,30 @@ TEST_F(Readers, DumpTimeFromTimestepAndDt) {
   EXPECT_THROW(DumpFrameSource(path, o), std::invalid_argument);  // type 2 in neither
 }
 
+TEST_F(Readers, DumpTimeBeforeTimestepAsLammps2021WritesIt) {
+  // dump_modify time yes units yes in LAMMPS 29Sep2021: TIME and UNITS first.
+  const std::string header = "id type x y z vx vy vz";
+  auto frame = [&](long step, double t) {
+    std::ostringstream s;
+    s << "ITEM: UNITS\nsi\nITEM: TIME\n" << t << "\n"
+      << frame_text(step, header, {"1 1 0 0.01 0.02 0 0 0", "2 2 0 0.01 0.03 0 0 0"});
+    return s.str();
+  };
+  const std::string path = write("time_first.dump", frame(0, 0.0) + frame(500, 0.005) + frame(1000, 0.01));
+  DumpOptions o;
+  o.heavy_types = {2};
+  DumpFrameSource src(path, o, recorder());
+  Frame fr;
+  std::vector<double> times;
+  while (src.next(fr)) times.push_back(fr.time);
+  EXPECT_EQ(times, (std::vector<double>{0.0, 0.005, 0.01}));
+  const TimeRange r = src.time_range();
+  EXPECT_EQ(r.frames, 3);
+  EXPECT_DOUBLE_EQ(r.first, 0.0);
+  EXPECT_DOUBLE_EQ(r.last, 0.01);
+  EXPECT_TRUE(warnings_.empty());
+}
+
 TEST_F(Readers, DumpSpeciesNeedInformation) {
   const std::string plain = write("plain.dump", frame_text(0, "id type x y z vx vy vz", {"1 1 0 0 0 0 0 0", "2 2 0 0 0 0 0 0"}));
   try {
@@ -261,13 +285,6 @@ TEST_F(Readers, BadDumpsFailCleanly) {
   expect_bad(num, {num, "frame 0, line 10", "bad number 'zero'"});
   const std::string cols = write("cols.dump", frame_text(0, h, {"1 1 0 0 0 0 0", "2 2 0 0 0 0 0 0"}));
   expect_bad(cols, {cols, "line 10", "expected 8 columns, got 7"});
-  // A truncated gzip: the compressed stream cut in its middle.
-  std::string big;
-  for (int k = 0; k < 200; ++k) big += frame_text(10 * k, h, two);
-  const std::string gz = write("cut.dump.gz", big, true);
-  const auto size = fs::file_size(gz);
-  fs::resize_file(gz, size / 2);
-  expect_bad(gz, {gz, "gzip stream ends early (truncated file)"});
   const std::string empty = write("empty.dump", "");
   expect_bad(empty, {empty, "no frame"});
 }
@@ -290,6 +307,33 @@ TEST_F(Readers, TruncatedLastFrameIsSkippedWithAWarning) {
   EXPECT_NE(warnings_[0].find(path + ": the last frame (frame 2, from line 23) is incomplete; skipped"),
             std::string::npos)
       << warnings_[0];
+}
+
+TEST_F(Readers, TruncatedGzipReadsUpToItsLastWholeFrame) {
+  // A gzip dump of a killed run: the compressed stream cut in its middle.
+  const std::string h = "id type x y z vx vy vz";
+  const std::vector<std::string> two{"1 1 0 0 0.01 0 0 0", "2 2 0 0 0.02 0 0 0"};
+  std::string big;
+  for (int k = 0; k < 4000; ++k) big += frame_text(10 * k, h, two);
+  const std::string gz = write("cut.dump.gz", big, true);
+  fs::resize_file(gz, fs::file_size(gz) / 2);
+  DumpOptions o;
+  o.dt = 1e-5;
+  o.heavy_types = {2};
+  DumpFrameSource src(gz, o, recorder());
+  Frame fr;
+  long frames = 0;
+  double last = -1;
+  while (src.next(fr)) {
+    EXPECT_DOUBLE_EQ(fr.time, 1e-4 * frames);
+    last = fr.time;
+    ++frames;
+  }
+  EXPECT_GT(frames, 1000);
+  EXPECT_LT(frames, 4000);
+  EXPECT_DOUBLE_EQ(last, 1e-4 * (frames - 1));
+  ASSERT_EQ(warnings_.size(), 1u);
+  EXPECT_NE(warnings_[0].find("gzip stream cut short"), std::string::npos) << warnings_[0];
 }
 
 // A synthetic trajectory written both ways reads back the same in the drum frame.
