@@ -16,6 +16,7 @@ add_library(drumseg_analysis
   classify.cpp
   analyze.cpp
   options.cpp
+  steady_state.cpp
 )
 add_library(drumseg::analysis ALIAS drumseg_analysis)
 target_include_directories(drumseg_analysis PUBLIC ${PROJECT_SOURCE_DIR})

@@ -153,7 +153,8 @@ void plot_wall_force_maps(const std::string& path, const std::vector<WallForceMa
           const WallForceMap& m = maps[i];
           const double top = 1.0 - (row * kRowHeight + kTitleRoom) * px_y;
           const double bottom = top - kPlotHeight * px_y;
-          const std::string periods = " (averaged over " + plain(m.periods_averaged) + " periods)";
+          const std::string periods =
+              " (averaged over " + plain(std::round(m.periods_averaged)) + " periods)";
 
           // (1) normal force: white (none) to dark brown (strong).
           const std::string fn_block = "$fn" + std::to_string(i);
