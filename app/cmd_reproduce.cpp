@@ -10,6 +10,7 @@
 
 #include "analysis/analyze.h"
 #include "analysis/open_trajectory.h"
+#include "analysis/steady_state.h"
 #include "cli.h"
 #include "commands.h"
 #include "paper_cases.h"
@@ -94,17 +95,30 @@ int run_reproduce(const Args& args) {
     }
   }
 
-  // One line per case: label, Q̄ and the theory's direction.
-  std::cout << "case            nominal_Phi  measured_Phi  pattern       Qbar [1/s]          source\n";
+  // One line per case: label, Q̄, and from when the mass centres are steady
+  // (analysis/steady_state.h, windows of a third of the run, at most 10 s).
+  std::cout << "case            nominal_Phi  measured_Phi  pattern       Qbar [1/s]          source        steady_from\n";
   for (const auto& path : runs) {
     auto frames = analysis::open_frames(path, {});
     auto walls = analysis::open_wall_contacts(path);
-    const analysis::AnalysisResult r = analysis::analyze(*frames, walls.get(), {});
+    std::vector<double> t, zh, zl;
+    const auto observe = [&](const analysis::FrameMeasures& m) {
+      t.push_back(m.frame.time);
+      zh.push_back(m.centres.z_heavy);
+      zl.push_back(m.centres.z_light);
+    };
+    const analysis::AnalysisResult r = analysis::analyze(*frames, walls.get(), {}, {}, observe);
+    analysis::SteadyStateOptions steady_options;
+    steady_options.window = std::min(10.0, (t.empty() ? 0.0 : t.back()) / 3.0);
+    const analysis::SteadyState steady =
+        steady_options.window > 0 ? analysis::detect_steady_state(t, {zh, zl}, steady_options) : analysis::SteadyState{};
+    const std::string steady_text = steady.found ? std::to_string(steady.time).substr(0, 6) + " s" : "not steady";
     const auto& est = r.flow_used == "in-situ" && r.flow_in_situ ? r.flow_in_situ->estimate
                       : r.flow_used == "stroboscopic"             ? r.flow_strobe
                                                                   : r.flow_frames;
-    std::printf("%-15s %-12.2f %-13.3f %-13s %8.3f +- %-8.3f %s\n", fs::path(path).stem().c_str(), r.nominal_Phi,
-                r.filling.Phi, r.classification.label.c_str(), est.q_bar, est.std_error, r.flow_used.c_str());
+    std::printf("%-15s %-12.2f %-13.3f %-13s %8.3f +- %-8.3f %-13s %s\n", fs::path(path).stem().c_str(),
+                r.nominal_Phi, r.filling.Phi, r.classification.label.c_str(), est.q_bar, est.std_error,
+                r.flow_used.c_str(), steady_text.c_str());
   }
 
   ReportOptions report;
