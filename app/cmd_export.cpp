@@ -16,9 +16,9 @@
 #include <optional>
 #include <sstream>
 
-#include "analysis/bed_measures.h"
 #include "cli.h"
 #include "commands.h"
+#include "run_support.h"
 #include "lammps_export.h"
 #include "sim/initial_fill.h"
 
@@ -42,15 +42,6 @@ std::string config_ini(const sim::SimConfig& c) {
   s << "# drumseg config of the exported case (drumseg simulate --config case.ini runs it in drumseg)\n";
   for (const auto& [key, value] : sim::to_key_values(c)) s << key << " = " << value << "\n";
   return s.str();
-}
-
-double measured_phi(const sim::Simulation& s) {
-  std::vector<double> x, z;
-  for (const auto& p : s.positions()) {
-    x.push_back(p.x());
-    z.push_back(p.z());
-  }
-  return analysis::measured_filling(x, z, s.radius(), s.config().drum_radius).Phi;
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "plots/render.h"
+#include "plots/style.h"
 #include "plots/terminal.h"
 #include "theory/wall_drive.h"
 
@@ -30,20 +31,8 @@ constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr int kCurveSteps = 360;   // curve sampled every 0.5 degree
 constexpr int kSymbolStep = 6;     // a symbol every 6 degrees
 
-std::string fixed(double value, int digits) {
-  std::ostringstream out;
-  out.setf(std::ios::fixed);
-  out.precision(digits);
-  out << value;
-  return out.str();
-}
-
-// Shortest default formatting (6 significant digits): 0.1, 0.28, 2.4.
-std::string plain(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
+using style::fixed;
+using style::plain;
 
 }  // namespace
 
