@@ -36,8 +36,7 @@ void check_series(const MassCentreSeries& s, const std::string& what) {
   require(style::all_finite(s.t) && style::all_finite(s.z_heavy) && style::all_finite(s.z_light) &&
               style::all_finite(s.x_heavy) && style::all_finite(s.x_light),
           what + ": times and mass centres must be finite");
-  require(std::adjacent_find(s.t.begin(), s.t.end(), [](double a, double b) { return b <= a; }) == s.t.end(),
-          what + ": t must be strictly increasing");
+  style::require_increasing(s.t, what + ": t");
 }
 
 void check_track(const GrainTrack& g, const std::string& what) {

@@ -37,8 +37,7 @@ void check_series(const FlowRateSeries& s, const std::string& what) {
   require(style::all_finite(s.t) && style::all_finite(s.q_bottom) && style::all_finite(s.q_middle) &&
               style::all_finite(s.q_top) && style::all_finite(s.drum_z),
           what + ": times, flow rates and drum positions must be finite");
-  require(std::adjacent_find(s.t.begin(), s.t.end(), [](double a, double b) { return b <= a; }) == s.t.end(),
-          what + ": t must be strictly increasing");
+  style::require_increasing(s.t, what + ": t");
   require(std::isfinite(s.qbar_plus) && s.qbar_plus >= 0,
           what + ": qbar_plus (sum of the positive mean flow rates) must be finite and >= 0");
   require(std::isfinite(s.qbar_minus) && s.qbar_minus <= 0,

@@ -44,6 +44,11 @@ void require(bool ok, const std::string& message) {
   if (!ok) throw std::invalid_argument(message);
 }
 
+void require_increasing(const std::vector<double>& values, const std::string& what) {
+  require(std::adjacent_find(values.begin(), values.end(), [](double a, double b) { return b <= a; }) == values.end(),
+          what + " must be strictly increasing");
+}
+
 bool all_finite(const std::vector<double>& values) {
   return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
 }

@@ -47,6 +47,8 @@ std::string panel_label(size_t row, int column = 0);
 // Throws std::invalid_argument(message) unless `ok`.
 void require(bool ok, const std::string& message);
 bool all_finite(const std::vector<double>& values);
+// Throws std::invalid_argument("<what> must be strictly increasing") unless it is.
+void require_increasing(const std::vector<double>& values, const std::string& what);
 
 // Border, tics, key and fill style shared by all figures.
 void write_base(std::ostream& gp);
