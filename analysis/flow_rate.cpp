@@ -72,18 +72,25 @@ void FlowRateAverage::add(const std::vector<double>& q, long grains_in_boxes) {
   grains_ += static_cast<double>(grains_in_boxes);
 }
 
-FlowRateEstimate FlowRateAverage::result(int blocks) const {
+namespace {
+// The estimate from per-subregion sums, the per-sample totals and the summed
+// grain counts of `samples = total.size()` samples.
+FlowRateEstimate estimate_from(const std::vector<double>& sum, const std::vector<double>& total, double grains,
+                               int blocks) {
   FlowRateEstimate e;
-  e.samples = static_cast<long>(total_.size());
-  e.mean.assign(sum_.size(), 0.0);
+  e.samples = static_cast<long>(total.size());
+  e.mean.assign(sum.size(), 0.0);
   if (e.samples > 0) {
-    for (size_t j = 0; j < sum_.size(); ++j) e.mean[j] = sum_[j] / static_cast<double>(e.samples);
-    e.column_grains = grains_ / static_cast<double>(e.samples);
+    for (size_t j = 0; j < sum.size(); ++j) e.mean[j] = sum[j] / static_cast<double>(e.samples);
+    e.column_grains = grains / static_cast<double>(e.samples);
   }
   split_signs(e);
-  e.std_error = block_standard_error(total_, blocks);
+  e.std_error = block_standard_error(total, blocks);
   return e;
 }
+}  // namespace
+
+FlowRateEstimate FlowRateAverage::result(int blocks) const { return estimate_from(sum_, total_, grains_, blocks); }
 
 StroboscopicFlowRate::StroboscopicFlowRate(const FlowRegions& regions, double frequency,
                                            const StroboscopicOptions& options)
@@ -144,16 +151,7 @@ void StroboscopicFlowRate::add(const Frame& fr) {
 }
 
 FlowRateEstimate StroboscopicFlowRate::result(int blocks) const {
-  FlowRateEstimate e;
-  e.samples = static_cast<long>(total_.size());
-  e.mean.assign(sum_.size(), 0.0);
-  if (e.samples > 0) {
-    for (size_t j = 0; j < sum_.size(); ++j) e.mean[j] = sum_[j] / static_cast<double>(e.samples);
-    e.column_grains = grains_ / static_cast<double>(e.samples);
-  }
-  split_signs(e);
-  e.std_error = block_standard_error(total_, blocks);
-  return e;
+  return estimate_from(sum_, total_, grains_, blocks);
 }
 
 }  // namespace drumseg::analysis

@@ -22,19 +22,6 @@ namespace drumseg::app {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// True when `path` holds a run that finished (root attribute complete = 1).
-bool run_complete(const std::string& path) {
-  try {
-    return sim::read_parameters(path).count("run.wall_seconds") > 0;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
-}  // namespace
-
 int run_reproduce(const Args& args) {
   std::string out;
   double duration = 4.0, average_from = 1.0, mu = 0.28;
@@ -113,9 +100,7 @@ int run_reproduce(const Args& args) {
     const analysis::SteadyState steady =
         steady_options.window > 0 ? analysis::detect_steady_state(t, {zh, zl}, steady_options) : analysis::SteadyState{};
     const std::string steady_text = steady.found ? std::to_string(steady.time).substr(0, 6) + " s" : "not steady";
-    const auto& est = r.flow_used == "in-situ" && r.flow_in_situ ? r.flow_in_situ->estimate
-                      : r.flow_used == "stroboscopic"             ? r.flow_strobe
-                                                                  : r.flow_frames;
+    const auto& est = chosen_flow(r);
     std::printf("%-15s %-12.2f %-13.3f %-13s %8.3f +- %-8.3f %-13s %s\n", fs::path(path).stem().c_str(),
                 r.nominal_Phi, r.filling.Phi, r.classification.label.c_str(), est.q_bar, est.std_error,
                 r.flow_used.c_str(), steady_text.c_str());

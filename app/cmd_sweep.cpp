@@ -34,14 +34,6 @@ struct SweepRun {
   std::string name, path;
 };
 
-bool complete(const std::string& path) {
-  try {
-    return sim::read_parameters(path).count("run.wall_seconds") > 0;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 std::string self_exe() {
   std::error_code ec;
   const auto p = fs::read_symlink("/proc/self/exe", ec);
@@ -112,7 +104,7 @@ int run_sweep(const Args& args) {
   if (p.vm.count("emit-jobs")) {
     const std::string exe = self_exe();
     for (const auto& r : runs) {
-      if (complete(r.path)) continue;
+      if (run_complete(r.path)) continue;
       const sim::SimConfig c = config_of(r);
       std::ostringstream cmd;
       cmd << shell_quote(exe) << " simulate";
@@ -135,7 +127,7 @@ int run_sweep(const Args& args) {
   auto worker = [&] {
     for (size_t k = next++; k < runs.size() && !stop_requested(); k = next++) {
       const SweepRun& r = runs[k];
-      if (complete(r.path)) {
+      if (run_complete(r.path)) {
         std::lock_guard<std::mutex> lock(log_mutex);
         if (!quiet) std::cerr << "sweep: " << r.name << " already complete, skipped\n";
         continue;
@@ -165,13 +157,11 @@ int run_sweep(const Args& args) {
 
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   for (const auto& r : runs) {
-    if (!complete(r.path)) continue;
+    if (!run_complete(r.path)) continue;
     auto frames = analysis::open_frames(r.path, {});
     auto walls = analysis::open_wall_contacts(r.path);
     const analysis::AnalysisResult a = analysis::analyze(*frames, walls.get(), {});
-    const auto& est = a.flow_used == "in-situ" && a.flow_in_situ ? a.flow_in_situ->estimate
-                      : a.flow_used == "stroboscopic"             ? a.flow_strobe
-                                                                  : a.flow_frames;
+    const auto& est = chosen_flow(a);
     table.push_back({{"name", r.name}, {"file", r.path}, {"target_Phi", r.phi}, {"mu", r.mu},
                      {"measured_Phi", a.filling.Phi}, {"grains", a.grains}, {"Qbar", est.q_bar},
                      {"Qbar_std_error", est.std_error}, {"Qbar_plus", est.q_plus}, {"Qbar_minus", est.q_minus},

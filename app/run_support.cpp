@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/bed_measures.h"
+#include "sim/trajectory_writer.h"
 
 namespace drumseg::app {
 
@@ -78,6 +79,19 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
   progress.update(std::lround(r.time / config.dt), r.time, config.duration, true);
   progress.done();
   return r;
+}
+
+bool run_complete(const std::string& path) {
+  try {
+    return sim::read_parameters(path).count("run.wall_seconds") > 0;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+const analysis::FlowRateEstimate& chosen_flow(const analysis::AnalysisResult& r) {
+  if (r.flow_used == "in-situ" && r.flow_in_situ) return r.flow_in_situ->estimate;
+  return r.flow_used == "stroboscopic" ? r.flow_strobe : r.flow_frames;
 }
 
 }  // namespace drumseg::app

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <string>
 
+#include "analysis/analyze.h"
 #include "sim/run.h"
 
 namespace drumseg::app {
@@ -41,5 +42,11 @@ double measured_phi(const sim::Simulation& s);
 // sim::run_case with progress, notes, the stop flag and measured_phi.
 sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions options, const std::string& prefix,
                                  bool quiet);
+
+// True when `path` holds a run that finished (its wall time was recorded).
+bool run_complete(const std::string& path);
+
+// The flow-rate estimate the analysis chose (AnalysisResult::flow_used).
+const analysis::FlowRateEstimate& chosen_flow(const analysis::AnalysisResult& r);
 
 }  // namespace drumseg::app
