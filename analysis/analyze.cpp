@@ -60,7 +60,10 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
     const TimeRange range = src.time_range();
     r.t_first = range.first;
     r.t_last = range.last;
-    if (std::isnan(r.t_from)) r.t_from = 0.5 * (range.first + range.last);
+    if (std::isnan(r.t_from)) {
+      r.t_from = 0.5 * (range.first + range.last);
+      r.window_source = "second half";
+    }
     if (std::isnan(r.t_to)) r.t_to = range.last;
   }
   if (r.t_to < r.t_from)
@@ -76,18 +79,19 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   r.nominal_Phi_source = "grain volume";
   if (r.format == "drumseg-hdf5") {
     const auto params = sim::read_parameters(r.path);
-    const auto it = params.find("case.nominal_Phi");
-    if (it != params.end()) {
+    for (const char* key : {"case.target_Phi", "case.nominal_Phi"}) {  // the paper's value wins
+      const auto it = params.find(key);
+      if (it == params.end()) continue;
       try {
         const double v = std::stod(it->second);
         if (v > 0 && v <= 1) {
           r.nominal_Phi = v;
-          r.nominal_Phi_source = "case.nominal_Phi";
+          r.nominal_Phi_source = key;
         }
       } catch (const std::exception&) {
       }
     }
-    r.flow_in_situ = read_in_situ_flow_rate(r.path);
+    r.flow_in_situ = read_in_situ_flow_rate(r.path, r.t_from);
   }
 
   FlowRateAverage frames_avg(regions.count);
@@ -198,6 +202,47 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   return r;
 }
 
+AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,
+                            const ClassifierThresholds& thresholds, const FrameObserver& observer, WarningSink warn,
+                            bool use_wall_contacts) {
+  AnalysisOptions o = options;
+  SteadyState steady;
+  double window = 0;
+  if (std::isnan(o.t_from) && o.steady_window) {
+    auto first_pass = open_frames(path, dump, [](const std::string&) {});  // warnings come from the main pass
+    const GrainTable& grains = first_pass->grains();
+    std::vector<double> t, zh, zl;
+    Frame fr;
+    while (first_pass->next(fr)) {
+      const MassCentres c = mass_centres(grains.species, fr.x, fr.z);
+      t.push_back(fr.time);
+      zh.push_back(c.z_heavy);
+      zl.push_back(c.z_light);
+    }
+    std::vector<std::vector<double>> series;
+    for (auto* s : {&zh, &zl})
+      if (!s->empty() && std::all_of(s->begin(), s->end(), [](double v) { return std::isfinite(v); }))
+        series.push_back(std::move(*s));
+    window = t.size() > 1 ? std::min(o.steady.window, (t.back() - t.front()) / 3.0) : 0.0;
+    if (window > 0 && !series.empty()) {
+      SteadyStateOptions so = o.steady;
+      so.window = window;
+      double d = 0;
+      for (const double r : grains.radius) d += 2 * r;
+      so.floor += o.steady_floor_diameters * d / static_cast<double>(std::max<size_t>(1, grains.radius.size()));
+      steady = detect_steady_state(t, series, so);
+      if (steady.found) o.t_from = steady.time;
+    }
+  }
+  auto frames = open_frames(path, dump, warn);
+  auto walls = use_wall_contacts ? open_wall_contacts(path) : nullptr;
+  AnalysisResult r = analyze(*frames, walls.get(), o, thresholds, observer);
+  r.steady = steady;
+  r.steady_window = window;
+  if (steady.found) r.window_source = "steady state";
+  return r;
+}
+
 nlohmann::ordered_json to_json(const AnalysisResult& r) {
   using Json = nlohmann::ordered_json;
   const FlowRateEstimate& used = r.flow_used == "stroboscopic" ? r.flow_strobe
@@ -221,7 +266,12 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
                   {"eye_symmetry", r.indices.eye_symmetry}};
   j["grains"] = {{"total", r.grains}, {"heavy", r.heavy}, {"light", r.light}};
   j["frames"] = {{"read", r.frames}, {"in_window", r.window_frames}};
-  j["time"] = {{"first", r.t_first}, {"last", r.t_last}, {"from", r.t_from}, {"to", r.t_to}};
+  j["time"] = {{"first", r.t_first}, {"last", r.t_last}, {"from", r.t_from}, {"to", r.t_to},
+               {"window_source", r.window_source}};
+  j["steady_state"] = {{"found", r.steady.found},
+                       {"time", r.steady.found ? json_number(r.steady.time) : nullptr},
+                       {"detector_window_s", json_number(r.steady_window)},
+                       {"worst_drift", r.steady.found ? json_number(r.steady.drift) : nullptr}};
   j["mass_centres_m"] = {{"z_heavy", json_number(r.centres.z_heavy)},
                          {"z_light", json_number(r.centres.z_light)},
                          {"x_heavy", json_number(r.centres.x_heavy)},

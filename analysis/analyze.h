@@ -14,6 +14,7 @@
 // phases; its error bar cannot show that) and is not used (frames_aliased).
 //
 // Nominal Phi: the file's case.nominal_Phi when a drumseg file has it, else
+// its case.target_Phi (a run filled to a target), else
 // nominal_filling_fraction() of the grain volume at AnalysisOptions::packing.
 //
 // Eq. 4 for comparison is evaluated at the measured phi with mu = the file's
@@ -33,7 +34,9 @@
 #include "flow_rate.h"
 #include "frame.h"
 #include "in_situ.h"
+#include "open_trajectory.h"
 #include "segregation.h"
+#include "steady_state.h"
 #include "wall_forces.h"
 
 namespace drumseg::analysis {
@@ -51,6 +54,14 @@ struct AnalysisOptions {
   int phase_bins = 24;
   double wall_friction = std::numeric_limits<double>::quiet_NaN();  // NaN: the file's, else 0.28
   double packing = 0.6;            // for the nominal Phi from the grain volume
+  // analyze_file with t_from NaN: start the window at the steady-state time
+  // (window min(steady.window, a third of the file)).
+  bool steady_window = true;
+  SteadyStateOptions steady;
+  // Added to steady.floor, in mean grain diameters: mass centres that wander
+  // by less than d/10 between the halves of a window are not a changing
+  // pattern (a bed of 4 mm grains wanders by a few tenths of a mm).
+  double steady_floor_diameters = 0.1;
 };
 
 // What the observer sees of each frame.
@@ -70,11 +81,16 @@ struct AnalysisResult {
   long grains = 0, heavy = 0, light = 0;
   long frames = 0, window_frames = 0;
   double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
+  // How t_from was chosen: "given", "steady state" (analyze_file) or
+  // "second half" (no steady state found, or not looked for).
+  std::string window_source = "given";
+  SteadyState steady;           // analyze_file's detector result (found = false: not run or none)
+  double steady_window = 0;     // its window W [s]
   MassCentres centres{};        // window means
   SegregationIndices indices;   // window means
   MeasuredFilling filling{};    // window means (frames with a finite H_f)
   double nominal_Phi = 0;
-  std::string nominal_Phi_source;  // "case.nominal_Phi" (drumseg file) or "grain volume"
+  std::string nominal_Phi_source;  // "case.nominal_Phi", "case.target_Phi" (drumseg file) or "grain volume"
   FlowRateEstimate flow_frames, flow_strobe;
   std::optional<InSituFlowRate> flow_in_situ;  // drumseg files with in-situ averages
   std::string flow_used;        // "frames", "stroboscopic" or "in-situ"
@@ -93,6 +109,17 @@ struct AnalysisResult {
 // window; reader errors propagate.
 AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const AnalysisOptions& options,
                        const ClassifierThresholds& thresholds = {}, const FrameObserver& observer = {});
+
+// A trajectory file from start to end: opens it (open_trajectory.h) and,
+// when options.t_from is NaN and options.steady_window, first reads the mass
+// centres z̄_h, z̄_l of every frame and starts the window at their
+// steady-state time (steady_state.h); without one (or a file shorter than
+// three detector windows) the window is the second half of the file. The
+// in-situ Q̄ of a drumseg file then uses its blocks after t_from.
+// use_wall_contacts = false skips the raw wall-contact rows (classify).
+AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,
+                            const ClassifierThresholds& thresholds = {}, const FrameObserver& observer = {},
+                            WarningSink warn = stderr_warnings(), bool use_wall_contacts = true);
 
 // summary.json content.
 nlohmann::ordered_json to_json(const AnalysisResult& r);

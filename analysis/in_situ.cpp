@@ -2,6 +2,7 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,7 +46,7 @@ auto guarded(const std::string& path, F&& f) {
 
 }  // namespace
 
-std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path) {
+std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, double from_time) {
   return guarded(path, [&]() -> std::optional<InSituFlowRate> {
     H5::H5File f(path, H5F_ACC_RDONLY);
     if (!f.nameExists(layout::kFlowRate)) return std::nullopt;
@@ -57,22 +58,41 @@ std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path) {
     std::vector<hsize_t> dims;
     r.estimate.mean = read_doubles(g, "mean", dims);
     r.estimate.samples = samples;
-    split_signs(r.estimate);
     r.first_time = attribute<double>(g, "first_time", PredType::NATIVE_DOUBLE);
     r.last_time = attribute<double>(g, "last_time", PredType::NATIVE_DOUBLE);
     r.block_time = attribute<double>(g, "block_time", PredType::NATIVE_DOUBLE);
+    const size_t bins = r.estimate.mean.size();
+    std::vector<std::vector<double>> blocks;
     if (g.nameExists("block_means")) {
       const std::vector<double> flat = read_doubles(g, "block_means", dims);
-      const size_t bins = r.estimate.mean.size();
-      std::vector<double> totals;
-      for (size_t k = 0; bins > 0 && k + bins <= flat.size(); k += bins) {
-        double s = 0;
-        for (size_t j = 0; j < bins; ++j) s += flat[k + j];
-        totals.push_back(s);
-      }
-      r.blocks = static_cast<long>(totals.size());
-      r.estimate.std_error = block_standard_error(totals, static_cast<int>(totals.size()));
+      for (size_t k = 0; bins > 0 && k + bins <= flat.size(); k += bins)
+        blocks.emplace_back(flat.begin() + static_cast<long>(k), flat.begin() + static_cast<long>(k + bins));
     }
+    // Block k starts at first_time + k block_time (each block closes at the
+    // first sample past block_time, so later ones start up to one sampling
+    // interval late: negligible for choosing blocks after a time).
+    size_t skip = 0;
+    if (from_time > r.first_time && r.block_time > 0) {
+      while (skip < blocks.size() && r.first_time + static_cast<double>(skip) * r.block_time < from_time - 1e-9) ++skip;
+      if (skip == blocks.size()) return std::nullopt;  // no whole block after from_time
+      // The mean over the kept blocks (equal lengths) replaces the run's mean.
+      const long kept = static_cast<long>(blocks.size() - skip);
+      std::fill(r.estimate.mean.begin(), r.estimate.mean.end(), 0.0);
+      for (size_t k = skip; k < blocks.size(); ++k)
+        for (size_t j = 0; j < bins; ++j) r.estimate.mean[j] += blocks[k][j] / static_cast<double>(kept);
+      r.estimate.samples = samples * kept / static_cast<long>(blocks.size());
+      r.first_time += static_cast<double>(skip) * r.block_time;
+      r.last_time = r.first_time + static_cast<double>(kept) * r.block_time;
+    }
+    split_signs(r.estimate);
+    std::vector<double> totals;
+    for (size_t k = skip; k < blocks.size(); ++k) {
+      double sum = 0;
+      for (const double v : blocks[k]) sum += v;
+      totals.push_back(sum);
+    }
+    r.blocks = static_cast<long>(totals.size());
+    if (!totals.empty()) r.estimate.std_error = block_standard_error(totals, static_cast<int>(totals.size()));
     return r;
   });
 }

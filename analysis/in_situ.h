@@ -1,7 +1,8 @@
 // The in-situ averages a drumseg run stores (sim/observables.h, names from
 // sim/trajectory_layout.h): /observables/flow_rate (mean Q_z,j over the
 // run's averaging window, sampled every few steps uniformly over the phase,
-// and the means per block of block_time seconds) and
+// and the means per block of block_time seconds; the blocks after a given
+// time can be chosen, e.g. after the steady-state time) and
 // /observables/wall_force_map (sums of F_n, F_tau and counts per
 // [theta][phase] bin). They cover the run's own window (attributes
 // first_time .. last_time), not the analysis window.
@@ -13,6 +14,7 @@
 // the in-situ map not knowing which grain touched).
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,7 +31,11 @@ struct InSituFlowRate {
 };
 
 // Nothing when the file has no in-situ flow rates or they hold no sample.
-std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path);
+// With from_time after the run's first sample: only the whole blocks that
+// start at or after from_time (the mean, Q̄± and the error from those blocks;
+// first_time/last_time their span), nothing when no block does.
+std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path,
+                                                     double from_time = -std::numeric_limits<double>::infinity());
 
 // Nothing when the file has no in-situ map or it holds no sample.
 std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, double frequency, double mean_mass,

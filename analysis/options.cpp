@@ -86,7 +86,10 @@ DumpOptions dump_options_from(const po::variables_map& vm) {
 po::options_description analysis_options() {
   po::options_description o("analysis options");
   o.add_options()
-      ("from", po::value<double>(), "start of the averaging window [s] (default: the middle of the file)")
+      ("from", po::value<double>(),
+       "start of the averaging window [s] (default: the steady-state time of the mass centres, else the middle of the file)")
+      ("steady-window", po::value<double>()->default_value(10.0),
+       "window of the steady-state detector [s], at most a third of the file; 0: no detector, the middle of the file")
       ("to", po::value<double>(), "end of the averaging window [s] (default: the end of the file)")
       ("velocity", po::value<std::string>()->default_value("lab"), "v_z for Q_z,j: lab or drum frame")
       ("blocks", po::value<int>()->default_value(10), "blocks for the standard errors, in [2, 10000]")
@@ -100,6 +103,11 @@ AnalysisOptions analysis_options_from(const po::variables_map& vm) {
   AnalysisOptions a;
   if (vm.count("from")) a.t_from = vm["from"].as<double>();
   if (vm.count("to")) a.t_to = vm["to"].as<double>();
+  const double w = vm["steady-window"].as<double>();
+  if (!(w >= 0 && w <= 1e6))
+    throw std::invalid_argument("steady-window = " + std::to_string(w) + " is out of range; allowed: [0, 1e6] s");
+  a.steady_window = w > 0;
+  if (w > 0) a.steady.window = w;
   if (vm.count("from") && vm.count("to") && a.t_to < a.t_from)
     throw std::invalid_argument("--to " + std::to_string(a.t_to) + " is before --from " + std::to_string(a.t_from));
   const std::string v = vm["velocity"].as<std::string>();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace drumseg::analysis {
 
@@ -12,22 +13,24 @@ struct MeanError {
   double mean, error;
 };
 
-// Mean of y[a, b) and its standard error from `blocks` block means.
+// Mean of y[a, b) and its standard error from `blocks` block means, the
+// block variance from successive differences (von Neumann): a slow trend
+// inside the half then barely widens the error bar that is to detect it.
 MeanError block_mean(const std::vector<double>& y, size_t a, size_t b, int blocks) {
   const size_t n = b - a, per = n / static_cast<size_t>(blocks);
   double sum = 0.0;
   for (size_t i = a; i < b; ++i) sum += y[i];
   const double mean = sum / static_cast<double>(n);
-  double ss = 0.0;
+  std::vector<double> m(static_cast<size_t>(blocks), 0.0);
   for (int k = 0; k < blocks; ++k) {
-    double s = 0.0;
-    for (size_t i = a + k * per; i < a + (k + 1) * per; ++i) s += y[i];
-    const double d = s / static_cast<double>(per) - mean;
-    ss += d * d;
+    for (size_t i = a + k * per; i < a + (k + 1) * per; ++i) m[k] += y[i];
+    m[k] /= static_cast<double>(per);
   }
-  return {mean, std::sqrt(ss / (blocks - 1) / blocks)};
+  double ss = 0.0;
+  for (int k = 1; k < blocks; ++k) ss += (m[k] - m[k - 1]) * (m[k] - m[k - 1]);
+  const double variance = ss / (2.0 * (blocks - 1));
+  return {mean, std::sqrt(variance / blocks)};
 }
-
 }  // namespace
 
 SteadyState detect_steady_state(const std::vector<double>& t, const std::vector<std::vector<double>>& series,

@@ -5,7 +5,9 @@
 // the means of its two halves differ by at most `tolerance` combined
 // standard errors, each standard error from `blocks` block means of its half
 // (so that correlated noise, like the bed's bounce, is not mistaken for
-// independent samples), plus `floor` (absolute, in the series' units).
+// independent samples; their variance from successive differences, so that a
+// trend inside a half does not widen its own error bar), plus `floor`
+// (absolute, in the series' units).
 // The steady time is the earliest window start t such that this window and
 // every later one (starts spaced by W/4, the last one ending at the end of
 // the series) show no drift.

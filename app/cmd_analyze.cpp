@@ -135,7 +135,7 @@ int run_analyze(const Args& args) {
       tracks << t << "," << grains.id[k] << "," << (grains.species[k] == kHeavy ? "heavy" : "light") << ","
              << m.frame.x[k] << "," << m.frame.y[k] << "," << m.frame.z[k] << "\n";
   };
-  const AnalysisResult r = analyze(*frames, walls.get(), options, thresholds, observer);
+  const AnalysisResult r = analyze_file(file, dump, options, thresholds, observer);
   for (std::ofstream* s : {&centres, &indices, &flows, &tracks})
     if (!s->flush()) throw std::runtime_error("writing the time series in " + out_dir.string() + " failed");
 

@@ -46,8 +46,7 @@ int run_classify(const Args& args) {
   nlohmann::ordered_json array = nlohmann::ordered_json::array();
   for (const auto& file : files) {
     try {
-      auto frames = open_frames(file, dump);
-      const AnalysisResult r = analyze(*frames, nullptr, options, thresholds);
+      const AnalysisResult r = analyze_file(file, dump, options, thresholds, {}, stderr_warnings(), false);
       const nlohmann::ordered_json full = to_json(r);
       if (json) {
         nlohmann::ordered_json j;

@@ -82,24 +82,12 @@ int run_reproduce(const Args& args) {
     }
   }
 
-  // One line per case: label, Q̄, and from when the mass centres are steady
-  // (analysis/steady_state.h, windows of a third of the run, at most 10 s).
+  // One line per case: label, Q̄ (averaged from the steady-state time of the
+  // mass centres, analysis::analyze_file), and that time.
   std::cout << "case            nominal_Phi  measured_Phi  pattern       Qbar [1/s]          source        steady_from\n";
   for (const auto& path : runs) {
-    auto frames = analysis::open_frames(path, {});
-    auto walls = analysis::open_wall_contacts(path);
-    std::vector<double> t, zh, zl;
-    const auto observe = [&](const analysis::FrameMeasures& m) {
-      t.push_back(m.frame.time);
-      zh.push_back(m.centres.z_heavy);
-      zl.push_back(m.centres.z_light);
-    };
-    const analysis::AnalysisResult r = analysis::analyze(*frames, walls.get(), {}, {}, observe);
-    analysis::SteadyStateOptions steady_options;
-    steady_options.window = std::min(10.0, (t.empty() ? 0.0 : t.back()) / 3.0);
-    const analysis::SteadyState steady =
-        steady_options.window > 0 ? analysis::detect_steady_state(t, {zh, zl}, steady_options) : analysis::SteadyState{};
-    const std::string steady_text = steady.found ? std::to_string(steady.time).substr(0, 6) + " s" : "not steady";
+    const analysis::AnalysisResult r = analysis::analyze_file(path, {}, {});
+    const std::string steady_text = r.steady.found ? std::to_string(r.steady.time).substr(0, 6) + " s" : "not steady";
     const auto& est = chosen_flow(r);
     std::printf("%-15s %-12.2f %-13.3f %-13s %8.3f +- %-8.3f %-13s %s\n", fs::path(path).stem().c_str(),
                 r.nominal_Phi, r.filling.Phi, r.classification.label.c_str(), est.q_bar, est.std_error,

@@ -158,14 +158,29 @@ int run_sweep(const Args& args) {
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   for (const auto& r : runs) {
     if (!run_complete(r.path)) continue;
-    auto frames = analysis::open_frames(r.path, {});
-    auto walls = analysis::open_wall_contacts(r.path);
-    const analysis::AnalysisResult a = analysis::analyze(*frames, walls.get(), {});
+    const analysis::AnalysisResult a = analysis::analyze_file(r.path, {}, {});
     const auto& est = chosen_flow(a);
+    const auto params = sim::read_parameters(r.path);
+    auto number = [&](const char* key) -> nlohmann::ordered_json {
+      const auto it = params.find(key);
+      if (it == params.end()) return nullptr;
+      try {
+        return std::stod(it->second);
+      } catch (const std::exception&) {
+        return nullptr;
+      }
+    };
     table.push_back({{"name", r.name}, {"file", r.path}, {"target_Phi", r.phi}, {"mu", r.mu},
-                     {"measured_Phi", a.filling.Phi}, {"grains", a.grains}, {"Qbar", est.q_bar},
-                     {"Qbar_std_error", est.std_error}, {"Qbar_plus", est.q_plus}, {"Qbar_minus", est.q_minus},
-                     {"Qbar_source", a.flow_used}, {"pattern", a.classification.label}});
+                     {"settled_Phi", number("fill.measured_Phi")}, {"measured_Phi", a.filling.Phi},
+                     {"grains", a.grains}, {"Qbar", est.q_bar}, {"Qbar_std_error", est.std_error},
+                     {"Qbar_plus", est.q_plus}, {"Qbar_minus", est.q_minus}, {"Qbar_source", a.flow_used},
+                     {"pattern", a.classification.label}, {"window_s", {a.t_from, a.t_to}},
+                     {"window_source", a.window_source},
+                     {"steady_time_s", a.steady.found ? nlohmann::ordered_json(a.steady.time) : nullptr},
+                     {"fill_wall_seconds", number("fill.wall_seconds")},
+                     {"run_wall_seconds", number("run.wall_seconds")},
+                     {"particle_steps_per_second", number("run.particle_steps_per_second")},
+                     {"threads", number("run.threads")}});
     std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f  Qbar %9.3f +- %-8.3f %s\n", r.name.c_str(), a.filling.Phi,
                 r.phi, r.mu, est.q_bar, est.std_error, a.classification.label.c_str());
   }

@@ -379,7 +379,8 @@ Json to_json(const RunSummary& s) {
   j["case"] = s.name;
   j["grains"] = {{"heavy", s.heavy}, {"light", s.light}};
   j["frames"] = {{"read", s.frames}, {"in_window", s.window_frames}};
-  j["time_s"] = {{"first", s.t_first}, {"last", s.t_last}, {"from", s.t_from}, {"to", s.t_to}};
+  j["time_s"] = {{"first", s.t_first}, {"last", s.t_last}, {"from", s.t_from}, {"to", s.t_to},
+                 {"window_source", s.window_source}};
   j["Phi_nominal"] = json_number(s.nominal_Phi);
   j["Phi_nominal_source"] = s.nominal_Phi_source;
   j["Phi_measured"] = json_number(s.Phi);
@@ -460,6 +461,7 @@ RunSummary run_summary_from_json(const nlohmann::json& j) {
     s.t_last = number_of(t, "last");
     s.t_from = number_of(t, "from");
     s.t_to = number_of(t, "to");
+    s.window_source = t.value("window_source", "");
     s.nominal_Phi = number_of(j, "Phi_nominal");
     s.nominal_Phi_source = j.value("Phi_nominal_source", "");
     s.Phi = number_of(j, "Phi_measured");
@@ -563,7 +565,6 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   if (!fs::exists(path)) throw std::invalid_argument(path + ": no such file");
   const WarningSink warn = o.warn ? WarningSink(o.warn) : stderr_warnings();
   auto frames = open_frames(path, o.dump, warn);
-  auto walls = open_wall_contacts(path);
   const GrainTable& grains = frames->grains();
   const DrumDescription& drum = frames->drum();
   RunData data;
@@ -637,7 +638,7 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
     }
     ++index;
   };
-  const AnalysisResult r = analyze(*frames, walls.get(), o.analysis, o.thresholds, observer);
+  const AnalysisResult r = analyze_file(path, o.dump, o.analysis, o.thresholds, observer, warn);
 
   RunSummary& s = data.summary;
   s.path = path;
@@ -649,6 +650,7 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   s.t_first = r.t_first;
   s.t_last = r.t_last;
   s.t_from = r.t_from;
+  s.window_source = r.window_source;
   s.t_to = r.t_to;
   s.nominal_Phi = r.nominal_Phi;
   s.nominal_Phi_source = r.nominal_Phi_source;
@@ -1069,7 +1071,9 @@ std::vector<std::vector<std::string>> run_rows(const RunSummary& r) {
                          num(r.fill_height * 1e3, 1) + " mm)"},
       {"μ (grain–wall)", sig(r.mu)},
       {"Γ", sig(r.gamma)},
-      {"window", num(r.t_from, 3) + " … " + num(r.t_to, 3) + " s (" + std::to_string(r.window_frames) + " of " +
+      {"window", num(r.t_from, 3) + " … " + num(r.t_to, 3) + " s" +
+                     (r.window_source.empty() ? "" : ", from the " + r.window_source) + " (" +
+                     std::to_string(r.window_frames) + " of " +
                      std::to_string(r.frames) + " frames; file " + num(r.t_first, 3) + " … " + num(r.t_last, 3) +
                      " s)"},
       {"theory F̄τ/(mg) at measured Φ", signed_num(r.eq4_over_mg)},
@@ -1098,6 +1102,68 @@ std::vector<std::vector<std::string>> run_rows(const RunSummary& r) {
     rows.push_back({"paper (case " + std::string(1, c->letter) + ", Φ = " + num(c->Phi, 2) + ")",
                     std::string(c->pattern) + ", Q̄ = " + sig(c->qbar, 5) + " s⁻¹, convection " + c->convection});
   return rows;
+}
+
+// Wall time and throughput of each drumseg run, from its /parameters.
+void time_to_result_section(Doc& doc, const std::vector<RunSummary>& runs) {
+  doc.h2("Time to result");
+  doc.para("Per drumseg run, from the file's /parameters: the fill (pour, settle and, for a target Φ, the attempts) "
+           "and the vibrated run, on the machine that made it. Dumps carry no timing.");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : runs) {
+    if (r.format != "drumseg-hdf5") continue;
+    auto get = [&](const char* k) {
+      const auto it = r.parameters.find(k);
+      return it == r.parameters.end() ? std::string("n/a") : it->second;
+    };
+    auto number = [&](const char* k, int digits) {
+      try {
+        return sig(std::stod(get(k)), digits);
+      } catch (const std::exception&) {
+        return std::string("n/a");
+      }
+    };
+    rows.push_back({r.name, std::to_string(r.heavy + r.light), number("run.duration", 4), number("fill.wall_seconds", 3),
+                    number("run.wall_seconds", 4), number("run.particle_steps_per_second", 3), get("run.threads")});
+  }
+  if (rows.empty()) doc.para("No drumseg run among the inputs.");
+  else
+    doc.table({"case", "N", "simulated [s]", "fill wall [s]", "run wall [s]", "particle-steps/s", "threads"}, rows);
+}
+
+// Each LAMMPS/LIGGGHTS dump next to the drumseg runs of the same μ and
+// nominal Φ (within 0.03): mass centres, Q̄ and the label side by side.
+void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& peer : runs) {
+    if (peer.format != "lammps-dump") continue;
+    for (const auto& own : runs) {
+      if (own.format != "drumseg-hdf5" || mu_key(own.mu) != mu_key(peer.mu) ||
+          !(std::abs(own.nominal_Phi - peer.nominal_Phi) <= 0.03 || std::abs(own.Phi - peer.Phi) <= 0.03))
+        continue;
+      auto row = [&](const RunSummary& r) {
+        return std::vector<std::string>{r.name, r.format == "lammps-dump" ? "LAMMPS" : "drumseg",
+                                        std::to_string(r.heavy + r.light), num(r.Phi, 3),
+                                        num(r.t_from, 1) + " … " + num(r.t_to, 1),
+                                        num(r.z_heavy * 1e3, 2), num(r.z_light * 1e3, 2), num(r.x_heavy * 1e3, 2),
+                                        num(r.x_light * 1e3, 2), qbar_text(r), r.label, r.measured_direction};
+      };
+      rows.push_back(row(own));
+      rows.push_back(row(peer));
+      const bool same_sign = own.measured_direction == peer.measured_direction;
+      rows.push_back({"→", same_sign ? "agree" : "disagree", "", "", "", "", "", "", "", "",
+                      own.label == peer.label ? "same label" : "labels differ",
+                      same_sign ? "same convection" : "convection differs"});
+    }
+  }
+  if (rows.empty()) return;
+  doc.h2("Cross-check with a peer code");
+  doc.para("A LAMMPS/LIGGGHTS dump of the same drum (same contact constants, deck from `drumseg export lammps`) next "
+           "to the drumseg run of the same μ and Φ: window means of the mass centres [mm], Q̄ ± se and the label; "
+           "Fig. 5 shows both species' mass centres of both runs over time.");
+  doc.table({"run", "code", "N", "Φ measured", "window [s]", "z̄_h", "z̄_l", "x̄_h", "x̄_l", "Q̄ ± se", "label",
+             "convection"},
+            rows);
 }
 
 void provenance_section(Doc& doc, const std::vector<RunSummary>& runs) {
@@ -1286,7 +1352,9 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   doc.h1("drumseg report: theory (Eq. 4 + Eq. 5) vs simulation");
   doc.para("Generated " + generated + " by drumseg " + kVersion + " from " + std::to_string(summaries.size()) +
            " run" + (summaries.size() == 1 ? "" : "s") + ". Analysis window: " +
-           (std::isnan(o.analysis.t_from) ? std::string("the last half of each file") : "from " + sig(o.analysis.t_from) + " s") +
+           (std::isnan(o.analysis.t_from) ? std::string("from each run's steady-state time (mass centres without drift, "
+                                                         "analysis/steady_state.h), the last half of a run without one")
+                                           : "from " + sig(o.analysis.t_from) + " s") +
            (std::isnan(o.analysis.t_to) ? "" : " to " + sig(o.analysis.t_to) + " s") + ".");
   doc.para(kMagnitudes);
   doc.para(
@@ -1302,11 +1370,11 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
       std::string paper = "—";
       if (const PaperReference* c = paper_reference_near(r.nominal_Phi))
         paper = std::string(1, c->letter) + ": " + c->pattern + ", Q̄ = " + sig(c->qbar, 5);
-      rows.push_back({r.name, num(r.nominal_Phi, 3), num(r.Phi, 3), sig(r.mu), sig(r.gamma),
+      rows.push_back({r.name, std::to_string(r.heavy + r.light), num(r.nominal_Phi, 3), num(r.Phi, 3), sig(r.mu), sig(r.gamma),
                       signed_num(r.eq4_over_mg), r.theory_direction, num(r.drive_buoyancy_ratio, 3), qbar_text(r),
                       r.label, r.verdict, paper});
     }
-    doc.table({"case", "Φ nominal", "Φ measured", "μ", "Γ", "F̄τ/(mg) Eq. 4", "theory", "drive/buoyancy",
+    doc.table({"case", "N", "Φ nominal / target", "Φ measured", "μ", "Γ", "F̄τ/(mg) Eq. 4", "theory", "drive/buoyancy",
                "Q̄ ± se", "label", "theory vs simulation", "paper (case: pattern, Q̄ s⁻¹)"},
               rows);
     std::vector<std::string> sentences;
@@ -1340,6 +1408,8 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
 
   Json zero_json;
   zero_crossing_section(doc, summaries, zero_json);
+  peer_section(doc, summaries);
+  time_to_result_section(doc, summaries);
   wall_drive_section(doc, summaries);
 
   doc.h2("Figures");

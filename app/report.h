@@ -80,6 +80,7 @@ struct RunSummary {
   std::string path, format, name;
   long heavy = 0, light = 0, frames = 0, window_frames = 0;
   double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
+  std::string window_source;   // "steady state", "second half" or "given"
   double nominal_Phi = 0;
   std::string nominal_Phi_source;
   double Phi = 0, phi = 0, fill_height = 0;  // measured (NaN: no wall grains)

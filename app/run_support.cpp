@@ -26,11 +26,10 @@ void install_stop_handlers() {
   std::signal(SIGTERM, on_stop_signal);
 }
 
-Progress::Progress(std::string prefix, bool quiet, long total_steps, int grains)
-    : prefix_(std::move(prefix)), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), total_(total_steps),
-      grains_(grains) {}
+Progress::Progress(std::string prefix, bool quiet, long total_steps)
+    : prefix_(std::move(prefix)), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), total_(total_steps) {}
 
-void Progress::update(long step, double sim_time, double duration, bool force) {
+void Progress::update(long step, double sim_time, double duration, int grains, bool force) {
   if (quiet_) return;
   if (!started_) {  // the rate counts from the first vibrated step
     t0_ = last_ = Clock::now();
@@ -46,7 +45,7 @@ void Progress::update(long step, double sim_time, double duration, bool force) {
   std::ostringstream s;
   s << prefix_ << ": " << std::fixed << std::setprecision(1) << 100.0 * step / std::max(1L, total_) << "%  t = "
     << std::setprecision(3) << sim_time << " / " << duration << " s  " << std::scientific << std::setprecision(2)
-    << rate * grains_ << " particle-steps/s  ETA " << std::fixed << std::setprecision(0) << eta << " s";
+    << rate * grains << " particle-steps/s  ETA " << std::fixed << std::setprecision(0) << eta << " s";
   std::cerr << (tty_ ? "\r" : "") << s.str() << (tty_ ? "   " : "\n") << std::flush;
 }
 
@@ -69,14 +68,17 @@ double measured_phi(const sim::Simulation& s) {
 
 sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions options, const std::string& prefix,
                                  bool quiet) {
-  Progress progress(prefix, quiet, std::lround(config.duration / config.dt),
-                    config.target_phi > 0 ? 0 : config.total_grains());
+  Progress progress(prefix, quiet, std::lround(config.duration / config.dt));
+  int grains = config.total_grains();
   options.note = [&](const std::string& s) { progress.note(s); };
-  options.progress = [&](long step, long, double t) { progress.update(step, t, config.duration); };
+  options.progress = [&](long step, long, double t, int n) {
+    grains = n;
+    progress.update(step, t, config.duration, n);
+  };
   options.measure_phi = measured_phi;
   options.stop = &stop_requested();
   const sim::RunResult r = sim::run_case(config, options);
-  progress.update(std::lround(r.time / config.dt), r.time, config.duration, true);
+  progress.update(std::lround(r.time / config.dt), r.time, config.duration, grains, true);
   progress.done();
   return r;
 }

@@ -16,8 +16,9 @@ namespace drumseg::app {
 // refreshed line on a terminal, a line every 10 s otherwise.
 class Progress {
  public:
-  Progress(std::string prefix, bool quiet, long total_steps, int grains);
-  void update(long step, double sim_time, double duration, bool force = false);
+  Progress(std::string prefix, bool quiet, long total_steps);
+  // grains: of the run, known only after a fill to a target Phi.
+  void update(long step, double sim_time, double duration, int grains, bool force = false);
   void done();
   void note(const std::string& line) const;
 
@@ -26,7 +27,6 @@ class Progress {
   std::string prefix_;
   bool quiet_, tty_;
   long total_;
-  int grains_;
   long step0_ = 0;
   bool started_ = false;
   Clock::time_point t0_, last_;

@@ -1,6 +1,8 @@
 #include "initial_fill.h"
 
 #include <algorithm>
+#include <limits>
+#include <optional>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -68,6 +70,36 @@ std::vector<Vec3> free_sites(const std::vector<Vec3>& sites, const Simulation& s
   return out;
 }
 
+// When no lattice site is free (a nearly full drum: the bed's surface blocks
+// the lattice rows above it), the lowest of `trials` random points that are
+// clear of every grain and of each other.
+std::vector<Vec3> random_free_sites(const DrumGeometry& drum, const Simulation& sim, double diameter,
+                                    double clearance, int count, std::mt19937_64& rng, int trials = 20000) {
+  const double r = diameter / 2.0, gap = 1e-3 * diameter;
+  std::uniform_real_distribution<double> ux(-drum.radius + r, drum.radius - r), uz(r, 2 * drum.radius - r),
+      uy(r + gap, drum.thickness - r - gap);
+  std::vector<Vec3> candidates;
+  for (int k = 0; k < trials; ++k) {
+    const Vec3 p(ux(rng), uy(rng), uz(rng));
+    if (std::hypot(p.x(), p.z() - drum.radius) + r + gap <= drum.radius) candidates.push_back(p);
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Vec3& a, const Vec3& b) { return a.z() < b.z(); });
+  const auto& x = sim.positions();
+  const auto& rad = sim.radius();
+  std::vector<Vec3> out;
+  for (const auto& p : candidates) {
+    if (static_cast<int>(out.size()) == count) break;
+    bool free = true;
+    for (size_t i = 0; i < x.size() && free; ++i) {
+      const double c = clearance / 2.0 + rad[i];
+      free = (x[i] - p).squaredNorm() >= c * c;
+    }
+    for (size_t i = 0; i < out.size() && free; ++i) free = (out[i] - p).squaredNorm() >= clearance * clearance;
+    if (free) out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace
 
 FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::string&)>& progress) {
@@ -93,6 +125,7 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
         p.x() += 0.02 * d * jitter(rng);
         p.z() += 0.02 * d * jitter(rng);
       }
+      if (batch.empty()) batch = random_free_sites(drum, sim, d, 1.01 * d, left, rng);
       if (batch.empty()) {
         if (++idle > 50) {
           std::ostringstream msg;
@@ -146,25 +179,46 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
   auto pairs_for = [&](double area_fraction, double packing) {
     return std::max(1, static_cast<int>(std::lround(packing * area_fraction * drum_area * config.drum_thickness / v_pair)));
   };
+  // Phi(N) of a poured bed is steep and noisy near the top of the drum (a
+  // few grains more lift the highest wall grain by a layer), so the search
+  // keeps a bracket [lo, hi] of counts below and above the target and
+  // interpolates inside it once it has both ends.
   int n = pairs_for(area_target, 0.56);
-  double best_error = 1e9;
+  int lo = 0, hi = std::numeric_limits<int>::max();
+  double phi_lo = 0.0, phi_hi = 1.0, best_error = 1e9;
   for (int attempt = 1; attempt <= max_attempts; ++attempt) {
     SimConfig c = config;
     c.light.count = c.heavy.count = n;
     Simulation sim(c, threads);
-    const FillReport fill = pour_and_settle(sim);
-    const double phi = measure(sim);
+    double phi = 1.0;  // a drum that cannot take n pairs counts as overfull
+    std::optional<FillReport> fill;
+    try {
+      fill = pour_and_settle(sim);
+      phi = measure(sim);
+    } catch (const std::invalid_argument& e) {
+      if (progress) progress(std::string("target Phi: ") + e.what());
+    }
     if (progress) {
       std::ostringstream msg;
       msg << "target Phi = " << target << ": attempt " << attempt << " with " << n << " + " << n
           << " grains settled to Phi = " << phi;
       progress(msg.str());
     }
-    if (std::abs(phi - target) <= tolerance) return {std::move(sim), n, phi, attempt, fill};
+    if (fill && std::abs(phi - target) <= tolerance) return {std::move(sim), n, phi, attempt, *fill};
     best_error = std::min(best_error, std::abs(phi - target));
+    if (phi < target) {
+      lo = n;
+      phi_lo = phi;
+    } else {
+      hi = n;
+      phi_hi = phi;
+    }
     const double area = theory::filled_area_fraction(theory::filling_angle(std::clamp(phi, 1e-3, 1.0)));
-    const int next = std::max(1, static_cast<int>(std::lround(n * area_target / area)));
-    n = next == n ? n + (phi < target ? 1 : -1) * std::max(1, n / 100) : next;
+    double guess = n * area_target / area;
+    if (lo > 0 && hi < std::numeric_limits<int>::max())
+      guess = lo + (hi - lo) * (target - phi_lo) / std::max(1e-9, phi_hi - phi_lo);
+    if (hi - lo <= 1) break;  // no count in between: the target lies in a jump of Phi(N)
+    n = std::clamp(static_cast<int>(std::lround(guess)), lo + 1, std::min(hi - 1, std::numeric_limits<int>::max() - 1));
   }
   std::ostringstream msg;
   msg << "case.target_Phi = " << target << " not reached within " << tolerance << " after " << max_attempts

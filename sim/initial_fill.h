@@ -6,7 +6,8 @@
 // lattice filling the drum (free: no overlap with any grain already there),
 // with a small random jitter from the seed; the batch falls for a while and
 // the next batch goes into the sites freed above it, until every grain of the
-// species is in. After both species, the bed settles until the rms speed is
+// species is in. When no lattice site is free (a nearly full drum), random
+// clear points are tried instead. After both species, the bed settles until the rms speed is
 // below run.settle_velocity (or run.settle_max_time has passed).
 #pragma once
 
@@ -38,9 +39,12 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
 // grains, 1:1 light:heavy, so that the settled bed's Phi — as given by
 // `measure` (analysis::measured_filling in the app) — is within `tolerance`
 // of `target`. The first guess takes a bed packing fraction of 0.56 (what
-// 1200 + 1200 grains of 4 mm give, reference/parameters.md); each further
-// attempt scales N by the ratio of the filled area fractions
-// A(target) / A(measured). Throws std::runtime_error after `max_attempts`.
+// 1200 + 1200 grains of 4 mm give, reference/parameters.md); further
+// attempts scale N by the ratio of the filled area fractions
+// A(target) / A(measured) until counts below and above the target are known,
+// then interpolate between them (a pour that cannot take N counts as above).
+// Throws std::runtime_error after `max_attempts`, or when two adjacent
+// counts straddle the target (Phi(N) jumps there).
 struct TargetFill {
   Simulation sim;        // settled, not vibrating
   int count_per_species;

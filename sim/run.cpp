@@ -53,7 +53,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     FillReport fill{};
     if (config.target_phi > 0.0) {
       if (!o.measure_phi) throw std::invalid_argument("case.target_Phi needs a filling measure");
-      TargetFill t = fill_to_target(config, o.threads, config.target_phi, 0.02, o.measure_phi, 6, note);
+      TargetFill t = fill_to_target(config, o.threads, config.target_phi, 0.02, o.measure_phi, 10, note);
       config.light.count = config.heavy.count = t.count_per_species;
       fill = t.fill;
       fill_attrs["fill.attempts"] = std::to_string(t.attempts);
@@ -102,7 +102,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
       writer->write_xdmf(xdmf_path_for(o.out));
       last_checkpoint = Clock::now();
     }
-    if (o.progress) o.progress(next, total, sim.time());
+    if (o.progress) o.progress(next, total, sim.time(), static_cast<int>(sim.size()));
   }
   writer->write_checkpoint(sim, averages);
   writer->write_xdmf(xdmf_path_for(o.out));

@@ -50,6 +50,7 @@ set_tests_properties(h5md_read_by_h5py PROPERTIES FIXTURES_REQUIRED h5md_file)
 # --- analysis/ ---
 drumseg_add_test(analysis_classify_test LIBS drumseg::analysis ZLIB::ZLIB)
 drumseg_add_test(analysis_steady_state_test LIBS drumseg::analysis)
+drumseg_add_test(analysis_in_situ_test LIBS drumseg::analysis drumseg::sim)
 drumseg_add_test(analysis_measures_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_readers_test LIBS drumseg::analysis ZLIB::ZLIB)
 drumseg_add_test(app_analysis_cli_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)

@@ -1,11 +1,17 @@
 // Steady-state detector on series with a known answer: an exponential
-// relaxation into noise, pure noise, a steady drift, a late jump.
+// relaxation into noise, pure noise, a steady drift, a late jump; and
+// analyze_file's window on a drumseg file whose species exchange heights
+// linearly until 8 s and then stay put.
 #include "analysis/steady_state.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <random>
+
+#include "analysis/analyze.h"
+#include "sim/trajectory_writer.h"
 
 namespace drumseg::analysis {
 namespace {
@@ -68,6 +74,60 @@ TEST(SteadyState, ShortOrBadInput) {
   SteadyStateOptions o;
   o.blocks = 1;
   EXPECT_THROW(detect_steady_state(s.t, {s.y}, o), std::invalid_argument);
+}
+
+// 40 grains, heavy ones sinking from z = 40 to 20 mm and light ones rising
+// from 20 to 40 mm until t = 8 s, then steady with 0.1 mm noise; 30 s of
+// frames every 0.05 s.
+std::string exchange_file(const std::string& name) {
+  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const int n = 40;
+  sim::SimConfig c;
+  c.heavy.count = c.light.count = n / 2;
+  c.frame_interval = 0.05;
+  c.duration = 30.0;
+  std::vector<int> species(n);
+  std::vector<double> radius(n, 0.002), mass(n);
+  for (int i = 0; i < n; ++i) {
+    species[i] = i < n / 2 ? 1 : 0;
+    mass[i] = species[i] ? 2.6e-4 : 8.4e-5;
+  }
+  sim::TrajectoryWriter w(path, c, species, radius, mass, true);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 1e-4);
+  std::vector<sim::Vec3> x(n), v(n, sim::Vec3::Zero()), om(n, sim::Vec3::Zero());
+  for (int k = 0; k <= 600; ++k) {
+    const double t = 0.05 * k, s = std::min(t, 8.0) / 8.0;
+    for (int i = 0; i < n; ++i) {
+      const double z = species[i] ? 0.04 - 0.02 * s : 0.02 + 0.02 * s;
+      x[i] = sim::Vec3(0.03 * (i % 5 - 2) / 2.0, 0.01, z + noise(rng));
+    }
+    w.append_frame({k * 5000L, t, 0.0, 0.0, x, v, om});
+  }
+  w.mark_complete();
+  return path;
+}
+
+TEST(AnalyzeFile, WindowStartsAtTheSteadyStateTime) {
+  const std::string path = exchange_file("drumseg_steady_window_a.h5");
+  const AnalysisResult r = analyze_file(path, {}, {});
+  ASSERT_TRUE(r.steady.found);
+  EXPECT_EQ(r.window_source, "steady state");
+  EXPECT_DOUBLE_EQ(r.t_from, r.steady.time);
+  EXPECT_DOUBLE_EQ(r.steady_window, 10.0);  // min(10 s, 30 s / 3)
+  EXPECT_GE(r.steady.time, 7.5);            // not inside the exchange
+  EXPECT_LE(r.steady.time, 10.5);           // within a window quarter or so of its end
+  EXPECT_NEAR(r.centres.z_heavy, 0.02, 1e-4);
+  EXPECT_NEAR(r.centres.z_light, 0.04, 1e-4);
+}
+
+TEST(AnalyzeFile, WithoutTheDetectorTheSecondHalf) {
+  AnalysisOptions o;
+  o.steady_window = false;
+  const AnalysisResult r = analyze_file(exchange_file("drumseg_steady_window_b.h5"), {}, o);
+  EXPECT_FALSE(r.steady.found);
+  EXPECT_EQ(r.window_source, "second half");
+  EXPECT_DOUBLE_EQ(r.t_from, 15.0);
 }
 
 }  // namespace

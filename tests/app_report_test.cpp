@@ -140,9 +140,13 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_EQ(report.out, "wrote rep/{report.md, report.html, report.json, figures/}\n");
   // --- report.md ---
   const std::string md = slurp(path("rep/report.md"));
-  EXPECT_NE(md.find("| case | Φ nominal | Φ measured | μ | Γ |"), std::string::npos);
+  EXPECT_NE(md.find("| case | N | Φ nominal / target | Φ measured | μ | Γ |"), std::string::npos);
+  EXPECT_NE(md.find("## Time to result"), std::string::npos);
+  EXPECT_NE(md.find("| case | N | simulated [s] | fill wall [s] | run wall [s] | particle-steps/s | threads |"),
+            std::string::npos);
   const std::string cw_row = summary_row(md, "cw095"), ccw_row = summary_row(md, "ccw073"),
                     bne_row = summary_row(md, "bne");
+  EXPECT_EQ(cw_row.rfind("| cw095 | 400 |", 0), 0u) << cw_row;  // N next to the name
   EXPECT_NE(cw_row.find("| cw-two-eye |"), std::string::npos) << cw_row;
   EXPECT_NE(cw_row.find("| agree |"), std::string::npos) << cw_row;
   EXPECT_NE(cw_row.find("D: cw-two-eye, Q̄ = 16.672"), std::string::npos) << cw_row;

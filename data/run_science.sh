@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# The runs of issue 6 (the science), one thread per run, two runs at a time
+# on a 2-core machine. Every run is filled to a target Phi (case.target_Phi,
+# 1:1 light:heavy, settled Phi within 0.02), mu as given, everything else the
+# defaults of shared/reference/parameters.md:
+#   long   mu = 0.28 at the paper's Phi 0.48 (45 s), 0.73 (35 s), 0.87 (45 s),
+#          0.95 (30 s): steady after ~10-20 s, then >= 300-700 periods
+#   sweep  Fig. 10: mu = 0.28 at Phi 0.3, 0.4, 0.6, 0.8 (20 s) with the long
+#          runs; mu = 0.1 at 0.3, 0.4, 0.48, 0.6 (20 s), 0.73, 0.8, 0.87,
+#          0.95 (16 s)
+#   sens   sensitivity at Phi 0.3, mu = 0.28, 20 s: E = 1e8 Pa (dt scaled by
+#          E^-2/5 to 3.98e-6 s) and e = 0.8
+# The in-situ averages start at 2 s in blocks of 1 s; the analysis keeps the
+# blocks after the steady-state time of the mass centres (analyze_file).
+# Reruns skip what is complete and resume what was interrupted. The durations
+# were set by the session's compute budget (about 75 min on 2 cores), not by
+# the physics: see data/results/science/README.md.
+#
+#   bash data/run_science.sh [WORKDIR]      (default /tmp/drumseg-science)
+set -uo pipefail
+top="$(cd "$(dirname "$0")/.." && pwd)"
+exe="$top/build/app/drumseg"
+work="${1:-/tmp/drumseg-science}"
+mkdir -p "$work/sweep" "$work/sens"
+common=(--average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1)
+sweep() { "$exe" sweep --out "$work/sweep" "${common[@]}" "$@"; }
+
+stream_a() {
+  sweep --mu 0.28 --Phi 0.48,0.87 --duration 45
+  sweep --mu 0.28 --Phi 0.95 --duration 30
+  local sens=(--case.target_Phi 0.3 --contact.friction 0.28 --run.duration 20 --output.average_from 2
+              --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1)
+  [ -e "$work/sens/E1e8.h5" ] && r=--resume || r=
+  "$exe" simulate "${sens[@]}" --case.name phi030_mu028_E1e8 --light.youngs 1e8 --heavy.youngs 1e8 \
+    --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/E1e8.h5" $r
+  [ -e "$work/sens/e08.h5" ] && r=--resume || r=
+  "$exe" simulate "${sens[@]}" --case.name phi030_mu028_e08 --contact.restitution 0.8 --out "$work/sens/e08.h5" $r
+}
+stream_b() {
+  sweep --mu 0.28 --Phi 0.73 --duration 35
+  sweep --mu 0.28 --Phi 0.3,0.4,0.6,0.8 --duration 20
+  sweep --mu 0.1 --Phi 0.3,0.4,0.48,0.6 --duration 20
+  sweep --mu 0.1 --Phi 0.73,0.8,0.87,0.95 --duration 16
+}
+stream_a > "$work/stream_a.log" 2>&1 &
+stream_b > "$work/stream_b.log" 2>&1
+wait
+# The table of every run (all complete: nothing is rerun).
+sweep --mu 0.1,0.28 --Phi 0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 --quiet > "$work/sweep_table.txt"
+echo "runs in $work; table in $work/sweep_table.txt and $work/sweep/sweep.json"
