@@ -1367,15 +1367,18 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   {
     std::vector<std::vector<std::string>> rows;
     for (const auto& r : summaries) {
-      std::string paper = "—";
-      if (const PaperReference* c = paper_reference_near(r.nominal_Phi))
+      std::string paper = "—", vs_paper = "—";
+      if (const PaperReference* c = paper_reference_near(r.nominal_Phi)) {
         paper = std::string(1, c->letter) + ": " + c->pattern + ", Q̄ = " + sig(c->qbar, 5);
+        vs_paper = std::string(r.label == c->pattern ? "pattern same" : "pattern differs") + "; " +
+                   (r.measured_direction == c->convection ? "convection same" : "convection differs");
+      }
       rows.push_back({r.name, std::to_string(r.heavy + r.light), num(r.nominal_Phi, 3), num(r.Phi, 3), sig(r.mu), sig(r.gamma),
                       signed_num(r.eq4_over_mg), r.theory_direction, num(r.drive_buoyancy_ratio, 3), qbar_text(r),
-                      r.label, r.verdict, paper});
+                      r.label, r.verdict, paper, vs_paper});
     }
     doc.table({"case", "N", "Φ nominal / target", "Φ measured", "μ", "Γ", "F̄τ/(mg) Eq. 4", "theory", "drive/buoyancy",
-               "Q̄ ± se", "label", "theory vs simulation", "paper (case: pattern, Q̄ s⁻¹)"},
+               "Q̄ ± se", "label", "theory vs simulation", "paper (case: pattern, Q̄ s⁻¹)", "vs paper"},
               rows);
     std::vector<std::string> sentences;
     for (const auto& r : summaries) sentences.push_back(verdict_sentence(r));

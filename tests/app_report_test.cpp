@@ -150,6 +150,7 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_NE(cw_row.find("| cw-two-eye |"), std::string::npos) << cw_row;
   EXPECT_NE(cw_row.find("| agree |"), std::string::npos) << cw_row;
   EXPECT_NE(cw_row.find("D: cw-two-eye, Q̄ = 16.672"), std::string::npos) << cw_row;
+  EXPECT_NE(cw_row.find("| pattern same; convection same |"), std::string::npos) << cw_row;
   EXPECT_NE(ccw_row.find("| ccw-two-eye |"), std::string::npos) << ccw_row;
   EXPECT_NE(ccw_row.find("| disagree |"), std::string::npos) << ccw_row;
   EXPECT_NE(ccw_row.find("B: ccw-two-eye, Q̄ = -4.4215"), std::string::npos) << ccw_row;
