@@ -139,6 +139,11 @@ struct RunData {
   double drum_radius = 0.05;
 };
 
+// The per-run figure data a report.json keeps (figure_data: decimated mass
+// centres and tracks, the last frame, Fig. 9's series, the wall map), one
+// RunData per run that has it; empty for an older report.json.
+std::vector<RunData> read_report_figure_data(const std::string& path);
+
 // Analyses one trajectory; animation frames only when `with_animation`.
 RunData collect_run(const std::string& path, const ReportOptions& options, bool with_animation);
 

@@ -256,14 +256,21 @@ TEST_F(ReportCli, RefusesToOverwriteAndRebuildsFromJson) {
   EXPECT_EQ(again.code, 2);
   EXPECT_NE(again.err.find("pass --force"), std::string::npos) << again.err;
   EXPECT_EQ(std::count(again.err.begin(), again.err.end(), '\n'), 1) << again.err;
-  // A report of the earlier report.json: same rows, Fig. 8b and Fig. 10 only.
+  // A report of the earlier report.json: same rows and the same figures,
+  // the per-run ones (3b, 5, 6, 9) from its figure_data; no animation.
   const Result rebuilt = run("report rep1/report.json --out rebuilt --quiet");
   ASSERT_EQ(rebuilt.code, 0) << rebuilt.err;
   const auto a = nlohmann::json::parse(slurp(path("rep1/report.json")));
   const auto b = nlohmann::json::parse(slurp(path("rebuilt/report.json")));
   EXPECT_EQ(a["runs"], b["runs"]);
-  EXPECT_TRUE(is_png(path("rebuilt/figures/fig10_qbar_vs_phi.png")));
-  EXPECT_FALSE(fs::exists(path("rebuilt/figures/fig3b_snapshots.png")));
+  ASSERT_EQ(a["figure_data"].size(), 2u);
+  EXPECT_EQ(a["figure_data"], b["figure_data"]);  // decimated once, then carried as is
+  EXPECT_LE(a["figure_data"][0]["mass_centres"]["t"].size(), 1000u);
+  for (const char* fig : {"fig10_qbar_vs_phi", "fig3b_snapshots", "fig5_mass_centres", "fig6_wall_force_maps",
+                          "fig9_flow_rates"})
+    EXPECT_TRUE(is_png(path(std::string("rebuilt/figures/") + fig + ".png"))) << fig;
+  // Fig. 6 from report.json still names the run whose map it is.
+  EXPECT_NE(slurp(path("rebuilt/figures/fig6_wall_force_maps.svg")).find("cw095"), std::string::npos);
   EXPECT_NE(slurp(path("rebuilt/report.md")).find("| cw095 |"), std::string::npos);
   // --force writes into the existing directory; Fig. 10 from report.json plus a dump.
   EXPECT_EQ(run("report rep1/report.json --out rebuilt --force --quiet").code, 0);
