@@ -168,7 +168,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   }
   if (r.flow_in_situ) {
     r.flow_in_situ->estimate.column_grains = r.flow_frames.column_grains;
-    if (r.flow_in_situ->estimate.std_error < used->std_error) {
+    if (r.flow_in_situ->blocks >= 2 || r.flow_in_situ->estimate.std_error < used->std_error) {
       used = &r.flow_in_situ->estimate;
       r.flow_used = "in-situ";
     }
@@ -223,7 +223,10 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
     for (auto* s : {&zh, &zl})
       if (!s->empty() && std::all_of(s->begin(), s->end(), [](double v) { return std::isfinite(v); }))
         series.push_back(std::move(*s));
+    // Windows shorter than half the configured one would judge slow
+    // rolls and bounces as drift: such short files keep the second half.
     window = t.size() > 1 ? std::min(o.steady.window, (t.back() - t.front()) / 3.0) : 0.0;
+    if (window < 0.5 * o.steady.window) window = 0.0;
     if (window > 0 && !series.empty()) {
       SteadyStateOptions so = o.steady;
       so.window = window;

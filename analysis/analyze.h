@@ -5,10 +5,13 @@
 // file, t_from = (t_first + t_last)/2) into the frame and stroboscopic
 // estimates of Q̄, the mean indices and filling; wall contacts in the window
 // (drumseg files) give the wall-force map and the measured drive, else the
-// file's in-situ map (in_situ.h). A drumseg file's in-situ Q̄ (over the run's
-// own averaging window) is a third estimate. The classifier uses the Q̄
-// estimate with the smallest standard error (frames on a tie or when none
-// has one); N_c for the in-situ one is the frames' mean box count. Exception:
+// file's in-situ map (in_situ.h). A drumseg file's in-situ Q̄ (its blocks
+// after t_from) is a third estimate, and the one the classifier uses when it
+// has at least 2 blocks: it is the paper's Eq. 6 averaged uniformly over the
+// phase (issue 6: the stored accumulators are what drumseg files are judged
+// by). Otherwise (dumps) the classifier uses the Q̄ estimate with the
+// smallest standard error (frames on a tie or when none has one); N_c for
+// the in-situ one is the frames' mean box count. Exception:
 // when the frame and stroboscopic estimates differ by more than 3 combined
 // standard errors, the frame one is taken as aliased (frames at a few fixed
 // phases; its error bar cannot show that) and is not used (frames_aliased).
@@ -59,9 +62,10 @@ struct AnalysisOptions {
   bool steady_window = true;
   SteadyStateOptions steady;
   // Added to steady.floor, in mean grain diameters: mass centres that wander
-  // by less than d/10 between the halves of a window are not a changing
-  // pattern (a bed of 4 mm grains wanders by a few tenths of a mm).
-  double steady_floor_diameters = 0.1;
+  // by less than d/4 between the halves of a window are not a changing
+  // pattern (the vibrated beds' centres wander by ~0.5 mm = d/8 over seconds;
+  // segregating species move apart by 3-4 d).
+  double steady_floor_diameters = 0.25;
 };
 
 // What the observer sees of each frame.
@@ -113,8 +117,9 @@ AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const Anal
 // A trajectory file from start to end: opens it (open_trajectory.h) and,
 // when options.t_from is NaN and options.steady_window, first reads the mass
 // centres z̄_h, z̄_l of every frame and starts the window at their
-// steady-state time (steady_state.h); without one (or a file shorter than
-// three detector windows) the window is the second half of the file. The
+// steady-state time (steady_state.h, window min(W, span/3), W =
+// options.steady.window); without one, or for a file shorter than 1.5 W
+// (a detector window under W/2), the window is the second half. The
 // in-situ Q̄ of a drumseg file then uses its blocks after t_from.
 // use_wall_contacts = false skips the raw wall-contact rows (classify).
 AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,

@@ -90,6 +90,8 @@ po::options_description analysis_options() {
        "start of the averaging window [s] (default: the steady-state time of the mass centres, else the middle of the file)")
       ("steady-window", po::value<double>()->default_value(10.0),
        "window of the steady-state detector [s], at most a third of the file; 0: no detector, the middle of the file")
+      ("steady-floor", po::value<double>()->default_value(AnalysisOptions{}.steady_floor_diameters),
+       "drift the steady-state detector ignores, in grain diameters, in [0, 100]")
       ("to", po::value<double>(), "end of the averaging window [s] (default: the end of the file)")
       ("velocity", po::value<std::string>()->default_value("lab"), "v_z for Q_z,j: lab or drum frame")
       ("blocks", po::value<int>()->default_value(10), "blocks for the standard errors, in [2, 10000]")
@@ -107,6 +109,10 @@ AnalysisOptions analysis_options_from(const po::variables_map& vm) {
   if (!(w >= 0 && w <= 1e6))
     throw std::invalid_argument("steady-window = " + std::to_string(w) + " is out of range; allowed: [0, 1e6] s");
   a.steady_window = w > 0;
+  a.steady_floor_diameters = vm["steady-floor"].as<double>();
+  if (!(a.steady_floor_diameters >= 0 && a.steady_floor_diameters <= 100))
+    throw std::invalid_argument("steady-floor = " + std::to_string(a.steady_floor_diameters) +
+                                " is out of range; allowed: [0, 100] grain diameters");
   if (w > 0) a.steady.window = w;
   if (vm.count("from") && vm.count("to") && a.t_to < a.t_from)
     throw std::invalid_argument("--to " + std::to_string(a.t_to) + " is before --from " + std::to_string(a.t_from));
