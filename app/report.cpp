@@ -1290,17 +1290,32 @@ void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
       if (own.format != "drumseg-hdf5" || mu_key(own.mu) != mu_key(peer.mu) ||
           !(std::abs(own.nominal_Phi - peer.nominal_Phi) <= 0.03 || std::abs(own.Phi - peer.Phi) <= 0.03))
         continue;
+      auto strobe = [](const RunSummary& r) {
+        for (const auto& e : r.estimates)
+          if (e.name == "stroboscopic") return sig(e.qbar, 4) + " ± " + sig(e.se, 2);
+        return std::string("n/a");
+      };
       auto row = [&](const RunSummary& r) {
         return std::vector<std::string>{r.name, r.format == "lammps-dump" ? "LAMMPS" : "drumseg",
                                         std::to_string(r.heavy + r.light), num(r.Phi, 3),
                                         num(r.t_from, 1) + " … " + num(r.t_to, 1),
                                         num(r.z_heavy * 1e3, 2), num(r.z_light * 1e3, 2), num(r.x_heavy * 1e3, 2),
-                                        num(r.x_light * 1e3, 2), qbar_text(r), r.label, r.measured_direction};
+                                        num(r.x_light * 1e3, 2), qbar_text(r) + " (" + r.qbar_source + ")",
+                                        strobe(r), r.label, r.measured_direction};
       };
       rows.push_back(row(own));
       rows.push_back(row(peer));
       const bool same_sign = own.measured_direction == peer.measured_direction;
+      // Stroboscopic sense: Q̄ < 0 ccw, > 0 cw, when beyond 2 standard errors.
+      auto strobe_sense = [](const RunSummary& r) {
+        for (const auto& e : r.estimates)
+          if (e.name == "stroboscopic" && std::isfinite(e.se) && std::abs(e.qbar) > 2 * e.se)
+            return std::string(e.qbar < 0 ? "ccw" : "cw");
+        return std::string("none");
+      };
+      const std::string ss = strobe_sense(own), sp = strobe_sense(peer);
       rows.push_back({"→", same_sign ? "agree" : "disagree", "", "", "", "", "", "", "", "",
+                      ss == sp ? "same (" + ss + ")" : "differ (" + ss + " vs " + sp + ")",
                       own.label == peer.label ? "same label" : "labels differ",
                       same_sign ? "same convection" : "convection differs"});
     }
@@ -1308,10 +1323,11 @@ void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
   if (rows.empty()) return;
   doc.h2("Cross-check with a peer code");
   doc.para("A LAMMPS/LIGGGHTS dump of the same drum (same contact constants, deck from `drumseg export lammps`) next "
-           "to the drumseg run of the same μ and Φ: window means of the mass centres [mm], Q̄ ± se and the label; "
-           "Fig. 5 shows both species' mass centres of both runs over time.");
-  doc.table({"run", "code", "N", "Φ measured", "window [s]", "z̄_h", "z̄_l", "x̄_h", "x̄_l", "Q̄ ± se", "label",
-             "convection"},
+           "to the drumseg run of the same μ and Φ: window means of the mass centres [mm], the Q̄ ± se each is "
+           "judged by (a dump has no in-situ Q̄), the stroboscopic Q̄ of both (the like-for-like comparison) and "
+           "the label; Fig. 5 shows both species' mass centres of both runs over time.");
+  doc.table({"run", "code", "N", "Φ measured", "window [s]", "z̄_h", "z̄_l", "x̄_h", "x̄_l", "Q̄ ± se (used)",
+             "Q̄ stroboscopic", "label", "convection"},
             rows);
 }
 

@@ -186,6 +186,7 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
   int n = pairs_for(area_target, 0.56);
   int lo = 0, hi = std::numeric_limits<int>::max();
   double phi_lo = 0.0, phi_hi = 1.0, best_error = 1e9;
+  std::optional<TargetFill> best;  // closest bed so far
   for (int attempt = 1; attempt <= max_attempts; ++attempt) {
     SimConfig c = config;
     c.light.count = c.heavy.count = n;
@@ -205,6 +206,8 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
       progress(msg.str());
     }
     if (fill && std::abs(phi - target) <= tolerance) return {std::move(sim), n, phi, attempt, *fill};
+    if (fill && std::abs(phi - target) < best_error)
+      best.emplace(TargetFill{std::move(sim), n, phi, attempt, *fill, false});
     best_error = std::min(best_error, std::abs(phi - target));
     if (phi < target) {
       lo = n;
@@ -217,7 +220,18 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
     double guess = n * area_target / area;
     if (lo > 0 && hi < std::numeric_limits<int>::max())
       guess = lo + (hi - lo) * (target - phi_lo) / std::max(1e-9, phi_hi - phi_lo);
-    if (hi - lo <= 1) break;  // no count in between: the target lies in a jump of Phi(N)
+    if (hi - lo <= 1) {  // no count in between: the target lies in a jump of Phi(N)
+      if (!best) break;
+      if (progress) {
+        std::ostringstream msg;
+        msg << "target Phi = " << target << " lies in a jump of Phi(N): " << phi_lo << " at " << lo << " + " << lo
+            << " grains, " << phi_hi << " at " << hi << " + " << hi << "; keeping the closer bed (Phi = "
+            << best->measured_phi << ")";
+        progress(msg.str());
+      }
+      best->attempts = attempt;
+      return std::move(*best);
+    }
     n = std::clamp(static_cast<int>(std::lround(guess)), lo + 1, std::min(hi - 1, std::numeric_limits<int>::max() - 1));
   }
   std::ostringstream msg;

@@ -43,14 +43,17 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
 // attempts scale N by the ratio of the filled area fractions
 // A(target) / A(measured) until counts below and above the target are known,
 // then interpolate between them (a pour that cannot take N counts as above).
-// Throws std::runtime_error after `max_attempts`, or when two adjacent
-// counts straddle the target (Phi(N) jumps there).
+// When two adjacent counts straddle the target (Phi(N) jumps there: near
+// the top of the drum one pair more can lift the highest wall grain by a
+// layer) the closer of the two beds is returned with reached = false.
+// Throws std::runtime_error after `max_attempts`.
 struct TargetFill {
   Simulation sim;        // settled, not vibrating
   int count_per_species;
   double measured_phi;
   int attempts;
   FillReport fill;
+  bool reached = true;   // false: the target lies in a jump of Phi(N); the closest bed is kept
 };
 TargetFill fill_to_target(const SimConfig& config, int threads, double target, double tolerance,
                           const std::function<double(const Simulation&)>& measure, int max_attempts = 6,

@@ -57,6 +57,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
       config.light.count = config.heavy.count = t.count_per_species;
       fill = t.fill;
       fill_attrs["fill.attempts"] = std::to_string(t.attempts);
+      fill_attrs["fill.target_reached"] = t.reached ? "1" : "0";
       simulation.emplace(std::move(t.sim));
     } else {
       simulation.emplace(config, o.threads);

@@ -1,5 +1,6 @@
 // Filling to a target Phi: the settled bed's measured Phi lands within the
-// tolerance, with N chosen 1:1, and an unreachable tolerance fails cleanly.
+// tolerance, with N chosen 1:1; an unreachable tolerance fails cleanly; a
+// target inside a jump of Phi(N) keeps the closer of the two beds.
 #include <gtest/gtest.h>
 
 #include "analysis/bed_measures.h"
@@ -34,6 +35,23 @@ TEST(TargetFill, RejectsATargetOutsideTheDrum) {
   SimConfig c;
   EXPECT_THROW(fill_to_target(c, 1, 1.2, 0.02, measured_phi), std::invalid_argument);
   EXPECT_THROW(fill_to_target(c, 1, 0.35, 1e-9, measured_phi, 1), std::runtime_error);
+}
+
+// A measure that jumps from 0.30 to 0.50 between 20 and 21 pairs (the real
+// Phi(N) does so near the top of the drum): a target of 0.42 cannot be met;
+// the search brackets the jump and returns a bed from its upper side (0.08
+// away, closer than 0.12), marked as not reached.
+TEST(TargetFill, TargetInAJumpKeepsTheCloserBed) {
+  SimConfig c;
+  c.drum_radius = 0.02;      // small beds: quick pours
+  c.settle_max_time = 0.05;  // the beds themselves do not matter here
+  const auto jump = [](const Simulation& s) { return s.size() >= 42 ? 0.50 : 0.30; };
+  const TargetFill t = fill_to_target(c, 1, 0.42, 0.02, jump, 30);
+  EXPECT_FALSE(t.reached);
+  EXPECT_GE(t.count_per_species, 21);
+  EXPECT_DOUBLE_EQ(t.measured_phi, 0.50);
+  EXPECT_EQ(t.sim.size(), 2u * static_cast<size_t>(t.count_per_species));
+  EXPECT_LE(t.attempts, 30);
 }
 
 }  // namespace
