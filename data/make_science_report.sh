@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# After data/run_science.sh (and the LAMMPS runs below): the sweep table, the
+# report of every run, and the small results copied into
+# data/results/science/ (never the trajectories).
+#
+# The LAMMPS cross-checks (about 3 and 28 min on one core) are made with
+#   drumseg export lammps --light.count 195 --heavy.count 195 --contact.friction 0.28 \
+#     --case.name phi030_mu028_lammps --duration 20 --dump-interval 0.02 --out WORK/lammps030
+#   drumseg export lammps --light.count 910 --heavy.count 910 --contact.friction 0.28 \
+#     --case.name phi060_mu028_lammps --duration 20 --dump-interval 0.02 --out WORK/lammps060
+#   (cd WORK/lammps0X0 && lmp -in drum.in)
+# (the grain counts of the drumseg runs phi030_mu028 and phi060_mu028, whose
+# target fills chose them; same seed, so the same settled bed).
+#
+#   bash data/make_science_report.sh [WORKDIR]      (default /tmp/drumseg-science)
+set -euo pipefail
+top="$(cd "$(dirname "$0")/.." && pwd)"
+exe="$top/build/app/drumseg"
+work="${1:-/tmp/drumseg-science}"
+dest="$top/data/results/science"
+mkdir -p "$dest"
+
+# The sweep table (every run complete: nothing is rerun).
+"$exe" sweep --out "$work/sweep" --mu 0.1,0.28 --Phi 0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 \
+  --average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1 --quiet |
+  tee "$dest/sweep_table.txt"
+cp "$work/sweep/sweep.json" "$dest/sweep.json"
+
+# Dumps named after their case (the report names a run by its file's stem).
+for p in 030 060; do
+  [ -f "$work/lammps$p/dump.lammpstrj" ] &&
+    ln -sf "$work/lammps$p/dump.lammpstrj" "$work/lammps$p/phi${p}_mu028_lammps.lammpstrj"
+done
+
+# The report: the paper's four cases first (Figs. 3b, 5, 6 and 9 show the
+# first 6-8 runs), then the LAMMPS pair, the rest of the sweep, the
+# sensitivity runs.
+s="$work/sweep"
+runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5"
+      "$s/phi060_mu028.h5" "$work/lammps060/phi060_mu028_lammps.lammpstrj"
+      "$s/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj"
+      "$s/phi040_mu028.h5" "$s/phi080_mu028.h5")
+for p in 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
+runs+=("$work/sens/E1e8.h5" "$work/sens/e08.h5")
+"$exe" report "${runs[@]}" --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/report"
+
+mkdir -p "$dest/report/figures"
+cp "$work/report/report.md" "$work/report/report.json" "$dest/report/"
+cp "$work/report/figures/"*.png "$dest/report/figures/"
+for p in 030 060; do
+  d="$dest/lammps$p"
+  mkdir -p "$d"
+  cp "$work/lammps$p/"{drum.in,drum.ini,case.ini,README.txt} "$d/"
+  grep -E "^Loop time|^Performance|^Total wall time" "$work/lammps$p/log.lammps" > "$d/timing.txt" || true
+done
+echo "results in $dest (rebuild the report: drumseg report $dest/report/report.json --out DIR)"
