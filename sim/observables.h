@@ -12,6 +12,9 @@
 //   in (theta, phase) bins, theta in [-pi, pi), phase psi in [0, 2 pi).
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include <vector>
 
 #include "simulation.h"
@@ -83,10 +86,20 @@ class WallMapAccumulator {
   std::vector<double> fn_, ft_, count_, phase_samples_;
 };
 
+// output.block_time rounded down to a whole even number of vibration periods
+// (at least 2): a bed bouncing with period doubling (f/2, seen in the
+// 30 s paper-count runs) leaves half a double period in a block of an odd
+// number of periods, and the block means then alternate by +-1000 s^-1.
+inline double block_time_in_double_periods(double block_time, double frequency) {
+  const double two_periods = 2.0 / frequency;
+  return two_periods * std::max(1.0, std::floor(block_time / two_periods + 1e-9));
+}
+
 // Both accumulators of a run, as configured by the output.* keys.
 struct Averages {
   explicit Averages(const SimConfig& c)
-      : flow(FlowRateGrid{}, c.block_time), map(c.map_theta_bins, c.map_phase_bins) {}
+      : flow(FlowRateGrid{}, block_time_in_double_periods(c.block_time, c.frequency)),
+        map(c.map_theta_bins, c.map_phase_bins) {}
   FlowRateAccumulator flow;
   WallMapAccumulator map;
   // Whether the step about to be taken (number `next`, ending at time t) is sampled.

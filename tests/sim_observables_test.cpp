@@ -81,6 +81,15 @@ TEST(FlowRate, SaveRestoreRoundTrip) {
   EXPECT_GT(a.block_means().size(), 3u);
 }
 
+TEST(Averages, BlocksSpanAnEvenNumberOfPeriods) {
+  EXPECT_DOUBLE_EQ(block_time_in_double_periods(0.25, 20.0), 0.2);  // 5 periods -> 4
+  EXPECT_DOUBLE_EQ(block_time_in_double_periods(1.0, 20.0), 1.0);   // 20 periods stay
+  EXPECT_DOUBLE_EQ(block_time_in_double_periods(0.01, 20.0), 0.1);  // at least 2 periods
+  SimConfig c;
+  c.block_time = 0.25;
+  EXPECT_DOUBLE_EQ(Averages(c).flow.block_time(), 0.2);
+}
+
 TEST(WallMap, BinsByThetaAndPhase) {
   WallMapAccumulator map(4, 2);  // theta bins of 90 deg from -180; phase halves
   map.add(0.5, {{0, 0.1, 2.0, 0.5}, {1, -2.0, 1.0, -0.25}});
