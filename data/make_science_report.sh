@@ -41,7 +41,7 @@ runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_
       "$s/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj"
       "$s/phi040_mu028.h5" "$s/phi080_mu028.h5")
 for p in 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
-runs+=("$work/sens/E1e8.h5" "$work/sens/e08.h5")
+runs+=("$work/sens/E1e8.h5" "$work/sens/e08.h5" "$work/sens/phi048_E1e8.h5" "$work/sens/phi048_e08.h5")
 "$exe" report "${runs[@]}" --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/report"
 
 mkdir -p "$dest/report/figures"

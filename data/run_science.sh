@@ -8,8 +8,8 @@
 #   sweep  Fig. 10: mu = 0.28 at Phi 0.3, 0.4, 0.6, 0.8 (20 s) with the long
 #          runs; mu = 0.1 at 0.3, 0.4, 0.48, 0.6 (20 s), 0.73, 0.8, 0.87,
 #          0.95 (16 s)
-#   sens   sensitivity at Phi 0.3, mu = 0.28, 20 s: E = 1e8 Pa (dt scaled by
-#          E^-2/5 to 3.98e-6 s) and e = 0.8
+#   sens   sensitivity, mu = 0.28: E = 1e8 Pa (dt scaled by E^-2/5 to
+#          3.98e-6 s) and e = 0.8, at Phi 0.3 (20 s) and Phi 0.48 (15 s)
 # The in-situ averages start at 2 s in blocks of 1 s; the analysis keeps the
 # blocks after the steady-state time of the mass centres (analyze_file).
 # Reruns skip what is complete and resume what was interrupted. The durations
@@ -27,7 +27,13 @@ sweep() { "$exe" sweep --out "$work/sweep" "${common[@]}" "$@"; }
 
 stream_a() {
   sweep --mu 0.28 --Phi 0.48,0.87 --duration 45
-  sweep --mu 0.28 --Phi 0.95 --duration 30
+  # Phi(N) jumps from 0.930 (1341 + 1341) to a full drum (1343 + 1343 does
+  # not fit) around 0.95: the committed run used the 1341 pairs directly (a
+  # target fill now keeps the closer bed of such a jump itself).
+  [ -e "$work/sweep/phi095_mu028.h5" ] && r=--resume || r=
+  "$exe" simulate --case.name phi095_mu028 --case.nominal_Phi 0.95 --light.count 1341 --heavy.count 1341 \
+    --contact.friction 0.28 --run.duration 30 --output.average_from 2 --output.block_time 1 \
+    --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1 --out "$work/sweep/phi095_mu028.h5" $r
   local sens=(--case.target_Phi 0.3 --contact.friction 0.28 --run.duration 20 --output.average_from 2
               --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1)
   [ -e "$work/sens/E1e8.h5" ] && r=--resume || r=
@@ -35,6 +41,15 @@ stream_a() {
     --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/E1e8.h5" $r
   [ -e "$work/sens/e08.h5" ] && r=--resume || r=
   "$exe" simulate "${sens[@]}" --case.name phi030_mu028_e08 --contact.restitution 0.8 --out "$work/sens/e08.h5" $r
+  # The same two at Phi 0.48 (15 s), where the base run's Q̄ is significant.
+  local s48=(--case.target_Phi 0.48 --contact.friction 0.28 --run.duration 15 --output.average_from 2
+             --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1)
+  [ -e "$work/sens/phi048_E1e8.h5" ] && r=--resume || r=
+  "$exe" simulate "${s48[@]}" --case.name phi048_mu028_E1e8 --light.youngs 1e8 --heavy.youngs 1e8 \
+    --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/phi048_E1e8.h5" $r
+  [ -e "$work/sens/phi048_e08.h5" ] && r=--resume || r=
+  "$exe" simulate "${s48[@]}" --case.name phi048_mu028_e08 --contact.restitution 0.8 \
+    --out "$work/sens/phi048_e08.h5" $r
 }
 stream_b() {
   sweep --mu 0.28 --Phi 0.73 --duration 35
