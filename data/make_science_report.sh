@@ -53,4 +53,5 @@ for p in 030 060; do
   cp "$work/lammps$p/"{drum.in,drum.ini,case.ini,README.txt} "$d/"
   grep -E "^Loop time|^Performance|^Total wall time" "$work/lammps$p/log.lammps" > "$d/timing.txt" || true
 done
+python3 "$top/data/verdict_table.py" "$dest/report/report.json" > "$dest/verdict.md"
 echo "results in $dest (rebuild the report: drumseg report $dest/report/report.json --out DIR)"

@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""The verdict table of issue 6 from a drumseg report.json (Markdown on stdout).
+
+    python3 data/verdict_table.py data/results/science/report/report.json
+
+One row per drumseg run: N, target (nominal) and measured Phi, mu, the
+paper's pattern and Q̄ sign at that Phi, drumseg's label, the in-situ Q̄ (the
+paper's Eq. 6, uniform in phase; what the label uses) and the stroboscopic
+(Lagrangian) Q̄, the LAMMPS run of the same mu and Phi where there is one,
+Eq. 4's direction at the measured Phi, whether the in-situ Q̄ agrees with it,
+the averaging window and the time to result.
+"""
+import json
+import math
+import sys
+
+
+def pm(q, se):
+    if q is None:
+        return "n/a"
+    if se is None or not math.isfinite(se):
+        return f"{q:+.1f} (no error: < 2 blocks)"
+    return f"{q:+.1f} ± {se:.1f}"
+
+
+def estimate(run, name):
+    for e in run.get("estimates", []):
+        if e.get("name") == name:
+            return e.get("Qbar"), e.get("std_error")
+    return None, None
+
+
+def sense(q, se):
+    if q is None or se is None or not math.isfinite(se) or abs(q) <= 2 * se:
+        return "none"
+    return "ccw" if q < 0 else "cw"
+
+
+def main(path):
+    report = json.load(open(path))
+    runs = report["runs"]
+    paper = {round(c["Phi"], 2): c for c in report.get("paper_reference", [])}
+    peers = [r for r in runs if r.get("format") == "lammps-dump"]
+    print("| case | N | Φ target | Φ measured | μ | paper | drumseg label | Q̄ in-situ [s⁻¹] | Q̄ stroboscopic [s⁻¹] "
+          "| LAMMPS | Eq. 4 | in-situ vs Eq. 4 | window [s] | run wall [s] (particle-steps/s) |")
+    print("|" + "---|" * 14)
+    for r in runs:
+        if r.get("format") != "drumseg-hdf5":
+            continue
+        n = r["grains"]["heavy"] + r["grains"]["light"]
+        nominal = r.get("Phi_nominal")
+        p = paper.get(round(nominal, 2)) if nominal else None
+        paper_text = "—"
+        if p:
+            sign = {"none": "no convection", "ccw": "Q̄ < 0 (ccw)", "cw": "Q̄ > 0 (cw)"}[p["convection"]]
+            paper_text = f'{p["pattern"]}, {sign}'
+        qi, si = estimate(r, "in-situ")
+        qs, ss = estimate(r, "stroboscopic")
+        peer_text = "—"
+        for d in peers:
+            if abs(d["mu"] - r["mu"]) < 1e-9 and abs(d["Phi_nominal"] - nominal) < 0.03 and r["case"] in d["case"]:
+                q, s = estimate(d, "stroboscopic")
+                peer_text = f'{d["pattern"]}, stroboscopic {pm(q, s)} ({sense(q, s)})'
+        params = r.get("parameters", {})
+        wall = params.get("run.wall_seconds")
+        rate = params.get("run.particle_steps_per_second")
+        time_text = f"{float(wall):.0f} ({float(rate):.2g})" if wall and rate else "n/a"
+        t = r["time_s"]
+        window = f'{t["from"]:.1f}–{t["to"]:.1f} ({t.get("window_source", "")})'
+        theory = r["theory"]["direction"] if isinstance(r.get("theory"), dict) else ""
+        print(f'| {r["case"]} | {n} | {nominal:.2f} | {r["Phi_measured"]:.3f} | {r["mu"]:g} | {paper_text} '
+              f'| {r["pattern"]} | {pm(qi, si)} ({sense(qi, si)}) | {pm(qs, ss)} ({sense(qs, ss)}) | {peer_text} '
+              f'| {theory} | {r["verdict"]} | {window} | {time_text} |')
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])
