@@ -32,26 +32,30 @@ for p in 030 060; do
     ln -sf "$work/lammps$p/dump.lammpstrj" "$work/lammps$p/phi${p}_mu028_lammps.lammpstrj"
 done
 
-# The report: the paper's four cases first (Figs. 3b, 5, 6 and 9 show the
-# first 6-8 runs), then the LAMMPS pair, the rest of the sweep, the
-# sensitivity runs.
+# The report of the sweep (Fig. 10, zero crossings per mu): the paper's four
+# cases first (Figs. 3b, 5, 6 and 9 show the first 6-8 runs).
 s="$work/sweep"
-runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5"
-      "$s/phi060_mu028.h5" "$work/lammps060/phi060_mu028_lammps.lammpstrj"
-      "$s/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj"
-      "$s/phi040_mu028.h5" "$s/phi080_mu028.h5")
+runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
+for p in 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
 for p in 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
-runs+=("$work/sens/E1e8.h5" "$work/sens/e08.h5" "$work/sens/phi048_E1e8.h5" "$work/sens/phi048_e08.h5")
-"$exe" report "${runs[@]}" --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/report"
+"$exe" report "${runs[@]}" --no-animation --force --out "$work/report"
+# The checks, apart so that they do not enter Fig. 10: each LAMMPS run next
+# to its drumseg run, each sensitivity run next to its base run.
+"$exe" report "$s/phi060_mu028.h5" "$work/lammps060/phi060_mu028_lammps.lammpstrj" \
+  "$s/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj" \
+  "$work/sens/E1e8.h5" "$work/sens/e08.h5" "$s/phi048_mu028.h5" "$work/sens/phi048_E1e8.h5" \
+  "$work/sens/phi048_e08.h5" --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/checks"
 
-mkdir -p "$dest/report/figures"
-cp "$work/report/report.md" "$work/report/report.json" "$dest/report/"
-cp "$work/report/figures/"*.png "$dest/report/figures/"
+for r in report checks; do
+  mkdir -p "$dest/$r/figures"
+  cp "$work/$r/report.md" "$work/$r/report.json" "$dest/$r/"
+  cp "$work/$r/figures/"*.png "$dest/$r/figures/"
+done
 for p in 030 060; do
   d="$dest/lammps$p"
   mkdir -p "$d"
   cp "$work/lammps$p/"{drum.in,drum.ini,case.ini,README.txt} "$d/"
   grep -E "^Loop time|^Performance|^Total wall time" "$work/lammps$p/log.lammps" > "$d/timing.txt" || true
 done
-python3 "$top/data/verdict_table.py" "$dest/report/report.json" > "$dest/verdict.md"
+python3 "$top/data/verdict_table.py" "$dest/report/report.json" "$dest/checks/report.json" > "$dest/verdict.md"
 echo "results in $dest (rebuild the report: drumseg report $dest/report/report.json --out DIR)"

@@ -1,7 +1,11 @@
 #!/usr/bin/env python3
 """The verdict table of issue 6 from a drumseg report.json (Markdown on stdout).
 
-    python3 data/verdict_table.py data/results/science/report/report.json
+    python3 data/verdict_table.py MAIN/report.json [CHECKS/report.json ...]
+
+Rows: the drumseg runs of the first report; then, in a second table, the
+drumseg runs of the others that are not in the first (sensitivity runs).
+LAMMPS dumps of any report fill the LAMMPS column of the run they copy.
 
 One row per drumseg run: N, target (nominal) and measured Phi, mu, the
 paper's pattern and Q̄ sign at that Phi, drumseg's label, the in-situ Q̄ (the
@@ -36,17 +40,11 @@ def sense(q, se):
     return "ccw" if q < 0 else "cw"
 
 
-def main(path):
-    report = json.load(open(path))
-    runs = report["runs"]
-    paper = {round(c["Phi"], 2): c for c in report.get("paper_reference", [])}
-    peers = [r for r in runs if r.get("format") == "lammps-dump"]
+def table(rows, peers, paper):
     print("| case | N | Φ target | Φ measured | μ | paper | drumseg label | Q̄ in-situ [s⁻¹] | Q̄ stroboscopic [s⁻¹] "
           "| LAMMPS | Eq. 4 | in-situ vs Eq. 4 | window [s] | run wall [s] (particle-steps/s) |")
     print("|" + "---|" * 14)
-    for r in runs:
-        if r.get("format") != "drumseg-hdf5":
-            continue
+    for r in rows:
         n = r["grains"]["heavy"] + r["grains"]["light"]
         nominal = r.get("Phi_nominal")
         p = paper.get(round(nominal, 2)) if nominal else None
@@ -58,7 +56,7 @@ def main(path):
         qs, ss = estimate(r, "stroboscopic")
         peer_text = "—"
         for d in peers:
-            if abs(d["mu"] - r["mu"]) < 1e-9 and abs(d["Phi_nominal"] - nominal) < 0.03 and r["case"] in d["case"]:
+            if abs(d["mu"] - r["mu"]) < 1e-9 and d["case"].startswith(r["case"] + "_"):
                 q, s = estimate(d, "stroboscopic")
                 peer_text = f'{d["pattern"]}, stroboscopic {pm(q, s)} ({sense(q, s)})'
         params = r.get("parameters", {})
@@ -73,5 +71,18 @@ def main(path):
               f'| {theory} | {r["verdict"]} | {window} | {time_text} |')
 
 
+def main(paths):
+    reports = [json.load(open(p)) for p in paths]
+    paper = {round(c["Phi"], 2): c for c in reports[0].get("paper_reference", [])}
+    peers = [r for rep in reports for r in rep["runs"] if r.get("format") == "lammps-dump"]
+    main_rows = [r for r in reports[0]["runs"] if r.get("format") == "drumseg-hdf5"]
+    table(main_rows, peers, paper)
+    seen = {r["case"] for r in main_rows}
+    extra = [r for rep in reports[1:] for r in rep["runs"] if r.get("format") == "drumseg-hdf5" and r["case"] not in seen]
+    if extra:
+        print()
+        table(extra, peers, paper)
+
+
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(sys.argv[1:])
