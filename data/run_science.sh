@@ -6,8 +6,8 @@
 #   long   mu = 0.28 at the paper's Phi 0.48 (45 s), 0.73 (35 s), 0.87 (45 s),
 #          0.95 (30 s): steady after ~10-20 s, then >= 300-700 periods
 #   sweep  Fig. 10: mu = 0.28 at Phi 0.3, 0.4, 0.6, 0.8 (20 s) with the long
-#          runs; mu = 0.1 at 0.3, 0.4, 0.48, 0.6 (20 s), 0.73, 0.8, 0.87,
-#          0.95 (16 s)
+#          runs; mu = 0.1 at 0.3, 0.4, 0.48, 0.6 (20 s), 0.73, 0.8, 0.95
+#          (16 s), 0.87 (12 s)
 #   sens   sensitivity, mu = 0.28: E = 1e8 Pa (dt scaled by E^-2/5 to
 #          3.98e-6 s) and e = 0.8, at Phi 0.3 (20 s) and Phi 0.48 (15 s)
 # The in-situ averages start at 2 s in blocks of 1 s; the analysis keeps the
@@ -55,7 +55,14 @@ stream_b() {
   sweep --mu 0.28 --Phi 0.73 --duration 35
   sweep --mu 0.28 --Phi 0.3,0.4,0.6,0.8 --duration 20
   sweep --mu 0.1 --Phi 0.3,0.4,0.48,0.6 --duration 20
-  sweep --mu 0.1 --Phi 0.73,0.8,0.87,0.95 --duration 16
+  sweep --mu 0.1 --Phi 0.73,0.8,0.95 --duration 16
+  # The target fill for 0.87 at mu = 0.1 poured an overfull drum for 13 min
+  # (its second guess, 1394 pairs, does not fit); the 1354 pairs that the
+  # 0.95 search had found to settle at Phi = 0.874 were run directly, 12 s.
+  [ -e "$work/sweep/phi087_mu010.h5" ] && r=--resume || r=
+  "$exe" simulate --case.name phi087_mu010 --case.nominal_Phi 0.87 --light.count 1354 --heavy.count 1354 \
+    --contact.friction 0.1 --run.duration 12 --output.average_from 2 --output.block_time 1 \
+    --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1 --out "$work/sweep/phi087_mu010.h5" $r
 }
 stream_a > "$work/stream_a.log" 2>&1 &
 stream_b > "$work/stream_b.log" 2>&1
