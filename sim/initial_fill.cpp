@@ -118,14 +118,22 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
     const double d = sc.diameter;
     const auto sites = lattice_sites(drum, d, 1.04 * d);
     int left = sc.count;
-    int idle = 0;
+    int idle = 0, top_ups = 0;
     while (left > 0) {
       auto batch = free_sites(sites, sim, 1.01 * d, left);
       for (auto& p : batch) {  // jitter in the x-z plane, within the lattice's slack
         p.x() += 0.02 * d * jitter(rng);
         p.z() += 0.02 * d * jitter(rng);
       }
-      if (batch.empty()) batch = random_free_sites(drum, sim, d, 1.01 * d, left, rng);
+      // Random top-ups fit a few grains per batch: a drum that needs more
+      // than 50 of them is overfull (each batch costs 80 ms of fall).
+      if (batch.empty()) {
+        batch = random_free_sites(drum, sim, d, 1.01 * d, left, rng);
+        if (!batch.empty() && ++top_ups > 50) {
+          batch.clear();
+          idle = 50;  // fail at once below
+        }
+      }
       if (batch.empty()) {
         if (++idle > 50) {
           std::ostringstream msg;
