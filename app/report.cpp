@@ -1286,9 +1286,17 @@ void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
   std::vector<std::vector<std::string>> rows;
   for (const auto& peer : runs) {
     if (peer.format != "lammps-dump") continue;
+    // The drumseg run a dump was exported from: its name prefixes the dump's
+    // (export's case.name convention, e.g. phi060_mu028 -> phi060_mu028_lammps);
+    // without one, every drumseg run of the same mu and Phi (within 0.03).
+    auto named = [&](const RunSummary& own) { return peer.name.rfind(own.name + "_", 0) == 0; };
+    const bool any_named = std::any_of(runs.begin(), runs.end(), [&](const RunSummary& own) {
+      return own.format == "drumseg-hdf5" && named(own);
+    });
     for (const auto& own : runs) {
-      if (own.format != "drumseg-hdf5" || mu_key(own.mu) != mu_key(peer.mu) ||
-          !(std::abs(own.nominal_Phi - peer.nominal_Phi) <= 0.03 || std::abs(own.Phi - peer.Phi) <= 0.03))
+      if (own.format != "drumseg-hdf5" || mu_key(own.mu) != mu_key(peer.mu)) continue;
+      if (any_named ? !named(own)
+                    : !(std::abs(own.nominal_Phi - peer.nominal_Phi) <= 0.03 || std::abs(own.Phi - peer.Phi) <= 0.03))
         continue;
       auto strobe = [](const RunSummary& r) {
         for (const auto& e : r.estimates)
