@@ -52,20 +52,24 @@ std::vector<Vec3> lattice_sites(const DrumGeometry& drum, double diameter, doubl
 
 namespace {
 
+// Whether a grain centred at p with clearance/2 of room is clear of every grain.
+bool clear_of_grains(const Vec3& p, const Simulation& sim, double clearance) {
+  const auto& x = sim.positions();
+  const auto& rad = sim.radius();
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double c = clearance / 2.0 + rad[i];
+    if ((x[i] - p).squaredNorm() < c * c) return false;
+  }
+  return true;
+}
+
 // The lowest `count` sites at least `clearance` away from every grain.
 std::vector<Vec3> free_sites(const std::vector<Vec3>& sites, const Simulation& sim, double clearance,
                              int count) {
   std::vector<Vec3> out;
-  const auto& x = sim.positions();
-  const auto& rad = sim.radius();
   for (const auto& s : sites) {
     if (static_cast<int>(out.size()) == count) break;
-    bool free = true;
-    for (size_t i = 0; i < x.size() && free; ++i) {
-      const double c = clearance / 2.0 + rad[i];
-      free = (x[i] - s).squaredNorm() >= c * c;
-    }
-    if (free) out.push_back(s);
+    if (clear_of_grains(s, sim, clearance)) out.push_back(s);
   }
   return out;
 }
@@ -84,18 +88,12 @@ std::vector<Vec3> random_free_sites(const DrumGeometry& drum, const Simulation& 
     if (std::hypot(p.x(), p.z() - drum.radius) + r + gap <= drum.radius) candidates.push_back(p);
   }
   std::sort(candidates.begin(), candidates.end(), [](const Vec3& a, const Vec3& b) { return a.z() < b.z(); });
-  const auto& x = sim.positions();
-  const auto& rad = sim.radius();
   std::vector<Vec3> out;
   for (const auto& p : candidates) {
     if (static_cast<int>(out.size()) == count) break;
-    bool free = true;
-    for (size_t i = 0; i < x.size() && free; ++i) {
-      const double c = clearance / 2.0 + rad[i];
-      free = (x[i] - p).squaredNorm() >= c * c;
-    }
-    for (size_t i = 0; i < out.size() && free; ++i) free = (out[i] - p).squaredNorm() >= clearance * clearance;
-    if (free) out.push_back(p);
+    const bool apart = std::all_of(out.begin(), out.end(),
+                                   [&](const Vec3& q) { return (q - p).squaredNorm() >= clearance * clearance; });
+    if (apart && clear_of_grains(p, sim, clearance)) out.push_back(p);
   }
   return out;
 }
