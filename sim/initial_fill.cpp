@@ -238,7 +238,7 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
       best->attempts = attempt;
       return std::move(*best);
     }
-    n = std::clamp(static_cast<int>(std::lround(guess)), lo + 1, std::min(hi - 1, std::numeric_limits<int>::max() - 1));
+    n = static_cast<int>(std::lround(std::clamp(guess, lo + 1.0, std::min(hi - 1.0, 1e9))));
   }
   std::ostringstream msg;
   msg << "case.target_Phi = " << target << " not reached within " << tolerance << " after " << max_attempts
