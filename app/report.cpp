@@ -667,12 +667,11 @@ RunData figure_data_from_json(const nlohmann::json& j, RunSummary summary) {
 
 }  // namespace
 
-std::vector<RunData> read_report_figure_data(const std::string& path) {
+std::vector<RunData> read_report_figure_data(const std::string& path, const std::vector<RunSummary>& runs) {
   std::ifstream in(path);
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   std::vector<RunData> out;
-  if (j.is_discarded() || !j.contains("figure_data") || !j.contains("runs")) return out;
-  const std::vector<RunSummary> runs = read_report_json(path);
+  if (j.is_discarded() || !j.contains("figure_data")) return out;
   for (const auto& f : j["figure_data"]) {
     const std::string file = f.value("file", "");
     const auto it = std::find_if(runs.begin(), runs.end(), [&](const RunSummary& r) { return r.path == file; });
@@ -1398,8 +1397,9 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   bool animated = false;
   for (const auto& path : runs) {
     if (looks_like_json(path)) {
-      for (auto& d : read_report_figure_data(path)) data.push_back(std::move(d));
-      for (auto& s : read_report_json(path)) summaries.push_back(std::move(s));
+      std::vector<RunSummary> runs_of_json = read_report_json(path);
+      for (auto& d : read_report_figure_data(path, runs_of_json)) data.push_back(std::move(d));
+      for (auto& s : runs_of_json) summaries.push_back(std::move(s));
       note(path + ": " + "runs read from a report.json");
       continue;
     }

@@ -141,8 +141,9 @@ struct RunData {
 
 // The per-run figure data a report.json keeps (figure_data: decimated mass
 // centres and tracks, the last frame, Fig. 9's series, the wall map), one
-// RunData per run that has it; empty for an older report.json.
-std::vector<RunData> read_report_figure_data(const std::string& path);
+// RunData per run of `runs` (read_report_json of the same file) that has it;
+// empty for an older report.json.
+std::vector<RunData> read_report_figure_data(const std::string& path, const std::vector<RunSummary>& runs);
 
 // Analyses one trajectory; animation frames only when `with_animation`.
 RunData collect_run(const std::string& path, const ReportOptions& options, bool with_animation);
