@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -21,6 +22,20 @@ std::string text(double v) {
   std::ostringstream s;
   s << std::setprecision(10) << v;
   return s.str();
+}
+
+// Wall time and particle-steps of the vibration loop over all segments of a
+// run (a first run and its resumes), so that time-to-result of a resumed or
+// extended run counts every segment. Stored at every checkpoint; files from
+// before this record only their last completed segment (run.wall_seconds).
+struct LoopTotals {
+  double wall_seconds = 0.0;
+  double particle_steps = 0.0;
+};
+LoopTotals loop_totals(const std::map<std::string, std::string>& p) {
+  auto num = [&](const char* key) { return p.count(key) ? std::stod(p.at(key)) : 0.0; };
+  if (p.count("run.loop_wall_seconds")) return {num("run.loop_wall_seconds"), num("run.loop_particle_steps")};
+  return {num("run.wall_seconds"), num("run.wall_seconds") * num("run.particle_steps_per_second")};
 }
 }  // namespace
 
@@ -42,7 +57,9 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   std::optional<Simulation> simulation;
   std::optional<TrajectoryWriter> writer;
   Averages averages(config);
+  LoopTotals before;
   if (o.resume) {
+    before = loop_totals(read_parameters(o.out));
     simulation.emplace(config, o.threads);
     writer.emplace(TrajectoryWriter::resume(o.out, *simulation, averages));
     writer->set_attribute("run.duration", to_key_values(config).at("run.duration"));
@@ -86,6 +103,18 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   const long first = sim.step_count();
   auto last_checkpoint = Clock::now();
   const auto t_run = Clock::now();
+  auto totals = [&] {
+    return LoopTotals{before.wall_seconds + seconds_since(t_run),
+                      before.particle_steps + static_cast<double>(sim.step_count() - first) * sim.size()};
+  };
+  auto checkpoint = [&] {
+    writer->write_checkpoint(sim, averages);
+    writer->write_xdmf(xdmf_path_for(o.out));
+    const LoopTotals t = totals();
+    writer->set_attribute("run.loop_wall_seconds", text(t.wall_seconds));
+    writer->set_attribute("run.loop_particle_steps", text(t.particle_steps));
+    return t;
+  };
   while (sim.step_count() < total && !(o.stop && *o.stop)) {
     const long next = sim.step_count() + 1;
     const bool sample = wall_every > 0 && next % wall_every == 0;
@@ -99,20 +128,19 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     }
     if (next % frame_every == 0) writer->append_frame(sim);
     if (seconds_since(last_checkpoint) >= config.checkpoint_interval) {
-      writer->write_checkpoint(sim, averages);
-      writer->write_xdmf(xdmf_path_for(o.out));
+      checkpoint();
       last_checkpoint = Clock::now();
     }
     if (o.progress) o.progress(next, total, sim.time(), static_cast<int>(sim.size()));
   }
-  writer->write_checkpoint(sim, averages);
-  writer->write_xdmf(xdmf_path_for(o.out));
+  const LoopTotals all = checkpoint();
   const double wall = seconds_since(t_run);
   const double rate = wall > 0 ? static_cast<double>(sim.step_count() - first) * sim.size() / wall : 0.0;
   const bool completed = sim.step_count() >= total;
-  if (completed) {
-    writer->set_attribute("run.particle_steps_per_second", text(rate));
-    writer->set_attribute("run.wall_seconds", text(wall));
+  if (completed) {  // over every segment; the return value is this segment's
+    writer->set_attribute("run.particle_steps_per_second",
+                          text(all.wall_seconds > 0 ? all.particle_steps / all.wall_seconds : 0.0));
+    writer->set_attribute("run.wall_seconds", text(all.wall_seconds));
     writer->mark_complete();
   }
   return {completed, writer->frames(), sim.time(), wall, rate};

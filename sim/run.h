@@ -30,7 +30,7 @@ struct RunResult {
   bool completed;            // false: stopped early (resumable)
   long frames;
   double time;               // simulated time reached [s]
-  double wall_seconds;       // of the vibration loop
+  double wall_seconds;       // of this segment's vibration loop (the file keeps all segments')
   double particle_steps_per_second;
 };
 

@@ -14,6 +14,7 @@
 
 #include "cli_runner.h"
 #include "sim/trajectory_layout.h"
+#include "sim/trajectory_writer.h"
 
 namespace drumseg {
 namespace {
@@ -64,6 +65,26 @@ TEST(SimulateCli, ShortRunWritesH5mdAndXdmf) {
   const std::string xdmf = testing::slurp(dir / "run.xdmf");
   EXPECT_NE(xdmf.find("CollectionType=\"Temporal\""), std::string::npos);
   EXPECT_NE(xdmf.find("run.h5:/particles/grains/position/value"), std::string::npos);
+}
+
+// Time to result of an extended run counts both segments: the file's wall
+// seconds grow with the extension (a quarter of the first segment's length,
+// so a total that kept only the last segment would shrink) and its
+// particle-steps are those of the whole run.
+TEST(SimulateCli, ExtendedRunKeepsTheWallTimeOfEverySegment) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.4 --out " + out).code, 0);
+  const auto first = sim::read_parameters(out);
+  const double wall1 = std::stod(first.at("run.wall_seconds"));
+  const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.5 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto both = sim::read_parameters(out);
+  EXPECT_GT(std::stod(both.at("run.wall_seconds")), wall1);
+  const double steps = std::stod(both.at("run.loop_particle_steps"));
+  EXPECT_NEAR(steps, 120.0 * 0.5 / 1e-5, 1.0);
+  EXPECT_NEAR(std::stod(both.at("run.particle_steps_per_second")), steps / std::stod(both.at("run.wall_seconds")),
+              1e-6 * steps);
 }
 
 TEST(SimulateCli, NeverOverwritesWithoutForce) {
@@ -133,6 +154,8 @@ TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
   EXPECT_GE(frames_after_kill, 10);
   EXPECT_LT(frames_after_kill, 301);
   EXPECT_EQ(root_int_attr(cut, sim::layout::kCompleteAttr), 0);
+  EXPECT_GT(std::stod(sim::read_parameters(cut).at("run.loop_wall_seconds")), 0.0)
+      << "the loop's wall time is kept at every checkpoint";
 
   const Result resumed = run_drumseg(dir, "simulate --quiet --resume --out " + cut);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
