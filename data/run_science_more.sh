@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Session 3 additions to data/run_science.sh (called at its end), one thread
+# per run:
+#   crossing  Eq. 4's zero crossing: mu = 0.28 at target Phi 0.2, 0.25 and
+#             the Phi 0.3 run extended to 60 s (Phi* = 0.377); mu = 0.1 at
+#             0.2, all 40 s. mu = 0.1 cannot be run below its Phi* = 0.150:
+#             Phi = phi/pi with H_f = R(1 - cos phi) means Phi 0.150 is a bed
+#             5.4 mm (1.35 d) high, and one grain alone already measures
+#             Phi = 0.128 (a target of 0.08 settled 1 + 1 grains)
+#   long      cases B and C extended to 140 s (parameters.md: steady from
+#             30-130 s)
+#   sens      E = 1e8 and e = 0.8 at the strongly convecting case D (1341 +
+#             1341 grains, settled Phi 0.93), 20 s
+#   seeds     case A (target 0.48, 45 s) with seeds 2 and 3
+#
+# Two streams run side by side; reruns skip what is complete and resume what
+# was interrupted. Named stages run just those, in order (as this session did
+# while B and C were still being extended by hand):
+#
+#   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
+#   STAGE: crossing_a crossing_b long_b long_c sens_d seeds_a
+set -uo pipefail
+top="$(cd "$(dirname "$0")/.." && pwd)"
+exe="${DRUMSEG:-$top/build/app/drumseg}"
+work="${1:-/tmp/drumseg-science}"
+mkdir -p "$work/sweep" "$work/sens" "$work/seeds"
+common=(--average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1)
+sweep() { "$exe" sweep --out "$work/sweep" "${common[@]}" "$@"; }
+# Continue a run to `duration` seconds unless it is complete that far.
+extend() {
+  local file="$1" duration="$2"
+  /usr/bin/python3 - "$file" "$duration" <<'PY' || "$exe" simulate --resume --duration "$duration" --threads 1 --out "$file"
+import h5py, sys
+f = h5py.File(sys.argv[1], "r")
+d = f["parameters"].attrs["run.duration"]
+done = int(f.attrs.get("complete", 0)) == 1 and float(d.decode() if isinstance(d, bytes) else d) >= float(sys.argv[2])
+sys.exit(0 if done else 1)
+PY
+}
+
+crossing_a() {
+  sweep --mu 0.28 --Phi 0.2,0.25 --duration 40
+  extend "$work/sweep/phi030_mu028.h5" 60
+}
+crossing_b() { sweep --mu 0.1 --Phi 0.2 --duration 40; }
+long_b() { extend "$work/sweep/phi073_mu028.h5" 140; }
+long_c() { extend "$work/sweep/phi087_mu028.h5" 140; }
+sens_d() {
+  local d=(--case.nominal_Phi 0.95 --light.count 1341 --heavy.count 1341 --contact.friction 0.28 --run.duration 20
+           --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02
+           --output.wall_sample_interval 0 --threads 1)
+  local r
+  [ -e "$work/sens/phi095_E1e8.h5" ] && r=--resume || r=
+  "$exe" simulate "${d[@]}" --case.name phi095_mu028_E1e8 --light.youngs 1e8 --heavy.youngs 1e8 \
+    --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/phi095_E1e8.h5" $r
+  [ -e "$work/sens/phi095_e08.h5" ] && r=--resume || r=
+  "$exe" simulate "${d[@]}" --case.name phi095_mu028_e08 --contact.restitution 0.8 --out "$work/sens/phi095_e08.h5" $r
+}
+seeds_a() {
+  local s
+  for s in 2 3; do
+    local f="$work/seeds/phi048_mu028_seed$s.h5" r
+    [ -e "$f" ] && r=--resume || r=
+    "$exe" simulate --case.name "phi048_mu028_seed$s" --case.target_Phi 0.48 --run.seed "$s" --contact.friction 0.28 \
+      --run.duration 45 --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02 \
+      --output.wall_sample_interval 0 --threads 1 --out "$f" $r
+  done
+}
+stream_one() { crossing_a; long_b; sens_d; }
+stream_two() { crossing_b; long_c; seeds_a; }
+if [ $# -ge 2 ]; then
+  for stage in "${@:2}"; do "$stage"; done
+else
+  stream_one > "$work/more_one.log" 2>&1 &
+  stream_two > "$work/more_two.log" 2>&1
+  wait
+fi
