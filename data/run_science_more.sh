@@ -12,13 +12,16 @@
 #   sens      E = 1e8 and e = 0.8 at the strongly convecting case D (1341 +
 #             1341 grains, settled Phi 0.93), 20 s
 #   seeds     case A (target 0.48, 45 s) with seeds 2 and 3
+#   phi060    mu = 0.28, Phi 0.6 (in-situ and stroboscopic Q̄ of opposite
+#             sign after 20 s) extended to 60 s; its 20 s file is kept in
+#             WORKDIR/cross/ for the LAMMPS cross-check (20 s)
 #
 # Two streams run side by side; reruns skip what is complete and resume what
 # was interrupted. Named stages run just those, in order (as this session did
 # while B and C were still being extended by hand):
 #
 #   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
-#   STAGE: crossing_a crossing_b long_b long_c sens_d seeds_a
+#   STAGE: crossing_a crossing_b long_b long_c sens_d seeds_a phi060
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -66,8 +69,13 @@ seeds_a() {
       --output.wall_sample_interval 0 --threads 1 --out "$f" $r
   done
 }
+phi060() {
+  mkdir -p "$work/cross"
+  [ -e "$work/cross/phi060_mu028.h5" ] || cp "$work/sweep/phi060_mu028.h5" "$work/cross/phi060_mu028.h5"
+  extend "$work/sweep/phi060_mu028.h5" 60
+}
 stream_one() { crossing_a; long_b; sens_d; }
-stream_two() { crossing_b; long_c; seeds_a; }
+stream_two() { crossing_b; long_c; seeds_a; phi060; }
 if [ $# -ge 2 ]; then
   for stage in "${@:2}"; do "$stage"; done
 else
