@@ -2,7 +2,8 @@
 # Session 3 additions to data/run_science.sh (called at its end), one thread
 # per run:
 #   crossing  Eq. 4's zero crossing: mu = 0.28 at target Phi 0.2, 0.25 and
-#             the Phi 0.3 run extended to 60 s (Phi* = 0.377); mu = 0.1 at
+#             the Phi 0.3 run extended to 60 s (Phi* = 0.377; its 20 s file
+#             is kept in WORKDIR/cross/ for the LAMMPS cross-check); mu = 0.1 at
 #             0.2, all 40 s. mu = 0.1 cannot be run below its Phi* = 0.150:
 #             Phi = phi/pi with H_f = R(1 - cos phi) means Phi 0.150 is a bed
 #             5.4 mm (1.35 d) high, and one grain alone already measures
@@ -13,8 +14,7 @@
 #             1341 grains, settled Phi 0.93), 20 s
 #   seeds     case A (target 0.48, 45 s) with seeds 2 and 3
 #   phi060    mu = 0.28, Phi 0.6 (in-situ and stroboscopic Q̄ of opposite
-#             sign after 20 s) extended to 60 s; its 20 s file is kept in
-#             WORKDIR/cross/ for the LAMMPS cross-check (20 s)
+#             sign after 20 s) extended to 60 s (20 s file kept, as above)
 #
 # Two streams run side by side; reruns skip what is complete and resume what
 # was interrupted. Named stages run just those, in order (as this session did
@@ -41,8 +41,15 @@ sys.exit(0 if done else 1)
 PY
 }
 
+# A 20 s run that is extended is first copied to WORKDIR/cross/, for the
+# LAMMPS cross-checks of 20 s.
+keep_20s() {
+  mkdir -p "$work/cross"
+  [ -e "$work/cross/$1.h5" ] || cp "$work/sweep/$1.h5" "$work/cross/$1.h5"
+}
 crossing_a() {
   sweep --mu 0.28 --Phi 0.2,0.25 --duration 40
+  keep_20s phi030_mu028
   extend "$work/sweep/phi030_mu028.h5" 60
 }
 crossing_b() { sweep --mu 0.1 --Phi 0.2 --duration 40; }
@@ -70,8 +77,7 @@ seeds_a() {
   done
 }
 phi060() {
-  mkdir -p "$work/cross"
-  [ -e "$work/cross/phi060_mu028.h5" ] || cp "$work/sweep/phi060_mu028.h5" "$work/cross/phi060_mu028.h5"
+  keep_20s phi060_mu028
   extend "$work/sweep/phi060_mu028.h5" 60
 }
 stream_one() { crossing_a; long_b; sens_d; }
