@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# After data/run_science.sh (and the LAMMPS runs below): the sweep table, the
+# After data/run_science.sh (which ends with data/run_science_more.sh) and the
+# LAMMPS runs below: the sweep table, the
 # report of every run, and the small results copied into
 # data/results/science/ (never the trajectories).
 #
@@ -10,7 +11,9 @@
 #     --case.name phi060_mu028_lammps --duration 20 --dump-interval 0.02 --out WORK/lammps060
 #   (cd WORK/lammps0X0 && lmp -in drum.in)
 # (the grain counts of the drumseg runs phi030_mu028 and phi060_mu028, whose
-# target fills chose them; same seed, so the same settled bed).
+# target fills chose them; same seed, so the same settled bed). Both drumseg
+# runs were later extended to 60 s; the cross-checks use their 20 s copies
+# in WORKDIR/cross/.
 #
 #   bash data/make_science_report.sh [WORKDIR]      (default /tmp/drumseg-science)
 set -euo pipefail
@@ -21,7 +24,7 @@ dest="$top/data/results/science"
 mkdir -p "$dest"
 
 # The sweep table (every run complete: nothing is rerun).
-"$exe" sweep --out "$work/sweep" --mu 0.1,0.28 --Phi 0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 \
+"$exe" sweep --out "$work/sweep" --mu 0.1,0.28 --Phi 0.2,0.25,0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 \
   --average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1 --quiet |
   tee "$dest/sweep_table.txt"
 cp "$work/sweep/sweep.json" "$dest/sweep.json"
@@ -36,15 +39,19 @@ done
 # cases first (Figs. 3b, 5, 6 and 9 show the first 6-8 runs).
 s="$work/sweep"
 runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
-for p in 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
-for p in 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
+for p in 020 025 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
+for p in 020 025 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
 "$exe" report "${runs[@]}" --no-animation --force --out "$work/report"
 # The checks, apart so that they do not enter Fig. 10: each LAMMPS run next
-# to its drumseg run, each sensitivity run next to its base run.
-"$exe" report "$s/phi060_mu028.h5" "$work/lammps060/phi060_mu028_lammps.lammpstrj" \
-  "$s/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj" \
+# to its drumseg run (20 s both), each sensitivity run and each seed next to
+# its base run.
+c="$work/cross"
+"$exe" report "$c/phi060_mu028.h5" "$work/lammps060/phi060_mu028_lammps.lammpstrj" \
+  "$c/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj" \
   "$work/sens/E1e8.h5" "$work/sens/e08.h5" "$s/phi048_mu028.h5" "$work/sens/phi048_E1e8.h5" \
-  "$work/sens/phi048_e08.h5" --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/checks"
+  "$work/sens/phi048_e08.h5" "$s/phi095_mu028.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" \
+  "$work/seeds/phi048_mu028_seed2.h5" "$work/seeds/phi048_mu028_seed3.h5" \
+  --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/checks"
 
 for r in report checks; do
   mkdir -p "$dest/$r/figures"

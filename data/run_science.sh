@@ -70,6 +70,9 @@ wait
 # Cases B and C extended at the end (the session's last 20 min of 2 cores).
 "$exe" simulate --resume --duration 60 --threads 1 --out "$work/sweep/phi073_mu028.h5"
 "$exe" simulate --resume --duration 65 --threads 1 --out "$work/sweep/phi087_mu028.h5"
+# Session 3: the runs of data/run_science_more.sh (B and C to 140 s, Eq. 4's
+# crossing at low Phi, sensitivity at case D, seeds of case A).
+bash "$top/data/run_science_more.sh" "$work"
 # The table of every run (all complete: nothing is rerun).
-sweep --mu 0.1,0.28 --Phi 0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 --quiet > "$work/sweep_table.txt"
+sweep --mu 0.1,0.28 --Phi 0.2,0.25,0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 --quiet > "$work/sweep_table.txt"
 echo "runs in $work; table in $work/sweep_table.txt and $work/sweep/sweep.json"
