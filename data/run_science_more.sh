@@ -9,7 +9,8 @@
 #             5.4 mm (1.35 d) high, and one grain alone already measures
 #             Phi = 0.128 (a target of 0.08 settled 1 + 1 grains)
 #   long      cases B and C extended to 140 s (parameters.md: steady from
-#             30-130 s)
+#             30-130 s); C, still turning over at 100 s (heavy centre 5 mm
+#             above the light, falling 6 mm per 10 s), then to 180 s
 #   sens      E = 1e8 and e = 0.8 at the strongly convecting case D (1341 +
 #             1341 grains, settled Phi 0.93), 20 s
 #   seeds     case A (target 0.48, 45 s) with seeds 2 and 3
@@ -54,7 +55,7 @@ crossing_a() {
 }
 crossing_b() { sweep --mu 0.1 --Phi 0.2,0.25 --duration 40; }
 long_b() { extend "$work/sweep/phi073_mu028.h5" 140; }
-long_c() { extend "$work/sweep/phi087_mu028.h5" 140; }
+long_c() { extend "$work/sweep/phi087_mu028.h5" 140; extend "$work/sweep/phi087_mu028.h5" 180; }
 sens_d() {
   local d=(--case.nominal_Phi 0.95 --light.count 1341 --heavy.count 1341 --contact.friction 0.28 --run.duration 20
            --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02
