@@ -13,7 +13,8 @@
 #             above the light, falling 6 mm per 10 s), then to 180 s
 #   sens      E = 1e8 and e = 0.8 at the strongly convecting case D (1341 +
 #             1341 grains, settled Phi 0.93), 20 s
-#   seeds     case A (target 0.48, 45 s) with seeds 2 and 3
+#   seeds     case A (target 0.48) with seeds 2 and 3, 30 s (the seed-1 run
+#             is steady from 5 s; 30 s keeps 500 periods after that)
 #   phi060    mu = 0.28, Phi 0.6 (in-situ and stroboscopic Q̄ of opposite
 #             sign after 20 s) extended to 60 s (20 s file kept, as above)
 #
@@ -73,7 +74,7 @@ seeds_a() {
     local f="$work/seeds/phi048_mu028_seed$s.h5" r
     [ -e "$f" ] && r=--resume || r=
     "$exe" simulate --case.name "phi048_mu028_seed$s" --case.target_Phi 0.48 --run.seed "$s" --contact.friction 0.28 \
-      --run.duration 45 --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02 \
+      --run.duration 30 --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02 \
       --output.wall_sample_interval 0 --threads 1 --out "$f" $r
   done
 }
