@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Session 3 additions to data/run_science.sh (called at its end), one thread
 # per run:
-#   crossing  Eq. 4's zero crossing: mu = 0.28 at target Phi 0.2, 0.25 and
+#   crossing  Eq. 4's zero crossing: mu = 0.28 at target Phi 0.15, 0.2, 0.25 and
 #             the Phi 0.3 run extended to 60 s (Phi* = 0.377; its 20 s file
 #             is kept in WORKDIR/cross/ for the LAMMPS cross-check); mu = 0.1 at
-#             0.2 and 0.25, all 40 s. mu = 0.1 cannot be run below its Phi* = 0.150:
+#             0.15, 0.2 and 0.25, all 40 s (vibrated, these beds measure
+#             Phi 0.05-0.1 above their target). mu = 0.1 cannot be run below its Phi* = 0.150:
 #             Phi = phi/pi with H_f = R(1 - cos phi) means Phi 0.150 is a bed
 #             5.4 mm (1.35 d) high, and one grain alone already measures
 #             Phi = 0.128 (a target of 0.08 settled 1 + 1 grains)
@@ -50,11 +51,11 @@ keep_20s() {
   [ -e "$work/cross/$1.h5" ] || cp "$work/sweep/$1.h5" "$work/cross/$1.h5"
 }
 crossing_a() {
-  sweep --mu 0.28 --Phi 0.2,0.25 --duration 40
+  sweep --mu 0.28 --Phi 0.15,0.2,0.25 --duration 40
   keep_20s phi030_mu028
   extend "$work/sweep/phi030_mu028.h5" 60
 }
-crossing_b() { sweep --mu 0.1 --Phi 0.2,0.25 --duration 40; }
+crossing_b() { sweep --mu 0.1 --Phi 0.15,0.2,0.25 --duration 40; }
 long_b() { extend "$work/sweep/phi073_mu028.h5" 140; }
 long_c() { extend "$work/sweep/phi087_mu028.h5" 140; extend "$work/sweep/phi087_mu028.h5" 180; }
 sens_d() {
