@@ -13,7 +13,7 @@
 #             30-130 s); C, still turning over at 100 s (heavy centre 5 mm
 #             above the light, falling 6 mm per 10 s), then to 180 s
 #   sens      E = 1e8 and e = 0.8 at the strongly convecting case D (1341 +
-#             1341 grains, settled Phi 0.93), 20 s
+#             1341 grains, settled Phi 0.93; 1320 + 1320 at E = 1e8), 20 s
 #   seeds     case A (target 0.48) with seeds 2 and 3, 30 s (the seed-1 run
 #             is steady from 5 s; 30 s keeps 500 periods after that)
 #   phi060    mu = 0.28, Phi 0.6 (in-situ and stroboscopic Q̄ of opposite
@@ -58,16 +58,19 @@ crossing_a() {
 crossing_b() { sweep --mu 0.1 --Phi 0.15,0.2,0.25 --duration 40; }
 long_b() { extend "$work/sweep/phi073_mu028.h5" 140; }
 long_c() { extend "$work/sweep/phi087_mu028.h5" 140; extend "$work/sweep/phi087_mu028.h5" 180; }
+# E = 1e8 grains overlap less: 1341 + 1341 do not fit (the pour stalled at
+# 1306 heavy grains in), so that run has 1320 + 1320.
 sens_d() {
-  local d=(--case.nominal_Phi 0.95 --light.count 1341 --heavy.count 1341 --contact.friction 0.28 --run.duration 20
+  local d=(--case.nominal_Phi 0.95 --contact.friction 0.28 --run.duration 20
            --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02
            --output.wall_sample_interval 0 --threads 1)
   local r
-  [ -e "$work/sens/phi095_E1e8.h5" ] && r=--resume || r=
-  "$exe" simulate "${d[@]}" --case.name phi095_mu028_E1e8 --light.youngs 1e8 --heavy.youngs 1e8 \
-    --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/phi095_E1e8.h5" $r
   [ -e "$work/sens/phi095_e08.h5" ] && r=--resume || r=
-  "$exe" simulate "${d[@]}" --case.name phi095_mu028_e08 --contact.restitution 0.8 --out "$work/sens/phi095_e08.h5" $r
+  "$exe" simulate "${d[@]}" --light.count 1341 --heavy.count 1341 --case.name phi095_mu028_e08 \
+    --contact.restitution 0.8 --out "$work/sens/phi095_e08.h5" $r
+  [ -e "$work/sens/phi095_E1e8.h5" ] && r=--resume || r=
+  "$exe" simulate "${d[@]}" --light.count 1320 --heavy.count 1320 --case.name phi095_mu028_E1e8 \
+    --light.youngs 1e8 --heavy.youngs 1e8 --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/phi095_E1e8.h5" $r
 }
 seeds_a() {
   local s
