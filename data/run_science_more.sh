@@ -24,7 +24,7 @@
 # while B and C were still being extended by hand):
 #
 #   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
-#   STAGE: crossing_a crossing_b long_b long_c sens_d seeds_a phi060
+#   STAGE: crossing_a crossing_b long_b long_c sens_d (= sens_d_e08 sens_d_E1e8) seeds_a phi060
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -60,18 +60,21 @@ long_b() { extend "$work/sweep/phi073_mu028.h5" 140; }
 long_c() { extend "$work/sweep/phi087_mu028.h5" 140; extend "$work/sweep/phi087_mu028.h5" 180; }
 # E = 1e8 grains overlap less: 1341 + 1341 do not fit (the pour stalled at
 # 1306 heavy grains in), so that run has 1320 + 1320.
-sens_d() {
-  local d=(--case.nominal_Phi 0.95 --contact.friction 0.28 --run.duration 20
-           --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02
-           --output.wall_sample_interval 0 --threads 1)
+d_sens=(--case.nominal_Phi 0.95 --contact.friction 0.28 --run.duration 20 --output.average_from 2
+        --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1)
+sens_d_e08() {
   local r
   [ -e "$work/sens/phi095_e08.h5" ] && r=--resume || r=
-  "$exe" simulate "${d[@]}" --light.count 1341 --heavy.count 1341 --case.name phi095_mu028_e08 \
+  "$exe" simulate "${d_sens[@]}" --light.count 1341 --heavy.count 1341 --case.name phi095_mu028_e08 \
     --contact.restitution 0.8 --out "$work/sens/phi095_e08.h5" $r
+}
+sens_d_E1e8() {
+  local r
   [ -e "$work/sens/phi095_E1e8.h5" ] && r=--resume || r=
-  "$exe" simulate "${d[@]}" --light.count 1320 --heavy.count 1320 --case.name phi095_mu028_E1e8 \
+  "$exe" simulate "${d_sens[@]}" --light.count 1320 --heavy.count 1320 --case.name phi095_mu028_E1e8 \
     --light.youngs 1e8 --heavy.youngs 1e8 --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/phi095_E1e8.h5" $r
 }
+sens_d() { sens_d_e08; sens_d_E1e8; }
 seeds_a() {
   local s
   for s in 2 3; do
