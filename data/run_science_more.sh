@@ -24,7 +24,8 @@
 # while B and C were still being extended by hand):
 #
 #   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
-#   STAGE: crossing_a crossing_b long_b long_c sens_d (= sens_d_e08 sens_d_E1e8) seeds_a phi060
+#   STAGE: crossing_a crossing_b long_b long_c sens_d (= sens_d_e08 sens_d_E1e8)
+#          seeds_a (= seed_a2 seed_a3) phi060
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -75,16 +76,17 @@ sens_d_E1e8() {
     --light.youngs 1e8 --heavy.youngs 1e8 --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/phi095_E1e8.h5" $r
 }
 sens_d() { sens_d_e08; sens_d_E1e8; }
-seeds_a() {
-  local s
-  for s in 2 3; do
-    local f="$work/seeds/phi048_mu028_seed$s.h5" r
-    [ -e "$f" ] && r=--resume || r=
-    "$exe" simulate --case.name "phi048_mu028_seed$s" --case.target_Phi 0.48 --run.seed "$s" --contact.friction 0.28 \
-      --run.duration 30 --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02 \
-      --output.wall_sample_interval 0 --threads 1 --out "$f" $r
-  done
+seed_a() {
+  local s="$1" r
+  local f="$work/seeds/phi048_mu028_seed$s.h5"
+  [ -e "$f" ] && r=--resume || r=
+  "$exe" simulate --case.name "phi048_mu028_seed$s" --case.target_Phi 0.48 --run.seed "$s" --contact.friction 0.28 \
+    --run.duration 30 --output.average_from 2 --output.block_time 1 --output.frame_interval 0.02 \
+    --output.wall_sample_interval 0 --threads 1 --out "$f" $r
 }
+seed_a2() { seed_a 2; }
+seed_a3() { seed_a 3; }
+seeds_a() { seed_a2; seed_a3; }
 phi060() {
   keep_20s phi060_mu028
   extend "$work/sweep/phi060_mu028.h5" 60
