@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "sim/run.h"
 
 namespace {
 
@@ -64,6 +65,9 @@ int main(int argc, char** argv) {
     }
     try {
       return c.run(Args(argv + 2, argv + argc));
+    } catch (const drumseg::sim::Interrupted& e) {
+      std::cerr << "drumseg " << name << ": " << e.what() << "\n";
+      return 130;
     } catch (const drumseg::app::UsageError& e) {
       std::cerr << "drumseg " << name << ": error: " << e.what() << "\n";
       return 2;

@@ -157,9 +157,14 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
   // Settle: check the rms speed every 10 ms.
   const long check_steps = std::max(1L, static_cast<long>(0.01 / c.dt));
   const double t_poured = sim.time();
-  while (sim.time() - t_poured < c.settle_max_time) {
+  for (long k = 1; sim.time() - t_poured < c.settle_max_time; ++k) {
     sim.run(check_steps);
     if (sim.rms_speed() < c.settle_velocity) break;
+    if (progress && k % 25 == 0) {
+      std::ostringstream msg;
+      msg << "settling: rms speed " << sim.rms_speed() << " m/s, t = " << sim.time() - t0 << " s";
+      progress(msg.str());
+    }
   }
   report.settle_time = sim.time() - t0;
   report.rms_speed = sim.rms_speed();
@@ -200,7 +205,9 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
     double phi = 1.0;  // a drum that cannot take n pairs counts as overfull
     std::optional<FillReport> fill;
     try {
-      fill = pour_and_settle(sim);
+      fill = pour_and_settle(sim, [&](const std::string& line) {
+        if (progress) progress("attempt " + std::to_string(attempt) + ": " + line);
+      });
       phi = measure(sim);
     } catch (const std::invalid_argument& e) {
       if (progress) progress(std::string("target Phi: ") + e.what());

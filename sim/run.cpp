@@ -47,6 +47,11 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   auto note = [&](const std::string& s) {
     if (o.note) o.note(s);
   };
+  // The fill reports every pour batch: a stop request is honoured there.
+  auto fill_note = [&](const std::string& s) {
+    note(s);
+    if (o.stop && *o.stop) throw Interrupted("interrupted while filling the drum; nothing was written");
+  };
   const bool exists = std::filesystem::exists(o.out);
   if (o.resume && o.force) throw std::invalid_argument("--resume and --force exclude each other");
   if (o.resume && !exists) throw std::invalid_argument("--resume: " + o.out + " does not exist");
@@ -70,7 +75,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     FillReport fill{};
     if (config.target_phi > 0.0) {
       if (!o.measure_phi) throw std::invalid_argument("case.target_Phi needs a filling measure");
-      TargetFill t = fill_to_target(config, o.threads, config.target_phi, 0.02, o.measure_phi, 10, note);
+      TargetFill t = fill_to_target(config, o.threads, config.target_phi, 0.02, o.measure_phi, 10, fill_note);
       config.light.count = config.heavy.count = t.count_per_species;
       fill = t.fill;
       fill_attrs["fill.attempts"] = std::to_string(t.attempts);
@@ -78,7 +83,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
       simulation.emplace(std::move(t.sim));
     } else {
       simulation.emplace(config, o.threads);
-      fill = pour_and_settle(*simulation, note);
+      fill = pour_and_settle(*simulation, fill_note);
     }
     if (o.measure_phi) fill_attrs["fill.measured_Phi"] = text(o.measure_phi(*simulation));
     double z_top = 0.0;

@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "config.h"
@@ -23,7 +24,13 @@ struct RunOptions {
   std::function<double(const Simulation&)> measure_phi;
   std::function<void(const std::string&)> note;                      // a line of news
   std::function<void(long step, long total, double time, int grains)> progress;  // every step
-  const std::atomic<bool>* stop = nullptr;  // set: checkpoint and return early
+  const std::atomic<bool>* stop = nullptr;  // set: checkpoint and return early (during the fill: Interrupted)
+};
+
+// Thrown by run_case when options.stop is set while the drum is being filled
+// (before the trajectory exists: nothing is written, nothing to resume).
+struct Interrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct RunResult {

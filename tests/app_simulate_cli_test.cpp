@@ -173,5 +173,33 @@ TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
   EXPECT_EQ(flow_mean(cut), flow_mean(ref));
 }
 
+// A stop request during the fill (a pour of 2 x 1200 grains takes tens of
+// seconds) ends the run within a pour batch: exit 130, no file.
+TEST(SimulateCliSlow, StopDuringTheFillExitsAt130AndWritesNothing) {
+  TempDir dir;
+  const auto out = (dir / "fill.h5").string();
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string cmd = std::string("exec '") + DRUMSEG_EXE +
+                            "' simulate --light.count 1200 --heavy.count 1200 --duration 1 --out " + out +
+                            " 2> " + (dir / "err.txt").string();
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), nullptr);
+    _exit(127);
+  }
+  for (int k = 0; k < 400 && testing::slurp(dir / "err.txt").find("pouring") == std::string::npos; ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  const auto t_stop = std::chrono::steady_clock::now();
+  kill(pid, SIGTERM);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_stop).count();
+  ASSERT_TRUE(WIFEXITED(status)) << "killed by a signal instead of exiting";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_LT(seconds, 20.0) << "the stop waited for the whole fill";
+  EXPECT_FALSE(fs::exists(out));
+  EXPECT_NE(testing::slurp(dir / "err.txt").find("interrupted while filling"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace drumseg
