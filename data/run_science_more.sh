@@ -15,7 +15,8 @@
 #   sens      E = 1e8 and e = 0.8 at the strongly convecting case D (1341 +
 #             1341 grains, settled Phi 0.93; 1320 + 1320 at E = 1e8), 20 s
 #   seeds     case A (target 0.48) with seeds 2 and 3, 30 s (the seed-1 run
-#             is steady from 5 s; 30 s keeps 500 periods after that)
+#             is steady from 5 s; 30 s keeps 500 periods after that); case D
+#             with seed 2 (1330 + 1330 grains), 20 s
 #   phi060    mu = 0.28, Phi 0.6 (in-situ and stroboscopic Q̄ of opposite
 #             sign after 20 s) extended to 60 s (20 s file kept, as above)
 #
@@ -25,7 +26,7 @@
 #
 #   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
 #   STAGE: crossing_a crossing_b long_b long_c sens_d (= sens_d_e08 sens_d_E1e8)
-#          seeds_a (= seed_a2 seed_a3) phi060
+#          seeds_a (= seed_a2 seed_a3) seed_d2 phi060
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -87,12 +88,20 @@ seed_a() {
 seed_a2() { seed_a 2; }
 seed_a3() { seed_a 3; }
 seeds_a() { seed_a2; seed_a3; }
+# Case D with seed 2, 20 s, like its sensitivity runs (1330 + 1330: with
+# another seed 1341 + 1341 may not fit).
+seed_d2() {
+  local r f="$work/seeds/phi095_mu028_seed2.h5"
+  [ -e "$f" ] && r=--resume || r=
+  "$exe" simulate "${d_sens[@]}" --light.count 1330 --heavy.count 1330 --run.seed 2 \
+    --case.name phi095_mu028_seed2 --out "$f" $r
+}
 phi060() {
   keep_20s phi060_mu028
   extend "$work/sweep/phi060_mu028.h5" 60
 }
 stream_one() { crossing_a; long_b; sens_d; }
-stream_two() { crossing_b; long_c; seeds_a; phi060; }
+stream_two() { crossing_b; long_c; seeds_a; seed_d2; phi060; }
 if [ $# -ge 2 ]; then
   for stage in "${@:2}"; do "$stage"; done
 else
