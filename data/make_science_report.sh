@@ -47,10 +47,10 @@ for p in 020 025 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5
 # its base run.
 c="$work/cross"
 "$exe" report "$c/phi060_mu028.h5" "$work/lammps060/phi060_mu028_lammps.lammpstrj" \
-  "$c/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj" \
-  "$work/sens/E1e8.h5" "$work/sens/e08.h5" "$s/phi048_mu028.h5" "$work/sens/phi048_E1e8.h5" \
-  "$work/sens/phi048_e08.h5" "$s/phi095_mu028.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" \
+  "$c/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj" "$work/sens/E1e8.h5" "$work/sens/e08.h5" \
+  "$s/phi048_mu028.h5" "$work/sens/phi048_E1e8.h5" "$work/sens/phi048_e08.h5" \
   "$work/seeds/phi048_mu028_seed2.h5" "$work/seeds/phi048_mu028_seed3.h5" \
+  "$s/phi095_mu028.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" "$work/seeds/phi095_mu028_seed2.h5" \
   --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/checks"
 
 for r in report checks; do
