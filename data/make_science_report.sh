@@ -24,7 +24,7 @@ dest="$top/data/results/science"
 mkdir -p "$dest"
 
 # The sweep table (every run complete: nothing is rerun).
-"$exe" sweep --out "$work/sweep" --mu 0.1,0.28 --Phi 0.2,0.25,0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 \
+"$exe" sweep --out "$work/sweep" --mu 0.1,0.28 --Phi 0.15,0.2,0.25,0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 \
   --average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1 --quiet |
   tee "$dest/sweep_table.txt"
 cp "$work/sweep/sweep.json" "$dest/sweep.json"
@@ -39,8 +39,8 @@ done
 # cases first (Figs. 3b, 5, 6 and 9 show the first 6-8 runs).
 s="$work/sweep"
 runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
-for p in 020 025 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
-for p in 020 025 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
+for p in 015 020 025 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
+for p in 015 020 025 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
 "$exe" report "${runs[@]}" --no-animation --force --out "$work/report"
 # The checks, apart so that they do not enter Fig. 10: each LAMMPS run next
 # to its drumseg run (20 s both), each sensitivity run and each seed next to

@@ -74,5 +74,5 @@ wait
 # crossing at low Phi, sensitivity at case D, seeds of case A).
 bash "$top/data/run_science_more.sh" "$work"
 # The table of every run (all complete: nothing is rerun).
-sweep --mu 0.1,0.28 --Phi 0.2,0.25,0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 --quiet > "$work/sweep_table.txt"
+sweep --mu 0.1,0.28 --Phi 0.15,0.2,0.25,0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 --quiet > "$work/sweep_table.txt"
 echo "runs in $work; table in $work/sweep_table.txt and $work/sweep/sweep.json"
