@@ -15,7 +15,8 @@
 # runs were later extended to 60 s; the cross-checks use their 20 s copies
 # in WORKDIR/cross/.
 #
-#   bash data/make_science_report.sh [WORKDIR]      (default /tmp/drumseg-science)
+#   bash data/make_science_report.sh [WORKDIR [PART...]]   (default /tmp/drumseg-science, all parts)
+#   PART: table sweep_report checks_report copy (in this order)
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="$top/build/app/drumseg"
@@ -23,11 +24,16 @@ work="${1:-/tmp/drumseg-science}"
 dest="$top/data/results/science"
 mkdir -p "$dest"
 
+s="$work/sweep"
+c="$work/cross"
+
 # The sweep table (every run complete: nothing is rerun).
+table() {
 "$exe" sweep --out "$work/sweep" --mu 0.1,0.28 --Phi 0.15,0.2,0.25,0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 \
   --average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1 --quiet |
   tee "$dest/sweep_table.txt"
 cp "$work/sweep/sweep.json" "$dest/sweep.json"
+}
 
 # Dumps named after their case (the report names a run by its file's stem).
 for p in 030 060; do
@@ -37,22 +43,25 @@ done
 
 # The report of the sweep (Fig. 10, zero crossings per mu): the paper's four
 # cases first (Figs. 3b, 5, 6 and 9 show the first 6-8 runs).
-s="$work/sweep"
-runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
+sweep_report() {
+local runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
 for p in 015 020 025 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
 for p in 015 020 025 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
 "$exe" report "${runs[@]}" --no-animation --force --out "$work/report"
+}
 # The checks, apart so that they do not enter Fig. 10: each LAMMPS run next
 # to its drumseg run (20 s both), each sensitivity run and each seed next to
 # its base run.
-c="$work/cross"
+checks_report() {
 "$exe" report "$c/phi060_mu028.h5" "$work/lammps060/phi060_mu028_lammps.lammpstrj" \
   "$c/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj" "$work/sens/E1e8.h5" "$work/sens/e08.h5" \
   "$s/phi048_mu028.h5" "$work/sens/phi048_E1e8.h5" "$work/sens/phi048_e08.h5" \
   "$work/seeds/phi048_mu028_seed2.h5" "$work/seeds/phi048_mu028_seed3.h5" \
   "$s/phi095_mu028.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" "$work/seeds/phi095_mu028_seed2.h5" \
   --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/checks"
+}
 
+copy() {
 for r in report checks; do
   mkdir -p "$dest/$r/figures"
   cp "$work/$r/report.md" "$work/$r/report.json" "$dest/$r/"
@@ -65,4 +74,11 @@ for p in 030 060; do
   grep -E "^Loop time|^Performance|^Total wall time" "$work/lammps$p/log.lammps" > "$d/timing.txt" || true
 done
 python3 "$top/data/verdict_table.py" "$dest/report/report.json" "$dest/checks/report.json" > "$dest/verdict.md"
+}
+
+if [ $# -ge 2 ]; then
+  for part in "${@:2}"; do "$part"; done
+else
+  table; sweep_report; checks_report; copy
+fi
 echo "results in $dest (rebuild the report: drumseg report $dest/report/report.json --out DIR)"
