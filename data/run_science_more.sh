@@ -26,7 +26,7 @@
 #
 #   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
 #   STAGE: crossing_a crossing_b long_b long_c sens_d (= sens_d_e08 sens_d_E1e8)
-#          seeds_a (= seed_a2 seed_a3) seed_d2 phi060
+#          seeds_a (= seed_a2 seed_a3) seed_d2 seed_b2 seed_c2 phi060
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -96,6 +96,19 @@ seed_d2() {
   "$exe" simulate "${d_sens[@]}" --light.count 1330 --heavy.count 1330 --run.seed 2 \
     --case.name phi095_mu028_seed2 --out "$f" $r
 }
+# Cases B and C with seed 2 at the seed-1 runs' counts (1246 and 1294
+# pairs) and lengths; started at the end of session 3 to be resumed (each
+# 2-2.5 h of a core).
+seed_bc() {  # NAME PAIRS DURATION
+  local name="$1" n="$2" t="$3" r
+  local f="$work/seeds/${name}_mu028_seed2.h5"
+  [ -e "$f" ] && r=--resume || r=
+  "$exe" simulate --case.name "${name}_mu028_seed2" --case.nominal_Phi "0.${name#phi0}" --light.count "$n" \
+    --heavy.count "$n" --run.seed 2 --contact.friction 0.28 --run.duration "$t" --output.average_from 2 \
+    --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1 --out "$f" $r
+}
+seed_b2() { seed_bc phi073 1246 140; }
+seed_c2() { seed_bc phi087 1294 180; }
 phi060() {
   keep_20s phi060_mu028
   extend "$work/sweep/phi060_mu028.h5" 60
