@@ -1642,7 +1642,9 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   Json fd = Json::array();
   for (const auto& d : data) fd.push_back(figure_data_json(d));
   j["figure_data"] = std::move(fd);
-  write_file(out / "report.json", j.dump(1) + "\n");
+  // Compact: the decimated figure arrays of a 20-run sweep are 4 MB (6.5 MB
+  // indented); report.md is the human-readable view.
+  write_file(out / "report.json", j.dump() + "\n");
 }
 
 }  // namespace drumseg::app
