@@ -19,6 +19,9 @@
 #             with seed 2 (1330 + 1330 grains), 20 s
 #   phi060    mu = 0.28, Phi 0.6 (in-situ and stroboscopic Q̄ of opposite
 #             sign after 20 s) extended to 60 s (20 s file kept, as above)
+#   seed_b2, seed_c2  cases B and C with seed 2, as long as seed 1 (session 4)
+#   long_d    case D extended from 30 to 60 s, so that its average (the second
+#             half when no steady state is found) covers >= 500 periods
 #
 # Two streams run side by side; reruns skip what is complete and resume what
 # was interrupted. Named stages run just those, in order (as this session did
@@ -26,7 +29,7 @@
 #
 #   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
 #   STAGE: crossing_a crossing_b long_b long_c sens_d (= sens_d_e08 sens_d_E1e8)
-#          seeds_a (= seed_a2 seed_a3) seed_d2 seed_b2 seed_c2 phi060
+#          seeds_a (= seed_a2 seed_a3) seed_d2 seed_b2 seed_c2 phi060 long_d
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -113,8 +116,12 @@ phi060() {
   keep_20s phi060_mu028
   extend "$work/sweep/phi060_mu028.h5" 60
 }
-stream_one() { crossing_a; long_b; sens_d; }
-stream_two() { crossing_b; long_c; seeds_a; seed_d2; phi060; }
+long_d() {
+  [ -e "$work/cross/phi095_mu028_30s.h5" ] || cp "$work/sweep/phi095_mu028.h5" "$work/cross/phi095_mu028_30s.h5"
+  extend "$work/sweep/phi095_mu028.h5" 60
+}
+stream_one() { crossing_a; long_b; sens_d; seed_b2; long_d; }
+stream_two() { crossing_b; long_c; seeds_a; seed_d2; phi060; seed_c2; }
 if [ $# -ge 2 ]; then
   for stage in "${@:2}"; do "$stage"; done
 else
