@@ -16,7 +16,7 @@
 # in WORKDIR/cross/.
 #
 #   bash data/make_science_report.sh [WORKDIR [PART...]]   (default /tmp/drumseg-science, all parts)
-#   PART: table sweep_report checks_report copy (in this order)
+#   PART: table sweep_report checks_report copy transport (in this order)
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="$top/build/app/drumseg"
@@ -58,6 +58,7 @@ checks_report() {
   "$s/phi048_mu028.h5" "$work/sens/phi048_E1e8.h5" "$work/sens/phi048_e08.h5" \
   "$work/seeds/phi048_mu028_seed2.h5" "$work/seeds/phi048_mu028_seed3.h5" \
   "$s/phi095_mu028.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" "$work/seeds/phi095_mu028_seed2.h5" \
+  "$s/phi073_mu028.h5" "$work/seeds/phi073_mu028_seed2.h5" "$s/phi087_mu028.h5" "$work/seeds/phi087_mu028_seed2.h5" \
   --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/checks"
 }
 
@@ -76,9 +77,16 @@ done
 python3 "$top/data/verdict_table.py" "$dest/report/report.json" "$dest/checks/report.json" > "$dest/verdict.md"
 }
 
+# In-situ vs stroboscopic vs the period-mean Eulerian Q̄ of every run (from
+# the trajectories the two reports name), and the phase-resolved check of
+# data/run_dense_check.sh if it was run.
+transport() {
+/usr/bin/python3 "$top/data/transport_estimators.py" "$dest/transport" "$dest/report/report.json" "$dest/checks/report.json"
+}
+
 if [ $# -ge 2 ]; then
   for part in "${@:2}"; do "$part"; done
 else
-  table; sweep_report; checks_report; copy
+  table; sweep_report; checks_report; copy; transport
 fi
 echo "results in $dest (rebuild the report: drumseg report $dest/report/report.json --out DIR)"

@@ -1,0 +1,166 @@
+#!/usr/bin/env python3
+"""Why the in-situ (Eulerian, Eq. 6) and the stroboscopic (Lagrangian) Q̄ differ.
+
+    python3 data/transport_estimators.py OUT_DIR REPORT.json [REPORT.json ...]
+
+For every drumseg-hdf5 run of the reports (its file must still exist; the
+averaging window is the report's), from the frames alone:
+  - stroboscopic Q̄: sum over the grains in box j at frame a of
+    (z(b) - z(a)) / (t_b - t_a) / L_z, b the frame one whole number of periods
+    later (as analysis/flow_rate.h; recomputed here as a check);
+  - period-mean Eulerian Q̄: each grain's position averaged over the frames of
+    one phase cycle (k frames spanning a whole number of periods: 5 frames of
+    0.02 s = 2 periods at 20 Hz), then Eq. 6's flux of these smoothed
+    trajectories: sum over the grains in box j (by their cycle-mean position)
+    of (z̄_{g+1} - z̄_g) / (k dt) / L_z. It is Eq. 6 with the motion inside a
+    period removed;
+beside the report's in-situ Q̄ (Eq. 6 accumulated every 7 steps). Standard
+errors from 1 s blocks. If the period-mean Eulerian Q̄ agrees with the
+stroboscopic one and not with the in-situ one, the in-situ - stroboscopic
+difference comes from correlations inside a period (the bounce), not from
+the two estimators sampling different grains.
+
+Writes OUT_DIR/estimators.json, OUT_DIR/estimators.md (a table) and, with
+gnuplot, OUT_DIR/estimators.png (the three Q̄ against Phi for each mu; the
+report's runs only, the checks' runs are in the table).
+Boxes: 25 of 20 x 20 x 5 mm on the centre line from the drum bottom, as
+FlowRegions' defaults.
+"""
+import json
+import math
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+HALF_WIDTH, L_Z, COUNT = 0.010, 0.005, 25
+
+
+def in_column(x, z):
+    return (np.abs(x) < HALF_WIDTH) & (z >= 0.0) & (z < COUNT * L_Z)
+
+
+def block_mean_se(series, samples_per_block):
+    nb = len(series) // samples_per_block
+    if nb < 2:
+        return float(np.mean(series)), math.inf
+    blocks = np.array([series[i * samples_per_block:(i + 1) * samples_per_block].mean() for i in range(nb)])
+    return float(np.mean(series)), float(blocks.std(ddof=1) / math.sqrt(nb))
+
+
+def frames_per_cycle(frame_dt, frequency):
+    for k in range(1, 51):
+        periods = k * frame_dt * frequency
+        if abs(periods - round(periods)) < 1e-3:
+            return k
+    raise SystemExit(f"no whole number of periods in up to 50 frames of {frame_dt} s")
+
+
+def estimators(path, t_from, t_to, frequency):
+    with h5py.File(path, "r") as f:
+        pos = f["particles/grains/position"]
+        t = pos["time"][:]
+        i0, i1 = np.searchsorted(t, t_from - 1e-9), np.searchsorted(t, t_to + 1e-9)
+        x = pos["value"][i0:i1, :, 0].astype(np.float64)
+        z = pos["value"][i0:i1, :, 2].astype(np.float64)
+    frame_dt = float(t[1] - t[0])
+    k = frames_per_cycle(frame_dt, frequency)
+    per_block = max(1, int(round(1.0 / frame_dt)))
+    m = in_column(x, z)
+    strobe = ((z[k:] - z[:-k]) * m[:-k]).sum(1) / (k * frame_dt) / L_Z
+    n = len(t[i0:i1]) // k
+    xm = x[:n * k].reshape(n, k, -1).mean(1)
+    zm = z[:n * k].reshape(n, k, -1).mean(1)
+    mm = in_column(xm, zm)
+    pmean = ((zm[1:] - zm[:-1]) * mm[:-1]).sum(1) / (k * frame_dt) / L_Z
+    s, s_se = block_mean_se(strobe, per_block)
+    p, p_se = block_mean_se(pmean, max(1, per_block // k))
+    return {"frames_per_cycle": k, "stroboscopic": [s, s_se], "period_mean_eulerian": [p, p_se],
+            "column_grains": float(m.sum(1).mean())}
+
+
+def estimate(run, name):
+    for e in run.get("estimates", []):
+        if e.get("name") == name:
+            return [e.get("Qbar"), e.get("std_error")]
+    return [None, None]
+
+
+def pm(v):
+    q, se = v
+    return "n/a" if q is None else f"{q:+.1f} ± {se:.1f}"
+
+
+def main():
+    if len(sys.argv) < 3:
+        raise SystemExit(__doc__)
+    out = sys.argv[1]
+    os.makedirs(out, exist_ok=True)
+    rows, seen = [], set()
+    for report in sys.argv[2:]:
+        for r in json.load(open(report))["runs"]:
+            if r.get("format") != "drumseg-hdf5" or r["file"] in seen:
+                continue
+            seen.add(r["file"])
+            if not os.path.exists(r["file"]):
+                print(f"transport_estimators: {r['file']} is gone, skipped", file=sys.stderr)
+                continue
+            e = estimators(r["file"], r["time_s"]["from"], r["time_s"]["to"], r["frequency_hz"])
+            e.update(file=r["file"], case=r["case"], mu=r["mu"], Phi_measured=r["Phi_measured"],
+                     window_s=[r["time_s"]["from"], r["time_s"]["to"]], in_situ=estimate(r, "in-situ"),
+                     stroboscopic_report=estimate(r, "stroboscopic"))
+            rows.append(e)
+            print(f"{e['case']:22s} Phi {e['Phi_measured']:.3f}  in-situ {pm(e['in_situ']):>16s}  "
+                  f"strobe {pm(e['stroboscopic']):>16s}  period-mean {pm(e['period_mean_eulerian']):>16s}",
+                  file=sys.stderr)
+    first_report = {r["file"] for r in json.load(open(sys.argv[2]))["runs"]}
+    rows.sort(key=lambda e: (-e["mu"], e["Phi_measured"]))
+    figure(out, [e for e in rows if e["file"] in first_report])
+    json.dump({"boxes": {"count": COUNT, "half_width_m": HALF_WIDTH, "height_m": L_Z}, "runs": rows},
+              open(os.path.join(out, "estimators.json"), "w"), indent=1)
+    with open(os.path.join(out, "estimators.md"), "w") as md:
+        md.write("| case | μ | Φ measured | window [s] | Q̄ in-situ (Eq. 6) | Q̄ stroboscopic | "
+                 "Q̄ period-mean Eulerian | in-situ − period-mean |\n|---|---|---|---|---|---|---|---|\n")
+        for e in rows:
+            qi, si = e["in_situ"]
+            qp, sp = e["period_mean_eulerian"]
+            diff = "n/a" if qi is None else f"{qi - qp:+.1f} ± {math.hypot(si, sp):.1f}"
+            md.write(f"| {e['case']} | {e['mu']} | {e['Phi_measured']:.3f} | {e['window_s'][0]:.1f}–"
+                     f"{e['window_s'][1]:.1f} | {pm(e['in_situ'])} | {pm(e['stroboscopic'])} | "
+                     f"{pm(e['period_mean_eulerian'])} | {diff} |\n")
+
+
+def figure(out, rows):
+    """Q̄(Phi): in-situ, stroboscopic, period-mean Eulerian; one panel per mu."""
+    mus = sorted({e["mu"] for e in rows}, reverse=True)
+    with open(os.path.join(out, "estimators.dat"), "w") as dat:
+        dat.write("# mu Phi in_situ se strobe se period_mean se  (one block per mu)\n")
+        for mu in mus:
+            for e in (e for e in rows if e["mu"] == mu):
+                dat.write(f"{mu} {e['Phi_measured']:.4f} {e['in_situ'][0]:.3f} {e['in_situ'][1]:.3f} "
+                          f"{e['stroboscopic'][0]:.3f} {e['stroboscopic'][1]:.3f} "
+                          f"{e['period_mean_eulerian'][0]:.3f} {e['period_mean_eulerian'][1]:.3f}\n")
+            dat.write("\n\n")
+    panels = []
+    for i, mu in enumerate(mus):
+        panels.append(
+            f"set title 'mu = {mu}'; "
+            f"plot 0 lc 'gray' notitle, "
+            f"d u ($2-0.003):3:4 index {i} w yerrorlines pt 7 lc rgb '#c0392b' t 'in-situ (Eq. 6, fixed boxes)', "
+            f"d u 2:5:6 index {i} w yerrorlines pt 5 lc rgb '#2471a3' t 'stroboscopic (grain displacement)', "
+            f"d u ($2+0.003):7:8 index {i} w yerrorlines pt 9 dt 2 lc rgb '#239b56' t 'Eq. 6 of period-mean trajectories'")
+    script = (f"set terminal pngcairo size 1400,{520 * len(mus)} font 'DejaVu Sans,12'; "
+              f"set output '{os.path.join(out, 'estimators.png')}'; d = '{os.path.join(out, 'estimators.dat')}'; "
+              f"set multiplot layout {len(mus)},1; set grid; set key top left; "
+              f"set xlabel 'measured Phi'; set ylabel 'Qbar [1/s]  (> 0: cw)'; set yrange [-150:400]; set xrange [0.2:1.0]; "
+              + "; ".join(panels) + "; unset multiplot")
+    try:
+        subprocess.run(["gnuplot", "-e", script], check=True)
+    except (OSError, subprocess.CalledProcessError) as err:
+        print(f"transport_estimators: no figure ({err})", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
