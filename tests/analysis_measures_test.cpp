@@ -1,6 +1,8 @@
 // Measures with known answers: mass centres, plug flow through one subregion,
 // block standard errors, Q̄± bookkeeping, the stroboscopic estimate removing
-// an aliased bounce exactly, a sinusoid that phase-averages to itself in the
+// an aliased bounce exactly, bounce loops across the column's edge that Eq. 6
+// counts as flux and the stroboscopic estimate (no transport) does not, a
+// sinusoid that phase-averages to itself in the
 // wall-force map, the measured drive per theta bin, the segregation indices
 // on constructed states, the measured and nominal filling, the drum
 // description (INI keys, lab/drum frame conversion).
@@ -135,6 +137,44 @@ TEST(FlowRate, StroboscopicEstimateRemovesAnAliasedBounce) {
   // The frame estimate is off by the alias 4 B omega N / L_z, and its error bar does not show it.
   EXPECT_NEAR(a.q_bar, n * (u + 4 * B * w) / 0.005, 1e-6 * a.q_bar);
   EXPECT_LT(a.std_error, 1e-6 * a.q_bar);
+}
+
+// Why Eq. 6 and the grain transport can differ (data/results/science/
+// transport): grains on the column's right edge run a clockwise loop each
+// period, x = L_x/2 - a cos psi, z = z0 + b sin psi: inside the column while
+// rising, outside while falling. No grain goes anywhere, so the stroboscopic
+// Q̄ is 0; Eq. 6 over fixed boxes, sampled uniformly in the phase, counts only
+// the rise: b omega / pi per grain, N b omega / (pi L_z).
+TEST(FlowRate, BounceLoopsAcrossTheColumnEdgeGiveEq6FluxButNoTransport) {
+  const double f = 20, w = 2 * kPi * f, a = 3e-4, b = 5e-4;
+  const FlowRegions regions;
+  const int n = 20, per_period = 400;
+  StroboscopicOptions options;
+  options.history = per_period + 10;             // the partner one period back,
+  options.phase_tolerance = kPi / per_period;  // and no nearer phase
+  StroboscopicFlowRate strobe(regions, f, options);
+  FlowRateAverage frames(regions.count);
+  std::vector<double> q;
+  for (int k = 0; k < 10 * per_period; ++k) {
+    Frame fr;
+    fr.time = (k + 0.5) / (per_period * f);  // off the loop's crossing phases
+    fr.phase = std::fmod(w * fr.time, 2 * kPi);
+    fr.resize(n);
+    for (int i = 0; i < n; ++i) {
+      fr.x[i] = regions.half_width - a * std::cos(fr.phase);
+      fr.y[i] = 0.01;
+      fr.z[i] = 0.01 + 0.004 * i + b * std::sin(fr.phase);
+      fr.vz[i] = b * w * std::cos(fr.phase);
+    }
+    const long inside = local_flow_rates(regions, fr.x, fr.y, fr.z, fr.vz, q);
+    frames.add(q, inside);
+    strobe.add(fr);
+  }
+  const FlowRateEstimate s = strobe.result(5), e = frames.result(5);
+  const double eq6 = n * b * w / (kPi * regions.height);  // 120 s^-1
+  EXPECT_NEAR(e.q_bar, eq6, 1e-3 * eq6);                  // 400 phases: quadrature error ~1e-5
+  EXPECT_NEAR(s.q_bar, 0.0, 1e-9 * eq6);
+  EXPECT_GT(s.samples, 9 * per_period - 100);
 }
 
 TEST(FlowRate, StroboscopicNeedsAPartnerAtTheSamePhase) {
