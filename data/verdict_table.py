@@ -11,8 +11,9 @@ One row per drumseg run: N, target (nominal) and measured Phi, mu, the
 paper's pattern and Q̄ sign at that Phi, drumseg's label, the in-situ Q̄ (the
 paper's Eq. 6, uniform in phase; what the label uses) and the stroboscopic
 (Lagrangian) Q̄, the LAMMPS run of the same mu and Phi where there is one,
-Eq. 4's direction at the measured Phi, whether the in-situ Q̄ agrees with it,
-the averaging window and the time to result.
+Eq. 4's direction at the measured Phi, whether the in-situ Q̄ agrees with it
+(the report's verdict), whether the grains' transport (the stroboscopic Q̄,
+beyond 2 standard errors) does, the averaging window and the time to result.
 """
 import json
 import math
@@ -42,8 +43,8 @@ def sense(q, se):
 
 def table(rows, peers, paper):
     print("| case | N | Φ target | Φ measured | μ | paper | drumseg label | Q̄ in-situ [s⁻¹] | Q̄ stroboscopic [s⁻¹] "
-          "| LAMMPS | Eq. 4 | in-situ vs Eq. 4 | window [s] | run wall [s] (particle-steps/s) |")
-    print("|" + "---|" * 14)
+          "| LAMMPS | Eq. 4 | in-situ vs Eq. 4 | transport vs Eq. 4 | window [s] | run wall [s] (particle-steps/s) |")
+    print("|" + "---|" * 15)
     for r in rows:
         n = r["grains"]["heavy"] + r["grains"]["light"]
         nominal = r.get("Phi_nominal")
@@ -66,9 +67,11 @@ def table(rows, peers, paper):
         t = r["time_s"]
         window = f'{t["from"]:.1f}–{t["to"]:.1f} ({t.get("window_source", "")})'
         theory = r["theory"]["direction"] if isinstance(r.get("theory"), dict) else ""
+        moved = sense(qs, ss)
+        transport = "none (< 2 se)" if moved == "none" else ("agree" if moved == theory else "disagree")
         print(f'| {r["case"]} | {n} | {nominal:.2f} | {r["Phi_measured"]:.3f} | {r["mu"]:g} | {paper_text} '
               f'| {r["pattern"]} | {pm(qi, si)} ({sense(qi, si)}) | {pm(qs, ss)} ({sense(qs, ss)}) | {peer_text} '
-              f'| {theory} | {r["verdict"]} | {window} | {time_text} |')
+              f'| {theory} | {r["verdict"]} | {transport} | {window} | {time_text} |')
 
 
 def main(paths):
