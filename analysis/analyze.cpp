@@ -173,6 +173,19 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
       r.flow_used = "in-situ";
     }
   }
+  if (o.flow == "in-situ") {
+    if (!r.flow_in_situ)
+      throw std::invalid_argument("flow = 'in-situ': " + r.path + " has no in-situ accumulators (drumseg files do)");
+    used = &r.flow_in_situ->estimate;
+  } else if (o.flow == "stroboscopic") {
+    if (r.flow_strobe.samples == 0)
+      throw std::invalid_argument("flow = 'stroboscopic': no two frames of " + r.path +
+                                  " in the window share a phase (frames one or more periods apart are needed)");
+    used = &r.flow_strobe;
+  } else if (o.flow == "frames") {
+    used = &r.flow_frames;
+  }
+  if (o.flow != "auto") r.flow_used = o.flow;
 
   if (walls) {
     WallForceMap map = make_wall_force_map(o.theta_bins, o.phase_bins, drum.frequency);

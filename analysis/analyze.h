@@ -49,6 +49,12 @@ struct AnalysisOptions {
   double t_to = std::numeric_limits<double>::quiet_NaN();    // NaN: end of the file
   FlowRegions regions;             // y range reset to [0, T_c] of the drum unless y_max was changed
   bool lab_velocity = true;        // Q_z,j from lab (true) or drum-frame (false) v_z
+  // The Q̄ the classifier uses: "auto" (the in-situ accumulators of a drumseg
+  // file, else the frame or stroboscopic estimate with the smaller error,
+  // the stroboscopic one when the frames alias), or "in-situ", "stroboscopic"
+  // (the grains' transport: no bounce term), "frames". A named estimate
+  // that the file cannot give throws std::invalid_argument.
+  std::string flow = "auto";
   int blocks = 10;                 // for the standard errors
   StroboscopicOptions strobe;
   SegregationGeometry segregation; // drum_radius taken from the source

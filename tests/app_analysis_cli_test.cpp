@@ -1,7 +1,7 @@
 // End-to-end tests of `drumseg analyze` and `drumseg classify`: runs the
 // built executable (DRUMSEG_EXE) on synthetic files and checks exit codes,
-// the files written, summary.json, --force, the JSON array of classify, and
-// the one-line errors for bad input.
+// the files written, summary.json, --force, the JSON array of classify,
+// --flow, and the one-line errors for bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -115,6 +115,30 @@ TEST_F(AnalysisCli, ClassifyJsonArrayForBothFormats) {
   const Result text = run("classify ccw.h5");
   EXPECT_EQ(text.code, 0) << text.err;
   EXPECT_EQ(text.out.rfind("ccw.h5  ccw-two-eye  Qbar = -", 0), 0u) << text.out;
+}
+
+// --flow names the Q̄ the label uses; the synthetic file has frames every
+// quarter period (aliased frame estimate) and no in-situ accumulators.
+TEST_F(AnalysisCli, FlowChoosesTheEstimateTheLabelUses) {
+  const Result strobe = run("classify ccw.h5 --json --flow stroboscopic");
+  ASSERT_EQ(strobe.code, 0) << strobe.err;
+  const auto s = nlohmann::json::parse(strobe.out).at(0);
+  EXPECT_EQ(s["Qbar_source"], "stroboscopic");
+  EXPECT_EQ(s["pattern"], "ccw-two-eye");
+  const Result frames = run("classify ccw.h5 --json --flow frames");
+  ASSERT_EQ(frames.code, 0) << frames.err;
+  const auto f = nlohmann::json::parse(frames.out).at(0);
+  EXPECT_EQ(f["Qbar_source"], "frames");
+  EXPECT_NE(f["Qbar"].get<double>(), s["Qbar"].get<double>());
+  const Result in_situ = run("classify ccw.h5 --flow in-situ");
+  EXPECT_EQ(in_situ.code, 1);
+  EXPECT_NE(in_situ.err.find("flow = 'in-situ': ccw.h5 has no in-situ accumulators"), std::string::npos)
+      << in_situ.err;
+  const Result bad = run("classify ccw.h5 --flow eulerian");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("flow = 'eulerian' is not allowed; allowed: auto, in-situ, stroboscopic, frames"),
+            std::string::npos)
+      << bad.err;
 }
 
 TEST_F(AnalysisCli, BadInputGivesOneClearLine) {
