@@ -19,7 +19,7 @@
 #   PART: table sweep_report checks_report copy transport (in this order)
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
-exe="$top/build/app/drumseg"
+exe="${DRUMSEG:-$top/build/app/drumseg}"
 work="${1:-/tmp/drumseg-science}"
 dest="$top/data/results/science"
 mkdir -p "$dest"
@@ -82,6 +82,14 @@ python3 "$top/data/verdict_table.py" "$dest/report/report.json" "$dest/checks/re
 # data/run_dense_check.sh if it was run.
 transport() {
 /usr/bin/python3 "$top/data/transport_estimators.py" "$dest/transport" "$dest/report/report.json" "$dest/checks/report.json"
+local runs=()
+for p in 048 073 087 095 015 020 025 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
+for p in 015 020 025 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
+for p in 048_mu028_seed2 048_mu028_seed3 073_mu028_seed2 087_mu028_seed2 095_mu028_seed2; do
+  [ -e "$work/seeds/phi$p.h5" ] && runs+=("$work/seeds/phi$p.h5")
+done
+# The labels by the grains' transport (the reports label by the in-situ Q̄).
+"$exe" classify "${runs[@]}" --flow stroboscopic --json > "$dest/transport/labels_by_transport.json"
 }
 
 if [ $# -ge 2 ]; then
