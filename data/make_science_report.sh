@@ -90,6 +90,15 @@ for p in 048_mu028_seed2 048_mu028_seed3 073_mu028_seed2 087_mu028_seed2 095_mu0
 done
 # The labels by the grains' transport (the reports label by the in-situ Q̄).
 "$exe" classify "${runs[@]}" --flow stroboscopic --json > "$dest/transport/labels_by_transport.json"
+# The sweep's report judged by the transport (Fig. 10, zero crossings, the
+# verdicts); its report.md and figures are kept (report.json: rerun this).
+local sweep=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
+for p in 015 020 025 030 040 060 080; do sweep+=("$s/phi${p}_mu028.h5"); done
+for p in 015 020 025 030 040 048 060 073 080 087 095; do sweep+=("$s/phi${p}_mu010.h5"); done
+"$exe" report "${sweep[@]}" --flow stroboscopic --no-animation --force --out "$work/report_transport"
+mkdir -p "$dest/transport/report/figures"
+cp "$work/report_transport/report.md" "$dest/transport/report/"
+cp "$work/report_transport/figures/"*.png "$dest/transport/report/figures/"
 }
 
 if [ $# -ge 2 ]; then
