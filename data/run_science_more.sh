@@ -21,7 +21,8 @@
 #             sign after 20 s) extended to 60 s (20 s file kept, as above)
 #   seed_b2, seed_c2  cases B and C with seed 2, as long as seed 1 (session 4)
 #   long_d    case D extended from 30 to 60 s, so that its average (the second
-#             half when no steady state is found) covers >= 500 periods
+#             half when no steady state is found) covers >= 500 periods; its
+#             convection collapsed at 43 s (steady from 45 s), so on to 75 s
 #
 # Two streams run side by side; reruns skip what is complete and resume what
 # was interrupted. Named stages run just those, in order (as this session did
@@ -119,6 +120,7 @@ phi060() {
 long_d() {
   [ -e "$work/cross/phi095_mu028_30s.h5" ] || cp "$work/sweep/phi095_mu028.h5" "$work/cross/phi095_mu028_30s.h5"
   extend "$work/sweep/phi095_mu028.h5" 60
+  extend "$work/sweep/phi095_mu028.h5" 75
 }
 stream_one() { crossing_a; long_b; sens_d; seed_b2; long_d; }
 stream_two() { crossing_b; long_c; seeds_a; seed_d2; phi060; seed_c2; }
