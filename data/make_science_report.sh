@@ -57,7 +57,7 @@ checks_report() {
   "$c/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj" "$work/sens/E1e8.h5" "$work/sens/e08.h5" \
   "$s/phi048_mu028.h5" "$work/sens/phi048_E1e8.h5" "$work/sens/phi048_e08.h5" \
   "$work/seeds/phi048_mu028_seed2.h5" "$work/seeds/phi048_mu028_seed3.h5" \
-  "$s/phi095_mu028.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" "$work/seeds/phi095_mu028_seed2.h5" \
+  "$s/phi095_mu028.h5" "$c/phi095_mu028_30s.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" "$work/seeds/phi095_mu028_seed2.h5" \
   "$s/phi073_mu028.h5" "$work/seeds/phi073_mu028_seed2.h5" "$s/phi087_mu028.h5" "$work/seeds/phi087_mu028_seed2.h5" \
   --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/checks"
 }
