@@ -4,7 +4,9 @@
     python3 data/verdict_table.py MAIN/report.json [CHECKS/report.json ...]
 
 Rows: the drumseg runs of the first report; then, in a second table, the
-drumseg runs of the others that are not in the first (sensitivity runs).
+drumseg runs (files) of the others that are not in the first (sensitivity
+runs, seeds, copies of a run at an earlier length: "CASE (FOLDER/STEM)" when
+the file's stem is not the case or it lies in WORKDIR/cross/).
 LAMMPS dumps of any report fill the LAMMPS column of the run they copy.
 
 One row per drumseg run: N, target (nominal) and measured Phi, mu, the
@@ -17,6 +19,7 @@ beyond 2 standard errors) does, the averaging window and the time to result.
 """
 import json
 import math
+import os
 import sys
 
 
@@ -69,7 +72,10 @@ def table(rows, peers, paper):
         theory = r["theory"]["direction"] if isinstance(r.get("theory"), dict) else ""
         moved = sense(qs, ss)
         transport = "none (< 2 se)" if moved == "none" else ("agree" if moved == theory else "disagree")
-        print(f'| {r["case"]} | {n} | {nominal:.2f} | {r["Phi_measured"]:.3f} | {r["mu"]:g} | {paper_text} '
+        stem = os.path.splitext(os.path.basename(r["file"]))[0]
+        folder = os.path.basename(os.path.dirname(r["file"]))
+        name = r["case"] if stem == r["case"] and folder != "cross" else f'{r["case"]} ({folder}/{stem})'
+        print(f'| {name} | {n} | {nominal:.2f} | {r["Phi_measured"]:.3f} | {r["mu"]:g} | {paper_text} '
               f'| {r["pattern"]} | {pm(qi, si)} ({sense(qi, si)}) | {pm(qs, ss)} ({sense(qs, ss)}) | {peer_text} '
               f'| {theory} | {r["verdict"]} | {transport} | {window} | {time_text} |')
 
@@ -80,8 +86,8 @@ def main(paths):
     peers = [r for rep in reports for r in rep["runs"] if r.get("format") == "lammps-dump"]
     main_rows = [r for r in reports[0]["runs"] if r.get("format") == "drumseg-hdf5"]
     table(main_rows, peers, paper)
-    seen = {r["case"] for r in main_rows}
-    extra = [r for rep in reports[1:] for r in rep["runs"] if r.get("format") == "drumseg-hdf5" and r["case"] not in seen]
+    seen = {r["file"] for r in main_rows}
+    extra = [r for rep in reports[1:] for r in rep["runs"] if r.get("format") == "drumseg-hdf5" and r["file"] not in seen]
     if extra:
         print()
         table(extra, peers, paper)
