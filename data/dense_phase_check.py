@@ -20,25 +20,12 @@ import sys
 import h5py
 import numpy as np
 
-HALF_WIDTH, L_Z, COUNT = 0.010, 0.005, 25
-
-
-def in_column(x, z):
-    return (np.abs(x) < HALF_WIDTH) & (z >= 0.0) & (z < COUNT * L_Z)
+from transport_estimators import L_Z, block_mean_se, in_column, period_mean_series, stroboscopic_series
 
 
 def mean_se(series, seconds_per_sample):
     """[mean, standard error from 1 s blocks]."""
-    per_block = max(1, int(round(1.0 / seconds_per_sample)))
-    nb = len(series) // per_block
-    blocks = series[:nb * per_block].reshape(nb, per_block).mean(1)
-    return [float(series.mean()), float(blocks.std(ddof=1) / np.sqrt(nb))]
-
-
-def period_mean_flux(x, z, k, frame_dt):
-    n = len(x) // k
-    xm, zm = (a[:n * k].reshape(n, k, -1).mean(1) for a in (x, z))
-    return mean_se(((zm[1:] - zm[:-1]) * in_column(xm, zm)[:-1]).sum(1) / (k * frame_dt) / L_Z, k * frame_dt)
+    return list(block_mean_se(series, int(round(1.0 / seconds_per_sample))))
 
 
 def main():
@@ -61,24 +48,23 @@ def main():
     per = int(round(1.0 / (frequency * frame_dt)))
     m = in_column(x, z)
     rel = (vz - drum_v[:, None]) * m
-    k2 = 2 * per
+    k2, sub = 2 * per, per * 2 // 5  # sub: every 8th frame, 5 frames per 2 periods as 0.02 s frames
     res = {
         "file": path, "from_s": t_from, "frames": len(x), "frames_per_period": per,
         "in_situ": in_situ,
         "frames_lab": mean_se((vz * m).sum(1) / L_Z, frame_dt),
         "frames_drum": mean_se(rel.sum(1) / L_Z, frame_dt),
-        "stroboscopic_2T": mean_se(((z[k2:] - z[:-k2]) * m[:-k2]).sum(1) / (k2 * frame_dt) / L_Z, frame_dt),
-        "period_mean_eulerian_20_frames": period_mean_flux(x, z, per, frame_dt),
-        "period_mean_eulerian_5_frames_per_2T": period_mean_flux(x[::per * 2 // 5], z[::per * 2 // 5], 5,
-                                                                 frame_dt * (per * 2 // 5)),
+        "stroboscopic_2T": mean_se(stroboscopic_series(x, z, k2, frame_dt), frame_dt),
+        "period_mean_eulerian_20_frames": mean_se(period_mean_series(x, z, per, frame_dt), per * frame_dt),
+        "period_mean_eulerian_5_frames_per_2T": mean_se(
+            period_mean_series(x[::sub], z[::sub], 5, frame_dt * sub), 5 * sub * frame_dt),
     }
-    # Paired difference, frame by frame of each period: Eq. 6 from the frames
-    # minus the period-mean Eulerian flux of the same period.
+    # Paired difference, period by period: Eq. 6 from the frames minus the
+    # period-mean Eulerian flux of the same period.
     n = len(x) // per
     eq6_per_period = (rel.sum(1) / L_Z)[:n * per].reshape(n, per).mean(1)[:-1]
-    xm, zm = (a[:n * per].reshape(n, per, -1).mean(1) for a in (x, z))
-    pm_per_period = ((zm[1:] - zm[:-1]) * in_column(xm, zm)[:-1]).sum(1) / (per * frame_dt) / L_Z
-    res["frames_drum_minus_period_mean"] = mean_se(eq6_per_period - pm_per_period, per * frame_dt)
+    res["frames_drum_minus_period_mean"] = mean_se(eq6_per_period - period_mean_series(x, z, per, frame_dt),
+                                                   per * frame_dt)
     bins = np.round(phase / (2 * np.pi) * per).astype(int) % per
     n_col, flux = m.sum(1), rel.sum(1) / L_Z
     res["phase_bins"] = [{"phase_over_2pi": b / per, "grains_in_column": float(n_col[bins == b].mean()),

@@ -41,13 +41,15 @@ for p in 030 060; do
     ln -sf "$work/lammps$p/dump.lammpstrj" "$work/lammps$p/phi${p}_mu028_lammps.lammpstrj"
 done
 
-# The report of the sweep (Fig. 10, zero crossings per mu): the paper's four
-# cases first (Figs. 3b, 5, 6 and 9 show the first 6-8 runs).
+# The sweep's 22 runs, the paper's four cases first (Figs. 3b, 5, 6 and 9
+# show the first 6-8 runs).
+sweep_runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
+for p in 015 020 025 030 040 060 080; do sweep_runs+=("$s/phi${p}_mu028.h5"); done
+for p in 015 020 025 030 040 048 060 073 080 087 095; do sweep_runs+=("$s/phi${p}_mu010.h5"); done
+
+# The report of the sweep (Fig. 10, zero crossings per mu).
 sweep_report() {
-local runs=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
-for p in 015 020 025 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
-for p in 015 020 025 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
-"$exe" report "${runs[@]}" --no-animation --force --out "$work/report"
+"$exe" report "${sweep_runs[@]}" --no-animation --force --out "$work/report"
 }
 # The checks, apart so that they do not enter Fig. 10: each LAMMPS run next
 # to its drumseg run (20 s both), each sensitivity run and each seed next to
@@ -82,9 +84,7 @@ python3 "$top/data/verdict_table.py" "$dest/report/report.json" "$dest/checks/re
 # data/run_dense_check.sh if it was run.
 transport() {
 /usr/bin/python3 "$top/data/transport_estimators.py" "$dest/transport" "$dest/report/report.json" "$dest/checks/report.json"
-local runs=()
-for p in 048 073 087 095 015 020 025 030 040 060 080; do runs+=("$s/phi${p}_mu028.h5"); done
-for p in 015 020 025 030 040 048 060 073 080 087 095; do runs+=("$s/phi${p}_mu010.h5"); done
+local runs=("${sweep_runs[@]}")
 for p in 048_mu028_seed2 048_mu028_seed3 073_mu028_seed2 087_mu028_seed2 095_mu028_seed2; do
   [ -e "$work/seeds/phi$p.h5" ] && runs+=("$work/seeds/phi$p.h5")
 done
@@ -92,10 +92,7 @@ done
 "$exe" classify "${runs[@]}" --flow stroboscopic --json > "$dest/transport/labels_by_transport.json"
 # The sweep's report judged by the transport (Fig. 10, zero crossings, the
 # verdicts); its report.md and figures are kept (report.json: rerun this).
-local sweep=("$s/phi048_mu028.h5" "$s/phi073_mu028.h5" "$s/phi087_mu028.h5" "$s/phi095_mu028.h5")
-for p in 015 020 025 030 040 060 080; do sweep+=("$s/phi${p}_mu028.h5"); done
-for p in 015 020 025 030 040 048 060 073 080 087 095; do sweep+=("$s/phi${p}_mu010.h5"); done
-"$exe" report "${sweep[@]}" --flow stroboscopic --no-animation --force --out "$work/report_transport"
+"$exe" report "${sweep_runs[@]}" --flow stroboscopic --no-animation --force --out "$work/report_transport"
 mkdir -p "$dest/transport/report/figures"
 cp "$work/report_transport/report.md" "$dest/transport/report/"
 cp "$work/report_transport/figures/"*.png "$dest/transport/report/figures/"

@@ -43,11 +43,25 @@ def in_column(x, z):
 
 
 def block_mean_se(series, samples_per_block):
+    """(mean, standard error from blocks of samples_per_block samples); se inf below 2 blocks."""
+    samples_per_block = max(1, samples_per_block)
     nb = len(series) // samples_per_block
     if nb < 2:
         return float(np.mean(series)), math.inf
-    blocks = np.array([series[i * samples_per_block:(i + 1) * samples_per_block].mean() for i in range(nb)])
+    blocks = series[:nb * samples_per_block].reshape(nb, samples_per_block).mean(1)
     return float(np.mean(series)), float(blocks.std(ddof=1) / math.sqrt(nb))
+
+
+def stroboscopic_series(x, z, k, frame_dt):
+    """Per frame pair k frames apart: sum over the grains in the column at the first of dz / (k dt) / L_z."""
+    return ((z[k:] - z[:-k]) * in_column(x, z)[:-k]).sum(1) / (k * frame_dt) / L_Z
+
+
+def period_mean_series(x, z, k, frame_dt):
+    """Eq. 6 of the trajectories averaged over consecutive groups of k frames (one per cycle)."""
+    n = len(x) // k
+    xm, zm = (a[:n * k].reshape(n, k, -1).mean(1) for a in (x, z))
+    return ((zm[1:] - zm[:-1]) * in_column(xm, zm)[:-1]).sum(1) / (k * frame_dt) / L_Z
 
 
 def frames_per_cycle(frame_dt, frequency):
@@ -67,18 +81,11 @@ def estimators(path, t_from, t_to, frequency):
         z = pos["value"][i0:i1, :, 2].astype(np.float64)
     frame_dt = float(t[1] - t[0])
     k = frames_per_cycle(frame_dt, frequency)
-    per_block = max(1, int(round(1.0 / frame_dt)))
-    m = in_column(x, z)
-    strobe = ((z[k:] - z[:-k]) * m[:-k]).sum(1) / (k * frame_dt) / L_Z
-    n = len(t[i0:i1]) // k
-    xm = x[:n * k].reshape(n, k, -1).mean(1)
-    zm = z[:n * k].reshape(n, k, -1).mean(1)
-    mm = in_column(xm, zm)
-    pmean = ((zm[1:] - zm[:-1]) * mm[:-1]).sum(1) / (k * frame_dt) / L_Z
-    s, s_se = block_mean_se(strobe, per_block)
-    p, p_se = block_mean_se(pmean, max(1, per_block // k))
+    per_block = int(round(1.0 / frame_dt))
+    s, s_se = block_mean_se(stroboscopic_series(x, z, k, frame_dt), per_block)
+    p, p_se = block_mean_se(period_mean_series(x, z, k, frame_dt), per_block // k)
     return {"frames_per_cycle": k, "stroboscopic": [s, s_se], "period_mean_eulerian": [p, p_se],
-            "column_grains": float(m.sum(1).mean())}
+            "column_grains": float(in_column(x, z).sum(1).mean())}
 
 
 def estimate(run, name):
