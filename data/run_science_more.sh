@@ -22,7 +22,9 @@
 #   seed_b2, seed_c2  cases B and C with seed 2, as long as seed 1 (session 4)
 #   long_d    case D extended from 30 to 60 s, so that its average (the second
 #             half when no steady state is found) covers >= 500 periods; its
-#             convection collapsed at 43 s (steady from 45 s), so on to 75 s
+#             convection collapsed at 43 s (steady from 45 s), so on to 75 s;
+#             not steady at 75 s, so on to 180 s (session 5)
+#   seed_c3   case C with seed 3, 140 s (session 5)
 #
 # Two streams run side by side; reruns skip what is complete and resume what
 # was interrupted. Named stages run just those, in order (as this session did
@@ -30,7 +32,7 @@
 #
 #   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
 #   STAGE: crossing_a crossing_b long_b long_c sens_d (= sens_d_e08 sens_d_E1e8)
-#          seeds_a (= seed_a2 seed_a3) seed_d2 seed_b2 seed_c2 phi060 long_d
+#          seeds_a (= seed_a2 seed_a3) seed_d2 seed_b2 seed_c2 seed_c3 phi060 long_d
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -103,16 +105,19 @@ seed_d2() {
 # Cases B and C with seed 2 at the seed-1 runs' counts (1246 and 1294
 # pairs) and lengths; started at the end of session 3 to be resumed (each
 # 2-2.5 h of a core).
-seed_bc() {  # NAME PAIRS DURATION
-  local name="$1" n="$2" t="$3" r
-  local f="$work/seeds/${name}_mu028_seed2.h5"
+seed_bc() {  # NAME PAIRS DURATION [SEED, default 2]
+  local name="$1" n="$2" t="$3" seed="${4:-2}" r
+  local f="$work/seeds/${name}_mu028_seed$seed.h5"
   [ -e "$f" ] && r=--resume || r=
-  "$exe" simulate --case.name "${name}_mu028_seed2" --case.nominal_Phi "0.${name#phi0}" --light.count "$n" \
-    --heavy.count "$n" --run.seed 2 --contact.friction 0.28 --run.duration "$t" --output.average_from 2 \
+  "$exe" simulate --case.name "${name}_mu028_seed$seed" --case.nominal_Phi "0.${name#phi0}" --light.count "$n" \
+    --heavy.count "$n" --run.seed "$seed" --contact.friction 0.28 --run.duration "$t" --output.average_from 2 \
     --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1 --out "$f" $r
 }
 seed_b2() { seed_bc phi073 1246 140; }
 seed_c2() { seed_bc phi087 1294 180; }
+# Seeds 1 and 2 of C disagree (heavy core from 60-110 s / arrested, heavy on
+# top for 180 s): a third seed (session 5), 140 s first.
+seed_c3() { seed_bc phi087 1294 140 3; }
 phi060() {
   keep_20s phi060_mu028
   extend "$work/sweep/phi060_mu028.h5" 60
@@ -121,9 +126,13 @@ long_d() {
   [ -e "$work/cross/phi095_mu028_30s.h5" ] || cp "$work/sweep/phi095_mu028.h5" "$work/cross/phi095_mu028_30s.h5"
   extend "$work/sweep/phi095_mu028.h5" 60
   extend "$work/sweep/phi095_mu028.h5" 75
+  # Still not steady at 75 s (convection collapsed at 42 s, heavy grains
+  # sinking on): on to 180 s (session 5), the 75 s file kept as above.
+  [ -e "$work/cross/phi095_mu028_75s.h5" ] || cp "$work/sweep/phi095_mu028.h5" "$work/cross/phi095_mu028_75s.h5"
+  extend "$work/sweep/phi095_mu028.h5" 180
 }
 stream_one() { crossing_a; long_b; sens_d; seed_b2; long_d; }
-stream_two() { crossing_b; long_c; seeds_a; seed_d2; phi060; seed_c2; }
+stream_two() { crossing_b; long_c; seeds_a; seed_d2; phi060; seed_c2; seed_c3; }
 if [ $# -ge 2 ]; then
   for stage in "${@:2}"; do "$stage"; done
 else
