@@ -59,8 +59,8 @@ checks_report() {
   "$c/phi030_mu028.h5" "$work/lammps030/phi030_mu028_lammps.lammpstrj" "$work/sens/E1e8.h5" "$work/sens/e08.h5" \
   "$s/phi048_mu028.h5" "$work/sens/phi048_E1e8.h5" "$work/sens/phi048_e08.h5" \
   "$work/seeds/phi048_mu028_seed2.h5" "$work/seeds/phi048_mu028_seed3.h5" \
-  "$s/phi095_mu028.h5" "$c/phi095_mu028_30s.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" "$work/seeds/phi095_mu028_seed2.h5" \
-  "$s/phi073_mu028.h5" "$work/seeds/phi073_mu028_seed2.h5" "$s/phi087_mu028.h5" "$work/seeds/phi087_mu028_seed2.h5" \
+  "$s/phi095_mu028.h5" "$c/phi095_mu028_30s.h5" "$c/phi095_mu028_75s.h5" "$work/sens/phi095_E1e8.h5" "$work/sens/phi095_e08.h5" "$work/seeds/phi095_mu028_seed2.h5" \
+  "$s/phi073_mu028.h5" "$work/seeds/phi073_mu028_seed2.h5" "$s/phi087_mu028.h5" "$work/seeds/phi087_mu028_seed2.h5" "$work/seeds/phi087_mu028_seed3.h5" \
   --heavy-types 2 --dt 1e-5 --no-animation --force --out "$work/checks"
 }
 
@@ -85,7 +85,7 @@ python3 "$top/data/verdict_table.py" "$dest/report/report.json" "$dest/checks/re
 transport() {
 /usr/bin/python3 "$top/data/transport_estimators.py" "$dest/transport" "$dest/report/report.json" "$dest/checks/report.json"
 local runs=("${sweep_runs[@]}")
-for p in 048_mu028_seed2 048_mu028_seed3 073_mu028_seed2 087_mu028_seed2 095_mu028_seed2; do
+for p in 048_mu028_seed2 048_mu028_seed3 073_mu028_seed2 087_mu028_seed2 087_mu028_seed3 095_mu028_seed2; do
   [ -e "$work/seeds/phi$p.h5" ] && runs+=("$work/seeds/phi$p.h5")
 done
 # The labels by the grains' transport (the reports label by the in-situ Q̄).
