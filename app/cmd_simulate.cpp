@@ -54,6 +54,12 @@ int run_simulate(const Args& args) {
     std::cerr << "simulate: interrupted at t = " << r.time << " s; continue with --resume\n";
     return 130;
   }
+  if (r.steps == 0 && options.resume) {
+    if (!quiet)
+      std::cerr << "simulate: " << out << " is complete at t = " << r.time
+                << " s; nothing to run (a longer --duration extends it)\n";
+    return 0;
+  }
   if (!quiet)
     std::cerr << "simulate: wrote " << out << " (" << r.frames << " frames, " << std::scientific
               << std::setprecision(3) << r.particle_steps_per_second << " particle-steps/s) and "

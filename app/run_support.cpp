@@ -32,6 +32,7 @@ Progress::Progress(std::string prefix, bool quiet, long total_steps)
 void Progress::update(long step, double sim_time, double duration, int grains, bool force) {
   if (quiet_) return;
   if (!started_) {  // the rate counts from the first vibrated step
+    if (force) return;  // the final line of a run that made no step: no rate to show
     t0_ = last_ = Clock::now();
     step0_ = step - 1;
     started_ = true;

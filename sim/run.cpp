@@ -64,6 +64,11 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   Averages averages(config);
   LoopTotals before;
   if (o.resume) {
+    // A run is extended, never cut: frames past a shorter duration would stay in the file.
+    const double reached = checkpoint_time(o.out);
+    if (config.duration < reached - 0.5 * config.dt)
+      throw std::invalid_argument("run.duration = " + text(config.duration) + " s is below the time " + o.out +
+                                  " has reached (allowed: >= " + text(reached) + " s)");
     before = loop_totals(read_parameters(o.out));
     simulation.emplace(config, o.threads);
     writer.emplace(TrajectoryWriter::resume(o.out, *simulation, averages));
@@ -148,7 +153,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     writer->set_attribute("run.wall_seconds", text(all.wall_seconds));
     writer->mark_complete();
   }
-  return {completed, writer->frames(), sim.time(), wall, rate};
+  return {completed, writer->frames(), sim.time(), wall, rate, sim.step_count() - first};
 }
 
 }  // namespace drumseg::sim

@@ -39,6 +39,7 @@ struct RunResult {
   double time;               // simulated time reached [s]
   double wall_seconds;       // of this segment's vibration loop (the file keeps all segments')
   double particle_steps_per_second;
+  long steps;                // vibrated steps of this segment (0: a resumed run already at its duration)
 };
 
 // Throws std::invalid_argument for a bad config or an existing output

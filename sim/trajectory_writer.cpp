@@ -288,19 +288,33 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
   });
 }
 
+namespace {
+// The sequence number of the newest slot whose seq attribute is valid (>= 0).
+long newest_checkpoint(const H5::H5File& f, const std::string& path) {
+  long best = -1;
+  for (int s = 0; s < 2; ++s) {
+    const std::string name = std::string(layout::kCheckpoint) + "/slot" + std::to_string(s);
+    if (!f.nameExists(name)) continue;
+    H5::Group g = f.openGroup(name);
+    if (!g.attrExists("seq")) continue;
+    best = std::max(best, get_attr<long>(g, "seq", PredType::NATIVE_LONG));
+  }
+  if (best < 0) throw std::runtime_error(path + ": no valid checkpoint to resume from");
+  return best;
+}
+}  // namespace
+
+double checkpoint_time(const std::string& path) {
+  return with_hdf5_errors(path, [&] {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    return get_attr<double>(f.openGroup(slot_name(newest_checkpoint(f, path))), "time", PredType::NATIVE_DOUBLE);
+  });
+}
+
 TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& sim, Averages& averages) {
   return with_hdf5_errors(path, [&] {
     H5::H5File f(path, H5F_ACC_RDWR);
-    // The newest slot whose seq attribute is valid (>= 0).
-    long best = -1;
-    for (int s = 0; s < 2; ++s) {
-      const std::string name = std::string(layout::kCheckpoint) + "/slot" + std::to_string(s);
-      if (!f.nameExists(name)) continue;
-      H5::Group g = f.openGroup(name);
-      if (!g.attrExists("seq")) continue;
-      best = std::max(best, get_attr<long>(g, "seq", PredType::NATIVE_LONG));
-    }
-    if (best < 0) throw std::runtime_error(path + ": no valid checkpoint to resume from");
+    const long best = newest_checkpoint(f, path);
     H5::Group g = f.openGroup(slot_name(best));
     DynamicState s;
     s.step = get_attr<long>(g, "step", PredType::NATIVE_LONG);

@@ -76,5 +76,7 @@ class TrajectoryWriter {
 SimConfig read_config(const std::string& path);
 // All string attributes of /parameters.
 std::map<std::string, std::string> read_parameters(const std::string& path);
+// The simulated time of the newest valid checkpoint (where --resume goes on).
+double checkpoint_time(const std::string& path);
 
 }  // namespace drumseg::sim

@@ -8,6 +8,7 @@
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -85,6 +86,38 @@ TEST(SimulateCli, ExtendedRunKeepsTheWallTimeOfEverySegment) {
   EXPECT_NEAR(steps, 120.0 * 0.5 / 1e-5, 1.0);
   EXPECT_NEAR(std::stod(both.at("run.particle_steps_per_second")), steps / std::stod(both.at("run.wall_seconds")),
               1e-6 * steps);
+}
+
+// --resume extends a run and never cuts it: a duration below the time the
+// file has reached is refused (one line naming the key and the allowed
+// range, exit 2, the file still complete and unchanged); resuming a run
+// already at its duration says so and leaves its frames as they were.
+TEST(SimulateCli, ResumeNeverShortensARunAndSaysWhenNothingIsLeft) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+  long frames = 0;
+  const auto x = last_positions(out, &frames);
+  ASSERT_EQ(frames, 21);
+
+  Result r = run_drumseg(dir, "simulate --resume --duration 0.1 --out " + out);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("run.duration"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(">= 0.2"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  long after = 0;
+  EXPECT_EQ(last_positions(out, &after), x);
+  EXPECT_EQ(after, 21);
+  EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
+  EXPECT_EQ(sim::read_parameters(out).at("run.duration"), "0.2");
+
+  r = run_drumseg(dir, "simulate --resume --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("is complete at t = 0.2 s; nothing to run"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("particle-steps/s"), std::string::npos) << "no rate for a run that made no step: " << r.err;
+  EXPECT_EQ(last_positions(out, &after), x);
+  EXPECT_EQ(after, 21);
+  EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
 }
 
 TEST(SimulateCli, NeverOverwritesWithoutForce) {
