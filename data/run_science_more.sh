@@ -24,7 +24,7 @@
 #             half when no steady state is found) covers >= 500 periods; its
 #             convection collapsed at 43 s (steady from 45 s), so on to 75 s;
 #             not steady at 75 s, so on to 180 s (session 5)
-#   seed_c3   case C with seed 3, 180 s (session 5)
+#   seed_c3   case C with seed 3, 180 s, then 240 s (session 5)
 #
 # Two streams run side by side; reruns skip what is complete and resume what
 # was interrupted. Named stages run just those, in order (as this session did
@@ -117,8 +117,15 @@ seed_b2() { seed_bc phi073 1246 140; }
 seed_c2() { seed_bc phi087 1294 180; }
 # Seeds 1 and 2 of C disagree (heavy core from 60-110 s / arrested, heavy on
 # top for 180 s): a third seed (session 5), 140 s first, then to 180 s as
-# the other two.
-seed_c3() { seed_bc phi087 1294 140 3; extend "$work/seeds/phi087_mu028_seed3.h5" 180; }
+# the other two; it began to turn over at 140-180 s, so on to 240 s (the
+# 180 s file kept in WORKDIR/cross/).
+seed_c3() {
+  local f="$work/seeds/phi087_mu028_seed3.h5"
+  seed_bc phi087 1294 140 3
+  extend "$f" 180
+  [ -e "$work/cross/phi087_mu028_seed3_180s.h5" ] || cp "$f" "$work/cross/phi087_mu028_seed3_180s.h5"
+  extend "$f" 240
+}
 phi060() {
   keep_20s phi060_mu028
   extend "$work/sweep/phi060_mu028.h5" 60
