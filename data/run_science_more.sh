@@ -22,8 +22,8 @@
 #   seed_b2, seed_c2  cases B and C with seed 2, as long as seed 1 (session 4)
 #   long_d    case D extended from 30 to 60 s, so that its average (the second
 #             half when no steady state is found) covers >= 500 periods; its
-#             convection collapsed at 43 s (steady from 45 s), so on to 75 s;
-#             not steady at 75 s, so on to 180 s (session 5)
+#             convection collapsed at about 42 s, so on to 75 s; still not
+#             steady at 75 s, so on to 180 s (session 5; steady from 95 s)
 #   seed_c3   case C with seed 3, 180 s, then 240 s (session 5)
 #
 # Two streams run side by side; reruns skip what is complete and resume what
