@@ -11,6 +11,7 @@ add_library(drumseg_analysis
   in_situ.cpp
   bed_measures.cpp
   flow_rate.cpp
+  blocking.cpp
   segregation.cpp
   wall_forces.cpp
   classify.cpp
