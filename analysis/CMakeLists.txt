@@ -7,6 +7,7 @@ add_library(drumseg_analysis
   drum_description.cpp
   hdf5_reader.cpp
   dump_reader.cpp
+  frame_check.cpp
   open_trajectory.cpp
   in_situ.cpp
   bed_measures.cpp

@@ -45,6 +45,11 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   r.grains = static_cast<long>(grains.size());
   r.heavy = static_cast<long>(grains.count(kHeavy));
   r.light = static_cast<long>(grains.count(kLight));
+  if (r.heavy == 0 || r.light == 0)  // every index would be 0 and the label "mixed"
+    throw std::invalid_argument(r.path + ": the bed has " + std::to_string(r.heavy) + " heavy and " +
+                                std::to_string(r.light) +
+                                " light grains; a segregation pattern needs both species (for a dump: "
+                                "--heavy-types/--light-types)");
   r.thresholds = thresholds;
   r.gamma = drum.gamma;
 

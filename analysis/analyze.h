@@ -115,8 +115,8 @@ struct AnalysisResult {
   Classification classification;
 };
 
-// Throws std::invalid_argument for bad options (naming them) or an empty
-// window; reader errors propagate.
+// Throws std::invalid_argument for bad options (naming them), an empty
+// window or a bed of one species; reader errors propagate.
 AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const AnalysisOptions& options,
                        const ClassifierThresholds& thresholds = {}, const FrameObserver& observer = {});
 

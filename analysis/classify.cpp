@@ -23,6 +23,13 @@ void validate(const ClassifierThresholds& t) {
 }
 
 Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, const ClassifierThresholds& t) {
+  // A label is never drawn from NaN: every comparison below would be false.
+  if (!std::isfinite(ix.vertical) || !std::isfinite(ix.radial) || !std::isfinite(ix.eyes) || std::isnan(flow.q_bar)) {
+    std::ostringstream msg;
+    msg << "cannot classify: I_v = " << ix.vertical << ", I_r = " << ix.radial << ", I_e = " << ix.eyes
+        << ", Qbar = " << flow.q_bar << " (a non-finite input)";
+    throw std::runtime_error(msg.str());
+  }
   Classification c;
   const double q = flow.q_bar;
   c.significance = flow.std_error > 0 ? std::abs(q) / flow.std_error : (q != 0 ? INFINITY : 0.0);

@@ -55,6 +55,7 @@ struct Classification {
   double significance = 0.0;  // |Q̄| / se
 };
 
+// Throws std::runtime_error when an index or Q̄ is not finite (NaN).
 Classification classify(const SegregationIndices& indices, const FlowEvidence& flow,
                         const ClassifierThresholds& thresholds = {});
 

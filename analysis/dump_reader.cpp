@@ -1,5 +1,7 @@
 #include "dump_reader.h"
 
+#include "frame_check.h"
+
 #include <zlib.h>
 
 #include <algorithm>
@@ -166,7 +168,14 @@ DumpFrameSource::DumpFrameSource(const std::string& path, DumpOptions options, W
   reader_ = std::make_unique<LineReader>(path);
   const Status s = read_raw(raw_);
   if (s == Status::end) throw std::runtime_error(path + ": no frame in the file (empty dump?)");
-  if (s == Status::truncated) throw std::runtime_error(path + ": the first frame is incomplete (truncated file)");
+  if (s == Status::truncated) {
+    std::string atoms;
+    if (raw_.declared_atoms >= 0)
+      atoms = ": NUMBER OF ATOMS = " + std::to_string(raw_.declared_atoms) + ", the file ends after " +
+              std::to_string(raw_.id.size()) + " atom line(s)";
+    throw std::runtime_error(path + ": frame 0 (from line " + std::to_string(raw_.first_line) +
+                             ") is incomplete (truncated file)" + atoms);
+  }
   set_up_grains(raw_);
   have_pending_ = true;
 }
@@ -189,6 +198,8 @@ DumpFrameSource::Status DumpFrameSource::read_raw(Raw& raw) {
   } while (trim(line).empty());
   raw.first_line = in.line_number();
   raw.time = std::numeric_limits<double>::quiet_NaN();
+  raw.declared_atoms = -1;
+  raw.id.clear();
   // The value line after an ITEM; false when the file ends there.
   auto value_line = [&]() { return next_line() && terminated; };
   // LAMMPS 2021 with dump_modify time/units yes writes these before TIMESTEP.
@@ -238,12 +249,19 @@ DumpFrameSource::Status DumpFrameSource::read_raw(Raw& raw) {
     }
   }
   const Columns& c = raw.columns;
+  // The arrays grow with the atoms actually read: the header's count is not
+  // trusted for an allocation (a corrupt count would ask for any memory).
   const size_t n = static_cast<size_t>(atoms);
-  raw.id.resize(n);
-  raw.type.resize(n);
-  for (auto* v : {&raw.x, &raw.y, &raw.z, &raw.vx, &raw.vy, &raw.vz}) v->resize(n);
-  raw.mass.resize(c.mass >= 0 ? n : 0);
-  raw.radius.resize(c.radius >= 0 || c.diameter >= 0 ? n : 0);
+  raw.declared_atoms = atoms;
+  const size_t reserve = std::min<size_t>(n, size_t{1} << 16);
+  raw.id.clear();
+  raw.id.reserve(reserve);
+  raw.type.clear();
+  raw.type.reserve(reserve);
+  for (auto* v : {&raw.x, &raw.y, &raw.z, &raw.vx, &raw.vy, &raw.vz, &raw.mass, &raw.radius}) {
+    v->clear();
+    v->reserve(reserve);
+  }
   std::vector<std::string_view> f(static_cast<size_t>(c.count));
   for (size_t i = 0; i < n; ++i) {
     if (!next_line()) return Status::truncated;
@@ -253,20 +271,29 @@ DumpFrameSource::Status DumpFrameSource::read_raw(Raw& raw) {
       fail("expected " + std::to_string(c.count) + " columns, got " + std::to_string(got) + " (atom " +
            std::to_string(i + 1) + " of " + std::to_string(n) + ")");
     long id = 0, type = 0;
-    if (!parse(f[c.id], id)) fail("bad id '" + std::string(f[c.id]) + "'");
-    if (!parse(f[c.type], type)) fail("bad type '" + std::string(f[c.type]) + "'");
-    raw.id[i] = id;
-    raw.type[i] = static_cast<int>(type);
+    if (!parse(f[c.id], id)) fail("bad id '" + std::string(f[c.id].substr(0, 40)) + "'");
+    if (!parse(f[c.type], type) || type < std::numeric_limits<int>::min() || type > std::numeric_limits<int>::max())
+      fail("bad type '" + std::string(f[c.type].substr(0, 40)) + "' (allowed: an integer that fits 32 bits)");
+    raw.id.push_back(id);
+    raw.type.push_back(static_cast<int>(type));
     const std::pair<int, std::vector<double>*> cols[] = {{c.x, &raw.x},   {c.y, &raw.y},   {c.z, &raw.z},
                                                          {c.vx, &raw.vx}, {c.vy, &raw.vy}, {c.vz, &raw.vz}};
-    for (const auto& [k, v] : cols)
-      if (!parse(f[k], (*v)[i])) fail("bad number '" + std::string(f[k].substr(0, 40)) + "'");
-    if (c.mass >= 0 && !parse(f[c.mass], raw.mass[i])) fail("bad mass '" + std::string(f[c.mass]) + "'");
+    for (const auto& [k, v] : cols) {
+      double value = 0;
+      if (!parse(f[k], value)) fail("bad number '" + std::string(f[k].substr(0, 40)) + "'");
+      v->push_back(value);
+    }
+    double value = 0;
+    if (c.mass >= 0) {
+      if (!parse(f[c.mass], value)) fail("bad mass '" + std::string(f[c.mass].substr(0, 40)) + "'");
+      raw.mass.push_back(value);
+    }
     if (c.radius >= 0) {
-      if (!parse(f[c.radius], raw.radius[i])) fail("bad radius '" + std::string(f[c.radius]) + "'");
+      if (!parse(f[c.radius], value)) fail("bad radius '" + std::string(f[c.radius].substr(0, 40)) + "'");
+      raw.radius.push_back(value);
     } else if (c.diameter >= 0) {
-      if (!parse(f[c.diameter], raw.radius[i])) fail("bad diameter '" + std::string(f[c.diameter]) + "'");
-      raw.radius[i] *= 0.5;
+      if (!parse(f[c.diameter], value)) fail("bad diameter '" + std::string(f[c.diameter].substr(0, 40)) + "'");
+      raw.radius.push_back(0.5 * value);
     }
   }
   return Status::ok;
@@ -284,7 +311,10 @@ void DumpFrameSource::set_up_grains(const Raw& raw) {
     if (grains_.id[k] == grains_.id[k - 1])
       throw std::runtime_error(path_ + ": frame 0: atom id " + std::to_string(grains_.id[k]) + " appears twice");
   min_id_ = grains_.id.front();
-  contiguous_ids_ = grains_.id.back() - min_id_ == static_cast<long>(n) - 1;
+  max_id_ = grains_.id.back();
+  // The span in unsigned arithmetic: ids near both ends of the 64-bit range
+  // would overflow a signed subtraction.
+  contiguous_ids_ = static_cast<unsigned long>(max_id_) - static_cast<unsigned long>(min_id_) == n - 1;
   if (!contiguous_ids_)
     for (size_t k = 0; k < n; ++k) id_index_[grains_.id[k]] = static_cast<long>(k);
 
@@ -341,10 +371,7 @@ void DumpFrameSource::set_up_grains(const Raw& raw) {
 }
 
 long DumpFrameSource::index_of(long id) const {
-  if (contiguous_ids_) {
-    const long k = id - min_id_;
-    return k >= 0 && k < static_cast<long>(grains_.size()) ? k : -1;
-  }
+  if (contiguous_ids_) return id >= min_id_ && id <= max_id_ ? id - min_id_ : -1;  // the span fits: n - 1
   const auto it = id_index_.find(id);
   return it == id_index_.end() ? -1 : it->second;
 }
@@ -358,6 +385,13 @@ bool DumpFrameSource::next(Frame& fr) {
       return false;
     }
     if (s == Status::truncated) {
+      // A last frame cut short is skipped; one whose header claims another
+      // atom count than the first frame's is corrupt, not merely cut.
+      if (raw_.declared_atoms >= 0 && raw_.declared_atoms != static_cast<long>(grains_.size()))
+        throw std::runtime_error(path_ + ": frame " + std::to_string(frame_count_) + " (from line " +
+                                 std::to_string(raw_.first_line) + "): NUMBER OF ATOMS = " +
+                                 std::to_string(raw_.declared_atoms) + " differs from " +
+                                 std::to_string(grains_.size()) + " in the first frame");
       if (warn_)
         warn_(path_ + ": the last frame (frame " + std::to_string(frame_count_) + ", from line " +
               std::to_string(raw_.first_line) + ") is incomplete; skipped" + cut);
@@ -402,6 +436,7 @@ bool DumpFrameSource::next(Frame& fr) {
     fr.vz[i] = s.vz;
     fr.vz_lab[i] = s.vz_lab;
   }
+  if (const std::string bad = implausible_grain(fr, grains_, d); !bad.empty()) fail(bad);
   ++frame_count_;
   return true;
 }

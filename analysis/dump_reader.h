@@ -22,7 +22,9 @@
 //
 // Errors throw std::runtime_error naming the file, frame and line: missing
 // columns, bad numbers, a changing atom count or id set, duplicate ids,
-// corrupt gzip data. A dump whose last frame is cut short (a run still
+// corrupt gzip data, grains far outside the drum or absurdly fast
+// (frame_check.h). Memory grows with the atoms actually read, never with the
+// header's NUMBER OF ATOMS; ids may be any 64-bit integers. A dump whose last frame is cut short (a run still
 // writing or killed; for gzip, a stream that ends early) is reported through
 // the warning sink and that frame is skipped. ITEM: TIME and ITEM: UNITS may
 // come before ITEM: TIMESTEP (LAMMPS 2021 with dump_modify time/units yes).
@@ -72,6 +74,7 @@ class DumpFrameSource : public FrameSource {
     long step = 0;
     double time = std::numeric_limits<double>::quiet_NaN();
     long first_line = 0;
+    long declared_atoms = -1;  // ITEM: NUMBER OF ATOMS (-1: not reached)
     Columns columns;
     std::vector<long> id;
     std::vector<int> type;
@@ -90,7 +93,7 @@ class DumpFrameSource : public FrameSource {
   long frame_count_ = 0;
   Raw raw_;
   bool have_pending_ = false;  // raw_ holds the first frame, read by the constructor
-  long min_id_ = 0;
+  long min_id_ = 0, max_id_ = 0;
   bool contiguous_ids_ = false;
   std::unordered_map<long, long> id_index_;
   std::vector<long> order_;  // scratch: file row -> grain index

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "frame_check.h"
 #include "sim/trajectory_layout.h"
 #include "sim/trajectory_writer.h"
 
@@ -182,6 +183,8 @@ bool Hdf5FrameSource::next(Frame& fr) {
     read_vec(velocity_, fr.vx, fr.vy, fr.vz);
     const double vvib = fr.drum_velocity;
     for (size_t i = 0; i < n; ++i) fr.vz_lab[i] = fr.vz[i] + vvib;
+    if (const std::string bad = implausible_grain(fr, grains_, drum_); !bad.empty())
+      throw std::runtime_error(path_ + ": frame " + std::to_string(k) + ": " + bad);
   });
   ++cursor_;
   return true;

@@ -7,8 +7,9 @@
 // /parameters (vibration.gamma, vibration.frequency, vibration.g) and psi the
 // stored drum phase. A run killed while writing a frame may leave one series
 // a frame longer than the others: that partial frame is skipped with a
-// warning; larger mismatches, wrong shapes or unreadable data throw
-// std::runtime_error naming the file (and the frame).
+// warning; larger mismatches, wrong shapes, unreadable data or grains far
+// outside the drum (frame_check.h) throw std::runtime_error naming the file
+// (and the frame).
 #pragma once
 
 #include <H5Cpp.h>

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -75,6 +76,36 @@ TEST(ClassifyRule, ThresholdsAreValidated) {
   t = {};
   t.significance = -1;
   EXPECT_THROW(validate(t), std::invalid_argument);
+}
+
+// NaN compares false with every threshold and would fall through to "mixed".
+TEST(ClassifyRule, NonFiniteInputIsAnErrorNotALabel) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(classify(indices(0.1, nan, 0.0), flow(0.5, 1.0)), std::runtime_error);
+  EXPECT_THROW(classify(indices(nan, 0.0, 0.0), flow(0.5, 1.0)), std::runtime_error);
+  EXPECT_THROW(classify(indices(0.0, 0.0, INFINITY), flow(0.5, 1.0)), std::runtime_error);
+  EXPECT_THROW(classify(indices(0.6, 0.0, 0.0), flow(nan, 1.0)), std::runtime_error);
+}
+
+// A bed of one species has every index 0: it is refused, not called "mixed".
+TEST(ClassifyRule, OneSpeciesBedIsRefused) {
+  synthetic::Spec s;
+  s.grains = 60;
+  s.duration = 0.5;
+  synthetic::Trajectory t(s);
+  std::random_device seed;
+  const fs::path path = fs::temp_directory_path() / ("drumseg-one-species-" + std::to_string(seed()) + ".dump");
+  synthetic::write_dump(t, path.string(), synthetic::DumpStyle{});
+  DumpOptions dump;
+  dump.heavy_types = {1, 2};  // every atom heavy
+  auto frames = open_frames(path.string(), dump, [](const std::string&) {});
+  try {
+    analyze(*frames, nullptr, AnalysisOptions{});
+    ADD_FAILURE() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("the bed has 60 heavy and 0 light grains"), std::string::npos) << e.what();
+  }
+  fs::remove(path);
 }
 
 class SyntheticPatterns : public ::testing::TestWithParam<Pattern> {

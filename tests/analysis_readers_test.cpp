@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -287,6 +288,116 @@ TEST_F(Readers, BadDumpsFailCleanly) {
   expect_bad(cols, {cols, "line 10", "expected 8 columns, got 7"});
   const std::string empty = write("empty.dump", "");
   expect_bad(empty, {empty, "no frame"});
+}
+
+// A corrupt header count must not become an allocation: the reader grows
+// with the atoms it reads and names the file, frame and count.
+TEST_F(Readers, HugeAtomCountIsAnErrorNotAnAllocation) {
+  const std::string h = "id type x y z vx vy vz";
+  const std::vector<std::string> two{"1 1 0 0 0.01 0 0 0", "2 2 0 0 0.02 0 0 0"};
+  for (const std::string count : {"9000000000000000000", "1000000000000", "200000000"}) {
+    for (const bool gz : {false, true}) {
+      std::string first = frame_text(0, h, two);
+      first.replace(first.find("\n2\n") + 1, 1, count);
+      const std::string path = write("huge" + count + (gz ? ".dump.gz" : ".dump"), first, gz);
+      expect_bad(path, {path, "frame 0", "NUMBER OF ATOMS = " + count, "ends after 2 atom line(s)"});
+      // In a later frame, followed by another frame or by the end of the file.
+      std::string later = frame_text(10, h, two);
+      later.replace(later.find("\n2\n") + 1, 1, count);
+      const std::string mid = write("mid" + count + (gz ? ".dump.gz" : ".dump"),
+                                    frame_text(0, h, two) + later + frame_text(20, h, two), gz);
+      expect_bad(mid, {mid, "frame 1", "(atom 3 of " + count + ")"});
+      const std::string end = write("end" + count + (gz ? ".dump.gz" : ".dump"), frame_text(0, h, two) + later, gz);
+      expect_bad(end, {end, "frame 1", "NUMBER OF ATOMS = " + count + " differs from 2"});
+    }
+  }
+}
+
+// Ids anywhere in the 64-bit range, contiguous or not, map to the right
+// grains (a signed subtraction of their span would overflow).
+TEST_F(Readers, IdsNearTheEndsOfThe64BitRange) {
+  const std::string h = "id type x y z vx vy vz";
+  const std::string lo = std::to_string(std::numeric_limits<long>::min());
+  const std::string hi = std::to_string(std::numeric_limits<long>::max());
+  const std::string hi1 = std::to_string(std::numeric_limits<long>::max() - 1);
+  DumpOptions o;
+  o.dt = 1e-5;
+  o.heavy_types = {2};
+  {
+    const std::string path = write("ends.dump", frame_text(0, h, {hi + " 2 0 0 0.03 0 0 0", lo + " 1 0 0 0.01 0 0 0",
+                                                                  "0 1 0 0 0.02 0 0 0"}) +
+                                                    frame_text(1, h, {"0 1 0 0 0.05 0 0 0", hi + " 2 0 0 0.06 0 0 0",
+                                                                      lo + " 1 0 0 0.04 0 0 0"}));
+    DumpFrameSource src(path, o);
+    EXPECT_EQ(src.grains().id, (std::vector<long>{std::numeric_limits<long>::min(), 0, std::numeric_limits<long>::max()}));
+    EXPECT_EQ(src.grains().species, (std::vector<int>{0, 0, 1}));
+    Frame fr;
+    ASSERT_TRUE(src.next(fr));
+    ASSERT_TRUE(src.next(fr));
+    EXPECT_NEAR(fr.z[0], 0.04 - DrumDescription{}.drum_position(1e-5), 1e-15);
+    EXPECT_NEAR(fr.z[2], 0.06 - DrumDescription{}.drum_position(1e-5), 1e-15);
+  }
+  // Contiguous ids at the top of the range; an id at the bottom is foreign.
+  const std::string top = write("top.dump", frame_text(0, h, {hi1 + " 1 0 0 0.01 0 0 0", hi + " 2 0 0 0.02 0 0 0"}) +
+                                                frame_text(1, h, {hi1 + " 1 0 0 0.01 0 0 0", lo + " 2 0 0 0.02 0 0 0"}));
+  expect_bad(top, {top, "frame 1", "atom id " + lo + " is not in the first frame"});
+  const std::string bottom = write("bottom.dump", frame_text(0, h, {lo + " 1 0 0 0.01 0 0 0", std::to_string(std::numeric_limits<long>::min() + 1) + " 2 0 0 0.02 0 0 0"}) +
+                                                      frame_text(1, h, {hi + " 1 0 0 0.01 0 0 0", lo + " 2 0 0 0.02 0 0 0"}));
+  expect_bad(bottom, {bottom, "frame 1", "atom id " + hi + " is not in the first frame"});
+}
+
+// Finite but absurd values stop at the reader, naming the frame and atom.
+TEST_F(Readers, GrainsFarOutsideTheDrumOrTooFastAreErrors) {
+  const std::string h = "id type x y z vx vy vz";
+  const std::string one = "1 1 0 0.01 0.01 0 0 0";
+  struct Case {
+    std::string atom, piece;
+  };
+  const Case cases[] = {{"7 2 1e308 0.01 0.02 0 0 0", "atom id 7 at (x, y, z) = (1e+308"},
+                        {"7 2 0 0.01 -1e308 0 0 0", "is outside the drum (R = 0.05 m, T_c = 0.02 m)"},
+                        {"7 2 0 0.01 0.2 0 0 0", "by more than 5 grain diameters"},    // 2 R above the bottom
+                        {"7 2 0 0.05 0.02 0 0 0", "is outside the drum"},               // 2 T_c along the axis
+                        {"7 2 0 0.01 0.02 0 1e308 0", "atom id 7 has speed 1e+308 m/s"},
+                        {"7 2 0 0.01 0.02 0 0 -2e4", "above 10000 m/s"}};
+  for (const Case& c : cases) {
+    const std::string p =
+        write("far.dump", frame_text(0, h, {one, "7 2 0 0.01 0.02 0 0 0"}) + frame_text(10, h, {one, c.atom}));
+    expect_bad(p, {p, "frame 1", c.piece});
+  }
+  // Slightly outside (a grain overlapping the wall, a description off by a
+  // grain) is not an error.
+  const std::string ok = write("ok.dump", frame_text(0, h, {"1 1 0.052 0.01 0.05 0 0 0", "2 2 0 -0.004 0.02 3 0 -5"}));
+  DumpOptions o;
+  o.dt = 1e-5;
+  o.heavy_types = {2};
+  DumpFrameSource src(ok, o);
+  Frame fr;
+  EXPECT_TRUE(src.next(fr));
+}
+
+TEST_F(Readers, Hdf5GrainFarOutsideTheDrumIsAnError) {
+  drumseg::sim::SimConfig c;
+  c.light.count = 1;
+  c.heavy.count = 1;
+  const std::string path = file("far.h5");
+  {
+    drumseg::sim::TrajectoryWriter w(path, c, {0, 1}, {0.002, 0.002}, {8.4e-5, 2.6e-4}, false);
+    std::vector<drumseg::sim::Vec3> x{{0.0, 0.01, 0.01}, {0.0, 0.01, 0.02}}, v(2, drumseg::sim::Vec3::Zero());
+    w.append_frame({0, 0.0, 0.0, 0.0, x, v, v});
+    x[1] = drumseg::sim::Vec3(1e30, 0.01, 0.02);
+    w.append_frame({1, 0.01, 0.0, 0.0, x, v, v});
+    w.mark_complete();
+  }
+  Hdf5FrameSource src(path);
+  Frame fr;
+  EXPECT_TRUE(src.next(fr));
+  try {
+    src.next(fr);
+    ADD_FAILURE() << "no throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ": frame 1: atom id 1 at (x, y, z) = (1e+30"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(Readers, TruncatedLastFrameIsSkippedWithAWarning) {
