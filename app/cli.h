@@ -47,8 +47,9 @@ void check_range(const std::string& key, T value, T lo, T hi) {
 }
 
 // Parses a comma list "a,b,c" or a range "start:stop:step" (stop included
-// when it lies on the step grid) into doubles, in the given order. `key` names
-// the option in errors.
-std::vector<double> parse_number_list(const std::string& key, const std::string& text);
+// when it lies on the step grid) into doubles, in the given order. Every
+// value, and a range's start and stop, must lie in [lo, hi] (so inf and nan
+// never do); errors name `key` and that range.
+std::vector<double> parse_number_list(const std::string& key, const std::string& text, double lo, double hi);
 
 }  // namespace drumseg::app

@@ -67,7 +67,7 @@ int plot_fig8b(const Args& args) {
   if (!vm.count("out")) throw UsageError("--out FILE is required");
   const std::string out = vm["out"].as<std::string>();
   check_out("fig8b", out, vm["force"].as<bool>());
-  const std::vector<double> mus = parse_number_list("mu", vm["mu"].as<std::string>());
+  const std::vector<double> mus = parse_number_list("mu", vm["mu"].as<std::string>(), 0.0, 10.0);
   if (mus.empty() || mus.size() > 6) throw UsageError("mu: give 1 to 6 values");
   for (const double m : mus) check_range("mu", m, 0.0, 10.0);
   const double gamma = vm["gamma"].as<double>();

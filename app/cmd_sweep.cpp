@@ -76,7 +76,8 @@ int run_sweep(const Args& args) {
   check_range("--average-from", average_from, 0.0, duration * (1 - 1e-9));
   check_range("--jobs", jobs, 1, 256);
   check_range("--threads", threads, 1, 1024);
-  const auto phis = parse_number_list("--Phi", phi_text), mus = parse_number_list("--mu", mu_text);
+  const auto phis = parse_number_list("--Phi", phi_text, 0.05, 0.99),
+             mus = parse_number_list("--mu", mu_text, 0.0, 10.0);
   for (double v : phis) check_range("--Phi", v, 0.05, 0.99);
   for (double v : mus) check_range("--mu", v, 0.0, 10.0);
   const bool quiet = p.vm.count("quiet") > 0;

@@ -61,7 +61,7 @@ po::options_description theory_options() {
 TheoryOptions read_options(const po::variables_map& vm) {
   TheoryOptions o;
   for (const auto& text : vm["mu"].as<std::vector<std::string>>()) {
-    for (const double mu : parse_number_list("mu", text)) {
+    for (const double mu : parse_number_list("mu", text, 0.0, 10.0)) {
       check_range("mu", mu, 0.0, 10.0);
       o.mus.push_back(mu);
     }
@@ -77,7 +77,7 @@ TheoryOptions read_options(const po::variables_map& vm) {
 
   const auto Phi_text = vm["Phi"].as<std::string>();
   const bool is_range = Phi_text.find(':') != std::string::npos;
-  for (double Phi : parse_number_list("Phi", Phi_text)) {
+  for (double Phi : parse_number_list("Phi", Phi_text, 0.0, 1.0)) {
     // start + i*step carries rounding error (0.07000000000000001): keep 12 decimals.
     if (is_range) Phi = std::round(Phi * 1e12) / 1e12;
     check_range("Phi", Phi, 0.0, 1.0);

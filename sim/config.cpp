@@ -7,6 +7,7 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -98,6 +99,28 @@ std::string range_text(const Field& f) {
   throw std::invalid_argument(key + " = " + format_value(v) + " is out of range; allowed: " + allowed);
 }
 
+// Sets a field from text: the whole text must be a finite number of the
+// field's type ("-1" for an unsigned key, "2.5" or "abc" for an integer key,
+// "inf" are errors naming the key and its range, not a wrapped or partial
+// value). The range itself is checked by validate().
+void set_from_text(const Field& f, const std::string& text) {
+  std::string_view t = text;
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  std::visit([&](auto* p) {
+    using T = std::remove_pointer_t<decltype(p)>;
+    T v{};
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    const bool whole = r.ec == std::errc() && r.ptr == t.data() + t.size() && !t.empty();
+    bool finite = true;
+    if constexpr (std::is_floating_point_v<T>) finite = std::isfinite(v);
+    if (!whole || !finite)
+      throw std::invalid_argument(f.key + std::string(" = '") + text + "' is not " +
+                                  (std::is_integral_v<T> ? "an integer" : "a finite number") + "; allowed: " +
+                                  range_text(f));
+    *p = v;
+  }, f.ptr);
+}
+
 const char* to_string(TangentialStiffness t) {
   return t == TangentialStiffness::paper ? "paper" : "mindlin";
 }
@@ -166,12 +189,11 @@ void validate(const SimConfig& config) {
 
 po::options_description sim_options(SimConfig& c) {
   po::options_description d("Simulation parameters (INI section.key, or --section.key on the command line)");
-  for (const auto& f : fields(c)) {
-    std::visit([&](auto* p) {
-      using T = std::remove_pointer_t<decltype(p)>;
-      d.add_options()(f.key, po::value<T>(p)->default_value(*p), f.help);
-    }, f.ptr);
-  }
+  // Parsed as text (set_from_text), so that a bad value's error names the range.
+  for (const auto& f : fields(c))
+    d.add_options()(f.key, po::value<std::string>()->default_value(text_of(f))->notifier([f](const std::string& t) {
+      set_from_text(f, t);
+    }), f.help);
   d.add_options()("case.name", po::value<std::string>(&c.name)->default_value(c.name), "name of the case");
   d.add_options()("contact.tangential", po::value<std::string>()->default_value("paper"),
                   "tangential stiffness: paper (S_t = 8 E* sqrt(R* d)) or mindlin (8 G* sqrt(R* d))");
@@ -200,12 +222,7 @@ SimConfig from_key_values(const std::map<std::string, std::string>& kv) {
   SimConfig c;
   for (auto& f : fields(c)) {
     const auto it = kv.find(f.key);
-    if (it == kv.end()) continue;
-    std::visit([&](auto* p) {
-      using T = std::remove_pointer_t<decltype(p)>;
-      if constexpr (std::is_integral_v<T>) *p = static_cast<T>(std::stoull(it->second));
-      else *p = std::stod(it->second);
-    }, f.ptr);
+    if (it != kv.end()) set_from_text(f, it->second);
   }
   if (const auto it = kv.find("case.name"); it != kv.end()) c.name = it->second;
   if (const auto it = kv.find("contact.tangential"); it != kv.end())

@@ -146,6 +146,14 @@ TEST(SimulateCli, BadInputIsOneLineNamingTheKey) {
       {"--contact.tangential coulomb", "contact.tangential"},
       {"--no.such.key 1", "no.such.key"},
       {"--threads 0", "--threads"},
+      // Text that is not a value of the key's type names the key and range.
+      {"--run.seed -1", "run.seed = '-1' is not an integer; allowed: [0, 1.8e+19]"},
+      {"--light.count abc", "light.count = 'abc' is not an integer; allowed: [0, 1e+08]"},
+      {"--light.count 2.5", "light.count = '2.5' is not an integer"},
+      {"--light.count 99999999999", "light.count = '99999999999' is not an integer; allowed: [0, 1e+08]"},
+      {"--run.dt abc", "run.dt = 'abc' is not a finite number; allowed: (0, 1]"},
+      {"--run.dt inf", "run.dt = 'inf' is not a finite number"},
+      {"--config " + dir.path().string(), "--config: '" + dir.path().string() + "' is a directory"},
   };
   for (const auto& [args, key] : cases) {
     const Result r = run_drumseg(dir, "simulate --quiet --out " + out + " " + args);

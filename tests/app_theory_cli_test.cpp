@@ -136,6 +136,26 @@ TEST_F(TheoryCli, OutOfRangeValuesInConfigAreRejected) {
   EXPECT_NE(rho_run.err.find("rho-heavy"), std::string::npos) << rho_run.err;
 }
 
+// Infinite or non-numeric ranges, and a directory as --config: one line, exit 2.
+TEST_F(TheoryCli, NonFiniteRangesAndDirectoryConfigAreExitTwo) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"--Phi 0:inf:0.1", "Phi = inf is out of range; allowed: [0, 1]"},
+      {"--Phi nan", "Phi = nan is out of range; allowed: [0, 1]"},
+      {"--Phi 0:1:inf", "Phi: range needs a finite step > 0"},
+      {"--Phi 0:1:1e-300", "Phi: range has more than 1e6 values"},
+      {"--Phi 0:x:0.1", "Phi: 'x' is not a number (expected a,b,c or start:stop:step; allowed: [0, 1])"},
+      {"--mu 0.1,inf", "mu = inf is out of range; allowed: [0, 10]"},
+      {"--config '" + dir_.string() + "'", "--config: '" + dir_.string() + "' is a directory, not an INI file"},
+  };
+  for (const auto& [args, piece] : cases) {
+    const Result r = run("theory --json " + args);
+    EXPECT_EQ(r.code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(piece), std::string::npos) << args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args << ": " << r.out;
+  }
+}
+
 TEST_F(TheoryCli, PlotWritesAPng) {
   const auto png = dir_ / "fig8b.png";
   const Result r = run("theory --json --Phi 0.5 --plot '" + png.string() + "'");
