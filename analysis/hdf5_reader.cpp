@@ -39,13 +39,54 @@ std::vector<T> read_1d(const H5::DataSet& ds, const H5::DataType& mem, hsize_t f
   return out;
 }
 
+// The description of the innermost HDF5 error of the last failed call (where
+// it was detected, e.g. a checksum mismatch). HDF5 clears its error stack at
+// the next API call (a destructor while the C++ exception unwinds), so it is
+// recorded by the automatic error handler, which runs when the call fails.
+thread_local std::string last_hdf5_error;
+
+herr_t record_hdf5_error(hid_t stack, void*) {
+  last_hdf5_error.clear();
+  H5Ewalk2(
+      stack, H5E_WALK_UPWARD,
+      [](unsigned n, const H5E_error2_t* e, void*) -> herr_t {
+        if (n == 0 && e->desc) last_hdf5_error = e->desc;
+        return 0;
+      },
+      nullptr);
+  return 0;
+}
+
+std::string hdf5_error_text(const H5::Exception& e) {
+  const std::string inner = last_hdf5_error;
+  return "HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg() + (inner.empty() ? "" : " (" + inner + ")");
+}
+
+// Silences HDF5's printing of errors, keeping their innermost description.
+void record_hdf5_errors() {
+  last_hdf5_error.clear();
+  H5Eset_auto2(H5E_DEFAULT, record_hdf5_error, nullptr);
+}
+
 template <class F>
 auto with_hdf5_errors(const std::string& path, const std::string& where, F&& f) {
   try {
-    H5::Exception::dontPrint();
+    record_hdf5_errors();
     return f();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(path + ": " + where + ": HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg());
+    throw std::runtime_error(path + ": " + where + ": " + hdf5_error_text(e));
+  }
+}
+
+// Reads `what` (a dataset path) for frame `frame`; an HDF5 error names both.
+template <class F>
+void reading(const std::string& path, long frame, const std::string& what, F&& f) {
+  try {
+    record_hdf5_errors();
+    f();
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error(path + ": frame " + std::to_string(frame) + ": reading " + what + ": " +
+                             hdf5_error_text(e));
   }
 }
 
@@ -139,16 +180,22 @@ Hdf5FrameSource::Hdf5FrameSource(const std::string& path, WarningSink warn) : pa
 void Hdf5FrameSource::load_block(long first) {
   const hsize_t count = static_cast<hsize_t>(std::min(kScalarBlock, frames_ - first));
   const hsize_t f = static_cast<hsize_t>(first);
-  block_time_ = read_1d<double>(time_, PredType::NATIVE_DOUBLE, f, count);
-  block_step_ = read_1d<long>(step_, PredType::NATIVE_LONG, f, count);
-  block_drum_position_ = read_1d<double>(drum_position_, PredType::NATIVE_DOUBLE, f, count);
-  block_phase_ = read_1d<double>(phase_, PredType::NATIVE_DOUBLE, f, count);
+  block_first_ = -1;  // until every series of the block is read
+  const std::string pos(layout::kPosition), drum(layout::kDrumPosition), phase(layout::kDrumPhase);
+  reading(path_, first, pos + "/" + layout::kTime,
+          [&] { block_time_ = read_1d<double>(time_, PredType::NATIVE_DOUBLE, f, count); });
+  reading(path_, first, pos + "/" + layout::kStep,
+          [&] { block_step_ = read_1d<long>(step_, PredType::NATIVE_LONG, f, count); });
+  reading(path_, first, drum + "/" + layout::kValue,
+          [&] { block_drum_position_ = read_1d<double>(drum_position_, PredType::NATIVE_DOUBLE, f, count); });
+  reading(path_, first, phase + "/" + layout::kValue,
+          [&] { block_phase_ = read_1d<double>(phase_, PredType::NATIVE_DOUBLE, f, count); });
   block_first_ = first;
 }
 
 bool Hdf5FrameSource::next(Frame& fr) {
   if (cursor_ >= frames_) return false;
-  const long k = cursor_;
+  const long k = cursor_++;  // a frame that fails to read is passed: the next call reads the one after it
   with_hdf5_errors(path_, "frame " + std::to_string(k), [&] {
     if (block_first_ < 0 || k < block_first_ || k >= block_first_ + static_cast<long>(block_time_.size()))
       load_block(k);
@@ -167,11 +214,13 @@ bool Hdf5FrameSource::next(Frame& fr) {
     hsize_t offset[3] = {static_cast<hsize_t>(k), 0, 0};
     hsize_t count[3] = {1, static_cast<hsize_t>(n), 3};
     H5::DataSpace mem_space(3, count);
-    const auto read_vec = [&](const H5::DataSet& ds, std::vector<double>& a, std::vector<double>& b,
-                              std::vector<double>& c) {
-      H5::DataSpace file_space = ds.getSpace();
-      file_space.selectHyperslab(H5S_SELECT_SET, count, offset);
-      ds.read(buffer_.data(), PredType::NATIVE_FLOAT, mem_space, file_space);
+    const auto read_vec = [&](const H5::DataSet& ds, const std::string& name, std::vector<double>& a,
+                              std::vector<double>& b, std::vector<double>& c) {
+      reading(path_, k, name, [&] {
+        H5::DataSpace file_space = ds.getSpace();
+        file_space.selectHyperslab(H5S_SELECT_SET, count, offset);
+        ds.read(buffer_.data(), PredType::NATIVE_FLOAT, mem_space, file_space);
+      });
       const float* p = buffer_.data();
       for (size_t i = 0; i < n; ++i) {
         a[i] = p[3 * i];
@@ -179,14 +228,13 @@ bool Hdf5FrameSource::next(Frame& fr) {
         c[i] = p[3 * i + 2];
       }
     };
-    read_vec(position_, fr.x, fr.y, fr.z);
-    read_vec(velocity_, fr.vx, fr.vy, fr.vz);
+    read_vec(position_, std::string(layout::kPosition) + "/" + layout::kValue, fr.x, fr.y, fr.z);
+    read_vec(velocity_, std::string(layout::kVelocity) + "/" + layout::kValue, fr.vx, fr.vy, fr.vz);
     const double vvib = fr.drum_velocity;
     for (size_t i = 0; i < n; ++i) fr.vz_lab[i] = fr.vz[i] + vvib;
     if (const std::string bad = implausible_grain(fr, grains_, drum_); !bad.empty())
       throw std::runtime_error(path_ + ": frame " + std::to_string(k) + ": " + bad);
   });
-  ++cursor_;
   return true;
 }
 

@@ -9,7 +9,10 @@
 // a frame longer than the others: that partial frame is skipped with a
 // warning; larger mismatches, wrong shapes, unreadable data or grains far
 // outside the drum (frame_check.h) throw std::runtime_error naming the file
-// (and the frame).
+// (and the frame). The datasets carry Fletcher-32 checksums: a corrupted
+// chunk is an error naming the dataset and the frame, and next() goes on
+// with the following frame when called again (one chunk per frame for
+// positions and velocities, 256 frames for the time and drum series).
 #pragma once
 
 #include <H5Cpp.h>

@@ -25,6 +25,10 @@
 //   /parameters                             one string attribute per config key
 //   /checkpoint                             full float64 state for --resume
 //
+// Every dataset but box/edges is chunked with HDF5's Fletcher-32 checksum
+// filter (position, velocity and angular_velocity one frame per chunk), so
+// that corrupted bytes are a read error rather than wrong numbers.
+//
 // Lab-frame positions are z + drum_position; lab-frame vertical velocities
 // are v_z + z_vib' (z_vib' = A 2 pi f cos(2 pi f t)). Time t = 0 is the start
 // of the vibration, after the poured bed has settled.

@@ -37,7 +37,17 @@ H5::DataSet make_growing(H5::Group& g, const std::string& name, const H5::DataTy
   H5::DataSpace space(static_cast<int>(dims.size()), dims.data(), maxdims.data());
   H5::DSetCreatPropList props;
   props.setChunk(static_cast<int>(chunk.size()), chunk.data());
+  props.setFletcher32();  // a corrupted chunk is a read error, not silently wrong numbers
   return g.createDataSet(name, type, space, props);
+}
+
+// A fixed [n] dataset in one checksummed chunk.
+H5::DataSet make_fixed(H5::Group& g, const std::string& name, const H5::DataType& type, hsize_t n) {
+  H5::DSetCreatPropList props;
+  const hsize_t chunk = std::max<hsize_t>(n, 1);
+  props.setChunk(1, &chunk);
+  props.setFletcher32();
+  return g.createDataSet(name, type, H5::DataSpace(1, &n), props);
 }
 
 std::vector<hsize_t> dims_of(const H5::DataSet& ds) {
@@ -272,9 +282,9 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
     make_series(file_, layout::kDrumPhase, PredType::IEEE_F64LE, {});
 
     H5::Group grains = file_.openGroup(layout::kGrains);
-    grains.createDataSet("species", PredType::STD_I32LE, H5::DataSpace(1, &n)).write(species.data(), PredType::NATIVE_INT);
-    grains.createDataSet("radius", PredType::IEEE_F64LE, H5::DataSpace(1, &n)).write(radius.data(), PredType::NATIVE_DOUBLE);
-    grains.createDataSet("mass", PredType::IEEE_F64LE, H5::DataSpace(1, &n)).write(mass.data(), PredType::NATIVE_DOUBLE);
+    make_fixed(grains, "species", PredType::STD_I32LE, n).write(species.data(), PredType::NATIVE_INT);
+    make_fixed(grains, "radius", PredType::IEEE_F64LE, n).write(radius.data(), PredType::NATIVE_DOUBLE);
+    make_fixed(grains, "mass", PredType::IEEE_F64LE, n).write(mass.data(), PredType::NATIVE_DOUBLE);
 
     H5::Group walls = ensure_group(file_, layout::kWallContacts);
     for (const char* col : layout::kWallColumns)

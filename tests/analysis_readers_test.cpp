@@ -122,6 +122,73 @@ TEST_F(Readers, Hdf5RoundTripInTheDrumFrame) {
   EXPECT_EQ(rows, 10);
 }
 
+// Flipped bytes inside one frame's chunk of positions: the Fletcher-32
+// checksum makes that frame a read error naming the dataset and the frame,
+// and the frames before and after it still read. The flips touch only the
+// lowest mantissa byte of each float (relative changes ~1e-7), which no
+// plausibility check could see.
+TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
+  drumseg::sim::SimConfig c;
+  c.light.count = 25;
+  c.heavy.count = 25;
+  const size_t n = 50;
+  std::vector<int> species(n);
+  for (size_t i = 0; i < n; ++i) species[i] = static_cast<int>(i % 2);
+  const std::string path = file("flipped.h5");
+  auto z_of = [](int k, size_t i) { return 0.005 + 0.0001 * static_cast<double>(i) + 0.001 * k; };
+  {
+    drumseg::sim::TrajectoryWriter w(path, c, species, std::vector<double>(n, 0.002), std::vector<double>(n, 1e-4),
+                                     false);
+    std::vector<drumseg::sim::Vec3> x(n), v(n, drumseg::sim::Vec3::Zero());
+    for (int k = 0; k < 6; ++k) {
+      for (size_t i = 0; i < n; ++i) x[i] = drumseg::sim::Vec3(0.0, 0.01, z_of(k, i));
+      w.append_frame({k, 0.01 * k, 0.0, 0.0, x, v, v});
+    }
+    w.mark_complete();
+  }
+  haddr_t address = 0;
+  hsize_t bytes = 0;
+  {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    const H5::DataSet ds = f.openDataSet("/particles/grains/position/value");
+    const hsize_t offset[3] = {3, 0, 0};
+    unsigned mask = 0;
+    ASSERT_GE(H5Dget_chunk_info_by_coord(ds.getId(), offset, &mask, &address, &bytes), 0);
+    ASSERT_GE(bytes, n * 3 * 4);
+  }
+  {
+    std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
+    for (haddr_t k = 0; k < 64; ++k) {
+      const auto at = static_cast<std::streamoff>(address + 4 * k);  // little-endian: the lowest byte of float k
+      io.seekg(at);
+      char b = 0;
+      io.read(&b, 1);
+      b = static_cast<char>(b ^ 0x01);
+      io.seekp(at);
+      io.write(&b, 1);
+    }
+  }
+  Hdf5FrameSource src(path, recorder());
+  Frame fr;
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(src.next(fr));
+    EXPECT_NEAR(fr.z[7], z_of(k, 7), 1e-8);
+  }
+  try {
+    src.next(fr);
+    ADD_FAILURE() << "a corrupted chunk read without an error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    for (const std::string& piece : {path + ": frame 3: reading /particles/grains/position/value: ", std::string("Fletcher32")})
+      EXPECT_NE(what.find(piece), std::string::npos) << what;
+  }
+  ASSERT_TRUE(src.next(fr));  // past the damage
+  EXPECT_NEAR(fr.time, 0.04, 1e-12);
+  EXPECT_NEAR(fr.z[7], z_of(4, 7), 1e-8);
+  ASSERT_TRUE(src.next(fr));
+  EXPECT_FALSE(src.next(fr));
+}
+
 TEST_F(Readers, Hdf5NotADrumsegFile) {
   const std::string path = file("other.h5");
   H5::H5File(path, H5F_ACC_TRUNC).close();
