@@ -15,6 +15,13 @@ endif()
 option(DRUMSEG_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 option(DRUMSEG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DRUMSEG_BUILD_BENCH "Build the benchmarks" ON)
+option(DRUMSEG_BUILD_PYTHON "Build the Python module drumseg (pybind11; python/CMakeLists.txt)" ON)
+# The Python module links the static libraries into a shared object: they
+# must be position independent. Without semantic interposition, -fPIC code
+# still inlines and calls its own functions directly, as the executables do.
+if(DRUMSEG_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -27,6 +34,9 @@ find_package(nlohmann_json 3 REQUIRED)
 # Warnings and optimisation flags, applied PRIVATE to every target of ours.
 add_library(drumseg_options INTERFACE)
 target_compile_options(drumseg_options INTERFACE -Wall -Wextra -Wpedantic)
+if(DRUMSEG_BUILD_PYTHON)
+  target_compile_options(drumseg_options INTERFACE -fno-semantic-interposition)
+endif()
 if(DRUMSEG_NATIVE)
   target_compile_options(drumseg_options INTERFACE $<$<CONFIG:Release,RelWithDebInfo>:-march=native>)
 endif()
@@ -44,6 +54,9 @@ add_subdirectory(analysis)
 
 add_subdirectory(plots)
 add_subdirectory(app)
+if(DRUMSEG_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(DRUMSEG_BUILD_TESTS)
   enable_testing()

@@ -337,4 +337,14 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   return j;
 }
 
+nlohmann::ordered_json classification_json(const AnalysisResult& r) {
+  const nlohmann::ordered_json full = to_json(r);
+  nlohmann::ordered_json j;
+  for (const char* key : {"file", "pattern", "Qbar", "Qbar_std_error", "Qbar_source", "convection",
+                          "column_speed_m_s", "indices", "reason"})
+    j[key] = full.at(key);
+  j["window_s"] = {r.t_from, r.t_to};
+  return j;
+}
+
 }  // namespace drumseg::analysis

@@ -135,4 +135,9 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
 // summary.json content.
 nlohmann::ordered_json to_json(const AnalysisResult& r);
 
+// The object `drumseg classify --json` prints for one file: the label and its
+// deciding numbers (file, pattern, Qbar, Qbar_std_error, Qbar_source,
+// convection, column_speed_m_s, indices, reason) and window_s [from, to].
+nlohmann::ordered_json classification_json(const AnalysisResult& r);
+
 }  // namespace drumseg::analysis

@@ -47,14 +47,8 @@ int run_classify(const Args& args) {
   for (const auto& file : files) {
     try {
       const AnalysisResult r = analyze_file(file, dump, options, thresholds, {}, stderr_warnings(), false);
-      const nlohmann::ordered_json full = to_json(r);
       if (json) {
-        nlohmann::ordered_json j;
-        for (const char* key : {"file", "pattern", "Qbar", "Qbar_std_error", "Qbar_source", "convection",
-                                "column_speed_m_s", "indices", "reason"})
-          j[key] = full[key];
-        j["window_s"] = {r.t_from, r.t_to};
-        array.push_back(std::move(j));
+        array.push_back(classification_json(r));
       } else {
         const FlowRateEstimate& e = r.flow_used == "stroboscopic" ? r.flow_strobe
                                     : r.flow_used == "in-situ"    ? r.flow_in_situ->estimate

@@ -18,6 +18,7 @@
 #include "plots/terminal.h"
 #include "theory/buoyancy.h"
 #include "theory/geometry.h"
+#include "theory/table.h"
 #include "theory/wall_drive.h"
 
 namespace drumseg::app {
@@ -58,6 +59,19 @@ po::options_description theory_options() {
   return opts;
 }
 
+theory::TableSpec table_spec(const TheoryOptions& o) {
+  theory::TableSpec s;
+  s.mu = o.mus.front();
+  s.gamma = o.gamma;
+  s.Phis = o.Phis;
+  s.rho_heavy = o.rho_heavy;
+  s.rho_light = o.rho_light;
+  s.diameter = o.diameter;
+  s.g = o.g;
+  s.R = kDrumRadius;
+  return s;
+}
+
 TheoryOptions read_options(const po::variables_map& vm) {
   TheoryOptions o;
   for (const auto& text : vm["mu"].as<std::vector<std::string>>()) {
@@ -69,33 +83,21 @@ TheoryOptions read_options(const po::variables_map& vm) {
   o.mus_defaulted = vm["mu"].defaulted();
 
   o.gamma = vm["gamma"].as<double>();
-  if (!(o.gamma > 0 && o.gamma <= 100)) {
-    std::ostringstream msg;
-    msg << "gamma = " << o.gamma << " is out of range; allowed: (0, 100]";
-    throw UsageError(msg.str());
-  }
-
   const auto Phi_text = vm["Phi"].as<std::string>();
   const bool is_range = Phi_text.find(':') != std::string::npos;
   for (double Phi : parse_number_list("Phi", Phi_text, 0.0, 1.0)) {
     // start + i*step carries rounding error (0.07000000000000001): keep 12 decimals.
     if (is_range) Phi = std::round(Phi * 1e12) / 1e12;
-    check_range("Phi", Phi, 0.0, 1.0);
     o.Phis.push_back(Phi);
   }
-
   o.rho_heavy = vm["rho-heavy"].as<double>();
   o.rho_light = vm["rho-light"].as<double>();
   o.diameter = vm["diameter"].as<double>();
   o.g = vm["g"].as<double>();
-  check_range("rho-heavy", o.rho_heavy, 1.0, 1e5);
-  check_range("rho-light", o.rho_light, 1.0, 1e5);
-  check_range("diameter", o.diameter, 1e-6, 0.1);
-  check_range("g", o.g, 0.1, 100.0);
-  if (!(o.rho_heavy > o.rho_light)) {
-    std::ostringstream msg;
-    msg << "rho-heavy = " << o.rho_heavy << " must exceed rho-light = " << o.rho_light;
-    throw UsageError(msg.str());
+  try {
+    theory::validate(table_spec(o));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
   }
 
   o.json = vm["json"].as<bool>();
@@ -113,85 +115,32 @@ TheoryOptions read_options(const po::variables_map& vm) {
   return o;
 }
 
-struct Row {
-  double Phi, phi, H_f, drive, ratio;
-  theory::Direction direction;
-};
-
-std::vector<Row> make_table(const TheoryOptions& o) {
-  std::vector<Row> rows;
-  const double mu = o.mus.front();
-  for (const double Phi : o.Phis) {
-    Row r{};
-    r.Phi = Phi;
-    r.phi = theory::filling_angle(Phi);
-    r.H_f = theory::fill_height(r.phi, kDrumRadius);
-    r.drive = theory::mean_tangential_drive_over_mg(r.phi, mu, o.gamma);
-    r.direction = theory::direction_of(r.drive);
-    r.ratio = theory::drive_to_buoyancy_ratio(Phi, mu, o.gamma, o.rho_heavy, o.rho_light);
-    rows.push_back(r);
-  }
-  return rows;
-}
-
-void print_json(std::ostream& out, const TheoryOptions& o, const std::vector<Row>& rows) {
-  using Json = nlohmann::ordered_json;
-  const double mu = o.mus.front();
-  const double volume = theory::sphere_volume(o.diameter);
-  const double rho_eff = theory::effective_density(o.rho_heavy, o.rho_light);
-  Json j;
-  j["mu"] = mu;
-  j["gamma"] = o.gamma;
-  j["zero_crossings_Phi"] = theory::zero_crossing_fractions(mu, o.gamma);
-  j["zero_crossings_phi_rad"] = theory::zero_crossing_angles(mu, o.gamma);
-  j["parameters"] = {{"rho_heavy", o.rho_heavy}, {"rho_light", o.rho_light}, {"diameter_m", o.diameter},
-                     {"g", o.g},                 {"R_m", kDrumRadius}};
-  j["buoyancy"] = {
-      {"rho_eff", rho_eff},
-      {"V0_m3", volume},
-      {"F_B_N", theory::buoyant_force(rho_eff, volume, o.g)},
-      {"net_force_heavy_N", theory::net_vertical_force(theory::Species::heavy, o.rho_heavy, o.rho_light, o.diameter, o.g)},
-      {"net_force_light_N", theory::net_vertical_force(theory::Species::light, o.rho_heavy, o.rho_light, o.diameter, o.g)},
-      {"drive_mass", "mean grain mass rho_eff V0"}};
-  Json table = Json::array();
-  for (const auto& r : rows) {
-    table.push_back({{"Phi", r.Phi},
-                     {"phi_rad", r.phi},
-                     {"H_f_m", r.H_f},
-                     {"Fbar_over_mg", r.drive},
-                     {"direction", theory::to_string(r.direction)},
-                     {"drive_to_buoyancy", r.ratio}});
-  }
-  j["table"] = std::move(table);
+void print_json(std::ostream& out, const TheoryOptions& o, nlohmann::ordered_json j) {
   if (!o.plot.empty()) j["plot"] = o.plot;
   out << j.dump(2) << "\n";
 }
 
-void print_table(std::ostream& out, const TheoryOptions& o, const std::vector<Row>& rows) {
-  const double mu = o.mus.front();
-  const double volume = theory::sphere_volume(o.diameter);
-  const double rho_eff = theory::effective_density(o.rho_heavy, o.rho_light);
+void print_table(std::ostream& out, const TheoryOptions& o, const nlohmann::ordered_json& j) {
+  const auto& b = j["buoyancy"];
   out << "Eq. 4 wall drive and Eq. 5 buoyancy (right half of the drum, + = counterclockwise)\n"
-      << "  mu = " << mu << ", Gamma = " << o.gamma << ", rho_h = " << o.rho_heavy
+      << "  mu = " << j["mu"].get<double>() << ", Gamma = " << o.gamma << ", rho_h = " << o.rho_heavy
       << " kg/m^3, rho_l = " << o.rho_light << " kg/m^3, d = " << o.diameter << " m, g = " << o.g
       << " m/s^2, R = " << kDrumRadius << " m\n"
-      << "  F_B = " << theory::buoyant_force(rho_eff, volume, o.g) << " N, net vertical force: heavy "
-      << theory::net_vertical_force(theory::Species::heavy, o.rho_heavy, o.rho_light, o.diameter, o.g)
-      << " N, light "
-      << theory::net_vertical_force(theory::Species::light, o.rho_heavy, o.rho_light, o.diameter, o.g)
-      << " N\n"
+      << "  F_B = " << b["F_B_N"].get<double>() << " N, net vertical force: heavy "
+      << b["net_force_heavy_N"].get<double>() << " N, light " << b["net_force_light_N"].get<double>() << " N\n"
       << "  drive/buoyancy = |Fbar_tau| / |F_B - m_p g| with m = rho_eff V0\n\n";
   out << std::right << std::setw(8) << "Phi" << std::setw(12) << "phi [rad]" << std::setw(11) << "H_f [m]"
       << std::setw(11) << "Fbar/mg" << std::setw(11) << "direction" << std::setw(16) << "drive/buoyancy"
       << "\n";
   out << std::fixed;
-  for (const auto& r : rows) {
-    out << std::setw(8) << std::setprecision(4) << r.Phi << std::setw(12) << std::setprecision(5) << r.phi
-        << std::setw(11) << std::setprecision(6) << r.H_f << std::setw(11) << std::setprecision(5) << r.drive
-        << std::setw(11) << theory::to_string(r.direction) << std::setw(16) << std::setprecision(4)
-        << r.ratio << "\n";
+  for (const auto& r : j["table"]) {
+    out << std::setw(8) << std::setprecision(4) << r["Phi"].get<double>() << std::setw(12) << std::setprecision(5)
+        << r["phi_rad"].get<double>() << std::setw(11) << std::setprecision(6) << r["H_f_m"].get<double>()
+        << std::setw(11) << std::setprecision(5) << r["Fbar_over_mg"].get<double>() << std::setw(11)
+        << r["direction"].get<std::string>() << std::setw(16) << std::setprecision(4)
+        << r["drive_to_buoyancy"].get<double>() << "\n";
   }
-  const auto angles = theory::zero_crossing_angles(mu, o.gamma);
+  const auto angles = j["zero_crossings_phi_rad"].get<std::vector<double>>();
   out << "\nzero crossings of Fbar_tau (phi = 0 excluded):";
   if (angles.empty()) out << " none";
   out << "\n";
@@ -214,15 +163,15 @@ int run_theory(const Args& args) {
     return 0;
   }
   const TheoryOptions o = read_options(parsed.vm);
-  const auto rows = make_table(o);
+  const auto table = theory::table_json(table_spec(o));
   if (!o.plot.empty()) {
     const std::vector<double> plotted = o.mus_defaulted ? std::vector<double>{0.1, 0.28} : o.mus;
     plots::plot_fig8b(o.plot, plotted, o.gamma);
   }
   if (o.json) {
-    print_json(std::cout, o, rows);
+    print_json(std::cout, o, table);
   } else {
-    print_table(std::cout, o, rows);
+    print_table(std::cout, o, table);
   }
   return 0;
 }

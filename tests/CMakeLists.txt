@@ -67,3 +67,13 @@ add_dependencies(app_export_test drumseg)
 drumseg_add_test(app_report_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)
 target_compile_definitions(app_report_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_report_test drumseg)
+# --- the Python module (pytest, with the interpreter the module is built for) ---
+if(DRUMSEG_BUILD_PYTHON)
+  set(DRUMSEG_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "DRUMSEG_EXE=$<TARGET_FILE:drumseg>"
+      "DRUMSEG_H5=${CMAKE_CURRENT_BINARY_DIR}/h5md_check.h5" "MPLBACKEND=Agg")
+  foreach(name theory open analyze)
+    add_test(NAME python_${name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+    set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${DRUMSEG_PYTHON_TEST_ENV}" FIXTURES_REQUIRED h5md_file)
+  endforeach()
+endif()

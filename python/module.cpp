@@ -1,0 +1,131 @@
+// The Python module `drumseg`: the toolkit's theory, readers, analysis and
+// classifier, returning the same content as the command line's JSON (built
+// by the same library functions, converted by json_to_python.h), with
+// options spelt as keyword arguments (keyword_options.h) and errors as
+// Python exceptions (errors.h).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "analysis/analyze.h"
+#include "analysis/options.h"
+#include "errors.h"
+#include "frames.h"
+#include "json_to_python.h"
+#include "keyword_options.h"
+#include "theory/table.h"
+
+namespace py = pybind11;
+namespace po = boost::program_options;
+using namespace drumseg;
+
+namespace {
+
+// The options of `drumseg analyze` and `classify` besides files and outputs.
+po::options_description analysis_keywords() {
+  po::options_description o;
+  o.add(analysis::analysis_options()).add(analysis::classifier_options()).add(analysis::reader_options());
+  return o;
+}
+
+analysis::AnalysisResult analyze_path(const std::string& path, const py::kwargs& kwargs, bool use_wall_contacts) {
+  const auto vm = python::parse_keywords(kwargs, analysis_keywords());
+  const analysis::DumpOptions dump = analysis::dump_options_from(vm);
+  const analysis::AnalysisOptions options = analysis::analysis_options_from(vm);
+  const analysis::ClassifierThresholds thresholds = analysis::thresholds_from(vm);
+  python::check_readable(path);
+  py::gil_scoped_release nogil;
+  return analysis::analyze_file(path, dump, options, thresholds, {}, python::python_warnings(), use_wall_contacts);
+}
+
+std::vector<double> default_Phis() {
+  std::vector<double> Phis;  // 0:1:0.01, as `drumseg theory`
+  for (int i = 0; i <= 100; ++i) Phis.push_back(i / 100.0);
+  return Phis;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(drumseg, m) {
+  m.doc() =
+      "drumseg: the vibrating-drum segregation toolkit from Python.\n\n"
+      "theory.table, theory.zero_crossings: the closed forms (as `drumseg theory --json`);\n"
+      "open(path): the frames of a trajectory; analyze(path): summary.json's content;\n"
+      "classify(path): the pattern and its deciding numbers (as `drumseg classify --json`).";
+  m.attr("__version__") = DRUMSEG_VERSION;
+  python::register_error_translators();
+  python::bind_frames(m);
+
+  m.def(
+      "analyze",
+      [](const std::string& path, const py::kwargs& kwargs) {
+        return python::to_python(analysis::to_json(analyze_path(path, kwargs, true)));
+      },
+      py::arg("path"),
+      "analyze(path, **options) -> dict: the content of `drumseg analyze`'s summary.json (numbers as floats,\n"
+      "arrays as numpy arrays, null as None / NaN).\n\n"
+      "options: those of `drumseg analyze --help` besides --out, --force, --track, '-' written '_' and\n"
+      "--from as from_ (from_=2.0, to=4.0, flow='stroboscopic', blocks=20, dt=1e-5, heavy_types=[2], ...).\n"
+      "Raises ValueError for bad options, OSError for a file that cannot be read.");
+  m.def(
+      "classify",
+      [](const std::string& path, const py::kwargs& kwargs) {
+        return python::to_python(analysis::classification_json(analyze_path(path, kwargs, false)));
+      },
+      py::arg("path"),
+      "classify(path, **options) -> dict: the object `drumseg classify --json` prints for the file: pattern\n"
+      "(bne, rbne, ccw-two-eye, dumpling, cw-two-eye, mixed), Qbar with its standard error and source,\n"
+      "convection, column speed, the indices, the reason in words, and the window.\n"
+      "options: as for analyze.");
+
+  py::module_ theory = m.def_submodule("theory", "Closed forms of the paper: Eq. 4 (wall drive), Eq. 5 (buoyancy).");
+  theory.def(
+      "table",
+      [](double mu, double gamma, const py::object& Phi, double rho_heavy, double rho_light, double diameter,
+         double g) {
+        theory::TableSpec spec;
+        spec.mu = mu;
+        spec.gamma = gamma;
+        spec.Phis = Phi.is_none() ? default_Phis()
+                                  : py::module_::import("numpy")
+                                        .attr("ravel")(py::module_::import("numpy").attr("asarray")(Phi, "float64"))
+                                        .cast<std::vector<double>>();
+        spec.rho_heavy = rho_heavy;
+        spec.rho_light = rho_light;
+        spec.diameter = diameter;
+        spec.g = g;
+        theory::validate(spec);
+        const auto j = theory::table_json(spec);
+        py::dict d = python::to_python(j);
+        d["table"] = python::to_columns(j["table"]);
+        return d;
+      },
+      py::arg("mu") = 0.28, py::arg("gamma") = 2.4, py::arg("Phi") = py::none(), py::kw_only(),
+      py::arg("rho_heavy") = 7900.0, py::arg("rho_light") = 2500.0, py::arg("diameter") = 0.004,
+      py::arg("g") = 9.8,
+      "table(mu=0.28, gamma=2.4, Phi=None, *, rho_heavy=7900, rho_light=2500, diameter=0.004, g=9.8) -> dict:\n"
+      "`drumseg theory --json` for these values, its table as a dict of numpy arrays (columns Phi, phi_rad,\n"
+      "H_f_m, Fbar_over_mg, direction, drive_to_buoyancy). Phi: filling fractions in [0, 1] (default\n"
+      "0, 0.01, ..., 1). Drum radius 0.05 m. Raises ValueError naming a value out of range.");
+  theory.def(
+      "zero_crossings",
+      [](double mu, double gamma) {
+        theory::TableSpec spec;
+        spec.mu = mu;
+        spec.gamma = gamma;
+        theory::validate(spec);
+        const auto j = theory::table_json(spec);
+        py::dict d;
+        d["Phi"] = python::to_python(j["zero_crossings_Phi"]);
+        d["phi_rad"] = python::to_python(j["zero_crossings_phi_rad"]);
+        return d;
+      },
+      py::arg("mu") = 0.28, py::arg("gamma") = 2.4,
+      "zero_crossings(mu=0.28, gamma=2.4) -> {'Phi': array, 'phi_rad': array}: the filling fractions and\n"
+      "angles where Eq. 4's wall drive changes sign (phi = 0 excluded), as `drumseg theory --json`.");
+  // `import drumseg.theory` and `from drumseg.theory import table` work too.
+  py::module_::import("sys").attr("modules")["drumseg.theory"] = theory;
+}
