@@ -38,9 +38,7 @@ void register_error_translators() {
 namespace {
 
 [[noreturn]] void raise(PyObject* type, const std::string& path, const char* what) {
-  std::string message = path;
-  message += what;
-  PyErr_SetString(type, message.c_str());
+  PyErr_Format(type, "%s%s", path.c_str(), what);
   throw py::error_already_set();
 }
 
