@@ -32,7 +32,7 @@ int run_reproduce(const Args& args) {
       "duration", po::value<double>(&duration)->default_value(4.0), "simulated seconds per case (default run)")(
       "average-from", po::value<double>(&average_from)->default_value(1.0),
       "start of the in-situ averages [s] (default run)")(
-      "mu", po::value<double>(&mu)->default_value(0.28), "friction coefficient, grain-grain and grain-wall")(
+      "mu", po::value<double>(&mu)->default_value(0.28, "0.28"), "friction coefficient, grain-grain and grain-wall")(
       "threads", po::value<int>(&threads)->default_value(2), "OpenMP threads per run")(
       "force", "rerun every case, overwriting earlier runs")("quiet,q", "no progress output");
   const Parsed p = parse_command(args, opts);

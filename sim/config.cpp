@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <iomanip>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -83,10 +82,10 @@ std::string text_of(const Field& f) {
   }, f.ptr);
 }
 
+// Shortest text that reads back as v (0.3, not 0.29999999999999999).
 std::string format_value(double v) {
-  std::ostringstream s;
-  s << std::setprecision(17) << v;
-  return s.str();
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
 std::string range_text(const Field& f) {
