@@ -13,6 +13,7 @@
 #include <iostream>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <thread>
 
 #include "analysis/analyze.h"
@@ -104,12 +105,23 @@ int run_sweep(const Args& args) {
 
   if (p.vm.count("emit-jobs")) {
     const std::string exe = self_exe();
+    sim::SimConfig probe;  // only for the option names
+    const po::options_description sim_keys = sim::sim_options(probe);
+    const std::set<std::string> set_per_run = {"case.name", "case.target_Phi", "contact.friction",
+                                               "contact.wall_friction", "run.duration", "output.average_from",
+                                               "output.block_time", "output.wall_sample_interval"};
     for (const auto& r : runs) {
       if (run_complete(r.path)) continue;
       const sim::SimConfig c = config_of(r);
       std::ostringstream cmd;
       cmd << shell_quote(exe) << " simulate";
       if (p.vm.count("config")) cmd << " --config " << shell_quote(p.vm["config"].as<std::string>());
+      // Simulation keys given to the sweep (--drum.radius 0.02) reach each job as they reach its own runs.
+      for (const auto& option : sim_keys.options()) {
+        const std::string& key = option->long_name();
+        if (!p.vm.count(key) || p.vm[key].defaulted() || set_per_run.count(key)) continue;
+        cmd << " --" << key << " " << shell_quote(p.vm[key].as<std::string>());
+      }
       cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --contact.friction " << r.mu
           << " --contact.wall_friction -1 --run.duration " << c.duration << " --output.average_from "
           << c.average_from << " --output.block_time " << c.block_time << " --output.wall_sample_interval 0"

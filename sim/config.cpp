@@ -158,12 +158,13 @@ void validate(const SimConfig& config) {
       out_of_range(name, s->diameter, "(0, drum.thickness = " + format_value(c.drum_thickness) + ")");
   }
   // Grains that cannot fit: their volume at random close packing (0.64) must
-  // fit in the drum's volume.
+  // fit in the drum's volume. A fill to case.target_Phi chooses its own
+  // counts: light.count and heavy.count are not used.
   const double v_drum = std::numbers::pi * c.drum_radius * c.drum_radius * c.drum_thickness;
   const double v_grains = std::numbers::pi / 6.0 *
                           (c.light.count * std::pow(c.light.diameter, 3) +
                            c.heavy.count * std::pow(c.heavy.diameter, 3));
-  if (v_grains > 0.64 * v_drum) {
+  if (c.target_phi < 0.0 && v_grains > 0.64 * v_drum) {
     std::ostringstream s;
     s << "light.count + heavy.count = " << c.total_grains()
       << " grains cannot fit the drum (their volume " << v_grains / v_drum

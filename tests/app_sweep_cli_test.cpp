@@ -35,6 +35,20 @@ TEST(SweepCli, EmitJobsPrintsOneCommandPerRun) {
   for (const auto& c : cmds) EXPECT_NE(c.find(" simulate "), std::string::npos);
 }
 
+TEST(SweepCli, EmittedJobsCarryTheSimulationKeysGivenToTheSweep) {
+  TempDir dir;
+  const Result r = run_drumseg(dir, "sweep --Phi 0.3 --mu 0.28 --duration 2 --drum.radius 0.02 --run.seed 7 "
+                                    "--emit-jobs --out " + (dir / "sw").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto cmds = lines(r.out);
+  ASSERT_EQ(cmds.size(), 1u);
+  EXPECT_NE(cmds[0].find(" --drum.radius '0.02'"), std::string::npos) << cmds[0];
+  EXPECT_NE(cmds[0].find(" --run.seed '7'"), std::string::npos) << cmds[0];
+  EXPECT_EQ(cmds[0].find("--drum.thickness"), std::string::npos) << "defaults are not repeated: " << cmds[0];
+  EXPECT_EQ(cmds[0].find("--run.duration", cmds[0].find("--run.duration") + 1), std::string::npos)
+      << "keys the sweep sets per run appear once: " << cmds[0];
+}
+
 TEST(SweepCli, BadInputIsOneLine) {
   TempDir dir;
   for (const std::string args : {"--Phi 1.5", "--mu -1", "--jobs 0", "--Phi 0.3:0.2:0.1"}) {

@@ -1,0 +1,74 @@
+"""`drumseg sweep --emit-jobs` as a job list: two tiny runs through GNU
+parallel, gathered by `drumseg report` and by the sweep itself; the same
+list through scripts/slurm_sweep.sh as Slurm array tasks would run it."""
+import json
+import os
+import shutil
+import subprocess
+
+import h5py
+import pytest
+
+from conftest import run_cli
+
+SLURM = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "slurm_sweep.sh")
+# Two runs in a small drum (~100 grains), 0.1 s each: seconds, not minutes.
+SWEEP = ["sweep", "--Phi", "0.3,0.5", "--mu", "0.28", "--duration", "0.1", "--average-from", "0.02",
+         "--drum.radius", "0.02", "--quiet"]
+
+
+def emit(out, *args):
+    code, jobs, err = run_cli(*args, "--out", out, "--emit-jobs")
+    assert code == 0, err
+    return [line for line in jobs.splitlines() if line]
+
+
+def complete(path):
+    with h5py.File(path, "r") as f:
+        return int(f.attrs["complete"]) == 1
+
+
+@pytest.mark.skipif(shutil.which("parallel") is None, reason="GNU parallel is not installed (Debian: parallel)")
+def test_parallel_runs_the_emitted_jobs_and_report_gathers_them(tmp_path):
+    out = tmp_path / "sweep"
+    jobs = emit(out, *SWEEP)
+    assert len(jobs) == 2
+    (tmp_path / "jobs.txt").write_text("\n".join(jobs) + "\n")
+    p = subprocess.run(["parallel", "--will-cite", "-j", "2", "--halt", "now,fail=1"],
+                       stdin=open(tmp_path / "jobs.txt"), capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    runs = sorted(str(p) for p in out.glob("*.h5"))
+    assert [os.path.basename(r) for r in runs] == ["phi030_mu028.h5", "phi050_mu028.h5"]
+    for r in runs:
+        assert complete(r)
+        with h5py.File(r, "r") as f:  # the sweep's own keys reached the jobs
+            assert float(f["parameters"].attrs["drum.radius"]) == 0.02
+    assert emit(out, *SWEEP) == []  # nothing left to do
+
+    code, _, err = run_cli("report", *runs, "--out", tmp_path / "report", "--no-animation", "--quiet")
+    assert code == 0, err
+    report = json.loads((tmp_path / "report" / "report.json").read_text())
+    assert sorted(os.path.basename(r["file"]) for r in report["runs"]) == ["phi030_mu028.h5", "phi050_mu028.h5"]
+
+    code, _, err = run_cli(*SWEEP, "--out", out)  # skips both, writes the table
+    assert code == 0, err
+    table = json.loads((out / "sweep.json").read_text())
+    assert [r["name"] for r in table] == ["phi030_mu028", "phi050_mu028"]
+
+
+def test_slurm_script_runs_the_line_of_its_array_task(tmp_path):
+    out = tmp_path / "sweep"
+    jobs = emit(out, *SWEEP[:2], "0.5", *SWEEP[3:])
+    assert len(jobs) == 1
+    listing = tmp_path / "jobs.txt"
+    listing.write_text(jobs[0] + "\n")
+    env = dict(os.environ, SLURM_ARRAY_TASK_ID="1", SLURM_CPUS_PER_TASK="1")
+    p = subprocess.run(["bash", SLURM, str(listing)], env=env, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert complete(out / "phi050_mu028.h5")
+    env["SLURM_ARRAY_TASK_ID"] = "2"
+    p = subprocess.run(["bash", SLURM, str(listing)], env=env, capture_output=True, text=True)
+    assert p.returncode == 2 and "has no line 2 (1 jobs)" in p.stderr
+    del env["SLURM_ARRAY_TASK_ID"]
+    p = subprocess.run(["bash", SLURM, str(listing)], env=env, capture_output=True, text=True)
+    assert p.returncode != 0 and "sbatch --array" in p.stderr
