@@ -57,35 +57,76 @@ std::vector<hsize_t> dims_of(const H5::DataSet& ds) {
   return d;
 }
 
+// The writer's transfers into its own partial chunks skip the checksum
+// check: a kill during a chunk's write can leave a checksum that no longer
+// matches although every row the run keeps is intact (the cut write held
+// the same kept rows), and HDF5 reads a chunk before writing part of it.
+const H5::DSetMemXferPropList& unchecked() {
+  static const H5::DSetMemXferPropList x = [] {
+    H5::DSetMemXferPropList p;
+    H5Pset_edc_check(p.getId(), H5Z_DISABLE_EDC);
+    return p;
+  }();
+  return x;
+}
+
+// Rows [first, first + count) of a [rows][...] dataset.
+H5::DataSpace row_selection(const H5::DataSet& ds, hsize_t first, hsize_t count, H5::DataSpace* mem = nullptr) {
+  H5::DataSpace file_space = ds.getSpace();
+  std::vector<hsize_t> offset(static_cast<size_t>(file_space.getSimpleExtentNdims()), 0),
+      n(offset.size());
+  file_space.getSimpleExtentDims(n.data());
+  offset[0] = first;
+  n[0] = count;
+  file_space.selectHyperslab(H5S_SELECT_SET, n.data(), offset.data());
+  if (mem) *mem = H5::DataSpace(static_cast<int>(n.size()), n.data());
+  return file_space;
+}
+
 void append_rows(H5::DataSet& ds, const void* data, hsize_t rows, const H5::DataType& mem_type) {
   std::vector<hsize_t> dims = dims_of(ds);
   const hsize_t start = dims[0];
   dims[0] += rows;
   ds.extend(dims.data());
   if (rows == 0) return;
-  H5::DataSpace file_space = ds.getSpace();
-  std::vector<hsize_t> offset(dims.size(), 0), count = dims;
-  offset[0] = start;
-  count[0] = rows;
-  file_space.selectHyperslab(H5S_SELECT_SET, count.data(), offset.data());
-  H5::DataSpace mem_space(static_cast<int>(count.size()), count.data());
-  ds.write(data, mem_type, mem_space, file_space);
+  H5::DataSpace mem_space;
+  const H5::DataSpace file_space = row_selection(ds, start, rows, &mem_space);
+  ds.write(data, mem_type, mem_space, file_space, unchecked());
 }
 
+// Keeps the first `rows` rows. The chunk holding the last kept rows is first
+// rewritten with a fresh checksum (HDF5 reads, with the check, a chunk that
+// a shrink cuts through, and a killed run may have left that one unsealed).
 void truncate_rows(H5::DataSet ds, hsize_t rows) {
   std::vector<hsize_t> dims = dims_of(ds);
   dims[0] = std::min(dims[0], rows);
+  std::vector<hsize_t> chunk(dims.size());
+  ds.getCreatePlist().getChunk(static_cast<int>(chunk.size()), chunk.data());
+  const hsize_t first = dims[0] - dims[0] % chunk[0], kept = dims[0] - first;
+  if (kept > 0) {
+    const H5::DataType type = ds.getDataType();
+    hsize_t row_bytes = type.getSize();
+    for (size_t k = 1; k < dims.size(); ++k) row_bytes *= dims[k];
+    std::vector<unsigned char> buffer(kept * row_bytes);
+    H5::DataSpace mem_space;
+    const H5::DataSpace file_space = row_selection(ds, first, kept, &mem_space);
+    ds.read(buffer.data(), type, mem_space, file_space, unchecked());
+    ds.write(buffer.data(), type, mem_space, file_space, unchecked());
+  }
   ds.extend(dims.data());
 }
 
-// Replaces the whole content of a resizable [rows][cols] dataset.
+// Replaces the whole content of a resizable [rows][cols] dataset. Its old
+// chunks are dropped first (extent 0), so that none is read back.
 void write_resizable(H5::Group& g, const std::string& name, const void* data, hsize_t rows, hsize_t cols,
                      const H5::DataType& file_type, const H5::DataType& mem_type) {
   H5::DataSet ds = g.nameExists(name) ? g.openDataSet(name)
                                       : make_growing(g, name, file_type, {cols}, 1024);
-  std::vector<hsize_t> dims{rows, cols};
+  std::vector<hsize_t> dims{0, cols};
   ds.extend(dims.data());
-  if (rows > 0) ds.write(data, mem_type);
+  dims[0] = rows;
+  ds.extend(dims.data());
+  if (rows > 0) ds.write(data, mem_type, H5::DataSpace::ALL, H5::DataSpace::ALL, unchecked());
 }
 
 template <class T>
