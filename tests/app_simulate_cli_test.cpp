@@ -9,6 +9,10 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <random>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -45,6 +49,32 @@ int root_int_attr(const std::string& path, const char* name) {
   int v = -1;
   f.openGroup("/").openAttribute(name).read(H5::PredType::NATIVE_INT, &v);
   return v;
+}
+
+// Every numeric dataset of a drumseg file but the checkpoint slots (whose
+// schedule differs between runs), by path, as doubles (exact for float32,
+// int32 and the int64 steps).
+std::map<std::string, std::vector<double>> numeric_datasets(const std::string& path) {
+  H5::H5File f(path, H5F_ACC_RDONLY);
+  std::vector<std::string> names;
+  H5Ovisit(
+      f.getId(), H5_INDEX_NAME, H5_ITER_NATIVE,
+      [](hid_t, const char* name, const H5O_info_t* info, void* out) -> herr_t {
+        if (info->type == H5O_TYPE_DATASET && std::string(name).rfind("checkpoint", 0) != 0)
+          static_cast<std::vector<std::string>*>(out)->push_back(name);
+        return 0;
+      },
+      &names);
+  std::map<std::string, std::vector<double>> all;
+  for (const auto& name : names) {
+    H5::DataSet ds = f.openDataSet(name);
+    const H5T_class_t c = ds.getTypeClass();
+    if (c != H5T_INTEGER && c != H5T_FLOAT) continue;
+    std::vector<double> v(static_cast<size_t>(ds.getSpace().getSimpleExtentNpoints()));
+    if (!v.empty()) ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+    all[name] = std::move(v);
+  }
+  return all;
 }
 
 TEST(SimulateCli, ShortRunWritesH5mdAndXdmf) {
@@ -86,6 +116,66 @@ TEST(SimulateCli, ExtendedRunKeepsTheWallTimeOfEverySegment) {
   EXPECT_NEAR(steps, 120.0 * 0.5 / 1e-5, 1.0);
   EXPECT_NEAR(std::stod(both.at("run.particle_steps_per_second")), steps / std::stod(both.at("run.wall_seconds")),
               1e-6 * steps);
+}
+
+// Flips one byte of the chunk of `dataset` that holds its row `row`, at
+// `offset` bytes into the chunk; row -1: the chunk's last element, which lies
+// past the dataset's last row (asserted).
+void flip_in_chunk(const std::string& path, const std::string& dataset, long row, hsize_t offset = 0) {
+  haddr_t address = 0;
+  hsize_t bytes = 0;
+  {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    const H5::DataSet ds = f.openDataSet(dataset);
+    const int rank = ds.getSpace().getSimpleExtentNdims();
+    std::vector<hsize_t> dims(static_cast<size_t>(rank)), chunk(dims.size());
+    ds.getSpace().getSimpleExtentDims(dims.data());
+    ds.getCreatePlist().getChunk(rank, chunk.data());
+    hsize_t row_bytes = ds.getDataType().getSize();
+    for (size_t k = 1; k < dims.size(); ++k) row_bytes *= dims[k];
+    if (row < 0) {
+      ASSERT_NE(dims[0] % chunk[0], 0u) << dataset << ": its last chunk is full";
+      row = static_cast<long>(dims[0] - 1);
+      offset = (chunk[0] - 1) * row_bytes;
+    }
+    std::vector<hsize_t> coord(dims.size(), 0);
+    coord[0] = static_cast<hsize_t>(row) - static_cast<hsize_t>(row) % chunk[0];
+    unsigned mask = 0;
+    ASSERT_GE(H5Dget_chunk_info_by_coord(ds.getId(), coord.data(), &mask, &address, &bytes), 0) << dataset;
+    ASSERT_LT(offset, bytes) << dataset;
+  }
+  std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
+  io.seekg(static_cast<std::streamoff>(address + offset));
+  char b = 0;
+  io.read(&b, 1);
+  b = static_cast<char>(~b);
+  io.seekp(static_cast<std::streamoff>(address + offset));
+  io.write(&b, 1);
+}
+
+// A kill can cut the write of a chunk and leave its checksum stale while
+// every row the run keeps is intact (here: bytes past the rows written, and
+// the in-situ map that each checkpoint rewrites whole). --resume must not
+// stop at those chunks (HDF5 reads a chunk before writing part of it or
+// shrinking through it), and leaves every dataset readable with its check.
+TEST(SimulateCli, ResumeGoesThroughChunksAKilledWriteLeftUnsealed) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+  for (const std::string series : {"/particles/grains/position/time", "/observables/drum_phase/value",
+                                   "/observables/wall_contacts/fn"})
+    flip_in_chunk(out, series, -1);  // past the rows written: those stay intact
+  flip_in_chunk(out, std::string(sim::layout::kWallMap) + "/count", 0, 8 * 17);  // rewritten whole
+  EXPECT_THROW(numeric_datasets(out), H5::Exception) << "the flips must break checksums";
+
+  const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.3 --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::string, std::vector<double>> all;
+  ASSERT_NO_THROW(all = numeric_datasets(out));
+  const auto& t = all.at("particles/grains/position/time");
+  ASSERT_EQ(t.size(), 31u);
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], 0.01 * static_cast<double>(k), 1e-12) << k;
+  EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
 }
 
 // --resume extends a run and never cuts it: a duration below the time the
@@ -168,50 +258,138 @@ TEST(SimulateCli, BadInputIsOneLineNamingTheKey) {
   EXPECT_NE(r.err.find("contact.bogus"), std::string::npos) << r.err;
 }
 
-TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
-  TempDir dir;
-  const std::string args = "simulate " + kSmall + " --duration 3 --output.checkpoint_interval 0.05 --out ";
-  const auto ref = (dir / "ref.h5").string(), cut = (dir / "cut.h5").string();
-  ASSERT_EQ(run_drumseg(dir, args + ref).code, 0);
+// Number of frames the XDMF sidecar lists (it is rewritten after every
+// checkpoint; the HDF5 file itself is locked while the run writes it).
+int xdmf_frames(const fs::path& xdmf) {
+  const std::string text = testing::slurp(xdmf);
+  int n = 0;
+  for (size_t at = text.find("<Time "); at != std::string::npos; at = text.find("<Time ", at + 1)) ++n;
+  return n;
+}
 
-  // Start the same run and SIGKILL it part way.
+// Slots of the checkpoint marked as being written (seq = -1) in the file on
+// disk; -1 when the file cannot be read. Opened without HDF5's file lock,
+// so that it can look at the file of a paused writer: what it sees is what a
+// kill at that moment leaves.
+int slots_being_written(const std::string& path) {
+  try {
+    H5::FileAccPropList fapl;
+    H5Pset_file_locking(fapl.getId(), false, true);
+    H5::H5File f(path, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, fapl);
+    int n = 0;
+    for (const char* slot : {"/checkpoint/slot0", "/checkpoint/slot1"}) {
+      if (!f.nameExists(slot)) continue;
+      long seq = 0;
+      f.openGroup(slot).openAttribute("seq").read(H5::PredType::NATIVE_LONG, &seq);
+      n += seq < 0 ? 1 : 0;
+    }
+    return n;
+  } catch (const H5::Exception&) {
+    return -1;
+  }
+}
+
+// Starts `drumseg ARGS 2>ERR` in the background.
+pid_t start_drumseg(const std::string& args, const fs::path& err) {
   const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl("/bin/sh", "sh", "-c", (std::string("exec '") + DRUMSEG_EXE + "' " + args + cut).c_str(), nullptr);
+    const std::string cmd = std::string("exec '") + DRUMSEG_EXE + "' " + args + " 2>'" + err.string() + "'";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), nullptr);
     _exit(127);
   }
-  // HDF5 locks the file while it is written, so wait for it to appear and
-  // then for about a third of the run.
-  for (int k = 0; k < 400 && !fs::exists(cut); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  std::this_thread::sleep_for(std::chrono::milliseconds(800));
-  kill(pid, SIGKILL);
+  return pid;
+}
+
+// kill -9 twice in a run that checkpoints every 2 ms of wall time: first at
+// a random moment (a random frame, then up to 20 ms on), then, after
+// --resume, inside a checkpoint write: the run is paused (SIGSTOP) at random
+// moments until the file on disk has a slot marked as being written, and
+// killed there. The file must be readable after each kill, and the last
+// --resume must give every dataset of particles and observables bit for bit
+// as the uninterrupted run (which checkpoints only at its end).
+TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
+  TempDir dir;
+  // One-bin wall maps keep the in-situ results, written before the slot,
+  // short (with 72 x 40 bins they are ~80% of a checkpoint).
+  const std::string args = "simulate " + kSmall +
+                           " --duration 0.3 --output.map_theta_bins 1 --output.map_phase_bins 1"
+                           " --output.checkpoint_interval ";
+  const auto ref = (dir / "ref.h5").string(), cut = (dir / "cut.h5").string();
+  ASSERT_EQ(run_drumseg(dir, args + "60 --out " + ref).code, 0);
+  std::mt19937 rng(std::random_device{}());
+  auto uniform = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
+  auto check_readable = [&](const char* when) {
+    long frames = 0;
+    EXPECT_NO_THROW(last_positions(cut, &frames)) << when;
+    EXPECT_GE(frames, 1) << when;
+    EXPECT_EQ(root_int_attr(cut, sim::layout::kCompleteAttr), 0) << when;
+    return frames;
+  };
+
+  // 1. At a random moment.
+  const fs::path err = dir / "err.txt";
+  pid_t pid = start_drumseg(args + "0.002 --out " + cut, err);
+  ASSERT_GT(pid, 0);
+  const int target = uniform(2, 12);
   int status = 0;
+  for (int k = 0; k < 120000 && xdmf_frames(dir / "cut.xdmf") < target; ++k) {
+    ASSERT_EQ(waitpid(pid, &status, WNOHANG), 0) << "the run ended before frame " << target << ": "
+                                                  << testing::slurp(err);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  std::this_thread::sleep_for(std::chrono::microseconds(uniform(0, 20000)));
+  kill(pid, SIGKILL);
   waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
-
-  long frames_after_kill = 0;
-  EXPECT_NO_THROW(last_positions(cut, &frames_after_kill));
-  EXPECT_GE(frames_after_kill, 10);
-  EXPECT_LT(frames_after_kill, 301);
-  EXPECT_EQ(root_int_attr(cut, sim::layout::kCompleteAttr), 0);
+  const long frames_first = check_readable("after the first kill");
   EXPECT_GT(std::stod(sim::read_parameters(cut).at("run.loop_wall_seconds")), 0.0)
       << "the loop's wall time is kept at every checkpoint";
 
+  // 2. Inside a checkpoint write.
+  pid = start_drumseg("simulate --quiet --resume --out " + cut, err);
+  ASSERT_GT(pid, 0);
+  const int later = std::min(29, static_cast<int>(frames_first) + uniform(1, 8));
+  for (int k = 0; k < 120000 && xdmf_frames(dir / "cut.xdmf") < later; ++k) {
+    ASSERT_EQ(waitpid(pid, &status, WNOHANG), 0) << "the resumed run ended before frame " << later << ": "
+                                                  << testing::slurp(err);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  int pauses = 0;
+  bool inside = false;
+  while (!inside) {
+    std::this_thread::sleep_for(std::chrono::microseconds(uniform(0, 4000)));
+    kill(pid, SIGSTOP);
+    ASSERT_EQ(waitpid(pid, &status, WUNTRACED), pid);
+    ASSERT_TRUE(WIFSTOPPED(status)) << "the resumed run ended before a kill inside a checkpoint write ("
+                                    << pauses << " pauses): " << testing::slurp(err);
+    ++pauses;
+    inside = slots_being_written(cut) > 0;
+    if (!inside) kill(pid, SIGCONT);
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  EXPECT_EQ(slots_being_written(cut), 1) << "the kill left one slot being written";
+  const long frames_second = check_readable("after the kill inside a checkpoint write");
+  std::cerr << "first kill at frame >= " << target << " (" << frames_first << " frames kept), second from frame "
+            << later << " after " << pauses << " pauses (" << frames_second << " frames kept)\n";
+
+  // 3. The rest of the run.
   const Result resumed = run_drumseg(dir, "simulate --quiet --resume --out " + cut);
   ASSERT_EQ(resumed.code, 0) << resumed.err;
-  long frames_ref = 0, frames_cut = 0;
-  EXPECT_EQ(last_positions(cut, &frames_cut), last_positions(ref, &frames_ref));
-  EXPECT_EQ(frames_cut, frames_ref);
-  EXPECT_EQ(frames_ref, 301);
-  // The in-situ averages are continued, not restarted.
-  auto flow_mean = [](const std::string& path) {
-    H5::H5File f(path, H5F_ACC_RDONLY);
-    std::vector<double> m(25);
-    f.openDataSet(std::string(sim::layout::kFlowRate) + "/mean").read(m.data(), H5::PredType::NATIVE_DOUBLE);
-    return m;
-  };
-  EXPECT_EQ(flow_mean(cut), flow_mean(ref));
+  EXPECT_EQ(root_int_attr(cut, sim::layout::kCompleteAttr), 1);
+  long frames_ref = 0;
+  last_positions(ref, &frames_ref);
+  EXPECT_EQ(frames_ref, 31);
+  // Positions, velocities, series, wall contacts and the in-situ averages
+  // (continued, not restarted), bit for bit.
+  const auto a = numeric_datasets(ref), b = numeric_datasets(cut);
+  EXPECT_GE(a.size(), 20u);
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto& [name, values] : a) {
+    ASSERT_TRUE(b.count(name)) << name;
+    EXPECT_TRUE(values == b.at(name)) << name << " differs";
+  }
 }
 
 // A stop request during the fill (a pour of 2 x 1200 grains takes tens of
