@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -46,11 +47,15 @@ std::vector<Field> fields(SimConfig& c) {
       {"heavy.density", "heavy grain density [kg/m^3]", &c.heavy.density, 0.0, 1e6, true},
       {"heavy.youngs", "heavy grain Young's modulus [Pa]", &c.heavy.material.youngs_modulus, 0.0, 1e13, true},
       {"heavy.poisson", "heavy grain Poisson ratio", &c.heavy.material.poisson_ratio, -1.0, 0.4999, true},
-      {"wall.youngs", "wall Young's modulus [Pa]", &c.wall.youngs_modulus, 0.0, 1e13, true},
-      {"wall.poisson", "wall Poisson ratio", &c.wall.poisson_ratio, -1.0, 0.4999, true},
+      {"wall.youngs", "cylindrical wall (rim) Young's modulus [Pa]", &c.wall.youngs_modulus, 0.0, 1e13, true},
+      {"wall.poisson", "cylindrical wall (rim) Poisson ratio", &c.wall.poisson_ratio, -1.0, 0.4999, true},
+      {"plate.youngs", "end plates' Young's modulus [Pa] (-1: wall.youngs)", &c.plate.youngs_modulus, -1.0, 1e13, false},
+      {"plate.poisson", "end plates' Poisson ratio (-1: wall.poisson)", &c.plate.poisson_ratio, -1.0, 0.4999, false},
       {"contact.restitution", "coefficient of restitution e (all contacts)", &c.restitution, 0.0, 1.0, true},
       {"contact.friction", "grain-grain friction coefficient mu", &c.friction, 0.0, 10.0, false},
-      {"contact.wall_friction", "grain-wall friction coefficient (-1: same as contact.friction)", &c.wall_friction, -1.0, 10.0, false},
+      {"contact.wall_friction", "grain-rim friction coefficient (-1: same as contact.friction)", &c.wall_friction, -1.0, 10.0, false},
+      {"contact.plate_friction", "grain-plate friction coefficient (-1: same as the grain-rim friction)", &c.plate_friction, -1.0, 10.0, false},
+      {"contact.limit_damping", "1: no attractive normal force at the end of a contact (F_n >= 0, LAMMPS' limit_damping); 0: Eq. 1 as printed", &c.limit_damping, 0, 1, false},
       {"contact.impact_speed", "impact speed [m/s] that dt must resolve with >= 20 steps", &c.impact_speed, 0.0, 100.0, true},
       {"run.dt", "time step [s]", &c.dt, 0.0, 1.0, true},
       {"run.duration", "simulated time of vibration [s]", &c.duration, 0.0, 1e6, false},
@@ -129,13 +134,36 @@ const char* to_string(TangentialStiffness t) {
 double SimConfig::amplitude() const { return gamma * g / (omega() * omega()); }
 double SimConfig::omega() const { return 2.0 * std::numbers::pi * frequency; }
 
-double hertz_contact_time(const SimConfig& c, const SpeciesConfig& s, bool wall, double v) {
+double hertz_contact_time(const SpeciesConfig& s, const Material* wall, double v) {
   const double r = s.diameter / 2.0;
   const double m = s.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
   const double r_star = wall ? r : r / 2.0;
   const double m_star = wall ? m : m / 2.0;
-  const double e_star = effective_youngs(s.material, wall ? c.wall : s.material);
+  const double e_star = effective_youngs(s.material, wall ? *wall : s.material);
   return 2.8683 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2);
+}
+
+TimeStepLimit max_time_step(const SimConfig& c) {
+  constexpr double kNormalSteps = 20.0, kTangentialSteps = 10.0;
+  TimeStepLimit best{kInf, false, "", 0.0, 0.0};
+  const Material plate = c.plate_material();
+  for (const auto* s : {&c.light, &c.heavy}) {
+    if (s->count == 0) continue;
+    const std::string name = s == &c.light ? "light" : "heavy";
+    for (const auto& [partner, what] : {std::pair<const Material*, std::string>{nullptr, name + "-" + name},
+                                        {&c.wall, name + "-rim"}, {&plate, name + "-plate"}}) {
+      const Material& b = partner ? *partner : s->material;
+      const double st_over_sn = c.tangential == TangentialStiffness::paper
+                                    ? 4.0
+                                    : 4.0 * effective_shear(s->material, b) / effective_youngs(s->material, b);
+      const double kappa = std::sqrt(3.5 * st_over_sn);
+      const double t_c = hertz_contact_time(*s, partner, c.impact_speed);
+      if (t_c / kNormalSteps < best.dt_max) best = {t_c / kNormalSteps, false, what, t_c, kappa};
+      if (t_c / kappa / kTangentialSteps < best.dt_max)
+        best = {t_c / kappa / kTangentialSteps, true, what, t_c / kappa, kappa};
+    }
+  }
+  return best;
 }
 
 void validate(const SimConfig& config) {
@@ -151,6 +179,10 @@ void validate(const SimConfig& config) {
     out_of_range("case.target_Phi", c.target_phi, "-1 (use the counts) or (0, 0.999]");
   if (c.wall_friction < 0.0 && c.wall_friction != -1.0)
     out_of_range("contact.wall_friction", c.wall_friction, "-1 (same as contact.friction) or [0, 10]");
+  if (c.plate_friction < 0.0 && c.plate_friction != -1.0)
+    out_of_range("contact.plate_friction", c.plate_friction, "-1 (same as the grain-rim friction) or [0, 10]");
+  if (c.plate.youngs_modulus <= 0.0 && c.plate.youngs_modulus != -1.0)
+    out_of_range("plate.youngs", c.plate.youngs_modulus, "-1 (same as wall.youngs) or (0, 1e13]");
   if (c.total_grains() < 1) throw std::invalid_argument("light.count + heavy.count = 0; need at least one grain");
   for (const auto* s : {&c.light, &c.heavy}) {
     const char* name = s == &c.light ? "light.diameter" : "heavy.diameter";
@@ -171,18 +203,18 @@ void validate(const SimConfig& config) {
       << " of the drum's exceeds random close packing 0.64)";
     throw std::invalid_argument(s.str());
   }
-  // dt must resolve the shortest Hertz contact with at least 20 steps.
-  double t_min = kInf;
-  for (const auto* s : {&c.light, &c.heavy}) {
-    if (s->count == 0) continue;
-    t_min = std::min({t_min, hertz_contact_time(c, *s, false, c.impact_speed),
-                      hertz_contact_time(c, *s, true, c.impact_speed)});
+  const TimeStepLimit limit = max_time_step(c);
+  if (c.dt > limit.dt_max) {
+    std::ostringstream why;
+    if (limit.tangential)
+      why << " (tangential mode of a " << limit.what << " contact at contact.impact_speed: it oscillates "
+          << std::setprecision(3) << limit.kappa << " times faster than the normal one, half period "
+          << std::setprecision(6) << limit.time << " s, needs >= 10 steps)";
+    else
+      why << " (normal mode: a " << limit.what << " Hertz contact at contact.impact_speed lasts "
+          << std::setprecision(6) << limit.time << " s and needs >= 20 steps)";
+    out_of_range("run.dt", c.dt, "(0, " + format_value(limit.dt_max) + "]" + why.str());
   }
-  if (c.dt > t_min / 20.0)
-    out_of_range("run.dt", c.dt,
-                 "(0, " + format_value(t_min / 20.0) +
-                     "] (a Hertz contact at contact.impact_speed lasts " + format_value(t_min) +
-                     " s and needs >= 20 steps)");
   if (c.skin > c.light.diameter || c.skin > c.heavy.diameter)
     out_of_range("run.skin", c.skin, "(0, smallest diameter]");
 }

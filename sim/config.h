@@ -35,12 +35,16 @@ struct SimConfig {
   // [grains]: species 0 = light (glass), 1 = heavy (steel)
   SpeciesConfig light{1200, 0.004, 2500.0, {1e7, 0.22}};
   SpeciesConfig heavy{1200, 0.004, 7900.0, {1e7, 0.30}};
-  // [wall]
+  // [wall]: the cylindrical rim
   Material wall{1e7, 0.30};
+  // [plate]: the two flat end plates (y = 0 and y = T_c); -1: the wall's value
+  Material plate{-1.0, -1.0};
   // [contact]
   double restitution = 0.9;
-  double friction = 0.28;       // grain-grain
-  double wall_friction = -1.0;  // grain-wall; < 0: same as friction
+  double friction = 0.28;        // grain-grain
+  double wall_friction = -1.0;   // grain-rim; < 0: same as friction
+  double plate_friction = -1.0;  // grain-plate; < 0: same as the grain-rim friction
+  int limit_damping = 0;         // 1: F_n >= 0, no attraction at the end of a contact
   TangentialStiffness tangential = TangentialStiffness::paper;
   double impact_speed = 0.5;  // [m/s] speed at which dt must resolve a collision
   // [run]
@@ -63,18 +67,43 @@ struct SimConfig {
   double amplitude() const;          // A = Gamma g / (2 pi f)^2
   double omega() const;              // 2 pi f
   double grain_wall_friction() const { return wall_friction < 0.0 ? friction : wall_friction; }
+  double grain_plate_friction() const { return plate_friction < 0.0 ? grain_wall_friction() : plate_friction; }
+  Material plate_material() const {
+    return {plate.youngs_modulus < 0.0 ? wall.youngs_modulus : plate.youngs_modulus,
+            plate.poisson_ratio == -1.0 ? wall.poisson_ratio : plate.poisson_ratio};
+  }
   int total_grains() const { return light.count + heavy.count; }
 };
 
 // Throws std::invalid_argument("KEY = VALUE is out of range; allowed: ...")
-// for the first invalid key, including a dt that resolves the Hertz contact at
-// impact_speed with fewer than 20 steps and grain counts that cannot fit.
+// for the first invalid key, including a run.dt that resolves either mode of a
+// contact at impact_speed too coarsely (max_time_step) and grain counts that
+// cannot fit.
 void validate(const SimConfig& c);
 
 // Hertz contact duration [s] of a head-on impact at relative speed v of two
-// grains of one species (or, with wall = true, of one grain onto a wall);
-// elastic (e = 1) closed form 2.87 (m*^2 / (R* E*^2 v))^{1/5}.
-double hertz_contact_time(const SimConfig& c, const SpeciesConfig& s, bool wall, double v);
+// grains of one species (or, with a `wall` material, of one grain onto a flat
+// wall of it); elastic (e = 1) closed form 2.87 (m*^2 / (R* E*^2 v))^{1/5}.
+double hertz_contact_time(const SpeciesConfig& s, const Material* wall, double v);
+
+// The largest run.dt the contacts allow, over grain-grain (each species),
+// grain-rim and grain-plate contacts at contact.impact_speed, and which mode
+// sets it. Normal mode: the Hertz contact time t_c needs >= 20 steps. The
+// tangential mode oscillates kappa = sqrt(7/2 S_t/S_n) times faster at every
+// overlap (S_t/S_n = 4 with the paper's S_t, 4 G*/E* with Mindlin's; 7/2 =
+// 1 + m r^2/I: the contact point of a sphere with I = 2/5 m r^2 moves 7/2
+// times as far under a tangential force as under a normal one), so its half
+// period over the contact is t_c/kappa (kappa = 3.74 with the paper's S_t); it
+// needs >= 10 steps, i.e. 20 steps per period, where velocity Verlet's phase
+// error (omega dt)^2/24 stays below 0.5 %.
+struct TimeStepLimit {
+  double dt_max;     // [s]
+  bool tangential;   // the tangential mode sets dt_max
+  std::string what;  // "light-light", "heavy-rim", ...
+  double time;       // t_c (normal) or t_c/kappa (tangential) of that contact [s]
+  double kappa;      // omega_t / omega_n of that contact
+};
+TimeStepLimit max_time_step(const SimConfig& c);
 
 // The INI / command-line options for every key, bound to `c` (its current
 // values are the defaults). Keys: drum.radius, vibration.gamma, light.count,

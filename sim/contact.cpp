@@ -39,7 +39,7 @@ double effective_shear(const Material& a, const Material& b) {
 
 PairConstants pair_constants(const Material& a, double r_i, double m_i, const Material& b,
                              double r_j, double m_j, double restitution, double mu,
-                             TangentialStiffness stiffness) {
+                             TangentialStiffness stiffness, bool limit_damping) {
   require_material(a);
   require_material(b);
   require_positive("radius", r_i);
@@ -60,6 +60,7 @@ PairConstants pair_constants(const Material& a, double r_i, double m_i, const Ma
   c.st_coeff = 8.0 * t_mod * std::sqrt(r_star);
   c.damping = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(m_star);
   c.mu = mu;
+  c.limit_damping = limit_damping;
   return c;
 }
 

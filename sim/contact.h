@@ -7,6 +7,9 @@
 //   S_t  = 8 E* sqrt(R* d_n) (paper)  or  8 G* sqrt(R* d_n) (Mindlin).
 //
 // A wall is a partner of infinite mass and infinite radius: R* = r_i, m* = m_i.
+// With limit_damping (off by default, as Eq. 1), F_n is floored at 0: the
+// damping cannot pull the surfaces together at the end of a contact (LAMMPS'
+// pair granular keyword of that name).
 // The law is a pure function of the contact geometry, the relative velocity
 // at the contact point and the tangential spring (its only history).
 // SI units throughout.
@@ -35,6 +38,7 @@ struct PairConstants {
   double st_coeff;    // S_t / sqrt(d_n) = 8 E* sqrt(R*) or 8 G* sqrt(R*)
   double damping;     // -2 sqrt(5/6) beta sqrt(m*) (>= 0); damping force = damping sqrt(S) V
   double mu;          // Coulomb friction coefficient
+  bool limit_damping = false;  // F_n = max(F_n, 0)
 };
 
 // beta of Eq. 1 from the restitution coefficient e in (0, 1].
@@ -50,7 +54,7 @@ double effective_shear(const Material& a, const Material& b);
 // non-positive radii, masses or moduli, e outside (0, 1] or mu < 0.
 PairConstants pair_constants(const Material& a, double r_i, double m_i, const Material& b,
                              double r_j, double m_j, double restitution, double mu,
-                             TangentialStiffness stiffness);
+                             TangentialStiffness stiffness, bool limit_damping = false);
 
 // Result of one contact evaluation, acting on grain i (j gets the opposite).
 struct ContactForce {
@@ -70,7 +74,8 @@ inline ContactForce hertz_contact(const Vec3& n, double overlap, const Vec3& v_r
   const double vn = v_rel.dot(n);
   const Vec3 vt = v_rel - vn * n;
   const double sn = c.sn_coeff * sqrt_d;
-  const double fn = c.hertz * overlap * sqrt_d - c.damping * std::sqrt(sn) * vn;
+  double fn = c.hertz * overlap * sqrt_d - c.damping * std::sqrt(sn) * vn;
+  if (c.limit_damping && fn < 0.0) fn = 0.0;
 
   // Keep the spring in the tangent plane, preserving its length (rotation).
   const double len2 = spring.squaredNorm();

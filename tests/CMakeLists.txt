@@ -31,6 +31,7 @@ target_compile_definitions(app_help_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drum
 add_dependencies(app_help_test drumseg)
 # --- sim/ ---
 drumseg_add_test(sim_contact_test LIBS drumseg::sim)
+drumseg_add_test(sim_config_test LIBS drumseg::sim)
 drumseg_add_test(sim_neighbor_list_test LIBS drumseg::sim)
 drumseg_add_test(sim_simulation_test LIBS drumseg::sim)
 drumseg_add_test(sim_observables_test LIBS drumseg::sim)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -68,13 +69,16 @@ TEST(Contact, MindlinUsesShearModulus) {
 struct Collision {
   double e;
   int steps;
+  double min_fn;  // smallest F_n while the surfaces overlap
 };
-Collision head_on(double density_i, double density_j, bool wall, double e, double v, double dt) {
+Collision head_on(double density_i, double density_j, bool wall, double e, double v, double dt,
+                  bool limit_damping = false) {
   const Material m{1e7, 0.3};
   const double r = 0.002;
   const double mi = sphere_mass(density_i, r);
   const double mj = wall ? kInf : sphere_mass(density_j, r);
-  const PairConstants c = pair_constants(m, r, mi, m, wall ? kInf : r, mj, e, 0.0, TangentialStiffness::paper);
+  const PairConstants c =
+      pair_constants(m, r, mi, m, wall ? kInf : r, mj, e, 0.0, TangentialStiffness::paper, limit_damping);
   // Relative coordinate: gap s = distance - (ri + rj); reduced mass m*.
   const double m_star = wall ? mi : mi * mj / (mi + mj);
   double s = 1e-7, u = -v;  // u = ds/dt
@@ -85,14 +89,18 @@ Collision head_on(double density_i, double density_j, bool wall, double e, doubl
   };
   double f = force(s, u);
   int steps = 0;
+  double min_fn = kInf;
   for (int k = 0; k < 100000 && !(s > 0.0 && steps > 0); ++k) {
     u += 0.5 * dt * f / m_star;
     s += dt * u;
     f = force(s, u);
     u += 0.5 * dt * f / m_star;
-    if (s < 0.0) ++steps;
+    if (s < 0.0) {
+      ++steps;
+      min_fn = std::min(min_fn, f);
+    }
   }
-  return {u / v, steps};
+  return {u / v, steps, min_fn};
 }
 
 TEST(Contact, HeadOnRestitutionMatchesE) {
@@ -125,6 +133,37 @@ TEST(Contact, StepsAgreeWithPeers) {
   EXPECT_NEAR(head_on(2500, 0, true, 0.9, 0.5, 1e-5).steps, 55, 1);
 }
 
+TEST(Contact, LimitDampingRemovesTheAttractionAtTheEndOfAContact) {
+  const Material m{1e7, 0.3};
+  const double r = 0.002, mass = sphere_mass(2500, r);
+  const PairConstants plain = pair_constants(m, r, mass, m, kInf, kInf, 0.9, 0.28, TangentialStiffness::paper);
+  const PairConstants limit = pair_constants(m, r, mass, m, kInf, kInf, 0.9, 0.28, TangentialStiffness::paper, true);
+  EXPECT_FALSE(plain.limit_damping);
+  // Separating at 0.5 m/s with a small overlap: Eq. 1's damping outweighs the
+  // Hertz force and pulls; with limit_damping the normal force is zero.
+  const Vec3 n(0, 0, 1), v(0.01, 0, 0.5);
+  Vec3 s1 = Vec3::Zero(), s2 = Vec3::Zero();
+  const ContactForce a = hertz_contact(n, 1e-7, v, plain, 1e-5, s1);
+  const ContactForce b = hertz_contact(n, 1e-7, v, limit, 1e-5, s2);
+  EXPECT_LT(a.normal, 0.0);
+  EXPECT_EQ(b.normal, 0.0);
+  EXPECT_EQ(b.force.dot(n), 0.0);
+  EXPECT_EQ(b.tangential, Vec3::Zero()) << "no normal force, no friction";
+  // Compressed, limit_damping changes nothing.
+  Vec3 s3 = Vec3::Zero(), s4 = Vec3::Zero();
+  EXPECT_EQ(hertz_contact(n, 5e-5, v, plain, 1e-5, s3).force, hertz_contact(n, 5e-5, v, limit, 1e-5, s4).force);
+
+  // A head-on impact: F_n goes negative at the end without the limit, never
+  // with it, and the grain leaves a little faster (e = 0.9002 -> 0.9019 at
+  // dt = 1e-5 s in LAMMPS 29 Sep 2021 for a glass grain onto a plate).
+  const Collision without = head_on(2500, 0, true, 0.9, 0.5, 1e-6);
+  const Collision with = head_on(2500, 0, true, 0.9, 0.5, 1e-6, true);
+  EXPECT_LT(without.min_fn, 0.0);
+  EXPECT_GE(with.min_fn, 0.0);
+  EXPECT_GT(with.e, without.e);
+  EXPECT_LT(with.e - without.e, 0.005);
+}
+
 TEST(Contact, ActionEqualsReaction) {
   const Material m{1e7, 0.3};
   const PairConstants c = pair_constants(m, 0.002, 1e-4, m, 0.002, 1e-4, 0.9, 0.28, TangentialStiffness::paper);
@@ -150,6 +189,32 @@ TEST(Contact, RigidRotationRotatesForce) {
     const ContactForce f2 = hertz_contact(rot * n, 1e-5, rot * v, c, 1e-5, s2);
     EXPECT_NEAR((rot * f1.force - f2.force).norm(), 0.0, 1e-12 * f1.force.norm());
     EXPECT_NEAR(f1.normal, f2.normal, 1e-12 * f1.normal);
+  }
+}
+
+TEST(Contact, SpringFollowsANormalThatRotatesDuringTheContact) {
+  // The pair turns rigidly about `axis` by 0.01 rad per step while in
+  // contact: no slip (v_rel = 0), so the spring only turns with it onto each
+  // new tangent plane, keeping its length, and the force turns with the pair.
+  const Material m{1e7, 0.3};
+  const PairConstants c = pair_constants(m, 0.002, 1e-4, m, 0.002, 1e-4, 0.9, 0.5, TangentialStiffness::paper);
+  const Vec3 axis = Vec3(1, 2, 3).normalized();
+  const Vec3 n0 = axis.cross(Vec3(0, 0, 1)).normalized();
+  const Vec3 d_plane = 1e-6 * axis.cross(n0), d_axis = 1e-6 * axis;  // both tangent to n0
+  Vec3 s_plane = d_plane, s_axis = d_axis, s_mixed = d_plane + d_axis;
+  const ContactForce f0 = hertz_contact(n0, 2e-5, Vec3::Zero(), c, 1e-5, s_plane);
+  ASSERT_LT(f0.tangential.norm(), c.mu * f0.normal) << "no sliding in this test";
+  for (int k = 0; k <= 100; ++k) {
+    const Eigen::Matrix3d rot = Eigen::AngleAxisd(0.01 * k, axis).toRotationMatrix();
+    const Vec3 n = rot * n0;
+    const ContactForce f = hertz_contact(n, 2e-5, Vec3::Zero(), c, 1e-5, s_plane);
+    hertz_contact(n, 2e-5, Vec3::Zero(), c, 1e-5, s_axis);
+    hertz_contact(n, 2e-5, Vec3::Zero(), c, 1e-5, s_mixed);
+    ASSERT_NEAR((s_plane - rot * d_plane).norm(), 0.0, 1e-12 * d_plane.norm()) << "step " << k;
+    ASSERT_NEAR((f.force - rot * f0.force).norm(), 0.0, 1e-12 * f0.force.norm()) << "step " << k;
+    ASSERT_NEAR((s_axis - d_axis).norm(), 0.0, 1e-12 * d_axis.norm()) << "the axis is tangent to every normal";
+    ASSERT_NEAR(s_mixed.dot(n), 0.0, 1e-12 * d_plane.norm());
+    ASSERT_NEAR(s_mixed.norm(), std::sqrt(2.0) * 1e-6, 1e-12 * d_plane.norm());
   }
 }
 

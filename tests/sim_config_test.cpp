@@ -1,0 +1,127 @@
+// SimConfig (sim/config.h): the plates' own material and friction default to
+// the rim's; sentinel values and bad values; and the time-step check of both
+// contact modes, where the tangential mode (kappa = sqrt(14) with the paper's
+// S_t) sets the limit, each refusal naming run.dt, its maximum and the mode.
+#include "sim/config.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace drumseg::sim {
+namespace {
+
+// The message validate() throws for c ("" if it accepts c).
+std::string refusal(const SimConfig& c) {
+  try {
+    validate(c);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, PlatesDefaultToTheRimAndCanDiffer) {
+  SimConfig c;
+  c.wall = {3e7, 0.25};
+  c.wall_friction = 0.4;
+  EXPECT_EQ(c.plate_material().youngs_modulus, 3e7);
+  EXPECT_EQ(c.plate_material().poisson_ratio, 0.25);
+  EXPECT_EQ(c.grain_plate_friction(), 0.4);
+  c.wall_friction = -1.0;
+  EXPECT_EQ(c.grain_plate_friction(), c.friction) << "both fall back to contact.friction";
+  c.plate = {2e6, 0.4};
+  c.plate_friction = 0.1;
+  EXPECT_EQ(c.plate_material().youngs_modulus, 2e6);
+  EXPECT_EQ(c.plate_material().poisson_ratio, 0.4);
+  EXPECT_EQ(c.grain_plate_friction(), 0.1);
+  c.plate_friction = 0.0;
+  EXPECT_EQ(c.grain_plate_friction(), 0.0) << "frictionless plates are allowed";
+  EXPECT_EQ(refusal(c), "");
+}
+
+TEST(Config, PlateAndLimitDampingKeysRoundTrip) {
+  SimConfig c;
+  c.plate = {2e6, 0.4};
+  c.plate_friction = 0.1;
+  c.limit_damping = 1;
+  const auto kv = to_key_values(c);
+  EXPECT_EQ(std::stod(kv.at("plate.youngs")), 2e6);
+  EXPECT_EQ(kv.at("contact.limit_damping"), "1");
+  const SimConfig d = from_key_values(kv);
+  EXPECT_EQ(d.plate.youngs_modulus, 2e6);
+  EXPECT_EQ(d.plate.poisson_ratio, 0.4);
+  EXPECT_EQ(d.plate_friction, 0.1);
+  EXPECT_EQ(d.limit_damping, 1);
+  const SimConfig defaults = from_key_values(to_key_values(SimConfig{}));
+  EXPECT_EQ(defaults.limit_damping, 0) << "off by default, as Eq. 1";
+  EXPECT_EQ(defaults.plate.youngs_modulus, -1.0);
+}
+
+TEST(Config, BadPlateAndLimitDampingValuesNameTheKey) {
+  const auto refused = [](auto edit, const std::string& key) {
+    SimConfig c;
+    edit(c);
+    const std::string m = refusal(c);
+    EXPECT_EQ(m.rfind(key + " = ", 0), 0u) << m;
+    EXPECT_NE(m.find("allowed"), std::string::npos) << m;
+  };
+  refused([](SimConfig& c) { c.plate.youngs_modulus = 0.0; }, "plate.youngs");
+  refused([](SimConfig& c) { c.plate.youngs_modulus = -2.0; }, "plate.youngs");
+  refused([](SimConfig& c) { c.plate.poisson_ratio = 0.5; }, "plate.poisson");
+  refused([](SimConfig& c) { c.plate.poisson_ratio = -1.5; }, "plate.poisson");
+  refused([](SimConfig& c) { c.plate_friction = -0.5; }, "contact.plate_friction");
+  refused([](SimConfig& c) { c.limit_damping = 2; }, "contact.limit_damping");
+}
+
+// The number in "allowed: (0, X]" of a run.dt refusal.
+double allowed_max(const std::string& m) {
+  const auto p = m.find("allowed: (0, ");
+  return p == std::string::npos ? NAN : std::stod(m.substr(p + 13));
+}
+
+TEST(Config, TimeStepCheckCoversTheTangentialMode) {
+  SimConfig c;  // paper S_t: kappa = sqrt(7/2 * 4) = 3.74
+  const TimeStepLimit lim = max_time_step(c);
+  EXPECT_TRUE(lim.tangential);
+  EXPECT_EQ(lim.what, "light-light") << "the lightest, softest pair is the fastest";
+  EXPECT_NEAR(lim.kappa, std::sqrt(14.0), 1e-12);
+  EXPECT_GE(lim.dt_max, c.dt) << "the paper's dt = 1e-5 s passes";
+  // A dt between the two modes' limits: the normal mode alone would allow it.
+  const double t_c = hertz_contact_time(c.light, nullptr, c.impact_speed);
+  c.dt = 1.5e-5;
+  ASSERT_LT(c.dt, t_c / 20.0);
+  std::string m = refusal(c);
+  EXPECT_EQ(m.rfind("run.dt = 1.5e-05 is out of range", 0), 0u) << m;
+  EXPECT_NE(m.find("tangential mode of a light-light contact"), std::string::npos) << m;
+  EXPECT_DOUBLE_EQ(allowed_max(m), lim.dt_max) << m;
+  // Mindlin's S_t = 8 G* a: S_t/S_n = 2(1 - nu)/(2 - nu) for one material,
+  // kappa = 1.71 (nu = 0.22), so the normal mode sets the limit and 1.5e-5 passes.
+  c.tangential = TangentialStiffness::mindlin;
+  const TimeStepLimit mind = max_time_step(c);
+  EXPECT_FALSE(mind.tangential);
+  EXPECT_NEAR(mind.kappa, std::sqrt(3.5 * 2 * (1 - 0.22) / (2 - 0.22)), 1e-12);
+  EXPECT_EQ(refusal(c), "");
+  c.dt = 3e-5;
+  m = refusal(c);
+  EXPECT_NE(m.find("normal mode: a light-light Hertz contact"), std::string::npos) << m;
+  EXPECT_NEAR(allowed_max(m), t_c / 20.0, 1e-9 * t_c);
+}
+
+TEST(Config, StiffPlatesShortenTheirContacts) {
+  // The plates' contact time enters the check: with a plate much stiffer than
+  // the grains, the grain-plate contact is the shortest one.
+  SimConfig c;
+  const TimeStepLimit soft = max_time_step(c);
+  c.plate = {1e10, 0.3};
+  const TimeStepLimit stiff = max_time_step(c);
+  EXPECT_EQ(stiff.what, "light-plate");
+  EXPECT_LT(stiff.dt_max, soft.dt_max);
+  c.dt = 0.5 * (stiff.dt_max + soft.dt_max);
+  EXPECT_NE(refusal(c).find("light-plate"), std::string::npos) << refusal(c);
+}
+
+}  // namespace
+}  // namespace drumseg::sim
