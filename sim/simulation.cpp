@@ -33,13 +33,17 @@ Simulation::Simulation(const SimConfig& config, int threads)
     species_radius_[a] = sp[a]->diameter / 2.0;
     species_mass_[a] = sphere_mass(*sp[a]);
   }
+  const bool limit = config_.limit_damping != 0;
   for (int a = 0; a < 2; ++a) {
     for (int b = 0; b < 2; ++b)
       pair_[a * 2 + b] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a],
                                         sp[b]->material, species_radius_[b], species_mass_[b],
-                                        config_.restitution, config_.friction, config_.tangential);
-    wall_[a] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a], config_.wall, kInf,
-                              kInf, config_.restitution, config_.grain_wall_friction(), config_.tangential);
+                                        config_.restitution, config_.friction, config_.tangential, limit);
+    rim_[a] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a], config_.wall, kInf, kInf,
+                             config_.restitution, config_.grain_wall_friction(), config_.tangential, limit);
+    plate_[a] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a], config_.plate_material(),
+                               kInf, kInf, config_.restitution, config_.grain_plate_friction(),
+                               config_.tangential, limit);
   }
   thread_f_.resize(threads_);
   thread_torque_.resize(threads_);
@@ -105,6 +109,7 @@ void Simulation::compute_forces(bool kick) {
   const int n = size();
   if (nlist_.needs_rebuild(x_)) nlist_.build(x_, radius_);
   const double dt = config_.dt;
+  const double spring_dt = kick ? dt : 0.0;  // a set-up evaluation advances no spring
   const double gz = gravity_z();
   const int nt = active_threads();
 
@@ -128,20 +133,25 @@ void Simulation::compute_forces(bool kick) {
         const double dist2 = d.squaredNorm();
         Vec3& spring = nlist_.spring(k);
         if (dist2 >= cut * cut) {
-          spring.setZero();
+          if (kick) spring.setZero();
           continue;
         }
         const double dist = std::sqrt(dist2);
         const Vec3 nrm = d / dist;
-        const double rj = radius_[j];
-        const Vec3 v_rel = vi - v_[j] - (ri * wi + rj * w_[j]).cross(nrm);
-        const ContactForce c =
-            hertz_contact(nrm, cut - dist, v_rel, pair_[si * 2 + species_[j]], dt, spring);
+        // Levers from the centres to the contact point, the middle of the
+        // overlap: li + lj = dist, so the pair's torques balance the moment of
+        // its forces and a rigid rotation has no slip at the contact.
+        const double overlap = cut - dist;
+        const double li = ri - 0.5 * overlap, lj = radius_[j] - 0.5 * overlap;
+        const Vec3 v_rel = vi - v_[j] - (li * wi + lj * w_[j]).cross(nrm);
+        Vec3 probe;  // a set-up evaluation works on a copy of the spring
+        const ContactForce c = hertz_contact(nrm, overlap, v_rel, pair_[si * 2 + species_[j]], spring_dt,
+                                             kick ? spring : (probe = spring));
         f[i] += c.force;
         f[j] -= c.force;
         const Vec3 nxt = nrm.cross(c.tangential);
-        tq[i] -= ri * nxt;
-        tq[j] -= rj * nxt;
+        tq[i] -= li * nxt;
+        tq[j] -= lj * nxt;
       }
     }
     // (implicit barrier) Sum the thread buffers in a fixed order, then add
@@ -158,7 +168,7 @@ void Simulation::compute_forces(bool kick) {
         torque_[i] = ts;
       }
       f_[i].z() += mass_[i] * gz;
-      add_wall_forces(i);
+      add_wall_forces(i, kick);
       if (kick) {  // second half kick of velocity Verlet
         v_[i] += 0.5 * dt * inv_mass_[i] * f_[i];
         w_[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
@@ -167,20 +177,22 @@ void Simulation::compute_forces(bool kick) {
   }
 }
 
-void Simulation::add_wall_forces(int i) {
+void Simulation::add_wall_forces(int i, bool advance) {
   const double r = radius_[i];
-  const PairConstants& pc = wall_[species_[i]];
   Vec3 nrm;
   wall_fn_[i] = 0.0;
   wall_ftau_[i] = 0.0;
   auto apply = [&](int wall, double overlap) {
     Vec3& spring = wall_spring_[3 * i + wall];
     if (overlap <= 0.0) {
-      spring.setZero();
+      if (advance) spring.setZero();
       return;
     }
     const Vec3 v_rel = v_[i] - r * w_[i].cross(nrm);
-    const ContactForce c = hertz_contact(nrm, overlap, v_rel, pc, config_.dt, spring);
+    const PairConstants& pc = wall == kCylinder ? rim_[species_[i]] : plate_[species_[i]];
+    Vec3 probe;
+    const ContactForce c =
+        hertz_contact(nrm, overlap, v_rel, pc, advance ? config_.dt : 0.0, advance ? spring : (probe = spring));
     f_[i] += c.force;
     torque_[i] -= r * nrm.cross(c.tangential);
     if (wall == kCylinder && record_wall_) {
@@ -232,9 +244,10 @@ double Simulation::elastic_energy() const {
       if (d > 0.0) e += hertz_energy(pair_[species_[i] * 2 + species_[j]], d);
     }
     Vec3 nrm;
-    for (double d : {drum_.cylinder_overlap(x_[i], radius_[i], nrm), drum_.front_overlap(x_[i], radius_[i], nrm),
-                     drum_.back_overlap(x_[i], radius_[i], nrm)})
-      if (d > 0.0) e += hertz_energy(wall_[species_[i]], d);
+    const double rim = drum_.cylinder_overlap(x_[i], radius_[i], nrm);
+    if (rim > 0.0) e += hertz_energy(rim_[species_[i]], rim);
+    for (double d : {drum_.front_overlap(x_[i], radius_[i], nrm), drum_.back_overlap(x_[i], radius_[i], nrm)})
+      if (d > 0.0) e += hertz_energy(plate_[species_[i]], d);
   }
   return e;
 }

@@ -7,9 +7,12 @@
 // v_z + z_vib'. Contacts: grain-grain from a Verlet list (half list, forces
 // accumulated per thread and summed in a fixed order, so that a run is
 // bitwise reproducible for a given thread count), grain-wall for the
-// cylinder and the two plates, each wall a partner of infinite mass and
-// radius. Torques from the tangential forces, I = 2/5 m r^2. Systems of
-// fewer than 1000 grains run on one thread whatever `threads` says.
+// cylinder (wall.*, contact.wall_friction) and the two plates (plate.*,
+// contact.plate_friction), each wall a partner of infinite mass and radius.
+// Torques from the tangential forces, I = 2/5 m r^2; between grains they act
+// at the middle of the overlap (levers r_i - d_n/2, r_j - d_n/2), so that a
+// pair conserves angular momentum; on a wall at r_i. Systems of fewer than
+// 1000 grains run on one thread whatever `threads` says.
 #pragma once
 
 #include <array>
@@ -100,7 +103,7 @@ class Simulation {
   int threads_;
   DrumGeometry drum_;
   std::array<PairConstants, 4> pair_;  // [species_i * 2 + species_j]
-  std::array<PairConstants, 2> wall_;  // [species]
+  std::array<PairConstants, 2> rim_, plate_;  // grain-wall, [species]
   std::array<double, 2> species_radius_, species_mass_;
 
   long step_ = 0;
@@ -121,10 +124,12 @@ class Simulation {
   int active_threads() const { return size() < kMinGrainsPerThread * 2 ? 1 : threads_; }
   static constexpr int kMinGrainsPerThread = 500;
   double gravity_z() const;  // effective gravity in the drum frame at time_
-  // Forces and torques at the current positions; with `kick`, also the
-  // second half kick of the step.
+  // Forces and torques at the current state. With `kick` (in a step) the
+  // tangential springs advance by dt and the second half kick follows;
+  // without (the set-up evaluations of add_grains and start_vibration) every
+  // spring is left as it is, since no time passes.
   void compute_forces(bool kick);
-  void add_wall_forces(int i);
+  void add_wall_forces(int i, bool advance);
 };
 
 }  // namespace drumseg::sim

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <algorithm>
+#include <map>
 #include <random>
 
 #include "sim/initial_fill.h"
@@ -86,6 +87,139 @@ TEST(Simulation, GrainGrainRestitutionInTheDrum) {
     const double p0 = (sim.mass()[0] - sim.mass()[1]) * 0.25;
     EXPECT_NEAR(p, p0, 1e-12);
   }
+}
+
+// Total angular momentum about the centre of mass X (orbital + spin) [kg m^2/s].
+Vec3 angular_momentum(const Simulation& sim, const Vec3& X) {
+  Vec3 l = Vec3::Zero();
+  for (int i = 0; i < sim.size(); ++i) {
+    const double m = sim.mass()[i], r = sim.radius()[i];
+    l += m * (sim.positions()[i] - X).cross(sim.velocities()[i]) + 0.4 * m * r * r * sim.angular_velocities()[i];
+  }
+  return l;
+}
+Vec3 centre_of_mass(const Simulation& sim) {
+  Vec3 x = Vec3::Zero();
+  double m = 0.0;
+  for (int i = 0; i < sim.size(); ++i) {
+    x += sim.mass()[i] * sim.positions()[i];
+    m += sim.mass()[i];
+  }
+  return x / m;
+}
+
+TEST(Simulation, ObliqueFrictionalCollisionConservesAngularMomentum) {
+  // A light and a heavy grain of different sizes meet off-centre, spinning,
+  // far from every wall and without gravity: friction exchanges spin and
+  // orbital angular momentum, whose sum about the centre of mass is conserved
+  // exactly by the velocity Verlet step when the torques act at the contact point.
+  SimConfig c = one_grain_config();
+  c.g = 0.0;
+  c.heavy.diameter = 0.005;
+  c.friction = 0.5;
+  Simulation sim(c);
+  sim.add_grains(kLight, {Vec3(-0.003, 0.0095, 0.05)});
+  sim.add_grains(kHeavy, {Vec3(0.0015, 0.0105, 0.0515)});
+  DynamicState s = sim.save();
+  s.v = {Vec3(0.3, 0.02, 0.4), Vec3(-0.2, -0.01, -0.3)};
+  s.w = {Vec3(20, -40, 60), Vec3(-10, 30, 5)};
+  sim.restore(s);
+  // Momentum is conserved; the frame is any: take the centre of mass at t = 0
+  // and let it move with the total momentum.
+  const double m_total = sim.mass()[0] + sim.mass()[1];
+  const Vec3 p0 = sim.mass()[0] * sim.velocities()[0] + sim.mass()[1] * sim.velocities()[1];
+  const Vec3 x0 = centre_of_mass(sim);
+  const Vec3 l0 = angular_momentum(sim, x0);
+  const Vec3 w0 = sim.angular_velocities()[0];
+  bool touched = false;
+  double worst = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    touched = touched || (sim.positions()[0] - sim.positions()[1]).norm() < 0.0045;
+    const Vec3 x = x0 + sim.time() * p0 / m_total;
+    worst = std::max(worst, (angular_momentum(sim, x) - l0).norm() / l0.norm());
+  }
+  ASSERT_TRUE(touched) << "the grains should collide";
+  EXPECT_GT((sim.positions()[0] - sim.positions()[1]).norm(), 0.0045) << "and part again";
+  EXPECT_GT((sim.angular_velocities()[0] - w0).norm(), 20.0) << "friction should change the spins";
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_NEAR((centre_of_mass(sim) - x0 - sim.time() * p0 / m_total).norm(), 0.0, 1e-13);
+}
+
+// A grain slides obliquely onto the front plate (g = 0, limit_damping on, so
+// F_n >= 0 and the friction is mu F_n on every step of the contact). It
+// slides throughout, so the friction impulse is mu J_n against the slip
+// direction u^ and the slip speed falls linearly with the normal impulse J,
+// u(J) = u0 - k J, k = mu (1/m + r^2/I) = 7/2 mu/m. Energy balance over the
+// collision: the kinetic energy lost equals the work of the normal damping
+// (all the normal kinetic energy lost: the Hertz force returns what it
+// stores) plus the work of friction mu Int u dJ = mu J_n (u0 - k J_n / 2).
+TEST(Simulation, FrictionalCollisionBalancesEnergy) {
+  SimConfig c = one_grain_config();
+  c.g = 0.0;
+  c.limit_damping = 1;
+  c.plate_friction = 0.2;
+  c.wall_friction = 0.9;  // the rim's, not used here: the plate's own applies
+  Simulation sim(c);
+  sim.add_grains(kLight, {Vec3(0.0, 0.0025, 0.05)});
+  DynamicState s = sim.save();
+  const Vec3 v0(0.6, -0.3, 0.8);  // slip along (0.6, 0, 0.8), normal speed 0.3 into the plate y = 0
+  s.v = {v0};
+  sim.restore(s);
+  sim.run(3000);
+  const double m = sim.mass()[0], r = sim.radius()[0], inertia = 0.4 * m * r * r, mu = 0.2;
+  const Vec3 v = sim.velocities()[0], w = sim.angular_velocities()[0];
+  ASSERT_GT(v.y(), 0.2) << "the grain should have bounced off the plate";
+  const double j_n = m * (v.y() - v0.y());
+  const Vec3 n(0, 1, 0), u_hat = Vec3(0.6, 0, 0.8).normalized();
+  const double u0 = 1.0, k = mu * (1 / m + r * r / inertia);
+  ASSERT_GT(u0 - k * j_n, 0.0) << "the premise: sliding throughout";
+  // The impulses: friction mu J_n against u^, its moment about the centre r mu J_n n x u^.
+  EXPECT_NEAR((v - (v0 - mu * j_n / m * u_hat + (v.y() - v0.y()) * n)).norm(), 0.0, 1e-9 * u0);
+  EXPECT_NEAR((w - r * mu * j_n / inertia * n.cross(u_hat)).norm(), 0.0, 1e-9 * u0 / r);
+  const double ke0 = 0.5 * m * v0.squaredNorm();
+  const double lost = ke0 - sim.kinetic_energy();
+  const double damping = 0.5 * m * (v0.y() * v0.y() - v.y() * v.y());
+  const double friction = mu * j_n * (u0 - 0.5 * k * j_n);
+  EXPECT_GT(friction, damping) << "a frictional collision";
+  EXPECT_NEAR(lost, damping + friction, 1e-6 * lost);
+  EXPECT_EQ(sim.elastic_energy(), 0.0) << "the contact is over";
+}
+
+// The tangential mode of a contact oscillates sqrt(7/2 S_t/S_n) = sqrt(14)
+// times faster than the normal one with the paper's S_t (the time-step check
+// of config.h relies on it): a grain resting on the floor, undamped and
+// without sliding, perturbed in each direction.
+TEST(Simulation, TangentialModeIsSqrt14TimesFasterThanTheNormalOne) {
+  auto period = [](const Vec3& v0, bool tangential) {
+    SimConfig c = one_grain_config();
+    c.restitution = 1.0;
+    c.friction = c.wall_friction = 10.0;
+    c.dt = 1e-6;
+    Simulation sim(c);
+    const double r = 0.002, m = c.light.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double e_star = effective_youngs(c.light.material, c.wall);
+    const double d0 = std::pow(m * c.g / (4.0 / 3.0 * e_star * std::sqrt(r)), 2.0 / 3.0);  // static overlap
+    sim.add_grains(kLight, {Vec3(0, 0.01, r - d0)});
+    DynamicState s = sim.save();
+    s.v = {v0};
+    sim.restore(s);
+    // Slip of the contact point (tangential) or the normal velocity: zero crossings.
+    std::vector<double> crossings;
+    double prev = 0.0;
+    for (int k = 0; k < 20000 && crossings.size() < 11; ++k) {
+      sim.step();
+      const double q = tangential ? sim.velocities()[0].x() - r * sim.angular_velocities()[0].y()
+                                  : sim.velocities()[0].z();
+      if (k > 0 && (q > 0) != (prev > 0)) crossings.push_back(sim.time() - c.dt * q / (q - prev));
+      prev = q;
+    }
+    EXPECT_EQ(crossings.size(), 11u);
+    return (crossings.back() - crossings.front()) / 5.0;
+  };
+  const double t_n = period(Vec3(0, 0, 1e-4), false);
+  const double t_t = period(Vec3(1e-4, 0, 0), true);
+  EXPECT_NEAR(t_n / t_t, std::sqrt(14.0), 0.01 * std::sqrt(14.0));
 }
 
 // Random loose gas of n grains inside the drum with random velocities.
@@ -193,6 +327,47 @@ TEST(Simulation, RestoreContinuesBitwiseIdentically) {
     ASSERT_EQ(a.positions()[i], b.positions()[i]) << "grain " << i;
     ASSERT_EQ(a.velocities()[i], b.velocities()[i]);
   }
+}
+
+// Every non-zero tangential spring of a state, by contact: (i, j) for a grain
+// pair, (i, -1 - wall) for a grain on a wall.
+std::map<std::pair<int, int>, Vec3> springs_of(const DynamicState& s) {
+  std::map<std::pair<int, int>, Vec3> out;
+  const auto& nb = s.neighbors;
+  for (int i = 0; i + 1 < static_cast<int>(nb.offset.size()); ++i)
+    for (int k = nb.offset[i]; k < nb.offset[i + 1]; ++k)
+      if (nb.spring[k] != Vec3::Zero()) out[{i, nb.partner[k]}] = nb.spring[k];
+  for (size_t q = 0; q < s.wall_spring.size(); ++q)
+    if (s.wall_spring[q] != Vec3::Zero()) out[{static_cast<int>(q / 3), -1 - static_cast<int>(q % 3)}] = s.wall_spring[q];
+  return out;
+}
+
+TEST(Simulation, SetUpEvaluationsLeaveTheTangentialSpringsAsTheyAre) {
+  // Grain 0 slides on the floor, grain 1 leans on it obliquely, grain 2
+  // slides down the front plate: three springs loaded by tangential motion.
+  SimConfig c = one_grain_config();
+  const double r = 0.002;
+  Simulation sim(c);
+  const Vec3 a(0.0, 0.01, r - 1e-6);
+  const Vec3 b = a + (2 * r - 1e-6) * Vec3(std::sin(1.0), 0, std::cos(1.0));
+  sim.add_grains(kLight, {a, b, Vec3(0.02, r - 1e-6, 0.012)});
+  DynamicState s = sim.save();
+  s.v = {Vec3(0.05, 0.02, 0), Vec3(-0.05, 0, 0), Vec3(0, 0, -0.1)};
+  s.w = {Vec3(0, 10, 0), Vec3(0, 0, 5), Vec3(3, 0, 0)};
+  sim.restore(s);
+  sim.run(5);
+  const auto before = springs_of(sim.save());
+  ASSERT_EQ(before.size(), 3u) << "grain-floor, grain-grain, grain-plate";
+  ASSERT_TRUE(before.count({0, 1}) && before.count({0, -1 - kCylinder}) && before.count({2, -1 - kFrontPlate}));
+
+  // No time passes in start_vibration or add_grains: no spring may move.
+  sim.start_vibration();
+  EXPECT_EQ(springs_of(sim.save()), before) << "start_vibration";
+  sim.add_grains(kHeavy, {Vec3(-0.02, 0.01, 0.05)});  // far from the others
+  EXPECT_EQ(springs_of(sim.save()), before) << "add_grains";
+  // The next step does advance them.
+  sim.step();
+  EXPECT_NE(springs_of(sim.save()).at({0, 1}), before.at({0, 1}));
 }
 
 TEST(Simulation, PourAndSettleBuildsReverseBrazilNut) {
