@@ -3,10 +3,13 @@
 // written both as drumseg HDF5 and as a gzip LAMMPS dump, classify right.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
 #include <numbers>
 #include <random>
+#include <string>
 
 #include "analysis/analyze.h"
 #include "analysis/classify.h"
@@ -67,6 +70,66 @@ TEST(ClassifyRule, ConvectionDirectionAndHeavyArrangement) {
   const Classification c = classify(indices(0.0, 0.0, 0.3), flow(-40, 5));
   EXPECT_NE(c.reason.find("Qbar = -40"), std::string::npos) << c.reason;
   EXPECT_NE(c.reason.find("I_e = 0.3"), std::string::npos) << c.reason;
+}
+
+// Every threshold approached from both sides: at 0.9x and 1.1x of it the
+// two labels it separates, with every other measure held well clear of its
+// own threshold. The thresholds are data (the defaults and a second set), so
+// the cases follow them; flows are at the scale of the science runs
+// (|Qbar| ~ 5-500 s^-1, N_c ~ 10^3 grains).
+TEST(ClassifyRule, EachThresholdSeparatesItsTwoLabels) {
+  ClassifierThresholds other;
+  other.vertical = 0.5;
+  other.radial = 0.25;
+  other.eyes = 0.1;
+  other.significance = 5.0;
+  other.min_column_speed = 5e-5;
+  other.min_qbar = 20.0;
+  const double lz = FlowEvidence{}.box_height;
+  for (const ClassifierThresholds& t : {ClassifierThresholds{}, other}) {
+    SCOPED_TRACE("vertical threshold " + std::to_string(t.vertical));
+    // A flow with significance sigma, column speed u [m/s] and |Qbar| = q.
+    auto evidence = [&](double q, double sigma, double u) { return flow(q, std::abs(q) / sigma, std::abs(q) * lz / u); };
+    // Weak and strong flows, clear of all three flow thresholds.
+    const FlowEvidence weak = flow(0.0, 1.0, 1000);
+    const double q_strong = std::max({10 * t.min_qbar, 10 * t.min_column_speed * 1000 / lz, 1.0});
+    auto strong = [&](double sign) { return evidence(sign * q_strong, 10 * t.significance, 10 * t.min_column_speed); };
+    auto label = [&](double v, double r, double e, const FlowEvidence& f) { return classify(indices(v, r, e), f, t).label; };
+    const double r_low = 0.5 * t.radial, e_low = 0.5 * t.eyes;
+
+    // Weak convection: the layering, then the core.
+    EXPECT_EQ(label(1.1 * t.vertical, r_low, 0, weak), "bne");
+    EXPECT_EQ(label(0.9 * t.vertical, r_low, 0, weak), "mixed");
+    EXPECT_EQ(label(-1.1 * t.vertical, r_low, 0, weak), "rbne");
+    EXPECT_EQ(label(-0.9 * t.vertical, r_low, 0, weak), "mixed");
+    EXPECT_EQ(label(0, 1.1 * t.radial, 0, weak), "dumpling");
+    EXPECT_EQ(label(0, 0.9 * t.radial, 0, weak), "mixed");
+    // Counterclockwise convection: heavy eyes or a heavy core.
+    EXPECT_EQ(label(0, r_low, 1.1 * t.eyes, strong(-1)), "ccw-two-eye");
+    EXPECT_EQ(label(0, r_low, 0.9 * t.eyes, strong(-1)), "mixed");
+    EXPECT_EQ(label(0, 1.1 * t.radial, e_low, strong(-1)), "ccw-two-eye");
+    EXPECT_EQ(label(0, 0.9 * t.radial, e_low, strong(-1)), "mixed");
+    // Clockwise convection: heavy eyes only.
+    EXPECT_EQ(label(0, r_low, 1.1 * t.eyes, strong(+1)), "cw-two-eye");
+    EXPECT_EQ(label(0, r_low, 0.9 * t.eyes, strong(+1)), "mixed");
+
+    // The three flow thresholds, in either direction: a bed with heavy eyes
+    // and light on top is a two-eye pattern when the flow counts, bne when not.
+    const double v_high = std::min(1.0, 2 * t.vertical), e_high = std::min(1.0, 2 * t.eyes);
+    for (double sign : {-1.0, 1.0}) {
+      const std::string convecting = sign < 0 ? "ccw-two-eye" : "cw-two-eye";
+      auto at = [&](const FlowEvidence& f) { return label(v_high, r_low, e_high, f); };
+      const double u_clear = 10 * t.min_column_speed;
+      EXPECT_EQ(at(evidence(sign * q_strong, 1.1 * t.significance, u_clear)), convecting) << "significance";
+      EXPECT_EQ(at(evidence(sign * q_strong, 0.9 * t.significance, u_clear)), "bne") << "significance";
+      EXPECT_EQ(at(evidence(sign * q_strong, 10 * t.significance, 1.1 * t.min_column_speed)), convecting) << "speed";
+      EXPECT_EQ(at(evidence(sign * q_strong, 10 * t.significance, 0.9 * t.min_column_speed)), "bne") << "speed";
+      if (t.min_qbar > 0) {
+        EXPECT_EQ(at(evidence(sign * 1.1 * t.min_qbar, 10 * t.significance, u_clear)), convecting) << "min_qbar";
+        EXPECT_EQ(at(evidence(sign * 0.9 * t.min_qbar, 10 * t.significance, u_clear)), "bne") << "min_qbar";
+      }
+    }
+  }
 }
 
 TEST(ClassifyRule, ThresholdsAreValidated) {
