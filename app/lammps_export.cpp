@@ -52,11 +52,17 @@ LammpsContact contact_for(const sim::Material& a, const sim::Material& b, double
   return k;
 }
 
-// "hertz/material E e_in nu tangential mindlin k_t x_gamma_t mu damping tsuji"
-std::string model_args(const LammpsContact& c, double tsuji_input) {
-  return "hertz/material " + number(c.youngs) + " " + number(tsuji_input) + " " + number(c.poisson) +
+// "hertz/material E e_in nu tangential mindlin k_t x_gamma_t mu damping tsuji [limit_damping]"
+std::string model_args(const LammpsContact& c, const LammpsConstants& k) {
+  return "hertz/material " + number(c.youngs) + " " + number(k.tsuji_input) + " " + number(c.poisson) +
          " tangential mindlin " + number(c.kt) + " " + number(c.x_gamma_t) + " " + number(c.mu) +
-         " damping tsuji";
+         " damping tsuji" + (k.limit_damping ? " limit_damping" : "");
+}
+
+std::string contact_line(const std::string& what, const LammpsContact& c) {
+  return "# " + what + ": E* = " + sig(c.e_star, 9) + " Pa, E passed = " + sig(c.youngs, 9) +
+         " Pa, nu passed = " + number(c.poisson) + ", k_t = " + sig(c.kt, 9) + " Pa, x_gamma_t = " +
+         sig(c.x_gamma_t, 9) + ", mu = " + number(c.mu) + "\n";
 }
 
 }  // namespace
@@ -112,6 +118,12 @@ LammpsConstants lammps_constants(const sim::SimConfig& c) {
   k.pair[2] = contact_for(mh, mh, c.friction, c.tangential, false);
   k.wall[0] = contact_for(ml, c.wall, c.grain_wall_friction(), c.tangential, true);
   k.wall[1] = contact_for(mh, c.wall, c.grain_wall_friction(), c.tangential, true);
+  const sim::Material plate = c.plate_material();
+  k.plate[0] = contact_for(ml, plate, c.grain_plate_friction(), c.tangential, true);
+  k.plate[1] = contact_for(mh, plate, c.grain_plate_friction(), c.tangential, true);
+  k.separate_plates = plate.youngs_modulus != c.wall.youngs_modulus || plate.poisson_ratio != c.wall.poisson_ratio ||
+                      c.grain_plate_friction() != c.grain_wall_friction();
+  k.limit_damping = c.limit_damping != 0;
   k.radius = c.drum_radius;
   k.thickness = c.drum_thickness;
   k.frequency = c.frequency;
@@ -181,20 +193,34 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
   else
     d << "#   contact.tangential = mindlin: S_t = 8 G* a, 1/G* = 2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j,\n"
       << "#   so k_t = 8 G*, x_gamma_t = sqrt(4 G*/E*).\n";
-  d << "# Differences that remain: LAMMPS caps F_t at mu |F_n| where drumseg uses mu max(F_n, 0) (only a\n"
-    << "#   damped contact's last steps differ); the data file carries no contact history, so the\n"
-    << "#   tangential springs of the settled bed start from zero.\n"
+  if (k.limit_damping)
+    d << "# contact.limit_damping = 1: every contact ends in limit_damping, F_n >= 0 (no attraction at the\n"
+      << "#   end of a contact), as in drumseg.\n"
+      << "# Difference that remains: the data file carries no contact history, so the tangential springs\n"
+      << "#   of the settled bed start from zero.\n";
+  else
+    d << "# Differences that remain: LAMMPS caps F_t at mu |F_n| where drumseg uses mu max(F_n, 0) (only a\n"
+      << "#   damped contact's last steps differ); the data file carries no contact history, so the\n"
+      << "#   tangential springs of the settled bed start from zero.\n";
+  d
     << "variable        e_tsuji   equal " << number(k.tsuji_input) << "   # tsuji input for e = " << number(k.restitution)
     << "\n";
   for (int p = 0; p < 3; ++p)
     d << "# " << pair_what[p] << ": E* = " << sig(k.pair[p].e_star, 9) << " Pa, G* = " << sig(k.pair[p].g_star, 9)
       << " Pa, k_t = " << sig(k.pair[p].kt, 9) << " Pa, x_gamma_t = " << sig(k.pair[p].x_gamma_t, 9)
       << ", mu = " << number(k.pair[p].mu) << "\n";
-  d << "\n"
-    << "# ---- the drum wall: region drum, a cylinder along y (axis (x, z) = (0, R), y in [0, Tc])\n"
-    << "# whose side is the cylindrical wall and whose two closed ends are the end plates, moving with\n"
-    << "# z_vib; one fix wall/gran/region per grain type (the wall's E* depends on the grain's material).\n"
-    << "# This build's fix wall/gran hertz/material forms E/(2(1 - nu)) (fix_wall_gran.cpp) where the\n"
+  d << "\n";
+  if (!k.separate_plates)
+    d << "# ---- the drum wall: region drum, a cylinder along y (axis (x, z) = (0, R), y in [0, Tc])\n"
+      << "# whose side is the cylindrical wall and whose two closed ends are the end plates, moving with\n"
+      << "# z_vib; one fix wall/gran/region per grain type (the wall's E* depends on the grain's material).\n";
+  else
+    d << "# ---- the drum wall: the plates differ from the rim (plate.*, contact.plate_friction), so\n"
+      << "# region rim is a cylinder along y (axis (x, z) = (0, R), y in [0, Tc]) with open ends, and\n"
+      << "# regions front (y = 0) and back (y = Tc) are planes, all moving with z_vib; one fix\n"
+      << "# wall/gran/region per grain type and region (E* depends on the grain's material). (A union\n"
+      << "# of the two planes is not seen by this build's fix wall/gran/region: one fix per plate.)\n";
+  d << "# This build's fix wall/gran hertz/material forms E/(2(1 - nu)) (fix_wall_gran.cpp) where the\n"
     << "#   pair style has E/(2(1 - nu^2)): it gets E = 2(1 - nu) E*_wall (grain and wall of one\n"
     << "#   material: E/(1 + nu)). m* = m_i is automatic; k_t = 8 E*_wall or 8 G*_wall is passed.\n"
     << "# The cylinder's contact radius is LAMMPS' own (R* = 2R r/(2R - r), 1 % above the flat\n"
@@ -202,12 +228,12 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
     << "# The fixes are created right before the one `run`: this build re-applies the tsuji\n"
     << "#   polynomial to a wall fix's damping on every run (init), so a second `run` (or a\n"
     << "#   write_restart before it) with the same fix would damp far too much (e = 0.9 -> 0.2).\n"
-    << "#   To continue, unfix and re-create wall_light and wall_heavy before each further run.\n";
-  for (int s = 0; s < 2; ++s)
-    d << "# " << (s == 0 ? "light" : "heavy") << "-wall: E* = " << sig(k.wall[s].e_star, 9)
-      << " Pa, E passed = " << sig(k.wall[s].youngs, 9) << " Pa, nu passed = " << number(k.wall[s].poisson)
-      << ", k_t = " << sig(k.wall[s].kt, 9) << " Pa, x_gamma_t = " << sig(k.wall[s].x_gamma_t, 9)
-      << ", mu = " << number(k.wall[s].mu) << "\n";
+    << "#   To continue, unfix and re-create every wall fix before each further run.\n";
+  for (int s = 0; s < 2; ++s) {
+    const std::string grain = s == 0 ? "light" : "heavy";
+    d << contact_line(grain + (k.separate_plates ? "-rim" : "-wall"), k.wall[s]);
+    if (k.separate_plates) d << contact_line(grain + "-plate", k.plate[s]);
+  }
   d << "\n"
     << "# ---- set-up\n"
     << "units           si\n"
@@ -226,17 +252,27 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
     << "\n"
     << "pair_style      granular\n";
   for (int p = 0; p < 3; ++p)
-    d << "pair_coeff      " << pair_names[p] << " " << model_args(k.pair[p], k.tsuji_input) << "\n";
+    d << "pair_coeff      " << pair_names[p] << " " << model_args(k.pair[p], k) << "\n";
   d << "\n"
-    << "variable        zvib equal v_A*sin(2*PI*v_f*step*dt)\n"
-    << "region          drum cylinder y 0 ${R} ${R} 0 ${Tc} side in move NULL NULL v_zvib units box\n"
-    << "fix             grav all gravity ${g} vector 0 0 -1\n"
-    << "fix             integ all nve/sphere\n"
-    << "fix             wall_light light wall/gran/region granular " << model_args(k.wall[0], k.tsuji_input)
-    << " region drum\n"
-    << "fix             wall_heavy heavy wall/gran/region granular " << model_args(k.wall[1], k.tsuji_input)
-    << " region drum\n"
-    << "\n"
+    << "variable        zvib equal v_A*sin(2*PI*v_f*step*dt)\n";
+  if (!k.separate_plates)
+    d << "region          drum cylinder y 0 ${R} ${R} 0 ${Tc} side in move NULL NULL v_zvib units box\n";
+  else
+    d << "region          rim cylinder y 0 ${R} ${R} 0 ${Tc} side in open 1 open 2 move NULL NULL v_zvib units box\n"
+      << "region          front plane 0 0 0 0 1 0 side in move NULL NULL v_zvib units box\n"
+      << "region          back plane 0 ${Tc} 0 0 -1 0 side in move NULL NULL v_zvib units box\n";
+  d << "fix             grav all gravity ${g} vector 0 0 -1\n"
+    << "fix             integ all nve/sphere\n";
+  const char* groups[2] = {"light", "heavy"};
+  for (int s = 0; s < 2; ++s)
+    d << "fix             wall_" << groups[s] << " " << groups[s] << " wall/gran/region granular "
+      << model_args(k.wall[s], k) << " region " << (k.separate_plates ? "rim" : "drum") << "\n";
+  if (k.separate_plates)
+    for (const char* plate : {"front", "back"})
+      for (int s = 0; s < 2; ++s)
+        d << "fix             " << plate << "_" << groups[s] << " " << groups[s] << " wall/gran/region granular "
+          << model_args(k.plate[s], k) << " region " << plate << "\n";
+  d << "\n"
     << "# ---- output: thermo (kinetic energies [J], z_vib [m], mass centres in the drum frame [m])\n"
     << "# and the lab-frame dump that `drumseg classify --dt " << number(k.dt) << "` reads (id type x y z vx vy vz\n"
     << "# radius mass, sorted by id; type 1 = light, type 2 = heavy; time = TIMESTEP dt). No\n"

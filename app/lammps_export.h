@@ -19,6 +19,10 @@
 //   (mindlin).
 //   Walls: fix wall/gran/region hertz/material in this build forms
 //   E/(2(1 - nu)) instead of E/(2(1 - nu^2)), so it gets E = 2(1 - nu) E*.
+//   Plates of their own (plate.*, contact.plate_friction unlike the rim's):
+//   an open cylinder for the rim and a plane region per plate, each with its
+//   fixes. contact.limit_damping = 1: every pair_coeff and wall fix ends in
+//   `limit_damping` (this build accepts it on both).
 #pragma once
 
 #include <array>
@@ -69,7 +73,10 @@ struct LammpsConstants {
   double tsuji_input;    // e_in: tsuji_alpha(e_in) = alpha
   sim::TangentialStiffness tangential;
   std::array<LammpsContact, 3> pair;  // type pairs 1-1, 1-2, 2-2
-  std::array<LammpsContact, 2> wall;  // type 1, type 2 onto the drum (cylinder and plates)
+  std::array<LammpsContact, 2> wall;   // type 1, type 2 onto the rim (and the plates, unless separate_plates)
+  std::array<LammpsContact, 2> plate;  // type 1, type 2 onto a plate
+  bool separate_plates;                // the plates' material or friction differ from the rim's
+  bool limit_damping;                  // contact.limit_damping
   double radius, thickness;           // R, T_c [m]
   double frequency, gamma, g;         // f [Hz], Gamma, g [m/s^2]
   double amplitude;                   // A = Gamma g / (2 pi f)^2 [m]

@@ -5,11 +5,14 @@
 // file of a bed; one-line errors and no overwriting without --force; and, when
 // `lmp` is installed, an end-to-end run of an exported small case (no lost
 // atoms, `drumseg classify` reads its dump) plus head-on collisions with the
-// exported coefficients that give e = 0.9.
+// exported coefficients that give e = 0.9, and an exported run (separate
+// plates, limit_damping) whose mass centres follow drumseg's over 0.5 s.
+// Without lmp (Debian package lammps, scripts/install-deps.sh) those skip.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -21,6 +24,7 @@
 
 #include "app/lammps_export.h"
 #include "cli_runner.h"
+#include "sim/initial_fill.h"
 #include "sim/simulation.h"
 
 namespace drumseg {
@@ -176,6 +180,56 @@ TEST(ExportDeck, PaperTangentialAndMixedMaterials) {
   EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        nsteps "), "index"), 50000);
   EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        dumpevery "), "index"), 2000);
   EXPECT_NE(deck.find("contact.tangential = paper"), std::string::npos);
+}
+
+TEST(ExportDeck, PlatesOfTheirOwnAndLimitDamping) {
+  sim::SimConfig c = peers_config(sim::TangentialStiffness::paper);
+  const std::string plain = app::deck_text(c, app::lammps_constants(c), {});
+  EXPECT_EQ(plain.find("limit_damping\n"), std::string::npos) << "off by default";
+  EXPECT_EQ(plain.find("region          rim"), std::string::npos) << "one closed region when the plates are the rim's";
+  c.plate = {2e7, 0.4};
+  c.plate_friction = 0.1;
+  c.limit_damping = 1;
+  const LammpsConstants k = app::lammps_constants(c);
+  EXPECT_TRUE(k.separate_plates);
+  EXPECT_TRUE(k.limit_damping);
+  const std::string deck = app::deck_text(c, k, {});
+  EXPECT_EQ(first_line_with(deck, "region          rim"),
+            "region          rim cylinder y 0 ${R} ${R} 0 ${Tc} side in open 1 open 2 move NULL NULL v_zvib units box");
+  EXPECT_EQ(first_line_with(deck, "region          front"),
+            "region          front plane 0 0 0 0 1 0 side in move NULL NULL v_zvib units box");
+  EXPECT_EQ(first_line_with(deck, "region          back"),
+            "region          back plane 0 ${Tc} 0 0 -1 0 side in move NULL NULL v_zvib units box");
+  for (const char* pair : {"pair_coeff      1 1 ", "pair_coeff      1 2 ", "pair_coeff      2 2 "})
+    EXPECT_EQ(line_tokens(deck, pair).back(), "limit_damping") << pair;
+  // Rim: E = 2(1 - nu) E*(grain, rim), mu 0.28; plates: E*(grain, plate), mu 0.1.
+  const double es_rim = 1.0 / (2 * (1 - 0.09) / 1e7);
+  const double es_plate = 1.0 / ((1 - 0.09) / 1e7 + (1 - 0.16) / 2e7);
+  for (const char* g : {"light", "heavy"}) {
+    const auto rim = line_tokens(deck, std::string("fix             wall_") + g + " ");
+    ASSERT_FALSE(rim.empty()) << g;
+    EXPECT_EQ(rim.back(), "rim");
+    EXPECT_NEAR(after(rim, "hertz/material"), 2 * (1 - 0.3) * es_rim, 1e-3);
+    EXPECT_DOUBLE_EQ(after(rim, "mindlin", 3), 0.28);
+    EXPECT_EQ(rim[rim.size() - 3], "limit_damping");
+    for (const char* plate : {"front", "back"}) {
+      const auto t = line_tokens(deck, std::string("fix             ") + plate + "_" + g + " ");
+      ASSERT_FALSE(t.empty()) << plate << " " << g;
+      EXPECT_EQ(t.back(), plate);
+      const double nu = 0.5 * (0.3 + 0.4);
+      EXPECT_NEAR(after(t, "hertz/material"), 2 * (1 - nu) * es_plate, 1e-3);
+      EXPECT_DOUBLE_EQ(after(t, "hertz/material", 3), nu);
+      EXPECT_DOUBLE_EQ(after(t, "mindlin", 3), 0.1);
+      EXPECT_EQ(t[t.size() - 3], "limit_damping");
+      EXPECT_LT(deck.find(std::string("fix             ") + plate), deck.find("\nrun "));
+    }
+  }
+  // A plate friction of its own alone is enough to separate the plates.
+  sim::SimConfig f = peers_config(sim::TangentialStiffness::paper);
+  f.plate_friction = 0.1;
+  EXPECT_TRUE(app::lammps_constants(f).separate_plates);
+  f.plate_friction = 0.28;
+  EXPECT_FALSE(app::lammps_constants(f).separate_plates) << "equal to the rim's";
 }
 
 TEST(ExportDeck, RejectsBadTimesAndConfigs) {
@@ -428,6 +482,122 @@ TEST(ExportLammps, SmallCaseRunsAndClassifies) {
       dir, "export lammps --quiet --light.count 10 --heavy.count 10 --force --out " + deck.string());
   ASSERT_EQ(forced.code, 0) << forced.err;
   EXPECT_EQ(parse_data(slurp(deck / "drum.data"), &declared).size(), 20u);
+}
+
+// The thermo rows of an exported deck's run: time and the drum-frame mass
+// centres of the light and heavy grains (columns step time atoms c_ket c_ker
+// v_zvib v_zl v_zh).
+struct MassCentres {
+  std::vector<double> t, light, heavy;
+};
+MassCentres thermo_mass_centres(const std::string& log) {
+  MassCentres m;
+  std::istringstream in(log);
+  std::string line;
+  bool rows = false;
+  while (std::getline(in, line)) {
+    std::istringstream head(line);
+    std::string words, word;
+    while (head >> word) words += word + " ";
+    if (words == "Step Time Atoms c_ket c_ker v_zvib v_zl v_zh ") {
+      rows = true;
+      continue;
+    }
+    if (line.rfind("Loop time", 0) == 0) rows = false;
+    if (!rows) continue;
+    std::istringstream w(line);
+    double step, t, atoms, ket, ker, zvib, zl, zh;
+    if (w >> step >> t >> atoms >> ket >> ker >> zvib >> zl >> zh) {
+      m.t.push_back(t);
+      m.light.push_back(zl);
+      m.heavy.push_back(zh);
+    }
+  }
+  return m;
+}
+
+double mean_of(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? NAN : s / v.size();
+}
+
+// The exported run against drumseg's own: the same bed (drumseg's pour,
+// byte for byte in drum.data), 0.5 s (10 periods) of vibration in both codes
+// with plates of their own friction and limit_damping on (the deck's separate
+// plate regions and limit_damping keyword). The drum-frame mass centres of
+// both species, every 0.01 s, agree within 1 mm (a quarter diameter) and
+// their means over the 0.5 s within 0.3 mm. Measured here: worst 0.72 mm
+// (light) and 0.45 mm (heavy), means -0.16 and +0.08 mm; a deck without the
+// vibration differs from the right one by 3.2 / 7.0 mm (means 1.4 / 2.7 mm),
+// one with plate friction 0.6 instead of 0.1 by 0.6 / 1.0 mm (means 0.17 /
+// 0.23 mm): the test catches a wrong drive or geometry, not a friction
+// coefficient. What differs between the codes: LAMMPS starts with zero
+// tangential springs and uses R* = 2Rr/(2R - r) on the cylinder, and the
+// grains' trajectories part chaotically within a few periods.
+TEST(ExportLammps, ExportedRunFollowsDrumsegsMassCentres) {
+  if (!has_lmp()) GTEST_SKIP() << "lmp (Debian package lammps) not installed: skipped";
+  TempDir dir;
+  const fs::path deck = dir / "deck";
+  const std::string keys = "--light.count 100 --heavy.count 100 --run.settle_max_time 0.5 "
+                           "--contact.limit_damping 1 --contact.plate_friction 0.1";
+  const Result r = run_drumseg(dir, "export lammps --quiet " + keys + " --duration 0.5 --dump-interval 0.01 "
+                                    "--threads 1 --out " + deck.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string text = slurp(deck / "drum.in");
+  ASSERT_NE(text.find("region          front plane"), std::string::npos) << "plates of their own";
+  ASSERT_NE(first_line_with(text, "pair_coeff      1 1 ").find("damping tsuji limit_damping"), std::string::npos);
+  std::string out;
+  ASSERT_EQ(run_lmp(deck, "drum.in", out), 0) << out.substr(out.size() > 3000 ? out.size() - 3000 : 0);
+  ASSERT_NE(out.find("for 50000 steps with 200 atoms"), std::string::npos) << "atoms lost";
+  const MassCentres lmp = thermo_mass_centres(out);
+  ASSERT_EQ(lmp.t.size(), 51u) << "thermo every 0.01 s from 0 to 0.5 s";
+
+  // drumseg: the same config, pour and settle (as export does, one thread), then 0.5 s.
+  sim::SimConfig c;
+  c.light.count = c.heavy.count = 100;
+  c.settle_max_time = 0.5;
+  c.limit_damping = 1;
+  c.plate_friction = 0.1;
+  sim::Simulation sim(c, 1);
+  sim::pour_and_settle(sim);
+  long declared = 0;
+  const auto atoms = parse_data(slurp(deck / "drum.data"), &declared);
+  ASSERT_EQ(atoms.size(), 200u);
+  for (int i = 0; i < sim.size(); ++i)
+    ASSERT_EQ(atoms.at(i + 1).z, sim.positions()[i].z()) << "the same bed, grain " << i;
+  sim.start_vibration();
+  MassCentres own;
+  auto sample = [&] {
+    double zl = 0, zh = 0;
+    int nl = 0, nh = 0;
+    for (int i = 0; i < sim.size(); ++i) {
+      (sim.species()[i] == sim::kLight ? zl : zh) += sim.positions()[i].z();
+      (sim.species()[i] == sim::kLight ? nl : nh) += 1;
+    }
+    own.t.push_back(sim.time());
+    own.light.push_back(zl / nl);
+    own.heavy.push_back(zh / nh);
+  };
+  sample();
+  for (int k = 0; k < 50; ++k) {
+    sim.run(1000);
+    sample();
+  }
+  double worst_l = 0.0, worst_h = 0.0;
+  for (size_t k = 0; k < lmp.t.size(); ++k) {
+    ASSERT_NEAR(lmp.t[k], own.t[k], 1e-9);
+    worst_l = std::max(worst_l, std::abs(lmp.light[k] - own.light[k]));
+    worst_h = std::max(worst_h, std::abs(lmp.heavy[k] - own.heavy[k]));
+  }
+  const double mean_l = mean_of(lmp.light) - mean_of(own.light), mean_h = mean_of(lmp.heavy) - mean_of(own.heavy);
+  std::cout << "mass centres LAMMPS - drumseg over 0.5 s: light worst " << worst_l * 1e3 << " mm, mean " << mean_l * 1e3
+            << " mm; heavy worst " << worst_h * 1e3 << " mm, mean " << mean_h * 1e3 << " mm\n";
+  EXPECT_GT(mean_of(own.heavy), mean_of(own.light) + 0.005) << "the bed starts heavy on top (RBNE)";
+  EXPECT_LT(worst_l, 1.0e-3);
+  EXPECT_LT(worst_h, 1.0e-3);
+  EXPECT_LT(std::abs(mean_l), 0.3e-3);
+  EXPECT_LT(std::abs(mean_h), 0.3e-3);
 }
 
 }  // namespace
