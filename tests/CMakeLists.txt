@@ -77,7 +77,7 @@ if(DRUMSEG_BUILD_PYTHON)
       "DRUMSEG_H5=${CMAKE_CURRENT_BINARY_DIR}/h5md_check.h5" "MPLBACKEND=Agg")
   # -rs prints the reason of a skipped test ("SKIPPED [1] ...: pvbatch is not installed"); CTest then
   # reports the test as skipped.
-  foreach(name theory open analyze examples sweep_jobs)
+  foreach(name theory open analyze examples sweep_jobs paraview)
     add_test(NAME python_${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
