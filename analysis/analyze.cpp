@@ -31,7 +31,46 @@ nlohmann::ordered_json flow_json(const FlowRateEstimate& e) {
   return j;
 }
 
+nlohmann::ordered_json difference_json(const FlowDifference& d) {
+  return {{"Qbar", json_number(d.value)}, {"std_error", json_number(d.std_error)}};
+}
+
 }  // namespace
+
+nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r) {
+  nlohmann::ordered_json out;
+  for (const FlowEstimator e : kFlowEstimators) {
+    nlohmann::ordered_json j = flow_json(r.flow(e));
+    j["source"] = r.flow_source(e);
+    const std::optional<InSituFlowRate>& in_situ = e == FlowEstimator::eulerian_lab ? r.in_situ_lab : r.in_situ_drum;
+    if (e != FlowEstimator::transport && in_situ) {
+      j["first_time"] = in_situ->first_time;
+      j["last_time"] = in_situ->last_time;
+      j["blocks"] = in_situ->blocks;
+      const FlowRateEstimate& frames = e == FlowEstimator::eulerian_lab ? r.frames_lab : r.frames_drum;
+      j["from_frames"] = {{"Qbar", json_number(frames.q_bar)}, {"std_error", json_number(frames.std_error)}};
+    }
+    if (e != FlowEstimator::transport) j["minus_transport"] = difference_json(r.minus_transport(e));
+    out[to_string(e)] = std::move(j);
+  }
+  out["legacy_in_situ_ignored"] = r.legacy_in_situ;
+  return out;
+}
+
+const FlowRateEstimate& AnalysisResult::flow(FlowEstimator e) const {
+  switch (e) {
+    case FlowEstimator::transport: return transport;
+    case FlowEstimator::eulerian_lab: return in_situ_lab ? in_situ_lab->estimate : frames_lab;
+    case FlowEstimator::eulerian_drum: return in_situ_drum ? in_situ_drum->estimate : frames_drum;
+  }
+  return transport;
+}
+
+const char* AnalysisResult::flow_source(FlowEstimator e) const {
+  if (e == FlowEstimator::eulerian_lab && in_situ_lab) return "in-situ";
+  if (e == FlowEstimator::eulerian_drum && in_situ_drum) return "in-situ";
+  return "frames";
+}
 
 AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const AnalysisOptions& o,
                        const ClassifierThresholds& thresholds, const FrameObserver& observer) {
@@ -96,13 +135,15 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
       } catch (const std::exception&) {
       }
     }
-    r.flow_in_situ = read_in_situ_flow_rate(r.path, r.t_from);
+    r.in_situ_lab = read_in_situ_flow_rate(r.path, FlowEstimator::eulerian_lab, r.t_from);
+    r.in_situ_drum = read_in_situ_flow_rate(r.path, FlowEstimator::eulerian_drum, r.t_from);
+    r.legacy_in_situ = has_legacy_in_situ_flow_rate(r.path);
   }
 
-  FlowRateAverage frames_avg(regions.count);
+  FlowRateAverage lab_avg(regions.count), drum_avg(regions.count);
   StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
   Frame fr;
-  std::vector<double> q;
+  std::vector<double> q, q_drum;
   double sum_c[4] = {0, 0, 0, 0};
   double sum_ix[4] = {0, 0, 0, 0};
   double sum_fill[3] = {0, 0, 0};
@@ -117,7 +158,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
     r.t_last = fr.time;
     ++r.frames;
     const MassCentres c = mass_centres(grains.species, fr.x, fr.z);
-    const long inside = local_flow_rates(regions, fr.x, fr.y, fr.z, o.lab_velocity ? fr.vz_lab : fr.vz, q);
+    const long inside = local_flow_rates(regions, FlowEstimator::eulerian_lab, fr, q);
     const bool in_window = fr.time >= r.t_from && fr.time <= r.t_to;
     SegregationIndices ix;
     MeasuredFilling fill{kNaN, kNaN, kNaN, 0};
@@ -127,7 +168,9 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
     }
     if (in_window) {
       ++r.window_frames;
-      frames_avg.add(q, inside);
+      lab_avg.add(q, inside);
+      const long inside_drum = local_flow_rates(regions, FlowEstimator::eulerian_drum, fr, q_drum);
+      drum_avg.add(q_drum, inside_drum);
       strobe.add(fr);
       const double cs[4] = {c.z_heavy, c.z_light, c.x_heavy, c.x_light};
       for (int k = 0; k < 4; ++k) sum_c[k] += cs[k];
@@ -157,40 +200,13 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
     r.filling.Phi = theory::filling_fraction(r.filling.phi);
     r.eq4_drive_over_mg = theory::mean_tangential_drive_over_mg(r.filling.phi, r.mu, std::max(drum.gamma, 1e-12));
   }
-  r.flow_frames = frames_avg.result(o.blocks);
-  r.flow_strobe = strobe.result(o.blocks);
-  const FlowRateEstimate* used = &r.flow_frames;
-  r.flow_used = "frames";
-  // Frames at a few fixed phases alias the bounce into a biased mean with a
-  // small error bar; a disagreement beyond 3 combined errors with the
-  // stroboscopic estimate (which removes the bounce exactly) exposes it.
-  r.frames_aliased = r.flow_strobe.samples > 0 && std::isfinite(r.flow_strobe.std_error) &&
-                     std::abs(r.flow_frames.q_bar - r.flow_strobe.q_bar) >
-                         3.0 * std::hypot(r.flow_frames.std_error, r.flow_strobe.std_error);
-  if (r.flow_strobe.samples > 0 && (r.frames_aliased || r.flow_strobe.std_error < used->std_error)) {
-    used = &r.flow_strobe;
-    r.flow_used = "stroboscopic";
-  }
-  if (r.flow_in_situ) {
-    r.flow_in_situ->estimate.column_grains = r.flow_frames.column_grains;
-    if (r.flow_in_situ->blocks >= 2 || r.flow_in_situ->estimate.std_error < used->std_error) {
-      used = &r.flow_in_situ->estimate;
-      r.flow_used = "in-situ";
-    }
-  }
-  if (o.flow == "in-situ") {
-    if (!r.flow_in_situ)
-      throw std::invalid_argument("flow = 'in-situ': " + r.path + " has no in-situ accumulators (drumseg files do)");
-    used = &r.flow_in_situ->estimate;
-  } else if (o.flow == "stroboscopic") {
-    if (r.flow_strobe.samples == 0)
-      throw std::invalid_argument("flow = 'stroboscopic': no two frames of " + r.path +
-                                  " in the window share a phase (frames one or more periods apart are needed)");
-    used = &r.flow_strobe;
-  } else if (o.flow == "frames") {
-    used = &r.flow_frames;
-  }
-  if (o.flow != "auto") r.flow_used = o.flow;
+  r.frames_lab = lab_avg.result(o.blocks);
+  r.frames_drum = drum_avg.result(o.blocks);
+  r.transport = strobe.result(o.blocks);
+  if (r.in_situ_lab) r.in_situ_lab->estimate.column_grains = r.frames_lab.column_grains;
+  if (r.in_situ_drum) r.in_situ_drum->estimate.column_grains = r.frames_drum.column_grains;
+  r.flow_used = o.flow;
+  const FlowRateEstimate* used = &r.flow(r.flow_used);
 
   if (walls) {
     WallForceMap map = make_wall_force_map(o.theta_bins, o.phase_bins, drum.frequency);
@@ -215,7 +231,8 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   evidence.std_error = used->std_error;
   evidence.column_grains = used->column_grains;
   evidence.box_height = regions.height;
-  evidence.source = r.flow_used;
+  evidence.source = to_string(r.flow_used);
+  if (used->samples == 0) evidence.source += ": no two frames at one phase in the window";
   r.classification = classify(r.indices, evidence, thresholds);
   return r;
 }
@@ -266,9 +283,7 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
 
 nlohmann::ordered_json to_json(const AnalysisResult& r) {
   using Json = nlohmann::ordered_json;
-  const FlowRateEstimate& used = r.flow_used == "stroboscopic" ? r.flow_strobe
-                                 : r.flow_used == "in-situ"    ? r.flow_in_situ->estimate
-                                                               : r.flow_frames;
+  const FlowRateEstimate& used = r.flow(r.flow_used);
   Json j;
   j["file"] = r.path;
   j["format"] = r.format;
@@ -276,8 +291,8 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   j["reason"] = r.classification.reason;
   j["Qbar"] = json_number(used.q_bar);
   j["Qbar_std_error"] = json_number(used.std_error);
-  j["Qbar_source"] = r.flow_used;
-  j["frames_estimate_aliased"] = r.frames_aliased;
+  j["Qbar_estimator"] = to_string(r.flow_used);
+  j["Qbar_source"] = r.flow_source(r.flow_used);
   j["convection"] = r.classification.convection;
   j["column_speed_m_s"] = json_number(r.classification.column_speed);
   j["Qbar_significance"] = json_number(r.classification.significance);
@@ -303,15 +318,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
                   {"Phi_nominal", json_number(r.nominal_Phi)},
                   {"Phi_nominal_source", r.nominal_Phi_source},
                   {"wall_grains", r.filling.wall_grains}};
-  j["flow_frames"] = flow_json(r.flow_frames);
-  j["flow_stroboscopic"] = flow_json(r.flow_strobe);
-  if (r.flow_in_situ) {
-    Json in_situ = flow_json(r.flow_in_situ->estimate);
-    in_situ["first_time"] = r.flow_in_situ->first_time;
-    in_situ["last_time"] = r.flow_in_situ->last_time;
-    in_situ["blocks"] = r.flow_in_situ->blocks;
-    j["flow_in_situ"] = std::move(in_situ);
-  }
+  j["flow"] = flow_estimates_json(r);
   Json t;
   t["vertical"] = r.thresholds.vertical;
   t["radial"] = r.thresholds.radial;
@@ -340,8 +347,8 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
 nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   const nlohmann::ordered_json full = to_json(r);
   nlohmann::ordered_json j;
-  for (const char* key : {"file", "pattern", "Qbar", "Qbar_std_error", "Qbar_source", "convection",
-                          "column_speed_m_s", "indices", "reason"})
+  for (const char* key : {"file", "pattern", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
+                          "convection", "column_speed_m_s", "indices", "reason", "flow"})
     j[key] = full.at(key);
   j["window_s"] = {r.t_from, r.t_to};
   return j;

@@ -2,20 +2,19 @@
 // its mass centres, Q_z,j, segregation indices and measured filling (handed
 // to an optional observer, e.g. to write time series); frames with
 // t_from <= t <= t_to are averaged (window; default: the last half of the
-// file, t_from = (t_first + t_last)/2) into the frame and stroboscopic
-// estimates of Q̄, the mean indices and filling; wall contacts in the window
-// (drumseg files) give the wall-force map and the measured drive, else the
-// file's in-situ map (in_situ.h). A drumseg file's in-situ Q̄ (its blocks
-// after t_from) is a third estimate, and the one the classifier uses when it
-// has at least 2 blocks: it is the paper's Eq. 6 averaged uniformly over the
-// phase (issue 6: the stored accumulators are what drumseg files are judged
-// by). Otherwise (dumps) the classifier uses the Q̄ estimate with the
-// smallest standard error (frames on a tie or when none has one); N_c for
-// the in-situ one is the frames' mean box count. Exception:
-// when the frame and stroboscopic estimates differ by more than 3 combined
-// standard errors, the frame one is taken as aliased (frames at a few fixed
-// phases; its error bar cannot show that) and is not used (frames_aliased).
-//
+// file, t_from = (t_first + t_last)/2) into the three estimates of Q̄
+// (flow_rate.h: transport from stroboscopic frame pairs, eulerian-lab and
+// eulerian-drum from the frames), the mean indices and filling; wall
+// contacts in the window (drumseg files) give the wall-force map and the
+// measured drive, else the file's in-situ map (in_situ.h). A drumseg file's
+// in-situ Eulerian accumulators (their blocks after t_from), sampled
+// uniformly over the phase, replace the frames' Eulerian estimates, which
+// frames at a few fixed phases alias; the transport always comes from the
+// frames. The classifier uses options.flow (default transport: the paper
+// names its patterns by the roll); N_c for an in-situ estimate is the
+// frames' mean box count. A format-1 file's single mixed-frame in-situ flow
+// rate is ignored (legacy_in_situ) and its Eulerian estimates come from the
+// frames.//
 // Nominal Phi: the file's case.nominal_Phi when a drumseg file has it, else
 // its case.target_Phi (a run filled to a target), else
 // nominal_filling_fraction() of the grain volume at AnalysisOptions::packing.
@@ -48,13 +47,10 @@ struct AnalysisOptions {
   double t_from = std::numeric_limits<double>::quiet_NaN();  // NaN: middle of the file
   double t_to = std::numeric_limits<double>::quiet_NaN();    // NaN: end of the file
   FlowRegions regions;             // y range reset to [0, T_c] of the drum unless y_max was changed
-  bool lab_velocity = true;        // Q_z,j from lab (true) or drum-frame (false) v_z
-  // The Q̄ the classifier uses: "auto" (the in-situ accumulators of a drumseg
-  // file, else the frame or stroboscopic estimate with the smaller error,
-  // the stroboscopic one when the frames alias), or "in-situ", "stroboscopic"
-  // (the grains' transport: no bounce term), "frames". A named estimate
-  // that the file cannot give throws std::invalid_argument.
-  std::string flow = "auto";
+  // The Q̄ the classifier uses. A transport that the window cannot give (no
+  // two frames at one phase, e.g. a window shorter than half a period) has
+  // no samples and an infinite error: no convection is claimed.
+  FlowEstimator flow = FlowEstimator::transport;
   int blocks = 10;                 // for the standard errors
   StroboscopicOptions strobe;
   SegregationGeometry segregation; // drum_radius taken from the source
@@ -78,7 +74,7 @@ struct AnalysisOptions {
 struct FrameMeasures {
   const Frame& frame;
   const MassCentres& centres;
-  const std::vector<double>& q;  // Q_z,j of this frame
+  const std::vector<double>& q;  // Q_z,j of this frame, eulerian-lab (the paper's Eq. 6)
   const SegregationIndices& indices;
   const MeasuredFilling& filling;
   bool in_window;
@@ -101,10 +97,17 @@ struct AnalysisResult {
   MeasuredFilling filling{};    // window means (frames with a finite H_f)
   double nominal_Phi = 0;
   std::string nominal_Phi_source;  // "case.nominal_Phi", "case.target_Phi" (drumseg file) or "grain volume"
-  FlowRateEstimate flow_frames, flow_strobe;
-  std::optional<InSituFlowRate> flow_in_situ;  // drumseg files with in-situ averages
-  std::string flow_used;        // "frames", "stroboscopic" or "in-situ"
-  bool frames_aliased = false;  // see above
+  FlowRateEstimate transport;                // from stroboscopic frame pairs
+  FlowRateEstimate frames_lab, frames_drum;  // the Eulerian estimates from the frames
+  std::optional<InSituFlowRate> in_situ_lab, in_situ_drum;  // drumseg files with in-situ averages
+  bool legacy_in_situ = false;  // a format-1 mixed in-situ flow rate was present and ignored
+  FlowEstimator flow_used = FlowEstimator::transport;  // the one the classifier used
+  // The estimate of e: an Eulerian one from the in-situ accumulators when
+  // the file has them, else from the frames.
+  const FlowRateEstimate& flow(FlowEstimator e) const;
+  const char* flow_source(FlowEstimator e) const;  // "frames" or "in-situ"
+  // flow(e) - transport (zero for e = transport).
+  FlowDifference minus_transport(FlowEstimator e) const { return difference(flow(e), transport); }
   std::optional<WallForceMap> wall_map;
   std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 
   std::optional<WallDrive> drive;
@@ -134,10 +137,16 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
 
 // summary.json content.
 nlohmann::ordered_json to_json(const AnalysisResult& r);
+// Its "flow" object: per estimator name {Qbar, Qbar_plus, Qbar_minus,
+// std_error, samples, column_grains, Qbar_j, source; in-situ: first_time,
+// last_time, blocks, from_frames {Qbar, std_error}; Eulerian: minus_transport
+// {Qbar, std_error}}, and legacy_in_situ_ignored.
+nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r);
 
 // The object `drumseg classify --json` prints for one file: the label and its
-// deciding numbers (file, pattern, Qbar, Qbar_std_error, Qbar_source,
-// convection, column_speed_m_s, indices, reason) and window_s [from, to].
+// deciding numbers (file, pattern, Qbar, Qbar_std_error, Qbar_estimator,
+// Qbar_source, convection, column_speed_m_s, indices, reason), flow (all
+// three estimates, as summary.json) and window_s [from, to].
 nlohmann::ordered_json classification_json(const AnalysisResult& r);
 
 }  // namespace drumseg::analysis

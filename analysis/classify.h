@@ -44,7 +44,7 @@ struct FlowEvidence {
   double std_error = 0.0;      // [s^-1]
   double column_grains = 0.0;  // N_c
   double box_height = 0.005;   // L_z [m]
-  std::string source;          // "frames" or "stroboscopic"
+  std::string source;          // the estimator (flow_rate.h), for the reason
 };
 
 struct Classification {

@@ -6,6 +6,21 @@
 
 namespace drumseg::analysis {
 
+const char* to_string(FlowEstimator e) {
+  switch (e) {
+    case FlowEstimator::transport: return "transport";
+    case FlowEstimator::eulerian_lab: return "eulerian-lab";
+    case FlowEstimator::eulerian_drum: return "eulerian-drum";
+  }
+  return "?";
+}
+
+std::optional<FlowEstimator> flow_estimator_from(const std::string& name) {
+  for (const FlowEstimator e : kFlowEstimators)
+    if (name == to_string(e)) return e;
+  return std::nullopt;
+}
+
 void validate(const FlowRegions& r) {
   if (r.count < 1 || r.count > 100000) throw std::invalid_argument("flow regions: count must be in [1, 100000]");
   if (!(r.half_width > 0) || !(r.height > 0) || !(r.y_max > r.y_min))
@@ -23,6 +38,25 @@ long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const 
     const int j = flow_region_index(r, x[i], y[i], z[i]);
     if (j < 0) continue;
     q[static_cast<size_t>(j)] += vz[i];
+    ++inside;
+  }
+  const double inv = 1.0 / r.height;
+  for (double& v : q) v *= inv;
+  return inside;
+}
+
+long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& fr, std::vector<double>& q) {
+  if (e == FlowEstimator::transport)
+    throw std::invalid_argument("local_flow_rates: the transport has no per-frame flow rates");
+  if (e == FlowEstimator::eulerian_drum) return local_flow_rates(r, fr.x, fr.y, fr.z, fr.vz, q);
+  const size_t n = fr.size();
+  if (fr.vz_lab.size() != n) throw std::invalid_argument("local_flow_rates: frame without lab velocities");
+  q.assign(static_cast<size_t>(r.count), 0.0);
+  long inside = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const int j = flow_region_index(r, fr.x[i], fr.y[i], fr.z[i] + fr.drum_position);
+    if (j < 0) continue;
+    q[static_cast<size_t>(j)] += fr.vz_lab[i];
     ++inside;
   }
   const double inv = 1.0 / r.height;
@@ -57,6 +91,10 @@ void split_signs(FlowRateEstimate& e) {
   e.q_plus = e.q_minus = 0.0;
   for (const double v : e.mean) (v > 0 ? e.q_plus : e.q_minus) += v;
   e.q_bar = e.q_plus + e.q_minus;
+}
+
+FlowDifference difference(const FlowRateEstimate& a, const FlowRateEstimate& b) {
+  return {a.q_bar - b.q_bar, std::hypot(a.std_error, b.std_error)};
 }
 
 FlowRateAverage::FlowRateAverage(int regions) : sum_(static_cast<size_t>(regions), 0.0) {}

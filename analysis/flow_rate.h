@@ -3,10 +3,21 @@
 //
 // Subregions: `count` boxes (default 25) of L_x x L_y x L_z = 20 x 20 x 5 mm
 // stacked from the drum bottom, x in [-half_width, half_width), y in
-// [y_min, y_max) (default the full thickness [0, 0.02)), z in
-// [bottom + j L_z, bottom + (j+1) L_z), all in the drum frame (they move
-// with the drum). Q_z,j = sum_i v_z,i / L_z over the grains i in box j
-// [s^-1]; v_z is the lab-frame vertical velocity by default.
+// [y_min, y_max) (default the full thickness [0, 0.02)), heights in
+// [bottom + j L_z, bottom + (j+1) L_z). Q_z,j = sum_i v_z,i / L_z over the
+// grains i in box j [s^-1]. Three estimators of Q̄, each named
+// (FlowEstimator):
+//   eulerian-lab:  boxes fixed in the lab at the drum's rest position, lab
+//                  height z + z_vib, lab v_z + z_vib' (the paper's Eq. 6 in a
+//                  code that moves the drum);
+//   eulerian-drum: boxes fixed in the drum, drum-frame z and v_z;
+//   transport:     the grains' net displacement over whole periods, binned by
+//                  their drum-frame position (stroboscopic pairs, below): the
+//                  Lagrangian drift, the roll.
+// The two Eulerian means differ by <N_col(t) z_vib'(t)> / L_z (N_col: grains
+// in the column); each differs from the transport by the flux of sub-period
+// loops (grains that go round a small loop once a period carry flux through
+// a fixed box but do not drift): Eulerian vs Lagrangian mean flow.
 //
 // Time averages: Q̄_j = mean over frames of Q_z,j, Q̄⁺ = sum of the
 // positive Q̄_j, Q̄⁻ = sum of the negative ones, Q̄ = Q̄⁺ + Q̄⁻ = sum_j Q̄_j.
@@ -15,26 +26,37 @@
 // the last blocks), Q̄ is computed per block and
 // se = sd(block values) / sqrt(blocks). Samples must span many vibration
 // periods per block; frames written at a fixed fraction of the period alias
-// the bounce into the mean, which no error bar shows — hence:
+// the bounce into an Eulerian mean, which no error bar shows; the
+// stroboscopic transport removes the vibration exactly:
 //
-// Stroboscopic estimate (frame files): for each frame b, the newest earlier
+// Stroboscopic estimate (transport): for each frame b, the newest earlier
 // frame a of the last `history` frames whose phase equals b's within
 // phase_tolerance (circularly) and which is at least min_elapsed_periods
 // periods older is its partner; the pair's estimate is
 // Q_j = sum over grains i in box j at frame a of (z_i(b) - z_i(a)) / (t_b - t_a) / L_z
-// (drum-frame z: at equal phase the drum displacement is zero). It removes the
-// vibration exactly. Pairs are averaged like frames; the error comes from
-// blocks of pairs. column_grains is the mean number of grains in all boxes
-// (per frame, or per pair's first frame).
+// (drum-frame z: at equal phase the drum displacement is zero). Pairs are
+// averaged like frames; the error comes from blocks of pairs. column_grains
+// is the mean number of grains in all boxes (per frame, or per pair's first
+// frame).
 #pragma once
 
 #include <deque>
 #include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "frame.h"
 
 namespace drumseg::analysis {
+
+enum class FlowEstimator { transport, eulerian_lab, eulerian_drum };
+inline constexpr FlowEstimator kFlowEstimators[] = {FlowEstimator::transport, FlowEstimator::eulerian_lab,
+                                                    FlowEstimator::eulerian_drum};
+// "transport", "eulerian-lab", "eulerian-drum".
+const char* to_string(FlowEstimator e);
+// The estimator of that name; nothing for another text.
+std::optional<FlowEstimator> flow_estimator_from(const std::string& name);
 
 struct FlowRegions {
   int count = 25;
@@ -56,10 +78,15 @@ inline int flow_region_index(const FlowRegions& r, double x, double y, double z)
   return static_cast<int>(s);
 }
 
-// Q_z,j of one frame into q (resized to r.count); returns the number of
-// grains inside the boxes.
+// Q_z,j of one frame into q (resized to r.count) from heights z and
+// velocities vz of one frame of reference; returns the number of grains
+// inside the boxes.
 long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const std::vector<double>& y,
                       const std::vector<double>& z, const std::vector<double>& vz, std::vector<double>& q);
+
+// Q_z,j of an Eulerian estimator (eulerian_lab or eulerian_drum; transport
+// throws std::invalid_argument) of one frame, as above.
+long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& frame, std::vector<double>& q);
 
 // Standard error of the mean of `series` from `blocks` contiguous blocks
 // (see above); +infinity with fewer than 2 samples or blocks < 2.
@@ -77,6 +104,16 @@ struct FlowRateEstimate {
 
 // Q̄⁺, Q̄⁻, Q̄ of a list of Q̄_j.
 void split_signs(FlowRateEstimate& e);
+
+// Q̄ of a minus Q̄ of b, the errors combined as if independent (hypot). An
+// Eulerian estimate and the transport share the roll's slow fluctuations
+// (positively correlated), which the difference cancels: the hypot then
+// overstates rather than understates the difference's error.
+struct FlowDifference {
+  double value = 0.0;
+  double std_error = std::numeric_limits<double>::infinity();
+};
+FlowDifference difference(const FlowRateEstimate& a, const FlowRateEstimate& b);
 
 // Time average of per-frame Q_z,j (the frame estimate).
 class FlowRateAverage {

@@ -44,13 +44,31 @@ auto guarded(const std::string& path, F&& f) {
   }
 }
 
+const char* group_of(FlowEstimator e) {
+  switch (e) {
+    case FlowEstimator::eulerian_lab: return layout::kFlowRateLab;
+    case FlowEstimator::eulerian_drum: return layout::kFlowRateDrum;
+    case FlowEstimator::transport: break;
+  }
+  throw std::invalid_argument("in-situ flow rates are Eulerian only (eulerian-lab, eulerian-drum)");
+}
+
 }  // namespace
 
-std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, double from_time) {
+bool has_legacy_in_situ_flow_rate(const std::string& path) {
+  return guarded(path, [&] {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    return f.nameExists(layout::kLegacyFlowRate);
+  });
+}
+
+std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, FlowEstimator estimator,
+                                                     double from_time) {
+  const char* group = group_of(estimator);
   return guarded(path, [&]() -> std::optional<InSituFlowRate> {
     H5::H5File f(path, H5F_ACC_RDONLY);
-    if (!f.nameExists(layout::kFlowRate)) return std::nullopt;
-    H5::Group g = f.openGroup(layout::kFlowRate);
+    if (!f.nameExists(group)) return std::nullopt;
+    H5::Group g = f.openGroup(group);
     if (!g.nameExists("mean")) return std::nullopt;
     const long samples = attribute<long>(g, "samples", PredType::NATIVE_LONG);
     if (samples <= 0) return std::nullopt;
@@ -128,8 +146,9 @@ std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, doubl
       m.theta_mass[i] += count[k] * mean_mass;
       m.theta_count[i] += m.count[k];
     }
-    if (f.nameExists(layout::kFlowRate)) {
-      H5::Group flow = f.openGroup(layout::kFlowRate);
+    const char* span = f.nameExists(layout::kFlowRateLab) ? layout::kFlowRateLab : layout::kLegacyFlowRate;
+    if (f.nameExists(span)) {  // the wall map is sampled with the flow rates
+      H5::Group flow = f.openGroup(span);
       m.t_first = attribute<double>(flow, "first_time", PredType::NATIVE_DOUBLE);
       m.t_last = attribute<double>(flow, "last_time", PredType::NATIVE_DOUBLE);
     }

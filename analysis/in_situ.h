@@ -1,8 +1,9 @@
 // The in-situ averages a drumseg run stores (sim/observables.h, names from
-// sim/trajectory_layout.h): /observables/flow_rate (mean Q_z,j over the
-// run's averaging window, sampled every few steps uniformly over the phase,
-// and the means per block of block_time seconds; the blocks after a given
-// time can be chosen, e.g. after the steady-state time) and
+// sim/trajectory_layout.h): the two Eulerian flow rates
+// /observables/flow_rate_eulerian_{lab,drum} (mean Q_z,j over the run's
+// averaging window, sampled every few steps uniformly over the phase, and
+// the means per block of block_time seconds; the blocks after a given time
+// can be chosen, e.g. after the steady-state time) and
 // /observables/wall_force_map (sums of F_n, F_tau and counts per
 // [theta][phase] bin). They cover the run's own window (attributes
 // first_time .. last_time), not the analysis window.
@@ -30,12 +31,18 @@ struct InSituFlowRate {
   long blocks = 0;
 };
 
-// Nothing when the file has no in-situ flow rates or they hold no sample.
-// With from_time after the run's first sample: only the whole blocks that
-// start at or after from_time (the mean, Q̄± and the error from those blocks;
-// first_time/last_time their span), nothing when no block does.
-std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path,
+// The in-situ flow rate of one Eulerian estimator (FlowEstimator::eulerian_lab
+// or eulerian_drum; transport throws std::invalid_argument). Nothing when the
+// file has none or it holds no sample. With from_time after the run's first
+// sample: only the whole blocks that start at or after from_time (the mean,
+// Q̄± and the error from those blocks; first_time/last_time their span),
+// nothing when no block does.
+std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, FlowEstimator estimator,
                                                      double from_time = -std::numeric_limits<double>::infinity());
+
+// True when the file holds format 1's single in-situ flow rate (drum-fixed
+// boxes summing lab v_z: frames mixed box by box), which readers ignore.
+bool has_legacy_in_situ_flow_rate(const std::string& path);
 
 // Nothing when the file has no in-situ map or it holds no sample.
 std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, double frequency, double mean_mass,

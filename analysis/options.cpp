@@ -93,10 +93,9 @@ po::options_description analysis_options() {
       ("steady-floor", po::value<double>()->default_value(AnalysisOptions{}.steady_floor_diameters),
        "drift the steady-state detector ignores, in grain diameters, in [0, 100]")
       ("to", po::value<double>(), "end of the averaging window [s] (default: the end of the file)")
-      ("velocity", po::value<std::string>()->default_value("lab"), "v_z for Q_z,j: lab or drum frame")
-      ("flow", po::value<std::string>()->default_value("auto"),
-       "the Q̄ the classifier uses: auto (in-situ if the file has it), in-situ, stroboscopic (the grains' "
-       "transport), frames")
+      ("flow", po::value<std::string>()->default_value("transport"),
+       "the Q̄ the classifier uses: transport (the grains' drift over whole periods, the roll), eulerian-lab "
+       "(boxes fixed in the lab, lab v_z: the paper's Eq. 6) or eulerian-drum (boxes and v_z in the drum frame)")
       ("blocks", po::value<int>()->default_value(10), "blocks for the standard errors, in [2, 10000]")
       ("theta-bins", po::value<int>()->default_value(36), "wall-force map bins in theta, in [1, 10000]")
       ("phase-bins", po::value<int>()->default_value(24), "wall-force map bins in phase, in [1, 10000]")
@@ -119,12 +118,11 @@ AnalysisOptions analysis_options_from(const po::variables_map& vm) {
   if (w > 0) a.steady.window = w;
   if (vm.count("from") && vm.count("to") && a.t_to < a.t_from)
     throw std::invalid_argument("--to " + std::to_string(a.t_to) + " is before --from " + std::to_string(a.t_from));
-  const std::string v = vm["velocity"].as<std::string>();
-  if (v != "lab" && v != "drum") throw std::invalid_argument("velocity = '" + v + "' is not allowed; allowed: lab, drum");
-  a.lab_velocity = v == "lab";
-  a.flow = vm["flow"].as<std::string>();
-  if (a.flow != "auto" && a.flow != "in-situ" && a.flow != "stroboscopic" && a.flow != "frames")
-    throw std::invalid_argument("flow = '" + a.flow + "' is not allowed; allowed: auto, in-situ, stroboscopic, frames");
+  const std::string flow = vm["flow"].as<std::string>();
+  const auto estimator = flow_estimator_from(flow);
+  if (!estimator)
+    throw std::invalid_argument("--flow '" + flow + "' is not allowed; allowed: transport, eulerian-lab, eulerian-drum");
+  a.flow = *estimator;
   auto int_in = [&](const char* key, int lo, int hi) {
     const int x = vm[key].as<int>();
     if (x < lo || x > hi)

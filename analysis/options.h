@@ -21,7 +21,8 @@ namespace drumseg::analysis {
 boost::program_options::options_description reader_options();
 DumpOptions dump_options_from(const boost::program_options::variables_map& vm);
 
-// --from, --to, --steady-window, --steady-floor, --velocity lab|drum, --blocks, --theta-bins, --phase-bins, --mu.
+// --from, --to, --steady-window, --steady-floor,
+// --flow transport|eulerian-lab|eulerian-drum, --blocks, --theta-bins, --phase-bins, --mu.
 boost::program_options::options_description analysis_options();
 AnalysisOptions analysis_options_from(const boost::program_options::variables_map& vm);
 

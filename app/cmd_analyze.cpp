@@ -1,10 +1,12 @@
 // drumseg analyze: the measures of one trajectory (drumseg HDF5 or a LAMMPS /
 // LIGGGHTS dump) in one streaming pass, written to a directory:
-//   summary.json       pattern, Q̄ (frame, stroboscopic, in-situ estimates),
+//   summary.json       pattern, Q̄ (transport, eulerian-lab, eulerian-drum and
+//                      the Eulerian-minus-transport differences, with errors),
 //                      indices, filling, mass centres, wall drive vs Eq. 4
 //   mass_centres.csv   t, z̄_h, z̄_l, x̄_h, x̄_l per frame
 //   indices.csv        t, I_v, I_r, I_e, H_f, Phi per frame
 //   flow_rates.csv     t, z_vib, sum_j Q_z,j, Q_z,0 .. Q_z,24 per frame [1/s]
+//                      (eulerian-lab: boxes fixed in the lab, lab v_z)
 //   flow_summary.csv   per subregion: Q̄_j of each estimate, then Q̄+, Q̄-, Q̄, se
 //   trajectories.csv   t, id, species, x, y, z of the tracked grains
 //   wall_map.csv       theta, psi, mean F_n, mean F_tau, count (drumseg files)
@@ -40,23 +42,24 @@ std::ofstream open_csv(const fs::path& path) {
 
 void write_flow_summary(const fs::path& path, const AnalysisResult& r, const FlowRegions& regions) {
   std::ofstream out = open_csv(path);
-  const bool in_situ = r.flow_in_situ.has_value();
-  out << "j,z_low_m,z_high_m,Qbar_frames,Qbar_stroboscopic" << (in_situ ? ",Qbar_in_situ" : "") << "\n";
+  out << "j,z_low_m,z_high_m";
+  for (const FlowEstimator e : kFlowEstimators) out << ",Qbar_" << to_string(e);
+  out << "\n";
   for (int j = 0; j < regions.count; ++j) {
     const size_t k = static_cast<size_t>(j);
-    out << j << "," << regions.bottom + j * regions.height << "," << regions.bottom + (j + 1) * regions.height << ","
-        << r.flow_frames.mean[k] << "," << r.flow_strobe.mean[k];
-    if (in_situ) out << "," << (k < r.flow_in_situ->estimate.mean.size() ? r.flow_in_situ->estimate.mean[k] : NAN);
+    out << j << "," << regions.bottom + j * regions.height << "," << regions.bottom + (j + 1) * regions.height;
+    for (const FlowEstimator e : kFlowEstimators) {
+      const auto& mean = r.flow(e).mean;
+      out << "," << (k < mean.size() ? mean[k] : NAN);
+    }
     out << "\n";
   }
-  out << "\n# estimate,Qbar_plus,Qbar_minus,Qbar,std_error,samples\n";
-  auto row = [&](const char* name, const FlowRateEstimate& e) {
-    out << "# " << name << "," << e.q_plus << "," << e.q_minus << "," << e.q_bar << "," << e.std_error << ","
-        << e.samples << "\n";
-  };
-  row("frames", r.flow_frames);
-  row("stroboscopic", r.flow_strobe);
-  if (in_situ) row("in-situ", r.flow_in_situ->estimate);
+  out << "\n# estimate,source,Qbar_plus,Qbar_minus,Qbar,std_error,samples\n";
+  for (const FlowEstimator e : kFlowEstimators) {
+    const FlowRateEstimate& f = r.flow(e);
+    out << "# " << to_string(e) << "," << r.flow_source(e) << "," << f.q_plus << "," << f.q_minus << "," << f.q_bar
+        << "," << f.std_error << "," << f.samples << "\n";
+  }
 }
 
 }  // namespace

@@ -180,10 +180,12 @@ int run_plot(const Args& args) {
         summaries.push_back(collect_run(r, o, false).summary);
       }
     }
-    const auto curves = qbar_curves(summaries);
-    if (curves.empty()) throw UsageError("fig10: no run with a finite Q̄ and Phi");
-    if (curves.size() > 6) throw UsageError("fig10 draws at most 6 values of mu, got " + std::to_string(curves.size()));
-    plots::plot_qbar_vs_phi(out, curves, qbar_letters(summaries));
+    const auto panels = qbar_panels(summaries);
+    if (panels.empty()) throw UsageError("fig10: no run with a finite Q̄ and Phi");
+    for (const auto& p : panels)
+      if (p.curves.size() > 6)
+        throw UsageError("fig10 draws at most 6 values of mu, got " + std::to_string(p.curves.size()));
+    plots::plot_qbar_panels(out, panels, qbar_letters(summaries));
   } else {
     limit(1);
     const auto data = trajectories();

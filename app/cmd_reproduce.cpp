@@ -84,14 +84,14 @@ int run_reproduce(const Args& args) {
 
   // One line per case: label, Q̄ (averaged from the steady-state time of the
   // mass centres, analysis::analyze_file), and that time.
-  std::cout << "case            nominal_Phi  measured_Phi  pattern       Qbar [1/s]          source        steady_from\n";
+  std::cout << "case            nominal_Phi  measured_Phi  pattern       Qbar [1/s]          estimator     steady_from\n";
   for (const auto& path : runs) {
     const analysis::AnalysisResult r = analysis::analyze_file(path, {}, {});
     const std::string steady_text = r.steady.found ? std::to_string(r.steady.time).substr(0, 6) + " s" : "not steady";
     const auto& est = chosen_flow(r);
     std::printf("%-15s %-12.2f %-13.3f %-13s %8.3f +- %-8.3f %-13s %s\n", fs::path(path).stem().c_str(),
                 r.nominal_Phi, r.filling.Phi, r.classification.label.c_str(), est.q_bar, est.std_error,
-                r.flow_used.c_str(), steady_text.c_str());
+                analysis::to_string(r.flow_used), steady_text.c_str());
   }
 
   ReportOptions report;

@@ -319,11 +319,6 @@ std::string stem_of(const std::string& path) {
   return name;
 }
 
-const FlowRateEstimate& used_estimate(const AnalysisResult& r) {
-  return r.flow_used == "stroboscopic" ? r.flow_strobe
-         : r.flow_used == "in-situ"    ? r.flow_in_situ->estimate
-                                       : r.flow_frames;
-}
 
 std::string verdict_of(const std::string& theory, const std::string& measured) {
   if (measured == "none") return "no convection measured";
@@ -406,9 +401,12 @@ Json to_json(const RunSummary& s) {
                    {"std_error", json_se(e.se)},
                    {"Qbar_plus", json_number(e.plus)},
                    {"Qbar_minus", json_number(e.minus)},
-                   {"samples", e.samples}});
+                   {"samples", e.samples},
+                   {"source", e.source},
+                   {"minus_transport", json_number(e.minus_transport)},
+                   {"minus_transport_std_error", json_se(e.minus_transport_se)}});
   j["estimates"] = std::move(est);
-  j["frames_estimate_aliased"] = s.frames_aliased;
+  j["legacy_in_situ_ignored"] = s.legacy_in_situ;
   j["pattern"] = s.label;
   j["reason"] = s.reason;
   j["convection"] = s.convection;
@@ -484,10 +482,17 @@ RunSummary run_summary_from_json(const nlohmann::json& j) {
     s.qbar_plus = number_of(j, "Qbar_plus");
     s.qbar_minus = number_of(j, "Qbar_minus");
     s.qbar_source = j.value("Qbar_source", "");
-    for (const auto& e : j.at("estimates"))
-      s.estimates.push_back({e.value("name", ""), number_of(e, "Qbar"), number_of(e, "std_error"),
-                             number_of(e, "Qbar_plus"), number_of(e, "Qbar_minus"), e.value("samples", 0L)});
-    s.frames_aliased = j.value("frames_estimate_aliased", false);
+    for (const auto& e : j.at("estimates")) {
+      std::string name = e.value("name", "");
+      if (name == "stroboscopic") name = "transport";  // older drumseg: the same estimator
+      else if (name == "in-situ" || name == "frames") name += " (mixed)";
+      s.estimates.push_back({name, number_of(e, "Qbar"), number_of(e, "std_error"), number_of(e, "Qbar_plus"),
+                             number_of(e, "Qbar_minus"), e.value("samples", 0L), e.value("source", ""),
+                             e.contains("minus_transport") ? number_of(e, "minus_transport") : kNaN,
+                             e.contains("minus_transport_std_error") ? number_of(e, "minus_transport_std_error")
+                                                                     : kNaN});
+    }
+    s.legacy_in_situ = j.value("legacy_in_situ_ignored", false);
     s.label = j.at("pattern").get<std::string>();
     s.reason = j.value("reason", "");
     s.convection = j.at("convection").get<bool>();
@@ -866,22 +871,24 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
     s.theory_direction = "n/a";
     s.drive_buoyancy_ratio = kNaN;
   }
-  const FlowRateEstimate& used = used_estimate(r);
+  const FlowRateEstimate& used = r.flow(r.flow_used);
   s.qbar = used.q_bar;
   s.qbar_se = used.std_error;
   s.qbar_plus = used.q_plus;
   s.qbar_minus = used.q_minus;
-  s.qbar_source = r.flow_used;
-  s.estimates.push_back({"frames", r.flow_frames.q_bar, r.flow_frames.std_error, r.flow_frames.q_plus,
-                         r.flow_frames.q_minus, r.flow_frames.samples});
-  if (r.flow_strobe.samples > 0)
-    s.estimates.push_back({"stroboscopic", r.flow_strobe.q_bar, r.flow_strobe.std_error, r.flow_strobe.q_plus,
-                           r.flow_strobe.q_minus, r.flow_strobe.samples});
-  if (r.flow_in_situ) {
-    const auto& e = r.flow_in_situ->estimate;
-    s.estimates.push_back({"in-situ", e.q_bar, e.std_error, e.q_plus, e.q_minus, e.samples});
+  s.qbar_source = analysis::to_string(r.flow_used);
+  for (const FlowEstimator e : analysis::kFlowEstimators) {
+    const FlowRateEstimate& f = r.flow(e);
+    RunSummary::Estimate row{analysis::to_string(e), f.q_bar, f.std_error, f.q_plus, f.q_minus, f.samples,
+                             r.flow_source(e)};
+    if (e != FlowEstimator::transport) {
+      const FlowDifference d = r.minus_transport(e);
+      row.minus_transport = d.value;
+      row.minus_transport_se = d.std_error;
+    }
+    s.estimates.push_back(std::move(row));
   }
-  s.frames_aliased = r.frames_aliased;
+  s.legacy_in_situ = r.legacy_in_situ;
   s.label = r.classification.label;
   s.reason = r.classification.reason;
   s.convection = r.classification.convection;
@@ -1012,20 +1019,42 @@ double plotted_Phi(const RunSummary& r) { return std::isfinite(r.Phi) ? r.Phi : 
 
 }  // namespace
 
-std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs) {
+std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, const std::string& estimate) {
   std::vector<plots::QbarCurve> curves;
   for (const auto& g : groups_by_mu(runs)) {
     plots::QbarCurve c;
     c.mu = g.mu;
     for (const RunSummary* r : g.runs) {
       const double Phi = plotted_Phi(*r);
-      if (!std::isfinite(Phi) || !std::isfinite(r->qbar)) continue;
-      c.points.push_back({std::clamp(Phi, 0.0, 1.0), r->qbar, std::isfinite(r->qbar_se) ? r->qbar_se : 0.0});
+      double q = r->qbar, se = r->qbar_se;
+      if (!estimate.empty()) {
+        const auto it = std::find_if(r->estimates.begin(), r->estimates.end(),
+                                     [&](const RunSummary::Estimate& e) { return e.name == estimate; });
+        if (it == r->estimates.end()) continue;
+        q = it->qbar;
+        se = it->se;
+      }
+      if (!std::isfinite(Phi) || !std::isfinite(q)) continue;
+      c.points.push_back({std::clamp(Phi, 0.0, 1.0), q, std::isfinite(se) ? se : 0.0});
     }
     if (g.gamma > 0) c.theory_zero_crossings_Phi = theory::zero_crossing_fractions(g.mu, g.gamma);
     if (!c.points.empty()) curves.push_back(std::move(c));
   }
   return curves;
+}
+
+std::vector<plots::QbarPanel> qbar_panels(const std::vector<RunSummary>& runs) {
+  std::vector<plots::QbarPanel> panels;
+  for (const auto& [name, title] : {std::pair<const char*, const char*>{"transport", "transport: the grains' drift (the roll)"},
+                                    {"eulerian-lab", "eulerian-lab: fixed boxes, lab v_z (the paper's Eq. 6)"}}) {
+    auto curves = qbar_curves(runs, name);
+    if (!curves.empty()) panels.push_back({title, std::move(curves)});
+  }
+  if (panels.empty()) {
+    auto curves = qbar_curves(runs);
+    if (!curves.empty()) panels.push_back({"", std::move(curves)});
+  }
+  return panels;
 }
 
 std::vector<std::pair<std::string, double>> qbar_letters(const std::vector<RunSummary>& runs) {
@@ -1232,12 +1261,17 @@ std::vector<std::vector<std::string>> run_rows(const RunSummary& r) {
       {"Q̄⁺", sig(r.qbar_plus, 4) + " s⁻¹"},
       {"Q̄⁻", sig(r.qbar_minus, 4) + " s⁻¹"},
   };
-  for (const auto& e : r.estimates)
-    rows.push_back({"estimate: " + e.name, sig(e.qbar, 4) + " ± " + sig(e.se, 2) + " s⁻¹ (Q̄⁺ " + sig(e.plus, 4) +
-                                               ", Q̄⁻ " + sig(e.minus, 4) + ", " + std::to_string(e.samples) +
-                                               " samples)" + (e.name == "frames" && r.frames_aliased
-                                                                  ? " — aliased, not used"
-                                                                  : "")});
+  for (const auto& e : r.estimates) {
+    std::string text = sig(e.qbar, 4) + " ± " + sig(e.se, 2) + " s⁻¹ (Q̄⁺ " + sig(e.plus, 4) + ", Q̄⁻ " +
+                       sig(e.minus, 4) + ", " + std::to_string(e.samples) + " samples" +
+                       (e.source.empty() ? "" : ", " + e.source) + ")";
+    if (std::isfinite(e.minus_transport))
+      text += "; − transport = " + sig(e.minus_transport, 4) + " ± " + sig(e.minus_transport_se, 2) + " s⁻¹";
+    rows.push_back({"estimate: " + e.name, text});
+  }
+  if (r.legacy_in_situ)
+    rows.push_back({"in-situ flow rate", "older file: its mixed-frame in-situ Q̄ (drum boxes, lab v_z) is ignored; "
+                                         "the Eulerian estimates come from the frames"});
   rows.push_back({"significance", num(r.significance, 1) + " se; column speed u_c = " + sig(r.column_speed, 3) +
                                       " m/s; convection " + (r.convection ? "significant" : "not significant")});
   rows.push_back({"label", r.label});
@@ -1299,7 +1333,7 @@ void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
         continue;
       auto strobe = [](const RunSummary& r) {
         for (const auto& e : r.estimates)
-          if (e.name == "stroboscopic") return sig(e.qbar, 4) + " ± " + sig(e.se, 2);
+          if (e.name == "transport") return sig(e.qbar, 4) + " ± " + sig(e.se, 2);
         return std::string("n/a");
       };
       auto row = [&](const RunSummary& r) {
@@ -1313,10 +1347,10 @@ void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
       rows.push_back(row(own));
       rows.push_back(row(peer));
       const bool same_sign = own.measured_direction == peer.measured_direction;
-      // Stroboscopic sense: Q̄ < 0 ccw, > 0 cw, when beyond 2 standard errors.
+      // Transport sense: Q̄ < 0 ccw, > 0 cw, when beyond 2 standard errors.
       auto strobe_sense = [](const RunSummary& r) {
         for (const auto& e : r.estimates)
-          if (e.name == "stroboscopic" && std::isfinite(e.se) && std::abs(e.qbar) > 2 * e.se)
+          if (e.name == "transport" && std::isfinite(e.se) && std::abs(e.qbar) > 2 * e.se)
             return std::string(e.qbar < 0 ? "ccw" : "cw");
         return std::string("none");
       };
@@ -1331,10 +1365,11 @@ void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
   doc.h2("Cross-check with a peer code");
   doc.para("A LAMMPS/LIGGGHTS dump of the same drum (same contact constants, deck from `drumseg export lammps`) next "
            "to the drumseg run of the same μ and Φ: window means of the mass centres [mm], the Q̄ ± se each is "
-           "judged by (a dump has no in-situ Q̄), the stroboscopic Q̄ of both (the like-for-like comparison) and "
+           "judged by (--flow; the Eulerian ones of a drumseg run come from its in-situ accumulators, a dump's from "
+           "its frames), the transport Q̄ of both (from the frames of both: the like-for-like comparison) and "
            "the label; Fig. 5 shows both species' mass centres of both runs over time.");
   doc.table({"run", "code", "N", "Φ measured", "window [s]", "z̄_h", "z̄_l", "x̄_h", "x̄_l", "Q̄ ± se (used)",
-             "Q̄ stroboscopic", "label", "convection"},
+             "Q̄ transport", "label", "convection"},
             rows);
 }
 
@@ -1494,13 +1529,14 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
       figs.skip("fig9_flow_rates", data.empty() ? "no trajectory among the runs" : "fewer than 2 frames in a window");
   }
   {
-    const auto curves = qbar_curves(summaries);
+    const auto panels = qbar_panels(summaries);
     const auto letters = qbar_letters(summaries);
-    if (!curves.empty())
+    if (!panels.empty())
       figs.draw("fig10_qbar_vs_phi",
-                "Fig. 10: Q̄ ± se vs measured Φ, one curve per μ, with the theory's zero crossings Φ* (dashed); "
-                "letters mark runs at the paper's cases A–D",
-                [&](const std::string& p) { plots::plot_qbar_vs_phi(p, curves, letters); });
+                "Fig. 10: Q̄ ± se vs measured Φ, one curve per μ, the transport (the roll) and the paper's Eq. 6 "
+                "(eulerian-lab) side by side, with the theory's zero crossings Φ* (dashed); letters mark runs at "
+                "the paper's cases A–D",
+                [&](const std::string& p) { plots::plot_qbar_panels(p, panels, letters); });
     else
       figs.skip("fig10_qbar_vs_phi", "no run has a finite Q̄ and Φ");
   }

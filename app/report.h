@@ -33,6 +33,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -91,14 +92,20 @@ struct RunSummary {
   std::string theory_direction;      // ccw, cw, none
   double drive_buoyancy_ratio = 0;
   double qbar = 0, qbar_se = 0, qbar_plus = 0, qbar_minus = 0;
-  std::string qbar_source;
+  std::string qbar_source;           // the estimator the label used (--flow)
   struct Estimate {
-    std::string name;
+    std::string name;                // transport, eulerian-lab, eulerian-drum
     double qbar, se, plus, minus;
     long samples;
+    std::string source;              // frames or in-situ
+    double minus_transport = std::numeric_limits<double>::quiet_NaN();     // Eulerian ones
+    double minus_transport_se = std::numeric_limits<double>::quiet_NaN();
   };
-  std::vector<Estimate> estimates;   // frames, stroboscopic, in-situ
-  bool frames_aliased = false;
+  // A report.json of an older drumseg names its estimates frames,
+  // stroboscopic (= transport) and in-situ (drum boxes with lab v_z: mixed);
+  // they are read back as "frames (mixed)", "transport", "in-situ (mixed)".
+  std::vector<Estimate> estimates;
+  bool legacy_in_situ = false;       // a format-1 in-situ flow rate was ignored
   std::string label, reason;
   bool convection = false;
   double significance = 0, column_speed = 0;
@@ -149,9 +156,15 @@ std::vector<RunData> read_report_figure_data(const std::string& path, const std:
 RunData collect_run(const std::string& path, const ReportOptions& options, bool with_animation);
 
 // Fig. 10's curves (runs grouped by mu, measured Phi, the theory's zero
-// crossings at each group's Gamma) and its letters (runs at a paper case).
-std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs);
+// crossings at each group's Gamma) of the Q̄ the labels used, or of the
+// named estimate (runs without it are left out), and its letters (runs at a
+// paper case).
+std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, const std::string& estimate = "");
 std::vector<std::pair<std::string, double>> qbar_letters(const std::vector<RunSummary>& runs);
+// Fig. 10's panels: the transport and the paper's Eq. 6 (eulerian-lab) side
+// by side; a panel no run has is left out (an older report.json has no
+// eulerian-lab), and with neither, the Q̄ the labels used.
+std::vector<plots::QbarPanel> qbar_panels(const std::vector<RunSummary>& runs);
 
 // See the top of this file. Runs that are report.json files contribute
 // their rows (and Fig. 8b, Fig. 10 points) but no trajectory figures.

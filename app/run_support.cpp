@@ -92,9 +92,6 @@ bool run_complete(const std::string& path) {
   }
 }
 
-const analysis::FlowRateEstimate& chosen_flow(const analysis::AnalysisResult& r) {
-  if (r.flow_used == "in-situ" && r.flow_in_situ) return r.flow_in_situ->estimate;
-  return r.flow_used == "stroboscopic" ? r.flow_strobe : r.flow_frames;
-}
+const analysis::FlowRateEstimate& chosen_flow(const analysis::AnalysisResult& r) { return r.flow(r.flow_used); }
 
 }  // namespace drumseg::app

@@ -5,7 +5,7 @@
 // whatever the order of the curves. Drawn as well: the zero line, a vertical
 // dashed line at each of a curve's theory zero crossings (Eq. 4, e.g.
 // theory::zero_crossing_angles / π) labelled "Φ* = 0.3767", and letters at
-// chosen cases (the paper's A-D).
+// chosen cases (the paper's A-D). Optionally two panels side by side.
 #pragma once
 
 #include <string>
@@ -36,6 +36,20 @@ struct QbarCurve {
 // std::invalid_argument on bad input (before any file is written) and
 // std::runtime_error if gnuplot fails.
 void plot_qbar_vs_phi(const std::string& path, const std::vector<QbarCurve>& curves,
+                      const std::vector<std::pair<std::string, double>>& labelled_points);
+
+// One panel of Fig. 10: a title (e.g. the estimator of Q̄) and its curves.
+struct QbarPanel {
+  std::string title;
+  std::vector<QbarCurve> curves;
+};
+
+// 1 or 2 panels side by side (e.g. the transport and the paper's Eq. 6) on
+// one Q̄ scale, each drawn as plot_qbar_vs_phi draws its curves (an empty
+// title: the default one); markers and colours follow μ across the panels.
+// The same checks per panel, and throws std::invalid_argument for no or more
+// than 2 panels.
+void plot_qbar_panels(const std::string& path, const std::vector<QbarPanel>& panels,
                       const std::vector<std::pair<std::string, double>>& labelled_points);
 
 }  // namespace drumseg::plots

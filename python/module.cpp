@@ -68,7 +68,7 @@ PYBIND11_MODULE(drumseg, m) {
       "analyze(path, **options) -> dict: the content of `drumseg analyze`'s summary.json (numbers as floats,\n"
       "arrays as numpy arrays, null as None / NaN).\n\n"
       "options: those of `drumseg analyze --help` besides --out, --force, --track, '-' written '_' and\n"
-      "--from as from_ (from_=2.0, to=4.0, flow='stroboscopic', blocks=20, dt=1e-5, heavy_types=[2], ...).\n"
+      "--from as from_ (from_=2.0, to=4.0, flow='eulerian-lab', blocks=20, dt=1e-5, heavy_types=[2], ...).\n"
       "Raises ValueError for bad options, OSError for a file that cannot be read.");
   m.def(
       "classify",

@@ -7,29 +7,36 @@
 
 namespace drumseg::sim {
 
-FlowRateAccumulator::FlowRateAccumulator(FlowRateGrid grid, double block_time)
-    : grid_(grid), block_time_(block_time), sum_(grid.bins, 0.0), block_sum_(grid.bins, 0.0) {
+const char* estimator_name(FlowFrame frame) { return frame == FlowFrame::lab ? "eulerian-lab" : "eulerian-drum"; }
+
+std::vector<double> flow_rates(const FlowRateGrid& grid, FlowFrame frame, const std::vector<Vec3>& x,
+                               const std::vector<Vec3>& v, double drum_position, double drum_velocity) {
+  std::vector<double> q(grid.bins, 0.0);
+  const bool lab = frame == FlowFrame::lab;
+  const double half = grid.lx / 2.0, dz = lab ? drum_position : 0.0, dv = lab ? drum_velocity : 0.0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double z = x[i].z() + dz;
+    if (std::abs(x[i].x()) >= half || z < 0.0) continue;
+    const auto j = static_cast<long>(z / grid.lz);
+    if (j < grid.bins) q[j] += (v[i].z() + dv) / grid.lz;
+  }
+  return q;
+}
+
+FlowRateAccumulator::FlowRateAccumulator(FlowRateGrid grid, FlowFrame frame, double block_time)
+    : grid_(grid), frame_(frame), block_time_(block_time), sum_(grid.bins, 0.0), block_sum_(grid.bins, 0.0) {
   if (grid.bins < 1 || !(grid.lx > 0) || !(grid.lz > 0) || !(block_time > 0))
     throw std::invalid_argument("FlowRateAccumulator: bins, lx, lz and block_time must be > 0");
 }
 
 std::vector<double> FlowRateAccumulator::sample(const Simulation& sim) const {
-  std::vector<double> q(grid_.bins, 0.0);
-  const double half = grid_.lx / 2.0, vz_drum = sim.drum_velocity();
-  const auto& x = sim.positions();
-  const auto& v = sim.velocities();
-  for (size_t i = 0; i < x.size(); ++i) {
-    if (std::abs(x[i].x()) >= half || x[i].z() < 0.0) continue;
-    const auto j = static_cast<long>(x[i].z() / grid_.lz);
-    if (j < grid_.bins) q[j] += (v[i].z() + vz_drum) / grid_.lz;
-  }
-  return q;
+  return flow_rates(grid_, frame_, sim.positions(), sim.velocities(), sim.drum_position(), sim.drum_velocity());
 }
 
-void FlowRateAccumulator::add(const Simulation& sim) {
-  const double t = sim.time();
+void FlowRateAccumulator::add(double t, const std::vector<double>& q) {
+  if (static_cast<int>(q.size()) != grid_.bins)
+    throw std::invalid_argument("FlowRateAccumulator: a sample has the wrong number of bins");
   if (samples_ == 0) first_time_ = block_start_ = t;
-  const auto q = sample(sim);
   for (int j = 0; j < grid_.bins; ++j) {
     sum_[j] += q[j];
     block_sum_[j] += q[j];

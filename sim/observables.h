@@ -3,11 +3,14 @@
 //
 // - FlowRateAccumulator: the local flow rates of the paper's Section 3,
 //   Q_z,j = sum_i v_z,i / L_z over the grains i whose centre lies in
-//   subregion j; 25 subregions L_x x L_y x L_z = 20 x 20 x 5 mm stacked from
-//   the drum's bottom along its vertical centre line (|x| < L_x/2, all y,
-//   5j mm <= z < 5(j+1) mm in the drum frame); v_z in the lab frame
-//   (v_z + z_vib'). Means per block of `block_time` seconds give the
-//   standard error.
+//   subregion j; 25 subregions L_x x L_y x L_z = 20 x 20 x 5 mm stacked along
+//   the drum's vertical centre line (|x| < L_x/2, all y, 5j mm <= z < 5(j+1)
+//   mm), boxes and velocity in one frame (FlowFrame):
+//     eulerian-lab:  boxes fixed in the lab at the drum's rest position, lab
+//                    height z + z_vib and lab v_z + z_vib' (the paper's Eq. 6);
+//     eulerian-drum: boxes fixed in the drum, drum-frame z and v_z.
+//   Their column sums differ by <N_col(t) z_vib'(t)> / L_z (N_col: grains in
+//   the column). Means per block of `block_time` seconds give the error.
 // - WallMapAccumulator: sums of F_n, F_tau and counts of cylinder contacts
 //   in (theta, phase) bins, theta in [-pi, pi), phase psi in [0, 2 pi).
 #pragma once
@@ -27,15 +30,28 @@ struct FlowRateGrid {
   double lz = 0.005;  // [m]
 };
 
+enum class FlowFrame { lab, drum };
+
+// "eulerian-lab" or "eulerian-drum".
+const char* estimator_name(FlowFrame frame);
+
+// Q_z,j [1/s] of grains at drum-frame positions x with drum-frame velocities
+// v, the drum at z_vib = drum_position moving at z_vib' = drum_velocity.
+std::vector<double> flow_rates(const FlowRateGrid& grid, FlowFrame frame, const std::vector<Vec3>& x,
+                               const std::vector<Vec3>& v, double drum_position, double drum_velocity);
+
 class FlowRateAccumulator {
  public:
-  FlowRateAccumulator(FlowRateGrid grid, double block_time);
+  FlowRateAccumulator(FlowRateGrid grid, FlowFrame frame, double block_time);
 
   // Q_z,j of the current state [1/s].
   std::vector<double> sample(const Simulation& sim) const;
-  void add(const Simulation& sim);
+  void add(const Simulation& sim) { add(sim.time(), sample(sim)); }
+  // One sample q (grid().bins values) taken at time t.
+  void add(double t, const std::vector<double>& q);
 
   const FlowRateGrid& grid() const { return grid_; }
+  FlowFrame frame() const { return frame_; }
   double block_time() const { return block_time_; }
   long samples() const { return samples_; }
   double first_time() const { return first_time_; }
@@ -57,6 +73,7 @@ class FlowRateAccumulator {
 
  private:
   FlowRateGrid grid_;
+  FlowFrame frame_;
   double block_time_;
   long samples_ = 0, block_samples_ = 0;
   double first_time_ = 0.0, last_time_ = 0.0, block_start_ = 0.0;
@@ -95,13 +112,19 @@ inline double block_time_in_double_periods(double block_time, double frequency) 
   return two_periods * std::max(1.0, std::floor(block_time / two_periods + 1e-9));
 }
 
-// Both accumulators of a run, as configured by the output.* keys.
+// The accumulators of a run, as configured by the output.* keys.
 struct Averages {
   explicit Averages(const SimConfig& c)
-      : flow(FlowRateGrid{}, block_time_in_double_periods(c.block_time, c.frequency)),
+      : flow_lab(FlowRateGrid{}, FlowFrame::lab, block_time_in_double_periods(c.block_time, c.frequency)),
+        flow_drum(FlowRateGrid{}, FlowFrame::drum, block_time_in_double_periods(c.block_time, c.frequency)),
         map(c.map_theta_bins, c.map_phase_bins) {}
-  FlowRateAccumulator flow;
+  FlowRateAccumulator flow_lab, flow_drum;
   WallMapAccumulator map;
+  void add(const Simulation& sim) {
+    flow_lab.add(sim);
+    flow_drum.add(sim);
+    map.add(sim.phase(), sim.wall_contacts());
+  }
   // Whether the step about to be taken (number `next`, ending at time t) is sampled.
   static bool sampled(const SimConfig& c, long next, double t) {
     return t >= c.average_from && next % c.average_every == 0;

@@ -132,10 +132,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     sim.set_record_wall_contacts(sample || average);
     sim.step();
     if (sample) writer->append_wall_contacts(sim);
-    if (average) {
-      averages.flow.add(sim);
-      averages.map.add(sim.phase(), sim.wall_contacts());
-    }
+    if (average) averages.add(sim);
     if (next % frame_every == 0) writer->append_frame(sim);
     if (seconds_since(last_checkpoint) >= config.checkpoint_interval) {
       checkpoint();

@@ -15,9 +15,13 @@
 //   /observables/wall_contacts/{time,phase,theta,fn,ftau,grain}  one row per
 //        grain touching the cylinder at each sampled step (F_n inward,
 //        F_tau counterclockwise, [N])
-//   /observables/flow_rate/{mean,block_means}     in-situ Q_z,j [1/s]: mean [25] and per-block
-//        means [blocks][25] over the averaging window; attributes samples,
-//        first_time, last_time, lx, lz, block_time (sim/observables.h)
+//   /observables/flow_rate_eulerian_lab/{mean,block_means}   in-situ Q_z,j [1/s] with boxes
+//        fixed in the lab (lab z and v_z, the paper's Eq. 6): mean [25] and per-block
+//        means [blocks][25] over the averaging window; attributes estimator
+//        (= "eulerian-lab"), samples, first_time, last_time, lx, lz, block_time
+//        (sim/observables.h)
+//   /observables/flow_rate_eulerian_drum/{mean,block_means}  the same with boxes fixed in
+//        the drum and drum-frame v_z (estimator = "eulerian-drum")
 //   /observables/wall_force_map/{sum_fn,sum_ftau,count,phase_samples}  in-situ
 //        sums over cylinder contacts in [theta_bins][phase_bins] (theta from
 //        -pi, phase from 0, uniform bins) and sampled steps per phase bin;
@@ -28,6 +32,10 @@
 // Every dataset but box/edges is chunked with HDF5's Fletcher-32 checksum
 // filter (position, velocity and angular_velocity one frame per chunk), so
 // that corrupted bytes are a read error rather than wrong numbers.
+//
+// Format 1 (older drumseg) stored one in-situ flow rate, /observables/flow_rate,
+// with drum-fixed boxes and lab v_z: a mix of frames box by box (kLegacyFlowRate;
+// readers ignore it).
 //
 // Lab-frame positions are z + drum_position; lab-frame vertical velocities
 // are v_z + z_vib' (z_vib' = A 2 pi f cos(2 pi f t)). Time t = 0 is the start
@@ -47,7 +55,9 @@ inline constexpr const char* kBox = "/particles/grains/box";
 inline constexpr const char* kDrumPosition = "/observables/drum_position";
 inline constexpr const char* kDrumPhase = "/observables/drum_phase";
 inline constexpr const char* kWallContacts = "/observables/wall_contacts";
-inline constexpr const char* kFlowRate = "/observables/flow_rate";
+inline constexpr const char* kFlowRateLab = "/observables/flow_rate_eulerian_lab";
+inline constexpr const char* kFlowRateDrum = "/observables/flow_rate_eulerian_drum";
+inline constexpr const char* kLegacyFlowRate = "/observables/flow_rate";  // format 1: mixed frames
 inline constexpr const char* kWallMap = "/observables/wall_force_map";
 inline constexpr const char* kParameters = "/parameters";
 inline constexpr const char* kCheckpoint = "/checkpoint";
@@ -62,7 +72,7 @@ inline constexpr const char* kWallColumns[] = {"time", "phase", "theta", "fn", "
 
 // Attributes of the root group.
 inline constexpr const char* kFormatAttr = "drumseg_format";  // = kFormatVersion
-inline constexpr int kFormatVersion = 1;
+inline constexpr int kFormatVersion = 2;  // 1: the mixed kLegacyFlowRate
 inline constexpr const char* kFrameAttr = "frame";            // = "drum"
 inline constexpr const char* kCompleteAttr = "complete";      // 1 when the run finished
 

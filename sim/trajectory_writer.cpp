@@ -1,5 +1,6 @@
 #include "trajectory_writer.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -219,54 +220,81 @@ std::vector<double> flatten(const std::vector<std::vector<double>>& rows) {
   return out;
 }
 
-// The full state of the averages, inside a checkpoint slot.
-void write_averages(H5::Group& g, const Averages& a) {
-  const auto f = a.flow.save();
-  const hsize_t bins = static_cast<hsize_t>(a.flow.grid().bins);
-  put_doubles(g, "flow_sum", f.sum);
-  put_doubles(g, "flow_block_sum", f.block_sum);
-  put_doubles(g, "flow_blocks", flatten(f.blocks), bins);
-  const std::vector<double> scalars{static_cast<double>(f.samples), static_cast<double>(f.block_samples),
-                                    f.first_time, f.last_time, f.block_start,
-                                    static_cast<double>(a.map.samples())};
-  put_doubles(g, "averages_scalars", scalars);
-  put_doubles(g, "map_fn", a.map.sum_fn());
-  put_doubles(g, "map_ftau", a.map.sum_ftau());
-  put_doubles(g, "map_count", a.map.count());
-  put_doubles(g, "map_phase_samples", a.map.phase_samples());
+// Checkpoint dataset names of one flow-rate accumulator: flow_<estimator>_*.
+std::string flow_key(const FlowRateAccumulator& a, const char* what) {
+  std::string name = estimator_name(a.frame());
+  std::replace(name.begin(), name.end(), '-', '_');
+  return "flow_" + name + "_" + what;
 }
 
-void read_averages(const H5::Group& g, Averages& a) {
-  const auto sc = get_doubles(g, "averages_scalars");
-  if (sc.size() != 6) throw std::runtime_error("checkpoint: bad averages_scalars");
+void write_flow_state(H5::Group& g, const FlowRateAccumulator& a) {
+  const auto f = a.save();
+  const hsize_t bins = static_cast<hsize_t>(a.grid().bins);
+  put_doubles(g, flow_key(a, "sum"), f.sum);
+  put_doubles(g, flow_key(a, "block_sum"), f.block_sum);
+  put_doubles(g, flow_key(a, "blocks"), flatten(f.blocks), bins);
+  put_doubles(g, flow_key(a, "scalars"), {static_cast<double>(f.samples), static_cast<double>(f.block_samples),
+                                          f.first_time, f.last_time, f.block_start});
+}
+
+void read_flow_state(const H5::Group& g, FlowRateAccumulator& a) {
+  const auto sc = get_doubles(g, flow_key(a, "scalars"));
+  if (sc.size() != 5) throw std::runtime_error("checkpoint: bad " + flow_key(a, "scalars"));
   FlowRateAccumulator::State f;
   f.samples = static_cast<long>(sc[0]);
   f.block_samples = static_cast<long>(sc[1]);
   f.first_time = sc[2];
   f.last_time = sc[3];
   f.block_start = sc[4];
-  f.sum = get_doubles(g, "flow_sum");
-  f.block_sum = get_doubles(g, "flow_block_sum");
-  const auto flat = get_doubles(g, "flow_blocks");
-  const size_t bins = static_cast<size_t>(a.flow.grid().bins);
+  f.sum = get_doubles(g, flow_key(a, "sum"));
+  f.block_sum = get_doubles(g, flow_key(a, "block_sum"));
+  const auto flat = get_doubles(g, flow_key(a, "blocks"));
+  const size_t bins = static_cast<size_t>(a.grid().bins);
   for (size_t k = 0; k + bins <= flat.size(); k += bins) f.blocks.emplace_back(flat.begin() + k, flat.begin() + k + bins);
-  a.flow.restore(f);
-  a.map.restore(static_cast<long>(sc[5]), get_doubles(g, "map_fn"), get_doubles(g, "map_ftau"),
+  a.restore(f);
+}
+
+// The full state of the averages, inside a checkpoint slot.
+void write_averages(H5::Group& g, const Averages& a) {
+  write_flow_state(g, a.flow_lab);
+  write_flow_state(g, a.flow_drum);
+  put_doubles(g, "map_samples", {static_cast<double>(a.map.samples())});
+  put_doubles(g, "map_fn", a.map.sum_fn());
+  put_doubles(g, "map_ftau", a.map.sum_ftau());
+  put_doubles(g, "map_count", a.map.count());
+  put_doubles(g, "map_phase_samples", a.map.phase_samples());
+}
+
+void read_averages(const H5::Group& g, Averages& a, const std::string& path) {
+  if (!g.nameExists(flow_key(a.flow_lab, "scalars")))
+    throw std::runtime_error(path + ": the checkpoint was written by an older drumseg (format 1, one mixed-frame "
+                                    "flow-rate accumulator) and cannot be resumed by this version; start the run again");
+  read_flow_state(g, a.flow_lab);
+  read_flow_state(g, a.flow_drum);
+  const auto samples = get_doubles(g, "map_samples");
+  if (samples.size() != 1) throw std::runtime_error("checkpoint: bad map_samples");
+  a.map.restore(static_cast<long>(samples[0]), get_doubles(g, "map_fn"), get_doubles(g, "map_ftau"),
                 get_doubles(g, "map_count"), get_doubles(g, "map_phase_samples"));
+}
+
+void write_flow_results(H5::H5File& f, const char* group, const FlowRateAccumulator& a) {
+  H5::Group flow = ensure_group(f, group);
+  const hsize_t bins = static_cast<hsize_t>(a.grid().bins);
+  set_str_attr(flow, "estimator", estimator_name(a.frame()));
+  put_doubles(flow, "mean", a.mean());
+  put_doubles(flow, "block_means", flatten(a.block_means()), bins);
+  set_attr(flow, "samples", a.samples(), PredType::NATIVE_LONG);
+  set_attr(flow, "first_time", a.first_time(), PredType::NATIVE_DOUBLE);
+  set_attr(flow, "last_time", a.last_time(), PredType::NATIVE_DOUBLE);
+  set_attr(flow, "lx", a.grid().lx, PredType::NATIVE_DOUBLE);
+  set_attr(flow, "lz", a.grid().lz, PredType::NATIVE_DOUBLE);
+  set_attr(flow, "block_time", a.block_time(), PredType::NATIVE_DOUBLE);
 }
 
 // The results of the averages, where readers look for them.
 void write_results(H5::H5File& f, const Averages& a) {
-  H5::Group flow = ensure_group(f, layout::kFlowRate);
-  const hsize_t bins = static_cast<hsize_t>(a.flow.grid().bins);
-  put_doubles(flow, "mean", a.flow.mean());
-  put_doubles(flow, "block_means", flatten(a.flow.block_means()), bins);
-  set_attr(flow, "samples", a.flow.samples(), PredType::NATIVE_LONG);
-  set_attr(flow, "first_time", a.flow.first_time(), PredType::NATIVE_DOUBLE);
-  set_attr(flow, "last_time", a.flow.last_time(), PredType::NATIVE_DOUBLE);
-  set_attr(flow, "lx", a.flow.grid().lx, PredType::NATIVE_DOUBLE);
-  set_attr(flow, "lz", a.flow.grid().lz, PredType::NATIVE_DOUBLE);
-  set_attr(flow, "block_time", a.flow.block_time(), PredType::NATIVE_DOUBLE);
+  write_flow_results(f, layout::kFlowRateLab, a.flow_lab);
+  write_flow_results(f, layout::kFlowRateDrum, a.flow_drum);
   H5::Group map = ensure_group(f, layout::kWallMap);
   const hsize_t np = static_cast<hsize_t>(a.map.phase_bins());
   put_doubles(map, "sum_fn", a.map.sum_fn(), np);
@@ -384,7 +412,7 @@ TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& s
     s.neighbors.spring = vec("nl_spring");
     s.neighbors.x_ref = vec("nl_xref");
     sim.restore(s);
-    read_averages(g, averages);
+    read_averages(g, averages, path);
 
     const long frames = get_attr<long>(g, "frames", PredType::NATIVE_LONG);
     const long wall_rows = get_attr<long>(g, "wall_rows", PredType::NATIVE_LONG);

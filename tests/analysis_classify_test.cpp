@@ -235,8 +235,9 @@ INSTANTIATE_TEST_SUITE_P(AllSix, SyntheticPatterns,
                            return s;
                          });
 
-// The sign of Q̄ follows the roll direction, both estimates agree, and the
-// stroboscopic one is the more precise (the frame one carries the bounce).
+// The sign of Q̄ follows the roll direction in all three estimates, and the
+// transport is the most precise (the Eulerian ones carry the bounce) and
+// labels the pattern.
 TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
   for (const Pattern p : {Pattern::cw_two_eye, Pattern::ccw_two_eye}) {
     synthetic::Spec s;
@@ -248,43 +249,23 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
     const AnalysisResult r = analyze(src, nullptr, AnalysisOptions{});
     fs::remove(path);
     const double sign = p == Pattern::cw_two_eye ? 1.0 : -1.0;
-    EXPECT_GT(sign * r.flow_frames.q_bar, 3 * r.flow_frames.std_error);
-    EXPECT_GT(sign * r.flow_strobe.q_bar, 10 * r.flow_strobe.std_error);
-    // The two estimates agree within 3 combined standard errors (the frame
-    // estimate carries the drum's bounce, N_in(t) A 2 pi f cos psi / L_z).
-    EXPECT_NEAR(r.flow_strobe.q_bar, r.flow_frames.q_bar,
-                3 * std::hypot(r.flow_strobe.std_error, r.flow_frames.std_error));
-    EXPECT_LT(r.flow_strobe.std_error, r.flow_frames.std_error);
-    EXPECT_EQ(r.flow_used, "stroboscopic");
+    for (const FlowEstimator e : {FlowEstimator::eulerian_lab, FlowEstimator::eulerian_drum})
+      EXPECT_GT(sign * r.flow(e).q_bar, 3 * r.flow(e).std_error) << to_string(e);
+    EXPECT_GT(sign * r.transport.q_bar, 10 * r.transport.std_error);
+    // The rolls turn once in 2 s: no sub-period loops, so the Eulerian and
+    // the transport estimates agree within 3 combined standard errors.
+    EXPECT_LT(std::abs(r.minus_transport(FlowEstimator::eulerian_lab).value),
+              3 * r.minus_transport(FlowEstimator::eulerian_lab).std_error);
+    EXPECT_LT(r.transport.std_error, r.frames_lab.std_error);
+    EXPECT_EQ(r.flow_used, FlowEstimator::transport);
+    EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_lab), "frames");
   }
 }
 
-// Frames from memory.
-class VectorSource : public FrameSource {
- public:
-  VectorSource(std::vector<Frame> frames, GrainTable grains) : frames_(std::move(frames)), grains_(std::move(grains)) {}
-  bool next(Frame& f) override {
-    if (k_ >= frames_.size()) return false;
-    f = frames_[k_++];
-    return true;
-  }
-  const GrainTable& grains() const override { return grains_; }
-  const DrumDescription& drum() const override { return drum_; }
-  const std::string& path() const override { return path_; }
-  TimeRange time_range() override { return {frames_.front().time, frames_.back().time, static_cast<long>(frames_.size())}; }
-
- private:
-  std::vector<Frame> frames_;
-  GrainTable grains_;
-  DrumDescription drum_;
-  std::string path_ = "memory";
-  size_t k_ = 0;
-};
-
 // A still, mixed bed bouncing with a 4th harmonic, written every 3/4 period
 // (cos 4 psi = 1 in every frame): the frame mean of v_z is a large, precise,
-// wrong Q̄. The analysis must see the disagreement, use the stroboscopic
-// estimate and call the bed mixed, not convecting.
+// wrong Eulerian Q̄. The analysis shows it as a large Eulerian-minus-transport
+// difference, labels by the transport and calls the bed mixed, not convecting.
 TEST(SyntheticFlow, AliasedFramesAreNotTrusted) {
   const double f = 20, w = 2 * std::numbers::pi * f, B = 3e-4;
   const int n = 200;
@@ -316,13 +297,14 @@ TEST(SyntheticFlow, AliasedFramesAreNotTrusted) {
     }
     frames.push_back(std::move(fr));
   }
-  VectorSource src(std::move(frames), g);
+  synthetic::VectorSource src(std::move(frames), g);
   const AnalysisResult r = analyze(src, nullptr, AnalysisOptions{});
-  EXPECT_GT(r.flow_frames.q_bar, 1000.0);                          // the alias: N 4 B omega / L_z
-  EXPECT_LT(r.flow_frames.std_error, r.flow_strobe.std_error);     // with a smaller error bar
-  EXPECT_TRUE(r.frames_aliased);
-  EXPECT_EQ(r.flow_used, "stroboscopic");
-  EXPECT_LT(std::abs(r.flow_strobe.q_bar), 3 * r.flow_strobe.std_error + 1e-9);
+  EXPECT_GT(r.frames_lab.q_bar, 1000.0);                        // the alias: N 4 B omega / L_z
+  EXPECT_LT(r.frames_lab.std_error, r.transport.std_error);     // with a smaller error bar
+  const FlowDifference d = r.minus_transport(FlowEstimator::eulerian_lab);
+  EXPECT_GT(d.value, 10 * d.std_error);
+  EXPECT_EQ(r.flow_used, FlowEstimator::transport);
+  EXPECT_LT(std::abs(r.transport.q_bar), 3 * r.transport.std_error + 1e-9);
   EXPECT_EQ(r.classification.label, "mixed") << r.classification.reason;
 }
 

@@ -1,15 +1,19 @@
 // The in-situ flow rates of a drumseg file, read back with and without a
-// start time: a file whose 10 blocks of 1 s (from t = 2 s) have the known
-// totals 0, 1, ..., 9 gives back the stored mean over all blocks, and from
-// t = 5 s the mean, the block count, the span and the standard error of
-// blocks 3..9 alone.
+// start time: a file whose 10 eulerian-lab blocks of 1 s (from t = 2 s)
+// have the known totals 0, 1, ..., 9 gives back the stored mean over all
+// blocks, and from t = 5 s the mean, the block count, the span and the
+// standard error of blocks 3..9 alone; the eulerian-drum accumulator is read
+// from its own group. A file of format 1 (one mixed-frame flow rate) is read
+// without in-situ flow rates, and its checkpoint is refused by --resume.
 #include "analysis/in_situ.h"
 
+#include <H5Cpp.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 
+#include "sim/trajectory_layout.h"
 #include "sim/trajectory_writer.h"
 
 namespace drumseg::analysis {
@@ -24,7 +28,7 @@ std::string write_file(const std::string& name) {
   sim::Simulation s(c);
   s.add_grains(sim::kLight, {sim::Vec3(0.0, 0.01, 0.01)});
   sim::Averages av(c);
-  sim::FlowRateAccumulator::State st = av.flow.save();
+  sim::FlowRateAccumulator::State st = av.flow_lab.save();
   const size_t bins = st.sum.size();
   st.samples = 1000;  // 100 per block
   st.block_samples = 0;
@@ -41,7 +45,15 @@ std::string write_file(const std::string& name) {
   st.sum[bins - 1] = -1000.0;
   st.sum[1] = 500.0;
   st.block_sum.assign(bins, 0.0);
-  av.flow.restore(st);
+  av.flow_lab.restore(st);
+  // Eulerian-drum: two blocks of total 7 each (box 5).
+  sim::FlowRateAccumulator::State d = st;
+  d.blocks.assign(2, std::vector<double>(bins, 0.0));
+  d.blocks[0][5] = d.blocks[1][5] = 7.0;
+  d.samples = 200;
+  d.sum.assign(bins, 0.0);
+  d.sum[5] = 1400.0;
+  av.flow_drum.restore(d);
   sim::TrajectoryWriter w(path, s, true, {});
   w.write_checkpoint(s, av);
   return path;
@@ -55,7 +67,7 @@ double sd_over_sqrt_n(double lo, double hi) {  // of the integers lo..hi
 }
 
 TEST(InSituFlowRate, AllBlocksWithoutAStartTime) {
-  const auto r = read_in_situ_flow_rate(write_file("drumseg_in_situ_all.h5"));
+  const auto r = read_in_situ_flow_rate(write_file("drumseg_in_situ_all.h5"), FlowEstimator::eulerian_lab);
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->blocks, 10);
   EXPECT_NEAR(r->estimate.mean[0], 4.5, 1e-12);
@@ -66,7 +78,7 @@ TEST(InSituFlowRate, AllBlocksWithoutAStartTime) {
 
 TEST(InSituFlowRate, OnlyTheBlocksAfterTheStartTime) {
   const std::string path = write_file("drumseg_in_situ_from.h5");
-  const auto r = read_in_situ_flow_rate(path, 5.0);
+  const auto r = read_in_situ_flow_rate(path, FlowEstimator::eulerian_lab, 5.0);
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->blocks, 7);  // blocks starting at 5, 6, ..., 11 s
   EXPECT_NEAR(r->estimate.mean[0], 6.0, 1e-12);
@@ -78,9 +90,67 @@ TEST(InSituFlowRate, OnlyTheBlocksAfterTheStartTime) {
   EXPECT_EQ(r->estimate.samples, 700);
   EXPECT_NEAR(r->estimate.std_error, sd_over_sqrt_n(3, 9), 1e-9);
   // A start inside block 2 (4..5 s) keeps the blocks from 5 s on as well.
-  EXPECT_EQ(read_in_situ_flow_rate(path, 4.5)->blocks, 7);
+  EXPECT_EQ(read_in_situ_flow_rate(path, FlowEstimator::eulerian_lab, 4.5)->blocks, 7);
   // No whole block after the start: nothing.
-  EXPECT_FALSE(read_in_situ_flow_rate(path, 11.5).has_value());
+  EXPECT_FALSE(read_in_situ_flow_rate(path, FlowEstimator::eulerian_lab, 11.5).has_value());
+}
+
+TEST(InSituFlowRate, EachEulerianEstimatorHasItsOwnGroup) {
+  const std::string path = write_file("drumseg_in_situ_drum.h5");
+  const auto d = read_in_situ_flow_rate(path, FlowEstimator::eulerian_drum);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->blocks, 2);
+  EXPECT_NEAR(d->estimate.mean[5], 7.0, 1e-12);
+  EXPECT_NEAR(d->estimate.q_bar, 7.0, 1e-12);
+  EXPECT_EQ(d->estimate.std_error, 0.0);
+  EXPECT_FALSE(has_legacy_in_situ_flow_rate(path));
+  EXPECT_THROW(read_in_situ_flow_rate(path, FlowEstimator::transport), std::invalid_argument);
+  H5::H5File f(path, H5F_ACC_RDONLY);
+  H5::Attribute a = f.openGroup(sim::layout::kFlowRateDrum).openAttribute("estimator");
+  std::string name;
+  a.read(a.getStrType(), name);
+  EXPECT_EQ(name, "eulerian-drum");
+}
+
+// A format-1 file: its only in-situ flow rate is /observables/flow_rate
+// (drum boxes, lab v_z) and its checkpoint holds the one mixed accumulator.
+std::string make_format1(const std::string& name) {
+  const std::string path = write_file(name);
+  H5::H5File f(path, H5F_ACC_RDWR);
+  f.unlink(sim::layout::kFlowRateDrum);
+  f.move(sim::layout::kFlowRateLab, sim::layout::kLegacyFlowRate);
+  H5::Group slot = f.openGroup(std::string(sim::layout::kCheckpoint) + "/slot0");
+  for (const char* what : {"sum", "block_sum", "blocks"}) {
+    slot.move(std::string("flow_eulerian_lab_") + what, std::string("flow_") + what);
+    slot.unlink(std::string("flow_eulerian_drum_") + what);
+  }
+  slot.unlink("flow_eulerian_lab_scalars");
+  slot.unlink("flow_eulerian_drum_scalars");
+  return path;
+}
+
+TEST(InSituFlowRate, Format1MixedFlowRateIsIgnored) {
+  const std::string path = make_format1("drumseg_in_situ_format1.h5");
+  EXPECT_TRUE(has_legacy_in_situ_flow_rate(path));
+  EXPECT_FALSE(read_in_situ_flow_rate(path, FlowEstimator::eulerian_lab).has_value());
+  EXPECT_FALSE(read_in_situ_flow_rate(path, FlowEstimator::eulerian_drum).has_value());
+}
+
+TEST(InSituFlowRate, Format1CheckpointIsRefusedByResume) {
+  const std::string path = make_format1("drumseg_in_situ_format1_resume.h5");
+  sim::SimConfig c;
+  c.light.count = 1;
+  c.heavy.count = 0;
+  sim::Simulation s(c);
+  sim::Averages av(c);
+  try {
+    sim::TrajectoryWriter::resume(path, s, av);
+    FAIL() << "resumed a format-1 checkpoint";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("older drumseg"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line";
+  }
 }
 
 }  // namespace

@@ -13,12 +13,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "analysis/frame.h"
 #include "sim/trajectory_writer.h"
 
 namespace drumseg::analysis::synthetic {
@@ -187,8 +189,32 @@ inline sim::SimConfig config_of(const Spec& s, int heavy, int light) {
   return c;
 }
 
-// Writes the trajectory as a drumseg HDF5 file.
-inline void write_hdf5(Trajectory& t, const std::string& path) {
+// Frames from memory (DrumDescription defaults: R = 50 mm, T_c = 20 mm, 20 Hz).
+class VectorSource : public FrameSource {
+ public:
+  VectorSource(std::vector<Frame> frames, GrainTable grains) : frames_(std::move(frames)), grains_(std::move(grains)) {}
+  bool next(Frame& f) override {
+    if (k_ >= frames_.size()) return false;
+    f = frames_[k_++];
+    return true;
+  }
+  const GrainTable& grains() const override { return grains_; }
+  const DrumDescription& drum() const override { return drum_; }
+  const std::string& path() const override { return path_; }
+  TimeRange time_range() override { return {frames_.front().time, frames_.back().time, static_cast<long>(frames_.size())}; }
+
+ private:
+  std::vector<Frame> frames_;
+  GrainTable grains_;
+  DrumDescription drum_;
+  std::string path_ = "memory";
+  size_t k_ = 0;
+};
+
+// Writes the trajectory as a drumseg HDF5 file; before_complete (if any) may
+// add to it (e.g. a checkpoint with in-situ averages).
+inline void write_hdf5(Trajectory& t, const std::string& path,
+                       const std::function<void(sim::TrajectoryWriter&)>& before_complete = {}) {
   const Spec& s = t.spec();
   int heavy = 0;
   for (const int v : t.species()) heavy += v;
@@ -202,6 +228,7 @@ inline void write_hdf5(Trajectory& t, const std::string& path) {
     }
     w.append_frame({k * 1250L, st.time, st.drum_position, st.phase, x, v, om});
   }
+  if (before_complete) before_complete(w);
   w.mark_complete();
 }
 

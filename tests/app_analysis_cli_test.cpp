@@ -75,7 +75,16 @@ TEST_F(AnalysisCli, AnalyzeWritesSummaryAndSeriesAndRefusesToOverwrite) {
   const auto j = nlohmann::json::parse(slurp(dir_ / "res" / "summary.json"));
   EXPECT_EQ(j["pattern"], "ccw-two-eye");
   EXPECT_LT(j["Qbar"].get<double>(), 0);
-  EXPECT_EQ(j["flow_frames"]["Qbar_j"].size(), 25u);
+  EXPECT_EQ(j["Qbar_estimator"], "transport");
+  for (const char* e : {"transport", "eulerian-lab", "eulerian-drum"}) {
+    EXPECT_EQ(j["flow"][e]["Qbar_j"].size(), 25u) << e;
+    EXPECT_TRUE(j["flow"][e]["std_error"].is_number()) << e;
+    EXPECT_EQ(j["flow"][e]["source"], "frames") << e;
+  }
+  EXPECT_DOUBLE_EQ(j["Qbar"].get<double>(), j["flow"]["transport"]["Qbar"].get<double>());
+  EXPECT_NEAR(j["flow"]["eulerian-lab"]["minus_transport"]["Qbar"].get<double>(),
+              j["flow"]["eulerian-lab"]["Qbar"].get<double>() - j["flow"]["transport"]["Qbar"].get<double>(), 1e-9);
+  EXPECT_TRUE(j["flow"]["eulerian-drum"]["minus_transport"]["std_error"].is_number());
   EXPECT_DOUBLE_EQ(j["time"]["from"].get<double>(), 1.5);
   // One line per frame plus the header; 25 subregions plus t, z_vib, sum.
   std::ifstream flows(dir_ / "res" / "flow_rates.csv");
@@ -117,28 +126,36 @@ TEST_F(AnalysisCli, ClassifyJsonArrayForBothFormats) {
   EXPECT_EQ(text.out.rfind("ccw.h5  ccw-two-eye  Qbar = -", 0), 0u) << text.out;
 }
 
-// --flow names the Q̄ the label uses; the synthetic file has frames every
-// quarter period (aliased frame estimate) and no in-situ accumulators.
+// --flow names the Q̄ the label uses (default: the transport); all three
+// estimates are in the JSON either way. The synthetic file has frames every
+// quarter period and no in-situ accumulators.
 TEST_F(AnalysisCli, FlowChoosesTheEstimateTheLabelUses) {
-  const Result strobe = run("classify ccw.h5 --json --flow stroboscopic");
-  ASSERT_EQ(strobe.code, 0) << strobe.err;
-  const auto s = nlohmann::json::parse(strobe.out).at(0);
-  EXPECT_EQ(s["Qbar_source"], "stroboscopic");
-  EXPECT_EQ(s["pattern"], "ccw-two-eye");
-  const Result frames = run("classify ccw.h5 --json --flow frames");
-  ASSERT_EQ(frames.code, 0) << frames.err;
-  const auto f = nlohmann::json::parse(frames.out).at(0);
-  EXPECT_EQ(f["Qbar_source"], "frames");
-  EXPECT_NE(f["Qbar"].get<double>(), s["Qbar"].get<double>());
-  const Result in_situ = run("classify ccw.h5 --flow in-situ");
-  EXPECT_EQ(in_situ.code, 1);
-  EXPECT_NE(in_situ.err.find("flow = 'in-situ': ccw.h5 has no in-situ accumulators"), std::string::npos)
-      << in_situ.err;
-  const Result bad = run("classify ccw.h5 --flow eulerian");
-  EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("flow = 'eulerian' is not allowed; allowed: auto, in-situ, stroboscopic, frames"),
-            std::string::npos)
-      << bad.err;
+  const Result transport = run("classify ccw.h5 --json");
+  ASSERT_EQ(transport.code, 0) << transport.err;
+  const auto t = nlohmann::json::parse(transport.out).at(0);
+  EXPECT_EQ(t["Qbar_estimator"], "transport");
+  EXPECT_EQ(t["pattern"], "ccw-two-eye");
+  for (const char* e : {"transport", "eulerian-lab", "eulerian-drum"})
+    EXPECT_TRUE(t["flow"][e]["Qbar"].is_number() && t["flow"][e]["std_error"].is_number()) << e;
+  const Result lab = run("classify ccw.h5 --json --flow eulerian-lab");
+  ASSERT_EQ(lab.code, 0) << lab.err;
+  const auto l = nlohmann::json::parse(lab.out).at(0);
+  EXPECT_EQ(l["Qbar_estimator"], "eulerian-lab");
+  EXPECT_EQ(l["Qbar_source"], "frames");
+  EXPECT_DOUBLE_EQ(l["Qbar"].get<double>(), t["flow"]["eulerian-lab"]["Qbar"].get<double>());
+  EXPECT_NE(l["Qbar"].get<double>(), t["Qbar"].get<double>());
+  const Result text = run("classify ccw.h5 --flow eulerian-drum");
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("(eulerian-drum)"), std::string::npos) << text.out;
+  for (const char* old : {"auto", "in-situ", "stroboscopic", "frames", "eulerian"}) {
+    const Result bad = run(std::string("classify ccw.h5 --flow ") + old);
+    EXPECT_EQ(bad.code, 2) << old;
+    EXPECT_NE(bad.err.find(std::string("--flow '") + old +
+                           "' is not allowed; allowed: transport, eulerian-lab, eulerian-drum"),
+              std::string::npos)
+        << bad.err;
+    EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  }
 }
 
 TEST_F(AnalysisCli, BadInputGivesOneClearLine) {

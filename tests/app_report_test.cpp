@@ -169,6 +169,11 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_NE(md.find("run: wall seconds 12.5"), std::string::npos);
   EXPECT_NE(md.find("| reader.dt | ITEM: TIME |"), std::string::npos) << md;
   EXPECT_NE(md.find("](figures/fig10_qbar_vs_phi.png)"), std::string::npos);
+  // All three estimates with errors; the Eulerian ones minus the transport.
+  for (const char* e : {"| estimate: transport | ", "| estimate: eulerian-lab | ", "| estimate: eulerian-drum | "})
+    EXPECT_NE(md.find(e), std::string::npos) << e;
+  EXPECT_NE(md.find("; − transport = "), std::string::npos);
+  EXPECT_NE(md.find("(transport, "), std::string::npos) << "the verdict names the estimator the label used";
 
   // --- report.html ---
   const std::string html = slurp(path("rep/report.html"));
@@ -195,6 +200,10 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
     EXPECT_TRUE(is_svg(svg)) << svg;
   }
   EXPECT_TRUE(is_gif(path("rep/figures/animation.gif")));
+  // Fig. 10: the transport and the paper's Eq. 6 side by side.
+  const std::string fig10 = slurp(path("rep/figures/fig10_qbar_vs_phi.svg"));
+  EXPECT_NE(fig10.find("transport: the grains"), std::string::npos);
+  EXPECT_NE(fig10.find("eulerian-lab: fixed boxes, lab v_z"), std::string::npos);
   // Fig. 6 has one row per run with a map: only cw095.
   EXPECT_NE(slurp(path("rep/figures/fig6_wall_force_maps.svg")).find("cw095"), std::string::npos);
 
@@ -277,6 +286,26 @@ TEST_F(ReportCli, RefusesToOverwriteAndRebuildsFromJson) {
   const Result q = run("plot fig10 --out q.svg rep1/report.json bne.dump --heavy-types 2");
   EXPECT_EQ(q.code, 0) << q.err;
   EXPECT_TRUE(is_svg(path("q.svg")));
+  // A report.json of an older drumseg names its estimates frames,
+  // stroboscopic and in-situ: read back as the transport and the mixed ones,
+  // so Fig. 10 has the transport panel only.
+  auto old = nlohmann::json::parse(slurp(path("rep1/report.json")));
+  for (auto& r : old["runs"]) {
+    auto& e = r["estimates"];
+    e = nlohmann::json::array({e[0], e[1]});
+    e[0]["name"] = "stroboscopic";
+    e[1]["name"] = "in-situ";
+  }
+  std::ofstream(path("old.json")) << old.dump();
+  const Result o = run("plot fig10 --out old.svg old.json");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string old_svg = slurp(path("old.svg"));
+  EXPECT_NE(old_svg.find("transport: the grains"), std::string::npos);
+  EXPECT_EQ(old_svg.find("eulerian-lab:"), std::string::npos);
+  ASSERT_EQ(run("report old.json --out oldrep --quiet").code, 0);
+  const auto reread = nlohmann::json::parse(slurp(path("oldrep/report.json")));
+  EXPECT_EQ(reread["runs"][0]["estimates"][0]["name"], "transport");
+  EXPECT_EQ(reread["runs"][0]["estimates"][1]["name"], "in-situ (mixed)");
 }
 
 TEST_F(ReportCli, PlotDrawsOneFigure) {

@@ -389,6 +389,8 @@ TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
   // (continued, not restarted), bit for bit.
   const auto a = numeric_datasets(ref), b = numeric_datasets(cut);
   EXPECT_GE(a.size(), 20u);
+  for (const char* group : {sim::layout::kFlowRateLab, sim::layout::kFlowRateDrum})
+    EXPECT_TRUE(a.count(std::string(group + 1) + "/mean")) << group << " (both Eulerian accumulators)";
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, values] : a) {
     ASSERT_TRUE(b.count(name)) << name;

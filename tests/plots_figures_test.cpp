@@ -386,6 +386,27 @@ TEST(PlotsFig10, SquaresForSmallerMuCirclesForLarger) {
   EXPECT_EQ(symbols_of(svg, 7, style::kSeries[1]), 3u + 1u);
 }
 
+TEST(PlotsFig10, TwoPanelsSideBySideKeepTheMarkersOfEachMu) {
+  // μ = 0.28 alone on the left, with μ = 0.1 on the right: circles in the
+  // second series colour in both panels (ranked over all panels).
+  const std::string svg = render(".svg", [](const std::string& path) {
+    plot_qbar_panels(path,
+                     {{"transport", {qbar_curve(0.28, 3, {0.3767})}},
+                      {"eulerian-lab", {qbar_curve(0.1, 5, {}), qbar_curve(0.28, 3, {0.3767})}}},
+                     {{"B", 0.6}});
+  });
+  EXPECT_TRUE(has(svg, ">transport<"));
+  EXPECT_TRUE(has(svg, ">eulerian-lab<"));
+  EXPECT_EQ(symbols_of(svg, 7, style::kSeries[1]), 2 * (3u + 1u));
+  EXPECT_EQ(symbols_of(svg, 5, style::kSeries[0]), 5u + 1u);
+  const auto good = qbar_curve(0.28, 3, {});
+  expect_rejected([](const std::string& p) { plot_qbar_panels(p, {}, {}); }, "no panels");
+  expect_rejected([&](const std::string& p) { plot_qbar_panels(p, {{"a", {good}}, {"b", {good}}, {"c", {good}}}, {}); },
+                  "three panels");
+  expect_rejected([&](const std::string& p) { plot_qbar_panels(p, {{"a", {good}}, {"b", {}}}, {}); },
+                  "an empty panel");
+}
+
 TEST(PlotsFig10, BadInputThrowsAndWritesNothing) {
   const auto good = qbar_curve(0.28, 3, {});
   expect_rejected([](const std::string& p) { plot_qbar_vs_phi(p, {}, {}); }, "no curves");

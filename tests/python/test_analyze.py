@@ -20,8 +20,9 @@ def cli_summary(tmp_path, path, *options):
 def test_analyze_of_a_drumseg_file_is_its_summary_json(tmp_path, h5_path):
     module = drumseg.analyze(h5_path)
     assert_same(module, cli_summary(tmp_path, h5_path))
-    assert isinstance(module["flow_frames"]["Qbar_j"], np.ndarray)
-    assert len(module["flow_frames"]["Qbar_j"]) == 25
+    for estimator in ("transport", "eulerian-lab", "eulerian-drum"):
+        assert isinstance(module["flow"][estimator]["Qbar_j"], np.ndarray)
+        assert len(module["flow"][estimator]["Qbar_j"]) == 25
 
 
 def test_analyze_of_a_dump_with_options_is_its_summary_json(tmp_path):
@@ -54,7 +55,7 @@ def test_classify_of_a_drumseg_file_equals_the_command_line(h5_path):
 
 @pytest.mark.parametrize("kwargs,args", [
     (dict(blocks=1), ["--blocks", "1"]),
-    (dict(velocity="sideways"), ["--velocity", "sideways"]),
+    (dict(flow="sideways"), ["--flow", "sideways"]),
     (dict(from_="soon"), ["--from", "soon"]),
     (dict(significance=-1), ["--significance=-1"]),
 ])

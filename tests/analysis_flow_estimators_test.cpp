@@ -1,0 +1,291 @@
+// The three estimators of Q̄ (analysis/flow_rate.h) computed from frames by
+// analysis::analyze, on kinematic trajectories with closed-form answers,
+// sampled at many uniform phases of whole periods (20 Hz, Gamma = 2.4):
+//   a bed at rest in the drum            -> all three 0 in every box;
+//   grains moving only sideways in the drum, inside the column while the
+//     drum moves up                      -> eulerian-drum 0, transport 0,
+//                                           eulerian-lab = <N_col z_vib'> / L_z;
+//   grains looping once per period across the column's edge
+//                                        -> both Eulerian the closed form, transport 0;
+//   a steady conveyor (a roll's up-stream)-> all three 5 u / L_z in every box;
+//   a bed shifted by less than a box     -> lab boxes see the shift, drum boxes do not.
+// Then the sources: a drumseg file's in-situ accumulators replace the
+// frames' Eulerian estimates (transport stays from the frames), and a
+// format-1 file's mixed in-situ flow rate is ignored.
+#include <H5Cpp.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <numbers>
+
+#include "analysis/analyze.h"
+#include "analysis_synthetic.h"
+#include "sim/observables.h"
+#include "sim/trajectory_layout.h"
+
+namespace drumseg::analysis {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kPi = std::numbers::pi, kF = 20.0, kW = 2 * kPi * kF, kA = 2.4 * 9.8 / (kW * kW), kLz = 0.005;
+
+// Drum-frame positions and velocities of every grain at time t.
+using Kinematics = std::function<void(double t, Frame& frame)>;
+
+// Frames at `per_period` uniform phases (offset by half a step from the
+// phases where the test grains cross a box side) over `periods` periods,
+// analysed over the whole file; the transport pairs each frame with the one
+// a period earlier.
+AnalysisResult analyze_kinematics(int grains, const Kinematics& state, int per_period = 400, double periods = 4,
+                                  FlowEstimator flow = FlowEstimator::transport) {
+  GrainTable g;
+  for (int i = 0; i < grains; ++i) {
+    g.id.push_back(i);
+    g.species.push_back(i % 2);
+    g.radius.push_back(0.002);
+    g.mass.push_back(1e-4);
+  }
+  std::vector<Frame> frames;
+  for (int k = 0; k < std::lround(per_period * periods); ++k) {
+    Frame fr;
+    fr.time = (k + 0.5) / (per_period * kF);
+    fr.phase = std::fmod(kW * fr.time, 2 * kPi);
+    fr.drum_position = kA * std::sin(kW * fr.time);
+    fr.drum_velocity = kA * kW * std::cos(kW * fr.time);
+    fr.resize(static_cast<size_t>(grains));
+    state(fr.time, fr);
+    for (int i = 0; i < grains; ++i) fr.vz_lab[i] = fr.vz[i] + fr.drum_velocity;
+    frames.push_back(std::move(fr));
+  }
+  synthetic::VectorSource src(std::move(frames), g);
+  AnalysisOptions o;
+  o.t_from = 0.0;
+  o.strobe.history = per_period + 10;
+  o.strobe.phase_tolerance = kPi / per_period;
+  o.flow = flow;
+  return analyze(src, nullptr, o);
+}
+
+double count_in(const std::vector<int>& boxes, int j) {
+  return static_cast<double>(std::count(boxes.begin(), boxes.end(), j));
+}
+
+TEST(FlowEstimators, RigidBedMovingWithTheDrumGivesZero) {
+  const std::vector<double> heights{0.0031, 0.0049, 0.0052, 0.0101, 0.0148, 0.0203, 0.0377, 0.0611};
+  const int n = static_cast<int>(heights.size());
+  const AnalysisResult r = analyze_kinematics(n, [&](double, Frame& fr) {
+    for (int i = 0; i < n; ++i) {
+      fr.x[i] = -0.008 + 0.002 * i;
+      fr.y[i] = 0.01;
+      fr.z[i] = heights[i];
+    }
+  });
+  const double one_grain = kA * kW / kLz;
+  EXPECT_GT(r.transport.samples, 1000);
+  for (int j = 0; j < 25; ++j) {
+    EXPECT_EQ(r.transport.mean[j], 0.0) << j;
+    EXPECT_EQ(r.frames_drum.mean[j], 0.0) << j;
+    EXPECT_NEAR(r.frames_lab.mean[j], 0.0, 1e-12 * one_grain) << j;
+  }
+}
+
+TEST(FlowEstimators, SidewaysGrainsInPhaseWithTheDrumAreLabFluxOnly) {
+  // x = L_x/2 - B cos(w t): inside while cos > 0, i.e. while the drum rises.
+  const double B = 0.003;
+  const std::vector<int> boxes{2, 2, 7, 11};
+  const int n = static_cast<int>(boxes.size());
+  const AnalysisResult r = analyze_kinematics(n, [&](double t, Frame& fr) {
+    for (int i = 0; i < n; ++i) {
+      fr.x[i] = 0.010 - B * std::cos(kW * t);
+      fr.vx[i] = B * kW * std::sin(kW * t);
+      fr.y[i] = 0.01;
+      fr.z[i] = kLz * (boxes[i] + 0.5);
+    }
+  });
+  const double per_grain = kA * kW / (kPi * kLz);  // <N_col z_vib'> / L_z per grain
+  for (int j = 0; j < 25; ++j) {
+    EXPECT_EQ(r.transport.mean[j], 0.0) << j;
+    EXPECT_EQ(r.frames_drum.mean[j], 0.0) << j;
+    EXPECT_NEAR(r.frames_lab.mean[j], count_in(boxes, j) * per_grain, 1e-4 * per_grain) << j;
+  }
+  EXPECT_NEAR(r.minus_transport(FlowEstimator::eulerian_lab).value, n * per_grain, 1e-4 * n * per_grain);
+  EXPECT_EQ(r.minus_transport(FlowEstimator::eulerian_drum).value, 0.0);
+}
+
+TEST(FlowEstimators, LoopsAcrossTheColumnEdgeCarryEulerianFluxButNoTransport) {
+  // x = L_x/2 + rho cos(w t), z = z_j + rho sin(w t): inside the column on
+  // the way down, while the drum moves down as well.
+  const double rho = 0.0005;
+  const std::vector<int> boxes{4, 9, 9};
+  const int n = static_cast<int>(boxes.size());
+  const AnalysisResult r = analyze_kinematics(n, [&](double t, Frame& fr) {
+    for (int i = 0; i < n; ++i) {
+      fr.x[i] = 0.010 + rho * std::cos(kW * t);
+      fr.y[i] = 0.01;
+      fr.z[i] = kLz * (boxes[i] + 0.5) + rho * std::sin(kW * t);
+      fr.vx[i] = -rho * kW * std::sin(kW * t);
+      fr.vz[i] = rho * kW * std::cos(kW * t);
+    }
+  });
+  const double drum_one = -rho * kW / (kPi * kLz), lab_one = -(rho + kA) * kW / (kPi * kLz);
+  for (int j = 0; j < 25; ++j) {
+    EXPECT_NEAR(r.frames_drum.mean[j], count_in(boxes, j) * drum_one, 1e-4 * std::abs(drum_one)) << j;
+    EXPECT_NEAR(r.frames_lab.mean[j], count_in(boxes, j) * lab_one, 1e-4 * std::abs(lab_one)) << j;
+    EXPECT_NEAR(r.transport.mean[j], 0.0, 1e-9 * std::abs(drum_one)) << j;
+  }
+  EXPECT_NEAR(r.minus_transport(FlowEstimator::eulerian_drum).value, n * drum_one, 1e-4 * n * std::abs(drum_one));
+}
+
+TEST(FlowEstimators, SteadyConveyorGivesTheSameFluxInAllThree) {
+  // A lattice 1 mm apart on the centre line from below the column to above
+  // it, rising at u: 5 grains in every box of either frame at every instant,
+  // each displaced by u per unit time.
+  const double u = 0.0123;
+  const int n = 165;
+  const AnalysisResult r = analyze_kinematics(n, [&](double t, Frame& fr) {
+    for (int i = 0; i < n; ++i) {
+      fr.y[i] = 0.01;
+      fr.z[i] = -0.0205 + 0.001 * i + u * t;
+      fr.vz[i] = u;
+    }
+  });
+  const double q = 5 * u / kLz;
+  for (int j = 0; j < 25; ++j) {
+    EXPECT_NEAR(r.transport.mean[j], q, 1e-9 * q) << j;
+    EXPECT_NEAR(r.frames_drum.mean[j], q, 1e-9 * q) << j;
+    EXPECT_NEAR(r.frames_lab.mean[j], q, 1e-9 * q) << j;
+  }
+  for (const FlowEstimator e : kFlowEstimators) EXPECT_NEAR(r.flow(e).q_bar, 25 * q, 1e-9 * 25 * q) << to_string(e);
+  EXPECT_EQ(r.flow_used, FlowEstimator::transport);
+}
+
+TEST(FlowEstimators, NoTransportInAWindowShorterThanHalfAPeriodClaimsNoConvection) {
+  // The conveyor for 0.3 of a period: a large, steady Eulerian flux, but no
+  // two frames at one phase. Labelled by the transport, no convection is
+  // claimed; by eulerian-lab, it is.
+  const double u = 0.0123;
+  const auto conveyor = [&](double t, Frame& fr) {
+    for (int i = 0; i < 165; ++i) {
+      fr.y[i] = 0.01;
+      fr.z[i] = -0.0205 + 0.001 * i + u * t;
+      fr.vz[i] = u;
+    }
+  };
+  const AnalysisResult t = analyze_kinematics(165, conveyor, 40, 0.3);
+  EXPECT_EQ(t.transport.samples, 0);
+  EXPECT_FALSE(std::isfinite(t.transport.std_error));
+  EXPECT_FALSE(t.classification.convection);
+  EXPECT_NE(t.classification.reason.find("transport: no two frames at one phase"), std::string::npos)
+      << t.classification.reason;
+  const AnalysisResult l = analyze_kinematics(165, conveyor, 40, 0.3, FlowEstimator::eulerian_lab);
+  EXPECT_TRUE(l.classification.convection) << l.classification.reason;
+  EXPECT_GT(l.flow(FlowEstimator::eulerian_lab).q_bar, 0.0);
+}
+
+TEST(FlowEstimators, BedShiftedByLessThanABoxMovesBetweenLabBoxesOnly) {
+  // Ten grains at drum heights 15.25 ... 19.75 mm (drum box 3) rising at u,
+  // the drum 2 mm up: six in lab box 3, four in lab box 4.
+  const double u = 0.05;
+  Frame fr;
+  fr.resize(10);
+  fr.drum_position = 0.002;
+  for (int i = 0; i < 10; ++i) {
+    fr.y[i] = 0.01;
+    fr.z[i] = 0.01525 + 0.0005 * i;
+    fr.vz[i] = fr.vz_lab[i] = u;
+  }
+  std::vector<double> lab, drum;
+  EXPECT_EQ(local_flow_rates(FlowRegions{}, FlowEstimator::eulerian_lab, fr, lab), 10);
+  EXPECT_EQ(local_flow_rates(FlowRegions{}, FlowEstimator::eulerian_drum, fr, drum), 10);
+  for (int j = 0; j < 25; ++j) {
+    EXPECT_NEAR(drum[j], j == 3 ? 10 * u / kLz : 0.0, 1e-12) << j;
+    EXPECT_NEAR(lab[j], j == 3 ? 6 * u / kLz : j == 4 ? 4 * u / kLz : 0.0, 1e-12) << j;
+  }
+  EXPECT_THROW(local_flow_rates(FlowRegions{}, FlowEstimator::transport, fr, lab), std::invalid_argument);
+}
+
+TEST(FlowEstimators, NamesRoundTrip) {
+  for (const FlowEstimator e : kFlowEstimators) EXPECT_EQ(flow_estimator_from(to_string(e)), e);
+  EXPECT_FALSE(flow_estimator_from("stroboscopic").has_value());
+  EXPECT_FALSE(flow_estimator_from("in-situ").has_value());
+}
+
+// A synthetic drumseg file (a ccw roll over 4 s, frames every quarter
+// period); with `in_situ`, it holds eulerian-lab blocks of total 123 s^-1
+// and eulerian-drum blocks of total -45 s^-1 (4 blocks of 1 s from t = 0).
+std::string synthetic_file(const std::string& name, bool in_situ) {
+  const std::string path = (fs::temp_directory_path() / name).string();
+  synthetic::Spec s;
+  s.pattern = synthetic::Pattern::ccw_two_eye;
+  synthetic::Trajectory t(s);
+  synthetic::write_hdf5(t, path, [&](sim::TrajectoryWriter& w) {
+    if (!in_situ) return;
+    sim::SimConfig c;
+    c.light.count = 1;
+    c.heavy.count = 0;
+    sim::Simulation one(c);
+    one.add_grains(sim::kLight, {sim::Vec3(0.0, 0.01, 0.01)});
+    sim::Averages av(c);
+    std::vector<double> lab(25, 0.0), drum(25, 0.0);
+    lab[3] = 123.0;
+    drum[20] = -45.0;
+    for (int k = 0; k <= 4000; ++k) {
+      av.flow_lab.add(k * 1e-3, lab);
+      av.flow_drum.add(k * 1e-3, drum);
+    }
+    w.write_checkpoint(one, av);
+  });
+  return path;
+}
+
+TEST(FlowEstimators, InSituAccumulatorsGiveTheEulerianEstimates) {
+  const std::string with = synthetic_file("drumseg_flow_in_situ.h5", true);
+  const std::string without = synthetic_file("drumseg_flow_frames.h5", false);
+  AnalysisOptions o;
+  o.t_from = 0.0;
+  const AnalysisResult a = analyze_file(with, {}, o), b = analyze_file(without, {}, o);
+  EXPECT_STREQ(a.flow_source(FlowEstimator::eulerian_lab), "in-situ");
+  EXPECT_STREQ(a.flow_source(FlowEstimator::eulerian_drum), "in-situ");
+  EXPECT_STREQ(a.flow_source(FlowEstimator::transport), "frames");
+  EXPECT_NEAR(a.flow(FlowEstimator::eulerian_lab).q_bar, 123.0, 1e-9);
+  EXPECT_NEAR(a.flow(FlowEstimator::eulerian_drum).q_bar, -45.0, 1e-9);
+  EXPECT_EQ(a.in_situ_lab->blocks, 4);
+  // The transport and the frames' Eulerian estimates do not depend on the in-situ data.
+  EXPECT_EQ(a.transport.q_bar, b.transport.q_bar);
+  EXPECT_EQ(a.frames_lab.q_bar, b.frames_lab.q_bar);
+  EXPECT_STREQ(b.flow_source(FlowEstimator::eulerian_lab), "frames");
+  EXPECT_EQ(b.flow(FlowEstimator::eulerian_lab).q_bar, b.frames_lab.q_bar);
+  EXPECT_NEAR(a.minus_transport(FlowEstimator::eulerian_lab).value, 123.0 - a.transport.q_bar, 1e-9);
+  const auto j = to_json(a);
+  EXPECT_EQ(j["flow"]["eulerian-lab"]["source"], "in-situ");
+  EXPECT_EQ(j["flow"]["eulerian-lab"]["blocks"], 4);
+  EXPECT_DOUBLE_EQ(j["flow"]["eulerian-lab"]["from_frames"]["Qbar"].get<double>(), a.frames_lab.q_bar);
+  EXPECT_FALSE(j["flow"]["legacy_in_situ_ignored"].get<bool>());
+  fs::remove(with);
+  fs::remove(without);
+}
+
+TEST(FlowEstimators, Format1MixedInSituFlowRateIsIgnored) {
+  const std::string path = synthetic_file("drumseg_flow_format1.h5", true);
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    f.unlink(sim::layout::kFlowRateDrum);
+    f.move(sim::layout::kFlowRateLab, sim::layout::kLegacyFlowRate);
+  }
+  AnalysisOptions o;
+  o.t_from = 0.0;
+  const AnalysisResult r = analyze_file(path, {}, o);
+  EXPECT_TRUE(r.legacy_in_situ);
+  EXPECT_FALSE(r.in_situ_lab.has_value());
+  EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_lab), "frames");
+  EXPECT_EQ(r.flow(FlowEstimator::eulerian_lab).q_bar, r.frames_lab.q_bar);
+  EXPECT_TRUE(to_json(r)["flow"]["legacy_in_situ_ignored"].get<bool>());
+  EXPECT_EQ(r.classification.label, "ccw-two-eye");
+  fs::remove(path);
+}
+
+}  // namespace
+}  // namespace drumseg::analysis
