@@ -5,9 +5,11 @@
 
 Made for data/run_dense_check.sh (case A, 12 s, frames every T/20). Prints
 and writes, over [FROM_S, end]:
-  - the in-situ Q̄ stored in the file (Eq. 6 every 7 steps);
-  - Eq. 6 from the frames, lab-frame and drum-frame v_z (20 phases: the
-    frame estimate is not aliased at this density, unlike 0.02 s frames);
+  - the in-situ eulerian-lab and eulerian-drum Q̄ stored in the file (every
+    7 steps);
+  - the same two from the frames: boxes fixed in the lab with lab z and v_z,
+    boxes fixed in the drum with drum-frame v_z (20 phases: the frame
+    estimate is not aliased at this density, unlike 0.02 s frames);
   - the stroboscopic Q̄ (2 periods) and the period-mean Eulerian Q̄ (Eq. 6
     of the trajectories averaged over each period; from all 20 frames and
     from every 8th frame, as transport_estimators.py does with 0.02 s frames);
@@ -28,6 +30,13 @@ def mean_se(series, seconds_per_sample):
     return list(block_mean_se(series, int(round(1.0 / seconds_per_sample))))
 
 
+def in_situ_mean_se(f, name):
+    """[Q̄, standard error over the stored blocks] of /observables/flow_rate_<name>."""
+    g = f[f"observables/flow_rate_{name}"]
+    blocks = g["block_means"][:].sum(1)
+    return [float(g["mean"][:].sum()), float(blocks.std(ddof=1) / np.sqrt(len(blocks)))]
+
+
 def main():
     path, t_from, out = sys.argv[1], float(sys.argv[2]), sys.argv[3]
     with h5py.File(path, "r") as f:
@@ -36,10 +45,13 @@ def main():
         i0 = int(np.searchsorted(t, t_from - 1e-9))
         x = g["position/value"][i0:, :, 0].astype(np.float64)
         z = g["position/value"][i0:, :, 2].astype(np.float64)
-        vz = g["velocity/value"][i0:, :, 2].astype(np.float64)
+        vz = g["velocity/value"][i0:, :, 2].astype(np.float64)  # drum frame (sim/trajectory_layout.h)
         phase = f["observables/drum_phase/value"][i0:]
-        blocks = f["observables/flow_rate/block_means"][:].sum(1)
-        in_situ = [float(f["observables/flow_rate/mean"][:].sum()), float(blocks.std(ddof=1) / np.sqrt(len(blocks)))]
+        drum_z = f["observables/drum_position/value"][i0:]
+        if "observables/flow_rate_eulerian_lab" not in f:
+            sys.exit(f"{path}: no in-situ eulerian-lab flow rate (a file of drumseg format 1, whose one in-situ "
+                     "flow rate mixes frames); re-run it")
+        in_situ = {name: in_situ_mean_se(f, name) for name in ("eulerian_lab", "eulerian_drum")}
         p = f["parameters"].attrs
         frequency, gamma, g0 = (float(p[k]) for k in ("vibration.frequency", "vibration.gamma", "vibration.g"))
     omega = 2 * np.pi * frequency
@@ -47,12 +59,15 @@ def main():
     frame_dt = float(t[1] - t[0])
     per = int(round(1.0 / (frequency * frame_dt)))
     m = in_column(x, z)
-    rel = (vz - drum_v[:, None]) * m
+    m_lab = in_column(x, z + drum_z[:, None])  # boxes fixed in the lab
+    rel = vz * m  # drum boxes, drum-frame v_z
+    lab = (vz + drum_v[:, None]) * m_lab  # lab boxes, lab v_z
     k2, sub = 2 * per, per * 2 // 5  # sub: every 8th frame, 5 frames per 2 periods as 0.02 s frames
     res = {
         "file": path, "from_s": t_from, "frames": len(x), "frames_per_period": per,
-        "in_situ": in_situ,
-        "frames_lab": mean_se((vz * m).sum(1) / L_Z, frame_dt),
+        "in_situ_eulerian_lab": in_situ["eulerian_lab"],
+        "in_situ_eulerian_drum": in_situ["eulerian_drum"],
+        "frames_lab": mean_se(lab.sum(1) / L_Z, frame_dt),
         "frames_drum": mean_se(rel.sum(1) / L_Z, frame_dt),
         "stroboscopic_2T": mean_se(stroboscopic_series(x, z, k2, frame_dt), frame_dt),
         "period_mean_eulerian_20_frames": mean_se(period_mean_series(x, z, per, frame_dt), per * frame_dt),

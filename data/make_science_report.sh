@@ -88,11 +88,11 @@ local runs=("${sweep_runs[@]}")
 for p in 048_mu028_seed2 048_mu028_seed3 073_mu028_seed2 087_mu028_seed2 087_mu028_seed3 095_mu028_seed2; do
   [ -e "$work/seeds/phi$p.h5" ] && runs+=("$work/seeds/phi$p.h5")
 done
-# The labels by the grains' transport (the reports label by the in-situ Q̄).
-"$exe" classify "${runs[@]}" --flow stroboscopic --json > "$dest/transport/labels_by_transport.json"
+# The labels by the grains' transport (the default --flow; older reports labelled by the in-situ Q̄).
+"$exe" classify "${runs[@]}" --flow transport --json > "$dest/transport/labels_by_transport.json"
 # The sweep's report judged by the transport (Fig. 10, zero crossings, the
 # verdicts); its report.md and figures are kept (report.json: rerun this).
-"$exe" report "${sweep_runs[@]}" --flow stroboscopic --no-animation --force --out "$work/report_transport"
+"$exe" report "${sweep_runs[@]}" --flow transport --no-animation --force --out "$work/report_transport"
 mkdir -p "$dest/transport/report/figures"
 cp "$work/report_transport/report.md" "$dest/transport/report/"
 cp "$work/report_transport/figures/"*.png "$dest/transport/report/figures/"

@@ -88,10 +88,17 @@ def estimators(path, t_from, t_to, frequency):
             "column_grains": float(in_column(x, z).sum(1).mean())}
 
 
+# A report.json of an older drumseg: "in-situ" (drum boxes summing lab v_z;
+# its column sum is eulerian-lab's while no grain leaves the column) and
+# "stroboscopic" (= transport).
+OLD_NAMES = {"eulerian-lab": "in-situ", "transport": "stroboscopic"}
+
+
 def estimate(run, name):
-    for e in run.get("estimates", []):
-        if e.get("name") == name:
-            return [e.get("Qbar"), e.get("std_error")]
+    for wanted in (name, OLD_NAMES.get(name)):
+        for e in run.get("estimates", []):
+            if e.get("name") == wanted:
+                return [e.get("Qbar"), e.get("std_error")]
     return [None, None]
 
 
@@ -116,8 +123,8 @@ def main():
                 continue
             e = estimators(r["file"], r["time_s"]["from"], r["time_s"]["to"], r["frequency_hz"])
             e.update(file=r["file"], case=r["case"], mu=r["mu"], Phi_measured=r["Phi_measured"],
-                     window_s=[r["time_s"]["from"], r["time_s"]["to"]], in_situ=estimate(r, "in-situ"),
-                     stroboscopic_report=estimate(r, "stroboscopic"))
+                     window_s=[r["time_s"]["from"], r["time_s"]["to"]], in_situ=estimate(r, "eulerian-lab"),
+                     stroboscopic_report=estimate(r, "transport"))
             rows.append(e)
             print(f"{e['case']:22s} Phi {e['Phi_measured']:.3f}  in-situ {pm(e['in_situ']):>16s}  "
                   f"strobe {pm(e['stroboscopic']):>16s}  period-mean {pm(e['period_mean_eulerian']):>16s}",

@@ -10,12 +10,17 @@ the file's stem is not the case or it lies in WORKDIR/cross/).
 LAMMPS dumps of any report fill the LAMMPS column of the run they copy.
 
 One row per drumseg run: N, target (nominal) and measured Phi, mu, the
-paper's pattern and Q̄ sign at that Phi, drumseg's label, the in-situ Q̄ (the
-paper's Eq. 6, uniform in phase; what the label uses) and the stroboscopic
+paper's pattern and Q̄ sign at that Phi, drumseg's label, the eulerian-lab Q̄
+(the paper's Eq. 6, in situ: uniform in phase) and the transport
 (Lagrangian) Q̄, the LAMMPS run of the same mu and Phi where there is one,
-Eq. 4's direction at the measured Phi, whether the in-situ Q̄ agrees with it
-(the report's verdict), whether the grains' transport (the stroboscopic Q̄,
-beyond 2 standard errors) does, the averaging window and the time to result.
+Eq. 4's direction at the measured Phi, the report's verdict (by the Q̄ the
+label used: the transport unless --flow said otherwise), whether the grains'
+transport (beyond 2 standard errors) agrees with Eq. 4, the averaging window
+and the time to result.
+
+A report.json of an older drumseg names the estimates "in-situ" (drum boxes
+summing lab v_z, whose column sum is eulerian-lab's while no grain leaves the
+column) and "stroboscopic" (= transport); both are read.
 """
 import json
 import math
@@ -31,10 +36,14 @@ def pm(q, se):
     return f"{q:+.1f} ± {se:.1f}"
 
 
+OLD_NAMES = {"eulerian-lab": "in-situ", "transport": "stroboscopic"}
+
+
 def estimate(run, name):
-    for e in run.get("estimates", []):
-        if e.get("name") == name:
-            return e.get("Qbar"), e.get("std_error")
+    for wanted in (name, OLD_NAMES.get(name)):
+        for e in run.get("estimates", []):
+            if e.get("name") == wanted:
+                return e.get("Qbar"), e.get("std_error")
     return None, None
 
 
@@ -45,8 +54,8 @@ def sense(q, se):
 
 
 def table(rows, peers, paper):
-    print("| case | N | Φ target | Φ measured | μ | paper | drumseg label | Q̄ in-situ [s⁻¹] | Q̄ stroboscopic [s⁻¹] "
-          "| LAMMPS | Eq. 4 | in-situ vs Eq. 4 | transport vs Eq. 4 | window [s] | run wall [s] (particle-steps/s) |")
+    print("| case | N | Φ target | Φ measured | μ | paper | drumseg label | Q̄ eulerian-lab [s⁻¹] | Q̄ transport [s⁻¹] "
+          "| LAMMPS | Eq. 4 | verdict (label's Q̄) | transport vs Eq. 4 | window [s] | run wall [s] (particle-steps/s) |")
     print("|" + "---|" * 15)
     for r in rows:
         n = r["grains"]["heavy"] + r["grains"]["light"]
@@ -56,13 +65,13 @@ def table(rows, peers, paper):
         if p:
             sign = {"none": "no convection", "ccw": "Q̄ < 0 (ccw)", "cw": "Q̄ > 0 (cw)"}[p["convection"]]
             paper_text = f'{p["pattern"]}, {sign}'
-        qi, si = estimate(r, "in-situ")
-        qs, ss = estimate(r, "stroboscopic")
+        qi, si = estimate(r, "eulerian-lab")
+        qs, ss = estimate(r, "transport")
         peer_text = "—"
         for d in peers:
             if abs(d["mu"] - r["mu"]) < 1e-9 and d["case"].startswith(r["case"] + "_"):
-                q, s = estimate(d, "stroboscopic")
-                peer_text = f'{d["pattern"]}, stroboscopic {pm(q, s)} ({sense(q, s)})'
+                q, s = estimate(d, "transport")
+                peer_text = f'{d["pattern"]}, transport {pm(q, s)} ({sense(q, s)})'
         params = r.get("parameters", {})
         wall = params.get("run.wall_seconds")
         rate = params.get("run.particle_steps_per_second")
