@@ -957,8 +957,10 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
     while (first > 0 && flow_t.back() - flow_t[first] < span) --first;
     plots::FlowRateSeries f;
     f.title = title;
-    f.qbar_plus = std::max(0.0, s.qbar_plus);
-    f.qbar_minus = std::min(0.0, s.qbar_minus);
+    // The series are eulerian-lab Q_z,j (the paper's Eq. 6): Q̄± of the same estimator.
+    const FlowRateEstimate& eq6 = r.flow(FlowEstimator::eulerian_lab);
+    f.qbar_plus = std::max(0.0, eq6.q_plus);
+    f.qbar_minus = std::min(0.0, eq6.q_minus);
     for (size_t k = first; k < flow_t.size(); ++k) {
       f.t.push_back(flow_t[k]);
       f.drum_z.push_back(flow_drum[k]);
@@ -1521,8 +1523,9 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
     }
     if (!series.empty())
       figs.draw("fig9_flow_rates",
-                "Fig. 9: local flow rate Q_z,j of the bottom, middle and top (surface) subregions over the last "
-                "frames of the window, with Q̄⁺ (dashed), Q̄⁻ (dash-dot) and the drum position (" +
+                "Fig. 9: local flow rate Q_z,j (eulerian-lab: boxes fixed in the lab, lab v_z) of the bottom, middle "
+                "and top (surface) subregions over the last frames of the window, with its Q̄⁺ (dashed), Q̄⁻ "
+                "(dash-dot) and the drum position (" +
                     boxes + ")",
                 [&](const std::string& p) { plots::plot_flow_rates(p, series); });
     else
