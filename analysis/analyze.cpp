@@ -17,13 +17,19 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 nlohmann::ordered_json json_number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
 
-nlohmann::ordered_json flow_json(const FlowRateEstimate& e) {
+// k: the significance threshold (significance.h).
+nlohmann::ordered_json flow_json(const FlowRateEstimate& e, double k) {
   nlohmann::ordered_json j;
   j["Qbar"] = json_number(e.q_bar);
   j["Qbar_plus"] = json_number(e.q_plus);
   j["Qbar_minus"] = json_number(e.q_minus);
   j["std_error"] = json_number(e.std_error);
   j["samples"] = e.samples;
+  j["block_length"] = e.block_length;
+  j["block_time_s"] = json_number(e.block_time);
+  j["effective_samples"] = json_number(e.effective_samples);
+  j["window_too_short"] = e.window_too_short;
+  j["claim"] = to_string(significance_claim(e.q_bar, e.std_error, e.window_too_short, k));
   j["column_grains"] = json_number(e.column_grains);
   nlohmann::ordered_json per = nlohmann::ordered_json::array();
   for (const double v : e.mean) per.push_back(json_number(v));
@@ -40,7 +46,7 @@ nlohmann::ordered_json difference_json(const FlowDifference& d) {
 nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r) {
   nlohmann::ordered_json out;
   for (const FlowEstimator e : kFlowEstimators) {
-    nlohmann::ordered_json j = flow_json(r.flow(e));
+    nlohmann::ordered_json j = flow_json(r.flow(e), r.thresholds.significance);
     j["source"] = r.flow_source(e);
     const std::optional<InSituFlowRate>& in_situ = e == FlowEstimator::eulerian_lab ? r.in_situ_lab : r.in_situ_drum;
     if (e != FlowEstimator::transport && in_situ) {
@@ -135,8 +141,8 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
       } catch (const std::exception&) {
       }
     }
-    r.in_situ_lab = read_in_situ_flow_rate(r.path, FlowEstimator::eulerian_lab, r.t_from);
-    r.in_situ_drum = read_in_situ_flow_rate(r.path, FlowEstimator::eulerian_drum, r.t_from);
+    r.in_situ_lab = read_in_situ_flow_rate(r.path, FlowEstimator::eulerian_lab, r.t_from, o.blocks);
+    r.in_situ_drum = read_in_situ_flow_rate(r.path, FlowEstimator::eulerian_drum, r.t_from, o.blocks);
     r.legacy_in_situ = has_legacy_in_situ_flow_rate(r.path);
   }
 
@@ -148,6 +154,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   double sum_ix[4] = {0, 0, 0, 0};
   double sum_fill[3] = {0, 0, 0};
   long fill_frames = 0;
+  double window_first = 0, window_last = 0;
   bool first = true;
   while (src.next(fr)) {
     if (fr.size() != grains.size())
@@ -167,10 +174,12 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
       fill = measured_filling(fr.x, fr.z, grains.radius, drum.radius, o.wall_band);
     }
     if (in_window) {
+      if (r.window_frames == 0) window_first = fr.time;
+      window_last = fr.time;
       ++r.window_frames;
-      lab_avg.add(q, inside);
+      lab_avg.add(q, inside, fr.time);
       const long inside_drum = local_flow_rates(regions, FlowEstimator::eulerian_drum, fr, q_drum);
-      drum_avg.add(q_drum, inside_drum);
+      drum_avg.add(q_drum, inside_drum, fr.time);
       strobe.add(fr);
       const double cs[4] = {c.z_heavy, c.z_light, c.x_heavy, c.x_light};
       for (int k = 0; k < 4; ++k) sum_c[k] += cs[k];
@@ -200,8 +209,22 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
     r.filling.Phi = theory::filling_fraction(r.filling.phi);
     r.eq4_drive_over_mg = theory::mean_tangential_drive_over_mg(r.filling.phi, r.mu, std::max(drum.gamma, 1e-12));
   }
-  r.frames_lab = lab_avg.result(o.blocks);
-  r.frames_drum = drum_avg.result(o.blocks);
+  // Frames at a few fixed phases carry the bounce as an oscillation faster
+  // than any block: the error scan starts from means over whole periods
+  // (blocking.h), the fewest frames that span one (1 when none up to 64 do).
+  int frames_per_cycle = 1;
+  if (r.window_frames > 1 && window_last > window_first) {
+    const double spacing = (window_last - window_first) / static_cast<double>(r.window_frames - 1);
+    for (int k = 1; k <= 64; ++k) {
+      const double periods = k * spacing * drum.frequency;
+      if (periods >= 0.999 && std::abs(periods - std::round(periods)) < 1e-3) {
+        frames_per_cycle = k;
+        break;
+      }
+    }
+  }
+  r.frames_lab = lab_avg.result(o.blocks, frames_per_cycle);
+  r.frames_drum = drum_avg.result(o.blocks, frames_per_cycle);
   r.transport = strobe.result(o.blocks);
   if (r.in_situ_lab) r.in_situ_lab->estimate.column_grains = r.frames_lab.column_grains;
   if (r.in_situ_drum) r.in_situ_drum->estimate.column_grains = r.frames_drum.column_grains;
@@ -229,6 +252,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   FlowEvidence evidence;
   evidence.q_bar = used->q_bar;
   evidence.std_error = used->std_error;
+  evidence.window_too_short = used->window_too_short;
   evidence.column_grains = used->column_grains;
   evidence.box_height = regions.height;
   evidence.source = to_string(r.flow_used);
@@ -296,6 +320,10 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   j["convection"] = r.classification.convection;
   j["column_speed_m_s"] = json_number(r.classification.column_speed);
   j["Qbar_significance"] = json_number(r.classification.significance);
+  j["Qbar_claim"] = to_string(r.classification.claim);
+  j["Qbar_block_time_s"] = json_number(used.block_time);
+  j["Qbar_effective_samples"] = json_number(used.effective_samples);
+  j["Qbar_window_too_short"] = used.window_too_short;
   j["indices"] = {{"vertical", r.indices.vertical},
                   {"radial", r.indices.radial},
                   {"eyes", r.indices.eyes},
@@ -348,7 +376,8 @@ nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   const nlohmann::ordered_json full = to_json(r);
   nlohmann::ordered_json j;
   for (const char* key : {"file", "pattern", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
-                          "convection", "column_speed_m_s", "indices", "reason", "flow"})
+                          "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "convection",
+                          "column_speed_m_s", "indices", "reason", "flow"})
     j[key] = full.at(key);
   j["window_s"] = {r.t_from, r.t_to};
   return j;

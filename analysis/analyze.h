@@ -51,7 +51,7 @@ struct AnalysisOptions {
   // two frames at one phase, e.g. a window shorter than half a period) has
   // no samples and an infinite error: no convection is claimed.
   FlowEstimator flow = FlowEstimator::transport;
-  int blocks = 10;                 // for the standard errors
+  int blocks = 10;                 // fewest blocks at the error's plateau (blocking.h min_blocks)
   StroboscopicOptions strobe;
   SegregationGeometry segregation; // drum_radius taken from the source
   double wall_band = 1.5;          // grain diameters, for the measured filling
@@ -145,8 +145,9 @@ nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r);
 
 // The object `drumseg classify --json` prints for one file: the label and its
 // deciding numbers (file, pattern, Qbar, Qbar_std_error, Qbar_estimator,
-// Qbar_source, convection, column_speed_m_s, indices, reason), flow (all
-// three estimates, as summary.json) and window_s [from, to].
+// Qbar_source, Qbar_claim, Qbar_block_time_s, Qbar_effective_samples,
+// convection, column_speed_m_s, indices, reason), flow (all three estimates,
+// as summary.json) and window_s [from, to].
 nlohmann::ordered_json classification_json(const AnalysisResult& r);
 
 }  // namespace drumseg::analysis

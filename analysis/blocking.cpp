@@ -26,6 +26,8 @@ std::vector<BlockingLevel> blocking_levels(const std::vector<double>& series) {
 BlockingError blocking_error(const std::vector<double>& series, const BlockingOptions& o) {
   if (o.min_blocks < 2)
     throw std::invalid_argument("blocking: min_blocks = " + std::to_string(o.min_blocks) + " must be >= 2");
+  if (o.base_block < 1)
+    throw std::invalid_argument("blocking: base_block = " + std::to_string(o.base_block) + " must be >= 1");
   if (!std::isnan(o.spacing) && !(o.spacing > 0))
     throw std::invalid_argument("blocking: the sample spacing must be > 0 s");
   BlockingError r;
@@ -35,7 +37,14 @@ BlockingError blocking_error(const std::vector<double>& series, const BlockingOp
     for (const double v : series) s += v;
     r.mean = s / static_cast<double>(series.size());
   }
-  const std::vector<BlockingLevel> levels = blocking_levels(series);
+  std::vector<double> base;
+  const size_t b = static_cast<size_t>(o.base_block);
+  for (size_t i = 0; i + b <= series.size(); i += b) {
+    double m = 0;
+    for (size_t k = 0; k < b; ++k) m += series[i + k];
+    base.push_back(m / static_cast<double>(b));
+  }
+  const std::vector<BlockingLevel> levels = blocking_levels(base);
   if (levels.empty()) return r;
   const BlockingLevel* used = nullptr;
   for (size_t k = 0; k + 1 < levels.size() && levels[k].blocks >= o.min_blocks; ++k) {
@@ -51,12 +60,12 @@ BlockingError blocking_error(const std::vector<double>& series, const BlockingOp
       if (l.blocks >= o.min_blocks && l.std_error > used->std_error) used = &l;
   }
   r.std_error = used->std_error;
-  r.block_length = used->block_length;
+  r.block_length = used->block_length * o.base_block;
   r.blocks = used->blocks;
   if (!std::isnan(o.spacing)) r.block_time = static_cast<double>(r.block_length) * o.spacing;
   const double e0 = levels[0].std_error;
-  r.effective_samples = r.std_error > 0 ? static_cast<double>(r.samples) * (e0 * e0) / (r.std_error * r.std_error)
-                                        : static_cast<double>(r.samples);
+  const double n0 = static_cast<double>(levels[0].blocks);
+  r.effective_samples = r.std_error > 0 ? n0 * (e0 * e0) / (r.std_error * r.std_error) : n0;
   return r;
 }
 

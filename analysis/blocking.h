@@ -25,9 +25,17 @@
 // 91 % at 3, 52 % at 16, 26 % at 32 and 1 % at 160; white noise of 20
 // samples 1 % (checked with a numpy copy of this rule).
 //
-// Effective number of independent samples: n_eff = s_0² / se² (= n for
-// white noise, ~ n / (2 τ_int) for a correlated series; n for a constant
-// series).
+// The rule assumes that the error rises with the block length (positive
+// correlations). A deterministic oscillation faster than a block (the
+// drum's bounce in frames written at a few phases) makes e_k fall instead,
+// and the scan would stop at level 0 with the oscillation's spread as the
+// error. Such a series is first averaged over base_block samples spanning a
+// whole number of oscillation periods (an incomplete last base block is
+// dropped); the scan starts from those means.
+//
+// Effective number of independent samples: n_eff = n_0 e_0² / se², n_0 the
+// number of (base-block) values of level 0 (= n_0 for white noise,
+// ~ n_0 / (2 τ_int) for a correlated series; n_0 for a constant series).
 #pragma once
 
 #include <limits>
@@ -47,6 +55,7 @@ std::vector<BlockingLevel> blocking_levels(const std::vector<double>& series);
 
 struct BlockingOptions {
   int min_blocks = 10;
+  int base_block = 1;  // samples averaged before the scan (see above)
   // Time between samples [s]; NaN: unknown (block_time stays NaN).
   double spacing = std::numeric_limits<double>::quiet_NaN();
 };
@@ -55,14 +64,15 @@ struct BlockingError {
   double mean = std::numeric_limits<double>::quiet_NaN();
   double std_error = std::numeric_limits<double>::infinity();  // +inf below 2 samples
   long samples = 0;
-  long block_length = 0;  // samples per block at the level used (0: fewer than 2 samples)
+  long block_length = 0;  // samples per block at the level used, base_block 2^k (0: fewer than 2 values)
   double block_time = std::numeric_limits<double>::quiet_NaN();  // block_length * spacing [s]
   long blocks = 0;                 // blocks at that level
   double effective_samples = 0;    // n_eff
   bool window_too_short = true;
 };
 
-// Throws std::invalid_argument for min_blocks < 2 or a spacing <= 0.
+// Throws std::invalid_argument for min_blocks < 2, base_block < 1 or a
+// spacing <= 0.
 BlockingError blocking_error(const std::vector<double>& series, const BlockingOptions& options = {});
 
 }  // namespace drumseg::analysis

@@ -34,13 +34,17 @@ Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, 
   const double q = flow.q_bar;
   c.significance = flow.std_error > 0 ? std::abs(q) / flow.std_error : (q != 0 ? INFINITY : 0.0);
   c.column_speed = flow.column_grains > 0 ? q * flow.box_height / flow.column_grains : 0.0;
-  c.convection = std::isfinite(q) && c.significance >= t.significance &&
-                 std::abs(c.column_speed) >= t.min_column_speed && std::abs(q) >= t.min_qbar;
+  c.claim = significance_claim(q, flow.std_error, flow.window_too_short, t.significance);
+  c.convection = c.claim == SignificanceClaim::significant && std::abs(c.column_speed) >= t.min_column_speed &&
+                 std::abs(q) >= t.min_qbar;
   std::ostringstream why;
   why.precision(3);
   why << "Qbar = " << q << " +- " << flow.std_error << " s^-1 (" << flow.source << ", " << c.significance
       << " sigma, u_c = " << c.column_speed << " m/s): "
-      << (c.convection ? (q < 0 ? "significant counterclockwise" : "significant clockwise") : "weak") << " convection; "
+      << (c.convection ? (q < 0 ? "significant counterclockwise convection; " : "significant clockwise convection; ")
+          : c.claim == SignificanceClaim::window_too_short
+              ? "window too short for a claim on Qbar (its error has not levelled off), judged as weak convection; "
+              : "weak convection; ")
       << "I_v = " << ix.vertical << ", I_r = " << ix.radial << ", I_e = " << ix.eyes << " -> ";
   if (c.convection && q < 0) {
     if (ix.eyes >= t.eyes) {

@@ -3,12 +3,15 @@
 // sign and strength of Q̄ (flow_rate.h) over the analysis window.
 //
 // Convection is significant when all of
-//   |Q̄| >= significance * se(Q̄)          (not noise),
+//   Q̄ is significant at k = significance (significance.h: |Q̄| >= k se(Q̄),
+//        not noise, and the window not too short for the error),
 //   |u_c| >= min_column_speed, u_c = Q̄ L_z / N_c   (N_c = mean number of
 //        grains in the flow boxes: u_c is their mean vertical speed [m/s]),
 //   |Q̄| >= min_qbar [s^-1].
 // Sign conventions (paper, DESIGN.md): Q̄ > 0 = up the centre = clockwise
 // convection on the right half; Q̄ < 0 = counterclockwise.
+// A window too short for the error (no significance claim on Q̄) is
+// judged as weak convection, and the reason says so.
 // Rule, first match wins:
 //   significant, Q̄ < 0: ccw-two-eye if I_e >= eyes or I_r >= radial, else mixed
 //   significant, Q̄ > 0: cw-two-eye  if I_e >= eyes, else mixed
@@ -23,6 +26,7 @@
 #include <string>
 
 #include "segregation.h"
+#include "significance.h"
 
 namespace drumseg::analysis {
 
@@ -45,6 +49,7 @@ struct FlowEvidence {
   double column_grains = 0.0;  // N_c
   double box_height = 0.005;   // L_z [m]
   std::string source;          // the estimator (flow_rate.h), for the reason
+  bool window_too_short = false;  // the error's blocking scan found no plateau (blocking.h)
 };
 
 struct Classification {
@@ -53,6 +58,7 @@ struct Classification {
   bool convection = false;
   double column_speed = 0.0;  // u_c [m/s]
   double significance = 0.0;  // |Q̄| / se
+  SignificanceClaim claim = SignificanceClaim::not_significant;  // of Q̄
 };
 
 // Throws std::runtime_error when an index or Q̄ is not finite (NaN).

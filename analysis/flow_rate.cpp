@@ -87,6 +87,14 @@ double block_standard_error(const std::vector<double>& series, int blocks) {
   return std::sqrt(var / blocks);
 }
 
+void set_error(FlowRateEstimate& e, const BlockingError& b) {
+  e.std_error = b.std_error;
+  e.block_length = b.block_length;
+  e.block_time = b.block_time;
+  e.effective_samples = b.effective_samples;
+  e.window_too_short = b.window_too_short;
+}
+
 void split_signs(FlowRateEstimate& e) {
   e.q_plus = e.q_minus = 0.0;
   for (const double v : e.mean) (v > 0 ? e.q_plus : e.q_minus) += v;
@@ -99,7 +107,7 @@ FlowDifference difference(const FlowRateEstimate& a, const FlowRateEstimate& b) 
 
 FlowRateAverage::FlowRateAverage(int regions) : sum_(static_cast<size_t>(regions), 0.0) {}
 
-void FlowRateAverage::add(const std::vector<double>& q, long grains_in_boxes) {
+void FlowRateAverage::add(const std::vector<double>& q, long grains_in_boxes, double time) {
   if (q.size() != sum_.size()) throw std::invalid_argument("FlowRateAverage: wrong number of subregions");
   double total = 0;
   for (size_t j = 0; j < q.size(); ++j) {
@@ -108,13 +116,16 @@ void FlowRateAverage::add(const std::vector<double>& q, long grains_in_boxes) {
   }
   total_.push_back(total);
   grains_ += static_cast<double>(grains_in_boxes);
+  if (total_.size() == 1) first_time_ = time;
+  last_time_ = time;
 }
 
 namespace {
-// The estimate from per-subregion sums, the per-sample totals and the summed
-// grain counts of `samples = total.size()` samples.
+// The estimate from per-subregion sums, the per-sample totals (spanning
+// first..last seconds) and the summed grain counts of `samples =
+// total.size()` samples.
 FlowRateEstimate estimate_from(const std::vector<double>& sum, const std::vector<double>& total, double grains,
-                               int blocks) {
+                               double first, double last, int min_blocks, int base_block) {
   FlowRateEstimate e;
   e.samples = static_cast<long>(total.size());
   e.mean.assign(sum.size(), 0.0);
@@ -123,12 +134,18 @@ FlowRateEstimate estimate_from(const std::vector<double>& sum, const std::vector
     e.column_grains = grains / static_cast<double>(e.samples);
   }
   split_signs(e);
-  e.std_error = block_standard_error(total, blocks);
+  BlockingOptions o;
+  o.min_blocks = min_blocks;
+  o.base_block = base_block;
+  if (e.samples > 1 && last > first) o.spacing = (last - first) / static_cast<double>(e.samples - 1);
+  set_error(e, blocking_error(total, o));
   return e;
 }
 }  // namespace
 
-FlowRateEstimate FlowRateAverage::result(int blocks) const { return estimate_from(sum_, total_, grains_, blocks); }
+FlowRateEstimate FlowRateAverage::result(int min_blocks, int base_block) const {
+  return estimate_from(sum_, total_, grains_, first_time_, last_time_, min_blocks, base_block);
+}
 
 StroboscopicFlowRate::StroboscopicFlowRate(const FlowRegions& regions, double frequency,
                                            const StroboscopicOptions& options)
@@ -169,6 +186,8 @@ void StroboscopicFlowRate::add(const Frame& fr) {
     }
     total_.push_back(total);
     grains_ += static_cast<double>(partner->in_boxes);
+    if (total_.size() == 1) first_time_ = fr.time;
+    last_time_ = fr.time;
   }
   Kept k;
   if (static_cast<int>(kept_.size()) >= options_.history) {
@@ -188,8 +207,8 @@ void StroboscopicFlowRate::add(const Frame& fr) {
   kept_.push_back(std::move(k));
 }
 
-FlowRateEstimate StroboscopicFlowRate::result(int blocks) const {
-  return estimate_from(sum_, total_, grains_, blocks);
+FlowRateEstimate StroboscopicFlowRate::result(int min_blocks) const {
+  return estimate_from(sum_, total_, grains_, first_time_, last_time_, min_blocks, 1);
 }
 
 }  // namespace drumseg::analysis

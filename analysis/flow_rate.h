@@ -21,13 +21,12 @@
 //
 // Time averages: Q̄_j = mean over frames of Q_z,j, Q̄⁺ = sum of the
 // positive Q̄_j, Q̄⁻ = sum of the negative ones, Q̄ = Q̄⁺ + Q̄⁻ = sum_j Q̄_j.
-// Standard error of Q̄ from block averages: the samples (in time order) are
-// cut into `blocks` contiguous blocks of equal length (the remainder goes to
-// the last blocks), Q̄ is computed per block and
-// se = sd(block values) / sqrt(blocks). Samples must span many vibration
-// periods per block; frames written at a fixed fraction of the period alias
-// the bounce into an Eulerian mean, which no error bar shows; the
-// stroboscopic transport removes the vibration exactly:
+// Standard error of Q̄: the blocking scan (blocking.h) of the per-sample
+// totals sum_j Q_z,j in time order, which also gives the block length used,
+// the effective number of independent samples and whether the window is too
+// short for a significance claim. Frames written at a fixed fraction of the
+// period alias the bounce into an Eulerian mean, which no error bar shows;
+// the stroboscopic transport removes the vibration exactly:
 //
 // Stroboscopic estimate (transport): for each frame b, the newest earlier
 // frame a of the last `history` frames whose phase equals b's within
@@ -35,7 +34,7 @@
 // periods older is its partner; the pair's estimate is
 // Q_j = sum over grains i in box j at frame a of (z_i(b) - z_i(a)) / (t_b - t_a) / L_z
 // (drum-frame z: at equal phase the drum displacement is zero). Pairs are
-// averaged like frames; the error comes from blocks of pairs. column_grains
+// averaged like frames; the error from the blocking scan of the pairs. column_grains
 // is the mean number of grains in all boxes (per frame, or per pair's first
 // frame).
 #pragma once
@@ -46,6 +45,7 @@
 #include <string>
 #include <vector>
 
+#include "blocking.h"
 #include "frame.h"
 
 namespace drumseg::analysis {
@@ -88,8 +88,10 @@ long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const 
 // throws std::invalid_argument) of one frame, as above.
 long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& frame, std::vector<double>& q);
 
-// Standard error of the mean of `series` from `blocks` contiguous blocks
-// (see above); +infinity with fewer than 2 samples or blocks < 2.
+// Standard error of the mean of `series` from `blocks` contiguous blocks of
+// equal length (the remainder goes to the last blocks): sd(block means) /
+// sqrt(blocks); +infinity with fewer than 2 samples or blocks < 2. Fixed
+// blocks understate the error of a correlated series (blocking.h scans).
 double block_standard_error(const std::vector<double>& series, int blocks);
 
 struct FlowRateEstimate {
@@ -99,6 +101,13 @@ struct FlowRateEstimate {
   double q_bar = 0.0;        // Q̄ [s^-1]
   double std_error = std::numeric_limits<double>::infinity();  // of Q̄ [s^-1]
   long samples = 0;          // frames or frame pairs
+  // The error's blocking scan (blocking.h): samples per block at its
+  // plateau, the same in seconds (NaN: sample times unknown), independent
+  // samples, and no plateau with enough blocks (no significance claim).
+  long block_length = 0;
+  double block_time = std::numeric_limits<double>::quiet_NaN();
+  double effective_samples = 0;
+  bool window_too_short = true;
   double column_grains = 0;  // mean grains in the boxes
 };
 
@@ -114,18 +123,26 @@ struct FlowDifference {
   double std_error = std::numeric_limits<double>::infinity();
 };
 FlowDifference difference(const FlowRateEstimate& a, const FlowRateEstimate& b);
+// std_error and the scan's fields of e from a blocking result.
+void set_error(FlowRateEstimate& e, const BlockingError& b);
 
 // Time average of per-frame Q_z,j (the frame estimate).
 class FlowRateAverage {
  public:
   explicit FlowRateAverage(int regions);
-  void add(const std::vector<double>& q, long grains_in_boxes);
-  FlowRateEstimate result(int blocks) const;
+  // time [s] of the sample, for the block time (NaN: unknown).
+  void add(const std::vector<double>& q, long grains_in_boxes,
+           double time = std::numeric_limits<double>::quiet_NaN());
+  // The error from a blocking scan needing min_blocks blocks at its
+  // plateau, starting from means of base_block samples (blocking.h: whole
+  // vibration periods of frames written at a few phases).
+  FlowRateEstimate result(int min_blocks, int base_block = 1) const;
 
  private:
   std::vector<double> sum_;
-  std::vector<double> total_;  // sum_j Q_z,j per sample, for the block error
+  std::vector<double> total_;  // sum_j Q_z,j per sample, for the error
   double grains_ = 0;
+  double first_time_ = std::numeric_limits<double>::quiet_NaN(), last_time_ = first_time_;
 };
 
 struct StroboscopicOptions {
@@ -139,7 +156,7 @@ class StroboscopicFlowRate {
   StroboscopicFlowRate(const FlowRegions& regions, double frequency, const StroboscopicOptions& options = {});
   // Uses the frame's time, phase and drum-frame x, y, z.
   void add(const Frame& frame);
-  FlowRateEstimate result(int blocks) const;
+  FlowRateEstimate result(int min_blocks) const;
 
  private:
   struct Kept {
@@ -155,6 +172,7 @@ class StroboscopicFlowRate {
   std::vector<double> sum_, pair_q_;
   std::vector<double> total_;
   double grains_ = 0;
+  double first_time_ = std::numeric_limits<double>::quiet_NaN(), last_time_ = first_time_;  // of the pairs
 };
 
 }  // namespace drumseg::analysis

@@ -63,7 +63,7 @@ bool has_legacy_in_situ_flow_rate(const std::string& path) {
 }
 
 std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, FlowEstimator estimator,
-                                                     double from_time) {
+                                                     double from_time, int min_blocks) {
   const char* group = group_of(estimator);
   return guarded(path, [&]() -> std::optional<InSituFlowRate> {
     H5::H5File f(path, H5F_ACC_RDONLY);
@@ -110,7 +110,10 @@ std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, Fl
       totals.push_back(sum);
     }
     r.blocks = static_cast<long>(totals.size());
-    if (!totals.empty()) r.estimate.std_error = block_standard_error(totals, static_cast<int>(totals.size()));
+    BlockingOptions o;
+    o.min_blocks = min_blocks;
+    if (r.block_time > 0) o.spacing = r.block_time;
+    set_error(r.estimate, blocking_error(totals, o));
     return r;
   });
 }

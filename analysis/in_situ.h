@@ -8,9 +8,11 @@
 // [theta][phase] bin). They cover the run's own window (attributes
 // first_time .. last_time), not the analysis window.
 //
-// Flow: Q̄_j = mean, Q̄± and Q̄ as in flow_rate.h, se(Q̄) = sd over blocks of
-// sum_j (block mean)_j / sqrt(blocks) (+infinity with fewer than 2 blocks);
-// column_grains is not stored (0). Map: the sums as a WallForceMap (t_first,
+// Flow: Q̄_j = mean, Q̄± and Q̄ as in flow_rate.h; se(Q̄) from the blocking
+// scan (blocking.h) of the stored blocks' totals sum_j (block mean)_j, in
+// time order, spacing block_time (the stored blocks are short, 2 periods by
+// default, so that the scan can pair them up to the roll's correlation
+// time); +infinity with fewer than 2 blocks. column_grains is not stored (0). Map: the sums as a WallForceMap (t_first,
 // t_last from the flow group; per-theta drive sums use the mean grain mass,
 // the in-situ map not knowing which grain touched).
 #pragma once
@@ -27,8 +29,8 @@ namespace drumseg::analysis {
 
 struct InSituFlowRate {
   FlowRateEstimate estimate;
-  double first_time = 0.0, last_time = 0.0, block_time = 0.0;
-  long blocks = 0;
+  double first_time = 0.0, last_time = 0.0, block_time = 0.0;  // block_time: of the stored blocks
+  long blocks = 0;  // stored blocks used
 };
 
 // The in-situ flow rate of one Eulerian estimator (FlowEstimator::eulerian_lab
@@ -36,9 +38,10 @@ struct InSituFlowRate {
 // file has none or it holds no sample. With from_time after the run's first
 // sample: only the whole blocks that start at or after from_time (the mean,
 // Q̄± and the error from those blocks; first_time/last_time their span),
-// nothing when no block does.
+// nothing when no block does. min_blocks: the blocking scan's (blocking.h).
 std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, FlowEstimator estimator,
-                                                     double from_time = -std::numeric_limits<double>::infinity());
+                                                     double from_time = -std::numeric_limits<double>::infinity(),
+                                                     int min_blocks = BlockingOptions{}.min_blocks);
 
 // True when the file holds format 1's single in-situ flow rate (drum-fixed
 // boxes summing lab v_z: frames mixed box by box), which readers ignore.

@@ -96,7 +96,7 @@ po::options_description analysis_options() {
       ("flow", po::value<std::string>()->default_value("transport"),
        "the Q̄ the classifier uses: transport (the grains' drift over whole periods, the roll), eulerian-lab "
        "(boxes fixed in the lab, lab v_z: the paper's Eq. 6) or eulerian-drum (boxes and v_z in the drum frame)")
-      ("blocks", po::value<int>()->default_value(10), "blocks for the standard errors, in [2, 10000]")
+      ("blocks", po::value<int>()->default_value(10), "fewest blocks at the plateau of the standard error's blocking scan (fewer: window too short), in [2, 10000]")
       ("theta-bins", po::value<int>()->default_value(36), "wall-force map bins in theta, in [1, 10000]")
       ("phase-bins", po::value<int>()->default_value(24), "wall-force map bins in phase, in [1, 10000]")
       ("mu", po::value<double>(), "grain-wall friction for Eq. 4 (default: the file's, else 0.28)");

@@ -2,9 +2,12 @@
 // HDF5 or LAMMPS / LIGGGHTS dump), one line per file — file, label, Q̄ with
 // its standard error and estimator (--flow), the indices — or, with --json, a
 // JSON array of objects {file, pattern, Qbar [1/s], Qbar_std_error,
-// Qbar_estimator, Qbar_source, convection, column_speed_m_s, indices{vertical,
-// radial, eyes}, reason, flow (all three estimates with their errors and the
-// Eulerian-minus-transport differences, as summary.json), window_s}.
+// Qbar_estimator, Qbar_source, Qbar_claim (significant, not significant,
+// window too short: analysis/significance.h), Qbar_block_time_s,
+// Qbar_effective_samples (the error's blocking scan, analysis/blocking.h),
+// convection, column_speed_m_s, indices{vertical, radial, eyes}, reason, flow
+// (all three estimates with their errors and the Eulerian-minus-transport
+// differences, as summary.json), window_s}.
 // A file that cannot be read gets an error line (or {"file", "error"}) and
 // the exit code becomes 1; the other files are still classified.
 #include <iomanip>
@@ -55,7 +58,8 @@ int run_classify(const Args& args) {
         const FlowRateEstimate& e = r.flow(r.flow_used);
         std::ostringstream line;
         line << std::setprecision(4) << file << "  " << r.classification.label << "  Qbar = " << e.q_bar << " +- "
-             << e.std_error << " 1/s (" << to_string(r.flow_used) << ")  I_v = " << r.indices.vertical
+             << e.std_error << " 1/s (" << to_string(r.flow_used) << ", " << to_string(r.classification.claim)
+             << ", n_eff = " << e.effective_samples << ")  I_v = " << r.indices.vertical
              << "  I_r = " << r.indices.radial << "  I_e = " << r.indices.eyes;
         std::cout << line.str() << "\n";
       }

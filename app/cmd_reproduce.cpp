@@ -61,7 +61,6 @@ int run_reproduce(const Args& args) {
     c.frame_interval = full ? 0.1 : 0.02;
     c.wall_sample_interval = 0.0;  // the in-situ wall map replaces the raw records
     c.checkpoint_interval = 30.0;
-    c.block_time = full ? 1.0 : 0.25;  // >= 10 blocks for the standard error
     const std::string path = (runs_dir / (c.name + ".h5")).string();
     runs.push_back(path);
     if (!force && run_complete(path)) {

@@ -320,7 +320,8 @@ std::string stem_of(const std::string& path) {
 }
 
 
-std::string verdict_of(const std::string& theory, const std::string& measured) {
+std::string verdict_of(const std::string& theory, const std::string& measured, const std::string& claim) {
+  if (claim == to_string(analysis::SignificanceClaim::window_too_short)) return "window too short";
   if (measured == "none") return "no convection measured";
   if (theory == "none") return "theory predicts no drive";
   if (theory == "n/a") return "n/a (no measured filling)";
@@ -394,6 +395,9 @@ Json to_json(const RunSummary& s) {
   j["Qbar_plus"] = json_number(s.qbar_plus);
   j["Qbar_minus"] = json_number(s.qbar_minus);
   j["Qbar_source"] = s.qbar_source;
+  j["Qbar_claim"] = s.qbar_claim;
+  j["Qbar_block_time_s"] = json_number(s.qbar_block_time);
+  j["Qbar_effective_samples"] = json_number(s.qbar_effective_samples);
   Json est = Json::array();
   for (const auto& e : s.estimates)
     est.push_back({{"name", e.name},
@@ -404,7 +408,10 @@ Json to_json(const RunSummary& s) {
                    {"samples", e.samples},
                    {"source", e.source},
                    {"minus_transport", json_number(e.minus_transport)},
-                   {"minus_transport_std_error", json_se(e.minus_transport_se)}});
+                   {"minus_transport_std_error", json_se(e.minus_transport_se)},
+                   {"block_time_s", json_number(e.block_time)},
+                   {"effective_samples", json_number(e.effective_samples)},
+                   {"claim", e.claim}});
   j["estimates"] = std::move(est);
   j["legacy_in_situ_ignored"] = s.legacy_in_situ;
   j["pattern"] = s.label;
@@ -482,15 +489,34 @@ RunSummary run_summary_from_json(const nlohmann::json& j) {
     s.qbar_plus = number_of(j, "Qbar_plus");
     s.qbar_minus = number_of(j, "Qbar_minus");
     s.qbar_source = j.value("Qbar_source", "");
+    // report.json files from before the blocking scan have no claim: their
+    // fixed-block errors are judged by the same rule, window not flagged.
+    auto claim_of = [](const nlohmann::json& o, double q, double se) {
+      return o.contains("claim") ? o["claim"].get<std::string>()
+             : o.contains("Qbar_claim")
+                 ? o["Qbar_claim"].get<std::string>()
+                 : std::string(to_string(analysis::significance_claim(q, se, false, 3.0)));
+    };
+    s.qbar_claim = claim_of(j, s.qbar, s.qbar_se);
+    s.qbar_block_time = number_of(j, "Qbar_block_time_s");
+    s.qbar_effective_samples = number_of(j, "Qbar_effective_samples");
     for (const auto& e : j.at("estimates")) {
-      std::string name = e.value("name", "");
-      if (name == "stroboscopic") name = "transport";  // older drumseg: the same estimator
-      else if (name == "in-situ" || name == "frames") name += " (mixed)";
-      s.estimates.push_back({name, number_of(e, "Qbar"), number_of(e, "std_error"), number_of(e, "Qbar_plus"),
-                             number_of(e, "Qbar_minus"), e.value("samples", 0L), e.value("source", ""),
-                             e.contains("minus_transport") ? number_of(e, "minus_transport") : kNaN,
-                             e.contains("minus_transport_std_error") ? number_of(e, "minus_transport_std_error")
-                                                                     : kNaN});
+      RunSummary::Estimate x{};
+      x.name = e.value("name", "");
+      if (x.name == "stroboscopic") x.name = "transport";  // older drumseg: the same estimator
+      else if (x.name == "in-situ" || x.name == "frames") x.name += " (mixed)";
+      x.qbar = number_of(e, "Qbar");
+      x.se = number_of(e, "std_error");
+      x.plus = number_of(e, "Qbar_plus");
+      x.minus = number_of(e, "Qbar_minus");
+      x.samples = e.value("samples", 0L);
+      x.source = e.value("source", "");
+      x.minus_transport = e.contains("minus_transport") ? number_of(e, "minus_transport") : kNaN;
+      x.minus_transport_se = e.contains("minus_transport_std_error") ? number_of(e, "minus_transport_std_error") : kNaN;
+      x.block_time = number_of(e, "block_time_s");
+      x.effective_samples = number_of(e, "effective_samples");
+      x.claim = claim_of(e, x.qbar, x.se);
+      s.estimates.push_back(std::move(x));
     }
     s.legacy_in_situ = j.value("legacy_in_situ_ignored", false);
     s.label = j.at("pattern").get<std::string>();
@@ -877,16 +903,29 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   s.qbar_plus = used.q_plus;
   s.qbar_minus = used.q_minus;
   s.qbar_source = analysis::to_string(r.flow_used);
+  s.qbar_claim = to_string(r.classification.claim);
+  s.qbar_block_time = used.block_time;
+  s.qbar_effective_samples = used.effective_samples;
   for (const FlowEstimator e : analysis::kFlowEstimators) {
     const FlowRateEstimate& f = r.flow(e);
-    RunSummary::Estimate row{analysis::to_string(e), f.q_bar, f.std_error, f.q_plus, f.q_minus, f.samples,
-                             r.flow_source(e)};
+    RunSummary::Estimate x{};
+    x.name = analysis::to_string(e);
+    x.qbar = f.q_bar;
+    x.se = f.std_error;
+    x.plus = f.q_plus;
+    x.minus = f.q_minus;
+    x.samples = f.samples;
+    x.source = r.flow_source(e);
+    x.block_time = f.block_time;
+    x.effective_samples = f.effective_samples;
+    x.claim = to_string(analysis::significance_claim(f.q_bar, f.std_error, f.window_too_short,
+                                                     r.thresholds.significance));
     if (e != FlowEstimator::transport) {
       const FlowDifference d = r.minus_transport(e);
-      row.minus_transport = d.value;
-      row.minus_transport_se = d.std_error;
+      x.minus_transport = d.value;
+      x.minus_transport_se = d.std_error;
     }
-    s.estimates.push_back(std::move(row));
+    s.estimates.push_back(std::move(x));
   }
   s.legacy_in_situ = r.legacy_in_situ;
   s.label = r.classification.label;
@@ -895,7 +934,7 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   s.significance = r.classification.significance;
   s.column_speed = r.classification.column_speed;
   s.measured_direction = s.convection ? (s.qbar < 0 ? "ccw" : "cw") : "none";
-  s.verdict = verdict_of(s.theory_direction, s.measured_direction);
+  s.verdict = verdict_of(s.theory_direction, s.measured_direction, s.qbar_claim);
   s.vertical = r.indices.vertical;
   s.radial = r.indices.radial;
   s.eyes = r.indices.eyes;
@@ -1120,13 +1159,24 @@ std::string qbar_text(const RunSummary& r) {
   return sig(r.qbar, 4) + " ± " + sig(r.qbar_se, 2) + " s⁻¹";
 }
 
+// The error's scan in words: "blocks of 3.2 s, 14 independent samples".
+std::string scan_text(double block_time, double effective_samples) {
+  if (!std::isfinite(effective_samples) || effective_samples <= 0) return "error scan n/a";
+  return (std::isfinite(block_time) ? "blocks of " + sig(block_time, 2) + " s, " : std::string()) +
+         num(effective_samples, 0) + " independent samples";
+}
+
 std::string verdict_sentence(const RunSummary& r) {
   std::ostringstream s;
   s << r.name << ": theory (Eq. 4 at the measured Φ = " << num(r.Phi, 3) << ", μ = " << sig(r.mu) << ", Γ = "
     << sig(r.gamma) << ") gives F̄τ/(mg) = " << signed_num(r.eq4_over_mg) << ", i.e. "
     << direction_words(r.theory_direction) << " drive; the simulation measures Q̄ = " << qbar_text(r) << " ("
-    << r.qbar_source << ", " << num(r.significance, 1) << " standard errors)";
-  if (r.measured_direction == "none") {
+    << r.qbar_source << ", " << num(r.significance, 1) << " standard errors; "
+    << scan_text(r.qbar_block_time, r.qbar_effective_samples) << ")";
+  if (r.verdict == "window too short") {
+    s << ", but the window is too short for a claim on Q̄ (its error has not levelled off with enough blocks): "
+         "the direction cannot be checked.";
+  } else if (r.measured_direction == "none") {
     s << ", which is not significant convection: no convection measured, so the direction cannot be checked";
     if (r.theory_direction == "ccw" || r.theory_direction == "cw")
       s << " (theory predicts " << r.theory_direction << ")";
@@ -1266,7 +1316,8 @@ std::vector<std::vector<std::string>> run_rows(const RunSummary& r) {
   for (const auto& e : r.estimates) {
     std::string text = sig(e.qbar, 4) + " ± " + sig(e.se, 2) + " s⁻¹ (Q̄⁺ " + sig(e.plus, 4) + ", Q̄⁻ " +
                        sig(e.minus, 4) + ", " + std::to_string(e.samples) + " samples" +
-                       (e.source.empty() ? "" : ", " + e.source) + ")";
+                       (e.source.empty() ? "" : ", " + e.source) + "; " +
+                       scan_text(e.block_time, e.effective_samples) + "; " + e.claim + ")";
     if (std::isfinite(e.minus_transport))
       text += "; − transport = " + sig(e.minus_transport, 4) + " ± " + sig(e.minus_transport_se, 2) + " s⁻¹";
     rows.push_back({"estimate: " + e.name, text});
@@ -1275,7 +1326,9 @@ std::vector<std::vector<std::string>> run_rows(const RunSummary& r) {
     rows.push_back({"in-situ flow rate", "older file: its mixed-frame in-situ Q̄ (drum boxes, lab v_z) is ignored; "
                                          "the Eulerian estimates come from the frames"});
   rows.push_back({"significance", num(r.significance, 1) + " se; column speed u_c = " + sig(r.column_speed, 3) +
-                                      " m/s; convection " + (r.convection ? "significant" : "not significant")});
+                                      " m/s; Q̄ " + r.qbar_claim + " (" +
+                                      scan_text(r.qbar_block_time, r.qbar_effective_samples) + "); convection " +
+                                      (r.convection ? "significant" : "not significant")});
   rows.push_back({"label", r.label});
   rows.push_back({"reason", r.reason});
   rows.push_back({"indices", "I_v = " + num(r.vertical, 3) + ", I_r = " + num(r.radial, 3) + ", I_e = " +
@@ -1349,11 +1402,14 @@ void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
       rows.push_back(row(own));
       rows.push_back(row(peer));
       const bool same_sign = own.measured_direction == peer.measured_direction;
-      // Transport sense: Q̄ < 0 ccw, > 0 cw, when beyond 2 standard errors.
+      // Transport sense: Q̄ < 0 ccw, > 0 cw, when significant
+      // (analysis/significance.h); "window too short" when it cannot say.
       auto strobe_sense = [](const RunSummary& r) {
-        for (const auto& e : r.estimates)
-          if (e.name == "transport" && std::isfinite(e.se) && std::abs(e.qbar) > 2 * e.se)
-            return std::string(e.qbar < 0 ? "ccw" : "cw");
+        for (const auto& e : r.estimates) {
+          if (e.name != "transport") continue;
+          if (e.claim == "significant") return std::string(e.qbar < 0 ? "ccw" : "cw");
+          if (e.claim == "window too short") return e.claim;
+        }
         return std::string("none");
       };
       const std::string ss = strobe_sense(own), sp = strobe_sense(peer);
@@ -1574,7 +1630,11 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
       "Signs: F̄τ > 0 is a counterclockwise (ccw) drive on the right half of the drum; Q̄ > 0 is upward flow at the "
       "centre = clockwise (cw) convection, Q̄ < 0 counterclockwise. Theory and simulation agree when theory says ccw "
       "and Q̄ < 0 is significant, or theory says cw and Q̄ > 0 is significant; when Q̄ is not significant (the "
-      "classifier's convection test) the report says \"no convection measured\".");
+      "classifier's convection test) the report says \"no convection measured\". Significant: |Q̄| ≥ " +
+      sig(o.thresholds.significance) + " standard errors, the error from a blocking scan of the Q̄ series (block "
+      "length doubled until the error levels off, analysis/blocking.h); when it does not level off while at least " +
+      std::to_string(o.analysis.blocks) + " blocks remain the window is too short for any claim, and the report "
+      "says \"window too short\".");
 
   doc.h2("Summary");
   {

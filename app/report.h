@@ -19,9 +19,13 @@
 // ratio (theory/buoyancy.h, mean grain mass), Q̄ ± se of the estimate the
 // classifier used, Q̄⁺, Q̄⁻, label and reason, and the verdict:
 //   theory ccw and significant Q̄ < 0, or theory cw and significant Q̄ > 0:
-//     "agree"; the opposite sign: "disagree"; no significant Q̄ (the
-//     classifier's convection test, analysis/classify.h): "no convection
-//     measured"; theory none (phi on a zero crossing): "theory predicts no drive".
+//     "agree"; the opposite sign: "disagree"; a window too short for a
+//     claim on Q̄ (analysis/significance.h): "window too short"; no
+//     significant Q̄ (the classifier's convection test, analysis/classify.h):
+//     "no convection measured"; theory none (phi on a zero crossing):
+//     "theory predicts no drive".
+// Every Q̄ error comes with its blocking scan (analysis/blocking.h): block
+// length in seconds and effective independent samples.
 // Magnitudes are reported as measured, not tuned (DESIGN.md "Magnitudes");
 // the paper's reference values (pattern, Q̄) stand next to a run whose
 // nominal Phi is within 0.005 of a paper case.
@@ -93,6 +97,9 @@ struct RunSummary {
   double drive_buoyancy_ratio = 0;
   double qbar = 0, qbar_se = 0, qbar_plus = 0, qbar_minus = 0;
   std::string qbar_source;           // the estimator the label used (--flow)
+  // The used estimate's claim (analysis/significance.h) and error scan.
+  std::string qbar_claim;
+  double qbar_block_time = 0, qbar_effective_samples = 0;
   struct Estimate {
     std::string name;                // transport, eulerian-lab, eulerian-drum
     double qbar, se, plus, minus;
@@ -100,6 +107,8 @@ struct RunSummary {
     std::string source;              // frames or in-situ
     double minus_transport = std::numeric_limits<double>::quiet_NaN();     // Eulerian ones
     double minus_transport_se = std::numeric_limits<double>::quiet_NaN();
+    double block_time = 0, effective_samples = 0;  // [s], independent samples (NaN: unknown)
+    std::string claim;                             // analysis/significance.h
   };
   // A report.json of an older drumseg names its estimates frames,
   // stroboscopic (= transport) and in-situ (drum boxes with lab v_z: mixed);

@@ -22,19 +22,19 @@ import sys
 import h5py
 import numpy as np
 
-from transport_estimators import L_Z, block_mean_se, in_column, period_mean_series, stroboscopic_series
+from transport_estimators import L_Z, blocking_mean_se, in_column, period_mean_series, stroboscopic_series
 
 
 def mean_se(series, seconds_per_sample):
-    """[mean, standard error from 1 s blocks]."""
-    return list(block_mean_se(series, int(round(1.0 / seconds_per_sample))))
+    """[mean, standard error, window too short] from the blocking scan (analysis/blocking.h)."""
+    return blocking_mean_se(series)
 
 
 def in_situ_mean_se(f, name):
-    """[Q̄, standard error over the stored blocks] of /observables/flow_rate_<name>."""
+    """[Q̄, se, window too short] of /observables/flow_rate_<name>, the error from the blocking scan of its blocks."""
     g = f[f"observables/flow_rate_{name}"]
     blocks = g["block_means"][:].sum(1)
-    return [float(g["mean"][:].sum()), float(blocks.std(ddof=1) / np.sqrt(len(blocks)))]
+    return [float(g["mean"][:].sum())] + blocking_mean_se(blocks)[1:]
 
 
 def main():

@@ -15,7 +15,8 @@ averaging window is the report's), from the frames alone:
     of (z̄_{g+1} - z̄_g) / (k dt) / L_z. It is Eq. 6 with the motion inside a
     period removed;
 beside the report's in-situ Q̄ (Eq. 6 accumulated every 7 steps). Standard
-errors from 1 s blocks. If the period-mean Eulerian Q̄ agrees with the
+errors from the blocking scan of analysis/blocking.h (blocking_mean_se, the
+same rule); each value is [mean, se, window too short]. If the period-mean Eulerian Q̄ agrees with the
 stroboscopic one and not with the in-situ one, the in-situ - stroboscopic
 difference comes from correlations inside a period (the bounce), not from
 the two estimators sampling different grains.
@@ -42,14 +43,33 @@ def in_column(x, z):
     return (np.abs(x) < HALF_WIDTH) & (z >= 0.0) & (z < COUNT * L_Z)
 
 
-def block_mean_se(series, samples_per_block):
-    """(mean, standard error from blocks of samples_per_block samples); se inf below 2 blocks."""
-    samples_per_block = max(1, samples_per_block)
-    nb = len(series) // samples_per_block
-    if nb < 2:
-        return float(np.mean(series)), math.inf
-    blocks = series[:nb * samples_per_block].reshape(nb, samples_per_block).mean(1)
-    return float(np.mean(series)), float(blocks.std(ddof=1) / math.sqrt(nb))
+def blocking_mean_se(series, min_blocks=10):
+    """[mean, se, window too short]: the blocking scan of analysis/blocking.h.
+
+    Pair-average the series level by level (an odd last value dropped); at a
+    level of n values e = sd / sqrt(n), its uncertainty e / sqrt(2 (n - 1)).
+    The error is e at the first level with n >= min_blocks where the next
+    level's e exceeds it by at most that uncertainty; with none the window is
+    too short and the error is the largest e of the levels with n >= min_blocks
+    (the first level's if none). se inf below 2 samples."""
+    x = np.asarray(series, dtype=np.float64)
+    mean = float(np.mean(x)) if len(x) else math.nan
+    levels = []
+    while len(x) >= 2:
+        n = len(x)
+        e = float(x.std(ddof=1) / math.sqrt(n))
+        levels.append((n, e, e / math.sqrt(2 * (n - 1))))
+        x = 0.5 * (x[0:n - n % 2:2] + x[1:n - n % 2:2])
+    if not levels:
+        return [mean, math.inf, True]
+    for k in range(len(levels) - 1):
+        n, e, de = levels[k]
+        if n < min_blocks:
+            break
+        if levels[k + 1][1] - e <= de:
+            return [mean, e, False]
+    enough = [e for n, e, _ in levels if n >= min_blocks]
+    return [mean, max(enough) if enough else levels[0][1], True]
 
 
 def stroboscopic_series(x, z, k, frame_dt):
@@ -81,10 +101,8 @@ def estimators(path, t_from, t_to, frequency):
         z = pos["value"][i0:i1, :, 2].astype(np.float64)
     frame_dt = float(t[1] - t[0])
     k = frames_per_cycle(frame_dt, frequency)
-    per_block = int(round(1.0 / frame_dt))
-    s, s_se = block_mean_se(stroboscopic_series(x, z, k, frame_dt), per_block)
-    p, p_se = block_mean_se(period_mean_series(x, z, k, frame_dt), per_block // k)
-    return {"frames_per_cycle": k, "stroboscopic": [s, s_se], "period_mean_eulerian": [p, p_se],
+    return {"frames_per_cycle": k, "stroboscopic": blocking_mean_se(stroboscopic_series(x, z, k, frame_dt)),
+            "period_mean_eulerian": blocking_mean_se(period_mean_series(x, z, k, frame_dt)),
             "column_grains": float(in_column(x, z).sum(1).mean())}
 
 
@@ -98,13 +116,13 @@ def estimate(run, name):
     for wanted in (name, OLD_NAMES.get(name)):
         for e in run.get("estimates", []):
             if e.get("name") == wanted:
-                return [e.get("Qbar"), e.get("std_error")]
-    return [None, None]
+                return [e.get("Qbar"), e.get("std_error"), e.get("claim") == "window too short"]
+    return [None, None, False]
 
 
 def pm(v):
-    q, se = v
-    return "n/a" if q is None else f"{q:+.1f} ± {se:.1f}"
+    q, se, short = v
+    return "n/a" if q is None else f"{q:+.1f} ± {se:.1f}" + (" (window too short)" if short else "")
 
 
 def main():
@@ -138,8 +156,8 @@ def main():
         md.write("| case | μ | Φ measured | window [s] | Q̄ in-situ (Eq. 6) | Q̄ stroboscopic | "
                  "Q̄ period-mean Eulerian | in-situ − period-mean |\n|---|---|---|---|---|---|---|---|\n")
         for e in rows:
-            qi, si = e["in_situ"]
-            qp, sp = e["period_mean_eulerian"]
+            qi, si, _ = e["in_situ"]
+            qp, sp, _ = e["period_mean_eulerian"]
             diff = "n/a" if qi is None else f"{qi - qp:+.1f} ± {math.hypot(si, sp):.1f}"
             md.write(f"| {e['case']} | {e['mu']} | {e['Phi_measured']:.3f} | {e['window_s'][0]:.1f}–"
                      f"{e['window_s'][1]:.1f} | {pm(e['in_situ'])} | {pm(e['stroboscopic'])} | "

@@ -15,8 +15,11 @@ paper's pattern and Q̄ sign at that Phi, drumseg's label, the eulerian-lab Q̄
 (Lagrangian) Q̄, the LAMMPS run of the same mu and Phi where there is one,
 Eq. 4's direction at the measured Phi, the report's verdict (by the Q̄ the
 label used: the transport unless --flow said otherwise), whether the grains'
-transport (beyond 2 standard errors) agrees with Eq. 4, the averaging window
-and the time to result.
+transport (when significant) agrees with Eq. 4, the averaging window and the
+time to result. "Significant" is the report's claim per estimate
+(analysis/significance.h: |Q̄| >= 3 se from the blocking scan, or "window too
+short" for no claim); report.json files from before the scan carry none and
+are judged at 3 se.
 
 A report.json of an older drumseg names the estimates "in-situ" (drum boxes
 summing lab v_z, whose column sum is eulerian-lab's while no grain leaves the
@@ -39,16 +42,26 @@ def pm(q, se):
 OLD_NAMES = {"eulerian-lab": "in-situ", "transport": "stroboscopic"}
 
 
+def claim_of(e, q, se):
+    if "claim" in e:
+        return e["claim"]
+    ok = q is not None and q != 0 and se is not None and math.isfinite(se) and abs(q) >= 3 * se
+    return "significant" if ok else "not significant"
+
+
 def estimate(run, name):
     for wanted in (name, OLD_NAMES.get(name)):
         for e in run.get("estimates", []):
             if e.get("name") == wanted:
-                return e.get("Qbar"), e.get("std_error")
-    return None, None
+                q, se = e.get("Qbar"), e.get("std_error")
+                return q, se, claim_of(e, q, se)
+    return None, None, "not significant"
 
 
-def sense(q, se):
-    if q is None or se is None or not math.isfinite(se) or abs(q) <= 2 * se:
+def sense(q, claim):
+    if claim == "window too short":
+        return claim
+    if claim != "significant":
         return "none"
     return "ccw" if q < 0 else "cw"
 
@@ -65,13 +78,13 @@ def table(rows, peers, paper):
         if p:
             sign = {"none": "no convection", "ccw": "Q̄ < 0 (ccw)", "cw": "Q̄ > 0 (cw)"}[p["convection"]]
             paper_text = f'{p["pattern"]}, {sign}'
-        qi, si = estimate(r, "eulerian-lab")
-        qs, ss = estimate(r, "transport")
+        qi, si, ci = estimate(r, "eulerian-lab")
+        qs, ss, cs = estimate(r, "transport")
         peer_text = "—"
         for d in peers:
             if abs(d["mu"] - r["mu"]) < 1e-9 and d["case"].startswith(r["case"] + "_"):
-                q, s = estimate(d, "transport")
-                peer_text = f'{d["pattern"]}, transport {pm(q, s)} ({sense(q, s)})'
+                q, s, c = estimate(d, "transport")
+                peer_text = f'{d["pattern"]}, transport {pm(q, s)} ({sense(q, c)})'
         params = r.get("parameters", {})
         wall = params.get("run.wall_seconds")
         rate = params.get("run.particle_steps_per_second")
@@ -79,13 +92,14 @@ def table(rows, peers, paper):
         t = r["time_s"]
         window = f'{t["from"]:.1f}–{t["to"]:.1f} ({t.get("window_source", "")})'
         theory = r["theory"]["direction"] if isinstance(r.get("theory"), dict) else ""
-        moved = sense(qs, ss)
-        transport = "none (< 2 se)" if moved == "none" else ("agree" if moved == theory else "disagree")
+        moved = sense(qs, cs)
+        transport = {"none": "none (not significant)", "window too short": "window too short"}.get(
+            moved, "agree" if moved == theory else "disagree")
         stem = os.path.splitext(os.path.basename(r["file"]))[0]
         folder = os.path.basename(os.path.dirname(r["file"]))
         name = r["case"] if stem == r["case"] and folder != "cross" else f'{r["case"]} ({folder}/{stem})'
         print(f'| {name} | {n} | {nominal:.2f} | {r["Phi_measured"]:.3f} | {r["mu"]:g} | {paper_text} '
-              f'| {r["pattern"]} | {pm(qi, si)} ({sense(qi, si)}) | {pm(qs, ss)} ({sense(qs, ss)}) | {peer_text} '
+              f'| {r["pattern"]} | {pm(qi, si)} ({sense(qi, ci)}) | {pm(qs, ss)} ({sense(qs, cs)}) | {peer_text} '
               f'| {theory} | {r["verdict"]} | {transport} | {window} | {time_text} |')
 
 

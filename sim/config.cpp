@@ -1,9 +1,11 @@
 #include "config.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <numeric>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -67,8 +69,8 @@ std::vector<Field> fields(SimConfig& c) {
       {"output.wall_sample_interval", "simulated time between wall-contact samples [s] (0: none)", &c.wall_sample_interval, 0.0, 1e6, false},
       {"output.checkpoint_interval", "wall-clock time between checkpoints [s]", &c.checkpoint_interval, 0.0, 1e6, true},
       {"output.average_from", "start of the in-situ averages (flow rates, wall maps) [s]", &c.average_from, 0.0, 1e7, false},
-      {"output.average_every", "steps between samples of the averages", &c.average_every, 1, 1e6, false},
-      {"output.block_time", "block length for standard errors of the averages [s]", &c.block_time, 0.0, 1e6, true},
+      {"output.average_every", "steps between samples of the averages (coprime with the steps per period, 1/(f dt) rounded)", &c.average_every, 1, 1e6, false},
+      {"output.block_time", "length of the stored block means of the averages [s], rounded down to whole double periods (>= 2 periods); analysis scans longer blocks from them", &c.block_time, 0.0, 1e6, true},
       {"output.map_theta_bins", "wall-force map bins in theta", &c.map_theta_bins, 1, 3600, false},
       {"output.map_phase_bins", "wall-force map bins in phase", &c.map_phase_bins, 1, 3600, false},
   };
@@ -217,6 +219,20 @@ void validate(const SimConfig& config) {
   }
   if (c.skin > c.light.diameter || c.skin > c.heavy.diameter)
     out_of_range("run.skin", c.skin, "(0, smallest diameter]");
+  // The in-situ averages sample every average_every steps; only a step
+  // count coprime with the steps per period walks through every phase, so
+  // that the means are uniform over the phase (a common factor repeats a
+  // few phases and aliases the bounce into them).
+  const long per_period = std::max(1L, std::lround(1.0 / (c.frequency * c.dt)));
+  if (std::gcd(static_cast<long>(c.average_every), per_period) != 1) {
+    long ok = c.average_every;
+    while (std::gcd(ok, per_period) != 1) ++ok;
+    throw std::invalid_argument("output.average_every = " + std::to_string(c.average_every) +
+                                " shares a factor with the " + std::to_string(per_period) +
+                                " steps per vibration period (1/(f dt), rounded), so the averages would sample only "
+                                "some phases; allowed: a value coprime with " + std::to_string(per_period) +
+                                ", e.g. " + std::to_string(ok));
+  }
 }
 
 po::options_description sim_options(SimConfig& c) {

@@ -60,7 +60,7 @@ struct SimConfig {
   double checkpoint_interval = 60.0;   // [s] of wall-clock time between checkpoints
   double average_from = 0.0;   // [s] in-situ averages (flow rates, wall maps) from this time on
   int average_every = 7;       // steps between samples of the averages (coprime to steps per period)
-  double block_time = 1.0;     // [s] block length for standard errors
+  double block_time = 0.1;     // [s] stored block means (2 periods at 20 Hz; the analysis's blocking scan pairs them)
   int map_theta_bins = 72;     // wall-force map bins in theta
   int map_phase_bins = 40;     // wall-force map bins in phase
 

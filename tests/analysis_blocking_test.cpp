@@ -59,7 +59,7 @@ TEST(BlockingError, Ar1WithinTwentyPercentWhereOneSampleBlocksUnderestimate) {
   const auto x = ar1(a, sigma, n, 7);
   const double exact = ar1_exact_std_error(a, sigma, n);
   EXPECT_NEAR(exact, sigma / (std::sqrt(static_cast<double>(n)) * (1 - a)), 0.01 * exact);  // large-n form
-  const BlockingError e = blocking_error(x, {.min_blocks = 10, .spacing = 0.1});
+  const BlockingError e = blocking_error(x, {.min_blocks = 10, .base_block = 1, .spacing = 0.1});
   EXPECT_NEAR(e.std_error / exact, 1.0, 0.2);
   EXPECT_FALSE(e.window_too_short);
   EXPECT_EQ(e.samples, n);
@@ -116,9 +116,28 @@ TEST(BlockingError, WindowShorterThanTheCorrelationIsFlagged) {
   EXPECT_DOUBLE_EQ(one.mean, 3.0);
 }
 
+TEST(BlockingError, BaseBlocksOfWholePeriodsRemoveAFastOscillation) {
+  // AR(1) plus an oscillation of 4 samples' period, 30 times its noise: the
+  // pair averages of the scan do not cancel it at level 1, the error falls
+  // from level 0 and the rule stops there with the oscillation's spread. Means
+  // over 4 samples cancel it exactly, leaving the AR(1) error of 4-sample
+  // means of the series, close to the AR(1) closed form.
+  const double a = 0.9, sigma = 0.1;
+  const long n = 1 << 15;
+  std::vector<double> x = ar1(a, sigma, n, 9);
+  for (long i = 0; i < n; ++i) x[static_cast<size_t>(i)] += 30 * sigma * std::cos(std::numbers::pi / 2 * static_cast<double>(i) + 0.3);
+  const double exact = ar1_exact_std_error(a, sigma, n);
+  EXPECT_GT(blocking_error(x).std_error, 2 * exact) << "no base blocks: the oscillation";
+  const BlockingError e = blocking_error(x, {.min_blocks = 10, .base_block = 4});
+  EXPECT_NEAR(e.std_error / exact, 1.0, 0.2);
+  EXPECT_FALSE(e.window_too_short);
+  EXPECT_EQ(e.block_length % 4, 0);
+  EXPECT_THROW(blocking_error(x, {.min_blocks = 10, .base_block = 0}), std::invalid_argument);
+}
+
 TEST(BlockingError, RejectsBadOptions) {
   EXPECT_THROW(blocking_error({1, 2, 3}, {.min_blocks = 1}), std::invalid_argument);
-  EXPECT_THROW(blocking_error({1, 2, 3}, {.min_blocks = 10, .spacing = 0.0}), std::invalid_argument);
+  EXPECT_THROW(blocking_error({1, 2, 3}, {.min_blocks = 10, .base_block = 1, .spacing = 0.0}), std::invalid_argument);
 }
 
 }  // namespace

@@ -132,6 +132,31 @@ TEST(ClassifyRule, EachThresholdSeparatesItsTwoLabels) {
   }
 }
 
+TEST(ClassifyRule, WindowTooShortMakesNoClaim) {
+  // 8 sigma and fast, but the error scan found no plateau: no claim on Q̄,
+  // judged as weak convection (the eyes alone do not make a two-eye label).
+  FlowEvidence f = flow(80, 10);
+  f.window_too_short = true;
+  const Classification c = classify(indices(0.0, 0.0, 0.3), f);
+  EXPECT_FALSE(c.convection);
+  EXPECT_EQ(c.claim, SignificanceClaim::window_too_short);
+  EXPECT_EQ(c.label, "mixed");
+  EXPECT_NE(c.reason.find("window too short"), std::string::npos) << c.reason;
+  EXPECT_EQ(classify(indices(0.0, 0.0, 0.3), flow(80, 10)).claim, SignificanceClaim::significant);
+  EXPECT_EQ(classify(indices(0.0, 0.0, 0.3), flow(20, 10)).claim, SignificanceClaim::not_significant);
+}
+
+TEST(SignificanceRule, OneRuleWithItsThreeAnswers) {
+  EXPECT_EQ(significance_claim(3.0, 1.0, false, 3.0), SignificanceClaim::significant);  // |x| = k se
+  EXPECT_EQ(significance_claim(-3.5, 1.0, false, 3.0), SignificanceClaim::significant);
+  EXPECT_EQ(significance_claim(2.9, 1.0, false, 3.0), SignificanceClaim::not_significant);
+  EXPECT_EQ(significance_claim(0.0, 0.0, false, 3.0), SignificanceClaim::not_significant);
+  EXPECT_EQ(significance_claim(5.0, INFINITY, false, 3.0), SignificanceClaim::not_significant);
+  EXPECT_EQ(significance_claim(1e9, 1.0, true, 3.0), SignificanceClaim::window_too_short);
+  EXPECT_STREQ(to_string(SignificanceClaim::window_too_short), "window too short");
+  EXPECT_STREQ(to_string(SignificanceClaim::not_significant), "not significant");
+}
+
 TEST(ClassifyRule, ThresholdsAreValidated) {
   ClassifierThresholds t;
   t.vertical = 1.5;
@@ -236,8 +261,10 @@ INSTANTIATE_TEST_SUITE_P(AllSix, SyntheticPatterns,
                          });
 
 // The sign of Q̄ follows the roll direction in all three estimates, and the
-// transport is the most precise (the Eulerian ones carry the bounce) and
-// labels the pattern.
+// transport labels the pattern. The Eulerian frame estimates' error scan
+// starts from whole periods, so the bounce (an oscillation inside each
+// period, 4 frames a period) does not inflate it: taken frame by frame it
+// would be ~10 times the transport's.
 TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
   for (const Pattern p : {Pattern::cw_two_eye, Pattern::ccw_two_eye}) {
     synthetic::Spec s;
@@ -256,7 +283,10 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
     // the transport estimates agree within 3 combined standard errors.
     EXPECT_LT(std::abs(r.minus_transport(FlowEstimator::eulerian_lab).value),
               3 * r.minus_transport(FlowEstimator::eulerian_lab).std_error);
-    EXPECT_LT(r.transport.std_error, r.frames_lab.std_error);
+    EXPECT_LT(r.frames_lab.std_error, 2 * r.transport.std_error);
+    EXPECT_EQ(r.frames_lab.block_length % 4, 0) << "whole periods";
+    EXPECT_FALSE(r.frames_lab.window_too_short);
+    EXPECT_FALSE(r.transport.window_too_short);
     EXPECT_EQ(r.flow_used, FlowEstimator::transport);
     EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_lab), "frames");
   }

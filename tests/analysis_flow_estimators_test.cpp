@@ -165,7 +165,8 @@ TEST(FlowEstimators, SteadyConveyorGivesTheSameFluxInAllThree) {
 TEST(FlowEstimators, NoTransportInAWindowShorterThanHalfAPeriodClaimsNoConvection) {
   // The conveyor for 0.3 of a period: a large, steady Eulerian flux, but no
   // two frames at one phase. Labelled by the transport, no convection is
-  // claimed; by eulerian-lab, it is.
+  // claimed; eulerian-lab sees the flux, but a window shorter than one
+  // period cannot average out the bounce: too short for a claim.
   const double u = 0.0123;
   const auto conveyor = [&](double t, Frame& fr) {
     for (int i = 0; i < 165; ++i) {
@@ -181,8 +182,10 @@ TEST(FlowEstimators, NoTransportInAWindowShorterThanHalfAPeriodClaimsNoConvectio
   EXPECT_NE(t.classification.reason.find("transport: no two frames at one phase"), std::string::npos)
       << t.classification.reason;
   const AnalysisResult l = analyze_kinematics(165, conveyor, 40, 0.3, FlowEstimator::eulerian_lab);
-  EXPECT_TRUE(l.classification.convection) << l.classification.reason;
   EXPECT_GT(l.flow(FlowEstimator::eulerian_lab).q_bar, 0.0);
+  EXPECT_EQ(l.classification.claim, SignificanceClaim::window_too_short);
+  EXPECT_FALSE(l.classification.convection) << l.classification.reason;
+  EXPECT_NE(l.classification.reason.find("window too short"), std::string::npos) << l.classification.reason;
 }
 
 TEST(FlowEstimators, BedShiftedByLessThanABoxMovesBetweenLabBoxesOnly) {
@@ -226,6 +229,7 @@ std::string synthetic_file(const std::string& name, bool in_situ) {
     sim::SimConfig c;
     c.light.count = 1;
     c.heavy.count = 0;
+    c.block_time = 1.0;
     sim::Simulation one(c);
     one.add_grains(sim::kLight, {sim::Vec3(0.0, 0.01, 0.01)});
     sim::Averages av(c);

@@ -2,9 +2,13 @@
 // start time: a file whose 10 eulerian-lab blocks of 1 s (from t = 2 s)
 // have the known totals 0, 1, ..., 9 gives back the stored mean over all
 // blocks, and from t = 5 s the mean, the block count, the span and the
-// standard error of blocks 3..9 alone; the eulerian-drum accumulator is read
-// from its own group. A file of format 1 (one mixed-frame flow rate) is read
-// without in-situ flow rates, and its checkpoint is refused by --resume.
+// standard error of blocks 3..9 alone (a ramp: its error never levels off,
+// so the window is too short); the eulerian-drum accumulator is read from its
+// own group. A file of 4096 blocks of 0.1 s whose totals are an AR(1) series
+// gets the closed-form error of its mean (blocking scan), where the blocks
+// taken as independent would give a far smaller one. A file of format 1 (one
+// mixed-frame flow rate) is read without in-situ flow rates, and its
+// checkpoint is refused by --resume.
 #include "analysis/in_situ.h"
 
 #include <H5Cpp.h>
@@ -12,6 +16,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 #include "sim/trajectory_layout.h"
 #include "sim/trajectory_writer.h"
@@ -19,31 +24,34 @@
 namespace drumseg::analysis {
 namespace {
 
-std::string write_file(const std::string& name) {
+// A file whose stored blocks (of block_time seconds, from t = 2 s, 100
+// samples each) have totals totals[k] in bin 0, plus 0.5 in bin 1 and -1 in
+// the last bin.
+std::string write_file(const std::string& name, const std::vector<double>& totals, double block_time) {
   const std::string path = (std::filesystem::temp_directory_path() / name).string();
   sim::SimConfig c;
   c.light.count = 1;
   c.heavy.count = 0;
-  c.block_time = 1.0;
+  c.block_time = block_time;
   sim::Simulation s(c);
   s.add_grains(sim::kLight, {sim::Vec3(0.0, 0.01, 0.01)});
   sim::Averages av(c);
   sim::FlowRateAccumulator::State st = av.flow_lab.save();
-  const size_t bins = st.sum.size();
-  st.samples = 1000;  // 100 per block
+  const size_t bins = st.sum.size(), n = totals.size();
+  st.samples = 100 * static_cast<long>(n);
   st.block_samples = 0;
   st.first_time = 2.0;
-  st.last_time = st.block_start = 12.0;
-  st.blocks.assign(10, std::vector<double>(bins, 0.0));
-  for (size_t k = 0; k < 10; ++k) {
-    st.blocks[k][0] = static_cast<double>(k);  // total of block k = k
-    st.blocks[k][bins - 1] = -1.0;             // a constant downward bin
-    st.blocks[k][1] = 0.5;
-  }
+  st.last_time = st.block_start = 2.0 + block_time * static_cast<double>(n);
+  st.blocks.assign(n, std::vector<double>(bins, 0.0));
   st.sum.assign(bins, 0.0);
-  st.sum[0] = 100.0 * 45.0;  // mean 4.5 over all blocks
-  st.sum[bins - 1] = -1000.0;
-  st.sum[1] = 500.0;
+  for (size_t k = 0; k < n; ++k) {
+    st.blocks[k][0] = totals[k];
+    st.blocks[k][bins - 1] = -1.0;  // a constant downward bin
+    st.blocks[k][1] = 0.5;
+    st.sum[0] += 100.0 * totals[k];
+  }
+  st.sum[bins - 1] = -100.0 * static_cast<double>(n);
+  st.sum[1] = 50.0 * static_cast<double>(n);
   st.block_sum.assign(bins, 0.0);
   av.flow_lab.restore(st);
   // Eulerian-drum: two blocks of total 7 each (box 5).
@@ -57,6 +65,12 @@ std::string write_file(const std::string& name) {
   sim::TrajectoryWriter w(path, s, true, {});
   w.write_checkpoint(s, av);
   return path;
+}
+
+std::string write_file(const std::string& name) {  // totals 0, 1, ..., 9 in blocks of 1 s
+  std::vector<double> totals;
+  for (int k = 0; k < 10; ++k) totals.push_back(k);
+  return write_file(name, totals, 1.0);
 }
 
 double sd_over_sqrt_n(double lo, double hi) {  // of the integers lo..hi
@@ -73,7 +87,39 @@ TEST(InSituFlowRate, AllBlocksWithoutAStartTime) {
   EXPECT_NEAR(r->estimate.mean[0], 4.5, 1e-12);
   EXPECT_NEAR(r->estimate.q_bar, 4.5 + 0.5 - 1.0, 1e-12);
   EXPECT_NEAR(r->first_time, 2.0, 1e-12);
+  // The ramp's error rises at every level: too short, the error from the
+  // only level with 10 blocks.
   EXPECT_NEAR(r->estimate.std_error, sd_over_sqrt_n(0, 9), 1e-9);
+  EXPECT_TRUE(r->estimate.window_too_short);
+  EXPECT_EQ(r->estimate.block_length, 1);
+  EXPECT_NEAR(r->estimate.block_time, 1.0, 1e-12);
+}
+
+TEST(InSituFlowRate, BlockingScanOfShortBlocksGivesTheAr1Error) {
+  // Totals x_{k+1} = a x_k + sigma eps_k: se(mean) = sigma / (sqrt(n) (1 - a))
+  // for large n (exact: sqrt(var_x/n ((1+a)/(1-a) - 2a(1-a^n)/(n(1-a)^2)))).
+  const double a = 0.9, sigma = 2.0;
+  const long n = 4096;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> eps(0.0, 1.0);
+  std::vector<double> totals(static_cast<size_t>(n));
+  double v = sigma / std::sqrt(1 - a * a) * eps(rng);
+  for (auto& t : totals) {
+    t = v;
+    v = a * v + sigma * eps(rng);
+  }
+  const double nn = static_cast<double>(n), var_x = sigma * sigma / (1 - a * a);
+  const double exact =
+      std::sqrt(var_x / nn * ((1 + a) / (1 - a) - 2 * a * (1 - std::pow(a, nn)) / (nn * (1 - a) * (1 - a))));
+  const auto r = read_in_situ_flow_rate(write_file("drumseg_in_situ_ar1.h5", totals, 0.1), FlowEstimator::eulerian_lab);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_EQ(r->blocks, n);
+  EXPECT_NEAR(r->estimate.std_error / exact, 1.0, 0.2);
+  EXPECT_FALSE(r->estimate.window_too_short);
+  EXPECT_GT(r->estimate.block_length, 10) << "longer than the correlation time 1/(1-a) = 10 blocks";
+  EXPECT_NEAR(r->estimate.block_time, 0.1 * static_cast<double>(r->estimate.block_length), 1e-9);
+  // The stored blocks taken as independent: sqrt((1+a)/(1-a)) = 4.4 times too small.
+  EXPECT_LT(block_standard_error(totals, static_cast<int>(n)), exact / 3);
 }
 
 TEST(InSituFlowRate, OnlyTheBlocksAfterTheStartTime) {

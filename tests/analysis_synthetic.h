@@ -43,9 +43,11 @@ struct Spec {
   Pattern pattern = Pattern::mixed;
   int grains = 400;
   double Phi = 0.75;
-  double duration = 4.0;            // [s]
+  // A window (the last half by default) holds 8 roll periods: an error bar
+  // from the blocking scan needs many more than one (analysis/blocking.h).
+  double duration = 8.0;            // [s]
   double frame_interval = 0.0125;   // [s] = 1/4 period at 20 Hz
-  double roll_period = 2.0;         // [s]
+  double roll_period = 0.5;         // [s]
   double eye_x = 0.022;             // [m] eyes at (+-eye_x, bed centroid z)
   double roll_radius = 0.018;       // [m] grains nearer than this to an eye orbit it
   double axis_light = 0.012;        // [m] two-eye patterns: grains with |x| below this start light

@@ -39,7 +39,7 @@ class AnalysisCli : public ::testing::Test {
     synthetic::Spec s;
     s.pattern = synthetic::Pattern::ccw_two_eye;
     s.grains = 300;
-    s.duration = 3.0;
+    s.duration = 8.0;  // a window of 4 s = 8 roll periods
     synthetic::Trajectory a(s), b(s);
     synthetic::write_hdf5(a, (dir_ / "ccw.h5").string());
     synthetic::DumpStyle style;
@@ -85,7 +85,7 @@ TEST_F(AnalysisCli, AnalyzeWritesSummaryAndSeriesAndRefusesToOverwrite) {
   EXPECT_NEAR(j["flow"]["eulerian-lab"]["minus_transport"]["Qbar"].get<double>(),
               j["flow"]["eulerian-lab"]["Qbar"].get<double>() - j["flow"]["transport"]["Qbar"].get<double>(), 1e-9);
   EXPECT_TRUE(j["flow"]["eulerian-drum"]["minus_transport"]["std_error"].is_number());
-  EXPECT_DOUBLE_EQ(j["time"]["from"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(j["time"]["from"].get<double>(), 4.0);
   // One line per frame plus the header; 25 subregions plus t, z_vib, sum.
   std::ifstream flows(dir_ / "res" / "flow_rates.csv");
   std::string header, line;
@@ -93,7 +93,7 @@ TEST_F(AnalysisCli, AnalyzeWritesSummaryAndSeriesAndRefusesToOverwrite) {
   EXPECT_EQ(std::count(header.begin(), header.end(), ','), 27);
   int lines = 0;
   while (std::getline(flows, line)) ++lines;
-  EXPECT_EQ(lines, 241);
+  EXPECT_EQ(lines, 641);  // 8 s of frames every 0.0125 s
 
   const Result again = run("analyze ccw.h5 --out res");
   EXPECT_EQ(again.code, 2);
@@ -146,7 +146,7 @@ TEST_F(AnalysisCli, FlowChoosesTheEstimateTheLabelUses) {
   EXPECT_NE(l["Qbar"].get<double>(), t["Qbar"].get<double>());
   const Result text = run("classify ccw.h5 --flow eulerian-drum");
   ASSERT_EQ(text.code, 0) << text.err;
-  EXPECT_NE(text.out.find("(eulerian-drum)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("(eulerian-drum, "), std::string::npos) << text.out;
   for (const char* old : {"auto", "in-situ", "stroboscopic", "frames", "eulerian"}) {
     const Result bad = run(std::string("classify ccw.h5 --flow ") + old);
     EXPECT_EQ(bad.code, 2) << old;

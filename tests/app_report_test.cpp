@@ -71,7 +71,7 @@ class ReportCli : public ::testing::Test {
     synthetic::Spec ccw;
     ccw.pattern = synthetic::Pattern::ccw_two_eye;
     ccw.grains = 300;
-    ccw.duration = 3.0;
+    ccw.duration = 8.0;  // a window of 4 s = 8 roll periods
     ccw.Phi = 0.65;
     synthetic::Trajectory a(ccw);
     write_case(a, (*dir_ / "ccw.h5").string(), "ccw073", 0.73, false);

@@ -248,6 +248,10 @@ TEST(SimulateCli, BadInputIsOneLineNamingTheKey) {
       {"--run.dt abc", "run.dt = 'abc' is not a finite number; allowed: (0, 1]"},
       {"--run.dt inf", "run.dt = 'inf' is not a finite number"},
       {"--config " + dir.path().string(), "--config: '" + dir.path().string() + "' is a directory"},
+      // 1/(f dt) = 5000 steps per period: 10 and 25 share a factor with it.
+      {"--output.average_every 10", "output.average_every = 10 shares a factor with the 5000 steps per vibration period"},
+      {"--output.average_every 25 --vibration.frequency 20", "output.average_every"},
+      {"--run.dt 7.142857e-6", "output.average_every = 7 shares a factor with the 7000"},  // the default 7
   };
   for (const auto& [args, key] : cases) {
     const Result r = run_drumseg(dir, "simulate --quiet --out " + out + " " + args);
