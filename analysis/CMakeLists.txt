@@ -15,6 +15,7 @@ add_library(drumseg_analysis
   blocking.cpp
   segregation.cpp
   wall_forces.cpp
+  wall_drive_measure.cpp
   classify.cpp
   analyze.cpp
   options.cpp

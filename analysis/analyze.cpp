@@ -231,10 +231,23 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   r.flow_used = o.flow;
   const FlowRateEstimate* used = &r.flow(r.flow_used);
 
+  std::optional<WallDriveSeries> drive_series, record_series;
+  double drive_block_time = 1.0;
+  if (r.format == "drumseg-hdf5") {
+    drive_series = read_in_situ_wall_drive(r.path);
+    const sim::SimConfig config = sim::read_config(r.path);
+    drive_block_time = sim::block_time_in_double_periods(config.block_time, config.frequency);
+  }
   if (walls) {
     WallForceMap map = make_wall_force_map(o.theta_bins, o.phase_bins, drum.frequency);
+    WallDriveRecord record(o.phase_bins, drive_block_time, drum.g);
     WallContactBlock block;
-    while (walls->next(block)) accumulate_wall_contacts(map, block, r.t_from, r.t_to, grains.mass, drum.g);
+    while (walls->next(block)) {
+      accumulate_wall_contacts(map, block, r.t_from, r.t_to, grains.mass, drum.g);
+      record.add(block, r.t_from, r.t_to, grains.mass);
+    }
+    WallDriveSeries rows = record.finish(grains.mass);
+    if (!rows.blocks.empty()) record_series = std::move(rows);
     if (map.rows > 0) {
       r.wall_map = std::move(map);
       r.wall_map_source = "wall contacts";
@@ -248,6 +261,17 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
     if (r.wall_map) r.wall_map_source = "in-situ";
   }
   if (r.wall_map) r.drive = wall_drive(*r.wall_map);
+  const double gamma = std::max(drum.gamma, 1e-12);
+  if (drive_series) {
+    r.drive_in_situ = measure_wall_drive(*drive_series, r.filling.phi, r.mu, gamma, r.t_from, r.t_to);
+    if (r.drive_in_situ->blocks == 0) r.drive_in_situ.reset();
+  }
+  if (record_series) r.drive_record = measure_wall_drive(*record_series, r.filling.phi, r.mu, gamma);
+  if (r.drive_in_situ && (r.drive_in_situ->blocks >= 2 || !r.drive_record)) {
+    r.drive_used = "in-situ";
+  } else if (r.drive_record) {
+    r.drive_used = "wall contacts";
+  }
 
   FlowEvidence evidence;
   evidence.q_bar = used->q_bar;
@@ -305,6 +329,43 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
   return r;
 }
 
+const WallDriveMeasure* used_wall_drive(const AnalysisResult& r) {
+  if (r.drive_used == "in-situ" && r.drive_in_situ) return &*r.drive_in_situ;
+  if (r.drive_used == "wall contacts" && r.drive_record) return &*r.drive_record;
+  return nullptr;
+}
+
+namespace {
+// k: the significance threshold (significance.h).
+nlohmann::ordered_json wall_drive_json(const WallDriveMeasure& m, double k) {
+  nlohmann::ordered_json j;
+  j["source"] = m.source;
+  j["blocks"] = m.blocks;
+  j["first_time"] = m.t_first;
+  j["last_time"] = m.t_last;
+  j["contacts"] = m.contacts;
+  j["sampled_steps"] = m.steps;
+  j["mean_contacts"] = json_number(m.mean_contacts);
+  j["phase_bins"] = m.phase_bins;
+  j["phase_bins_sampled"] = m.phase_bins_sampled;
+  j["friction_over_mg"] = json_number(m.friction);
+  j["friction_std_error"] = json_number(m.friction_error);
+  j["gravity_over_mg"] = json_number(m.gravity);
+  j["gravity_std_error"] = json_number(m.gravity_error);
+  j["total_over_mg"] = json_number(m.total);
+  j["total_std_error"] = json_number(m.total_error);
+  j["total_block_time_s"] = json_number(m.total_block_time);
+  j["total_effective_blocks"] = json_number(m.total_effective_blocks);
+  j["window_too_short"] = m.window_too_short;
+  j["friction_rise_over_mg"] = json_number(m.friction_rise);
+  j["friction_descent_over_mg"] = json_number(m.friction_descent);
+  j["gravity_rise_over_mg"] = json_number(m.gravity_rise);
+  j["gravity_descent_over_mg"] = json_number(m.gravity_descent);
+  j["verdict"] = wall_drive_verdict(m, k);
+  return j;
+}
+}  // namespace
+
 nlohmann::ordered_json to_json(const AnalysisResult& r) {
   using Json = nlohmann::ordered_json;
   const FlowRateEstimate& used = r.flow(r.flow_used);
@@ -359,7 +420,19 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   theory["mu"] = r.mu;
   theory["Gamma"] = r.gamma;
   theory["eq4_drive_over_mg_at_measured_phi"] = json_number(r.eq4_drive_over_mg);
-  if (r.drive) theory["measured_right_half_total_over_mg"] = json_number(r.drive->right_half_total_over_mg);
+  if (const WallDriveMeasure* m = used_wall_drive(r)) {
+    theory["eq4_friction_over_mg"] = json_number(m->eq4.friction());
+    theory["eq4_lift_over_mg"] = json_number(m->eq4.lift);
+    theory["eq4_push_over_mg"] = json_number(m->eq4.push);
+    theory["eq4_gravity_over_mg"] = json_number(m->eq4.gravity);
+    theory["per_grain"] = wall_drive_json(*m, r.thresholds.significance);
+  }
+  // The other source, when the file has both, as a check.
+  if (r.drive_in_situ && r.drive_used != "in-situ") theory["per_grain_in_situ"] = wall_drive_json(*r.drive_in_situ, r.thresholds.significance);
+  if (r.drive_record && r.drive_used != "wall contacts")
+    theory["per_grain_wall_contacts"] = wall_drive_json(*r.drive_record, r.thresholds.significance);
+  // The older measure: the summed friction on all right-half wall grains, which statics alone makes > 0.
+  if (r.drive) theory["summed_friction_right_half_over_mg"] = json_number(r.drive->right_half_total_over_mg);
   j["wall_drive"] = std::move(theory);
   if (r.wall_map) {
     j["wall_map"] = {{"source", r.wall_map_source},
@@ -377,7 +450,7 @@ nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   nlohmann::ordered_json j;
   for (const char* key : {"file", "pattern", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
                           "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "convection",
-                          "column_speed_m_s", "indices", "reason", "flow"})
+                          "column_speed_m_s", "indices", "reason", "flow", "wall_drive"})
     j[key] = full.at(key);
   j["window_s"] = {r.t_from, r.t_to};
   return j;

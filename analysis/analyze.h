@@ -21,7 +21,14 @@
 //
 // Eq. 4 for comparison is evaluated at the measured phi with mu = the file's
 // grain-wall friction (drumseg files) or AnalysisOptions::wall_friction
-// (default 0.28, the paper's) and the drum's Gamma.
+// (default 0.28, the paper's) and the drum's Gamma. The measured wall drive
+// per wall grain (wall_drive_measure.h), set against it like with like,
+// comes from the file's in-situ blocks in the window (drive_in_situ) and
+// from its wall-contact rows in the window (drive_record, phase_bins bins,
+// blocks of the run's block time); the one used (drive_used) is the in-situ
+// one when it has at least 2 blocks, else the record's. The summed friction
+// of `drive` (wall_forces.h) is the older measure, kept for its theta
+// profile.
 #pragma once
 
 #include <functional>
@@ -39,6 +46,7 @@
 #include "open_trajectory.h"
 #include "segregation.h"
 #include "steady_state.h"
+#include "wall_drive_measure.h"
 #include "wall_forces.h"
 
 namespace drumseg::analysis {
@@ -111,6 +119,8 @@ struct AnalysisResult {
   std::optional<WallForceMap> wall_map;
   std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 
   std::optional<WallDrive> drive;
+  std::optional<WallDriveMeasure> drive_in_situ, drive_record;
+  std::string drive_used;       // "in-situ", "wall contacts" or "" (neither)
   double mu = 0.28;
   double gamma = 0;
   double eq4_drive_over_mg = 0;  // Eq. 4 at the measured phi
@@ -135,6 +145,9 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
                             const ClassifierThresholds& thresholds = {}, const FrameObserver& observer = {},
                             WarningSink warn = stderr_warnings(), bool use_wall_contacts = true);
 
+// The measured drive per wall grain analyze chose, or nullptr.
+const WallDriveMeasure* used_wall_drive(const AnalysisResult& r);
+
 // summary.json content.
 nlohmann::ordered_json to_json(const AnalysisResult& r);
 // Its "flow" object: per estimator name {Qbar, Qbar_plus, Qbar_minus,
@@ -147,7 +160,7 @@ nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r);
 // deciding numbers (file, pattern, Qbar, Qbar_std_error, Qbar_estimator,
 // Qbar_source, Qbar_claim, Qbar_block_time_s, Qbar_effective_samples,
 // convection, column_speed_m_s, indices, reason), flow (all three estimates,
-// as summary.json) and window_s [from, to].
+// as summary.json), wall_drive and window_s [from, to].
 nlohmann::ordered_json classification_json(const AnalysisResult& r);
 
 }  // namespace drumseg::analysis

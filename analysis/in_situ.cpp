@@ -159,4 +159,40 @@ std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, doubl
   });
 }
 
+std::optional<WallDriveSeries> read_in_situ_wall_drive(const std::string& path) {
+  return guarded(path, [&]() -> std::optional<WallDriveSeries> {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    if (!f.nameExists(layout::kWallDrive)) return std::nullopt;
+    H5::Group g = f.openGroup(layout::kWallDrive);
+    WallDriveSeries s;
+    s.source = "in-situ";
+    s.phase_bins = attribute<int>(g, "phase_bins", PredType::NATIVE_INT);
+    s.block_time = attribute<double>(g, "block_time", PredType::NATIVE_DOUBLE);
+    s.g = attribute<double>(g, "g", PredType::NATIVE_DOUBLE);
+    std::vector<hsize_t> dims;
+    const auto t0 = read_doubles(g, "t_start", dims);
+    const auto t1 = read_doubles(g, "t_end", dims);
+    const char* names[] = {"steps", "contacts", "friction", "gravity"};
+    std::vector<double> cols[4];
+    for (int c = 0; c < 4; ++c) {
+      cols[c] = read_doubles(g, names[c], dims);
+      if (s.phase_bins < 1 || t1.size() != t0.size() || cols[c].size() != t0.size() * static_cast<size_t>(s.phase_bins))
+        throw std::runtime_error(path + ": " + layout::kWallDrive + "/" + names[c] + " is not [" +
+                                 std::to_string(t0.size()) + " blocks][" + std::to_string(s.phase_bins) +
+                                 " phase bins]");
+    }
+    if (t0.empty()) return std::nullopt;
+    const size_t np = static_cast<size_t>(s.phase_bins);
+    for (size_t b = 0; b < t0.size(); ++b) {
+      sim::WallDriveBlock block(s.phase_bins);
+      block.t_start = t0[b];
+      block.t_end = t1[b];
+      std::vector<double>* dest[] = {&block.steps, &block.contacts, &block.friction, &block.gravity};
+      for (int c = 0; c < 4; ++c) dest[c]->assign(cols[c].begin() + b * np, cols[c].begin() + (b + 1) * np);
+      s.blocks.push_back(std::move(block));
+    }
+    return s;
+  });
+}
+
 }  // namespace drumseg::analysis

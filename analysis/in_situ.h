@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "flow_rate.h"
+#include "wall_drive_measure.h"
 #include "wall_forces.h"
 
 namespace drumseg::analysis {
@@ -50,5 +51,10 @@ bool has_legacy_in_situ_flow_rate(const std::string& path);
 // Nothing when the file has no in-situ map or it holds no sample.
 std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, double frequency, double mean_mass,
                                                   double g);
+
+// The blocks of /observables/wall_drive (wall_drive_measure.h); nothing
+// when the file has none (written before the drive was accumulated) or no
+// block completed.
+std::optional<WallDriveSeries> read_in_situ_wall_drive(const std::string& path);
 
 }  // namespace drumseg::analysis

@@ -10,7 +10,9 @@
 //   flow_summary.csv   per subregion: Q̄_j of each estimate, then Q̄+, Q̄-, Q̄, se
 //   trajectories.csv   t, id, species, x, y, z of the tracked grains
 //   wall_map.csv       theta, psi, mean F_n, mean F_tau, count (drumseg files)
-//   wall_drive.csv     theta, measured drive / (m g), per contact, rows, Eq. 4
+//   wall_drive.csv     theta, summed friction / (m̄ g) (older measure), per contact, rows, Eq. 4
+//   wall_drive_phase.csv  psi, friction and weight terms per wall grain per
+//                      phase bin (analysis/wall_drive_measure.h), when measured
 // An existing non-empty DIR is refused without --force.
 #include <cmath>
 #include <filesystem>
@@ -158,13 +160,21 @@ int run_analyze(const Args& args) {
       drive << r.drive->theta[k] << "," << r.drive->total_over_mg[k] << "," << r.drive->per_contact_over_mg[k] << ","
             << r.drive->rows[k] << "," << r.eq4_drive_over_mg << "\n";
   }
+  const WallDriveMeasure* grain = used_wall_drive(r);
+  if (grain) {
+    std::ofstream phase = open_csv(out_dir / "wall_drive_phase.csv");
+    phase << "phase_rad,friction_over_mg,gravity_over_mg\n";
+    for (size_t p = 0; p < grain->phase_centre.size(); ++p)
+      phase << grain->phase_centre[p] << "," << grain->phase_friction[p] << "," << grain->phase_gravity[p] << "\n";
+  }
   std::ofstream summary(out_dir / "summary.json");
   summary << to_json(r).dump(2) << "\n";
   if (!summary) throw std::runtime_error("cannot write " + (out_dir / "summary.json").string());
 
   std::cout << file << ": " << r.classification.label << " (" << r.classification.reason << ")\n"
             << "wrote " << out_dir.string() << "/{summary.json, mass_centres.csv, indices.csv, flow_rates.csv, "
-            << "flow_summary.csv, trajectories.csv" << (r.wall_map ? ", wall_map.csv, wall_drive.csv" : "") << "}\n";
+            << "flow_summary.csv, trajectories.csv" << (r.wall_map ? ", wall_map.csv, wall_drive.csv" : "")
+            << (grain ? ", wall_drive_phase.csv" : "") << "}\n";
   return 0;
 }
 

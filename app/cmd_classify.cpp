@@ -7,7 +7,9 @@
 // Qbar_effective_samples (the error's blocking scan, analysis/blocking.h),
 // convection, column_speed_m_s, indices{vertical, radial, eyes}, reason, flow
 // (all three estimates with their errors and the Eulerian-minus-transport
-// differences, as summary.json), window_s}.
+// differences, as summary.json), wall_drive (as in analyze's summary.json:
+// Eq. 4 at the measured phi and, from a drumseg file's in-situ blocks, the
+// drive per wall grain), window_s}.
 // A file that cannot be read gets an error line (or {"file", "error"}) and
 // the exit code becomes 1; the other files are still classified.
 #include <iomanip>

@@ -444,6 +444,25 @@ Json to_json(const RunSummary& s) {
     d["rows"] = std::move(rows);
     j["wall_drive"] = std::move(d);
   }
+  if (s.has_grain_drive) {
+    j["wall_drive_per_grain"] = {{"source", s.grain_drive_source},
+                                 {"blocks", s.grain_drive_blocks},
+                                 {"mean_contacts", json_number(s.grain_mean_contacts)},
+                                 {"friction_over_mg", json_number(s.grain_friction)},
+                                 {"friction_std_error", json_se(s.grain_friction_se)},
+                                 {"gravity_over_mg", json_number(s.grain_gravity)},
+                                 {"gravity_std_error", json_se(s.grain_gravity_se)},
+                                 {"total_over_mg", json_number(s.grain_total)},
+                                 {"total_std_error", json_se(s.grain_total_se)},
+                                 {"friction_rise_over_mg", json_number(s.grain_friction_rise)},
+                                 {"friction_descent_over_mg", json_number(s.grain_friction_descent)},
+                                 {"gravity_rise_over_mg", json_number(s.grain_gravity_rise)},
+                                 {"gravity_descent_over_mg", json_number(s.grain_gravity_descent)},
+                                 {"eq4_lift_over_mg", json_number(s.eq4_lift)},
+                                 {"eq4_push_over_mg", json_number(s.eq4_push)},
+                                 {"eq4_gravity_over_mg", json_number(s.eq4_gravity)},
+                                 {"verdict", s.grain_drive_verdict}};
+  }
   j["parameters"] = s.parameters;
   j["drumseg_version"] = s.drumseg_version;
   j["file_date"] = s.file_date;
@@ -548,6 +567,27 @@ RunSummary run_summary_from_json(const nlohmann::json& j) {
                                                                             : w["per_contact_over_mg"][k].get<double>());
         s.drive_rows.push_back(w["rows"][k].get<long>());
       }
+    }
+    if (j.contains("wall_drive_per_grain")) {
+      const auto& w = j["wall_drive_per_grain"];
+      s.has_grain_drive = true;
+      s.grain_drive_source = w.value("source", "");
+      s.grain_drive_verdict = w.value("verdict", "");
+      s.grain_drive_blocks = w.value("blocks", 0L);
+      s.grain_mean_contacts = number_of(w, "mean_contacts");
+      s.grain_friction = number_of(w, "friction_over_mg");
+      s.grain_friction_se = number_of(w, "friction_std_error");
+      s.grain_gravity = number_of(w, "gravity_over_mg");
+      s.grain_gravity_se = number_of(w, "gravity_std_error");
+      s.grain_total = number_of(w, "total_over_mg");
+      s.grain_total_se = number_of(w, "total_std_error");
+      s.grain_friction_rise = number_of(w, "friction_rise_over_mg");
+      s.grain_friction_descent = number_of(w, "friction_descent_over_mg");
+      s.grain_gravity_rise = number_of(w, "gravity_rise_over_mg");
+      s.grain_gravity_descent = number_of(w, "gravity_descent_over_mg");
+      s.eq4_lift = number_of(w, "eq4_lift_over_mg");
+      s.eq4_push = number_of(w, "eq4_push_over_mg");
+      s.eq4_gravity = number_of(w, "eq4_gravity_over_mg");
     }
     if (j.contains("parameters"))
       for (const auto& [k, v] : j["parameters"].items()) s.parameters[k] = v.get<std::string>();
@@ -952,6 +992,26 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
     s.drive_per_contact = r.drive->per_contact_over_mg;
     s.drive_rows = r.drive->rows;
   }
+  if (const WallDriveMeasure* m = used_wall_drive(r)) {
+    s.has_grain_drive = true;
+    s.grain_drive_source = m->source;
+    s.grain_drive_verdict = wall_drive_verdict(*m, r.thresholds.significance);
+    s.grain_drive_blocks = m->blocks;
+    s.grain_mean_contacts = m->mean_contacts;
+    s.grain_friction = m->friction;
+    s.grain_friction_se = m->friction_error;
+    s.grain_gravity = m->gravity;
+    s.grain_gravity_se = m->gravity_error;
+    s.grain_total = m->total;
+    s.grain_total_se = m->total_error;
+    s.grain_friction_rise = m->friction_rise;
+    s.grain_friction_descent = m->friction_descent;
+    s.grain_gravity_rise = m->gravity_rise;
+    s.grain_gravity_descent = m->gravity_descent;
+    s.eq4_lift = m->eq4.lift;
+    s.eq4_push = m->eq4.push;
+    s.eq4_gravity = m->eq4.gravity;
+  }
   if (const PaperReference* c = paper_reference_near(s.nominal_Phi)) s.paper_case = std::string(1, c->letter);
 
   const std::string title = s.name + " (Φ = " + num(s.Phi, 2) + ")";
@@ -1254,40 +1314,67 @@ void zero_crossing_section(Doc& doc, const std::vector<RunSummary>& runs, Json& 
 void wall_drive_section(Doc& doc, const std::vector<RunSummary>& runs) {
   doc.h2("Measured tangential wall drive vs Eq. 4");
   doc.para(
-      "From the wall-force map (analysis/wall_forces.h): per θ bin of the right half, the mean tangential force per "
-      "touching grain F_τ/(m g) (per contact) and the time-averaged force on all wall grains in the bin in units of "
-      "one mean grain weight (total; > 0 = counterclockwise). Eq. 4 is the period-averaged drive per wall grain at "
-      "the measured φ, one number per run: compare its sign with the summed right-half total, and the θ profile "
-      "with the wetted arc 0 ≤ θ ≤ φ. The two are not the same quantity, so only signs and trends are compared.");
+      "Eq. 4 is a drive per grain at the wall: the wall friction while the drum rises minus the tangential weight "
+      "while it descends, averaged over the period and integrated over the wetted arc 0 ≤ θ ≤ φ. It is measured as "
+      "such (analysis/wall_drive_measure.h): per cylinder contact on the right half, the friction F_τ/(m_i g) in units "
+      "of that grain's weight and the weight term −sin θ, averaged over the contacts and uniformly over the phase, "
+      "times φ (Eq. 4's integral over the arc, one grain per radian); the halves split the period by the drum's "
+      "velocity. Eq. 4's terms at the measured φ stand beside them: friction while rising ½μΓ sin(min(φ, π/2)), "
+      "friction of the upper wall while descending −½μΓ(1 − sin φ) for φ > π/2, weight while descending "
+      "−½(1 − cos φ) (−½ above π/2); Eq. 4 has no weight while rising. Errors: standard error over blocks of the "
+      "run's block time. Verdict: the measured total against the sign of Eq. 4's, undecided within 3 standard errors "
+      "of zero.");
   bool any = false;
+  auto pm = [](double v, double se) { return signed_num(v) + " ± " + (std::isfinite(se) ? sig(se, 2) : "∞"); };
   for (const auto& r : runs) {
-    if (!r.has_drive) continue;
+    if (!r.has_grain_drive) continue;
     any = true;
-    const std::string measured_dir = theory::to_string(theory::direction_of(r.drive_right_half_total));
-    doc.h3(r.name + " — wall drive (" + r.wall_map_source + ", " + num(r.wall_periods, 1) + " periods)");
-    std::string sentence = "Right-half total = " + signed_num(r.drive_right_half_total) +
-                           " mean grain weights (" + direction_words(measured_dir) + "); Eq. 4 at φ = " +
-                           num(r.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(r.eq4_over_mg) + " (" +
-                           direction_words(r.theory_direction) + "): ";
-    sentence += measured_dir == r.theory_direction ? "the signs agree." : "the signs disagree.";
-    doc.para(sentence);
+    doc.h3(r.name + " — wall drive per grain (" + r.grain_drive_source + ", " + std::to_string(r.grain_drive_blocks) +
+           " blocks, " + num(r.grain_mean_contacts, 1) + " right-half wall contacts per step)");
+    const std::string measured_dir =
+        std::isfinite(r.grain_total) ? theory::to_string(theory::direction_of(r.grain_total)) : "none";
+    const double eq4_total = r.eq4_lift + r.eq4_push + r.eq4_gravity;
+    doc.para("Measured total = " + pm(r.grain_total, r.grain_total_se) + " (" + direction_words(measured_dir) +
+             "); Eq. 4 at φ = " + num(r.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
+             direction_words(r.theory_direction) + "): " +
+             (r.grain_drive_verdict == "agree"      ? "the signs agree."
+              : r.grain_drive_verdict == "disagree" ? "the signs disagree."
+              : r.grain_drive_verdict == "window too short"
+                  ? "window too short (the total's error has not levelled off over enough blocks: no claim)."
+                  : "undecided (the measured total is not significant, or has no error bar)."));
+    doc.table({"term (× φ, per wall grain, / mg)", "measured", "Eq. 4 at φ"},
+              {{"friction, drum rising", signed_num(r.grain_friction_rise), signed_num(r.eq4_lift)},
+               {"friction, drum descending", signed_num(r.grain_friction_descent), signed_num(r.eq4_push)},
+               {"friction, whole period", pm(r.grain_friction, r.grain_friction_se),
+                signed_num(r.eq4_lift + r.eq4_push)},
+               {"weight −sin θ, drum rising", signed_num(r.grain_gravity_rise), "—"},
+               {"weight −sin θ, drum descending", signed_num(r.grain_gravity_descent), signed_num(r.eq4_gravity)},
+               {"weight, whole period", pm(r.grain_gravity, r.grain_gravity_se), signed_num(r.eq4_gravity)},
+               {"total", pm(r.grain_total, r.grain_total_se), signed_num(eq4_total)}});
+    if (!r.has_drive) continue;
+    // The θ profile of the wall-force map; its summed column is the older measure.
     std::vector<std::vector<std::string>> rows;
     for (size_t k = 0; k < r.drive_theta.size(); ++k) {
       if (r.drive_rows[k] == 0) continue;
       const double deg = r.drive_theta[k] * 180 / std::numbers::pi;
-      rows.push_back({num(deg, 1), signed_num(r.drive_per_contact[k]), signed_num(r.drive_total[k]),
-                      std::to_string(r.drive_rows[k]), r.drive_theta[k] <= r.phi ? "yes" : "no"});
+      rows.push_back({num(deg, 1), signed_num(r.drive_per_contact[k]), signed_num(-std::sin(r.drive_theta[k])),
+                      signed_num(r.drive_total[k]), std::to_string(r.drive_rows[k]),
+                      r.drive_theta[k] <= r.phi ? "yes" : "no"});
     }
-    if (rows.empty()) {
-      doc.para("No wall contacts on the right half in the window.");
-    } else {
-      doc.table({"θ [°]", "per contact F_τ/(mg)", "total / (m̄g)", "rows", "θ ≤ φ (wetted)"}, rows);
+    if (!rows.empty()) {
+      doc.para("Profile over θ (wall-force map, " + r.wall_map_source + ", " + num(r.wall_periods, 1) +
+               " periods). The summed friction on all wall grains of a bin (older measure, in mean grain weights) is "
+               "counterclockwise from statics alone — wall friction holds the bed up against its weight — and is not "
+               "Eq. 4's quantity; its right-half sum is " + signed_num(r.drive_right_half_total) + ".");
+      doc.table({"θ [°]", "friction per contact F_τ/(mg)", "weight −sin θ", "summed F_τ / (m̄g)", "rows",
+                 "θ ≤ φ (wetted)"},
+                rows);
     }
   }
   if (!any)
     doc.para(
-        "No run has a wall-force map (LAMMPS dumps carry no wall contacts; drumseg files need "
-        "output.wall_sample_interval > 0 or the in-situ map): the measured drive cannot be compared with Eq. 4.");
+        "No run has a measured wall drive (LAMMPS dumps carry no wall contacts; drumseg files need the in-situ "
+        "wall-drive blocks or output.wall_sample_interval > 0): it cannot be compared with Eq. 4.");
 }
 
 std::vector<std::vector<std::string>> run_rows(const RunSummary& r) {

@@ -128,6 +128,16 @@ struct RunSummary {
   double wall_periods = 0, drive_right_half_total = 0;
   std::vector<double> drive_theta, drive_total, drive_per_contact;
   std::vector<long> drive_rows;
+  // Measured drive per wall grain (analysis/wall_drive_measure.h) in Eq. 4's
+  // normalisation, beside Eq. 4's two terms at the measured phi.
+  bool has_grain_drive = false;
+  std::string grain_drive_source, grain_drive_verdict;
+  long grain_drive_blocks = 0;
+  double grain_mean_contacts = 0;
+  double grain_friction = 0, grain_friction_se = 0, grain_gravity = 0, grain_gravity_se = 0;
+  double grain_total = 0, grain_total_se = 0, grain_friction_rise = 0, grain_friction_descent = 0;
+  double grain_gravity_rise = 0, grain_gravity_descent = 0;
+  double eq4_lift = 0, eq4_push = 0, eq4_gravity = 0;  // theory::DriveTerms at the measured phi
   std::map<std::string, std::string> parameters;  // /parameters (drumseg files)
   std::string drumseg_version, file_date;
   std::string paper_case;  // "A".."D" or empty

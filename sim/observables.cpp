@@ -112,4 +112,44 @@ void WallMapAccumulator::restore(long samples, std::vector<double> fn, std::vect
   phase_samples_ = std::move(phase_samples);
 }
 
+bool WallDriveBlock::empty() const {
+  return std::all_of(steps.begin(), steps.end(), [](double n) { return n == 0.0; });
+}
+
+WallDriveAccumulator::WallDriveAccumulator(int phase_bins, double block_time, double g)
+    : np_(phase_bins), block_time_(block_time), g_(g), open_(phase_bins) {
+  if (np_ < 1 || !(block_time > 0) || !(g > 0))
+    throw std::invalid_argument("WallDriveAccumulator: phase_bins, block_time and g must be > 0");
+}
+
+void WallDriveAccumulator::add(double time, double phase, const std::vector<WallContact>& contacts,
+                               const std::vector<double>& mass) {
+  constexpr double two_pi = 2.0 * std::numbers::pi;
+  const int p = std::clamp(static_cast<int>(phase / two_pi * np_), 0, np_ - 1);
+  if (open_.empty()) open_.t_start = time;
+  open_.t_end = time;
+  open_.steps[p] += 1.0;
+  for (const auto& c : contacts) {
+    if (!(c.theta >= 0.0 && c.theta < std::numbers::pi)) continue;  // right half only
+    open_.contacts[p] += 1.0;
+    open_.friction[p] += c.ftau / (mass.at(static_cast<size_t>(c.grain)) * g_);
+    open_.gravity[p] -= std::sin(c.theta);
+  }
+  if (time - open_.t_start >= block_time_) {
+    blocks_.push_back(std::move(open_));
+    open_ = WallDriveBlock(np_);
+  }
+}
+
+void WallDriveAccumulator::restore(std::vector<WallDriveBlock> blocks, WallDriveBlock open) {
+  auto fits = [&](const WallDriveBlock& b) {
+    const size_t n = static_cast<size_t>(np_);
+    return b.steps.size() == n && b.contacts.size() == n && b.friction.size() == n && b.gravity.size() == n;
+  };
+  if (!fits(open) || !std::all_of(blocks.begin(), blocks.end(), fits))
+    throw std::invalid_argument("WallDriveAccumulator: checkpoint has a different number of phase bins");
+  blocks_ = std::move(blocks);
+  open_ = std::move(open);
+}
+
 }  // namespace drumseg::sim

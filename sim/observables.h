@@ -13,6 +13,13 @@
 //   the column). Means per block of `block_time` seconds give the error.
 // - WallMapAccumulator: sums of F_n, F_tau and counts of cylinder contacts
 //   in (theta, phase) bins, theta in [-pi, pi), phase psi in [0, 2 pi).
+// - WallDriveAccumulator: what the wall drive per wall grain of Eq. 4 is
+//   measured from (analysis/wall_drive_measure.h): per block of block_time
+//   seconds and per phase bin, over the cylinder contacts on the right half
+//   (0 <= theta < pi), the sampled steps, the contacts, the sum of
+//   F_tau/(m_i g) (the friction in units of that grain's weight) and the sum
+//   of -sin(theta_i) (the tangential component of its weight, DESIGN.md
+//   signs: the ccw tangent at theta is (cos theta, sin theta)).
 #pragma once
 
 #include <algorithm>
@@ -103,6 +110,37 @@ class WallMapAccumulator {
   std::vector<double> fn_, ft_, count_, phase_samples_;
 };
 
+// One block of WallDriveAccumulator: sums per phase bin.
+struct WallDriveBlock {
+  double t_start = 0.0, t_end = 0.0;  // first and last sampled step [s]
+  std::vector<double> steps, contacts, friction, gravity;
+
+  explicit WallDriveBlock(int phase_bins = 0)
+      : steps(phase_bins, 0.0), contacts(phase_bins, 0.0), friction(phase_bins, 0.0), gravity(phase_bins, 0.0) {}
+  bool empty() const;
+};
+
+class WallDriveAccumulator {
+ public:
+  // Throws std::invalid_argument unless phase_bins >= 1, block_time > 0, g > 0.
+  WallDriveAccumulator(int phase_bins, double block_time, double g);
+  // One sampled step at `time` and drum phase psi in [0, 2 pi); mass[grain] [kg].
+  // The block closes after the step that ends block_time after its first one.
+  void add(double time, double phase, const std::vector<WallContact>& contacts, const std::vector<double>& mass);
+  int phase_bins() const { return np_; }
+  double block_time() const { return block_time_; }
+  double g() const { return g_; }
+  const std::vector<WallDriveBlock>& blocks() const { return blocks_; }  // completed
+  const WallDriveBlock& open_block() const { return open_; }            // still filling
+  void restore(std::vector<WallDriveBlock> blocks, WallDriveBlock open);
+
+ private:
+  int np_;
+  double block_time_, g_;
+  std::vector<WallDriveBlock> blocks_;
+  WallDriveBlock open_;
+};
+
 // output.block_time rounded down to a whole even number of vibration periods
 // (at least 2): a bed bouncing with period doubling (f/2, seen in the
 // 30 s paper-count runs) leaves half a double period in a block of an odd
@@ -117,13 +155,17 @@ struct Averages {
   explicit Averages(const SimConfig& c)
       : flow_lab(FlowRateGrid{}, FlowFrame::lab, block_time_in_double_periods(c.block_time, c.frequency)),
         flow_drum(FlowRateGrid{}, FlowFrame::drum, block_time_in_double_periods(c.block_time, c.frequency)),
-        map(c.map_theta_bins, c.map_phase_bins) {}
+        map(c.map_theta_bins, c.map_phase_bins),
+        drive(c.map_phase_bins, block_time_in_double_periods(c.block_time, c.frequency), c.g) {}
   FlowRateAccumulator flow_lab, flow_drum;
   WallMapAccumulator map;
+  WallDriveAccumulator drive;
   void add(const Simulation& sim) {
     flow_lab.add(sim);
     flow_drum.add(sim);
-    map.add(sim.phase(), sim.wall_contacts());
+    const auto contacts = sim.wall_contacts();
+    map.add(sim.phase(), contacts);
+    drive.add(sim.time(), sim.phase(), contacts, sim.mass());
   }
   // Whether the step about to be taken (number `next`, ending at time t) is sampled.
   static bool sampled(const SimConfig& c, long next, double t) {

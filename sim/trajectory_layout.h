@@ -26,6 +26,12 @@
 //        sums over cylinder contacts in [theta_bins][phase_bins] (theta from
 //        -pi, phase from 0, uniform bins) and sampled steps per phase bin;
 //        attribute samples
+//   /observables/wall_drive/{t_start,t_end,steps,contacts,friction,gravity}
+//        in-situ sums for the wall drive per wall grain (sim/observables.h
+//        WallDriveAccumulator): per completed block [blocks] its first and
+//        last sampled time, and per block and phase bin [blocks][phase_bins]
+//        the sampled steps, the right-half cylinder contacts, sum F_tau/(m_i g)
+//        and sum -sin(theta_i); attributes phase_bins, block_time, g
 //   /parameters                             one string attribute per config key
 //   /checkpoint                             full float64 state for --resume
 //
@@ -59,6 +65,7 @@ inline constexpr const char* kFlowRateLab = "/observables/flow_rate_eulerian_lab
 inline constexpr const char* kFlowRateDrum = "/observables/flow_rate_eulerian_drum";
 inline constexpr const char* kLegacyFlowRate = "/observables/flow_rate";  // format 1: mixed frames
 inline constexpr const char* kWallMap = "/observables/wall_force_map";
+inline constexpr const char* kWallDrive = "/observables/wall_drive";
 inline constexpr const char* kParameters = "/parameters";
 inline constexpr const char* kCheckpoint = "/checkpoint";
 

@@ -227,6 +227,72 @@ std::string flow_key(const FlowRateAccumulator& a, const char* what) {
   return "flow_" + name + "_" + what;
 }
 
+// A wall-drive block as one row: t_start, t_end, steps, contacts, friction, gravity.
+std::vector<double> drive_row(const WallDriveBlock& b) {
+  std::vector<double> row{b.t_start, b.t_end};
+  for (const auto* v : {&b.steps, &b.contacts, &b.friction, &b.gravity}) row.insert(row.end(), v->begin(), v->end());
+  return row;
+}
+std::vector<WallDriveBlock> drive_blocks_of(const std::vector<double>& flat, int np) {
+  const size_t n = static_cast<size_t>(np), width = 4 * n + 2;
+  std::vector<WallDriveBlock> out;
+  for (size_t k = 0; k + width <= flat.size(); k += width) {
+    WallDriveBlock b(np);
+    b.t_start = flat[k];
+    b.t_end = flat[k + 1];
+    auto* cols = &flat[k + 2];
+    for (auto* v : {&b.steps, &b.contacts, &b.friction, &b.gravity}) {
+      v->assign(cols, cols + n);
+      cols += n;
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+void write_drive_state(H5::Group& g, const WallDriveAccumulator& d) {
+  std::vector<double> flat;
+  for (const auto& b : d.blocks()) {
+    const auto row = drive_row(b);
+    flat.insert(flat.end(), row.begin(), row.end());
+  }
+  const hsize_t width = 4 * static_cast<hsize_t>(d.phase_bins()) + 2;
+  put_doubles(g, "drive_blocks", flat, width);
+  put_doubles(g, "drive_open", drive_row(d.open_block()), width);
+}
+
+// A checkpoint written before the drive was accumulated leaves it empty: its
+// blocks then start at the resume (analysis reads their times).
+void read_drive_state(const H5::Group& g, WallDriveAccumulator& d) {
+  if (!g.nameExists("drive_open")) return;
+  auto open = drive_blocks_of(get_doubles(g, "drive_open"), d.phase_bins());
+  if (open.size() != 1) throw std::runtime_error("checkpoint: drive_open does not match the phase bins");
+  d.restore(drive_blocks_of(get_doubles(g, "drive_blocks"), d.phase_bins()), std::move(open.front()));
+}
+
+void write_drive_results(H5::H5File& f, const WallDriveAccumulator& d) {
+  H5::Group g = ensure_group(f, layout::kWallDrive);
+  std::vector<double> t0, t1, steps, contacts, friction, gravity;
+  for (const auto& b : d.blocks()) {
+    t0.push_back(b.t_start);
+    t1.push_back(b.t_end);
+    steps.insert(steps.end(), b.steps.begin(), b.steps.end());
+    contacts.insert(contacts.end(), b.contacts.begin(), b.contacts.end());
+    friction.insert(friction.end(), b.friction.begin(), b.friction.end());
+    gravity.insert(gravity.end(), b.gravity.begin(), b.gravity.end());
+  }
+  const hsize_t np = static_cast<hsize_t>(d.phase_bins());
+  put_doubles(g, "t_start", t0);
+  put_doubles(g, "t_end", t1);
+  put_doubles(g, "steps", steps, np);
+  put_doubles(g, "contacts", contacts, np);
+  put_doubles(g, "friction", friction, np);
+  put_doubles(g, "gravity", gravity, np);
+  set_attr(g, "phase_bins", d.phase_bins(), PredType::NATIVE_INT);
+  set_attr(g, "block_time", d.block_time(), PredType::NATIVE_DOUBLE);
+  set_attr(g, "g", d.g(), PredType::NATIVE_DOUBLE);
+}
+
 void write_flow_state(H5::Group& g, const FlowRateAccumulator& a) {
   const auto f = a.save();
   const hsize_t bins = static_cast<hsize_t>(a.grid().bins);
@@ -263,6 +329,7 @@ void write_averages(H5::Group& g, const Averages& a) {
   put_doubles(g, "map_ftau", a.map.sum_ftau());
   put_doubles(g, "map_count", a.map.count());
   put_doubles(g, "map_phase_samples", a.map.phase_samples());
+  write_drive_state(g, a.drive);
 }
 
 void read_averages(const H5::Group& g, Averages& a, const std::string& path) {
@@ -275,6 +342,7 @@ void read_averages(const H5::Group& g, Averages& a, const std::string& path) {
   if (samples.size() != 1) throw std::runtime_error("checkpoint: bad map_samples");
   a.map.restore(static_cast<long>(samples[0]), get_doubles(g, "map_fn"), get_doubles(g, "map_ftau"),
                 get_doubles(g, "map_count"), get_doubles(g, "map_phase_samples"));
+  read_drive_state(g, a.drive);
 }
 
 void write_flow_results(H5::H5File& f, const char* group, const FlowRateAccumulator& a) {
@@ -302,6 +370,7 @@ void write_results(H5::H5File& f, const Averages& a) {
   put_doubles(map, "count", a.map.count(), np);
   put_doubles(map, "phase_samples", a.map.phase_samples());
   set_attr(map, "samples", a.map.samples(), PredType::NATIVE_LONG);
+  write_drive_results(f, a.drive);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@
 // gets the closed-form error of its mean (blocking scan), where the blocks
 // taken as independent would give a far smaller one. A file of format 1 (one
 // mixed-frame flow rate) is read without in-situ flow rates, and its
-// checkpoint is refused by --resume.
+// checkpoint is refused by --resume. The wall-drive blocks go to the file and
+// into its checkpoint, and come back from both unchanged.
 #include "analysis/in_situ.h"
 
 #include <H5Cpp.h>
@@ -197,6 +198,59 @@ TEST(InSituFlowRate, Format1CheckpointIsRefusedByResume) {
     EXPECT_NE(what.find("older drumseg"), std::string::npos) << what;
     EXPECT_EQ(what.find('\n'), std::string::npos) << "one line";
   }
+}
+
+// Three grains (two on the right half) sampled in 1/16 s steps: blocks of
+// 0.1 s (two periods at 20 Hz) go to /observables/wall_drive as written, and
+// a resume restores the completed and the open blocks exactly.
+TEST(InSituWallDrive, WrittenAndResumedUnchanged) {
+  const std::string path = (std::filesystem::temp_directory_path() / "drumseg_in_situ_drive.h5").string();
+  sim::SimConfig c;
+  c.light.count = 3;
+  c.heavy.count = 0;
+  c.block_time = 0.1;
+  c.map_phase_bins = 4;
+  sim::Simulation s(c);
+  s.add_grains(sim::kLight, {sim::Vec3(0.01, 0.01, 0.01), sim::Vec3(0.02, 0.01, 0.01), sim::Vec3(-0.01, 0.01, 0.01)});
+  sim::Averages av(c);
+  const std::vector<double> mass{1e-4, 2e-4, 1e-4};
+  for (int k = 0; k < 7; ++k)
+    av.drive.add(0.0625 * k, 1.7 * k, {{0, 0.1 * k, 1.0, 1e-4 * k}, {1, 1.0, 1.0, 3e-4}, {2, -1.0, 1.0, 1.0}}, mass);
+  ASSERT_EQ(av.drive.blocks().size(), 2u);  // steps 0-2 and 3-5; step 6 open
+  EXPECT_FALSE(av.drive.open_block().empty());
+  {
+    sim::TrajectoryWriter w(path, s, true, {});
+    w.write_checkpoint(s, av);
+  }
+  const auto series = read_in_situ_wall_drive(path);
+  ASSERT_TRUE(series.has_value());
+  EXPECT_EQ(series->source, "in-situ");
+  EXPECT_EQ(series->phase_bins, 4);
+  EXPECT_DOUBLE_EQ(series->block_time, 0.1);
+  EXPECT_DOUBLE_EQ(series->g, c.g);
+  ASSERT_EQ(series->blocks.size(), 2u);
+  for (size_t b = 0; b < 2; ++b) {
+    const auto& x = series->blocks[b];
+    const auto& y = av.drive.blocks()[b];
+    EXPECT_EQ(x.t_start, y.t_start);
+    EXPECT_EQ(x.t_end, y.t_end);
+    EXPECT_EQ(x.steps, y.steps);
+    EXPECT_EQ(x.contacts, y.contacts);
+    EXPECT_EQ(x.friction, y.friction);
+    EXPECT_EQ(x.gravity, y.gravity);
+  }
+  EXPECT_EQ(series->blocks[1].contacts[0] + series->blocks[1].contacts[1] + series->blocks[1].contacts[2] +
+                series->blocks[1].contacts[3],
+            6.0);  // two right-half grains in three steps
+
+  sim::Simulation s2(c);
+  sim::Averages back(c);
+  sim::TrajectoryWriter::resume(path, s2, back);
+  ASSERT_EQ(back.drive.blocks().size(), 2u);
+  EXPECT_EQ(back.drive.blocks()[1].friction, av.drive.blocks()[1].friction);
+  EXPECT_EQ(back.drive.open_block().t_start, av.drive.open_block().t_start);
+  EXPECT_EQ(back.drive.open_block().friction, av.drive.open_block().friction);
+  EXPECT_EQ(back.drive.open_block().steps, av.drive.open_block().steps);
 }
 
 }  // namespace

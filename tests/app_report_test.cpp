@@ -163,7 +163,8 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_NE(md.find("Q̄ < 0 → Q̄ > 0 between Φ = "), std::string::npos);
   EXPECT_NE(md.find("Φ* = 0.3767 lies outside the bracket"), std::string::npos);
   EXPECT_NE(md.find("## Measured tangential wall drive vs Eq. 4"), std::string::npos);
-  EXPECT_NE(md.find("cw095 — wall drive (wall contacts"), std::string::npos);
+  EXPECT_NE(md.find("cw095 — wall drive per grain (wall contacts"), std::string::npos) << md;
+  EXPECT_NE(md.find("| friction, whole period |"), std::string::npos);
   EXPECT_NE(md.find("## Parameters and provenance"), std::string::npos);
   EXPECT_NE(md.find("| case.nominal_Phi | 0.95 |"), std::string::npos) << md;
   EXPECT_NE(md.find("run: wall seconds 12.5"), std::string::npos);
@@ -233,6 +234,24 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_NEAR(cw["theory"]["drive_buoyancy_ratio"].get<double>(),
               std::abs(cw["theory"]["eq4_drive_over_mg"].get<double>()) * (7900.0 + 2500) / (7900 - 2500), 1e-9);
   EXPECT_GT(cw["wall_drive"]["right_half_total_over_mg"].get<double>(), 0);
+  // Per wall grain: F_tau = 0.2 m g at every right-half contact gives a
+  // friction of 0.2 phi in Eq. 4's normalisation; the weight is < 0 there.
+  const auto& grain = cw["wall_drive_per_grain"];
+  EXPECT_EQ(grain["source"], "wall contacts");
+  EXPECT_NEAR(grain["friction_over_mg"].get<double>(), 0.2 * phi, 1e-9);
+  EXPECT_NEAR(grain["friction_rise_over_mg"].get<double>() + grain["friction_descent_over_mg"].get<double>(),
+              0.2 * phi, 1e-9);
+  EXPECT_LT(grain["gravity_over_mg"].get<double>(), 0);
+  EXPECT_NEAR(grain["total_over_mg"].get<double>(),
+              grain["friction_over_mg"].get<double>() + grain["gravity_over_mg"].get<double>(), 1e-12);
+  EXPECT_NEAR(grain["eq4_lift_over_mg"].get<double>() + grain["eq4_push_over_mg"].get<double>() +
+                  grain["eq4_gravity_over_mg"].get<double>(),
+              cw["theory"]["eq4_drive_over_mg"].get<double>(), 1e-12);
+  // A 4 s window of 2-period blocks: enough for the error's blocking scan.
+  EXPECT_GE(grain["blocks"].get<long>(), 20);
+  EXPECT_LT(3 * grain["total_std_error"].get<double>(), std::abs(grain["total_over_mg"].get<double>()));
+  const bool same_sign = (grain["total_over_mg"].get<double>() > 0) == (cw["theory"]["eq4_drive_over_mg"].get<double>() > 0);
+  EXPECT_EQ(grain["verdict"], same_sign ? "agree" : "disagree");
   EXPECT_EQ(cw["parameters"]["case.name"], "cw095");
   EXPECT_EQ(cw["drumseg_version"], "0.1.0");
   const auto& ccw = j["runs"][1];

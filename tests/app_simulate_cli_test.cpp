@@ -318,9 +318,11 @@ pid_t start_drumseg(const std::string& args, const fs::path& err) {
 TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
   TempDir dir;
   // One-bin wall maps keep the in-situ results, written before the slot,
-  // short (with 72 x 40 bins they are ~80% of a checkpoint).
+  // short (with 72 x 40 bins they are ~80% of a checkpoint); blocks of two
+  // periods give the flow and wall-drive accumulators completed blocks.
   const std::string args = "simulate " + kSmall +
                            " --duration 0.3 --output.map_theta_bins 1 --output.map_phase_bins 1"
+                           " --output.block_time 0.1"
                            " --output.checkpoint_interval ";
   const auto ref = (dir / "ref.h5").string(), cut = (dir / "cut.h5").string();
   ASSERT_EQ(run_drumseg(dir, args + "60 --out " + ref).code, 0);
@@ -395,6 +397,8 @@ TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
   EXPECT_GE(a.size(), 20u);
   for (const char* group : {sim::layout::kFlowRateLab, sim::layout::kFlowRateDrum})
     EXPECT_TRUE(a.count(std::string(group + 1) + "/mean")) << group << " (both Eulerian accumulators)";
+  ASSERT_TRUE(a.count("observables/wall_drive/friction"));
+  EXPECT_GE(a.at("observables/wall_drive/t_start").size(), 2u) << "completed wall-drive blocks";
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, values] : a) {
     ASSERT_TRUE(b.count(name)) << name;

@@ -242,5 +242,42 @@ TEST(WallMap, BinsByThetaAndPhase) {
   EXPECT_EQ(map.phase_samples()[1], 1.0);
 }
 
+// Two phase bins; grains of mass 1 and 2 kg under g = 10: the right-half
+// contacts give F_tau/(m g) and -sin(theta), the left-half one is left out;
+// the block closes on the first step at least 0.2 s after its first, and a restore goes on
+// from the open block.
+TEST(WallDrive, SumsPerPhaseBinOverTheRightHalf) {
+  const std::vector<double> mass{1.0, 2.0};
+  WallDriveAccumulator d(2, 0.2, 10.0);
+  EXPECT_EQ(d.block_time(), 0.2);
+  d.add(1.0, 0.5, {{0, 0.5, 3.0, 5.0}, {1, 1.2, 1.0, -4.0}, {0, -0.7, 1.0, 9.0}}, mass);
+  d.add(1.1, 4.0, {{1, 2.0, 1.0, 20.0}}, mass);
+  EXPECT_TRUE(d.blocks().empty());
+  const WallDriveBlock& open = d.open_block();
+  EXPECT_EQ(open.t_start, 1.0);
+  EXPECT_EQ(open.t_end, 1.1);
+  EXPECT_EQ(open.steps, (std::vector<double>{1.0, 1.0}));
+  EXPECT_EQ(open.contacts, (std::vector<double>{2.0, 1.0}));
+  EXPECT_DOUBLE_EQ(open.friction[0], 5.0 / 10.0 - 4.0 / 20.0);
+  EXPECT_DOUBLE_EQ(open.friction[1], 20.0 / 20.0);
+  EXPECT_DOUBLE_EQ(open.gravity[0], -std::sin(0.5) - std::sin(1.2));
+  EXPECT_DOUBLE_EQ(open.gravity[1], -std::sin(2.0));
+
+  WallDriveAccumulator copy(2, 0.2, 10.0);
+  copy.restore(d.blocks(), d.open_block());
+  for (auto* acc : {&d, &copy}) {
+    acc->add(1.25, 0.1, {}, mass);  // >= 0.2 s after the first step: the block closes
+    ASSERT_EQ(acc->blocks().size(), 1u);
+    EXPECT_EQ(acc->blocks()[0].steps, (std::vector<double>{2.0, 1.0}));
+    EXPECT_EQ(acc->blocks()[0].t_end, 1.25);
+    EXPECT_TRUE(acc->open_block().empty());
+    acc->add(1.3, 0.1, {}, mass);
+    EXPECT_EQ(acc->open_block().t_start, 1.3);
+  }
+  EXPECT_THROW(copy.restore({}, WallDriveBlock(3)), std::invalid_argument);
+  EXPECT_THROW(WallDriveAccumulator(2, 0.0, 9.8), std::invalid_argument);
+  EXPECT_THROW(WallDriveAccumulator(0, 1.0, 9.8), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace drumseg::sim

@@ -39,7 +39,10 @@ double integrate(const std::function<double(double)>& f, double a, double b) {
 //       - int_0^T_D dt int_pi/2^phi mu m g Gamma |cos(theta)| dtheta ] / (m g),
 // T_U = T_D = T/2, the integrands of Eq. 4a/4b before averaging.
 // upper_wall_abs = false takes the upper-wall friction with cos(theta) instead.
-double quadrature_drive_over_mg(double phi, double mu, double gamma, bool upper_wall_abs = true) {
+struct QuadratureTerms {
+  double lift, fall, push;  // the three integrals / (T m g)
+};
+QuadratureTerms quadrature_terms_over_mg(double phi, double mu, double gamma, bool upper_wall_abs = true) {
   const double T = 1.0 / 20.0;  // f = 20 Hz; the average does not depend on T
   const double t_up = T / 2, t_down = T / 2;
   const double m = 1.3e-4, g = 9.8;
@@ -65,7 +68,12 @@ double quadrature_drive_over_mg(double phi, double mu, double gamma, bool upper_
           kPi / 2, phi);
     });
   }
-  return (lift - fall - push) / T / (m * g);
+  return {lift / T / (m * g), fall / T / (m * g), push / T / (m * g)};
+}
+
+double quadrature_drive_over_mg(double phi, double mu, double gamma, bool upper_wall_abs = true) {
+  const QuadratureTerms q = quadrature_terms_over_mg(phi, mu, gamma, upper_wall_abs);
+  return q.lift - q.fall - q.push;
 }
 
 TEST(TheoryWallDrive, ClosedFormMatchesQuadratureOfIntegrand) {
@@ -80,6 +88,28 @@ TEST(TheoryWallDrive, ClosedFormMatchesQuadratureOfIntegrand) {
       }
     }
   }
+}
+
+TEST(TheoryWallDrive, FrictionAndGravityTermsMatchTheirIntegrals) {
+  for (const double mu : {0.0, 0.1, 0.28, 1.0}) {
+    for (const double gamma : {0.5, 2.4}) {
+      for (int i = 0; i <= 36; ++i) {
+        const double phi = kPi * i / 36.0;
+        const DriveTerms t = drive_terms_over_mg(phi, mu, gamma);
+        const QuadratureTerms q = quadrature_terms_over_mg(phi, mu, gamma);
+        EXPECT_NEAR(t.lift, q.lift, 1e-10) << "phi = " << phi << ", mu = " << mu;
+        EXPECT_NEAR(t.push, -q.push, 1e-10) << "phi = " << phi << ", mu = " << mu;
+        EXPECT_NEAR(t.friction(), 0.5 * mu * gamma * std::sin(phi), 1e-15) << "phi = " << phi;
+        EXPECT_NEAR(t.gravity, -q.fall, 1e-10) << "phi = " << phi;
+        EXPECT_NEAR(t.total(), mean_tangential_drive_over_mg(phi, mu, gamma), 1e-15);
+      }
+    }
+  }
+  // Above pi/2 gravity stays at its value at pi/2: Eq. 4b counts no weight on the upper wall.
+  EXPECT_DOUBLE_EQ(drive_terms_over_mg(2.5, 0.28, 2.4).gravity, -0.5);
+  EXPECT_EQ(drive_terms_over_mg(1.0, 0.28, 2.4).push, 0.0);
+  EXPECT_THROW(drive_terms_over_mg(-0.1, 0.28, 2.4), std::invalid_argument);
+  EXPECT_THROW(drive_terms_over_mg(1.0, -0.1, 2.4), std::invalid_argument);
 }
 
 TEST(TheoryWallDrive, UpperWallNeedsAbsCosToReachEq4b) {

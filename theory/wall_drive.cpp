@@ -37,6 +37,17 @@ double mean_tangential_drive_over_mg(double phi, double mu, double gamma) {
   return drive_over_mg(phi, mu * gamma);
 }
 
+DriveTerms drive_terms_over_mg(double phi, double mu, double gamma) {
+  if (!(phi >= 0 && phi <= kPi)) reject("phi", phi, "[0, pi] (right half of the drum)");
+  check_parameters(mu, gamma);
+  DriveTerms t;
+  const bool upper = phi > kPi / 2;
+  t.lift = 0.5 * mu * gamma * (upper ? 1.0 : std::sin(phi));
+  t.push = upper ? -0.5 * mu * gamma * (1.0 - std::sin(phi)) : 0.0;
+  t.gravity = upper ? -0.5 : -0.5 * (1.0 - std::cos(phi));
+  return t;
+}
+
 double mean_tangential_drive(double phi, double mu, double gamma, double mass, double g) {
   if (!(mass > 0) || !std::isfinite(mass)) reject("mass", mass, "(0, inf) kg");
   if (!(g > 0) || !std::isfinite(g)) reject("g", g, "(0, inf) m/s^2");

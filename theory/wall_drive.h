@@ -38,6 +38,24 @@ inline constexpr double kDirectionTolerance = 1e-9;
 // Eq. 4a/4b divided by m g (dimensionless). phi in [0, pi], mu >= 0, gamma > 0.
 double mean_tangential_drive_over_mg(double phi, double mu, double gamma);
 
+// Eq. 4's terms divided by m g, the pieces a measurement sets beside it
+// (analysis/wall_drive_measure.h): lift, the friction of the lower wall
+// during the rise, 1/2 mu Gamma sin(min(phi, pi/2)); push, for phi > pi/2
+// the friction of the upper wall during the descent (with |cos theta|),
+// -1/2 mu Gamma (1 - sin phi), else 0; gravity, minus the tangential weight
+// during the descent over the lower wall, -1/2 (1 - cos phi) for
+// phi <= pi/2 and -1/2 above. The friction lift + push is 1/2 mu Gamma
+// sin phi on both branches; the total is Eq. 4a/4b. Same arguments and
+// checks as mean_tangential_drive_over_mg.
+struct DriveTerms {
+  double lift = 0.0;
+  double push = 0.0;
+  double gravity = 0.0;
+  double friction() const { return lift + push; }
+  double total() const { return lift + push + gravity; }
+};
+DriveTerms drive_terms_over_mg(double phi, double mu, double gamma);
+
 // Eq. 4a/4b in newtons, for a grain of mass m [kg] > 0 under gravity g [m/s^2] > 0.
 double mean_tangential_drive(double phi, double mu, double gamma, double mass,
                              double g = kStandardGravity);
