@@ -1,18 +1,32 @@
-// Benchmark of the workload "drum-2400" (issue 3; ../shared/reference/peers.md):
-// the Phi = 0.95 case, 1200 light + 1200 heavy grains, d = 4 mm, E = 1e7 Pa,
-// nu = 0.3, e = 0.9, mu = 0.28 (grain-grain and grain-wall), Mindlin
-// tangential stiffness, dt = 1e-5 s, f = 20 Hz, Gamma = 2.4; from the settled
-// state, `--time` s of vibration (default 0.5 s). Prints particle-steps per
-// second (N x steps / wall seconds of the stepping loop) per thread count
-// and repetition, and a JSON line with the medians.
+// Benchmark of the drum workloads (bench/README.md; issue 3,
+// ../shared/reference/peers.md). "drum-2400" is the Phi = 0.95 case, 1200
+// light + 1200 heavy grains, d = 4 mm, E = 1e7 Pa, nu = 0.3, e = 0.9,
+// mu = 0.28 (grain-grain and grain-wall), Mindlin tangential stiffness,
+// dt = 1e-5 s, f = 20 Hz, Gamma = 2.4. "drum-1200" and "drum-20k" are the
+// same drum narrowed / widened along its axis (T_c proportional to N), so
+// that every workload fills the drum to the same height (Phi ~ 0.8
+// measured): cost per particle-step against N. From the settled state,
+// `--time` s of vibration (default 0.5 s) or `--steps` steps. Prints
+// particle-steps per second (N x steps / wall seconds of the stepping loop)
+// per thread count and repetition, and a JSON line with the medians.
 //
-//   build/bench/drum_bench [--time 0.5] [--reps 3] [--threads 1,2]
+// The settled state is kept in `--state` (default build/bench/<workload>.state
+// next to this executable) and reused when present: settling 20 000 grains
+// takes far longer than the timed run.
+//
+//   build/bench/drum_bench [--workload drum-2400] [--time 0.5 | --steps N]
+//                          [--reps 3] [--threads 1,2] [--state FILE]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,55 +35,153 @@
 
 using namespace drumseg::sim;
 
-int main(int argc, char** argv) {
-  double sim_time = 0.5;
-  int reps = 3;
-  std::vector<int> thread_counts{1, 2};
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--time")) sim_time = std::stod(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--reps")) reps = std::stoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--threads")) {
-      thread_counts.clear();
-      std::stringstream s(argv[i + 1]);
-      for (std::string t; std::getline(s, t, ',');) thread_counts.push_back(std::stoi(t));
-    } else {
-      std::cerr << "usage: drum_bench [--time S] [--reps K] [--threads 1,2]\n";
-      return 2;
-    }
-  }
+namespace {
+
+struct Workload {
+  const char* name;
+  int per_species;
+  double thickness;  // T_c [m]
+};
+// T_c = 20 mm x N / 2400: the same fill height for every N.
+constexpr Workload kWorkloads[] = {
+    {"drum-1200", 600, 0.010}, {"drum-2400", 1200, 0.020}, {"drum-20k", 10000, 0.020 * 20000.0 / 2400.0}};
+
+SimConfig workload_config(const Workload& w) {
   SimConfig c;
-  c.light.count = c.heavy.count = 1200;
+  c.light.count = c.heavy.count = w.per_species;
+  c.drum_thickness = w.thickness;
   c.light.material = c.heavy.material = c.wall = {1e7, 0.3};
   c.tangential = TangentialStiffness::mindlin;
   c.restitution = 0.9;
   c.friction = 0.28;
   c.dt = 1e-5;
+  return c;
+}
 
-  Simulation settle(c, 2);
-  const auto t0 = std::chrono::steady_clock::now();
-  const FillReport fill = pour_and_settle(settle);
-  const double fill_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  double z_top = 0;
-  for (const auto& x : settle.positions()) z_top = std::max(z_top, x.z());
-  settle.start_vibration();
-  const DynamicState start = settle.save();
-  std::printf("drum-2400: %d grains settled in %.3f s simulated (%.1f s wall), top grain at z = %.1f mm\n",
-              settle.size(), fill.settle_time, fill_wall, 1e3 * z_top);
+// Raw binary copy of a DynamicState (this machine's byte order; a cache, not
+// an exchange format).
+template <class T>
+void put(std::ostream& o, const std::vector<T>& v) {
+  const long n = static_cast<long>(v.size());
+  o.write(reinterpret_cast<const char*>(&n), sizeof n);
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+template <class T>
+void get(std::istream& in, std::vector<T>& v) {
+  long n = 0;
+  in.read(reinterpret_cast<char*>(&n), sizeof n);
+  if (!in || n < 0 || n > (1L << 32)) throw std::runtime_error("bad state file");
+  v.resize(n);
+  in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+// CPU time of the whole process (all threads) [s]: on a busy machine the
+// single-thread rate per CPU second is steadier than per wall second.
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
-  const long steps = std::lround(sim_time / c.dt);
+constexpr char kMagic[8] = {'d', 'r', 'u', 'm', 's', 't', '0', '1'};
+
+void save_state(const std::string& path, const DynamicState& s) {
+  std::ofstream o(path, std::ios::binary);
+  o.write(kMagic, sizeof kMagic);
+  o.write(reinterpret_cast<const char*>(&s.step), sizeof s.step);
+  o.write(reinterpret_cast<const char*>(&s.time), sizeof s.time);
+  const char vib = s.vibrating;
+  o.write(&vib, 1);
+  put(o, s.species), put(o, s.x), put(o, s.v), put(o, s.w), put(o, s.f), put(o, s.torque);
+  put(o, s.wall_spring);
+  put(o, s.neighbors.offset), put(o, s.neighbors.partner), put(o, s.neighbors.spring), put(o, s.neighbors.x_ref);
+  if (!o) throw std::runtime_error("cannot write " + path);
+}
+
+bool load_state(const std::string& path, DynamicState& s) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  char magic[8];
+  in.read(magic, sizeof magic);
+  if (!in || std::memcmp(magic, kMagic, sizeof magic)) return false;
+  in.read(reinterpret_cast<char*>(&s.step), sizeof s.step);
+  in.read(reinterpret_cast<char*>(&s.time), sizeof s.time);
+  char vib = 0;
+  in.read(&vib, 1);
+  s.vibrating = vib;
+  get(in, s.species), get(in, s.x), get(in, s.v), get(in, s.w), get(in, s.f), get(in, s.torque);
+  get(in, s.wall_spring);
+  get(in, s.neighbors.offset), get(in, s.neighbors.partner), get(in, s.neighbors.spring), get(in, s.neighbors.x_ref);
+  return static_cast<bool>(in);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  std::string workload = "drum-2400", state_path;
+  double sim_time = 0.5;
+  long steps = -1;
+  int reps = 3;
+  std::vector<int> thread_counts{1, 2};
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--time")) sim_time = std::stod(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--steps")) steps = std::stol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--reps")) reps = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--workload")) workload = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--state")) state_path = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--threads")) {
+      thread_counts.clear();
+      std::stringstream s(argv[i + 1]);
+      for (std::string t; std::getline(s, t, ',');) thread_counts.push_back(std::stoi(t));
+    } else {
+      std::cerr << "usage: drum_bench [--workload drum-1200|drum-2400|drum-20k] [--time S | --steps N] "
+                   "[--reps K] [--threads 1,2] [--state FILE]\n";
+      return 2;
+    }
+  }
+  const Workload* w = nullptr;
+  for (const auto& k : kWorkloads)
+    if (workload == k.name) w = &k;
+  if (!w) {
+    std::cerr << "--workload = " << workload << " is unknown; allowed: drum-1200, drum-2400, drum-20k\n";
+    return 2;
+  }
+  const SimConfig c = workload_config(*w);
+  if (state_path.empty())
+    state_path = (std::filesystem::canonical("/proc/self/exe").parent_path() / (workload + ".state")).string();
+
+  DynamicState start;
+  if (load_state(state_path, start) && static_cast<int>(start.x.size()) == c.total_grains()) {
+    std::printf("%s: %zu grains, settled state from %s\n", w->name, start.x.size(), state_path.c_str());
+  } else {
+    Simulation settle(c, 2);
+    const auto t0 = std::chrono::steady_clock::now();
+    const FillReport fill = pour_and_settle(settle);
+    const double fill_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    double z_top = 0;
+    for (const auto& x : settle.positions()) z_top = std::max(z_top, x.z());
+    settle.start_vibration();
+    start = settle.save();
+    save_state(state_path, start);
+    std::printf("%s: %d grains settled in %.3f s simulated (%.1f s wall), top grain at z = %.1f mm -> %s\n",
+                w->name, settle.size(), fill.settle_time, fill_wall, 1e3 * z_top, state_path.c_str());
+  }
+
+  if (steps < 0) steps = std::lround(sim_time / c.dt);
   std::ostringstream json;
-  json << "{\"workload\": \"drum-2400\", \"grains\": " << settle.size() << ", \"steps\": " << steps;
+  json << "{\"workload\": \"" << w->name << "\", \"grains\": " << start.x.size() << ", \"steps\": " << steps;
   for (int threads : thread_counts) {
     std::vector<double> rates;
     for (int r = 0; r < reps; ++r) {
       Simulation sim(c, threads);
       sim.restore(start);
       const auto a = std::chrono::steady_clock::now();
+      const double cpu0 = cpu_seconds();
       sim.run(steps);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+      const double cpu = cpu_seconds() - cpu0;
       rates.push_back(static_cast<double>(sim.size()) * static_cast<double>(steps) / wall);
-      std::printf("threads %d rep %d: %.3e particle-steps/s (%.2f s wall, %ld neighbour builds)\n", threads, r,
-                  rates.back(), wall, sim.neighbors().builds());
+      std::printf("threads %d rep %d: %.3e particle-steps/s (%.2f s wall, %.2f s cpu, %ld neighbour builds)\n",
+                  threads, r, rates.back(), wall, cpu, sim.neighbors().builds());
       std::fflush(stdout);
     }
     std::sort(rates.begin(), rates.end());
@@ -79,4 +191,7 @@ int main(int argc, char** argv) {
   json << "}";
   std::printf("%s\n", json.str().c_str());
   return 0;
+} catch (const std::exception& e) {
+  std::cerr << "drum_bench: " << e.what() << "\n";
+  return 1;
 }

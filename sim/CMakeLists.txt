@@ -13,5 +13,7 @@ add_library(drumseg::sim ALIAS drumseg_sim)
 target_include_directories(drumseg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(drumseg_sim PUBLIC Eigen3::Eigen Boost::program_options OpenMP::OpenMP_CXX drumseg::theory
                       PRIVATE drumseg_options)
+# sqrt without the errno branch (nothing here reads errno): a shorter contact law.
+target_compile_options(drumseg_sim PRIVATE -fno-math-errno)
 target_sources(drumseg_sim PRIVATE trajectory_writer.cpp)
 target_link_libraries(drumseg_sim PUBLIC drumseg_hdf5)

@@ -33,6 +33,11 @@ struct DrumGeometry {
     n = Vec3(0.0, -1.0, 0.0);
     return x.y() + r - thickness;
   }
+  // Whether any of the three overlaps is positive, without a square root.
+  bool touches_wall(const Vec3& x, double r) const {
+    const double dx = x.x(), dz = x.z() - radius, inner = radius - r;
+    return dx * dx + dz * dz > inner * inner || x.y() < r || x.y() > thickness - r;
+  }
   // Wall angle theta of the point of the cylinder nearest to x.
   double wall_angle(const Vec3& x) const { return std::atan2(x.x(), radius - x.z()); }
 };

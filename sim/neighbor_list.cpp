@@ -1,5 +1,7 @@
 #include "neighbor_list.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -31,14 +33,91 @@ int NeighborList::cell_index(const Vec3& p, int& cx, int& cy, int& cz) const {
 }
 
 bool NeighborList::needs_rebuild(const std::vector<Vec3>& x) const {
-  if (x_ref_.size() != x.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  if (stale_ || x_ref_.size() != x.size()) return true;
+  const double limit2 = rebuild_distance2();
   for (size_t i = 0; i < x.size(); ++i)
     if ((x[i] - x_ref_[i]).squaredNorm() > limit2) return true;
   return false;
 }
 
-void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius) {
+void NeighborList::assign_slabs(const std::vector<Vec3>& x, int slabs) {
+  const int n = static_cast<int>(x.size());
+  slab_of_.assign(n, 0);
+  if (slabs > 1 && n > 0) {
+    std::vector<double> xs(n), bound(slabs - 1);
+    for (int i = 0; i < n; ++i) xs[i] = x[i].x();
+    auto from = xs.begin();
+    for (int s = 1; s < slabs; ++s) {  // equal counts: the (s n / slabs)-th smallest x
+      const auto at = xs.begin() + static_cast<long>(s) * n / slabs;
+      std::nth_element(from, at, xs.end());
+      bound[s - 1] = *at;
+      from = at;
+    }
+    for (int s = 1; s + 1 < slabs; ++s) bound[s] = std::max(bound[s], bound[s - 1] + cell_size_);
+    for (int i = 0; i < n; ++i)
+      slab_of_[i] = static_cast<int>(std::upper_bound(bound.begin(), bound.end(), x[i].x()) - bound.begin());
+  }
+  slab_start_.assign(slabs + 1, 0);
+  for (int i = 0; i < n; ++i) ++slab_start_[slab_of_[i] + 1];
+  for (int s = 0; s < slabs; ++s) slab_start_[s + 1] += slab_start_[s];
+  slab_grains_.resize(n);
+  std::vector<int> fill(slab_start_.begin(), slab_start_.end() - 1);
+  for (int i = 0; i < n; ++i) slab_grains_[fill[slab_of_[i]]++] = i;
+}
+
+Vec3 NeighborList::old_spring(int i, int j, int& k_old, int k_old_end) const {
+  while (k_old < k_old_end && partner_[k_old] < j) ++k_old;
+  if (k_old < k_old_end && partner_[k_old] == j) return spring_[k_old];
+  // The pair may have been listed in j's row: the spring as seen from j.
+  if (j < rows()) {
+    const auto b = partner_.begin() + offset_[j], e = partner_.begin() + offset_[j + 1];
+    const auto it = std::lower_bound(b, e, i);
+    if (it != e && *it == i) return -spring_[it - partner_.begin()];
+  }
+  return Vec3::Zero();
+}
+
+void NeighborList::build_rows(const std::vector<Vec3>& x, const std::vector<double>& radius, int lo, int hi,
+                              std::vector<int>& partner, std::vector<Vec3>& spring) {
+  partner.clear();
+  spring.clear();
+  const int old_rows = rows();
+  for (int i = lo; i < hi; ++i) {
+    const size_t row_start = partner.size();
+    const int si = slab_of_[i];
+    int cx, cy, cz;
+    cell_index(x[i], cx, cy, cz);
+    for (int dz = -1; dz <= 1; ++dz) {
+      const int z = cz + dz;
+      if (z < 0 || z >= nz_) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const int y = cy + dy;
+        if (y < 0 || y >= ny_) continue;
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = cx + dx;
+          if (xx < 0 || xx >= nx_) continue;
+          const int c = (z * ny_ + y) * nx_ + xx;
+          for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+            const int j = cell_items_[k];
+            const int sj = slab_of_[j];
+            if (sj < si || (sj == si && j <= i)) continue;  // the pair belongs to j's row
+            const double cut = radius[i] + radius[j] + skin_;
+            if ((x[i] - x[j]).squaredNorm() < cut * cut) partner.push_back(j);
+          }
+        }
+      }
+    }
+    std::sort(partner.begin() + static_cast<long>(row_start), partner.end());
+    // Springs from the old rows (row i sorted like the new one: one merge pass).
+    int k_old = i < old_rows ? offset_[i] : 0;
+    const int k_old_end = i < old_rows ? offset_[i + 1] : 0;
+    for (size_t k = row_start; k < partner.size(); ++k) spring.push_back(old_spring(i, partner[k], k_old, k_old_end));
+    new_offset_[i + 1] = static_cast<int>(partner.size() - row_start);
+  }
+}
+
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, int slabs, int threads) {
+  if (slabs < 1) throw std::invalid_argument("NeighborList: slabs must be >= 1");
   const int n = static_cast<int>(x.size());
   const int ncells = nx_ * ny_ * nz_;
   // Counting sort of grains into cells (ascending index within a cell).
@@ -55,58 +134,60 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
     for (int i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = i;
   }
+  assign_slabs(x, slabs);
 
-  new_offset_.assign(1, 0);
-  new_partner_.clear();
-  new_spring_.clear();
-  // Rows of grains that existed at the last build keep their springs.
-  const int old_rows = static_cast<int>(offset_.size()) - 1;
-  for (int i = 0; i < n; ++i) {
-    const size_t row_start = new_partner_.size();
-    int cx, cy, cz;
-    cell_index(x[i], cx, cy, cz);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = cz + dz;
-      if (z < 0 || z >= nz_) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = cy + dy;
-        if (y < 0 || y >= ny_) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int xx = cx + dx;
-          if (xx < 0 || xx >= nx_) continue;
-          const int c = (z * ny_ + y) * nx_ + xx;
-          for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-            const int j = cell_items_[k];
-            if (j <= i) continue;
-            const double cut = radius[i] + radius[j] + skin_;
-            if ((x[i] - x[j]).squaredNorm() < cut * cut) new_partner_.push_back(j);
-          }
-        }
-      }
+  // Each thread builds the rows of a contiguous range of grains into its own
+  // buffer; the buffers are then copied in order, so the list is the same
+  // for any number of threads.
+  const int nt = std::max(1, std::min(threads, n / 256 + 1));
+  thread_partner_.resize(nt);
+  thread_spring_.resize(nt);
+  new_offset_.assign(n + 1, 0);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    const int lo = static_cast<int>(static_cast<long>(n) * t / team);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
+    build_rows(x, radius, lo, hi, thread_partner_[t], thread_spring_[t]);
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int i = 0; i < n; ++i) new_offset_[i + 1] += new_offset_[i];
+      new_partner_.resize(new_offset_[n]);
+      new_spring_.resize(new_offset_[n]);
     }
-    std::sort(new_partner_.begin() + static_cast<long>(row_start), new_partner_.end());
-    // Carry springs over from the old row (both rows sorted: one merge pass).
-    int k_old = i < old_rows ? offset_[i] : 0;
-    const int k_old_end = i < old_rows ? offset_[i + 1] : 0;
-    for (size_t k = row_start; k < new_partner_.size(); ++k) {
-      while (k_old < k_old_end && partner_[k_old] < new_partner_[k]) ++k_old;
-      const bool kept = k_old < k_old_end && partner_[k_old] == new_partner_[k];
-      new_spring_.push_back(kept ? spring_[k_old] : Vec3::Zero());
-    }
-    new_offset_.push_back(static_cast<int>(new_partner_.size()));
+    std::copy(thread_partner_[t].begin(), thread_partner_[t].end(), new_partner_.begin() + new_offset_[lo]);
+    std::copy(thread_spring_[t].begin(), thread_spring_[t].end(), new_spring_.begin() + new_offset_[lo]);
   }
   offset_.swap(new_offset_);
   partner_.swap(new_partner_);
   spring_.swap(new_spring_);
   x_ref_ = x;
+  stale_ = false;
   ++builds_;
 }
 
-void NeighborList::restore(State s) {
+bool NeighborList::rows_fit_slabs() const {
+  if (rows() != static_cast<int>(x_ref_.size())) return false;
+  for (int i = 0; i < rows(); ++i)
+    for (int k = row_begin(i); k < row_end(i); ++k) {
+      const int j = partner_[k];
+      if (j < 0 || j >= rows()) return false;
+      const int si = slab_of_[i], sj = slab_of_[j];
+      if (sj < si || sj > si + 1 || (sj == si && j <= i)) return false;
+    }
+  return true;
+}
+
+void NeighborList::restore(State s, int slabs) {
+  if (slabs < 1) throw std::invalid_argument("NeighborList: slabs must be >= 1");
   offset_ = std::move(s.offset);
   partner_ = std::move(s.partner);
   spring_ = std::move(s.spring);
   x_ref_ = std::move(s.x_ref);
+  if (offset_.empty()) offset_.assign(1, 0);
+  assign_slabs(x_ref_, slabs);
+  stale_ = !rows_fit_slabs();
 }
 
 }  // namespace drumseg::sim

@@ -3,14 +3,24 @@
 // Invariants:
 // - Every grain belongs to exactly one cell of the build (indices clamped to
 //   the grid, so grains outside the box still land in a border cell).
-// - The list is a half list: pair (i, j) appears once, in row i with i < j,
-//   and rows are sorted by j. It holds every pair closer than
-//   r_i + r_j + skin at build time, hence every touching pair until some
-//   grain has moved more than skin/2 since (needs_rebuild()).
-// - Each pair carries its tangential spring. A rebuild keeps the spring of
-//   every pair that is still listed; new pairs start with a zero spring.
+// - The grains are split into `slabs` slabs along x at build time: slab
+//   boundaries at the x quantiles of the grains (equal counts), every inner
+//   slab at least one cell (the largest listed distance) wide.
+// - The list is a half list: pair (i, j) appears once, in the row of the
+//   grain that comes first in (slab, index) order, and rows are sorted by
+//   partner. It holds every pair closer than r_i + r_j + skin at build
+//   time, hence every touching pair until some grain has moved more than
+//   skin/2 since (needs_rebuild()). So a row of slab s has its partners in
+//   slabs s and s + 1 only: the rows of all even (or all odd) slabs touch
+//   disjoint sets of grains and can be worked on at the same time. With one
+//   slab, row i holds the partners j > i.
+// - Each pair carries its tangential spring, as seen from its row's grain
+//   (the partner's view is its negative). A rebuild keeps the spring of
+//   every pair that is still listed, whichever row it moves to; new pairs
+//   start with a zero spring.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "contact.h"
@@ -26,8 +36,18 @@ class NeighborList {
  public:
   NeighborList(Box box, double max_diameter, double skin);
 
+  // True when a grain has moved more than skin/2 since the last build, the
+  // number of grains changed or restore() found rows that do not fit the slabs.
   bool needs_rebuild(const std::vector<Vec3>& x) const;
-  void build(const std::vector<Vec3>& x, const std::vector<double>& radius);
+  // The squared displacement beyond which a rebuild is needed, and the
+  // positions of the last build (for a check fused into another loop).
+  double rebuild_distance2() const { return 0.25 * skin_ * skin_; }
+  const std::vector<Vec3>& reference_positions() const { return x_ref_; }
+  bool stale() const { return stale_ || x_ref_.empty(); }
+
+  // Builds the list for `slabs` >= 1 slabs, on up to `threads` threads (the
+  // result does not depend on `threads`).
+  void build(const std::vector<Vec3>& x, const std::vector<double>& radius, int slabs = 1, int threads = 1);
 
   int rows() const { return static_cast<int>(offset_.size()) - 1; }
   int row_begin(int i) const { return offset_[i]; }
@@ -36,15 +56,28 @@ class NeighborList {
   Vec3& spring(int k) { return spring_[k]; }
   const Vec3& spring(int k) const { return spring_[k]; }
   int size() const { return static_cast<int>(partner_.size()); }
+  // The arrays behind row_begin/partner/spring, for the force loop.
+  const int* offsets() const { return offset_.data(); }
+  const int* partners() const { return partner_.data(); }
+  Vec3* springs() { return spring_.data(); }
   long builds() const { return builds_; }
 
-  // The whole state, for checkpoints (restore() replaces it).
+  int slabs() const { return static_cast<int>(slab_start_.size()) - 1; }
+  int slab_of(int i) const { return slab_of_[i]; }
+  // The grains whose rows belong to slab s, ascending.
+  std::span<const int> slab_grains(int s) const {
+    return {slab_grains_.data() + slab_start_[s], slab_grains_.data() + slab_start_[s + 1]};
+  }
+
+  // The whole state, for checkpoints. restore() replaces it and derives the
+  // slabs (`slabs` of them) from the saved build positions; rows saved for
+  // another slab count make the list stale (rebuilt before use, springs kept).
   struct State {
     std::vector<int> offset, partner;
     std::vector<Vec3> spring, x_ref;
   };
   State save() const { return {offset_, partner_, spring_, x_ref_}; }
-  void restore(State s);
+  void restore(State s, int slabs = 1);
 
  private:
   Box box_;
@@ -54,12 +87,23 @@ class NeighborList {
   std::vector<int> offset_{0}, partner_;
   std::vector<Vec3> spring_, x_ref_;
   long builds_ = 0;
-  // Scratch of the cell list, kept to avoid reallocation.
+  bool stale_ = false;
+  std::vector<int> slab_of_, slab_start_{0, 0}, slab_grains_;
+  // Scratch of the build, kept to avoid reallocation.
   std::vector<int> cell_of_, cell_start_, cell_items_;
   std::vector<int> new_offset_, new_partner_;
   std::vector<Vec3> new_spring_;
+  std::vector<std::vector<int>> thread_partner_;
+  std::vector<std::vector<Vec3>> thread_spring_;
 
   int cell_index(const Vec3& p, int& cx, int& cy, int& cz) const;
+  void assign_slabs(const std::vector<Vec3>& x, int slabs);
+  bool rows_fit_slabs() const;
+  // Rows of grains [lo, hi) appended to `partner`/`spring`, lengths into new_offset_[i + 1].
+  void build_rows(const std::vector<Vec3>& x, const std::vector<double>& radius, int lo, int hi,
+                  std::vector<int>& partner, std::vector<Vec3>& spring);
+  // The old spring of pair (i, j) as seen from i (zero for a new pair).
+  Vec3 old_spring(int i, int j, int& k_old, int k_old_end) const;
 };
 
 }  // namespace drumseg::sim

@@ -45,8 +45,6 @@ Simulation::Simulation(const SimConfig& config, int threads)
                                kInf, kInf, config_.restitution, config_.grain_plate_friction(),
                                config_.tangential, limit);
   }
-  thread_f_.resize(threads_);
-  thread_torque_.resize(threads_);
 }
 
 void Simulation::add_grains(Species s, const std::vector<Vec3>& positions) {
@@ -66,14 +64,14 @@ void Simulation::add_grains(Species s, const std::vector<Vec3>& positions) {
     wall_fn_.push_back(0.0);
     wall_ftau_.push_back(0.0);
   }
-  compute_forces(false);
+  evaluate(false);
 }
 
 void Simulation::start_vibration() {
   vibrating_ = true;
   time_ = 0.0;
   step_ = 0;
-  compute_forces(false);
+  evaluate(false);
 }
 
 double Simulation::drum_position() const {
@@ -92,88 +90,104 @@ double Simulation::gravity_z() const {
 }
 
 void Simulation::step() {
-  const double half = 0.5 * config_.dt, dt = config_.dt;
-  const int n = size();
-#pragma omp parallel for schedule(static) num_threads(active_threads()) if (active_threads() > 1)
-  for (int i = 0; i < n; ++i) {
-    v_[i] += half * inv_mass_[i] * f_[i];
-    w_[i] += half * inv_inertia_[i] * torque_[i];
-    x_[i] += dt * v_[i];
-  }
   ++step_;
-  time_ = vibrating_ ? static_cast<double>(step_) * dt : time_ + dt;
-  compute_forces(true);
+  time_ = vibrating_ ? static_cast<double>(step_) * config_.dt : time_ + config_.dt;
+  evaluate(true);
 }
 
-void Simulation::compute_forces(bool kick) {
+// One pass per grain (first half kick, drift, gravity and walls), the
+// neighbour list if a grain has moved too far, the grain pairs slab colour
+// by colour, and the second half kick. Grain i's force is summed in a fixed
+// order: gravity, the three walls, then its pairs in the order of their rows.
+void Simulation::evaluate(bool in_step) {
   const int n = size();
-  if (nlist_.needs_rebuild(x_)) nlist_.build(x_, radius_);
-  const double dt = config_.dt;
-  const double spring_dt = kick ? dt : 0.0;  // a set-up evaluation advances no spring
-  const double gz = gravity_z();
-  const int nt = active_threads();
+  const int nt = active_threads(), slabs = slab_count();
+  const double dt = config_.dt, half = 0.5 * dt, gz = gravity_z();
+  const std::vector<Vec3>& x_ref = nlist_.reference_positions();
+  const bool listed = !nlist_.stale() && static_cast<int>(x_ref.size()) == n && nlist_.slabs() == slabs;
+  double move2 = 0.0;
+#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1) reduction(max : move2)
+  for (int i = 0; i < n; ++i) {
+    if (in_step) {
+      v_[i] += half * inv_mass_[i] * f_[i];
+      w_[i] += half * inv_inertia_[i] * torque_[i];
+      x_[i] += dt * v_[i];
+    }
+    if (listed) move2 = std::max(move2, (x_[i] - x_ref[i]).squaredNorm());
+    f_[i] = Vec3(0.0, 0.0, mass_[i] * gz);
+    torque_[i].setZero();
+    if (drum_.touches_wall(x_[i], radius_[i])) {
+      add_wall_forces(i, in_step);
+    } else {  // most grains: no square root, no contact law
+      wall_fn_[i] = wall_ftau_[i] = 0.0;
+      if (in_step)
+        for (int k = 0; k < kWallCount; ++k) wall_spring_[3 * i + k].setZero();
+    }
+  }
+  if (!listed || move2 > nlist_.rebuild_distance2()) nlist_.build(x_, radius_, slabs, nt);
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
-    const int t = omp_get_thread_num();
-    std::vector<Vec3>& f = nt == 1 ? f_ : thread_f_[t];
-    std::vector<Vec3>& tq = nt == 1 ? torque_ : thread_torque_[t];
-    f.assign(n, Vec3::Zero());
-    tq.assign(n, Vec3::Zero());
+    // Slabs of one colour (parity) touch disjoint grains (neighbor_list.h).
+    const int t = omp_get_thread_num(), team = omp_get_num_threads();
+    for (int colour = 0; colour < std::min(slabs, 2); ++colour) {
+      for (int s = 2 * t + colour; s < slabs; s += 2 * team) add_pair_forces(nlist_.slab_grains(s), in_step);
+#pragma omp barrier
+    }
+    if (in_step) {  // second half kick of velocity Verlet
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        v_[i] += half * inv_mass_[i] * f_[i];
+        w_[i] += half * inv_inertia_[i] * torque_[i];
+      }
+    }
+  }
+}
 
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      const Vec3 xi = x_[i], vi = v_[i], wi = w_[i];
-      const double ri = radius_[i];
-      const int si = species_[i];
-      for (int k = nlist_.row_begin(i); k < nlist_.row_end(i); ++k) {
-        const int j = nlist_.partner(k);
-        const Vec3 d = xi - x_[j];
-        const double cut = ri + radius_[j];
-        const double dist2 = d.squaredNorm();
-        Vec3& spring = nlist_.spring(k);
-        if (dist2 >= cut * cut) {
-          if (kick) spring.setZero();
-          continue;
-        }
-        const double dist = std::sqrt(dist2);
-        const Vec3 nrm = d / dist;
-        // Levers from the centres to the contact point, the middle of the
-        // overlap: li + lj = dist, so the pair's torques balance the moment of
-        // its forces and a rigid rotation has no slip at the contact.
-        const double overlap = cut - dist;
-        const double li = ri - 0.5 * overlap, lj = radius_[j] - 0.5 * overlap;
-        const Vec3 v_rel = vi - v_[j] - (li * wi + lj * w_[j]).cross(nrm);
-        Vec3 probe;  // a set-up evaluation works on a copy of the spring
-        const ContactForce c = hertz_contact(nrm, overlap, v_rel, pair_[si * 2 + species_[j]], spring_dt,
-                                             kick ? spring : (probe = spring));
-        f[i] += c.force;
-        f[j] -= c.force;
-        const Vec3 nxt = nrm.cross(c.tangential);
-        tq[i] -= li * nxt;
-        tq[j] -= lj * nxt;
+// flatten: the contact law inlined into the loop (GCC keeps it out of line
+// otherwise); raw pointers so that the compiler need not reload the arrays
+// after every store.
+[[gnu::flatten]] void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
+  const double spring_dt = advance ? config_.dt : 0.0;  // a set-up evaluation advances no spring
+  const Vec3 *x = x_.data(), *v = v_.data(), *w = w_.data();
+  const double* radius = radius_.data();
+  const int* species = species_.data();
+  Vec3 *f = f_.data(), *torque = torque_.data();
+  const int *offset = nlist_.offsets(), *partner = nlist_.partners();
+  Vec3* springs = nlist_.springs();
+  for (const int i : rows) {
+    const Vec3 xi = x[i], vi = v[i], wi = w[i];
+    const double ri = radius[i];
+    const PairConstants* pc = &pair_[species[i] * 2];
+    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    for (int k = offset[i], end = offset[i + 1]; k < end; ++k) {
+      const int j = partner[k];
+      const Vec3 d = xi - x[j];
+      const double rj = radius[j], cut = ri + rj;
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= cut * cut) {
+        if (advance) springs[k].setZero();
+        continue;
       }
+      const double dist = std::sqrt(dist2);
+      const Vec3 nrm = d * (1.0 / dist);
+      // Levers from the centres to the contact point, the middle of the
+      // overlap: li + lj = dist, so the pair's torques balance the moment of
+      // its forces and a rigid rotation has no slip at the contact.
+      const double overlap = cut - dist;
+      const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
+      const Vec3 v_rel = vi - v[j] - (li * wi + lj * w[j]).cross(nrm);
+      Vec3 probe;  // a set-up evaluation works on a copy of the spring
+      const ContactForce c = hertz_contact(nrm, overlap, v_rel, pc[species[j]], spring_dt,
+                                           advance ? springs[k] : (probe = springs[k]));
+      fi += c.force;
+      f[j] -= c.force;
+      const Vec3 nxt = nrm.cross(c.tangential);
+      ti -= li * nxt;
+      torque[j] -= lj * nxt;
     }
-    // (implicit barrier) Sum the thread buffers in a fixed order, then add
-    // gravity and the walls; each grain is touched by one thread only.
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      if (nt > 1) {
-        Vec3 fs = thread_f_[0][i], ts = thread_torque_[0][i];
-        for (int u = 1; u < nt; ++u) {
-          fs += thread_f_[u][i];
-          ts += thread_torque_[u][i];
-        }
-        f_[i] = fs;
-        torque_[i] = ts;
-      }
-      f_[i].z() += mass_[i] * gz;
-      add_wall_forces(i, kick);
-      if (kick) {  // second half kick of velocity Verlet
-        v_[i] += 0.5 * dt * inv_mass_[i] * f_[i];
-        w_[i] += 0.5 * dt * inv_inertia_[i] * torque_[i];
-      }
-    }
+    f[i] += fi;
+    torque[i] += ti;
   }
 }
 
@@ -280,7 +294,7 @@ void Simulation::restore(const DynamicState& s) {
   wall_spring_ = s.wall_spring;
   wall_fn_.assign(x_.size(), 0.0);
   wall_ftau_.assign(x_.size(), 0.0);
-  nlist_.restore(s.neighbors);
+  nlist_.restore(s.neighbors, slab_count());
 }
 
 }  // namespace drumseg::sim

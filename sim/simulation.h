@@ -4,10 +4,12 @@
 // The drum frame moves with z_vib = A sin(2 pi f t); integrating in it adds
 // the inertial acceleration -z_vib'' = A (2 pi f)^2 sin(2 pi f t) to gravity,
 // and keeps the walls at rest. Lab-frame quantities are z + z_vib and
-// v_z + z_vib'. Contacts: grain-grain from a Verlet list (half list, forces
-// accumulated per thread and summed in a fixed order, so that a run is
-// bitwise reproducible for a given thread count), grain-wall for the
-// cylinder (wall.*, contact.wall_friction) and the two plates (plate.*,
+// v_z + z_vib'. Contacts: grain-grain from a Verlet list (a half list whose
+// rows are split into slabs along x; threads work on the slabs of one colour
+// at a time and add forces straight into both grains of a pair, so each
+// grain's force is summed in a fixed order and a run is bitwise
+// reproducible for a given thread count), grain-wall for the cylinder
+// (wall.*, contact.wall_friction) and the two plates (plate.*,
 // contact.plate_friction), each wall a partner of infinite mass and radius.
 // Torques from the tangential forces, I = 2/5 m r^2; between grains they act
 // at the middle of the overlap (levers r_i - d_n/2, r_j - d_n/2), so that a
@@ -16,6 +18,7 @@
 #pragma once
 
 #include <array>
+#include <span>
 #include <vector>
 
 #include "config.h"
@@ -117,18 +120,25 @@ class Simulation {
   std::vector<Vec3> wall_spring_;
   std::vector<double> wall_fn_, wall_ftau_;
   NeighborList nlist_;
-  std::vector<std::vector<Vec3>> thread_f_, thread_torque_;
 
   // Threads used for the current size: small systems run serially, as a
   // step of a few hundred grains is shorter than the threads' barriers.
   int active_threads() const { return size() < kMinGrainsPerThread * 2 ? 1 : threads_; }
   static constexpr int kMinGrainsPerThread = 500;
+  // Slabs of the neighbour list: two per thread, so that each thread works
+  // on one slab of each colour.
+  int slab_count() const { return active_threads() == 1 ? 1 : 2 * active_threads(); }
   double gravity_z() const;  // effective gravity in the drum frame at time_
-  // Forces and torques at the current state. With `kick` (in a step) the
-  // tangential springs advance by dt and the second half kick follows;
-  // without (the set-up evaluations of add_grains and start_vibration) every
-  // spring is left as it is, since no time passes.
-  void compute_forces(bool kick);
+  // Forces and torques at the current state. In a step (`in_step`) also the
+  // first half kick and the drift before and the second half kick after, and
+  // the tangential springs advance by dt; without (the set-up evaluations of
+  // add_grains and start_vibration) every spring is left as it is, since no
+  // time passes.
+  void evaluate(bool in_step);
+  // Grain-pair forces of the rows of `rows`, added to both grains of each
+  // pair; with `advance` the springs step on.
+  void add_pair_forces(std::span<const int> rows, bool advance);
+  // Gravity must be in f_[i] already; adds the walls' forces and torques.
   void add_wall_forces(int i, bool advance);
 };
 

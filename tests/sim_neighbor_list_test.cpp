@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
-
 #include <random>
 #include <set>
 
@@ -48,6 +48,17 @@ std::set<std::pair<int, int>> listed(const NeighborList& nl) {
   std::set<std::pair<int, int>> s;
   for (int i = 0; i < nl.rows(); ++i)
     for (int k = nl.row_begin(i); k < nl.row_end(i); ++k) s.emplace(i, nl.partner(k));
+  return s;
+}
+
+// Listed pairs as (min, max), failing on a pair listed twice.
+std::set<std::pair<int, int>> listed_unordered(const NeighborList& nl) {
+  std::set<std::pair<int, int>> s;
+  for (int i = 0; i < nl.rows(); ++i)
+    for (int k = nl.row_begin(i); k < nl.row_end(i); ++k) {
+      const int j = nl.partner(k);
+      EXPECT_TRUE(s.emplace(std::min(i, j), std::max(i, j)).second) << "pair " << i << " " << j << " twice";
+    }
   return s;
 }
 
@@ -94,6 +105,111 @@ TEST(NeighborList, RebuildKeepsSpringsOfSurvivingPairs) {
   EXPECT_FALSE(nl.needs_rebuild(p.x));
   p.x[5].x() += 0.00021;
   EXPECT_TRUE(nl.needs_rebuild(p.x));
+}
+
+TEST(NeighborList, SlabsSplitTheRowsSoThatOneColourTouchesDisjointGrains) {
+  const Box box{Vec3(-0.05, 0, 0), Vec3(0.05, 0.02, 0.1)};
+  const Packing p = random_packing(3000, 5, box);
+  for (int slabs : {2, 4, 7, 16}) {
+    NeighborList nl(box, 0.005, 0.0004);
+    nl.build(p.x, p.r, slabs, 3);
+    ASSERT_EQ(nl.slabs(), slabs);
+    EXPECT_EQ(listed_unordered(nl), brute_force(p, 0.0004)) << slabs << " slabs";
+    std::vector<int> seen(p.x.size(), 0);
+    for (int s = 0; s < slabs; ++s) {
+      int prev = -1;
+      for (int i : nl.slab_grains(s)) {
+        ++seen[i];
+        EXPECT_EQ(nl.slab_of(i), s);
+        EXPECT_GT(i, prev);
+        prev = i;
+      }
+    }
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), static_cast<long>(p.x.size())) << "each grain in one slab";
+    // A row of slab s reaches slabs s and s + 1 only, so the rows of slabs
+    // 0, 2, 4, ... (or 1, 3, ...) write to disjoint sets of grains.
+    for (int parity : {0, 1}) {
+      std::vector<int> owner(p.x.size(), -1);
+      for (int s = parity; s < slabs; s += 2)
+        for (int i : nl.slab_grains(s))
+          for (int g : [&] {
+                 std::vector<int> touched{i};
+                 for (int k = nl.row_begin(i); k < nl.row_end(i); ++k) touched.push_back(nl.partner(k));
+                 return touched;
+               }()) {
+            EXPECT_TRUE(owner[g] == -1 || owner[g] == s)
+                << "grain " << g << " touched by slabs " << owner[g] << " and " << s;
+            owner[g] = s;
+          }
+    }
+    for (int i = 0; i < nl.rows(); ++i)
+      for (int k = nl.row_begin(i) + 1; k < nl.row_end(i); ++k) ASSERT_LT(nl.partner(k - 1), nl.partner(k));
+    // Equal counts: slabs hold n / slabs grains, up to the cell-width rule.
+    if (slabs <= 4) {
+      for (int s = 0; s < slabs; ++s)
+        EXPECT_NEAR(static_cast<double>(nl.slab_grains(s).size()), 3000.0 / slabs, 2.0) << "slab " << s;
+    }
+  }
+}
+
+TEST(NeighborList, SameListForAnyNumberOfBuildThreads) {
+  const Box box{Vec3(-0.05, 0, 0), Vec3(0.05, 0.02, 0.1)};
+  const Packing p = random_packing(3000, 6, box);
+  NeighborList a(box, 0.005, 0.0004), b(box, 0.005, 0.0004);
+  a.build(p.x, p.r, 4, 1);
+  b.build(p.x, p.r, 4, 3);
+  const auto sa = a.save(), sb = b.save();
+  EXPECT_EQ(sa.offset, sb.offset);
+  EXPECT_EQ(sa.partner, sb.partner);
+}
+
+TEST(NeighborList, SpringFollowsItsPairIntoTheOtherRowWithItsSignFlipped) {
+  // Grains 0 and 1 touch; 0 starts in the right slab and 1 in the left, so
+  // the pair is in row 1. After 0 moves to the left slab (past 1), the pair
+  // belongs to row 0 and the spring, seen from 0, is the negative.
+  const Box box{Vec3(-0.05, 0, 0), Vec3(0.05, 0.02, 0.1)};
+  std::vector<Vec3> x{Vec3(0.0005, 0.01, 0.05), Vec3(-0.0005, 0.01, 0.05), Vec3(-0.03, 0.01, 0.05),
+                      Vec3(0.03, 0.01, 0.05)};
+  const std::vector<double> r(4, 0.002);
+  NeighborList nl(box, 0.004, 0.0004);
+  nl.build(x, r, 2);
+  ASSERT_EQ(nl.slab_of(0), 1);
+  ASSERT_EQ(nl.slab_of(1), 0);
+  ASSERT_EQ(nl.row_end(1) - nl.row_begin(1), 1);
+  ASSERT_EQ(nl.partner(nl.row_begin(1)), 0);
+  nl.spring(nl.row_begin(1)) = Vec3(1, 2, 3);
+  x[0].x() = -0.0015;  // now left of grain 1
+  x[1].x() = 0.0001;
+  nl.build(x, r, 2);
+  ASSERT_EQ(nl.slab_of(0), 0);
+  ASSERT_EQ(nl.slab_of(1), 1);
+  ASSERT_EQ(nl.row_end(0) - nl.row_begin(0), 1);
+  EXPECT_EQ(nl.spring(nl.row_begin(0)), Vec3(-1, -2, -3));
+  EXPECT_EQ(nl.row_end(1), nl.row_begin(1));
+}
+
+TEST(NeighborList, RestoreForAnotherSlabCountIsStaleUntilRebuilt) {
+  const Box box{Vec3(-0.05, 0, 0), Vec3(0.05, 0.02, 0.1)};
+  const Packing p = random_packing(2000, 8, box);
+  NeighborList nl(box, 0.005, 0.0004);
+  nl.build(p.x, p.r, 4);
+  for (int k = 0; k < nl.size(); ++k) nl.spring(k) = Vec3(k, 1, 0);
+  NeighborList same(box, 0.005, 0.0004), other(box, 0.005, 0.0004);
+  same.restore(nl.save(), 4);
+  other.restore(nl.save(), 1);
+  EXPECT_FALSE(same.needs_rebuild(p.x));
+  EXPECT_TRUE(other.needs_rebuild(p.x));
+  std::map<std::pair<int, int>, Vec3> before;  // springs seen from the lower index
+  for (int i = 0; i < nl.rows(); ++i)
+    for (int k = nl.row_begin(i); k < nl.row_end(i); ++k) {
+      const int j = nl.partner(k);
+      before[{std::min(i, j), std::max(i, j)}] = i < j ? nl.spring(k) : Vec3(-nl.spring(k));
+    }
+  other.build(p.x, p.r, 1);
+  EXPECT_EQ(listed(other), brute_force(p, 0.0004));
+  for (int i = 0; i < other.rows(); ++i)
+    for (int k = other.row_begin(i); k < other.row_end(i); ++k)
+      ASSERT_EQ(other.spring(k), before.at({i, other.partner(k)}));
 }
 
 }  // namespace

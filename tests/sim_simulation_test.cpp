@@ -311,6 +311,66 @@ TEST(Simulation, SameInputsGiveBitwiseIdenticalRuns) {
   }
 }
 
+// n grains on the lowest sites of a tight lattice (gaps of 5 % of d), with
+// random velocities: a dense bed where most grains collide at once.
+Simulation dense_bed(const SimConfig& c, int n, unsigned seed, int threads) {
+  Simulation sim(c, threads);
+  const DrumGeometry drum{c.drum_radius, c.drum_thickness};
+  auto sites = lattice_sites(drum, c.light.diameter, 1.05 * c.light.diameter);
+  sites.resize(n);
+  sim.add_grains(kLight, std::vector<Vec3>(sites.begin(), sites.begin() + n / 2));
+  sim.add_grains(kHeavy, std::vector<Vec3>(sites.begin() + n / 2, sites.end()));
+  DynamicState s = sim.save();
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 0.3);
+  for (auto& v : s.v) v = Vec3(gauss(rng), gauss(rng), gauss(rng));
+  sim.restore(s);
+  return sim;
+}
+
+TEST(Simulation, ThreadsChangeOnlyTheSummationOrder) {
+  // Two and three threads split the pairs into slabs and add in another
+  // order: over 300 steps of a dense bed the grains stay within rounding of
+  // the serial run (a lost or doubled pair force would move a grain by
+  // ~1e-7 m within one contact).
+  SimConfig c;
+  Simulation one = dense_bed(c, 2000, 11, 1);
+  one.run(300);
+  long contacts = 0;
+  for (int i = 0; i < one.size(); ++i)
+    for (int k = one.neighbors().row_begin(i); k < one.neighbors().row_end(i); ++k)
+      contacts += one.neighbors().spring(k) != Vec3::Zero();
+  ASSERT_GT(contacts, 1000) << "the bed should be colliding";
+  for (int threads : {2, 3}) {
+    Simulation many = dense_bed(c, 2000, 11, threads);
+    many.run(300);
+    ASSERT_GT(many.neighbors().builds(), 1);
+    double worst = 0.0;
+    for (int i = 0; i < one.size(); ++i)
+      worst = std::max(worst, (one.positions()[i] - many.positions()[i]).norm());
+    EXPECT_LT(worst, 1e-12) << threads << " threads";
+    EXPECT_NE(worst, 0.0) << threads << " threads: no reordering at all? (then this test checks nothing)";
+  }
+}
+
+TEST(Simulation, RestoreOnAnotherThreadCountRebuildsTheList) {
+  SimConfig c;
+  Simulation a = random_gas(c, 1200, 4, 2);
+  a.run(200);
+  Simulation b(c, 1), ref(c, 1);
+  b.restore(a.save());
+  ref.restore(a.save());
+  b.run(100);
+  ref.run(100);
+  for (int i = 0; i < b.size(); ++i) ASSERT_EQ(b.positions()[i], ref.positions()[i]);
+  EXPECT_GE(b.neighbors().builds(), 1);
+  Simulation c2(c, 2);
+  c2.restore(a.save());
+  a.run(100);
+  c2.run(100);
+  for (int i = 0; i < a.size(); ++i) ASSERT_EQ(a.positions()[i], c2.positions()[i]) << "grain " << i;
+}
+
 TEST(Simulation, RestoreContinuesBitwiseIdentically) {
   SimConfig c;
   Simulation a = random_gas(c, 300, 5);
