@@ -60,7 +60,7 @@ PairConstants pair_constants(const Material& a, double r_i, double m_i, const Ma
   c.st_coeff = 8.0 * t_mod * std::sqrt(r_star);
   c.damping = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(m_star);
   c.mu = mu;
-  c.limit_damping = limit_damping;
+  c.normal_floor = limit_damping ? 0.0 : -std::numeric_limits<double>::infinity();
   return c;
 }
 

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace drumseg::sim {
 
@@ -38,7 +39,9 @@ struct PairConstants {
   double st_coeff;    // S_t / sqrt(d_n) = 8 E* sqrt(R*) or 8 G* sqrt(R*)
   double damping;     // -2 sqrt(5/6) beta sqrt(m*) (>= 0); damping force = damping sqrt(S) V
   double mu;          // Coulomb friction coefficient
-  bool limit_damping = false;  // F_n = max(F_n, 0)
+  // F_n = max(F_n, normal_floor): 0 with limit_damping, -inf without (a
+  // double, not a flag, so that the law vectorises over contacts).
+  double normal_floor = -std::numeric_limits<double>::infinity();
 };
 
 // beta of Eq. 1 from the restitution coefficient e in (0, 1].
@@ -56,48 +59,77 @@ PairConstants pair_constants(const Material& a, double r_i, double m_i, const Ma
                              double r_j, double m_j, double restitution, double mu,
                              TangentialStiffness stiffness, bool limit_damping = false);
 
+// A plain triple of doubles. The law is written on it, not on Vec3, so that
+// a loop over many contacts can be vectorised across contacts by the
+// compiler (Eigen's own SIMD inside one 3-vector prevents that).
+struct Triple {
+  double x, y, z;
+};
+inline Triple operator+(const Triple& a, const Triple& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline Triple operator-(const Triple& a, const Triple& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline Triple operator*(double s, const Triple& a) { return {s * a.x, s * a.y, s * a.z}; }
+inline Triple operator/(const Triple& a, double s) { return {a.x / s, a.y / s, a.z / s}; }
+inline Triple operator-(const Triple& a) { return {-a.x, -a.y, -a.z}; }
+inline double dot(const Triple& a, const Triple& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Triple cross(const Triple& a, const Triple& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
 // Result of one contact evaluation, acting on grain i (j gets the opposite).
-struct ContactForce {
-  Vec3 force;        // total force on i
-  Vec3 tangential;   // tangential part of force (for torques)
-  double normal;     // F_n (positive = repulsive)
+struct ContactLawResult {
+  Triple force;       // total force on i
+  Triple tangential;  // tangential part of force (for torques)
+  Triple spring;      // the tangential spring after the step
+  double normal;      // F_n (positive = repulsive)
 };
 
 // Evaluates Eqs. 1-2. `n` is the unit normal pointing from j to i, `overlap`
 // d_n > 0, `v_rel` the velocity of i's contact point relative to j's. The
 // spring holds the tangential displacement d_t; it is rotated into the
 // current tangent plane, advanced by v_t dt and truncated so that
-// |F_t| <= mu F_n.
-inline ContactForce hertz_contact(const Vec3& n, double overlap, const Vec3& v_rel,
-                                  const PairConstants& c, double dt, Vec3& spring) {
+// |F_t| <= mu F_n. Branches are simple selects, so that a loop over contacts
+// vectorises.
+inline ContactLawResult contact_law(const Triple& n, double overlap, const Triple& v_rel, const PairConstants& c,
+                                    double dt, Triple spring) {
   const double sqrt_d = std::sqrt(overlap);
-  const double vn = v_rel.dot(n);
-  const Vec3 vt = v_rel - vn * n;
+  const double vn = dot(v_rel, n);
+  const Triple vt = v_rel - vn * n;
   const double sn = c.sn_coeff * sqrt_d;
-  double fn = c.hertz * overlap * sqrt_d - c.damping * std::sqrt(sn) * vn;
-  if (c.limit_damping && fn < 0.0) fn = 0.0;
+  const double fn = std::max(c.hertz * overlap * sqrt_d - c.damping * std::sqrt(sn) * vn, c.normal_floor);
 
-  // Keep the spring in the tangent plane, preserving its length (rotation).
-  const double len2 = spring.squaredNorm();
-  if (len2 > 0.0) {
-    spring -= spring.dot(n) * n;
-    const double new2 = spring.squaredNorm();
-    if (new2 > 0.0) spring *= std::sqrt(len2 / new2);
-  }
-  spring += vt * dt;
+  // Keep the spring in the tangent plane, preserving its length (rotation;
+  // a zero spring stays zero).
+  const double len2 = dot(spring, spring);
+  spring = spring - dot(spring, n) * n;
+  const double new2 = dot(spring, spring);
+  if (new2 > 0.0) spring = std::sqrt(len2 / new2) * spring;
+  spring = spring + dt * vt;
 
   const double st = c.st_coeff * sqrt_d;
   const double gt = c.damping * std::sqrt(st);
-  Vec3 ft = -st * spring - gt * vt;
+  Triple ft = (-st) * spring - gt * vt;
   const double f_max = c.mu * std::max(fn, 0.0);
-  const double ft2 = ft.squaredNorm();
+  const double ft2 = dot(ft, ft);
   if (ft2 > f_max * f_max) {
     // Coulomb sliding: cap |F_t| and set the spring to the value that gives it.
-    const double scale = f_max / std::sqrt(ft2);
-    ft *= scale;
-    spring = st > 0.0 ? Vec3(-(ft + gt * vt) / st) : Vec3::Zero();
+    ft = (f_max / std::sqrt(ft2)) * ft;
+    spring = st > 0.0 ? -(ft + gt * vt) / st : Triple{0.0, 0.0, 0.0};
   }
-  return {fn * n + ft, ft, fn};
+  return {fn * n + ft, ft, spring, fn};
+}
+
+// The same law on Vec3, the spring updated in place.
+struct ContactForce {
+  Vec3 force;        // total force on i
+  Vec3 tangential;   // tangential part of force (for torques)
+  double normal;     // F_n (positive = repulsive)
+};
+inline ContactForce hertz_contact(const Vec3& n, double overlap, const Vec3& v_rel, const PairConstants& c,
+                                  double dt, Vec3& spring) {
+  const ContactLawResult r = contact_law({n.x(), n.y(), n.z()}, overlap, {v_rel.x(), v_rel.y(), v_rel.z()}, c, dt,
+                                         {spring.x(), spring.y(), spring.z()});
+  spring = Vec3(r.spring.x, r.spring.y, r.spring.z);
+  return {Vec3(r.force.x, r.force.y, r.force.z), Vec3(r.tangential.x, r.tangential.y, r.tangential.z), r.normal};
 }
 
 }  // namespace drumseg::sim

@@ -1,5 +1,7 @@
 #include "simulation.h"
 
+#include "contact_batch.h"
+
 #include <omp.h>
 
 #include <cmath>
@@ -144,51 +146,54 @@ void Simulation::evaluate(bool in_step) {
   }
 }
 
-// flatten: the contact law inlined into the loop (GCC keeps it out of line
-// otherwise); raw pointers so that the compiler need not reload the arrays
-// after every store.
-[[gnu::flatten]] void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
-  const double spring_dt = advance ? config_.dt : 0.0;  // a set-up evaluation advances no spring
+// Pairs in contact go into a batch (contact_batch.h); a full batch is
+// evaluated and its forces added before the next pairs are gathered. A
+// set-up evaluation (no `advance`) leaves every spring as it is.
+void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
   const Vec3 *x = x_.data(), *v = v_.data(), *w = w_.data();
   const double* radius = radius_.data();
   const int* species = species_.data();
-  Vec3 *f = f_.data(), *torque = torque_.data();
   const int *offset = nlist_.offsets(), *partner = nlist_.partners();
   Vec3* springs = nlist_.springs();
+  ContactBatch batch;
+  auto flush = [&] {
+    batch.evaluate(pair_.data(), advance ? config_.dt : 0.0);
+    Vec3 *f = f_.data(), *torque = torque_.data();
+    for (int q = 0; q < batch.count; ++q) {
+      const int i = batch.i[q], j = batch.j[q];
+      const Vec3 fq(batch.fx[q], batch.fy[q], batch.fz[q]), tq(batch.tx[q], batch.ty[q], batch.tz[q]);
+      f[i] += fq;
+      f[j] -= fq;
+      torque[i] -= batch.li[q] * tq;
+      torque[j] -= batch.lj[q] * tq;
+      if (advance) springs[batch.entry[q]] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
+    }
+    batch.count = 0;
+  };
   for (const int i : rows) {
     const Vec3 xi = x[i], vi = v[i], wi = w[i];
     const double ri = radius[i];
-    const PairConstants* pc = &pair_[species[i] * 2];
-    Vec3 fi = Vec3::Zero(), ti = Vec3::Zero();
+    const int pi = species[i] * 2;
     for (int k = offset[i], end = offset[i + 1]; k < end; ++k) {
       const int j = partner[k];
       const Vec3 d = xi - x[j];
       const double rj = radius[j], cut = ri + rj;
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= cut * cut) {
+      if (d.squaredNorm() >= cut * cut) {
         if (advance) springs[k].setZero();
         continue;
       }
-      const double dist = std::sqrt(dist2);
-      const Vec3 nrm = d * (1.0 / dist);
-      // Levers from the centres to the contact point, the middle of the
-      // overlap: li + lj = dist, so the pair's torques balance the moment of
-      // its forces and a rigid rotation has no slip at the contact.
-      const double overlap = cut - dist;
-      const double li = ri - 0.5 * overlap, lj = rj - 0.5 * overlap;
-      const Vec3 v_rel = vi - v[j] - (li * wi + lj * w[j]).cross(nrm);
-      Vec3 probe;  // a set-up evaluation works on a copy of the spring
-      const ContactForce c = hertz_contact(nrm, overlap, v_rel, pc[species[j]], spring_dt,
-                                           advance ? springs[k] : (probe = springs[k]));
-      fi += c.force;
-      f[j] -= c.force;
-      const Vec3 nxt = nrm.cross(c.tangential);
-      ti -= li * nxt;
-      torque[j] -= lj * nxt;
+      const int q = batch.count++;
+      const Vec3 dv = vi - v[j], &wj = w[j], &s = springs[k];
+      batch.i[q] = i, batch.j[q] = j, batch.entry[q] = k, batch.pair[q] = pi + species[j];
+      batch.dx[q] = d.x(), batch.dy[q] = d.y(), batch.dz[q] = d.z(), batch.ri[q] = ri, batch.rj[q] = rj;
+      batch.dvx[q] = dv.x(), batch.dvy[q] = dv.y(), batch.dvz[q] = dv.z();
+      batch.wix[q] = wi.x(), batch.wiy[q] = wi.y(), batch.wiz[q] = wi.z();
+      batch.wjx[q] = wj.x(), batch.wjy[q] = wj.y(), batch.wjz[q] = wj.z();
+      batch.sx[q] = s.x(), batch.sy[q] = s.y(), batch.sz[q] = s.z();
+      if (batch.full()) flush();
     }
-    f[i] += fi;
-    torque[i] += ti;
   }
+  flush();
 }
 
 void Simulation::add_wall_forces(int i, bool advance) {

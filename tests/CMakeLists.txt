@@ -32,6 +32,7 @@ add_dependencies(app_help_test drumseg)
 # --- sim/ ---
 drumseg_add_test(sim_contact_test LIBS drumseg::sim)
 drumseg_add_test(sim_config_test LIBS drumseg::sim)
+drumseg_add_test(sim_contact_batch_test LIBS drumseg::sim)
 drumseg_add_test(sim_neighbor_list_test LIBS drumseg::sim)
 drumseg_add_test(sim_simulation_test LIBS drumseg::sim)
 drumseg_add_test(sim_observables_test LIBS drumseg::sim)

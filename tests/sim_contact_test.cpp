@@ -138,7 +138,7 @@ TEST(Contact, LimitDampingRemovesTheAttractionAtTheEndOfAContact) {
   const double r = 0.002, mass = sphere_mass(2500, r);
   const PairConstants plain = pair_constants(m, r, mass, m, kInf, kInf, 0.9, 0.28, TangentialStiffness::paper);
   const PairConstants limit = pair_constants(m, r, mass, m, kInf, kInf, 0.9, 0.28, TangentialStiffness::paper, true);
-  EXPECT_FALSE(plain.limit_damping);
+  EXPECT_EQ(plain.normal_floor, -kInf) << "off by default";
   // Separating at 0.5 m/s with a small overlap: Eq. 1's damping outweighs the
   // Hertz force and pulls; with limit_damping the normal force is zero.
   const Vec3 n(0, 0, 1), v(0.01, 0, 0.5);

@@ -1,0 +1,56 @@
+// A batch of touching grain pairs in structure-of-arrays form. The force
+// loop gathers up to kSize pairs (positions, velocities, springs copied in),
+// evaluate() runs the contact law on all of them in one loop that the
+// compiler vectorises across pairs, and the loop then adds the results to
+// the grains in the order the pairs were gathered (so the sums keep a fixed
+// order).
+//
+// Per pair: d = x_i - x_j (|d| < r_i + r_j), the levers from the centres to
+// the contact point l_i = r_i - d_n/2, l_j = r_j - d_n/2 (the middle of the
+// overlap: l_i + l_j = |d|, so the pair's torques balance the moment of its
+// forces and a rigid rotation has no slip at the contact), the relative
+// velocity of the contact points v_i - v_j - (l_i w_i + l_j w_j) x n.
+#pragma once
+
+#include "contact.h"
+
+namespace drumseg::sim {
+
+struct alignas(64) ContactBatch {
+  static constexpr int kSize = 128;  // a batch fits in the L1 cache
+  int count = 0;
+  // In: grains, list entry and species pair of each contact, and their state.
+  int i[kSize], j[kSize], entry[kSize], pair[kSize];
+  alignas(64) double dx[kSize], dy[kSize], dz[kSize], ri[kSize], rj[kSize];
+  alignas(64) double dvx[kSize], dvy[kSize], dvz[kSize];
+  alignas(64) double wix[kSize], wiy[kSize], wiz[kSize], wjx[kSize], wjy[kSize], wjz[kSize];
+  // In and out: the tangential spring.
+  alignas(64) double sx[kSize], sy[kSize], sz[kSize];
+  // Out: force on i, n x F_t and the levers (torque on i is -l_i n x F_t, on j -l_j n x F_t).
+  alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize], li[kSize], lj[kSize];
+
+  bool full() const { return count == kSize; }
+
+  // The contact law on pairs [0, count); `pairs` indexed by pair[].
+  void evaluate(const PairConstants* pairs, double dt) {
+    const int m = count;
+#pragma GCC ivdep
+    for (int q = 0; q < m; ++q) {
+      const Triple d{dx[q], dy[q], dz[q]};
+      const double dist = std::sqrt(dot(d, d));
+      const Triple n = d / dist;
+      const double overlap = ri[q] + rj[q] - dist;
+      const double lever_i = ri[q] - 0.5 * overlap, lever_j = rj[q] - 0.5 * overlap;
+      const Triple w = lever_i * Triple{wix[q], wiy[q], wiz[q]} + lever_j * Triple{wjx[q], wjy[q], wjz[q]};
+      const Triple v_rel = Triple{dvx[q], dvy[q], dvz[q]} - cross(w, n);
+      const ContactLawResult r = contact_law(n, overlap, v_rel, pairs[pair[q]], dt, {sx[q], sy[q], sz[q]});
+      sx[q] = r.spring.x, sy[q] = r.spring.y, sz[q] = r.spring.z;
+      fx[q] = r.force.x, fy[q] = r.force.y, fz[q] = r.force.z;
+      const Triple t = cross(n, r.tangential);
+      tx[q] = t.x, ty[q] = t.y, tz[q] = t.z;
+      li[q] = lever_i, lj[q] = lever_j;
+    }
+  }
+};
+
+}  // namespace drumseg::sim
