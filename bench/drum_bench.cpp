@@ -15,7 +15,7 @@
 // takes far longer than the timed run.
 //
 //   build/bench/drum_bench [--workload drum-2400] [--time 0.5 | --steps N]
-//                          [--reps 3] [--threads 1,2] [--state FILE]
+//                          [--reps 3] [--threads 1,2] [--state FILE] [--skin M]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -118,7 +118,7 @@ bool load_state(const std::string& path, DynamicState& s) {
 
 int main(int argc, char** argv) try {
   std::string workload = "drum-2400", state_path;
-  double sim_time = 0.5;
+  double sim_time = 0.5, skin = -1.0;
   long steps = -1;
   int reps = 3;
   std::vector<int> thread_counts{1, 2};
@@ -128,13 +128,14 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--reps")) reps = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--workload")) workload = argv[i + 1];
     else if (!std::strcmp(argv[i], "--state")) state_path = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--skin")) skin = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) {
       thread_counts.clear();
       std::stringstream s(argv[i + 1]);
       for (std::string t; std::getline(s, t, ',');) thread_counts.push_back(std::stoi(t));
     } else {
       std::cerr << "usage: drum_bench [--workload drum-1200|drum-2400|drum-20k] [--time S | --steps N] "
-                   "[--reps K] [--threads 1,2] [--state FILE]\n";
+                   "[--reps K] [--threads 1,2] [--state FILE] [--skin M]\n";
       return 2;
     }
   }
@@ -145,7 +146,7 @@ int main(int argc, char** argv) try {
     std::cerr << "--workload = " << workload << " is unknown; allowed: drum-1200, drum-2400, drum-20k\n";
     return 2;
   }
-  const SimConfig c = workload_config(*w);
+  SimConfig c = workload_config(*w);
   if (state_path.empty())
     state_path = (std::filesystem::canonical("/proc/self/exe").parent_path() / (workload + ".state")).string();
 
@@ -167,6 +168,7 @@ int main(int argc, char** argv) try {
   }
 
   if (steps < 0) steps = std::lround(sim_time / c.dt);
+  if (skin > 0.0) c.skin = skin;  // after the fill: the cached state does not depend on it
   std::ostringstream json;
   json << "{\"workload\": \"" << w->name << "\", \"grains\": " << start.x.size() << ", \"steps\": " << steps;
   for (int threads : thread_counts) {

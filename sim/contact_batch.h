@@ -53,4 +53,32 @@ struct alignas(64) ContactBatch {
   }
 };
 
+// Grain-wall contacts in the same form: the caller fills the normal n (into
+// the grain), the overlap and the contact point's velocity v - r w x n.
+struct alignas(64) WallContactBatch {
+  static constexpr int kSize = 64;
+  int count = 0;
+  int grain[kSize], wall[kSize], pair[kSize];
+  alignas(64) double nx[kSize], ny[kSize], nz[kSize], overlap[kSize], vx[kSize], vy[kSize], vz[kSize];
+  alignas(64) double sx[kSize], sy[kSize], sz[kSize];  // in and out
+  // Out: force on the grain, its tangential part and F_n.
+  alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize], fn[kSize];
+
+  // Room for the three walls of one more grain.
+  bool full() const { return count > kSize - 3; }
+
+  void evaluate(const PairConstants* walls, double dt) {
+    const int m = count;
+#pragma GCC ivdep
+    for (int q = 0; q < m; ++q) {
+      const ContactLawResult r = contact_law({nx[q], ny[q], nz[q]}, overlap[q], {vx[q], vy[q], vz[q]},
+                                             walls[pair[q]], dt, {sx[q], sy[q], sz[q]});
+      sx[q] = r.spring.x, sy[q] = r.spring.y, sz[q] = r.spring.z;
+      fx[q] = r.force.x, fy[q] = r.force.y, fz[q] = r.force.z;
+      tx[q] = r.tangential.x, ty[q] = r.tangential.y, tz[q] = r.tangential.z;
+      fn[q] = r.normal;
+    }
+  }
+};
+
 }  // namespace drumseg::sim

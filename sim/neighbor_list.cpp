@@ -82,31 +82,28 @@ void NeighborList::build_rows(const std::vector<Vec3>& x, const std::vector<doub
   partner.clear();
   spring.clear();
   const int old_rows = rows();
+  const int* start = cell_start_.data();
+  const int* items = cell_items_.data();
+  const long* key = cell_key_.data();
+  const Vec3* pos = cell_x_.data();
+  const double* rad = cell_r_.data();
   for (int i = lo; i < hi; ++i) {
     const size_t row_start = partner.size();
-    const int si = slab_of_[i];
-    int cx, cy, cz;
-    cell_index(x[i], cx, cy, cz);
-    for (int dz = -1; dz <= 1; ++dz) {
-      const int z = cz + dz;
-      if (z < 0 || z >= nz_) continue;
-      for (int dy = -1; dy <= 1; ++dy) {
-        const int y = cy + dy;
-        if (y < 0 || y >= ny_) continue;
-        for (int dx = -1; dx <= 1; ++dx) {
-          const int xx = cx + dx;
-          if (xx < 0 || xx >= nx_) continue;
-          const int c = (z * ny_ + y) * nx_ + xx;
-          for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-            const int j = cell_items_[k];
-            const int sj = slab_of_[j];
-            if (sj < si || (sj == si && j <= i)) continue;  // the pair belongs to j's row
-            const double cut = radius[i] + radius[j] + skin_;
-            if ((x[i] - x[j]).squaredNorm() < cut * cut) partner.push_back(j);
-          }
+    const long key_i = static_cast<long>(slab_of_[i]) * x.size() + i;
+    const Vec3 xi = x[i];
+    const double ri = radius[i] + skin_;
+    const int c = cell_of_[i], cx = c % nx_, cy = c / nx_ % ny_, cz = c / (nx_ * ny_);
+    // The three cells dx = -1, 0, 1 of a (y, z) row are one range of the cell order.
+    const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, nx_ - 1);
+    for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, nz_ - 1); ++z)
+      for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y) {
+        const int row = (z * ny_ + y) * nx_;
+        for (int k = start[row + x_lo], end = start[row + x_hi + 1]; k < end; ++k) {
+          const double cut = ri + rad[k];
+          // The pair belongs to the row of the grain first in (slab, index) order.
+          if (key[k] > key_i && (xi - pos[k]).squaredNorm() < cut * cut) partner.push_back(items[k]);
         }
       }
-    }
     std::sort(partner.begin() + static_cast<long>(row_start), partner.end());
     // Springs from the old rows (row i sorted like the new one: one merge pass).
     int k_old = i < old_rows ? offset_[i] : 0;
@@ -135,6 +132,16 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     for (int i = 0; i < n; ++i) cell_items_[fill[cell_of_[i]]++] = i;
   }
   assign_slabs(x, slabs);
+  // Positions, radii and (slab, index) keys in cell order, for the row search.
+  cell_x_.resize(n);
+  cell_r_.resize(n);
+  cell_key_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    const int j = cell_items_[k];
+    cell_x_[k] = x[j];
+    cell_r_[k] = radius[j];
+    cell_key_[k] = static_cast<long>(slab_of_[j]) * n + j;
+  }
 
   // Each thread builds the rows of a contiguous range of grains into its own
   // buffer; the buffers are then copied in order, so the list is the same

@@ -91,6 +91,9 @@ class NeighborList {
   std::vector<int> slab_of_, slab_start_{0, 0}, slab_grains_;
   // Scratch of the build, kept to avoid reallocation.
   std::vector<int> cell_of_, cell_start_, cell_items_;
+  std::vector<Vec3> cell_x_;
+  std::vector<double> cell_r_;
+  std::vector<long> cell_key_;
   std::vector<int> new_offset_, new_partner_;
   std::vector<Vec3> new_spring_;
   std::vector<std::vector<int>> thread_partner_;

@@ -108,23 +108,28 @@ void Simulation::evaluate(bool in_step) {
   const std::vector<Vec3>& x_ref = nlist_.reference_positions();
   const bool listed = !nlist_.stale() && static_cast<int>(x_ref.size()) == n && nlist_.slabs() == slabs;
   double move2 = 0.0;
-#pragma omp parallel for schedule(static) num_threads(nt) if (nt > 1) reduction(max : move2)
-  for (int i = 0; i < n; ++i) {
-    if (in_step) {
-      v_[i] += half * inv_mass_[i] * f_[i];
-      w_[i] += half * inv_inertia_[i] * torque_[i];
-      x_[i] += dt * v_[i];
-    }
-    if (listed) move2 = std::max(move2, (x_[i] - x_ref[i]).squaredNorm());
-    f_[i] = Vec3(0.0, 0.0, mass_[i] * gz);
-    torque_[i].setZero();
-    if (drum_.touches_wall(x_[i], radius_[i])) {
-      add_wall_forces(i, in_step);
-    } else {  // most grains: no square root, no contact law
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    WallContactBatch walls;
+#pragma omp for schedule(static) reduction(max : move2) nowait
+    for (int i = 0; i < n; ++i) {
+      if (in_step) {
+        v_[i] += half * inv_mass_[i] * f_[i];
+        w_[i] += half * inv_inertia_[i] * torque_[i];
+        x_[i] += dt * v_[i];
+      }
+      if (listed) move2 = std::max(move2, (x_[i] - x_ref[i]).squaredNorm());
+      f_[i] = Vec3(0.0, 0.0, mass_[i] * gz);
+      torque_[i].setZero();
       wall_fn_[i] = wall_ftau_[i] = 0.0;
-      if (in_step)
+      if (drum_.touches_wall(x_[i], radius_[i])) {
+        gather_wall_contacts(i, walls, in_step);
+        if (walls.full()) add_wall_forces(walls, in_step);
+      } else if (in_step) {  // most grains: no square root
         for (int k = 0; k < kWallCount; ++k) wall_spring_[3 * i + k].setZero();
+      }
     }
+    add_wall_forces(walls, in_step);
   }
   if (!listed || move2 > nlist_.rebuild_distance2()) nlist_.build(x_, radius_, slabs, nt);
 
@@ -196,33 +201,44 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
   flush();
 }
 
-void Simulation::add_wall_forces(int i, bool advance) {
+void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advance) {
   const double r = radius_[i];
-  Vec3 nrm;
-  wall_fn_[i] = 0.0;
-  wall_ftau_[i] = 0.0;
-  auto apply = [&](int wall, double overlap) {
+  const Vec3 xi = x_[i];
+  Vec3 nrm = Vec3::Zero();
+  auto add = [&](int wall, double overlap) {
     Vec3& spring = wall_spring_[3 * i + wall];
     if (overlap <= 0.0) {
       if (advance) spring.setZero();
       return;
     }
     const Vec3 v_rel = v_[i] - r * w_[i].cross(nrm);
-    const PairConstants& pc = wall == kCylinder ? rim_[species_[i]] : plate_[species_[i]];
-    Vec3 probe;
-    const ContactForce c =
-        hertz_contact(nrm, overlap, v_rel, pc, advance ? config_.dt : 0.0, advance ? spring : (probe = spring));
-    f_[i] += c.force;
-    torque_[i] -= r * nrm.cross(c.tangential);
+    const int q = batch.count++;
+    batch.grain[q] = i, batch.wall[q] = wall, batch.pair[q] = (wall == kCylinder ? 0 : 2) + species_[i];
+    batch.nx[q] = nrm.x(), batch.ny[q] = nrm.y(), batch.nz[q] = nrm.z(), batch.overlap[q] = overlap;
+    batch.vx[q] = v_rel.x(), batch.vy[q] = v_rel.y(), batch.vz[q] = v_rel.z();
+    batch.sx[q] = spring.x(), batch.sy[q] = spring.y(), batch.sz[q] = spring.z();
+  };
+  add(kCylinder, drum_.cylinder_overlap(xi, r, nrm));
+  add(kFrontPlate, drum_.front_overlap(xi, r, nrm));
+  add(kBackPlate, drum_.back_overlap(xi, r, nrm));
+}
+
+void Simulation::add_wall_forces(WallContactBatch& batch, bool advance) {
+  const PairConstants walls[4] = {rim_[0], rim_[1], plate_[0], plate_[1]};  // batch.pair's order
+  batch.evaluate(walls, advance ? config_.dt : 0.0);
+  for (int q = 0; q < batch.count; ++q) {
+    const int i = batch.grain[q], wall = batch.wall[q];
+    const Vec3 nrm(batch.nx[q], batch.ny[q], batch.nz[q]), ft(batch.tx[q], batch.ty[q], batch.tz[q]);
+    f_[i] += Vec3(batch.fx[q], batch.fy[q], batch.fz[q]);
+    torque_[i] -= radius_[i] * nrm.cross(ft);
+    if (advance) wall_spring_[3 * i + wall] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
     if (wall == kCylinder && record_wall_) {
       // CCW tangent (cos theta, 0, sin theta) = (n_z, 0, -n_x) with n inward.
-      wall_fn_[i] = c.normal;
-      wall_ftau_[i] = c.tangential.x() * nrm.z() - c.tangential.z() * nrm.x();
+      wall_fn_[i] = batch.fn[q];
+      wall_ftau_[i] = ft.x() * nrm.z() - ft.z() * nrm.x();
     }
-  };
-  apply(kCylinder, drum_.cylinder_overlap(x_[i], r, nrm));
-  apply(kFrontPlate, drum_.front_overlap(x_[i], r, nrm));
-  apply(kBackPlate, drum_.back_overlap(x_[i], r, nrm));
+  }
+  batch.count = 0;
 }
 
 std::vector<WallContact> Simulation::wall_contacts() const {

@@ -28,6 +28,8 @@
 
 namespace drumseg::sim {
 
+struct WallContactBatch;
+
 enum Species { kLight = 0, kHeavy = 1 };
 
 // Everything that evolves, for checkpoints: restoring it continues a run
@@ -138,8 +140,12 @@ class Simulation {
   // Grain-pair forces of the rows of `rows`, added to both grains of each
   // pair; with `advance` the springs step on.
   void add_pair_forces(std::span<const int> rows, bool advance);
-  // Gravity must be in f_[i] already; adds the walls' forces and torques.
-  void add_wall_forces(int i, bool advance);
+  // Grain i's wall contacts into the batch (with `advance`, springs of the
+  // walls it does not touch zeroed).
+  void gather_wall_contacts(int i, WallContactBatch& batch, bool advance);
+  // Evaluates the batch and adds its forces and torques (with `advance`,
+  // the springs step on); empties it.
+  void add_wall_forces(WallContactBatch& batch, bool advance);
 };
 
 }  // namespace drumseg::sim
