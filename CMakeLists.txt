@@ -12,7 +12,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(DRUMSEG_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+# Off by default: a binary built on one machine must run on any x86-64 (the
+# contact loops pick an AVX2 copy at run time, sim/contact_batch.cpp).
+option(DRUMSEG_NATIVE "Optimise for this machine's CPU (-march=native)" OFF)
 option(DRUMSEG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DRUMSEG_BUILD_BENCH "Build the benchmarks" ON)
 option(DRUMSEG_BUILD_PYTHON "Build the Python module drumseg (pybind11; python/CMakeLists.txt)" ON)

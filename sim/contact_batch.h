@@ -32,25 +32,7 @@ struct alignas(64) ContactBatch {
   bool full() const { return count == kSize; }
 
   // The contact law on pairs [0, count); `pairs` indexed by pair[].
-  void evaluate(const PairConstants* pairs, double dt) {
-    const int m = count;
-#pragma GCC ivdep
-    for (int q = 0; q < m; ++q) {
-      const Triple d{dx[q], dy[q], dz[q]};
-      const double dist = std::sqrt(dot(d, d));
-      const Triple n = d / dist;
-      const double overlap = ri[q] + rj[q] - dist;
-      const double lever_i = ri[q] - 0.5 * overlap, lever_j = rj[q] - 0.5 * overlap;
-      const Triple w = lever_i * Triple{wix[q], wiy[q], wiz[q]} + lever_j * Triple{wjx[q], wjy[q], wjz[q]};
-      const Triple v_rel = Triple{dvx[q], dvy[q], dvz[q]} - cross(w, n);
-      const ContactLawResult r = contact_law(n, overlap, v_rel, pairs[pair[q]], dt, {sx[q], sy[q], sz[q]});
-      sx[q] = r.spring.x, sy[q] = r.spring.y, sz[q] = r.spring.z;
-      fx[q] = r.force.x, fy[q] = r.force.y, fz[q] = r.force.z;
-      const Triple t = cross(n, r.tangential);
-      tx[q] = t.x, ty[q] = t.y, tz[q] = t.z;
-      li[q] = lever_i, lj[q] = lever_j;
-    }
-  }
+  void evaluate(const PairConstants* pairs, double dt);
 };
 
 // Grain-wall contacts in the same form: the caller fills the normal n (into
@@ -67,18 +49,8 @@ struct alignas(64) WallContactBatch {
   // Room for the three walls of one more grain.
   bool full() const { return count > kSize - 3; }
 
-  void evaluate(const PairConstants* walls, double dt) {
-    const int m = count;
-#pragma GCC ivdep
-    for (int q = 0; q < m; ++q) {
-      const ContactLawResult r = contact_law({nx[q], ny[q], nz[q]}, overlap[q], {vx[q], vy[q], vz[q]},
-                                             walls[pair[q]], dt, {sx[q], sy[q], sz[q]});
-      sx[q] = r.spring.x, sy[q] = r.spring.y, sz[q] = r.spring.z;
-      fx[q] = r.force.x, fy[q] = r.force.y, fz[q] = r.force.z;
-      tx[q] = r.tangential.x, ty[q] = r.tangential.y, tz[q] = r.tangential.z;
-      fn[q] = r.normal;
-    }
-  }
+  // The contact law on contacts [0, count); `walls` indexed by pair[].
+  void evaluate(const PairConstants* walls, double dt);
 };
 
 }  // namespace drumseg::sim

@@ -33,6 +33,8 @@ add_dependencies(app_help_test drumseg)
 drumseg_add_test(sim_contact_test LIBS drumseg::sim)
 drumseg_add_test(sim_config_test LIBS drumseg::sim)
 drumseg_add_test(sim_contact_batch_test LIBS drumseg::sim)
+# compared bit for bit with the scalar law: no fused multiply-adds, as in sim/
+target_compile_options(sim_contact_batch_test PRIVATE -ffp-contract=off)
 drumseg_add_test(sim_neighbor_list_test LIBS drumseg::sim)
 drumseg_add_test(sim_simulation_test LIBS drumseg::sim)
 drumseg_add_test(sim_observables_test LIBS drumseg::sim)

@@ -1,6 +1,6 @@
 // The vectorised batch evaluates every pair as the contact law does one at a
 // time (contact.h's hertz_contact on Vec3), whatever mix of species pairs,
-// sticking and sliding springs and batch sizes it holds.
+// sticking and sliding springs and batch sizes it holds, to the last bit.
 #include "sim/contact_batch.h"
 
 #include <gtest/gtest.h>
@@ -62,15 +62,13 @@ TEST(ContactBatch, EvaluatesEachPairAsTheScalarLaw) {
       const ContactForce c = hertz_contact(n, overlap, v_rel, pc[p.type], 1e-5, spring);
       sliding += c.tangential.norm() > 0.999 * 0.28 * c.normal;
       const Vec3 t = n.cross(c.tangential);
-      // Rounding (n = d / |d| is computed differently) relative to the
-      // largest term of the force: F_n is a difference of the elastic and
-      // damping terms, which can nearly cancel.
-      const double f = std::max(c.force.norm(), pc[p.type].hertz * overlap * std::sqrt(overlap));
-      EXPECT_NEAR((Vec3(batch.fx[q], batch.fy[q], batch.fz[q]) - c.force).norm(), 0.0, 1e-12 * f) << q;
-      EXPECT_NEAR((Vec3(batch.tx[q], batch.ty[q], batch.tz[q]) - t).norm(), 0.0, 1e-12 * f) << q;
-      EXPECT_NEAR((Vec3(batch.sx[q], batch.sy[q], batch.sz[q]) - spring).norm(), 0.0, 1e-12 * spring.norm()) << q;
-      EXPECT_NEAR(batch.li[q], li, 1e-15);
-      EXPECT_NEAR(batch.lj[q], lj, 1e-15);
+      // Bitwise: the same operations in the same order, whichever vector
+      // width the CPU picked (no fused multiply-adds here or in sim/).
+      EXPECT_EQ(Vec3(batch.fx[q], batch.fy[q], batch.fz[q]), c.force) << q;
+      EXPECT_EQ(Vec3(batch.tx[q], batch.ty[q], batch.tz[q]), t) << q;
+      EXPECT_EQ(Vec3(batch.sx[q], batch.sy[q], batch.sz[q]), spring) << q;
+      EXPECT_EQ(batch.li[q], li);
+      EXPECT_EQ(batch.lj[q], lj);
       EXPECT_NEAR(batch.li[q] + batch.lj[q], dist, 1e-15) << "levers meet at the contact point";
     }
   }

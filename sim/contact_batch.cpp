@@ -1,0 +1,67 @@
+#include "contact_batch.h"
+
+namespace drumseg::sim {
+
+// The default build targets baseline x86-64 (SSE2, two doubles a vector);
+// on x86-64 an AVX2 copy of each loop (four doubles) is chosen at load time
+// when the CPU has it. Neither uses FMA (sim builds with -ffp-contract=off),
+// so both give bitwise the same results as the scalar law.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__AVX2__)
+#define SIMD_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define SIMD_CLONES
+#endif
+
+namespace {
+// The constants of each contact laid out by field, so that the law's loop
+// reads them as vectors (GCC does not vectorise a loop that gathers structs).
+template <int N>
+struct ConstantsByContact {
+  alignas(64) double hertz[N], sn[N], st[N], damping[N], mu[N], floor[N];
+  ConstantsByContact(const PairConstants* table, const int* pair, int m) {
+    for (int q = 0; q < m; ++q) {
+      const PairConstants& c = table[pair[q]];
+      hertz[q] = c.hertz, sn[q] = c.sn_coeff, st[q] = c.st_coeff, damping[q] = c.damping, mu[q] = c.mu;
+      floor[q] = c.normal_floor;
+    }
+  }
+  PairConstants operator[](int q) const { return {hertz[q], sn[q], st[q], damping[q], mu[q], floor[q]}; }
+};
+}  // namespace
+
+SIMD_CLONES void ContactBatch::evaluate(const PairConstants* pairs, double dt) {
+  const int m = count;
+  const ConstantsByContact<kSize> c(pairs, pair, m);
+#pragma GCC ivdep
+  for (int q = 0; q < m; ++q) {
+    const Triple d{dx[q], dy[q], dz[q]};
+    const double dist = std::sqrt(dot(d, d));
+    const Triple n = d / dist;
+    const double overlap = ri[q] + rj[q] - dist;
+    const double lever_i = ri[q] - 0.5 * overlap, lever_j = rj[q] - 0.5 * overlap;
+    const Triple w = lever_i * Triple{wix[q], wiy[q], wiz[q]} + lever_j * Triple{wjx[q], wjy[q], wjz[q]};
+    const Triple v_rel = Triple{dvx[q], dvy[q], dvz[q]} - cross(w, n);
+    const ContactLawResult r = contact_law(n, overlap, v_rel, c[q], dt, {sx[q], sy[q], sz[q]});
+    sx[q] = r.spring.x, sy[q] = r.spring.y, sz[q] = r.spring.z;
+    fx[q] = r.force.x, fy[q] = r.force.y, fz[q] = r.force.z;
+    const Triple t = cross(n, r.tangential);
+    tx[q] = t.x, ty[q] = t.y, tz[q] = t.z;
+    li[q] = lever_i, lj[q] = lever_j;
+  }
+}
+
+SIMD_CLONES void WallContactBatch::evaluate(const PairConstants* walls, double dt) {
+  const int m = count;
+  const ConstantsByContact<kSize> c(walls, pair, m);
+#pragma GCC ivdep
+  for (int q = 0; q < m; ++q) {
+    const ContactLawResult r = contact_law({nx[q], ny[q], nz[q]}, overlap[q], {vx[q], vy[q], vz[q]},
+                                           c[q], dt, {sx[q], sy[q], sz[q]});
+    sx[q] = r.spring.x, sy[q] = r.spring.y, sz[q] = r.spring.z;
+    fx[q] = r.force.x, fy[q] = r.force.y, fz[q] = r.force.z;
+    tx[q] = r.tangential.x, ty[q] = r.tangential.y, tz[q] = r.tangential.z;
+    fn[q] = r.normal;
+  }
+}
+
+}  // namespace drumseg::sim
