@@ -1,14 +1,17 @@
-// drumseg simulate: pour, settle and vibrate the drum; write the HDF5
-// trajectory (+ XDMF sidecar), with checkpoints and --resume.
+// drumseg simulate: pour, settle and vibrate the drum (or go on from a saved
+// state, --from-state); write the HDF5 trajectory (+ XDMF sidecar), with
+// checkpoints and --resume.
 #include <omp.h>
 
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <set>
 
 #include "cli.h"
 #include "commands.h"
 #include "run_support.h"
+#include "sim/state.h"
 #include "sim/trajectory_writer.h"
 
 namespace drumseg::app {
@@ -21,6 +24,9 @@ int run_simulate(const Args& args) {
   run.add_options()("out,o", po::value<std::string>(&out), "output HDF5 trajectory (required); an .xdmf sidecar is written beside it")(
       "duration", po::value<double>(), "simulated time of vibration [s] (overrides run.duration)")(
       "resume", "continue an interrupted run in --out from its last checkpoint")(
+      "from-state", po::value<std::string>(),
+      "start from the grains of this state or run file instead of pouring (its config, with the keys given "
+      "here on top; same grains and drum) and run --duration more seconds")(
       "force", "overwrite --out if it exists")("threads", po::value<int>(&threads)->default_value(1),
                                                "OpenMP threads (results are bitwise reproducible per thread count)")(
       "quiet,q", "no progress output on stderr");
@@ -28,7 +34,10 @@ int run_simulate(const Args& args) {
   all.add(run).add(sim::sim_options(config));
   const Parsed p = parse_command(args, all);
   if (p.help) {
-    print_help(std::cout, "drumseg simulate --config CASE.ini --out RUN.h5 [--duration S] [--resume] [--force] [--threads N]", all);
+    print_help(std::cout,
+               "drumseg simulate --config CASE.ini --out RUN.h5 [--duration S] [--resume] [--force] [--threads N]\n"
+               "       drumseg simulate --from-state STATE.h5 --duration S --out RUN.h5 [--section.key V ...]",
+               all);
     return 0;
   }
   if (out.empty()) throw UsageError("--out is required");
@@ -40,8 +49,20 @@ int run_simulate(const Args& args) {
   options.force = p.vm.count("force") > 0;
   const bool quiet = p.vm.count("quiet") > 0;
   if (options.resume) {
+    if (p.vm.count("from-state")) throw UsageError("--from-state and --resume exclude each other");
     if (!std::filesystem::exists(out)) throw UsageError("--resume: " + out + " does not exist");
     config = sim::read_config(out);
+  } else if (p.vm.count("from-state")) {
+    options.from_state = p.vm["from-state"].as<std::string>();
+    if (!std::filesystem::is_regular_file(options.from_state))
+      throw UsageError("--from-state: " + options.from_state + " is not a file");
+    sim::finish_options(config, p.vm);
+    std::set<std::string> given;
+    for (const auto& [key, value] : p.vm)
+      if (!value.defaulted()) given.insert(key);
+    if (!p.vm.count("duration") && !given.count("run.duration"))
+      throw UsageError("--from-state needs --duration S: the seconds to run on from the state");
+    config = sim::config_from_state(sim::read_config(options.from_state), config, given);
   } else {
     sim::finish_options(config, p.vm);
   }

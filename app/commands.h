@@ -18,5 +18,6 @@ int run_classify(const Args& args);
 int run_plot(const Args& args);
 int run_report(const Args& args);
 int run_export(const Args& args);
+int run_state(const Args& args);
 
 }  // namespace drumseg::app

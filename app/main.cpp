@@ -31,6 +31,7 @@ constexpr Command kCommands[] = {
     {"reproduce", "the main job: the paper's four cases, figures and report", drumseg::app::run_reproduce},
     {"sweep", "the Q(Phi) sweep of the paper's Fig. 10", drumseg::app::run_sweep},
     {"export", "write an input deck for another code (LAMMPS)", drumseg::app::run_export},
+    {"state", "save a run's newest checkpoint as a small state file (simulate --from-state)", drumseg::app::run_state},
 };
 
 void print_usage(std::ostream& out) {

@@ -9,6 +9,7 @@ add_library(drumseg_sim
   initial_fill.cpp
   observables.cpp
   run.cpp
+  state.cpp
 )
 add_library(drumseg::sim ALIAS drumseg_sim)
 target_include_directories(drumseg_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

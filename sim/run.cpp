@@ -11,6 +11,7 @@
 
 #include "initial_fill.h"
 #include "observables.h"
+#include "state.h"
 #include "trajectory_writer.h"
 
 namespace drumseg::sim {
@@ -54,6 +55,8 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   };
   const bool exists = std::filesystem::exists(o.out);
   if (o.resume && o.force) throw std::invalid_argument("--resume and --force exclude each other");
+  if (o.resume && !o.from_state.empty())
+    throw std::invalid_argument("resume and from_state exclude each other (a resumed run keeps its own start)");
   if (o.resume && !exists) throw std::invalid_argument("--resume: " + o.out + " does not exist");
   if (!o.resume && !o.force && exists)
     throw std::invalid_argument("output " + o.out + " exists; pass --force to overwrite it or --resume to continue it");
@@ -74,6 +77,24 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     writer.emplace(TrajectoryWriter::resume(o.out, *simulation, averages));
     writer->set_attribute("run.duration", to_key_values(config).at("run.duration"));
     note("resuming " + o.out + " at t = " + text(simulation->time()) + " s");
+  } else if (!o.from_state.empty()) {
+    const std::string why = state_mismatch(read_config(o.from_state), config);
+    if (!why.empty()) throw std::invalid_argument(o.from_state + " does not fit the run: " + why);
+    const DynamicState state = read_checkpoint_state(o.from_state);
+    config.duration += state.time;
+    validate(config);
+    simulation.emplace(config, o.threads);
+    simulation->restore(state);
+    if (!simulation->vibrating()) simulation->start_vibration();
+    const auto from = read_parameters(o.from_state);
+    std::map<std::string, std::string> attrs{{"state.file", o.from_state}, {"state.time", text(state.time)},
+                                             {"run.threads", std::to_string(o.threads)}};
+    if (from.count("case.name")) attrs["state.case"] = from.at("case.name");
+    if (from.count("state.made_by")) attrs["state.made_by"] = from.at("state.made_by");
+    writer.emplace(o.out, *simulation, o.force, attrs);
+    writer->append_frame(*simulation);
+    writer->write_checkpoint(*simulation, averages);
+    note("continuing " + o.from_state + " from t = " + text(state.time) + " s to t = " + text(config.duration) + " s");
   } else {
     const auto t_fill = Clock::now();
     std::map<std::string, std::string> fill_attrs;

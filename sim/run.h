@@ -20,6 +20,10 @@ struct RunOptions {
   int threads = 1;
   bool resume = false;   // continue `out` from its last checkpoint
   bool force = false;    // overwrite `out`
+  // Start from the newest checkpoint of this drumseg file instead of pouring
+  // (state.h: the config must fit its grains and drum). The run goes on from
+  // the state's time for run.duration more seconds (stored: the end time).
+  std::string from_state;
   // Phi of a settled bed, needed with case.target_Phi (analysis::measured_filling).
   std::function<double(const Simulation&)> measure_phi;
   std::function<void(const std::string&)> note;                      // a line of news
@@ -42,8 +46,9 @@ struct RunResult {
   long steps;                // vibrated steps of this segment (0: a resumed run already at its duration)
 };
 
-// Throws std::invalid_argument for a bad config or an existing output
-// without force/resume, std::runtime_error for I/O failures.
+// Throws std::invalid_argument for a bad config, a state that does not fit
+// it or an existing output without force/resume, std::runtime_error for I/O
+// failures.
 RunResult run_case(SimConfig config, const RunOptions& options);
 
 // The .xdmf path beside an .h5 path.

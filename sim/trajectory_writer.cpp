@@ -459,28 +459,48 @@ double checkpoint_time(const std::string& path) {
   });
 }
 
+namespace {
+DynamicState read_slot_state(const H5::Group& g) {
+  DynamicState s;
+  s.step = get_attr<long>(g, "step", PredType::NATIVE_LONG);
+  s.time = get_attr<double>(g, "time", PredType::NATIVE_DOUBLE);
+  s.vibrating = get_attr<int>(g, "vibrating", PredType::NATIVE_INT) != 0;
+  s.species = read_all<int>(g.openDataSet("species"), PredType::NATIVE_INT);
+  auto vec = [&](const char* name) { return to_vec3(read_all<double>(g.openDataSet(name), PredType::NATIVE_DOUBLE)); };
+  s.x = vec("x");
+  s.v = vec("v");
+  s.w = vec("w");
+  s.f = vec("f");
+  s.torque = vec("torque");
+  s.wall_spring = vec("wall_spring");
+  s.neighbors.offset = read_all<int>(g.openDataSet("nl_offset"), PredType::NATIVE_INT);
+  s.neighbors.partner = read_all<int>(g.openDataSet("nl_partner"), PredType::NATIVE_INT);
+  s.neighbors.spring = vec("nl_spring");
+  s.neighbors.x_ref = vec("nl_xref");
+  return s;
+}
+}  // namespace
+
+DynamicState read_checkpoint_state(const std::string& path) {
+  return with_hdf5_errors(path, [&] {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    return read_slot_state(f.openGroup(slot_name(newest_checkpoint(f, path))));
+  });
+}
+
+void write_state_file(const std::string& path, const Simulation& sim, bool overwrite,
+                      const std::map<std::string, std::string>& extra) {
+  TrajectoryWriter w(path, sim, overwrite, extra);
+  w.write_checkpoint(sim, Averages(sim.config()));
+  w.mark_complete();
+}
+
 TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& sim, Averages& averages) {
   return with_hdf5_errors(path, [&] {
     H5::H5File f(path, H5F_ACC_RDWR);
     const long best = newest_checkpoint(f, path);
     H5::Group g = f.openGroup(slot_name(best));
-    DynamicState s;
-    s.step = get_attr<long>(g, "step", PredType::NATIVE_LONG);
-    s.time = get_attr<double>(g, "time", PredType::NATIVE_DOUBLE);
-    s.vibrating = get_attr<int>(g, "vibrating", PredType::NATIVE_INT) != 0;
-    s.species = read_all<int>(g.openDataSet("species"), PredType::NATIVE_INT);
-    auto vec = [&](const char* name) { return to_vec3(read_all<double>(g.openDataSet(name), PredType::NATIVE_DOUBLE)); };
-    s.x = vec("x");
-    s.v = vec("v");
-    s.w = vec("w");
-    s.f = vec("f");
-    s.torque = vec("torque");
-    s.wall_spring = vec("wall_spring");
-    s.neighbors.offset = read_all<int>(g.openDataSet("nl_offset"), PredType::NATIVE_INT);
-    s.neighbors.partner = read_all<int>(g.openDataSet("nl_partner"), PredType::NATIVE_INT);
-    s.neighbors.spring = vec("nl_spring");
-    s.neighbors.x_ref = vec("nl_xref");
-    sim.restore(s);
+    sim.restore(read_slot_state(g));
     read_averages(g, averages, path);
 
     const long frames = get_attr<long>(g, "frames", PredType::NATIVE_LONG);

@@ -78,5 +78,11 @@ SimConfig read_config(const std::string& path);
 std::map<std::string, std::string> read_parameters(const std::string& path);
 // The simulated time of the newest valid checkpoint (where --resume goes on).
 double checkpoint_time(const std::string& path);
+// The grains' state in the newest valid checkpoint of a run or state file.
+DynamicState read_checkpoint_state(const std::string& path);
+// A state file: the grains, the config, `extra` parameters and one
+// checkpoint of `sim`, no frames (what `simulate --from-state` starts from).
+void write_state_file(const std::string& path, const Simulation& sim, bool overwrite,
+                      const std::map<std::string, std::string>& extra = {});
 
 }  // namespace drumseg::sim

@@ -1,0 +1,46 @@
+// drumseg state: the newest checkpoint of a run as a small state file (the
+// grains, the config and one checkpoint; no frames), from which
+// `simulate --from-state` goes on. The states under data/states/ are made so.
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "cli.h"
+#include "commands.h"
+#include "sim/trajectory_writer.h"
+
+namespace drumseg::app {
+
+int run_state(const Args& args) {
+  po::options_description opts("state options");
+  std::string run, out, made_by;
+  opts.add_options()("run", po::value<std::string>(&run), "a drumseg run (HDF5) with a checkpoint")(
+      "out,o", po::value<std::string>(&out), "the state file to write (required)")(
+      "made-by", po::value<std::string>(&made_by),
+      "how the run was made (command, commit), stored as state.made_by")("force", "overwrite --out if it exists");
+  po::positional_options_description positional;
+  positional.add("run", 1);
+  const Parsed p = parse_command(args, opts, &positional);
+  if (p.help) {
+    print_help(std::cout, "drumseg state RUN.h5 --out STATE.h5 [--made-by TEXT] [--force]", opts);
+    return 0;
+  }
+  if (run.empty()) throw UsageError("no run given (drumseg state RUN.h5 --out STATE.h5)");
+  if (out.empty()) throw UsageError("--out is required");
+  if (!std::filesystem::is_regular_file(run)) throw UsageError(run + " is not a file");
+  if (std::filesystem::exists(out) && !p.vm.count("force"))
+    throw UsageError("output " + out + " exists; pass --force to overwrite it");
+  sim::Simulation sim(sim::read_config(run));
+  sim.restore(sim::read_checkpoint_state(run));
+  const auto params = sim::read_parameters(run);
+  std::map<std::string, std::string> extra{{"state.source", std::filesystem::path(run).filename().string()}};
+  for (const auto& [key, value] : params)
+    if (key.rfind("fill.", 0) == 0) extra[key] = value;  // how the bed was poured
+  if (!made_by.empty()) extra["state.made_by"] = made_by;
+  else if (params.count("state.made_by")) extra["state.made_by"] = params.at("state.made_by");
+  sim::write_state_file(out, sim, true, extra);
+  std::cerr << "state: wrote " << out << " (" << sim.size() << " grains at t = " << sim.time() << " s)\n";
+  return 0;
+}
+
+}  // namespace drumseg::app
