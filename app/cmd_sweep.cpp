@@ -3,7 +3,9 @@
 // complete are skipped and interrupted ones resumed; --jobs runs several at
 // once; --emit-jobs prints one `drumseg simulate` command per run that is
 // still to do (for GNU parallel or a Slurm array) instead of running them.
-// Ends with sweep.json: measured Phi, Q̄ ± error, Q̄±, label per run.
+// --vary KEY=v1,v2 (repeatable) adds any simulation key: the runs are the
+// product of its values with every other --vary and (Phi, mu).
+// Ends with sweep.json: measured Phi, Q̄ ± error, Q̄±, label, varied keys per run.
 #include <omp.h>
 #include <unistd.h>
 
@@ -14,6 +16,8 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
+#include <algorithm>
 #include <thread>
 
 #include "analysis/analyze.h"
@@ -30,10 +34,66 @@ namespace fs = std::filesystem;
 
 namespace {
 
+using Varied = std::vector<std::pair<std::string, std::string>>;  // key, value
+
 struct SweepRun {
   double phi, mu;
+  Varied varied;
   std::string name, path;
 };
+
+// Keys the sweep sets itself for every run: not for --vary.
+const std::set<std::string> kSetPerRun = {"case.name", "case.target_Phi", "contact.friction", "contact.wall_friction",
+                                          "run.duration", "output.average_from", "output.block_time",
+                                          "output.wall_sample_interval"};
+
+// The product of the --vary values: [{(k1, a), (k2, c)}, {(k1, a), (k2, d)}, ...]
+// (one empty combination without --vary). Each value is checked by setting it
+// on `base` (the config's own range check names the key).
+std::vector<Varied> vary_product(const std::vector<std::string>& specs, const sim::SimConfig& base) {
+  std::vector<Varied> out{{}};
+  const auto keys = sim::to_key_values(base);
+  std::set<std::string> seen;
+  for (const auto& spec : specs) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw UsageError("--vary '" + spec + "': expected KEY=v1,v2,... (e.g. light.diameter=0.004,0.0042)");
+    const std::string key = spec.substr(0, eq);
+    if (!keys.count(key)) throw UsageError("--vary: unknown simulation key '" + key + "'");
+    if (kSetPerRun.count(key))
+      throw UsageError("--vary: " + key + " is set by the sweep itself (use --Phi, --mu, --duration, --average-from)");
+    if (!seen.insert(key).second) throw UsageError("--vary: " + key + " given twice");
+    std::vector<std::string> values;
+    std::stringstream in(spec.substr(eq + 1));
+    for (std::string v; std::getline(in, v, ',');) {
+      if (v.empty()) throw UsageError("--vary " + key + ": empty value in '" + spec + "'");
+      auto kv = keys;
+      kv[key] = v;
+      try {
+        sim::validate(sim::from_key_values(kv));
+      } catch (const std::invalid_argument& e) {
+        throw UsageError(std::string("--vary: ") + e.what());
+      }
+      values.push_back(v);
+    }
+    std::vector<Varied> next;
+    for (const auto& combo : out)
+      for (const auto& v : values) {
+        Varied c = combo;
+        c.emplace_back(key, v);
+        next.push_back(std::move(c));
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+// "phi073_mu028" plus "_light.diameter-0.0042" per varied key.
+std::string run_name(double phi, double mu, const Varied& varied) {
+  std::string name = case_name(phi, mu);
+  for (const auto& [key, value] : varied) name += "_" + key + "-" + value;
+  return name;
+}
 
 std::string self_exe() {
   std::error_code ec;
@@ -45,6 +105,12 @@ std::string shell_quote(const std::string& s) {
   std::string q = "'";
   for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
   return q + "'";
+}
+
+nlohmann::ordered_json varied_json(const Varied& varied) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [key, value] : varied) j[key] = value;
+  return j;
 }
 
 }  // namespace
@@ -63,12 +129,17 @@ int run_sweep(const Args& args) {
       "average-from", po::value<double>(&average_from)->default_value(1.0), "start of the averages [s]")(
       "jobs", po::value<int>(&jobs)->default_value(1), "runs at once")(
       "threads", po::value<int>(&threads)->default_value(1), "OpenMP threads per run")(
+      "vary", po::value<std::vector<std::string>>()->composing(),
+      "KEY=v1,v2,...: also vary a simulation key (repeatable; the runs are the product of all values)")(
       "emit-jobs", "print one command per run still to do, and run nothing")("quiet,q", "no progress output");
   po::options_description all;
   all.add(opts).add(sim::sim_options(base));
   const Parsed p = parse_command(args, all);
   if (p.help) {
-    print_help(std::cout, "drumseg sweep --Phi 0.3:0.98:0.05 --mu 0.1,0.28 [--duration S] [--jobs N] --out DIR [--emit-jobs]", all);
+    print_help(std::cout,
+               "drumseg sweep --Phi 0.3:0.98:0.05 --mu 0.1,0.28 [--vary KEY=v1,v2 ...] [--duration S] [--jobs N] --out DIR "
+               "[--emit-jobs]",
+               all);
     return 0;
   }
   if (out.empty()) throw UsageError("--out is required");
@@ -84,14 +155,19 @@ int run_sweep(const Args& args) {
   const bool quiet = p.vm.count("quiet") > 0;
 
   fs::create_directories(out);
+  const std::vector<Varied> combos =
+      vary_product(p.vm.count("vary") ? p.vm["vary"].as<std::vector<std::string>>() : std::vector<std::string>{}, base);
   std::vector<SweepRun> runs;
-  for (double mu : mus)
-    for (double phi : phis) {
-      const std::string name = case_name(phi, mu);
-      runs.push_back({phi, mu, name, (fs::path(out) / (name + ".h5")).string()});
-    }
+  for (const auto& varied : combos)
+    for (double mu : mus)
+      for (double phi : phis) {
+        const std::string name = run_name(phi, mu, varied);
+        runs.push_back({phi, mu, varied, name, (fs::path(out) / (name + ".h5")).string()});
+      }
   auto config_of = [&](const SweepRun& r) {
-    sim::SimConfig c = base;
+    auto kv = sim::to_key_values(base);
+    for (const auto& [key, value] : r.varied) kv[key] = value;
+    sim::SimConfig c = sim::from_key_values(kv);
     c.name = r.name;
     c.target_phi = r.phi;
     c.friction = r.mu;
@@ -107,9 +183,6 @@ int run_sweep(const Args& args) {
     const std::string exe = self_exe();
     sim::SimConfig probe;  // only for the option names
     const po::options_description sim_keys = sim::sim_options(probe);
-    const std::set<std::string> set_per_run = {"case.name", "case.target_Phi", "contact.friction",
-                                               "contact.wall_friction", "run.duration", "output.average_from",
-                                               "output.block_time", "output.wall_sample_interval"};
     for (const auto& r : runs) {
       if (run_complete(r.path)) continue;
       const sim::SimConfig c = config_of(r);
@@ -119,9 +192,11 @@ int run_sweep(const Args& args) {
       // Simulation keys given to the sweep (--drum.radius 0.02) reach each job as they reach its own runs.
       for (const auto& option : sim_keys.options()) {
         const std::string& key = option->long_name();
-        if (!p.vm.count(key) || p.vm[key].defaulted() || set_per_run.count(key)) continue;
+        if (!p.vm.count(key) || p.vm[key].defaulted() || kSetPerRun.count(key)) continue;
+        if (std::any_of(r.varied.begin(), r.varied.end(), [&](const auto& v) { return v.first == key; })) continue;
         cmd << " --" << key << " " << shell_quote(p.vm[key].as<std::string>());
       }
+      for (const auto& [key, value] : r.varied) cmd << " --" << key << " " << shell_quote(value);
       cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --contact.friction " << r.mu
           << " --contact.wall_friction -1 --run.duration " << c.duration << " --output.average_from "
           << c.average_from << " --output.block_time " << c.block_time << " --output.wall_sample_interval 0"
@@ -188,15 +263,19 @@ int run_sweep(const Args& args) {
                      {"grains", a.grains}, {"Qbar", est.q_bar}, {"Qbar_std_error", est.std_error},
                      {"Qbar_plus", est.q_plus}, {"Qbar_minus", est.q_minus}, {"Qbar_estimator", analysis::to_string(a.flow_used)},
                      {"flow", analysis::flow_estimates_json(a)},
-                     {"pattern", a.classification.label}, {"window_s", {a.t_from, a.t_to}},
+                     {"pattern", a.classification.label}, {"varied", varied_json(r.varied)},
+                     {"window_s", {a.t_from, a.t_to}},
                      {"window_source", a.window_source},
                      {"steady_time_s", a.steady.found ? nlohmann::ordered_json(a.steady.time) : nullptr},
                      {"fill_wall_seconds", number("fill.wall_seconds")},
                      {"run_wall_seconds", number("run.wall_seconds")},
                      {"particle_steps_per_second", number("run.particle_steps_per_second")},
                      {"threads", number("run.threads")}});
-    std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f  Qbar %9.3f +- %-8.3f %s\n", r.name.c_str(), a.filling.Phi,
-                r.phi, r.mu, est.q_bar, est.std_error, a.classification.label.c_str());
+    std::string varied_text;
+    for (const auto& [key, value] : r.varied) varied_text += "  " + key + " " + value;
+    std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f%s  Qbar %9.3f +- %-8.3f %s\n", case_name(r.phi, r.mu).c_str(),
+                a.filling.Phi, r.phi, r.mu, varied_text.c_str(), est.q_bar, est.std_error,
+                a.classification.label.c_str());
   }
   std::ofstream(fs::path(out) / "sweep.json") << table.dump(2) << "\n";
   return failures > 0 ? 1 : 0;

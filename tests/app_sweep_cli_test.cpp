@@ -2,6 +2,8 @@
 // skipping finished runs, the summary table, bad input.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -49,9 +51,32 @@ TEST(SweepCli, EmittedJobsCarryTheSimulationKeysGivenToTheSweep) {
       << "keys the sweep sets per run appear once: " << cmds[0];
 }
 
+TEST(SweepCli, VaryGivesTheProductOfItsValues) {
+  TempDir dir;
+  const Result r = run_drumseg(dir, "sweep --Phi 0.73 --mu 0.28 --duration 2 --vary light.diameter=0.004,0.0042 "
+                                    "--vary contact.restitution=0.9,0.8,0.7 --run.seed 3 --emit-jobs --out " +
+                                        (dir / "sw").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto cmds = lines(r.out);
+  ASSERT_EQ(cmds.size(), 6u) << r.out;
+  std::set<std::string> pairs;
+  for (const auto& c : cmds) {
+    const auto d = c.find(" --light.diameter '"), e = c.find(" --contact.restitution '");
+    ASSERT_NE(d, std::string::npos) << c;
+    ASSERT_NE(e, std::string::npos) << c;
+    pairs.insert(c.substr(d + 19, c.find('\'', d + 19) - d - 19) + "/" + c.substr(e + 24, c.find('\'', e + 24) - e - 24));
+    EXPECT_NE(c.find(" --run.seed '3'"), std::string::npos) << c;
+  }
+  EXPECT_EQ(pairs, (std::set<std::string>{"0.004/0.9", "0.004/0.8", "0.004/0.7", "0.0042/0.9", "0.0042/0.8",
+                                          "0.0042/0.7"}));
+  EXPECT_NE(r.out.find("phi073_mu028_light.diameter-0.0042_contact.restitution-0.8.h5"), std::string::npos) << r.out;
+}
+
 TEST(SweepCli, BadInputIsOneLine) {
   TempDir dir;
-  for (const std::string args : {"--Phi 1.5", "--mu -1", "--jobs 0", "--Phi 0.3:0.2:0.1"}) {
+  for (const std::string args : {"--Phi 1.5", "--mu -1", "--jobs 0", "--Phi 0.3:0.2:0.1", "--vary light.diameter",
+                                 "--vary no.such=1", "--vary contact.friction=0.1,0.2", "--vary contact.restitution=0.9,1.5",
+                                 "--vary run.seed=1 --vary run.seed=2"}) {
     const Result r = run_drumseg(dir, "sweep --emit-jobs --out " + (dir / "sw").string() + " " + args);
     EXPECT_EQ(r.code, 2) << args;
     EXPECT_EQ(lines(r.err).size(), 1u) << args << ": " << r.err;
