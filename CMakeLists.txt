@@ -24,6 +24,29 @@ option(DRUMSEG_BUILD_PYTHON "Build the Python module drumseg (pybind11; python/C
 if(DRUMSEG_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
+# The sanitizer build of scripts/sanitize.sh: every target with AddressSanitizer
+# and UndefinedBehaviorSanitizer (float-cast-overflow included; clang's
+# "undefined" has it, GCC's does not), stopping at the first report.
+option(DRUMSEG_SANITIZE "Build everything with ASan + UBSan (+ float-cast-overflow)" OFF)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND DRUMSEG_SANITIZE)
+  set(drumseg_fuzz_default ON)
+else()
+  set(drumseg_fuzz_default OFF)
+endif()
+option(DRUMSEG_BUILD_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang; default with DRUMSEG_SANITIZE)"
+       ${drumseg_fuzz_default})
+if(DRUMSEG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+endif()
+if(DRUMSEG_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DRUMSEG_BUILD_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage feedback for the fuzzers in all code they reach.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
@@ -66,4 +89,7 @@ if(DRUMSEG_BUILD_TESTS)
 endif()
 if(DRUMSEG_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(DRUMSEG_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -8,7 +8,8 @@ pkgs=(build-essential cmake pkg-config libeigen3-dev libgsl-dev
       gnuplot-nox libgnuplot-iostream-dev libgtest-dev libbenchmark-dev
       nlohmann-json3-dev python3-h5py python3-numpy
       pybind11-dev python3-dev python3-pytest python3-matplotlib parallel
-      lammps)  # lmp, for the export tests that run an exported deck (~1 min to install)
+      lammps  # lmp, for the export tests that run an exported deck (~1 min to install)
+      clang libclang-rt-dev libomp-dev)  # scripts/sanitize.sh and fuzz.sh: ASan/UBSan, libFuzzer, clang's OpenMP
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,185 @@
+// libFuzzer harness: the metadata checks of the drumseg HDF5 readers. The
+// input does not become HDF5 bytes (that would fuzz libhdf5, not drumseg):
+// it drives a small valid trajectory written by sim::TrajectoryWriter and
+// then mutations of its structure — parameters set to arbitrary text, root
+// attributes removed or changed, datasets deleted or replaced by others of
+// arbitrary shape, type and content. The readers (Hdf5FrameSource,
+// Hdf5WallContactSource, the in-situ readers, analyze) must then give a
+// result or a std::exception; anything else (a crash, a sanitizer report, an
+// H5::Exception escaping, a label from a non-finite index) is a bug.
+#include <fuzzer/FuzzedDataProvider.h>
+
+#include <H5Cpp.h>
+
+#include <cmath>
+#include <cstdint>
+#include <exception>
+#include <vector>
+
+#include "analysis/analyze.h"
+#include "analysis/hdf5_reader.h"
+#include "analysis/in_situ.h"
+#include "fuzz_input.h"
+#include "sim/trajectory_layout.h"
+#include "sim/trajectory_writer.h"
+
+namespace {
+
+using namespace drumseg;
+namespace layout = sim::layout;
+
+const char* const kDatasets[] = {
+    "/particles/grains/species",          "/particles/grains/radius",
+    "/particles/grains/mass",             "/particles/grains/position/value",
+    "/particles/grains/position/time",    "/particles/grains/position/step",
+    "/particles/grains/velocity/value",   "/observables/drum_position/value",
+    "/observables/drum_phase/value",      "/observables/wall_contacts/time",
+    "/observables/wall_contacts/phase",   "/observables/wall_contacts/theta",
+    "/observables/wall_contacts/fn",      "/observables/wall_contacts/grain",
+    "/observables/flow_rate/mean",        "/observables/flow_rate/block_means",
+    "/observables/wall_force_map/sum_fn", "/observables/wall_force_map/count",
+};
+
+void write_valid(const std::string& path, FuzzedDataProvider& in) {
+  sim::SimConfig c;
+  const int n = in.ConsumeIntegralInRange(1, 4), frames = in.ConsumeIntegralInRange(0, 3);
+  std::vector<int> species(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) species[static_cast<size_t>(i)] = i % 2;
+  c.light.count = (n + 1) / 2;
+  c.heavy.count = n / 2;
+  const std::vector<double> radius(static_cast<size_t>(n), 0.002), mass(static_cast<size_t>(n), 1e-4);
+  sim::TrajectoryWriter w(path, c, species, radius, mass, true);
+  std::vector<sim::Vec3> x(static_cast<size_t>(n)), v(static_cast<size_t>(n), sim::Vec3::Zero());
+  for (int k = 0; k < frames; ++k) {
+    for (int i = 0; i < n; ++i) x[static_cast<size_t>(i)] = sim::Vec3(0.001 * i, 0.01, 0.005 + 0.001 * k);
+    w.append_frame({k, 0.01 * k, 0.0, 0.0, x, v, v});
+    w.append_wall_contacts(0.01 * k, 0.0, {{0, 0.25, 1.5, -0.5}});
+  }
+  if (in.ConsumeBool()) w.mark_complete();
+}
+
+void replace_dataset(H5::H5File& f, const std::string& name, FuzzedDataProvider& in) {
+  if (f.nameExists(name)) f.unlink(name);
+  const int rank = in.ConsumeIntegralInRange(0, 3);
+  std::vector<hsize_t> dims(static_cast<size_t>(rank));
+  hsize_t total = 1;
+  for (auto& d : dims) total *= (d = in.ConsumeIntegralInRange<hsize_t>(0, 6));
+  const H5::PredType* types[] = {&H5::PredType::NATIVE_INT, &H5::PredType::NATIVE_DOUBLE,
+                                 &H5::PredType::NATIVE_FLOAT, &H5::PredType::NATIVE_INT64};
+  const H5::PredType& type = *types[in.ConsumeIntegralInRange(0, 3)];
+  std::vector<uint8_t> bytes(total * type.getSize());
+  for (auto& b : bytes) b = in.ConsumeIntegral<uint8_t>();
+  const H5::DataSpace space = rank == 0 ? H5::DataSpace(H5S_SCALAR) : H5::DataSpace(rank, dims.data());
+  // Intermediate groups may have been deleted: create them again.
+  H5::LinkCreatPropList lcpl;
+  H5Pset_create_intermediate_group(lcpl.getId(), 1);
+  H5::DataSet ds = f.createDataSet(name, type, space, H5::DSetCreatPropList::DEFAULT, H5::DSetAccPropList::DEFAULT,
+                                   lcpl);
+  if (total > 0) ds.write(bytes.data(), type);
+}
+
+void mutate(const std::string& path, FuzzedDataProvider& in) {
+  H5::H5File f(path, H5F_ACC_RDWR);
+  const H5::StrType str(H5::PredType::C_S1, H5T_VARIABLE);
+  const int count = in.ConsumeIntegralInRange(0, 6);
+  for (int m = 0; m < count && in.remaining_bytes() > 0; ++m) {
+    switch (in.ConsumeIntegralInRange(0, 4)) {
+      case 0: {  // a parameter set to arbitrary text (a known key or any)
+        const auto keys = sim::to_key_values(sim::SimConfig{});
+        auto it = keys.begin();
+        std::advance(it, in.ConsumeIntegralInRange<size_t>(0, keys.size() - 1));
+        const std::string key = in.ConsumeBool() ? it->first : in.ConsumeRandomLengthString(16);
+        const std::string value = in.ConsumeRandomLengthString(24);
+        if (key.empty() || key.find('/') != std::string::npos || key == ".") break;
+        H5::Group g = f.openGroup(layout::kParameters);
+        if (g.attrExists(key)) g.removeAttr(key);
+        g.createAttribute(key, str, H5::DataSpace(H5S_SCALAR)).write(str, value);
+        break;
+      }
+      case 1: {  // a root attribute removed or set to any integer
+        H5::Group root = f.openGroup("/");
+        const char* name = in.ConsumeBool() ? layout::kFormatAttr : layout::kCompleteAttr;
+        if (root.attrExists(name)) root.removeAttr(name);
+        if (in.ConsumeBool()) {
+          const int v = in.ConsumeIntegral<int>();
+          root.createAttribute(name, H5::PredType::NATIVE_INT, H5::DataSpace(H5S_SCALAR))
+              .write(H5::PredType::NATIVE_INT, &v);
+        }
+        break;
+      }
+      case 2: {  // a dataset deleted
+        const std::string name = kDatasets[in.ConsumeIntegralInRange<size_t>(0, std::size(kDatasets) - 1)];
+        if (f.nameExists(name)) f.unlink(name);
+        break;
+      }
+      case 3:  // a dataset replaced by one of another shape, type, content
+        replace_dataset(f, kDatasets[in.ConsumeIntegralInRange<size_t>(0, std::size(kDatasets) - 1)], in);
+        break;
+      case 4: {  // a whole parameter attribute of the wrong type
+        H5::Group g = f.openGroup(layout::kParameters);
+        const auto keys = sim::to_key_values(sim::SimConfig{});
+        auto it = keys.begin();
+        std::advance(it, in.ConsumeIntegralInRange<size_t>(0, keys.size() - 1));
+        g.removeAttr(it->first);
+        const double v = in.ConsumeFloatingPoint<double>();
+        g.createAttribute(it->first, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR))
+            .write(H5::PredType::NATIVE_DOUBLE, &v);
+        break;
+      }
+    }
+  }
+}
+
+void read_all(const std::string& path) {
+  using namespace drumseg::analysis;
+  try {
+    Hdf5FrameSource src(path, [](const std::string&) {});
+    src.time_range();
+    Frame fr;
+    while (src.next(fr)) {
+    }
+  } catch (const std::exception&) {
+  }
+  try {
+    Hdf5WallContactSource walls(path, 2);
+    WallContactBlock b;
+    while (walls.next(b)) {
+    }
+  } catch (const std::exception&) {
+  }
+  try {
+    read_in_situ_flow_rate(path, 0.0);
+    read_in_situ_wall_map(path, 20.0, 1e-4, 9.8);
+  } catch (const std::exception&) {
+  }
+  try {
+    auto frames = open_frames(path, DumpOptions{}, [](const std::string&) {});
+    auto walls = open_wall_contacts(path);
+    AnalysisOptions o;
+    o.steady_window = false;
+    const AnalysisResult r = analyze(*frames, walls.get(), o);
+    const SegregationIndices& ix = r.indices;
+    if (!std::isfinite(ix.vertical) || !std::isfinite(ix.radial) || !std::isfinite(ix.eyes)) __builtin_trap();
+  } catch (const std::exception&) {
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  H5::Exception::dontPrint();
+  return 0;
+}
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  FuzzedDataProvider in(data, size);
+  const std::string path = drumseg::fuzz::scratch_path("trajectory.h5");
+  try {
+    write_valid(path, in);
+    mutate(path, in);
+  } catch (const H5::Exception&) {
+    return 0;  // a mutation HDF5 itself refused: nothing to read
+  }
+  read_all(path);
+  return 0;
+}

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Runs each libFuzzer harness of fuzz/ (built by scripts/sanitize.sh in
+# build-asan) for SECONDS seconds, two at a time, starting from the seed
+# corpus fuzz/corpus/<name>/ (left unchanged: new inputs go to a scratch
+# corpus). A crash, sanitizer report, leak or timeout fails the run and
+# leaves the input in BUILD_DIR/fuzz-artifacts/ — add it to the seed corpus
+# and turn it into a regression test. Usage:
+#   scripts/fuzz.sh [SECONDS] [BUILD_DIR]       (CI: 60 s each)
+# A long run of one harness, keeping what it finds in the seed corpus:
+#   build-asan/fuzz/fuzz_dump -max_total_time=3600 -jobs=2 -workers=2 \
+#       -rss_limit_mb=2048 fuzz/corpus/dump
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+dir=${2:-build-asan}
+targets=(dump dump_gzip config drum hdf5)
+for t in "${targets[@]}"; do
+  [ -x "$dir/fuzz/fuzz_$t" ] || { echo "fuzz.sh: $dir/fuzz/fuzz_$t not built (clang needed; scripts/sanitize.sh)" >&2; exit 1; }
+done
+artifacts="$dir/fuzz-artifacts"
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+mkdir -p "$artifacts"
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+run() {
+  local t=$1
+  mkdir -p "$scratch/$t"
+  if TMPDIR="$scratch" "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+       -max_len=16384 -print_final_stats=1 -artifact_prefix="$artifacts/$t-" \
+       "$scratch/$t" "fuzz/corpus/$t" >"$scratch/$t.log" 2>&1; then
+    echo "fuzz $t: ok, $(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$scratch/$t.log" | grep -o '[0-9]*$') inputs in ${seconds} s"
+  else
+    echo "fuzz $t: FAILED (input in $artifacts/)" >&2
+    tail -n 40 "$scratch/$t.log" >&2
+    return 1
+  fi
+}
+status=0
+for ((i = 0; i < ${#targets[@]}; i += 2)); do
+  pids=()
+  for t in "${targets[@]:i:2}"; do run "$t" & pids+=($!); done
+  for p in "${pids[@]}"; do wait "$p" || status=1; done
+done
+exit $status
