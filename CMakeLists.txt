@@ -25,8 +25,8 @@ if(DRUMSEG_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 # The sanitizer build of scripts/sanitize.sh: every target with AddressSanitizer
-# and UndefinedBehaviorSanitizer (float-cast-overflow included; clang's
-# "undefined" has it, GCC's does not), stopping at the first report.
+# and UndefinedBehaviorSanitizer, float-cast-overflow named as well (GCC's
+# "undefined" leaves it out), stopping at the first report.
 option(DRUMSEG_SANITIZE "Build everything with ASan + UBSan (+ float-cast-overflow)" OFF)
 if(CMAKE_CXX_COMPILER_ID MATCHES "Clang" AND DRUMSEG_SANITIZE)
   set(drumseg_fuzz_default ON)
@@ -86,10 +86,11 @@ endif()
 if(DRUMSEG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(fuzz)
 endif()
 if(DRUMSEG_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-if(DRUMSEG_BUILD_FUZZ)
+if(DRUMSEG_BUILD_FUZZ AND NOT DRUMSEG_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()

@@ -1,19 +1,54 @@
-# libFuzzer harnesses, one per untrusted input: LAMMPS dumps (plain and
-# gzip), the --config INI file, the --drum description file, and the HDF5
-# readers' metadata checks. Built with clang in the sanitizer build
-# (scripts/sanitize.sh); scripts/fuzz.sh runs them on the seed corpus of
-# fuzz/corpus/<name>/.
+# Fuzz harnesses, one per untrusted input: LAMMPS dumps (plain and gzip), the
+# --config INI file, the --drum description file, and the HDF5 readers'
+# metadata checks. Each harness is built twice:
+#  - replay_<name> (every build): runs the harness once on each file of its
+#    seed corpus fuzz/corpus/<name>/, as the CTest test fuzz_replay_<name>,
+#    so that an input that once crashed stays a regression test;
+#  - fuzz_<name> (DRUMSEG_BUILD_FUZZ, clang): the libFuzzer executable that
+#    scripts/fuzz.sh runs from that corpus.
+# The HDF5 harness uses LLVM's header-only FuzzedDataProvider.h: with
+# another compiler than clang it is copied from clang's resource directory
+# (without that directory's other, compiler-specific headers).
+set(drumseg_fuzz_include "")
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  file(GLOB drumseg_fdp /usr/lib/llvm-*/lib/clang/*/include/fuzzer/FuzzedDataProvider.h)
+  if(drumseg_fdp)
+    list(GET drumseg_fdp 0 drumseg_fdp)
+    file(COPY ${drumseg_fdp} DESTINATION ${CMAKE_CURRENT_BINARY_DIR}/include/fuzzer)
+    set(drumseg_fuzz_include ${CMAKE_CURRENT_BINARY_DIR}/include)
+  else()
+    message(STATUS "fuzz: no FuzzedDataProvider.h (Debian clang); replay_hdf5 not built")
+    set(drumseg_no_fdp ON)
+  endif()
+endif()
+
 function(drumseg_add_fuzzer name)
   cmake_parse_arguments(F "" "" "SOURCES;DEFINITIONS" ${ARGN})
-  add_executable(${name} ${F_SOURCES})
-  target_link_libraries(${name} PRIVATE drumseg::analysis drumseg::sim ZLIB::ZLIB drumseg_options)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE ${F_DEFINITIONS})
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  if(name STREQUAL "hdf5" AND drumseg_no_fdp)
+    return()
+  endif()
+  set(kinds replay)
+  if(DRUMSEG_BUILD_FUZZ)
+    list(APPEND kinds fuzz)
+  endif()
+  foreach(kind IN LISTS kinds)
+    set(target ${kind}_${name})
+    add_executable(${target} ${F_SOURCES})
+    target_link_libraries(${target} PRIVATE drumseg::analysis drumseg::sim ZLIB::ZLIB drumseg_options)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${drumseg_fuzz_include})
+    target_compile_definitions(${target} PRIVATE ${F_DEFINITIONS})
+  endforeach()
+  target_sources(replay_${name} PRIVATE replay_main.cpp)
+  add_test(NAME fuzz_replay_${name} COMMAND replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  # Scratch files go to TMPDIR (std::filesystem::temp_directory_path).
+  set_tests_properties(fuzz_replay_${name} PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
+  if(DRUMSEG_BUILD_FUZZ)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  endif()
 endfunction()
 
-drumseg_add_fuzzer(fuzz_dump SOURCES dump_fuzz.cpp)
-drumseg_add_fuzzer(fuzz_dump_gzip SOURCES dump_fuzz.cpp DEFINITIONS DRUMSEG_FUZZ_GZIP)
-drumseg_add_fuzzer(fuzz_config SOURCES config_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/cli.cpp)
-drumseg_add_fuzzer(fuzz_drum SOURCES drum_fuzz.cpp)
-drumseg_add_fuzzer(fuzz_hdf5 SOURCES hdf5_fuzz.cpp)
+drumseg_add_fuzzer(dump SOURCES dump_fuzz.cpp)
+drumseg_add_fuzzer(dump_gzip SOURCES dump_fuzz.cpp DEFINITIONS DRUMSEG_FUZZ_GZIP)
+drumseg_add_fuzzer(config SOURCES config_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/cli.cpp)
+drumseg_add_fuzzer(drum SOURCES drum_fuzz.cpp)
+drumseg_add_fuzzer(hdf5 SOURCES hdf5_fuzz.cpp)

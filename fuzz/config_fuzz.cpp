@@ -11,7 +11,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = drumseg::fuzz::write_scratch("config.ini", data, size);
-  try {
+  drumseg::fuzz::expect_result_or_error([&] {
     drumseg::sim::SimConfig c;
     const auto options = drumseg::sim::sim_options(c);
     const auto parsed = drumseg::app::parse_command({"--config", path}, options);
@@ -19,7 +19,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     drumseg::sim::validate(c);
     const auto kv = drumseg::sim::to_key_values(c);
     if (drumseg::sim::to_key_values(drumseg::sim::from_key_values(kv)) != kv) __builtin_trap();
-  } catch (const std::exception&) {
-  }
+  });
   return 0;
 }

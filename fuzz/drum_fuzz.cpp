@@ -12,7 +12,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = drumseg::fuzz::write_scratch("drum.ini", data, size);
   using namespace drumseg::analysis;
-  try {
+  drumseg::fuzz::expect_result_or_error([&] {
     const DrumDescription d = read_drum_file(path);
     validate(d);
     const double t = 0.37;
@@ -21,7 +21,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (!std::isfinite(s.x) || !std::isfinite(s.z) || !std::isfinite(s.vz_lab)) __builtin_trap();
     const double p = d.phase(t);
     if (!(p >= 0.0 && p < 2.0 * M_PI)) __builtin_trap();
-  } catch (const std::exception&) {
-  }
+  });
   return 0;
 }

@@ -41,23 +41,21 @@ std::string gzip_scratch(const uint8_t* data, size_t size) {
 #endif
 
 void read_all(const std::string& path, const DumpOptions& options) {
-  try {
+  drumseg::fuzz::expect_result_or_error([&] {
     DumpFrameSource src(path, options, [](const std::string&) {});
     src.time_range();
     Frame fr;
     for (int k = 0; k < 1000 && src.next(fr); ++k) {
     }
-  } catch (const std::exception&) {
-  }
-  try {
+  });
+  drumseg::fuzz::expect_result_or_error([&] {
     auto frames = open_frames(path, options, [](const std::string&) {});
     AnalysisOptions o;
     o.steady_window = false;
     const AnalysisResult r = analyze(*frames, nullptr, o);
     const SegregationIndices& ix = r.indices;
     if (!std::isfinite(ix.vertical) || !std::isfinite(ix.radial) || !std::isfinite(ix.eyes)) __builtin_trap();
-  } catch (const std::exception&) {
-  }
+  });
 }
 
 }  // namespace

@@ -35,9 +35,11 @@ const char* const kDatasets[] = {
     "/particles/grains/velocity/value",   "/observables/drum_position/value",
     "/observables/drum_phase/value",      "/observables/wall_contacts/time",
     "/observables/wall_contacts/phase",   "/observables/wall_contacts/theta",
-    "/observables/wall_contacts/fn",      "/observables/wall_contacts/grain",
-    "/observables/flow_rate/mean",        "/observables/flow_rate/block_means",
-    "/observables/wall_force_map/sum_fn", "/observables/wall_force_map/count",
+    "/observables/wall_contacts/fn",      "/observables/wall_contacts/ftau",
+    "/observables/wall_contacts/grain",   "/observables/flow_rate_eulerian_lab/mean",
+    "/observables/flow_rate_eulerian_lab/block_means", "/observables/flow_rate_eulerian_drum/mean",
+    "/observables/flow_rate/mean",
+    "/observables/wall_force_map/sum_fn", "/observables/wall_force_map/sum_ftau", "/observables/wall_force_map/count",
 };
 
 void write_valid(const std::string& path, FuzzedDataProvider& in) {
@@ -132,27 +134,26 @@ void mutate(const std::string& path, FuzzedDataProvider& in) {
 
 void read_all(const std::string& path) {
   using namespace drumseg::analysis;
-  try {
+  drumseg::fuzz::expect_result_or_error([&] {
     Hdf5FrameSource src(path, [](const std::string&) {});
     src.time_range();
     Frame fr;
     while (src.next(fr)) {
     }
-  } catch (const std::exception&) {
-  }
-  try {
+  });
+  drumseg::fuzz::expect_result_or_error([&] {
     Hdf5WallContactSource walls(path, 2);
     WallContactBlock b;
     while (walls.next(b)) {
     }
-  } catch (const std::exception&) {
-  }
-  try {
-    read_in_situ_flow_rate(path, 0.0);
+  });
+  drumseg::fuzz::expect_result_or_error([&] {
+    read_in_situ_flow_rate(path, FlowEstimator::eulerian_lab);
+    read_in_situ_flow_rate(path, FlowEstimator::eulerian_drum, 0.0);
+    has_legacy_in_situ_flow_rate(path);
     read_in_situ_wall_map(path, 20.0, 1e-4, 9.8);
-  } catch (const std::exception&) {
-  }
-  try {
+  });
+  drumseg::fuzz::expect_result_or_error([&] {
     auto frames = open_frames(path, DumpOptions{}, [](const std::string&) {});
     auto walls = open_wall_contacts(path);
     AnalysisOptions o;
@@ -160,8 +161,7 @@ void read_all(const std::string& path) {
     const AnalysisResult r = analyze(*frames, walls.get(), o);
     const SegregationIndices& ix = r.indices;
     if (!std::isfinite(ix.vertical) || !std::isfinite(ix.radial) || !std::isfinite(ix.eyes)) __builtin_trap();
-  } catch (const std::exception&) {
-  }
+  });
 }
 
 }  // namespace

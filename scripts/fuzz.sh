@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
-# Runs each libFuzzer harness of fuzz/ (built by scripts/sanitize.sh in
-# build-asan) for SECONDS seconds, two at a time, starting from the seed
-# corpus fuzz/corpus/<name>/ (left unchanged: new inputs go to a scratch
+# Runs every libFuzzer harness of fuzz/ (built by scripts/sanitize.sh in
+# build-asan) for SECONDS seconds of wall time, all at once, starting from the
+# seed corpus fuzz/corpus/<name>/ (left unchanged: new inputs go to a scratch
 # corpus). A crash, sanitizer report, leak or timeout fails the run and
-# leaves the input in BUILD_DIR/fuzz-artifacts/ — add it to the seed corpus
-# and turn it into a regression test. Usage:
-#   scripts/fuzz.sh [SECONDS] [BUILD_DIR]       (CI: 60 s each)
+# leaves the input in BUILD_DIR/fuzz-artifacts/: add it to
+# fuzz/corpus/<name>/ (the fuzz_replay_* tests then run it in every build)
+# and fix the bug. Usage:
+#   scripts/fuzz.sh [SECONDS] [BUILD_DIR]       (CI: 60 s, five harnesses on 2 cores)
 # A long run of one harness, keeping what it finds in the seed corpus:
 #   build-asan/fuzz/fuzz_dump -max_total_time=3600 -jobs=2 -workers=2 \
-#       -rss_limit_mb=2048 fuzz/corpus/dump
+#       -rss_limit_mb=2048 -max_len=16384 fuzz/corpus/dump
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
@@ -36,10 +37,8 @@ run() {
     return 1
   fi
 }
+pids=()
+for t in "${targets[@]}"; do run "$t" & pids+=($!); done
 status=0
-for ((i = 0; i < ${#targets[@]}; i += 2)); do
-  pids=()
-  for t in "${targets[@]:i:2}"; do run "$t" & pids+=($!); done
-  for p in "${pids[@]}"; do wait "$p" || status=1; done
-done
+for p in "${pids[@]}"; do wait "$p" || status=1; done
 exit $status
