@@ -270,7 +270,8 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
     synthetic::Spec s;
     s.pattern = p;
     synthetic::Trajectory t(s);
-    const fs::path path = fs::temp_directory_path() / ("drumseg-flow-sign-" + std::to_string(static_cast<int>(p)) + ".h5");
+    const fs::path path = fs::temp_directory_path() / ("drumseg-flow-sign-" + std::to_string(std::random_device{}()) +
+                                                       "-" + std::to_string(static_cast<int>(p)) + ".h5");
     synthetic::write_hdf5(t, path.string());
     Hdf5FrameSource src(path.string());
     const AnalysisResult r = analyze(src, nullptr, AnalysisOptions{});

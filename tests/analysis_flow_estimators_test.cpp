@@ -12,6 +12,8 @@
 // Then the sources: a drumseg file's in-situ accumulators replace the
 // frames' Eulerian estimates (transport stays from the frames), and a
 // format-1 file's mixed in-situ flow rate is ignored.
+#include <unistd.h>
+
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 
@@ -220,7 +222,7 @@ TEST(FlowEstimators, NamesRoundTrip) {
 // period); with `in_situ`, it holds eulerian-lab blocks of total 123 s^-1
 // and eulerian-drum blocks of total -45 s^-1 (4 blocks of 1 s from t = 0).
 std::string synthetic_file(const std::string& name, bool in_situ) {
-  const std::string path = (fs::temp_directory_path() / name).string();
+  const std::string path = (fs::temp_directory_path() / (std::to_string(getpid()) + "-" + name)).string();
   synthetic::Spec s;
   s.pattern = synthetic::Pattern::ccw_two_eye;
   synthetic::Trajectory t(s);

@@ -12,6 +12,8 @@
 // into its checkpoint, and come back from both unchanged.
 #include "analysis/in_situ.h"
 
+#include <unistd.h>
+
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 
@@ -29,7 +31,7 @@ namespace {
 // samples each) have totals totals[k] in bin 0, plus 0.5 in bin 1 and -1 in
 // the last bin.
 std::string write_file(const std::string& name, const std::vector<double>& totals, double block_time) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "-" + name)).string();
   sim::SimConfig c;
   c.light.count = 1;
   c.heavy.count = 0;

@@ -4,6 +4,8 @@
 // linearly until 8 s and then stay put.
 #include "analysis/steady_state.h"
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,7 +82,7 @@ TEST(SteadyState, ShortOrBadInput) {
 // from 20 to 40 mm until t = 8 s, then steady with 0.1 mm noise; 30 s of
 // frames every 0.05 s.
 std::string exchange_file(const std::string& name) {
-  const std::string path = (std::filesystem::temp_directory_path() / name).string();
+  const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "-" + name)).string();
   const int n = 40;
   sim::SimConfig c;
   c.heavy.count = c.light.count = n / 2;
