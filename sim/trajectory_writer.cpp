@@ -26,9 +26,11 @@ H5::Group ensure_group(H5::H5File& f, const std::string& path) {
   return f.openGroup(path);
 }
 
-// A chunked dataset whose first dimension grows: shape [rows][cols...].
+// A chunked dataset whose first dimension grows: shape [rows][cols...];
+// `compress`: shuffled and deflated (the checkpoints' grain arrays: written
+// rarely, a third of their size, so that a state file stays small).
 H5::DataSet make_growing(H5::Group& g, const std::string& name, const H5::DataType& type,
-                         std::vector<hsize_t> inner, hsize_t chunk_rows) {
+                         std::vector<hsize_t> inner, hsize_t chunk_rows, bool compress = false) {
   std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{chunk_rows};
   for (auto d : inner) {
     dims.push_back(d);
@@ -38,6 +40,10 @@ H5::DataSet make_growing(H5::Group& g, const std::string& name, const H5::DataTy
   H5::DataSpace space(static_cast<int>(dims.size()), dims.data(), maxdims.data());
   H5::DSetCreatPropList props;
   props.setChunk(static_cast<int>(chunk.size()), chunk.data());
+  if (compress) {
+    props.setShuffle();
+    props.setDeflate(4);
+  }
   props.setFletcher32();  // a corrupted chunk is a read error, not silently wrong numbers
   return g.createDataSet(name, type, space, props);
 }
@@ -117,12 +123,16 @@ void truncate_rows(H5::DataSet ds, hsize_t rows) {
   ds.extend(dims.data());
 }
 
+// Chunks of about the first content's rows (16 to 1024): a small dataset in
+// a 1024-row chunk would take up to 1024 times its size on disk.
+hsize_t chunk_rows_for(hsize_t rows) { return std::clamp<hsize_t>(rows, 16, 1024); }
+
 // Replaces the whole content of a resizable [rows][cols] dataset. Its old
 // chunks are dropped first (extent 0), so that none is read back.
 void write_resizable(H5::Group& g, const std::string& name, const void* data, hsize_t rows, hsize_t cols,
-                     const H5::DataType& file_type, const H5::DataType& mem_type) {
+                     const H5::DataType& file_type, const H5::DataType& mem_type, bool compress = false) {
   H5::DataSet ds = g.nameExists(name) ? g.openDataSet(name)
-                                      : make_growing(g, name, file_type, {cols}, 1024);
+                                      : make_growing(g, name, file_type, {cols}, chunk_rows_for(rows), compress);
   std::vector<hsize_t> dims{0, cols};
   ds.extend(dims.data());
   dims[0] = rows;
@@ -572,7 +582,7 @@ void TrajectoryWriter::write_checkpoint(const Simulation& sim, const Averages& a
     flush();
     const H5::DataType& f64 = PredType::IEEE_F64LE;
     auto put_vec = [&](const char* name, const std::vector<Vec3>& v) {
-      write_resizable(g, name, v.data(), v.size(), 3, f64, PredType::NATIVE_DOUBLE);
+      write_resizable(g, name, v.data(), v.size(), 3, f64, PredType::NATIVE_DOUBLE, true);
     };
     put_vec("x", s.x);
     put_vec("v", s.v);
@@ -582,11 +592,12 @@ void TrajectoryWriter::write_checkpoint(const Simulation& sim, const Averages& a
     put_vec("wall_spring", s.wall_spring);
     put_vec("nl_spring", s.neighbors.spring);
     put_vec("nl_xref", s.neighbors.x_ref);
-    write_resizable(g, "species", s.species.data(), s.species.size(), 1, PredType::STD_I32LE, PredType::NATIVE_INT);
+    write_resizable(g, "species", s.species.data(), s.species.size(), 1, PredType::STD_I32LE, PredType::NATIVE_INT,
+                    true);
     write_resizable(g, "nl_offset", s.neighbors.offset.data(), s.neighbors.offset.size(), 1, PredType::STD_I32LE,
-                    PredType::NATIVE_INT);
+                    PredType::NATIVE_INT, true);
     write_resizable(g, "nl_partner", s.neighbors.partner.data(), s.neighbors.partner.size(), 1, PredType::STD_I32LE,
-                    PredType::NATIVE_INT);
+                    PredType::NATIVE_INT, true);
     write_averages(g, averages);
     set_attr(g, "step", s.step, PredType::NATIVE_LONG);
     set_attr(g, "time", s.time, PredType::NATIVE_DOUBLE);

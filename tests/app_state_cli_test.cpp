@@ -64,8 +64,12 @@ TEST(StateCli, ContinuedRunEqualsTheExtendedRunBitwise) {
   EXPECT_NEAR(std::stod(p.at("state.time")), 0.2, 1e-9);
   EXPECT_NEAR(std::stod(p.at("run.duration")), 0.3, 1e-9) << "stored: the end time";
   EXPECT_NEAR(std::stod(p.at("contact.friction")), 0.28, 1e-12) << "the state's config is the base";
-  // The state file is small: no frames.
+  // The state file is small: no frames, chunks of about its datasets' size
+  // (a 1024-row chunk for one row of the open wall-drive block alone took
+  // 1.3 MB), the grain arrays deflated. 120 grains: 0.32 MB, mostly the
+  // empty wall-force maps (2 470 grains: 0.8 MB).
   EXPECT_LT(std::filesystem::file_size(s), std::filesystem::file_size(a));
+  EXPECT_LT(std::filesystem::file_size(s), 500000u);
   // A killed continued run resumes like any run (its stored duration is absolute).
   EXPECT_EQ(run_drumseg(dir, "simulate --quiet --resume --out " + c).code, 0);
 }
