@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The newest checkpoint of each run of data/run_cases.sh as a small state
+# file under data/states/ (complete runs) or data/states/in_progress/ (runs
+# still going or interrupted: the next session or another machine goes on
+# from them with `drumseg simulate --from-state`). Safe while the runs write:
+# their files are opened without HDF5 file locking, and the checkpoint read
+# is the newest one sealed on disk. WORKDIR/COMMIT, when present, names the
+# commit of the drumseg binary that made the runs.
+#
+#   bash data/ship_states.sh [WORKDIR]     (default /tmp/drumseg-cases)
+set -euo pipefail
+top="$(cd "$(dirname "$0")/.." && pwd)"
+exe="${DRUMSEG:-$top/build/app/drumseg}"
+work="${1:-/tmp/drumseg-cases}"
+py=/usr/bin/python3
+commit=$(git -C "$top" rev-parse --short HEAD)
+export HDF5_USE_FILE_LOCKING=FALSE
+mkdir -p "$top/data/states/in_progress"
+for run in "$work"/*.h5; do
+  [ -e "$run" ] || continue
+  name=$(basename "$run" .h5)
+  done=$("$py" -c 'import h5py, sys; print(int(h5py.File(sys.argv[1], "r").attrs.get("complete", 0)))' "$run")
+  if [ "$done" = 1 ]; then dest="$top/data/states/$name.h5"; rm -f "$top/data/states/in_progress/$name.h5"
+  else dest="$top/data/states/in_progress/$name.h5"; fi
+  "$exe" state "$run" --out "$dest" --force \
+    --made-by "bash data/run_cases.sh (drumseg $(cat "$work/COMMIT" 2>/dev/null || echo "$commit")), run $name"
+done
+ls -l "$top/data/states" "$top/data/states/in_progress"
