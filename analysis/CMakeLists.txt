@@ -20,6 +20,9 @@ add_library(drumseg_analysis
   analyze.cpp
   options.cpp
   steady_state.cpp
+  theory_comparison.cpp
+  zero_crossings.cpp
+  paper_cases.cpp
 )
 add_library(drumseg::analysis ALIAS drumseg_analysis)
 target_include_directories(drumseg_analysis PUBLIC ${PROJECT_SOURCE_DIR})

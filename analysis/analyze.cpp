@@ -207,8 +207,8 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
     r.filling.wall_grains = std::lround(sum_fill[1] / static_cast<double>(fill_frames));
     r.filling.phi = theory::filling_angle_from_height(std::clamp(r.filling.height, 0.0, 2 * drum.radius), drum.radius);
     r.filling.Phi = theory::filling_fraction(r.filling.phi);
-    r.eq4_drive_over_mg = theory::mean_tangential_drive_over_mg(r.filling.phi, r.mu, std::max(drum.gamma, 1e-12));
   }
+  r.eq4_drive_over_mg = eq4_at_filling(r.filling.phi, r.mu, drum.gamma);
   // Frames at a few fixed phases carry the bounce as an oscillation faster
   // than any block: the error scan starts from means over whole periods
   // (blocking.h), the fewest frames that span one (1 when none up to 64 do).

@@ -46,6 +46,7 @@
 #include "open_trajectory.h"
 #include "segregation.h"
 #include "steady_state.h"
+#include "theory_comparison.h"
 #include "wall_drive_measure.h"
 #include "wall_forces.h"
 
@@ -123,7 +124,7 @@ struct AnalysisResult {
   std::string drive_used;       // "in-situ", "wall contacts" or "" (neither)
   double mu = 0.28;
   double gamma = 0;
-  double eq4_drive_over_mg = 0;  // Eq. 4 at the measured phi
+  double eq4_drive_over_mg = std::numeric_limits<double>::quiet_NaN();  // Eq. 4 at the measured phi (theory_comparison.h)
   ClassifierThresholds thresholds;
   Classification classification;
 };

@@ -54,7 +54,7 @@ int run_reproduce(const Args& args) {
   omp_set_dynamic(0);
   install_stop_handlers();
   std::vector<std::string> runs;
-  for (const PaperCase& pc : paper_cases()) {
+  for (const analysis::PaperCase& pc : analysis::paper_cases()) {
     sim::SimConfig c = paper_case_config(pc, mu);
     c.duration = full ? pc.stable_from + 25.0 : duration;  // 500 periods at 20 Hz = 25 s
     c.average_from = full ? pc.stable_from : average_from;
@@ -72,7 +72,7 @@ int run_reproduce(const Args& args) {
     o.threads = threads;
     o.force = force;
     o.resume = !force && fs::exists(path);
-    if (!quiet) std::cerr << "reproduce: case " << c.name << " (" << 2 * pc.count_per_species << " grains, "
+    if (!quiet) std::cerr << "reproduce: case " << c.name << " (" << pc.n_heavy + pc.n_light << " grains, "
                           << c.duration << " s)\n";
     const sim::RunResult r = run_with_progress(c, o, "reproduce " + c.name, quiet);
     if (!r.completed) {

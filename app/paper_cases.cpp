@@ -11,11 +11,12 @@ std::string case_name(double phi, double mu) {
   return buf;
 }
 
-sim::SimConfig paper_case_config(const PaperCase& c, double mu, const sim::SimConfig& base) {
+sim::SimConfig paper_case_config(const analysis::PaperCase& c, double mu, const sim::SimConfig& base) {
   sim::SimConfig s = base;
-  s.name = case_name(c.nominal_phi, mu);
-  s.nominal_phi = c.nominal_phi;
-  s.light.count = s.heavy.count = c.count_per_species;
+  s.name = case_name(c.Phi, mu);
+  s.nominal_phi = c.Phi;
+  s.light.count = c.n_light;
+  s.heavy.count = c.n_heavy;
   s.friction = mu;
   s.wall_friction = -1.0;
   return s;

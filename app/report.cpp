@@ -16,6 +16,9 @@
 #include <stdexcept>
 
 #include "analysis/open_trajectory.h"
+#include "analysis/paper_cases.h"
+#include "analysis/theory_comparison.h"
+#include "analysis/zero_crossings.h"
 #include "plots/animation.h"
 #include "plots/fig8b.h"
 #include "sim/trajectory_writer.h"
@@ -320,18 +323,10 @@ std::string stem_of(const std::string& path) {
 }
 
 
-std::string verdict_of(const std::string& theory, const std::string& measured, const std::string& claim) {
-  if (claim == to_string(analysis::SignificanceClaim::window_too_short)) return "window too short";
-  if (measured == "none") return "no convection measured";
-  if (theory == "none") return "theory predicts no drive";
-  if (theory == "n/a") return "n/a (no measured filling)";
-  return theory == measured ? "agree" : "disagree";
-}
-
-std::string direction_words(const std::string& d) {
-  if (d == "ccw") return "counterclockwise (ccw)";
-  if (d == "cw") return "clockwise (cw)";
-  return d;
+std::string direction_words(const std::optional<theory::Direction>& d) {
+  if (d == theory::Direction::ccw) return "counterclockwise (ccw)";
+  if (d == theory::Direction::cw) return "clockwise (cw)";
+  return analysis::direction_text(d);
 }
 
 template <class T>
@@ -346,25 +341,6 @@ std::vector<T> thin(const std::vector<T>& v, size_t max_points) {
 std::string mu_key(double mu) { return sig(mu, 6); }
 
 }  // namespace
-
-// -------------------------------------------------------- paper cases ---
-
-const std::vector<PaperReference>& paper_references() {
-  // shared/reference/paper_values.json (the paper's Figs. 3, 9 and 10).
-  static const std::vector<PaperReference> cases = {
-      {'A', 0.48, 600, 600, "bne", "none", 0.6242},
-      {'B', 0.73, 850, 850, "ccw-two-eye", "ccw", -4.4215},
-      {'C', 0.87, 1100, 1100, "dumpling", "none", 2.3449},
-      {'D', 0.95, 1200, 1200, "cw-two-eye", "cw", 16.6718},
-  };
-  return cases;
-}
-
-const PaperReference* paper_reference_near(double nominal_Phi) {
-  for (const auto& c : paper_references())
-    if (std::abs(c.Phi - nominal_Phi) <= 0.005) return &c;
-  return nullptr;
-}
 
 // --------------------------------------------------------------- JSON ---
 
@@ -388,7 +364,7 @@ Json to_json(const RunSummary& s) {
   j["g_m_s2"] = s.g;
   j["densities_kg_m3"] = {{"heavy", s.rho_heavy}, {"light", s.rho_light}, {"source", s.density_source}};
   j["theory"] = {{"eq4_drive_over_mg", json_number(s.eq4_over_mg)},
-                 {"direction", s.theory_direction},
+                 {"direction", analysis::direction_text(s.theory_direction)},
                  {"drive_buoyancy_ratio", json_number(s.drive_buoyancy_ratio)}};
   j["Qbar"] = json_number(s.qbar);
   j["Qbar_std_error"] = json_se(s.qbar_se);
@@ -419,8 +395,8 @@ Json to_json(const RunSummary& s) {
   j["convection"] = s.convection;
   j["Qbar_significance"] = json_number(s.significance);
   j["column_speed_m_s"] = json_number(s.column_speed);
-  j["measured_direction"] = s.measured_direction;
-  j["verdict"] = s.verdict;
+  j["measured_direction"] = theory::to_string(s.measured_direction);
+  j["verdict"] = analysis::to_string(s.verdict);
   j["indices"] = {{"vertical", s.vertical}, {"radial", s.radial}, {"eyes", s.eyes}};
   j["mass_centres_m"] = {{"z_heavy", json_number(s.z_heavy)},
                          {"z_light", json_number(s.z_light)},
@@ -501,7 +477,7 @@ RunSummary run_summary_from_json(const nlohmann::json& j) {
     s.density_source = d.value("source", "");
     const auto& th = j.at("theory");
     s.eq4_over_mg = number_of(th, "eq4_drive_over_mg");
-    s.theory_direction = th.value("direction", "n/a");
+    s.theory_direction = analysis::direction_from_text(th.value("direction", "n/a"));
     s.drive_buoyancy_ratio = number_of(th, "drive_buoyancy_ratio");
     s.qbar = number_of(j, "Qbar");
     s.qbar_se = number_of(j, "Qbar_std_error");
@@ -543,8 +519,9 @@ RunSummary run_summary_from_json(const nlohmann::json& j) {
     s.convection = j.at("convection").get<bool>();
     s.significance = number_of(j, "Qbar_significance");
     s.column_speed = number_of(j, "column_speed_m_s");
-    s.measured_direction = j.value("measured_direction", "none");
-    s.verdict = j.value("verdict", "");
+    s.measured_direction = analysis::direction_from_text(j.value("measured_direction", "none"))
+                               .value_or(theory::Direction::none);
+    s.verdict = analysis::verdict_from_string(j.at("verdict").get<std::string>());
     const auto& ix = j.at("indices");
     s.vertical = number_of(ix, "vertical");
     s.radial = number_of(ix, "radial");
@@ -923,20 +900,11 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
                     {"reader.dt", std::isfinite(o.dump.dt) ? dt.str() : "ITEM: TIME"}};
   }
   s.file_date = file_date(path);
-  if (std::isfinite(s.phi) && s.gamma > 0) {
-    s.eq4_over_mg = theory::mean_tangential_drive_over_mg(std::clamp(s.phi, 0.0, std::numbers::pi), s.mu, s.gamma);
-    s.theory_direction = theory::to_string(theory::direction_of(s.eq4_over_mg));
-    try {
-      s.drive_buoyancy_ratio = theory::drive_to_buoyancy_ratio(std::clamp(s.Phi, 0.0, 1.0), s.mu, s.gamma,
-                                                               s.rho_heavy, s.rho_light);
-    } catch (const std::invalid_argument&) {
-      s.drive_buoyancy_ratio = kNaN;
-    }
-  } else {
-    s.eq4_over_mg = kNaN;
-    s.theory_direction = "n/a";
-    s.drive_buoyancy_ratio = kNaN;
-  }
+  const analysis::TheoryPrediction theory =
+      analysis::predict_at_filling(s.phi, s.Phi, s.mu, s.gamma, s.rho_heavy, s.rho_light);
+  s.eq4_over_mg = theory.eq4_over_mg;
+  s.theory_direction = theory.direction;
+  s.drive_buoyancy_ratio = theory.drive_buoyancy_ratio;
   const FlowRateEstimate& used = r.flow(r.flow_used);
   s.qbar = used.q_bar;
   s.qbar_se = used.std_error;
@@ -973,8 +941,8 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   s.convection = r.classification.convection;
   s.significance = r.classification.significance;
   s.column_speed = r.classification.column_speed;
-  s.measured_direction = s.convection ? (s.qbar < 0 ? "ccw" : "cw") : "none";
-  s.verdict = verdict_of(s.theory_direction, s.measured_direction, s.qbar_claim);
+  s.measured_direction = analysis::measured_direction(s.qbar, s.convection);
+  s.verdict = analysis::verdict_of(s.theory_direction, s.measured_direction, r.classification.claim);
   s.vertical = r.indices.vertical;
   s.radial = r.indices.radial;
   s.eyes = r.indices.eyes;
@@ -1012,7 +980,7 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
     s.eq4_push = m->eq4.push;
     s.eq4_gravity = m->eq4.gravity;
   }
-  if (const PaperReference* c = paper_reference_near(s.nominal_Phi)) s.paper_case = std::string(1, c->letter);
+  if (const PaperCase* c = paper_case_near(s.nominal_Phi)) s.paper_case = c->name();
 
   const std::string title = s.name + " (Φ = " + num(s.Phi, 2) + ")";
   // Fig. 3b: the last frame.
@@ -1233,18 +1201,18 @@ std::string verdict_sentence(const RunSummary& r) {
     << direction_words(r.theory_direction) << " drive; the simulation measures Q̄ = " << qbar_text(r) << " ("
     << r.qbar_source << ", " << num(r.significance, 1) << " standard errors; "
     << scan_text(r.qbar_block_time, r.qbar_effective_samples) << ")";
-  if (r.verdict == "window too short") {
+  if (r.verdict == Verdict::window_too_short) {
     s << ", but the window is too short for a claim on Q̄ (its error has not levelled off with enough blocks): "
          "the direction cannot be checked.";
-  } else if (r.measured_direction == "none") {
+  } else if (r.measured_direction == theory::Direction::none) {
     s << ", which is not significant convection: no convection measured, so the direction cannot be checked";
-    if (r.theory_direction == "ccw" || r.theory_direction == "cw")
-      s << " (theory predicts " << r.theory_direction << ")";
+    if (r.theory_direction == theory::Direction::ccw || r.theory_direction == theory::Direction::cw)
+      s << " (theory predicts " << theory::to_string(*r.theory_direction) << ")";
     s << ".";
   } else {
-    s << " → " << direction_words(r.measured_direction) << " convection: " << r.verdict;
-    if (r.verdict == "agree") s << " — theory and simulation give the same direction.";
-    else if (r.verdict == "disagree") s << " — theory and simulation give opposite directions.";
+    s << " → " << direction_words(r.measured_direction) << " convection: " << to_string(r.verdict);
+    if (r.verdict == Verdict::agree) s << " — theory and simulation give the same direction.";
+    else if (r.verdict == Verdict::disagree) s << " — theory and simulation give opposite directions.";
     else s << ".";
   }
   return s.str();
@@ -1264,45 +1232,43 @@ void zero_crossing_section(Doc& doc, const std::vector<RunSummary>& runs, Json& 
     std::string theory_text;
     for (const double p : theory) theory_text += (theory_text.empty() ? "" : ", ") + num(p, 4);
     if (theory_text.empty()) theory_text = "none";
+    std::vector<QbarPoint> points;
+    for (const RunSummary* r : g.runs) points.push_back({r->Phi, r->nominal_Phi, r->qbar, r->convection});
+    const ZeroCrossingComparison z = compare_zero_crossings(points, theory);
     std::string measured, comparison;
     Json jm = Json::array();
-    const auto& rs = g.runs;
-    if (rs.size() < 2) {
-      measured = "too few runs (" + std::to_string(rs.size()) + ") to locate a sign change";
-      comparison = "needs runs on both sides of Φ*";
-    } else {
-      std::vector<const RunSummary*> sig_runs;
-      for (const RunSummary* r : rs)
-        if (r->convection && std::isfinite(r->Phi)) sig_runs.push_back(r);
-      for (size_t k = 0; k + 1 < sig_runs.size(); ++k) {
-        const RunSummary& a = *sig_runs[k];
-        const RunSummary& b = *sig_runs[k + 1];
-        if ((a.qbar < 0) == (b.qbar < 0)) continue;
-        const double at = a.Phi + (b.Phi - a.Phi) * (0 - a.qbar) / (b.qbar - a.qbar);
-        const std::string dir = a.qbar < 0 ? "Q̄ < 0 → Q̄ > 0" : "Q̄ > 0 → Q̄ < 0";
-        measured += (measured.empty() ? "" : "; ") + dir + " between Φ = " + num(a.Phi, 3) + " (" + a.name +
-                    ") and " + num(b.Phi, 3) + " (" + b.name + "), interpolated Φ ≈ " + num(at, 3);
-        jm.push_back({{"from_Phi", a.Phi}, {"to_Phi", b.Phi}, {"interpolated_Phi", at},
-                      {"sense", a.qbar < 0 ? "ccw_to_cw" : "cw_to_ccw"}});
-        std::string cmp;
-        for (const double p : theory) {
-          const bool inside = p >= std::min(a.Phi, b.Phi) && p <= std::max(a.Phi, b.Phi);
-          cmp += (cmp.empty() ? "" : "; ") + std::string("Φ* = ") + num(p, 4) +
-                 (inside ? " lies inside the bracket" : " lies outside the bracket") + " (interpolated − Φ* = " +
-                 signed_num(at - p, 3) + ")";
+    switch (z.outcome) {
+      case CrossingOutcome::too_few_runs:
+        measured = "too few runs (" + std::to_string(g.runs.size()) + ") to locate a sign change";
+        comparison = "needs runs on both sides of Φ*";
+        break;
+      case CrossingOutcome::differ:
+      case CrossingOutcome::not_spanned:
+        measured = "no sign change of a significant Q̄ over Φ = " + num(z.Phi_low, 3) + " … " + num(z.Phi_high, 3) +
+                   " (" + std::to_string(g.runs.size()) + " runs, " + std::to_string(z.significant) +
+                   " with significant Q̄)";
+        comparison = z.outcome == CrossingOutcome::differ
+                         ? "theory's Φ* lies inside the range but no sign change was measured: they differ"
+                         : "the runs do not span the theory's Φ*: too few runs to test it";
+        break;
+      case CrossingOutcome::sign_change:
+        for (size_t k = 0; k < z.changes.size(); ++k) {
+          const SignChange& c = z.changes[k];
+          const std::string dir = c.ccw_to_cw ? "Q̄ < 0 → Q̄ > 0" : "Q̄ > 0 → Q̄ < 0";
+          measured += (measured.empty() ? "" : "; ") + dir + " between Φ = " + num(c.from_Phi, 3) + " (" +
+                      g.runs[c.from]->name + ") and " + num(c.to_Phi, 3) + " (" + g.runs[c.to]->name +
+                      "), interpolated Φ ≈ " + num(c.interpolated_Phi, 3);
+          jm.push_back({{"from_Phi", c.from_Phi}, {"to_Phi", c.to_Phi}, {"interpolated_Phi", c.interpolated_Phi},
+                        {"sense", c.ccw_to_cw ? "ccw_to_cw" : "cw_to_ccw"}});
+          std::string cmp;
+          for (const CrossingOffset& o : z.offsets[k])
+            cmp += (cmp.empty() ? "" : "; ") + std::string("Φ* = ") + num(o.theory_Phi, 4) +
+                   (o.inside ? " lies inside the bracket" : " lies outside the bracket") + " (interpolated − Φ* = " +
+                   signed_num(o.offset, 3) + ")";
+          if (!c.ccw_to_cw) cmp += (cmp.empty() ? "" : "; ") + std::string("this sense (cw → ccw) is not one Eq. 4 has");
+          comparison += (comparison.empty() ? "" : "; ") + (cmp.empty() ? std::string("theory has no crossing") : cmp);
         }
-        if (a.qbar > 0) cmp += (cmp.empty() ? "" : "; ") + std::string("this sense (cw → ccw) is not one Eq. 4 has");
-        comparison += (comparison.empty() ? "" : "; ") + (cmp.empty() ? std::string("theory has no crossing") : cmp);
-      }
-      if (measured.empty()) {
-        const double lo = plotted_Phi(*rs.front()), hi = plotted_Phi(*rs.back());
-        measured = "no sign change of a significant Q̄ over Φ = " + num(lo, 3) + " … " + num(hi, 3) + " (" +
-                   std::to_string(rs.size()) + " runs, " + std::to_string(sig_runs.size()) + " with significant Q̄)";
-        bool spans = false;
-        for (const double p : theory) spans = spans || (p >= lo && p <= hi);
-        comparison = spans ? "theory's Φ* lies inside the range but no sign change was measured: they differ"
-                           : "the runs do not span the theory's Φ*: too few runs to test it";
-      }
+        break;
     }
     rows.push_back({sig(g.mu), sig(g.gamma), std::to_string(g.runs.size()), theory_text, measured, comparison});
     out.push_back({{"mu", g.mu}, {"Gamma", g.gamma}, {"runs", g.runs.size()}, {"theory_Phi", theory},
@@ -1331,8 +1297,8 @@ void wall_drive_section(Doc& doc, const std::vector<RunSummary>& runs) {
     any = true;
     doc.h3(r.name + " — wall drive per grain (" + r.grain_drive_source + ", " + std::to_string(r.grain_drive_blocks) +
            " blocks, " + num(r.grain_mean_contacts, 1) + " right-half wall contacts per step)");
-    const std::string measured_dir =
-        std::isfinite(r.grain_total) ? theory::to_string(theory::direction_of(r.grain_total)) : "none";
+    const theory::Direction measured_dir =
+        std::isfinite(r.grain_total) ? theory::direction_of(r.grain_total) : theory::Direction::none;
     const double eq4_total = r.eq4_lift + r.eq4_push + r.eq4_gravity;
     doc.para("Measured total = " + pm(r.grain_total, r.grain_total_se) + " (" + direction_words(measured_dir) +
              "); Eq. 4 at φ = " + num(r.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
@@ -1421,10 +1387,11 @@ std::vector<std::vector<std::string>> run_rows(const RunSummary& r) {
   rows.push_back({"indices", "I_v = " + num(r.vertical, 3) + ", I_r = " + num(r.radial, 3) + ", I_e = " +
                                  num(r.eyes, 3)});
   rows.push_back({"measured direction", direction_words(r.measured_direction)});
-  rows.push_back({"theory vs simulation", r.verdict});
-  if (const PaperReference* c = paper_reference_near(r.nominal_Phi))
-    rows.push_back({"paper (case " + std::string(1, c->letter) + ", Φ = " + num(c->Phi, 2) + ")",
-                    std::string(c->pattern) + ", Q̄ = " + sig(c->qbar, 5) + " s⁻¹, convection " + c->convection});
+  rows.push_back({"theory vs simulation", to_string(r.verdict)});
+  if (const PaperCase* c = paper_case_near(r.nominal_Phi))
+    rows.push_back({"paper (case " + c->name() + ", Φ = " + num(c->Phi, 2) + ")",
+                    std::string(c->pattern) + ", Q̄ = " + sig(c->qbar, 5) + " s⁻¹, convection " +
+                        theory::to_string(c->convection)});
   return rows;
 }
 
@@ -1484,7 +1451,7 @@ void peer_section(Doc& doc, const std::vector<RunSummary>& runs) {
                                         num(r.t_from, 1) + " … " + num(r.t_to, 1),
                                         num(r.z_heavy * 1e3, 2), num(r.z_light * 1e3, 2), num(r.x_heavy * 1e3, 2),
                                         num(r.x_light * 1e3, 2), qbar_text(r) + " (" + r.qbar_source + ")",
-                                        strobe(r), r.label, r.measured_direction};
+                                        strobe(r), r.label, theory::to_string(r.measured_direction)};
       };
       rows.push_back(row(own));
       rows.push_back(row(peer));
@@ -1728,14 +1695,14 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
     std::vector<std::vector<std::string>> rows;
     for (const auto& r : summaries) {
       std::string paper = "—", vs_paper = "—";
-      if (const PaperReference* c = paper_reference_near(r.nominal_Phi)) {
-        paper = std::string(1, c->letter) + ": " + c->pattern + ", Q̄ = " + sig(c->qbar, 5);
+      if (const PaperCase* c = paper_case_near(r.nominal_Phi)) {
+        paper = c->name() + ": " + c->pattern + ", Q̄ = " + sig(c->qbar, 5);
         vs_paper = std::string(r.label == c->pattern ? "pattern same" : "pattern differs") + "; " +
                    (r.measured_direction == c->convection ? "convection same" : "convection differs");
       }
       rows.push_back({r.name, std::to_string(r.heavy + r.light), num(r.nominal_Phi, 3), num(r.Phi, 3), sig(r.mu), sig(r.gamma),
-                      signed_num(r.eq4_over_mg), r.theory_direction, num(r.drive_buoyancy_ratio, 3), qbar_text(r),
-                      r.label, r.verdict, paper, vs_paper});
+                      signed_num(r.eq4_over_mg), analysis::direction_text(r.theory_direction),
+                      num(r.drive_buoyancy_ratio, 3), qbar_text(r), r.label, to_string(r.verdict), paper, vs_paper});
     }
     doc.table({"case", "N", "Φ nominal / target", "Φ measured", "μ", "Γ", "F̄τ/(mg) Eq. 4", "theory", "drive/buoyancy",
                "Q̄ ± se", "label", "theory vs simulation", "paper (case: pattern, Q̄ s⁻¹)", "vs paper"},
@@ -1756,15 +1723,15 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
            "Our magnitudes are not tuned to the paper's; compare the pattern and the sign of Q̄.");
   {
     std::vector<std::vector<std::string>> rows;
-    for (const auto& c : paper_references()) {
+    for (const auto& c : paper_cases()) {
       std::string ours;
       for (const auto& r : summaries)
-        if (paper_reference_near(r.nominal_Phi) == &c)
+        if (paper_case_near(r.nominal_Phi) == &c)
           ours += (ours.empty() ? "" : "; ") + r.name + ": " + r.label + ", Q̄ = " + qbar_text(r) + " at Φ = " +
                   num(r.Phi, 3) + " (μ = " + sig(r.mu) + ")";
       if (ours.empty()) ours = "no run at this nominal Φ";
-      rows.push_back({std::string(1, c.letter), num(c.Phi, 2), std::to_string(c.n_heavy) + " + " +
-                      std::to_string(c.n_light), c.pattern, c.convection, sig(c.qbar, 6), ours});
+      rows.push_back({c.name(), num(c.Phi, 2), std::to_string(c.n_heavy) + " + " + std::to_string(c.n_light),
+                      c.pattern, theory::to_string(c.convection), sig(c.qbar, 6), ours});
     }
     doc.table({"case", "Φ", "N_h + N_l", "paper pattern", "paper convection", "paper Q̄ [s⁻¹]", "ours"}, rows);
   }
@@ -1820,9 +1787,9 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   j["runs"] = std::move(rj);
   j["zero_crossings"] = std::move(zero_json);
   Json pj = Json::array();
-  for (const auto& c : paper_references())
-    pj.push_back({{"case", std::string(1, c.letter)}, {"Phi", c.Phi}, {"N_heavy", c.n_heavy}, {"N_light", c.n_light},
-                  {"pattern", c.pattern}, {"convection", c.convection}, {"Qbar_s-1", c.qbar}});
+  for (const auto& c : paper_cases())
+    pj.push_back({{"case", c.name()}, {"Phi", c.Phi}, {"N_heavy", c.n_heavy}, {"N_light", c.n_light},
+                  {"pattern", c.pattern}, {"convection", theory::to_string(c.convection)}, {"Qbar_s-1", c.qbar}});
   j["paper_reference"] = std::move(pj);
   j["figures"] = std::move(fig_json);
   Json fd = Json::array();

@@ -17,13 +17,8 @@
 // Per run: nominal and measured Phi, mu, Gamma, Eq. 4 F̄τ/(m g) at the
 // measured phi and its direction (theory/wall_drive.h), the drive/buoyancy
 // ratio (theory/buoyancy.h, mean grain mass), Q̄ ± se of the estimate the
-// classifier used, Q̄⁺, Q̄⁻, label and reason, and the verdict:
-//   theory ccw and significant Q̄ < 0, or theory cw and significant Q̄ > 0:
-//     "agree"; the opposite sign: "disagree"; a window too short for a
-//     claim on Q̄ (analysis/significance.h): "window too short"; no
-//     significant Q̄ (the classifier's convection test, analysis/classify.h):
-//     "no convection measured"; theory none (phi on a zero crossing):
-//     "theory predicts no drive".
+// classifier used, Q̄⁺, Q̄⁻, label and reason, and the verdict
+// (analysis/theory_comparison.h, which owns the rule).
 // Every Q̄ error comes with its blocking scan (analysis/blocking.h): block
 // length in seconds and effective independent samples.
 // Magnitudes are reported as measured, not tuned (DESIGN.md "Magnitudes");
@@ -46,6 +41,7 @@
 
 #include "analysis/analyze.h"
 #include "analysis/dump_reader.h"
+#include "analysis/theory_comparison.h"
 #include "plots/fig10.h"
 #include "plots/fig3b.h"
 #include "plots/fig5.h"
@@ -67,19 +63,6 @@ struct ReportOptions {
   std::function<void(const std::string&)> note;  // progress (null: silent)
 };
 
-// One paper case (shared/reference/paper_values.json).
-struct PaperReference {
-  char letter;         // Fig. 10's A-D
-  double Phi;
-  int n_heavy, n_light;
-  const char* pattern;
-  const char* convection;  // "none", "ccw", "cw"
-  double qbar;             // [1/s]
-};
-const std::vector<PaperReference>& paper_references();
-// The paper case within 0.005 of Phi, if any.
-const PaperReference* paper_reference_near(double nominal_Phi);
-
 // Everything the report's tables say about one run (report.json "runs").
 struct RunSummary {
   std::string path, format, name;
@@ -93,7 +76,7 @@ struct RunSummary {
   double rho_heavy = 0, rho_light = 0;
   std::string density_source;
   double eq4_over_mg = 0;            // at the measured phi
-  std::string theory_direction;      // ccw, cw, none
+  std::optional<theory::Direction> theory_direction;  // empty: no measured filling
   double drive_buoyancy_ratio = 0;
   double qbar = 0, qbar_se = 0, qbar_plus = 0, qbar_minus = 0;
   std::string qbar_source;           // the estimator the label used (--flow)
@@ -118,8 +101,8 @@ struct RunSummary {
   std::string label, reason;
   bool convection = false;
   double significance = 0, column_speed = 0;
-  std::string measured_direction;    // ccw, cw, none
-  std::string verdict;               // see above
+  theory::Direction measured_direction = theory::Direction::none;
+  analysis::Verdict verdict = analysis::Verdict::no_convection_measured;  // analysis/theory_comparison.h
   double vertical = 0, radial = 0, eyes = 0;
   double z_heavy = 0, z_light = 0, x_heavy = 0, x_light = 0;
   // Measured wall drive (analysis/wall_forces.h), when the run has a map.
