@@ -59,6 +59,9 @@ find_package(nlohmann_json 3 REQUIRED)
 # Warnings and optimisation flags, applied PRIVATE to every target of ours.
 add_library(drumseg_options INTERFACE)
 target_compile_options(drumseg_options INTERFACE -Wall -Wextra -Wpedantic)
+# drumseg_version.h: the version above, the one every file and report names.
+configure_file(cmake/drumseg_version.h.in ${PROJECT_BINARY_DIR}/generated/drumseg_version.h @ONLY)
+target_include_directories(drumseg_options INTERFACE ${PROJECT_BINARY_DIR}/generated)
 if(DRUMSEG_BUILD_PYTHON)
   target_compile_options(drumseg_options INTERFACE -fno-semantic-interposition)
 endif()
@@ -78,6 +81,7 @@ add_subdirectory(analysis)
 
 
 add_subdirectory(plots)
+add_subdirectory(report)
 add_subdirectory(app)
 if(DRUMSEG_BUILD_PYTHON)
   add_subdirectory(python)

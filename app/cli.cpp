@@ -95,4 +95,11 @@ std::vector<double> parse_number_list(const std::string& key, const std::string&
   return values;
 }
 
+void check_output_directory(const std::string& dir, bool force) {
+  namespace fs = std::filesystem;
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw UsageError("--out " + dir + " is not a directory");
+  if (fs::exists(dir) && !fs::is_empty(dir) && !force)
+    throw UsageError("output directory " + dir + " exists and is not empty; pass --force to overwrite its files");
+}
+
 }  // namespace drumseg::app

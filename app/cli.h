@@ -24,6 +24,12 @@ struct Parsed {
   bool help = false;
 };
 
+// The rule for an output directory (--out DIR) of several files: it may be
+// new or empty; one that holds files only with --force, so that nothing is
+// overwritten by accident. Throws UsageError naming it otherwise (also when
+// it is not a directory).
+void check_output_directory(const std::string& dir, bool force);
+
 // Parses the arguments after the subcommand name. Adds --help and --config.
 // Values on the command line override those of the INI file given by
 // --config; unknown options or keys, in either place, throw UsageError naming

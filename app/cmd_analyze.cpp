@@ -89,9 +89,7 @@ int run_analyze(const Args& args) {
   const AnalysisOptions options = analysis_options_from(vm);
   const ClassifierThresholds thresholds = thresholds_from(vm);
   if (!fs::exists(file)) throw UsageError(file + ": no such file");
-  if (fs::exists(out_dir) && !fs::is_directory(out_dir)) throw UsageError("--out " + out_dir.string() + " is not a directory");
-  if (fs::exists(out_dir) && !fs::is_empty(out_dir) && !vm["force"].as<bool>())
-    throw UsageError("output directory " + out_dir.string() + " exists and is not empty; pass --force to overwrite its files");
+  check_output_directory(out_dir.string(), vm["force"].as<bool>());
   fs::create_directories(out_dir);
 
   auto frames = open_frames(file, dump);

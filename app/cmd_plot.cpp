@@ -22,12 +22,19 @@
 #include "plots/animation.h"
 #include "plots/fig8b.h"
 #include "plots/terminal.h"
-#include "report.h"
+#include "report/figure_data.h"
+#include "report/qbar_curves.h"
+#include "report/run_data.h"
 
 namespace drumseg::app {
 namespace {
 
 namespace fs = std::filesystem;
+using report::ReportOptions;
+using report::RunData;
+using report::RunSummary;
+using report::looks_like_json;
+using report::read_report_json;
 
 constexpr const char* kFigures = "fig8b, fig3b, fig5, fig6, fig9, fig10, animation";
 constexpr const char* kUsage = "drumseg plot FIGURE --out FILE [RUN...] [options]   (FIGURE: fig8b, fig3b, fig5, "

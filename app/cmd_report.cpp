@@ -10,7 +10,7 @@
 #include "analysis/options.h"
 #include "cli.h"
 #include "commands.h"
-#include "report.h"
+#include "report/write_report.h"
 
 namespace drumseg::app {
 
@@ -33,16 +33,16 @@ int run_report(const Args& args) {
   const auto& vm = parsed.vm;
   if (!vm.count("run")) throw UsageError("no run given (drumseg report RUN... --out DIR)");
   if (!vm.count("out")) throw UsageError("--out DIR is required");
-  ReportOptions o;
+  report::ReportOptions o;
   o.dump = analysis::dump_options_from(vm);
   o.analysis = analysis::analysis_options_from(vm);
   o.thresholds = analysis::thresholds_from(vm);
-  o.force = vm["force"].as<bool>();
   o.animation = !vm["no-animation"].as<bool>();
   if (!vm["quiet"].as<bool>()) o.note = [](const std::string& m) { std::cerr << m << "\n"; };
   const auto runs = vm["run"].as<std::vector<std::string>>();
   const std::string out = vm["out"].as<std::string>();
-  write_report(runs, out, o);
+  check_output_directory(out, vm["force"].as<bool>());
+  report::write_report(runs, out, o);
   std::cout << "wrote " << out << "/{report.md, report.html, report.json, figures/}\n";
   return 0;
 }

@@ -14,7 +14,7 @@
 #include "cli.h"
 #include "commands.h"
 #include "paper_cases.h"
-#include "report.h"
+#include "report/write_report.h"
 #include "run_support.h"
 #include "sim/trajectory_writer.h"
 
@@ -93,11 +93,10 @@ int run_reproduce(const Args& args) {
                 analysis::to_string(r.flow_used), steady_text.c_str());
   }
 
-  ReportOptions report;
-  report.force = true;  // the report is rebuilt from the runs every time
+  report::ReportOptions report;  // rebuilt from the runs every time, into the same folder
   if (!quiet) report.note = [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; };
   const std::string report_dir = (fs::path(out) / "report").string();
-  write_report(runs, report_dir, report);
+  report::write_report(runs, report_dir, report);
   if (!quiet) std::cerr << "reproduce: report in " << report_dir << "/report.html (and report.md, figures/)\n";
   return 0;
 }

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "drumseg_version.h"
 #include "sim/run.h"
 
 namespace {
@@ -55,7 +56,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (name == "--version") {
-    std::cout << "drumseg 0.1.0\n";
+    std::cout << "drumseg " << drumseg::kVersion << "\n";
     return 0;
   }
   for (const auto& c : kCommands) {

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "drumseg_version.h"
 #include "trajectory_layout.h"
 
 namespace drumseg::sim {
@@ -412,7 +413,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
     set_str_attr(author, "name", "drumseg user");
     H5::Group creator = ensure_group(file_, "/h5md/creator");
     set_str_attr(creator, "name", "drumseg");
-    set_str_attr(creator, "version", "0.1.0");
+    set_str_attr(creator, "version", kVersion);
 
     H5::Group box = ensure_group(file_, layout::kBox);
     set_attr(box, "dimension", 3, PredType::NATIVE_INT);

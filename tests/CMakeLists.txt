@@ -79,6 +79,8 @@ drumseg_add_test(app_export_test LIBS drumseg::lammps_export nlohmann_json::nloh
 target_compile_definitions(app_export_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_export_test drumseg)
 # --- report ---
+drumseg_add_test(report_document_test LIBS drumseg::report)
+drumseg_add_test(report_run_summary_test LIBS drumseg::report)
 drumseg_add_test(app_report_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)
 target_compile_definitions(app_report_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_report_test drumseg)

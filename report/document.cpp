@@ -1,0 +1,212 @@
+#include "document.h"
+
+#include <fstream>
+#include <sstream>
+
+namespace drumseg::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string md_cell(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '|') out += "\\|";
+    else if (c == '\n') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const char* css_class(Mark m) {
+  switch (m) {
+    case Mark::agree: return " class=\"agree\"";
+    case Mark::disagree: return " class=\"disagree\"";
+    case Mark::no_claim: return " class=\"none\"";
+    case Mark::none: return "";
+  }
+  return "";
+}
+
+const char* kStyle =
+    "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;max-width:1250px;margin:2em auto;padding:0 1em;"
+    "color:#222;line-height:1.45}\n"
+    "h1{border-bottom:2px solid #444}h2{border-bottom:1px solid #bbb;margin-top:2em}\n"
+    "table{border-collapse:collapse;margin:0.6em 0 1.2em 0;font-size:0.9em}\n"
+    "th,td{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top}\n"
+    "th{background:#eef1f5}tr:nth-child(even) td{background:#fafafa}\n"
+    "td.agree{background:#d9f2d9 !important;font-weight:bold}\n"
+    "td.disagree{background:#f8d4d0 !important;font-weight:bold}\n"
+    "td.none{background:#f4efd2 !important}\n"
+    "figure{margin:1em 0 2em 0}figure img{max-width:100%;border:1px solid #ddd}\n"
+    "figcaption{font-size:0.9em;color:#444;margin-top:0.3em}\n"
+    ".note{background:#fff7e0;border-left:4px solid #e0a800;padding:0.5em 1em}\n";
+
+void markdown_table(std::ostream& out, const Block& b) {
+  out << "|";
+  for (const auto& h : b.header) out << " " << md_cell(h) << " |";
+  out << "\n|";
+  for (size_t k = 0; k < b.header.size(); ++k) out << " --- |";
+  out << "\n";
+  for (const auto& row : b.rows) {
+    out << "|";
+    for (const auto& c : row) out << " " << md_cell(c.text) << " |";
+    out << "\n";
+  }
+  out << "\n";
+}
+
+void html_table(std::ostream& out, const Block& b) {
+  out << "<table>\n<tr>";
+  for (const auto& h : b.header) out << "<th>" << html_escape(h) << "</th>";
+  out << "</tr>\n";
+  for (const auto& row : b.rows) {
+    out << "<tr>";
+    for (const auto& c : row) out << "<td" << css_class(c.mark) << ">" << html_escape(c.text) << "</td>";
+    out << "</tr>\n";
+  }
+  out << "</table>\n";
+}
+
+void html_figure(std::ostream& out, const Block& b, const fs::path& base) {
+  const std::string bytes = slurp(base / b.image);
+  const std::string ext = fs::path(b.image).extension().string();
+  const std::string mime = ext == ".gif" ? "image/gif" : ext == ".svg" ? "image/svg+xml" : "image/png";
+  out << "<figure><img alt=\"" << html_escape(b.text) << "\" src=\"data:" << mime << ";base64," << base64(bytes)
+      << "\"><figcaption>" << html_escape(b.text) << "</figcaption></figure>\n";
+}
+
+}  // namespace
+
+Mark mark_of(analysis::Verdict v) {
+  switch (v) {
+    case analysis::Verdict::agree: return Mark::agree;
+    case analysis::Verdict::disagree: return Mark::disagree;
+    case analysis::Verdict::no_convection_measured: return Mark::no_claim;
+    default: return Mark::none;
+  }
+}
+
+void Document::list(std::vector<std::string> items) {
+  Block b;
+  b.kind = Block::Kind::list;
+  b.items = std::move(items);
+  blocks_.push_back(std::move(b));
+}
+
+void Document::table(std::vector<std::string> header, std::vector<Row> rows) {
+  Block b;
+  b.kind = Block::Kind::table;
+  b.header = std::move(header);
+  b.rows = std::move(rows);
+  blocks_.push_back(std::move(b));
+}
+
+void Document::figure(std::string image, std::string caption, std::string extra) {
+  Block b;
+  b.kind = Block::Kind::figure;
+  b.image = std::move(image);
+  b.text = std::move(caption);
+  b.extra = std::move(extra);
+  blocks_.push_back(std::move(b));
+}
+
+void Document::add(Block::Kind k, std::string t) {
+  Block b;
+  b.kind = k;
+  b.text = std::move(t);
+  blocks_.push_back(std::move(b));
+}
+
+std::string Document::markdown() const {
+  std::ostringstream out;
+  for (const Block& b : blocks_) {
+    switch (b.kind) {
+      case Block::Kind::h1: out << "# " << b.text << "\n\n"; break;
+      case Block::Kind::h2: out << "## " << b.text << "\n\n"; break;
+      case Block::Kind::h3: out << "### " << b.text << "\n\n"; break;
+      case Block::Kind::para:
+      case Block::Kind::note: out << b.text << "\n\n"; break;
+      case Block::Kind::list:
+        for (const auto& i : b.items) out << "- " << i << "\n";
+        out << "\n";
+        break;
+      case Block::Kind::table: markdown_table(out, b); break;
+      case Block::Kind::figure:
+        out << "![" << b.text << "](" << b.image << ")\n\n" << b.text;
+        if (!b.extra.empty()) out << " (also " << b.extra << ")";
+        out << "\n\n";
+        break;
+    }
+  }
+  return out.str();
+}
+
+std::string Document::html(const fs::path& base, const std::string& title) const {
+  std::ostringstream out;
+  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(title)
+      << "</title>\n<style>\n" << kStyle << "</style>\n</head>\n<body>\n";
+  for (const Block& b : blocks_) {
+    switch (b.kind) {
+      case Block::Kind::h1: out << "<h1>" << html_escape(b.text) << "</h1>\n"; break;
+      case Block::Kind::h2: out << "<h2>" << html_escape(b.text) << "</h2>\n"; break;
+      case Block::Kind::h3: out << "<h3>" << html_escape(b.text) << "</h3>\n"; break;
+      case Block::Kind::para: out << "<p>" << html_escape(b.text) << "</p>\n"; break;
+      case Block::Kind::note: out << "<p class=\"note\">" << html_escape(b.text) << "</p>\n"; break;
+      case Block::Kind::list:
+        out << "<ul>\n";
+        for (const auto& i : b.items) out << "<li>" << html_escape(i) << "</li>\n";
+        out << "</ul>\n";
+        break;
+      case Block::Kind::table: html_table(out, b); break;
+      case Block::Kind::figure: html_figure(out, b, base); break;
+    }
+  }
+  out << "</body>\n</html>\n";
+  return out.str();
+}
+
+std::string html_escape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
+                       static_cast<unsigned char>(bytes[i + 2]);
+    for (int s = 18; s >= 0; s -= 6) out += k[(v >> s) & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? k[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+}  // namespace drumseg::report

@@ -1,0 +1,169 @@
+#include "figures.h"
+
+#include <algorithm>
+
+#include "plots/animation.h"
+#include "plots/fig10.h"
+#include "plots/fig8b.h"
+#include "qbar_curves.h"
+#include "text.h"
+
+namespace drumseg::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+class FigureWriter {
+ public:
+  FigureWriter(fs::path out_dir, std::function<void(const std::string&)> warn)
+      : out_(std::move(out_dir)), warn_(std::move(warn)) {}
+
+  // Draws `stem` as PNG and SVG with fn(path).
+  void draw(const std::string& stem, const std::string& caption, const std::function<void(const std::string&)>& fn,
+            const std::vector<std::string>& exts = {".png", ".svg"}) {
+    Figure f{stem, caption, {}, ""};
+    for (const auto& ext : exts) {
+      const std::string rel = "figures/" + stem + ext;
+      try {
+        fn((out_ / rel).string());
+        f.files.push_back(rel);
+      } catch (const std::exception& e) {
+        f.error = e.what();
+        warn_("figure " + stem + ext + " not drawn: " + e.what());
+        break;
+      }
+    }
+    figures_.push_back(std::move(f));
+  }
+  void skip(const std::string& stem, const std::string& why) { figures_.push_back({stem, "", {}, why}); }
+  std::vector<Figure> take() { return std::move(figures_); }
+
+ private:
+  fs::path out_;
+  std::function<void(const std::string&)> warn_;
+  std::vector<Figure> figures_;
+};
+
+const char* kNoTrajectory = "no trajectory among the runs";
+
+void fig3b(FigureWriter& figs, const std::vector<RunData>& data, double R) {
+  if (data.empty()) return figs.skip("fig3b_snapshots", kNoTrajectory);
+  std::vector<plots::Snapshot> panels;
+  for (size_t k = 0; k < std::min<size_t>(data.size(), 8); ++k) panels.push_back(data[k].last_frame);
+  figs.draw("fig3b_snapshots",
+            "Fig. 3b: front view of the last frame of each run (pale: light glass, dark: heavy steel)" +
+                std::string(data.size() > 8 ? "; the first 8 runs" : ""),
+            [&](const std::string& p) { plots::plot_snapshots(p, panels, R); });
+}
+
+void fig5(FigureWriter& figs, const std::vector<RunData>& data, double R) {
+  std::vector<plots::MassCentreSeries> series;
+  std::vector<std::vector<plots::GrainTrack>> tracks;
+  for (const auto& d : data) {
+    if (series.size() == 6) break;
+    if (d.centres.t.size() < 2) continue;
+    series.push_back(d.centres);
+    std::vector<plots::GrainTrack> t;
+    for (const auto& g : d.tracks)
+      if (!g.x.empty() && t.size() < 6) t.push_back(g);
+    tracks.push_back(std::move(t));
+  }
+  if (series.empty())
+    return figs.skip("fig5_mass_centres", data.empty() ? kNoTrajectory : "fewer than 2 frames per run");
+  figs.draw("fig5_mass_centres",
+            "Fig. 5: mass centres z̄ and x̄ of heavy (solid) and light (open) grains vs time, and a few grain "
+            "tracks over the analysis window" +
+                std::string(data.size() > 6 ? "; the first 6 runs" : ""),
+            [&](const std::string& p) { plots::plot_mass_centres(p, series, tracks, R); });
+}
+
+void fig6(FigureWriter& figs, const std::vector<RunData>& data) {
+  std::vector<plots::WallForceMap> maps;
+  for (const auto& d : data)
+    if (d.wall_map && maps.size() < 6) maps.push_back(*d.wall_map);
+  if (maps.empty())
+    return figs.skip("fig6_wall_force_maps",
+                     "no run has a wall-force map (dumps carry none; drumseg files need wall samples or in-situ maps)");
+  figs.draw("fig6_wall_force_maps",
+            "Fig. 6: phase-averaged normal and tangential wall forces vs wall angle θ and time t/T (runs with a "
+            "wall-force map)",
+            [&](const std::string& p) { plots::plot_wall_force_maps(p, maps); });
+}
+
+void fig8b(FigureWriter& figs, const std::vector<RunSummary>& summaries) {
+  std::vector<double> mus = {0.1, 0.28};  // the paper's, then the runs'
+  for (const auto& s : summaries)
+    if (std::none_of(mus.begin(), mus.end(), [&](double m) { return mu_key(m) == mu_key(s.mu); }) && mus.size() < 6)
+      mus.push_back(s.mu);
+  std::sort(mus.begin(), mus.end());
+  const double gamma = summaries.front().gamma;
+  figs.draw("fig8b_theory",
+            "Fig. 8b: Eq. 4 mean tangential wall drive F̄τ/(mg) vs filling angle φ at Γ = " + sig(gamma) +
+                " for the paper's μ = 0.1, 0.28 and the runs' μ, with its zero crossings",
+            [&](const std::string& p) { plots::plot_fig8b(p, mus, gamma); });
+}
+
+void fig9(FigureWriter& figs, const std::vector<RunData>& data) {
+  std::vector<plots::FlowRateSeries> series;
+  std::string boxes;
+  for (const auto& d : data) {
+    if (!d.flow || series.size() == 8) continue;
+    series.push_back(*d.flow);
+    boxes += (boxes.empty() ? "" : "; ") + d.summary.name + ": j = " + std::to_string(d.box_bottom) + ", " +
+             std::to_string(d.box_middle) + ", " + std::to_string(d.box_top);
+  }
+  if (series.empty())
+    return figs.skip("fig9_flow_rates", data.empty() ? kNoTrajectory : "fewer than 2 frames in a window");
+  figs.draw("fig9_flow_rates",
+            "Fig. 9: local flow rate Q_z,j (eulerian-lab: boxes fixed in the lab, lab v_z) of the bottom, middle "
+            "and top (surface) subregions over the last frames of the window, with its Q̄⁺ (dashed), Q̄⁻ "
+            "(dash-dot) and the drum position (" +
+                boxes + ")",
+            [&](const std::string& p) { plots::plot_flow_rates(p, series); });
+}
+
+void fig10(FigureWriter& figs, const std::vector<RunSummary>& summaries) {
+  const auto panels = qbar_panels(summaries);
+  const auto letters = qbar_letters(summaries);
+  if (panels.empty()) return figs.skip("fig10_qbar_vs_phi", "no run has a finite Q̄ and Φ");
+  figs.draw("fig10_qbar_vs_phi",
+            "Fig. 10: Q̄ ± se vs measured Φ, one curve per μ, the transport (the roll) and the paper's Eq. 6 "
+            "(eulerian-lab) side by side, with the theory's zero crossings Φ* (dashed); letters mark runs at "
+            "the paper's cases A–D",
+            [&](const std::string& p) { plots::plot_qbar_panels(p, panels, letters); });
+}
+
+void animation(FigureWriter& figs, const std::vector<RunData>& data, double R, double delay) {
+  const auto first = std::find_if(data.begin(), data.end(), [](const RunData& d) { return !d.animation.empty(); });
+  if (first == data.end()) return figs.skip("animation", kNoTrajectory);
+  figs.draw("animation",
+            "Animation of " + first->summary.name + " (" + std::to_string(first->animation.size()) + " frames)",
+            [&](const std::string& p) { plots::animate_snapshots(p, first->animation, R, delay); }, {".gif"});
+}
+
+}  // namespace
+
+const std::vector<std::string>& figure_stems() {
+  static const std::vector<std::string> stems = {"fig3b_snapshots", "fig5_mass_centres", "fig6_wall_force_maps",
+                                                 "fig8b_theory",    "fig9_flow_rates",   "fig10_qbar_vs_phi",
+                                                 "animation"};
+  return stems;
+}
+
+std::vector<Figure> draw_figures(const fs::path& out_dir, const std::vector<RunData>& data,
+                                 const std::vector<RunSummary>& summaries, const ReportOptions& o,
+                                 const std::function<void(const std::string&)>& warn) {
+  FigureWriter figs(out_dir, warn);
+  const double R = data.empty() ? 0.05 : data.front().drum_radius;
+  fig3b(figs, data, R);
+  fig5(figs, data, R);
+  fig6(figs, data);
+  fig8b(figs, summaries);
+  fig9(figs, data);
+  fig10(figs, summaries);
+  if (o.animation) animation(figs, data, R, o.animation_delay);
+  return figs.take();
+}
+
+}  // namespace drumseg::report

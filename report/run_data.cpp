@@ -1,0 +1,387 @@
+#include "run_data.h"
+
+#include <H5Cpp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include "analysis/open_trajectory.h"
+#include "analysis/paper_cases.h"
+#include "sim/trajectory_writer.h"
+#include "text.h"
+
+namespace drumseg::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace drumseg::analysis;
+
+std::string drumseg_version_of(const std::string& path) {
+  try {
+    H5::Exception::dontPrint();
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    if (!f.nameExists("/h5md/creator")) return "";
+    H5::Group g = f.openGroup("/h5md/creator");
+    if (!g.attrExists("version")) return "";
+    H5::Attribute a = g.openAttribute("version");
+    std::string v;
+    a.read(a.getStrType(), v);
+    return v;
+  } catch (const H5::Exception&) {
+    return "";
+  }
+}
+
+template <class T>
+std::vector<T> thin(const std::vector<T>& v, size_t max_points) {
+  if (v.size() <= max_points) return v;
+  std::vector<T> out;
+  const double step = static_cast<double>(v.size() - 1) / static_cast<double>(max_points - 1);
+  for (size_t k = 0; k < max_points; ++k) out.push_back(v[static_cast<size_t>(std::lround(k * step))]);
+  return out;
+}
+
+// What the observer keeps of the frames: mass-centre series, the window's
+// Q_z,j series and tracked grains, the last frame and the animation.
+struct FrameCollector {
+  const GrainTable& grains;
+  std::vector<size_t> tracked;
+  std::vector<plots::GrainTrack>& tracks;
+  std::vector<plots::Snapshot>& animation;
+  long stride = 1;
+  int animation_frames = 0;  // 0: no animation
+  std::vector<double> mc_t, mc_zh, mc_zl, mc_xh, mc_xl;
+  std::vector<double> flow_t, flow_drum;
+  std::vector<std::vector<double>> flow_q;
+  std::vector<double> last_x, last_z;
+  double last_t = 0;
+  long index = 0;
+
+  void operator()(const FrameMeasures& m) {
+    const auto& c = m.centres;
+    if (std::isfinite(c.z_heavy) && std::isfinite(c.z_light) && std::isfinite(c.x_heavy) &&
+        std::isfinite(c.x_light) && (mc_t.empty() || m.frame.time > mc_t.back())) {
+      mc_t.push_back(m.frame.time);
+      mc_zh.push_back(c.z_heavy);
+      mc_zl.push_back(c.z_light);
+      mc_xh.push_back(c.x_heavy);
+      mc_xl.push_back(c.x_light);
+    }
+    if (m.in_window) {
+      if (flow_t.empty() || m.frame.time > flow_t.back()) {
+        flow_t.push_back(m.frame.time);
+        flow_drum.push_back(m.frame.drum_position);
+        flow_q.push_back(m.q);
+      }
+      for (size_t k = 0; k < tracked.size(); ++k) {
+        tracks[k].x.push_back(m.frame.x[tracked[k]]);
+        tracks[k].z.push_back(m.frame.z[tracked[k]]);
+      }
+    }
+    last_x = m.frame.x;
+    last_z = m.frame.z;
+    last_t = m.frame.time;
+    if (index % stride == 0 && static_cast<int>(animation.size()) < animation_frames) {
+      plots::Snapshot s;
+      s.title = "t = " + num(m.frame.time, 2) + " s";
+      s.x = m.frame.x;
+      s.z = m.frame.z;
+      s.species.assign(grains.species.begin(), grains.species.end());
+      s.radius = grains.radius;
+      animation.push_back(std::move(s));
+    }
+    ++index;
+  }
+};
+
+// Tracked grains: evenly spaced in each species' list, half of them heavy.
+std::vector<size_t> pick_tracks(const GrainTable& grains, int count, std::vector<plots::GrainTrack>& tracks) {
+  std::vector<size_t> tracked;
+  for (const int s : {kHeavy, kLight}) {
+    std::vector<size_t> of;
+    for (size_t k = 0; k < grains.size(); ++k)
+      if (grains.species[k] == s) of.push_back(k);
+    const int want = s == kHeavy ? (count + 1) / 2 : count / 2;
+    for (int k = 0; k < want && !of.empty(); ++k) {
+      const size_t pick = of[(static_cast<size_t>(k) * 2 + 1) * of.size() / (2 * static_cast<size_t>(want))];
+      tracked.push_back(pick);
+      plots::GrainTrack t;
+      t.species = s == kHeavy ? 1 : 0;
+      t.label = std::string(t.species ? "heavy" : "light") + " grain " + std::to_string(grains.id[pick]);
+      tracks.push_back(std::move(t));
+    }
+  }
+  return tracked;
+}
+
+// Densities and parameters: a drumseg file's config; a dump's mass and
+// radius columns (else steel/glass) and the reader's drum description.
+void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult& r, const GrainTable& grains,
+                   const DrumDescription& drum, const DumpOptions& dump) {
+  if (r.format == "drumseg-hdf5") {
+    s.parameters = sim::read_parameters(path);
+    const auto it = s.parameters.find("case.name");
+    if (it != s.parameters.end() && !it->second.empty() && it->second != "drum") s.name = it->second;
+    const sim::SimConfig cfg = sim::read_config(path);
+    s.rho_heavy = cfg.heavy.density;
+    s.rho_light = cfg.light.density;
+    s.density_source = "file config";
+    s.drumseg_version = drumseg_version_of(path);
+    return;
+  }
+  double vol[2] = {0, 0}, mass[2] = {0, 0};
+  bool masses = true;
+  for (size_t k = 0; k < grains.size(); ++k) {
+    const double r3 = grains.radius[k] * grains.radius[k] * grains.radius[k];
+    if (!std::isfinite(grains.mass[k])) masses = false;
+    vol[grains.species[k] == kHeavy] += 4.0 / 3.0 * std::numbers::pi * r3;
+    mass[grains.species[k] == kHeavy] += grains.mass[k];
+  }
+  if (masses && vol[0] > 0 && vol[1] > 0) {
+    s.rho_heavy = mass[1] / vol[1];
+    s.rho_light = mass[0] / vol[0];
+    s.density_source = "dump mass and radius columns";
+  } else {
+    s.rho_heavy = 7900;
+    s.rho_light = 2500;
+    s.density_source = "assumed steel/glass (the dump has no mass column)";
+  }
+  std::ostringstream dt;
+  dt << dump.dt;
+  s.parameters = {{"reader.drum.radius", sig(drum.radius, 6)},
+                  {"reader.drum.thickness", sig(drum.thickness, 6)},
+                  {"reader.drum.centre",
+                   sig(drum.centre_x, 6) + "," + sig(drum.centre_y, 6) + "," + sig(drum.centre_z, 6)},
+                  {"reader.drum.axis", std::string(1, drum.axis)},
+                  {"reader.frame", drum.lab_frame ? "lab" : "drum"},
+                  {"reader.frequency", sig(drum.frequency, 6)},
+                  {"reader.gamma", sig(drum.gamma, 6)},
+                  {"reader.g", sig(drum.g, 6)},
+                  {"reader.phase0", sig(drum.phase0, 6)},
+                  {"reader.dt", std::isfinite(dump.dt) ? dt.str() : "ITEM: TIME"}};
+}
+
+void flow_summary(RunSummary& s, const AnalysisResult& r) {
+  const FlowRateEstimate& used = r.flow(r.flow_used);
+  s.qbar = used.q_bar;
+  s.qbar_se = used.std_error;
+  s.qbar_plus = used.q_plus;
+  s.qbar_minus = used.q_minus;
+  s.qbar_source = analysis::to_string(r.flow_used);
+  s.qbar_claim = to_string(r.classification.claim);
+  s.qbar_block_time = used.block_time;
+  s.qbar_effective_samples = used.effective_samples;
+  for (const FlowEstimator e : analysis::kFlowEstimators) {
+    const FlowRateEstimate& f = r.flow(e);
+    RunSummary::Estimate x{};
+    x.name = analysis::to_string(e);
+    x.qbar = f.q_bar;
+    x.se = f.std_error;
+    x.plus = f.q_plus;
+    x.minus = f.q_minus;
+    x.samples = f.samples;
+    x.source = r.flow_source(e);
+    x.block_time = f.block_time;
+    x.effective_samples = f.effective_samples;
+    x.claim = to_string(analysis::significance_claim(f.q_bar, f.std_error, f.window_too_short,
+                                                     r.thresholds.significance));
+    if (e != FlowEstimator::transport) {
+      const FlowDifference d = r.minus_transport(e);
+      x.minus_transport = d.value;
+      x.minus_transport_se = d.std_error;
+    }
+    s.estimates.push_back(std::move(x));
+  }
+  s.legacy_in_situ = r.legacy_in_situ;
+}
+
+void wall_drive_summary(RunSummary& s, const AnalysisResult& r) {
+  if (r.drive && r.wall_map) {
+    s.has_drive = true;
+    s.wall_map_source = r.wall_map_source;
+    s.wall_periods = r.wall_map->periods();
+    s.drive_right_half_total = r.drive->right_half_total_over_mg;
+    s.drive_theta = r.drive->theta;
+    s.drive_total = r.drive->total_over_mg;
+    s.drive_per_contact = r.drive->per_contact_over_mg;
+    s.drive_rows = r.drive->rows;
+  }
+  const WallDriveMeasure* m = used_wall_drive(r);
+  if (!m) return;
+  s.has_grain_drive = true;
+  s.grain_drive_source = m->source;
+  s.grain_drive_verdict = wall_drive_verdict(*m, r.thresholds.significance);
+  s.grain_drive_blocks = m->blocks;
+  s.grain_mean_contacts = m->mean_contacts;
+  s.grain_friction = m->friction;
+  s.grain_friction_se = m->friction_error;
+  s.grain_gravity = m->gravity;
+  s.grain_gravity_se = m->gravity_error;
+  s.grain_total = m->total;
+  s.grain_total_se = m->total_error;
+  s.grain_friction_rise = m->friction_rise;
+  s.grain_friction_descent = m->friction_descent;
+  s.grain_gravity_rise = m->gravity_rise;
+  s.grain_gravity_descent = m->gravity_descent;
+  s.eq4_lift = m->eq4.lift;
+  s.eq4_push = m->eq4.push;
+  s.eq4_gravity = m->eq4.gravity;
+}
+
+RunSummary summary_of(const std::string& path, const AnalysisResult& r, const GrainTable& grains,
+                      const DrumDescription& drum, const DumpOptions& dump) {
+  RunSummary s;
+  s.path = path;
+  s.format = r.format;
+  s.heavy = r.heavy;
+  s.light = r.light;
+  s.frames = r.frames;
+  s.window_frames = r.window_frames;
+  s.t_first = r.t_first;
+  s.t_last = r.t_last;
+  s.t_from = r.t_from;
+  s.window_source = r.window_source;
+  s.t_to = r.t_to;
+  s.nominal_Phi = r.nominal_Phi;
+  s.nominal_Phi_source = r.nominal_Phi_source;
+  s.Phi = r.filling.Phi;
+  s.phi = r.filling.phi;
+  s.fill_height = r.filling.height;
+  s.mu = r.mu;
+  s.gamma = r.gamma;
+  s.frequency = drum.frequency;
+  s.g = drum.g;
+  s.name = stem_of(path);
+  file_metadata(s, path, r, grains, drum, dump);
+  s.file_date = file_date(path);
+  const TheoryPrediction theory = predict_at_filling(s.phi, s.Phi, s.mu, s.gamma, s.rho_heavy, s.rho_light);
+  s.eq4_over_mg = theory.eq4_over_mg;
+  s.theory_direction = theory.direction;
+  s.drive_buoyancy_ratio = theory.drive_buoyancy_ratio;
+  flow_summary(s, r);
+  s.label = r.classification.label;
+  s.reason = r.classification.reason;
+  s.convection = r.classification.convection;
+  s.significance = r.classification.significance;
+  s.column_speed = r.classification.column_speed;
+  s.measured_direction = analysis::measured_direction(s.qbar, s.convection);
+  s.verdict = analysis::verdict_of(s.theory_direction, s.measured_direction, r.classification.claim);
+  s.vertical = r.indices.vertical;
+  s.radial = r.indices.radial;
+  s.eyes = r.indices.eyes;
+  s.z_heavy = r.centres.z_heavy;
+  s.z_light = r.centres.z_light;
+  s.x_heavy = r.centres.x_heavy;
+  s.x_light = r.centres.x_light;
+  wall_drive_summary(s, r);
+  if (const PaperCase* c = paper_case_near(s.nominal_Phi)) s.paper_case = c->name();
+  return s;
+}
+
+// Fig. 5: the mass centres (at most 3000 points) and the tracks (1500).
+void mass_centre_figure(RunData& data, const FrameCollector& c, const std::string& title) {
+  std::vector<size_t> idx(c.mc_t.size());
+  for (size_t k = 0; k < idx.size(); ++k) idx[k] = k;
+  idx = thin(idx, 3000);
+  data.centres.title = title;
+  for (const size_t k : idx) {
+    data.centres.t.push_back(c.mc_t[k]);
+    data.centres.z_heavy.push_back(c.mc_zh[k]);
+    data.centres.z_light.push_back(c.mc_zl[k]);
+    data.centres.x_heavy.push_back(c.mc_xh[k]);
+    data.centres.x_light.push_back(c.mc_xl[k]);
+  }
+  for (auto& t : data.tracks) {
+    t.x = thin(t.x, 1500);
+    t.z = thin(t.z, 1500);
+  }
+}
+
+// Fig. 9: bottom, middle and top (surface) subregions; the last
+// max(8 periods, 120 frames) of the window.
+void flow_figure(RunData& data, const FrameCollector& c, const AnalysisResult& r, const FlowRegions& regions,
+                 double grain_radius, const std::string& title) {
+  const RunSummary& s = data.summary;
+  if (c.flow_t.size() < 2) return;
+  int top = regions.count - 1;
+  if (std::isfinite(s.fill_height))
+    top = std::clamp(static_cast<int>(std::floor((s.fill_height - grain_radius - regions.bottom) / regions.height)),
+                     0, regions.count - 1);
+  data.box_bottom = 0;
+  data.box_top = top;
+  data.box_middle = top / 2;
+  const double span = 8.0 / std::max(s.frequency, 1e-9);
+  size_t first = c.flow_t.size() >= 120 ? c.flow_t.size() - 120 : 0;
+  while (first > 0 && c.flow_t.back() - c.flow_t[first] < span) --first;
+  plots::FlowRateSeries f;
+  f.title = title;
+  // The series are eulerian-lab Q_z,j (the paper's Eq. 6): Q̄± of the same estimator.
+  const FlowRateEstimate& eq6 = r.flow(FlowEstimator::eulerian_lab);
+  f.qbar_plus = std::max(0.0, eq6.q_plus);
+  f.qbar_minus = std::min(0.0, eq6.q_minus);
+  for (size_t k = first; k < c.flow_t.size(); ++k) {
+    f.t.push_back(c.flow_t[k]);
+    f.drum_z.push_back(c.flow_drum[k]);
+    f.q_bottom.push_back(c.flow_q[k][static_cast<size_t>(data.box_bottom)]);
+    f.q_middle.push_back(c.flow_q[k][static_cast<size_t>(data.box_middle)]);
+    f.q_top.push_back(c.flow_q[k][static_cast<size_t>(data.box_top)]);
+  }
+  if (f.t.size() >= 2 && std::isfinite(f.qbar_plus) && std::isfinite(f.qbar_minus)) data.flow = std::move(f);
+}
+
+// Fig. 6: the wall-force map, when it has at least 2 x 2 bins.
+void wall_map_figure(RunData& data, const AnalysisResult& r, const std::string& title) {
+  if (!r.wall_map || r.wall_map->theta_bins < 2 || r.wall_map->phase_bins < 2) return;
+  const WallForceMap& m = *r.wall_map;
+  plots::WallForceMap p;
+  p.title = title;
+  p.theta_bins = m.theta_bins;
+  p.phase_bins = m.phase_bins;
+  p.periods_averaged = std::isfinite(m.periods()) ? std::max(0.0, m.periods()) : 0.0;
+  for (int i = 0; i < m.theta_bins; ++i)
+    for (int k = 0; k < m.phase_bins; ++k) {
+      p.fn.push_back(m.mean_fn(i, k));
+      p.ftau.push_back(m.mean_ftau(i, k));
+    }
+  data.wall_map = std::move(p);
+}
+
+}  // namespace
+
+RunData collect_run(const std::string& path, const ReportOptions& o, bool with_animation) {
+  if (!fs::exists(path)) throw std::invalid_argument(path + ": no such file");
+  const WarningSink warn = o.warn ? WarningSink(o.warn) : stderr_warnings();
+  auto frames = open_frames(path, o.dump, warn);
+  const GrainTable& grains = frames->grains();
+  const DrumDescription& drum = frames->drum();
+  RunData data;
+  data.drum_radius = drum.radius;
+  FrameCollector c{grains, pick_tracks(grains, o.tracks, data.tracks), data.tracks, data.animation};
+  if (with_animation && o.animation_frames > 0) {
+    const TimeRange range = frames->time_range();
+    c.stride = std::max(1L, (range.frames + o.animation_frames - 1) / o.animation_frames);
+    c.animation_frames = o.animation_frames;
+  }
+  const AnalysisResult r =
+      analyze_file(path, o.dump, o.analysis, o.thresholds, [&](const FrameMeasures& m) { c(m); }, warn);
+  data.summary = summary_of(path, r, grains, drum, o.dump);
+  const RunSummary& s = data.summary;
+
+  const std::string title = s.name + " (Φ = " + num(s.Phi, 2) + ")";
+  // Fig. 3b: the last frame.
+  data.last_frame.title = s.name + ": " + s.label + ", t = " + num(c.last_t, 1) + " s";
+  data.last_frame.x = std::move(c.last_x);
+  data.last_frame.z = std::move(c.last_z);
+  data.last_frame.species.assign(grains.species.begin(), grains.species.end());
+  data.last_frame.radius = grains.radius;
+  mass_centre_figure(data, c, title);
+  flow_figure(data, c, r, o.analysis.regions, grains.size() ? grains.radius[0] : 0.002, title);
+  wall_map_figure(data, r, title);
+  return data;
+}
+
+}  // namespace drumseg::report

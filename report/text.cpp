@@ -1,0 +1,79 @@
+#include "text.h"
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "analysis/theory_comparison.h"
+#include "run_summary.h"
+
+namespace drumseg::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string utc(std::time_t t) {
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&t));
+  return buf;
+}
+}  // namespace
+
+std::string num(double v, int digits) {
+  if (!std::isfinite(v)) return std::isinf(v) ? (v > 0 ? "inf" : "-inf") : "n/a";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string sig(double v, int digits) {
+  if (!std::isfinite(v)) return std::isinf(v) ? (v > 0 ? "inf" : "-inf") : "n/a";
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+std::string signed_num(double v, int digits) {
+  const std::string s = num(v, digits);
+  return std::isfinite(v) && v >= 0 ? "+" + s : s;
+}
+
+std::string now_iso() { return utc(std::time(nullptr)); }
+
+std::string file_date(const std::string& path) {
+  std::error_code ec;
+  const auto ft = fs::last_write_time(path, ec);
+  if (ec) return "";
+  const auto sys = std::chrono::time_point_cast<std::chrono::seconds>(
+      ft - fs::file_time_type::clock::now() + std::chrono::system_clock::now());
+  return utc(std::chrono::system_clock::to_time_t(sys));
+}
+
+std::string direction_words(const std::optional<theory::Direction>& d) {
+  if (d == theory::Direction::ccw) return "counterclockwise (ccw)";
+  if (d == theory::Direction::cw) return "clockwise (cw)";
+  return analysis::direction_text(d);
+}
+
+std::string qbar_text(const RunSummary& r) { return sig(r.qbar, 4) + " ± " + sig(r.qbar_se, 2) + " s⁻¹"; }
+
+std::string scan_text(double block_time, double effective_samples) {
+  if (!std::isfinite(effective_samples) || effective_samples <= 0) return "error scan n/a";
+  return (std::isfinite(block_time) ? "blocks of " + sig(block_time, 2) + " s, " : std::string()) +
+         num(effective_samples, 0) + " independent samples";
+}
+
+std::string stem_of(const std::string& path) {
+  std::string name = fs::path(path).filename().string();
+  for (const std::string e : {".gz", ".h5", ".hdf5", ".dump", ".lammpstrj", ".txt"})
+    if (name.size() > e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0)
+      name.erase(name.size() - e.size());
+  return name;
+}
+
+std::string mu_key(double mu) { return sig(mu, 6); }
+
+}  // namespace drumseg::report

@@ -1,0 +1,47 @@
+// The report's document model: markdown and HTML of the same blocks; HTML
+// colours a cell by its verdict mark, never by what its text says.
+#include <gtest/gtest.h>
+
+#include "report/document.h"
+
+namespace {
+
+using namespace drumseg::report;
+using drumseg::analysis::Verdict;
+
+TEST(ReportDocument, CellsAreStyledByTheirMarkNotTheirText) {
+  Document doc;
+  doc.table({"run", "verdict"}, {{"a", Cell("agree", mark_of(Verdict::agree))},
+                                 {"agreed wording", "disagree is only a word here"},
+                                 {"c", Cell("no convection measured", mark_of(Verdict::no_convection_measured))},
+                                 {"d", Cell("window too short", mark_of(Verdict::window_too_short))}});
+  const std::string html = doc.html(".", "t");
+  EXPECT_NE(html.find("<td class=\"agree\">agree</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>disagree is only a word here</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"none\">no convection measured</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td>window too short</td>"), std::string::npos);
+  EXPECT_EQ(html.find("class=\"disagree\""), std::string::npos);
+}
+
+TEST(ReportDocument, MarkdownTableEscapesPipesAndHtmlEscapesMarkup) {
+  Document doc;
+  doc.h2("Runs");
+  doc.table({"a|b"}, {{"x < y & \"z\""}});
+  doc.note("Magnitudes: as measured");
+  const std::string md = doc.markdown();
+  EXPECT_NE(md.find("## Runs\n\n| a\\|b |\n| --- |\n| x < y & \"z\" |\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("Magnitudes: as measured\n\n"), std::string::npos);
+  const std::string html = doc.html(".", "t");
+  EXPECT_NE(html.find("<td>x &lt; y &amp; &quot;z&quot;</td>"), std::string::npos);
+  EXPECT_NE(html.find("<p class=\"note\">Magnitudes: as measured</p>"), std::string::npos);
+}
+
+TEST(ReportDocument, Base64OfTheRfc4648Examples) {
+  EXPECT_EQ(base64(""), "");
+  EXPECT_EQ(base64("f"), "Zg==");
+  EXPECT_EQ(base64("fo"), "Zm8=");
+  EXPECT_EQ(base64("foo"), "Zm9v");
+  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+}
+
+}  // namespace
