@@ -6,7 +6,9 @@ namespace drumseg::sim {
 // on x86-64 an AVX2 copy of each loop (four doubles) is chosen at load time
 // when the CPU has it. Neither uses FMA (sim builds with -ffp-contract=off),
 // so both give bitwise the same results as the scalar law.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__AVX2__)
+// GCC only: clang 14 names a target_clones member function apart from its
+// declaration, so that other translation units (the tests) cannot link it.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
 #define SIMD_CLONES [[gnu::target_clones("avx2", "default")]]
 #else
 #define SIMD_CLONES
@@ -32,7 +34,9 @@ struct ConstantsByContact {
 SIMD_CLONES void ContactBatch::evaluate(const PairConstants* pairs, double dt) {
   const int m = count;
   const ConstantsByContact<kSize> c(pairs, pair, m);
+#if !defined(__clang__)
 #pragma GCC ivdep
+#endif
   for (int q = 0; q < m; ++q) {
     const Triple d{dx[q], dy[q], dz[q]};
     const double dist = std::sqrt(dot(d, d));
@@ -53,7 +57,9 @@ SIMD_CLONES void ContactBatch::evaluate(const PairConstants* pairs, double dt) {
 SIMD_CLONES void WallContactBatch::evaluate(const PairConstants* walls, double dt) {
   const int m = count;
   const ConstantsByContact<kSize> c(walls, pair, m);
+#if !defined(__clang__)
 #pragma GCC ivdep
+#endif
   for (int q = 0; q < m; ++q) {
     const ContactLawResult r = contact_law({nx[q], ny[q], nz[q]}, overlap[q], {vx[q], vy[q], vz[q]},
                                            c[q], dt, {sx[q], sy[q], sz[q]});
