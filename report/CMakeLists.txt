@@ -10,6 +10,7 @@ add_library(drumseg_report
   figure_data.cpp
   qbar_curves.cpp
   sections.cpp
+  varied_parameters.cpp
   figures.cpp
   write_report.cpp
 )

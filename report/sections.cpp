@@ -1,5 +1,7 @@
 #include "sections.h"
 
+#include "varied_parameters.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -92,6 +94,28 @@ void summary_section(Document& doc, const std::vector<RunSummary>& runs) {
   std::vector<std::string> sentences;
   for (const auto& r : runs) sentences.push_back(verdict_sentence(r));
   doc.list(sentences);
+}
+
+void varied_section(Document& doc, const std::vector<RunSummary>& runs) {
+  std::vector<std::map<std::string, std::string>> params;
+  for (const auto& r : runs) params.push_back(r.parameters);
+  const std::vector<std::string> keys = varied_keys(params);
+  if (keys.empty()) return;
+  doc.h2("What differs between the runs");
+  doc.para("The simulation keys whose values differ between the runs (a `sweep --vary` screen, seeds, fills); "
+           "every other key is the same in all of them.");
+  std::vector<std::string> header{"run"};
+  header.insert(header.end(), keys.begin(), keys.end());
+  std::vector<Row> rows;
+  for (const auto& r : runs) {
+    Row row{Cell(r.name)};
+    for (const auto& k : keys) {
+      const auto it = r.parameters.find(k);
+      row.emplace_back(it == r.parameters.end() ? std::string("—") : it->second);
+    }
+    rows.push_back(std::move(row));
+  }
+  doc.table(header, rows);
 }
 
 void runs_section(Document& doc, const std::vector<RunSummary>& runs) {

@@ -22,6 +22,8 @@ extern const char* const kMagnitudes;
 void intro_section(Document& doc, size_t runs, const ReportOptions& options, const std::string& generated);
 void summary_section(Document& doc, const std::vector<RunSummary>& runs);
 void runs_section(Document& doc, const std::vector<RunSummary>& runs);
+// The keys that differ between the runs (varied_parameters.h), one row per run; nothing when none do.
+void varied_section(Document& doc, const std::vector<RunSummary>& runs);
 void paper_section(Document& doc, const std::vector<RunSummary>& runs);
 // `out`: report.json's "zero_crossings".
 void zero_crossing_section(Document& doc, const std::vector<RunSummary>& runs, nlohmann::ordered_json& out);

@@ -128,6 +128,7 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   const std::string generated = now_iso();
   intro_section(doc, in.summaries.size(), o, generated);
   summary_section(doc, in.summaries);
+  varied_section(doc, in.summaries);
   runs_section(doc, in.summaries);
   paper_section(doc, in.summaries);
   Json zero_json;

@@ -80,6 +80,7 @@ target_compile_definitions(app_export_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:dr
 add_dependencies(app_export_test drumseg)
 # --- report ---
 drumseg_add_test(report_document_test LIBS drumseg::report)
+drumseg_add_test(report_varied_parameters_test LIBS drumseg::report)
 drumseg_add_test(report_run_summary_test LIBS drumseg::report)
 drumseg_add_test(app_report_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)
 target_compile_definitions(app_report_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")

@@ -142,6 +142,12 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   const std::string md = slurp(path("rep/report.md"));
   EXPECT_NE(md.find("| case | N | Φ nominal / target | Φ measured | μ | Γ |"), std::string::npos);
   EXPECT_NE(md.find("## Time to result"), std::string::npos);
+  // The two drumseg runs differ in their friction (and the dump has none): tabulated per run.
+  const size_t varied = md.find("## What differs between the runs");
+  ASSERT_NE(varied, std::string::npos);
+  const std::string section = md.substr(varied, md.find("\n## ", varied + 1) - varied);
+  EXPECT_NE(section.find("contact.friction"), std::string::npos) << section;
+  EXPECT_EQ(section.find("run.wall_seconds"), std::string::npos) << "how a run went is not a varied key: " << section;
   EXPECT_NE(md.find("| case | N | simulated [s] | fill wall [s] | run wall [s] | particle-steps/s | threads |"),
             std::string::npos);
   const std::string cw_row = summary_row(md, "cw095"), ccw_row = summary_row(md, "ccw073"),
