@@ -8,21 +8,13 @@
 #include <stdexcept>
 
 #include "json_numbers.h"
+#include "thin.h"
 
 namespace drumseg::report {
 
 using Json = nlohmann::ordered_json;
 
 namespace {
-
-template <class T>
-std::vector<T> thin(const std::vector<T>& v, size_t max_points) {
-  if (v.size() <= max_points) return v;
-  std::vector<T> out;
-  const double step = static_cast<double>(v.size() - 1) / static_cast<double>(max_points - 1);
-  for (size_t k = 0; k < max_points; ++k) out.push_back(v[static_cast<size_t>(std::lround(k * step))]);
-  return out;
-}
 
 // Five significant digits: what a figure needs, and short JSON.
 double short_number(double v) {

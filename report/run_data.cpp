@@ -12,6 +12,7 @@
 #include "analysis/paper_cases.h"
 #include "sim/trajectory_writer.h"
 #include "text.h"
+#include "thin.h"
 
 namespace drumseg::report {
 
@@ -34,15 +35,6 @@ std::string drumseg_version_of(const std::string& path) {
   } catch (const H5::Exception&) {
     return "";
   }
-}
-
-template <class T>
-std::vector<T> thin(const std::vector<T>& v, size_t max_points) {
-  if (v.size() <= max_points) return v;
-  std::vector<T> out;
-  const double step = static_cast<double>(v.size() - 1) / static_cast<double>(max_points - 1);
-  for (size_t k = 0; k < max_points; ++k) out.push_back(v[static_cast<size_t>(std::lround(k * step))]);
-  return out;
 }
 
 // What the observer keeps of the frames: mass-centre series, the window's
