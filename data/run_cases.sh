@@ -6,11 +6,12 @@
 # grain counts (data/cases/*.ini); seeds 1 and 2 (A: seed 1). Everything else
 # is the default of shared/reference/parameters.md (d = 4 mm).
 #
-# One run at a time, one thread each (the other core stays free), in the
-# order of the queue below: the discriminating cases first. A rerun skips the
-# complete runs and resumes an interrupted one from its last checkpoint
-# (written every 5 min of wall time), so the script can be killed and
-# restarted at any moment:
+# One run at a time, one thread each, in the order of the queue below: the
+# discriminating cases first. Start the script once per free core: a run
+# being made by another copy is skipped (a lock file beside it). A rerun
+# skips the complete runs and resumes an interrupted one from its last
+# checkpoint (written every 5 min of wall time), so the script can be killed
+# and restarted at any moment:
 #
 #   bash data/run_cases.sh [WORKDIR] [FILTER]   (default /tmp/drumseg-cases;
 #                                                FILTER: a regex on run names)
@@ -37,6 +38,9 @@ run() {
   [[ "$name" =~ $filter ]] || return 0
   local out="$work/$name.h5"
   if complete "$out"; then echo "$name: complete"; return 0; fi
+  local lock
+  exec {lock}>"$work/$name.lock"
+  if ! flock -n "$lock"; then echo "$name: being run by another copy"; exec {lock}>&-; return 0; fi
   local args=(--config "$top/data/cases/$case.ini" --case.name "$name" --run.seed "$seed" --run.duration "$duration"
               --output.frame_interval 0.05 --output.average_from 2 --output.wall_sample_interval 0
               --output.checkpoint_interval 300 --threads 1 --out "$out")
@@ -48,8 +52,10 @@ run() {
   [ -e "$out" ] && args+=(--resume)
   echo "$name: start $(date -u +%FT%TZ)"
   local t0=$SECONDS
-  "$exe" simulate "${args[@]}" > "$work/$name.log" 2>&1
+  echo "== $(date -u +%FT%TZ) ${args[*]}" >> "$work/$name.log"
+  "$exe" simulate "${args[@]}" >> "$work/$name.log" 2>&1
   local rc=$?
+  exec {lock}>&-
   echo "$name: exit $rc after $((SECONDS - t0)) s wall $(date -u +%FT%TZ)"
 }
 
