@@ -82,4 +82,14 @@ Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, 
   return c;
 }
 
+std::string pattern_words(const std::string& label) {
+  if (label == "bne") return "Brazil-nut: heavy grains at the bottom, light on top";
+  if (label == "rbne") return "reverse Brazil-nut: heavy grains on top (as poured)";
+  if (label == "dumpling") return "dumpling: a core of heavy grains inside the light ones, no roll";
+  if (label == "ccw-two-eye") return "counterclockwise two-eye: heavy grains in two eyes, a counterclockwise roll";
+  if (label == "cw-two-eye") return "clockwise two-eye: heavy grains in two eyes, a clockwise roll";
+  if (label == "mixed") return "mixed: no clear segregation pattern";
+  return label;
+}
+
 }  // namespace drumseg::analysis

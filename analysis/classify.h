@@ -61,6 +61,11 @@ struct Classification {
   SignificanceClaim claim = SignificanceClaim::not_significant;  // of Q̄
 };
 
+// A label in words for a reader who does not know the abbreviations, e.g.
+// "Brazil-nut: heavy grains at the bottom, light on top"; the label itself
+// when it is not one of the six.
+std::string pattern_words(const std::string& label);
+
 // Throws std::runtime_error when an index or Q̄ is not finite (NaN).
 Classification classify(const SegregationIndices& indices, const FlowEvidence& flow,
                         const ClassifierThresholds& thresholds = {});

@@ -1,88 +1,132 @@
-// drumseg reproduce: the main job. Runs the paper's four cases (mu = 0.28)
-// — by default for a few seconds each, with --full for the paper's
-// durations (hours; checkpoints, rerun to resume) — then analyses them,
-// prints one line per case and writes the report with every figure
-// (DIR/report). Runs already complete are skipped; interrupted ones resumed.
-#include <omp.h>
+// drumseg reproduce: the main job. By default it continues each of the
+// paper's four cases (mu = 0.28) from its developed state shipped under
+// data/states/ for a few seconds; --from-scratch pours and settles instead,
+// --full runs the paper's durations from the pour (hours; checkpoints, rerun
+// to resume). The cases run side by side, one child `drumseg simulate` each
+// (DIR/runs/CASE.log), then are analysed, one line per case printed, and
+// the report written with every figure (DIR/report). Runs already complete
+// are skipped; interrupted ones resumed.
+#include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "analysis/analyze.h"
 #include "analysis/open_trajectory.h"
-#include "analysis/steady_state.h"
 #include "cli.h"
 #include "commands.h"
+#include "job_runner.h"
 #include "paper_cases.h"
 #include "report/write_report.h"
 #include "run_support.h"
-#include "sim/trajectory_writer.h"
+#include "shipped_states.h"
+
+#ifndef DRUMSEG_SOURCE_DIR
+#define DRUMSEG_SOURCE_DIR "."
+#endif
 
 namespace drumseg::app {
 
 namespace fs = std::filesystem;
 
-int run_reproduce(const Args& args) {
-  std::string out;
-  double duration = 4.0, average_from = 1.0, mu = 0.28;
-  int threads = 2;
-  po::options_description opts("Reproduce options");
-  opts.add_options()("out,o", po::value<std::string>(&out), "output directory (required)")(
-      "full", "the paper's durations: average from its stable times (30-130 s) over 500 periods")(
-      "duration", po::value<double>(&duration)->default_value(4.0), "simulated seconds per case (default run)")(
-      "average-from", po::value<double>(&average_from)->default_value(1.0),
-      "start of the in-situ averages [s] (default run)")(
-      "mu", po::value<double>(&mu)->default_value(0.28, "0.28"), "friction coefficient, grain-grain and grain-wall")(
-      "threads", po::value<int>(&threads)->default_value(2), "OpenMP threads per run")(
-      "force", "rerun every case, overwriting earlier runs")("quiet,q", "no progress output");
-  const Parsed p = parse_command(args, opts);
-  if (p.help) {
-    print_help(std::cout, "drumseg reproduce --out DIR [--full] [--duration S] [--threads N] [--force]", opts);
-    return 0;
-  }
-  if (out.empty()) throw UsageError("--out is required");
-  check_range("--duration", duration, 0.05, 1e5);
-  check_range("--average-from", average_from, 0.0, 1e5);
-  check_range("--mu", mu, 0.0, 10.0);
-  check_range("--threads", threads, 1, 1024);
-  const bool full = p.vm.count("full") > 0, force = p.vm.count("force") > 0, quiet = p.vm.count("quiet") > 0;
-  if (!full && average_from >= duration)
-    throw UsageError("--average-from = " + std::to_string(average_from) + " must be below --duration");
+namespace {
 
-  const fs::path runs_dir = fs::path(out) / "runs";
-  fs::create_directories(runs_dir);
-  omp_set_dynamic(0);
-  install_stop_handlers();
-  std::vector<std::string> runs;
-  for (const analysis::PaperCase& pc : analysis::paper_cases()) {
-    sim::SimConfig c = paper_case_config(pc, mu);
-    c.duration = full ? pc.stable_from + 25.0 : duration;  // 500 periods at 20 Hz = 25 s
-    c.average_from = full ? pc.stable_from : average_from;
-    c.frame_interval = full ? 0.1 : 0.02;
-    c.wall_sample_interval = 0.0;  // the in-situ wall map replaces the raw records
-    c.checkpoint_interval = 30.0;
-    const std::string path = (runs_dir / (c.name + ".h5")).string();
-    runs.push_back(path);
-    if (!force && run_complete(path)) {
-      if (!quiet) std::cerr << "reproduce: " << c.name << " already complete, skipped\n";
-      continue;
-    }
-    sim::RunOptions o;
-    o.out = path;
-    o.threads = threads;
-    o.force = force;
-    o.resume = !force && fs::exists(path);
-    if (!quiet) std::cerr << "reproduce: case " << c.name << " (" << pc.n_heavy + pc.n_light << " grains, "
-                          << c.duration << " s)\n";
-    const sim::RunResult r = run_with_progress(c, o, "reproduce " + c.name, quiet);
-    if (!r.completed) {
-      std::cerr << "reproduce: interrupted; rerun the same command to continue\n";
-      return 130;
-    }
-  }
+struct Settings {
+  std::string out, states = std::string(DRUMSEG_SOURCE_DIR) + "/data/states", cases = "ABCD";
+  double duration = 5.0, average_from = 1.0, mu = 0.28;
+  int jobs = 1, threads = 1;
+  bool full = false, from_scratch = false, force = false, quiet = false;
+};
 
-  // One line per case: label, Q̄ (averaged from the steady-state time of the
-  // mass centres, analysis::analyze_file), and that time.
+// One case's run: its child command and what the report says of its start.
+struct CaseRun {
+  std::string letter, path;
+  double cost = 0;  // grains x simulated seconds: the longest start first
+  Job job;
+  bool skip = false;
+};
+
+std::string text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void write_ini(const std::string& path, const sim::SimConfig& c) {
+  std::ofstream f(path);
+  std::string section;
+  for (const auto& [key, value] : sim::to_key_values(c)) {
+    const auto dot = key.find('.');
+    if (key.substr(0, dot) != section) f << "[" << (section = key.substr(0, dot)) << "]\n";
+    f << key.substr(dot + 1) << " = " << value << "\n";
+  }
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+// The keys every reproduce run sets, whatever its start.
+std::vector<std::string> run_keys(const Settings& s, const std::string& name) {
+  return {"--threads",  std::to_string(s.threads), "--case.name", name, "--output.wall_sample_interval", "0",
+          "--output.checkpoint_interval", "30", "--contact.friction", text(s.mu), "--contact.wall_friction", "-1",
+         };
+}
+
+CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::vector<ShippedState>& states,
+                  const std::string& exe, const fs::path& runs_dir) {
+  sim::SimConfig c = paper_case_config(pc, s.mu);
+  CaseRun r;
+  r.letter = pc.name();
+  r.path = (runs_dir / (c.name + ".h5")).string();
+  r.job.name = r.letter;
+  r.job.log = (runs_dir / (c.name + ".log")).string();
+  if (!s.force && run_complete(r.path)) {
+    r.skip = true;
+    return r;
+  }
+  std::vector<std::string> argv{exe, "simulate", "--out", r.path};
+  const ShippedState* state = s.from_scratch || s.full ? nullptr : state_for_case(pc, states);
+  if (!s.force && fs::exists(r.path)) {
+    argv = {exe, "simulate", "--resume", "--out", r.path, "--threads", std::to_string(s.threads)};
+    r.cost = double(pc.n_heavy + pc.n_light) * s.duration;
+    r.job.argv = argv;
+    return r;
+  }
+  if (state) {
+    argv.insert(argv.end(), {"--from-state", state->path, "--duration", text(s.duration),
+                             "--output.frame_interval", "0.02"});
+    r.cost = double(state->grains) * s.duration;
+  } else {
+    c.duration = s.full ? pc.stable_from + 25.0 : s.duration;  // 500 periods at 20 Hz = 25 s
+    c.average_from = s.full ? pc.stable_from : s.average_from;
+    c.frame_interval = s.full ? 0.1 : 0.02;
+    const std::string ini = (runs_dir / (c.name + ".ini")).string();
+    write_ini(ini, c);
+    argv.insert(argv.end(), {"--config", ini});
+    r.cost = double(pc.n_heavy + pc.n_light) * c.duration;
+  }
+  if (s.force) argv.push_back("--force");
+  const auto keys = run_keys(s, c.name);
+  argv.insert(argv.end(), keys.begin(), keys.end());
+  r.job.argv = argv;
+  return r;
+}
+
+std::string start_words(const CaseRun& r, const Settings& s, const std::vector<ShippedState>& states,
+                        const analysis::PaperCase& pc) {
+  if (r.skip) return "already complete, skipped";
+  const ShippedState* state = s.from_scratch || s.full ? nullptr : state_for_case(pc, states);
+  if (r.job.argv.size() > 2 && r.job.argv[2] == "--resume") return "resuming " + r.path;
+  if (!state)
+    return (s.full || s.from_scratch ? std::string("poured and settled") : "no shipped state in " + s.states +
+                                                                               ": poured and settled") +
+           ", then " + text(s.full ? pc.stable_from + 25.0 : s.duration) + " s";
+  return "continues " + state->path + " (t = " + text(state->time) + " s" + (state->complete() ? "" : ", in progress") +
+         ") for " + text(s.duration) + " s";
+}
+
+void print_case_lines(const std::vector<std::string>& runs) {
   std::cout << "case            nominal_Phi  measured_Phi  pattern       Qbar [1/s]          estimator     steady_from\n";
   for (const auto& path : runs) {
     const analysis::AnalysisResult r = analysis::analyze_file(path, {}, {});
@@ -92,12 +136,104 @@ int run_reproduce(const Args& args) {
                 r.nominal_Phi, r.filling.Phi, r.classification.label.c_str(), est.q_bar, est.std_error,
                 analysis::to_string(r.flow_used), steady_text.c_str());
   }
+  std::fflush(stdout);
+}
 
+}  // namespace
+
+int run_reproduce(const Args& args) {
+  Settings s;
+  const int cores = std::max(1, int(std::thread::hardware_concurrency()));
+  s.jobs = std::min(4, cores);
+  po::options_description opts("Reproduce options");
+  opts.add_options()("out,o", po::value<std::string>(&s.out), "output directory (required)")(
+      "states", po::value<std::string>(&s.states)->default_value(s.states),
+      "developed states to continue (data/ship_states.sh; one per case is chosen: complete, the paper's Phi, "
+      "seed 1, latest)")(
+      "cases", po::value<std::string>(&s.cases)->default_value(s.cases), "the paper's cases to run, e.g. BD")(
+      "from-scratch", "pour and settle each case instead of continuing a shipped state")(
+      "full", "the paper's durations from the pour: average from its stable times (30-130 s) over 500 periods")(
+      "duration", po::value<double>(&s.duration)->default_value(5.0), "simulated seconds per case (default run)")(
+      "average-from", po::value<double>(&s.average_from)->default_value(1.0),
+      "start of the in-situ averages [s] (--from-scratch)")(
+      "mu", po::value<double>(&s.mu)->default_value(0.28, "0.28"), "friction coefficient, grain-grain and grain-wall")(
+      "jobs", po::value<int>(&s.jobs)->default_value(s.jobs), "cases run side by side (default: the cores, up to 4)")(
+      "threads", po::value<int>(&s.threads)->default_value(1), "OpenMP threads per case")(
+      "force", "rerun every case, overwriting earlier runs")("quiet,q", "no progress output");
+  const Parsed p = parse_command(args, opts);
+  if (p.help) {
+    print_help(std::cout,
+               "drumseg reproduce --out DIR [--cases ABCD] [--from-scratch | --full] [--duration S] [--jobs N] "
+               "[--threads N] [--force]",
+               opts);
+    return 0;
+  }
+  if (s.out.empty()) throw UsageError("--out is required");
+  check_range("--duration", s.duration, 0.05, 1e5);
+  check_range("--average-from", s.average_from, 0.0, 1e5);
+  check_range("--mu", s.mu, 0.0, 10.0);
+  check_range("--jobs", s.jobs, 1, 64);
+  check_range("--threads", s.threads, 1, 1024);
+  s.full = p.vm.count("full") > 0;
+  s.from_scratch = p.vm.count("from-scratch") > 0;
+  s.force = p.vm.count("force") > 0;
+  s.quiet = p.vm.count("quiet") > 0;
+  if (s.cases.empty() || s.cases.find_first_not_of("ABCD") != std::string::npos)
+    throw UsageError("--cases = '" + s.cases + "' is not allowed; allowed: letters of A, B, C, D (e.g. BD)");
+  if (s.full && s.from_scratch) throw UsageError("--full and --from-scratch exclude each other (--full pours too)");
+  if (s.from_scratch && s.average_from >= s.duration)
+    throw UsageError("--average-from = " + text(s.average_from) + " must be below --duration");
+  if (p.vm.count("states") && !p.vm["states"].defaulted() && !fs::is_directory(s.states))
+    throw UsageError("--states: " + s.states + " is not a directory");
+
+  const fs::path runs_dir = fs::path(s.out) / "runs";
+  fs::create_directories(runs_dir);
+  const std::string exe = fs::read_symlink("/proc/self/exe").string();
+  const std::vector<ShippedState> states = s.from_scratch || s.full ? std::vector<ShippedState>{}
+                                                                    : find_shipped_states(s.states);
+  std::vector<CaseRun> plan;
+  std::vector<std::string> runs;
+  for (const analysis::PaperCase& pc : analysis::paper_cases()) {
+    if (s.cases.find(pc.letter) == std::string::npos) continue;
+    plan.push_back(plan_case(pc, s, states, exe, runs_dir));
+    runs.push_back(plan.back().path);
+    if (!s.quiet) std::cerr << "reproduce: case " << pc.name() << ": " << start_words(plan.back(), s, states, pc) << "\n";
+  }
+  std::vector<CaseRun> todo;
+  for (const auto& r : plan)
+    if (!r.skip) todo.push_back(r);
+  std::stable_sort(todo.begin(), todo.end(), [](const CaseRun& a, const CaseRun& b) { return a.cost > b.cost; });
+  std::vector<Job> jobs;
+  for (const auto& r : todo) jobs.push_back(r.job);
+  if (!jobs.empty()) {
+    install_stop_handlers();
+    JobRunOptions o;
+    o.parallel = s.jobs;
+    o.stop = &stop_requested();
+    if (!s.quiet) {
+      std::cerr << "reproduce: " << jobs.size() << " run" << (jobs.size() == 1 ? "" : "s") << ", " << s.jobs
+                << " at a time (logs in " << runs_dir.string() << ")\n";
+      o.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << "\n"; };
+    }
+    const std::vector<int> status = run_jobs(jobs, o);
+    for (size_t k = 0; k < jobs.size(); ++k) {
+      if (status[k] == 0) continue;
+      if (stop_requested() || status[k] == 130 || status[k] == -1) {
+        std::cerr << "reproduce: interrupted; rerun the same command to continue\n";
+        return 130;
+      }
+      throw std::runtime_error("case " + jobs[k].name + " failed (exit " + std::to_string(status[k]) + "); see " +
+                               jobs[k].log);
+    }
+  }
+
+  print_case_lines(runs);
   report::ReportOptions report;  // rebuilt from the runs every time, into the same folder
-  if (!quiet) report.note = [](const std::string& s) { std::cerr << "reproduce: " << s << "\n"; };
-  const std::string report_dir = (fs::path(out) / "report").string();
+  report.long_runs_dir = std::string(DRUMSEG_SOURCE_DIR) + "/data/results/science";
+  if (!s.quiet) report.note = [](const std::string& line) { std::cerr << "reproduce: " << line << "\n"; };
+  const std::string report_dir = (fs::path(s.out) / "report").string();
   report::write_report(runs, report_dir, report);
-  if (!quiet) std::cerr << "reproduce: report in " << report_dir << "/report.html (and report.md, figures/)\n";
+  if (!s.quiet) std::cerr << "reproduce: report in " << report_dir << "/report.html (and report.md, figures/)\n";
   return 0;
 }
 

@@ -12,6 +12,8 @@ add_library(drumseg_report
   sections.cpp
   varied_parameters.cpp
   figures.cpp
+  verdict_panel.cpp
+  long_runs.cpp
   write_report.cpp
 )
 add_library(drumseg::report ALIAS drumseg_report)

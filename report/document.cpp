@@ -36,12 +36,18 @@ const char* css_class(Mark m) {
   return "";
 }
 
+// Fits any width from a phone's to a wide screen without scrolling the page
+// sideways: images shrink to their box, cells wrap at words, and a table
+// wider than the page (14 columns at 800 px) scrolls in its own box.
 const char* kStyle =
     "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;max-width:1250px;margin:2em auto;padding:0 1em;"
-    "color:#222;line-height:1.45}\n"
+    "color:#222;line-height:1.45;overflow-wrap:break-word}\n"
     "h1{border-bottom:2px solid #444}h2{border-bottom:1px solid #bbb;margin-top:2em}\n"
+    "img{max-width:100%;height:auto}\n"
+    "div.table{max-width:100%;overflow-x:auto}\n"
     "table{border-collapse:collapse;margin:0.6em 0 1.2em 0;font-size:0.9em}\n"
-    "th,td{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top}\n"
+    "th,td{border:1px solid #bbb;padding:3px 8px;text-align:left;vertical-align:top;overflow-wrap:break-word}\n"
+    "td img.thumb{display:block;width:100%;max-width:220px;min-width:60px}\n"
     "th{background:#eef1f5}tr:nth-child(even) td{background:#fafafa}\n"
     "td.agree{background:#d9f2d9 !important;font-weight:bold}\n"
     "td.disagree{background:#f8d4d0 !important;font-weight:bold}\n"
@@ -58,29 +64,38 @@ void markdown_table(std::ostream& out, const Block& b) {
   out << "\n";
   for (const auto& row : b.rows) {
     out << "|";
-    for (const auto& c : row) out << " " << md_cell(c.text) << " |";
+    for (const auto& c : row)
+      out << " " << (c.image.empty() ? "" : "![](" + c.image + ") ") << md_cell(c.text) << " |";
     out << "\n";
   }
   out << "\n";
 }
 
-void html_table(std::ostream& out, const Block& b) {
-  out << "<table>\n<tr>";
+std::string data_uri(const fs::path& file) {
+  const std::string ext = file.extension().string();
+  const std::string mime = ext == ".gif" ? "image/gif" : ext == ".svg" ? "image/svg+xml" : "image/png";
+  return "data:" + mime + ";base64," + base64(slurp(file));
+}
+
+void html_table(std::ostream& out, const Block& b, const fs::path& base) {
+  out << "<div class=\"table\"><table>\n<tr>";
   for (const auto& h : b.header) out << "<th>" << html_escape(h) << "</th>";
   out << "</tr>\n";
   for (const auto& row : b.rows) {
     out << "<tr>";
-    for (const auto& c : row) out << "<td" << css_class(c.mark) << ">" << html_escape(c.text) << "</td>";
+    for (const auto& c : row) {
+      out << "<td" << css_class(c.mark) << ">";
+      if (!c.image.empty())
+        out << "<img class=\"thumb\" alt=\"" << html_escape(c.text) << "\" src=\"" << data_uri(base / c.image) << "\">";
+      out << html_escape(c.text) << "</td>";
+    }
     out << "</tr>\n";
   }
-  out << "</table>\n";
+  out << "</table></div>\n";
 }
 
 void html_figure(std::ostream& out, const Block& b, const fs::path& base) {
-  const std::string bytes = slurp(base / b.image);
-  const std::string ext = fs::path(b.image).extension().string();
-  const std::string mime = ext == ".gif" ? "image/gif" : ext == ".svg" ? "image/svg+xml" : "image/png";
-  out << "<figure><img alt=\"" << html_escape(b.text) << "\" src=\"data:" << mime << ";base64," << base64(bytes)
+  out << "<figure><img alt=\"" << html_escape(b.text) << "\" src=\"" << data_uri(base / b.image)
       << "\"><figcaption>" << html_escape(b.text) << "</figcaption></figure>\n";
 }
 
@@ -152,7 +167,7 @@ std::string Document::markdown() const {
 
 std::string Document::html(const fs::path& base, const std::string& title) const {
   std::ostringstream out;
-  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << html_escape(title)
+  out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>" << html_escape(title)
       << "</title>\n<style>\n" << kStyle << "</style>\n</head>\n<body>\n";
   for (const Block& b : blocks_) {
     switch (b.kind) {
@@ -166,7 +181,7 @@ std::string Document::html(const fs::path& base, const std::string& title) const
         for (const auto& i : b.items) out << "<li>" << html_escape(i) << "</li>\n";
         out << "</ul>\n";
         break;
-      case Block::Kind::table: html_table(out, b); break;
+      case Block::Kind::table: html_table(out, b, base); break;
       case Block::Kind::figure: html_figure(out, b, base); break;
     }
   }

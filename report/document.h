@@ -20,8 +20,14 @@ Mark mark_of(analysis::Verdict v);
 struct Cell {
   std::string text;
   Mark mark = Mark::none;
+  std::string image;  // shown above the text: a path relative to the report (empty: none)
   Cell(std::string t, Mark m = Mark::none) : text(std::move(t)), mark(m) {}
   Cell(const char* t) : text(t) {}
+  static Cell with_image(std::string image, std::string t) {
+    Cell c(std::move(t));
+    c.image = std::move(image);
+    return c;
+  }
 };
 using Row = std::vector<Cell>;
 

@@ -53,7 +53,9 @@ void fig3b(FigureWriter& figs, const std::vector<RunData>& data, double R) {
   for (size_t k = 0; k < std::min<size_t>(data.size(), 8); ++k) panels.push_back(data[k].last_frame);
   figs.draw("fig3b_snapshots",
             "Fig. 3b: front view of the last frame of each run (pale: light glass, dark: heavy steel)" +
-                std::string(data.size() > 8 ? "; the first 8 runs" : ""),
+                std::string(data.size() > 8 ? "; the first 8 runs" : "") +
+                ". Look at where the dark grains sit: at the bottom (Brazil-nut), in a central core (dumpling), in "
+                "two off-axis eyes (two-eye) or still on top (as poured).",
             [&](const std::string& p) { plots::plot_snapshots(p, panels, R); });
 }
 
@@ -74,7 +76,9 @@ void fig5(FigureWriter& figs, const std::vector<RunData>& data, double R) {
   figs.draw("fig5_mass_centres",
             "Fig. 5: mass centres z̄ and x̄ of heavy (solid) and light (open) grains vs time, and a few grain "
             "tracks over the analysis window" +
-                std::string(data.size() > 6 ? "; the first 6 runs" : ""),
+                std::string(data.size() > 6 ? "; the first 6 runs" : "") +
+                ". Look at whether the heavy and light z̄ still move apart (segregation under way) or run flat (a "
+                "developed pattern), and at the sense in which the tracks loop (the roll).",
             [&](const std::string& p) { plots::plot_mass_centres(p, series, tracks, R); });
 }
 
@@ -87,7 +91,8 @@ void fig6(FigureWriter& figs, const std::vector<RunData>& data) {
                      "no run has a wall-force map (dumps carry none; drumseg files need wall samples or in-situ maps)");
   figs.draw("fig6_wall_force_maps",
             "Fig. 6: phase-averaged normal and tangential wall forces vs wall angle θ and time t/T (runs with a "
-            "wall-force map)",
+            "wall-force map). Look at the sign of the tangential force where the grains touch the rim while the "
+            "drum rises and falls: its average is the drive that Eq. 4 predicts.",
             [&](const std::string& p) { plots::plot_wall_force_maps(p, maps); });
 }
 
@@ -100,7 +105,9 @@ void fig8b(FigureWriter& figs, const std::vector<RunSummary>& summaries) {
   const double gamma = summaries.front().gamma;
   figs.draw("fig8b_theory",
             "Fig. 8b: Eq. 4 mean tangential wall drive F̄τ/(mg) vs filling angle φ at Γ = " + sig(gamma) +
-                " for the paper's μ = 0.1, 0.28 and the runs' μ, with its zero crossings",
+                " for the paper's μ = 0.1, 0.28 and the runs' μ, with its zero crossings. Look at where each "
+                "curve crosses zero: a counterclockwise drive on one side, clockwise on the other (the paper's "
+                "Fig. 8b).",
             [&](const std::string& p) { plots::plot_fig8b(p, mus, gamma); });
 }
 
@@ -119,7 +126,8 @@ void fig9(FigureWriter& figs, const std::vector<RunData>& data) {
             "Fig. 9: local flow rate Q_z,j (eulerian-lab: boxes fixed in the lab, lab v_z) of the bottom, middle "
             "and top (surface) subregions over the last frames of the window, with its Q̄⁺ (dashed), Q̄⁻ "
             "(dash-dot) and the drum position (" +
-                boxes + ")",
+                boxes + "). Look at Q̄⁺ and Q̄⁻ of the middle subregion: the sign of their sum is the Eulerian "
+                "roll sense, to set beside the transport Q̄.",
             [&](const std::string& p) { plots::plot_flow_rates(p, series); });
 }
 
@@ -130,7 +138,8 @@ void fig10(FigureWriter& figs, const std::vector<RunSummary>& summaries) {
   figs.draw("fig10_qbar_vs_phi",
             "Fig. 10: Q̄ ± se vs measured Φ, one curve per μ, the transport (the roll) and the paper's Eq. 6 "
             "(eulerian-lab) side by side, with the theory's zero crossings Φ* (dashed); letters mark runs at "
-            "the paper's cases A–D",
+            "the paper's cases A–D. Look at the sign of Q̄ on either side of the dashed Φ*: the theory says the "
+            "roll turns over there.",
             [&](const std::string& p) { plots::plot_qbar_panels(p, panels, letters); });
 }
 
@@ -138,7 +147,8 @@ void animation(FigureWriter& figs, const std::vector<RunData>& data, double R, d
   const auto first = std::find_if(data.begin(), data.end(), [](const RunData& d) { return !d.animation.empty(); });
   if (first == data.end()) return figs.skip("animation", kNoTrajectory);
   figs.draw("animation",
-            "Animation of " + first->summary.name + " (" + std::to_string(first->animation.size()) + " frames)",
+            "Animation of " + first->summary.name + " (" + std::to_string(first->animation.size()) +
+                " frames). Look at the dark (heavy) grains: whether they drift as a roll or stay put.",
             [&](const std::string& p) { plots::animate_snapshots(p, first->animation, R, delay); }, {".gif"});
 }
 
@@ -159,9 +169,9 @@ std::vector<Figure> draw_figures(const fs::path& out_dir, const std::vector<RunD
   fig3b(figs, data, R);
   fig5(figs, data, R);
   fig6(figs, data);
-  fig8b(figs, summaries);
   fig9(figs, data);
   fig10(figs, summaries);
+  fig8b(figs, summaries);
   if (o.animation) animation(figs, data, R, o.animation_delay);
   return figs.take();
 }

@@ -28,6 +28,7 @@ struct ReportOptions {
   int animation_frames = 48;             // at most this many frames, evenly spaced
   double animation_delay = 0.1;          // [s] per frame
   int tracks = 4;                        // grain tracks per run in Fig. 5 (half heavy)
+  std::string long_runs_dir;             // committed long runs to show (long_runs.h); empty: none
   std::function<void(const std::string&)> warn;  // warnings (null: stderr)
   std::function<void(const std::string&)> note;  // progress (null: silent)
 };

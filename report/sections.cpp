@@ -61,6 +61,10 @@ void intro_section(Document& doc, size_t runs, const ReportOptions& o, const std
                                                          "analysis/steady_state.h), the last half of a run without one")
                                            : "from " + sig(o.analysis.t_from) + " s") +
            (std::isnan(o.analysis.t_to) ? "" : " to " + sig(o.analysis.t_to) + " s") + ".");
+}
+
+void conventions_section(Document& doc, const ReportOptions& o) {
+  doc.h2("How to read the numbers");
   doc.note(kMagnitudes);
   doc.para(
       "Signs: F̄τ > 0 is a counterclockwise (ccw) drive on the right half of the drum; Q̄ > 0 is upward flow at the "

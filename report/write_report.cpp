@@ -10,6 +10,8 @@
 #include "drumseg_version.h"
 #include "figure_data.h"
 #include "figures.h"
+#include "long_runs.h"
+#include "verdict_panel.h"
 #include "json_numbers.h"
 #include "sections.h"
 #include "text.h"
@@ -122,22 +124,31 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   fs::create_directories(out / "figures");
   for (const auto& stem : figure_stems())
     for (const char* ext : {".png", ".svg", ".gif"}) fs::remove(out / "figures" / (stem + ext));
+  for (const auto& e : fs::directory_iterator(out / "figures"))  // panel_*.png, long_runs_fig10.png of an older report
+    if (const auto n = e.path().filename().string(); n.rfind("panel_", 0) == 0 || n == "long_runs_fig10.png")
+      fs::remove(e.path());
   const std::vector<Figure> figures = draw_figures(out, in.data, in.summaries, o, warn);
 
+  // The answer first (the paper's cases), then the figures, the committed
+  // long runs, the tables, and every number of every run last.
   Document doc;
   const std::string generated = now_iso();
+  const double k = o.thresholds.significance;
   intro_section(doc, in.summaries.size(), o, generated);
+  verdict_panel_section(doc, in.summaries, draw_panel_snapshots(out, in.data, warn), k);
+  Json fig_json = figures_section(doc, figures);
+  long_runs_section(doc, out, o.long_runs_dir, k, warn);
+  conventions_section(doc, o);
   summary_section(doc, in.summaries);
   varied_section(doc, in.summaries);
-  runs_section(doc, in.summaries);
   paper_section(doc, in.summaries);
   Json zero_json;
   zero_crossing_section(doc, in.summaries, zero_json);
   peer_section(doc, in.summaries);
-  time_to_result_section(doc, in.summaries);
   wall_drive_section(doc, in.summaries);
-  Json fig_json = figures_section(doc, figures);
+  time_to_result_section(doc, in.summaries);
   provenance_section(doc, in.summaries);
+  runs_section(doc, in.summaries);
 
   write_file(out / "report.md", doc.markdown());
   write_file(out / "report.html", doc.html(out, "drumseg report"));

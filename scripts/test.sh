@@ -7,7 +7,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+# Explicit: a build/ configured by scripts/quickstart.sh has them off.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDRUMSEG_BUILD_TESTS=ON -DDRUMSEG_BUILD_BENCH=ON \
+      -DDRUMSEG_BUILD_PYTHON=ON >/dev/null
 cmake --build build -j2
 ctest --test-dir build --output-on-failure -j2 --timeout 900
 [ "${DRUMSEG_PLAIN_ONLY:-0}" = 1 ] && exit 0

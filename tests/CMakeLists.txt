@@ -45,6 +45,9 @@ add_dependencies(app_simulate_cli_test drumseg)
 drumseg_add_test(app_state_cli_test LIBS drumseg::sim)
 target_compile_definitions(app_state_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_state_cli_test drumseg)
+drumseg_add_test(app_reproduce_cli_test LIBS drumseg::sim)
+target_compile_definitions(app_reproduce_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
+add_dependencies(app_reproduce_cli_test drumseg)
 drumseg_add_test(app_sweep_cli_test LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(app_sweep_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_sweep_cli_test drumseg)
@@ -76,10 +79,18 @@ add_dependencies(app_analysis_cli_test drumseg)
 drumseg_add_test(plots_figures_test LIBS drumseg::plots)
 # --- export ---
 drumseg_add_test(app_export_test LIBS drumseg::lammps_export nlohmann_json::nlohmann_json)
+drumseg_add_test(app_reproduce_support_test LIBS drumseg::reproduce_support)
+target_include_directories(app_reproduce_support_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_compile_definitions(app_export_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_export_test drumseg)
 # --- report ---
 drumseg_add_test(report_document_test LIBS drumseg::report)
+drumseg_add_test(report_verdict_panel_test LIBS drumseg::report)
+# The report's HTML in headless Chromium (skipped when none is installed).
+add_test(NAME report_render_in_chromium
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_render_test.py $<TARGET_FILE:drumseg>
+                 ${PROJECT_SOURCE_DIR}/data/results/science/report/report.json ${CMAKE_CURRENT_BINARY_DIR}/report_render)
+set_tests_properties(report_render_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 drumseg_add_test(report_varied_parameters_test LIBS drumseg::report)
 drumseg_add_test(report_run_summary_test LIBS drumseg::report)
 drumseg_add_test(app_report_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)

@@ -340,3 +340,12 @@ TEST(SyntheticFlow, AliasedFramesAreNotTrusted) {
 }
 
 }  // namespace
+
+TEST(PatternWords, EveryLabelOfTheClassifierHasWords) {
+  for (const std::string label : {"bne", "rbne", "ccw-two-eye", "dumpling", "cw-two-eye", "mixed"}) {
+    const std::string words = drumseg::analysis::pattern_words(label);
+    EXPECT_NE(words, label);
+    EXPECT_NE(words.find(':'), std::string::npos) << label;  // "name: what the grains do"
+  }
+  EXPECT_EQ(drumseg::analysis::pattern_words("no-such-label"), "no-such-label");
+}

@@ -193,7 +193,14 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
     EXPECT_EQ(html.compare(at, 10, "src=\"data:"), 0) << html.substr(at, 60);
     ++images;
   }
-  EXPECT_EQ(images, 7);  // fig3b, 5, 6, 8b, 9, 10, animation
+  // fig3b, 5, 6, 8b, 9, 10, animation, and the first screen's snapshots of
+  // the two runs at paper cases (ccw073: B, cw095: D; the dump is at none).
+  EXPECT_EQ(images, 7 + 2);
+  const size_t panel = md.find("## The paper's four cases: what drumseg finds");
+  ASSERT_NE(panel, std::string::npos);
+  EXPECT_LT(panel, md.find("## Figures"));
+  EXPECT_LT(md.find("| B (Φ 0.73): ccw073 |"), md.find("| D (Φ 0.95): cw095 |"));
+  EXPECT_NE(md.find("| D (Φ 0.95): cw095 |"), std::string::npos);
   EXPECT_EQ(html.find("<link"), std::string::npos);
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_NE(html.find("class=\"disagree\""), std::string::npos);

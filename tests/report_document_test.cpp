@@ -1,6 +1,10 @@
 // The report's document model: markdown and HTML of the same blocks; HTML
 // colours a cell by its verdict mark, never by what its text says.
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "report/document.h"
 
@@ -34,6 +38,19 @@ TEST(ReportDocument, MarkdownTableEscapesPipesAndHtmlEscapesMarkup) {
   const std::string html = doc.html(".", "t");
   EXPECT_NE(html.find("<td>x &lt; y &amp; &quot;z&quot;</td>"), std::string::npos);
   EXPECT_NE(html.find("<p class=\"note\">Magnitudes: as measured</p>"), std::string::npos);
+}
+
+TEST(ReportDocument, ACellImageIsLinkedInMarkdownAndEmbeddedInHtml) {
+  const auto dir = std::filesystem::temp_directory_path() / ("report_doc_img_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "figures");
+  { std::ofstream(dir / "figures" / "p.png", std::ios::binary) << "abc"; }  // base64 "YWJj"
+  Document doc;
+  doc.table({"run"}, {{Cell::with_image("figures/p.png", "bne")}});
+  EXPECT_NE(doc.markdown().find("| ![](figures/p.png) bne |"), std::string::npos);
+  const std::string html = doc.html(dir, "t");
+  EXPECT_NE(html.find("<img class=\"thumb\" alt=\"bne\" src=\"data:image/png;base64,YWJj\">bne</td>"),
+            std::string::npos);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ReportDocument, Base64OfTheRfc4648Examples) {

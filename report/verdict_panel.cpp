@@ -1,0 +1,130 @@
+#include "verdict_panel.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "analysis/classify.h"
+#include "analysis/paper_cases.h"
+#include "plots/fig3b.h"
+#include "text.h"
+
+namespace drumseg::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string roll_words(theory::Direction d) {
+  return d == theory::Direction::ccw ? "counterclockwise" : d == theory::Direction::cw ? "clockwise" : "no roll";
+}
+
+std::string parameter(const RunSummary& r, const std::string& key) {
+  const auto it = r.parameters.find(key);
+  return it == r.parameters.end() ? std::string() : it->second;
+}
+
+std::string start_text(const RunSummary& r) {
+  const std::string time = parameter(r, "state.time");
+  if (time.empty())
+    return r.format.rfind("drumseg", 0) == 0 ? "poured and settled, then vibrated from t = 0" : "read from a " + r.format + " file";
+  std::string made_by = parameter(r, "state.made_by");
+  if (made_by.empty()) made_by = parameter(r, "state.file");
+  return "continued from the state at t = " + sig(std::stod(time), 4) + " s of the run made by " + made_by +
+         "; this run: t = " + sig(r.t_first, 4) + "–" + sig(r.t_last, 4) + " s";
+}
+
+}  // namespace
+
+std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
+  const analysis::PaperCase* c = analysis::paper_case_near(r.nominal_Phi);
+  if (!c) return std::nullopt;
+  PanelRow p;
+  p.case_text = c->name() + " (Φ " + num(c->Phi, 2) + ")";
+  p.paper = analysis::pattern_words(c->pattern) + "; roll: " + roll_words(c->convection) + " (Q̄ = " +
+            sig(c->qbar, 3) + " s⁻¹)";
+  p.drumseg = analysis::pattern_words(r.label) + (r.label == c->pattern ? " — as the paper" : " — the paper differs") +
+              " (measured Φ " + num(r.Phi, 3) + ")";
+  p.roll = "Q̄ = " + qbar_text(r) + " (" + r.qbar_source + "): " +
+           (r.measured_direction == theory::Direction::none ? std::string("not significant")
+                                                            : roll_words(r.measured_direction));
+  p.theory = r.theory_direction ? roll_words(*r.theory_direction) + " (F̄τ/(mg) = " + signed_num(r.eq4_over_mg) + ")"
+                                : std::string("n/a (no measured filling)");
+  p.mark = mark_of(r.verdict);
+  const std::string se = sig(r.significance, 2) + " se";
+  switch (r.verdict) {
+    case analysis::Verdict::agree:
+      p.verdict = "agree";
+      p.reason = "the roll turns " + roll_words(r.measured_direction) + " as Eq. 4 predicts (|Q̄| = " + se + ")";
+      break;
+    case analysis::Verdict::disagree:
+      p.verdict = "disagree";
+      p.reason = "the roll turns " + roll_words(r.measured_direction) + ", Eq. 4 predicts " +
+                 roll_words(*r.theory_direction) + " (|Q̄| = " + se + ")";
+      break;
+    case analysis::Verdict::no_convection_measured:
+      p.verdict = "not significant";
+      p.reason = "|Q̄| = " + se + " < " + sig(significance, 2) + " se: no roll measured in this window" +
+                 (r.theory_direction ? "; Eq. 4 predicts " + roll_words(*r.theory_direction) : std::string());
+      break;
+    case analysis::Verdict::window_too_short:
+      p.verdict = "not significant";
+      p.reason = "the window is too short: Q̄'s error has not levelled off in the blocking scan";
+      break;
+    case analysis::Verdict::theory_no_drive:
+      p.verdict = "no claim";
+      p.reason = "Eq. 4 gives no drive at this Φ";
+      break;
+    case analysis::Verdict::no_measured_filling:
+      p.verdict = "no claim";
+      p.reason = "no measured filling: Eq. 4 cannot be evaluated";
+      break;
+  }
+  p.start = start_text(r);
+  return p;
+}
+
+std::map<std::string, std::string> draw_panel_snapshots(const fs::path& out_dir, const std::vector<RunData>& data,
+                                                        const std::function<void(const std::string&)>& warn) {
+  std::map<std::string, std::string> images;
+  int k = 0;
+  for (const auto& d : data) {
+    if (!analysis::paper_case_near(d.summary.nominal_Phi) || d.last_frame.x.empty()) continue;
+    const std::string name = "figures/panel_" + std::to_string(k++) + ".png";
+    try {
+      plots::plot_snapshots((out_dir / name).string(), {d.last_frame}, d.drum_radius);
+      images[d.summary.path] = name;
+    } catch (const std::exception& e) {
+      warn("snapshot of " + d.summary.name + " not drawn: " + e.what());
+    }
+  }
+  return images;
+}
+
+void verdict_panel_section(Document& doc, const std::vector<RunSummary>& runs,
+                           const std::map<std::string, std::string>& snapshots, double significance) {
+  std::vector<std::pair<std::string, const RunSummary*>> at_cases;
+  for (const auto& r : runs)
+    if (const analysis::PaperCase* c = analysis::paper_case_near(r.nominal_Phi)) at_cases.emplace_back(c->name(), &r);
+  if (at_cases.empty()) return;
+  std::stable_sort(at_cases.begin(), at_cases.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  doc.h2("The paper's four cases: what drumseg finds");
+  doc.para("Roll: Q̄ < 0 is a counterclockwise roll on the right half of the drum, Q̄ > 0 clockwise; a roll is "
+           "claimed when |Q̄| ≥ " + sig(significance, 2) + " standard errors (blocking scan). Theory: the sign of "
+           "Eq. 4's mean tangential wall drive at the measured Φ.");
+  std::vector<Row> rows;
+  std::vector<std::string> starts;
+  for (const auto& [letter, r] : at_cases) {
+    const PanelRow p = *panel_row(*r, significance);
+    const auto img = snapshots.find(r->path);
+    rows.push_back({Cell(p.case_text + ": " + r->name), Cell(p.paper),
+                    img == snapshots.end() ? Cell(p.drumseg) : Cell::with_image(img->second, p.drumseg), Cell(p.roll),
+                    Cell(p.theory), Cell(p.verdict + ": " + p.reason, p.mark)});
+    starts.push_back(r->name + ": " + p.start);
+  }
+  doc.table({"case", "the paper", "drumseg (last frame: dark = heavy)", "roll (measured)", "Eq. 4 at measured Φ",
+             "theory vs simulation"},
+            rows);
+  doc.list(starts);
+}
+
+}  // namespace drumseg::report

@@ -1,0 +1,97 @@
+// The report's first screen: one row per run at a paper case, its words
+// from the run's verdict, and where the run started.
+#include <gtest/gtest.h>
+
+#include "report/verdict_panel.h"
+
+namespace {
+
+using namespace drumseg::report;
+using drumseg::analysis::Verdict;
+using drumseg::theory::Direction;
+
+RunSummary run_at(double nominal_Phi, const std::string& label, Direction measured, Direction theory,
+                  Verdict verdict) {
+  RunSummary r;
+  r.name = "r";
+  r.path = "r.h5";
+  r.format = "drumseg-hdf5";
+  r.nominal_Phi = nominal_Phi;
+  r.Phi = nominal_Phi + 0.01;
+  r.label = label;
+  r.qbar = measured == Direction::ccw ? -20 : measured == Direction::cw ? 20 : 1;
+  r.qbar_se = 4;
+  r.significance = std::abs(r.qbar) / r.qbar_se;
+  r.qbar_source = "transport";
+  r.measured_direction = measured;
+  r.theory_direction = theory;
+  r.eq4_over_mg = theory == Direction::ccw ? 0.1 : -0.1;
+  r.verdict = verdict;
+  return r;
+}
+
+TEST(VerdictPanel, RunsAwayFromThePaperCasesHaveNoRow) {
+  EXPECT_FALSE(panel_row(run_at(0.60, "mixed", Direction::none, Direction::cw, Verdict::no_convection_measured), 3));
+  EXPECT_TRUE(panel_row(run_at(0.73, "mixed", Direction::none, Direction::cw, Verdict::no_convection_measured), 3));
+}
+
+TEST(VerdictPanel, CaseBWithTheRollOfThePaperAgrees) {
+  const auto p = *panel_row(run_at(0.73, "ccw-two-eye", Direction::ccw, Direction::ccw, Verdict::agree), 3);
+  EXPECT_EQ(p.case_text, "B (Φ 0.73)");
+  EXPECT_NE(p.paper.find("counterclockwise two-eye"), std::string::npos);
+  EXPECT_NE(p.drumseg.find("as the paper"), std::string::npos);
+  EXPECT_NE(p.roll.find(": counterclockwise"), std::string::npos);
+  EXPECT_EQ(p.verdict, "agree");
+  EXPECT_EQ(p.mark, Mark::agree);
+  EXPECT_NE(p.reason.find("5 se"), std::string::npos);
+}
+
+TEST(VerdictPanel, OppositeSensesDisagreeAndSayBoth) {
+  const auto p = *panel_row(run_at(0.95, "mixed", Direction::ccw, Direction::cw, Verdict::disagree), 3);
+  EXPECT_EQ(p.verdict, "disagree");
+  EXPECT_EQ(p.mark, Mark::disagree);
+  EXPECT_NE(p.reason.find("turns counterclockwise, Eq. 4 predicts clockwise"), std::string::npos);
+  EXPECT_NE(p.drumseg.find("the paper differs"), std::string::npos);
+}
+
+TEST(VerdictPanel, AWeakRollIsNotSignificantAndTheThresholdIsNamed) {
+  const auto p = *panel_row(run_at(0.48, "bne", Direction::none, Direction::cw, Verdict::no_convection_measured), 2.5);
+  EXPECT_EQ(p.verdict, "not significant");
+  EXPECT_NE(p.reason.find("< 2.5 se"), std::string::npos);
+  EXPECT_NE(p.roll.find("not significant"), std::string::npos);
+  const auto q = *panel_row(run_at(0.48, "bne", Direction::none, Direction::cw, Verdict::window_too_short), 3);
+  EXPECT_EQ(q.verdict, "not significant");
+  EXPECT_NE(q.reason.find("too short"), std::string::npos);
+}
+
+TEST(VerdictPanel, TheStartNamesTheStateAndItsTime) {
+  RunSummary r = run_at(0.87, "dumpling", Direction::none, Direction::cw, Verdict::no_convection_measured);
+  EXPECT_EQ(panel_row(r, 3)->start.rfind("poured and settled", 0), 0u);
+  r.parameters["state.time"] = "45.9332";
+  r.parameters["state.made_by"] = "bash data/run_cases.sh (drumseg abc1234), run C_target_s1";
+  r.t_first = 45.9332;
+  r.t_last = 50.9332;
+  EXPECT_EQ(panel_row(r, 3)->start,
+            "continued from the state at t = 45.93 s of the run made by bash data/run_cases.sh (drumseg abc1234), "
+            "run C_target_s1; this run: t = 45.93–50.93 s");
+}
+
+TEST(VerdictPanel, SectionOrdersRowsByCaseAndSkipsOtherRuns) {
+  std::vector<RunSummary> runs{run_at(0.95, "mixed", Direction::none, Direction::cw, Verdict::no_convection_measured),
+                               run_at(0.60, "mixed", Direction::none, Direction::cw, Verdict::no_convection_measured),
+                               run_at(0.48, "bne", Direction::none, Direction::cw, Verdict::no_convection_measured)};
+  Document doc;
+  verdict_panel_section(doc, runs, {}, 3);
+  const Block* table = nullptr;
+  for (const auto& b : doc.blocks())
+    if (b.kind == Block::Kind::table) table = &b;
+  ASSERT_NE(table, nullptr);
+  ASSERT_EQ(table->rows.size(), 2u);
+  EXPECT_EQ(table->rows[0][0].text.rfind("A ", 0), 0u);
+  EXPECT_EQ(table->rows[1][0].text.rfind("D ", 0), 0u);
+  Document none;
+  verdict_panel_section(none, {runs[1]}, {}, 3);
+  EXPECT_TRUE(none.blocks().empty());
+}
+
+}  // namespace
