@@ -153,9 +153,11 @@ StroboscopicFlowRate::StroboscopicFlowRate(const FlowRegions& regions, double fr
       sum_(static_cast<size_t>(regions.count), 0.0), pair_q_(static_cast<size_t>(regions.count), 0.0) {
   validate(regions);
   if (!(frequency > 0)) throw std::invalid_argument("StroboscopicFlowRate: frequency must be > 0");
-  if (!(options.phase_tolerance > 0) || options.history < 1 || !(options.min_elapsed_periods >= 0))
+  if (!(options.phase_tolerance > 0) || options.history < 1 || !(options.min_elapsed_periods >= 0) ||
+      options.period_multiple < 1)
     throw std::invalid_argument(
-        "StroboscopicFlowRate: need phase_tolerance > 0, history >= 1, min_elapsed_periods >= 0");
+        "StroboscopicFlowRate: need phase_tolerance > 0, history >= 1, min_elapsed_periods >= 0, "
+        "period_multiple >= 1");
 }
 
 void StroboscopicFlowRate::add(const Frame& fr) {
@@ -167,7 +169,8 @@ void StroboscopicFlowRate::add(const Frame& fr) {
     if (fr.time - it->time < min_dt || fr.time - it->time <= 0) continue;
     double d = std::fmod(std::abs(fr.phase - it->phase), two_pi);
     d = std::min(d, two_pi - d);
-    if (d <= options_.phase_tolerance) {
+    const long periods = std::lround((fr.time - it->time) * frequency_);
+    if (d <= options_.phase_tolerance && periods % options_.period_multiple == 0) {
       partner = &*it;
       break;
     }

@@ -30,8 +30,15 @@
 //
 // Stroboscopic estimate (transport): for each frame b, the newest earlier
 // frame a of the last `history` frames whose phase equals b's within
-// phase_tolerance (circularly) and which is at least min_elapsed_periods
-// periods older is its partner; the pair's estimate is
+// phase_tolerance (circularly), which is at least min_elapsed_periods
+// periods older and whose distance in periods is a multiple of
+// period_multiple is its partner. A vibrated bed's flight doubles its
+// period (at Gamma = 2.4 the drum's beds of 1 200-2 500 grains land at
+// heights alternating by 0.4-1.2 mm from one period to the next): pairs
+// one period apart would count that alternation as a displacement, and the
+// alternating pair series would make the blocking scan, which assumes
+// positive correlations, overstate the error several times; pairs an even
+// number of periods apart see the drift only. The pair's estimate is
 // Q_j = sum over grains i in box j at frame a of (z_i(b) - z_i(a)) / (t_b - t_a) / L_z
 // (drum-frame z: at equal phase the drum displacement is zero). Pairs are
 // averaged like frames; the error from the blocking scan of the pairs. column_grains
@@ -147,8 +154,9 @@ class FlowRateAverage {
 
 struct StroboscopicOptions {
   double phase_tolerance = 0.05;     // [rad]
-  int history = 64;                  // frames kept as candidate partners
-  double min_elapsed_periods = 0.5;  // partner at least this many periods older
+  int history = 256;                 // frames kept as candidate partners
+  double min_elapsed_periods = 1.5;  // partner at least this many periods older
+  int period_multiple = 2;           // and a multiple of this many periods older (1: any)
 };
 
 class StroboscopicFlowRate {

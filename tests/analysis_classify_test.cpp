@@ -269,6 +269,11 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
   for (const Pattern p : {Pattern::cw_two_eye, Pattern::ccw_two_eye}) {
     synthetic::Spec s;
     s.pattern = p;
+    // Rolls of 2 s, 8 in the window: the transport's pairs, 2 drive periods
+    // apart, see a chord of 18 degrees of a grain's orbit (a roll of 0.5 s:
+    // 72 degrees, whose chord runs 6 % short of the Eulerian flux).
+    s.roll_period = 2.0;
+    s.duration = 32.0;
     synthetic::Trajectory t(s);
     const fs::path path = fs::temp_directory_path() / ("drumseg-flow-sign-" + std::to_string(std::random_device{}()) +
                                                        "-" + std::to_string(static_cast<int>(p)) + ".h5");
@@ -280,8 +285,8 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
     for (const FlowEstimator e : {FlowEstimator::eulerian_lab, FlowEstimator::eulerian_drum})
       EXPECT_GT(sign * r.flow(e).q_bar, 3 * r.flow(e).std_error) << to_string(e);
     EXPECT_GT(sign * r.transport.q_bar, 10 * r.transport.std_error);
-    // The rolls turn once in 2 s: no sub-period loops, so the Eulerian and
-    // the transport estimates agree within 3 combined standard errors.
+    // No sub-period loops: the Eulerian and the transport estimates agree
+    // within 3 combined standard errors.
     EXPECT_LT(std::abs(r.minus_transport(FlowEstimator::eulerian_lab).value),
               3 * r.minus_transport(FlowEstimator::eulerian_lab).std_error);
     EXPECT_LT(r.frames_lab.std_error, 2 * r.transport.std_error);

@@ -40,7 +40,7 @@ using Kinematics = std::function<void(double t, Frame& frame)>;
 // Frames at `per_period` uniform phases (offset by half a step from the
 // phases where the test grains cross a box side) over `periods` periods,
 // analysed over the whole file; the transport pairs each frame with the one
-// a period earlier.
+// two periods earlier.
 AnalysisResult analyze_kinematics(int grains, const Kinematics& state, int per_period = 400, double periods = 4,
                                   FlowEstimator flow = FlowEstimator::transport) {
   GrainTable g;
@@ -65,7 +65,7 @@ AnalysisResult analyze_kinematics(int grains, const Kinematics& state, int per_p
   synthetic::VectorSource src(std::move(frames), g);
   AnalysisOptions o;
   o.t_from = 0.0;
-  o.strobe.history = per_period + 10;
+  o.strobe.history = 2 * per_period + 10;
   o.strobe.phase_tolerance = kPi / per_period;
   o.flow = flow;
   return analyze(src, nullptr, o);
@@ -86,7 +86,7 @@ TEST(FlowEstimators, RigidBedMovingWithTheDrumGivesZero) {
     }
   });
   const double one_grain = kA * kW / kLz;
-  EXPECT_GT(r.transport.samples, 1000);
+  EXPECT_GT(r.transport.samples, 700);  // pairs from the third period on: 2 of the 4 periods
   for (int j = 0; j < 25; ++j) {
     EXPECT_EQ(r.transport.mean[j], 0.0) << j;
     EXPECT_EQ(r.frames_drum.mean[j], 0.0) << j;

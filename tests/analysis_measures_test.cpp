@@ -139,6 +139,37 @@ TEST(FlowRate, StroboscopicEstimateRemovesAnAliasedBounce) {
   EXPECT_LT(a.std_error, 1e-6 * a.q_bar);
 }
 
+// A bed whose flight doubles its period (as the drum's beds do at Gamma =
+// 2.4): every grain lands h higher after odd periods than after even ones,
+// on top of a steady rise u, with one frame per period. Pairs two periods
+// apart see u exactly, with no error; pairs one period apart would see
+// N (u +- h f) / L_z alternating (20 +- 200 s^-1), a mean off by ~0.5 s^-1
+// and a blocking scan of the alternation stopping at its spread, 10 s^-1
+// against 0.
+TEST(FlowRate, StroboscopicEstimateIgnoresAPeriodDoubledBounce) {
+  const double f = 20, u = 0.002, h = 1e-3;
+  const FlowRegions regions;
+  StroboscopicFlowRate strobe(regions, f);
+  const int n = 50, periods = 400;
+  for (int k = 0; k < periods; ++k) {
+    Frame fr;
+    fr.time = k / f;
+    fr.phase = 0.0;
+    fr.resize(n);
+    for (int i = 0; i < n; ++i) {
+      fr.x[i] = -0.009 + 0.018 * i / n;
+      fr.y[i] = 0.01;
+      fr.z[i] = 0.002 + 0.0015 * i + u * fr.time + h * (k % 2);
+    }
+    strobe.add(fr);
+  }
+  const FlowRateEstimate s = strobe.result(10);
+  EXPECT_EQ(s.samples, periods - 2);
+  EXPECT_NEAR(s.q_bar, n * u / regions.height, 1e-9 * n * u / regions.height);
+  EXPECT_NEAR(s.std_error, 0.0, 1e-6);
+  EXPECT_FALSE(s.window_too_short);
+}
+
 // Why Eq. 6 and the grain transport can differ (data/results/science/
 // transport): grains on the column's right edge run a clockwise loop each
 // period, x = L_x/2 - a cos psi, z = z0 + b sin psi: inside the column while
@@ -150,7 +181,7 @@ TEST(FlowRate, BounceLoopsAcrossTheColumnEdgeGiveEq6FluxButNoTransport) {
   const FlowRegions regions;
   const int n = 20, per_period = 400;
   StroboscopicOptions options;
-  options.history = per_period + 10;             // the partner one period back,
+  options.history = 2 * per_period + 10;         // the partner two periods back,
   options.phase_tolerance = kPi / per_period;  // and no nearer phase
   StroboscopicFlowRate strobe(regions, f, options);
   FlowRateAverage frames(regions.count);
@@ -174,7 +205,7 @@ TEST(FlowRate, BounceLoopsAcrossTheColumnEdgeGiveEq6FluxButNoTransport) {
   const double eq6 = n * b * w / (kPi * regions.height);  // 120 s^-1
   EXPECT_NEAR(e.q_bar, eq6, 1e-3 * eq6);                  // 400 phases: quadrature error ~1e-5
   EXPECT_NEAR(s.q_bar, 0.0, 1e-9 * eq6);
-  EXPECT_GT(s.samples, 9 * per_period - 100);
+  EXPECT_GT(s.samples, 8 * per_period - 100);  // pairs from the third period on
 }
 
 TEST(FlowRate, StroboscopicNeedsAPartnerAtTheSamePhase) {
