@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <thread>
 
 #include "analysis/analyze.h"
@@ -41,10 +42,11 @@ struct Settings {
   bool full = false, from_scratch = false, force = false, quiet = false;
 };
 
-// One case's run: its child command and what the report says of its start.
+// One case's run: its child command, and how it starts in words.
 struct CaseRun {
-  std::string letter, path;
-  double cost = 0;  // grains x simulated seconds: the longest start first
+  std::string path;
+  std::string start;  // "continues STATE (t = 45.9 s) for 5 s", "poured and settled, ...", ...
+  double cost = 0;    // grains x simulated seconds: the longest start first
   Job job;
   bool skip = false;
 };
@@ -66,36 +68,37 @@ void write_ini(const std::string& path, const sim::SimConfig& c) {
   if (!f) throw std::runtime_error("cannot write " + path);
 }
 
-// The keys every reproduce run sets, whatever its start.
+// The keys every new reproduce run sets, whatever its start.
 std::vector<std::string> run_keys(const Settings& s, const std::string& name) {
-  return {"--threads",  std::to_string(s.threads), "--case.name", name, "--output.wall_sample_interval", "0",
-          "--output.checkpoint_interval", "30", "--contact.friction", text(s.mu), "--contact.wall_friction", "-1",
-         };
+  return {"--threads", std::to_string(s.threads), "--case.name", name, "--output.wall_sample_interval", "0",
+          "--output.checkpoint_interval", "30", "--contact.friction", text(s.mu), "--contact.wall_friction", "-1"};
 }
 
 CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::vector<ShippedState>& states,
                   const std::string& exe, const fs::path& runs_dir) {
   sim::SimConfig c = paper_case_config(pc, s.mu);
   CaseRun r;
-  r.letter = pc.name();
   r.path = (runs_dir / (c.name + ".h5")).string();
-  r.job.name = r.letter;
+  r.job.name = pc.name();
   r.job.log = (runs_dir / (c.name + ".log")).string();
   if (!s.force && run_complete(r.path)) {
     r.skip = true;
+    r.start = "already complete, skipped";
+    return r;
+  }
+  if (!s.force && fs::exists(r.path)) {
+    r.job.argv = {exe, "simulate", "--resume", "--out", r.path, "--threads", std::to_string(s.threads)};
+    r.start = "resuming " + r.path;
+    r.cost = double(pc.n_heavy + pc.n_light) * s.duration;
     return r;
   }
   std::vector<std::string> argv{exe, "simulate", "--out", r.path};
   const ShippedState* state = s.from_scratch || s.full ? nullptr : state_for_case(pc, states);
-  if (!s.force && fs::exists(r.path)) {
-    argv = {exe, "simulate", "--resume", "--out", r.path, "--threads", std::to_string(s.threads)};
-    r.cost = double(pc.n_heavy + pc.n_light) * s.duration;
-    r.job.argv = argv;
-    return r;
-  }
   if (state) {
     argv.insert(argv.end(), {"--from-state", state->path, "--duration", text(s.duration),
                              "--output.frame_interval", "0.02"});
+    r.start = "continues " + state->path + " (t = " + text(state->time) + " s" +
+              (state->complete() ? "" : ", in progress") + ") for " + text(s.duration) + " s";
     r.cost = double(state->grains) * s.duration;
   } else {
     c.duration = s.full ? pc.stable_from + 25.0 : s.duration;  // 500 periods at 20 Hz = 25 s
@@ -104,6 +107,8 @@ CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::v
     const std::string ini = (runs_dir / (c.name + ".ini")).string();
     write_ini(ini, c);
     argv.insert(argv.end(), {"--config", ini});
+    r.start = std::string(s.full || s.from_scratch ? "" : "no shipped state in " + s.states + ": ") +
+              "poured and settled, then " + text(c.duration) + " s";
     r.cost = double(pc.n_heavy + pc.n_light) * c.duration;
   }
   if (s.force) argv.push_back("--force");
@@ -111,19 +116,6 @@ CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::v
   argv.insert(argv.end(), keys.begin(), keys.end());
   r.job.argv = argv;
   return r;
-}
-
-std::string start_words(const CaseRun& r, const Settings& s, const std::vector<ShippedState>& states,
-                        const analysis::PaperCase& pc) {
-  if (r.skip) return "already complete, skipped";
-  const ShippedState* state = s.from_scratch || s.full ? nullptr : state_for_case(pc, states);
-  if (r.job.argv.size() > 2 && r.job.argv[2] == "--resume") return "resuming " + r.path;
-  if (!state)
-    return (s.full || s.from_scratch ? std::string("poured and settled") : "no shipped state in " + s.states +
-                                                                               ": poured and settled") +
-           ", then " + text(s.full ? pc.stable_from + 25.0 : s.duration) + " s";
-  return "continues " + state->path + " (t = " + text(state->time) + " s" + (state->complete() ? "" : ", in progress") +
-         ") for " + text(s.duration) + " s";
 }
 
 void print_case_lines(const std::vector<std::string>& runs) {
@@ -139,12 +131,10 @@ void print_case_lines(const std::vector<std::string>& runs) {
   std::fflush(stdout);
 }
 
-}  // namespace
-
-int run_reproduce(const Args& args) {
+// Parses and checks the options; nothing when --help was printed.
+std::optional<Settings> parse_settings(const Args& args) {
   Settings s;
-  const int cores = std::max(1, int(std::thread::hardware_concurrency()));
-  s.jobs = std::min(4, cores);
+  s.jobs = std::min(4, std::max(1, int(std::thread::hardware_concurrency())));
   po::options_description opts("Reproduce options");
   opts.add_options()("out,o", po::value<std::string>(&s.out), "output directory (required)")(
       "states", po::value<std::string>(&s.states)->default_value(s.states),
@@ -166,7 +156,7 @@ int run_reproduce(const Args& args) {
                "drumseg reproduce --out DIR [--cases ABCD] [--from-scratch | --full] [--duration S] [--jobs N] "
                "[--threads N] [--force]",
                opts);
-    return 0;
+    return std::nullopt;
   }
   if (s.out.empty()) throw UsageError("--out is required");
   check_range("--duration", s.duration, 0.05, 1e5);
@@ -183,9 +173,46 @@ int run_reproduce(const Args& args) {
   if (s.full && s.from_scratch) throw UsageError("--full and --from-scratch exclude each other (--full pours too)");
   if (s.from_scratch && s.average_from >= s.duration)
     throw UsageError("--average-from = " + text(s.average_from) + " must be below --duration");
-  if (p.vm.count("states") && !p.vm["states"].defaulted() && !fs::is_directory(s.states))
+  if (!p.vm["states"].defaulted() && !fs::is_directory(s.states))
     throw UsageError("--states: " + s.states + " is not a directory");
+  return s;
+}
 
+// Runs the cases not yet complete, the longest first, s.jobs at a time.
+// False when interrupted; throws when a case fails.
+bool run_cases(const std::vector<CaseRun>& plan, const Settings& s, const fs::path& runs_dir) {
+  std::vector<CaseRun> todo;
+  for (const auto& r : plan)
+    if (!r.skip) todo.push_back(r);
+  std::stable_sort(todo.begin(), todo.end(), [](const CaseRun& a, const CaseRun& b) { return a.cost > b.cost; });
+  std::vector<Job> jobs;
+  for (const auto& r : todo) jobs.push_back(r.job);
+  if (jobs.empty()) return true;
+  install_stop_handlers();
+  JobRunOptions o;
+  o.parallel = s.jobs;
+  o.stop = &stop_requested();
+  if (!s.quiet) {
+    std::cerr << "reproduce: " << jobs.size() << " run" << (jobs.size() == 1 ? "" : "s") << ", " << s.jobs
+              << " at a time (logs in " << runs_dir.string() << ")\n";
+    o.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << "\n"; };
+  }
+  const std::vector<int> status = run_jobs(jobs, o);
+  for (size_t k = 0; k < jobs.size(); ++k) {
+    if (status[k] == 0) continue;
+    if (stop_requested() || status[k] == 130 || status[k] == -1) return false;
+    throw std::runtime_error("case " + jobs[k].name + " failed (exit " + std::to_string(status[k]) + "); see " +
+                             jobs[k].log);
+  }
+  return true;
+}
+
+}  // namespace
+
+int run_reproduce(const Args& args) {
+  const std::optional<Settings> parsed = parse_settings(args);
+  if (!parsed) return 0;
+  const Settings& s = *parsed;
   const fs::path runs_dir = fs::path(s.out) / "runs";
   fs::create_directories(runs_dir);
   const std::string exe = fs::read_symlink("/proc/self/exe").string();
@@ -197,36 +224,12 @@ int run_reproduce(const Args& args) {
     if (s.cases.find(pc.letter) == std::string::npos) continue;
     plan.push_back(plan_case(pc, s, states, exe, runs_dir));
     runs.push_back(plan.back().path);
-    if (!s.quiet) std::cerr << "reproduce: case " << pc.name() << ": " << start_words(plan.back(), s, states, pc) << "\n";
+    if (!s.quiet) std::cerr << "reproduce: case " << pc.name() << ": " << plan.back().start << "\n";
   }
-  std::vector<CaseRun> todo;
-  for (const auto& r : plan)
-    if (!r.skip) todo.push_back(r);
-  std::stable_sort(todo.begin(), todo.end(), [](const CaseRun& a, const CaseRun& b) { return a.cost > b.cost; });
-  std::vector<Job> jobs;
-  for (const auto& r : todo) jobs.push_back(r.job);
-  if (!jobs.empty()) {
-    install_stop_handlers();
-    JobRunOptions o;
-    o.parallel = s.jobs;
-    o.stop = &stop_requested();
-    if (!s.quiet) {
-      std::cerr << "reproduce: " << jobs.size() << " run" << (jobs.size() == 1 ? "" : "s") << ", " << s.jobs
-                << " at a time (logs in " << runs_dir.string() << ")\n";
-      o.progress = [](const std::string& line) { std::cerr << "reproduce: " << line << "\n"; };
-    }
-    const std::vector<int> status = run_jobs(jobs, o);
-    for (size_t k = 0; k < jobs.size(); ++k) {
-      if (status[k] == 0) continue;
-      if (stop_requested() || status[k] == 130 || status[k] == -1) {
-        std::cerr << "reproduce: interrupted; rerun the same command to continue\n";
-        return 130;
-      }
-      throw std::runtime_error("case " + jobs[k].name + " failed (exit " + std::to_string(status[k]) + "); see " +
-                               jobs[k].log);
-    }
+  if (!run_cases(plan, s, runs_dir)) {
+    std::cerr << "reproduce: interrupted; rerun the same command to continue\n";
+    return 130;
   }
-
   print_case_lines(runs);
   report::ReportOptions report;  // rebuilt from the runs every time, into the same folder
   report.long_runs_dir = std::string(DRUMSEG_SOURCE_DIR) + "/data/results/science";
