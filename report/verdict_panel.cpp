@@ -29,7 +29,12 @@ std::string start_text(const RunSummary& r) {
     return r.format.rfind("drumseg", 0) == 0 ? "poured and settled, then vibrated from t = 0" : "read from a " + r.format + " file";
   std::string made_by = parameter(r, "state.made_by");
   if (made_by.empty()) made_by = parameter(r, "state.file");
-  return "continued from the state at t = " + sig(std::stod(time), 4) + " s of the run made by " + made_by +
+  const double t = std::stod(time);
+  const std::string until = parameter(r, "state.run_duration");
+  const std::string going = !until.empty() && std::stod(until) > t + 1e-6
+                                ? " (that run was still going: it is to reach " + sig(std::stod(until), 4) + " s)"
+                                : "";
+  return "continued from the state at t = " + sig(t, 4) + " s of the run made by " + made_by + going +
          "; this run: t = " + sig(r.t_first, 4) + "–" + sig(r.t_last, 4) + " s";
 }
 

@@ -91,6 +91,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
                                              {"run.threads", std::to_string(o.threads)}};
     if (from.count("case.name")) attrs["state.case"] = from.at("case.name");
     if (from.count("state.made_by")) attrs["state.made_by"] = from.at("state.made_by");
+    if (from.count("run.duration")) attrs["state.run_duration"] = from.at("run.duration");  // what its run was going to
     writer.emplace(o.out, *simulation, o.force, attrs);
     writer->append_frame(*simulation);
     writer->write_checkpoint(*simulation, averages);

@@ -36,6 +36,7 @@ TEST(ReproduceCli, ContinuesTheShippedStateOfACaseAndSaysSoInTheReport) {
   ASSERT_TRUE(params.count("state.time"));
   EXPECT_NEAR(std::stod(params.at("state.time")), 0.1, 1e-9);
   EXPECT_EQ(params.at("state.made_by"), "test bed");
+  EXPECT_NEAR(std::stod(params.at("state.run_duration")), 0.1, 1e-9);  // the state's run was complete
   EXPECT_NEAR(sim::checkpoint_time(run), 0.2, 1e-9);  // 0.1 s of the state + 0.1 s here
   const std::string md = slurp(dir / "out" / "report" / "report.md");
   const auto panel = md.find("## The paper's four cases");

@@ -74,6 +74,11 @@ TEST(VerdictPanel, TheStartNamesTheStateAndItsTime) {
   EXPECT_EQ(panel_row(r, 3)->start,
             "continued from the state at t = 45.93 s of the run made by bash data/run_cases.sh (drumseg abc1234), "
             "run C_target_s1; this run: t = 45.93–50.93 s");
+  r.parameters["state.run_duration"] = "155";
+  EXPECT_NE(panel_row(r, 3)->start.find("run C_target_s1 (that run was still going: it is to reach 155 s)"),
+            std::string::npos);
+  r.parameters["state.run_duration"] = "45.9332";
+  EXPECT_EQ(panel_row(r, 3)->start.find("still going"), std::string::npos);
 }
 
 TEST(VerdictPanel, SectionOrdersRowsByCaseAndSkipsOtherRuns) {
