@@ -39,6 +39,13 @@ if(DRUMSEG_SANITIZE)
   add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
+  # Clang's UBSan checks (object-size, alignment, null) make Eigen's small
+  # functions too big for its inliner: a DEM step is then mostly calls to
+  # one-line coefficient accessors (twice the time, by perf). Forced
+  # inlining keeps every check, in the caller. (Measured with clang only.)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_definitions("EIGEN_STRONG_INLINE=inline __attribute__((always_inline))")
+  endif()
 endif()
 if(DRUMSEG_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer harness of fuzz/ (built by scripts/sanitize.sh in
-# build-asan) for SECONDS seconds of wall time, all at once, starting from the
-# seed corpus fuzz/corpus/<name>/ (left unchanged: new inputs go to a scratch
-# corpus). A crash, sanitizer report, leak or timeout fails the run and
+# build-asan) for SECONDS seconds of wall time each, one per core at a time
+# (five harnesses on 2 cores: three rounds, 3 x SECONDS), so that each gets
+# its SECONDS of a core; starting from the seed corpus fuzz/corpus/<name>/
+# (left unchanged: new inputs go to a scratch corpus). A crash, sanitizer report, leak or timeout fails the run and
 # leaves the input in BUILD_DIR/fuzz-artifacts/: add it to
 # fuzz/corpus/<name>/ (the fuzz_replay_* tests then run it in every build)
 # and fix the bug. Usage:
-#   scripts/fuzz.sh [SECONDS] [BUILD_DIR]       (CI: 60 s, five harnesses on 2 cores)
+#   scripts/fuzz.sh [SECONDS] [BUILD_DIR]       (CI: 60 s each; 3 min on 2 cores)
 # A long run of one harness, keeping what it finds in the seed corpus:
 #   build-asan/fuzz/fuzz_dump -max_total_time=3600 -jobs=2 -workers=2 \
 #       -rss_limit_mb=2048 -max_len=16384 fuzz/corpus/dump
@@ -37,8 +38,18 @@ run() {
     return 1
   fi
 }
-pids=()
-for t in "${targets[@]}"; do run "$t" & pids+=($!); done
-status=0
-for p in "${pids[@]}"; do wait "$p" || status=1; done
+cores=$(nproc)
+status=0 running=0
+for t in "${targets[@]}"; do
+  if [ "$running" -ge "$cores" ]; then
+    wait -n || status=1
+    running=$((running - 1))
+  fi
+  run "$t" &
+  running=$((running + 1))
+done
+while [ "$running" -gt 0 ]; do
+  wait -n || status=1
+  running=$((running - 1))
+done
 exit $status

@@ -34,6 +34,8 @@ TEST(TargetFill, SettledBedIsWithinTolerance) {
 TEST(TargetFill, RejectsATargetOutsideTheDrum) {
   SimConfig c;
   EXPECT_THROW(fill_to_target(c, 1, 1.2, 0.02, measured_phi), std::invalid_argument);
+  c.drum_radius = 0.02;      // the unreachable tolerance fails whatever the bed: a small, quick one
+  c.settle_max_time = 0.05;
   EXPECT_THROW(fill_to_target(c, 1, 0.35, 1e-9, measured_phi, 1), std::runtime_error);
 }
 
