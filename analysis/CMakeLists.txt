@@ -9,6 +9,7 @@ add_library(drumseg_analysis
   dump_reader.cpp
   frame_check.cpp
   open_trajectory.cpp
+  run_metadata.cpp
   in_situ.cpp
   bed_measures.cpp
   flow_rate.cpp
@@ -27,5 +28,5 @@ add_library(drumseg_analysis
 add_library(drumseg::analysis ALIAS drumseg_analysis)
 target_include_directories(drumseg_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumseg_analysis
-  PUBLIC drumseg::theory drumseg::sim drumseg_hdf5 nlohmann_json::nlohmann_json Boost::program_options
+  PUBLIC drumseg::theory drumseg::sim_data drumseg_hdf5 nlohmann_json::nlohmann_json Boost::program_options
   PRIVATE ZLIB::ZLIB drumseg_options)

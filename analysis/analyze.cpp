@@ -4,9 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "hdf5_reader.h"
 #include "theory/geometry.h"
-#include "sim/trajectory_writer.h"
 #include "theory/wall_drive.h"
 
 namespace drumseg::analysis {
@@ -78,7 +76,7 @@ const char* AnalysisResult::flow_source(FlowEstimator e) const {
   return "frames";
 }
 
-AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const AnalysisOptions& o,
+AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMetadata& run, const AnalysisOptions& o,
                        const ClassifierThresholds& thresholds, const FrameObserver& observer) {
   validate(thresholds);
   if (o.blocks < 2) throw std::invalid_argument("blocks = " + std::to_string(o.blocks) + " must be >= 2");
@@ -86,7 +84,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   const DrumDescription& drum = src.drum();
   AnalysisResult r;
   r.path = src.path();
-  r.format = dynamic_cast<Hdf5FrameSource*>(&src) ? "drumseg-hdf5" : "lammps-dump";
+  r.format = run.format;
   r.grains = static_cast<long>(grains.size());
   r.heavy = static_cast<long>(grains.count(kHeavy));
   r.light = static_cast<long>(grains.count(kLight));
@@ -121,30 +119,16 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
                                 "] s is empty (--to before --from)");
 
   r.mu = o.wall_friction;
-  if (std::isnan(r.mu)) {
-    r.mu = 0.28;
-    if (r.format == "drumseg-hdf5") r.mu = sim::read_config(r.path).grain_wall_friction();
-  }
+  if (std::isnan(r.mu)) r.mu = std::isnan(run.wall_friction) ? 0.28 : run.wall_friction;
   r.nominal_Phi = nominal_filling_fraction(grains.radius, drum.radius, drum.thickness, o.packing);
   r.nominal_Phi_source = "grain volume";
-  if (r.format == "drumseg-hdf5") {
-    const auto params = sim::read_parameters(r.path);
-    for (const char* key : {"case.target_Phi", "case.nominal_Phi"}) {  // the paper's value wins
-      const auto it = params.find(key);
-      if (it == params.end()) continue;
-      try {
-        const double v = std::stod(it->second);
-        if (v > 0 && v <= 1) {
-          r.nominal_Phi = v;
-          r.nominal_Phi_source = key;
-        }
-      } catch (const std::exception&) {
-      }
-    }
-    r.in_situ_lab = read_in_situ_flow_rate(r.path, FlowEstimator::eulerian_lab, r.t_from, o.blocks);
-    r.in_situ_drum = read_in_situ_flow_rate(r.path, FlowEstimator::eulerian_drum, r.t_from, o.blocks);
-    r.legacy_in_situ = has_legacy_in_situ_flow_rate(r.path);
+  if (!std::isnan(run.nominal_Phi)) {
+    r.nominal_Phi = run.nominal_Phi;
+    r.nominal_Phi_source = run.nominal_Phi_source;
   }
+  if (run.flow_lab) r.in_situ_lab = in_situ_flow_rate(*run.flow_lab, r.t_from, o.blocks);
+  if (run.flow_drum) r.in_situ_drum = in_situ_flow_rate(*run.flow_drum, r.t_from, o.blocks);
+  r.legacy_in_situ = run.legacy_in_situ;
 
   FlowRateAverage lab_avg(regions.count), drum_avg(regions.count);
   StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
@@ -229,18 +213,12 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
   if (r.in_situ_lab) r.in_situ_lab->estimate.column_grains = r.frames_lab.column_grains;
   if (r.in_situ_drum) r.in_situ_drum->estimate.column_grains = r.frames_drum.column_grains;
   r.flow_used = o.flow;
-  const FlowRateEstimate* used = &r.flow(r.flow_used);
+  const FlowRateEstimate* used = &r.used_flow();
 
-  std::optional<WallDriveSeries> drive_series, record_series;
-  double drive_block_time = 1.0;
-  if (r.format == "drumseg-hdf5") {
-    drive_series = read_in_situ_wall_drive(r.path);
-    const sim::SimConfig config = sim::read_config(r.path);
-    drive_block_time = sim::block_time_in_double_periods(config.block_time, config.frequency);
-  }
+  std::optional<WallDriveSeries> record_series;
   if (walls) {
     WallForceMap map = make_wall_force_map(o.theta_bins, o.phase_bins, drum.frequency);
-    WallDriveRecord record(o.phase_bins, drive_block_time, drum.g);
+    WallDriveRecord record(o.phase_bins, run.drive_block_time, drum.g);
     WallContactBlock block;
     while (walls->next(block)) {
       accumulate_wall_contacts(map, block, r.t_from, r.t_to, grains.mass, drum.g);
@@ -253,17 +231,17 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const Analysi
       r.wall_map_source = "wall contacts";
     }
   }
-  if (!r.wall_map && r.format == "drumseg-hdf5") {
+  if (!r.wall_map && run.wall_map) {
     double mean_mass = 0;
     for (const double m : grains.mass) mean_mass += m;
     mean_mass /= static_cast<double>(std::max<size_t>(1, grains.size()));
-    r.wall_map = read_in_situ_wall_map(r.path, drum.frequency, mean_mass, drum.g);
-    if (r.wall_map) r.wall_map_source = "in-situ";
+    r.wall_map = wall_force_map_of(*run.wall_map, drum.frequency, mean_mass, drum.g);
+    r.wall_map_source = "in-situ";
   }
   if (r.wall_map) r.drive = wall_drive(*r.wall_map);
   const double gamma = std::max(drum.gamma, 1e-12);
-  if (drive_series) {
-    r.drive_in_situ = measure_wall_drive(*drive_series, r.filling.phi, r.mu, gamma, r.t_from, r.t_to);
+  if (run.drive) {
+    r.drive_in_situ = measure_wall_drive(*run.drive, r.filling.phi, r.mu, gamma, r.t_from, r.t_to);
     if (r.drive_in_situ->blocks == 0) r.drive_in_situ.reset();
   }
   if (record_series) r.drive_record = measure_wall_drive(*record_series, r.filling.phi, r.mu, gamma);
@@ -322,7 +300,7 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
   }
   auto frames = open_frames(path, dump, warn);
   auto walls = use_wall_contacts ? open_wall_contacts(path) : nullptr;
-  AnalysisResult r = analyze(*frames, walls.get(), o, thresholds, observer);
+  AnalysisResult r = analyze(*frames, walls.get(), read_run_metadata(path), o, thresholds, observer);
   r.steady = steady;
   r.steady_window = window;
   if (steady.found) r.window_source = "steady state";
@@ -368,10 +346,10 @@ nlohmann::ordered_json wall_drive_json(const WallDriveMeasure& m, double k) {
 
 nlohmann::ordered_json to_json(const AnalysisResult& r) {
   using Json = nlohmann::ordered_json;
-  const FlowRateEstimate& used = r.flow(r.flow_used);
+  const FlowRateEstimate& used = r.used_flow();
   Json j;
   j["file"] = r.path;
-  j["format"] = r.format;
+  j["format"] = to_string(r.format);
   j["pattern"] = r.classification.label;
   j["reason"] = r.classification.reason;
   j["Qbar"] = json_number(used.q_bar);

@@ -44,6 +44,7 @@
 #include "frame.h"
 #include "in_situ.h"
 #include "open_trajectory.h"
+#include "run_metadata.h"
 #include "segregation.h"
 #include "steady_state.h"
 #include "theory_comparison.h"
@@ -92,7 +93,7 @@ using FrameObserver = std::function<void(const FrameMeasures&)>;
 
 struct AnalysisResult {
   std::string path;
-  std::string format;  // "drumseg-hdf5" or "lammps-dump"
+  FileFormat format = FileFormat::lammps_dump;
   long grains = 0, heavy = 0, light = 0;
   long frames = 0, window_frames = 0;
   double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
@@ -112,8 +113,11 @@ struct AnalysisResult {
   bool legacy_in_situ = false;  // a format-1 mixed in-situ flow rate was present and ignored
   FlowEstimator flow_used = FlowEstimator::transport;  // the one the classifier used
   // The estimate of e: an Eulerian one from the in-situ accumulators when
-  // the file has them, else from the frames.
+  // the file has them, else from the frames. The one rule for which
+  // estimate a number comes from: the label, summary.json, classify, sweep,
+  // reproduce and the report all read it here.
   const FlowRateEstimate& flow(FlowEstimator e) const;
+  const FlowRateEstimate& used_flow() const { return flow(flow_used); }
   const char* flow_source(FlowEstimator e) const;  // "frames" or "in-situ"
   // flow(e) - transport (zero for e = transport).
   FlowDifference minus_transport(FlowEstimator e) const { return difference(flow(e), transport); }
@@ -129,10 +133,13 @@ struct AnalysisResult {
   Classification classification;
 };
 
-// Throws std::invalid_argument for bad options (naming them), an empty
-// window or a bed of one species; reader errors propagate.
-AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const AnalysisOptions& options,
-                       const ClassifierThresholds& thresholds = {}, const FrameObserver& observer = {});
+// The frames (and wall-contact rows, when given) of one run with what its
+// file says about it (run_metadata.h; RunMetadata{} for a dump). Throws
+// std::invalid_argument for bad options (naming them), an empty window or a
+// bed of one species; reader errors propagate.
+AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const RunMetadata& run,
+                       const AnalysisOptions& options, const ClassifierThresholds& thresholds = {},
+                       const FrameObserver& observer = {});
 
 // A trajectory file from start to end: opens it (open_trajectory.h) and,
 // when options.t_from is NaN and options.steady_window, first reads the mass

@@ -34,7 +34,7 @@ struct ClassifierThresholds {
   double vertical = 0.35;
   double radial = 0.15;
   double eyes = 0.15;
-  double significance = 3.0;
+  double significance = kSignificanceThreshold;  // significance.h
   double min_column_speed = 2.5e-5;  // [m/s]
   double min_qbar = 0.0;             // [s^-1]
 };

@@ -54,6 +54,7 @@
 
 #include "blocking.h"
 #include "frame.h"
+#include "sim/trajectory_layout.h"
 
 namespace drumseg::analysis {
 
@@ -65,13 +66,15 @@ const char* to_string(FlowEstimator e);
 // The estimator of that name; nothing for another text.
 std::optional<FlowEstimator> flow_estimator_from(const std::string& name);
 
+// Default: the grid of the in-situ rates (sim/trajectory_layout.h); y_max
+// the thickness of the paper's drum (analyze() sets the file's).
 struct FlowRegions {
-  int count = 25;
-  double half_width = 0.010;  // L_x / 2 [m]
-  double y_min = 0.0;         // [m]
-  double y_max = 0.020;       // [m]
-  double height = 0.005;      // L_z [m]
-  double bottom = 0.0;        // z of the lowest box's floor [m]
+  int count = sim::layout::kFlowBoxes;
+  double half_width = sim::layout::kFlowBoxWidth / 2;  // L_x / 2 [m]
+  double y_min = 0.0;                                  // [m]
+  double y_max = 0.020;                                // [m]
+  double height = sim::layout::kFlowBoxHeight;         // L_z [m]
+  double bottom = 0.0;                                 // z of the lowest box's floor [m]
 };
 
 // Throws std::invalid_argument for a non-positive size or count.

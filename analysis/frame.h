@@ -16,11 +16,13 @@
 #include <vector>
 
 #include "drum_description.h"
+#include "sim/species.h"
 
 namespace drumseg::analysis {
 
-inline constexpr int kLight = 0;  // glass
-inline constexpr int kHeavy = 1;  // steel
+// The species ids of drumseg files, which dumps are mapped to (dump_reader.h).
+using sim::kHeavy;
+using sim::kLight;
 
 struct GrainTable {
   std::vector<long> id;         // file ids (drumseg files: 0..N-1)

@@ -10,7 +10,7 @@
 
 #include "frame_check.h"
 #include "sim/trajectory_layout.h"
-#include "sim/trajectory_writer.h"
+#include "sim/trajectory_reader.h"
 
 namespace drumseg::analysis {
 

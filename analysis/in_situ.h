@@ -34,12 +34,28 @@ struct InSituFlowRate {
   long blocks = 0;  // stored blocks used
 };
 
-// The in-situ flow rate of one Eulerian estimator (FlowEstimator::eulerian_lab
-// or eulerian_drum; transport throws std::invalid_argument). Nothing when the
-// file has none or it holds no sample. With from_time after the run's first
-// sample: only the whole blocks that start at or after from_time (the mean,
-// Q̄± and the error from those blocks; first_time/last_time their span),
-// nothing when no block does. min_blocks: the blocking scan's (blocking.h).
+// What one in-situ flow-rate group stores.
+struct InSituFlowRecord {
+  std::vector<double> mean;  // [bins], over the run's whole averaging window
+  long samples = 0;
+  double first_time = 0.0, last_time = 0.0, block_time = 0.0;
+  std::vector<std::vector<double>> blocks;  // [blocks][bins] means per block
+};
+
+// The group of one Eulerian estimator (FlowEstimator::eulerian_lab or
+// eulerian_drum; transport throws std::invalid_argument). Nothing when the
+// file has none or it holds no sample.
+std::optional<InSituFlowRecord> read_in_situ_flow_record(const std::string& path, FlowEstimator estimator);
+
+// The flow rate of a record. With from_time after the run's first sample:
+// only the whole blocks that start at or after from_time (the mean, Q̄± and
+// the error from those blocks; first_time/last_time their span), nothing
+// when no block does. min_blocks: the blocking scan's (blocking.h).
+std::optional<InSituFlowRate> in_situ_flow_rate(const InSituFlowRecord& record,
+                                                double from_time = -std::numeric_limits<double>::infinity(),
+                                                int min_blocks = BlockingOptions{}.min_blocks);
+
+// The two above in one call.
 std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, FlowEstimator estimator,
                                                      double from_time = -std::numeric_limits<double>::infinity(),
                                                      int min_blocks = BlockingOptions{}.min_blocks);
@@ -48,7 +64,21 @@ std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, Fl
 // boxes summing lab v_z: frames mixed box by box), which readers ignore.
 bool has_legacy_in_situ_flow_rate(const std::string& path);
 
+// What /observables/wall_force_map stores: sums per [theta][phase] bin
+// (row-major), and the span of the flow rates it was sampled with.
+struct InSituWallMapRecord {
+  int theta_bins = 0, phase_bins = 0;
+  long samples = 0;
+  std::vector<double> sum_fn, sum_ftau, count;
+  double t_first = 0.0, t_last = 0.0;
+};
+
 // Nothing when the file has no in-situ map or it holds no sample.
+std::optional<InSituWallMapRecord> read_in_situ_wall_map_record(const std::string& path);
+// The record as a WallForceMap of a drum at `frequency`; the per-theta drive
+// sums use mean_mass [kg] (the map does not know which grain touched).
+WallForceMap wall_force_map_of(const InSituWallMapRecord& record, double frequency, double mean_mass, double g);
+// The two above in one call.
 std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, double frequency, double mean_mass,
                                                   double g);
 

@@ -5,6 +5,14 @@
 
 namespace drumseg::analysis {
 
+const char* to_string(FileFormat f) { return f == FileFormat::drumseg_hdf5 ? "drumseg-hdf5" : "lammps-dump"; }
+
+std::optional<FileFormat> file_format_from(const std::string& name) {
+  for (const FileFormat f : {FileFormat::drumseg_hdf5, FileFormat::lammps_dump})
+    if (name == to_string(f)) return f;
+  return std::nullopt;
+}
+
 FileFormat detect_format(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::invalid_argument(path + ": no such file");
   return is_hdf5_file(path) ? FileFormat::drumseg_hdf5 : FileFormat::lammps_dump;

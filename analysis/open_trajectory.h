@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "dump_reader.h"
@@ -14,6 +15,10 @@
 namespace drumseg::analysis {
 
 enum class FileFormat { drumseg_hdf5, lammps_dump };
+// "drumseg-hdf5", "lammps-dump" (the names summary.json and report.json use).
+const char* to_string(FileFormat f);
+// The format of that name; nothing for another text.
+std::optional<FileFormat> file_format_from(const std::string& name);
 
 // Throws std::invalid_argument when the file does not exist.
 FileFormat detect_format(const std::string& path);

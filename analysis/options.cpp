@@ -151,7 +151,7 @@ po::options_description classifier_options() {
        "I_r at or above which the heavy grains form a core (dumpling; ccw-two-eye with Qbar < 0)")
       ("eyes-threshold", po::value<double>()->default_value(t.eyes, "0.15"),
        "I_e at or above which the heavy grains form two off-axis eyes")
-      ("significance", po::value<double>()->default_value(t.significance, "3"),
+      ("significance", po::value<double>()->default_value(t.significance),
        "convection needs |Qbar| >= this many standard errors")
       ("min-column-speed", po::value<double>()->default_value(t.min_column_speed, "2.5e-5"),
        "convection needs |Qbar| L_z / N_column >= this [m/s]")

@@ -6,12 +6,15 @@
 //                     no claim either way (the error is a lower bound);
 //   significant       when |x| >= k se and x != 0;
 //   not significant   otherwise.
-// k is ClassifierThresholds::significance (3 by default).
+// k is ClassifierThresholds::significance (--significance), by default
+// kSignificanceThreshold: the one place that number is written.
 #pragma once
 
 #include <cmath>
 
 namespace drumseg::analysis {
+
+inline constexpr double kSignificanceThreshold = 3.0;  // standard errors
 
 enum class SignificanceClaim { significant, not_significant, window_too_short };
 

@@ -44,6 +44,7 @@
 #include <vector>
 
 #include "frame.h"
+#include "significance.h"
 #include "sim/observables.h"
 #include "theory/wall_drive.h"
 
@@ -121,6 +122,6 @@ WallDriveMeasure measure_wall_drive(const WallDriveSeries& series, double phi, d
 // "undecided" when the total is not significant (or not finite) or Eq. 4
 // gives no direction (theory::direction_of); else "agree" or "disagree" by
 // sign.
-std::string wall_drive_verdict(const WallDriveMeasure& m, double significance = 3.0);
+std::string wall_drive_verdict(const WallDriveMeasure& m, double significance = kSignificanceThreshold);
 
 }  // namespace drumseg::analysis

@@ -57,7 +57,7 @@ int run_classify(const Args& args) {
       if (json) {
         array.push_back(classification_json(r));
       } else {
-        const FlowRateEstimate& e = r.flow(r.flow_used);
+        const FlowRateEstimate& e = r.used_flow();
         std::ostringstream line;
         line << std::setprecision(4) << file << "  " << r.classification.label << "  Qbar = " << e.q_bar << " +- "
              << e.std_error << " 1/s (" << to_string(r.flow_used) << ", " << to_string(r.classification.claim)

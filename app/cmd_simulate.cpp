@@ -12,7 +12,7 @@
 #include "commands.h"
 #include "run_support.h"
 #include "sim/state.h"
-#include "sim/trajectory_writer.h"
+#include "sim/trajectory_reader.h"
 
 namespace drumseg::app {
 

@@ -7,6 +7,8 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "sim/checkpoint.h"
+#include "sim/trajectory_reader.h"
 #include "sim/trajectory_writer.h"
 
 namespace drumseg::app {

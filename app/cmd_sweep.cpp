@@ -26,7 +26,7 @@
 #include "commands.h"
 #include "paper_cases.h"
 #include "run_support.h"
-#include "sim/trajectory_writer.h"
+#include "sim/trajectory_reader.h"
 
 namespace drumseg::app {
 
@@ -247,7 +247,7 @@ int run_sweep(const Args& args) {
   for (const auto& r : runs) {
     if (!run_complete(r.path)) continue;
     const analysis::AnalysisResult a = analysis::analyze_file(r.path, {}, {});
-    const auto& est = chosen_flow(a);
+    const auto& est = a.used_flow();
     const auto params = sim::read_parameters(r.path);
     auto number = [&](const char* key) -> nlohmann::ordered_json {
       const auto it = params.find(key);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "analysis/bed_measures.h"
-#include "sim/trajectory_writer.h"
+#include "sim/trajectory_reader.h"
 
 namespace drumseg::app {
 
@@ -92,6 +92,5 @@ bool run_complete(const std::string& path) {
   }
 }
 
-const analysis::FlowRateEstimate& chosen_flow(const analysis::AnalysisResult& r) { return r.flow(r.flow_used); }
 
 }  // namespace drumseg::app

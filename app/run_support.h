@@ -46,7 +46,4 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
 // True when `path` holds a run that finished (its wall time was recorded).
 bool run_complete(const std::string& path);
 
-// The flow-rate estimate the analysis chose (AnalysisResult::flow_used).
-const analysis::FlowRateEstimate& chosen_flow(const analysis::AnalysisResult& r);
-
 }  // namespace drumseg::app

@@ -5,7 +5,8 @@
 #include <filesystem>
 #include <tuple>
 
-#include "sim/trajectory_writer.h"
+#include "sim/checkpoint.h"
+#include "sim/trajectory_reader.h"
 
 namespace drumseg::app {
 

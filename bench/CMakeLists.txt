@@ -4,7 +4,7 @@ target_link_libraries(drum_bench PRIVATE drumseg::sim drumseg_options)
 # Analysis throughput (grain-frames/s) on synthetic HDF5 and gzip dumps.
 add_executable(analysis_throughput analysis_throughput.cpp)
 target_include_directories(analysis_throughput PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(analysis_throughput PRIVATE drumseg::analysis ZLIB::ZLIB drumseg_options)
+target_link_libraries(analysis_throughput PRIVATE drumseg::analysis drumseg::sim ZLIB::ZLIB drumseg_options)
 # Statistical agreement of two versions of sim/ (2 s drum-2400 runs, 3 seeds).
 add_executable(drum_agreement drum_agreement.cpp)
 target_link_libraries(drum_agreement PRIVATE drumseg::sim drumseg_options)

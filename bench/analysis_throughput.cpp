@@ -37,12 +37,12 @@ void time_file(const char* what, const std::string& path, long grains) {
     best_read = std::min(best_read, seconds_since(t0));
     auto again = open_frames(path, dump);
     const auto t1 = Clock::now();
-    const AnalysisResult r = analyze(*again, nullptr, AnalysisOptions{});
+    const AnalysisResult r = analyze(*again, nullptr, read_run_metadata(path), AnalysisOptions{});
     best_full = std::min(best_full, seconds_since(t1));
     auto third = open_frames(path, dump);
     long seen = 0;
     const auto t2 = Clock::now();
-    analyze(*third, nullptr, AnalysisOptions{}, ClassifierThresholds{}, [&](const FrameMeasures&) { ++seen; });
+    analyze(*third, nullptr, read_run_metadata(path), AnalysisOptions{}, ClassifierThresholds{}, [&](const FrameMeasures&) { ++seen; });
     best_observed = std::min(best_observed, seconds_since(t2));
     if (seen != frames) std::printf("observer saw %ld of %ld frames\n", seen, frames);
     if (rep == 0) std::printf("%s: %ld frames x %ld grains, pattern %s\n", what, frames, grains, r.classification.label.c_str());

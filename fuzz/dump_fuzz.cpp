@@ -52,7 +52,7 @@ void read_all(const std::string& path, const DumpOptions& options) {
     auto frames = open_frames(path, options, [](const std::string&) {});
     AnalysisOptions o;
     o.steady_window = false;
-    const AnalysisResult r = analyze(*frames, nullptr, o);
+    const AnalysisResult r = analyze(*frames, nullptr, RunMetadata{}, o);
     const SegregationIndices& ix = r.indices;
     if (!std::isfinite(ix.vertical) || !std::isfinite(ix.radial) || !std::isfinite(ix.eyes)) __builtin_trap();
   });

@@ -158,7 +158,7 @@ void read_all(const std::string& path) {
     auto walls = open_wall_contacts(path);
     AnalysisOptions o;
     o.steady_window = false;
-    const AnalysisResult r = analyze(*frames, walls.get(), o);
+    const AnalysisResult r = analyze(*frames, walls.get(), read_run_metadata(path), o);
     const SegregationIndices& ix = r.indices;
     if (!std::isfinite(ix.vertical) || !std::isfinite(ix.radial) || !std::isfinite(ix.eyes)) __builtin_trap();
   });

@@ -48,7 +48,7 @@ py::array_t<double> columns3(const std::vector<double>& a, const std::vector<dou
 }
 
 const char* format_name(analysis::FileFormat f) {
-  return f == analysis::FileFormat::drumseg_hdf5 ? "drumseg-hdf5" : "lammps-dump";
+  return analysis::to_string(f);
 }
 
 class Trajectory {

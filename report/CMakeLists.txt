@@ -20,4 +20,4 @@ add_library(drumseg::report ALIAS drumseg_report)
 target_include_directories(drumseg_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumseg_report
   PUBLIC drumseg::analysis drumseg::theory drumseg::plots nlohmann_json::nlohmann_json
-  PRIVATE drumseg::sim drumseg_hdf5 drumseg_options)
+  PRIVATE drumseg_options)

@@ -1,7 +1,5 @@
 #include "run_data.h"
 
-#include <H5Cpp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -10,7 +8,7 @@
 
 #include "analysis/open_trajectory.h"
 #include "analysis/paper_cases.h"
-#include "sim/trajectory_writer.h"
+#include "analysis/run_metadata.h"
 #include "text.h"
 #include "thin.h"
 
@@ -20,22 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace drumseg::analysis;
-
-std::string drumseg_version_of(const std::string& path) {
-  try {
-    H5::Exception::dontPrint();
-    H5::H5File f(path, H5F_ACC_RDONLY);
-    if (!f.nameExists("/h5md/creator")) return "";
-    H5::Group g = f.openGroup("/h5md/creator");
-    if (!g.attrExists("version")) return "";
-    H5::Attribute a = g.openAttribute("version");
-    std::string v;
-    a.read(a.getStrType(), v);
-    return v;
-  } catch (const H5::Exception&) {
-    return "";
-  }
-}
 
 // What the observer keeps of the frames: mass-centre series, the window's
 // Q_z,j series and tracked grains, the last frame and the animation.
@@ -114,15 +96,15 @@ std::vector<size_t> pick_tracks(const GrainTable& grains, int count, std::vector
 // radius columns (else steel/glass) and the reader's drum description.
 void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult& r, const GrainTable& grains,
                    const DrumDescription& drum, const DumpOptions& dump) {
-  if (r.format == "drumseg-hdf5") {
-    s.parameters = sim::read_parameters(path);
+  if (r.format == analysis::FileFormat::drumseg_hdf5) {
+    const RunMetadata run = read_run_metadata(path);
+    s.parameters = run.parameters;
     const auto it = s.parameters.find("case.name");
     if (it != s.parameters.end() && !it->second.empty() && it->second != "drum") s.name = it->second;
-    const sim::SimConfig cfg = sim::read_config(path);
-    s.rho_heavy = cfg.heavy.density;
-    s.rho_light = cfg.light.density;
+    s.rho_heavy = run.heavy_density;
+    s.rho_light = run.light_density;
     s.density_source = "file config";
-    s.drumseg_version = drumseg_version_of(path);
+    s.drumseg_version = run.drumseg_version;
     return;
   }
   double vol[2] = {0, 0}, mass[2] = {0, 0};
@@ -158,7 +140,7 @@ void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult&
 }
 
 void flow_summary(RunSummary& s, const AnalysisResult& r) {
-  const FlowRateEstimate& used = r.flow(r.flow_used);
+  const FlowRateEstimate& used = r.used_flow();
   s.qbar = used.q_bar;
   s.qbar_se = used.std_error;
   s.qbar_plus = used.q_plus;
@@ -228,7 +210,7 @@ RunSummary summary_of(const std::string& path, const AnalysisResult& r, const Gr
                       const DrumDescription& drum, const DumpOptions& dump) {
   RunSummary s;
   s.path = path;
-  s.format = r.format;
+  s.format = analysis::to_string(r.format);
   s.heavy = r.heavy;
   s.light = r.light;
   s.frames = r.frames;

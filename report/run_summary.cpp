@@ -159,7 +159,7 @@ RunSummary run_summary_from_json(const nlohmann::json& j) {
       return o.contains("claim") ? o["claim"].get<std::string>()
              : o.contains("Qbar_claim")
                  ? o["Qbar_claim"].get<std::string>()
-                 : std::string(to_string(analysis::significance_claim(q, se, false, 3.0)));
+                 : std::string(to_string(analysis::significance_claim(q, se, false, analysis::kSignificanceThreshold)));
     };
     s.qbar_claim = claim_of(j, s.qbar, s.qbar_se);
     s.qbar_block_time = number_of(j, "Qbar_block_time_s");

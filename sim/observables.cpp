@@ -29,10 +29,6 @@ FlowRateAccumulator::FlowRateAccumulator(FlowRateGrid grid, FlowFrame frame, dou
     throw std::invalid_argument("FlowRateAccumulator: bins, lx, lz and block_time must be > 0");
 }
 
-std::vector<double> FlowRateAccumulator::sample(const Simulation& sim) const {
-  return flow_rates(grid_, frame_, sim.positions(), sim.velocities(), sim.drum_position(), sim.drum_velocity());
-}
-
 void FlowRateAccumulator::add(double t, const std::vector<double>& q) {
   if (static_cast<int>(q.size()) != grid_.bins)
     throw std::invalid_argument("FlowRateAccumulator: a sample has the wrong number of bins");

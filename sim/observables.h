@@ -3,7 +3,8 @@
 //
 // - FlowRateAccumulator: the local flow rates of the paper's Section 3,
 //   Q_z,j = sum_i v_z,i / L_z over the grains i whose centre lies in
-//   subregion j; 25 subregions L_x x L_y x L_z = 20 x 20 x 5 mm stacked along
+//   subregion j; 25 subregions L_x x L_y x L_z = 20 x 20 x 5 mm (the grid of
+//   trajectory_layout.h, which analysis/flow_rate.h uses too) stacked along
 //   the drum's vertical centre line (|x| < L_x/2, all y, 5j mm <= z < 5(j+1)
 //   mm), boxes and velocity in one frame (FlowFrame):
 //     eulerian-lab:  boxes fixed in the lab at the drum's rest position, lab
@@ -20,6 +21,9 @@
 //   F_tau/(m_i g) (the friction in units of that grain's weight) and the sum
 //   of -sin(theta_i) (the tangential component of its weight, DESIGN.md
 //   signs: the ccw tangent at theta is (cos theta, sin theta)).
+//
+// They take plain arrays, not a Simulation: averages.h feeds them from one,
+// and the analysis reads their results without the simulation.
 #pragma once
 
 #include <algorithm>
@@ -27,14 +31,16 @@
 
 #include <vector>
 
-#include "simulation.h"
+#include "contact.h"
+#include "trajectory_layout.h"
+#include "wall_contact.h"
 
 namespace drumseg::sim {
 
 struct FlowRateGrid {
-  int bins = 25;
-  double lx = 0.020;  // [m]
-  double lz = 0.005;  // [m]
+  int bins = layout::kFlowBoxes;
+  double lx = layout::kFlowBoxWidth;   // [m]
+  double lz = layout::kFlowBoxHeight;  // [m]
 };
 
 enum class FlowFrame { lab, drum };
@@ -51,9 +57,6 @@ class FlowRateAccumulator {
  public:
   FlowRateAccumulator(FlowRateGrid grid, FlowFrame frame, double block_time);
 
-  // Q_z,j of the current state [1/s].
-  std::vector<double> sample(const Simulation& sim) const;
-  void add(const Simulation& sim) { add(sim.time(), sample(sim)); }
   // One sample q (grid().bins values) taken at time t.
   void add(double t, const std::vector<double>& q);
 
@@ -149,28 +152,5 @@ inline double block_time_in_double_periods(double block_time, double frequency) 
   const double two_periods = 2.0 / frequency;
   return two_periods * std::max(1.0, std::floor(block_time / two_periods + 1e-9));
 }
-
-// The accumulators of a run, as configured by the output.* keys.
-struct Averages {
-  explicit Averages(const SimConfig& c)
-      : flow_lab(FlowRateGrid{}, FlowFrame::lab, block_time_in_double_periods(c.block_time, c.frequency)),
-        flow_drum(FlowRateGrid{}, FlowFrame::drum, block_time_in_double_periods(c.block_time, c.frequency)),
-        map(c.map_theta_bins, c.map_phase_bins),
-        drive(c.map_phase_bins, block_time_in_double_periods(c.block_time, c.frequency), c.g) {}
-  FlowRateAccumulator flow_lab, flow_drum;
-  WallMapAccumulator map;
-  WallDriveAccumulator drive;
-  void add(const Simulation& sim) {
-    flow_lab.add(sim);
-    flow_drum.add(sim);
-    const auto contacts = sim.wall_contacts();
-    map.add(sim.phase(), contacts);
-    drive.add(sim.time(), sim.phase(), contacts, sim.mass());
-  }
-  // Whether the step about to be taken (number `next`, ending at time t) is sampled.
-  static bool sampled(const SimConfig& c, long next, double t) {
-    return t >= c.average_from && next % c.average_every == 0;
-  }
-};
 
 }  // namespace drumseg::sim

@@ -10,8 +10,10 @@
 #include <stdexcept>
 
 #include "initial_fill.h"
-#include "observables.h"
+#include "averages.h"
 #include "state.h"
+#include "checkpoint.h"
+#include "trajectory_reader.h"
 #include "trajectory_writer.h"
 
 namespace drumseg::sim {

@@ -25,12 +25,12 @@
 #include "contact.h"
 #include "drum.h"
 #include "neighbor_list.h"
+#include "species.h"
+#include "wall_contact.h"
 
 namespace drumseg::sim {
 
 struct WallContactBatch;
-
-enum Species { kLight = 0, kHeavy = 1 };
 
 // Everything that evolves, for checkpoints: restoring it continues a run
 // bitwise identically.
@@ -42,15 +42,6 @@ struct DynamicState {
   std::vector<Vec3> x, v, w, f, torque;
   std::vector<Vec3> wall_spring;  // 3 per grain, in WallId order
   NeighborList::State neighbors;
-};
-
-// One grain touching the cylindrical wall (DESIGN.md signs: F_n inward,
-// F_tau counterclockwise).
-struct WallContact {
-  int grain;
-  double theta;
-  double fn;
-  double ftau;
 };
 
 class Simulation {

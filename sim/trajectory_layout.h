@@ -7,7 +7,7 @@
 //   /particles/grains/position/{step,time,value}          value [frames][N][3] float32, drum frame [m]
 //   /particles/grains/velocity/{step,time,value}          drum frame [m/s]
 //   /particles/grains/angular_velocity/{step,time,value}  [rad/s]
-//   /particles/grains/species  [N] int32 (0 light, 1 heavy)
+//   /particles/grains/species  [N] int32 (species.h: 0 light, 1 heavy)
 //   /particles/grains/radius   [N] float64 [m]
 //   /particles/grains/mass     [N] float64 [kg]
 //   /observables/drum_position/{step,time,value}  z_vib [m] per frame
@@ -33,7 +33,8 @@
 //        the sampled steps, the right-half cylinder contacts, sum F_tau/(m_i g)
 //        and sum -sin(theta_i); attributes phase_bins, block_time, g
 //   /parameters                             one string attribute per config key
-//   /checkpoint                             full float64 state for --resume
+//   /checkpoint/slot{0,1}                   full float64 state for --resume: two
+//        alternating slots (names below), a slot valid once its seq >= 0
 //
 // Every dataset but box/edges is chunked with HDF5's Fletcher-32 checksum
 // filter (position, velocity and angular_velocity one frame per chunk), so
@@ -48,7 +49,17 @@
 // of the vibration, after the poured bed has settled.
 #pragma once
 
+#include "species.h"
+
 namespace drumseg::sim::layout {
+
+// The boxes of the local flow rates Q_z,j (the paper's Section 3): kFlowBoxes
+// boxes of L_x x L_z = kFlowBoxWidth x kFlowBoxHeight, stacked from the drum
+// bottom on its vertical centre line. The in-situ rates are stored on this
+// grid (attributes lx, lz) and the analysis of frames uses it by default.
+inline constexpr int kFlowBoxes = 25;
+inline constexpr double kFlowBoxWidth = 0.020;   // L_x [m]
+inline constexpr double kFlowBoxHeight = 0.005;  // L_z [m]
 
 inline constexpr const char* kGrains = "/particles/grains";
 inline constexpr const char* kPosition = "/particles/grains/position";
@@ -66,6 +77,7 @@ inline constexpr const char* kFlowRateDrum = "/observables/flow_rate_eulerian_dr
 inline constexpr const char* kLegacyFlowRate = "/observables/flow_rate";  // format 1: mixed frames
 inline constexpr const char* kWallMap = "/observables/wall_force_map";
 inline constexpr const char* kWallDrive = "/observables/wall_drive";
+inline constexpr const char* kCreator = "/h5md/creator";  // attributes name, version
 inline constexpr const char* kParameters = "/parameters";
 inline constexpr const char* kCheckpoint = "/checkpoint";
 
@@ -82,5 +94,44 @@ inline constexpr const char* kFormatAttr = "drumseg_format";  // = kFormatVersio
 inline constexpr int kFormatVersion = 2;  // 1: the mixed kLegacyFlowRate
 inline constexpr const char* kFrameAttr = "frame";            // = "drum"
 inline constexpr const char* kCompleteAttr = "complete";      // 1 when the run finished
+
+// Inside each in-situ flow-rate group (kFlowRateLab, kFlowRateDrum).
+inline constexpr const char* kFlowMean = "mean";               // [bins]
+inline constexpr const char* kFlowBlockMeans = "block_means";  // [blocks][bins]
+// Attributes of the in-situ groups.
+inline constexpr const char* kEstimatorAttr = "estimator";
+inline constexpr const char* kSamplesAttr = "samples";
+inline constexpr const char* kFirstTimeAttr = "first_time";
+inline constexpr const char* kLastTimeAttr = "last_time";
+inline constexpr const char* kBlockTimeAttr = "block_time";
+
+// A checkpoint slot, kCheckpoint/slot0 or slot1 (checkpoint.h): its
+// attributes, the grains' state and the averages' state.
+namespace checkpoint {
+inline constexpr const char* kSlotPrefix = "slot";
+inline constexpr const char* kSeq = "seq";  // < 0 while being written
+inline constexpr const char* kStep = "step";
+inline constexpr const char* kTime = "time";
+inline constexpr const char* kVibrating = "vibrating";
+inline constexpr const char* kFrames = "frames";        // frames written when it was taken
+inline constexpr const char* kWallRows = "wall_rows";   // wall-contact rows then
+// [N][3] float64 (wall_spring [3N][3], the neighbour list's own lengths).
+inline constexpr const char* kVectors[] = {"x", "v", "w", "f", "torque", "wall_spring", "nl_spring", "nl_xref"};
+inline constexpr const char* kSpecies = "species";        // [N] int32
+inline constexpr const char* kNeighborOffset = "nl_offset";
+inline constexpr const char* kNeighborPartner = "nl_partner";
+// The averages: flow_<estimator>_{sum,block_sum,blocks,scalars} per
+// flow-rate accumulator (estimator with '_' for '-'), the wall map's sums and
+// the wall drive's blocks (rows t_start, t_end, steps, contacts, friction,
+// gravity).
+inline constexpr const char* kFlowPrefix = "flow_";
+inline constexpr const char* kMapSamples = "map_samples";
+inline constexpr const char* kMapFn = "map_fn";
+inline constexpr const char* kMapFtau = "map_ftau";
+inline constexpr const char* kMapCount = "map_count";
+inline constexpr const char* kMapPhaseSamples = "map_phase_samples";
+inline constexpr const char* kDriveBlocks = "drive_blocks";
+inline constexpr const char* kDriveOpen = "drive_open";
+}  // namespace checkpoint
 
 }  // namespace drumseg::sim::layout

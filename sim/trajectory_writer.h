@@ -1,9 +1,10 @@
 // TrajectoryWriter: writes a run to HDF5 in the layout of
 // trajectory_layout.h (H5MD), flushing after every frame so that a killed
 // run leaves a readable file with every frame written so far, and keeps two
-// alternating checkpoint slots (a slot is marked valid only after its data is
-// on disk) from which --resume continues the run bitwise identically.
-// write_xdmf() writes the XDMF sidecar that ParaView and OVITO open.
+// alternating checkpoint slots (checkpoint.h) from which --resume continues
+// the run bitwise identically, and the results of the in-situ averages where
+// the readers look for them. write_xdmf() writes the sidecar of xdmf.h.
+// Reading a file's parameters: trajectory_reader.h.
 #pragma once
 
 #include <H5Cpp.h>
@@ -12,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "averages.h"
 #include "config.h"
-#include "observables.h"
 #include "simulation.h"
 
 namespace drumseg::sim {
@@ -72,14 +73,6 @@ class TrajectoryWriter {
   std::vector<double> frame_times_;
 };
 
-// The config stored in a trajectory's /parameters.
-SimConfig read_config(const std::string& path);
-// All string attributes of /parameters.
-std::map<std::string, std::string> read_parameters(const std::string& path);
-// The simulated time of the newest valid checkpoint (where --resume goes on).
-double checkpoint_time(const std::string& path);
-// The grains' state in the newest valid checkpoint of a run or state file.
-DynamicState read_checkpoint_state(const std::string& path);
 // A state file: the grains, the config, `extra` parameters and one
 // checkpoint of `sim`, no frames (what `simulate --from-state` starts from).
 void write_state_file(const std::string& path, const Simulation& sim, bool overwrite,

@@ -188,7 +188,7 @@ TEST(ClassifyRule, OneSpeciesBedIsRefused) {
   dump.heavy_types = {1, 2};  // every atom heavy
   auto frames = open_frames(path.string(), dump, [](const std::string&) {});
   try {
-    analyze(*frames, nullptr, AnalysisOptions{});
+    analyze(*frames, nullptr, RunMetadata{}, AnalysisOptions{});
     ADD_FAILURE() << "no throw";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("the bed has 60 heavy and 0 light grains"), std::string::npos) << e.what();
@@ -223,7 +223,7 @@ class SyntheticPatterns : public ::testing::TestWithParam<Pattern> {
   static AnalysisResult run(const std::string& path) {
     DumpOptions dump;  // defaults: the paper's drum, lab frame, species from the mass column
     auto frames = open_frames(path, dump, [](const std::string& w) { ADD_FAILURE() << "warning: " << w; });
-    return analyze(*frames, nullptr, AnalysisOptions{});
+    return analyze(*frames, nullptr, read_run_metadata(path), AnalysisOptions{});
   }
 };
 
@@ -233,7 +233,7 @@ TEST_P(SyntheticPatterns, Hdf5) {
   synthetic::write_hdf5(t, path);
   const AnalysisResult r = run(path);
   EXPECT_EQ(r.classification.label, synthetic::label_of(GetParam())) << r.classification.reason;
-  EXPECT_EQ(r.format, "drumseg-hdf5");
+  EXPECT_EQ(r.format, FileFormat::drumseg_hdf5);
   EXPECT_EQ(r.frames, t.frames());
   // Window: the last half.
   EXPECT_NEAR(r.t_from, 0.5 * t.spec().duration, 1e-9);
@@ -247,7 +247,7 @@ TEST_P(SyntheticPatterns, GzipDump) {
   synthetic::write_dump(t, path, style);
   const AnalysisResult r = run(path);
   EXPECT_EQ(r.classification.label, synthetic::label_of(GetParam())) << r.classification.reason;
-  EXPECT_EQ(r.format, "lammps-dump");
+  EXPECT_EQ(r.format, FileFormat::lammps_dump);
   EXPECT_EQ(r.heavy, t.spec().grains / 2);
 }
 
@@ -279,7 +279,7 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
                                                        "-" + std::to_string(static_cast<int>(p)) + ".h5");
     synthetic::write_hdf5(t, path.string());
     Hdf5FrameSource src(path.string());
-    const AnalysisResult r = analyze(src, nullptr, AnalysisOptions{});
+    const AnalysisResult r = analyze(src, nullptr, RunMetadata{}, AnalysisOptions{});
     fs::remove(path);
     const double sign = p == Pattern::cw_two_eye ? 1.0 : -1.0;
     for (const FlowEstimator e : {FlowEstimator::eulerian_lab, FlowEstimator::eulerian_drum})
@@ -334,7 +334,7 @@ TEST(SyntheticFlow, AliasedFramesAreNotTrusted) {
     frames.push_back(std::move(fr));
   }
   synthetic::VectorSource src(std::move(frames), g);
-  const AnalysisResult r = analyze(src, nullptr, AnalysisOptions{});
+  const AnalysisResult r = analyze(src, nullptr, RunMetadata{}, AnalysisOptions{});
   EXPECT_GT(r.frames_lab.q_bar, 1000.0);                        // the alias: N 4 B omega / L_z
   EXPECT_LT(r.frames_lab.std_error, r.transport.std_error);     // with a smaller error bar
   const FlowDifference d = r.minus_transport(FlowEstimator::eulerian_lab);

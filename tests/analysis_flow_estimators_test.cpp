@@ -68,7 +68,7 @@ AnalysisResult analyze_kinematics(int grains, const Kinematics& state, int per_p
   o.strobe.history = 2 * per_period + 10;
   o.strobe.phase_tolerance = kPi / per_period;
   o.flow = flow;
-  return analyze(src, nullptr, o);
+  return analyze(src, nullptr, RunMetadata{}, o);
 }
 
 double count_in(const std::vector<int>& boxes, int j) {

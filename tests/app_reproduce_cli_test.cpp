@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "cli_runner.h"
+#include "sim/checkpoint.h"
+#include "sim/trajectory_reader.h"
 #include "sim/trajectory_writer.h"
 
 namespace drumseg {

@@ -14,7 +14,7 @@
 #include "cli_runner.h"
 #include "sim/state.h"
 #include "sim/trajectory_layout.h"
-#include "sim/trajectory_writer.h"
+#include "sim/trajectory_reader.h"
 
 namespace drumseg {
 namespace {

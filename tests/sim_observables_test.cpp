@@ -5,6 +5,7 @@
 // column's sides in phase with the drum velocity, grains looping once a
 // period across the column's edge, a steady conveyor, a bed shifted by less
 // than a box — block means, and the wall-map bins.
+#include "sim/averages.h"
 #include "sim/observables.h"
 
 #include <gtest/gtest.h>
@@ -38,7 +39,7 @@ TEST(FlowRate, PlugFlowThroughOneSubregion) {
   // The drum at rest (t = 0): both frames agree.
   for (const FlowFrame frame : {FlowFrame::lab, FlowFrame::drum}) {
     const FlowRateAccumulator acc(FlowRateGrid{}, frame, 1.0);
-    const auto q = acc.sample(sim);
+    const auto q = flow_rates_now(acc, sim);
     ASSERT_EQ(q.size(), 25u);
     for (int j = 0; j < 25; ++j) EXPECT_NEAR(q[j], j == 3 ? 4 * 0.1 / 0.005 : 0.0, 1e-12) << "bin " << j;
   }
@@ -189,8 +190,8 @@ TEST(FlowRate, RigidBedWithTheDrumAveragesToZeroInTheSimulation) {
     s.v = rest.v;
     sim.restore(s);
     if (k % 7 == 0) {
-      acc.add(sim);
-      drum.add(sim);
+      acc.add(sim.time(), flow_rates_now(acc, sim));
+      drum.add(sim.time(), flow_rates_now(drum, sim));
     }
   }
   const auto m = acc.mean();
@@ -200,7 +201,7 @@ TEST(FlowRate, RigidBedWithTheDrumAveragesToZeroInTheSimulation) {
   // A block is one period seen at ~714 phases; its ends cut a sample
   // interval of 7/5000 of the period, worth up to ~pi * 7/5000 = 4.4e-3.
   for (const auto& b : acc.block_means()) EXPECT_LT(std::abs(b[6]), 5e-3 * amp);
-  EXPECT_NEAR(acc.sample(sim)[6], amp * std::cos(c.omega() * sim.time()), 1e-9 * amp);
+  EXPECT_NEAR(flow_rates_now(acc, sim)[6], amp * std::cos(c.omega() * sim.time()), 1e-9 * amp);
 }
 
 TEST(FlowRate, SaveRestoreRoundTrip) {
@@ -210,7 +211,7 @@ TEST(FlowRate, SaveRestoreRoundTrip) {
   FlowRateAccumulator a(FlowRateGrid{}, FlowFrame::lab, 1e-4), b(FlowRateGrid{}, FlowFrame::lab, 1e-4);
   for (int k = 0; k < 50; ++k) {
     sim.step();
-    a.add(sim);
+    a.add(sim.time(), flow_rates_now(a, sim));
   }
   b.restore(a.save());
   EXPECT_EQ(b.mean(), a.mean());

@@ -1,0 +1,25 @@
+// What a drumseg file (a run or a state file, trajectory_layout.h) says
+// about its run, read without the simulation: the string attributes of
+// /parameters and the config they hold. The frames and the in-situ averages
+// are read by analysis/ (hdf5_reader.h, in_situ.h); the checkpoint by
+// checkpoint.h.
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "config.h"
+
+namespace drumseg::sim {
+
+// All string attributes of /parameters (the config's keys and the run's own,
+// e.g. the fill report and run.wall_seconds). Throws std::runtime_error
+// naming the file when it cannot be read.
+std::map<std::string, std::string> read_parameters(const std::string& path);
+// The config stored in /parameters.
+SimConfig read_config(const std::string& path);
+// The version of the drumseg that wrote the file (/h5md/creator); empty when
+// it names none or cannot be read.
+std::string read_creator_version(const std::string& path);
+
+}  // namespace drumseg::sim

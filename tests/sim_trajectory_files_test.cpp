@@ -1,0 +1,118 @@
+// The pieces of a drumseg file other than the frames, each on a small file
+// written here: /parameters read back as strings and as the config
+// (trajectory_reader.h); the checkpoint's newest valid slot, and the older
+// one when the newest was cut while being written (checkpoint.h); the XDMF
+// sidecar's one grid per frame with its time (xdmf.h).
+#include <unistd.h>
+
+#include <H5Cpp.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "sim/checkpoint.h"
+#include "sim/trajectory_layout.h"
+#include "sim/trajectory_reader.h"
+#include "sim/trajectory_writer.h"
+#include "sim/xdmf.h"
+
+namespace drumseg::sim {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "-" + name)).string();
+}
+
+SimConfig two_grains() {
+  SimConfig c;
+  c.light.count = 1;
+  c.heavy.count = 1;
+  return c;
+}
+
+Simulation bed(const SimConfig& c) {
+  Simulation s(c);
+  s.add_grains(kLight, {Vec3(0.0, 0.01, 0.01)});
+  s.add_grains(kHeavy, {Vec3(0.01, 0.01, 0.02)});
+  return s;
+}
+
+TEST(TrajectoryReader, ParametersAndConfigComeBackAsWritten) {
+  SimConfig c = two_grains();
+  c.name = "probe";
+  c.gamma = 3.1;
+  c.wall_friction = 0.41;
+  const std::string path = temp_path("reader.h5");
+  const Simulation s = bed(c);
+  { TrajectoryWriter w(path, s, true, {{"fill.report", "two grains"}}); }
+  const auto params = read_parameters(path);
+  EXPECT_EQ(params.at("fill.report"), "two grains");
+  EXPECT_EQ(params.at("case.name"), "probe");
+  const SimConfig back = read_config(path);
+  EXPECT_EQ(back.name, "probe");
+  EXPECT_DOUBLE_EQ(back.gamma, 3.1);
+  EXPECT_DOUBLE_EQ(back.grain_wall_friction(), 0.41);
+  EXPECT_EQ(back.heavy.count, 1);
+  std::filesystem::remove(path);
+  EXPECT_THROW(read_parameters(path), std::runtime_error);
+}
+
+TEST(Checkpoint, NewestValidSlotWinsAndACutOneIsSkipped) {
+  const SimConfig c = two_grains();
+  const std::string path = temp_path("checkpoint.h5");
+  Simulation s = bed(c);
+  const Averages av(c);
+  TrajectoryWriter w(path, s, true);
+  EXPECT_THROW(checkpoint_time(path), std::runtime_error) << "no checkpoint yet";
+  s.step();
+  w.append_frame(s);
+  w.write_checkpoint(s, av);  // seq 0: one frame, at one step
+  const double t0 = s.time();
+  for (int k = 0; k < 3; ++k) s.step();
+  w.append_frame(s);
+  w.write_checkpoint(s, av);  // seq 1: two frames, at four steps
+  EXPECT_DOUBLE_EQ(checkpoint_time(path), s.time());
+  EXPECT_EQ(read_checkpoint_state(path).step, 4);
+  {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    const Checkpoint newest = read_newest_checkpoint(f, path);
+    EXPECT_EQ(newest.seq, 1);
+    EXPECT_EQ(newest.mark.frames, 2);
+    EXPECT_EQ(newest.state.x.size(), 2u);
+    EXPECT_EQ(newest.state.x[1], s.positions()[1]) << "float64 state, bitwise";
+  }
+  // A kill while slot 1 was being rewritten leaves its seq < 0.
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    H5::Group slot = f.openGroup(std::string(layout::kCheckpoint) + "/" + layout::checkpoint::kSlotPrefix + "1");
+    const long invalid = -1;
+    slot.openAttribute(layout::checkpoint::kSeq).write(H5::PredType::NATIVE_LONG, &invalid);
+  }
+  EXPECT_DOUBLE_EQ(checkpoint_time(path), t0);
+  EXPECT_EQ(read_checkpoint_state(path).step, 1);
+  std::filesystem::remove(path);
+}
+
+TEST(Xdmf, OneGridPerFrameWithItsTimeAndTheFileByName) {
+  const std::string path = temp_path("sidecar.xdmf");
+  write_xdmf(path, "/some/dir/run.h5", 7, {0.0, 0.5, 1.25});
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  size_t grids = 0;
+  for (size_t at = s.find("<Grid Name=\"frame"); at != std::string::npos; at = s.find("<Grid Name=\"frame", at + 1))
+    ++grids;
+  EXPECT_EQ(grids, 3u);
+  EXPECT_NE(s.find("<Time Value=\"1.25\"/>"), std::string::npos);
+  EXPECT_NE(s.find("NumberOfElements=\"7\""), std::string::npos);
+  EXPECT_NE(s.find(">run.h5:/particles/grains/position/value<"), std::string::npos);
+  EXPECT_EQ(s.find("/some/dir"), std::string::npos) << "named by file name, to move with the sidecar";
+  std::filesystem::remove(path);
+  EXPECT_THROW(write_xdmf("/nonexistent-dir/x.xdmf", "run.h5", 1, {0.0}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace drumseg::sim
