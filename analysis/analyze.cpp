@@ -92,7 +92,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
     throw std::invalid_argument(r.path + ": the bed has " + std::to_string(r.heavy) + " heavy and " +
                                 std::to_string(r.light) +
                                 " light grains; a segregation pattern needs both species (for a dump: "
-                                "--heavy-types/--light-types)");
+                                "heavy-types/light-types)");
   r.thresholds = thresholds;
   r.gamma = drum.gamma;
 
@@ -116,7 +116,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   }
   if (r.t_to < r.t_from)
     throw std::invalid_argument("the window [" + std::to_string(r.t_from) + ", " + std::to_string(r.t_to) +
-                                "] s is empty (--to before --from)");
+                                "] s is empty (to before from)");
 
   r.mu = o.wall_friction;
   if (std::isnan(r.mu)) r.mu = std::isnan(run.wall_friction) ? 0.28 : run.wall_friction;

@@ -116,7 +116,7 @@ void set_drum_key(DrumDescription& d, const std::string& key, const std::string&
 
 DrumDescription read_drum_file(const std::string& path, DrumDescription d) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument("--drum: cannot open '" + path + "'");
+  if (!in) throw std::invalid_argument("drum: cannot open '" + path + "'");
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {

@@ -331,14 +331,14 @@ void DumpFrameSource::set_up_grains(const Raw& raw) {
   if (!heavy.empty() || !light.empty()) {
     for (const int t : heavy)
       if (std::find(light.begin(), light.end(), t) != light.end())
-        throw std::invalid_argument("type " + std::to_string(t) + " is in both --heavy-types and --light-types");
+        throw std::invalid_argument("type " + std::to_string(t) + " is in both heavy-types and light-types");
     for (size_t k = 0; k < n; ++k) {
       const int t = raw.type[perm[k]];
       const bool is_heavy = std::find(heavy.begin(), heavy.end(), t) != heavy.end();
       const bool is_light = std::find(light.begin(), light.end(), t) != light.end();
       if (!heavy.empty() && !light.empty() && !is_heavy && !is_light)
         throw std::invalid_argument(path_ + ": atom type " + std::to_string(t) +
-                                    " is in neither --heavy-types nor --light-types");
+                                    " is in neither heavy-types nor light-types");
       grains_.species[k] = (is_heavy || (heavy.empty() && !is_light)) ? kHeavy : kLight;
     }
     return;
@@ -356,18 +356,18 @@ void DumpFrameSource::set_up_grains(const Raw& raw) {
     key = grains_.radius;
   } else {
     throw std::invalid_argument(path_ +
-                                ": cannot tell heavy from light grains: no mass or radius column; pass "
-                                "--heavy-types and/or --light-types");
+                                ": cannot tell heavy from light grains: no mass or radius column; set "
+                                "heavy-types and/or light-types");
   }
   const auto [lo, hi] = std::minmax_element(key.begin(), key.end());
   if (!(*hi - *lo > 1e-9 * std::abs(*hi)))
     throw std::invalid_argument(path_ + ": cannot tell heavy from light grains: every grain has the same " + basis +
-                                "; pass --heavy-types and/or --light-types");
+                                "; set heavy-types and/or light-types");
   const double split_value = 0.5 * (*lo + *hi);
   for (size_t k = 0; k < n; ++k) grains_.species[k] = key[k] > split_value ? kHeavy : kLight;
   if (basis == "radius" && warn_)
-    warn_(path_ + ": no mass column: the larger grains are taken as heavy (one material density assumed); pass "
-                  "--heavy-types/--light-types to say otherwise");
+    warn_(path_ + ": no mass column: the larger grains are taken as heavy (one material density assumed); set "
+                  "heavy-types/light-types to say otherwise");
 }
 
 long DumpFrameSource::index_of(long id) const {
@@ -409,7 +409,7 @@ bool DumpFrameSource::next(Frame& fr) {
     fail("NUMBER OF ATOMS = " + std::to_string(raw_.id.size()) + " differs from " + std::to_string(n) +
          " in the first frame");
   if (std::isnan(raw_.time)) {
-    if (std::isnan(options_.dt)) fail("the dump has no ITEM: TIME; pass --dt (seconds per timestep)");
+    if (std::isnan(options_.dt)) fail("the dump has no ITEM: TIME; set dt (seconds per timestep)");
     raw_.time = static_cast<double>(raw_.step) * options_.dt;
   }
   const DrumDescription& d = options_.drum;

@@ -25,7 +25,7 @@ std::string implausible_grain(const Frame& fr, const GrainTable& grains, const D
     if (!inside)
       s << " at (x, y, z) = (" << fr.x[i] << ", " << fr.y[i] << ", " << fr.z[i]
         << ") m in the drum frame is outside the drum (R = " << R << " m, T_c = " << drum.thickness
-        << " m) by more than " << kOutsideMarginDiameters << " grain diameters (check the file or --drum)";
+        << " m) by more than " << kOutsideMarginDiameters << " grain diameters (check the file or the drum description)";
     else
       s << " has speed " << speed << " m/s (v_z,lab = " << fr.vz_lab[i] << " m/s), above "
         << kMaxGrainSpeed << " m/s";

@@ -11,6 +11,7 @@
 #include "commands.h"
 #include "drumseg_version.h"
 #include "sim/run.h"
+#include "sim/trajectory_writer.h"
 
 namespace {
 
@@ -70,6 +71,10 @@ int main(int argc, char** argv) {
     } catch (const drumseg::sim::Interrupted& e) {
       std::cerr << "drumseg " << name << ": " << e.what() << "\n";
       return 130;
+    } catch (const drumseg::sim::OutputExists& e) {
+      std::cerr << "drumseg " << name << ": error: output " << e.path
+                << " exists; pass --force to overwrite it or --resume to continue it\n";
+      return 2;
     } catch (const drumseg::app::UsageError& e) {
       std::cerr << "drumseg " << name << ": error: " << e.what() << "\n";
       return 2;

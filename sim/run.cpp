@@ -56,12 +56,11 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     if (o.stop && *o.stop) throw Interrupted("interrupted while filling the drum; nothing was written");
   };
   const bool exists = std::filesystem::exists(o.out);
-  if (o.resume && o.force) throw std::invalid_argument("--resume and --force exclude each other");
+  if (o.resume && o.force) throw std::invalid_argument("resume and force exclude each other");
   if (o.resume && !o.from_state.empty())
     throw std::invalid_argument("resume and from_state exclude each other (a resumed run keeps its own start)");
-  if (o.resume && !exists) throw std::invalid_argument("--resume: " + o.out + " does not exist");
-  if (!o.resume && !o.force && exists)
-    throw std::invalid_argument("output " + o.out + " exists; pass --force to overwrite it or --resume to continue it");
+  if (o.resume && !exists) throw std::invalid_argument("resume: " + o.out + " does not exist");
+  if (!o.resume && !o.force && exists) throw OutputExists(o.out);
   validate(config);
 
   std::optional<Simulation> simulation;

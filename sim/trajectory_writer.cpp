@@ -92,7 +92,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
   if (radius.size() != species.size() || mass.size() != species.size())
     throw std::invalid_argument("TrajectoryWriter: species, radius and mass differ in length");
   if (!overwrite && std::filesystem::exists(path))
-    throw std::invalid_argument("output " + path + " exists; pass --force to overwrite it or --resume to continue it");
+    throw OutputExists(path);
   with_hdf5_errors(path, [&] {
     file_ = H5::H5File(path, H5F_ACC_TRUNC);
     const hsize_t n = static_cast<hsize_t>(n_);

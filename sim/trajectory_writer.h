@@ -10,6 +10,7 @@
 #include <H5Cpp.h>
 
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,14 @@
 #include "simulation.h"
 
 namespace drumseg::sim {
+
+// An output that exists, asked neither to be overwritten nor continued
+// (RunOptions::force / resume). The command line names its own flags.
+struct OutputExists : std::invalid_argument {
+  explicit OutputExists(const std::string& output)
+      : std::invalid_argument("output " + output + " exists (neither overwritten nor continued)"), path(output) {}
+  std::string path;
+};
 
 class TrajectoryWriter {
  public:

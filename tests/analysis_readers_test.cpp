@@ -254,7 +254,7 @@ TEST_F(Readers, DumpTimeFromTimestepAndDt) {
       src.next(fr);
       ADD_FAILURE() << "no throw";
     } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find("--dt"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("set dt"), std::string::npos) << e.what();
     }
   }
   o.dt = 1e-5;
@@ -303,7 +303,8 @@ TEST_F(Readers, DumpSpeciesNeedInformation) {
     DumpFrameSource src(plain, DumpOptions{});
     ADD_FAILURE() << "no throw";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("--heavy-types"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("set heavy-types"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << "option keys, not command-line words";
   }
   const std::string equal =
       write("equal.dump", frame_text(0, "id type x y z vx vy vz radius", {"1 1 0 0 0 0 0 0 0.002", "2 2 0 0 0 0 0 0 0.002"}));

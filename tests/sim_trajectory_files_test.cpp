@@ -1,5 +1,6 @@
 // The pieces of a drumseg file other than the frames, each on a small file
-// written here: /parameters read back as strings and as the config
+// written here: an existing output is refused and left as it was;
+// /parameters read back as strings and as the config
 // (trajectory_reader.h); the checkpoint's newest valid slot, and the older
 // one when the newest was cut while being written (checkpoint.h); the XDMF
 // sidecar's one grid per frame with its time (xdmf.h).
@@ -57,6 +58,24 @@ TEST(TrajectoryReader, ParametersAndConfigComeBackAsWritten) {
   EXPECT_EQ(back.heavy.count, 1);
   std::filesystem::remove(path);
   EXPECT_THROW(read_parameters(path), std::runtime_error);
+}
+
+TEST(TrajectoryWriter, AnExistingOutputIsKeptAndNamedWithoutCommandLineWords) {
+  const std::string path = temp_path("exists.h5");
+  { std::ofstream(path) << "keep me"; }
+  const Simulation s = bed(two_grains());
+  try {
+    TrajectoryWriter w(path, s, false);
+    ADD_FAILURE() << "no throw";
+  } catch (const OutputExists& e) {
+    EXPECT_EQ(e.path, path);
+    EXPECT_EQ(std::string(e.what()).find("--"), std::string::npos) << e.what();
+  }
+  std::ifstream in(path);
+  std::string content;
+  std::getline(in, content);
+  EXPECT_EQ(content, "keep me");
+  std::filesystem::remove(path);
 }
 
 TEST(Checkpoint, NewestValidSlotWinsAndACutOneIsSkipped) {
