@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cmath>
+#include <string>
 
 namespace drumseg::analysis {
 
@@ -32,6 +33,13 @@ inline const char* to_string(SignificanceClaim c) {
     case SignificanceClaim::window_too_short: return "window too short";
   }
   return "";
+}
+
+// The inverse of to_string; any other text is not_significant (no claim made).
+inline SignificanceClaim significance_claim_from(const std::string& text) {
+  for (const auto c : {SignificanceClaim::significant, SignificanceClaim::window_too_short})
+    if (text == to_string(c)) return c;
+  return SignificanceClaim::not_significant;
 }
 
 }  // namespace drumseg::analysis

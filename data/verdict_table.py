@@ -14,12 +14,18 @@ paper's pattern and Q̄ sign at that Phi, drumseg's label, the eulerian-lab Q̄
 (the paper's Eq. 6, in situ: uniform in phase) and the transport
 (Lagrangian) Q̄, the LAMMPS run of the same mu and Phi where there is one,
 Eq. 4's direction at the measured Phi, the report's verdict (by the Q̄ the
-label used: the transport unless --flow said otherwise), whether the grains'
-transport (when significant) agrees with Eq. 4, the averaging window and the
-time to result. "Significant" is the report's claim per estimate
-(analysis/significance.h: |Q̄| >= 3 se from the blocking scan, or "window too
-short" for no claim); report.json files from before the scan carry none and
-are judged at 3 se.
+label used: the transport unless --flow said otherwise), the transport's own
+verdict against Eq. 4, the averaging window and the time to result.
+
+A documented reader of drumseg's output, not a second analysis: every claim
+and verdict comes from the report.json (runs[]: grains, Phi_nominal,
+Phi_measured, mu, pattern, theory.direction, verdict, time_s, parameters,
+and per estimate estimates[]: name, Qbar, std_error, claim, direction and
+verdict, the
+rules of analysis/significance.h and analysis/theory_comparison.h). A
+report.json of a drumseg older than the per-estimate claims and verdicts is
+refused: rebuild it with `drumseg report OLD/report.json --out DIR`, which
+judges it by today's rules.
 
 A report.json of an older drumseg names the estimates "in-situ" (drum boxes
 summing lab v_z, whose column sum is eulerian-lab's while no grain leaves the
@@ -42,28 +48,17 @@ def pm(q, se):
 OLD_NAMES = {"eulerian-lab": "in-situ", "transport": "stroboscopic"}
 
 
-def claim_of(e, q, se):
-    if "claim" in e:
-        return e["claim"]
-    ok = q is not None and q != 0 and se is not None and math.isfinite(se) and abs(q) >= 3 * se
-    return "significant" if ok else "not significant"
-
-
 def estimate(run, name):
+    """Qbar, std_error, the sense it shows and its verdict (Nones when the run has none)."""
     for wanted in (name, OLD_NAMES.get(name)):
         for e in run.get("estimates", []):
             if e.get("name") == wanted:
-                q, se = e.get("Qbar"), e.get("std_error")
-                return q, se, claim_of(e, q, se)
-    return None, None, "not significant"
-
-
-def sense(q, claim):
-    if claim == "window too short":
-        return claim
-    if claim != "significant":
-        return "none"
-    return "ccw" if q < 0 else "cw"
+                if not all(k in e for k in ("claim", "direction", "verdict")):
+                    sys.exit(f'{run["file"]}: report.json without per-estimate claims and verdicts; '
+                             "rebuild it with drumseg report OLD/report.json --out DIR")
+                shown = e["claim"] if e["claim"] == "window too short" else e["direction"]
+                return e.get("Qbar"), e.get("std_error"), shown, e["verdict"]
+    return None, None, "none", "n/a"
 
 
 def table(rows, peers, paper):
@@ -78,13 +73,13 @@ def table(rows, peers, paper):
         if p:
             sign = {"none": "no convection", "ccw": "Q̄ < 0 (ccw)", "cw": "Q̄ > 0 (cw)"}[p["convection"]]
             paper_text = f'{p["pattern"]}, {sign}'
-        qi, si, ci = estimate(r, "eulerian-lab")
-        qs, ss, cs = estimate(r, "transport")
+        qi, si, ci, _ = estimate(r, "eulerian-lab")
+        qs, ss, cs, transport = estimate(r, "transport")
         peer_text = "—"
         for d in peers:
             if abs(d["mu"] - r["mu"]) < 1e-9 and d["case"].startswith(r["case"] + "_"):
-                q, s, c = estimate(d, "transport")
-                peer_text = f'{d["pattern"]}, transport {pm(q, s)} ({sense(q, c)})'
+                q, s, c, _ = estimate(d, "transport")
+                peer_text = f'{d["pattern"]}, transport {pm(q, s)} ({c})'
         params = r.get("parameters", {})
         wall = params.get("run.wall_seconds")
         rate = params.get("run.particle_steps_per_second")
@@ -92,14 +87,11 @@ def table(rows, peers, paper):
         t = r["time_s"]
         window = f'{t["from"]:.1f}–{t["to"]:.1f} ({t.get("window_source", "")})'
         theory = r["theory"]["direction"] if isinstance(r.get("theory"), dict) else ""
-        moved = sense(qs, cs)
-        transport = {"none": "none (not significant)", "window too short": "window too short"}.get(
-            moved, "agree" if moved == theory else "disagree")
         stem = os.path.splitext(os.path.basename(r["file"]))[0]
         folder = os.path.basename(os.path.dirname(r["file"]))
         name = r["case"] if stem == r["case"] and folder != "cross" else f'{r["case"]} ({folder}/{stem})'
         print(f'| {name} | {n} | {nominal:.2f} | {r["Phi_measured"]:.3f} | {r["mu"]:g} | {paper_text} '
-              f'| {r["pattern"]} | {pm(qi, si)} ({sense(qi, ci)}) | {pm(qs, ss)} ({sense(qs, cs)}) | {peer_text} '
+              f'| {r["pattern"]} | {pm(qi, si)} ({ci}) | {pm(qs, ss)} ({cs}) | {peer_text} '
               f'| {theory} | {r["verdict"]} | {transport} | {window} | {time_text} |')
 
 

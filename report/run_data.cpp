@@ -170,6 +170,7 @@ void flow_summary(RunSummary& s, const AnalysisResult& r) {
     }
     s.estimates.push_back(std::move(x));
   }
+  s.judge_estimates();
   s.legacy_in_situ = r.legacy_in_situ;
 }
 

@@ -13,6 +13,14 @@ namespace drumseg::report {
 using Json = nlohmann::ordered_json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+void RunSummary::judge_estimates() {
+  for (Estimate& e : estimates) {
+    const auto claim = analysis::significance_claim_from(e.claim);
+    e.direction = analysis::measured_direction(e.qbar, claim == analysis::SignificanceClaim::significant);
+    e.verdict = analysis::verdict_of(theory_direction, e.direction, claim);
+  }
+}
+
 Json to_json(const RunSummary& s) {
   Json j;
   j["file"] = s.path;
@@ -56,7 +64,9 @@ Json to_json(const RunSummary& s) {
                    {"minus_transport_std_error", json_se(e.minus_transport_se)},
                    {"block_time_s", json_number(e.block_time)},
                    {"effective_samples", json_number(e.effective_samples)},
-                   {"claim", e.claim}});
+                   {"claim", e.claim},
+                   {"direction", theory::to_string(e.direction)},
+                   {"verdict", analysis::to_string(e.verdict)}});
   j["estimates"] = std::move(est);
   j["legacy_in_situ_ignored"] = s.legacy_in_situ;
   j["pattern"] = s.label;
@@ -182,6 +192,7 @@ RunSummary run_summary_from_json(const nlohmann::json& j) {
       x.claim = claim_of(e, x.qbar, x.se);
       s.estimates.push_back(std::move(x));
     }
+    s.judge_estimates();  // by today's rules, whatever the file says
     s.legacy_in_situ = j.value("legacy_in_situ_ignored", false);
     s.label = j.at("pattern").get<std::string>();
     s.reason = j.value("reason", "");

@@ -44,11 +44,19 @@ struct RunSummary {
     double minus_transport_se = std::numeric_limits<double>::quiet_NaN();
     double block_time = 0, effective_samples = 0;  // [s], independent samples (NaN: unknown)
     std::string claim;                             // analysis/significance.h
+    // This estimate alone against Eq. 4: its direction when significant
+    // (analysis::measured_direction) and verdict_of that direction, the
+    // theory's and its claim (analysis/theory_comparison.h).
+    theory::Direction direction = theory::Direction::none;
+    analysis::Verdict verdict = analysis::Verdict::no_convection_measured;
   };
   // A report.json of an older drumseg names its estimates frames,
   // stroboscopic (= transport) and in-situ (drum boxes with lab v_z: mixed);
   // they are read back as "frames (mixed)", "transport", "in-situ (mixed)".
   std::vector<Estimate> estimates;
+  // Sets direction and verdict of each estimate from its claim and
+  // theory_direction.
+  void judge_estimates();
   bool legacy_in_situ = false;       // a format-1 in-situ flow rate was ignored
   std::string label, reason;
   bool convection = false;

@@ -93,3 +93,36 @@ TEST(ReportRunSummary, AnEntryWithoutItsPatternIsRefused) {
 }
 
 }  // namespace
+
+namespace {
+
+// Each estimate judged alone against Eq. 4 (cw here): a significant
+// Q̄ < 0 is ccw and disagrees, a significant Q̄ > 0 agrees, an insignificant
+// one measures no convection, a too-short window makes no claim; written
+// and read back, and recomputed for a file that lacks them.
+TEST(ReportRunSummary, EachEstimateIsJudgedAgainstEq4ByTheLibraryRules) {
+  RunSummary s = sample();
+  s.estimates.push_back({"eulerian-drum", 6.0, 1.0, 7.0, -1.0, 40, "in-situ", 10.2, 1.1, 2.0, 12.0, "significant"});
+  s.estimates.push_back({"x", 6.0, 1.0, 7.0, -1.0, 40, "frames", 0, 0, 2.0, 12.0, "window too short"});
+  s.judge_estimates();
+  const Direction directions[] = {Direction::ccw, Direction::none, Direction::cw, Direction::none};
+  const Verdict verdicts[] = {Verdict::disagree, Verdict::no_convection_measured, Verdict::agree,
+                              Verdict::window_too_short};
+  nlohmann::json j = nlohmann::json::parse(to_json(s).dump());
+  const RunSummary back = run_summary_from_json(j);
+  for (auto& e : j["estimates"]) {
+    e.erase("direction");
+    e.erase("verdict");
+  }
+  const RunSummary old = run_summary_from_json(j);
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(s.estimates[k].direction, directions[k]) << k;
+    EXPECT_EQ(s.estimates[k].verdict, verdicts[k]) << k;
+    EXPECT_EQ(back.estimates[k].verdict, verdicts[k]) << k;
+    EXPECT_EQ(old.estimates[k].verdict, verdicts[k]) << k;
+  }
+  EXPECT_EQ(to_json(s)["estimates"][2]["verdict"], "agree");
+  EXPECT_EQ(to_json(s)["estimates"][0]["direction"], "ccw");
+}
+
+}  // namespace
