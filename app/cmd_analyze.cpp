@@ -66,6 +66,95 @@ void write_flow_summary(const fs::path& path, const AnalysisResult& r, const Flo
 
 }  // namespace
 
+namespace {
+
+// The grains whose trajectories analyze writes: --track's ids, else the
+// first heavy and the first light one.
+std::vector<size_t> tracked_grains(const po::variables_map& vm, const GrainTable& grains, const std::string& file) {
+  std::vector<size_t> tracked;
+  if (vm.count("track")) {
+    for (const long id : parse_id_list("track", vm["track"].as<std::string>())) {
+      size_t k = 0;
+      while (k < grains.size() && grains.id[k] != id) ++k;
+      if (k == grains.size()) throw UsageError("track: no grain with id " + std::to_string(id) + " in " + file);
+      tracked.push_back(k);
+    }
+  } else {
+    for (const int s : {kHeavy, kLight}) {
+      for (size_t k = 0; k < grains.size(); ++k) {
+        if (grains.species[k] != s) continue;
+        tracked.push_back(k);
+        break;
+      }
+    }
+  }
+
+  return tracked;
+}
+
+// The four time series of analyze, one row per frame.
+struct SeriesFiles {
+  std::ofstream centres, indices, flows, tracks;
+  SeriesFiles(const fs::path& out_dir, int boxes)
+      : centres(open_csv(out_dir / "mass_centres.csv")),
+        indices(open_csv(out_dir / "indices.csv")),
+        flows(open_csv(out_dir / "flow_rates.csv")),
+        tracks(open_csv(out_dir / "trajectories.csv")) {
+    centres << "time_s,z_heavy_m,z_light_m,x_heavy_m,x_light_m\n";
+    indices << "time_s,vertical,radial,eyes,H_f_m,Phi_measured\n";
+    flows << "time_s,drum_position_m,Q_sum";
+    for (int j = 0; j < boxes; ++j) flows << ",Q_" << j;
+    flows << "\n";
+    tracks << "time_s,id,species,x_m,y_m,z_m\n";
+  }
+  void add(const FrameMeasures& m, const GrainTable& grains, const std::vector<size_t>& tracked) {
+    const double t = m.frame.time;
+    centres << t << "," << m.centres.z_heavy << "," << m.centres.z_light << "," << m.centres.x_heavy << ","
+            << m.centres.x_light << "\n";
+    indices << t << "," << m.indices.vertical << "," << m.indices.radial << "," << m.indices.eyes << ","
+            << m.filling.height << "," << m.filling.Phi << "\n";
+    double sum = 0;
+    for (const double q : m.q) sum += q;
+    flows << t << "," << m.frame.drum_position << "," << sum;
+    for (const double q : m.q) flows << "," << q;
+    flows << "\n";
+    for (const size_t k : tracked)
+      tracks << t << "," << grains.id[k] << "," << (grains.species[k] == kHeavy ? "heavy" : "light") << ","
+             << m.frame.x[k] << "," << m.frame.y[k] << "," << m.frame.z[k] << "\n";
+  }
+  void finish(const fs::path& out_dir) {
+    for (std::ofstream* s : {&centres, &indices, &flows, &tracks})
+      if (!s->flush()) throw std::runtime_error("writing the time series in " + out_dir.string() + " failed");
+  }
+};
+
+// wall_map.csv and wall_drive.csv (a wall map), wall_drive_phase.csv (a
+// measured drive per wall grain).
+void write_wall_files(const fs::path& out_dir, const AnalysisResult& r) {
+  if (r.wall_map) {
+    const WallForceMap& m = *r.wall_map;
+    std::ofstream map = open_csv(out_dir / "wall_map.csv");
+    map << "theta_rad,phase_rad,mean_fn_N,mean_ftau_N,count\n";
+    for (int i = 0; i < m.theta_bins; ++i)
+      for (int j = 0; j < m.phase_bins; ++j)
+        map << m.theta_centre(i) << "," << m.phase_centre(j) << "," << m.mean_fn(i, j) << "," << m.mean_ftau(i, j)
+            << "," << m.count[static_cast<size_t>(i * m.phase_bins + j)] << "\n";
+    std::ofstream drive = open_csv(out_dir / "wall_drive.csv");
+    drive << "theta_rad,total_over_mg,per_contact_over_mg,rows,eq4_over_mg_at_measured_phi\n";
+    for (size_t k = 0; k < r.drive->theta.size(); ++k)
+      drive << r.drive->theta[k] << "," << r.drive->total_over_mg[k] << "," << r.drive->per_contact_over_mg[k] << ","
+            << r.drive->rows[k] << "," << r.eq4_drive_over_mg << "\n";
+  }
+  if (const WallDriveMeasure* grain = used_wall_drive(r)) {
+    std::ofstream phase = open_csv(out_dir / "wall_drive_phase.csv");
+    phase << "phase_rad,friction_over_mg,gravity_over_mg\n";
+    for (size_t p = 0; p < grain->phase_centre.size(); ++p)
+      phase << grain->phase_centre[p] << "," << grain->phase_friction[p] << "," << grain->phase_gravity[p] << "\n";
+  }
+}
+
+}  // namespace
+
 int run_analyze(const Args& args) {
   po::options_description opts("analyze options");
   opts.add_options()("file", po::value<std::string>(), "trajectory file (drumseg .h5, or a LAMMPS dump, plain or gzip)")(
@@ -95,76 +184,16 @@ int run_analyze(const Args& args) {
   auto frames = open_frames(file, dump);
   auto walls = open_wall_contacts(file);
   const GrainTable& grains = frames->grains();
-  std::vector<size_t> tracked;
-  if (vm.count("track")) {
-    for (const long id : parse_id_list("track", vm["track"].as<std::string>())) {
-      size_t k = 0;
-      while (k < grains.size() && grains.id[k] != id) ++k;
-      if (k == grains.size()) throw UsageError("track: no grain with id " + std::to_string(id) + " in " + file);
-      tracked.push_back(k);
-    }
-  } else {
-    for (const int s : {kHeavy, kLight}) {
-      for (size_t k = 0; k < grains.size(); ++k) {
-        if (grains.species[k] != s) continue;
-        tracked.push_back(k);
-        break;
-      }
-    }
-  }
-
-  std::ofstream centres = open_csv(out_dir / "mass_centres.csv");
-  std::ofstream indices = open_csv(out_dir / "indices.csv");
-  std::ofstream flows = open_csv(out_dir / "flow_rates.csv");
-  std::ofstream tracks = open_csv(out_dir / "trajectories.csv");
-  centres << "time_s,z_heavy_m,z_light_m,x_heavy_m,x_light_m\n";
-  indices << "time_s,vertical,radial,eyes,H_f_m,Phi_measured\n";
-  flows << "time_s,drum_position_m,Q_sum";
-  for (int j = 0; j < options.regions.count; ++j) flows << ",Q_" << j;
-  flows << "\n";
-  tracks << "time_s,id,species,x_m,y_m,z_m\n";
-  const auto observer = [&](const FrameMeasures& m) {
-    const double t = m.frame.time;
-    centres << t << "," << m.centres.z_heavy << "," << m.centres.z_light << "," << m.centres.x_heavy << ","
-            << m.centres.x_light << "\n";
-    indices << t << "," << m.indices.vertical << "," << m.indices.radial << "," << m.indices.eyes << ","
-            << m.filling.height << "," << m.filling.Phi << "\n";
-    double sum = 0;
-    for (const double q : m.q) sum += q;
-    flows << t << "," << m.frame.drum_position << "," << sum;
-    for (const double q : m.q) flows << "," << q;
-    flows << "\n";
-    for (const size_t k : tracked)
-      tracks << t << "," << grains.id[k] << "," << (grains.species[k] == kHeavy ? "heavy" : "light") << ","
-             << m.frame.x[k] << "," << m.frame.y[k] << "," << m.frame.z[k] << "\n";
-  };
+  const std::vector<size_t> tracked = tracked_grains(vm, grains, file);
+  SeriesFiles series(out_dir, options.regions.count);
+  const auto observer = [&](const FrameMeasures& m) { series.add(m, grains, tracked); };
   const AnalysisResult r = analyze_file(file, dump, options, thresholds, observer);
-  for (std::ofstream* s : {&centres, &indices, &flows, &tracks})
-    if (!s->flush()) throw std::runtime_error("writing the time series in " + out_dir.string() + " failed");
+  series.finish(out_dir);
 
   FlowRegions regions = options.regions;
   write_flow_summary(out_dir / "flow_summary.csv", r, regions);
-  if (r.wall_map) {
-    const WallForceMap& m = *r.wall_map;
-    std::ofstream map = open_csv(out_dir / "wall_map.csv");
-    map << "theta_rad,phase_rad,mean_fn_N,mean_ftau_N,count\n";
-    for (int i = 0; i < m.theta_bins; ++i)
-      for (int j = 0; j < m.phase_bins; ++j)
-        map << m.theta_centre(i) << "," << m.phase_centre(j) << "," << m.mean_fn(i, j) << "," << m.mean_ftau(i, j)
-            << "," << m.count[static_cast<size_t>(i * m.phase_bins + j)] << "\n";
-    std::ofstream drive = open_csv(out_dir / "wall_drive.csv");
-    drive << "theta_rad,total_over_mg,per_contact_over_mg,rows,eq4_over_mg_at_measured_phi\n";
-    for (size_t k = 0; k < r.drive->theta.size(); ++k)
-      drive << r.drive->theta[k] << "," << r.drive->total_over_mg[k] << "," << r.drive->per_contact_over_mg[k] << ","
-            << r.drive->rows[k] << "," << r.eq4_drive_over_mg << "\n";
-  }
-  const WallDriveMeasure* grain = used_wall_drive(r);
-  if (grain) {
-    std::ofstream phase = open_csv(out_dir / "wall_drive_phase.csv");
-    phase << "phase_rad,friction_over_mg,gravity_over_mg\n";
-    for (size_t p = 0; p < grain->phase_centre.size(); ++p)
-      phase << grain->phase_centre[p] << "," << grain->phase_friction[p] << "," << grain->phase_gravity[p] << "\n";
-  }
+  write_wall_files(out_dir, r);
+  const bool grain = used_wall_drive(r) != nullptr;
   std::ofstream summary(out_dir / "summary.json");
   summary << to_json(r).dump(2) << "\n";
   if (!summary) throw std::runtime_error("cannot write " + (out_dir / "summary.json").string());
