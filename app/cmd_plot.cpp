@@ -84,20 +84,8 @@ int plot_fig8b(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-int run_plot(const Args& args) {
-  if (args.empty()) throw UsageError(std::string("no figure given; one of: ") + kFigures);
-  if (args[0] == "--help" || args[0] == "-h") {
-    std::cout << "usage: " << kUsage << "\n(drumseg plot FIGURE --help lists the options of one figure)\n";
-    return 0;
-  }
-  const std::string figure = args[0];
-  if (figure == "fig8b") return plot_fig8b(args);
-  const std::vector<std::string> known = {"fig3b", "fig5", "fig6", "fig9", "fig10", "animation"};
-  if (std::find(known.begin(), known.end(), figure) == known.end())
-    throw UsageError("unknown figure '" + figure + "'; one of: " + kFigures);
-
+// The options of `drumseg plot FIGURE`.
+po::options_description plot_options(const std::string& figure) {
   po::options_description opts("plot options");
   opts.add_options()("figure", po::value<std::string>(), "the figure")(
       "run", po::value<std::vector<std::string>>(),
@@ -107,21 +95,11 @@ int run_plot(const Args& args) {
       "frames", po::value<int>()->default_value(48), "animation: at most this many frames, in [1, 2000]")(
       "delay", po::value<double>()->default_value(0.1, "0.1"), "animation: seconds per frame, in [0.01, 600]");
   opts.add(analysis::analysis_options()).add(analysis::classifier_options()).add(analysis::reader_options());
-  po::positional_options_description positional;
-  positional.add("figure", 1).add("run", -1);
-  const Parsed parsed = parse_command(args, opts, &positional);
-  if (parsed.help) {
-    print_help(std::cout, "drumseg plot " + figure + " --out FILE RUN... [options]", opts);
-    return 0;
-  }
-  const auto& vm = parsed.vm;
-  if (!vm.count("out")) throw UsageError("--out FILE is required");
-  if (!vm.count("run")) throw UsageError("no input given (drumseg plot " + figure + " --out FILE RUN...)");
-  const std::string out = vm["out"].as<std::string>();
-  check_out(figure, out, vm["force"].as<bool>());
-  const auto runs = vm["run"].as<std::vector<std::string>>();
-  for (const auto& r : runs)
-    if (!fs::exists(r)) throw UsageError(r + ": no such file");
+  return opts;
+}
+
+// What the runs are analysed with, from the command line.
+ReportOptions report_options_from(const po::variables_map& vm) {
   ReportOptions o;
   o.dump = analysis::dump_options_from(vm);
   o.analysis = analysis::analysis_options_from(vm);
@@ -131,6 +109,12 @@ int run_plot(const Args& args) {
   o.animation_delay = vm["delay"].as<double>();
   check_range("delay", o.animation_delay, 0.01, 600.0);
 
+  return o;
+}
+
+// Draws `figure` of the runs into `out`.
+void draw_figure(const std::string& figure, const std::vector<std::string>& runs, const ReportOptions& o,
+                 const std::string& out) {
   auto limit = [&](size_t n) {
     if (runs.size() > n)
       throw UsageError(figure + " draws at most " + std::to_string(n) + " runs, got " + std::to_string(runs.size()));
@@ -198,6 +182,40 @@ int run_plot(const Args& args) {
     const auto data = trajectories();
     plots::animate_snapshots(out, data.front().animation, data.front().drum_radius, o.animation_delay);
   }
+}
+
+}  // namespace
+
+int run_plot(const Args& args) {
+  if (args.empty()) throw UsageError(std::string("no figure given; one of: ") + kFigures);
+  if (args[0] == "--help" || args[0] == "-h") {
+    std::cout << "usage: " << kUsage << "\n(drumseg plot FIGURE --help lists the options of one figure)\n";
+    return 0;
+  }
+  const std::string figure = args[0];
+  if (figure == "fig8b") return plot_fig8b(args);
+  const std::vector<std::string> known = {"fig3b", "fig5", "fig6", "fig9", "fig10", "animation"};
+  if (std::find(known.begin(), known.end(), figure) == known.end())
+    throw UsageError("unknown figure '" + figure + "'; one of: " + kFigures);
+
+  po::options_description opts = plot_options(figure);
+  po::positional_options_description positional;
+  positional.add("figure", 1).add("run", -1);
+  const Parsed parsed = parse_command(args, opts, &positional);
+  if (parsed.help) {
+    print_help(std::cout, "drumseg plot " + figure + " --out FILE RUN... [options]", opts);
+    return 0;
+  }
+  const auto& vm = parsed.vm;
+  if (!vm.count("out")) throw UsageError("--out FILE is required");
+  if (!vm.count("run")) throw UsageError("no input given (drumseg plot " + figure + " --out FILE RUN...)");
+  const std::string out = vm["out"].as<std::string>();
+  check_out(figure, out, vm["force"].as<bool>());
+  const auto runs = vm["run"].as<std::vector<std::string>>();
+  for (const auto& r : runs)
+    if (!fs::exists(r)) throw UsageError(r + ": no such file");
+  const ReportOptions o = report_options_from(vm);
+  draw_figure(figure, runs, o, out);
   std::cout << "wrote " << out << "\n";
   return 0;
 }
