@@ -29,7 +29,8 @@ void install_stop_handlers() {
 Progress::Progress(std::string prefix, bool quiet, long total_steps)
     : prefix_(std::move(prefix)), quiet_(quiet), tty_(isatty(STDERR_FILENO) != 0), total_(total_steps) {}
 
-void Progress::update(long step, double sim_time, double duration, int grains, bool force) {
+void Progress::update(long step, double sim_time, double duration, int grains, bool force, long total_steps) {
+  if (total_steps > 0) total_ = total_steps;
   if (quiet_) return;
   if (!started_) {  // the rate counts from the first vibrated step
     if (force) return;  // the final line of a run that made no step: no rate to show
@@ -44,7 +45,10 @@ void Progress::update(long step, double sim_time, double duration, int grains, b
   const double rate = wall > 0 ? static_cast<double>(step - step0_) / wall : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - step) / rate : 0.0;
   std::ostringstream s;
-  s << prefix_ << ": " << std::fixed << std::setprecision(1) << 100.0 * step / std::max(1L, total_) << "%  t = "
+  // Percent of this invocation's steps: a resumed run or one continued from
+  // a state starts at 0 % however far its clock already is.
+  const double done = static_cast<double>(step - step0_) / static_cast<double>(std::max(1L, total_ - step0_));
+  s << prefix_ << ": " << std::fixed << std::setprecision(1) << 100.0 * done << "%  t = "
     << std::setprecision(3) << sim_time << " / " << duration << " s  " << std::scientific << std::setprecision(2)
     << rate * grains << " particle-steps/s  ETA " << std::fixed << std::setprecision(0) << eta << " s";
   std::cerr << (tty_ ? "\r" : "") << s.str() << (tty_ ? "   " : "\n") << std::flush;
@@ -72,14 +76,16 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
   Progress progress(prefix, quiet, std::lround(config.duration / config.dt));
   int grains = config.total_grains();
   options.note = [&](const std::string& s) { progress.note(s); };
-  options.progress = [&](long step, long, double t, int n) {
+  double end_time = config.duration;  // a run continued from a state ends later: the callback's total says when
+  options.progress = [&](long step, long total, double t, int n) {
     grains = n;
-    progress.update(step, t, config.duration, n);
+    end_time = static_cast<double>(total) * config.dt;
+    progress.update(step, t, end_time, n, false, total);
   };
   options.measure_phi = measured_phi;
   options.stop = &stop_requested();
   const sim::RunResult r = sim::run_case(config, options);
-  progress.update(std::lround(r.time / config.dt), r.time, config.duration, grains, true);
+  progress.update(std::lround(r.time / config.dt), r.time, end_time, grains, true);
   progress.done();
   return r;
 }

@@ -18,7 +18,8 @@ class Progress {
  public:
   Progress(std::string prefix, bool quiet, long total_steps);
   // grains: of the run, known only after a fill to a target Phi.
-  void update(long step, double sim_time, double duration, int grains, bool force = false);
+  // total_steps > 0: the run's last step (it replaces the one given at construction).
+  void update(long step, double sim_time, double duration, int grains, bool force = false, long total_steps = 0);
   void done();
   void note(const std::string& line) const;
 

@@ -46,6 +46,12 @@ TEST(ReproduceCli, ContinuesTheShippedStateOfACaseAndSaysSoInTheReport) {
   EXPECT_LT(panel, md.find("## Figures"));
   EXPECT_NE(md.find("continued from the state at t = 0.1 s of the run made by test bed"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report" / "figures" / "panel_0.png"));
+  // The child's progress counts this run's steps: it ends at 100 %, however late the state's clock.
+  const std::string log = slurp(dir / "out" / "runs" / "phi048_mu028.log");
+  const auto pct = log.rfind("%  t = ");
+  ASSERT_NE(pct, std::string::npos) << log;
+  EXPECT_EQ(log.substr(log.rfind(' ', pct) + 1, pct - log.rfind(' ', pct) - 1), "100.0") << log;
+  EXPECT_NE(log.find("t = 0.200 / 0.200 s"), std::string::npos) << log;
 
   const auto again = run_drumseg(dir, args);
   ASSERT_EQ(again.code, 0) << again.err;
