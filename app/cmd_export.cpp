@@ -37,13 +37,6 @@ void write_file(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-std::string config_ini(const sim::SimConfig& c) {
-  std::ostringstream s;
-  s << "# drumseg config of the exported case (drumseg simulate --config case.ini runs it in drumseg)\n";
-  for (const auto& [key, value] : sim::to_key_values(c)) s << key << " = " << value << "\n";
-  return s.str();
-}
-
 }  // namespace
 
 int run_export(const Args& args) {
@@ -112,7 +105,8 @@ int run_export(const Args& args) {
   write_file(dir / "drum.in", deck_text(config, constants, deck));
   write_file(dir / "drum.data", data_text(config, bed));
   write_file(dir / "drum.ini", drum_ini_text(config));
-  write_file(dir / "case.ini", config_ini(config));
+  write_file(dir / "case.ini",
+             config_ini(config, "drumseg config of the exported case (drumseg simulate --config case.ini runs it in drumseg)"));
   write_file(dir / "README.txt", readme_text(config, deck, out));
   note("wrote " + (dir / "drum.in").string() + " (" + std::to_string(bed.species.size()) +
        " grains in drum.data); run it with: cd " + out + " && lmp -in drum.in");

@@ -57,17 +57,6 @@ std::string text(double v) {
   return s.str();
 }
 
-void write_ini(const std::string& path, const sim::SimConfig& c) {
-  std::ofstream f(path);
-  std::string section;
-  for (const auto& [key, value] : sim::to_key_values(c)) {
-    const auto dot = key.find('.');
-    if (key.substr(0, dot) != section) f << "[" << (section = key.substr(0, dot)) << "]\n";
-    f << key.substr(dot + 1) << " = " << value << "\n";
-  }
-  if (!f) throw std::runtime_error("cannot write " + path);
-}
-
 // The keys every new reproduce run sets, whatever its start.
 std::vector<std::string> run_keys(const Settings& s, const std::string& name) {
   return {"--threads", std::to_string(s.threads), "--case.name", name, "--output.wall_sample_interval", "0",
@@ -105,7 +94,8 @@ CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::v
     c.average_from = s.full ? pc.stable_from : s.average_from;
     c.frame_interval = s.full ? 0.1 : 0.02;
     const std::string ini = (runs_dir / (c.name + ".ini")).string();
-    write_ini(ini, c);
+    std::ofstream(ini) << config_ini(c, "drumseg reproduce: case " + pc.name() + " from the pour");
+    if (!fs::exists(ini)) throw std::runtime_error("cannot write " + ini);
     argv.insert(argv.end(), {"--config", ini});
     r.start = std::string(s.full || s.from_scratch ? "" : "no shipped state in " + s.states + ": ") +
               "poured and settled, then " + text(c.duration) + " s";

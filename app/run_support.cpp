@@ -90,6 +90,13 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
   return r;
 }
 
+std::string config_ini(const sim::SimConfig& c, const std::string& comment) {
+  std::ostringstream s;
+  s << "# " << comment << "\n";
+  for (const auto& [key, value] : sim::to_key_values(c)) s << key << " = " << value << "\n";
+  return s.str();
+}
+
 bool run_complete(const std::string& path) {
   try {
     return sim::read_parameters(path).count("run.wall_seconds") > 0;

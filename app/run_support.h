@@ -44,6 +44,10 @@ double measured_phi(const sim::Simulation& s);
 sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions options, const std::string& prefix,
                                  bool quiet);
 
+// A config as an INI file that `drumseg simulate --config` reads back
+// (every key of sim::to_key_values), after a "# comment" line.
+std::string config_ini(const sim::SimConfig& config, const std::string& comment);
+
 // True when `path` holds a run that finished (its wall time was recorded).
 bool run_complete(const std::string& path);
 

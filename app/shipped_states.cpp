@@ -14,21 +14,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double number_or(const std::map<std::string, std::string>& kv, const std::string& key, double fallback) {
-  const auto it = kv.find(key);
-  if (it == kv.end()) return fallback;
-  try {
-    return std::stod(it->second);
-  } catch (const std::exception&) {
-    return fallback;
-  }
-}
-
-std::string text_or(const std::map<std::string, std::string>& kv, const std::string& key) {
-  const auto it = kv.find(key);
-  return it == kv.end() ? std::string() : it->second;
-}
-
 void add_states_in(const fs::path& dir, std::vector<ShippedState>& out) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
@@ -41,14 +26,15 @@ void add_states_in(const fs::path& dir, std::vector<ShippedState>& out) {
       ShippedState s;
       s.path = f.string();
       s.time = sim::checkpoint_time(s.path);
+      const sim::SimConfig c = sim::read_config(s.path);
+      s.run = c.name;
       const auto kv = sim::read_parameters(s.path);
-      s.run = text_or(kv, "case.name");
-      s.made_by = text_or(kv, "state.made_by");
-      s.nominal_Phi = number_or(kv, "case.nominal_Phi", -1);
-      s.target_fill = number_or(kv, "case.target_Phi", -1) > 0;
-      s.seed = std::lround(number_or(kv, "run.seed", 0));
-      s.run_duration = number_or(kv, "run.duration", 0);
-      s.grains = std::lround(number_or(kv, "light.count", 0) + number_or(kv, "heavy.count", 0));
+      if (const auto it = kv.find("state.made_by"); it != kv.end()) s.made_by = it->second;
+      s.nominal_Phi = c.nominal_phi;
+      s.target_fill = c.target_phi > 0;
+      s.seed = static_cast<long>(c.seed);
+      s.run_duration = c.duration;
+      s.grains = c.total_grains();
       out.push_back(std::move(s));
     } catch (const std::exception&) {
       // not a drumseg file with a checkpoint: not a state

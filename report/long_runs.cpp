@@ -3,7 +3,6 @@
 #include <fstream>
 
 #include "analysis/paper_cases.h"
-#include "analysis/significance.h"
 #include "run_summary.h"
 #include "text.h"
 
@@ -21,20 +20,17 @@ std::string caveat_of(const fs::path& verdict_md) {
   return line.rfind("> ", 0) == 0 ? line.substr(2) : std::string();
 }
 
-Row verdict_row(const RunSummary& r, double k) {
+Row verdict_row(const RunSummary& r) {
   const RunSummary::Estimate* transport = nullptr;
   for (const auto& e : r.estimates)
     if (e.name == "transport") transport = &e;
   const analysis::PaperCase* c = analysis::paper_case_near(r.nominal_Phi);
   std::string q = "—", verdict = "—";
   Mark mark = Mark::none;
-  if (transport) {
-    const auto claim = analysis::significance_claim(transport->qbar, transport->se, false, k);
-    const auto measured = analysis::measured_direction(transport->qbar, claim == analysis::SignificanceClaim::significant);
-    const auto v = analysis::verdict_of(r.theory_direction, measured, claim);
+  if (transport) {  // judged when read back (RunSummary::judge_estimates)
     q = signed_num(transport->qbar, 1) + " ± " + sig(transport->se, 2);
-    verdict = to_string(v);
-    mark = mark_of(v);
+    verdict = to_string(transport->verdict);
+    mark = mark_of(transport->verdict);
   }
   return {Cell(r.name), Cell(std::to_string(r.heavy + r.light)), Cell(num(r.Phi, 3)), Cell(sig(r.mu)),
           Cell(c ? c->name() + ": " + c->pattern : "—"), Cell(r.label), Cell(q),
@@ -72,7 +68,7 @@ void long_runs_section(Document& doc, const fs::path& out_dir, const std::string
                  "");
   }
   std::vector<Row> rows;
-  for (const auto& r : runs) rows.push_back(verdict_row(r, significance));
+  for (const auto& r : runs) rows.push_back(verdict_row(r));
   doc.table({"run", "N", "Φ measured", "μ", "paper", "label (then)", "Q̄ transport ± se [s⁻¹]", "Eq. 4",
              "transport vs Eq. 4"},
             rows);
