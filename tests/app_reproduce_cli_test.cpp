@@ -46,6 +46,12 @@ TEST(ReproduceCli, ContinuesTheShippedStateOfACaseAndSaysSoInTheReport) {
   EXPECT_LT(panel, md.find("## Figures"));
   EXPECT_NE(md.find("continued from the state at t = 0.1 s of the run made by test bed"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report" / "figures" / "panel_0.png"));
+  // The committed long runs (data/results/science), after the figures, with their Fig. 10.
+  const auto long_runs = md.find("## Long runs committed with drumseg");
+  ASSERT_NE(long_runs, std::string::npos);
+  EXPECT_LT(md.find("## Figures"), long_runs);
+  EXPECT_NE(md.find("| phi048_mu028 | 1208 | 0.514 |", long_runs), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report" / "figures" / "long_runs_fig10.png"));
   // The child's progress counts this run's steps: it ends at 100 %, however late the state's clock.
   const std::string log = slurp(dir / "out" / "runs" / "phi048_mu028.log");
   const auto pct = log.rfind("%  t = ");
