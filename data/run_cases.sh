@@ -25,38 +25,22 @@ top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"  # DRUMSEG: a copy, so that rebuilds do not touch a running queue
 work="${1:-/tmp/drumseg-cases}"
 filter="${2:-.}"
-py=/usr/bin/python3
+source "$top/data/queue.sh"
 mkdir -p "$work"
-
-complete() {  # 0 when the file exists and its run finished
-  [ -e "$1" ] && "$py" -c 'import h5py, sys; sys.exit(0 if int(h5py.File(sys.argv[1], "r").attrs.get("complete", 0)) == 1 else 1)' "$1" 2>/dev/null
-}
 
 # run NAME CASE FILL SEED DURATION: FILL is "target" or "counts".
 run() {
   local name=$1 case=$2 fill=$3 seed=$4 duration=$5
   [[ "$name" =~ $filter ]] || return 0
-  local out="$work/$name.h5"
-  if complete "$out"; then echo "$name: complete"; return 0; fi
-  local lock
-  exec {lock}>"$work/$name.lock"
-  if ! flock -n "$lock"; then echo "$name: being run by another copy"; exec {lock}>&-; return 0; fi
   local args=(--config "$top/data/cases/$case.ini" --case.name "$name" --run.seed "$seed" --run.duration "$duration"
               --output.frame_interval 0.05 --output.average_from 2 --output.wall_sample_interval 0
-              --output.checkpoint_interval 300 --threads 1 --out "$out")
+              --output.checkpoint_interval 300 --threads 1)
   if [ "$fill" = target ]; then
     local Phi
     Phi=$(grep -E '^nominal_Phi' "$top/data/cases/$case.ini" | sed 's/.*= *//')
     args+=(--case.target_Phi "$Phi")
   fi
-  [ -e "$out" ] && args+=(--resume)
-  echo "$name: start $(date -u +%FT%TZ)"
-  local t0=$SECONDS
-  echo "== $(date -u +%FT%TZ) ${args[*]}" >> "$work/$name.log"
-  "$exe" simulate "${args[@]}" >> "$work/$name.log" 2>&1
-  local rc=$?
-  exec {lock}>&-
-  echo "$name: exit $rc after $((SECONDS - t0)) s wall $(date -u +%FT%TZ)"
+  queue_run "$work" "$name" "${args[@]}"
 }
 
 # The queue: B and D (the cases the defaults did not reproduce) first.

@@ -1,0 +1,31 @@
+# Sourced by the run scripts under data/: one resumable simulation run in a
+# shared queue. Start a script once per free core: a run being made by
+# another copy is skipped (a lock file beside it), a complete run is skipped,
+# and an interrupted one resumes from its last checkpoint.
+#
+#   queue_run WORKDIR NAME SIMULATE_ARGS...   (without --out and --resume)
+
+queue_py=/usr/bin/python3
+
+# 0 when the run file exists and its run finished.
+queue_complete() {
+  [ -e "$1" ] && "$queue_py" -c 'import h5py, sys; sys.exit(0 if int(h5py.File(sys.argv[1], "r").attrs.get("complete", 0)) == 1 else 1)' "$1" 2>/dev/null
+}
+
+queue_run() {
+  local work=$1 name=$2; shift 2
+  local out="$work/$name.h5"
+  if queue_complete "$out"; then echo "$name: complete"; return 0; fi
+  local lock
+  exec {lock}>"$work/$name.lock"
+  if ! flock -n "$lock"; then echo "$name: being run by another copy"; exec {lock}>&-; return 0; fi
+  local args=("$@" --out "$out")
+  [ -e "$out" ] && args+=(--resume)
+  echo "$name: start $(date -u +%FT%TZ)"
+  local t0=$SECONDS
+  echo "== $(date -u +%FT%TZ) ${args[*]}" >> "$work/$name.log"
+  "$exe" simulate "${args[@]}" >> "$work/$name.log" 2>&1
+  local rc=$?
+  exec {lock}>&-
+  echo "$name: exit $rc after $((SECONDS - t0)) s wall $(date -u +%FT%TZ)"
+}
