@@ -1,6 +1,7 @@
 // drumseg export lammps: the same drum as a LAMMPS input deck. Pours and
 // settles the case's bed with drumseg (as simulate does, including
-// case.target_Phi) and writes into --out DIR:
+// case.target_Phi), or takes the grains of a state (--from-state: a developed
+// bed, continued at its time and phase), and writes into --out DIR:
 //   drum.in          the deck (lammps_export.h: constants with their reasoning,
 //                    region wall, vibration, nve/sphere, thermo, dump, run)
 //   drum.data        the settled bed (atom_style sphere, with velocities)
@@ -14,13 +15,17 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "cli.h"
 #include "commands.h"
 #include "run_support.h"
 #include "lammps_export.h"
+#include "sim/checkpoint.h"
 #include "sim/initial_fill.h"
+#include "sim/state.h"
+#include "sim/trajectory_reader.h"
 
 namespace drumseg::app {
 
@@ -49,13 +54,16 @@ int run_export(const Args& args) {
       "duration", po::value<double>(), "simulated time of vibration in the deck [s] (default: run.duration)")(
       "dump-interval", po::value<double>(),
       "simulated time between dump frames [s] (default: output.frame_interval, 0.01)")(
+      "from-state", po::value<std::string>(),
+      "the bed of this state or run file instead of a pour (its config, with the keys given here on top), "
+      "continued at its time and phase")(
       "threads", po::value<int>(&threads)->default_value(1), "OpenMP threads for drumseg's pour and settle")(
       "quiet,q", "no progress output on stderr");
   po::options_description all;
   all.add(run).add(sim::sim_options(config));
   const std::string usage =
-      "drumseg export lammps --config CASE.ini --out DIR [--force] [--duration S] [--dump-interval S] "
-      "[--threads N] [sim options]";
+      "drumseg export lammps (--config CASE.ini | --from-state STATE.h5 --duration S) --out DIR [--force] "
+      "[--duration S] [--dump-interval S] [--threads N] [sim options]";
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     print_help(std::cout, usage, all);
     return 0;
@@ -70,7 +78,22 @@ int run_export(const Args& args) {
   if (out.empty()) throw UsageError("--out is required");
   check_range("--threads", threads, 1, 1024);
   sim::finish_options(config, p.vm);
+  const std::string from_state = p.vm.count("from-state") ? p.vm["from-state"].as<std::string>() : "";
+  std::optional<sim::DynamicState> state;
+  if (!from_state.empty()) {
+    if (!fs::is_regular_file(from_state)) throw UsageError("--from-state: " + from_state + " is not a file");
+    if (!p.vm.count("duration")) throw UsageError("--from-state needs --duration S: the seconds LAMMPS runs on");
+    std::set<std::string> given;
+    for (const auto& [key, value] : p.vm)
+      if (!value.defaulted()) given.insert(key);
+    const sim::SimConfig saved = sim::read_config(from_state);
+    config = sim::config_from_state(saved, config, given);
+    const std::string why = sim::state_mismatch(saved, config);
+    if (!why.empty()) throw UsageError("--from-state: " + from_state + " does not fit: " + why);
+    state = sim::read_checkpoint_state(from_state);
+  }
   DeckOptions deck;
+  if (state) deck.start_time = state->time;
   deck.duration = p.vm.count("duration") ? p.vm["duration"].as<double>() : config.duration;
   deck.dump_interval = p.vm.count("dump-interval") ? p.vm["dump-interval"].as<double>() : config.frame_interval;
   const bool quiet = p.vm.count("quiet") > 0;
@@ -90,7 +113,10 @@ int run_export(const Args& args) {
   };
   omp_set_dynamic(0);
   std::optional<sim::Simulation> simulation;
-  if (config.target_phi > 0.0) {
+  if (state) {
+    simulation.emplace(config, threads);
+    simulation->restore(*state);
+  } else if (config.target_phi > 0.0) {
     sim::TargetFill t = sim::fill_to_target(config, threads, config.target_phi, 0.02, measured_phi, 6, note);
     config.light.count = config.heavy.count = t.count_per_species;
     simulation.emplace(std::move(t.sim));
@@ -99,12 +125,12 @@ int run_export(const Args& args) {
     sim::pour_and_settle(*simulation, note);
   }
   Bed bed{simulation->species(), simulation->positions(), simulation->velocities(),
-          simulation->angular_velocities()};
+          simulation->angular_velocities(), deck.start_time};
 
   fs::create_directories(dir);
   write_file(dir / "drum.in", deck_text(config, constants, deck));
   write_file(dir / "drum.data", data_text(config, bed));
-  write_file(dir / "drum.ini", drum_ini_text(config));
+  write_file(dir / "drum.ini", drum_ini_text(config, deck.start_time));
   write_file(dir / "case.ini",
              config_ini(config, "drumseg config of the exported case (drumseg simulate --config case.ini runs it in drumseg)"));
   write_file(dir / "README.txt", readme_text(config, deck, out));

@@ -160,8 +160,12 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
     << "# Frame: lab. At t = 0 the drum at rest is drumseg's drum frame (DESIGN.md: x horizontal,\n"
     << "# y along the axis in [0, Tc], z up, circle centre (x, z) = (0, R)); then the whole drum\n"
     << "# (cylinder and both end plates) moves with z_vib = A sin(2 pi f t), t = step dt from the\n"
-    << "# start of this deck. SI units.\n"
-    << "\n"
+    << "# start of this deck. SI units.\n";
+  if (o.start_time != 0.0)
+    d << "# Continued state: the bed is drumseg's state at t0 = " << number(o.start_time) << " s; the drum moves with\n"
+      << "# z_vib(t0 + t) - z_vib(t0): its displacement starts at 0, where the bed's drum frame is, at the bed's\n"
+      << "# phase 2 pi f t0 and velocity z_vib'(t0) (drum.ini has that phase and offset for classify).\n";
+  d << "\n"
     << "# ---- drum, vibration, time step (drum.*, vibration.*, run.*)\n"
     << "variable        R         equal " << number(k.radius) << "   # drum.radius [m]\n"
     << "variable        Tc        equal " << number(k.thickness) << "   # drum.thickness [m]\n"
@@ -254,7 +258,9 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
   for (int p = 0; p < 3; ++p)
     d << "pair_coeff      " << pair_names[p] << " " << model_args(k.pair[p], k) << "\n";
   d << "\n"
-    << "variable        zvib equal v_A*sin(2*PI*v_f*step*dt)\n";
+    << (o.start_time == 0.0 ? std::string("variable        zvib equal v_A*sin(2*PI*v_f*step*dt)\n")
+                            : "variable        t0 equal " + number(o.start_time) + "   # drumseg's time of the bed [s]\n" +
+                                  "variable        zvib equal v_A*(sin(2*PI*v_f*(step*dt+v_t0))-sin(2*PI*v_f*v_t0))\n");
   if (!k.separate_plates)
     d << "region          drum cylinder y 0 ${R} ${R} 0 ${Tc} side in move NULL NULL v_zvib units box\n";
   else
@@ -301,11 +307,13 @@ std::string data_text(const sim::SimConfig& c, const Bed& bed) {
   if (bed.x.size() != n || bed.v.size() != n || bed.w.size() != n)
     throw std::invalid_argument("data_text: species, x, v, w must have the same length");
   const double a = c.amplitude();
-  const double v_drum = a * c.omega();  // z_vib'(0)
+  const double v_drum = a * c.omega() * std::cos(c.omega() * bed.time);  // z_vib'(t0)
   const double pad = std::max(c.light.diameter, c.heavy.diameter);
   std::ostringstream d;
   d << "LAMMPS data file: drumseg case '" << c.name << "', " << n
-    << " grains poured and settled by drumseg (drum frame at rest = lab frame at t = 0)\n\n"
+    << (bed.time == 0.0 ? std::string(" grains poured and settled by drumseg (drum frame at rest = lab frame at t = 0)")
+                        : " grains of a drumseg state at t0 = " + number(bed.time) + " s (drum frame = lab frame at the deck's start)")
+    << "\n\n"
     << n << " atoms\n"
     << "2 atom types\n\n"
     << number(-c.drum_radius - pad) << " " << number(c.drum_radius + pad) << " xlo xhi\n"
@@ -326,11 +334,16 @@ std::string data_text(const sim::SimConfig& c, const Bed& bed) {
   return d.str();
 }
 
-std::string drum_ini_text(const sim::SimConfig& c) {
+std::string drum_ini_text(const sim::SimConfig& c, double t0) {
+  const double phase = std::fmod(c.omega() * t0, 2.0 * kPi);
   std::ostringstream d;
-  d << "# The drum of the LAMMPS dump (analysis/drum_description.h keys): `drumseg classify --drum drum.ini`.\n"
-    << "[drum]\n"
-    << "centre = 0," << number(c.drum_thickness / 2.0) << "," << number(c.drum_radius) << "\n"
+  d << "# The drum of the LAMMPS dump (analysis/drum_description.h keys): `drumseg classify --drum drum.ini`.\n";
+  if (t0 != 0.0)
+    d << "# The deck continues drumseg's state at t0 = " << number(t0) << " s: its drum is displaced by\n"
+      << "# z_vib(t0 + t) - z_vib(t0), i.e. phase0 = 2 pi f t0 and a centre lowered by z_vib(t0).\n";
+  d << "[drum]\n"
+    << "centre = 0," << number(c.drum_thickness / 2.0) << "," << number(c.drum_radius - c.amplitude() * std::sin(phase))
+    << "\n"
     << "radius = " << number(c.drum_radius) << "\n"
     << "thickness = " << number(c.drum_thickness) << "\n"
     << "axis = y\n"
@@ -338,21 +351,22 @@ std::string drum_ini_text(const sim::SimConfig& c) {
     << "frequency = " << number(c.frequency) << "\n"
     << "gamma = " << number(c.gamma) << "\n"
     << "g = " << number(c.g) << "\n"
-    << "phase0 = 0\n"
+    << "phase0 = " << number(phase) << "\n"
     << "grain_diameter = " << number(std::min(c.light.diameter, c.heavy.diameter)) << "\n";
   return d.str();
 }
 
 std::string readme_text(const sim::SimConfig& c, const DeckOptions& o, const std::string& dir) {
   const sim::SimConfig paper;
-  const bool paper_drum = c.drum_radius == paper.drum_radius && c.drum_thickness == paper.drum_thickness &&
+  const bool paper_drum = o.start_time == 0.0 && c.drum_radius == paper.drum_radius && c.drum_thickness == paper.drum_thickness &&
                           c.frequency == paper.frequency && c.gamma == paper.gamma && c.g == paper.g;
   std::ostringstream d;
   d << "drumseg case '" << c.name << "' as a LAMMPS deck (written by `drumseg export lammps`)\n\n"
     << "  drum.in          the input deck: contact constants (with the reasoning), drum region wall,\n"
     << "                   vibration, gravity, nve/sphere, thermo, dump, run\n"
-    << "  " << o.data_file << "        the poured and settled bed (" << c.light.count << " light, type 1; "
-    << c.heavy.count << " heavy, type 2)\n"
+    << "  " << o.data_file << "        "
+    << (o.start_time == 0.0 ? std::string("the poured and settled bed") : "the bed of drumseg's state at t0 = " + number(o.start_time) + " s")
+    << " (" << c.light.count << " light, type 1; " << c.heavy.count << " heavy, type 2)\n"
     << "  drum.ini         the drum for drumseg classify/analyze (--drum)\n"
     << "  case.ini         the drumseg config this was exported from\n\n"
     << "Run (LAMMPS 29 Sep 2021, Debian package lammps), in this directory:\n\n"
@@ -370,7 +384,7 @@ std::string readme_text(const sim::SimConfig& c, const DeckOptions& o, const std
     << "(--dt: the dump's time is TIMESTEP x dt; --heavy-types 2: type 2 = heavy.)\n"
     << "The dump is in the lab frame with the drum at rest at z in [0, 2R], y in [0, Tc], phase 0 at t = 0:\n"
     << (paper_drum ? "for this (the paper's) drum these are classify's defaults, so --drum is optional.\n"
-                   : "this drum differs from the paper's (classify's defaults), so pass --drum drum.ini.\n");
+                   : "this drum (or its phase at the deck's start) differs from classify's defaults, so pass --drum drum.ini.\n");
   return d.str();
 }
 

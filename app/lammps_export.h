@@ -91,6 +91,10 @@ struct DeckOptions {
   double dump_interval = 0.01;  // [s] between dump frames
   std::string data_file = "drum.data";
   std::string dump_file = "dump.lammpstrj";
+  // drumseg's time t0 of the bed [s] (a continued state; 0 for a fresh pour):
+  // the deck's drum moves with z_vib(t0 + t) - z_vib(t0), t = step dt, so it
+  // starts where the bed's drum frame is, at the bed's phase.
+  double start_time = 0.0;
 };
 
 // Steps of `seconds` at dt (rounded, >= 1 for seconds > 0). Throws
@@ -103,24 +107,30 @@ long steps_for(double seconds, double dt, const std::string& what);
 // std::invalid_argument for a bad duration or dump interval.
 std::string deck_text(const sim::SimConfig& config, const LammpsConstants& k, const DeckOptions& options);
 
-// A settled bed in drumseg's drum frame (at rest, t = 0).
+// A bed in drumseg's drum frame: settled (at rest, t = 0) or a state at
+// drumseg's time `time`.
 struct Bed {
   std::vector<int> species;  // sim::kLight / sim::kHeavy
   std::vector<sim::Vec3> x, v, w;
+  double time = 0.0;  // t0 [s]: the drum's phase is 2 pi f t0
 };
 
 // The LAMMPS data file (atom_style sphere): header with the box (the drum
 // plus A and one diameter on each side), Atoms "id type diameter density x y
 // z" and Velocities "id vx vy vz wx wy wz", ids 1..N in bed order. The drum
-// frame at rest is the lab frame at t = 0 (z_vib(0) = 0), so positions are
-// copied; lab velocities add z_vib'(0) = A 2 pi f to v_z (drumseg starts the
-// vibration with the bed at rest in the drum frame). Throws
+// frame is the deck's lab frame at its start (its drum displacement starts at
+// 0), so positions are copied; lab velocities add the drum's velocity
+// z_vib'(t0) = A 2 pi f cos(2 pi f t0) to v_z (A 2 pi f for a settled bed:
+// drumseg starts the vibration with the bed at rest in the drum frame). Throws
 // std::invalid_argument for mismatched array sizes or a bad species.
 std::string data_text(const sim::SimConfig& config, const Bed& bed);
 
-// Drum description for `drumseg classify --drum FILE` (analysis/drum_description.h):
-// centre (0, T_c/2, R), radius, thickness, axis y, lab frame, f, Gamma, g, phase0 0.
-std::string drum_ini_text(const sim::SimConfig& config);
+// Drum description for `drumseg classify --drum FILE` (analysis/drum_description.h)
+// of the deck's dump: radius, thickness, axis y, lab frame, f, Gamma, g; for
+// a deck starting at drumseg's time t0, phase0 = 2 pi f t0 (mod 2 pi) and
+// centre (0, T_c/2, R - z_vib(t0)), since the deck's drum is displaced by
+// z_vib(t0 + t) - z_vib(t0). t0 = 0: centre (0, T_c/2, R), phase0 0.
+std::string drum_ini_text(const sim::SimConfig& config, double start_time = 0.0);
 
 // README.txt of the export directory, with the exact commands.
 std::string readme_text(const sim::SimConfig& config, const DeckOptions& options, const std::string& dir);

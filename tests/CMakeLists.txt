@@ -80,7 +80,7 @@ add_dependencies(app_analysis_cli_test drumseg)
 # --- plots/ figures ---
 drumseg_add_test(plots_figures_test LIBS drumseg::plots)
 # --- export ---
-drumseg_add_test(app_export_test LIBS drumseg::lammps_export nlohmann_json::nlohmann_json)
+drumseg_add_test(app_export_test LIBS drumseg::lammps_export drumseg::analysis nlohmann_json::nlohmann_json)
 drumseg_add_test(app_reproduce_support_test LIBS drumseg::reproduce_support)
 target_include_directories(app_reproduce_support_test PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_compile_definitions(app_export_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")

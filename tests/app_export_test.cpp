@@ -22,10 +22,13 @@
 #include <string>
 #include <vector>
 
+#include "analysis/drum_description.h"
 #include "app/lammps_export.h"
 #include "cli_runner.h"
+#include "sim/checkpoint.h"
 #include "sim/initial_fill.h"
 #include "sim/simulation.h"
+#include "sim/trajectory_reader.h"
 
 namespace drumseg {
 namespace {
@@ -307,6 +310,52 @@ TEST(ExportData, AtomsVelocitiesAndBox) {
   EXPECT_NE(text.find(app::number(-a - pad) + " " + app::number(0.1 + a + pad) + " zlo zhi"), std::string::npos);
   bed.w.pop_back();
   EXPECT_THROW(app::data_text(c, bed), std::invalid_argument);
+}
+
+// A state at drumseg's time t0 = 0.3125 s (phase pi/2 at 20 Hz: z_vib(t0) = A,
+// z_vib'(t0) = 0), continued in a deck whose drum moves by z_vib(t0 + t) - z_vib(t0).
+constexpr double kStateTime = 0.3125;
+
+TEST(ExportData, StateBedAddsTheDrumVelocityAtItsPhase) {
+  sim::SimConfig c;
+  app::Bed bed;
+  bed.species = {sim::kLight};
+  bed.x = {{0, 0.01, 0.002}};
+  bed.v = {{0, 0, 0.001}};
+  bed.w = {{0, 0, 0}};
+  bed.time = 1.0 / 120.0;  // a sixth of a period: z_vib'(t0) = A omega cos(pi/3) = A omega / 2
+  long declared = 0;
+  const auto atoms = parse_data(app::data_text(c, bed), &declared);
+  EXPECT_NEAR(atoms.at(1).vz, 0.001 + 0.5 * c.amplitude() * c.omega(), 1e-12);
+  EXPECT_DOUBLE_EQ(atoms.at(1).z, 0.002) << "positions stay in the drum frame";
+}
+
+// A grain at rest in the drum frame, written by the continued deck's lab
+// frame at deck time t, is brought back to its drum-frame height by the
+// drum.ini the export writes (whatever the phase of the state).
+TEST(ExportDeck, ContinuedDeckAndDrumIniAgreeOnTheDrumFrame) {
+  sim::SimConfig c;
+  const double a = c.amplitude(), w = c.omega();
+  for (double t0 : {kStateTime, 1.0 / 120.0, 130.0}) {
+    TempDir dir;
+    std::ofstream(dir / "drum.ini") << app::drum_ini_text(c, t0);
+    const analysis::DrumDescription d = analysis::read_drum_file((dir / "drum.ini").string());
+    const double z_drum = 0.012;
+    for (double t : {0.0, 0.0137, 0.25}) {
+      const double z_lab = z_drum + a * (std::sin(w * (t + t0)) - std::sin(w * t0));  // the deck's zvib
+      EXPECT_NEAR(z_lab - (d.centre_z - d.radius) - d.drum_position(t), z_drum, 1e-12) << "t0 = " << t0 << ", t = " << t;
+      EXPECT_NEAR(d.drum_velocity(t), a * w * std::cos(w * (t + t0)), 1e-9) << "t0 = " << t0 << ", t = " << t;
+    }
+  }
+  app::DeckOptions o;
+  o.start_time = kStateTime;
+  const std::string deck = app::deck_text(c, app::lammps_constants(c), o);
+  EXPECT_NE(deck.find("variable        t0 equal 0.3125"), std::string::npos);
+  EXPECT_NE(deck.find("zvib equal v_A*(sin(2*PI*v_f*(step*dt+v_t0))-sin(2*PI*v_f*v_t0))"), std::string::npos);
+  EXPECT_EQ(app::drum_ini_text(c), app::drum_ini_text(c, 0.0));
+  EXPECT_NE(app::drum_ini_text(c).find("phase0 = 0\n"), std::string::npos) << "a poured bed starts at phase 0";
+  EXPECT_NE(app::deck_text(c, app::lammps_constants(c), {}).find("zvib equal v_A*sin(2*PI*v_f*step*dt)"),
+            std::string::npos);
 }
 
 // ---- the command ------------------------------------------------------------
@@ -598,6 +647,79 @@ TEST(ExportLammps, ExportedRunFollowsDrumsegsMassCentres) {
   EXPECT_LT(worst_h, 1.0e-3);
   EXPECT_LT(std::abs(mean_l), 0.3e-3);
   EXPECT_LT(std::abs(mean_h), 0.3e-3);
+}
+
+// A developed bed continued in LAMMPS: drumseg runs 200 grains to t0 =
+// 0.3125 s (phase pi/2, the drum at its top: the worst case for a deck that
+// restarted the vibration at phase 0, which would jump the drum by A and give
+// it A omega of speed), `export lammps --from-state` writes its state, and
+// both codes run on 0.3 s. Their drum-frame mass centres agree as in the test
+// above (within 1 mm, means within 0.3 mm). Measured here (light / heavy):
+// worst 0.63 / 0.55 mm, means -0.07 / +0.12 mm; with the deck's drum started
+// at phase 0 instead (zvib = A sin(2 pi f step dt), drum.data's v_z + A omega)
+// worst 3.0 / 5.5 mm, means +0.43 / +0.37 mm.
+TEST(ExportLammps, ContinuedStateFollowsDrumsegsMassCentres) {
+  if (!has_lmp()) GTEST_SKIP() << "lmp (Debian package lammps) not installed: skipped";
+  TempDir dir;
+  const fs::path run = dir / "run.h5", deck = dir / "deck";
+  Result r = run_drumseg(dir, "simulate --quiet --light.count 100 --heavy.count 100 --run.settle_max_time 0.5 "
+                              "--run.duration 0.3125 --out " + run.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run_drumseg(dir, "export lammps --quiet --from-state " + run.string() + " --duration 0.3 --dump-interval 0.01 --out " +
+                           deck.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string out;
+  ASSERT_EQ(run_lmp(deck, "drum.in", out), 0) << out.substr(out.size() > 3000 ? out.size() - 3000 : 0);
+  ASSERT_NE(out.find("for 30000 steps with 200 atoms"), std::string::npos) << "atoms lost";
+  const MassCentres lmp = thermo_mass_centres(out);
+  ASSERT_EQ(lmp.t.size(), 31u);
+
+  const sim::DynamicState state = sim::read_checkpoint_state(run.string());
+  ASSERT_NEAR(state.time, kStateTime, 1e-9);
+  sim::Simulation sim(sim::read_config(run.string()), 1);
+  sim.restore(state);
+  double worst_l = 0.0, worst_h = 0.0, sum_l = 0.0, sum_h = 0.0;
+  for (size_t k = 0; k < lmp.t.size(); ++k) {
+    if (k > 0) sim.run(1000);
+    double zl = 0, zh = 0;
+    int nl = 0, nh = 0;
+    for (int i = 0; i < sim.size(); ++i) {
+      (sim.species()[i] == sim::kLight ? zl : zh) += sim.positions()[i].z();
+      (sim.species()[i] == sim::kLight ? nl : nh) += 1;
+    }
+    ASSERT_NEAR(lmp.t[k] + kStateTime, sim.time(), 1e-9);
+    worst_l = std::max(worst_l, std::abs(lmp.light[k] - zl / nl));
+    worst_h = std::max(worst_h, std::abs(lmp.heavy[k] - zh / nh));
+    sum_l += lmp.light[k] - zl / nl;
+    sum_h += lmp.heavy[k] - zh / nh;
+  }
+  const double mean_l = sum_l / lmp.t.size(), mean_h = sum_h / lmp.t.size();
+  std::cout << "continued state, mass centres LAMMPS - drumseg over 0.3 s: light worst " << worst_l * 1e3
+            << " mm, mean " << mean_l * 1e3 << " mm; heavy worst " << worst_h * 1e3 << " mm, mean " << mean_h * 1e3 << " mm\n";
+  EXPECT_LT(worst_l, 1.0e-3);
+  EXPECT_LT(worst_h, 1.0e-3);
+  EXPECT_LT(std::abs(mean_l), 0.3e-3);
+  EXPECT_LT(std::abs(mean_h), 0.3e-3);
+}
+
+TEST(ExportCli, FromStateNeedsADurationAndTheStatesGrains) {
+  TempDir dir;
+  const fs::path run = dir / "run.h5";
+  ASSERT_EQ(run_drumseg(dir, "simulate --quiet --light.count 5 --heavy.count 5 --run.settle_max_time 0.1 "
+                             "--run.duration 0.05 --out " + run.string()).code, 0);
+  const std::string deck = (dir / "deck").string();
+  for (const std::string& args :
+       {"export lammps --quiet --from-state " + run.string() + " --out " + deck,
+        "export lammps --quiet --from-state " + run.string() + " --duration 0.1 --light.count 6 --out " + deck,
+        "export lammps --quiet --from-state " + (dir / "none.h5").string() + " --duration 0.1 --out " + deck}) {
+    const Result r = run_drumseg(dir, args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+  }
+  EXPECT_NE(run_drumseg(dir, "export lammps --quiet --from-state " + run.string() + " --duration 0.1 --light.count 6 --out " +
+                                 deck).err.find("light.count"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "deck"));
 }
 
 }  // namespace
