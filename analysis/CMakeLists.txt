@@ -3,9 +3,11 @@
 # pure measures on the frames: mass centres, local flow rates Q_z,j and Q̄
 # (frame and stroboscopic estimates), wall-force maps, segregation indices,
 # measured filling, and the pattern classifier.
+find_package(Threads REQUIRED)  # line_reader: decompression in its own thread
 add_library(drumseg_analysis
   drum_description.cpp
   hdf5_reader.cpp
+  line_reader.cpp
   dump_reader.cpp
   frame_check.cpp
   open_trajectory.cpp
@@ -29,4 +31,4 @@ add_library(drumseg::analysis ALIAS drumseg_analysis)
 target_include_directories(drumseg_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumseg_analysis
   PUBLIC drumseg::theory drumseg::sim_data drumseg_hdf5 nlohmann_json::nlohmann_json Boost::program_options
-  PRIVATE ZLIB::ZLIB drumseg_options)
+  PRIVATE ZLIB::ZLIB Threads::Threads drumseg_options)

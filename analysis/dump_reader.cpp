@@ -1,8 +1,8 @@
 #include "dump_reader.h"
 
 #include "frame_check.h"
+#include "line_reader.h"
 
-#include <zlib.h>
 
 #include <algorithm>
 #include <charconv>
@@ -14,81 +14,6 @@
 #include <string_view>
 
 namespace drumseg::analysis {
-
-// Buffered line reader over zlib's gzFile (which reads plain files as they
-// are). Lines are string_views valid until the next call.
-class LineReader {
- public:
-  explicit LineReader(const std::string& path) : path_(path), buffer_(1 << 20) {
-    file_ = gzopen(path.c_str(), "rb");
-    if (!file_) throw std::runtime_error(path + ": cannot open");
-    gzbuffer(file_, 1 << 18);
-  }
-  ~LineReader() {
-    if (file_) gzclose(file_);
-  }
-  LineReader(const LineReader&) = delete;
-  LineReader& operator=(const LineReader&) = delete;
-
-  // False at the end of the file. `terminated` is false for a last line
-  // without its newline.
-  bool next(std::string_view& line, bool& terminated) {
-    for (;;) {
-      const char* start = buffer_.data() + begin_;
-      const char* nl = static_cast<const char*>(std::memchr(start, '\n', end_ - begin_));
-      if (nl) {
-        size_t len = static_cast<size_t>(nl - start);
-        if (len > 0 && start[len - 1] == '\r') --len;
-        line = std::string_view(start, len);
-        begin_ += static_cast<size_t>(nl - start) + 1;
-        terminated = true;
-        ++line_number_;
-        return true;
-      }
-      if (eof_) {
-        if (begin_ == end_) return false;
-        line = std::string_view(start, end_ - begin_);
-        begin_ = end_;
-        terminated = false;
-        ++line_number_;
-        return true;
-      }
-      fill();
-    }
-  }
-  long line_number() const { return line_number_; }
-  // True when the gzip stream ended early (truncated file).
-  bool stream_cut() const { return stream_cut_; }
-
- private:
-  void fill() {
-    if (begin_ > 0) {
-      std::memmove(buffer_.data(), buffer_.data() + begin_, end_ - begin_);
-      end_ -= begin_;
-      begin_ = 0;
-    }
-    if (end_ == buffer_.size()) buffer_.resize(2 * buffer_.size());
-    const int got = gzread(file_, buffer_.data() + end_, static_cast<unsigned>(buffer_.size() - end_));
-    int err = Z_OK;
-    const char* msg = gzerror(file_, &err);
-    if (got < 0 || (err != Z_OK && err != Z_BUF_ERROR))
-      throw std::runtime_error(path_ + ": corrupt gzip data after line " + std::to_string(line_number_) + " (" +
-                               (msg ? msg : "zlib error") + ")");
-    // A gzip stream cut short (a killed run): keep what was decompressed and
-    // end there, so that only the last, incomplete frame is lost.
-    if (err == Z_BUF_ERROR) stream_cut_ = true;
-    end_ += static_cast<size_t>(got);
-    if (got == 0 || stream_cut_) eof_ = true;
-  }
-
-  std::string path_;
-  gzFile file_ = nullptr;
-  bool stream_cut_ = false;
-  std::vector<char> buffer_;
-  size_t begin_ = 0, end_ = 0;
-  bool eof_ = false;
-  long line_number_ = 0;
-};
 
 namespace {
 
@@ -156,6 +81,59 @@ DumpFrameSource::Columns parse_columns(std::string_view header) {
     if (index < 0) missing += std::string(missing.empty() ? "" : ", ") + name;
   if (!missing.empty()) throw std::invalid_argument("ITEM: ATOMS lacks the required column(s) " + missing);
   return c;
+}
+
+// What each column of an atom line holds, for the one-pass parse.
+enum Role : unsigned char { kSkip, kId, kType, kX, kY, kZ, kVx, kVy, kVz, kMass, kRadius, kDiameter, kRoles };
+
+std::vector<unsigned char> column_roles(const DumpFrameSource::Columns& c) {
+  std::vector<unsigned char> r(static_cast<size_t>(c.count), kSkip);
+  const std::pair<int, Role> used[] = {{c.id, kId}, {c.type, kType}, {c.x, kX},         {c.y, kY},
+                                       {c.z, kZ},   {c.vx, kVx},     {c.vy, kVy},       {c.vz, kVz},
+                                       {c.mass, kMass}, {c.radius, kRadius}, {c.diameter, kDiameter}};
+  for (const auto& [k, role] : used)
+    if (k >= 0) r[static_cast<size_t>(k)] = role;
+  return r;
+}
+
+struct AtomLine {
+  long id = 0, type = 0;
+  double v[kRoles] = {};  // by Role
+};
+
+// One atom line in one pass (fields found and converted together). False
+// for anything unusual (a wrong field count, a bad or non-finite number, a
+// type beyond 32 bits): the caller's careful path then names the problem.
+bool parse_atom_line(std::string_view s, const unsigned char* role, int count, AtomLine& a) {
+  const char* p = s.data();
+  const char* const end = p + s.size();
+  auto blank = [](char ch) { return ch == ' ' || ch == '\t'; };
+  for (int k = 0; k < count; ++k) {
+    while (p < end && blank(*p)) ++p;
+    if (p == end) return false;
+    const unsigned char r = role[k];
+    const char* q = p;
+    if (r == kSkip) {
+      while (q < end && !blank(*q)) ++q;
+    } else if (r == kId || r == kType) {
+      long v = 0;
+      const auto res = std::from_chars(p, end, v);
+      if (res.ec != std::errc()) return false;
+      if (r == kType && (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())) return false;
+      (r == kId ? a.id : a.type) = v;
+      q = res.ptr;
+    } else {
+      double v = 0;
+      const auto res = std::from_chars(p, end, v);
+      if (res.ec != std::errc() || !std::isfinite(v)) return false;
+      a.v[r] = v;
+      q = res.ptr;
+    }
+    if (q < end && !blank(*q)) return false;
+    p = q;
+  }
+  while (p < end && blank(*p)) ++p;
+  return p == end;
 }
 
 }  // namespace
@@ -263,10 +241,27 @@ DumpFrameSource::Status DumpFrameSource::read_raw(Raw& raw) {
     v->reserve(reserve);
   }
   std::vector<std::string_view> f(static_cast<size_t>(c.count));
+  const std::vector<unsigned char> roles = column_roles(c);
+  AtomLine a;
   for (size_t i = 0; i < n; ++i) {
     if (!next_line()) return Status::truncated;
-    const int got = split(line, f.data(), c.count);
     if (!terminated) return Status::truncated;
+    if (parse_atom_line(line, roles.data(), c.count, a)) {
+      raw.id.push_back(a.id);
+      raw.type.push_back(static_cast<int>(a.type));
+      raw.x.push_back(a.v[kX]);
+      raw.y.push_back(a.v[kY]);
+      raw.z.push_back(a.v[kZ]);
+      raw.vx.push_back(a.v[kVx]);
+      raw.vy.push_back(a.v[kVy]);
+      raw.vz.push_back(a.v[kVz]);
+      if (c.mass >= 0) raw.mass.push_back(a.v[kMass]);
+      if (c.radius >= 0) raw.radius.push_back(a.v[kRadius]);
+      else if (c.diameter >= 0) raw.radius.push_back(0.5 * a.v[kDiameter]);
+      continue;
+    }
+    // The careful path: finds and names what is wrong with the line.
+    const int got = split(line, f.data(), c.count);
     if (got != c.count)
       fail("expected " + std::to_string(c.count) + " columns, got " + std::to_string(got) + " (atom " +
            std::to_string(i + 1) + " of " + std::to_string(n) + ")");

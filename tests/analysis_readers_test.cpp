@@ -3,7 +3,9 @@
 // gzip (columns by header, atoms sorted by id, ITEM: TIME or TIMESTEP x dt,
 // lab to drum frame, species from types, mass, radius), and bad files:
 // missing columns, inconsistent atom counts, duplicate ids, a truncated last
-// frame or gzip stream (skipped with a warning), no species information.
+// frame or gzip stream (skipped with a warning), no species information;
+// the line reader's chunks (decompressed in their own thread) join into the
+// file's lines whatever the chunk size.
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -19,6 +21,7 @@
 
 #include "analysis/dump_reader.h"
 #include "analysis/hdf5_reader.h"
+#include "analysis/line_reader.h"
 #include "analysis/open_trajectory.h"
 #include "analysis_synthetic.h"
 
@@ -356,6 +359,156 @@ TEST_F(Readers, BadDumpsFailCleanly) {
   expect_bad(cols, {cols, "line 10", "expected 8 columns, got 7"});
   const std::string empty = write("empty.dump", "");
   expect_bad(empty, {empty, "no frame"});
+}
+
+// Lines the one-pass atom parser must leave to the careful path, which names
+// the problem as for any other line.
+TEST_F(Readers, UnusualAtomLinesAreNamedErrors) {
+  const std::string h = "id type x y z vx vy vz";
+  const std::string ok = "2 2 0 0 0 0 0 0";
+  const std::pair<std::string, std::string> cases[] = {
+      {"1 1 0 0 0 0 0 0 7", "expected 8 columns, got 9"},
+      {"1 1 0 0 inf 0 0 0", "bad number 'inf'"},
+      {"1 1 0 0 nan 0 0 0", "bad number 'nan'"},
+      {"1 1 0 0 1e5x 0 0 0", "bad number '1e5x'"},
+      {"1 1 0 0 1e999 0 0 0", "bad number '1e999'"},
+      {"1 5000000000 0 0 0 0 0 0", "bad type '5000000000'"},
+      {"1.5 1 0 0 0 0 0 0", "bad id '1.5'"},
+  };
+  int k = 0;
+  for (const auto& [atom, message] : cases) {
+    const std::string path = write("unusual" + std::to_string(k++) + ".dump", frame_text(0, h, {atom, ok}));
+    expect_bad(path, {path, "frame 0, line 10", message});
+  }
+  // Blanks and tabs around and between the fields are fine.
+  const std::string spaced = write("spaced.dump", frame_text(0, h, {" 1\t1 0 0  0.01 0 0 0\t", ok}));
+  DumpOptions o;
+  o.dt = 1e-5;
+  o.heavy_types = {2};
+  DumpFrameSource src(spaced, o, [](const std::string&) {});
+  Frame fr;
+  ASSERT_TRUE(src.next(fr));
+  EXPECT_EQ(src.grains().species[0], kLight);
+  EXPECT_EQ(src.grains().species[1], kHeavy);
+}
+
+// Every way of cutting the file into chunks gives the same lines as the
+// file's text split at its newlines: lines that straddle one or several
+// chunks, empty lines, CRLF ends, a last line without its newline.
+TEST_F(Readers, LineReaderJoinsChunksIntoTheFilesLines) {
+  std::string text;
+  std::mt19937 rng(7);
+  for (int k = 0; k < 300; ++k) {
+    const int len = static_cast<int>(rng() % 40);
+    for (int c = 0; c < len; ++c) text += static_cast<char>('a' + (k + c) % 26);
+    text += k % 17 == 3 ? "\r\n" : "\n";
+    if (k % 50 == 7) text += "\n";
+  }
+  text += std::string(500, 'L') + "\n" + "no newline at the end";
+  std::vector<std::string> expected;
+  for (size_t b = 0;;) {
+    const size_t e = text.find('\n', b);
+    std::string l = text.substr(b, e == std::string::npos ? std::string::npos : e - b);
+    if (e != std::string::npos && !l.empty() && l.back() == '\r') l.pop_back();
+    expected.push_back(l);
+    if (e == std::string::npos) break;
+    b = e + 1;
+  }
+  for (const bool gzip : {false, true}) {
+    const std::string path = write(gzip ? "lines.gz" : "lines.txt", text, gzip);
+    for (const size_t chunk : {size_t{1}, size_t{2}, size_t{3}, size_t{7}, size_t{64}, size_t{499}, size_t{1} << 20}) {
+      LineReader in(path, chunk, 2);
+      std::string_view line;
+      bool terminated = false;
+      size_t k = 0;
+      while (in.next(line, terminated)) {
+        ASSERT_LT(k, expected.size()) << "chunk " << chunk << " gzip " << gzip;
+        ASSERT_EQ(line, expected[k]) << "line " << k + 1 << ", chunk " << chunk << ", gzip " << gzip;
+        EXPECT_EQ(terminated, k + 1 < expected.size()) << k;
+        ++k;
+        EXPECT_EQ(in.line_number(), static_cast<long>(k));
+      }
+      EXPECT_EQ(k, expected.size()) << "chunk " << chunk << " gzip " << gzip;
+      EXPECT_FALSE(in.stream_cut());
+    }
+  }
+}
+
+// A reader dropped halfway stops its decompression thread (the test would
+// hang in the destructor otherwise).
+TEST_F(Readers, LineReaderStopsWhenDroppedEarly) {
+  std::string text;
+  for (int k = 0; k < 20000; ++k) text += "line " + std::to_string(k) + "\n";
+  const std::string path = write("early.gz", text, true);
+  for (int rep = 0; rep < 20; ++rep) {
+    LineReader in(path, 16, 2);
+    std::string_view line;
+    bool terminated = false;
+    ASSERT_TRUE(in.next(line, terminated));
+    EXPECT_EQ(line, "line 0");
+  }
+}
+
+// Damaged deflate data is an error naming the file and the line reached.
+TEST_F(Readers, CorruptGzipIsAnErrorNamingTheLine) {
+  std::string text;
+  for (int k = 0; k < 4000; ++k) text += frame_text(10 * k, "id type x y z vx vy vz", {"1 1 0 0 0.01 0 0 0", "2 2 0 0 0.02 0 0 0"});
+  const std::string gz = write("corrupt.dump.gz", text, true);
+  {
+    std::fstream io(gz, std::ios::in | std::ios::out | std::ios::binary);
+    const auto size = static_cast<std::streamoff>(fs::file_size(gz));
+    for (std::streamoff at = size / 2; at < size / 2 + 64; ++at) {
+      io.seekp(at);
+      io.put(static_cast<char>(0xff));
+    }
+  }
+  try {
+    DumpOptions o;
+    o.dt = 1e-5;
+    o.heavy_types = {2};
+    DumpFrameSource src(gz, o, [](const std::string&) {});
+    Frame fr;
+    while (src.next(fr)) {
+    }
+    ADD_FAILURE() << "a corrupt gzip stream read without an error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(gz + ": corrupt gzip data after line "), std::string::npos) << what;
+  }
+}
+
+// A dump of many chunks (the reader's chunks are 1 MiB) reads from gzip as
+// from its plain-text twin, and both as the trajectory written.
+TEST_F(Readers, MultiChunkGzipDumpReadsAsItsPlainTwin) {
+  synthetic::Spec s;
+  s.grains = 600;
+  s.duration = 0.5;  // 41 frames, about 2.6 MB of text
+  s.pattern = synthetic::Pattern::cw_two_eye;
+  synthetic::Trajectory truth(s), a(s), b(s);
+  synthetic::DumpStyle style;
+  synthetic::write_dump(a, file("m.dump"), style);
+  style.gzip = true;
+  synthetic::write_dump(b, file("m.dump.gz"), style);
+  ASSERT_GT(fs::file_size(file("m.dump")), 2u << 20);
+  auto plain = open_frames(file("m.dump"), DumpOptions{});
+  auto gz = open_frames(file("m.dump.gz"), DumpOptions{});
+  Frame fp, fg;
+  int frames = 0;
+  while (plain->next(fp)) {
+    ASSERT_TRUE(gz->next(fg));
+    const synthetic::State st = truth.frame(frames);
+    EXPECT_EQ(fp.time, fg.time);
+    for (size_t i = 0; i < fp.size(); ++i) {
+      ASSERT_EQ(fp.x[i], fg.x[i]) << "frame " << frames << " grain " << i;
+      ASSERT_EQ(fp.z[i], fg.z[i]) << "frame " << frames << " grain " << i;
+      ASSERT_EQ(fp.vz_lab[i], fg.vz_lab[i]) << "frame " << frames << " grain " << i;
+      ASSERT_NEAR(fg.x[i], st.x[i], 1e-7) << "frame " << frames << " grain " << i;
+      ASSERT_NEAR(fg.z[i], st.z[i], 1e-7) << "frame " << frames << " grain " << i;
+    }
+    ++frames;
+  }
+  EXPECT_FALSE(gz->next(fg));
+  EXPECT_EQ(frames, truth.frames());
 }
 
 // A corrupt header count must not become an allocation: the reader grows
