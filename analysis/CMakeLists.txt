@@ -21,6 +21,7 @@ add_library(drumseg_analysis
   wall_drive_measure.cpp
   classify.cpp
   analyze.cpp
+  json_fields.cpp
   options.cpp
   steady_state.cpp
   theory_comparison.cpp

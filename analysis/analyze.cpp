@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "json_fields.h"
 #include "theory/geometry.h"
 #include "theory/wall_drive.h"
 
@@ -12,8 +13,6 @@ namespace drumseg::analysis {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-nlohmann::ordered_json json_number(double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nullptr; }
 
 // k: the significance threshold (significance.h).
 nlohmann::ordered_json flow_json(const FlowRateEstimate& e, double k) {
@@ -29,9 +28,7 @@ nlohmann::ordered_json flow_json(const FlowRateEstimate& e, double k) {
   j["window_too_short"] = e.window_too_short;
   j["claim"] = to_string(significance_claim(e.q_bar, e.std_error, e.window_too_short, k));
   j["column_grains"] = json_number(e.column_grains);
-  nlohmann::ordered_json per = nlohmann::ordered_json::array();
-  for (const double v : e.mean) per.push_back(json_number(v));
-  j["Qbar_j"] = std::move(per);
+  j["Qbar_j"] = json_numbers(e.mean);
   return j;
 }
 
@@ -363,10 +360,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   j["Qbar_block_time_s"] = json_number(used.block_time);
   j["Qbar_effective_samples"] = json_number(used.effective_samples);
   j["Qbar_window_too_short"] = used.window_too_short;
-  j["indices"] = {{"vertical", r.indices.vertical},
-                  {"radial", r.indices.radial},
-                  {"eyes", r.indices.eyes},
-                  {"eye_symmetry", r.indices.eye_symmetry}};
+  j["indices"] = r.indices;
   j["grains"] = {{"total", r.grains}, {"heavy", r.heavy}, {"light", r.light}};
   j["frames"] = {{"read", r.frames}, {"in_window", r.window_frames}};
   j["time"] = {{"first", r.t_first}, {"last", r.t_last}, {"from", r.t_from}, {"to", r.t_to},
@@ -375,10 +369,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
                        {"time", r.steady.found ? json_number(r.steady.time) : nullptr},
                        {"detector_window_s", json_number(r.steady_window)},
                        {"worst_drift", r.steady.found ? json_number(r.steady.drift) : nullptr}};
-  j["mass_centres_m"] = {{"z_heavy", json_number(r.centres.z_heavy)},
-                         {"z_light", json_number(r.centres.z_light)},
-                         {"x_heavy", json_number(r.centres.x_heavy)},
-                         {"x_light", json_number(r.centres.x_light)}};
+  j["mass_centres_m"] = r.centres;
   j["filling"] = {{"H_f_m", json_number(r.filling.height)},
                   {"phi_rad", json_number(r.filling.phi)},
                   {"Phi_measured", json_number(r.filling.Phi)},

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace drumseg::analysis {
@@ -35,11 +36,12 @@ inline const char* to_string(SignificanceClaim c) {
   return "";
 }
 
-// The inverse of to_string; any other text is not_significant (no claim made).
-inline SignificanceClaim significance_claim_from(const std::string& text) {
-  for (const auto c : {SignificanceClaim::significant, SignificanceClaim::window_too_short})
+// The inverse of to_string; nothing for another text.
+inline std::optional<SignificanceClaim> significance_claim_from(const std::string& text) {
+  for (const auto c : {SignificanceClaim::significant, SignificanceClaim::not_significant,
+                       SignificanceClaim::window_too_short})
     if (text == to_string(c)) return c;
-  return SignificanceClaim::not_significant;
+  return std::nullopt;
 }
 
 }  // namespace drumseg::analysis

@@ -99,10 +99,10 @@ void fig6(FigureWriter& figs, const std::vector<RunData>& data) {
 void fig8b(FigureWriter& figs, const std::vector<RunSummary>& summaries) {
   std::vector<double> mus = {0.1, 0.28};  // the paper's, then the runs'
   for (const auto& s : summaries)
-    if (std::none_of(mus.begin(), mus.end(), [&](double m) { return mu_key(m) == mu_key(s.mu); }) && mus.size() < 6)
-      mus.push_back(s.mu);
+    if (std::none_of(mus.begin(), mus.end(), [&](double m) { return mu_key(m) == mu_key(s.drum.mu); }) && mus.size() < 6)
+      mus.push_back(s.drum.mu);
   std::sort(mus.begin(), mus.end());
-  const double gamma = summaries.front().gamma;
+  const double gamma = summaries.front().drum.gamma;
   figs.draw("fig8b_theory",
             "Fig. 8b: Eq. 4 mean tangential wall drive F̄τ/(mg) vs filling angle φ at Γ = " + sig(gamma) +
                 " for the paper's μ = 0.1, 0.28 and the runs' μ, with its zero crossings. Look at where each "

@@ -21,10 +21,10 @@ std::string caveat_of(const fs::path& verdict_md) {
 }
 
 Row verdict_row(const RunSummary& r) {
-  const RunSummary::Estimate* transport = nullptr;
+  const Estimate* transport = nullptr;
   for (const auto& e : r.estimates)
-    if (e.name == "transport") transport = &e;
-  const analysis::PaperCase* c = analysis::paper_case_near(r.nominal_Phi);
+    if (e.kind == EstimateKind::transport) transport = &e;
+  const analysis::PaperCase* c = analysis::paper_case_near(r.filling.nominal_Phi);
   std::string q = "—", verdict = "—";
   Mark mark = Mark::none;
   if (transport) {  // judged when read back (RunSummary::judge_estimates)
@@ -32,9 +32,9 @@ Row verdict_row(const RunSummary& r) {
     verdict = to_string(transport->verdict);
     mark = mark_of(transport->verdict);
   }
-  return {Cell(r.name), Cell(std::to_string(r.heavy + r.light)), Cell(num(r.Phi, 3)), Cell(sig(r.mu)),
-          Cell(c ? c->name() + ": " + c->pattern : "—"), Cell(r.label), Cell(q),
-          Cell(analysis::direction_text(r.theory_direction)), Cell(verdict, mark)};
+  return {Cell(r.name), Cell(std::to_string(r.heavy + r.light)), Cell(num(r.filling.Phi, 3)), Cell(sig(r.drum.mu)),
+          Cell(c ? c->name() + ": " + c->pattern : "—"), Cell(r.classification.label), Cell(q),
+          Cell(analysis::direction_text(r.theory.direction)), Cell(verdict, mark)};
 }
 
 }  // namespace

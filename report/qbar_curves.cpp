@@ -12,37 +12,37 @@ namespace drumseg::report {
 std::vector<MuGroup> groups_by_mu(const std::vector<RunSummary>& runs) {
   std::vector<MuGroup> groups;
   for (const auto& r : runs) {
-    auto it = std::find_if(groups.begin(), groups.end(), [&](const MuGroup& g) { return mu_key(g.mu) == mu_key(r.mu); });
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const MuGroup& g) { return mu_key(g.mu) == mu_key(r.drum.mu); });
     if (it == groups.end()) {
-      groups.push_back({r.mu, r.gamma, {}});
+      groups.push_back({r.drum.mu, r.drum.gamma, {}});
       it = groups.end() - 1;
     }
     it->runs.push_back(&r);
   }
   for (auto& g : groups)
     std::stable_sort(g.runs.begin(), g.runs.end(), [](const RunSummary* a, const RunSummary* b) {
-      const double pa = std::isfinite(a->Phi) ? a->Phi : a->nominal_Phi;
-      const double pb = std::isfinite(b->Phi) ? b->Phi : b->nominal_Phi;
+      const double pa = std::isfinite(a->filling.Phi) ? a->filling.Phi : a->filling.nominal_Phi;
+      const double pb = std::isfinite(b->filling.Phi) ? b->filling.Phi : b->filling.nominal_Phi;
       return pa < pb;
     });
   std::sort(groups.begin(), groups.end(), [](const MuGroup& a, const MuGroup& b) { return a.mu < b.mu; });
   return groups;
 }
 
-double plotted_Phi(const RunSummary& r) { return std::isfinite(r.Phi) ? r.Phi : r.nominal_Phi; }
+double plotted_Phi(const RunSummary& r) { return std::isfinite(r.filling.Phi) ? r.filling.Phi : r.filling.nominal_Phi; }
 
 
-std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, const std::string& estimate) {
+std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, std::optional<EstimateKind> estimate) {
   std::vector<plots::QbarCurve> curves;
   for (const auto& g : groups_by_mu(runs)) {
     plots::QbarCurve c;
     c.mu = g.mu;
     for (const RunSummary* r : g.runs) {
       const double Phi = plotted_Phi(*r);
-      double q = r->qbar, se = r->qbar_se;
-      if (!estimate.empty()) {
+      double q = r->used.qbar, se = r->used.se;
+      if (estimate) {
         const auto it = std::find_if(r->estimates.begin(), r->estimates.end(),
-                                     [&](const RunSummary::Estimate& e) { return e.name == estimate; });
+                                     [&](const Estimate& e) { return e.kind == *estimate; });
         if (it == r->estimates.end()) continue;
         q = it->qbar;
         se = it->se;
@@ -58,9 +58,10 @@ std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, c
 
 std::vector<plots::QbarPanel> qbar_panels(const std::vector<RunSummary>& runs) {
   std::vector<plots::QbarPanel> panels;
-  for (const auto& [name, title] : {std::pair<const char*, const char*>{"transport", "transport: the grains' drift (the roll)"},
-                                    {"eulerian-lab", "eulerian-lab: fixed boxes, lab v_z (the paper's Eq. 6)"}}) {
-    auto curves = qbar_curves(runs, name);
+  for (const auto& [kind, title] :
+       {std::pair<EstimateKind, const char*>{EstimateKind::transport, "transport: the grains' drift (the roll)"},
+        {EstimateKind::eulerian_lab, "eulerian-lab: fixed boxes, lab v_z (the paper's Eq. 6)"}}) {
+    auto curves = qbar_curves(runs, kind);
     if (!curves.empty()) panels.push_back({title, std::move(curves)});
   }
   if (panels.empty()) {

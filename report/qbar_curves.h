@@ -3,6 +3,8 @@
 // Q̄(Phi) curve per group with the theory's zero crossings at its Gamma.
 #pragma once
 
+#include <optional>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,7 +24,8 @@ double plotted_Phi(const RunSummary& r);
 
 // Fig. 10's curves of the Q̄ the labels used, or of the named estimate (runs
 // without it are left out), and its letters (runs at a paper case).
-std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, const std::string& estimate = "");
+std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs,
+                                          std::optional<EstimateKind> estimate = std::nullopt);
 std::vector<std::pair<std::string, double>> qbar_letters(const std::vector<RunSummary>& runs);
 // Fig. 10's panels: the transport and the paper's Eq. 6 (eulerian-lab) side
 // by side; a panel no run has is left out (an older report.json has no

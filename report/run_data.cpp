@@ -101,9 +101,9 @@ void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult&
     s.parameters = run.parameters;
     const auto it = s.parameters.find("case.name");
     if (it != s.parameters.end() && !it->second.empty() && it->second != "drum") s.name = it->second;
-    s.rho_heavy = run.heavy_density;
-    s.rho_light = run.light_density;
-    s.density_source = "file config";
+    s.drum.rho_heavy = run.heavy_density;
+    s.drum.rho_light = run.light_density;
+    s.drum.density_source = "file config";
     s.drumseg_version = run.drumseg_version;
     return;
   }
@@ -116,13 +116,13 @@ void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult&
     mass[grains.species[k] == kHeavy] += grains.mass[k];
   }
   if (masses && vol[0] > 0 && vol[1] > 0) {
-    s.rho_heavy = mass[1] / vol[1];
-    s.rho_light = mass[0] / vol[0];
-    s.density_source = "dump mass and radius columns";
+    s.drum.rho_heavy = mass[1] / vol[1];
+    s.drum.rho_light = mass[0] / vol[0];
+    s.drum.density_source = "dump mass and radius columns";
   } else {
-    s.rho_heavy = 7900;
-    s.rho_light = 2500;
-    s.density_source = "assumed steel/glass (the dump has no mass column)";
+    s.drum.rho_heavy = 7900;
+    s.drum.rho_light = 2500;
+    s.drum.density_source = "assumed steel/glass (the dump has no mass column)";
   }
   std::ostringstream dt;
   dt << dump.dt;
@@ -141,18 +141,12 @@ void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult&
 
 void flow_summary(RunSummary& s, const AnalysisResult& r) {
   const FlowRateEstimate& used = r.used_flow();
-  s.qbar = used.q_bar;
-  s.qbar_se = used.std_error;
-  s.qbar_plus = used.q_plus;
-  s.qbar_minus = used.q_minus;
-  s.qbar_source = analysis::to_string(r.flow_used);
-  s.qbar_claim = to_string(r.classification.claim);
-  s.qbar_block_time = used.block_time;
-  s.qbar_effective_samples = used.effective_samples;
+  s.used = {estimate_kind_of(r.flow_used), used.q_bar, used.std_error, used.q_plus, used.q_minus, used.block_time,
+            used.effective_samples};
   for (const FlowEstimator e : analysis::kFlowEstimators) {
     const FlowRateEstimate& f = r.flow(e);
-    RunSummary::Estimate x{};
-    x.name = analysis::to_string(e);
+    Estimate x;
+    x.kind = estimate_kind_of(e);
     x.qbar = f.q_bar;
     x.se = f.std_error;
     x.plus = f.q_plus;
@@ -161,8 +155,7 @@ void flow_summary(RunSummary& s, const AnalysisResult& r) {
     x.source = r.flow_source(e);
     x.block_time = f.block_time;
     x.effective_samples = f.effective_samples;
-    x.claim = to_string(analysis::significance_claim(f.q_bar, f.std_error, f.window_too_short,
-                                                     r.thresholds.significance));
+    x.claim = analysis::significance_claim(f.q_bar, f.std_error, f.window_too_short, r.thresholds.significance);
     if (e != FlowEstimator::transport) {
       const FlowDifference d = r.minus_transport(e);
       x.minus_transport = d.value;
@@ -175,85 +168,57 @@ void flow_summary(RunSummary& s, const AnalysisResult& r) {
 }
 
 void wall_drive_summary(RunSummary& s, const AnalysisResult& r) {
-  if (r.drive && r.wall_map) {
-    s.has_drive = true;
-    s.wall_map_source = r.wall_map_source;
-    s.wall_periods = r.wall_map->periods();
-    s.drive_right_half_total = r.drive->right_half_total_over_mg;
-    s.drive_theta = r.drive->theta;
-    s.drive_total = r.drive->total_over_mg;
-    s.drive_per_contact = r.drive->per_contact_over_mg;
-    s.drive_rows = r.drive->rows;
-  }
+  if (r.drive && r.wall_map) s.drive = WallDriveProfile{r.wall_map_source, r.wall_map->periods(), *r.drive};
   const WallDriveMeasure* m = used_wall_drive(r);
   if (!m) return;
-  s.has_grain_drive = true;
-  s.grain_drive_source = m->source;
-  s.grain_drive_verdict = wall_drive_verdict(*m, r.thresholds.significance);
-  s.grain_drive_blocks = m->blocks;
-  s.grain_mean_contacts = m->mean_contacts;
-  s.grain_friction = m->friction;
-  s.grain_friction_se = m->friction_error;
-  s.grain_gravity = m->gravity;
-  s.grain_gravity_se = m->gravity_error;
-  s.grain_total = m->total;
-  s.grain_total_se = m->total_error;
-  s.grain_friction_rise = m->friction_rise;
-  s.grain_friction_descent = m->friction_descent;
-  s.grain_gravity_rise = m->gravity_rise;
-  s.grain_gravity_descent = m->gravity_descent;
-  s.eq4_lift = m->eq4.lift;
-  s.eq4_push = m->eq4.push;
-  s.eq4_gravity = m->eq4.gravity;
+  GrainDrive& g = s.grain_drive.emplace();
+  g.source = m->source;
+  g.verdict = wall_drive_verdict(*m, r.thresholds.significance);
+  g.blocks = m->blocks;
+  g.mean_contacts = m->mean_contacts;
+  g.friction = m->friction;
+  g.friction_se = m->friction_error;
+  g.gravity = m->gravity;
+  g.gravity_se = m->gravity_error;
+  g.total = m->total;
+  g.total_se = m->total_error;
+  g.friction_rise = m->friction_rise;
+  g.friction_descent = m->friction_descent;
+  g.gravity_rise = m->gravity_rise;
+  g.gravity_descent = m->gravity_descent;
+  g.eq4_lift = m->eq4.lift;
+  g.eq4_push = m->eq4.push;
+  g.eq4_gravity = m->eq4.gravity;
 }
 
 RunSummary summary_of(const std::string& path, const AnalysisResult& r, const GrainTable& grains,
                       const DrumDescription& drum, const DumpOptions& dump) {
   RunSummary s;
   s.path = path;
-  s.format = analysis::to_string(r.format);
+  s.format = r.format;
   s.heavy = r.heavy;
   s.light = r.light;
   s.frames = r.frames;
   s.window_frames = r.window_frames;
-  s.t_first = r.t_first;
-  s.t_last = r.t_last;
-  s.t_from = r.t_from;
-  s.window_source = r.window_source;
-  s.t_to = r.t_to;
-  s.nominal_Phi = r.nominal_Phi;
-  s.nominal_Phi_source = r.nominal_Phi_source;
-  s.Phi = r.filling.Phi;
-  s.phi = r.filling.phi;
-  s.fill_height = r.filling.height;
-  s.mu = r.mu;
-  s.gamma = r.gamma;
-  s.frequency = drum.frequency;
-  s.g = drum.g;
+  s.time = {r.t_first, r.t_last, r.t_from, r.t_to, r.window_source};
+  s.filling = {r.nominal_Phi, r.nominal_Phi_source, r.filling.Phi, r.filling.phi, r.filling.height};
+  s.drum.mu = r.mu;
+  s.drum.gamma = r.gamma;
+  s.drum.frequency = drum.frequency;
+  s.drum.g = drum.g;
   s.name = stem_of(path);
   file_metadata(s, path, r, grains, drum, dump);
   s.file_date = file_date(path);
-  const TheoryPrediction theory = predict_at_filling(s.phi, s.Phi, s.mu, s.gamma, s.rho_heavy, s.rho_light);
-  s.eq4_over_mg = theory.eq4_over_mg;
-  s.theory_direction = theory.direction;
-  s.drive_buoyancy_ratio = theory.drive_buoyancy_ratio;
+  s.theory = predict_at_filling(s.filling.phi, s.filling.Phi, s.drum.mu, s.drum.gamma, s.drum.rho_heavy,
+                                s.drum.rho_light);
   flow_summary(s, r);
-  s.label = r.classification.label;
-  s.reason = r.classification.reason;
-  s.convection = r.classification.convection;
-  s.significance = r.classification.significance;
-  s.column_speed = r.classification.column_speed;
-  s.measured_direction = analysis::measured_direction(s.qbar, s.convection);
-  s.verdict = analysis::verdict_of(s.theory_direction, s.measured_direction, r.classification.claim);
-  s.vertical = r.indices.vertical;
-  s.radial = r.indices.radial;
-  s.eyes = r.indices.eyes;
-  s.z_heavy = r.centres.z_heavy;
-  s.z_light = r.centres.z_light;
-  s.x_heavy = r.centres.x_heavy;
-  s.x_light = r.centres.x_light;
+  s.classification = r.classification;
+  s.measured_direction = analysis::measured_direction(s.used.qbar, s.classification.convection);
+  s.verdict = analysis::verdict_of(s.theory.direction, s.measured_direction, r.classification.claim);
+  s.indices = r.indices;
+  s.centres = r.centres;
   wall_drive_summary(s, r);
-  if (const PaperCase* c = paper_case_near(s.nominal_Phi)) s.paper_case = c->name();
+  if (const PaperCase* c = paper_case_near(s.filling.nominal_Phi)) s.paper_case = c->name();
   return s;
 }
 
@@ -283,13 +248,13 @@ void flow_figure(RunData& data, const FrameCollector& c, const AnalysisResult& r
   const RunSummary& s = data.summary;
   if (c.flow_t.size() < 2) return;
   int top = regions.count - 1;
-  if (std::isfinite(s.fill_height))
-    top = std::clamp(static_cast<int>(std::floor((s.fill_height - grain_radius - regions.bottom) / regions.height)),
+  if (std::isfinite(s.filling.height))
+    top = std::clamp(static_cast<int>(std::floor((s.filling.height - grain_radius - regions.bottom) / regions.height)),
                      0, regions.count - 1);
   data.box_bottom = 0;
   data.box_top = top;
   data.box_middle = top / 2;
-  const double span = 8.0 / std::max(s.frequency, 1e-9);
+  const double span = 8.0 / std::max(s.drum.frequency, 1e-9);
   size_t first = c.flow_t.size() >= 120 ? c.flow_t.size() - 120 : 0;
   while (first > 0 && c.flow_t.back() - c.flow_t[first] < span) --first;
   plots::FlowRateSeries f;
@@ -346,9 +311,9 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   data.summary = summary_of(path, r, grains, drum, o.dump);
   const RunSummary& s = data.summary;
 
-  const std::string title = s.name + " (Φ = " + num(s.Phi, 2) + ")";
+  const std::string title = s.name + " (Φ = " + num(s.filling.Phi, 2) + ")";
   // Fig. 3b: the last frame.
-  data.last_frame.title = s.name + ": " + s.label + ", t = " + num(c.last_t, 1) + " s";
+  data.last_frame.title = s.name + ": " + s.classification.label + ", t = " + num(c.last_t, 1) + " s";
   data.last_frame.x = std::move(c.last_x);
   data.last_frame.z = std::move(c.last_z);
   data.last_frame.species.assign(grains.species.begin(), grains.species.end());

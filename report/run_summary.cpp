@@ -1,260 +1,363 @@
 #include "run_summary.h"
 
-#include <cmath>
-#include <filesystem>
+#include <cctype>
 #include <fstream>
 #include <stdexcept>
-
-#include "json_numbers.h"
-#include "text.h"
 
 namespace drumseg::report {
 
 using Json = nlohmann::ordered_json;
+using analysis::FieldError;
+using analysis::json_number;
+using analysis::json_se;
+using analysis::number;
+using analysis::number_or;
+using analysis::text;
+using analysis::text_or;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-void RunSummary::judge_estimates() {
-  for (Estimate& e : estimates) {
-    const auto claim = analysis::significance_claim_from(e.claim);
-    e.direction = analysis::measured_direction(e.qbar, claim == analysis::SignificanceClaim::significant);
-    e.verdict = analysis::verdict_of(theory_direction, e.direction, claim);
+namespace {
+
+constexpr EstimateKind kEstimateKinds[] = {EstimateKind::transport, EstimateKind::eulerian_lab,
+                                           EstimateKind::eulerian_drum, EstimateKind::frames_mixed,
+                                           EstimateKind::in_situ_mixed};
+
+// An enum field read through its from_string, the error naming the field.
+template <class F>
+auto word(const nlohmann::json& j, const char* key, F from) {
+  const std::string t = text(j, key);
+  try {
+    return from(t);
+  } catch (const std::invalid_argument& e) {
+    throw FieldError(key, e.what());
   }
 }
 
-Json to_json(const RunSummary& s) {
-  Json j;
+analysis::SignificanceClaim claim_word(const std::string& t) {
+  if (const auto c = analysis::significance_claim_from(t)) return *c;
+  throw std::invalid_argument("\"" + t + "\" is not one of significant, not significant, window too short");
+}
+
+// A claim, or for a file from before the blocking scan (no claim) its
+// fixed-block error judged by today's rule, window not flagged.
+analysis::SignificanceClaim claim_or_judged(const nlohmann::json& j, const char* key, double q, double se) {
+  if (j.contains(key)) return word(j, key, claim_word);
+  return analysis::significance_claim(q, se, false, analysis::kSignificanceThreshold);
+}
+
+theory::Direction measured_word(const std::string& t) {
+  const auto d = analysis::direction_from_text(t);
+  if (!d) throw std::invalid_argument("\"" + t + "\" is not one of ccw, cw, none");
+  return *d;
+}
+
+Json theory_json(const analysis::TheoryPrediction& t) {
+  return {{"eq4_drive_over_mg", json_number(t.eq4_over_mg)},
+          {"direction", analysis::direction_text(t.direction)},
+          {"drive_buoyancy_ratio", json_number(t.drive_buoyancy_ratio)}};
+}
+
+analysis::TheoryPrediction theory_from(const nlohmann::json& j) {
+  analysis::TheoryPrediction t;
+  t.eq4_over_mg = number(j, "eq4_drive_over_mg");
+  t.direction = word(j, "direction", analysis::direction_from_text);
+  t.drive_buoyancy_ratio = number(j, "drive_buoyancy_ratio");
+  return t;
+}
+
+// The read-back of an object-valued field, errors prefixed with its key.
+template <class F>
+auto within(const nlohmann::json& j, const char* key, F read) {
+  if (!j.contains(key)) throw FieldError(key, "missing");
+  try {
+    return read(j.at(key));
+  } catch (const FieldError& e) {
+    throw e.within(key);
+  }
+}
+
+// The flat top-level fields, in report.json's order, split by topic.
+void write_file_and_filling(Json& j, const RunSummary& s) {
   j["file"] = s.path;
-  j["format"] = s.format;
+  j["format"] = analysis::to_string(s.format);
   j["case"] = s.name;
   j["grains"] = {{"heavy", s.heavy}, {"light", s.light}};
   j["frames"] = {{"read", s.frames}, {"in_window", s.window_frames}};
-  j["time_s"] = {{"first", s.t_first}, {"last", s.t_last}, {"from", s.t_from}, {"to", s.t_to},
-                 {"window_source", s.window_source}};
-  j["Phi_nominal"] = json_number(s.nominal_Phi);
-  j["Phi_nominal_source"] = s.nominal_Phi_source;
-  j["Phi_measured"] = json_number(s.Phi);
-  j["phi_measured_rad"] = json_number(s.phi);
-  j["H_f_m"] = json_number(s.fill_height);
-  j["mu"] = s.mu;
-  j["Gamma"] = s.gamma;
-  j["frequency_hz"] = s.frequency;
-  j["g_m_s2"] = s.g;
-  j["densities_kg_m3"] = {{"heavy", s.rho_heavy}, {"light", s.rho_light}, {"source", s.density_source}};
-  j["theory"] = {{"eq4_drive_over_mg", json_number(s.eq4_over_mg)},
-                 {"direction", analysis::direction_text(s.theory_direction)},
-                 {"drive_buoyancy_ratio", json_number(s.drive_buoyancy_ratio)}};
-  j["Qbar"] = json_number(s.qbar);
-  j["Qbar_std_error"] = json_se(s.qbar_se);
-  j["Qbar_plus"] = json_number(s.qbar_plus);
-  j["Qbar_minus"] = json_number(s.qbar_minus);
-  j["Qbar_source"] = s.qbar_source;
-  j["Qbar_claim"] = s.qbar_claim;
-  j["Qbar_block_time_s"] = json_number(s.qbar_block_time);
-  j["Qbar_effective_samples"] = json_number(s.qbar_effective_samples);
-  Json est = Json::array();
-  for (const auto& e : s.estimates)
-    est.push_back({{"name", e.name},
-                   {"Qbar", json_number(e.qbar)},
-                   {"std_error", json_se(e.se)},
-                   {"Qbar_plus", json_number(e.plus)},
-                   {"Qbar_minus", json_number(e.minus)},
-                   {"samples", e.samples},
-                   {"source", e.source},
-                   {"minus_transport", json_number(e.minus_transport)},
-                   {"minus_transport_std_error", json_se(e.minus_transport_se)},
-                   {"block_time_s", json_number(e.block_time)},
-                   {"effective_samples", json_number(e.effective_samples)},
-                   {"claim", e.claim},
-                   {"direction", theory::to_string(e.direction)},
-                   {"verdict", analysis::to_string(e.verdict)}});
-  j["estimates"] = std::move(est);
+  j["time_s"] = s.time;
+  j["Phi_nominal"] = json_number(s.filling.nominal_Phi);
+  j["Phi_nominal_source"] = s.filling.nominal_Phi_source;
+  j["Phi_measured"] = json_number(s.filling.Phi);
+  j["phi_measured_rad"] = json_number(s.filling.phi);
+  j["H_f_m"] = json_number(s.filling.height);
+  j["mu"] = s.drum.mu;
+  j["Gamma"] = s.drum.gamma;
+  j["frequency_hz"] = s.drum.frequency;
+  j["g_m_s2"] = s.drum.g;
+  j["densities_kg_m3"] = {{"heavy", s.drum.rho_heavy}, {"light", s.drum.rho_light}, {"source", s.drum.density_source}};
+  j["theory"] = theory_json(s.theory);
+}
+
+void write_flow_and_classification(Json& j, const RunSummary& s) {
+  j["Qbar"] = json_number(s.used.qbar);
+  j["Qbar_std_error"] = json_se(s.used.se);
+  j["Qbar_plus"] = json_number(s.used.plus);
+  j["Qbar_minus"] = json_number(s.used.minus);
+  j["Qbar_source"] = to_string(s.used.kind);
+  j["Qbar_claim"] = analysis::to_string(s.classification.claim);
+  j["Qbar_block_time_s"] = json_number(s.used.block_time);
+  j["Qbar_effective_samples"] = json_number(s.used.effective_samples);
+  j["estimates"] = s.estimates;
   j["legacy_in_situ_ignored"] = s.legacy_in_situ;
-  j["pattern"] = s.label;
-  j["reason"] = s.reason;
-  j["convection"] = s.convection;
-  j["Qbar_significance"] = json_number(s.significance);
-  j["column_speed_m_s"] = json_number(s.column_speed);
+  j["pattern"] = s.classification.label;
+  j["reason"] = s.classification.reason;
+  j["convection"] = s.classification.convection;
+  j["Qbar_significance"] = json_number(s.classification.significance);
+  j["column_speed_m_s"] = json_number(s.classification.column_speed);
   j["measured_direction"] = theory::to_string(s.measured_direction);
   j["verdict"] = analysis::to_string(s.verdict);
-  j["indices"] = {{"vertical", s.vertical}, {"radial", s.radial}, {"eyes", s.eyes}};
-  j["mass_centres_m"] = {{"z_heavy", json_number(s.z_heavy)},
-                         {"z_light", json_number(s.z_light)},
-                         {"x_heavy", json_number(s.x_heavy)},
-                         {"x_light", json_number(s.x_light)}};
-  if (s.has_drive) {
-    Json d;
-    d["source"] = s.wall_map_source;
-    d["periods"] = s.wall_periods;
-    d["right_half_total_over_mg"] = json_number(s.drive_right_half_total);
-    Json th = Json::array(), tot = Json::array(), per = Json::array(), rows = Json::array();
-    for (size_t k = 0; k < s.drive_theta.size(); ++k) {
-      th.push_back(s.drive_theta[k]);
-      tot.push_back(json_number(s.drive_total[k]));
-      per.push_back(json_number(s.drive_per_contact[k]));
-      rows.push_back(s.drive_rows[k]);
-    }
-    d["theta_rad"] = std::move(th);
-    d["total_over_mg"] = std::move(tot);
-    d["per_contact_over_mg"] = std::move(per);
-    d["rows"] = std::move(rows);
-    j["wall_drive"] = std::move(d);
+  j["indices"] = s.indices;
+  j["mass_centres_m"] = s.centres;
+}
+
+void read_file_and_filling(const nlohmann::json& j, RunSummary& s) {
+  s.path = text(j, "file");
+  s.format = word(j, "format", [](const std::string& t) {
+    if (const auto f = analysis::file_format_from(t)) return *f;
+    throw std::invalid_argument("\"" + t + "\" is not one of drumseg-hdf5, lammps-dump");
+  });
+  s.name = text(j, "case");
+  within(j, "grains", [&](const nlohmann::json& g) {
+    s.heavy = analysis::integer(g, "heavy");
+    s.light = analysis::integer(g, "light");
+  });
+  within(j, "frames", [&](const nlohmann::json& f) {
+    s.frames = analysis::integer(f, "read");
+    s.window_frames = analysis::integer(f, "in_window");
+  });
+  s.time = analysis::field<TimeWindow>(j, "time_s");
+  s.filling.nominal_Phi = number(j, "Phi_nominal");
+  s.filling.nominal_Phi_source = text(j, "Phi_nominal_source");
+  s.filling.Phi = number(j, "Phi_measured");
+  s.filling.phi = number(j, "phi_measured_rad");
+  s.filling.height = number(j, "H_f_m");
+  s.drum.mu = number(j, "mu");
+  s.drum.gamma = number(j, "Gamma");
+  s.drum.frequency = number(j, "frequency_hz");
+  s.drum.g = number(j, "g_m_s2");
+  within(j, "densities_kg_m3", [&](const nlohmann::json& d) {
+    s.drum.rho_heavy = number(d, "heavy");
+    s.drum.rho_light = number(d, "light");
+    s.drum.density_source = text(d, "source");
+  });
+  s.theory = within(j, "theory", theory_from);
+}
+
+void read_flow_and_classification(const nlohmann::json& j, RunSummary& s) {
+  s.used.qbar = number(j, "Qbar");
+  s.used.se = number(j, "Qbar_std_error");
+  s.used.plus = number(j, "Qbar_plus");
+  s.used.minus = number(j, "Qbar_minus");
+  s.used.kind = word(j, "Qbar_source", estimate_kind_from);
+  s.used.block_time = number_or(j, "Qbar_block_time_s", kNaN);  // older files: no blocking scan
+  s.used.effective_samples = number_or(j, "Qbar_effective_samples", kNaN);
+  s.estimates = analysis::elements<Estimate>(j, "estimates");
+  s.judge_estimates();  // by today's rules, whatever the file says
+  s.legacy_in_situ = analysis::boolean_or(j, "legacy_in_situ_ignored", false);
+  auto& c = s.classification;
+  c.claim = claim_or_judged(j, "Qbar_claim", s.used.qbar, s.used.se);
+  c.label = text(j, "pattern");
+  c.reason = text(j, "reason");
+  c.convection = analysis::boolean(j, "convection");
+  c.significance = number(j, "Qbar_significance");
+  c.column_speed = number(j, "column_speed_m_s");
+  s.measured_direction = word(j, "measured_direction", measured_word);
+  s.verdict = word(j, "verdict", analysis::verdict_from_string);
+  s.indices = analysis::field<analysis::SegregationIndices>(j, "indices");
+  s.centres = analysis::field<analysis::MassCentres>(j, "mass_centres_m");
+}
+
+}  // namespace
+
+const char* to_string(EstimateKind k) {
+  switch (k) {
+    case EstimateKind::transport: return "transport";
+    case EstimateKind::eulerian_lab: return "eulerian-lab";
+    case EstimateKind::eulerian_drum: return "eulerian-drum";
+    case EstimateKind::frames_mixed: return "frames (mixed)";
+    case EstimateKind::in_situ_mixed: return "in-situ (mixed)";
   }
-  if (s.has_grain_drive) {
-    j["wall_drive_per_grain"] = {{"source", s.grain_drive_source},
-                                 {"blocks", s.grain_drive_blocks},
-                                 {"mean_contacts", json_number(s.grain_mean_contacts)},
-                                 {"friction_over_mg", json_number(s.grain_friction)},
-                                 {"friction_std_error", json_se(s.grain_friction_se)},
-                                 {"gravity_over_mg", json_number(s.grain_gravity)},
-                                 {"gravity_std_error", json_se(s.grain_gravity_se)},
-                                 {"total_over_mg", json_number(s.grain_total)},
-                                 {"total_std_error", json_se(s.grain_total_se)},
-                                 {"friction_rise_over_mg", json_number(s.grain_friction_rise)},
-                                 {"friction_descent_over_mg", json_number(s.grain_friction_descent)},
-                                 {"gravity_rise_over_mg", json_number(s.grain_gravity_rise)},
-                                 {"gravity_descent_over_mg", json_number(s.grain_gravity_descent)},
-                                 {"eq4_lift_over_mg", json_number(s.eq4_lift)},
-                                 {"eq4_push_over_mg", json_number(s.eq4_push)},
-                                 {"eq4_gravity_over_mg", json_number(s.eq4_gravity)},
-                                 {"verdict", s.grain_drive_verdict}};
+  return "";
+}
+
+EstimateKind estimate_kind_from(const std::string& text) {
+  for (const EstimateKind k : kEstimateKinds)
+    if (text == to_string(k)) return k;
+  // An older drumseg's names of the same estimates.
+  if (text == "stroboscopic") return EstimateKind::transport;
+  if (text == "frames") return EstimateKind::frames_mixed;
+  if (text == "in-situ") return EstimateKind::in_situ_mixed;
+  throw std::invalid_argument("\"" + text + "\" is not one of transport, eulerian-lab, eulerian-drum, "
+                              "frames (mixed), in-situ (mixed) (or an older stroboscopic, frames, in-situ)");
+}
+
+EstimateKind estimate_kind_of(analysis::FlowEstimator e) {
+  switch (e) {
+    case analysis::FlowEstimator::transport: return EstimateKind::transport;
+    case analysis::FlowEstimator::eulerian_lab: return EstimateKind::eulerian_lab;
+    case analysis::FlowEstimator::eulerian_drum: return EstimateKind::eulerian_drum;
   }
+  return EstimateKind::transport;
+}
+
+void RunSummary::judge_estimates() {
+  for (Estimate& e : estimates) {
+    e.direction = analysis::measured_direction(e.qbar, e.claim == analysis::SignificanceClaim::significant);
+    e.verdict = analysis::verdict_of(theory.direction, e.direction, e.claim);
+  }
+}
+
+void to_json(Json& j, const TimeWindow& t) {
+  j = {{"first", t.first}, {"last", t.last}, {"from", t.from}, {"to", t.to}, {"window_source", t.source}};
+}
+
+void from_json(const nlohmann::json& j, TimeWindow& t) {
+  t.first = number(j, "first");
+  t.last = number(j, "last");
+  t.from = number(j, "from");
+  t.to = number(j, "to");
+  t.source = text_or(j, "window_source", "");  // older files: not written
+}
+
+void to_json(Json& j, const Estimate& e) {
+  j = {{"name", to_string(e.kind)},
+       {"Qbar", json_number(e.qbar)},
+       {"std_error", json_se(e.se)},
+       {"Qbar_plus", json_number(e.plus)},
+       {"Qbar_minus", json_number(e.minus)},
+       {"samples", e.samples},
+       {"source", e.source},
+       {"minus_transport", json_number(e.minus_transport)},
+       {"minus_transport_std_error", json_se(e.minus_transport_se)},
+       {"block_time_s", json_number(e.block_time)},
+       {"effective_samples", json_number(e.effective_samples)},
+       {"claim", analysis::to_string(e.claim)},
+       {"direction", theory::to_string(e.direction)},
+       {"verdict", analysis::to_string(e.verdict)}};
+}
+
+// direction and verdict are not read: judge_estimates sets them by today's
+// rules. Fields an older drumseg did not write: source, minus_transport
+// (and its error), block_time_s, effective_samples, claim.
+void from_json(const nlohmann::json& j, Estimate& e) {
+  e = Estimate{};
+  e.kind = word(j, "name", estimate_kind_from);
+  e.qbar = number(j, "Qbar");
+  e.se = number(j, "std_error");
+  e.plus = number(j, "Qbar_plus");
+  e.minus = number(j, "Qbar_minus");
+  e.samples = analysis::integer(j, "samples");
+  e.source = text_or(j, "source", "");
+  e.minus_transport = number_or(j, "minus_transport", kNaN);
+  e.minus_transport_se = number_or(j, "minus_transport_std_error", kNaN);
+  e.block_time = number_or(j, "block_time_s", kNaN);
+  e.effective_samples = number_or(j, "effective_samples", kNaN);
+  e.claim = claim_or_judged(j, "claim", e.qbar, e.se);
+}
+
+void to_json(Json& j, const WallDriveProfile& w) {
+  j = {{"source", w.source},
+       {"periods", w.periods},
+       {"right_half_total_over_mg", json_number(w.drive.right_half_total_over_mg)},
+       {"theta_rad", w.drive.theta},
+       {"total_over_mg", analysis::json_numbers(w.drive.total_over_mg)},
+       {"per_contact_over_mg", analysis::json_numbers(w.drive.per_contact_over_mg)},
+       {"rows", w.drive.rows}};
+}
+
+void from_json(const nlohmann::json& j, WallDriveProfile& w) {
+  w.source = text(j, "source");
+  w.periods = number(j, "periods");
+  w.drive.right_half_total_over_mg = number(j, "right_half_total_over_mg");
+  w.drive.theta = analysis::numbers(j, "theta_rad");
+  w.drive.total_over_mg = analysis::numbers(j, "total_over_mg");
+  w.drive.per_contact_over_mg = analysis::numbers(j, "per_contact_over_mg");
+  w.drive.rows = analysis::field<std::vector<long>>(j, "rows");
+  const size_t n = w.drive.theta.size();
+  if (w.drive.total_over_mg.size() != n || w.drive.per_contact_over_mg.size() != n || w.drive.rows.size() != n)
+    throw FieldError("theta_rad", "total_over_mg, per_contact_over_mg and rows must have its length");
+}
+
+void to_json(Json& j, const GrainDrive& g) {
+  j = {{"source", g.source},
+       {"blocks", g.blocks},
+       {"mean_contacts", json_number(g.mean_contacts)},
+       {"friction_over_mg", json_number(g.friction)},
+       {"friction_std_error", json_se(g.friction_se)},
+       {"gravity_over_mg", json_number(g.gravity)},
+       {"gravity_std_error", json_se(g.gravity_se)},
+       {"total_over_mg", json_number(g.total)},
+       {"total_std_error", json_se(g.total_se)},
+       {"friction_rise_over_mg", json_number(g.friction_rise)},
+       {"friction_descent_over_mg", json_number(g.friction_descent)},
+       {"gravity_rise_over_mg", json_number(g.gravity_rise)},
+       {"gravity_descent_over_mg", json_number(g.gravity_descent)},
+       {"eq4_lift_over_mg", json_number(g.eq4_lift)},
+       {"eq4_push_over_mg", json_number(g.eq4_push)},
+       {"eq4_gravity_over_mg", json_number(g.eq4_gravity)},
+       {"verdict", g.verdict}};
+}
+
+void from_json(const nlohmann::json& j, GrainDrive& g) {
+  g.source = text(j, "source");
+  g.verdict = text(j, "verdict");
+  g.blocks = analysis::integer(j, "blocks");
+  g.mean_contacts = number(j, "mean_contacts");
+  g.friction = number(j, "friction_over_mg");
+  g.friction_se = number(j, "friction_std_error");
+  g.gravity = number(j, "gravity_over_mg");
+  g.gravity_se = number(j, "gravity_std_error");
+  g.total = number(j, "total_over_mg");
+  g.total_se = number(j, "total_std_error");
+  g.friction_rise = number(j, "friction_rise_over_mg");
+  g.friction_descent = number(j, "friction_descent_over_mg");
+  g.gravity_rise = number(j, "gravity_rise_over_mg");
+  g.gravity_descent = number(j, "gravity_descent_over_mg");
+  g.eq4_lift = number(j, "eq4_lift_over_mg");
+  g.eq4_push = number(j, "eq4_push_over_mg");
+  g.eq4_gravity = number(j, "eq4_gravity_over_mg");
+}
+
+void to_json(Json& j, const RunSummary& s) {
+  j = Json::object();
+  write_file_and_filling(j, s);
+  write_flow_and_classification(j, s);
+  if (s.drive) j["wall_drive"] = *s.drive;
+  if (s.grain_drive) j["wall_drive_per_grain"] = *s.grain_drive;
   j["parameters"] = s.parameters;
   j["drumseg_version"] = s.drumseg_version;
   j["file_date"] = s.file_date;
   j["paper_case"] = s.paper_case;
-  return j;
+}
+
+void from_json(const nlohmann::json& j, RunSummary& s) {
+  if (!j.is_object()) throw FieldError("run", std::string("expected an object, got ") + j.type_name());
+  s = RunSummary{};
+  read_file_and_filling(j, s);
+  read_flow_and_classification(j, s);
+  if (j.contains("wall_drive")) s.drive = analysis::field<WallDriveProfile>(j, "wall_drive");
+  if (j.contains("wall_drive_per_grain")) s.grain_drive = analysis::field<GrainDrive>(j, "wall_drive_per_grain");
+  s.parameters = analysis::field<std::map<std::string, std::string>>(j, "parameters");
+  s.drumseg_version = text(j, "drumseg_version");
+  s.file_date = text(j, "file_date");
+  s.paper_case = text(j, "paper_case");
 }
 
 RunSummary run_summary_from_json(const nlohmann::json& j) {
-  RunSummary s;
   try {
-    s.path = j.at("file").get<std::string>();
-    s.format = j.value("format", "");
-    s.name = j.value("case", stem_of(s.path));
-    s.heavy = j.at("grains").value("heavy", 0L);
-    s.light = j.at("grains").value("light", 0L);
-    s.frames = j.at("frames").value("read", 0L);
-    s.window_frames = j.at("frames").value("in_window", 0L);
-    const auto& t = j.at("time_s");
-    s.t_first = number_of(t, "first");
-    s.t_last = number_of(t, "last");
-    s.t_from = number_of(t, "from");
-    s.t_to = number_of(t, "to");
-    s.window_source = t.value("window_source", "");
-    s.nominal_Phi = number_of(j, "Phi_nominal");
-    s.nominal_Phi_source = j.value("Phi_nominal_source", "");
-    s.Phi = number_of(j, "Phi_measured");
-    s.phi = number_of(j, "phi_measured_rad");
-    s.fill_height = number_of(j, "H_f_m");
-    s.mu = number_of(j, "mu");
-    s.gamma = number_of(j, "Gamma");
-    s.frequency = number_of(j, "frequency_hz");
-    s.g = number_of(j, "g_m_s2");
-    const auto& d = j.at("densities_kg_m3");
-    s.rho_heavy = number_of(d, "heavy");
-    s.rho_light = number_of(d, "light");
-    s.density_source = d.value("source", "");
-    const auto& th = j.at("theory");
-    s.eq4_over_mg = number_of(th, "eq4_drive_over_mg");
-    s.theory_direction = analysis::direction_from_text(th.value("direction", "n/a"));
-    s.drive_buoyancy_ratio = number_of(th, "drive_buoyancy_ratio");
-    s.qbar = number_of(j, "Qbar");
-    s.qbar_se = number_of(j, "Qbar_std_error");
-    s.qbar_plus = number_of(j, "Qbar_plus");
-    s.qbar_minus = number_of(j, "Qbar_minus");
-    s.qbar_source = j.value("Qbar_source", "");
-    // report.json files from before the blocking scan have no claim: their
-    // fixed-block errors are judged by the same rule, window not flagged.
-    auto claim_of = [](const nlohmann::json& o, double q, double se) {
-      return o.contains("claim") ? o["claim"].get<std::string>()
-             : o.contains("Qbar_claim")
-                 ? o["Qbar_claim"].get<std::string>()
-                 : std::string(to_string(analysis::significance_claim(q, se, false, analysis::kSignificanceThreshold)));
-    };
-    s.qbar_claim = claim_of(j, s.qbar, s.qbar_se);
-    s.qbar_block_time = number_of(j, "Qbar_block_time_s");
-    s.qbar_effective_samples = number_of(j, "Qbar_effective_samples");
-    for (const auto& e : j.at("estimates")) {
-      RunSummary::Estimate x{};
-      x.name = e.value("name", "");
-      if (x.name == "stroboscopic") x.name = "transport";  // older drumseg: the same estimator
-      else if (x.name == "in-situ" || x.name == "frames") x.name += " (mixed)";
-      x.qbar = number_of(e, "Qbar");
-      x.se = number_of(e, "std_error");
-      x.plus = number_of(e, "Qbar_plus");
-      x.minus = number_of(e, "Qbar_minus");
-      x.samples = e.value("samples", 0L);
-      x.source = e.value("source", "");
-      x.minus_transport = e.contains("minus_transport") ? number_of(e, "minus_transport") : kNaN;
-      x.minus_transport_se = e.contains("minus_transport_std_error") ? number_of(e, "minus_transport_std_error") : kNaN;
-      x.block_time = number_of(e, "block_time_s");
-      x.effective_samples = number_of(e, "effective_samples");
-      x.claim = claim_of(e, x.qbar, x.se);
-      s.estimates.push_back(std::move(x));
-    }
-    s.judge_estimates();  // by today's rules, whatever the file says
-    s.legacy_in_situ = j.value("legacy_in_situ_ignored", false);
-    s.label = j.at("pattern").get<std::string>();
-    s.reason = j.value("reason", "");
-    s.convection = j.at("convection").get<bool>();
-    s.significance = number_of(j, "Qbar_significance");
-    s.column_speed = number_of(j, "column_speed_m_s");
-    s.measured_direction = analysis::direction_from_text(j.value("measured_direction", "none"))
-                               .value_or(theory::Direction::none);
-    s.verdict = analysis::verdict_from_string(j.at("verdict").get<std::string>());
-    const auto& ix = j.at("indices");
-    s.vertical = number_of(ix, "vertical");
-    s.radial = number_of(ix, "radial");
-    s.eyes = number_of(ix, "eyes");
-    const auto& mc = j.at("mass_centres_m");
-    s.z_heavy = number_of(mc, "z_heavy");
-    s.z_light = number_of(mc, "z_light");
-    s.x_heavy = number_of(mc, "x_heavy");
-    s.x_light = number_of(mc, "x_light");
-    if (j.contains("wall_drive")) {
-      const auto& w = j["wall_drive"];
-      s.has_drive = true;
-      s.wall_map_source = w.value("source", "");
-      s.wall_periods = number_of(w, "periods");
-      s.drive_right_half_total = number_of(w, "right_half_total_over_mg");
-      for (size_t k = 0; k < w.at("theta_rad").size(); ++k) {
-        s.drive_theta.push_back(w["theta_rad"][k].get<double>());
-        s.drive_total.push_back(w["total_over_mg"][k].is_null() ? kNaN : w["total_over_mg"][k].get<double>());
-        s.drive_per_contact.push_back(w["per_contact_over_mg"][k].is_null() ? kNaN
-                                                                            : w["per_contact_over_mg"][k].get<double>());
-        s.drive_rows.push_back(w["rows"][k].get<long>());
-      }
-    }
-    if (j.contains("wall_drive_per_grain")) {
-      const auto& w = j["wall_drive_per_grain"];
-      s.has_grain_drive = true;
-      s.grain_drive_source = w.value("source", "");
-      s.grain_drive_verdict = w.value("verdict", "");
-      s.grain_drive_blocks = w.value("blocks", 0L);
-      s.grain_mean_contacts = number_of(w, "mean_contacts");
-      s.grain_friction = number_of(w, "friction_over_mg");
-      s.grain_friction_se = number_of(w, "friction_std_error");
-      s.grain_gravity = number_of(w, "gravity_over_mg");
-      s.grain_gravity_se = number_of(w, "gravity_std_error");
-      s.grain_total = number_of(w, "total_over_mg");
-      s.grain_total_se = number_of(w, "total_std_error");
-      s.grain_friction_rise = number_of(w, "friction_rise_over_mg");
-      s.grain_friction_descent = number_of(w, "friction_descent_over_mg");
-      s.grain_gravity_rise = number_of(w, "gravity_rise_over_mg");
-      s.grain_gravity_descent = number_of(w, "gravity_descent_over_mg");
-      s.eq4_lift = number_of(w, "eq4_lift_over_mg");
-      s.eq4_push = number_of(w, "eq4_push_over_mg");
-      s.eq4_gravity = number_of(w, "eq4_gravity_over_mg");
-    }
-    if (j.contains("parameters"))
-      for (const auto& [k, v] : j["parameters"].items()) s.parameters[k] = v.get<std::string>();
-    s.drumseg_version = j.value("drumseg_version", "");
-    s.file_date = j.value("file_date", "");
-    s.paper_case = j.value("paper_case", "");
-  } catch (const nlohmann::json::exception& e) {
+    return j.get<RunSummary>();
+  } catch (const FieldError& e) {
     throw std::invalid_argument(std::string("not a drumseg report run entry: ") + e.what());
   }
-  return s;
 }
 
 bool looks_like_json(const std::string& path) {
@@ -276,15 +379,11 @@ std::vector<RunSummary> read_report_json(const std::string& path) {
   }
   if (!j.is_object() || !j.contains("drumseg_report") || !j.contains("runs") || !j["runs"].is_array())
     throw std::invalid_argument(path + ": not a drumseg report.json (no \"drumseg_report\" and \"runs\")");
-  std::vector<RunSummary> runs;
-  for (const auto& r : j["runs"]) {
-    try {
-      runs.push_back(run_summary_from_json(r));
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(path + ": " + e.what());
-    }
+  try {
+    return analysis::elements<RunSummary>(j, "runs");
+  } catch (const FieldError& e) {
+    throw std::invalid_argument(path + ": not a drumseg report.json: " + e.what());
   }
-  return runs;
 }
 
 }  // namespace drumseg::report

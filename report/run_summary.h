@@ -1,7 +1,15 @@
 // What the report's tables say about one run (report.json "runs"), and
 // report.json read back: `drumseg report old/report.json new.h5` and
 // `drumseg plot fig10 report.json` rebuild from it without the trajectories.
-// NaN numbers are written as null, an infinite standard error as "inf".
+//
+// RunSummary is made of the structs the analysis already has (classification,
+// indices, mass centres, theory prediction) and a few of its own; each has its
+// to_json / from_json below (report.json's names, written in run_summary.cpp
+// only). NaN numbers are written as null, an infinite standard error as "inf";
+// enums as their words (one to_string / from_string each). Reading a field
+// that is missing or of the wrong type throws analysis::FieldError naming it
+// (e.g. "time_s.first: missing"); fields an older drumseg did not write are
+// optional and say so where they are read.
 #pragma once
 
 #include <limits>
@@ -11,86 +19,136 @@
 #include <string>
 #include <vector>
 
+#include "analysis/classify.h"
+#include "analysis/flow_rate.h"
+#include "analysis/json_fields.h"
+#include "analysis/open_trajectory.h"
 #include "analysis/theory_comparison.h"
+#include "analysis/wall_forces.h"
 
 namespace drumseg::report {
 
-// Everything the report's tables say about one run (report.json "runs").
-struct RunSummary {
-  std::string path, format, name;
-  long heavy = 0, light = 0, frames = 0, window_frames = 0;
-  double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
-  std::string window_source;   // "steady state", "second half" or "given"
+// An estimate of Q̄ in report.json: today's three estimators
+// (analysis/flow_rate.h), or the two mixed-frame ones of an older drumseg
+// (its "frames" and "in-situ": drum boxes with lab v_z), whose "stroboscopic"
+// is today's transport.
+enum class EstimateKind { transport, eulerian_lab, eulerian_drum, frames_mixed, in_situ_mixed };
+// "transport", "eulerian-lab", "eulerian-drum", "frames (mixed)", "in-situ (mixed)".
+const char* to_string(EstimateKind k);
+// The inverse of to_string, and the older names; throws std::invalid_argument
+// naming the text and the allowed ones.
+EstimateKind estimate_kind_from(const std::string& text);
+EstimateKind estimate_kind_of(analysis::FlowEstimator e);
+
+// "time_s": the file's span and the averaging window.
+struct TimeWindow {
+  double first = 0, last = 0, from = 0, to = 0;
+  std::string source;  // "steady state", "second half" or "given" (empty: older file)
+};
+
+// Nominal and measured filling (measured NaN: no wall grains).
+struct Filling {
   double nominal_Phi = 0;
   std::string nominal_Phi_source;
-  double Phi = 0, phi = 0, fill_height = 0;  // measured (NaN: no wall grains)
+  double Phi = 0, phi = 0, height = 0;  // Phi, phi [rad], H_f [m]
+};
+
+// The drum's parameters the theory needs, and the densities.
+struct DrumParameters {
   double mu = 0, gamma = 0, frequency = 0, g = 9.8;
-  double rho_heavy = 0, rho_light = 0;
+  double rho_heavy = 0, rho_light = 0;  // [kg/m^3]
   std::string density_source;
-  double eq4_over_mg = 0;            // at the measured phi
-  std::optional<theory::Direction> theory_direction;  // empty: no measured filling
-  double drive_buoyancy_ratio = 0;
-  double qbar = 0, qbar_se = 0, qbar_plus = 0, qbar_minus = 0;
-  std::string qbar_source;           // the estimator the label used (--flow)
-  // The used estimate's claim (analysis/significance.h) and error scan.
-  std::string qbar_claim;
-  double qbar_block_time = 0, qbar_effective_samples = 0;
-  struct Estimate {
-    std::string name;                // transport, eulerian-lab, eulerian-drum
-    double qbar, se, plus, minus;
-    long samples;
-    std::string source;              // frames or in-situ
-    double minus_transport = std::numeric_limits<double>::quiet_NaN();     // Eulerian ones
-    double minus_transport_se = std::numeric_limits<double>::quiet_NaN();
-    double block_time = 0, effective_samples = 0;  // [s], independent samples (NaN: unknown)
-    std::string claim;                             // analysis/significance.h
-    // This estimate alone against Eq. 4: its direction when significant
-    // (analysis::measured_direction) and verdict_of that direction, the
-    // theory's and its claim (analysis/theory_comparison.h).
-    theory::Direction direction = theory::Direction::none;
-    analysis::Verdict verdict = analysis::Verdict::no_convection_measured;
-  };
-  // A report.json of an older drumseg names its estimates frames,
-  // stroboscopic (= transport) and in-situ (drum boxes with lab v_z: mixed);
-  // they are read back as "frames (mixed)", "transport", "in-situ (mixed)".
+};
+
+// One estimate of Q̄ ("estimates" entries).
+struct Estimate {
+  EstimateKind kind = EstimateKind::transport;
+  double qbar = 0, se = 0, plus = 0, minus = 0;
+  long samples = 0;
+  std::string source;  // frames or in-situ (empty: older file)
+  double minus_transport = std::numeric_limits<double>::quiet_NaN();  // Eulerian ones
+  double minus_transport_se = std::numeric_limits<double>::quiet_NaN();
+  double block_time = 0, effective_samples = 0;  // [s], independent samples (NaN: unknown)
+  analysis::SignificanceClaim claim = analysis::SignificanceClaim::not_significant;  // significance.h
+  // This estimate alone against Eq. 4: its direction when significant
+  // (analysis::measured_direction) and verdict_of that direction, the
+  // theory's and its claim (analysis/theory_comparison.h); set by
+  // RunSummary::judge_estimates.
+  theory::Direction direction = theory::Direction::none;
+  analysis::Verdict verdict = analysis::Verdict::no_convection_measured;
+};
+
+// The estimate the classifier used (the top-level "Qbar..." fields; its
+// claim is classification.claim).
+struct UsedFlow {
+  EstimateKind kind = EstimateKind::transport;
+  double qbar = 0, se = 0, plus = 0, minus = 0;
+  double block_time = 0, effective_samples = 0;
+};
+
+// "wall_drive": the summed friction of the wall-force map (analysis/wall_forces.h).
+struct WallDriveProfile {
+  std::string source;
+  double periods = 0;
+  analysis::WallDrive drive;
+};
+
+// "wall_drive_per_grain": the measured drive per wall grain
+// (analysis/wall_drive_measure.h) beside Eq. 4's terms at the measured phi.
+struct GrainDrive {
+  std::string source, verdict;
+  long blocks = 0;
+  double mean_contacts = 0;
+  double friction = 0, friction_se = 0, gravity = 0, gravity_se = 0, total = 0, total_se = 0;
+  double friction_rise = 0, friction_descent = 0, gravity_rise = 0, gravity_descent = 0;
+  double eq4_lift = 0, eq4_push = 0, eq4_gravity = 0;  // theory::DriveTerms at the measured phi
+};
+
+// Everything the report's tables say about one run (report.json "runs").
+struct RunSummary {
+  std::string path, name;
+  analysis::FileFormat format = analysis::FileFormat::drumseg_hdf5;
+  long heavy = 0, light = 0, frames = 0, window_frames = 0;
+  TimeWindow time;
+  Filling filling;
+  DrumParameters drum;
+  analysis::TheoryPrediction theory;  // at the measured filling
+  UsedFlow used;
   std::vector<Estimate> estimates;
-  // Sets direction and verdict of each estimate from its claim and
-  // theory_direction.
-  void judge_estimates();
-  bool legacy_in_situ = false;       // a format-1 in-situ flow rate was ignored
-  std::string label, reason;
-  bool convection = false;
-  double significance = 0, column_speed = 0;
+  bool legacy_in_situ = false;  // a format-1 in-situ flow rate was ignored
+  analysis::Classification classification;
   theory::Direction measured_direction = theory::Direction::none;
   analysis::Verdict verdict = analysis::Verdict::no_convection_measured;  // analysis/theory_comparison.h
-  double vertical = 0, radial = 0, eyes = 0;
-  double z_heavy = 0, z_light = 0, x_heavy = 0, x_light = 0;
-  // Measured wall drive (analysis/wall_forces.h), when the run has a map.
-  bool has_drive = false;
-  std::string wall_map_source;
-  double wall_periods = 0, drive_right_half_total = 0;
-  std::vector<double> drive_theta, drive_total, drive_per_contact;
-  std::vector<long> drive_rows;
-  // Measured drive per wall grain (analysis/wall_drive_measure.h) in Eq. 4's
-  // normalisation, beside Eq. 4's two terms at the measured phi.
-  bool has_grain_drive = false;
-  std::string grain_drive_source, grain_drive_verdict;
-  long grain_drive_blocks = 0;
-  double grain_mean_contacts = 0;
-  double grain_friction = 0, grain_friction_se = 0, grain_gravity = 0, grain_gravity_se = 0;
-  double grain_total = 0, grain_total_se = 0, grain_friction_rise = 0, grain_friction_descent = 0;
-  double grain_gravity_rise = 0, grain_gravity_descent = 0;
-  double eq4_lift = 0, eq4_push = 0, eq4_gravity = 0;  // theory::DriveTerms at the measured phi
+  analysis::SegregationIndices indices;
+  analysis::MassCentres centres{};
+  std::optional<WallDriveProfile> drive;
+  std::optional<GrainDrive> grain_drive;
   std::map<std::string, std::string> parameters;  // /parameters (drumseg files)
   std::string drumseg_version, file_date;
   std::string paper_case;  // "A".."D" or empty
+
+  // Sets direction and verdict of each estimate from its claim and
+  // theory.direction.
+  void judge_estimates();
 };
 
-nlohmann::ordered_json to_json(const RunSummary& s);
+void to_json(nlohmann::ordered_json& j, const TimeWindow& t);
+void from_json(const nlohmann::json& j, TimeWindow& t);
+void to_json(nlohmann::ordered_json& j, const Estimate& e);
+void from_json(const nlohmann::json& j, Estimate& e);
+void to_json(nlohmann::ordered_json& j, const WallDriveProfile& w);
+void from_json(const nlohmann::json& j, WallDriveProfile& w);
+void to_json(nlohmann::ordered_json& j, const GrainDrive& g);
+void from_json(const nlohmann::json& j, GrainDrive& g);
+void to_json(nlohmann::ordered_json& j, const RunSummary& s);
+void from_json(const nlohmann::json& j, RunSummary& s);
+
+// The same as from_json, errors as std::invalid_argument "not a drumseg
+// report run entry: <field>: <problem>".
 RunSummary run_summary_from_json(const nlohmann::json& j);
 
 // The runs of a report.json; throws std::invalid_argument naming the file
-// when it is not one.
+// and the field when it is not one.
 std::vector<RunSummary> read_report_json(const std::string& path);
 // True when `path` holds JSON (its first non-blank byte is '{').
 bool looks_like_json(const std::string& path);

@@ -30,18 +30,18 @@ std::vector<Row> run_rows(const RunSummary& r);  // below
 
 std::string verdict_sentence(const RunSummary& r) {
   std::ostringstream s;
-  s << r.name << ": theory (Eq. 4 at the measured Φ = " << num(r.Phi, 3) << ", μ = " << sig(r.mu) << ", Γ = "
-    << sig(r.gamma) << ") gives F̄τ/(mg) = " << signed_num(r.eq4_over_mg) << ", i.e. "
-    << direction_words(r.theory_direction) << " drive; the simulation measures Q̄ = " << qbar_text(r) << " ("
-    << r.qbar_source << ", " << num(r.significance, 1) << " standard errors; "
-    << scan_text(r.qbar_block_time, r.qbar_effective_samples) << ")";
+  s << r.name << ": theory (Eq. 4 at the measured Φ = " << num(r.filling.Phi, 3) << ", μ = " << sig(r.drum.mu) << ", Γ = "
+    << sig(r.drum.gamma) << ") gives F̄τ/(mg) = " << signed_num(r.theory.eq4_over_mg) << ", i.e. "
+    << direction_words(r.theory.direction) << " drive; the simulation measures Q̄ = " << qbar_text(r) << " ("
+    << to_string(r.used.kind) << ", " << num(r.classification.significance, 1) << " standard errors; "
+    << scan_text(r.used.block_time, r.used.effective_samples) << ")";
   if (r.verdict == Verdict::window_too_short) {
     s << ", but the window is too short for a claim on Q̄ (its error has not levelled off with enough blocks): "
          "the direction cannot be checked.";
   } else if (r.measured_direction == theory::Direction::none) {
     s << ", which is not significant convection: no convection measured, so the direction cannot be checked";
-    if (r.theory_direction == theory::Direction::ccw || r.theory_direction == theory::Direction::cw)
-      s << " (theory predicts " << theory::to_string(*r.theory_direction) << ")";
+    if (r.theory.direction == theory::Direction::ccw || r.theory.direction == theory::Direction::cw)
+      s << " (theory predicts " << theory::to_string(*r.theory.direction) << ")";
     s << ".";
   } else {
     s << " → " << direction_words(r.measured_direction) << " convection: " << to_string(r.verdict);
@@ -82,14 +82,14 @@ void summary_section(Document& doc, const std::vector<RunSummary>& runs) {
   std::vector<Row> rows;
   for (const auto& r : runs) {
     std::string paper = "—", vs_paper = "—";
-    if (const PaperCase* c = paper_case_near(r.nominal_Phi)) {
+    if (const PaperCase* c = paper_case_near(r.filling.nominal_Phi)) {
       paper = c->name() + ": " + c->pattern + ", Q̄ = " + sig(c->qbar, 5);
-      vs_paper = std::string(r.label == c->pattern ? "pattern same" : "pattern differs") + "; " +
+      vs_paper = std::string(r.classification.label == c->pattern ? "pattern same" : "pattern differs") + "; " +
                  (r.measured_direction == c->convection ? "convection same" : "convection differs");
     }
-    rows.push_back({r.name, std::to_string(r.heavy + r.light), num(r.nominal_Phi, 3), num(r.Phi, 3), sig(r.mu),
-                    sig(r.gamma), signed_num(r.eq4_over_mg), analysis::direction_text(r.theory_direction),
-                    num(r.drive_buoyancy_ratio, 3), qbar_text(r), r.label,
+    rows.push_back({r.name, std::to_string(r.heavy + r.light), num(r.filling.nominal_Phi, 3), num(r.filling.Phi, 3), sig(r.drum.mu),
+                    sig(r.drum.gamma), signed_num(r.theory.eq4_over_mg), analysis::direction_text(r.theory.direction),
+                    num(r.theory.drive_buoyancy_ratio, 3), qbar_text(r), r.classification.label,
                     Cell(to_string(r.verdict), mark_of(r.verdict)), paper, vs_paper});
   }
   doc.table({"case", "N", "Φ nominal / target", "Φ measured", "μ", "Γ", "F̄τ/(mg) Eq. 4", "theory", "drive/buoyancy",
@@ -138,9 +138,9 @@ void paper_section(Document& doc, const std::vector<RunSummary>& runs) {
   for (const auto& c : paper_cases()) {
     std::string ours;
     for (const auto& r : runs)
-      if (paper_case_near(r.nominal_Phi) == &c)
-        ours += (ours.empty() ? "" : "; ") + r.name + ": " + r.label + ", Q̄ = " + qbar_text(r) + " at Φ = " +
-                num(r.Phi, 3) + " (μ = " + sig(r.mu) + ")";
+      if (paper_case_near(r.filling.nominal_Phi) == &c)
+        ours += (ours.empty() ? "" : "; ") + r.name + ": " + r.classification.label + ", Q̄ = " + qbar_text(r) + " at Φ = " +
+                num(r.filling.Phi, 3) + " (μ = " + sig(r.drum.mu) + ")";
     if (ours.empty()) ours = "no run at this nominal Φ";
     rows.push_back({c.name(), num(c.Phi, 2), std::to_string(c.n_heavy) + " + " + std::to_string(c.n_light),
                     c.pattern, theory::to_string(c.convection), sig(c.qbar, 6), ours});
@@ -163,7 +163,7 @@ void zero_crossing_section(Document& doc, const std::vector<RunSummary>& runs, J
     for (const double p : theory) theory_text += (theory_text.empty() ? "" : ", ") + num(p, 4);
     if (theory_text.empty()) theory_text = "none";
     std::vector<QbarPoint> points;
-    for (const RunSummary* r : g.runs) points.push_back({r->Phi, r->nominal_Phi, r->qbar, r->convection});
+    for (const RunSummary* r : g.runs) points.push_back({r->filling.Phi, r->filling.nominal_Phi, r->used.qbar, r->classification.convection});
     const ZeroCrossingComparison z = compare_zero_crossings(points, theory);
     std::string measured, comparison;
     Json jm = Json::array();
@@ -223,45 +223,45 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs) {
   bool any = false;
   auto pm = [](double v, double se) { return signed_num(v) + " ± " + (std::isfinite(se) ? sig(se, 2) : "∞"); };
   for (const auto& r : runs) {
-    if (!r.has_grain_drive) continue;
+    if (!r.grain_drive.has_value()) continue;
     any = true;
-    doc.h3(r.name + " — wall drive per grain (" + r.grain_drive_source + ", " + std::to_string(r.grain_drive_blocks) +
-           " blocks, " + num(r.grain_mean_contacts, 1) + " right-half wall contacts per step)");
+    doc.h3(r.name + " — wall drive per grain (" + r.grain_drive->source + ", " + std::to_string(r.grain_drive->blocks) +
+           " blocks, " + num(r.grain_drive->mean_contacts, 1) + " right-half wall contacts per step)");
     const theory::Direction measured_dir =
-        std::isfinite(r.grain_total) ? theory::direction_of(r.grain_total) : theory::Direction::none;
-    const double eq4_total = r.eq4_lift + r.eq4_push + r.eq4_gravity;
-    doc.para("Measured total = " + pm(r.grain_total, r.grain_total_se) + " (" + direction_words(measured_dir) +
-             "); Eq. 4 at φ = " + num(r.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
-             direction_words(r.theory_direction) + "): " +
-             (r.grain_drive_verdict == "agree"      ? "the signs agree."
-              : r.grain_drive_verdict == "disagree" ? "the signs disagree."
-              : r.grain_drive_verdict == "window too short"
+        std::isfinite(r.grain_drive->total) ? theory::direction_of(r.grain_drive->total) : theory::Direction::none;
+    const double eq4_total = r.grain_drive->eq4_lift + r.grain_drive->eq4_push + r.grain_drive->eq4_gravity;
+    doc.para("Measured total = " + pm(r.grain_drive->total, r.grain_drive->total_se) + " (" + direction_words(measured_dir) +
+             "); Eq. 4 at φ = " + num(r.filling.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
+             direction_words(r.theory.direction) + "): " +
+             (r.grain_drive->verdict == "agree"      ? "the signs agree."
+              : r.grain_drive->verdict == "disagree" ? "the signs disagree."
+              : r.grain_drive->verdict == "window too short"
                   ? "window too short (the total's error has not levelled off over enough blocks: no claim)."
                   : "undecided (the measured total is not significant, or has no error bar)."));
     doc.table({"term (× φ, per wall grain, / mg)", "measured", "Eq. 4 at φ"},
-              {{"friction, drum rising", signed_num(r.grain_friction_rise), signed_num(r.eq4_lift)},
-               {"friction, drum descending", signed_num(r.grain_friction_descent), signed_num(r.eq4_push)},
-               {"friction, whole period", pm(r.grain_friction, r.grain_friction_se),
-                signed_num(r.eq4_lift + r.eq4_push)},
-               {"weight −sin θ, drum rising", signed_num(r.grain_gravity_rise), "—"},
-               {"weight −sin θ, drum descending", signed_num(r.grain_gravity_descent), signed_num(r.eq4_gravity)},
-               {"weight, whole period", pm(r.grain_gravity, r.grain_gravity_se), signed_num(r.eq4_gravity)},
-               {"total", pm(r.grain_total, r.grain_total_se), signed_num(eq4_total)}});
-    if (!r.has_drive) continue;
+              {{"friction, drum rising", signed_num(r.grain_drive->friction_rise), signed_num(r.grain_drive->eq4_lift)},
+               {"friction, drum descending", signed_num(r.grain_drive->friction_descent), signed_num(r.grain_drive->eq4_push)},
+               {"friction, whole period", pm(r.grain_drive->friction, r.grain_drive->friction_se),
+                signed_num(r.grain_drive->eq4_lift + r.grain_drive->eq4_push)},
+               {"weight −sin θ, drum rising", signed_num(r.grain_drive->gravity_rise), "—"},
+               {"weight −sin θ, drum descending", signed_num(r.grain_drive->gravity_descent), signed_num(r.grain_drive->eq4_gravity)},
+               {"weight, whole period", pm(r.grain_drive->gravity, r.grain_drive->gravity_se), signed_num(r.grain_drive->eq4_gravity)},
+               {"total", pm(r.grain_drive->total, r.grain_drive->total_se), signed_num(eq4_total)}});
+    if (!r.drive.has_value()) continue;
     // The θ profile of the wall-force map; its summed column is the older measure.
     std::vector<Row> rows;
-    for (size_t k = 0; k < r.drive_theta.size(); ++k) {
-      if (r.drive_rows[k] == 0) continue;
-      const double deg = r.drive_theta[k] * 180 / std::numbers::pi;
-      rows.push_back({num(deg, 1), signed_num(r.drive_per_contact[k]), signed_num(-std::sin(r.drive_theta[k])),
-                      signed_num(r.drive_total[k]), std::to_string(r.drive_rows[k]),
-                      r.drive_theta[k] <= r.phi ? "yes" : "no"});
+    for (size_t k = 0; k < r.drive->drive.theta.size(); ++k) {
+      if (r.drive->drive.rows[k] == 0) continue;
+      const double deg = r.drive->drive.theta[k] * 180 / std::numbers::pi;
+      rows.push_back({num(deg, 1), signed_num(r.drive->drive.per_contact_over_mg[k]), signed_num(-std::sin(r.drive->drive.theta[k])),
+                      signed_num(r.drive->drive.total_over_mg[k]), std::to_string(r.drive->drive.rows[k]),
+                      r.drive->drive.theta[k] <= r.filling.phi ? "yes" : "no"});
     }
     if (!rows.empty()) {
-      doc.para("Profile over θ (wall-force map, " + r.wall_map_source + ", " + num(r.wall_periods, 1) +
+      doc.para("Profile over θ (wall-force map, " + r.drive->source + ", " + num(r.drive->periods, 1) +
                " periods). The summed friction on all wall grains of a bin (older measure, in mean grain weights) is "
                "counterclockwise from statics alone — wall friction holds the bed up against its weight — and is not "
-               "Eq. 4's quantity; its right-half sum is " + signed_num(r.drive_right_half_total) + ".");
+               "Eq. 4's quantity; its right-half sum is " + signed_num(r.drive->drive.right_half_total_over_mg) + ".");
       doc.table({"θ [°]", "friction per contact F_τ/(mg)", "weight −sin θ", "summed F_τ / (m̄g)", "rows",
                  "θ ≤ φ (wetted)"},
                 rows);
@@ -277,50 +277,50 @@ namespace {
 
 std::vector<Row> run_rows(const RunSummary& r) {
   std::vector<Row> rows = {
-      {"file", r.path + " (" + r.format + ")"},
+      {"file", r.path + " (" + analysis::to_string(r.format) + ")"},
       {"case", r.name},
       {"grains", std::to_string(r.heavy) + " heavy + " + std::to_string(r.light) + " light"},
-      {"Φ nominal", num(r.nominal_Phi, 3) + " (" + r.nominal_Phi_source + ")"},
-      {"Φ measured", num(r.Phi, 4) + " (φ = " + num(r.phi * 180 / std::numbers::pi, 1) + "°, H_f = " +
-                         num(r.fill_height * 1e3, 1) + " mm)"},
-      {"μ (grain–wall)", sig(r.mu)},
-      {"Γ", sig(r.gamma)},
-      {"window", num(r.t_from, 3) + " … " + num(r.t_to, 3) + " s" +
-                     (r.window_source.empty() ? "" : ", from the " + r.window_source) + " (" +
+      {"Φ nominal", num(r.filling.nominal_Phi, 3) + " (" + r.filling.nominal_Phi_source + ")"},
+      {"Φ measured", num(r.filling.Phi, 4) + " (φ = " + num(r.filling.phi * 180 / std::numbers::pi, 1) + "°, H_f = " +
+                         num(r.filling.height * 1e3, 1) + " mm)"},
+      {"μ (grain–wall)", sig(r.drum.mu)},
+      {"Γ", sig(r.drum.gamma)},
+      {"window", num(r.time.from, 3) + " … " + num(r.time.to, 3) + " s" +
+                     (r.time.source.empty() ? "" : ", from the " + r.time.source) + " (" +
                      std::to_string(r.window_frames) + " of " +
-                     std::to_string(r.frames) + " frames; file " + num(r.t_first, 3) + " … " + num(r.t_last, 3) +
+                     std::to_string(r.frames) + " frames; file " + num(r.time.first, 3) + " … " + num(r.time.last, 3) +
                      " s)"},
-      {"theory F̄τ/(mg) at measured Φ", signed_num(r.eq4_over_mg)},
-      {"theory direction", direction_words(r.theory_direction)},
-      {"drive / buoyancy ratio", num(r.drive_buoyancy_ratio, 3) + " (ρ_h = " + sig(r.rho_heavy) + ", ρ_l = " +
-                                     sig(r.rho_light) + " kg/m³, " + r.density_source + ")"},
-      {"Q̄ ± se", qbar_text(r) + " (" + r.qbar_source + ")"},
-      {"Q̄⁺", sig(r.qbar_plus, 4) + " s⁻¹"},
-      {"Q̄⁻", sig(r.qbar_minus, 4) + " s⁻¹"},
+      {"theory F̄τ/(mg) at measured Φ", signed_num(r.theory.eq4_over_mg)},
+      {"theory direction", direction_words(r.theory.direction)},
+      {"drive / buoyancy ratio", num(r.theory.drive_buoyancy_ratio, 3) + " (ρ_h = " + sig(r.drum.rho_heavy) + ", ρ_l = " +
+                                     sig(r.drum.rho_light) + " kg/m³, " + r.drum.density_source + ")"},
+      {"Q̄ ± se", qbar_text(r) + " (" + to_string(r.used.kind) + ")"},
+      {"Q̄⁺", sig(r.used.plus, 4) + " s⁻¹"},
+      {"Q̄⁻", sig(r.used.minus, 4) + " s⁻¹"},
   };
   for (const auto& e : r.estimates) {
     std::string text = sig(e.qbar, 4) + " ± " + sig(e.se, 2) + " s⁻¹ (Q̄⁺ " + sig(e.plus, 4) + ", Q̄⁻ " +
                        sig(e.minus, 4) + ", " + std::to_string(e.samples) + " samples" +
                        (e.source.empty() ? "" : ", " + e.source) + "; " +
-                       scan_text(e.block_time, e.effective_samples) + "; " + e.claim + ")";
+                       scan_text(e.block_time, e.effective_samples) + "; " + analysis::to_string(e.claim) + ")";
     if (std::isfinite(e.minus_transport))
       text += "; − transport = " + sig(e.minus_transport, 4) + " ± " + sig(e.minus_transport_se, 2) + " s⁻¹";
-    rows.push_back({"estimate: " + e.name, text});
+    rows.push_back({"estimate: " + std::string(to_string(e.kind)), text});
   }
   if (r.legacy_in_situ)
     rows.push_back({"in-situ flow rate", "older file: its mixed-frame in-situ Q̄ (drum boxes, lab v_z) is ignored; "
                                          "the Eulerian estimates come from the frames"});
-  rows.push_back({"significance", num(r.significance, 1) + " se; column speed u_c = " + sig(r.column_speed, 3) +
-                                      " m/s; Q̄ " + r.qbar_claim + " (" +
-                                      scan_text(r.qbar_block_time, r.qbar_effective_samples) + "); convection " +
-                                      (r.convection ? "significant" : "not significant")});
-  rows.push_back({"label", r.label});
-  rows.push_back({"reason", r.reason});
-  rows.push_back({"indices", "I_v = " + num(r.vertical, 3) + ", I_r = " + num(r.radial, 3) + ", I_e = " +
-                                 num(r.eyes, 3)});
+  rows.push_back({"significance", num(r.classification.significance, 1) + " se; column speed u_c = " + sig(r.classification.column_speed, 3) +
+                                      " m/s; Q̄ " + analysis::to_string(r.classification.claim) + " (" +
+                                      scan_text(r.used.block_time, r.used.effective_samples) + "); convection " +
+                                      (r.classification.convection ? "significant" : "not significant")});
+  rows.push_back({"label", r.classification.label});
+  rows.push_back({"reason", r.classification.reason});
+  rows.push_back({"indices", "I_v = " + num(r.indices.vertical, 3) + ", I_r = " + num(r.indices.radial, 3) + ", I_e = " +
+                                 num(r.indices.eyes, 3)});
   rows.push_back({"measured direction", direction_words(r.measured_direction)});
   rows.push_back({"theory vs simulation", Cell(to_string(r.verdict), mark_of(r.verdict))});
-  if (const PaperCase* c = paper_case_near(r.nominal_Phi))
+  if (const PaperCase* c = paper_case_near(r.filling.nominal_Phi))
     rows.push_back({"paper (case " + c->name() + ", Φ = " + num(c->Phi, 2) + ")",
                     std::string(c->pattern) + ", Q̄ = " + sig(c->qbar, 5) + " s⁻¹, convection " +
                         theory::to_string(c->convection)});
@@ -336,7 +336,7 @@ void time_to_result_section(Document& doc, const std::vector<RunSummary>& runs) 
            "and the vibrated run, on the machine that made it. Dumps carry no timing.");
   std::vector<Row> rows;
   for (const auto& r : runs) {
-    if (r.format != "drumseg-hdf5") continue;
+    if (r.format != analysis::FileFormat::drumseg_hdf5) continue;
     auto get = [&](const char* k) {
       const auto it = r.parameters.find(k);
       return it == r.parameters.end() ? std::string("n/a") : it->second;
@@ -361,31 +361,31 @@ void time_to_result_section(Document& doc, const std::vector<RunSummary>& runs) 
 void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
   std::vector<Row> rows;
   for (const auto& peer : runs) {
-    if (peer.format != "lammps-dump") continue;
+    if (peer.format != analysis::FileFormat::lammps_dump) continue;
     // The drumseg run a dump was exported from: its name prefixes the dump's
     // (export's case.name convention, e.g. phi060_mu028 -> phi060_mu028_lammps);
     // without one, every drumseg run of the same mu and Phi (within 0.03).
     auto named = [&](const RunSummary& own) { return peer.name.rfind(own.name + "_", 0) == 0; };
     const bool any_named = std::any_of(runs.begin(), runs.end(), [&](const RunSummary& own) {
-      return own.format == "drumseg-hdf5" && named(own);
+      return own.format == analysis::FileFormat::drumseg_hdf5 && named(own);
     });
     for (const auto& own : runs) {
-      if (own.format != "drumseg-hdf5" || mu_key(own.mu) != mu_key(peer.mu)) continue;
+      if (own.format != analysis::FileFormat::drumseg_hdf5 || mu_key(own.drum.mu) != mu_key(peer.drum.mu)) continue;
       if (any_named ? !named(own)
-                    : !(std::abs(own.nominal_Phi - peer.nominal_Phi) <= 0.03 || std::abs(own.Phi - peer.Phi) <= 0.03))
+                    : !(std::abs(own.filling.nominal_Phi - peer.filling.nominal_Phi) <= 0.03 || std::abs(own.filling.Phi - peer.filling.Phi) <= 0.03))
         continue;
       auto strobe = [](const RunSummary& r) {
         for (const auto& e : r.estimates)
-          if (e.name == "transport") return sig(e.qbar, 4) + " ± " + sig(e.se, 2);
+          if (e.kind == EstimateKind::transport) return sig(e.qbar, 4) + " ± " + sig(e.se, 2);
         return std::string("n/a");
       };
       auto row = [&](const RunSummary& r) {
-        return Row{r.name, r.format == "lammps-dump" ? "LAMMPS" : "drumseg",
-                                        std::to_string(r.heavy + r.light), num(r.Phi, 3),
-                                        num(r.t_from, 1) + " … " + num(r.t_to, 1),
-                                        num(r.z_heavy * 1e3, 2), num(r.z_light * 1e3, 2), num(r.x_heavy * 1e3, 2),
-                                        num(r.x_light * 1e3, 2), qbar_text(r) + " (" + r.qbar_source + ")",
-                                        strobe(r), r.label, theory::to_string(r.measured_direction)};
+        return Row{r.name, r.format == analysis::FileFormat::lammps_dump ? "LAMMPS" : "drumseg",
+                                        std::to_string(r.heavy + r.light), num(r.filling.Phi, 3),
+                                        num(r.time.from, 1) + " … " + num(r.time.to, 1),
+                                        num(r.centres.z_heavy * 1e3, 2), num(r.centres.z_light * 1e3, 2), num(r.centres.x_heavy * 1e3, 2),
+                                        num(r.centres.x_light * 1e3, 2), qbar_text(r) + " (" + to_string(r.used.kind) + ")",
+                                        strobe(r), r.classification.label, theory::to_string(r.measured_direction)};
       };
       rows.push_back(row(own));
       rows.push_back(row(peer));
@@ -394,16 +394,16 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
       // (analysis/significance.h); "window too short" when it cannot say.
       auto strobe_sense = [](const RunSummary& r) {
         for (const auto& e : r.estimates) {
-          if (e.name != "transport") continue;
-          if (e.claim == "significant") return std::string(e.qbar < 0 ? "ccw" : "cw");
-          if (e.claim == "window too short") return e.claim;
+          if (e.kind != EstimateKind::transport) continue;
+          if (e.claim == analysis::SignificanceClaim::significant) return std::string(e.qbar < 0 ? "ccw" : "cw");
+          if (e.claim == analysis::SignificanceClaim::window_too_short) return std::string(analysis::to_string(e.claim));
         }
         return std::string("none");
       };
       const std::string ss = strobe_sense(own), sp = strobe_sense(peer);
       rows.push_back({"→", Cell(same_sign ? "agree" : "disagree", same_sign ? Mark::agree : Mark::disagree), "", "", "", "", "", "", "", "",
                       ss == sp ? "same (" + ss + ")" : "differ (" + ss + " vs " + sp + ")",
-                      own.label == peer.label ? "same label" : "labels differ",
+                      own.classification.label == peer.classification.label ? "same label" : "labels differ",
                       same_sign ? "same convection" : "convection differs"});
     }
   }
@@ -428,11 +428,11 @@ void provenance_section(Document& doc, const std::vector<RunSummary>& runs) {
       return it == r.parameters.end() ? std::string("n/a") : it->second;
     };
     std::vector<std::string> items = {
-        "format: " + r.format,
+        "format: " + std::string(analysis::to_string(r.format)),
         "drumseg version (file): " + (r.drumseg_version.empty() ? std::string("n/a") : r.drumseg_version),
         "file date (modified): " + (r.file_date.empty() ? std::string("n/a") : r.file_date),
     };
-    if (r.format == "drumseg-hdf5") {
+    if (r.format == analysis::FileFormat::drumseg_hdf5) {
       items.push_back("fill: measured Φ " + get("fill.measured_Phi") + ", settle time " + get("fill.settle_time") +
                       " s, settled " + get("fill.settled") + ", wall seconds " + get("fill.wall_seconds"));
       items.push_back("run: wall seconds " + get("run.wall_seconds") + ", particle-steps/s " +

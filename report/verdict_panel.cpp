@@ -26,7 +26,8 @@ std::string parameter(const RunSummary& r, const std::string& key) {
 std::string start_text(const RunSummary& r) {
   const std::string time = parameter(r, "state.time");
   if (time.empty())
-    return r.format.rfind("drumseg", 0) == 0 ? "poured and settled, then vibrated from t = 0" : "read from a " + r.format + " file";
+    return r.format == analysis::FileFormat::drumseg_hdf5 ? "poured and settled, then vibrated from t = 0"
+                                                          : "read from a " + std::string(analysis::to_string(r.format)) + " file";
   std::string made_by = parameter(r, "state.made_by");
   if (made_by.empty()) made_by = parameter(r, "state.file");
   const double t = std::stod(time);
@@ -35,27 +36,27 @@ std::string start_text(const RunSummary& r) {
                                 ? " (that run was still going: it is to reach " + sig(std::stod(until), 4) + " s)"
                                 : "";
   return "continued from the state at t = " + sig(t, 4) + " s of the run made by " + made_by + going +
-         "; this run: t = " + sig(r.t_first, 4) + "–" + sig(r.t_last, 4) + " s";
+         "; this run: t = " + sig(r.time.first, 4) + "–" + sig(r.time.last, 4) + " s";
 }
 
 }  // namespace
 
 std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
-  const analysis::PaperCase* c = analysis::paper_case_near(r.nominal_Phi);
+  const analysis::PaperCase* c = analysis::paper_case_near(r.filling.nominal_Phi);
   if (!c) return std::nullopt;
   PanelRow p;
   p.case_text = c->name() + " (Φ " + num(c->Phi, 2) + ")";
   p.paper = analysis::pattern_words(c->pattern) + "; roll: " + roll_words(c->convection) + " (Q̄ = " +
             sig(c->qbar, 3) + " s⁻¹)";
-  p.drumseg = analysis::pattern_words(r.label) + (r.label == c->pattern ? " — as the paper" : " — the paper differs") +
-              " (measured Φ " + num(r.Phi, 3) + ")";
-  p.roll = "Q̄ = " + qbar_text(r) + " (" + r.qbar_source + "): " +
+  p.drumseg = analysis::pattern_words(r.classification.label) + (r.classification.label == c->pattern ? " — as the paper" : " — the paper differs") +
+              " (measured Φ " + num(r.filling.Phi, 3) + ")";
+  p.roll = "Q̄ = " + qbar_text(r) + " (" + to_string(r.used.kind) + "): " +
            (r.measured_direction == theory::Direction::none ? std::string("not significant")
                                                             : roll_words(r.measured_direction));
-  p.theory = r.theory_direction ? roll_words(*r.theory_direction) + " (F̄τ/(mg) = " + signed_num(r.eq4_over_mg) + ")"
+  p.theory = r.theory.direction ? roll_words(*r.theory.direction) + " (F̄τ/(mg) = " + signed_num(r.theory.eq4_over_mg) + ")"
                                 : std::string("n/a (no measured filling)");
   p.mark = mark_of(r.verdict);
-  const std::string se = sig(r.significance, 2) + " se";
+  const std::string se = sig(r.classification.significance, 2) + " se";
   switch (r.verdict) {
     case analysis::Verdict::agree:
       p.verdict = "agree";
@@ -64,12 +65,12 @@ std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
     case analysis::Verdict::disagree:
       p.verdict = "disagree";
       p.reason = "the roll turns " + roll_words(r.measured_direction) + ", Eq. 4 predicts " +
-                 roll_words(*r.theory_direction) + " (|Q̄| = " + se + ")";
+                 roll_words(*r.theory.direction) + " (|Q̄| = " + se + ")";
       break;
     case analysis::Verdict::no_convection_measured:
       p.verdict = "not significant";
       p.reason = "|Q̄| = " + se + " < " + sig(significance, 2) + " se: no roll measured in this window" +
-                 (r.theory_direction ? "; Eq. 4 predicts " + roll_words(*r.theory_direction) : std::string());
+                 (r.theory.direction ? "; Eq. 4 predicts " + roll_words(*r.theory.direction) : std::string());
       break;
     case analysis::Verdict::window_too_short:
       p.verdict = "not significant";
@@ -93,7 +94,7 @@ std::map<std::string, std::string> draw_panel_snapshots(const fs::path& out_dir,
   std::map<std::string, std::string> images;
   int k = 0;
   for (const auto& d : data) {
-    if (!analysis::paper_case_near(d.summary.nominal_Phi) || d.last_frame.x.empty()) continue;
+    if (!analysis::paper_case_near(d.summary.filling.nominal_Phi) || d.last_frame.x.empty()) continue;
     const std::string name = "figures/panel_" + std::to_string(k++) + ".png";
     try {
       plots::plot_snapshots((out_dir / name).string(), {d.last_frame}, d.drum_radius);
@@ -109,7 +110,7 @@ void verdict_panel_section(Document& doc, const std::vector<RunSummary>& runs,
                            const std::map<std::string, std::string>& snapshots, double significance) {
   std::vector<std::pair<std::string, const RunSummary*>> at_cases;
   for (const auto& r : runs)
-    if (const analysis::PaperCase* c = analysis::paper_case_near(r.nominal_Phi)) at_cases.emplace_back(c->name(), &r);
+    if (const analysis::PaperCase* c = analysis::paper_case_near(r.filling.nominal_Phi)) at_cases.emplace_back(c->name(), &r);
   if (at_cases.empty()) return;
   std::stable_sort(at_cases.begin(), at_cases.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   doc.h2("The paper's four cases: what drumseg finds");

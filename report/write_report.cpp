@@ -86,7 +86,7 @@ Json report_json(const Inputs& in, const ReportOptions& o, const std::string& ge
   j["window"] = {{"from", json_number(o.analysis.t_from)}, {"to", json_number(o.analysis.t_to)},
                  {"default", "last half of each file"}};
   Json rj = Json::array();
-  for (const auto& s : in.summaries) rj.push_back(to_json(s));
+  for (const auto& s : in.summaries) rj.push_back(s);
   j["runs"] = std::move(rj);
   j["zero_crossings"] = std::move(zero_crossings);
   Json pj = Json::array();

@@ -157,6 +157,14 @@ TEST(SignificanceRule, OneRuleWithItsThreeAnswers) {
   EXPECT_STREQ(to_string(SignificanceClaim::not_significant), "not significant");
 }
 
+TEST(SignificanceRule, ClaimWordsReadBackAndOthersAreRejected) {
+  for (const auto c : {SignificanceClaim::significant, SignificanceClaim::not_significant,
+                       SignificanceClaim::window_too_short})
+    EXPECT_EQ(significance_claim_from(to_string(c)), c);
+  EXPECT_FALSE(significance_claim_from("Significant").has_value());
+  EXPECT_FALSE(significance_claim_from("").has_value());
+}
+
 TEST(ClassifyRule, ThresholdsAreValidated) {
   ClassifierThresholds t;
   t.vertical = 1.5;

@@ -15,17 +15,17 @@ RunSummary run_at(double nominal_Phi, const std::string& label, Direction measur
   RunSummary r;
   r.name = "r";
   r.path = "r.h5";
-  r.format = "drumseg-hdf5";
-  r.nominal_Phi = nominal_Phi;
-  r.Phi = nominal_Phi + 0.01;
-  r.label = label;
-  r.qbar = measured == Direction::ccw ? -20 : measured == Direction::cw ? 20 : 1;
-  r.qbar_se = 4;
-  r.significance = std::abs(r.qbar) / r.qbar_se;
-  r.qbar_source = "transport";
+  r.format = drumseg::analysis::FileFormat::drumseg_hdf5;
+  r.filling.nominal_Phi = nominal_Phi;
+  r.filling.Phi = nominal_Phi + 0.01;
+  r.classification.label = label;
+  r.used.qbar = measured == Direction::ccw ? -20 : measured == Direction::cw ? 20 : 1;
+  r.used.se = 4;
+  r.classification.significance = std::abs(r.used.qbar) / r.used.se;
+  r.used.kind = EstimateKind::transport;
   r.measured_direction = measured;
-  r.theory_direction = theory;
-  r.eq4_over_mg = theory == Direction::ccw ? 0.1 : -0.1;
+  r.theory.direction = theory;
+  r.theory.eq4_over_mg = theory == Direction::ccw ? 0.1 : -0.1;
   r.verdict = verdict;
   return r;
 }
@@ -69,8 +69,8 @@ TEST(VerdictPanel, TheStartNamesTheStateAndItsTime) {
   EXPECT_EQ(panel_row(r, 3)->start.rfind("poured and settled", 0), 0u);
   r.parameters["state.time"] = "45.9332";
   r.parameters["state.made_by"] = "bash data/run_cases.sh (drumseg abc1234), run C_target_s1";
-  r.t_first = 45.9332;
-  r.t_last = 50.9332;
+  r.time.first = 45.9332;
+  r.time.last = 50.9332;
   EXPECT_EQ(panel_row(r, 3)->start,
             "continued from the state at t = 45.93 s of the run made by bash data/run_cases.sh (drumseg abc1234), "
             "run C_target_s1; this run: t = 45.93–50.93 s");
