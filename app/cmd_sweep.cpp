@@ -14,6 +14,7 @@
 #include <iomanip>
 #include <iostream>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -113,100 +114,119 @@ nlohmann::ordered_json varied_json(const Varied& varied) {
   return j;
 }
 
-}  // namespace
-
-int run_sweep(const Args& args) {
+struct SweepOptions {
   sim::SimConfig base;
-  std::string out, phi_text, mu_text;
+  std::string out;
   double duration = 0, average_from = 0;
   int jobs = 1, threads = 1;
+  std::vector<double> phis, mus;
+  std::vector<std::string> vary;
+  bool emit_jobs = false, quiet = false;
+  std::optional<std::string> config;  // --config, passed on to emitted jobs
+  po::variables_map vm;               // for the simulation keys given on the command line
+};
+
+// The sweep's options; nothing when --help was printed.
+std::optional<SweepOptions> parse_sweep_options(const Args& args) {
+  SweepOptions o;
+  std::string phi_text, mu_text;
   po::options_description opts("Sweep options");
-  opts.add_options()("out,o", po::value<std::string>(&out), "output directory (required)")(
+  opts.add_options()("out,o", po::value<std::string>(&o.out), "output directory (required)")(
       "Phi", po::value<std::string>(&phi_text)->default_value("0.3:0.98:0.05"),
       "target filling fractions: a,b,c or start:stop:step")(
       "mu", po::value<std::string>(&mu_text)->default_value("0.1,0.28"), "friction coefficients")(
-      "duration", po::value<double>(&duration)->default_value(4.0), "simulated seconds per run")(
-      "average-from", po::value<double>(&average_from)->default_value(1.0), "start of the averages [s]")(
-      "jobs", po::value<int>(&jobs)->default_value(1), "runs at once")(
-      "threads", po::value<int>(&threads)->default_value(1), "OpenMP threads per run")(
-      "vary", po::value<std::vector<std::string>>()->composing(),
+      "duration", po::value<double>(&o.duration)->default_value(4.0), "simulated seconds per run")(
+      "average-from", po::value<double>(&o.average_from)->default_value(1.0), "start of the averages [s]")(
+      "jobs", po::value<int>(&o.jobs)->default_value(1), "runs at once")(
+      "threads", po::value<int>(&o.threads)->default_value(1), "OpenMP threads per run")(
+      "vary", po::value<std::vector<std::string>>(&o.vary)->composing(),
       "KEY=v1,v2,...: also vary a simulation key (repeatable; the runs are the product of all values)")(
       "emit-jobs", "print one command per run still to do, and run nothing")("quiet,q", "no progress output");
   po::options_description all;
-  all.add(opts).add(sim::sim_options(base));
+  all.add(opts).add(sim::sim_options(o.base));
   const Parsed p = parse_command(args, all);
   if (p.help) {
     print_help(std::cout,
                "drumseg sweep --Phi 0.3:0.98:0.05 --mu 0.1,0.28 [--vary KEY=v1,v2 ...] [--duration S] [--jobs N] --out DIR "
                "[--emit-jobs]",
                all);
-    return 0;
+    return std::nullopt;
   }
-  if (out.empty()) throw UsageError("--out is required");
-  sim::finish_options(base, p.vm);
-  check_range("--duration", duration, 0.05, 1e5);
-  check_range("--average-from", average_from, 0.0, duration * (1 - 1e-9));
-  check_range("--jobs", jobs, 1, 256);
-  check_range("--threads", threads, 1, 1024);
-  const auto phis = parse_number_list("--Phi", phi_text, 0.05, 0.99),
-             mus = parse_number_list("--mu", mu_text, 0.0, 10.0);
-  for (double v : phis) check_range("--Phi", v, 0.05, 0.99);
-  for (double v : mus) check_range("--mu", v, 0.0, 10.0);
-  const bool quiet = p.vm.count("quiet") > 0;
+  if (o.out.empty()) throw UsageError("--out is required");
+  sim::finish_options(o.base, p.vm);
+  check_range("--duration", o.duration, 0.05, 1e5);
+  check_range("--average-from", o.average_from, 0.0, o.duration * (1 - 1e-9));
+  check_range("--jobs", o.jobs, 1, 256);
+  check_range("--threads", o.threads, 1, 1024);
+  o.phis = parse_number_list("--Phi", phi_text, 0.05, 0.99);
+  o.mus = parse_number_list("--mu", mu_text, 0.0, 10.0);
+  for (double v : o.phis) check_range("--Phi", v, 0.05, 0.99);
+  for (double v : o.mus) check_range("--mu", v, 0.0, 10.0);
+  o.quiet = p.vm.count("quiet") > 0;
+  o.emit_jobs = p.vm.count("emit-jobs") > 0;
+  if (p.vm.count("config")) o.config = p.vm["config"].as<std::string>();
+  o.vm = p.vm;
+  return o;
+}
 
-  fs::create_directories(out);
-  const std::vector<Varied> combos =
-      vary_product(p.vm.count("vary") ? p.vm["vary"].as<std::vector<std::string>>() : std::vector<std::string>{}, base);
+std::vector<SweepRun> sweep_runs(const SweepOptions& o) {
   std::vector<SweepRun> runs;
-  for (const auto& varied : combos)
-    for (double mu : mus)
-      for (double phi : phis) {
+  for (const auto& varied : vary_product(o.vary, o.base))
+    for (double mu : o.mus)
+      for (double phi : o.phis) {
         const std::string name = run_name(phi, mu, varied);
-        runs.push_back({phi, mu, varied, name, (fs::path(out) / (name + ".h5")).string()});
+        runs.push_back({phi, mu, varied, name, (fs::path(o.out) / (name + ".h5")).string()});
       }
-  auto config_of = [&](const SweepRun& r) {
-    auto kv = sim::to_key_values(base);
-    for (const auto& [key, value] : r.varied) kv[key] = value;
-    sim::SimConfig c = sim::from_key_values(kv);
-    c.name = r.name;
-    c.target_phi = r.phi;
-    c.friction = r.mu;
-    c.wall_friction = -1.0;
-    c.duration = duration;
-    c.average_from = average_from;
-    c.block_time = std::min(c.block_time, (duration - average_from) / 10.0);
-    c.wall_sample_interval = 0.0;
-    return c;
-  };
+  return runs;
+}
 
-  if (p.vm.count("emit-jobs")) {
-    const std::string exe = self_exe();
-    sim::SimConfig probe;  // only for the option names
-    const po::options_description sim_keys = sim::sim_options(probe);
-    for (const auto& r : runs) {
-      if (run_complete(r.path)) continue;
-      const sim::SimConfig c = config_of(r);
-      std::ostringstream cmd;
-      cmd << shell_quote(exe) << " simulate";
-      if (p.vm.count("config")) cmd << " --config " << shell_quote(p.vm["config"].as<std::string>());
-      // Simulation keys given to the sweep (--drum.radius 0.02) reach each job as they reach its own runs.
-      for (const auto& option : sim_keys.options()) {
-        const std::string& key = option->long_name();
-        if (!p.vm.count(key) || p.vm[key].defaulted() || kSetPerRun.count(key)) continue;
-        if (std::any_of(r.varied.begin(), r.varied.end(), [&](const auto& v) { return v.first == key; })) continue;
-        cmd << " --" << key << " " << shell_quote(p.vm[key].as<std::string>());
-      }
-      for (const auto& [key, value] : r.varied) cmd << " --" << key << " " << shell_quote(value);
-      cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --contact.friction " << r.mu
-          << " --contact.wall_friction -1 --run.duration " << c.duration << " --output.average_from "
-          << c.average_from << " --output.block_time " << c.block_time << " --output.wall_sample_interval 0"
-          << " --threads " << threads << " --quiet" << (fs::exists(r.path) ? " --resume" : "")
-          << " --out " << shell_quote(r.path);
-      std::cout << cmd.str() << "\n";
+// The base config with the run's varied keys, its target Phi and mu, and the
+// sweep's duration and averages.
+sim::SimConfig config_of(const SweepOptions& o, const SweepRun& r) {
+  auto kv = sim::to_key_values(o.base);
+  for (const auto& [key, value] : r.varied) kv[key] = value;
+  sim::SimConfig c = sim::from_key_values(kv);
+  c.name = r.name;
+  c.target_phi = r.phi;
+  c.friction = r.mu;
+  c.wall_friction = -1.0;
+  c.duration = o.duration;
+  c.average_from = o.average_from;
+  c.block_time = std::min(c.block_time, (o.duration - o.average_from) / 10.0);
+  c.wall_sample_interval = 0.0;
+  return c;
+}
+
+// --emit-jobs: one `drumseg simulate` command per run still to do.
+void emit_jobs(const SweepOptions& o, const std::vector<SweepRun>& runs) {
+  const std::string exe = self_exe();
+  sim::SimConfig probe;  // only for the option names
+  const po::options_description sim_keys = sim::sim_options(probe);
+  for (const auto& r : runs) {
+    if (run_complete(r.path)) continue;
+    const sim::SimConfig c = config_of(o, r);
+    std::ostringstream cmd;
+    cmd << shell_quote(exe) << " simulate";
+    if (o.config) cmd << " --config " << shell_quote(*o.config);
+    // Simulation keys given to the sweep (--drum.radius 0.02) reach each job as they reach its own runs.
+    for (const auto& option : sim_keys.options()) {
+      const std::string& key = option->long_name();
+      if (!o.vm.count(key) || o.vm[key].defaulted() || kSetPerRun.count(key)) continue;
+      if (std::any_of(r.varied.begin(), r.varied.end(), [&](const auto& v) { return v.first == key; })) continue;
+      cmd << " --" << key << " " << shell_quote(o.vm[key].as<std::string>());
     }
-    return 0;
+    for (const auto& [key, value] : r.varied) cmd << " --" << key << " " << shell_quote(value);
+    cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --contact.friction " << r.mu
+        << " --contact.wall_friction -1 --run.duration " << c.duration << " --output.average_from "
+        << c.average_from << " --output.block_time " << c.block_time << " --output.wall_sample_interval 0"
+        << " --threads " << o.threads << " --quiet" << (fs::exists(r.path) ? " --resume" : "")
+        << " --out " << shell_quote(r.path);
+    std::cout << cmd.str() << "\n";
   }
+}
 
+// Runs what is still to do on o.jobs threads; returns the number that failed.
+int run_all(const SweepOptions& o, const std::vector<SweepRun>& runs) {
   omp_set_dynamic(0);
   install_stop_handlers();
   std::mutex log_mutex;
@@ -217,17 +237,17 @@ int run_sweep(const Args& args) {
       const SweepRun& r = runs[k];
       if (run_complete(r.path)) {
         std::lock_guard<std::mutex> lock(log_mutex);
-        if (!quiet) std::cerr << "sweep: " << r.name << " already complete, skipped\n";
+        if (!o.quiet) std::cerr << "sweep: " << r.name << " already complete, skipped\n";
         continue;
       }
-      sim::RunOptions o;
-      o.out = r.path;
-      o.threads = threads;
-      o.resume = fs::exists(r.path);
+      sim::RunOptions ro;
+      ro.out = r.path;
+      ro.threads = o.threads;
+      ro.resume = fs::exists(r.path);
       try {
-        const sim::RunResult res = run_with_progress(config_of(r), o, "sweep " + r.name, quiet || jobs > 1);
+        const sim::RunResult res = run_with_progress(config_of(o, r), ro, "sweep " + r.name, o.quiet || o.jobs > 1);
         std::lock_guard<std::mutex> lock(log_mutex);
-        if (!quiet) std::cerr << "sweep: " << r.name << (res.completed ? " done" : " interrupted") << "\n";
+        if (!o.quiet) std::cerr << "sweep: " << r.name << (res.completed ? " done" : " interrupted") << "\n";
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(log_mutex);
         std::cerr << "sweep: " << r.name << ": error: " << e.what() << "\n";
@@ -236,48 +256,65 @@ int run_sweep(const Args& args) {
     }
   };
   std::vector<std::thread> pool;
-  for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+  for (int j = 0; j < o.jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  return failures;
+}
+
+// sweep.json's row of one complete run, and its line on stdout.
+nlohmann::ordered_json sweep_row(const SweepRun& r) {
+  const analysis::AnalysisResult a = analysis::analyze_file(r.path, {}, {});
+  const auto& est = a.used_flow();
+  const auto params = sim::read_parameters(r.path);
+  auto number = [&](const char* key) -> nlohmann::ordered_json {
+    const auto it = params.find(key);
+    if (it == params.end()) return nullptr;
+    try {
+      return std::stod(it->second);
+    } catch (const std::exception&) {
+      return nullptr;
+    }
+  };
+  std::string varied_text;
+  for (const auto& [key, value] : r.varied) varied_text += "  " + key + " " + value;
+  std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f%s  Qbar %9.3f +- %-8.3f %s\n", case_name(r.phi, r.mu).c_str(),
+              a.filling.Phi, r.phi, r.mu, varied_text.c_str(), est.q_bar, est.std_error,
+              a.classification.label.c_str());
+  return {{"name", r.name}, {"file", r.path}, {"target_Phi", r.phi}, {"mu", r.mu},
+          {"settled_Phi", number("fill.measured_Phi")}, {"measured_Phi", a.filling.Phi},
+          {"grains", a.grains}, {"Qbar", est.q_bar}, {"Qbar_std_error", est.std_error},
+          {"Qbar_plus", est.q_plus}, {"Qbar_minus", est.q_minus}, {"Qbar_estimator", analysis::to_string(a.flow_used)},
+          {"flow", analysis::flow_estimates_json(a)},
+          {"pattern", a.classification.label}, {"varied", varied_json(r.varied)},
+          {"window_s", {a.t_from, a.t_to}},
+          {"window_source", a.window_source},
+          {"steady_time_s", a.steady.found ? nlohmann::ordered_json(a.steady.time) : nullptr},
+          {"fill_wall_seconds", number("fill.wall_seconds")},
+          {"run_wall_seconds", number("run.wall_seconds")},
+          {"particle_steps_per_second", number("run.particle_steps_per_second")},
+          {"threads", number("run.threads")}};
+}
+
+}  // namespace
+
+int run_sweep(const Args& args) {
+  const std::optional<SweepOptions> o = parse_sweep_options(args);
+  if (!o) return 0;
+  fs::create_directories(o->out);
+  const std::vector<SweepRun> runs = sweep_runs(*o);
+  if (o->emit_jobs) {
+    emit_jobs(*o, runs);
+    return 0;
+  }
+  const int failures = run_all(*o, runs);
   if (stop_requested()) {
     std::cerr << "sweep: interrupted; rerun the same command to continue\n";
     return 130;
   }
-
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
-  for (const auto& r : runs) {
-    if (!run_complete(r.path)) continue;
-    const analysis::AnalysisResult a = analysis::analyze_file(r.path, {}, {});
-    const auto& est = a.used_flow();
-    const auto params = sim::read_parameters(r.path);
-    auto number = [&](const char* key) -> nlohmann::ordered_json {
-      const auto it = params.find(key);
-      if (it == params.end()) return nullptr;
-      try {
-        return std::stod(it->second);
-      } catch (const std::exception&) {
-        return nullptr;
-      }
-    };
-    table.push_back({{"name", r.name}, {"file", r.path}, {"target_Phi", r.phi}, {"mu", r.mu},
-                     {"settled_Phi", number("fill.measured_Phi")}, {"measured_Phi", a.filling.Phi},
-                     {"grains", a.grains}, {"Qbar", est.q_bar}, {"Qbar_std_error", est.std_error},
-                     {"Qbar_plus", est.q_plus}, {"Qbar_minus", est.q_minus}, {"Qbar_estimator", analysis::to_string(a.flow_used)},
-                     {"flow", analysis::flow_estimates_json(a)},
-                     {"pattern", a.classification.label}, {"varied", varied_json(r.varied)},
-                     {"window_s", {a.t_from, a.t_to}},
-                     {"window_source", a.window_source},
-                     {"steady_time_s", a.steady.found ? nlohmann::ordered_json(a.steady.time) : nullptr},
-                     {"fill_wall_seconds", number("fill.wall_seconds")},
-                     {"run_wall_seconds", number("run.wall_seconds")},
-                     {"particle_steps_per_second", number("run.particle_steps_per_second")},
-                     {"threads", number("run.threads")}});
-    std::string varied_text;
-    for (const auto& [key, value] : r.varied) varied_text += "  " + key + " " + value;
-    std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f%s  Qbar %9.3f +- %-8.3f %s\n", case_name(r.phi, r.mu).c_str(),
-                a.filling.Phi, r.phi, r.mu, varied_text.c_str(), est.q_bar, est.std_error,
-                a.classification.label.c_str());
-  }
-  std::ofstream(fs::path(out) / "sweep.json") << table.dump(2) << "\n";
+  for (const auto& r : runs)
+    if (run_complete(r.path)) table.push_back(sweep_row(r));
+  std::ofstream(fs::path(o->out) / "sweep.json") << table.dump(2) << "\n";
   return failures > 0 ? 1 : 0;
 }
 

@@ -135,18 +135,11 @@ LammpsConstants lammps_constants(const sim::SimConfig& c) {
   return k;
 }
 
-std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const DeckOptions& o) {
-  const long nsteps = steps_for(o.duration, k.dt, "--duration");
-  const long every = steps_for(o.dump_interval, k.dt, "--dump-interval");
-  if (every > nsteps)
-    throw std::invalid_argument("--dump-interval = " + number(o.dump_interval) +
-                                " s is out of range; allowed: (0, duration = " + number(o.duration) + " s]");
-  const bool paper = k.tangential == sim::TangentialStiffness::paper;
-  const bool both = c.light.count > 0 && c.heavy.count > 0;
-  const char* pair_names[3] = {"1 1", "1 2", "2 2"};
-  const char* pair_what[3] = {"light-light", "light-heavy", "heavy-heavy"};
+namespace {
 
-  std::ostringstream d;
+// The deck's comment header and its variables (drum, vibration, time step).
+void deck_header(std::ostream& d, const sim::SimConfig& c, const LammpsConstants& k, const DeckOptions& o, long nsteps,
+                 long every) {
   d << "# drum.in: LAMMPS input deck for drumseg case '" << c.name << "', written by `drumseg export lammps`.\n"
     << "# The same drum, grains, contact model (paper Eqs. 1-2) and initial bed as\n"
     << "# `drumseg simulate --config case.ini`, for LAMMPS 29 Sep 2021 (Debian package lammps,\n"
@@ -177,8 +170,14 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
     << "variable        skin      equal " << number(k.skin) << "   # run.skin: neighbour skin [m]\n"
     << "variable        nsteps    index " << nsteps << "   # " << number(o.duration) << " s of vibration\n"
     << "variable        dumpevery index " << every << "   # dump every " << number(every * k.dt) << " s\n"
-    << "\n"
-    << "# ---- contact model (paper Eqs. 1-2) in pair granular\n"
+    << "\n";
+}
+
+// The contact model's comments: how Eqs. 1-2 map onto pair granular.
+void deck_contact_model(std::ostream& d, const LammpsConstants& k) {
+  const bool paper = k.tangential == sim::TangentialStiffness::paper;
+  const char* pair_what[3] = {"light-light", "light-heavy", "heavy-heavy"};
+  d << "# ---- contact model (paper Eqs. 1-2) in pair granular\n"
     << "# Eq. 1: F_n = 4/3 E* sqrt(R*) d^3/2 - 2 sqrt(5/6) beta sqrt(S_n m*) V_n, S_n = 2 E* a, a = sqrt(R* d),\n"
     << "#   1/E* = (1 - nu_i^2)/E_i + (1 - nu_j^2)/E_j. hertz/material E e nu forms E* = E/(2(1 - nu^2)):\n"
     << "#   each pair gets nu = (nu_i + nu_j)/2 and E = 2(1 - nu^2) E* (equal materials: their own E, nu).\n"
@@ -206,14 +205,17 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
     d << "# Differences that remain: LAMMPS caps F_t at mu |F_n| where drumseg uses mu max(F_n, 0) (only a\n"
       << "#   damped contact's last steps differ); the data file carries no contact history, so the\n"
       << "#   tangential springs of the settled bed start from zero.\n";
-  d
-    << "variable        e_tsuji   equal " << number(k.tsuji_input) << "   # tsuji input for e = " << number(k.restitution)
+  d << "variable        e_tsuji   equal " << number(k.tsuji_input) << "   # tsuji input for e = " << number(k.restitution)
     << "\n";
   for (int p = 0; p < 3; ++p)
     d << "# " << pair_what[p] << ": E* = " << sig(k.pair[p].e_star, 9) << " Pa, G* = " << sig(k.pair[p].g_star, 9)
       << " Pa, k_t = " << sig(k.pair[p].kt, 9) << " Pa, x_gamma_t = " << sig(k.pair[p].x_gamma_t, 9)
       << ", mu = " << number(k.pair[p].mu) << "\n";
   d << "\n";
+}
+
+// The drum wall's comments: one region or rim and plates, and the wall fixes' caveats.
+void deck_wall(std::ostream& d, const LammpsConstants& k) {
   if (!k.separate_plates)
     d << "# ---- the drum wall: region drum, a cylinder along y (axis (x, z) = (0, R), y in [0, Tc])\n"
       << "# whose side is the cylindrical wall and whose two closed ends are the end plates, moving with\n"
@@ -238,6 +240,11 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
     d << contact_line(grain + (k.separate_plates ? "-rim" : "-wall"), k.wall[s]);
     if (k.separate_plates) d << contact_line(grain + "-plate", k.plate[s]);
   }
+}
+
+// Set-up, pair coefficients, the moving drum region(s) and the fixes.
+void deck_setup(std::ostream& d, const LammpsConstants& k, const DeckOptions& o) {
+  const char* pair_names[3] = {"1 1", "1 2", "2 2"};
   d << "\n"
     << "# ---- set-up\n"
     << "units           si\n"
@@ -278,6 +285,11 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
       for (int s = 0; s < 2; ++s)
         d << "fix             " << plate << "_" << groups[s] << " " << groups[s] << " wall/gran/region granular "
           << model_args(k.plate[s], k) << " region " << plate << "\n";
+}
+
+// Thermo, the dump drumseg reads, and the run.
+void deck_output(std::ostream& d, const sim::SimConfig& c, const LammpsConstants& k, const DeckOptions& o) {
+  const bool both = c.light.count > 0 && c.heavy.count > 0;
   d << "\n"
     << "# ---- output: thermo (kinetic energies [J], z_vib [m], mass centres in the drum frame [m])\n"
     << "# and the lab-frame dump that `drumseg classify --dt " << number(k.dt) << "` reads (id type x y z vx vy vz\n"
@@ -299,6 +311,22 @@ std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const D
     << "dump_modify     traj sort id format float %.9g\n"
     << "\n"
     << "run             ${nsteps}\n";
+}
+
+}  // namespace
+
+std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const DeckOptions& o) {
+  const long nsteps = steps_for(o.duration, k.dt, "--duration");
+  const long every = steps_for(o.dump_interval, k.dt, "--dump-interval");
+  if (every > nsteps)
+    throw std::invalid_argument("--dump-interval = " + number(o.dump_interval) +
+                                " s is out of range; allowed: (0, duration = " + number(o.duration) + " s]");
+  std::ostringstream d;
+  deck_header(d, c, k, o, nsteps, every);
+  deck_contact_model(d, k);
+  deck_wall(d, k);
+  deck_setup(d, k, o);
+  deck_output(d, c, k, o);
   return d.str();
 }
 
