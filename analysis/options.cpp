@@ -64,7 +64,7 @@ DumpOptions dump_options_from(const po::variables_map& vm) {
     try {
       set_drum_key(d.drum, key, text.str());
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--") + option + ": " + e.what());
+      throw std::invalid_argument(std::string(option) + ": " + e.what());
     }
   }
   validate(d.drum);
@@ -117,11 +117,11 @@ AnalysisOptions analysis_options_from(const po::variables_map& vm) {
                                 " is out of range; allowed: [0, 100] grain diameters");
   if (w > 0) a.steady.window = w;
   if (vm.count("from") && vm.count("to") && a.t_to < a.t_from)
-    throw std::invalid_argument("--to " + std::to_string(a.t_to) + " is before --from " + std::to_string(a.t_from));
+    throw std::invalid_argument("to = " + std::to_string(a.t_to) + " is before from = " + std::to_string(a.t_from));
   const std::string flow = vm["flow"].as<std::string>();
   const auto estimator = flow_estimator_from(flow);
   if (!estimator)
-    throw std::invalid_argument("--flow '" + flow + "' is not allowed; allowed: transport, eulerian-lab, eulerian-drum");
+    throw std::invalid_argument("flow = '" + flow + "' is not allowed; allowed: transport, eulerian-lab, eulerian-drum");
   a.flow = *estimator;
   auto int_in = [&](const char* key, int lo, int hi) {
     const int x = vm[key].as<int>();

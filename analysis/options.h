@@ -3,7 +3,8 @@
 // simulation): the dump reader's options (drum description, dt, species
 // types), the analysis window and settings, and the classifier thresholds.
 // Conversion validates once, here; bad values throw std::invalid_argument
-// naming the option.
+// naming the option's key without the command line's dashes ("flow = 'x' is
+// not allowed"), so that the Python module's keywords read the same message.
 #pragma once
 
 #include <boost/program_options.hpp>

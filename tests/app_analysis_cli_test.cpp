@@ -150,7 +150,7 @@ TEST_F(AnalysisCli, FlowChoosesTheEstimateTheLabelUses) {
   for (const char* old : {"auto", "in-situ", "stroboscopic", "frames", "eulerian"}) {
     const Result bad = run(std::string("classify ccw.h5 --flow ") + old);
     EXPECT_EQ(bad.code, 2) << old;
-    EXPECT_NE(bad.err.find(std::string("--flow '") + old +
+    EXPECT_NE(bad.err.find(std::string("flow = '") + old +
                            "' is not allowed; allowed: transport, eulerian-lab, eulerian-drum"),
               std::string::npos)
         << bad.err;

@@ -370,7 +370,7 @@ TEST_F(ReportCli, BadInputExitsTwoWithOneLine) {
       {"report ccw.h5", "--out DIR is required"},
       {"report --out r2", "no run given"},
       {"report ccw.h5 --out r3 --blocks 1", "blocks = 1 is out of range"},
-      {"report ccw.h5 --out r4 --from 2 --to 1", "is before --from"},
+      {"report ccw.h5 --out r4 --from 2 --to 1", "to = 1.000000 is before from = 2.000000"},
       {"plot fig99 --out a.png ccw.h5", "unknown figure 'fig99'"},
       {"plot fig8b --out a.txt", "--out"},
       {"plot fig8b --out a.svg --mu 0.1,x", "mu: 'x' is not a number"},
