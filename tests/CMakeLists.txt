@@ -112,3 +112,7 @@ if(DRUMSEG_BUILD_PYTHON)
                          SKIP_REGULAR_EXPRESSION "SKIPPED \\[")
   endforeach()
 endif()
+
+# The folders' dependency graph (docs/DESIGN.md) on the sources' includes.
+add_test(NAME layering_check COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/layering_check.cmake)
