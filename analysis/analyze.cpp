@@ -336,7 +336,7 @@ nlohmann::ordered_json wall_drive_json(const WallDriveMeasure& m, double k) {
   j["friction_descent_over_mg"] = json_number(m.friction_descent);
   j["gravity_rise_over_mg"] = json_number(m.gravity_rise);
   j["gravity_descent_over_mg"] = json_number(m.gravity_descent);
-  j["verdict"] = wall_drive_verdict(m, k);
+  j["verdict"] = to_string(wall_drive_verdict(m, k));
   return j;
 }
 }  // namespace

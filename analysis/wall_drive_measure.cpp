@@ -194,13 +194,30 @@ WallDriveMeasure measure_wall_drive(const WallDriveSeries& series, double phi, d
   return m;
 }
 
-std::string wall_drive_verdict(const WallDriveMeasure& m, double significance) {
+DriveVerdict wall_drive_verdict(const WallDriveMeasure& m, double significance) {
   const SignificanceClaim claim = significance_claim(m.total, m.total_error, m.window_too_short, significance);
-  if (claim == SignificanceClaim::window_too_short) return to_string(claim);
-  if (claim != SignificanceClaim::significant || !std::isfinite(m.eq4.total())) return "undecided";
+  if (claim == SignificanceClaim::window_too_short) return DriveVerdict::window_too_short;
+  if (claim != SignificanceClaim::significant || !std::isfinite(m.eq4.total())) return DriveVerdict::undecided;
   const theory::Direction eq4 = theory::direction_of(m.eq4.total());
-  if (eq4 == theory::Direction::none) return "undecided";
-  return (m.total > 0) == (eq4 == theory::Direction::ccw) ? "agree" : "disagree";
+  if (eq4 == theory::Direction::none) return DriveVerdict::undecided;
+  return (m.total > 0) == (eq4 == theory::Direction::ccw) ? DriveVerdict::agree : DriveVerdict::disagree;
+}
+
+const char* to_string(DriveVerdict v) {
+  switch (v) {
+    case DriveVerdict::agree: return "agree";
+    case DriveVerdict::disagree: return "disagree";
+    case DriveVerdict::undecided: return "undecided";
+    case DriveVerdict::window_too_short: return "window too short";
+  }
+  return "";
+}
+
+std::optional<DriveVerdict> drive_verdict_from(const std::string& text) {
+  for (const DriveVerdict v :
+       {DriveVerdict::agree, DriveVerdict::disagree, DriveVerdict::undecided, DriveVerdict::window_too_short})
+    if (text == to_string(v)) return v;
+  return std::nullopt;
 }
 
 }  // namespace drumseg::analysis

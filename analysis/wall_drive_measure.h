@@ -40,6 +40,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -118,10 +119,15 @@ WallDriveMeasure measure_wall_drive(const WallDriveSeries& series, double phi, d
 
 // The verdict of the measured total against Eq. 4's at phi, by the one
 // significance rule (significance.h; k the classifier's, classify.h):
-// "window too short" when the total's error scan found no plateau,
-// "undecided" when the total is not significant (or not finite) or Eq. 4
-// gives no direction (theory::direction_of); else "agree" or "disagree" by
+// window too short when the total's error scan found no plateau,
+// undecided when the total is not significant (or not finite) or Eq. 4
+// gives no direction (theory::direction_of); else agree or disagree by
 // sign.
-std::string wall_drive_verdict(const WallDriveMeasure& m, double significance = kSignificanceThreshold);
+enum class DriveVerdict { agree, disagree, undecided, window_too_short };
+DriveVerdict wall_drive_verdict(const WallDriveMeasure& m, double significance = kSignificanceThreshold);
+// "agree", "disagree", "undecided", "window too short".
+const char* to_string(DriveVerdict v);
+// The inverse of to_string; nothing for another text.
+std::optional<DriveVerdict> drive_verdict_from(const std::string& text);
 
 }  // namespace drumseg::analysis

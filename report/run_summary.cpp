@@ -304,12 +304,15 @@ void to_json(Json& j, const GrainDrive& g) {
        {"eq4_lift_over_mg", json_number(g.eq4_lift)},
        {"eq4_push_over_mg", json_number(g.eq4_push)},
        {"eq4_gravity_over_mg", json_number(g.eq4_gravity)},
-       {"verdict", g.verdict}};
+       {"verdict", analysis::to_string(g.verdict)}};
 }
 
 void from_json(const nlohmann::json& j, GrainDrive& g) {
   g.source = text(j, "source");
-  g.verdict = text(j, "verdict");
+  g.verdict = word(j, "verdict", [](const std::string& t) {
+    if (const auto v = analysis::drive_verdict_from(t)) return *v;
+    throw std::invalid_argument("\"" + t + "\" is not one of agree, disagree, undecided, window too short");
+  });
   g.blocks = analysis::integer(j, "blocks");
   g.mean_contacts = number(j, "mean_contacts");
   g.friction = number(j, "friction_over_mg");

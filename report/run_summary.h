@@ -24,6 +24,7 @@
 #include "analysis/json_fields.h"
 #include "analysis/open_trajectory.h"
 #include "analysis/theory_comparison.h"
+#include "analysis/wall_drive_measure.h"
 #include "analysis/wall_forces.h"
 
 namespace drumseg::report {
@@ -96,7 +97,8 @@ struct WallDriveProfile {
 // "wall_drive_per_grain": the measured drive per wall grain
 // (analysis/wall_drive_measure.h) beside Eq. 4's terms at the measured phi.
 struct GrainDrive {
-  std::string source, verdict;
+  std::string source;
+  analysis::DriveVerdict verdict = analysis::DriveVerdict::undecided;
   long blocks = 0;
   double mean_contacts = 0;
   double friction = 0, friction_se = 0, gravity = 0, gravity_se = 0, total = 0, total_se = 0;

@@ -233,9 +233,9 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs) {
     doc.para("Measured total = " + pm(r.grain_drive->total, r.grain_drive->total_se) + " (" + direction_words(measured_dir) +
              "); Eq. 4 at φ = " + num(r.filling.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
              direction_words(r.theory.direction) + "): " +
-             (r.grain_drive->verdict == "agree"      ? "the signs agree."
-              : r.grain_drive->verdict == "disagree" ? "the signs disagree."
-              : r.grain_drive->verdict == "window too short"
+             (r.grain_drive->verdict == analysis::DriveVerdict::agree      ? "the signs agree."
+              : r.grain_drive->verdict == analysis::DriveVerdict::disagree ? "the signs disagree."
+              : r.grain_drive->verdict == analysis::DriveVerdict::window_too_short
                   ? "window too short (the total's error has not levelled off over enough blocks: no claim)."
                   : "undecided (the measured total is not significant, or has no error bar)."));
     doc.table({"term (× φ, per wall grain, / mg)", "measured", "Eq. 4 at φ"},

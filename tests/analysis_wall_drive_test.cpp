@@ -168,7 +168,7 @@ TEST(WallDriveMeasure, BlockErrorsAndTheWindow) {
   EXPECT_NEAR(m.gravity_error, 0.0, 1e-12);
   // Four blocks are fewer than the scan needs at a plateau: no claim.
   EXPECT_TRUE(m.window_too_short);
-  EXPECT_EQ(wall_drive_verdict(m), "window too short");
+  EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::window_too_short);
   // From t = 0.5 s (period 10): the last two blocks.
   const WallDriveMeasure late = measure_wall_drive(series, s.phi, s.mu, s.gamma, 0.5);
   EXPECT_EQ(late.blocks, 2);
@@ -193,19 +193,27 @@ TEST(WallDriveMeasure, Verdict) {
   ASSERT_GT(m.eq4.total(), 0);
   m.total = 0.3;
   m.total_error = 0.05;
-  EXPECT_EQ(wall_drive_verdict(m), "agree");
+  EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::agree);
   m.total = -0.3;
-  EXPECT_EQ(wall_drive_verdict(m), "disagree");
+  EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::disagree);
   m.total = -0.1;  // 2 se
-  EXPECT_EQ(wall_drive_verdict(m), "undecided");
-  EXPECT_EQ(wall_drive_verdict(m, 1.5), "disagree");
+  EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::undecided);
+  EXPECT_EQ(wall_drive_verdict(m, 1.5), DriveVerdict::disagree);
   m.total_error = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(wall_drive_verdict(m), "undecided");
+  EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::undecided);
   m.total_error = 0.01;
   m.eq4 = theory::drive_terms_over_mg(2.5, 0.28, 2.4);  // < 0: cw
-  EXPECT_EQ(wall_drive_verdict(m), "agree");
+  EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::agree);
   m.window_too_short = true;  // the same numbers, no plateau in the error scan
-  EXPECT_EQ(wall_drive_verdict(m), "window too short");
+  EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::window_too_short);
+}
+
+TEST(WallDriveMeasure, VerdictWordsReadBackAndOthersAreRejected) {
+  for (const DriveVerdict v :
+       {DriveVerdict::agree, DriveVerdict::disagree, DriveVerdict::undecided, DriveVerdict::window_too_short})
+    EXPECT_EQ(drive_verdict_from(to_string(v)), v);
+  EXPECT_STREQ(to_string(DriveVerdict::window_too_short), "window too short");
+  EXPECT_FALSE(drive_verdict_from("agrees").has_value());
 }
 
 TEST(WallDriveMeasure, CorrelatedBlocksGetTheBlockingError) {

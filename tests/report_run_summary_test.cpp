@@ -75,7 +75,7 @@ RunSummary sample() {
   s.centres = {0.01, 0.02, -0.03, 0.04, 0, 0};
   s.drive = WallDriveProfile{"wall contacts", 12.5, {{0.1, 0.3}, {0.01, kNaN}, {0.2, 0.4}, {3, 0}, 0.05}};
   GrainDrive& g = s.grain_drive.emplace();
-  g = {"in-situ", "agree", 6, 30.5, 0.1, 0.01, -0.2, 0.02, -0.1, kInf, 0.3, -0.1, -0.4, 0.05, 0.2, 0.1, -0.3};
+  g = {"in-situ", drumseg::analysis::DriveVerdict::disagree, 6, 30.5, 0.1, 0.01, -0.2, 0.02, -0.1, kInf, 0.3, -0.1, -0.4, 0.05, 0.2, 0.1, -0.3};
   s.parameters = {{"case.name", "phi073_mu028"}, {"contact.friction", "0.28"}};
   s.drumseg_version = "1.2.3";
   s.file_date = "2026-12-01 10:00 UTC";
@@ -105,6 +105,7 @@ TEST(ReportRunSummary, WrittenAndReadBackWritesTheSameJson) {
   EXPECT_TRUE(std::isnan(b.drive->drive.total_over_mg[1]));
   EXPECT_EQ(b.drive->drive.rows[0], 3);
   EXPECT_TRUE(std::isinf(b.grain_drive->total_se));
+  EXPECT_EQ(b.grain_drive->verdict, drumseg::analysis::DriveVerdict::disagree);
   EXPECT_DOUBLE_EQ(b.indices.eye_symmetry, 0.4);
   EXPECT_DOUBLE_EQ(b.centres.x_heavy, -0.03);
 }
@@ -180,6 +181,10 @@ TEST(ReportRunSummary, AMistypedFieldIsRefusedByName) {
   j = written(sample());
   j["estimates"][0]["claim"] = "very";
   EXPECT_NE(refusal(j).find("estimates[0].claim: \"very\" is not one of"), std::string::npos) << refusal(j);
+  j = written(sample());
+  j["wall_drive_per_grain"]["verdict"] = "maybe";
+  EXPECT_NE(refusal(j).find("wall_drive_per_grain.verdict: \"maybe\" is not one of agree, disagree"), std::string::npos)
+      << refusal(j);
   j = written(sample());
   j["wall_drive"]["rows"] = {1};
   EXPECT_NE(refusal(j).find("wall_drive.theta_rad"), std::string::npos) << refusal(j);
