@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <optional>
 #include <set>
@@ -42,14 +43,35 @@ void write_file(const fs::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-}  // namespace
-
-int run_export(const Args& args) {
+struct ExportRequest {
   sim::SimConfig config;
   std::string out;
   int threads = 1;
+  bool quiet = false, force = false;
+  DeckOptions deck;
+  std::optional<sim::DynamicState> state;  // --from-state
+};
+
+// --from-state: the state's config with the keys given here on top, and its
+// grains (checked to fit that config).
+void take_state(ExportRequest& r, const std::string& from_state, const po::variables_map& vm) {
+  if (!fs::is_regular_file(from_state)) throw UsageError("--from-state: " + from_state + " is not a file");
+  if (!vm.count("duration")) throw UsageError("--from-state needs --duration S: the seconds LAMMPS runs on");
+  std::set<std::string> given;
+  for (const auto& [key, value] : vm)
+    if (!value.defaulted()) given.insert(key);
+  const sim::SimConfig saved = sim::read_config(from_state);
+  r.config = sim::config_from_state(saved, r.config, given);
+  const std::string why = sim::state_mismatch(saved, r.config);
+  if (!why.empty()) throw UsageError("--from-state: " + from_state + " does not fit: " + why);
+  r.state = sim::read_checkpoint_state(from_state);
+}
+
+// The export's options; nothing when --help was printed.
+std::optional<ExportRequest> parse_export(const Args& args) {
+  ExportRequest r;
   po::options_description run("Export options");
-  run.add_options()("out,o", po::value<std::string>(&out), "directory for the deck (required; created if missing)")(
+  run.add_options()("out,o", po::value<std::string>(&r.out), "directory for the deck (required; created if missing)")(
       "force", "overwrite the files of an earlier export in --out")(
       "duration", po::value<double>(), "simulated time of vibration in the deck [s] (default: run.duration)")(
       "dump-interval", po::value<double>(),
@@ -57,85 +79,85 @@ int run_export(const Args& args) {
       "from-state", po::value<std::string>(),
       "the bed of this state or run file instead of a pour (its config, with the keys given here on top), "
       "continued at its time and phase")(
-      "threads", po::value<int>(&threads)->default_value(1), "OpenMP threads for drumseg's pour and settle")(
+      "threads", po::value<int>(&r.threads)->default_value(1), "OpenMP threads for drumseg's pour and settle")(
       "quiet,q", "no progress output on stderr");
   po::options_description all;
-  all.add(run).add(sim::sim_options(config));
+  all.add(run).add(sim::sim_options(r.config));
   const std::string usage =
       "drumseg export lammps (--config CASE.ini | --from-state STATE.h5 --duration S) --out DIR [--force] "
       "[--duration S] [--dump-interval S] [--threads N] [sim options]";
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     print_help(std::cout, usage, all);
-    return 0;
+    return std::nullopt;
   }
   if (args.empty()) throw UsageError("no export target given; usage: " + usage);
   if (args[0] != "lammps") throw UsageError("unknown export target '" + args[0] + "'; allowed: lammps");
   const Parsed p = parse_command(Args(args.begin() + 1, args.end()), all);
   if (p.help) {
     print_help(std::cout, usage, all);
-    return 0;
+    return std::nullopt;
   }
-  if (out.empty()) throw UsageError("--out is required");
-  check_range("--threads", threads, 1, 1024);
-  sim::finish_options(config, p.vm);
-  const std::string from_state = p.vm.count("from-state") ? p.vm["from-state"].as<std::string>() : "";
-  std::optional<sim::DynamicState> state;
-  if (!from_state.empty()) {
-    if (!fs::is_regular_file(from_state)) throw UsageError("--from-state: " + from_state + " is not a file");
-    if (!p.vm.count("duration")) throw UsageError("--from-state needs --duration S: the seconds LAMMPS runs on");
-    std::set<std::string> given;
-    for (const auto& [key, value] : p.vm)
-      if (!value.defaulted()) given.insert(key);
-    const sim::SimConfig saved = sim::read_config(from_state);
-    config = sim::config_from_state(saved, config, given);
-    const std::string why = sim::state_mismatch(saved, config);
-    if (!why.empty()) throw UsageError("--from-state: " + from_state + " does not fit: " + why);
-    state = sim::read_checkpoint_state(from_state);
-  }
-  DeckOptions deck;
-  if (state) deck.start_time = state->time;
-  deck.duration = p.vm.count("duration") ? p.vm["duration"].as<double>() : config.duration;
-  deck.dump_interval = p.vm.count("dump-interval") ? p.vm["dump-interval"].as<double>() : config.frame_interval;
-  const bool quiet = p.vm.count("quiet") > 0;
+  if (r.out.empty()) throw UsageError("--out is required");
+  check_range("--threads", r.threads, 1, 1024);
+  sim::finish_options(r.config, p.vm);
+  if (p.vm.count("from-state")) take_state(r, p.vm["from-state"].as<std::string>(), p.vm);
+  if (r.state) r.deck.start_time = r.state->time;
+  r.deck.duration = p.vm.count("duration") ? p.vm["duration"].as<double>() : r.config.duration;
+  r.deck.dump_interval = p.vm.count("dump-interval") ? p.vm["dump-interval"].as<double>() : r.config.frame_interval;
+  r.quiet = p.vm.count("quiet") > 0;
+  r.force = p.vm.count("force") > 0;
+  return r;
+}
 
-  // Everything that can be checked is checked before the (slow) pour.
-  const LammpsConstants constants = lammps_constants(config);
-  (void)deck_text(config, constants, deck);
-  const fs::path dir(out);
-  if (fs::exists(dir) && !fs::is_directory(dir)) throw UsageError("--out " + out + " exists and is not a directory");
-  if (!p.vm.count("force"))
-    for (const char* name : kFiles)
-      if (fs::exists(dir / name))
-        throw UsageError("--out " + out + " already holds " + name + "; pass --force to overwrite");
-
-  auto note = [&](const std::string& line) {
-    if (!quiet) std::cerr << "export: " << line << "\n";
-  };
+// The grains to export: the state's, or poured and settled (to the target
+// Phi when the config has one; the counts found are set in r.config).
+Bed export_bed(ExportRequest& r, const std::function<void(const std::string&)>& note) {
   omp_set_dynamic(0);
   std::optional<sim::Simulation> simulation;
-  if (state) {
-    simulation.emplace(config, threads);
-    simulation->restore(*state);
-  } else if (config.target_phi > 0.0) {
-    sim::TargetFill t = sim::fill_to_target(config, threads, config.target_phi, 0.02, measured_phi, 6, note);
-    config.light.count = config.heavy.count = t.count_per_species;
+  if (r.state) {
+    simulation.emplace(r.config, r.threads);
+    simulation->restore(*r.state);
+  } else if (r.config.target_phi > 0.0) {
+    sim::TargetFill t = sim::fill_to_target(r.config, r.threads, r.config.target_phi, 0.02, measured_phi, 6, note);
+    r.config.light.count = r.config.heavy.count = t.count_per_species;
     simulation.emplace(std::move(t.sim));
   } else {
-    simulation.emplace(config, threads);
+    simulation.emplace(r.config, r.threads);
     sim::pour_and_settle(*simulation, note);
   }
-  Bed bed{simulation->species(), simulation->positions(), simulation->velocities(),
-          simulation->angular_velocities(), deck.start_time};
+  return {simulation->species(), simulation->positions(), simulation->velocities(),
+          simulation->angular_velocities(), r.deck.start_time};
+}
 
+}  // namespace
+
+int run_export(const Args& args) {
+  std::optional<ExportRequest> r = parse_export(args);
+  if (!r) return 0;
+  // Everything that can be checked is checked before the (slow) pour.
+  const LammpsConstants constants = lammps_constants(r->config);
+  (void)deck_text(r->config, constants, r->deck);
+  const fs::path dir(r->out);
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw UsageError("--out " + r->out + " exists and is not a directory");
+  if (!r->force)
+    for (const char* name : kFiles)
+      if (fs::exists(dir / name))
+        throw UsageError("--out " + r->out + " already holds " + name + "; pass --force to overwrite");
+  const bool quiet = r->quiet;
+  auto note = [quiet](const std::string& line) {
+    if (!quiet) std::cerr << "export: " << line << "\n";
+  };
+  const Bed bed = export_bed(*r, note);
+  const sim::SimConfig& config = r->config;
   fs::create_directories(dir);
-  write_file(dir / "drum.in", deck_text(config, constants, deck));
+  write_file(dir / "drum.in", deck_text(config, constants, r->deck));
   write_file(dir / "drum.data", data_text(config, bed));
-  write_file(dir / "drum.ini", drum_ini_text(config, deck.start_time));
+  write_file(dir / "drum.ini", drum_ini_text(config, r->deck.start_time));
   write_file(dir / "case.ini",
              config_ini(config, "drumseg config of the exported case (drumseg simulate --config case.ini runs it in drumseg)"));
-  write_file(dir / "README.txt", readme_text(config, deck, out));
+  write_file(dir / "README.txt", readme_text(config, r->deck, r->out));
   note("wrote " + (dir / "drum.in").string() + " (" + std::to_string(bed.species.size()) +
-       " grains in drum.data); run it with: cd " + out + " && lmp -in drum.in");
+       " grains in drum.data); run it with: cd " + r->out + " && lmp -in drum.in");
   return 0;
 }
 
