@@ -83,7 +83,7 @@ python3 "$top/data/verdict_table.py" "$dest/report/report.json" "$dest/checks/re
 # the trajectories the two reports name), and the phase-resolved check of
 # data/run_dense_check.sh if it was run.
 transport() {
-/usr/bin/python3 "$top/data/transport_estimators.py" "$dest/transport" "$dest/report/report.json" "$dest/checks/report.json"
+PYTHONPATH="$top/build/python" /usr/bin/python3 "$top/data/transport_estimators.py" "$dest/transport" "$dest/report/report.json" "$dest/checks/report.json"
 local runs=("${sweep_runs[@]}")
 for p in 048_mu028_seed2 048_mu028_seed3 073_mu028_seed2 087_mu028_seed2 087_mu028_seed3 095_mu028_seed2; do
   [ -e "$work/seeds/phi$p.h5" ] && runs+=("$work/seeds/phi$p.h5")

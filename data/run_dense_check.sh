@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Eq. 6 resolved in the phase (session 4): case A (604 + 604 grains, mu =
+# Eq. 6 resolved in the phase: case A (604 + 604 grains, mu =
 # 0.28, seed 1) for 12 s with a frame every T/20, in-situ averages from 5 s,
 # then data/dense_phase_check.py over 5-12 s. About 3.5 min of one core;
 # the 210 MB trajectory stays in WORKDIR.
@@ -17,4 +17,4 @@ f="$work/dense/dense048.h5"
     --run.duration 12 --output.average_from 5 --output.block_time 1 --output.frame_interval 0.0025 \
     --output.wall_sample_interval 0 --threads 1 --out "$f" $r
 mkdir -p "$top/data/results/science/transport"
-/usr/bin/python3 "$top/data/dense_phase_check.py" "$f" 5 "$top/data/results/science/transport/dense_phase.json"
+PYTHONPATH="$top/build/python" /usr/bin/python3 "$top/data/dense_phase_check.py" "$f" 5 "$top/data/results/science/transport/dense_phase.json"

@@ -1,31 +1,33 @@
 #!/usr/bin/env python3
 """Why the in-situ (Eulerian, Eq. 6) and the stroboscopic (Lagrangian) Q̄ differ.
 
-    python3 data/transport_estimators.py OUT_DIR REPORT.json [REPORT.json ...]
+    PYTHONPATH=build/python /usr/bin/python3 data/transport_estimators.py OUT_DIR REPORT.json [REPORT.json ...]
 
-For every drumseg-hdf5 run of the reports (its file must still exist; the
-averaging window is the report's), from the frames alone:
-  - stroboscopic Q̄: sum over the grains in box j at frame a of
-    (z(b) - z(a)) / (t_b - t_a) / L_z, b the frame one whole number of periods
-    later (as analysis/flow_rate.h; recomputed here as a check);
-  - period-mean Eulerian Q̄: each grain's position averaged over the frames of
-    one phase cycle (k frames spanning a whole number of periods: 5 frames of
-    0.02 s = 2 periods at 20 Hz), then Eq. 6's flux of these smoothed
-    trajectories: sum over the grains in box j (by their cycle-mean position)
-    of (z̄_{g+1} - z̄_g) / (k dt) / L_z. It is Eq. 6 with the motion inside a
-    period removed;
-beside the report's in-situ Q̄ (Eq. 6 accumulated every 7 steps). Standard
-errors from the blocking scan of analysis/blocking.h (blocking_mean_se, the
-same rule); each value is [mean, se, window too short]. If the period-mean Eulerian Q̄ agrees with the
-stroboscopic one and not with the in-situ one, the in-situ - stroboscopic
-difference comes from correlations inside a period (the bounce), not from
-the two estimators sampling different grains.
+A documented analysis script over drumseg: for every drumseg-hdf5 run of the
+reports (its file must still exist; the averaging window is the report's) it
+sets beside each other
+  - the report's in-situ Q̄ (its eulerian-lab estimate; an older report's
+    "in-situ") and drumseg's transport (stroboscopic) Q̄ of the same window
+    (`drumseg.analyze(path, from_=..., to=...)`, analysis/flow_rate.h);
+  - a diagnostic drumseg does not compute, the period-mean Eulerian Q̄: each
+    grain's position averaged over the frames of one phase cycle (k frames
+    spanning a whole number of periods: 5 frames of 0.02 s = 2 periods at
+    20 Hz), then Eq. 6's flux of these smoothed trajectories: sum over the
+    grains in box j (by their cycle-mean position) of
+    (z̄_{g+1} - z̄_g) / (k dt) / L_z. It is Eq. 6 with the motion inside a
+    period removed.
+Standard errors are drumseg's blocking scan (`drumseg.blocking_error`, the
+rule of analysis/blocking.h); each value is [mean, se, window too short]. If
+the period-mean Eulerian Q̄ agrees with the stroboscopic one and not with the
+in-situ one, the in-situ - stroboscopic difference comes from correlations
+inside a period (the bounce), not from the two estimators sampling
+different grains.
 
 Writes OUT_DIR/estimators.json, OUT_DIR/estimators.md (a table) and, with
 gnuplot, OUT_DIR/estimators.png (the three Q̄ against Phi for each mu; the
 report's runs only, the checks' runs are in the table).
-Boxes: 25 of 20 x 20 x 5 mm on the centre line from the drum bottom, as
-FlowRegions' defaults.
+Boxes: drumseg's Q_z,j grid (`drumseg.flow_boxes`) on the centre line from
+the drum bottom.
 """
 import json
 import math
@@ -36,45 +38,19 @@ import sys
 import h5py
 import numpy as np
 
-HALF_WIDTH, L_Z, COUNT = 0.010, 0.005, 25
+import drumseg  # PYTHONPATH=build/python
+
+HALF_WIDTH, L_Z, COUNT = (drumseg.flow_boxes[k] for k in ("half_width_m", "height_m", "count"))
 
 
 def in_column(x, z):
     return (np.abs(x) < HALF_WIDTH) & (z >= 0.0) & (z < COUNT * L_Z)
 
 
-def blocking_mean_se(series, min_blocks=10):
-    """[mean, se, window too short]: the blocking scan of analysis/blocking.h.
-
-    Pair-average the series level by level (an odd last value dropped); at a
-    level of n values e = sd / sqrt(n), its uncertainty e / sqrt(2 (n - 1)).
-    The error is e at the first level with n >= min_blocks where the next
-    level's e exceeds it by at most that uncertainty; with none the window is
-    too short and the error is the largest e of the levels with n >= min_blocks
-    (the first level's if none). se inf below 2 samples."""
-    x = np.asarray(series, dtype=np.float64)
-    mean = float(np.mean(x)) if len(x) else math.nan
-    levels = []
-    while len(x) >= 2:
-        n = len(x)
-        e = float(x.std(ddof=1) / math.sqrt(n))
-        levels.append((n, e, e / math.sqrt(2 * (n - 1))))
-        x = 0.5 * (x[0:n - n % 2:2] + x[1:n - n % 2:2])
-    if not levels:
-        return [mean, math.inf, True]
-    for k in range(len(levels) - 1):
-        n, e, de = levels[k]
-        if n < min_blocks:
-            break
-        if levels[k + 1][1] - e <= de:
-            return [mean, e, False]
-    enough = [e for n, e, _ in levels if n >= min_blocks]
-    return [mean, max(enough) if enough else levels[0][1], True]
-
-
-def stroboscopic_series(x, z, k, frame_dt):
-    """Per frame pair k frames apart: sum over the grains in the column at the first of dz / (k dt) / L_z."""
-    return ((z[k:] - z[:-k]) * in_column(x, z)[:-k]).sum(1) / (k * frame_dt) / L_Z
+def blocking_mean_se(series, spacing=math.nan):
+    """[mean, se, window too short] by drumseg's blocking rule (analysis/blocking.h)."""
+    e = drumseg.blocking_error(np.asarray(series, dtype=np.float64), spacing=spacing)
+    return [e["mean"], e["std_error"], e["window_too_short"]]
 
 
 def period_mean_series(x, z, k, frame_dt):
@@ -92,6 +68,12 @@ def frames_per_cycle(frame_dt, frequency):
     raise SystemExit(f"no whole number of periods in up to 50 frames of {frame_dt} s")
 
 
+def transport(path, t_from, t_to):
+    """[Q̄, se, window too short] of drumseg's transport estimate over [t_from, t_to]."""
+    e = drumseg.analyze(path, from_=t_from, to=t_to)["flow"]["transport"]
+    return [e["Qbar"], e["std_error"], e["window_too_short"]]
+
+
 def estimators(path, t_from, t_to, frequency):
     with h5py.File(path, "r") as f:
         pos = f["particles/grains/position"]
@@ -101,8 +83,8 @@ def estimators(path, t_from, t_to, frequency):
         z = pos["value"][i0:i1, :, 2].astype(np.float64)
     frame_dt = float(t[1] - t[0])
     k = frames_per_cycle(frame_dt, frequency)
-    return {"frames_per_cycle": k, "stroboscopic": blocking_mean_se(stroboscopic_series(x, z, k, frame_dt)),
-            "period_mean_eulerian": blocking_mean_se(period_mean_series(x, z, k, frame_dt)),
+    return {"frames_per_cycle": k, "stroboscopic": transport(path, t_from, t_to),
+            "period_mean_eulerian": blocking_mean_se(period_mean_series(x, z, k, frame_dt), k * frame_dt),
             "column_grains": float(in_column(x, z).sum(1).mean())}
 
 

@@ -7,10 +7,12 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "analysis/analyze.h"
+#include "analysis/blocking.h"
 #include "analysis/options.h"
 #include "errors.h"
 #include "frames.h"
@@ -54,7 +56,8 @@ PYBIND11_MODULE(drumseg, m) {
       "drumseg: the vibrating-drum segregation toolkit from Python.\n\n"
       "theory.table, theory.zero_crossings: the closed forms (as `drumseg theory --json`);\n"
       "open(path): the frames of a trajectory; analyze(path): summary.json's content;\n"
-      "classify(path): the pattern and its deciding numbers (as `drumseg classify --json`).";
+      "classify(path): the pattern and its deciding numbers (as `drumseg classify --json`);\n"
+      "blocking_error(series): drumseg's standard error of a correlated mean; flow_boxes: the Q_z,j grid.";
   m.attr("__version__") = DRUMSEG_VERSION;
   python::register_error_translators();
   python::bind_frames(m);
@@ -80,6 +83,42 @@ PYBIND11_MODULE(drumseg, m) {
       "(bne, rbne, ccw-two-eye, dumpling, cw-two-eye, mixed), Qbar with its standard error and source,\n"
       "convection, column speed, the indices, the reason in words, and the window.\n"
       "options: as for analyze.");
+
+  m.def(
+      "blocking_error",
+      [](const std::vector<double>& series, int min_blocks, int base_block, double spacing) {
+        analysis::BlockingOptions o;
+        o.min_blocks = min_blocks;
+        o.base_block = base_block;
+        o.spacing = spacing;
+        const analysis::BlockingError e = analysis::blocking_error(series, o);
+        py::dict d;
+        d["mean"] = e.mean;
+        d["std_error"] = e.std_error;
+        d["window_too_short"] = e.window_too_short;
+        d["samples"] = e.samples;
+        d["block_length"] = e.block_length;
+        d["block_time"] = e.block_time;
+        d["blocks"] = e.blocks;
+        d["effective_samples"] = e.effective_samples;
+        return d;
+      },
+      py::arg("series"), py::arg("min_blocks") = 10, py::arg("base_block") = 1,
+      py::arg("spacing") = std::numeric_limits<double>::quiet_NaN(),
+      "blocking_error(series, min_blocks=10, base_block=1, spacing=nan) -> dict: the standard error of the\n"
+      "mean of a correlated series by drumseg's one blocking rule (analysis/blocking.h): mean, std_error\n"
+      "(inf below 2 samples), window_too_short (no plateau: no significance claim), samples, block_length,\n"
+      "block_time (block_length x spacing [s]), blocks, effective_samples. Raises ValueError for\n"
+      "min_blocks < 2, base_block < 1 or spacing <= 0.");
+  {
+    const analysis::FlowRegions boxes;
+    py::dict d;
+    d["count"] = boxes.count;
+    d["half_width_m"] = boxes.half_width;
+    d["height_m"] = boxes.height;
+    d["bottom_m"] = boxes.bottom;
+    m.attr("flow_boxes") = d;  // the Q_z,j grid of analysis/flow_rate.h (sim/trajectory_layout.h)
+  }
 
   py::module_ theory = m.def_submodule("theory", "Closed forms of the paper: Eq. 4 (wall drive), Eq. 5 (buoyancy).");
   theory.def(

@@ -83,3 +83,44 @@ def test_unreadable_files_raise_os_error(tmp_path):
     code, _, err = run_cli("analyze", junk, "--out", tmp_path / "o")
     assert code == 1
     assert err.strip() == "drumseg analyze: error: " + str(e.value)
+
+
+def test_blocking_error_is_the_librarys_rule_on_closed_forms():
+    # Alternating +1, -1: pair means are all 0, so the error levels off at
+    # level 0: sd / sqrt(n) = 1 / sqrt(n - 1), with a plateau.
+    n = 64
+    e = drumseg.blocking_error([1.0 if k % 2 == 0 else -1.0 for k in range(n)])
+    assert e["mean"] == 0.0
+    assert e["std_error"] == pytest.approx(1 / np.sqrt(n - 1), rel=1e-12)
+    assert e["window_too_short"] is False
+    assert e["block_length"] == 1
+    # Averaged over whole periods first (base_block 2), the oscillation is gone.
+    assert drumseg.blocking_error(np.tile([1.0, -1.0], n), base_block=2, spacing=0.5)["std_error"] == 0.0
+    single = drumseg.blocking_error([3.0])
+    assert single["mean"] == 3.0 and single["std_error"] == np.inf and single["window_too_short"] is True
+    with pytest.raises(ValueError, match="min_blocks"):
+        drumseg.blocking_error([1.0, 2.0], min_blocks=1)
+
+
+def test_flow_boxes_are_the_grid_of_summary_jsons_qbar_j(h5_path):
+    boxes = drumseg.flow_boxes
+    assert boxes["count"] == len(drumseg.analyze(h5_path)["flow"]["transport"]["Qbar_j"])
+    assert boxes["height_m"] > 0 and boxes["half_width_m"] > 0
+
+
+def test_period_mean_eulerian_of_grains_rising_steadily():
+    # The diagnostic of data/transport_estimators.py: three grains in the
+    # column rising at v give N v / L_z per cycle, whatever their jitter
+    # inside a cycle (it averages out over each cycle's k frames).
+    import os
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "data"))
+    import transport_estimators as te
+    k, dt, v, frames = 5, 0.01, 1e-3, 40
+    t = np.arange(frames) * dt
+    jitter = 1e-4 * np.sin(2 * np.pi * np.arange(frames) / k)[:, None]
+    z = 0.02 + v * t[:, None] + np.array([0.0, 0.004, 0.008])[None, :] + jitter
+    x = np.zeros_like(z)
+    series = te.period_mean_series(x, z, k, dt)
+    assert len(series) == frames // k - 1
+    np.testing.assert_allclose(series, 3 * v / te.L_Z, rtol=1e-9)
