@@ -141,8 +141,8 @@ void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult&
 
 void flow_summary(RunSummary& s, const AnalysisResult& r) {
   const FlowRateEstimate& used = r.used_flow();
-  s.used = {estimate_kind_of(r.flow_used), used.q_bar, used.std_error, used.q_plus, used.q_minus, used.block_time,
-            used.effective_samples};
+  s.used = {estimate_kind_of(r.flow_used), r.flow_source(r.flow_used), used.q_bar, used.std_error, used.q_plus,
+            used.q_minus, used.block_time, used.effective_samples};
   for (const FlowEstimator e : analysis::kFlowEstimators) {
     const FlowRateEstimate& f = r.flow(e);
     Estimate x;

@@ -102,7 +102,8 @@ void write_flow_and_classification(Json& j, const RunSummary& s) {
   j["Qbar_std_error"] = json_se(s.used.se);
   j["Qbar_plus"] = json_number(s.used.plus);
   j["Qbar_minus"] = json_number(s.used.minus);
-  j["Qbar_source"] = to_string(s.used.kind);
+  j["Qbar_estimator"] = to_string(s.used.kind);
+  j["Qbar_source"] = s.used.source;
   j["Qbar_claim"] = analysis::to_string(s.classification.claim);
   j["Qbar_block_time_s"] = json_number(s.used.block_time);
   j["Qbar_effective_samples"] = json_number(s.used.effective_samples);
@@ -157,10 +158,18 @@ void read_flow_and_classification(const nlohmann::json& j, RunSummary& s) {
   s.used.se = number(j, "Qbar_std_error");
   s.used.plus = number(j, "Qbar_plus");
   s.used.minus = number(j, "Qbar_minus");
-  s.used.kind = word(j, "Qbar_source", estimate_kind_from);
+  if (j.contains("Qbar_estimator")) {
+    s.used.kind = word(j, "Qbar_estimator", estimate_kind_from);
+    s.used.source = text(j, "Qbar_source");
+  } else {  // an older drumseg: its Qbar_source named the estimator
+    s.used.kind = word(j, "Qbar_source", estimate_kind_from);
+  }
   s.used.block_time = number_or(j, "Qbar_block_time_s", kNaN);  // older files: no blocking scan
   s.used.effective_samples = number_or(j, "Qbar_effective_samples", kNaN);
   s.estimates = analysis::elements<Estimate>(j, "estimates");
+  if (!j.contains("Qbar_estimator"))  // an older file: the used estimate's source from its entry
+    for (const Estimate& e : s.estimates)
+      if (e.kind == s.used.kind) s.used.source = e.source;
   s.judge_estimates();  // by today's rules, whatever the file says
   s.legacy_in_situ = analysis::boolean_or(j, "legacy_in_situ_ignored", false);
   auto& c = s.classification;

@@ -79,10 +79,12 @@ struct Estimate {
   analysis::Verdict verdict = analysis::Verdict::no_convection_measured;
 };
 
-// The estimate the classifier used (the top-level "Qbar..." fields; its
-// claim is classification.claim).
+// The estimate the classifier used (the top-level "Qbar..." fields, named as
+// in summary.json: Qbar_estimator, Qbar_source; its claim is
+// classification.claim).
 struct UsedFlow {
   EstimateKind kind = EstimateKind::transport;
+  std::string source;  // frames or in-situ (empty: older file)
   double qbar = 0, se = 0, plus = 0, minus = 0;
   double block_time = 0, effective_samples = 0;
 };

@@ -55,7 +55,7 @@ RunSummary sample() {
   s.theory.eq4_over_mg = -0.1;
   s.theory.direction = Direction::cw;
   s.theory.drive_buoyancy_ratio = 3.5;
-  s.used = {EstimateKind::eulerian_drum, -4.2, 0.5, 1.0, -5.2, 2.5, 11.0};
+  s.used = {EstimateKind::eulerian_drum, "in-situ", -4.2, 0.5, 1.0, -5.2, 2.5, 11.0};
   s.estimates.push_back(estimate(EstimateKind::transport, -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
   s.estimates.push_back(
       estimate(EstimateKind::eulerian_lab, 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
@@ -97,6 +97,8 @@ TEST(ReportRunSummary, WrittenAndReadBackWritesTheSameJson) {
   EXPECT_TRUE(std::isinf(b.estimates[1].se));
   EXPECT_TRUE(std::isnan(b.estimates[0].minus_transport));
   EXPECT_EQ(b.used.kind, EstimateKind::eulerian_drum);
+  EXPECT_EQ(written(a)["Qbar_estimator"], "eulerian-drum");  // the names of summary.json
+  EXPECT_EQ(written(a)["Qbar_source"], "in-situ");
   EXPECT_EQ(b.estimates[2].claim, SignificanceClaim::window_too_short);
   EXPECT_EQ(b.theory.direction, Direction::cw);
   EXPECT_EQ(b.measured_direction, Direction::ccw);
@@ -127,12 +129,14 @@ TEST(ReportRunSummary, OlderEstimatorNamesAreReadAsToday) {
   j["estimates"][0]["name"] = "stroboscopic";
   j["estimates"][1]["name"] = "in-situ";
   j["estimates"][2]["name"] = "frames";
+  j.erase("Qbar_estimator");  // an older drumseg named the estimator Qbar_source
   j["Qbar_source"] = "stroboscopic";
   const RunSummary b = read_back(j);
   EXPECT_EQ(b.estimates[0].kind, EstimateKind::transport);
   EXPECT_EQ(b.estimates[1].kind, EstimateKind::in_situ_mixed);
   EXPECT_EQ(b.estimates[2].kind, EstimateKind::frames_mixed);
   EXPECT_EQ(b.used.kind, EstimateKind::transport);
+  EXPECT_EQ(b.used.source, "frames");  // the transport entry's
   EXPECT_STREQ(to_string(EstimateKind::in_situ_mixed), "in-situ (mixed)");
 }
 
