@@ -58,6 +58,21 @@ nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r) {
   return out;
 }
 
+const char* to_string(WindowSource w) {
+  switch (w) {
+    case WindowSource::given: return "given";
+    case WindowSource::steady_state: return "steady state";
+    case WindowSource::second_half: return "second half";
+  }
+  return "";
+}
+
+std::optional<WindowSource> window_source_from(const std::string& text) {
+  for (const WindowSource w : {WindowSource::given, WindowSource::steady_state, WindowSource::second_half})
+    if (text == to_string(w)) return w;
+  return std::nullopt;
+}
+
 const FlowRateEstimate& AnalysisResult::flow(FlowEstimator e) const {
   switch (e) {
     case FlowEstimator::transport: return transport;
@@ -107,7 +122,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
     r.t_last = range.last;
     if (std::isnan(r.t_from)) {
       r.t_from = 0.5 * (range.first + range.last);
-      r.window_source = "second half";
+      r.window_source = WindowSource::second_half;
     }
     if (std::isnan(r.t_to)) r.t_to = range.last;
   }
@@ -243,9 +258,9 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   }
   if (record_series) r.drive_record = measure_wall_drive(*record_series, r.filling.phi, r.mu, gamma);
   if (r.drive_in_situ && (r.drive_in_situ->blocks >= 2 || !r.drive_record)) {
-    r.drive_used = "in-situ";
+    r.drive_used = DriveSource::in_situ;
   } else if (r.drive_record) {
-    r.drive_used = "wall contacts";
+    r.drive_used = DriveSource::wall_contacts;
   }
 
   FlowEvidence evidence;
@@ -300,13 +315,13 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
   AnalysisResult r = analyze(*frames, walls.get(), read_run_metadata(path), o, thresholds, observer);
   r.steady = steady;
   r.steady_window = window;
-  if (steady.found) r.window_source = "steady state";
+  if (steady.found) r.window_source = WindowSource::steady_state;
   return r;
 }
 
 const WallDriveMeasure* used_wall_drive(const AnalysisResult& r) {
-  if (r.drive_used == "in-situ" && r.drive_in_situ) return &*r.drive_in_situ;
-  if (r.drive_used == "wall contacts" && r.drive_record) return &*r.drive_record;
+  if (r.drive_used == DriveSource::in_situ && r.drive_in_situ) return &*r.drive_in_situ;
+  if (r.drive_used == DriveSource::wall_contacts && r.drive_record) return &*r.drive_record;
   return nullptr;
 }
 
@@ -364,7 +379,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   j["grains"] = {{"total", r.grains}, {"heavy", r.heavy}, {"light", r.light}};
   j["frames"] = {{"read", r.frames}, {"in_window", r.window_frames}};
   j["time"] = {{"first", r.t_first}, {"last", r.t_last}, {"from", r.t_from}, {"to", r.t_to},
-               {"window_source", r.window_source}};
+               {"window_source", to_string(r.window_source)}};
   j["steady_state"] = {{"found", r.steady.found},
                        {"time", r.steady.found ? json_number(r.steady.time) : nullptr},
                        {"detector_window_s", json_number(r.steady_window)},
@@ -397,8 +412,8 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
     theory["per_grain"] = wall_drive_json(*m, r.thresholds.significance);
   }
   // The other source, when the file has both, as a check.
-  if (r.drive_in_situ && r.drive_used != "in-situ") theory["per_grain_in_situ"] = wall_drive_json(*r.drive_in_situ, r.thresholds.significance);
-  if (r.drive_record && r.drive_used != "wall contacts")
+  if (r.drive_in_situ && r.drive_used != DriveSource::in_situ) theory["per_grain_in_situ"] = wall_drive_json(*r.drive_in_situ, r.thresholds.significance);
+  if (r.drive_record && r.drive_used != DriveSource::wall_contacts)
     theory["per_grain_wall_contacts"] = wall_drive_json(*r.drive_record, r.thresholds.significance);
   // The older measure: the summed friction on all right-half wall grains, which statics alone makes > 0.
   if (r.drive) theory["summed_friction_right_half_over_mg"] = json_number(r.drive->right_half_total_over_mg);

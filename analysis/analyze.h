@@ -91,15 +91,25 @@ struct FrameMeasures {
 };
 using FrameObserver = std::function<void(const FrameMeasures&)>;
 
+// How the window's start was chosen: given, the steady-state time
+// (analyze_file) or the middle of the file (no steady state found, or not
+// looked for).
+enum class WindowSource { given, steady_state, second_half };
+// "given", "steady state", "second half" (summary.json's and report.json's words).
+const char* to_string(WindowSource w);
+// The inverse of to_string; nothing for another text.
+std::optional<WindowSource> window_source_from(const std::string& text);
+
+// Which measured drive per wall grain analyze uses (see above).
+enum class DriveSource { none, in_situ, wall_contacts };
+
 struct AnalysisResult {
   std::string path;
   FileFormat format = FileFormat::lammps_dump;
   long grains = 0, heavy = 0, light = 0;
   long frames = 0, window_frames = 0;
   double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
-  // How t_from was chosen: "given", "steady state" (analyze_file) or
-  // "second half" (no steady state found, or not looked for).
-  std::string window_source = "given";
+  WindowSource window_source = WindowSource::given;
   SteadyState steady;           // analyze_file's detector result (found = false: not run or none)
   double steady_window = 0;     // its window W [s]
   MassCentres centres{};        // window means
@@ -125,7 +135,7 @@ struct AnalysisResult {
   std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 
   std::optional<WallDrive> drive;
   std::optional<WallDriveMeasure> drive_in_situ, drive_record;
-  std::string drive_used;       // "in-situ", "wall contacts" or "" (neither)
+  DriveSource drive_used = DriveSource::none;
   double mu = 0.28;
   double gamma = 0;
   double eq4_drive_over_mg = std::numeric_limits<double>::quiet_NaN();  // Eq. 4 at the measured phi (theory_comparison.h)

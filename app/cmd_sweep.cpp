@@ -287,7 +287,7 @@ nlohmann::ordered_json sweep_row(const SweepRun& r) {
           {"flow", analysis::flow_estimates_json(a)},
           {"pattern", a.classification.label}, {"varied", varied_json(r.varied)},
           {"window_s", {a.t_from, a.t_to}},
-          {"window_source", a.window_source},
+          {"window_source", analysis::to_string(a.window_source)},
           {"steady_time_s", a.steady.found ? nlohmann::ordered_json(a.steady.time) : nullptr},
           {"fill_wall_seconds", number("fill.wall_seconds")},
           {"run_wall_seconds", number("run.wall_seconds")},

@@ -226,7 +226,11 @@ void RunSummary::judge_estimates() {
 }
 
 void to_json(Json& j, const TimeWindow& t) {
-  j = {{"first", t.first}, {"last", t.last}, {"from", t.from}, {"to", t.to}, {"window_source", t.source}};
+  j = {{"first", t.first},
+       {"last", t.last},
+       {"from", t.from},
+       {"to", t.to},
+       {"window_source", t.source ? analysis::to_string(*t.source) : ""}};
 }
 
 void from_json(const nlohmann::json& j, TimeWindow& t) {
@@ -234,7 +238,12 @@ void from_json(const nlohmann::json& j, TimeWindow& t) {
   t.last = number(j, "last");
   t.from = number(j, "from");
   t.to = number(j, "to");
-  t.source = text_or(j, "window_source", "");  // older files: not written
+  // Older files: not written (or written empty by a report rebuilt from one).
+  if (!text_or(j, "window_source", "").empty())
+    t.source = word(j, "window_source", [](const std::string& w) {
+      if (const auto s = analysis::window_source_from(w)) return *s;
+      throw std::invalid_argument("\"" + w + "\" is not one of given, steady state, second half");
+    });
 }
 
 void to_json(Json& j, const Estimate& e) {

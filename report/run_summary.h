@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/analyze.h"
 #include "analysis/classify.h"
 #include "analysis/flow_rate.h"
 #include "analysis/json_fields.h"
@@ -44,7 +45,7 @@ EstimateKind estimate_kind_of(analysis::FlowEstimator e);
 // "time_s": the file's span and the averaging window.
 struct TimeWindow {
   double first = 0, last = 0, from = 0, to = 0;
-  std::string source;  // "steady state", "second half" or "given" (empty: older file)
+  std::optional<analysis::WindowSource> source;  // nothing: an older file
 };
 
 // Nominal and measured filling (measured NaN: no wall grains).

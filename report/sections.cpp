@@ -286,7 +286,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
       {"μ (grain–wall)", sig(r.drum.mu)},
       {"Γ", sig(r.drum.gamma)},
       {"window", num(r.time.from, 3) + " … " + num(r.time.to, 3) + " s" +
-                     (r.time.source.empty() ? "" : ", from the " + r.time.source) + " (" +
+                     (r.time.source ? ", from the " + std::string(analysis::to_string(*r.time.source)) : "") + " (" +
                      std::to_string(r.window_frames) + " of " +
                      std::to_string(r.frames) + " frames; file " + num(r.time.first, 3) + " … " + num(r.time.last, 3) +
                      " s)"},

@@ -114,7 +114,7 @@ TEST(AnalyzeFile, WindowStartsAtTheSteadyStateTime) {
   const std::string path = exchange_file("drumseg_steady_window_a.h5");
   const AnalysisResult r = analyze_file(path, {}, {});
   ASSERT_TRUE(r.steady.found);
-  EXPECT_EQ(r.window_source, "steady state");
+  EXPECT_EQ(r.window_source, WindowSource::steady_state);
   EXPECT_DOUBLE_EQ(r.t_from, r.steady.time);
   EXPECT_DOUBLE_EQ(r.steady_window, 10.0);  // min(10 s, 30 s / 3)
   EXPECT_GE(r.steady.time, 7.5);            // not inside the exchange
@@ -128,8 +128,21 @@ TEST(AnalyzeFile, WithoutTheDetectorTheSecondHalf) {
   o.steady_window = false;
   const AnalysisResult r = analyze_file(exchange_file("drumseg_steady_window_b.h5"), {}, o);
   EXPECT_FALSE(r.steady.found);
-  EXPECT_EQ(r.window_source, "second half");
+  EXPECT_EQ(r.window_source, WindowSource::second_half);
   EXPECT_DOUBLE_EQ(r.t_from, 15.0);
+}
+
+}  // namespace
+}  // namespace drumseg::analysis
+
+namespace drumseg::analysis {
+namespace {
+
+TEST(AnalyzeFile, WindowSourceWordsReadBackAndOthersAreRejected) {
+  for (const WindowSource w : {WindowSource::given, WindowSource::steady_state, WindowSource::second_half})
+    EXPECT_EQ(window_source_from(to_string(w)), w);
+  EXPECT_STREQ(to_string(WindowSource::steady_state), "steady state");
+  EXPECT_FALSE(window_source_from("steady_state").has_value());
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ RunSummary sample() {
   s.light = 851;
   s.frames = 400;
   s.window_frames = 200;
-  s.time = {0.5, 30.0, 15.0, 29.5, "steady state"};
+  s.time = {0.5, 30.0, 15.0, 29.5, drumseg::analysis::WindowSource::steady_state};
   s.filling = {0.75, "case.target_Phi", 0.731, 2.04, kNaN};
   s.drum = {0.28, 2.4, 12.0, 9.81, 7900, 2500, "file config"};
   s.theory.eq4_over_mg = -0.1;
@@ -190,6 +190,9 @@ TEST(ReportRunSummary, AMistypedFieldIsRefusedByName) {
   EXPECT_NE(refusal(j).find("wall_drive_per_grain.verdict: \"maybe\" is not one of agree, disagree"), std::string::npos)
       << refusal(j);
   j = written(sample());
+  j["time_s"]["window_source"] = "first half";
+  EXPECT_NE(refusal(j).find("time_s.window_source: \"first half\" is not one of"), std::string::npos) << refusal(j);
+  j = written(sample());
   j["wall_drive"]["rows"] = {1};
   EXPECT_NE(refusal(j).find("wall_drive.theta_rad"), std::string::npos) << refusal(j);
 }
@@ -232,7 +235,7 @@ TEST(ReportRunSummary, AnOlderFileWithoutTheNewerFieldsIsRead) {
   EXPECT_EQ(b.estimates[1].claim, SignificanceClaim::not_significant);
   EXPECT_EQ(b.estimates[2].claim, SignificanceClaim::significant);  // 6 / 1: no window flag in old files
   EXPECT_TRUE(std::isnan(b.used.block_time));
-  EXPECT_TRUE(b.time.source.empty());
+  EXPECT_FALSE(b.time.source);
   EXPECT_FALSE(b.drive || b.grain_drive);
 }
 
