@@ -58,21 +58,6 @@ nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r) {
   return out;
 }
 
-const char* to_string(WindowSource w) {
-  switch (w) {
-    case WindowSource::given: return "given";
-    case WindowSource::steady_state: return "steady state";
-    case WindowSource::second_half: return "second half";
-  }
-  return "";
-}
-
-std::optional<WindowSource> window_source_from(const std::string& text) {
-  for (const WindowSource w : {WindowSource::given, WindowSource::steady_state, WindowSource::second_half})
-    if (text == to_string(w)) return w;
-  return std::nullopt;
-}
-
 const FlowRateEstimate& AnalysisResult::flow(FlowEstimator e) const {
   switch (e) {
     case FlowEstimator::transport: return transport;
@@ -378,8 +363,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   j["indices"] = r.indices;
   j["grains"] = {{"total", r.grains}, {"heavy", r.heavy}, {"light", r.light}};
   j["frames"] = {{"read", r.frames}, {"in_window", r.window_frames}};
-  j["time"] = {{"first", r.t_first}, {"last", r.t_last}, {"from", r.t_from}, {"to", r.t_to},
-               {"window_source", to_string(r.window_source)}};
+  j["time_s"] = r.time();
   j["steady_state"] = {{"found", r.steady.found},
                        {"time", r.steady.found ? json_number(r.steady.time) : nullptr},
                        {"detector_window_s", json_number(r.steady_window)},

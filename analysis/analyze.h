@@ -48,6 +48,7 @@
 #include "segregation.h"
 #include "steady_state.h"
 #include "theory_comparison.h"
+#include "time_window.h"
 #include "wall_drive_measure.h"
 #include "wall_forces.h"
 
@@ -91,15 +92,6 @@ struct FrameMeasures {
 };
 using FrameObserver = std::function<void(const FrameMeasures&)>;
 
-// How the window's start was chosen: given, the steady-state time
-// (analyze_file) or the middle of the file (no steady state found, or not
-// looked for).
-enum class WindowSource { given, steady_state, second_half };
-// "given", "steady state", "second half" (summary.json's and report.json's words).
-const char* to_string(WindowSource w);
-// The inverse of to_string; nothing for another text.
-std::optional<WindowSource> window_source_from(const std::string& text);
-
 // Which measured drive per wall grain analyze uses (see above).
 enum class DriveSource { none, in_situ, wall_contacts };
 
@@ -109,7 +101,8 @@ struct AnalysisResult {
   long grains = 0, heavy = 0, light = 0;
   long frames = 0, window_frames = 0;
   double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
-  WindowSource window_source = WindowSource::given;
+  WindowSource window_source = WindowSource::given;  // time_window.h
+  TimeWindow time() const { return {t_first, t_last, t_from, t_to, window_source}; }
   SteadyState steady;           // analyze_file's detector result (found = false: not run or none)
   double steady_window = 0;     // its window W [s]
   MassCentres centres{};        // window means

@@ -99,4 +99,39 @@ void from_json(const nlohmann::json& j, SegregationIndices& s) {
   s.eye_symmetry = number_or(j, "eye_symmetry", std::numeric_limits<double>::quiet_NaN());
 }
 
+const char* to_string(WindowSource w) {
+  switch (w) {
+    case WindowSource::given: return "given";
+    case WindowSource::steady_state: return "steady state";
+    case WindowSource::second_half: return "second half";
+  }
+  return "";
+}
+
+std::optional<WindowSource> window_source_from(const std::string& text) {
+  for (const WindowSource w : {WindowSource::given, WindowSource::steady_state, WindowSource::second_half})
+    if (text == to_string(w)) return w;
+  return std::nullopt;
+}
+
+void to_json(nlohmann::ordered_json& j, const TimeWindow& t) {
+  j = {{"first", t.first},
+       {"last", t.last},
+       {"from", t.from},
+       {"to", t.to},
+       {"window_source", t.source ? to_string(*t.source) : ""}};
+}
+
+void from_json(const nlohmann::json& j, TimeWindow& t) {
+  t.first = number(j, "first");
+  t.last = number(j, "last");
+  t.from = number(j, "from");
+  t.to = number(j, "to");
+  t.source.reset();
+  const std::string w = text_or(j, "window_source", "");
+  if (w.empty()) return;
+  t.source = window_source_from(w);
+  if (!t.source) throw FieldError("window_source", "\"" + w + "\" is not one of given, steady state, second half");
+}
+
 }  // namespace drumseg::analysis

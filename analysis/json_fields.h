@@ -16,6 +16,7 @@
 
 #include "bed_measures.h"
 #include "segregation.h"
+#include "time_window.h"
 
 namespace drumseg::analysis {
 
@@ -96,5 +97,9 @@ void to_json(nlohmann::ordered_json& j, const MassCentres& c);
 void from_json(const nlohmann::json& j, MassCentres& c);
 void to_json(nlohmann::ordered_json& j, const SegregationIndices& s);
 void from_json(const nlohmann::json& j, SegregationIndices& s);
+// "time_s" {first, last, from, to, window_source}; window_source absent or
+// empty: none (an older report.json), another unknown word refused.
+void to_json(nlohmann::ordered_json& j, const TimeWindow& t);
+void from_json(const nlohmann::json& j, TimeWindow& t);
 
 }  // namespace drumseg::analysis

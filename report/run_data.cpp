@@ -200,7 +200,7 @@ RunSummary summary_of(const std::string& path, const AnalysisResult& r, const Gr
   s.light = r.light;
   s.frames = r.frames;
   s.window_frames = r.window_frames;
-  s.time = {r.t_first, r.t_last, r.t_from, r.t_to, r.window_source};
+  s.time = r.time();
   s.filling = {r.nominal_Phi, r.nominal_Phi_source, r.filling.Phi, r.filling.phi, r.filling.height};
   s.drum.mu = r.mu;
   s.drum.gamma = r.gamma;

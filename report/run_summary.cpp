@@ -135,7 +135,7 @@ void read_file_and_filling(const nlohmann::json& j, RunSummary& s) {
     s.frames = analysis::integer(f, "read");
     s.window_frames = analysis::integer(f, "in_window");
   });
-  s.time = analysis::field<TimeWindow>(j, "time_s");
+  s.time = analysis::field<analysis::TimeWindow>(j, "time_s");
   s.filling.nominal_Phi = number(j, "Phi_nominal");
   s.filling.nominal_Phi_source = text(j, "Phi_nominal_source");
   s.filling.Phi = number(j, "Phi_measured");
@@ -223,27 +223,6 @@ void RunSummary::judge_estimates() {
     e.direction = analysis::measured_direction(e.qbar, e.claim == analysis::SignificanceClaim::significant);
     e.verdict = analysis::verdict_of(theory.direction, e.direction, e.claim);
   }
-}
-
-void to_json(Json& j, const TimeWindow& t) {
-  j = {{"first", t.first},
-       {"last", t.last},
-       {"from", t.from},
-       {"to", t.to},
-       {"window_source", t.source ? analysis::to_string(*t.source) : ""}};
-}
-
-void from_json(const nlohmann::json& j, TimeWindow& t) {
-  t.first = number(j, "first");
-  t.last = number(j, "last");
-  t.from = number(j, "from");
-  t.to = number(j, "to");
-  // Older files: not written (or written empty by a report rebuilt from one).
-  if (!text_or(j, "window_source", "").empty())
-    t.source = word(j, "window_source", [](const std::string& w) {
-      if (const auto s = analysis::window_source_from(w)) return *s;
-      throw std::invalid_argument("\"" + w + "\" is not one of given, steady state, second half");
-    });
 }
 
 void to_json(Json& j, const Estimate& e) {

@@ -42,12 +42,6 @@ const char* to_string(EstimateKind k);
 EstimateKind estimate_kind_from(const std::string& text);
 EstimateKind estimate_kind_of(analysis::FlowEstimator e);
 
-// "time_s": the file's span and the averaging window.
-struct TimeWindow {
-  double first = 0, last = 0, from = 0, to = 0;
-  std::optional<analysis::WindowSource> source;  // nothing: an older file
-};
-
 // Nominal and measured filling (measured NaN: no wall grains).
 struct Filling {
   double nominal_Phi = 0;
@@ -114,7 +108,7 @@ struct RunSummary {
   std::string path, name;
   analysis::FileFormat format = analysis::FileFormat::drumseg_hdf5;
   long heavy = 0, light = 0, frames = 0, window_frames = 0;
-  TimeWindow time;
+  analysis::TimeWindow time;  // "time_s", as summary.json
   Filling filling;
   DrumParameters drum;
   analysis::TheoryPrediction theory;  // at the measured filling
@@ -137,8 +131,6 @@ struct RunSummary {
   void judge_estimates();
 };
 
-void to_json(nlohmann::ordered_json& j, const TimeWindow& t);
-void from_json(const nlohmann::json& j, TimeWindow& t);
 void to_json(nlohmann::ordered_json& j, const Estimate& e);
 void from_json(const nlohmann::json& j, Estimate& e);
 void to_json(nlohmann::ordered_json& j, const WallDriveProfile& w);

@@ -85,7 +85,7 @@ TEST_F(AnalysisCli, AnalyzeWritesSummaryAndSeriesAndRefusesToOverwrite) {
   EXPECT_NEAR(j["flow"]["eulerian-lab"]["minus_transport"]["Qbar"].get<double>(),
               j["flow"]["eulerian-lab"]["Qbar"].get<double>() - j["flow"]["transport"]["Qbar"].get<double>(), 1e-9);
   EXPECT_TRUE(j["flow"]["eulerian-drum"]["minus_transport"]["std_error"].is_number());
-  EXPECT_DOUBLE_EQ(j["time"]["from"].get<double>(), 4.0);
+  EXPECT_DOUBLE_EQ(j["time_s"]["from"].get<double>(), 4.0);
   // One line per frame plus the header; 25 subregions plus t, z_vib, sum.
   std::ifstream flows(dir_ / "res" / "flow_rates.csv");
   std::string header, line;

@@ -32,7 +32,7 @@ def test_analyze_of_a_dump_with_options_is_its_summary_json(tmp_path):
     cli = cli_summary(tmp_path, path, "--frame", "drum", "--from", 0.1, "--to", 0.3, "--blocks", 4,
                       "--theta-bins", 12)
     assert_same(module, cli)
-    assert module["time"]["from"] == 0.1 and module["time"]["to"] == 0.3
+    assert module["time_s"]["from"] == 0.1 and module["time_s"]["to"] == 0.3
 
 
 @pytest.mark.parametrize("light_on_top,label", [(True, "bne"), (False, "rbne")])
