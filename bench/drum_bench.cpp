@@ -16,6 +16,9 @@
 //
 //   build/bench/drum_bench [--workload drum-2400] [--time 0.5 | --steps N]
 //                          [--reps 3] [--threads 1,2] [--state FILE] [--skin M]
+//                          [--sort STEPS]   (steps between the grains' renumberings; 0: never)
+//                          [--shuffle SEED] (start from the grains in a random order, as after
+//                                            a long run has mixed them, instead of the fill's)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -42,9 +46,11 @@ struct Workload {
   int per_species;
   double thickness;  // T_c [m]
 };
-// T_c = 20 mm x N / 2400: the same fill height for every N.
+// T_c = 20 mm x N / 2400: the same fill height for every N, except for
+// drum-1200: 10 mm holds only two layers of the fill's lattice, too few for
+// 1200 grains, so it is 11 mm (three layers; the bed is ~9 % lower).
 constexpr Workload kWorkloads[] = {
-    {"drum-1200", 600, 0.010}, {"drum-2400", 1200, 0.020}, {"drum-20k", 10000, 0.020 * 20000.0 / 2400.0}};
+    {"drum-1200", 600, 0.011}, {"drum-2400", 1200, 0.020}, {"drum-20k", 10000, 0.020 * 20000.0 / 2400.0}};
 
 SimConfig workload_config(const Workload& w) {
   SimConfig c;
@@ -82,7 +88,9 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-constexpr char kMagic[8] = {'d', 'r', 'u', 'm', 's', 't', '0', '1'};
+// 02 adds the inner grain order and its step; an 01 file has neither (the identity).
+constexpr char kMagic[8] = {'d', 'r', 'u', 'm', 's', 't', '0', '2'};
+constexpr char kMagic01[8] = {'d', 'r', 'u', 'm', 's', 't', '0', '1'};
 
 void save_state(const std::string& path, const DynamicState& s) {
   std::ofstream o(path, std::ios::binary);
@@ -94,6 +102,8 @@ void save_state(const std::string& path, const DynamicState& s) {
   put(o, s.species), put(o, s.x), put(o, s.v), put(o, s.w), put(o, s.f), put(o, s.torque);
   put(o, s.wall_spring);
   put(o, s.neighbors.offset), put(o, s.neighbors.partner), put(o, s.neighbors.spring), put(o, s.neighbors.x_ref);
+  put(o, s.order);
+  o.write(reinterpret_cast<const char*>(&s.sorted_step), sizeof s.sorted_step);
   if (!o) throw std::runtime_error("cannot write " + path);
 }
 
@@ -102,7 +112,9 @@ bool load_state(const std::string& path, DynamicState& s) {
   if (!in) return false;
   char magic[8];
   in.read(magic, sizeof magic);
-  if (!in || std::memcmp(magic, kMagic, sizeof magic)) return false;
+  if (!in) return false;
+  const bool v01 = !std::memcmp(magic, kMagic01, sizeof magic);
+  if (!v01 && std::memcmp(magic, kMagic, sizeof magic)) return false;
   in.read(reinterpret_cast<char*>(&s.step), sizeof s.step);
   in.read(reinterpret_cast<char*>(&s.time), sizeof s.time);
   char vib = 0;
@@ -111,7 +123,29 @@ bool load_state(const std::string& path, DynamicState& s) {
   get(in, s.species), get(in, s.x), get(in, s.v), get(in, s.w), get(in, s.f), get(in, s.torque);
   get(in, s.wall_spring);
   get(in, s.neighbors.offset), get(in, s.neighbors.partner), get(in, s.neighbors.spring), get(in, s.neighbors.x_ref);
+  if (!v01) {
+    get(in, s.order);
+    in.read(reinterpret_cast<char*>(&s.sorted_step), sizeof s.sorted_step);
+  }
   return static_cast<bool>(in);
+}
+
+// The same state with the grains numbered in a random order.
+DynamicState shuffled(const DynamicState& s, int seed) {
+  const int n = static_cast<int>(s.x.size());
+  std::vector<int> to(n);  // old index -> new index
+  for (int i = 0; i < n; ++i) to[i] = i;
+  std::shuffle(to.begin(), to.end(), std::mt19937(static_cast<unsigned>(seed)));
+  DynamicState t = s;
+  for (int i = 0; i < n; ++i) {
+    const int k = to[i];
+    t.species[k] = s.species[i], t.x[k] = s.x[i], t.v[k] = s.v[i], t.w[k] = s.w[i];
+    t.f[k] = s.f[i], t.torque[k] = s.torque[i];
+    for (int m = 0; m < 3; ++m) t.wall_spring[3 * k + m] = s.wall_spring[3 * i + m];
+  }
+  t.neighbors = NeighborList::renumbered(s.neighbors, to);
+  t.order.clear();  // as if these were the grains' own order
+  return t;
 }
 
 }  // namespace
@@ -119,7 +153,8 @@ bool load_state(const std::string& path, DynamicState& s) {
 int main(int argc, char** argv) try {
   std::string workload = "drum-2400", state_path;
   double sim_time = 0.5, skin = -1.0;
-  long steps = -1;
+  long steps = -1, sort_interval = -1;
+  int shuffle_seed = 0;
   int reps = 3;
   std::vector<int> thread_counts{1, 2};
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -129,13 +164,15 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--workload")) workload = argv[i + 1];
     else if (!std::strcmp(argv[i], "--state")) state_path = argv[i + 1];
     else if (!std::strcmp(argv[i], "--skin")) skin = std::stod(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--sort")) sort_interval = std::stol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--shuffle")) shuffle_seed = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) {
       thread_counts.clear();
       std::stringstream s(argv[i + 1]);
       for (std::string t; std::getline(s, t, ',');) thread_counts.push_back(std::stoi(t));
     } else {
       std::cerr << "usage: drum_bench [--workload drum-1200|drum-2400|drum-20k] [--time S | --steps N] "
-                   "[--reps K] [--threads 1,2] [--state FILE] [--skin M]\n";
+                   "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED]\n";
       return 2;
     }
   }
@@ -167,6 +204,7 @@ int main(int argc, char** argv) try {
                 w->name, settle.size(), fill.settle_time, fill_wall, 1e3 * z_top, state_path.c_str());
   }
 
+  if (shuffle_seed != 0) start = shuffled(start, shuffle_seed);
   if (steps < 0) steps = std::lround(sim_time / c.dt);
   if (skin > 0.0) c.skin = skin;  // after the fill: the cached state does not depend on it
   std::ostringstream json;
@@ -175,6 +213,7 @@ int main(int argc, char** argv) try {
     std::vector<double> rates;
     for (int r = 0; r < reps; ++r) {
       Simulation sim(c, threads);
+      if (sort_interval >= 0) sim.set_sort_interval(sort_interval);
       sim.restore(start);
       const auto a = std::chrono::steady_clock::now();
       const double cpu0 = cpu_seconds();
@@ -182,8 +221,8 @@ int main(int argc, char** argv) try {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
       const double cpu = cpu_seconds() - cpu0;
       rates.push_back(static_cast<double>(sim.size()) * static_cast<double>(steps) / wall);
-      std::printf("threads %d rep %d: %.3e particle-steps/s (%.2f s wall, %.2f s cpu, %ld neighbour builds)\n",
-                  threads, r, rates.back(), wall, cpu, sim.neighbors().builds());
+      std::printf("threads %d rep %d: %.3e particle-steps/s (%.2f s wall, %.2f s cpu, %ld neighbour builds, %ld sorts)\n",
+                  threads, r, rates.back(), wall, cpu, sim.neighbors().builds(), sim.sorts());
       std::fflush(stdout);
     }
     std::sort(rates.begin(), rates.end());

@@ -151,6 +151,13 @@ void write_state(H5::Group& g, const DynamicState& s) {
   put_ints(names::kSpecies, s.species);
   put_ints(names::kNeighborOffset, s.neighbors.offset);
   put_ints(names::kNeighborPartner, s.neighbors.partner);
+  // Always written: a slot is rewritten in place, and an order left from an
+  // earlier checkpoint would not fit this one.
+  std::vector<int> order = s.order;
+  if (order.empty())
+    for (int k = 0; k < static_cast<int>(s.x.size()); ++k) order.push_back(k);
+  put_ints(names::kGrainOrder, order);
+  set_attr(g, names::kSortedStep, s.sorted_step, PredType::NATIVE_LONG);
 }
 
 DynamicState read_state(const H5::Group& g) {
@@ -164,6 +171,8 @@ DynamicState read_state(const H5::Group& g) {
     *vectors[k] = to_vec3(read_all<double>(g.openDataSet(names::kVectors[k]), PredType::NATIVE_DOUBLE));
   s.neighbors.offset = read_all<int>(g.openDataSet(names::kNeighborOffset), PredType::NATIVE_INT);
   s.neighbors.partner = read_all<int>(g.openDataSet(names::kNeighborPartner), PredType::NATIVE_INT);
+  if (g.nameExists(names::kGrainOrder)) s.order = read_all<int>(g.openDataSet(names::kGrainOrder), PredType::NATIVE_INT);
+  if (g.attrExists(names::kSortedStep)) s.sorted_step = get_attr<long>(g, names::kSortedStep, PredType::NATIVE_LONG);
   return s;
 }
 

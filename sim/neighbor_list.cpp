@@ -197,4 +197,55 @@ void NeighborList::restore(State s, int slabs) {
   stale_ = !rows_fit_slabs();
 }
 
+NeighborList::State NeighborList::renumbered(const State& s, const std::vector<int>& new_index) {
+  const int n = static_cast<int>(new_index.size());
+  State out;
+  if (s.offset.size() != static_cast<size_t>(n) + 1) {  // no list of these grains: nothing to keep but x_ref
+    out.offset.assign(1, 0);
+    return out;
+  }
+  for (int o = 0; o < n; ++o)
+    if (s.offset[o] < 0 || s.offset[o] > s.offset[o + 1] || s.offset[o + 1] > static_cast<int>(s.partner.size()))
+      throw std::invalid_argument("neighbour list: bad row offsets");
+  if (s.spring.size() != s.partner.size()) throw std::invalid_argument("neighbour list: springs do not match the pairs");
+  for (const int j : s.partner)
+    if (j < 0 || j >= n) throw std::invalid_argument("neighbour list: a partner index is out of range");
+  std::vector<int> old_of(n);
+  for (int o = 0; o < n; ++o) old_of[new_index[o]] = o;
+  out.offset.assign(n + 1, 0);
+  for (int p = 0; p < n; ++p) out.offset[p + 1] = out.offset[p] + s.offset[old_of[p] + 1] - s.offset[old_of[p]];
+  out.partner.resize(s.partner.size());
+  out.spring.resize(s.spring.size());
+  std::vector<std::pair<int, Vec3>> row;
+  for (int p = 0; p < n; ++p) {
+    const int o = old_of[p];
+    row.clear();
+    for (int k = s.offset[o]; k < s.offset[o + 1]; ++k) row.emplace_back(new_index[s.partner[k]], s.spring[k]);
+    std::sort(row.begin(), row.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (size_t q = 0; q < row.size(); ++q) {
+      out.partner[out.offset[p] + q] = row[q].first;
+      out.spring[out.offset[p] + q] = row[q].second;
+    }
+  }
+  if (s.x_ref.size() == static_cast<size_t>(n)) {
+    out.x_ref.resize(n);
+    for (int o = 0; o < n; ++o) out.x_ref[new_index[o]] = s.x_ref[o];
+  }
+  return out;
+}
+
+std::vector<int> NeighborList::spatial_order(const std::vector<Vec3>& x) const {
+  const int n = static_cast<int>(x.size());
+  std::vector<int> key(n), start(static_cast<size_t>(nx_) * ny_ * nz_ + 1, 0), order(n);
+  for (int i = 0; i < n; ++i) {
+    int cx, cy, cz;
+    cell_index(x[i], cx, cy, cz);
+    key[i] = (cx * nz_ + cz) * ny_ + cy;
+    ++start[key[i] + 1];
+  }
+  for (size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  for (int i = 0; i < n; ++i) order[start[key[i]]++] = i;
+  return order;
+}
+
 }  // namespace drumseg::sim

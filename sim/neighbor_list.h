@@ -78,6 +78,16 @@ class NeighborList {
   };
   State save() const { return {offset_, partner_, spring_, x_ref_}; }
   void restore(State s, int slabs = 1);
+  // The same list for grains renumbered old -> new_index[old] (a
+  // permutation): each pair stays in the row of the same grain, rows sorted
+  // by partner again, springs kept. A list of another numbering restores
+  // stale (its rows do not fit the slabs) and keeps its springs at the build.
+  static State renumbered(const State& s, const std::vector<int>& new_index);
+
+  // The grains in the order of the cell grid with x slowest (then z, then y;
+  // ascending index within a cell): neighbours in space come near each other
+  // in this order, and the slabs along x become contiguous ranges of it.
+  std::vector<int> spatial_order(const std::vector<Vec3>& x) const;
 
  private:
   Box box_;

@@ -52,6 +52,8 @@ Simulation::Simulation(const SimConfig& config, int threads)
 void Simulation::add_grains(Species s, const std::vector<Vec3>& positions) {
   const double r = species_radius_[s], m = species_mass_[s];
   for (const auto& p : positions) {
+    order_.push_back(size());
+    slot_.push_back(size());
     species_.push_back(s);
     radius_.push_back(r);
     mass_.push_back(m);
@@ -102,6 +104,7 @@ void Simulation::step() {
 // by colour, and the second half kick. Grain i's force is summed in a fixed
 // order: gravity, the three walls, then its pairs in the order of their rows.
 void Simulation::evaluate(bool in_step) {
+  ++version_;
   const int n = size();
   const int nt = active_threads(), slabs = slab_count();
   const double dt = config_.dt, half = 0.5 * dt, gz = gravity_z();
@@ -131,7 +134,10 @@ void Simulation::evaluate(bool in_step) {
     }
     add_wall_forces(walls, in_step);
   }
-  if (!listed || move2 > nlist_.rebuild_distance2()) nlist_.build(x_, radius_, slabs, nt);
+  if (!listed || move2 > nlist_.rebuild_distance2()) {
+    if (in_step && sort_interval_ > 0 && step_ - sorted_step_ >= sort_interval_) sort_grains();
+    nlist_.build(x_, radius_, slabs, nt);
+  }
 
 #pragma omp parallel num_threads(nt) if (nt > 1)
   {
@@ -241,17 +247,47 @@ void Simulation::add_wall_forces(WallContactBatch& batch, bool advance) {
   batch.count = 0;
 }
 
+void Simulation::sort_grains() {
+  const int n = size();
+  const std::vector<int> from = nlist_.spatial_order(x_);  // new slot k takes old slot from[k]
+  std::vector<int> to(n);                                  // old slot -> new slot
+  for (int k = 0; k < n; ++k) to[from[k]] = k;
+  auto permute = [&](auto& a) {
+    auto old = a;
+    for (int k = 0; k < n; ++k) a[k] = old[from[k]];
+  };
+  permute(species_), permute(radius_), permute(mass_), permute(inv_mass_), permute(inv_inertia_);
+  permute(x_), permute(v_), permute(w_), permute(f_), permute(torque_), permute(wall_fn_), permute(wall_ftau_);
+  permute(order_);
+  {
+    const std::vector<Vec3> old = wall_spring_;
+    for (int k = 0; k < n; ++k)
+      for (int m = 0; m < kWallCount; ++m) wall_spring_[kWallCount * k + m] = old[kWallCount * from[k] + m];
+  }
+  renumbered_ = false;
+  for (int k = 0; k < n; ++k) {
+    slot_[order_[k]] = k;
+    renumbered_ = renumbered_ || order_[k] != k;
+  }
+  // Stale in the new numbering; the build that follows keeps its springs.
+  nlist_.restore(NeighborList::renumbered(nlist_.save(), to), slab_count());
+  sorted_step_ = step_;
+  ++sorts_;
+  ++version_;
+}
+
 std::vector<WallContact> Simulation::wall_contacts() const {
   std::vector<WallContact> out;
-  for (int i = 0; i < size(); ++i)
+  for (const int i : slot_)  // in the grains' own order
     if (wall_fn_[i] != 0.0 || wall_ftau_[i] != 0.0)
-      out.push_back({i, drum_.wall_angle(x_[i]), wall_fn_[i], wall_ftau_[i]});
+      out.push_back({order_[i], drum_.wall_angle(x_[i]), wall_fn_[i], wall_ftau_[i]});
   return out;
 }
 
+// The sums run over the grains in their own order, whatever the inner one.
 double Simulation::kinetic_energy() const {
   double e = 0.0;
-  for (int i = 0; i < size(); ++i)
+  for (const int i : slot_)
     e += 0.5 * mass_[i] * v_[i].squaredNorm() + 0.5 / inv_inertia_[i] * w_[i].squaredNorm();
   return e;
 }
@@ -259,20 +295,20 @@ double Simulation::kinetic_energy() const {
 double Simulation::rms_speed() const {
   if (size() == 0) return 0.0;
   double s = 0.0;
-  for (const auto& v : v_) s += v.squaredNorm();
+  for (const int i : slot_) s += v_[i].squaredNorm();
   return std::sqrt(s / size());
 }
 
 double Simulation::gravitational_energy() const {
   double e = 0.0;
-  for (int i = 0; i < size(); ++i) e += mass_[i] * config_.g * x_[i].z();
+  for (const int i : slot_) e += mass_[i] * config_.g * x_[i].z();
   return e;
 }
 
 double Simulation::elastic_energy() const {
   double e = 0.0;
   auto hertz_energy = [](const PairConstants& c, double d) { return 0.4 * c.hertz * d * d * std::sqrt(d); };
-  for (int i = 0; i < size(); ++i) {
+  for (const int i : slot_) {
     for (int k = nlist_.row_begin(i); k < nlist_.row_end(i); ++k) {
       const int j = nlist_.partner(k);
       const double d = radius_[i] + radius_[j] - (x_[i] - x_[j]).norm();
@@ -288,34 +324,74 @@ double Simulation::elastic_energy() const {
 }
 
 DynamicState Simulation::save() const {
-  return {step_, time_, vibrating_, species_, x_, v_, w_, f_, torque_, wall_spring_, nlist_.save()};
+  DynamicState s;
+  s.step = step_;
+  s.time = time_;
+  s.vibrating = vibrating_;
+  s.species = species();
+  s.x = positions();
+  s.v = velocities();
+  s.w = angular_velocities();
+  s.f = forces();
+  s.torque = outside(torque_, out_torque_);
+  s.neighbors = nlist_.save();
+  s.wall_spring.resize(wall_spring_.size());
+  for (int k = 0; k < size(); ++k)
+    for (int m = 0; m < kWallCount; ++m) s.wall_spring[kWallCount * order_[k] + m] = wall_spring_[kWallCount * k + m];
+  if (renumbered_) {
+    s.neighbors = NeighborList::renumbered(s.neighbors, order_);
+    s.order = order_;
+  }
+  s.sorted_step = sorted_step_;
+  return s;
 }
 
 void Simulation::restore(const DynamicState& s) {
-  if (s.x.size() != s.species.size() || s.v.size() != s.x.size() || s.wall_spring.size() != 3 * s.x.size())
+  const size_t n = s.x.size();
+  if (s.species.size() != n || s.v.size() != n || s.w.size() != n || s.f.size() != n || s.torque.size() != n ||
+      s.wall_spring.size() != kWallCount * n)
     throw std::invalid_argument("checkpoint: inconsistent array sizes");
+  std::vector<int> order(n), slot(n, -1);
+  for (size_t k = 0; k < n; ++k) order[k] = static_cast<int>(k);
+  if (!s.order.empty()) {
+    if (s.order.size() != n) throw std::invalid_argument("checkpoint: the grain order does not match the grains");
+    order = s.order;
+  }
+  for (size_t k = 0; k < n; ++k) {
+    const int g = order[k];
+    if (g < 0 || static_cast<size_t>(g) >= n || slot[g] >= 0)
+      throw std::invalid_argument("checkpoint: the grain order is not a permutation");
+    slot[g] = static_cast<int>(k);
+  }
+  const long interval = sort_interval_;
   *this = Simulation(config_, threads_);
-  for (size_t i = 0; i < s.species.size(); ++i) {
-    const int sp = s.species[i];
+  sort_interval_ = interval;
+  for (size_t k = 0; k < n; ++k) {
+    const int g = order[k], sp = s.species[g];
     if (sp != kLight && sp != kHeavy) throw std::invalid_argument("checkpoint: bad species");
     species_.push_back(sp);
     radius_.push_back(species_radius_[sp]);
     mass_.push_back(species_mass_[sp]);
     inv_mass_.push_back(1.0 / species_mass_[sp]);
     inv_inertia_.push_back(1.0 / (0.4 * species_mass_[sp] * species_radius_[sp] * species_radius_[sp]));
+    x_.push_back(s.x[g]);
+    v_.push_back(s.v[g]);
+    w_.push_back(s.w[g]);
+    f_.push_back(s.f[g]);
+    torque_.push_back(s.torque[g]);
+    for (int m = 0; m < kWallCount; ++m) wall_spring_.push_back(s.wall_spring[kWallCount * g + m]);
   }
   step_ = s.step;
   time_ = s.time;
   vibrating_ = s.vibrating;
-  x_ = s.x;
-  v_ = s.v;
-  w_ = s.w;
-  f_ = s.f;
-  torque_ = s.torque;
-  wall_spring_ = s.wall_spring;
-  wall_fn_.assign(x_.size(), 0.0);
-  wall_ftau_.assign(x_.size(), 0.0);
-  nlist_.restore(s.neighbors, slab_count());
+  wall_fn_.assign(n, 0.0);
+  wall_ftau_.assign(n, 0.0);
+  order_ = std::move(order);
+  slot_ = std::move(slot);
+  renumbered_ = false;
+  for (size_t k = 0; k < n; ++k) renumbered_ = renumbered_ || order_[k] != static_cast<int>(k);
+  sorted_step_ = s.sorted_step;
+  nlist_.restore(renumbered_ ? NeighborList::renumbered(s.neighbors, slot_) : s.neighbors, slab_count());
 }
 
 }  // namespace drumseg::sim

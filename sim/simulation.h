@@ -15,6 +15,13 @@
 // at the middle of the overlap (levers r_i - d_n/2, r_j - d_n/2), so that a
 // pair conserves angular momentum; on a wall at r_i. Systems of fewer than
 // 1000 grains run on one thread whatever `threads` says.
+//
+// Inside, the grains are renumbered in the cell order of the neighbour grid
+// (NeighborList::spatial_order) at a list rebuild once every
+// sort_interval() steps, so that the force loop reads nearby memory. This is
+// invisible outside: every accessor, save() and wall_contacts() give the
+// grains in the order they were added (their ids), and the renumbering
+// points are part of the state, so a restored run continues bitwise.
 #pragma once
 
 #include <array>
@@ -41,7 +48,11 @@ struct DynamicState {
   std::vector<int> species;
   std::vector<Vec3> x, v, w, f, torque;
   std::vector<Vec3> wall_spring;  // 3 per grain, in WallId order
-  NeighborList::State neighbors;
+  NeighborList::State neighbors;  // grains numbered as in the arrays above
+  // The inner numbering: inner slot k holds grain order[k] (empty: the
+  // grains' own order), and the step of the last renumbering.
+  std::vector<int> order;
+  long sorted_step = 0;
 };
 
 class Simulation {
@@ -69,14 +80,22 @@ class Simulation {
   double drum_velocity() const;  // z_vib' [m/s]
   double phase() const;          // psi = 2 pi f t mod 2 pi
 
-  const std::vector<int>& species() const { return species_; }
-  const std::vector<double>& radius() const { return radius_; }
-  const std::vector<double>& mass() const { return mass_; }
-  const std::vector<Vec3>& positions() const { return x_; }
-  const std::vector<Vec3>& velocities() const { return v_; }  // drum frame
-  const std::vector<Vec3>& angular_velocities() const { return w_; }
-  const std::vector<Vec3>& forces() const { return f_; }
+  // Per grain, in the order the grains were added. The references stay
+  // valid, but their contents are those of the call's time: call again
+  // after a step.
+  const std::vector<int>& species() const { return outside(species_, out_species_); }
+  const std::vector<double>& radius() const { return outside(radius_, out_radius_); }
+  const std::vector<double>& mass() const { return outside(mass_, out_mass_); }
+  const std::vector<Vec3>& positions() const { return outside(x_, out_x_); }
+  const std::vector<Vec3>& velocities() const { return outside(v_, out_v_); }  // drum frame
+  const std::vector<Vec3>& angular_velocities() const { return outside(w_, out_w_); }
+  const std::vector<Vec3>& forces() const { return outside(f_, out_f_); }
+  // The list in the inner numbering (for counts and statistics).
   const NeighborList& neighbors() const { return nlist_; }
+  // Steps between renumberings (0: never), and how many there were.
+  long sort_interval() const { return sort_interval_; }
+  void set_sort_interval(long steps) { sort_interval_ = steps; }
+  long sorts() const { return sorts_; }
 
   // Kinetic energy (translation + rotation) in the drum frame [J].
   double kinetic_energy() const;
@@ -113,6 +132,36 @@ class Simulation {
   std::vector<Vec3> wall_spring_;
   std::vector<double> wall_fn_, wall_ftau_;
   NeighborList nlist_;
+
+  // The inner numbering: slot k holds grain order_[k]; grain g is in slot slot_[g].
+  std::vector<int> order_, slot_;
+  bool renumbered_ = false;  // order_ is not the identity
+  long sort_interval_ = 1000;
+  long sorted_step_ = 0;
+  long sorts_ = 0;
+  long version_ = 0;  // bumped whenever the per-grain arrays may change
+  // A per-grain array in the grains' own order, refreshed when stale.
+  template <class T>
+  struct Outside {
+    std::vector<T> data;
+    long version = -1;
+  };
+  mutable Outside<int> out_species_;
+  mutable Outside<double> out_radius_, out_mass_;
+  mutable Outside<Vec3> out_x_, out_v_, out_w_, out_f_, out_torque_;
+  template <class T>
+  const std::vector<T>& outside(const std::vector<T>& inner, Outside<T>& out) const {
+    if (!renumbered_) return inner;
+    if (out.version != version_) {
+      out.data.resize(inner.size());
+      for (size_t k = 0; k < inner.size(); ++k) out.data[order_[k]] = inner[k];
+      out.version = version_;
+    }
+    return out.data;
+  }
+  // Renumbers the grains in the list grid's cell order (between the wall
+  // pass and a list build, in a step).
+  void sort_grains();
 
   // Threads used for the current size: small systems run serially, as a
   // step of a few hundred grains is shorter than the threads' barriers.

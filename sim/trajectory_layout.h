@@ -120,6 +120,11 @@ inline constexpr const char* kVectors[] = {"x", "v", "w", "f", "torque", "wall_s
 inline constexpr const char* kSpecies = "species";        // [N] int32
 inline constexpr const char* kNeighborOffset = "nl_offset";
 inline constexpr const char* kNeighborPartner = "nl_partner";
+// The simulation's inner numbering of the grains (DynamicState::order, [N]
+// int32, the identity when there is none) and the step it was set at (an
+// attribute); a checkpoint without them has the identity.
+inline constexpr const char* kGrainOrder = "grain_order";
+inline constexpr const char* kSortedStep = "sorted_step";
 // The averages: flow_<estimator>_{sum,block_sum,blocks,scalars} per
 // flow-rate accumulator (estimator with '_' for '-'), the wall map's sums and
 // the wall drive's blocks (rows t_start, t_end, steps, contacts, friction,

@@ -9,6 +9,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <tuple>
 
 namespace drumseg::sim {
 namespace {
@@ -186,6 +187,75 @@ TEST(NeighborList, SpringFollowsItsPairIntoTheOtherRowWithItsSignFlipped) {
   ASSERT_EQ(nl.row_end(0) - nl.row_begin(0), 1);
   EXPECT_EQ(nl.spring(nl.row_begin(0)), Vec3(-1, -2, -3));
   EXPECT_EQ(nl.row_end(1), nl.row_begin(1));
+}
+
+// Renumbering the grains keeps every pair with its spring (seen from the
+// same grain), in the row of the same grain, rows sorted by partner.
+TEST(NeighborList, RenumberedListHoldsTheSamePairsAndSprings) {
+  const Box box{Vec3(-0.05, 0, 0), Vec3(0.05, 0.02, 0.1)};
+  const Packing p = random_packing(1500, 12, box);
+  NeighborList nl(box, 0.005, 0.0004);
+  nl.build(p.x, p.r, 4);
+  for (int k = 0; k < nl.size(); ++k) nl.spring(k) = Vec3(k, 2.0 * k, -1.0 * k);
+  const int n = static_cast<int>(p.x.size());
+  std::vector<int> to(n);
+  for (int i = 0; i < n; ++i) to[i] = i;
+  std::shuffle(to.begin(), to.end(), std::mt19937(3));
+  const NeighborList::State a = nl.save(), b = NeighborList::renumbered(a, to);
+  ASSERT_EQ(b.partner.size(), a.partner.size());
+  std::map<std::pair<int, int>, Vec3> expected, got;
+  for (int i = 0; i < n; ++i)
+    for (int k = a.offset[i]; k < a.offset[i + 1]; ++k) expected[{to[i], to[a.partner[k]]}] = a.spring[k];
+  for (int i = 0; i < n; ++i) {
+    for (int k = b.offset[i]; k < b.offset[i + 1]; ++k) {
+      got[{i, b.partner[k]}] = b.spring[k];
+      if (k > b.offset[i]) {
+        EXPECT_LT(b.partner[k - 1], b.partner[k]) << "row " << i << " not sorted";
+      }
+    }
+    EXPECT_EQ(b.x_ref[to[i]], a.x_ref[i]);
+  }
+  EXPECT_EQ(got, expected);
+  // Back to the first numbering: the very same list.
+  std::vector<int> back(n);
+  for (int i = 0; i < n; ++i) back[to[i]] = i;
+  const NeighborList::State c = NeighborList::renumbered(b, back);
+  EXPECT_EQ(c.offset, a.offset);
+  EXPECT_EQ(c.partner, a.partner);
+  EXPECT_EQ(c.spring, a.spring);
+  NeighborList::State broken = a;
+  broken.partner[0] = -1;
+  EXPECT_THROW(NeighborList::renumbered(broken, to), std::invalid_argument);
+}
+
+// The spatial order is a permutation in which the cell's x index never
+// decreases and grains of one cell are consecutive.
+TEST(NeighborList, SpatialOrderGoesAlongXCellByCell) {
+  const Box box{Vec3(-0.05, 0, 0), Vec3(0.05, 0.02, 0.1)};
+  const Packing p = random_packing(3000, 13, box);
+  const NeighborList nl(box, 0.005, 0.0004);
+  const std::vector<int> order = nl.spatial_order(p.x);
+  ASSERT_EQ(order.size(), p.x.size());
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < static_cast<int>(sorted.size()); ++i) ASSERT_EQ(sorted[i], i);
+  const double cell = 0.0054;  // diameter + skin: the grid's cells are at least this wide
+  std::set<std::tuple<int, int, int>> done;
+  std::tuple<int, int, int> current{-1, -1, -1};
+  double last_x = -1;
+  for (const int i : order) {
+    const Vec3 q = p.x[i].cwiseMax(box.lo).cwiseMin(box.hi - Vec3(1e-12, 1e-12, 1e-12));
+    const std::tuple<int, int, int> c{int((q.x() - box.lo.x()) / 0.1 * int(0.1 / cell)),
+                                      int((q.y() - box.lo.y()) / 0.02 * int(0.02 / cell)),
+                                      int((q.z() - box.lo.z()) / 0.1 * int(0.1 / cell))};
+    if (c != current) {
+      EXPECT_FALSE(done.count(c)) << "cell visited twice";
+      done.insert(current);
+      current = c;
+    }
+    EXPECT_GE(std::get<0>(c), last_x);
+    last_x = std::get<0>(c);
+  }
 }
 
 TEST(NeighborList, RestoreForAnotherSlabCountIsStaleUntilRebuilt) {

@@ -389,6 +389,76 @@ TEST(Simulation, RestoreContinuesBitwiseIdentically) {
   }
 }
 
+// The inner renumbering of the grains changes only the summation order: over
+// 300 steps of a dense bed renumbered every 50 steps, every grain (by its
+// own index) stays within rounding of the run that is never renumbered, and
+// the per-grain arrays and wall contacts come out in the grains' order.
+TEST(Simulation, RenumberingIsInvisibleOutside) {
+  SimConfig c;
+  for (int threads : {1, 2}) {
+    Simulation plain = dense_bed(c, 2000, 21, threads), sorted = dense_bed(c, 2000, 21, threads);
+    plain.set_sort_interval(0);
+    sorted.set_sort_interval(50);
+    plain.set_record_wall_contacts(true);
+    sorted.set_record_wall_contacts(true);
+    plain.run(300);
+    sorted.run(300);
+    EXPECT_EQ(plain.sorts(), 0);
+    ASSERT_GE(sorted.sorts(), 2) << "renumbered at rebuilds 50 steps apart";
+    EXPECT_EQ(sorted.species(), plain.species());
+    EXPECT_EQ(sorted.mass(), plain.mass());
+    double worst = 0.0, worst_v = 0.0;
+    for (int i = 0; i < plain.size(); ++i) {
+      worst = std::max(worst, (plain.positions()[i] - sorted.positions()[i]).norm());
+      worst_v = std::max(worst_v, (plain.velocities()[i] - sorted.velocities()[i]).norm());
+    }
+    EXPECT_LT(worst, 1e-12) << threads << " threads";
+    EXPECT_LT(worst_v, 1e-9) << threads << " threads";
+    EXPECT_NEAR(sorted.kinetic_energy(), plain.kinetic_energy(), 1e-9 * plain.kinetic_energy());
+    const auto wp = plain.wall_contacts(), ws = sorted.wall_contacts();
+    ASSERT_EQ(ws.size(), wp.size());
+    ASSERT_GT(ws.size(), 10u);
+    for (size_t q = 0; q < ws.size(); ++q) {
+      EXPECT_EQ(ws[q].grain, wp[q].grain);
+      EXPECT_NEAR(ws[q].fn, wp[q].fn, 1e-9 * std::abs(wp[q].fn) + 1e-12);
+    }
+    // The saved state is in the grains' order too; its neighbour list in the same numbering.
+    const DynamicState s = sorted.save(), p = plain.save();
+    EXPECT_FALSE(s.order.empty());
+    EXPECT_TRUE(p.order.empty());
+    EXPECT_EQ(s.species, p.species);
+    for (size_t i = 0; i < s.x.size(); ++i) ASSERT_LT((s.x[i] - p.x[i]).norm(), 1e-12);
+  }
+}
+
+TEST(Simulation, RestoreAfterRenumberingContinuesBitwise) {
+  SimConfig c;
+  for (int threads : {1, 2}) {
+    Simulation a = dense_bed(c, 2000, 22, threads);
+    a.set_sort_interval(40);
+    a.run(130);
+    const DynamicState mid = a.save();
+    ASSERT_GE(a.sorts(), 1);
+    ASSERT_FALSE(mid.order.empty());
+    a.run(200);
+    Simulation b(c, threads);
+    b.set_sort_interval(40);
+    b.restore(mid);
+    b.run(200);
+    EXPECT_GE(b.sorts(), 1) << "renumbered again after the restore";
+    for (int i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.positions()[i], b.positions()[i]) << "threads " << threads << " grain " << i;
+      ASSERT_EQ(a.velocities()[i], b.velocities()[i]);
+      ASSERT_EQ(a.angular_velocities()[i], b.angular_velocities()[i]);
+    }
+  }
+  // A state whose order is not a permutation is refused.
+  Simulation a = dense_bed(c, 1200, 23, 1);
+  DynamicState s = a.save();
+  s.order.assign(s.x.size(), 0);
+  EXPECT_THROW(a.restore(s), std::invalid_argument);
+}
+
 // Every non-zero tangential spring of a state, by contact: (i, j) for a grain
 // pair, (i, -1 - wall) for a grain on a wall.
 std::map<std::pair<int, int>, Vec3> springs_of(const DynamicState& s) {

@@ -101,6 +101,7 @@ TEST(Checkpoint, NewestValidSlotWinsAndACutOneIsSkipped) {
     EXPECT_EQ(newest.mark.frames, 2);
     EXPECT_EQ(newest.state.x.size(), 2u);
     EXPECT_EQ(newest.state.x[1], s.positions()[1]) << "float64 state, bitwise";
+    EXPECT_EQ(newest.state.order, (std::vector<int>{0, 1})) << "the identity: never renumbered";
   }
   // A kill while slot 1 was being rewritten leaves its seq < 0.
   {
@@ -111,6 +112,25 @@ TEST(Checkpoint, NewestValidSlotWinsAndACutOneIsSkipped) {
   }
   EXPECT_DOUBLE_EQ(checkpoint_time(path), t0);
   EXPECT_EQ(read_checkpoint_state(path).step, 1);
+  std::filesystem::remove(path);
+}
+
+// The inner numbering of the grains and its step survive a checkpoint file.
+TEST(Checkpoint, GrainOrderAndSortedStepRoundTrip) {
+  const std::string path = temp_path("order.h5");
+  const Simulation s = bed(two_grains());
+  const Averages av(two_grains());
+  DynamicState state = s.save();
+  state.order = {1, 0};
+  state.sorted_step = 1234;
+  { TrajectoryWriter w(path, s, true); }
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    write_checkpoint_slot(f, 0, state, av, OutputMark{0, 0});
+  }
+  const DynamicState back = read_checkpoint_state(path);
+  EXPECT_EQ(back.order, state.order);
+  EXPECT_EQ(back.sorted_step, 1234);
   std::filesystem::remove(path);
 }
 
