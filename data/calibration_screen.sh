@@ -63,6 +63,6 @@ for name in "${names[@]}"; do
   "$exe" classify "$work/$name.h5" --json > "$out/$name.classify.json" || rm -f "$out/$name.classify.json"
 done
 "$exe" report "${runs[@]}" --out "$out/report" --force --quiet
-rm -f "$out/report/figures/"*.svg  # the PNGs are enough here
+rm -f "$out/report/figures/"*.svg "$out/report/report.html"  # report.md and the PNGs are enough here (the HTML embeds them: > 2 MB)
 "$queue_py" "$top/data/screen_table.py" "$out/report/report.json" > "$top/data/results/calibration/screen.md"
 cat "$top/data/results/calibration/screen.md"
