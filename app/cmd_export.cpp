@@ -16,7 +16,6 @@
 #include <functional>
 #include <iostream>
 #include <optional>
-#include <set>
 #include <sstream>
 
 #include "cli.h"
@@ -25,8 +24,6 @@
 #include "lammps_export.h"
 #include "sim/checkpoint.h"
 #include "sim/initial_fill.h"
-#include "sim/state.h"
-#include "sim/trajectory_reader.h"
 
 namespace drumseg::app {
 
@@ -55,15 +52,8 @@ struct ExportRequest {
 // --from-state: the state's config with the keys given here on top, and its
 // grains (checked to fit that config).
 void take_state(ExportRequest& r, const std::string& from_state, const po::variables_map& vm) {
-  if (!fs::is_regular_file(from_state)) throw UsageError("--from-state: " + from_state + " is not a file");
   if (!vm.count("duration")) throw UsageError("--from-state needs --duration S: the seconds LAMMPS runs on");
-  std::set<std::string> given;
-  for (const auto& [key, value] : vm)
-    if (!value.defaulted()) given.insert(key);
-  const sim::SimConfig saved = sim::read_config(from_state);
-  r.config = sim::config_from_state(saved, r.config, given);
-  const std::string why = sim::state_mismatch(saved, r.config);
-  if (!why.empty()) throw UsageError("--from-state: " + from_state + " does not fit: " + why);
+  r.config = config_from_state_file(from_state, r.config, vm);
   r.state = sim::read_checkpoint_state(from_state);
 }
 

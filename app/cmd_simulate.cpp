@@ -6,12 +6,10 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <set>
 
 #include "cli.h"
 #include "commands.h"
 #include "run_support.h"
-#include "sim/state.h"
 #include "sim/trajectory_reader.h"
 
 namespace drumseg::app {
@@ -54,15 +52,10 @@ int run_simulate(const Args& args) {
     config = sim::read_config(out);
   } else if (p.vm.count("from-state")) {
     options.from_state = p.vm["from-state"].as<std::string>();
-    if (!std::filesystem::is_regular_file(options.from_state))
-      throw UsageError("--from-state: " + options.from_state + " is not a file");
     sim::finish_options(config, p.vm);
-    std::set<std::string> given;
-    for (const auto& [key, value] : p.vm)
-      if (!value.defaulted()) given.insert(key);
-    if (!p.vm.count("duration") && !given.count("run.duration"))
+    if (!p.vm.count("duration") && (!p.vm.count("run.duration") || p.vm["run.duration"].defaulted()))
       throw UsageError("--from-state needs --duration S: the seconds to run on from the state");
-    config = sim::config_from_state(sim::read_config(options.from_state), config, given);
+    config = config_from_state_file(options.from_state, config, p.vm);
   } else {
     sim::finish_options(config, p.vm);
   }

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <set>
 #include <csignal>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "analysis/bed_measures.h"
+#include "sim/state.h"
 #include "sim/trajectory_reader.h"
 
 namespace drumseg::app {
@@ -105,5 +108,21 @@ bool run_complete(const std::string& path) {
   }
 }
 
+
+}  // namespace drumseg::app
+
+namespace drumseg::app {
+
+sim::SimConfig config_from_state_file(const std::string& path, const sim::SimConfig& given, const po::variables_map& vm) {
+  if (!std::filesystem::is_regular_file(path)) throw UsageError("--from-state: " + path + " is not a file");
+  std::set<std::string> keys;
+  for (const auto& [key, value] : vm)
+    if (!value.defaulted()) keys.insert(key);
+  const sim::SimConfig saved = sim::read_config(path);
+  sim::SimConfig config = sim::config_from_state(saved, given, keys);
+  const std::string why = sim::state_mismatch(saved, config);
+  if (!why.empty()) throw UsageError("--from-state: " + path + " does not fit: " + why);
+  return config;
+}
 
 }  // namespace drumseg::app

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "analysis/analyze.h"
+#include "cli.h"
 #include "sim/run.h"
 
 namespace drumseg::app {
@@ -47,6 +48,12 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
 // A config as an INI file that `drumseg simulate --config` reads back
 // (every key of sim::to_key_values), after a "# comment" line.
 std::string config_ini(const sim::SimConfig& config, const std::string& comment);
+
+// --from-state: the config of the state or run file `path` with the keys the
+// user set (in `vm`, from an INI file or the command line) taken from
+// `given`. Throws UsageError when `path` is not a file or when the grains or
+// drum given do not fit the state's (sim::state_mismatch).
+sim::SimConfig config_from_state_file(const std::string& path, const sim::SimConfig& given, const po::variables_map& vm);
 
 // True when `path` holds a run that finished (its wall time was recorded).
 bool run_complete(const std::string& path);
