@@ -15,6 +15,7 @@ add_library(drumseg_analysis
   in_situ.cpp
   bed_measures.cpp
   flow_rate.cpp
+  period_mean.cpp
   blocking.cpp
   segregation.cpp
   wall_forces.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "json_fields.h"
@@ -52,6 +53,12 @@ nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r) {
       j["from_frames"] = {{"Qbar", json_number(frames.q_bar)}, {"std_error", json_number(frames.std_error)}};
     }
     if (e != FlowEstimator::transport) j["minus_transport"] = difference_json(r.minus_transport(e));
+    if (e == FlowEstimator::period_mean_eulerian) {
+      j["frames_per_cycle"] = r.period_mean.frames_per_cycle;
+      if (!r.period_mean.unavailable.empty()) j["unavailable"] = r.period_mean.unavailable;
+      j["frames_minus_paired"] = {{to_string(FlowEstimator::eulerian_lab), difference_json(r.period_mean.lab_minus)},
+                                  {to_string(FlowEstimator::eulerian_drum), difference_json(r.period_mean.drum_minus)}};
+    }
     out[to_string(e)] = std::move(j);
   }
   out["legacy_in_situ_ignored"] = r.legacy_in_situ;
@@ -63,6 +70,7 @@ const FlowRateEstimate& AnalysisResult::flow(FlowEstimator e) const {
     case FlowEstimator::transport: return transport;
     case FlowEstimator::eulerian_lab: return in_situ_lab ? in_situ_lab->estimate : frames_lab;
     case FlowEstimator::eulerian_drum: return in_situ_drum ? in_situ_drum->estimate : frames_drum;
+    case FlowEstimator::period_mean_eulerian: return period_mean.estimate;
   }
   return transport;
 }
@@ -129,6 +137,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
 
   FlowRateAverage lab_avg(regions.count), drum_avg(regions.count);
   StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
+  PeriodMeanFlowRate period_mean(regions, drum.frequency);
   Frame fr;
   std::vector<double> q, q_drum;
   double sum_c[4] = {0, 0, 0, 0};
@@ -162,6 +171,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
       const long inside_drum = local_flow_rates(regions, FlowEstimator::eulerian_drum, fr, q_drum);
       drum_avg.add(q_drum, inside_drum, fr.time);
       strobe.add(fr);
+      period_mean.add(fr, std::accumulate(q.begin(), q.end(), 0.0), std::accumulate(q_drum.begin(), q_drum.end(), 0.0));
       const double cs[4] = {c.z_heavy, c.z_light, c.x_heavy, c.x_light};
       for (int k = 0; k < 4; ++k) sum_c[k] += cs[k];
       const double is[4] = {ix.vertical, ix.radial, ix.eyes, ix.eye_symmetry};
@@ -193,20 +203,15 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   // Frames at a few fixed phases carry the bounce as an oscillation faster
   // than any block: the error scan starts from means over whole periods
   // (blocking.h), the fewest frames that span one (1 when none up to 64 do).
-  int frames_per_cycle = 1;
-  if (r.window_frames > 1 && window_last > window_first) {
-    const double spacing = (window_last - window_first) / static_cast<double>(r.window_frames - 1);
-    for (int k = 1; k <= 64; ++k) {
-      const double periods = k * spacing * drum.frequency;
-      if (periods >= 0.999 && std::abs(periods - std::round(periods)) < 1e-3) {
-        frames_per_cycle = k;
-        break;
-      }
-    }
-  }
-  r.frames_lab = lab_avg.result(o.blocks, frames_per_cycle);
-  r.frames_drum = drum_avg.result(o.blocks, frames_per_cycle);
+  int cycle = 0;
+  if (r.window_frames > 1 && window_last > window_first)
+    cycle = frames_per_cycle((window_last - window_first) / static_cast<double>(r.window_frames - 1), drum.frequency);
+  r.frames_lab = lab_avg.result(o.blocks, std::max(cycle, 1));
+  r.frames_drum = drum_avg.result(o.blocks, std::max(cycle, 1));
   r.transport = strobe.result(o.blocks);
+  r.period_mean = period_mean.result(o.blocks);
+  if (o.flow == FlowEstimator::period_mean_eulerian && r.period_mean.frames_unfit)
+    throw std::invalid_argument(r.path + ": " + r.period_mean.unavailable);
   if (r.in_situ_lab) r.in_situ_lab->estimate.column_grains = r.frames_lab.column_grains;
   if (r.in_situ_drum) r.in_situ_drum->estimate.column_grains = r.frames_drum.column_grains;
   r.flow_used = o.flow;
@@ -255,7 +260,9 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   evidence.column_grains = used->column_grains;
   evidence.box_height = regions.height;
   evidence.source = to_string(r.flow_used);
-  if (used->samples == 0) evidence.source += ": no two frames at one phase in the window";
+  if (used->samples == 0 && r.flow_used == FlowEstimator::transport)
+    evidence.source += ": no two frames at one phase in the window";
+  if (used->samples == 0 && r.flow_used == FlowEstimator::period_mean_eulerian) evidence.source = r.period_mean.unavailable;
   r.classification = classify(r.indices, evidence, thresholds);
   return r;
 }

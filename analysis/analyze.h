@@ -2,9 +2,10 @@
 // its mass centres, Q_z,j, segregation indices and measured filling (handed
 // to an optional observer, e.g. to write time series); frames with
 // t_from <= t <= t_to are averaged (window; default: the last half of the
-// file, t_from = (t_first + t_last)/2) into the three estimates of Q̄
+// file, t_from = (t_first + t_last)/2) into the four estimates of Q̄
 // (flow_rate.h: transport from stroboscopic frame pairs, eulerian-lab and
-// eulerian-drum from the frames), the mean indices and filling; wall
+// eulerian-drum from the frames, period-mean-eulerian from cycles of frames
+// spanning whole periods, period_mean.h), the mean indices and filling; wall
 // contacts in the window (drumseg files) give the wall-force map and the
 // measured drive, else the file's in-situ map (in_situ.h). A drumseg file's
 // in-situ Eulerian accumulators (their blocks after t_from), sampled
@@ -44,6 +45,7 @@
 #include "frame.h"
 #include "in_situ.h"
 #include "open_trajectory.h"
+#include "period_mean.h"
 #include "run_metadata.h"
 #include "segregation.h"
 #include "steady_state.h"
@@ -60,7 +62,9 @@ struct AnalysisOptions {
   FlowRegions regions;             // y range reset to [0, T_c] of the drum unless y_max was changed
   // The Q̄ the classifier uses. A transport that the window cannot give (no
   // two frames at one phase, e.g. a window shorter than half a period) has
-  // no samples and an infinite error: no convection is claimed.
+  // no samples and an infinite error: no convection is claimed. The
+  // period-mean Eulerian of frames that no cycle of whole periods fits
+  // throws std::invalid_argument (period_mean.h's line, naming the key).
   FlowEstimator flow = FlowEstimator::transport;
   int blocks = 10;                 // fewest blocks at the error's plateau (blocking.h min_blocks)
   StroboscopicOptions strobe;
@@ -112,6 +116,7 @@ struct AnalysisResult {
   std::string nominal_Phi_source;  // "case.nominal_Phi", "case.target_Phi" (drumseg file) or "grain volume"
   FlowRateEstimate transport;                // from stroboscopic frame pairs
   FlowRateEstimate frames_lab, frames_drum;  // the Eulerian estimates from the frames
+  PeriodMeanEstimate period_mean;            // Eq. 6 of cycle-mean trajectories (period_mean.h)
   std::optional<InSituFlowRate> in_situ_lab, in_situ_drum;  // drumseg files with in-situ averages
   bool legacy_in_situ = false;  // a format-1 mixed in-situ flow rate was present and ignored
   FlowEstimator flow_used = FlowEstimator::transport;  // the one the classifier used
@@ -163,14 +168,17 @@ const WallDriveMeasure* used_wall_drive(const AnalysisResult& r);
 nlohmann::ordered_json to_json(const AnalysisResult& r);
 // Its "flow" object: per estimator name {Qbar, Qbar_plus, Qbar_minus,
 // std_error, samples, column_grains, Qbar_j, source; in-situ: first_time,
-// last_time, blocks, from_frames {Qbar, std_error}; Eulerian: minus_transport
-// {Qbar, std_error}}, and legacy_in_situ_ignored.
+// last_time, blocks, from_frames {Qbar, std_error}; all but the transport:
+// minus_transport {Qbar, std_error}; period-mean-eulerian: frames_per_cycle,
+// unavailable (why no estimate, when none), frames_minus_paired
+// {eulerian-lab, eulerian-drum: {Qbar, std_error}} (period_mean.h)}, and
+// legacy_in_situ_ignored.
 nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r);
 
 // The object `drumseg classify --json` prints for one file: the label and its
 // deciding numbers (file, pattern, Qbar, Qbar_std_error, Qbar_estimator,
 // Qbar_source, Qbar_claim, Qbar_block_time_s, Qbar_effective_samples,
-// convection, column_speed_m_s, indices, reason), flow (all three estimates,
+// convection, column_speed_m_s, indices, reason), flow (all four estimates,
 // as summary.json), wall_drive and window_s [from, to].
 nlohmann::ordered_json classification_json(const AnalysisResult& r);
 

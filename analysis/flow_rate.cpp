@@ -11,6 +11,7 @@ const char* to_string(FlowEstimator e) {
     case FlowEstimator::transport: return "transport";
     case FlowEstimator::eulerian_lab: return "eulerian-lab";
     case FlowEstimator::eulerian_drum: return "eulerian-drum";
+    case FlowEstimator::period_mean_eulerian: return "period-mean-eulerian";
   }
   return "?";
 }
@@ -46,8 +47,8 @@ long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const 
 }
 
 long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& fr, std::vector<double>& q) {
-  if (e == FlowEstimator::transport)
-    throw std::invalid_argument("local_flow_rates: the transport has no per-frame flow rates");
+  if (e == FlowEstimator::transport || e == FlowEstimator::period_mean_eulerian)
+    throw std::invalid_argument(std::string("local_flow_rates: ") + to_string(e) + " has no per-frame flow rates");
   if (e == FlowEstimator::eulerian_drum) return local_flow_rates(r, fr.x, fr.y, fr.z, fr.vz, q);
   const size_t n = fr.size();
   if (fr.vz_lab.size() != n) throw std::invalid_argument("local_flow_rates: frame without lab velocities");

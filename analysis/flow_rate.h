@@ -13,7 +13,10 @@
 //   eulerian-drum: boxes fixed in the drum, drum-frame z and v_z;
 //   transport:     the grains' net displacement over whole periods, binned by
 //                  their drum-frame position (stroboscopic pairs, below): the
-//                  Lagrangian drift, the roll.
+//                  Lagrangian drift, the roll;
+//   period-mean-eulerian: Eq. 6 of the trajectories averaged over cycles of
+//                  whole periods (period_mean.h): the Eulerian flux with the
+//                  motion inside a period removed.
 // The two Eulerian means differ by <N_col(t) z_vib'(t)> / L_z (N_col: grains
 // in the column); each differs from the transport by the flux of sub-period
 // loops (grains that go round a small loop once a period carry flux through
@@ -58,10 +61,10 @@
 
 namespace drumseg::analysis {
 
-enum class FlowEstimator { transport, eulerian_lab, eulerian_drum };
+enum class FlowEstimator { transport, eulerian_lab, eulerian_drum, period_mean_eulerian };
 inline constexpr FlowEstimator kFlowEstimators[] = {FlowEstimator::transport, FlowEstimator::eulerian_lab,
-                                                    FlowEstimator::eulerian_drum};
-// "transport", "eulerian-lab", "eulerian-drum".
+                                                    FlowEstimator::eulerian_drum, FlowEstimator::period_mean_eulerian};
+// "transport", "eulerian-lab", "eulerian-drum", "period-mean-eulerian".
 const char* to_string(FlowEstimator e);
 // The estimator of that name; nothing for another text.
 std::optional<FlowEstimator> flow_estimator_from(const std::string& name);
@@ -95,7 +98,7 @@ long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const 
                       const std::vector<double>& z, const std::vector<double>& vz, std::vector<double>& q);
 
 // Q_z,j of an Eulerian estimator (eulerian_lab or eulerian_drum; transport
-// throws std::invalid_argument) of one frame, as above.
+// and period_mean_eulerian, which have none per frame, throw std::invalid_argument) of one frame, as above.
 long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& frame, std::vector<double>& q);
 
 // Standard error of the mean of `series` from `blocks` contiguous blocks of

@@ -48,7 +48,8 @@ const char* group_of(FlowEstimator e) {
   switch (e) {
     case FlowEstimator::eulerian_lab: return layout::kFlowRateLab;
     case FlowEstimator::eulerian_drum: return layout::kFlowRateDrum;
-    case FlowEstimator::transport: break;
+    case FlowEstimator::transport:
+    case FlowEstimator::period_mean_eulerian: break;
   }
   throw std::invalid_argument("in-situ flow rates are Eulerian only (eulerian-lab, eulerian-drum)");
 }

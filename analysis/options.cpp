@@ -95,7 +95,8 @@ po::options_description analysis_options() {
       ("to", po::value<double>(), "end of the averaging window [s] (default: the end of the file)")
       ("flow", po::value<std::string>()->default_value("transport"),
        "the Q̄ the classifier uses: transport (the grains' drift over whole periods, the roll), eulerian-lab "
-       "(boxes fixed in the lab, lab v_z: the paper's Eq. 6) or eulerian-drum (boxes and v_z in the drum frame)")
+       "(boxes fixed in the lab, lab v_z: the paper's Eq. 6), eulerian-drum (boxes and v_z in the drum frame) or "
+       "period-mean-eulerian (Eq. 6 of the trajectories averaged over cycles of whole periods)")
       ("blocks", po::value<int>()->default_value(10), "fewest blocks at the plateau of the standard error's blocking scan (fewer: window too short), in [2, 10000]")
       ("theta-bins", po::value<int>()->default_value(36), "wall-force map bins in theta, in [1, 10000]")
       ("phase-bins", po::value<int>()->default_value(24), "wall-force map bins in phase, in [1, 10000]")
@@ -121,7 +122,8 @@ AnalysisOptions analysis_options_from(const po::variables_map& vm) {
   const std::string flow = vm["flow"].as<std::string>();
   const auto estimator = flow_estimator_from(flow);
   if (!estimator)
-    throw std::invalid_argument("flow = '" + flow + "' is not allowed; allowed: transport, eulerian-lab, eulerian-drum");
+    throw std::invalid_argument("flow = '" + flow + "' is not allowed; allowed: transport, eulerian-lab, eulerian-drum, "
+                                "period-mean-eulerian");
   a.flow = *estimator;
   auto int_in = [&](const char* key, int lo, int hi) {
     const int x = vm[key].as<int>();

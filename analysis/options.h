@@ -23,7 +23,7 @@ boost::program_options::options_description reader_options();
 DumpOptions dump_options_from(const boost::program_options::variables_map& vm);
 
 // --from, --to, --steady-window, --steady-floor,
-// --flow transport|eulerian-lab|eulerian-drum, --blocks, --theta-bins, --phase-bins, --mu.
+// --flow transport|eulerian-lab|eulerian-drum|period-mean-eulerian, --blocks, --theta-bins, --phase-bins, --mu.
 boost::program_options::options_description analysis_options();
 AnalysisOptions analysis_options_from(const boost::program_options::variables_map& vm);
 

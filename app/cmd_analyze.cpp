@@ -1,7 +1,8 @@
 // drumseg analyze: the measures of one trajectory (drumseg HDF5 or a LAMMPS /
 // LIGGGHTS dump) in one streaming pass, written to a directory:
-//   summary.json       pattern, Q̄ (transport, eulerian-lab, eulerian-drum and
-//                      the Eulerian-minus-transport differences, with errors),
+//   summary.json       pattern, Q̄ (transport, eulerian-lab, eulerian-drum,
+//                      period-mean-eulerian and their differences from the
+//                      transport, with errors),
 //                      indices, filling, mass centres, wall drive vs Eq. 4
 //   mass_centres.csv   t, z̄_h, z̄_l, x̄_h, x̄_l per frame
 //   indices.csv        t, I_v, I_r, I_e, H_f, Phi per frame

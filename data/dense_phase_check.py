@@ -9,16 +9,15 @@ documented analysis script over drumseg; prints and writes, over [FROM_S, end]:
     analysis/flow_rate.h): the in-situ eulerian-lab and eulerian-drum Q̄
     stored in the file (every 7 steps), the same two from the frames (20
     phases: the frame estimate is not aliased at this density, unlike 0.02 s
-    frames) and the transport (stroboscopic) Q̄;
-  - diagnostics drumseg does not compute: the period-mean Eulerian Q̄ (Eq. 6
-    of the trajectories averaged over each period; from all 20 frames and
-    from every 8th frame, as transport_estimators.py does with 0.02 s frames),
-    Eq. 6 of the drum boxes minus the period-mean flux paired period by
-    period, and per phase bin the grains in the column and their summed
-    drum-frame v_z.
-Errors: drumseg's blocking scan (`drumseg.blocking_error`); each value is
-[mean, se, window too short] (None: drumseg gives no such flag for the
-frames' estimates). Boxes: drumseg's Q_z,j grid (`drumseg.flow_boxes`).
+    frames), the transport (stroboscopic) Q̄,
+    drumseg's period-mean Eulerian Q̄ (Eq. 6 of the trajectories averaged
+    over each period, analysis/period_mean.h) and its paired difference from
+    the frames' drum-box Eq. 6, period by period;
+  - a diagnostic drumseg does not compute: per phase bin the grains in the
+    column and their summed drum-frame v_z.
+Errors: drumseg's blocking scan; each value is [mean, se, window too short]
+(None: drumseg gives no such flag for the frames' estimates and the paired
+difference). Boxes: drumseg's Q_z,j grid (`drumseg.flow_boxes`).
 """
 import json
 import sys
@@ -27,7 +26,12 @@ import h5py
 import numpy as np
 
 import drumseg  # PYTHONPATH=build/python
-from transport_estimators import L_Z, blocking_mean_se, in_column, period_mean_series
+
+HALF_WIDTH, L_Z, COUNT = (drumseg.flow_boxes[k] for k in ("half_width_m", "height_m", "count"))
+
+
+def in_column(x, z):
+    return (np.abs(x) < HALF_WIDTH) & (z >= 0.0) & (z < COUNT * L_Z)
 
 
 def drumseg_estimates(path, t_from):
@@ -43,6 +47,12 @@ def drumseg_estimates(path, t_from):
         out["frames_" + name.split("-")[1]] = [e["from_frames"]["Qbar"], e["from_frames"]["std_error"], None]
     t = flow["transport"]
     out["stroboscopic"] = [t["Qbar"], t["std_error"], t["window_too_short"]]
+    pm = flow["period-mean-eulerian"]
+    if "unavailable" in pm:
+        sys.exit(f"{path}: {pm['unavailable']}")
+    out["period_mean_eulerian"] = [pm["Qbar"], pm["std_error"], pm["window_too_short"]]
+    paired = pm["frames_minus_paired"]["eulerian-drum"]
+    out["frames_drum_minus_period_mean"] = [paired["Qbar"], paired["std_error"], None]
     return out
 
 
@@ -61,18 +71,8 @@ def main():
     per = int(round(1.0 / (frequency * frame_dt)))
     m = in_column(x, z)
     rel = vz * m  # drum boxes, drum-frame v_z
-    sub = per * 2 // 5  # every 8th frame, 5 frames per 2 periods as 0.02 s frames
     res = {"file": path, "from_s": t_from, "frames": len(x), "frames_per_period": per}
     res.update(drumseg_estimates(path, t_from))
-    res["period_mean_eulerian_20_frames"] = blocking_mean_se(period_mean_series(x, z, per, frame_dt), per * frame_dt)
-    res["period_mean_eulerian_5_frames_per_2T"] = blocking_mean_se(
-        period_mean_series(x[::sub], z[::sub], 5, frame_dt * sub), 5 * sub * frame_dt)
-    # Paired difference, period by period: the drum boxes' Eq. 6 flux of the
-    # frames minus the period-mean Eulerian flux of the same period.
-    n = len(x) // per
-    eq6_per_period = (rel.sum(1) / L_Z)[:n * per].reshape(n, per).mean(1)[:-1]
-    res["frames_drum_minus_period_mean"] = blocking_mean_se(
-        eq6_per_period - period_mean_series(x, z, per, frame_dt), per * frame_dt)
     bins = np.round(phase / (2 * np.pi) * per).astype(int) % per
     n_col, flux = m.sum(1), rel.sum(1) / L_Z
     res["phase_bins"] = [{"phase_over_2pi": b / per, "grains_in_column": float(n_col[bins == b].mean()),

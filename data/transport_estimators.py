@@ -9,25 +9,24 @@ sets beside each other
   - the report's in-situ Q̄ (its eulerian-lab estimate; an older report's
     "in-situ") and drumseg's transport (stroboscopic) Q̄ of the same window
     (`drumseg.analyze(path, from_=..., to=...)`, analysis/flow_rate.h);
-  - a diagnostic drumseg does not compute, the period-mean Eulerian Q̄: each
-    grain's position averaged over the frames of one phase cycle (k frames
-    spanning a whole number of periods: 5 frames of 0.02 s = 2 periods at
-    20 Hz), then Eq. 6's flux of these smoothed trajectories: sum over the
-    grains in box j (by their cycle-mean position) of
-    (z̄_{g+1} - z̄_g) / (k dt) / L_z. It is Eq. 6 with the motion inside a
-    period removed.
-Standard errors are drumseg's blocking scan (`drumseg.blocking_error`, the
-rule of analysis/blocking.h); each value is [mean, se, window too short]. If
-the period-mean Eulerian Q̄ agrees with the stroboscopic one and not with the
-in-situ one, the in-situ - stroboscopic difference comes from correlations
-inside a period (the bounce), not from the two estimators sampling
-different grains.
+  - drumseg's period-mean Eulerian Q̄ of the same window (its
+    "period-mean-eulerian" estimate, analysis/period_mean.h): each grain's
+    position averaged over cycles of k frames spanning a whole number of
+    periods (5 frames of 0.02 s = 2 periods at 20 Hz), then Eq. 6's flux of
+    these smoothed trajectories. It is Eq. 6 with the motion inside a period
+    removed.
+Standard errors are drumseg's (the blocking scan, analysis/blocking.h); each
+value is [mean, se, window too short]. If the period-mean Eulerian Q̄
+agrees with the stroboscopic one and not with the in-situ one, the in-situ -
+stroboscopic difference comes from correlations inside a period (the
+bounce), not from the two estimators sampling different grains.
 
 Writes OUT_DIR/estimators.json, OUT_DIR/estimators.md (a table) and, with
 gnuplot, OUT_DIR/estimators.png (the three Q̄ against Phi for each mu; the
 report's runs only, the checks' runs are in the table).
 Boxes: drumseg's Q_z,j grid (`drumseg.flow_boxes`) on the centre line from
-the drum bottom.
+the drum bottom. The in-situ − period-mean column combines the two errors as
+if independent (hypot).
 """
 import json
 import math
@@ -35,57 +34,25 @@ import os
 import subprocess
 import sys
 
-import h5py
-import numpy as np
-
 import drumseg  # PYTHONPATH=build/python
 
-HALF_WIDTH, L_Z, COUNT = (drumseg.flow_boxes[k] for k in ("half_width_m", "height_m", "count"))
+COUNT, HALF_WIDTH, L_Z = (drumseg.flow_boxes[k] for k in ("count", "half_width_m", "height_m"))
 
 
-def in_column(x, z):
-    return (np.abs(x) < HALF_WIDTH) & (z >= 0.0) & (z < COUNT * L_Z)
-
-
-def blocking_mean_se(series, spacing=math.nan):
-    """[mean, se, window too short] by drumseg's blocking rule (analysis/blocking.h)."""
-    e = drumseg.blocking_error(np.asarray(series, dtype=np.float64), spacing=spacing)
-    return [e["mean"], e["std_error"], e["window_too_short"]]
-
-
-def period_mean_series(x, z, k, frame_dt):
-    """Eq. 6 of the trajectories averaged over consecutive groups of k frames (one per cycle)."""
-    n = len(x) // k
-    xm, zm = (a[:n * k].reshape(n, k, -1).mean(1) for a in (x, z))
-    return ((zm[1:] - zm[:-1]) * in_column(xm, zm)[:-1]).sum(1) / (k * frame_dt) / L_Z
-
-
-def frames_per_cycle(frame_dt, frequency):
-    for k in range(1, 51):
-        periods = k * frame_dt * frequency
-        if abs(periods - round(periods)) < 1e-3:
-            return k
-    raise SystemExit(f"no whole number of periods in up to 50 frames of {frame_dt} s")
-
-
-def transport(path, t_from, t_to):
-    """[Q̄, se, window too short] of drumseg's transport estimate over [t_from, t_to]."""
-    e = drumseg.analyze(path, from_=t_from, to=t_to)["flow"]["transport"]
+def triple(e):
+    """[Q̄, se, window too short] of one of drumseg's estimates."""
     return [e["Qbar"], e["std_error"], e["window_too_short"]]
 
 
-def estimators(path, t_from, t_to, frequency):
-    with h5py.File(path, "r") as f:
-        pos = f["particles/grains/position"]
-        t = pos["time"][:]
-        i0, i1 = np.searchsorted(t, t_from - 1e-9), np.searchsorted(t, t_to + 1e-9)
-        x = pos["value"][i0:i1, :, 0].astype(np.float64)
-        z = pos["value"][i0:i1, :, 2].astype(np.float64)
-    frame_dt = float(t[1] - t[0])
-    k = frames_per_cycle(frame_dt, frequency)
-    return {"frames_per_cycle": k, "stroboscopic": transport(path, t_from, t_to),
-            "period_mean_eulerian": blocking_mean_se(period_mean_series(x, z, k, frame_dt), k * frame_dt),
-            "column_grains": float(in_column(x, z).sum(1).mean())}
+def estimators(path, t_from, t_to):
+    """drumseg's transport (stroboscopic) and period-mean Eulerian Q̄ over [t_from, t_to]."""
+    flow = drumseg.analyze(path, from_=t_from, to=t_to)["flow"]
+    pm = flow["period-mean-eulerian"]
+    if "unavailable" in pm:
+        print(f"transport_estimators: {path}: {pm['unavailable']}", file=sys.stderr)
+    return {"frames_per_cycle": pm["frames_per_cycle"], "stroboscopic": triple(flow["transport"]),
+            "period_mean_eulerian": triple(pm),
+            "column_grains": flow["eulerian-drum"]["column_grains"]}
 
 
 # A report.json of an older drumseg: "in-situ" (drum boxes summing lab v_z;
@@ -121,7 +88,7 @@ def main():
             if not os.path.exists(r["file"]):
                 print(f"transport_estimators: {r['file']} is gone, skipped", file=sys.stderr)
                 continue
-            e = estimators(r["file"], r["time_s"]["from"], r["time_s"]["to"], r["frequency_hz"])
+            e = estimators(r["file"], r["time_s"]["from"], r["time_s"]["to"])
             e.update(file=r["file"], case=r["case"], mu=r["mu"], Phi_measured=r["Phi_measured"],
                      window_s=[r["time_s"]["from"], r["time_s"]["to"]], in_situ=estimate(r, "eulerian-lab"),
                      stroboscopic_report=estimate(r, "transport"))

@@ -19,7 +19,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 namespace {
 
 constexpr EstimateKind kEstimateKinds[] = {EstimateKind::transport, EstimateKind::eulerian_lab,
-                                           EstimateKind::eulerian_drum, EstimateKind::frames_mixed,
+                                           EstimateKind::eulerian_drum, EstimateKind::period_mean_eulerian,
+                                           EstimateKind::frames_mixed,
                                            EstimateKind::in_situ_mixed};
 
 // An enum field read through its from_string, the error naming the field.
@@ -192,6 +193,7 @@ const char* to_string(EstimateKind k) {
     case EstimateKind::transport: return "transport";
     case EstimateKind::eulerian_lab: return "eulerian-lab";
     case EstimateKind::eulerian_drum: return "eulerian-drum";
+    case EstimateKind::period_mean_eulerian: return "period-mean-eulerian";
     case EstimateKind::frames_mixed: return "frames (mixed)";
     case EstimateKind::in_situ_mixed: return "in-situ (mixed)";
   }
@@ -205,7 +207,7 @@ EstimateKind estimate_kind_from(const std::string& text) {
   if (text == "stroboscopic") return EstimateKind::transport;
   if (text == "frames") return EstimateKind::frames_mixed;
   if (text == "in-situ") return EstimateKind::in_situ_mixed;
-  throw std::invalid_argument("\"" + text + "\" is not one of transport, eulerian-lab, eulerian-drum, "
+  throw std::invalid_argument("\"" + text + "\" is not one of transport, eulerian-lab, eulerian-drum, period-mean-eulerian, "
                               "frames (mixed), in-situ (mixed) (or an older stroboscopic, frames, in-situ)");
 }
 
@@ -214,6 +216,7 @@ EstimateKind estimate_kind_of(analysis::FlowEstimator e) {
     case analysis::FlowEstimator::transport: return EstimateKind::transport;
     case analysis::FlowEstimator::eulerian_lab: return EstimateKind::eulerian_lab;
     case analysis::FlowEstimator::eulerian_drum: return EstimateKind::eulerian_drum;
+    case analysis::FlowEstimator::period_mean_eulerian: return EstimateKind::period_mean_eulerian;
   }
   return EstimateKind::transport;
 }

@@ -30,12 +30,12 @@
 
 namespace drumseg::report {
 
-// An estimate of Q̄ in report.json: today's three estimators
+// An estimate of Q̄ in report.json: today's four estimators
 // (analysis/flow_rate.h), or the two mixed-frame ones of an older drumseg
 // (its "frames" and "in-situ": drum boxes with lab v_z), whose "stroboscopic"
 // is today's transport.
-enum class EstimateKind { transport, eulerian_lab, eulerian_drum, frames_mixed, in_situ_mixed };
-// "transport", "eulerian-lab", "eulerian-drum", "frames (mixed)", "in-situ (mixed)".
+enum class EstimateKind { transport, eulerian_lab, eulerian_drum, period_mean_eulerian, frames_mixed, in_situ_mixed };
+// "transport", "eulerian-lab", "eulerian-drum", "period-mean-eulerian", "frames (mixed)", "in-situ (mixed)".
 const char* to_string(EstimateKind k);
 // The inverse of to_string, and the older names; throws std::invalid_argument
 // naming the text and the allowed ones.

@@ -1,4 +1,4 @@
-// The three estimators of Q̄ (analysis/flow_rate.h) computed from frames by
+// The four estimators of Q̄ (analysis/flow_rate.h) computed from frames by
 // analysis::analyze, on kinematic trajectories with closed-form answers,
 // sampled at many uniform phases of whole periods (20 Hz, Gamma = 2.4):
 //   a bed at rest in the drum            -> all three 0 in every box;
@@ -9,6 +9,12 @@
 //                                        -> both Eulerian the closed form, transport 0;
 //   a steady conveyor (a roll's up-stream)-> all three 5 u / L_z in every box;
 //   a bed shifted by less than a box     -> lab boxes see the shift, drum boxes do not.
+//   a rigid roll plus grains bouncing at the drive frequency in and out of
+//     the column                         -> period-mean-eulerian the roll's
+//                                           closed form, the Eulerian ones
+//                                           the roll plus the bounce;
+//   frames no cycle of whole periods fits -> no period-mean estimate, and an
+//                                           error when it is the one asked for.
 // Then the sources: a drumseg file's in-situ accumulators replace the
 // frames' Eulerian estimates (transport stays from the frames), and a
 // format-1 file's mixed in-situ flow rate is ignored.
@@ -210,6 +216,131 @@ TEST(FlowEstimators, BedShiftedByLessThanABoxMovesBetweenLabBoxesOnly) {
     EXPECT_NEAR(lab[j], j == 3 ? 6 * u / kLz : j == 4 ? 4 * u / kLz : 0.0, 1e-12) << j;
   }
   EXPECT_THROW(local_flow_rates(FlowRegions{}, FlowEstimator::transport, fr, lab), std::invalid_argument);
+}
+
+TEST(FlowEstimators, PeriodMeanEulerianKeepsTheRollAndRemovesTheBounce) {
+  // The roll: 720 grains evenly spaced on a ring of radius rho about
+  // (xc, zc) left of the column, turning ccw at Omega; the ring crosses the
+  // column |x| < L_x/2 on an arc cos(theta) >= (-xc - L_x/2) / rho going up,
+  // Delta z = 2 rho sin(theta0) per turn: Qbar = N Omega rho sin(theta0) / (pi L_z).
+  // The bounce: 24 grains at the column's right edge, x = L_x/2 - eps - B cos(w t),
+  // z = z_j + b sin(w t): inside only while cos(w t) > -eps/B, i.e. mostly
+  // while rising, with the drum (lab v_z adds A w cos(w t)). Their cycle
+  // means do not move: no period-mean flux.
+  const int ring = 720, bouncers = 24, per_period = 40;
+  const double omega = 0.5, rho = 0.035, xc = -0.03, zc = 0.06, hw = 0.01;
+  const double B = 0.003, eps = 1e-4, b = 0.001;
+  const AnalysisResult r = analyze_kinematics(ring + bouncers, [&](double t, Frame& fr) {
+    for (int i = 0; i < ring; ++i) {
+      const double th = 2 * kPi * i / ring + omega * t;
+      fr.x[i] = xc + rho * std::cos(th);
+      fr.y[i] = 0.01;
+      fr.z[i] = zc + rho * std::sin(th);
+      fr.vx[i] = -omega * rho * std::sin(th);
+      fr.vz[i] = omega * rho * std::cos(th);
+    }
+    for (int i = ring; i < ring + bouncers; ++i) {
+      fr.x[i] = hw - eps - B * std::cos(kW * t);
+      fr.y[i] = 0.01;
+      fr.z[i] = kLz * (3 + (i - ring) % 20 + 0.5) + b * std::sin(kW * t);
+      fr.vz[i] = b * kW * std::cos(kW * t);
+    }
+  }, per_period, 20);
+  const double sin0 = std::sqrt(1 - std::pow((-xc - hw) / rho, 2));
+  const double roll = ring * omega * rho * sin0 / (kPi * kLz);
+  // Mean over the frames' phases of cos(w t) while inside (a sum over the 40
+  // phases, which the integral sqrt(1 - (eps/B)^2) / pi approaches).
+  double inside_cos = 0;
+  for (int k = 0; k < per_period; ++k) {
+    const double c = std::cos(2 * kPi * (k + 0.5) / per_period);
+    if (c > -eps / B) inside_cos += c / per_period;
+  }
+  const double bounce_drum = bouncers * b * kW * inside_cos / kLz;
+  const double bounce_lab = bouncers * (b + kA) * kW * inside_cos / kLz;
+  const PeriodMeanEstimate& pm = r.period_mean;
+  EXPECT_EQ(pm.frames_per_cycle, per_period);
+  EXPECT_EQ(pm.estimate.samples, 19);
+  EXPECT_TRUE(pm.unavailable.empty()) << pm.unavailable;
+  EXPECT_NEAR(r.flow(FlowEstimator::period_mean_eulerian).q_bar, roll, 0.001 * roll);
+  EXPECT_NEAR(r.frames_drum.q_bar, roll + bounce_drum, 0.001 * roll);
+  EXPECT_NEAR(r.frames_lab.q_bar, roll + bounce_lab, 0.001 * roll);
+  ASSERT_GT(bounce_drum, 0.2 * roll);  // the bounce is well outside the tolerance
+  // Paired cycle by cycle, the frames' Eulerian minus the period-mean is the bounce's flux.
+  EXPECT_NEAR(pm.drum_minus.value, bounce_drum, 0.001 * roll);
+  EXPECT_NEAR(pm.lab_minus.value, bounce_lab, 0.001 * roll);
+  EXPECT_EQ(r.flow_used, FlowEstimator::transport);
+  const auto j = to_json(r)["flow"]["period-mean-eulerian"];
+  EXPECT_EQ(j["frames_per_cycle"], per_period);
+  EXPECT_EQ(j["source"], "frames");
+  EXPECT_DOUBLE_EQ(j["Qbar"].get<double>(), pm.estimate.q_bar);
+  EXPECT_DOUBLE_EQ(j["frames_minus_paired"]["eulerian-drum"]["Qbar"].get<double>(), pm.drum_minus.value);
+  EXPECT_FALSE(j.contains("unavailable"));
+}
+
+TEST(FlowEstimators, FramesPerCycleSpanWholePeriods) {
+  EXPECT_EQ(frames_per_cycle(0.02, 20.0), 5);    // 2 periods
+  EXPECT_EQ(frames_per_cycle(0.05, 20.0), 1);
+  EXPECT_EQ(frames_per_cycle(0.0025, 20.0), 20);
+  EXPECT_EQ(frames_per_cycle(0.0123, 20.0), 0);  // 0.246 periods: no k <= 64
+  EXPECT_EQ(frames_per_cycle(0.0, 20.0), 0);
+  EXPECT_EQ(frames_per_cycle(1.25e-4, 20.0), 0);  // 400 frames a period: more than 64
+  EXPECT_EQ(frames_per_cycle(1.25e-4, 20.0, 1024), 400);
+}
+
+// A bed at rest in frames `spacing` seconds apart (one frame left out at
+// `gap`, unless negative), analysed with `flow`.
+AnalysisResult analyze_rest(double spacing, int frames, FlowEstimator flow, int gap = -1) {
+  GrainTable g;
+  std::vector<Frame> list;
+  for (int i = 0; i < 4; ++i) {
+    g.id.push_back(i);
+    g.species.push_back(i % 2);
+    g.radius.push_back(0.002);
+    g.mass.push_back(1e-4);
+  }
+  for (int k = 0; k < frames; ++k) {
+    if (k == gap) continue;
+    Frame fr;
+    fr.time = k * spacing;
+    fr.phase = std::fmod(kW * fr.time, 2 * kPi);
+    fr.resize(4);
+    for (int i = 0; i < 4; ++i) {
+      fr.y[i] = 0.01;
+      fr.z[i] = 0.01 + 0.005 * i;
+    }
+    list.push_back(std::move(fr));
+  }
+  synthetic::VectorSource src(std::move(list), g);
+  AnalysisOptions o;
+  o.t_from = 0.0;
+  o.flow = flow;
+  return analyze(src, nullptr, RunMetadata{}, o);
+}
+
+TEST(FlowEstimators, PeriodMeanEulerianNeedsFramesThatSpanWholePeriods) {
+  const AnalysisResult r = analyze_rest(0.0123, 200, FlowEstimator::transport);
+  EXPECT_EQ(r.period_mean.estimate.samples, 0);
+  EXPECT_TRUE(r.period_mean.frames_unfit);
+  EXPECT_FALSE(std::isfinite(r.period_mean.estimate.std_error));
+  EXPECT_EQ(to_json(r)["flow"]["period-mean-eulerian"]["unavailable"], r.period_mean.unavailable);
+  try {
+    analyze_rest(0.0123, 200, FlowEstimator::period_mean_eulerian);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("output.frame_interval"), std::string::npos) << m;
+    EXPECT_NE(m.find("0.0123 s"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  // A missing frame breaks the cycles too.
+  const AnalysisResult gap = analyze_rest(0.02, 200, FlowEstimator::transport, 50);
+  EXPECT_TRUE(gap.period_mean.frames_unfit);
+  EXPECT_NE(gap.period_mean.unavailable.find("not equally spaced"), std::string::npos) << gap.period_mean.unavailable;
+  // Frames 0.02 s apart at 20 Hz: cycles of 5 frames, a bed at rest gives 0.
+  const AnalysisResult fit = analyze_rest(0.02, 200, FlowEstimator::period_mean_eulerian);
+  EXPECT_EQ(fit.period_mean.frames_per_cycle, 5);
+  EXPECT_EQ(fit.period_mean.estimate.samples, 39);
+  EXPECT_EQ(fit.used_flow().q_bar, 0.0);
 }
 
 TEST(FlowEstimators, NamesRoundTrip) {

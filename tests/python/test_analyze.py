@@ -20,7 +20,7 @@ def cli_summary(tmp_path, path, *options):
 def test_analyze_of_a_drumseg_file_is_its_summary_json(tmp_path, h5_path):
     module = drumseg.analyze(h5_path)
     assert_same(module, cli_summary(tmp_path, h5_path))
-    for estimator in ("transport", "eulerian-lab", "eulerian-drum"):
+    for estimator in ("transport", "eulerian-lab", "eulerian-drum", "period-mean-eulerian"):
         assert isinstance(module["flow"][estimator]["Qbar_j"], np.ndarray)
         assert len(module["flow"][estimator]["Qbar_j"]) == 25
 
@@ -108,19 +108,19 @@ def test_flow_boxes_are_the_grid_of_summary_jsons_qbar_j(h5_path):
     assert boxes["height_m"] > 0 and boxes["half_width_m"] > 0
 
 
-def test_period_mean_eulerian_of_grains_rising_steadily():
-    # The diagnostic of data/transport_estimators.py: three grains in the
-    # column rising at v give N v / L_z per cycle, whatever their jitter
-    # inside a cycle (it averages out over each cycle's k frames).
-    import os
-    import sys
-    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "data"))
-    import transport_estimators as te
-    k, dt, v, frames = 5, 0.01, 1e-3, 40
-    t = np.arange(frames) * dt
-    jitter = 1e-4 * np.sin(2 * np.pi * np.arange(frames) / k)[:, None]
-    z = 0.02 + v * t[:, None] + np.array([0.0, 0.004, 0.008])[None, :] + jitter
-    x = np.zeros_like(z)
-    series = te.period_mean_series(x, z, k, dt)
-    assert len(series) == frames // k - 1
-    np.testing.assert_allclose(series, 3 * v / te.L_Z, rtol=1e-9)
+def test_period_mean_eulerian_needs_frames_spanning_whole_periods(tmp_path):
+    # Frames 0.0123 s apart at 20 Hz: no cycle of whole periods. The estimate
+    # says why; asked for, it is the command line's one-line error (exit 2).
+    path = str(tmp_path / "bed.dump")
+    write_dump(path, frames=30, period=0.0123)
+    pm = drumseg.analyze(path, frame="drum")["flow"]["period-mean-eulerian"]
+    assert pm["samples"] == 0 and "output.frame_interval" in pm["unavailable"]
+    with pytest.raises(ValueError) as e:
+        drumseg.analyze(path, frame="drum", flow="period-mean-eulerian")
+    assert "output.frame_interval" in str(e.value)
+    assert str(e.value) == cli_error("analyze", path, "--out", tmp_path / "o", "--frame", "drum",
+                                     "--flow", "period-mean-eulerian")
+    # 0.01 s apart: cycles of 5 frames (one period).
+    write_dump(path, frames=30, period=0.01)
+    pm = drumseg.analyze(path, frame="drum", from_=0.0)["flow"]["period-mean-eulerian"]
+    assert pm["frames_per_cycle"] == 5 and pm["samples"] == 5 and "unavailable" not in pm
