@@ -376,12 +376,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
                        {"detector_window_s", json_number(r.steady_window)},
                        {"worst_drift", r.steady.found ? json_number(r.steady.drift) : nullptr}};
   j["mass_centres_m"] = r.centres;
-  j["filling"] = {{"H_f_m", json_number(r.filling.height)},
-                  {"phi_rad", json_number(r.filling.phi)},
-                  {"Phi_measured", json_number(r.filling.Phi)},
-                  {"Phi_nominal", json_number(r.nominal_Phi)},
-                  {"Phi_nominal_source", r.nominal_Phi_source},
-                  {"wall_grains", r.filling.wall_grains}};
+  j["filling"] = r.filling_summary();
   j["flow"] = flow_estimates_json(r);
   Json t;
   t["vertical"] = r.thresholds.vertical;

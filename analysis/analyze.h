@@ -114,6 +114,10 @@ struct AnalysisResult {
   MeasuredFilling filling{};    // window means (frames with a finite H_f)
   double nominal_Phi = 0;
   std::string nominal_Phi_source;  // "case.nominal_Phi", "case.target_Phi" (drumseg file) or "grain volume"
+  // filling and the nominal Phi, as summary.json's and report.json's "filling".
+  Filling filling_summary() const {
+    return {nominal_Phi, nominal_Phi_source, filling.Phi, filling.phi, filling.height, filling.wall_grains};
+  }
   FlowRateEstimate transport;                // from stroboscopic frame pairs
   FlowRateEstimate frames_lab, frames_drum;  // the Eulerian estimates from the frames
   PeriodMeanEstimate period_mean;            // Eq. 6 of cycle-mean trajectories (period_mean.h)

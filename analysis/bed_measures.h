@@ -18,6 +18,7 @@
 // filled_area_fraction(pi Phi) = area / (pi R^2).
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace drumseg::analysis {
@@ -35,6 +36,16 @@ struct MeasuredFilling {
   double phi;     // [rad]
   double Phi;
   long wall_grains;
+};
+
+// summary.json's and report.json's "filling" (json_fields.h): the measured
+// filling of a window (means; NaN without wall grains) and the nominal Phi
+// with where it came from.
+struct Filling {
+  double nominal_Phi = 0;
+  std::string nominal_Phi_source;
+  double Phi = 0, phi = 0, height = 0;  // Phi, phi [rad], H_f [m]
+  long wall_grains = 0;
 };
 
 MeasuredFilling measured_filling(const std::vector<double>& x, const std::vector<double>& z,

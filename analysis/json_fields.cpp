@@ -85,6 +85,24 @@ void from_json(const nlohmann::json& j, MassCentres& c) {
   c.n_heavy = c.n_light = 0;
 }
 
+void to_json(nlohmann::ordered_json& j, const Filling& f) {
+  j = {{"H_f_m", json_number(f.height)},
+       {"phi_rad", json_number(f.phi)},
+       {"Phi_measured", json_number(f.Phi)},
+       {"Phi_nominal", json_number(f.nominal_Phi)},
+       {"Phi_nominal_source", f.nominal_Phi_source},
+       {"wall_grains", f.wall_grains}};
+}
+
+void from_json(const nlohmann::json& j, Filling& f) {
+  f.height = number(j, "H_f_m");
+  f.phi = number(j, "phi_rad");
+  f.Phi = number(j, "Phi_measured");
+  f.nominal_Phi = number(j, "Phi_nominal");
+  f.nominal_Phi_source = text(j, "Phi_nominal_source");
+  f.wall_grains = integer(j, "wall_grains");
+}
+
 void to_json(nlohmann::ordered_json& j, const SegregationIndices& s) {
   j = {{"vertical", json_number(s.vertical)},
        {"radial", json_number(s.radial)},

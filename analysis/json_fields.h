@@ -97,6 +97,11 @@ void to_json(nlohmann::ordered_json& j, const MassCentres& c);
 void from_json(const nlohmann::json& j, MassCentres& c);
 void to_json(nlohmann::ordered_json& j, const SegregationIndices& s);
 void from_json(const nlohmann::json& j, SegregationIndices& s);
+// "filling" {H_f_m, phi_rad, Phi_measured, Phi_nominal, Phi_nominal_source,
+// wall_grains}.
+void to_json(nlohmann::ordered_json& j, const Filling& f);
+void from_json(const nlohmann::json& j, Filling& f);
+
 // "time_s" {first, last, from, to, window_source}; window_source absent or
 // empty: none (an older report.json), another unknown word refused.
 void to_json(nlohmann::ordered_json& j, const TimeWindow& t);

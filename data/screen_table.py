@@ -30,7 +30,7 @@ def cell(run, paper):
     same = run["pattern"] == paper["pattern"] and sense == paper["convection"]
     ran = run["time_s"]["last"]
     return (f"{run['pattern']}, {t['Qbar']:+.1f} ± {t['std_error']:.1f} ({t['claim']}), "
-            f"Φ {run['Phi_measured']:.2f}, N {run['grains']['heavy'] + run['grains']['light']}, "
+            f"Φ {run.get('filling', run)['Phi_measured']:.2f}, N {run['grains']['heavy'] + run['grains']['light']}, "
             f"{ran:.0f} s{' — **as the paper**' if same else ''}")
 
 

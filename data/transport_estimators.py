@@ -89,7 +89,7 @@ def main():
                 print(f"transport_estimators: {r['file']} is gone, skipped", file=sys.stderr)
                 continue
             e = estimators(r["file"], r["time_s"]["from"], r["time_s"]["to"])
-            e.update(file=r["file"], case=r["case"], mu=r["mu"], Phi_measured=r["Phi_measured"],
+            e.update(file=r["file"], case=r["case"], mu=r["mu"], Phi_measured=r.get("filling", r)["Phi_measured"],
                      window_s=[r["time_s"]["from"], r["time_s"]["to"]], in_situ=estimate(r, "eulerian-lab"),
                      stroboscopic_report=estimate(r, "transport"))
             rows.append(e)

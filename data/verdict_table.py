@@ -18,8 +18,8 @@ label used: the transport unless --flow said otherwise), the transport's own
 verdict against Eq. 4, the averaging window and the time to result.
 
 A documented reader of drumseg's output, not a second analysis: every claim
-and verdict comes from the report.json (runs[]: grains, Phi_nominal,
-Phi_measured, mu, pattern, theory.direction, verdict, time_s, parameters,
+and verdict comes from the report.json (runs[]: grains, filling.Phi_nominal,
+filling.Phi_measured (an older report.json: both at the top), mu, pattern, theory.direction, verdict, time_s, parameters,
 and per estimate estimates[]: name, Qbar, std_error, claim, direction and
 verdict, the
 rules of analysis/significance.h and analysis/theory_comparison.h). A
@@ -67,7 +67,8 @@ def table(rows, peers, paper):
     print("|" + "---|" * 15)
     for r in rows:
         n = r["grains"]["heavy"] + r["grains"]["light"]
-        nominal = r.get("Phi_nominal")
+        filling = r.get("filling", r)  # an older report.json: flat fields
+        nominal = filling.get("Phi_nominal")
         p = paper.get(round(nominal, 2)) if nominal else None
         paper_text = "—"
         if p:
@@ -90,7 +91,7 @@ def table(rows, peers, paper):
         stem = os.path.splitext(os.path.basename(r["file"]))[0]
         folder = os.path.basename(os.path.dirname(r["file"]))
         name = r["case"] if stem == r["case"] and folder != "cross" else f'{r["case"]} ({folder}/{stem})'
-        print(f'| {name} | {n} | {nominal:.2f} | {r["Phi_measured"]:.3f} | {r["mu"]:g} | {paper_text} '
+        print(f'| {name} | {n} | {nominal:.2f} | {filling["Phi_measured"]:.3f} | {r["mu"]:g} | {paper_text} '
               f'| {r["pattern"]} | {pm(qi, si)} ({ci}) | {pm(qs, ss)} ({cs}) | {peer_text} '
               f'| {theory} | {r["verdict"]} | {transport} | {window} | {time_text} |')
 

@@ -201,7 +201,7 @@ RunSummary summary_of(const std::string& path, const AnalysisResult& r, const Gr
   s.frames = r.frames;
   s.window_frames = r.window_frames;
   s.time = r.time();
-  s.filling = {r.nominal_Phi, r.nominal_Phi_source, r.filling.Phi, r.filling.phi, r.filling.height};
+  s.filling = r.filling_summary();
   s.drum.mu = r.mu;
   s.drum.gamma = r.gamma;
   s.drum.frequency = drum.frequency;

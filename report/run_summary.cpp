@@ -85,11 +85,7 @@ void write_file_and_filling(Json& j, const RunSummary& s) {
   j["grains"] = {{"heavy", s.heavy}, {"light", s.light}};
   j["frames"] = {{"read", s.frames}, {"in_window", s.window_frames}};
   j["time_s"] = s.time;
-  j["Phi_nominal"] = json_number(s.filling.nominal_Phi);
-  j["Phi_nominal_source"] = s.filling.nominal_Phi_source;
-  j["Phi_measured"] = json_number(s.filling.Phi);
-  j["phi_measured_rad"] = json_number(s.filling.phi);
-  j["H_f_m"] = json_number(s.filling.height);
+  j["filling"] = s.filling;
   j["mu"] = s.drum.mu;
   j["Gamma"] = s.drum.gamma;
   j["frequency_hz"] = s.drum.frequency;
@@ -137,11 +133,16 @@ void read_file_and_filling(const nlohmann::json& j, RunSummary& s) {
     s.window_frames = analysis::integer(f, "in_window");
   });
   s.time = analysis::field<analysis::TimeWindow>(j, "time_s");
-  s.filling.nominal_Phi = number(j, "Phi_nominal");
-  s.filling.nominal_Phi_source = text(j, "Phi_nominal_source");
-  s.filling.Phi = number(j, "Phi_measured");
-  s.filling.phi = number(j, "phi_measured_rad");
-  s.filling.height = number(j, "H_f_m");
+  if (j.contains("filling")) {
+    s.filling = analysis::field<Filling>(j, "filling");
+  } else {  // an older report.json: flat fields, no wall-grain count
+    s.filling.nominal_Phi = number(j, "Phi_nominal");
+    s.filling.nominal_Phi_source = text(j, "Phi_nominal_source");
+    s.filling.Phi = number(j, "Phi_measured");
+    s.filling.phi = number(j, "phi_measured_rad");
+    s.filling.height = number(j, "H_f_m");
+    s.filling.wall_grains = 0;
+  }
   s.drum.mu = number(j, "mu");
   s.drum.gamma = number(j, "Gamma");
   s.drum.frequency = number(j, "frequency_hz");

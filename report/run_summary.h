@@ -42,12 +42,9 @@ const char* to_string(EstimateKind k);
 EstimateKind estimate_kind_from(const std::string& text);
 EstimateKind estimate_kind_of(analysis::FlowEstimator e);
 
-// Nominal and measured filling (measured NaN: no wall grains).
-struct Filling {
-  double nominal_Phi = 0;
-  std::string nominal_Phi_source;
-  double Phi = 0, phi = 0, height = 0;  // Phi, phi [rad], H_f [m]
-};
+// Nominal and measured filling (measured NaN: no wall grains), "filling"
+// as in summary.json (analysis/bed_measures.h).
+using analysis::Filling;
 
 // The drum's parameters the theory needs, and the densities.
 struct DrumParameters {

@@ -233,15 +233,15 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_EQ(cw["theory"]["direction"], "cw");
   EXPECT_EQ(cw["measured_direction"], "cw");
   EXPECT_EQ(cw["paper_case"], "D");
-  EXPECT_DOUBLE_EQ(cw["Phi_nominal"].get<double>(), 0.95);
-  EXPECT_NEAR(cw["Phi_measured"].get<double>(), 0.9, 0.06);
+  EXPECT_DOUBLE_EQ(cw["filling"]["Phi_nominal"].get<double>(), 0.95);
+  EXPECT_NEAR(cw["filling"]["Phi_measured"].get<double>(), 0.9, 0.06);
   EXPECT_DOUBLE_EQ(cw["mu"].get<double>(), 0.28);
   EXPECT_DOUBLE_EQ(cw["Gamma"].get<double>(), 2.4);
   EXPECT_GT(cw["Qbar"].get<double>(), 0);
   EXPECT_GT(cw["Qbar"].get<double>(), 3 * cw["Qbar_std_error"].get<double>());
   EXPECT_NEAR(cw["Qbar"].get<double>(), cw["Qbar_plus"].get<double>() + cw["Qbar_minus"].get<double>(), 1e-9);
   // Eq. 4 at the measured phi, mu = 0.28, Gamma = 2.4 (branch 4b).
-  const double phi = cw["phi_measured_rad"].get<double>();
+  const double phi = cw["filling"]["phi_rad"].get<double>();
   EXPECT_NEAR(cw["theory"]["eq4_drive_over_mg"].get<double>(), 0.5 * (0.28 * 2.4 * std::sin(phi) - 1), 1e-12);
   // Mean grain mass: ratio = |drive| (rho_h + rho_l)/(rho_h - rho_l).
   EXPECT_NEAR(cw["theory"]["drive_buoyancy_ratio"].get<double>(),
@@ -283,8 +283,8 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_NEAR(z["theory_Phi"][0].get<double>(), 2 * std::atan(0.28 * 2.4) / std::numbers::pi, 1e-12);
   ASSERT_EQ(z["measured"].size(), 1u);
   EXPECT_EQ(z["measured"][0]["sense"], "ccw_to_cw");
-  EXPECT_GT(z["measured"][0]["interpolated_Phi"].get<double>(), ccw["Phi_measured"].get<double>());
-  EXPECT_LT(z["measured"][0]["interpolated_Phi"].get<double>(), cw["Phi_measured"].get<double>());
+  EXPECT_GT(z["measured"][0]["interpolated_Phi"].get<double>(), ccw["filling"]["Phi_measured"].get<double>());
+  EXPECT_LT(z["measured"][0]["interpolated_Phi"].get<double>(), cw["filling"]["Phi_measured"].get<double>());
   EXPECT_EQ(j["paper_reference"].size(), 4u);
   EXPECT_EQ(j["figures"]["fig6_wall_force_maps"]["files"].size(), 2u);
 }

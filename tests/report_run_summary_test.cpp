@@ -50,7 +50,7 @@ RunSummary sample() {
   s.frames = 400;
   s.window_frames = 200;
   s.time = {0.5, 30.0, 15.0, 29.5, drumseg::analysis::WindowSource::steady_state};
-  s.filling = {0.75, "case.target_Phi", 0.731, 2.04, kNaN};
+  s.filling = {0.75, "case.target_Phi", 0.731, 2.04, kNaN, 57};
   s.drum = {0.28, 2.4, 12.0, 9.81, 7900, 2500, "file config"};
   s.theory.eq4_over_mg = -0.1;
   s.theory.direction = Direction::cw;
@@ -140,13 +140,6 @@ TEST(ReportRunSummary, OlderEstimatorNamesAreReadAsToday) {
   EXPECT_STREQ(to_string(EstimateKind::in_situ_mixed), "in-situ (mixed)");
 }
 
-TEST(ReportRunSummary, EstimateNamesReadBackAndOthersAreRejected) {
-  for (const EstimateKind k : {EstimateKind::transport, EstimateKind::eulerian_lab, EstimateKind::eulerian_drum,
-                               EstimateKind::frames_mixed, EstimateKind::in_situ_mixed})
-    EXPECT_EQ(estimate_kind_from(to_string(k)), k);
-  EXPECT_THROW(estimate_kind_from("eulerian_lab"), std::invalid_argument);
-}
-
 // The message of the error reading j, or "" when it reads.
 std::string refusal(const nlohmann::ordered_json& j) {
   try {
@@ -155,6 +148,50 @@ std::string refusal(const nlohmann::ordered_json& j) {
     return e.what();
   }
   return "";
+}
+
+TEST(ReportRunSummary, FillingIsNestedWithSummaryJsonsNames) {
+  const auto j = written(sample());
+  ASSERT_TRUE(j.contains("filling"));
+  EXPECT_FALSE(j.contains("Phi_measured"));
+  drumseg::analysis::AnalysisResult r;
+  r.filling = {0.03, 1.9, 0.6, 40};
+  r.nominal_Phi = 0.62;
+  const auto summary = drumseg::analysis::to_json(r)["filling"];
+  std::vector<std::string> report_keys, summary_keys;
+  for (const auto& [k, v] : j["filling"].items()) report_keys.push_back(k);
+  for (const auto& [k, v] : summary.items()) summary_keys.push_back(k);
+  EXPECT_EQ(report_keys, summary_keys);
+  EXPECT_EQ(j["filling"]["wall_grains"], 57);
+  EXPECT_EQ(summary["Phi_measured"], 0.6);
+  EXPECT_EQ(read_back(j).filling.wall_grains, 57);
+}
+
+TEST(ReportRunSummary, AnOlderReportsFlatFillingIsRead) {
+  auto j = written(sample());
+  j.erase("filling");
+  j["Phi_nominal"] = 0.75;
+  j["Phi_nominal_source"] = "case.target_Phi";
+  j["Phi_measured"] = 0.731;
+  j["phi_measured_rad"] = 2.04;
+  j["H_f_m"] = nullptr;
+  const RunSummary b = read_back(j);
+  EXPECT_DOUBLE_EQ(b.filling.nominal_Phi, 0.75);
+  EXPECT_EQ(b.filling.nominal_Phi_source, "case.target_Phi");
+  EXPECT_DOUBLE_EQ(b.filling.Phi, 0.731);
+  EXPECT_DOUBLE_EQ(b.filling.phi, 2.04);
+  EXPECT_TRUE(std::isnan(b.filling.height));
+  EXPECT_EQ(b.filling.wall_grains, 0);  // not in older files
+  j.erase("Phi_measured");
+  EXPECT_NE(refusal(j).find("Phi_measured: missing"), std::string::npos) << refusal(j);
+}
+
+TEST(ReportRunSummary, EstimateNamesReadBackAndOthersAreRejected) {
+  for (const EstimateKind k : {EstimateKind::transport, EstimateKind::eulerian_lab, EstimateKind::eulerian_drum,
+                               EstimateKind::period_mean_eulerian, EstimateKind::frames_mixed,
+                               EstimateKind::in_situ_mixed})
+    EXPECT_EQ(estimate_kind_from(to_string(k)), k);
+  EXPECT_THROW(estimate_kind_from("eulerian_lab"), std::invalid_argument);
 }
 
 TEST(ReportRunSummary, AMissingFieldIsRefusedByName) {
