@@ -29,6 +29,7 @@
 #include "analysis/options.h"
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 
 namespace drumseg::app {
 namespace {
@@ -157,11 +158,13 @@ void write_wall_files(const fs::path& out_dir, const AnalysisResult& r) {
 }  // namespace
 
 int run_analyze(const Args& args) {
-  po::options_description opts("analyze options");
-  opts.add_options()("file", po::value<std::string>(), "trajectory file (drumseg .h5, or a LAMMPS dump, plain or gzip)")(
-      "out", po::value<std::string>(), "output directory (created)")(
-      "force", po::bool_switch(), "overwrite the files of an existing output directory")(
-      "track", po::value<std::string>(), "ids of grains whose trajectories to write (default: first heavy and light)");
+  const OptionTable table = {
+      text("file", "trajectory file (drumseg .h5, or a LAMMPS dump, plain or gzip)"),
+      text("out", "output directory (created)"),
+      flag("force", "overwrite the files of an existing output directory"),
+      text("track", "ids of grains whose trajectories to write (default: first heavy and light)"),
+  };
+  po::options_description opts = describe("analyze options", table);
   opts.add(analysis_options()).add(classifier_options()).add(reader_options());
   po::positional_options_description positional;
   positional.add("file", 1);
@@ -171,6 +174,7 @@ int run_analyze(const Args& args) {
     return 0;
   }
   const auto& vm = parsed.vm;
+  check(vm, table);
   if (!vm.count("file")) throw UsageError("no trajectory file given (drumseg analyze FILE --out DIR)");
   if (!vm.count("out")) throw UsageError("--out DIR is required");
   const std::string file = vm["file"].as<std::string>();
@@ -179,7 +183,7 @@ int run_analyze(const Args& args) {
   const AnalysisOptions options = analysis_options_from(vm);
   const ClassifierThresholds thresholds = thresholds_from(vm);
   if (!fs::exists(file)) throw UsageError(file + ": no such file");
-  check_output_directory(out_dir.string(), vm["force"].as<bool>());
+  check_output_directory(out_dir.string(), given(vm, "force"));
   fs::create_directories(out_dir);
 
   auto frames = open_frames(file, dump);

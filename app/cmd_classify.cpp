@@ -24,15 +24,18 @@
 #include "analysis/options.h"
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 
 namespace drumseg::app {
 
 using namespace drumseg::analysis;
 
 int run_classify(const Args& args) {
-  po::options_description opts("classify options");
-  opts.add_options()("file", po::value<std::vector<std::string>>(), "trajectory files")(
-      "json", po::bool_switch(), "print a JSON array instead of one line per file");
+  const OptionTable table = {
+      texts("file", "trajectory files"),
+      flag("json", "print a JSON array instead of one line per file"),
+  };
+  po::options_description opts = describe("classify options", table);
   opts.add(analysis_options()).add(classifier_options()).add(reader_options());
   po::positional_options_description positional;
   positional.add("file", -1);
@@ -42,12 +45,13 @@ int run_classify(const Args& args) {
     return 0;
   }
   const auto& vm = parsed.vm;
+  check(vm, table);
   if (!vm.count("file")) throw UsageError("no trajectory file given (drumseg classify FILE...)");
   const auto files = vm["file"].as<std::vector<std::string>>();
   const DumpOptions dump = dump_options_from(vm);
   const AnalysisOptions options = analysis_options_from(vm);
   const ClassifierThresholds thresholds = thresholds_from(vm);
-  const bool json = vm["json"].as<bool>();
+  const bool json = given(vm, "json");
 
   int code = 0;
   nlohmann::ordered_json array = nlohmann::ordered_json::array();

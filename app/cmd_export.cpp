@@ -20,6 +20,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 #include "run_support.h"
 #include "lammps_export.h"
 #include "sim/checkpoint.h"
@@ -60,19 +61,19 @@ void take_state(ExportRequest& r, const std::string& from_state, const po::varia
 // The export's options; nothing when --help was printed.
 std::optional<ExportRequest> parse_export(const Args& args) {
   ExportRequest r;
-  po::options_description run("Export options");
-  run.add_options()("out,o", po::value<std::string>(&r.out), "directory for the deck (required; created if missing)")(
-      "force", "overwrite the files of an earlier export in --out")(
-      "duration", po::value<double>(), "simulated time of vibration in the deck [s] (default: run.duration)")(
-      "dump-interval", po::value<double>(),
-      "simulated time between dump frames [s] (default: output.frame_interval, 0.01)")(
-      "from-state", po::value<std::string>(),
-      "the bed of this state or run file instead of a pour (its config, with the keys given here on top), "
-      "continued at its time and phase")(
-      "threads", po::value<int>(&r.threads)->default_value(1), "OpenMP threads for drumseg's pour and settle")(
-      "quiet,q", "no progress output on stderr");
+  const OptionTable table = {
+      text("out,o", "directory for the deck (required; created if missing)"),
+      flag("force", "overwrite the files of an earlier export in --out"),
+      open_below(real("duration", 0.0, 1e6, "", "simulated time of vibration in the deck [s] (default: run.duration)")),
+      open_below(real("dump-interval", 0.0, 1e6, "",
+                      "simulated time between dump frames [s] (default: output.frame_interval, 0.01)")),
+      text("from-state", "the bed of this state or run file instead of a pour (its config, with the keys given "
+                         "here on top), continued at its time and phase"),
+      integer("threads", 1, 1024, "1", "OpenMP threads for drumseg's pour and settle"),
+      flag("quiet,q", "no progress output on stderr"),
+  };
   po::options_description all;
-  all.add(run).add(sim::sim_options(r.config));
+  all.add(describe("Export options", table)).add(sim::sim_options(r.config));
   const std::string usage =
       "drumseg export lammps (--config CASE.ini | --from-state STATE.h5 --duration S) --out DIR [--force] "
       "[--duration S] [--dump-interval S] [--threads N] [sim options]";
@@ -87,15 +88,17 @@ std::optional<ExportRequest> parse_export(const Args& args) {
     print_help(std::cout, usage, all);
     return std::nullopt;
   }
+  check(p.vm, table);
+  r.out = text_value(p.vm, "out");
   if (r.out.empty()) throw UsageError("--out is required");
-  check_range("--threads", r.threads, 1, 1024);
+  r.threads = p.vm["threads"].as<int>();
   sim::finish_options(r.config, p.vm);
   if (p.vm.count("from-state")) take_state(r, p.vm["from-state"].as<std::string>(), p.vm);
   if (r.state) r.deck.start_time = r.state->time;
   r.deck.duration = p.vm.count("duration") ? p.vm["duration"].as<double>() : r.config.duration;
   r.deck.dump_interval = p.vm.count("dump-interval") ? p.vm["dump-interval"].as<double>() : r.config.frame_interval;
-  r.quiet = p.vm.count("quiet") > 0;
-  r.force = p.vm.count("force") > 0;
+  r.quiet = given(p.vm, "quiet");
+  r.force = given(p.vm, "force");
   return r;
 }
 

@@ -19,6 +19,7 @@
 #include "analysis/options.h"
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 #include "plots/animation.h"
 #include "plots/fig8b.h"
 #include "plots/terminal.h"
@@ -58,11 +59,14 @@ void check_out(const std::string& figure, const std::string& out, bool force) {
 }
 
 int plot_fig8b(const Args& args) {
-  po::options_description opts("plot fig8b options");
-  opts.add_options()("figure", po::value<std::string>(), "fig8b")("out", po::value<std::string>(), "output file")(
-      "mu", po::value<std::string>()->default_value("0.1,0.28"), "friction coefficients, comma list (1 to 6)")(
-      "gamma", po::value<double>()->default_value(2.4, "2.4"), "Gamma = A (2 pi f)^2 / g")(
-      "force", po::bool_switch(), "overwrite an existing output file");
+  const OptionTable table = {
+      text("figure", "fig8b"),
+      text("out", "output file"),
+      text("mu", "friction coefficients, comma list (1 to 6), each in [0, 10]", "0.1,0.28"),
+      real("gamma", 1e-6, 100.0, "2.4", "Gamma = A (2 pi f)^2 / g"),
+      flag("force", "overwrite an existing output file"),
+  };
+  const po::options_description opts = describe("plot fig8b options", table);
   po::positional_options_description positional;
   positional.add("figure", 1);
   const Parsed parsed = parse_command(args, opts, &positional);
@@ -71,29 +75,33 @@ int plot_fig8b(const Args& args) {
     return 0;
   }
   const auto& vm = parsed.vm;
+  check(vm, table);
   if (!vm.count("out")) throw UsageError("--out FILE is required");
   const std::string out = vm["out"].as<std::string>();
-  check_out("fig8b", out, vm["force"].as<bool>());
+  check_out("fig8b", out, given(vm, "force"));
   const std::vector<double> mus = parse_number_list("mu", vm["mu"].as<std::string>(), 0.0, 10.0);
   if (mus.empty() || mus.size() > 6) throw UsageError("mu: give 1 to 6 values");
-  for (const double m : mus) check_range("mu", m, 0.0, 10.0);
   const double gamma = vm["gamma"].as<double>();
-  check_range("gamma", gamma, 1e-6, 100.0);
   plots::plot_fig8b(out, mus, gamma);
   std::cout << "wrote " << out << "\n";
   return 0;
 }
 
-// The options of `drumseg plot FIGURE`.
+// The own options of `drumseg plot FIGURE`.
+OptionTable plot_table(const std::string& figure) {
+  return {
+      text("figure", "the figure"),
+      texts("run", figure == "fig10" ? "runs: trajectories or report.json files" : "trajectory files"),
+      text("out", "output file (.png, .pdf, .svg; .gif for animation)"),
+      flag("force", "overwrite an existing output file"),
+      integer("frames", 1, 2000, "48", "animation: at most this many frames"),
+      real("delay", 0.01, 600.0, "0.1", "animation: seconds per frame"),
+  };
+}
+
+// Its options and the shared analysis, classifier and reader options.
 po::options_description plot_options(const std::string& figure) {
-  po::options_description opts("plot options");
-  opts.add_options()("figure", po::value<std::string>(), "the figure")(
-      "run", po::value<std::vector<std::string>>(),
-      figure == "fig10" ? "runs: trajectories or report.json files" : "trajectory files")(
-      "out", po::value<std::string>(), "output file (.png, .pdf, .svg; .gif for animation)")(
-      "force", po::bool_switch(), "overwrite an existing output file")(
-      "frames", po::value<int>()->default_value(48), "animation: at most this many frames, in [1, 2000]")(
-      "delay", po::value<double>()->default_value(0.1, "0.1"), "animation: seconds per frame, in [0.01, 600]");
+  po::options_description opts = describe("plot options", plot_table(figure));
   opts.add(analysis::analysis_options()).add(analysis::classifier_options()).add(analysis::reader_options());
   return opts;
 }
@@ -105,10 +113,7 @@ ReportOptions report_options_from(const po::variables_map& vm) {
   o.analysis = analysis::analysis_options_from(vm);
   o.thresholds = analysis::thresholds_from(vm);
   o.animation_frames = vm["frames"].as<int>();
-  check_range("frames", o.animation_frames, 1, 2000);
   o.animation_delay = vm["delay"].as<double>();
-  check_range("delay", o.animation_delay, 0.01, 600.0);
-
   return o;
 }
 
@@ -207,10 +212,11 @@ int run_plot(const Args& args) {
     return 0;
   }
   const auto& vm = parsed.vm;
+  check(vm, plot_table(figure));
   if (!vm.count("out")) throw UsageError("--out FILE is required");
   if (!vm.count("run")) throw UsageError("no input given (drumseg plot " + figure + " --out FILE RUN...)");
   const std::string out = vm["out"].as<std::string>();
-  check_out(figure, out, vm["force"].as<bool>());
+  check_out(figure, out, given(vm, "force"));
   const auto runs = vm["run"].as<std::vector<std::string>>();
   for (const auto& r : runs)
     if (!fs::exists(r)) throw UsageError(r + ": no such file");

@@ -19,6 +19,7 @@
 #include "analysis/open_trajectory.h"
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 #include "job_runner.h"
 #include "paper_cases.h"
 #include "report/write_report.h"
@@ -51,7 +52,7 @@ struct CaseRun {
   bool skip = false;
 };
 
-std::string text(double v) {
+std::string number_text(double v) {
   std::ostringstream s;
   s << v;
   return s.str();
@@ -60,7 +61,7 @@ std::string text(double v) {
 // The keys every new reproduce run sets, whatever its start.
 std::vector<std::string> run_keys(const Settings& s, const std::string& name) {
   return {"--threads", std::to_string(s.threads), "--case.name", name, "--output.wall_sample_interval", "0",
-          "--output.checkpoint_interval", "30", "--contact.friction", text(s.mu), "--contact.wall_friction", "-1"};
+          "--output.checkpoint_interval", "30", "--contact.friction", number_text(s.mu), "--contact.wall_friction", "-1"};
 }
 
 CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::vector<ShippedState>& states,
@@ -84,10 +85,10 @@ CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::v
   std::vector<std::string> argv{exe, "simulate", "--out", r.path};
   const ShippedState* state = s.from_scratch || s.full ? nullptr : state_for_case(pc, states);
   if (state) {
-    argv.insert(argv.end(), {"--from-state", state->path, "--duration", text(s.duration),
+    argv.insert(argv.end(), {"--from-state", state->path, "--duration", number_text(s.duration),
                              "--output.frame_interval", "0.02"});
-    r.start = "continues " + state->path + " (t = " + text(state->time) + " s" +
-              (state->complete() ? "" : ", in progress") + ") for " + text(s.duration) + " s";
+    r.start = "continues " + state->path + " (t = " + number_text(state->time) + " s" +
+              (state->complete() ? "" : ", in progress") + ") for " + number_text(s.duration) + " s";
     r.cost = double(state->grains) * s.duration;
   } else {
     c.duration = s.full ? pc.stable_from + 25.0 : s.duration;  // 500 periods at 20 Hz = 25 s
@@ -98,7 +99,7 @@ CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::v
     if (!fs::exists(ini)) throw std::runtime_error("cannot write " + ini);
     argv.insert(argv.end(), {"--config", ini});
     r.start = std::string(s.full || s.from_scratch ? "" : "no shipped state in " + s.states + ": ") +
-              "poured and settled, then " + text(c.duration) + " s";
+              "poured and settled, then " + number_text(c.duration) + " s";
     r.cost = double(pc.n_heavy + pc.n_light) * c.duration;
   }
   if (s.force) argv.push_back("--force");
@@ -125,21 +126,22 @@ void print_case_lines(const std::vector<std::string>& runs) {
 std::optional<Settings> parse_settings(const Args& args) {
   Settings s;
   s.jobs = std::min(4, std::max(1, int(std::thread::hardware_concurrency())));
-  po::options_description opts("Reproduce options");
-  opts.add_options()("out,o", po::value<std::string>(&s.out), "output directory (required)")(
-      "states", po::value<std::string>(&s.states)->default_value(s.states),
-      "developed states to continue (data/ship_states.sh; one per case is chosen: complete, the paper's Phi, "
-      "seed 1, latest)")(
-      "cases", po::value<std::string>(&s.cases)->default_value(s.cases), "the paper's cases to run, e.g. BD")(
-      "from-scratch", "pour and settle each case instead of continuing a shipped state")(
-      "full", "the paper's durations from the pour: average from its stable times (30-130 s) over 500 periods")(
-      "duration", po::value<double>(&s.duration)->default_value(5.0), "simulated seconds per case (default run)")(
-      "average-from", po::value<double>(&s.average_from)->default_value(1.0),
-      "start of the in-situ averages [s] (--from-scratch)")(
-      "mu", po::value<double>(&s.mu)->default_value(0.28, "0.28"), "friction coefficient, grain-grain and grain-wall")(
-      "jobs", po::value<int>(&s.jobs)->default_value(s.jobs), "cases run side by side (default: the cores, up to 4)")(
-      "threads", po::value<int>(&s.threads)->default_value(1), "OpenMP threads per case")(
-      "force", "rerun every case, overwriting earlier runs")("quiet,q", "no progress output");
+  const OptionTable table = {
+      text("out,o", "output directory (required)"),
+      text("states", "developed states to continue (data/ship_states.sh; one per case is chosen: complete, the "
+                     "paper's Phi, seed 1, latest)", s.states),
+      text("cases", "the paper's cases to run, e.g. BD", s.cases),
+      flag("from-scratch", "pour and settle each case instead of continuing a shipped state"),
+      flag("full", "the paper's durations from the pour: average from its stable times (30-130 s) over 500 periods"),
+      real("duration", 0.05, 1e5, "5", "simulated seconds per case (default run)"),
+      real("average-from", 0.0, 1e5, "1", "start of the in-situ averages [s] (--from-scratch)"),
+      real("mu", 0.0, 10.0, "0.28", "friction coefficient, grain-grain and grain-wall"),
+      integer("jobs", 1, 64, std::to_string(s.jobs), "cases run side by side (default: the cores, up to 4)"),
+      integer("threads", 1, 1024, "1", "OpenMP threads per case"),
+      flag("force", "rerun every case, overwriting earlier runs"),
+      flag("quiet,q", "no progress output"),
+  };
+  const po::options_description opts = describe("Reproduce options", table);
   const Parsed p = parse_command(args, opts);
   if (p.help) {
     print_help(std::cout,
@@ -148,21 +150,25 @@ std::optional<Settings> parse_settings(const Args& args) {
                opts);
     return std::nullopt;
   }
+  check(p.vm, table);
+  s.out = text_value(p.vm, "out");
   if (s.out.empty()) throw UsageError("--out is required");
-  check_range("--duration", s.duration, 0.05, 1e5);
-  check_range("--average-from", s.average_from, 0.0, 1e5);
-  check_range("--mu", s.mu, 0.0, 10.0);
-  check_range("--jobs", s.jobs, 1, 64);
-  check_range("--threads", s.threads, 1, 1024);
-  s.full = p.vm.count("full") > 0;
-  s.from_scratch = p.vm.count("from-scratch") > 0;
-  s.force = p.vm.count("force") > 0;
-  s.quiet = p.vm.count("quiet") > 0;
+  s.states = text_value(p.vm, "states");
+  s.cases = text_value(p.vm, "cases");
+  s.duration = p.vm["duration"].as<double>();
+  s.average_from = p.vm["average-from"].as<double>();
+  s.mu = p.vm["mu"].as<double>();
+  s.jobs = p.vm["jobs"].as<int>();
+  s.threads = p.vm["threads"].as<int>();
+  s.full = given(p.vm, "full");
+  s.from_scratch = given(p.vm, "from-scratch");
+  s.force = given(p.vm, "force");
+  s.quiet = given(p.vm, "quiet");
   if (s.cases.empty() || s.cases.find_first_not_of("ABCD") != std::string::npos)
     throw UsageError("--cases = '" + s.cases + "' is not allowed; allowed: letters of A, B, C, D (e.g. BD)");
   if (s.full && s.from_scratch) throw UsageError("--full and --from-scratch exclude each other (--full pours too)");
   if (s.from_scratch && s.average_from >= s.duration)
-    throw UsageError("--average-from = " + text(s.average_from) + " must be below --duration");
+    throw UsageError("--average-from = " + number_text(s.average_from) + " must be below --duration");
   if (!p.vm["states"].defaulted() && !fs::is_directory(s.states))
     throw UsageError("--states: " + s.states + " is not a directory");
   return s;

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 #include "run_support.h"
 #include "sim/trajectory_reader.h"
 
@@ -16,20 +17,18 @@ namespace drumseg::app {
 
 int run_simulate(const Args& args) {
   sim::SimConfig config;
-  po::options_description run("Run options");
-  std::string out;
-  int threads = 1;
-  run.add_options()("out,o", po::value<std::string>(&out), "output HDF5 trajectory (required); an .xdmf sidecar is written beside it")(
-      "duration", po::value<double>(), "simulated time of vibration [s] (overrides run.duration)")(
-      "resume", "continue an interrupted run in --out from its last checkpoint")(
-      "from-state", po::value<std::string>(),
-      "start from the grains of this state or run file instead of pouring (its config, with the keys given "
-      "here on top; same grains and drum) and run --duration more seconds")(
-      "force", "overwrite --out if it exists")("threads", po::value<int>(&threads)->default_value(1),
-                                               "OpenMP threads (results are bitwise reproducible per thread count)")(
-      "quiet,q", "no progress output on stderr");
+  const OptionTable table = {
+      text("out,o", "output HDF5 trajectory (required); an .xdmf sidecar is written beside it"),
+      real("duration", 0.0, 1e6, "", "simulated time of vibration [s] (overrides run.duration)"),
+      flag("resume", "continue an interrupted run in --out from its last checkpoint"),
+      text("from-state", "start from the grains of this state or run file instead of pouring (its config, with the "
+                         "keys given here on top; same grains and drum) and run --duration more seconds"),
+      flag("force", "overwrite --out if it exists"),
+      integer("threads", 1, 1024, "1", "OpenMP threads (results are bitwise reproducible per thread count)"),
+      flag("quiet,q", "no progress output on stderr"),
+  };
   po::options_description all;
-  all.add(run).add(sim::sim_options(config));
+  all.add(describe("Run options", table)).add(sim::sim_options(config));
   const Parsed p = parse_command(args, all);
   if (p.help) {
     print_help(std::cout,
@@ -38,14 +37,15 @@ int run_simulate(const Args& args) {
                all);
     return 0;
   }
+  check(p.vm, table);
+  const std::string out = text_value(p.vm, "out");
   if (out.empty()) throw UsageError("--out is required");
-  check_range("--threads", threads, 1, 1024);
   sim::RunOptions options;
   options.out = out;
-  options.threads = threads;
-  options.resume = p.vm.count("resume") > 0;
-  options.force = p.vm.count("force") > 0;
-  const bool quiet = p.vm.count("quiet") > 0;
+  options.threads = p.vm["threads"].as<int>();
+  options.resume = given(p.vm, "resume");
+  options.force = given(p.vm, "force");
+  const bool quiet = given(p.vm, "quiet");
   if (options.resume) {
     if (p.vm.count("from-state")) throw UsageError("--from-state and --resume exclude each other");
     if (!std::filesystem::exists(out)) throw UsageError("--resume: " + out + " does not exist");

@@ -7,6 +7,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 #include "sim/checkpoint.h"
 #include "sim/trajectory_reader.h"
 #include "sim/trajectory_writer.h"
@@ -14,12 +15,13 @@
 namespace drumseg::app {
 
 int run_state(const Args& args) {
-  po::options_description opts("state options");
-  std::string run, out, made_by;
-  opts.add_options()("run", po::value<std::string>(&run), "a drumseg run (HDF5) with a checkpoint")(
-      "out,o", po::value<std::string>(&out), "the state file to write (required)")(
-      "made-by", po::value<std::string>(&made_by),
-      "how the run was made (command, commit), stored as state.made_by")("force", "overwrite --out if it exists");
+  const OptionTable table = {
+      text("run", "a drumseg run (HDF5) with a checkpoint"),
+      text("out,o", "the state file to write (required)"),
+      text("made-by", "how the run was made (command, commit), stored as state.made_by"),
+      flag("force", "overwrite --out if it exists"),
+  };
+  const po::options_description opts = describe("state options", table);
   po::positional_options_description positional;
   positional.add("run", 1);
   const Parsed p = parse_command(args, opts, &positional);
@@ -27,10 +29,12 @@ int run_state(const Args& args) {
     print_help(std::cout, "drumseg state RUN.h5 --out STATE.h5 [--made-by TEXT] [--force]", opts);
     return 0;
   }
+  check(p.vm, table);
+  const std::string run = text_value(p.vm, "run"), out = text_value(p.vm, "out"), made_by = text_value(p.vm, "made-by");
   if (run.empty()) throw UsageError("no run given (drumseg state RUN.h5 --out STATE.h5)");
   if (out.empty()) throw UsageError("--out is required");
   if (!std::filesystem::is_regular_file(run)) throw UsageError(run + " is not a file");
-  if (std::filesystem::exists(out) && !p.vm.count("force"))
+  if (std::filesystem::exists(out) && !given(p.vm, "force"))
     throw UsageError("output " + out + " exists; pass --force to overwrite it");
   sim::Simulation sim(sim::read_config(run));
   sim.restore(sim::read_checkpoint_state(run));

@@ -25,6 +25,7 @@
 #include "analysis/open_trajectory.h"
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 #include "paper_cases.h"
 #include "run_support.h"
 #include "sim/trajectory_reader.h"
@@ -129,21 +130,20 @@ struct SweepOptions {
 // The sweep's options; nothing when --help was printed.
 std::optional<SweepOptions> parse_sweep_options(const Args& args) {
   SweepOptions o;
-  std::string phi_text, mu_text;
-  po::options_description opts("Sweep options");
-  opts.add_options()("out,o", po::value<std::string>(&o.out), "output directory (required)")(
-      "Phi", po::value<std::string>(&phi_text)->default_value("0.3:0.98:0.05"),
-      "target filling fractions: a,b,c or start:stop:step")(
-      "mu", po::value<std::string>(&mu_text)->default_value("0.1,0.28"), "friction coefficients")(
-      "duration", po::value<double>(&o.duration)->default_value(4.0), "simulated seconds per run")(
-      "average-from", po::value<double>(&o.average_from)->default_value(1.0), "start of the averages [s]")(
-      "jobs", po::value<int>(&o.jobs)->default_value(1), "runs at once")(
-      "threads", po::value<int>(&o.threads)->default_value(1), "OpenMP threads per run")(
-      "vary", po::value<std::vector<std::string>>(&o.vary)->composing(),
-      "KEY=v1,v2,...: also vary a simulation key (repeatable; the runs are the product of all values)")(
-      "emit-jobs", "print one command per run still to do, and run nothing")("quiet,q", "no progress output");
+  const OptionTable table = {
+      text("out,o", "output directory (required)"),
+      text("Phi", "target filling fractions: a,b,c or start:stop:step, each in [0.05, 0.99]", "0.3:0.98:0.05"),
+      text("mu", "friction coefficients, each in [0, 10]", "0.1,0.28"),
+      real("duration", 0.05, 1e5, "4", "simulated seconds per run"),
+      real("average-from", 0.0, 1e5, "1", "start of the averages [s], before --duration"),
+      integer("jobs", 1, 256, "1", "runs at once"),
+      integer("threads", 1, 1024, "1", "OpenMP threads per run"),
+      texts("vary", "KEY=v1,v2,...: also vary a simulation key (repeatable; the runs are the product of all values)"),
+      flag("emit-jobs", "print one command per run still to do, and run nothing"),
+      flag("quiet,q", "no progress output"),
+  };
   po::options_description all;
-  all.add(opts).add(sim::sim_options(o.base));
+  all.add(describe("Sweep options", table)).add(sim::sim_options(o.base));
   const Parsed p = parse_command(args, all);
   if (p.help) {
     print_help(std::cout,
@@ -152,18 +152,20 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
                all);
     return std::nullopt;
   }
+  check(p.vm, table);
+  o.out = text_value(p.vm, "out");
   if (o.out.empty()) throw UsageError("--out is required");
   sim::finish_options(o.base, p.vm);
-  check_range("--duration", o.duration, 0.05, 1e5);
-  check_range("--average-from", o.average_from, 0.0, o.duration * (1 - 1e-9));
-  check_range("--jobs", o.jobs, 1, 256);
-  check_range("--threads", o.threads, 1, 1024);
-  o.phis = parse_number_list("--Phi", phi_text, 0.05, 0.99);
-  o.mus = parse_number_list("--mu", mu_text, 0.0, 10.0);
-  for (double v : o.phis) check_range("--Phi", v, 0.05, 0.99);
-  for (double v : o.mus) check_range("--mu", v, 0.0, 10.0);
-  o.quiet = p.vm.count("quiet") > 0;
-  o.emit_jobs = p.vm.count("emit-jobs") > 0;
+  o.duration = p.vm["duration"].as<double>();
+  o.average_from = p.vm["average-from"].as<double>();
+  o.jobs = p.vm["jobs"].as<int>();
+  o.threads = p.vm["threads"].as<int>();
+  if (p.vm.count("vary")) o.vary = p.vm["vary"].as<std::vector<std::string>>();
+  check_range("average-from", o.average_from, 0.0, o.duration * (1 - 1e-9));  // below --duration
+  o.phis = parse_number_list("Phi", text_value(p.vm, "Phi"), 0.05, 0.99);
+  o.mus = parse_number_list("mu", text_value(p.vm, "mu"), 0.0, 10.0);
+  o.quiet = given(p.vm, "quiet");
+  o.emit_jobs = given(p.vm, "emit-jobs");
   if (p.vm.count("config")) o.config = p.vm["config"].as<std::string>();
   o.vm = p.vm;
   return o;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -14,6 +15,7 @@
 
 #include "cli.h"
 #include "commands.h"
+#include "option_table.h"
 #include "plots/fig8b.h"
 #include "plots/terminal.h"
 #include "theory/buoyancy.h"
@@ -40,23 +42,24 @@ struct TheoryOptions {
   std::string plot;
 };
 
+// The numbers' ranges are theory::validate's (theory/table.h), which the
+// Python module shares: checked there, named here in the help.
 po::options_description theory_options() {
-  po::options_description opts("theory options");
-  opts.add_options()
-      ("mu", po::value<std::vector<std::string>>()->default_value({"0.28"}, "0.28"),
-       "grain-wall friction coefficient(s), each in [0, 10]; repeat the option or give a comma "
-       "list; the table uses the first, --plot draws all (without --mu: the paper's 0.1 and 0.28)")
-      ("gamma", po::value<double>()->default_value(2.4, "2.4"),
-       "dimensionless vibration acceleration Gamma = A (2 pi f)^2 / g, in (0, 100]")
-      ("Phi", po::value<std::string>()->default_value("0:1:0.01"),
-       "filling fractions, comma list a,b,c or range start:stop:step, each in [0, 1]")
-      ("rho-heavy", po::value<double>()->default_value(7900), "heavy grain density [kg/m^3], in [1, 1e5]")
-      ("rho-light", po::value<double>()->default_value(2500), "light grain density [kg/m^3], in [1, 1e5]")
-      ("diameter", po::value<double>()->default_value(0.004, "0.004"), "grain diameter [m], in [1e-6, 0.1]")
-      ("g", po::value<double>()->default_value(9.8, "9.8"), "gravitational acceleration [m/s^2], in [0.1, 100]")
-      ("json", po::bool_switch(), "print one JSON object instead of the table")
-      ("plot", po::value<std::string>(), "write Fig. 8b to this file (.png, .pdf or .svg)");
-  return opts;
+  const auto number = [](const char* name, const char* def, const char* help) {
+    return real(name, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), def, help);
+  };
+  return describe(
+      "theory options",
+      {texts("mu", "grain-wall friction coefficient(s), each in [0, 10]; repeat the option or give a comma list; the "
+                   "table uses the first, --plot draws all (without --mu: the paper's 0.1 and 0.28)", "0.28"),
+       number("gamma", "2.4", "dimensionless vibration acceleration Gamma = A (2 pi f)^2 / g, in (0, 100]"),
+       text("Phi", "filling fractions, comma list a,b,c or range start:stop:step, each in [0, 1]", "0:1:0.01"),
+       number("rho-heavy", "7900", "heavy grain density [kg/m^3], in [1, 1e5]"),
+       number("rho-light", "2500", "light grain density [kg/m^3], in [1, 1e5]"),
+       number("diameter", "0.004", "grain diameter [m], in [1e-6, 0.1]"),
+       number("g", "9.8", "gravitational acceleration [m/s^2], in [0.1, 100]"),
+       flag("json", "print one JSON object instead of the table"),
+       text("plot", "write Fig. 8b to this file (.png, .pdf or .svg)")});
 }
 
 theory::TableSpec table_spec(const TheoryOptions& o) {
@@ -75,10 +78,7 @@ theory::TableSpec table_spec(const TheoryOptions& o) {
 TheoryOptions read_options(const po::variables_map& vm) {
   TheoryOptions o;
   for (const auto& text : vm["mu"].as<std::vector<std::string>>()) {
-    for (const double mu : parse_number_list("mu", text, 0.0, 10.0)) {
-      check_range("mu", mu, 0.0, 10.0);
-      o.mus.push_back(mu);
-    }
+    for (const double mu : parse_number_list("mu", text, 0.0, 10.0)) o.mus.push_back(mu);
   }
   o.mus_defaulted = vm["mu"].defaulted();
 
@@ -100,7 +100,7 @@ TheoryOptions read_options(const po::variables_map& vm) {
     throw UsageError(e.what());
   }
 
-  o.json = vm["json"].as<bool>();
+  o.json = given(vm, "json");
   if (vm.count("plot")) {
     o.plot = vm["plot"].as<std::string>();
     try {

@@ -239,7 +239,7 @@ TEST(SimulateCli, BadInputIsOneLineNamingTheKey) {
       {"--light.count -3", "light.count"},
       {"--contact.tangential coulomb", "contact.tangential"},
       {"--no.such.key 1", "no.such.key"},
-      {"--threads 0", "--threads"},
+      {"--threads 0", "threads = 0 is out of range; allowed: [1, 1024]"},
       // Text that is not a value of the key's type names the key and range.
       {"--run.seed -1", "run.seed = '-1' is not an integer; allowed: [0, 1.8e+19]"},
       {"--light.count abc", "light.count = 'abc' is not an integer; allowed: [0, 1e+08]"},

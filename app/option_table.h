@@ -1,0 +1,64 @@
+// The one idiom of every command's own options, modelled on the field table
+// of sim/config.cpp: a table of options, each with its name, what it holds,
+// its default (as written, shown by --help), the allowed range or words and
+// its help. describe() builds the Boost.Program_options description of a
+// table (the help ends with the range or the words); check() validates the
+// parsed values once, throwing UsageError with one line naming the option as
+// its INI key and the allowed values ("threads = 0 is out of range; allowed:
+// [1, 1024]"; main() exits 2). The shared analysis, classifier, reader and
+// simulation options keep their own tables (analysis/options.h,
+// sim/config.h), with the same message.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace drumseg::app {
+
+enum class OptionKind {
+  flag,     // present or not (bool_switch)
+  text,     // one string
+  texts,    // strings, repeatable / positional
+  real,     // double
+  integer,  // int
+};
+
+struct Option {
+  std::string name;  // "threads", or "out,o" with a one-letter form
+  OptionKind kind = OptionKind::text;
+  std::string help;
+  std::string default_value;  // as written; empty: none (absent unless given)
+  double lo = -std::numeric_limits<double>::infinity();  // real, integer: allowed [lo, hi]
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;            // the range excludes lo
+  std::vector<std::string> words;  // text: the allowed values (empty: any)
+};
+using OptionTable = std::vector<Option>;
+
+Option flag(const std::string& name, const std::string& help);
+Option text(const std::string& name, const std::string& help, const std::string& default_value = "");
+Option texts(const std::string& name, const std::string& help, const std::string& default_value = "");
+Option choice(const std::string& name, const std::vector<std::string>& words, const std::string& default_value,
+              const std::string& help);
+Option real(const std::string& name, double lo, double hi, const std::string& default_value, const std::string& help);
+Option integer(const std::string& name, int lo, int hi, const std::string& default_value, const std::string& help);
+// The same option with the range open at lo: (lo, hi].
+Option open_below(Option o);
+
+boost::program_options::options_description describe(const std::string& caption, const OptionTable& table);
+
+// Throws UsageError for the first given or default value out of its range
+// or words.
+void check(const boost::program_options::variables_map& vm, const OptionTable& table);
+
+// A flag's value: given or not.
+bool given(const boost::program_options::variables_map& vm, const std::string& name);
+// A text option's value; empty when absent.
+std::string text_value(const boost::program_options::variables_map& vm, const std::string& name);
+
+// "[lo, hi]" or "(lo, hi]" of a number option; "a, b, c" of a choice.
+std::string allowed_text(const Option& o);
+
+}  // namespace drumseg::app
