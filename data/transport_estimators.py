@@ -48,10 +48,12 @@ def estimators(path, t_from, t_to):
     """drumseg's transport (stroboscopic) and period-mean Eulerian Q̄ over [t_from, t_to]."""
     flow = drumseg.analyze(path, from_=t_from, to=t_to)["flow"]
     pm = flow["period-mean-eulerian"]
-    if "unavailable" in pm:
+    period_mean = triple(pm)
+    if "unavailable" in pm:  # no estimate: n/a in the table, no point in the figure
         print(f"transport_estimators: {path}: {pm['unavailable']}", file=sys.stderr)
+        period_mean = [None, None, True]
     return {"frames_per_cycle": pm["frames_per_cycle"], "stroboscopic": triple(flow["transport"]),
-            "period_mean_eulerian": triple(pm),
+            "period_mean_eulerian": period_mean,
             "column_grains": flow["eulerian-drum"]["column_grains"]}
 
 
@@ -71,7 +73,9 @@ def estimate(run, name):
 
 def pm(v):
     q, se, short = v
-    return "n/a" if q is None else f"{q:+.1f} ± {se:.1f}" + (" (window too short)" if short else "")
+    if q is None:
+        return "n/a"
+    return f"{q:+.1f} ± " + ("inf" if se is None else f"{se:.1f}") + (" (window too short)" if short else "")
 
 
 def main():
@@ -107,7 +111,8 @@ def main():
         for e in rows:
             qi, si, _ = e["in_situ"]
             qp, sp, _ = e["period_mean_eulerian"]
-            diff = "n/a" if qi is None else f"{qi - qp:+.1f} ± {math.hypot(si, sp):.1f}"
+            known = None not in (qi, qp, si, sp)
+            diff = f"{qi - qp:+.1f} ± {math.hypot(si, sp):.1f}" if known else "n/a"
             md.write(f"| {e['case']} | {e['mu']} | {e['Phi_measured']:.3f} | {e['window_s'][0]:.1f}–"
                      f"{e['window_s'][1]:.1f} | {pm(e['in_situ'])} | {pm(e['stroboscopic'])} | "
                      f"{pm(e['period_mean_eulerian'])} | {diff} |\n")
@@ -119,7 +124,8 @@ def figure(out, rows):
     with open(os.path.join(out, "estimators.dat"), "w") as dat:
         dat.write("# mu Phi in_situ se strobe se period_mean se  (one block per mu)\n")
         for mu in mus:
-            for e in (e for e in rows if e["mu"] == mu):
+            for e in (e for e in rows if e["mu"] == mu and None not in e["in_situ"][:2] + e["stroboscopic"][:2]
+                      + e["period_mean_eulerian"][:2]):
                 dat.write(f"{mu} {e['Phi_measured']:.4f} {e['in_situ'][0]:.3f} {e['in_situ'][1]:.3f} "
                           f"{e['stroboscopic'][0]:.3f} {e['stroboscopic'][1]:.3f} "
                           f"{e['period_mean_eulerian'][0]:.3f} {e['period_mean_eulerian'][1]:.3f}\n")
