@@ -155,7 +155,12 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     const int t = omp_get_thread_num(), team = omp_get_num_threads();
     const int lo = static_cast<int>(static_cast<long>(n) * t / team);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
-    build_rows(x, radius, lo, hi, thread_partner_[t], thread_spring_[t]);
+    // The thread's buffers as locals while it fills them: vector objects side by
+    // side in thread_partner_ share a cache line, and every push_back would
+    // pull it from the other core.
+    std::vector<int> partner = std::move(thread_partner_[t]);
+    std::vector<Vec3> spring = std::move(thread_spring_[t]);
+    build_rows(x, radius, lo, hi, partner, spring);
 #pragma omp barrier
 #pragma omp single
     {
@@ -163,8 +168,10 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       new_partner_.resize(new_offset_[n]);
       new_spring_.resize(new_offset_[n]);
     }
-    std::copy(thread_partner_[t].begin(), thread_partner_[t].end(), new_partner_.begin() + new_offset_[lo]);
-    std::copy(thread_spring_[t].begin(), thread_spring_[t].end(), new_spring_.begin() + new_offset_[lo]);
+    std::copy(partner.begin(), partner.end(), new_partner_.begin() + new_offset_[lo]);
+    std::copy(spring.begin(), spring.end(), new_spring_.begin() + new_offset_[lo]);
+    thread_partner_[t] = std::move(partner);
+    thread_spring_[t] = std::move(spring);
   }
   offset_.swap(new_offset_);
   partner_.swap(new_partner_);

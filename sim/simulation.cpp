@@ -75,6 +75,7 @@ void Simulation::start_vibration() {
   vibrating_ = true;
   time_ = 0.0;
   step_ = 0;
+  sorted_step_ = 0;  // steps count from the start of the vibration, the renumbering too
   evaluate(false);
 }
 
@@ -135,7 +136,10 @@ void Simulation::evaluate(bool in_step) {
     add_wall_forces(walls, in_step);
   }
   if (!listed || move2 > nlist_.rebuild_distance2()) {
-    if (in_step && sort_interval_ > 0 && step_ - sorted_step_ >= sort_interval_) sort_grains();
+    // (A last renumbering "after" this step comes from a state saved before
+    // start_vibration restarted the steps: renumber now.)
+    const bool due = step_ - sorted_step_ >= sort_interval_ || step_ < sorted_step_;
+    if (in_step && sort_interval_ > 0 && due) sort_grains();
     nlist_.build(x_, radius_, slabs, nt);
   }
 
@@ -147,8 +151,8 @@ void Simulation::evaluate(bool in_step) {
       for (int s = 2 * t + colour; s < slabs; s += 2 * team) add_pair_forces(nlist_.slab_grains(s), in_step);
 #pragma omp barrier
     }
-    if (in_step) {  // second half kick of velocity Verlet
-#pragma omp for schedule(static)
+    if (in_step) {  // second half kick of velocity Verlet (the region's end is its barrier)
+#pragma omp for schedule(static) nowait
       for (int i = 0; i < n; ++i) {
         v_[i] += half * inv_mass_[i] * f_[i];
         w_[i] += half * inv_inertia_[i] * torque_[i];

@@ -431,6 +431,29 @@ TEST(Simulation, RenumberingIsInvisibleOutside) {
   }
 }
 
+// The steps restart at zero with the vibration; the renumbering counts from
+// there too, and from a state whose last renumbering lies "after" its step
+// (saved by a build that did not restart it).
+TEST(Simulation, RenumberingGoesOnAfterTheVibrationStarts) {
+  SimConfig c;
+  Simulation a = dense_bed(c, 2000, 24, 1);
+  a.set_sort_interval(40);
+  a.run(400);  // the settling: renumbered near step 400
+  const long settled = a.sorts();
+  ASSERT_GE(settled, 1);
+  a.start_vibration();
+  a.run(300);
+  EXPECT_GE(a.sorts(), settled + 1) << "renumbered in the first 300 steps of the vibration";
+
+  DynamicState s = a.save();
+  s.sorted_step = s.step + 1000000;
+  Simulation b(c, 1);
+  b.set_sort_interval(40);
+  b.restore(s);
+  b.run(300);
+  EXPECT_GE(b.sorts(), 1) << "a renumbering recorded after the state's step does not stop it";
+}
+
 TEST(Simulation, RestoreAfterRenumberingContinuesBitwise) {
   SimConfig c;
   for (int threads : {1, 2}) {
