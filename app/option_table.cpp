@@ -27,34 +27,44 @@ std::string help_of(const Option& o) {
 
 bool in_range(const Option& o, double v) { return (o.lo_open ? v > o.lo : v >= o.lo) && v <= o.hi; }
 
+// The fields every kind has; the rest keep their defaults.
+Option option(const std::string& name, OptionKind kind, const std::string& help, const std::string& default_value) {
+  Option o;
+  o.name = name;
+  o.kind = kind;
+  o.help = help;
+  o.default_value = default_value;
+  return o;
+}
+
 }  // namespace
 
-Option flag(const std::string& name, const std::string& help) { return {name, OptionKind::flag, help}; }
+Option flag(const std::string& name, const std::string& help) { return option(name, OptionKind::flag, help, ""); }
 
 Option text(const std::string& name, const std::string& help, const std::string& default_value) {
-  return {name, OptionKind::text, help, default_value};
+  return option(name, OptionKind::text, help, default_value);
 }
 
 Option texts(const std::string& name, const std::string& help, const std::string& default_value) {
-  return {name, OptionKind::texts, help, default_value};
+  return option(name, OptionKind::texts, help, default_value);
 }
 
 Option choice(const std::string& name, const std::vector<std::string>& words, const std::string& default_value,
               const std::string& help) {
-  Option o{name, OptionKind::text, help, default_value};
+  Option o = option(name, OptionKind::text, help, default_value);
   o.words = words;
   return o;
 }
 
 Option real(const std::string& name, double lo, double hi, const std::string& default_value, const std::string& help) {
-  Option o{name, OptionKind::real, help, default_value};
+  Option o = option(name, OptionKind::real, help, default_value);
   o.lo = lo;
   o.hi = hi;
   return o;
 }
 
 Option integer(const std::string& name, int lo, int hi, const std::string& default_value, const std::string& help) {
-  Option o{name, OptionKind::integer, help, default_value};
+  Option o = option(name, OptionKind::integer, help, default_value);
   o.lo = lo;
   o.hi = hi;
   return o;
