@@ -15,6 +15,10 @@
 #
 #   bash data/run_cases.sh [WORKDIR] [FILTER]   (default /tmp/drumseg-cases;
 #                                                FILTER: a regex on run names)
+#   SET="4.2 0.1 0.9 1e7 1e-5" bash data/run_cases.sh WORKDIR [FILTER]
+#       the same queue with one material set of the calibration screen
+#       (data/calibration_screen.sh: d [mm], grain-plate friction, e, E [Pa],
+#       dt [s]); its runs are named B_target_s1_d4.2_pf0.1_e0.9_E1e7 etc.
 #
 # Then `bash data/summarise_cases.sh WORKDIR` writes the small results under
 # data/results/cases/. Frames every 0.05 s (one per period, all at one phase:
@@ -27,14 +31,23 @@ work="${1:-/tmp/drumseg-cases}"
 filter="${2:-.}"
 source "$top/data/queue.sh"
 mkdir -p "$work"
+set_args=(); set_tag=""
+if [ -n "${SET:-}" ]; then
+  read -r d pf e E dt <<<"$SET"
+  [ -n "$dt" ] || { echo "SET must be \"d[mm] plate_friction restitution youngs[Pa] dt[s]\", got \"$SET\"" >&2; exit 2; }
+  dm=$("$queue_py" -c "print($d / 1000)")
+  set_args=(--light.diameter "$dm" --heavy.diameter "$dm" --contact.plate_friction "$pf" --contact.restitution "$e"
+            --light.youngs "$E" --heavy.youngs "$E" --wall.youngs "$E" --run.dt "$dt")
+  set_tag="_d${d}_pf${pf}_e${e}_E${E}"
+fi
 
 # run NAME CASE FILL SEED DURATION: FILL is "target" or "counts".
 run() {
-  local name=$1 case=$2 fill=$3 seed=$4 duration=$5
+  local name=$1$set_tag case=$2 fill=$3 seed=$4 duration=$5
   [[ "$name" =~ $filter ]] || return 0
   local args=(--config "$top/data/cases/$case.ini" --case.name "$name" --run.seed "$seed" --run.duration "$duration"
               --output.frame_interval 0.05 --output.average_from 2 --output.wall_sample_interval 0
-              --output.checkpoint_interval 300 --threads 1)
+              --output.checkpoint_interval 300 --threads 1 "${set_args[@]}")
   if [ "$fill" = target ]; then
     local Phi
     Phi=$(grep -E '^nominal_Phi' "$top/data/cases/$case.ini" | sed 's/.*= *//')
