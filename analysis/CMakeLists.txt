@@ -24,6 +24,7 @@ add_library(drumseg_analysis
   analyze.cpp
   json_fields.cpp
   options.cpp
+  option_table.cpp
   steady_state.cpp
   theory_comparison.cpp
   zero_crossings.cpp

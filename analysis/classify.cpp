@@ -4,22 +4,18 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "options.h"
+
 namespace drumseg::analysis {
 
 void validate(const ClassifierThresholds& t) {
-  auto check = [](const char* name, double v, double lo, double hi) {
-    if (!(v >= lo && v <= hi)) {
-      std::ostringstream msg;
-      msg << name << " = " << v << " is out of range; allowed: [" << lo << ", " << hi << "]";
-      throw std::invalid_argument(msg.str());
-    }
-  };
-  check("vertical-threshold", t.vertical, 0.0, 1.0);
-  check("radial-threshold", t.radial, 0.0, 1.0);
-  check("eyes-threshold", t.eyes, 0.0, 1.0);
-  check("significance", t.significance, 0.0, 1e6);
-  check("min-column-speed", t.min_column_speed, 0.0, 1e3);
-  check("min-qbar", t.min_qbar, 0.0, 1e9);
+  const OptionTable& table = classifier_table();
+  check_value(table, "vertical-threshold", t.vertical);
+  check_value(table, "radial-threshold", t.radial);
+  check_value(table, "eyes-threshold", t.eyes);
+  check_value(table, "significance", t.significance);
+  check_value(table, "min-column-speed", t.min_column_speed);
+  check_value(table, "min-qbar", t.min_qbar);
 }
 
 Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, const ClassifierThresholds& t) {

@@ -39,7 +39,8 @@ struct ClassifierThresholds {
   double min_qbar = 0.0;             // [s^-1]
 };
 
-// Throws std::invalid_argument naming a threshold out of range.
+// Throws OptionError (a std::invalid_argument) naming a threshold out of the
+// range of its option (classifier_table(), options.h).
 void validate(const ClassifierThresholds& t);
 
 // The flow evidence the classifier uses.

@@ -9,9 +9,26 @@
 #include <string>
 #include <vector>
 
+#include "analysis/option_table.h"
+
 namespace drumseg::app {
 
 namespace po = boost::program_options;
+
+// Every command's own options are a table (analysis/option_table.h).
+using analysis::check;
+using analysis::choice;
+using analysis::describe;
+using analysis::flag;
+using analysis::given;
+using analysis::integer;
+using analysis::open_below;
+using analysis::Option;
+using analysis::OptionTable;
+using analysis::real;
+using analysis::text;
+using analysis::text_value;
+using analysis::texts;
 
 // Bad input from the user: main() prints "drumseg CMD: error: what()" and exits 2.
 struct UsageError : std::runtime_error {

@@ -24,7 +24,7 @@
 #include "analysis/options.h"
 #include "cli.h"
 #include "commands.h"
-#include "option_table.h"
+#include "analysis/option_table.h"
 
 namespace drumseg::app {
 

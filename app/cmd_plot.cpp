@@ -19,7 +19,7 @@
 #include "analysis/options.h"
 #include "cli.h"
 #include "commands.h"
-#include "option_table.h"
+#include "analysis/option_table.h"
 #include "plots/animation.h"
 #include "plots/fig8b.h"
 #include "plots/terminal.h"

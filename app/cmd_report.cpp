@@ -10,7 +10,7 @@
 #include "analysis/options.h"
 #include "cli.h"
 #include "commands.h"
-#include "option_table.h"
+#include "analysis/option_table.h"
 #include "report/write_report.h"
 
 namespace drumseg::app {

@@ -19,7 +19,7 @@
 #include "analysis/open_trajectory.h"
 #include "cli.h"
 #include "commands.h"
-#include "option_table.h"
+#include "analysis/option_table.h"
 #include "job_runner.h"
 #include "paper_cases.h"
 #include "report/write_report.h"

@@ -25,7 +25,7 @@
 #include "analysis/open_trajectory.h"
 #include "cli.h"
 #include "commands.h"
-#include "option_table.h"
+#include "analysis/option_table.h"
 #include "paper_cases.h"
 #include "run_support.h"
 #include "sim/trajectory_reader.h"

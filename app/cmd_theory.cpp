@@ -15,7 +15,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "option_table.h"
+#include "analysis/option_table.h"
 #include "plots/fig8b.h"
 #include "plots/terminal.h"
 #include "theory/buoyancy.h"

@@ -1,6 +1,8 @@
-// Every command's own options come from one table (app/option_table.h): a
-// bad value is one line naming the option as its INI key and the allowed
-// range or words, exit code 2, and nothing written; --help shows the range.
+// Every command's options come from one table (analysis/option_table.h), its
+// own and the reader, analysis and classifier options it shares with the
+// Python module (analysis/options.h): a bad value is one line naming the
+// option as its INI key and the allowed range or words, exit code 2, and
+// nothing written; --help shows the range.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,6 +16,16 @@ namespace fs = std::filesystem;
 using testing::Result;
 using testing::TempDir;
 using testing::run_drumseg;
+
+// The help with each run of blanks and line breaks one space (the help wraps).
+std::string squeezed(const std::string& s) {
+  std::string out;
+  for (const char ch : s) {
+    const bool blank = ch == ' ' || ch == '\n';
+    if (!blank || (!out.empty() && out.back() != ' ')) out += blank ? ' ' : ch;
+  }
+  return out;
+}
 
 int count_lines(const std::string& s) {
   int n = 0;
@@ -41,12 +53,21 @@ TEST(OptionsCli, ABadValueIsOneLineNamingTheOptionAndItsRange) {
        "frames = 0 is out of range; allowed: [1, 2000]"},
       {"plot animation --delay 1000 --out " + out + ".gif " + out + ".h5",
        "delay = 1000 is out of range; allowed: [0.01, 600]"},
+      // The shared options (the file need not exist: options are checked first).
+      {"analyze " + out + ".h5 --blocks 0 --out " + out, "blocks = 0 is out of range; allowed: [2, 10000]"},
+      {"classify " + out + ".h5 --significance -1", "significance = -1 is out of range; allowed: [0, 1e+06]"},
+      {"analyze " + out + ".h5 --flow nonsense --out " + out,
+       "flow = 'nonsense' is not allowed; allowed: transport, eulerian-lab, eulerian-drum, period-mean-eulerian"},
+      {"classify " + out + ".h5 --theta-bins 0", "theta-bins = 0 is out of range; allowed: [1, 10000]"},
+      {"classify " + out + ".h5 --steady-floor 101", "steady-floor = 101 is out of range; allowed: [0, 100]"},
+      {"analyze " + out + ".h5 --dt 1000 --out " + out, "dt = 1000 is out of range; allowed: (0, 1000)"},
+      {"classify " + out + ".h5 --min-column-speed -1", "min-column-speed = -1 is out of range; allowed: [0, 1000]"},
   };
   for (const auto& c : cases) {
     const Result r = run_drumseg(dir, c.args);
     EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << c.args << ": " << r.err;
-    EXPECT_NE(r.err.find("error: " + c.line), std::string::npos) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find("error: " + c.line + "\n"), std::string::npos) << c.args << ": " << r.err;
   }
   for (const char* ext : {"", ".h5", ".png", ".gif"}) EXPECT_FALSE(fs::exists(out + ext)) << ext;
 }
@@ -58,6 +79,20 @@ TEST(OptionsCli, TheHelpShowsTheRangeAndTheDefault) {
   EXPECT_NE(r.out.find("--jobs arg"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("OpenMP threads per case, in [1, 1024]"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--mu arg (=0.28)"), std::string::npos) << r.out;
+  for (const char* command : {"analyze", "classify"}) {
+    const Result shared = run_drumseg(dir, std::string(command) + " --help");
+    ASSERT_EQ(shared.code, 0) << shared.err;
+    const std::string help = squeezed(shared.out);
+    for (const char* line :
+         {"--blocks arg (=10) fewest blocks at the plateau of the standard error's blocking scan (fewer: window too "
+          "short), in [2, 10000]",
+          "--theta-bins arg (=36) wall-force map bins in theta, in [1, 10000]",
+          "--significance arg (=3) convection needs |Qbar| >= this many standard errors, in [0, 1e+06]",
+          "--flow arg (=transport) the Q̄ the classifier uses:", "one of: transport, eulerian-lab, eulerian-drum, "
+          "period-mean-eulerian",
+          "--dt arg seconds per timestep, for dumps without ITEM: TIME, in (0, 1000)"})
+      EXPECT_NE(help.find(line), std::string::npos) << command << ": " << line << "\n" << shared.out;
+  }
 }
 
 }  // namespace

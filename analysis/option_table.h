@@ -1,21 +1,30 @@
-// The one idiom of every command's own options, modelled on the field table
-// of sim/config.cpp: a table of options, each with its name, what it holds,
-// its default (as written, shown by --help), the allowed range or words and
-// its help. describe() builds the Boost.Program_options description of a
-// table (the help ends with the range or the words); check() validates the
-// parsed values once, throwing UsageError with one line naming the option as
-// its INI key and the allowed values ("threads = 0 is out of range; allowed:
-// [1, 1024]"; main() exits 2). The shared analysis, classifier, reader and
-// simulation options keep their own tables (analysis/options.h,
-// sim/config.h), with the same message.
+// The one options idiom of every command and of the options the Python
+// module shares, modelled on the field table of sim/config.cpp: a table of
+// options, each with its name, what it holds, its default (as written, shown
+// by --help), the allowed range or words and its help. describe() builds the
+// Boost.Program_options description of a table (the help ends with the range
+// or the words); check() validates the parsed values once, throwing
+// OptionError with one line naming the option as its INI key and the allowed
+// values ("threads = 0 is out of range; allowed: [1, 1024]"). The libraries
+// throw it (it names keys, never command-line words); the command line exits
+// 2 on it and the Python module raises ValueError. The commands' own tables
+// live in app/, the shared reader, analysis and classifier tables in
+// analysis/options.h; the simulation keys have their own field table
+// (sim/config.h) with the same message.
 #pragma once
 
 #include <boost/program_options.hpp>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace drumseg::app {
+namespace drumseg::analysis {
+
+// A value outside its option's range or words.
+struct OptionError : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 
 enum class OptionKind {
   flag,     // present or not (bool_switch)
@@ -33,6 +42,7 @@ struct Option {
   double lo = -std::numeric_limits<double>::infinity();  // real, integer: allowed [lo, hi]
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;            // the range excludes lo
+  bool hi_open = false;            // the range excludes hi
   std::vector<std::string> words;  // text: the allowed values (empty: any)
 };
 using OptionTable = std::vector<Option>;
@@ -46,12 +56,17 @@ Option real(const std::string& name, double lo, double hi, const std::string& de
 Option integer(const std::string& name, int lo, int hi, const std::string& default_value, const std::string& help);
 // The same option with the range open at lo: (lo, hi].
 Option open_below(Option o);
+// The same option with the range open at hi: [lo, hi).
+Option open_above(Option o);
 
 boost::program_options::options_description describe(const std::string& caption, const OptionTable& table);
 
-// Throws UsageError for the first given or default value out of its range
+// Throws OptionError for the first given or default value out of its range
 // or words.
 void check(const boost::program_options::variables_map& vm, const OptionTable& table);
+// Throws OptionError, with check()'s message, unless v lies in the range of
+// the table's number option `name` (for values set without a command line).
+void check_value(const OptionTable& table, const std::string& name, double v);
 
 // A flag's value: given or not.
 bool given(const boost::program_options::variables_map& vm, const std::string& name);
@@ -60,5 +75,8 @@ std::string text_value(const boost::program_options::variables_map& vm, const st
 
 // "[lo, hi]" or "(lo, hi]" of a number option; "a, b, c" of a choice.
 std::string allowed_text(const Option& o);
+// The shortest text that reads back as v (0.05, not 0.050000000000000003):
+// a default written from its constant.
+std::string number_text(double v);
 
-}  // namespace drumseg::app
+}  // namespace drumseg::analysis

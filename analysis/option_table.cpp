@@ -4,17 +4,9 @@
 #include <charconv>
 #include <cmath>
 
-#include "cli.h"
-
-namespace drumseg::app {
+namespace drumseg::analysis {
 
 namespace {
-
-// Shortest text that reads back as v (0.05, not 0.050000000000000003).
-std::string shortest(double v) {
-  char buf[64];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
 
 std::string long_name(const Option& o) { return o.name.substr(0, o.name.find(',')); }
 
@@ -25,7 +17,9 @@ std::string help_of(const Option& o) {
   return o.help;
 }
 
-bool in_range(const Option& o, double v) { return (o.lo_open ? v > o.lo : v >= o.lo) && v <= o.hi; }
+bool in_range(const Option& o, double v) {
+  return (o.lo_open ? v > o.lo : v >= o.lo) && (o.hi_open ? v < o.hi : v <= o.hi);
+}
 
 // The fields every kind has; the rest keep their defaults.
 Option option(const std::string& name, OptionKind kind, const std::string& help, const std::string& default_value) {
@@ -35,6 +29,11 @@ Option option(const std::string& name, OptionKind kind, const std::string& help,
   o.help = help;
   o.default_value = default_value;
   return o;
+}
+
+void check_number(const Option& o, double v) {
+  if (!in_range(o, v))
+    throw OptionError(long_name(o) + " = " + number_text(v) + " is out of range; allowed: " + allowed_text(o));
 }
 
 }  // namespace
@@ -75,13 +74,23 @@ Option open_below(Option o) {
   return o;
 }
 
+Option open_above(Option o) {
+  o.hi_open = true;
+  return o;
+}
+
+std::string number_text(double v) {
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
 std::string allowed_text(const Option& o) {
   if (!o.words.empty()) {
     std::string s;
     for (const auto& w : o.words) s += (s.empty() ? "" : ", ") + w;
     return s;
   }
-  return (o.lo_open ? "(" : "[") + shortest(o.lo) + ", " + shortest(o.hi) + "]";
+  return (o.lo_open ? "(" : "[") + number_text(o.lo) + ", " + number_text(o.hi) + (o.hi_open ? ")" : "]");
 }
 
 boost::program_options::options_description describe(const std::string& caption, const OptionTable& table) {
@@ -120,15 +129,19 @@ void check(const boost::program_options::variables_map& vm, const OptionTable& t
     const std::string name = long_name(o);
     if (!vm.count(name)) continue;
     if (o.kind == OptionKind::real || o.kind == OptionKind::integer) {
-      const double v = o.kind == OptionKind::real ? vm[name].as<double>() : vm[name].as<int>();
-      if (!in_range(o, v))
-        throw UsageError(name + " = " + shortest(v) + " is out of range; allowed: " + allowed_text(o));
+      check_number(o, o.kind == OptionKind::real ? vm[name].as<double>() : vm[name].as<int>());
     } else if (o.kind == OptionKind::text && !o.words.empty()) {
       const std::string v = vm[name].as<std::string>();
       if (std::find(o.words.begin(), o.words.end(), v) == o.words.end())
-        throw UsageError(name + " = '" + v + "' is not allowed; allowed: " + allowed_text(o));
+        throw OptionError(name + " = '" + v + "' is not allowed; allowed: " + allowed_text(o));
     }
   }
+}
+
+void check_value(const OptionTable& table, const std::string& name, double v) {
+  for (const Option& o : table)
+    if (long_name(o) == name) return check_number(o, v);
+  throw std::logic_error("no option " + name + " in the table");
 }
 
 bool given(const boost::program_options::variables_map& vm, const std::string& name) {
@@ -139,4 +152,4 @@ std::string text_value(const boost::program_options::variables_map& vm, const st
   return vm.count(name) ? vm[name].as<std::string>() : std::string();
 }
 
-}  // namespace drumseg::app
+}  // namespace drumseg::analysis
