@@ -14,6 +14,7 @@
 #include "analysis/analyze.h"
 #include "analysis/classify.h"
 #include "analysis/open_trajectory.h"
+#include "analysis/option_table.h"
 #include "analysis_synthetic.h"
 
 namespace {
@@ -165,13 +166,27 @@ TEST(SignificanceRule, ClaimWordsReadBackAndOthersAreRejected) {
   EXPECT_FALSE(significance_claim_from("").has_value());
 }
 
-TEST(ClassifyRule, ThresholdsAreValidated) {
+// The thresholds set in code are checked against the ranges of their options
+// (classifier_table()), with the command line's message; the defaults pass.
+TEST(ClassifyRule, ThresholdsAreValidatedAgainstTheirOptionsRanges) {
+  EXPECT_NO_THROW(validate(ClassifierThresholds{}));
+  auto message = [](ClassifierThresholds t) {
+    try {
+      validate(t);
+    } catch (const OptionError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
   ClassifierThresholds t;
   t.vertical = 1.5;
-  EXPECT_THROW(validate(t), std::invalid_argument);
+  EXPECT_EQ(message(t), "vertical-threshold = 1.5 is out of range; allowed: [0, 1]");
   t = {};
   t.significance = -1;
-  EXPECT_THROW(validate(t), std::invalid_argument);
+  EXPECT_EQ(message(t), "significance = -1 is out of range; allowed: [0, 1e+06]");
+  t = {};
+  t.min_qbar = -0.5;
+  EXPECT_EQ(message(t), "min-qbar = -0.5 is out of range; allowed: [0, 1e+09]");
 }
 
 // NaN compares false with every threshold and would fall through to "mixed".
