@@ -1,5 +1,5 @@
-// Steady-state detector on time series such as the mass centres z̄_h, z̄_l
-// (issue 6): when may averaging start?
+// Steady-state detector on time series such as the mass centres z̄_h, z̄_l:
+// when may averaging start?
 //
 // A window [t, t + W] shows "no drift beyond noise" when, for every series,
 // the means of its two halves differ by at most `tolerance` combined

@@ -1,4 +1,4 @@
-// Benchmark of the drum workloads (bench/README.md; issue 3,
+// Benchmark of the drum workloads (bench/README.md;
 // ../shared/reference/peers.md). "drum-2400" is the Phi = 0.95 case, 1200
 // light + 1200 heavy grains, d = 4 mm, E = 1e7 Pa, nu = 0.3, e = 0.9,
 // mu = 0.28 (grain-grain and grain-wall), Mindlin tangential stiffness,

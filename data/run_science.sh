@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The runs of issue 6 (the science), one thread per run, two runs at a time
+# The science runs (target-Phi cases, the Fig. 10 sweep), one thread per run, two runs at a time
 # on a 2-core machine. Every run is filled to a target Phi (case.target_Phi,
 # 1:1 light:heavy, settled Phi within 0.02), mu as given, everything else the
 # defaults of shared/reference/parameters.md:
@@ -70,7 +70,7 @@ wait
 # Cases B and C extended at the end (the session's last 20 min of 2 cores).
 "$exe" simulate --resume --duration 60 --threads 1 --out "$work/sweep/phi073_mu028.h5"
 "$exe" simulate --resume --duration 65 --threads 1 --out "$work/sweep/phi087_mu028.h5"
-# Session 3: the runs of data/run_science_more.sh (B and C to 140 s, Eq. 4's
+# Then the runs of data/run_science_more.sh (B and C to 140 s, Eq. 4's
 # crossing at low Phi, sensitivity at case D, seeds of case A).
 bash "$top/data/run_science_more.sh" "$work"
 # The table of every run (all complete: nothing is rerun).

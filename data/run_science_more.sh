@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Session 3 additions to data/run_science.sh (called at its end), one thread
+# Additions to data/run_science.sh (called at its end), one thread
 # per run:
 #   crossing  Eq. 4's zero crossing: mu = 0.28 at target Phi 0.15, 0.2, 0.25 and
 #             the Phi 0.3 run extended to 60 s (Phi* = 0.377; its 20 s file
@@ -19,12 +19,12 @@
 #             with seed 2 (1330 + 1330 grains), 20 s
 #   phi060    mu = 0.28, Phi 0.6 (in-situ and stroboscopic Q̄ of opposite
 #             sign after 20 s) extended to 60 s (20 s file kept, as above)
-#   seed_b2, seed_c2  cases B and C with seed 2, as long as seed 1 (session 4)
+#   seed_b2, seed_c2  cases B and C with seed 2, as long as seed 1
 #   long_d    case D extended from 30 to 60 s, so that its average (the second
 #             half when no steady state is found) covers >= 500 periods; its
 #             convection collapsed at about 42 s, so on to 75 s; still not
-#             steady at 75 s, so on to 180 s (session 5; steady from 95 s)
-#   seed_c3   case C with seed 3, 180 s, then 240 s (session 5)
+#             steady at 75 s, so on to 180 s (steady from 95 s)
+#   seed_c3   case C with seed 3, 180 s, then 240 s
 #
 # Two streams run side by side; reruns skip what is complete and resume what
 # was interrupted. Named stages run just those, in order (as this session did
@@ -103,7 +103,7 @@ seed_d2() {
     --case.name phi095_mu028_seed2 --out "$f" $r
 }
 # Cases B and C with seed 2 at the seed-1 runs' counts (1246 and 1294
-# pairs) and lengths; started at the end of session 3 to be resumed (each
+# pairs) and lengths, resumable (each
 # 2-2.5 h of a core).
 seed_bc() {  # NAME PAIRS DURATION [SEED, default 2]
   local name="$1" n="$2" t="$3" seed="${4:-2}" r
@@ -116,7 +116,7 @@ seed_bc() {  # NAME PAIRS DURATION [SEED, default 2]
 seed_b2() { seed_bc phi073 1246 140; }
 seed_c2() { seed_bc phi087 1294 180; }
 # Seeds 1 and 2 of C disagree (heavy core from 60-110 s / arrested, heavy on
-# top for 180 s): a third seed (session 5), 140 s first, then to 180 s as
+# top for 180 s): a third seed, 140 s first, then to 180 s as
 # the other two; it began to turn over at 140-180 s, so on to 240 s (the
 # 180 s file kept in WORKDIR/cross/).
 seed_c3() {
@@ -135,7 +135,7 @@ long_d() {
   extend "$work/sweep/phi095_mu028.h5" 60
   extend "$work/sweep/phi095_mu028.h5" 75
   # Still not steady at 75 s (convection collapsed at 42 s, heavy grains
-  # sinking on): on to 180 s (session 5), the 75 s file kept as above.
+  # sinking on): on to 180 s, the 75 s file kept as above.
   [ -e "$work/cross/phi095_mu028_75s.h5" ] || cp "$work/sweep/phi095_mu028.h5" "$work/cross/phi095_mu028_75s.h5"
   extend "$work/sweep/phi095_mu028.h5" 180
 }

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The verdict table of issue 6 from a drumseg report.json (Markdown on stdout).
+"""The verdict table of the paper cases from a drumseg report.json (Markdown on stdout).
 
     python3 data/verdict_table.py MAIN/report.json [CHECKS/report.json ...]
 

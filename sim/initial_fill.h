@@ -35,7 +35,7 @@ struct FillReport {
 // a line of text now and then.
 FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::string&)>& progress = {});
 
-// Filling to a target filling fraction (issue 6): chooses the number of
+// Filling to a target filling fraction: chooses the number of
 // grains, 1:1 light:heavy, so that the settled bed's Phi — as given by
 // `measure` (analysis::measured_filling in the app) — is within `tolerance`
 // of `target`. The first guess takes a bed packing fraction of 0.56 (what
