@@ -65,4 +65,5 @@ done
 "$exe" report "${runs[@]}" --out "$out/report" --force --quiet
 rm -f "$out/report/figures/"*.svg "$out/report/report.html"  # report.md and the PNGs are enough here (the HTML embeds them: > 2 MB)
 "$queue_py" "$top/data/screen_table.py" "$out/report/report.json" > "$top/data/results/calibration/screen.md"
+gzip -9f "$out/report/report.json"  # > 2 MB with 16 runs; `gunzip -k` it to redraw (drumseg report report.json)
 cat "$top/data/results/calibration/screen.md"
