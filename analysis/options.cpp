@@ -94,26 +94,27 @@ DumpOptions dump_options_from(const po::variables_map& vm) {
 
 const OptionTable& analysis_table() {
   static const OptionTable table = [] {
+    const AnalysisOptions d;  // the defaults
     std::vector<std::string> flows;
     for (const FlowEstimator e : kFlowEstimators) flows.push_back(to_string(e));
     return OptionTable{
         real("from", -kInf, kInf, "",
              "start of the averaging window [s] (default: the steady-state time of the mass centres, else the middle "
              "of the file)"),
-        real("steady-window", 0, 1e6, "10",
+        real("steady-window", 0, 1e6, number_text(d.steady.window),
              "window of the steady-state detector [s], at most a third of the file; 0: no detector, the middle of the "
              "file"),
-        real("steady-floor", 0, 100, number_text(AnalysisOptions{}.steady_floor_diameters),
+        real("steady-floor", 0, 100, number_text(d.steady_floor_diameters),
              "drift the steady-state detector ignores, in grain diameters"),
         real("to", -kInf, kInf, "", "end of the averaging window [s] (default: the end of the file)"),
-        choice("flow", flows, to_string(FlowEstimator::transport),
+        choice("flow", flows, to_string(d.flow),
                "the Q̄ the classifier uses: transport (the grains' drift over whole periods, the roll), eulerian-lab "
                "(boxes fixed in the lab, lab v_z: the paper's Eq. 6), eulerian-drum (boxes and v_z in the drum frame) "
                "or period-mean-eulerian (Eq. 6 of the trajectories averaged over cycles of whole periods)"),
-        integer("blocks", 2, 10000, "10",
+        integer("blocks", 2, 10000, number_text(d.blocks),
                 "fewest blocks at the plateau of the standard error's blocking scan (fewer: window too short)"),
-        integer("theta-bins", 1, 10000, "36", "wall-force map bins in theta"),
-        integer("phase-bins", 1, 10000, "24", "wall-force map bins in phase"),
+        integer("theta-bins", 1, 10000, number_text(d.theta_bins), "wall-force map bins in theta"),
+        integer("phase-bins", 1, 10000, number_text(d.phase_bins), "wall-force map bins in phase"),
         real("mu", 0, 10, "", "grain-wall friction for Eq. 4 (default: the file's, else 0.28)"),
     };
   }();

@@ -3,11 +3,11 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <filesystem>
-#include <set>
 #include <csignal>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -107,11 +107,6 @@ bool run_complete(const std::string& path) {
     return false;
   }
 }
-
-
-}  // namespace drumseg::app
-
-namespace drumseg::app {
 
 sim::SimConfig config_from_state_file(const std::string& path, const sim::SimConfig& given, const po::variables_map& vm) {
   if (!std::filesystem::is_regular_file(path)) throw UsageError("--from-state: " + path + " is not a file");
