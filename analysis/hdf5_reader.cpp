@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "frame_check.h"
+#include "sim/hdf5_io.h"
 #include "sim/trajectory_layout.h"
 #include "sim/trajectory_reader.h"
 
@@ -39,42 +40,13 @@ std::vector<T> read_1d(const H5::DataSet& ds, const H5::DataType& mem, hsize_t f
   return out;
 }
 
-// The description of the innermost HDF5 error of the last failed call (where
-// it was detected, e.g. a checksum mismatch). HDF5 clears its error stack at
-// the next API call (a destructor while the C++ exception unwinds), so it is
-// recorded by the automatic error handler, which runs when the call fails.
-thread_local std::string last_hdf5_error;
-
-herr_t record_hdf5_error(hid_t stack, void*) {
-  last_hdf5_error.clear();
-  H5Ewalk2(
-      stack, H5E_WALK_UPWARD,
-      [](unsigned n, const H5E_error2_t* e, void*) -> herr_t {
-        if (n == 0 && e->desc) last_hdf5_error = e->desc;
-        return 0;
-      },
-      nullptr);
-  return 0;
-}
-
-std::string hdf5_error_text(const H5::Exception& e) {
-  const std::string inner = last_hdf5_error;
-  return "HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg() + (inner.empty() ? "" : " (" + inner + ")");
-}
-
-// Silences HDF5's printing of errors, keeping their innermost description.
-void record_hdf5_errors() {
-  last_hdf5_error.clear();
-  H5Eset_auto2(H5E_DEFAULT, record_hdf5_error, nullptr);
-}
-
 template <class F>
 auto with_hdf5_errors(const std::string& path, const std::string& where, F&& f) {
   try {
-    record_hdf5_errors();
+    sim::hdf5::record_errors();
     return f();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(path + ": " + where + ": " + hdf5_error_text(e));
+    throw std::runtime_error(path + ": " + where + ": " + sim::hdf5::error_text(e));
   }
 }
 
@@ -82,11 +54,11 @@ auto with_hdf5_errors(const std::string& path, const std::string& where, F&& f) 
 template <class F>
 void reading(const std::string& path, long frame, const std::string& what, F&& f) {
   try {
-    record_hdf5_errors();
+    sim::hdf5::record_errors();
     f();
   } catch (const H5::Exception& e) {
     throw std::runtime_error(path + ": frame " + std::to_string(frame) + ": reading " + what + ": " +
-                             hdf5_error_text(e));
+                             sim::hdf5::error_text(e));
   }
 }
 

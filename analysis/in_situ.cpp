@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/hdf5_io.h"
 #include "sim/trajectory_layout.h"
 
 namespace drumseg::analysis {
@@ -37,10 +38,10 @@ T attribute(const H5::Group& g, const char* name, const H5::DataType& type) {
 template <class F>
 auto guarded(const std::string& path, F&& f) {
   try {
-    H5::Exception::dontPrint();
+    sim::hdf5::record_errors();
     return f();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(path + ": in-situ averages: HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg());
+    throw std::runtime_error(path + ": in-situ averages: " + sim::hdf5::error_text(e));
   }
 }
 

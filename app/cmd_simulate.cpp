@@ -49,7 +49,7 @@ int run_simulate(const Args& args) {
   if (options.resume) {
     if (p.vm.count("from-state")) throw UsageError("--from-state and --resume exclude each other");
     if (!std::filesystem::exists(out)) throw UsageError("--resume: " + out + " does not exist");
-    config = sim::read_config(out);
+    config = sim::config_to_resume(out);
   } else if (p.vm.count("from-state")) {
     options.from_state = p.vm["from-state"].as<std::string>();
     sim::finish_options(config, p.vm);

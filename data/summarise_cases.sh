@@ -8,12 +8,15 @@
 # where the run stood). Safe while the runs write (no HDF5 file locking).
 #
 #   bash data/summarise_cases.sh [WORKDIR]     (default /tmp/drumseg-cases)
+#   RESULTS=DIR bash data/summarise_cases.sh WORKDIR   (another results folder,
+#        e.g. for the runs of one calibration set: the default folder's report
+#        is remade from the runs in WORKDIR only)
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
 work="${1:-/tmp/drumseg-cases}"
 py=/usr/bin/python3
-out="$top/data/results/cases"
+out="${RESULTS:-$top/data/results/cases}"
 export HDF5_USE_FILE_LOCKING=FALSE
 mkdir -p "$out/in_progress"
 complete_runs=()

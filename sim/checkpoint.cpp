@@ -15,9 +15,7 @@ using H5::PredType;
 using namespace hdf5;
 namespace names = layout::checkpoint;
 
-std::string slot_name(long seq) {
-  return std::string(layout::kCheckpoint) + "/" + names::kSlotPrefix + std::to_string(seq % 2);
-}
+std::string slot_name(long seq) { return checkpoint_slot_name(seq); }
 
 std::vector<double> flatten(const std::vector<std::vector<double>>& rows) {
   std::vector<double> out;
@@ -176,24 +174,17 @@ DynamicState read_state(const H5::Group& g) {
   return s;
 }
 
-// The sequence number of the newest slot whose seq attribute is valid (>= 0).
+// The sequence number of the newest valid slot.
 long newest_slot(const H5::H5File& f, const std::string& path) {
-  long best = -1;
-  for (int s = 0; s < 2; ++s) {
-    const std::string name = slot_name(s);
-    if (!f.nameExists(name)) continue;
-    H5::Group g = f.openGroup(name);
-    if (!g.attrExists(names::kSeq)) continue;
-    best = std::max(best, get_attr<long>(g, names::kSeq, PredType::NATIVE_LONG));
-  }
-  if (best < 0) throw std::runtime_error(path + ": no valid checkpoint to resume from");
+  const long best = newest_checkpoint_slot(f).second;
+  if (best < 0) throw std::runtime_error(path + ": no checkpoint is complete");
   return best;
 }
 
 }  // namespace
 
 void write_checkpoint_slot(H5::H5File& f, long seq, const DynamicState& s, const Averages& averages,
-                           OutputMark mark) {
+                           OutputMark mark, const std::map<std::string, std::string>& parameters) {
   H5::Group g = ensure_group(f, slot_name(seq));
   set_attr(g, names::kSeq, -1L, PredType::NATIVE_LONG);  // invalid while being written
   f.flush(H5F_SCOPE_GLOBAL);
@@ -204,6 +195,7 @@ void write_checkpoint_slot(H5::H5File& f, long seq, const DynamicState& s, const
   set_attr(g, names::kVibrating, s.vibrating ? 1 : 0, PredType::NATIVE_INT);
   set_attr(g, names::kFrames, mark.frames, PredType::NATIVE_LONG);
   set_attr(g, names::kWallRows, mark.wall_rows, PredType::NATIVE_LONG);
+  put_string_map(g, names::kParameters, parameters);
   f.flush(H5F_SCOPE_GLOBAL);
   set_attr(g, names::kSeq, seq, PredType::NATIVE_LONG);
   f.flush(H5F_SCOPE_GLOBAL);
@@ -217,6 +209,7 @@ Checkpoint read_newest_checkpoint(const H5::H5File& f, const std::string& path, 
   if (averages) read_averages(g, *averages, path);
   c.mark.frames = get_attr<long>(g, names::kFrames, PredType::NATIVE_LONG);
   c.mark.wall_rows = get_attr<long>(g, names::kWallRows, PredType::NATIVE_LONG);
+  if (g.nameExists(names::kParameters)) c.parameters = get_string_map(g, names::kParameters);
   return c;
 }
 

@@ -9,6 +9,7 @@
 
 #include <H5Cpp.h>
 
+#include <map>
 #include <string>
 
 #include "averages.h"
@@ -21,14 +22,16 @@ struct OutputMark {
   long frames = 0, wall_rows = 0;
 };
 
-// Writes slot seq % 2 of /checkpoint (which must exist) and flushes the file.
+// Writes slot seq % 2 of /checkpoint (which must exist) with the run's
+// `parameters` and flushes the file.
 void write_checkpoint_slot(H5::H5File& f, long seq, const DynamicState& state, const Averages& averages,
-                           OutputMark mark);
+                           OutputMark mark, const std::map<std::string, std::string>& parameters);
 
 struct Checkpoint {
   long seq = -1;
   DynamicState state;
   OutputMark mark;
+  std::map<std::string, std::string> parameters;  // empty in slots written before they were kept
 };
 // The newest valid slot of f; the averages' state is restored into
 // `averages` when given. Throws std::runtime_error naming `path` when no slot

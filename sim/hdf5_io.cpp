@@ -96,25 +96,6 @@ void append_rows(H5::DataSet& ds, const void* data, hsize_t rows, const H5::Data
   ds.write(data, mem_type, mem_space, file_space, unchecked());
 }
 
-void truncate_rows(H5::DataSet ds, hsize_t rows) {
-  std::vector<hsize_t> dims = dims_of(ds);
-  dims[0] = std::min(dims[0], rows);
-  std::vector<hsize_t> chunk(dims.size());
-  ds.getCreatePlist().getChunk(static_cast<int>(chunk.size()), chunk.data());
-  const hsize_t first = dims[0] - dims[0] % chunk[0], kept = dims[0] - first;
-  if (kept > 0) {
-    const H5::DataType type = ds.getDataType();
-    hsize_t row_bytes = type.getSize();
-    for (size_t k = 1; k < dims.size(); ++k) row_bytes *= dims[k];
-    std::vector<unsigned char> buffer(kept * row_bytes);
-    H5::DataSpace mem_space;
-    const H5::DataSpace file_space = row_selection(ds, first, kept, &mem_space);
-    ds.read(buffer.data(), type, mem_space, file_space, unchecked());
-    ds.write(buffer.data(), type, mem_space, file_space, unchecked());
-  }
-  ds.extend(dims.data());
-}
-
 void write_resizable(H5::Group& g, const std::string& name, const void* data, hsize_t rows, hsize_t cols,
                      const H5::DataType& file_type, const H5::DataType& mem_type, bool compress) {
   H5::DataSet ds = g.nameExists(name) ? g.openDataSet(name)
@@ -124,6 +105,24 @@ void write_resizable(H5::Group& g, const std::string& name, const void* data, hs
   dims[0] = rows;
   ds.extend(dims.data());
   if (rows > 0) ds.write(data, mem_type, H5::DataSpace::ALL, H5::DataSpace::ALL, unchecked());
+}
+
+void copy_rows(const H5::DataSet& from, H5::DataSet& to, hsize_t rows) {
+  const H5::DataType type = from.getDataType();
+  const std::vector<hsize_t> dims = dims_of(from);
+  if (rows > dims[0]) throw std::runtime_error("copy_rows: asked for more rows than the dataset has");
+  hsize_t row_bytes = type.getSize();
+  for (size_t k = 1; k < dims.size(); ++k) row_bytes *= dims[k];
+  const hsize_t block = std::max<hsize_t>(1, (8u << 20) / std::max<hsize_t>(row_bytes, 1));
+  std::vector<unsigned char> buffer;
+  for (hsize_t first = 0; first < rows; first += block) {
+    const hsize_t n = std::min(block, rows - first);
+    buffer.resize(n * row_bytes);
+    H5::DataSpace mem_space;
+    const H5::DataSpace file_space = row_selection(from, first, n, &mem_space);
+    from.read(buffer.data(), type, mem_space, file_space, unchecked());  // see the header
+    append_rows(to, buffer.data(), n, type);
+  }
 }
 
 void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols) {
@@ -136,8 +135,42 @@ std::vector<double> get_doubles(const H5::Group& g, const std::string& name) {
 
 void set_str_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
   const H5::StrType type(PredType::C_S1, H5T_VARIABLE);
-  if (obj.attrExists(name)) obj.removeAttr(name);
+  if (obj.attrExists(name)) {
+    H5::Attribute a = obj.openAttribute(name);
+    std::string old;
+    if (a.getTypeClass() == H5T_STRING) a.read(type, old);
+    if (old == value) return;
+    a.close();
+    obj.removeAttr(name);
+  }
   obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value);
+}
+
+void put_string_map(H5::Group& g, const std::string& name, const std::map<std::string, std::string>& kv) {
+  std::vector<unsigned char> bytes;
+  for (const auto& [k, v] : kv)
+    for (const std::string* s : {&k, &v}) {
+      bytes.insert(bytes.end(), s->begin(), s->end());
+      bytes.push_back(0);
+    }
+  write_resizable(g, name, bytes.data(), bytes.size(), 1, PredType::STD_U8LE, PredType::NATIVE_UCHAR);
+}
+
+std::map<std::string, std::string> get_string_map(const H5::Group& g, const std::string& name) {
+  const auto bytes = read_all<unsigned char>(g.openDataSet(name), PredType::NATIVE_UCHAR);
+  std::map<std::string, std::string> kv;
+  std::vector<std::string> words(1);
+  for (unsigned char c : bytes) {
+    if (c != 0) {
+      words.back().push_back(static_cast<char>(c));
+      continue;
+    }
+    words.emplace_back();
+  }
+  words.pop_back();  // after the last NUL
+  if (words.size() % 2 != 0) throw std::runtime_error(name + ": not key/value pairs");
+  for (size_t k = 0; k + 1 < words.size(); k += 2) kv[words[k]] = words[k + 1];
+  return kv;
 }
 
 std::map<std::string, std::string> string_attributes(const H5::Group& g) {
@@ -169,9 +202,57 @@ void append_series(H5::H5File& f, const std::string& path, long step, double tim
   append_rows(v, value, 1, mem_type);
 }
 
-void truncate_series(H5::H5File& f, const std::string& path, hsize_t rows) {
-  H5::Group g = f.openGroup(path);
-  for (const char* name : {layout::kStep, layout::kTime, layout::kValue}) truncate_rows(g.openDataSet(name), rows);
+void copy_series(const H5::H5File& from, H5::H5File& to, const std::string& path, hsize_t rows) {
+  const H5::Group src = from.openGroup(path);
+  H5::Group dst = to.openGroup(path);
+  for (const char* name : {layout::kStep, layout::kTime, layout::kValue}) {
+    H5::DataSet out = dst.openDataSet(name);
+    copy_rows(src.openDataSet(name), out, rows);
+  }
+}
+
+std::string checkpoint_slot_name(long seq) {
+  return std::string(layout::kCheckpoint) + "/" + layout::checkpoint::kSlotPrefix + std::to_string(seq % 2);
+}
+
+std::pair<std::string, long> newest_checkpoint_slot(const H5::H5File& f) {
+  std::pair<std::string, long> best{"", -1};
+  for (int s = 0; s < 2; ++s) {
+    const std::string name = checkpoint_slot_name(s);
+    if (!f.nameExists(name)) continue;
+    const H5::Group g = f.openGroup(name);
+    if (!g.attrExists(layout::checkpoint::kSeq)) continue;
+    const long seq = get_attr<long>(g, layout::checkpoint::kSeq, PredType::NATIVE_LONG);
+    if (seq > best.second) best = {name, seq};
+  }
+  return best;
+}
+
+namespace {
+
+thread_local std::string last_error;
+
+herr_t record_error(hid_t stack, void*) {
+  last_error.clear();
+  H5Ewalk2(
+      stack, H5E_WALK_UPWARD,
+      [](unsigned n, const H5E_error2_t* e, void*) -> herr_t {
+        if (n == 0 && e->desc) last_error = e->desc;
+        return 0;
+      },
+      nullptr);
+  return 0;
+}
+
+}  // namespace
+
+void record_errors() {
+  last_error.clear();
+  H5Eset_auto2(H5E_DEFAULT, record_error, nullptr);
+}
+
+std::string error_text(const H5::Exception& e) {
+  return "HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg() + (last_error.empty() ? "" : " (" + last_error + ")");
 }
 
 }  // namespace drumseg::sim::hdf5

@@ -10,6 +10,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace drumseg::sim::hdf5 {
@@ -34,14 +35,15 @@ std::vector<hsize_t> dims_of(const H5::DataSet& ds);
 const H5::DSetMemXferPropList& unchecked();
 
 void append_rows(H5::DataSet& ds, const void* data, hsize_t rows, const H5::DataType& mem_type);
-// Keeps the first `rows` rows. The chunk holding the last kept rows is first
-// rewritten with a fresh checksum (HDF5 reads, with the check, a chunk that
-// a shrink cuts through, and a killed run may have left that one unsealed).
-void truncate_rows(H5::DataSet ds, hsize_t rows);
 // Replaces the whole content of a resizable [rows][cols] dataset (created
 // when missing). Its old chunks are dropped first, so that none is read back.
 void write_resizable(H5::Group& g, const std::string& name, const void* data, hsize_t rows, hsize_t cols,
                      const H5::DataType& file_type, const H5::DataType& mem_type, bool compress = false);
+// Appends the first `rows` rows of `from` to `to` (same shape past the rows,
+// same type), in blocks, without decoding them into numbers, and without
+// the checksum check: a kill can cut the write of the chunk that holds the
+// last rows kept, leaving its checksum stale while those rows are intact.
+void copy_rows(const H5::DataSet& from, H5::DataSet& to, hsize_t rows);
 // float64 [rows][cols] from v (v.size() / cols rows).
 void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols = 1);
 std::vector<double> get_doubles(const H5::Group& g, const std::string& name);
@@ -61,7 +63,13 @@ void set_attr(H5::H5Object& obj, const std::string& name, const T& value, const 
                                          : obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
   a.write(type, &value);
 }
+// Leaves an attribute that already holds `value` alone: a string attribute
+// rewritten moves through HDF5's global heap, which other attributes share.
 void set_str_attr(H5::H5Object& obj, const std::string& name, const std::string& value);
+// A key -> value map as one uint8 dataset ("key\0value\0" ...): raw data of
+// its own, written in place of a checkpoint slot's attributes' strings.
+void put_string_map(H5::Group& g, const std::string& name, const std::map<std::string, std::string>& kv);
+std::map<std::string, std::string> get_string_map(const H5::Group& g, const std::string& name);
 template <class T>
 T get_attr(const H5::H5Object& obj, const std::string& name, const H5::DataType& type) {
   T v{};
@@ -75,17 +83,34 @@ std::map<std::string, std::string> string_attributes(const H5::Group& g);
 void make_series(H5::H5File& f, const std::string& path, const H5::DataType& type, std::vector<hsize_t> inner);
 void append_series(H5::H5File& f, const std::string& path, long step, double time, const void* value,
                    const H5::DataType& mem_type);
-void truncate_series(H5::H5File& f, const std::string& path, hsize_t rows);
+// Appends the first `rows` frames of the series at `path` of `from` to the
+// same (existing) series of `to`.
+void copy_series(const H5::H5File& from, H5::H5File& to, const std::string& path, hsize_t rows);
+
+// The group of the checkpoint slot with the highest valid seq (>= 0) and that
+// seq; an empty name and -1 when there is none.
+std::pair<std::string, long> newest_checkpoint_slot(const H5::H5File& f);
+// The group of the slot that checkpoint `seq` goes to.
+std::string checkpoint_slot_name(long seq);
+
+// Silences HDF5's printing of errors, keeping the innermost description of
+// the last failed call (where it was detected, e.g. "unable to load object
+// header"). HDF5 clears its error stack at the next API call (a destructor
+// while the C++ exception unwinds), so the automatic error handler records it.
+void record_errors();
+// "HDF5 error in FUNCTION: DETAIL (INNERMOST)" for an exception thrown after
+// record_errors().
+std::string error_text(const H5::Exception& e);
 
 // f() with HDF5's own printing off; an H5::Exception becomes a
-// std::runtime_error "PATH: HDF5 error in FUNCTION: DETAIL".
+// std::runtime_error "PATH: HDF5 error in FUNCTION: DETAIL (INNERMOST)".
 template <class F>
 auto with_hdf5_errors(const std::string& path, F&& f) {
   try {
-    H5::Exception::dontPrint();
+    record_errors();
     return f();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(path + ": HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg());
+    throw std::runtime_error(path + ": " + error_text(e));
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <map>
@@ -36,11 +37,32 @@ struct LoopTotals {
   double particle_steps = 0.0;
 };
 LoopTotals loop_totals(const std::map<std::string, std::string>& p) {
-  auto num = [&](const char* key) { return p.count(key) ? std::stod(p.at(key)) : 0.0; };
+  auto num = [&](const char* key) {
+    if (!p.count(key)) return 0.0;
+    char* end = nullptr;
+    const double v = std::strtod(p.at(key).c_str(), &end);
+    if (p.at(key).empty() || *end != '\0') throw std::runtime_error(std::string(key) + " = '" + p.at(key) + "' is not a number");
+    return v;
+  };
   if (p.count("run.loop_wall_seconds")) return {num("run.loop_wall_seconds"), num("run.loop_particle_steps")};
   return {num("run.wall_seconds"), num("run.wall_seconds") * num("run.particle_steps_per_second")};
 }
+// f() on a file to resume; its errors say that a file killed before its
+// first checkpoint was complete holds nothing to go on from.
+template <class F>
+auto resumable(const std::string& path, F&& f) {
+  try {
+    checkpoint_time(path);
+    return f();
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(std::string(e.what()) + "; no checkpoint to resume from: start the run again");
+  }
+}
 }  // namespace
+
+SimConfig config_to_resume(const std::string& path) {
+  return resumable(path, [&] { return read_config(path); });
+}
 
 std::string xdmf_path_for(const std::string& h5_path) {
   return std::filesystem::path(h5_path).replace_extension(".xdmf").string();
@@ -69,14 +91,14 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   LoopTotals before;
   if (o.resume) {
     // A run is extended, never cut: frames past a shorter duration would stay in the file.
-    const double reached = checkpoint_time(o.out);
+    const double reached = resumable(o.out, [&] { return checkpoint_time(o.out); });
     if (config.duration < reached - 0.5 * config.dt)
       throw std::invalid_argument("run.duration = " + text(config.duration) + " s is below the time " + o.out +
                                   " has reached (allowed: >= " + text(reached) + " s)");
     before = loop_totals(read_parameters(o.out));
     simulation.emplace(config, o.threads);
-    writer.emplace(TrajectoryWriter::resume(o.out, *simulation, averages));
-    writer->set_attribute("run.duration", to_key_values(config).at("run.duration"));
+    writer.emplace(TrajectoryWriter::resume(o.out, *simulation, averages,
+                                            {{"run.duration", to_key_values(config).at("run.duration")}}));
     note("resuming " + o.out + " at t = " + text(simulation->time()) + " s");
   } else if (!o.from_state.empty()) {
     const std::string why = state_mismatch(read_config(o.from_state), config);
@@ -141,11 +163,11 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
                       before.particle_steps + static_cast<double>(sim.step_count() - first) * sim.size()};
   };
   auto checkpoint = [&] {
+    const LoopTotals t = totals();
+    writer->set_checkpointed_parameter("run.loop_wall_seconds", text(t.wall_seconds));
+    writer->set_checkpointed_parameter("run.loop_particle_steps", text(t.particle_steps));
     writer->write_checkpoint(sim, averages);
     writer->write_xdmf(xdmf_path_for(o.out));
-    const LoopTotals t = totals();
-    writer->set_attribute("run.loop_wall_seconds", text(t.wall_seconds));
-    writer->set_attribute("run.loop_particle_steps", text(t.particle_steps));
     return t;
   };
   while (sim.step_count() < total && !(o.stop && *o.stop)) {
@@ -168,6 +190,8 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   const double rate = wall > 0 ? static_cast<double>(sim.step_count() - first) * sim.size() / wall : 0.0;
   const bool completed = sim.step_count() >= total;
   if (completed) {  // over every segment; the return value is this segment's
+    writer->set_attribute("run.loop_wall_seconds", text(all.wall_seconds));
+    writer->set_attribute("run.loop_particle_steps", text(all.particle_steps));
     writer->set_attribute("run.particle_steps_per_second",
                           text(all.wall_seconds > 0 ? all.particle_steps / all.wall_seconds : 0.0));
     writer->set_attribute("run.wall_seconds", text(all.wall_seconds));

@@ -54,4 +54,9 @@ RunResult run_case(SimConfig config, const RunOptions& options);
 // The .xdmf path beside an .h5 path.
 std::string xdmf_path_for(const std::string& h5_path);
 
+// The config of the run in `path`, to resume it (read_config); a file that
+// holds no complete checkpoint (killed before its first one was written) is
+// an error saying the run must start again.
+SimConfig config_to_resume(const std::string& path);
+
 }  // namespace drumseg::sim

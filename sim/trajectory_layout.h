@@ -34,7 +34,11 @@
 //        and sum -sin(theta_i); attributes phase_bins, block_time, g
 //   /parameters                             one string attribute per config key
 //   /checkpoint/slot{0,1}                   full float64 state for --resume: two
-//        alternating slots (names below), a slot valid once its seq >= 0
+//        alternating slots (names below), a slot valid once its seq >= 0;
+//        the newest valid one holds what a resume needs (the state, the
+//        averages, the parameters, how many frames and wall rows to keep),
+//        and a resume writes a fresh file from it and those rows, so that
+//        a kill during any write leaves a run that resumes
 //
 // Every dataset but box/edges is chunked with HDF5's Fletcher-32 checksum
 // filter (position, velocity and angular_velocity one frame per chunk), so
@@ -115,6 +119,11 @@ inline constexpr const char* kTime = "time";
 inline constexpr const char* kVibrating = "vibrating";
 inline constexpr const char* kFrames = "frames";        // frames written when it was taken
 inline constexpr const char* kWallRows = "wall_rows";   // wall-contact rows then
+// The run's /parameters as they were when it was taken, with the loop's
+// totals (run.loop_*) that /parameters gets only when the run ends: uint8
+// "key\0value\0"... (hdf5::put_string_map). A resume reads them here, never
+// from attributes the run rewrote after this slot was sealed.
+inline constexpr const char* kParameters = "parameters";
 // [N][3] float64 (wall_spring [3N][3], the neighbour list's own lengths).
 inline constexpr const char* kVectors[] = {"x", "v", "w", "f", "torque", "wall_spring", "nl_spring", "nl_xref"};
 inline constexpr const char* kSpecies = "species";        // [N] int32

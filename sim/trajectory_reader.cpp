@@ -8,7 +8,22 @@ namespace drumseg::sim {
 std::map<std::string, std::string> read_parameters(const std::string& path) {
   return hdf5::with_hdf5_errors(path, [&] {
     H5::H5File f(path, H5F_ACC_RDONLY);
-    return hdf5::string_attributes(f.openGroup(layout::kParameters));
+    std::map<std::string, std::string> kv;
+    try {
+      const auto [slot, seq] = hdf5::newest_checkpoint_slot(f);
+      if (seq >= 0 && f.openGroup(slot).nameExists(layout::checkpoint::kParameters))
+        kv = hdf5::get_string_map(f.openGroup(slot), layout::checkpoint::kParameters);
+    } catch (const H5::Exception&) {
+      kv.clear();  // a damaged checkpoint: /parameters alone
+    }
+    if (kv.empty()) return hdf5::string_attributes(f.openGroup(layout::kParameters));
+    // The run's own keys written at its end (run.wall_seconds, ...) are in
+    // /parameters only; a damaged /parameters does not hide the slot's copy.
+    try {
+      for (auto& [k, v] : hdf5::string_attributes(f.openGroup(layout::kParameters))) kv.emplace(k, v);
+    } catch (const H5::Exception&) {
+    }
+    return kv;
   });
 }
 

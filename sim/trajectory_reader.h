@@ -12,9 +12,11 @@
 
 namespace drumseg::sim {
 
-// All string attributes of /parameters (the config's keys and the run's own,
-// e.g. the fill report and run.wall_seconds). Throws std::runtime_error
-// naming the file when it cannot be read.
+// The run's parameters (the config's keys and the run's own, e.g. the fill
+// report and run.wall_seconds): the copy in the newest valid checkpoint slot
+// (as of that checkpoint, with the loop's totals) completed by the string
+// attributes of /parameters. Throws std::runtime_error naming the file when
+// neither can be read.
 std::map<std::string, std::string> read_parameters(const std::string& path);
 // The config stored in /parameters.
 SimConfig read_config(const std::string& path);

@@ -1,6 +1,7 @@
 #include "trajectory_writer.h"
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "checkpoint.h"
@@ -82,9 +83,6 @@ void write_results(H5::H5File& f, const Averages& a) {
 
 }  // namespace
 
-TrajectoryWriter::TrajectoryWriter(std::string path, H5::H5File file, int n)
-    : path_(std::move(path)), file_(std::move(file)), n_(n) {}
-
 TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, const std::vector<int>& species,
                                    const std::vector<double>& radius, const std::vector<double>& mass,
                                    bool overwrite, const std::map<std::string, std::string>& extra)
@@ -136,8 +134,9 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
       make_growing(walls, col, std::string(col) == "grain" ? PredType::STD_I32LE : PredType::IEEE_F64LE, {}, 4096);
 
     H5::Group params = ensure_group(file_, layout::kParameters);
-    for (const auto& [k, v] : to_key_values(c)) set_str_attr(params, k, v);
-    for (const auto& [k, v] : extra) set_str_attr(params, k, v);
+    parameters_ = to_key_values(c);
+    for (const auto& [k, v] : extra) parameters_[k] = v;
+    for (const auto& [k, v] : parameters_) set_str_attr(params, k, v);
     ensure_group(file_, layout::kCheckpoint);
     flush();
   });
@@ -150,26 +149,44 @@ void write_state_file(const std::string& path, const Simulation& sim, bool overw
   w.mark_complete();
 }
 
-TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& sim, Averages& averages) {
-  return with_hdf5_errors(path, [&] {
-    H5::H5File f(path, H5F_ACC_RDWR);
-    const Checkpoint c = read_newest_checkpoint(f, path, &averages);
-    sim.restore(c.state);
-    for (const char* p : {layout::kPosition, layout::kVelocity, layout::kAngularVelocity, layout::kDrumPosition,
-                          layout::kDrumPhase})
-      truncate_series(f, p, c.mark.frames);
-    H5::Group walls = f.openGroup(layout::kWallContacts);
-    for (const char* col : layout::kWallColumns) truncate_rows(walls.openDataSet(col), c.mark.wall_rows);
-    H5::Group root = f.openGroup("/");
-    set_attr(root, layout::kCompleteAttr, 0, PredType::NATIVE_INT);
-
-    TrajectoryWriter w(path, f, sim.size());
-    w.wall_rows_ = c.mark.wall_rows;
-    w.checkpoint_seq_ = c.seq + 1;
-    w.frame_times_ = read_all<double>(f.openGroup(layout::kPosition).openDataSet(layout::kTime), PredType::NATIVE_DOUBLE);
-    w.flush();
-    return w;
-  });
+TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& sim, Averages& averages,
+                                          const std::map<std::string, std::string>& changed) {
+  // The new file is written beside the old one and replaces it only when
+  // complete: a kill during the resume leaves the old file as it was.
+  const std::string fresh = path + ".resuming";
+  std::optional<TrajectoryWriter> w;
+  try {
+    with_hdf5_errors(path, [&] {
+      const H5::H5File old(path, H5F_ACC_RDONLY);
+      const Checkpoint c = read_newest_checkpoint(old, path, &averages);
+      sim.restore(c.state);
+      std::map<std::string, std::string> parameters =
+          c.parameters.empty() ? string_attributes(old.openGroup(layout::kParameters)) : c.parameters;
+      for (const auto& [k, v] : changed) parameters[k] = v;
+      w.emplace(fresh, sim, true, parameters);
+      for (const char* p : {layout::kPosition, layout::kVelocity, layout::kAngularVelocity, layout::kDrumPosition,
+                            layout::kDrumPhase})
+        copy_series(old, w->file_, p, c.mark.frames);
+      const H5::Group from = old.openGroup(layout::kWallContacts);
+      H5::Group to = w->file_.openGroup(layout::kWallContacts);
+      for (const char* col : layout::kWallColumns) {
+        H5::DataSet out = to.openDataSet(col);
+        copy_rows(from.openDataSet(col), out, c.mark.wall_rows);
+      }
+      w->wall_rows_ = c.mark.wall_rows;
+      w->frame_times_ =
+          read_all<double>(w->file_.openGroup(layout::kPosition).openDataSet(layout::kTime), PredType::NATIVE_DOUBLE);
+      w->checkpoint_seq_ = c.seq;
+    });
+    w->write_checkpoint(sim, averages);  // the same checkpoint, in the new file
+  } catch (...) {
+    w.reset();
+    std::filesystem::remove(fresh);
+    throw;
+  }
+  std::filesystem::rename(fresh, path);
+  w->path_ = path;
+  return std::move(*w);
 }
 
 void TrajectoryWriter::append_frame(const Frame& fr) {
@@ -215,13 +232,26 @@ void TrajectoryWriter::append_wall_contacts(double t, double psi, const std::vec
 
 void TrajectoryWriter::write_checkpoint(const Simulation& sim, const Averages& averages) {
   with_hdf5_errors(path_, [&] {
+    // The first checkpoint also makes the other slot's group (invalid, empty)
+    // and the results: after it, no group but a slot's own changes, and a
+    // kill during a later write cannot break the way to the valid slot.
+    const std::string other = checkpoint_slot_name(checkpoint_seq_ + 1);
+    if (!file_.nameExists(other)) {
+      H5::Group g = ensure_group(file_, other);
+      set_attr(g, layout::checkpoint::kSeq, -1L, PredType::NATIVE_LONG);
+    }
     write_results(file_, averages);
-    write_checkpoint_slot(file_, checkpoint_seq_, sim.save(), averages, OutputMark{frames(), wall_rows_});
+    write_checkpoint_slot(file_, checkpoint_seq_, sim.save(), averages, OutputMark{frames(), wall_rows_}, parameters_);
   });
   ++checkpoint_seq_;
 }
 
+void TrajectoryWriter::set_checkpointed_parameter(const std::string& key, const std::string& value) {
+  parameters_[key] = value;
+}
+
 void TrajectoryWriter::set_attribute(const std::string& key, const std::string& value) {
+  parameters_[key] = value;
   with_hdf5_errors(path_, [&] {
     H5::Group params = file_.openGroup(layout::kParameters);
     set_str_attr(params, key, value);

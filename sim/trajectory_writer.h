@@ -40,10 +40,13 @@ class TrajectoryWriter {
                    const std::map<std::string, std::string>& extra = {})
       : TrajectoryWriter(path, sim.config(), sim.species(), sim.radius(), sim.mass(), overwrite, extra) {}
 
-  // Opens a file written by an interrupted run, restores its newest valid
-  // checkpoint into `sim` (built from the file's config) and drops the frames
-  // and wall records written after that checkpoint.
-  static TrajectoryWriter resume(const std::string& path, Simulation& sim, Averages& averages);
+  // Continues a file written by an interrupted run: restores its newest
+  // valid checkpoint into `sim` (built from the file's config) and replaces
+  // the file by a fresh one with its parameters (`changed` applied), the
+  // frames and wall records up to that checkpoint and the checkpoint, so
+  // that nothing a kill may have left half-written is carried on.
+  static TrajectoryWriter resume(const std::string& path, Simulation& sim, Averages& averages,
+                                 const std::map<std::string, std::string>& changed = {});
 
   // One frame: drum-frame positions, velocities and angular velocities.
   struct Frame {
@@ -63,7 +66,11 @@ class TrajectoryWriter {
   // Writes the averages' results (/observables/flow_rate, wall_force_map)
   // and a checkpoint of the simulation and the averages.
   void write_checkpoint(const Simulation& sim, const Averages& averages);
+  // A parameter: in /parameters now and in every later checkpoint.
   void set_attribute(const std::string& key, const std::string& value);
+  // A parameter that changes as the run goes (the loop's totals): in the
+  // next checkpoints only (/parameters is not rewritten during a run).
+  void set_checkpointed_parameter(const std::string& key, const std::string& value);
   void mark_complete();
 
   long frames() const { return static_cast<long>(frame_times_.size()); }
@@ -71,7 +78,6 @@ class TrajectoryWriter {
   void write_xdmf(const std::string& xdmf_path) const;
 
  private:
-  TrajectoryWriter(std::string path, H5::H5File file, int n);
   void flush();
 
   std::string path_;
@@ -80,6 +86,7 @@ class TrajectoryWriter {
   long wall_rows_ = 0;
   long checkpoint_seq_ = 0;
   std::vector<double> frame_times_;
+  std::map<std::string, std::string> parameters_;  // what /parameters holds, plus the checkpointed ones
 };
 
 // A state file: the grains, the config, `extra` parameters and one

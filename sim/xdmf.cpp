@@ -13,7 +13,9 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, int n,
                 const std::vector<double>& frame_times) {
   const std::string h5 = std::filesystem::path(h5_path).filename().string();
   const long frames = static_cast<long>(frame_times.size());
-  std::ofstream out(xdmf_path);
+  // Written beside and renamed over: a kill never leaves half a sidecar.
+  const std::string partial = xdmf_path + ".partial";
+  std::ofstream out(partial);
   if (!out) throw std::runtime_error("cannot write " + xdmf_path);
   out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
       << "<Xdmf Version=\"3.0\" xmlns:xi=\"http://www.w3.org/2001/XInclude\">\n<Domain>\n"
@@ -46,6 +48,9 @@ void write_xdmf(const std::string& xdmf_path, const std::string& h5_path, int n,
         << "</Grid>\n";
   }
   out << "</Grid>\n</Domain>\n</Xdmf>\n";
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + xdmf_path);
+  std::filesystem::rename(partial, xdmf_path);
 }
 
 }  // namespace drumseg::sim

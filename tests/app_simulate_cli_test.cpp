@@ -406,6 +406,68 @@ TEST(SimulateCliSlow, KilledRunIsReadableAndResumesToTheSameResult) {
   }
 }
 
+// `drumseg ARGS` with the kill_at_write library preloaded: killed at its
+// write `kill_at` (0: never); with `count_file`, the number of writes made.
+Result run_killed_at_write(const TempDir& dir, const std::string& args, long kill_at, const fs::path& count_file = {}) {
+  const std::string env = "KILL_AT_WRITE=" + std::to_string(kill_at) +
+                          (count_file.empty() ? "" : " KILL_AT_WRITE_COUNT='" + count_file.string() + "'") +
+                          " LD_PRELOAD='" + KILL_AT_WRITE_LIB + "' ";
+  const auto err = dir / "killed.err";
+  const int status = std::system((env + "'" + DRUMSEG_EXE + "' " + args + " 2>'" + err.string() + "'").c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.err = testing::slurp(err);
+  return r;
+}
+
+// A kill just before any one write of a run's file (HDF5 writes a flush in
+// many pieces, so a kill between them leaves metadata half new, half old)
+// resumes to the run that was never killed, bit for bit, once the first
+// checkpoint is complete; before that, the resume says in one line that the
+// run must start again. The kills are spread over the run's writes (every
+// 2 ms of wall time a checkpoint, so most fall into one).
+TEST(SimulateCliSlow, AKillBeforeAnyWriteResumesToTheRunNeverKilled) {
+  TempDir dir;
+  const std::string args = "simulate " + kSmall +
+                           " --duration 0.3 --output.map_theta_bins 1 --output.map_phase_bins 1"
+                           " --output.block_time 0.1 --output.checkpoint_interval 0.002 --out ";
+  const auto ref = (dir / "ref.h5").string(), cut = (dir / "cut.h5").string();
+  const fs::path count = dir / "writes.txt";
+  ASSERT_EQ(run_killed_at_write(dir, args + ref, 0, count).code, 0);
+  const long writes = std::stol(testing::slurp(count));
+  ASSERT_GT(writes, 2000) << "checkpoints every 2 ms";
+  const auto a = numeric_datasets(ref);
+
+  ASSERT_EQ(run_killed_at_write(dir, args + cut, 2).code, 128 + SIGKILL);
+  Result r = run_drumseg(dir, "simulate --quiet --resume --out " + cut);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("start the run again"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+
+  std::mt19937 rng(std::random_device{}());
+  const int trials = 16;
+  int killed = 0;
+  for (int k = 0; k < trials; ++k) {
+    fs::remove(cut);
+    const long at = writes / 8 + k * (3 * writes / 4) / trials +
+                    std::uniform_int_distribution<long>(0, writes / (2 * trials))(rng);
+    const Result run = run_killed_at_write(dir, args + cut, at);
+    if (run.code == 0) continue;  // this run made fewer writes
+    ASSERT_EQ(run.code, 128 + SIGKILL) << run.err;
+    ++killed;
+    r = run_drumseg(dir, "simulate --quiet --resume --out " + cut);
+    ASSERT_EQ(r.code, 0) << "killed before write " << at << " of " << writes << ": " << r.err;
+    ASSERT_EQ(root_int_attr(cut, sim::layout::kCompleteAttr), 1);
+    const auto b = numeric_datasets(cut);
+    ASSERT_EQ(a.size(), b.size()) << "killed before write " << at;
+    for (const auto& [name, values] : a) {
+      ASSERT_TRUE(b.count(name)) << name;
+      EXPECT_TRUE(values == b.at(name)) << name << " differs after a kill before write " << at;
+    }
+  }
+  EXPECT_GE(killed, trials / 2) << "most runs must have been killed";
+}
+
 // A stop request during the fill (a pour of 2 x 1200 grains takes tens of
 // seconds) ends the run within a pour batch: exit 130, no file.
 TEST(SimulateCliSlow, StopDuringTheFillExitsAt130AndWritesNothing) {

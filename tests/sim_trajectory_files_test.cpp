@@ -115,6 +115,42 @@ TEST(Checkpoint, NewestValidSlotWinsAndACutOneIsSkipped) {
   std::filesystem::remove(path);
 }
 
+// What a run rewrites as it goes (the loop's totals) lives in the checkpoint
+// slots, never in /parameters' attributes until the run ends: the parameters
+// read are those of the newest valid slot, and a string in /parameters made
+// unreadable (a kill during a rewrite) does not hide them.
+TEST(Checkpoint, ParametersAreReadFromTheNewestValidSlot) {
+  const SimConfig c = two_grains();
+  const std::string path = temp_path("parameters.h5");
+  Simulation s = bed(c);
+  const Averages av(c);
+  {
+    TrajectoryWriter w(path, s, true, {{"fill.settled", "1"}});
+    w.append_frame(s);
+    w.set_checkpointed_parameter("run.loop_wall_seconds", "12.5");
+    w.write_checkpoint(s, av);
+    w.set_checkpointed_parameter("run.loop_wall_seconds", "20");  // not yet in a checkpoint
+  }
+  {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    EXPECT_FALSE(f.openGroup(layout::kParameters).attrExists("run.loop_wall_seconds")) << "not rewritten during a run";
+  }
+  auto p = read_parameters(path);
+  EXPECT_EQ(p.at("run.loop_wall_seconds"), "12.5");
+  EXPECT_EQ(p.at("fill.settled"), "1");
+  EXPECT_EQ(read_config(path).dt, c.dt);
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    H5::Group g = f.openGroup(layout::kParameters);
+    g.removeAttr("fill.settled");
+    g.removeAttr("run.duration");
+  }
+  p = read_parameters(path);
+  EXPECT_EQ(p.at("fill.settled"), "1") << "the slot's copy";
+  EXPECT_EQ(p.at("run.duration"), to_key_values(c).at("run.duration"));
+  std::filesystem::remove(path);
+}
+
 // The inner numbering of the grains and its step survive a checkpoint file.
 TEST(Checkpoint, GrainOrderAndSortedStepRoundTrip) {
   const std::string path = temp_path("order.h5");
@@ -126,7 +162,7 @@ TEST(Checkpoint, GrainOrderAndSortedStepRoundTrip) {
   { TrajectoryWriter w(path, s, true); }
   {
     H5::H5File f(path, H5F_ACC_RDWR);
-    write_checkpoint_slot(f, 0, state, av, OutputMark{0, 0});
+    write_checkpoint_slot(f, 0, state, av, OutputMark{0, 0}, {});
   }
   const DynamicState back = read_checkpoint_state(path);
   EXPECT_EQ(back.order, state.order);
