@@ -61,6 +61,12 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options iostreams)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)
+# ISA-L's igzip inflates gzip dumps 2-3x faster than zlib (analysis/line_reader).
+find_path(ISAL_INCLUDE_DIR isa-l/igzip_lib.h REQUIRED)
+find_library(ISAL_LIBRARY isal REQUIRED)
+add_library(isal INTERFACE IMPORTED)
+target_include_directories(isal INTERFACE ${ISAL_INCLUDE_DIR})
+target_link_libraries(isal INTERFACE ${ISAL_LIBRARY})
 find_package(nlohmann_json 3 REQUIRED)
 
 # Warnings and optimisation flags, applied PRIVATE to every target of ours.

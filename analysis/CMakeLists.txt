@@ -34,4 +34,4 @@ add_library(drumseg::analysis ALIAS drumseg_analysis)
 target_include_directories(drumseg_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumseg_analysis
   PUBLIC drumseg::theory drumseg::sim_data drumseg_hdf5 nlohmann_json::nlohmann_json Boost::program_options
-  PRIVATE ZLIB::ZLIB Threads::Threads drumseg_options)
+  PRIVATE isal Threads::Threads drumseg_options)

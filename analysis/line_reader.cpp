@@ -1,24 +1,144 @@
 #include "line_reader.h"
 
-#include <zlib.h>
+#include <isa-l/igzip_lib.h>
 
+#include <cstdio>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 
 namespace drumseg::analysis {
 
+// The bytes of a file, inflated when it is gzip (one member or several, as
+// zlib's gzread reads them) and as they are otherwise. The inflater is
+// ISA-L's igzip: 2-3x zlib's speed, which bounds how fast a dump is read.
+class ByteSource {
+ public:
+  explicit ByteSource(const std::string& path) : file_(std::fopen(path.c_str(), "rb")) {
+    if (!file_) throw std::runtime_error(path + ": cannot open");
+    in_.resize(size_t{1} << 18);
+    fill();
+    gzip_ = avail_ >= 2 && in_[0] == 0x1f && in_[1] == 0x8b;
+    if (gzip_) start_member();
+  }
+  ~ByteSource() { std::fclose(file_); }
+  ByteSource(const ByteSource&) = delete;
+  ByteSource& operator=(const ByteSource&) = delete;
+
+  // Up to n bytes into out; fewer only at the end, at a cut stream (cut())
+  // or at corrupt data (error(), the bytes before it kept).
+  size_t read(char* out, size_t n) {
+    return gzip_ ? inflate(reinterpret_cast<uint8_t*>(out), n) : copy(out, n);
+  }
+  bool cut() const { return cut_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  void fill() {
+    avail_ = std::fread(in_.data(), 1, in_.size(), file_);
+    next_ = in_.data();
+    eof_ = avail_ == 0;
+  }
+  void start_member() {
+    isal_inflate_init(state_.get());
+    state_->crc_flag = ISAL_GZIP;
+    state_->next_in = next_;
+    state_->avail_in = static_cast<uint32_t>(avail_);
+  }
+  size_t copy(char* out, size_t n) {
+    size_t got = 0;
+    while (got < n && !eof_) {
+      if (avail_ == 0) {
+        fill();
+        continue;
+      }
+      const size_t k = std::min(n - got, avail_);
+      std::memcpy(out + got, next_, k);
+      got += k;
+      next_ += k;
+      avail_ -= k;
+    }
+    return got;
+  }
+  size_t inflate(uint8_t* out, size_t n) {
+    inflate_state& st = *state_;
+    size_t got = 0;
+    while (got < n && !done_) {
+      if (st.avail_in == 0 && !eof_) {
+        fill();
+        st.next_in = next_;
+        st.avail_in = static_cast<uint32_t>(avail_);
+      }
+      if (st.block_state == ISAL_BLOCK_FINISH) {
+        // Another member follows, or nothing (zlib ignores what follows but a member).
+        if (st.avail_in < 2 && !eof_) {
+          keep_tail();
+          continue;
+        }
+        if (st.avail_in < 2 || st.next_in[0] != 0x1f || st.next_in[1] != 0x8b) {
+          done_ = true;
+          break;
+        }
+        next_ = st.next_in;
+        avail_ = st.avail_in;
+        start_member();
+      }
+      st.next_out = out + got;
+      st.avail_out = static_cast<uint32_t>(std::min<size_t>(n - got, UINT32_MAX));
+      const uint32_t in_before = st.avail_in, out_before = st.avail_out;
+      const int r = isal_inflate(&st);
+      got += out_before - st.avail_out;
+      if (r < 0) {
+        error_ = message(r);
+        done_ = true;
+      } else if (st.block_state != ISAL_BLOCK_FINISH && st.avail_in == in_before && st.avail_out == out_before) {
+        if (st.avail_in > 0) {
+          error_ = message(r);
+          done_ = true;
+        } else if (eof_) {  // the file ends inside a member: a killed writer
+          cut_ = done_ = true;
+        }
+      }
+    }
+    return got;
+  }
+  // One byte left after a member: keep it in front of the next read.
+  void keep_tail() {
+    inflate_state& st = *state_;
+    const size_t k = st.avail_in;
+    if (k > 0) std::memmove(in_.data(), st.next_in, k);
+    const size_t more = std::fread(in_.data() + k, 1, in_.size() - k, file_);
+    eof_ = more == 0;
+    next_ = in_.data();
+    avail_ = k + more;
+    st.next_in = next_;
+    st.avail_in = static_cast<uint32_t>(avail_);
+  }
+  static std::string message(int r) {
+    switch (r) {
+      case ISAL_INVALID_BLOCK: return "invalid deflate block";
+      case ISAL_INVALID_SYMBOL: return "invalid deflate symbol";
+      case ISAL_INVALID_LOOKBACK: return "invalid distance too far back";
+      case ISAL_INVALID_WRAPPER: return "invalid gzip header";
+      case ISAL_UNSUPPORTED_METHOD: return "unsupported compression method";
+      case ISAL_INCORRECT_CHECKSUM: return "incorrect data check";
+      default: return "inflate error " + std::to_string(r);
+    }
+  }
+
+  std::FILE* file_;
+  std::vector<uint8_t> in_;
+  uint8_t* next_ = nullptr;
+  size_t avail_ = 0;
+  bool eof_ = false, gzip_ = false, done_ = false, cut_ = false;
+  std::string error_;
+  std::unique_ptr<inflate_state> state_ = std::make_unique<inflate_state>();
+};
+
 LineReader::LineReader(const std::string& path, size_t chunk_bytes, size_t queue_depth)
     : path_(path), chunk_bytes_(chunk_bytes > 0 ? chunk_bytes : 1), queue_depth_(queue_depth > 0 ? queue_depth : 1) {
-  gzFile f = gzopen(path.c_str(), "rb");
-  if (!f) throw std::runtime_error(path + ": cannot open");
-  gzbuffer(f, 1 << 18);
-  file_ = f;
-  try {
-    producer_ = std::thread([this] { produce(); });
-  } catch (...) {
-    gzclose(f);
-    throw;
-  }
+  source_ = std::make_unique<ByteSource>(path);
+  producer_ = std::thread([this] { produce(); });
 }
 
 LineReader::~LineReader() {
@@ -28,11 +148,9 @@ LineReader::~LineReader() {
   }
   drained_.notify_all();
   producer_.join();
-  gzclose(static_cast<gzFile>(file_));
 }
 
 void LineReader::produce() {
-  gzFile f = static_cast<gzFile>(file_);
   for (;;) {
     Chunk c;
     {
@@ -45,19 +163,17 @@ void LineReader::produce() {
       }
     }
     c.data.resize(chunk_bytes_);
-    const int got = gzread(f, c.data.data(), static_cast<unsigned>(chunk_bytes_));
-    int err = Z_OK;
-    const char* msg = gzerror(f, &err);
-    if (got < 0 || (err != Z_OK && err != Z_BUF_ERROR)) {
-      c.error = msg ? msg : "zlib error";
+    const size_t got = source_->read(c.data.data(), chunk_bytes_);
+    if (!source_->error().empty()) {
+      c.error = source_->error();
       c.data.clear();
       c.last = true;
     } else {
-      c.data.resize(static_cast<size_t>(got));
+      c.data.resize(got);
       // A gzip stream cut short (a killed run): keep what was decompressed
       // and end there, so that only the last, incomplete frame is lost.
-      c.cut = err == Z_BUF_ERROR;
-      c.last = c.cut || static_cast<size_t>(got) < chunk_bytes_;
+      c.cut = source_->cut();
+      c.last = c.cut || got < chunk_bytes_;
     }
     const bool last = c.last;
     {

@@ -1,5 +1,5 @@
-// Line-by-line reading of a text file, plain or gzip (zlib's gzread reads
-// plain files as they are), with the decompression in its own thread: a
+// Line-by-line reading of a text file, plain or gzip (inflated by ISA-L's
+// igzip), with the decompression in its own thread: a
 // producer inflates the file into chunks of `chunk_bytes` and queues up to
 // `queue_depth` of them; next() splits them into lines, joining a line that
 // straddles two (or more) chunks. Lines are string_views valid until the next
@@ -9,6 +9,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <string_view>
@@ -16,6 +17,8 @@
 #include <vector>
 
 namespace drumseg::analysis {
+
+class ByteSource;
 
 class LineReader {
  public:
@@ -35,7 +38,7 @@ class LineReader {
  private:
   struct Chunk {
     std::vector<char> data;
-    std::string error;  // corrupt data: zlib's message; the chunk holds nothing
+    std::string error;  // corrupt data: the inflater's message; the chunk holds nothing
     bool cut = false;   // the gzip stream ended early after this chunk's data
     bool last = false;  // nothing follows
   };
@@ -43,7 +46,7 @@ class LineReader {
   bool take_chunk();    // the next chunk into current_; false when there is none
 
   std::string path_;
-  void* file_ = nullptr;  // gzFile
+  std::unique_ptr<ByteSource> source_;
   size_t chunk_bytes_, queue_depth_;
 
   std::mutex mutex_;

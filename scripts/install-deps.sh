@@ -7,7 +7,7 @@ set -euo pipefail
 # needs to build and run the main job (scripts/quickstart.sh); all (default):
 # also the tests, benchmarks, Python module, sanitizers, fuzzers and peers.
 run_pkgs=(build-essential cmake pkg-config libeigen3-dev libgsl-dev
-      libboost-program-options-dev libboost-iostreams-dev libboost-filesystem-dev libhdf5-dev zlib1g-dev
+      libboost-program-options-dev libboost-iostreams-dev libboost-filesystem-dev libhdf5-dev zlib1g-dev libisal-dev
       gnuplot-nox libgnuplot-iostream-dev nlohmann-json3-dev)
 pkgs=("${run_pkgs[@]}" libgtest-dev libbenchmark-dev python3-h5py python3-numpy
       pybind11-dev python3-dev python3-pytest python3-matplotlib parallel

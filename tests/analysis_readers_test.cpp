@@ -434,6 +434,48 @@ TEST_F(Readers, LineReaderJoinsChunksIntoTheFilesLines) {
   }
 }
 
+// A gzip file of several members (a dump appended to with gzopen "ab", or
+// files joined by cat) reads as their texts one after the other, whatever
+// the chunk; a last member cut short still gives its lines and says so.
+TEST_F(Readers, LineReaderReadsEveryMemberOfAGzipFile) {
+  std::vector<std::string> parts;
+  std::string all;
+  for (int m = 0; m < 3; ++m) {
+    std::string t;
+    for (int k = 0; k < 2000 * (m + 1); ++k) t += "member " + std::to_string(m) + " line " + std::to_string(k) + "\n";
+    parts.push_back(t);
+    all += t;
+  }
+  const std::string path = file("members.gz");
+  for (size_t m = 0; m < parts.size(); ++m) {
+    gzFile gz = gzopen(path.c_str(), m == 0 ? "wb" : "ab");
+    gzwrite(gz, parts[m].data(), static_cast<unsigned>(parts[m].size()));
+    gzclose(gz);
+  }
+  auto lines_of = [](const std::string& p, size_t chunk, bool* cut) {
+    LineReader in(p, chunk, 2);
+    std::string text;
+    std::string_view line;
+    bool terminated = false;
+    while (in.next(line, terminated)) text += std::string(line) + (terminated ? "\n" : "");
+    *cut = in.stream_cut();
+    return text;
+  };
+  bool cut = true;
+  for (const size_t chunk : {size_t{1}, size_t{5}, size_t{4096}, size_t{1} << 20}) {
+    EXPECT_EQ(lines_of(path, chunk, &cut), all) << "chunk " << chunk;
+    EXPECT_FALSE(cut);
+  }
+  // The last member cut in its middle: the lines before the cut, and cut.
+  const auto size = fs::file_size(path);
+  fs::resize_file(path, size - 3000);
+  const std::string text = lines_of(path, 4096, &cut);
+  EXPECT_TRUE(cut);
+  EXPECT_EQ(all.compare(0, parts[0].size() + parts[1].size(), text, 0, parts[0].size() + parts[1].size()), 0);
+  EXPECT_LT(text.size(), all.size());
+  EXPECT_GT(text.size(), parts[0].size() + parts[1].size());
+}
+
 // A reader dropped halfway stops its decompression thread (the test would
 // hang in the destructor otherwise).
 TEST_F(Readers, LineReaderStopsWhenDroppedEarly) {
