@@ -8,6 +8,8 @@
 # commit of the drumseg binary that made the runs.
 #
 #   bash data/ship_states.sh [WORKDIR]     (default /tmp/drumseg-cases)
+#   STATES=DIR bash data/ship_states.sh WORKDIR   (another folder, e.g. one
+#        per calibration set: `drumseg reproduce` looks in data/states/ only)
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -15,18 +17,19 @@ work="${1:-/tmp/drumseg-cases}"
 py=/usr/bin/python3
 commit=$(git -C "$top" rev-parse --short HEAD)
 export HDF5_USE_FILE_LOCKING=FALSE
-mkdir -p "$top/data/states/in_progress"
+states="${STATES:-$top/data/states}"
+mkdir -p "$states/in_progress"
 for run in "$work"/*.h5; do
   [ -e "$run" ] || continue
   name=$(basename "$run" .h5)
   done=$("$py" -c 'import h5py, sys; print(int(h5py.File(sys.argv[1], "r").attrs.get("complete", 0)))' "$run")
-  if [ "$done" = 1 ]; then dest="$top/data/states/$name.h5"; rm -f "$top/data/states/in_progress/$name.h5"
-  else dest="$top/data/states/in_progress/$name.h5"; fi
+  if [ "$done" = 1 ]; then dest="$states/$name.h5"; rm -f "$states/in_progress/$name.h5"
+  else dest="$states/in_progress/$name.h5"; fi
   "$exe" state "$run" --out "$dest" --force \
     --made-by "bash data/run_cases.sh (drumseg $(cat "$work/COMMIT" 2>/dev/null || echo "$commit")), run $name"
 done
 # index.csv: one line per state (its time and the run's end time).
-"$py" - "$top/data/states" > "$top/data/states/index.csv" <<'PY'
+"$py" - "$states" > "$states/index.csv" <<'PY'
 import glob, os, sys, h5py
 top = sys.argv[1]
 print("state,complete,t_s,run_duration_s,grains,made_by")
@@ -40,4 +43,4 @@ for path in sorted(glob.glob(os.path.join(top, "*.h5")) + glob.glob(os.path.join
         print(f'{os.path.relpath(path, top)},{int("in_progress" not in path)},{float(newest.attrs["time"]):.3f},'
               f'{text("run.duration")},{grains},"{text("state.made_by")}"')
 PY
-cat "$top/data/states/index.csv"
+cat "$states/index.csv"
