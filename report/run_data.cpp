@@ -28,10 +28,10 @@ struct FrameCollector {
   std::vector<plots::Snapshot>& animation;
   long stride = 1;
   int animation_frames = 0;  // 0: no animation
-  std::vector<double> mc_t, mc_zh, mc_zl, mc_xh, mc_xl;
-  std::vector<double> flow_t, flow_drum;
-  std::vector<std::vector<double>> flow_q;
-  std::vector<double> last_x, last_z;
+  std::vector<double> mc_t{}, mc_zh{}, mc_zl{}, mc_xh{}, mc_xl{};
+  std::vector<double> flow_t{}, flow_drum{};
+  std::vector<std::vector<double>> flow_q{};
+  std::vector<double> last_x{}, last_z{};
   double last_t = 0;
   long index = 0;
 
