@@ -138,7 +138,7 @@ void set_str_attr(H5::H5Object& obj, const std::string& name, const std::string&
   if (obj.attrExists(name)) {
     H5::Attribute a = obj.openAttribute(name);
     std::string old;
-    if (a.getTypeClass() == H5T_STRING) a.read(type, old);
+    if (a.getTypeClass() == H5T_STRING && a.getStrType().isVariableStr()) a.read(type, old);
     if (old == value) return;
     a.close();
     obj.removeAttr(name);

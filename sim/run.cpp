@@ -47,13 +47,11 @@ LoopTotals loop_totals(const std::map<std::string, std::string>& p) {
   if (p.count("run.loop_wall_seconds")) return {num("run.loop_wall_seconds"), num("run.loop_particle_steps")};
   return {num("run.wall_seconds"), num("run.wall_seconds") * num("run.particle_steps_per_second")};
 }
-// f() on a file to resume; its errors say that a file killed before its
-// first checkpoint was complete holds nothing to go on from.
-template <class F>
-auto resumable(const std::string& path, F&& f) {
+// The time a file to resume has reached; a file killed before its first
+// checkpoint was complete holds nothing to go on from, and says so.
+double resumable_time(const std::string& path) {
   try {
-    checkpoint_time(path);
-    return f();
+    return checkpoint_time(path);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string(e.what()) + "; no checkpoint to resume from: start the run again");
   }
@@ -61,7 +59,8 @@ auto resumable(const std::string& path, F&& f) {
 }  // namespace
 
 SimConfig config_to_resume(const std::string& path) {
-  return resumable(path, [&] { return read_config(path); });
+  resumable_time(path);
+  return read_config(path);
 }
 
 std::string xdmf_path_for(const std::string& h5_path) {
@@ -91,7 +90,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   LoopTotals before;
   if (o.resume) {
     // A run is extended, never cut: frames past a shorter duration would stay in the file.
-    const double reached = resumable(o.out, [&] { return checkpoint_time(o.out); });
+    const double reached = resumable_time(o.out);
     if (config.duration < reached - 0.5 * config.dt)
       throw std::invalid_argument("run.duration = " + text(config.duration) + " s is below the time " + o.out +
                                   " has reached (allowed: >= " + text(reached) + " s)");
