@@ -34,10 +34,21 @@ class ByteSource {
   const std::string& error() const { return error_; }
 
  private:
+  // More of the file, after the avail_ bytes not used yet (moved to the front).
   void fill() {
-    avail_ = std::fread(in_.data(), 1, in_.size(), file_);
+    if (avail_ > 0) std::memmove(in_.data(), next_, avail_);
+    const size_t more = std::fread(in_.data() + avail_, 1, in_.size() - avail_, file_);
     next_ = in_.data();
-    eof_ = avail_ == 0;
+    avail_ += more;
+    eof_ = more == 0;
+  }
+  // fill() for the inflater, whose input position is its own.
+  void refill() {
+    next_ = state_->next_in;
+    avail_ = state_->avail_in;
+    fill();
+    state_->next_in = next_;
+    state_->avail_in = static_cast<uint32_t>(avail_);
   }
   void start_member() {
     isal_inflate_init(state_.get());
@@ -64,15 +75,11 @@ class ByteSource {
     inflate_state& st = *state_;
     size_t got = 0;
     while (got < n && !done_) {
-      if (st.avail_in == 0 && !eof_) {
-        fill();
-        st.next_in = next_;
-        st.avail_in = static_cast<uint32_t>(avail_);
-      }
+      if (st.avail_in == 0 && !eof_) refill();
       if (st.block_state == ISAL_BLOCK_FINISH) {
         // Another member follows, or nothing (zlib ignores what follows but a member).
-        if (st.avail_in < 2 && !eof_) {
-          keep_tail();
+        if (st.avail_in < 2 && !eof_) {  // a member's first byte alone: read on
+          refill();
           continue;
         }
         if (st.avail_in < 2 || st.next_in[0] != 0x1f || st.next_in[1] != 0x8b) {
@@ -101,18 +108,6 @@ class ByteSource {
       }
     }
     return got;
-  }
-  // One byte left after a member: keep it in front of the next read.
-  void keep_tail() {
-    inflate_state& st = *state_;
-    const size_t k = st.avail_in;
-    if (k > 0) std::memmove(in_.data(), st.next_in, k);
-    const size_t more = std::fread(in_.data() + k, 1, in_.size() - k, file_);
-    eof_ = more == 0;
-    next_ = in_.data();
-    avail_ = k + more;
-    st.next_in = next_;
-    st.avail_in = static_cast<uint32_t>(avail_);
   }
   static std::string message(int r) {
     switch (r) {

@@ -15,8 +15,6 @@ using H5::PredType;
 using namespace hdf5;
 namespace names = layout::checkpoint;
 
-std::string slot_name(long seq) { return checkpoint_slot_name(seq); }
-
 std::vector<double> flatten(const std::vector<std::vector<double>>& rows) {
   std::vector<double> out;
   for (const auto& r : rows) out.insert(out.end(), r.begin(), r.end());
@@ -185,7 +183,7 @@ long newest_slot(const H5::H5File& f, const std::string& path) {
 
 void write_checkpoint_slot(H5::H5File& f, long seq, const DynamicState& s, const Averages& averages,
                            OutputMark mark, const std::map<std::string, std::string>& parameters) {
-  H5::Group g = ensure_group(f, slot_name(seq));
+  H5::Group g = ensure_group(f, checkpoint_slot_name(seq));
   set_attr(g, names::kSeq, -1L, PredType::NATIVE_LONG);  // invalid while being written
   f.flush(H5F_SCOPE_GLOBAL);
   write_state(g, s);
@@ -204,7 +202,7 @@ void write_checkpoint_slot(H5::H5File& f, long seq, const DynamicState& s, const
 Checkpoint read_newest_checkpoint(const H5::H5File& f, const std::string& path, Averages* averages) {
   Checkpoint c;
   c.seq = newest_slot(f, path);
-  const H5::Group g = f.openGroup(slot_name(c.seq));
+  const H5::Group g = f.openGroup(checkpoint_slot_name(c.seq));
   c.state = read_state(g);
   if (averages) read_averages(g, *averages, path);
   c.mark.frames = get_attr<long>(g, names::kFrames, PredType::NATIVE_LONG);
@@ -216,7 +214,7 @@ Checkpoint read_newest_checkpoint(const H5::H5File& f, const std::string& path, 
 double checkpoint_time(const std::string& path) {
   return with_hdf5_errors(path, [&] {
     H5::H5File f(path, H5F_ACC_RDONLY);
-    return get_attr<double>(f.openGroup(slot_name(newest_slot(f, path))), names::kTime, PredType::NATIVE_DOUBLE);
+    return get_attr<double>(f.openGroup(checkpoint_slot_name(newest_slot(f, path))), names::kTime, PredType::NATIVE_DOUBLE);
   });
 }
 
