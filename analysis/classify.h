@@ -27,6 +27,7 @@
 
 #include "segregation.h"
 #include "significance.h"
+#include "sim/trajectory_layout.h"
 
 namespace drumseg::analysis {
 
@@ -48,7 +49,7 @@ struct FlowEvidence {
   double q_bar = 0.0;          // [s^-1]
   double std_error = 0.0;      // [s^-1]
   double column_grains = 0.0;  // N_c
-  double box_height = 0.005;   // L_z [m]
+  double box_height = sim::layout::kFlowBoxHeight;  // L_z [m], the Q_z,j box grid
   std::string source;          // the estimator (flow_rate.h), for the reason
   bool window_too_short = false;  // the error's blocking scan found no plateau (blocking.h)
 };

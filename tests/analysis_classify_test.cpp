@@ -73,6 +73,12 @@ TEST(ClassifyRule, ConvectionDirectionAndHeavyArrangement) {
   EXPECT_NE(c.reason.find("I_e = 0.3"), std::string::npos) << c.reason;
 }
 
+// The classifier's column speed uses the Q_z,j box grid of the file layout,
+// not a height of its own.
+TEST(ClassifyRule, BoxHeightIsTheLayoutGrid) {
+  EXPECT_EQ(FlowEvidence{}.box_height, drumseg::sim::layout::kFlowBoxHeight);
+}
+
 // Every threshold approached from both sides: at 0.9x and 1.1x of it the
 // two labels it separates, with every other measure held well clear of its
 // own threshold. The thresholds are data (the defaults and a second set), so
