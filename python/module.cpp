@@ -14,6 +14,7 @@
 #include "analysis/analyze.h"
 #include "analysis/blocking.h"
 #include "analysis/options.h"
+#include "drumseg_version.h"
 #include "errors.h"
 #include "frames.h"
 #include "json_to_python.h"
@@ -58,7 +59,7 @@ PYBIND11_MODULE(drumseg, m) {
       "open(path): the frames of a trajectory; analyze(path): summary.json's content;\n"
       "classify(path): the pattern and its deciding numbers (as `drumseg classify --json`);\n"
       "blocking_error(series): drumseg's standard error of a correlated mean; flow_boxes: the Q_z,j grid.";
-  m.attr("__version__") = DRUMSEG_VERSION;
+  m.attr("__version__") = kVersion;
   python::register_error_translators();
   python::bind_frames(m);
 

@@ -22,6 +22,7 @@
 
 #include "analysis_synthetic.h"
 #include "cli_runner.h"
+#include "drumseg_version.h"
 
 namespace {
 
@@ -266,7 +267,7 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   const bool same_sign = (grain["total_over_mg"].get<double>() > 0) == (cw["theory"]["eq4_drive_over_mg"].get<double>() > 0);
   EXPECT_EQ(grain["verdict"], same_sign ? "agree" : "disagree");
   EXPECT_EQ(cw["parameters"]["case.name"], "cw095");
-  EXPECT_EQ(cw["drumseg_version"], "0.1.0");
+  EXPECT_EQ(cw["drumseg_version"], drumseg::kVersion);
   const auto& ccw = j["runs"][1];
   EXPECT_EQ(ccw["pattern"], "ccw-two-eye");
   EXPECT_EQ(ccw["verdict"], "disagree");
