@@ -35,6 +35,12 @@ struct GrainTable {
     for (const int v : species) n += v == s ? 1 : 0;
     return n;
   }
+  // Per grain: heavy or not (the figures' form, which knows no ids).
+  std::vector<bool> heavy() const {
+    std::vector<bool> h(species.size());
+    for (size_t k = 0; k < species.size(); ++k) h[k] = species[k] == kHeavy;
+    return h;
+  }
 };
 
 struct Frame {

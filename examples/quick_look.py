@@ -18,10 +18,10 @@ import drumseg  # noqa: E402
 
 
 def mass_centres(path, **reader_options):
-    """Time and the mean heights of the heavy (species 1) and light grains, per frame."""
+    """Time and the mean heights of the heavy (drumseg.HEAVY) and light grains, per frame."""
     t, z_heavy, z_light = [], [], []
     for frame in drumseg.open(path, **reader_options):
-        heavy = frame.species == 1
+        heavy = frame.species == drumseg.HEAVY
         t.append(frame.time)
         z_heavy.append(frame.z[heavy].mean())
         z_light.append(frame.z[~heavy].mean())

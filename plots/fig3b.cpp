@@ -26,15 +26,12 @@ void check_snapshot(const Snapshot& s, const std::string& what) {
   using style::require;
   const size_t n = s.x.size();
   require(n > 0, what + ": no grains");
-  require(s.z.size() == n && s.species.size() == n && s.radius.size() == n,
-          what + ": x, z, species and radius must have one entry per grain (sizes " + std::to_string(n) + ", " +
-              std::to_string(s.z.size()) + ", " + std::to_string(s.species.size()) + ", " +
+  require(s.z.size() == n && s.heavy.size() == n && s.radius.size() == n,
+          what + ": x, z, heavy and radius must have one entry per grain (sizes " + std::to_string(n) + ", " +
+              std::to_string(s.z.size()) + ", " + std::to_string(s.heavy.size()) + ", " +
               std::to_string(s.radius.size()) + ")");
   require(style::all_finite(s.x) && style::all_finite(s.z), what + ": x and z must be finite");
   for (size_t i = 0; i < n; ++i) {
-    require(s.species[i] == 0 || s.species[i] == 1, what + ": species[" + std::to_string(i) +
-                                                        "] = " + std::to_string(s.species[i]) +
-                                                        "; allowed: 0 (light) or 1 (heavy)");
     require(std::isfinite(s.radius[i]) && s.radius[i] > 0,
             what + ": radius[" + std::to_string(i) + "] must be finite and > 0");
   }
@@ -42,11 +39,11 @@ void check_snapshot(const Snapshot& s, const std::string& what) {
 
 void write_snapshot_plot(std::ostream& gp, const Snapshot& s, double drum_radius, const std::string& title) {
   using namespace style;
-  // Columns: x [mm], z [mm], radius [mm], species.
+  // Columns: x [mm], z [mm], radius [mm], 1 heavy / 0 light.
   gp << "$grains << EOD\n";
   for (size_t i = 0; i < s.x.size(); ++i)
     gp << datum(s.x[i] * kMillimetre) << " " << datum(s.z[i] * kMillimetre) << " " << datum(s.radius[i] * kMillimetre)
-       << " " << s.species[i] << "\n";
+       << " " << (s.heavy[i] ? 1 : 0) << "\n";
   gp << "EOD\n";
 
   const double r_mm = drum_radius * kMillimetre;

@@ -12,13 +12,14 @@
 
 namespace drumseg::plots {
 
-// One front view. x, z: grain centres in the drum frame [m]; species: 0 light
-// (glass), 1 heavy (steel); radius [m]. All four arrays have one entry per
-// grain. The title is drawn as given (no gnuplot markup).
+// One front view. x, z: grain centres in the drum frame [m]; heavy: the
+// grain is heavy (steel), else light (glass); radius [m]. All four arrays
+// have one entry per grain. The title is drawn as given (no gnuplot markup).
+// The figures know no species ids (the caller maps them, sim/species.h).
 struct Snapshot {
   std::string title;
   std::vector<double> x, z;
-  std::vector<int> species;  // 0 light, 1 heavy
+  std::vector<bool> heavy;
   std::vector<double> radius;
 };
 
@@ -31,7 +32,7 @@ void plot_snapshots(const std::string& path, const std::vector<Snapshot>& panels
 
 // Building blocks shared with animation.h.
 // Throws std::invalid_argument naming `what` unless the snapshot has at least
-// one grain, equal array sizes, finite positions, species 0 or 1 and finite
+// one grain, equal array sizes, finite positions and finite
 // radii > 0.
 void check_snapshot(const Snapshot& snapshot, const std::string& what);
 // Writes the datablock and the `plot` command of one front view (drum and

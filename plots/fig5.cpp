@@ -45,8 +45,6 @@ void check_track(const GrainTrack& g, const std::string& what) {
   require(g.z.size() == g.x.size(), what + ": x and z must have the same length (" + std::to_string(g.x.size()) + ", " +
                                         std::to_string(g.z.size()) + ")");
   require(style::all_finite(g.x) && style::all_finite(g.z), what + ": x and z must be finite");
-  require(g.species == 0 || g.species == 1,
-          what + ": species = " + std::to_string(g.species) + "; allowed: 0 (light) or 1 (heavy)");
 }
 
 // Mass centres of one case: t, z_h, z_l, x_h, x_l (mm).
@@ -152,7 +150,7 @@ void plot_mass_centres(const std::string& path, const std::vector<MassCentreSeri
           for (size_t k = 0; k < tracks.size(); ++k) {
             const std::string name = "$track" + std::to_string(i) + "_" + std::to_string(k);
             const std::string lc = std::string(" lc rgb '") + kSeries[k] + "'";
-            const int point = tracks[k].species == 1 ? kHeavyPoint : kLightPoint;
+            const int point = tracks[k].heavy ? kHeavyPoint : kLightPoint;
             gp << name << " using 1:2 with lines lw 1.2" << lc << " notitle, " << name
                << " every ::0::0 using 1:2 with points pt " << point << " ps 1.4" << lc << " notitle, "
                << "keyentry with linespoints lw 1.2 pt " << point << lc << " title " << gnuplot_quote(tracks[k].label)

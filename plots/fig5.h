@@ -18,13 +18,13 @@ struct MassCentreSeries {
   std::vector<double> t, z_heavy, z_light, x_heavy, x_light;
 };
 
-// One grain's path in the drum frame [m]; species 0 light, 1 heavy. The label
+// One grain's path in the drum frame [m], of a heavy grain or not. The label
 // goes into the panel's key as given; its start is marked with a filled
 // (heavy) or open (light) circle.
 struct GrainTrack {
   std::string label;
   std::vector<double> x, z;
-  int species = 0;
+  bool heavy = false;
 };
 
 // Renders Fig. 5 to `path` (.png, .pdf or .svg, see terminal.h). series: 1 to

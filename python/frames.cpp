@@ -135,7 +135,7 @@ void bind_frames(py::module_& m) {
                              }, "(N, 3) array of vx, vy, vz [m/s], drum frame")
       .def_property_readonly("id", [](py::handle s) { return view(self_frame(s).grains->id, s); })
       .def_property_readonly("species", [](py::handle s) { return view(self_frame(s).grains->species, s); },
-                             "0 light, 1 heavy")
+                             "drumseg.LIGHT or drumseg.HEAVY")
       .def_property_readonly("radius", [](py::handle s) { return view(self_frame(s).grains->radius, s); }, "[m]")
       .def_property_readonly("mass", [](py::handle s) { return view(self_frame(s).grains->mass, s); },
                              "[kg]; NaN when the file has none")

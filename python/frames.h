@@ -2,7 +2,7 @@
 // LAMMPS / LIGGGHTS dump, plain or gzip) as an iterator of Frame objects,
 // read one at a time by the library's readers (analysis/open_trajectory.h).
 // A Frame owns its arrays: x, y, z, vx, vy, vz, vz_lab (drum frame, SI) and
-// the grain table's id, species (0 light, 1 heavy), radius, mass are
+// the grain table's id, species (drumseg.LIGHT, drumseg.HEAVY: sim/species.h), radius, mass are
 // read-only numpy views without copies; positions and velocities are (N, 3)
 // arrays assembled from them (one copy each).
 #pragma once

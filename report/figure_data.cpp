@@ -37,6 +37,22 @@ std::vector<double> doubles_of(const nlohmann::json& j, const char* key) {
   return out;
 }
 
+// The figures' heavy-or-not as the file's species ids (sim/species.h), which
+// report.json's figure data stores, and back.
+int species_id(bool heavy) { return heavy ? analysis::kHeavy : analysis::kLight; }
+
+std::vector<int> species_ids(const std::vector<bool>& heavy) {
+  std::vector<int> ids;
+  for (const bool h : heavy) ids.push_back(species_id(h));
+  return ids;
+}
+
+bool is_heavy(int id) {
+  if (id != analysis::kHeavy && id != analysis::kLight)
+    throw std::runtime_error("figure data: bad species " + std::to_string(id));
+  return id == analysis::kHeavy;
+}
+
 }  // namespace
 
 Json figure_data_json(const RunData& d) {
@@ -46,7 +62,7 @@ Json figure_data_json(const RunData& d) {
   j["last_frame"] = {{"title", d.last_frame.title},
                      {"x", short_array(d.last_frame.x, d.last_frame.x.size())},
                      {"z", short_array(d.last_frame.z, d.last_frame.z.size())},
-                     {"species", d.last_frame.species},
+                     {"species", species_ids(d.last_frame.heavy)},
                      {"radius", short_array(d.last_frame.radius, d.last_frame.radius.size())}};
   constexpr size_t kSeries = 1000, kTrack = 500;
   j["mass_centres"] = {{"title", d.centres.title},
@@ -57,7 +73,7 @@ Json figure_data_json(const RunData& d) {
                        {"x_light", short_array(d.centres.x_light, kSeries)}};
   Json tracks = Json::array();
   for (const auto& t : d.tracks)
-    tracks.push_back({{"label", t.label}, {"species", t.species}, {"x", short_array(t.x, kTrack)},
+    tracks.push_back({{"label", t.label}, {"species", species_id(t.heavy)}, {"x", short_array(t.x, kTrack)},
                       {"z", short_array(t.z, kTrack)}});
   j["tracks"] = std::move(tracks);
   if (d.flow)
@@ -92,7 +108,7 @@ RunData figure_data_from_json(const nlohmann::json& j, RunSummary summary) {
   d.last_frame.title = f.value("title", "");
   d.last_frame.x = doubles_of(f, "x");
   d.last_frame.z = doubles_of(f, "z");
-  d.last_frame.species = f.at("species").get<std::vector<int>>();
+  for (const int id : f.at("species").get<std::vector<int>>()) d.last_frame.heavy.push_back(is_heavy(id));
   d.last_frame.radius = doubles_of(f, "radius");
   const auto& c = j.at("mass_centres");
   d.centres.title = c.value("title", "");
@@ -104,7 +120,7 @@ RunData figure_data_from_json(const nlohmann::json& j, RunSummary summary) {
   for (const auto& t : j.at("tracks")) {
     plots::GrainTrack g;
     g.label = t.value("label", "");
-    g.species = t.value("species", 0);
+    g.heavy = is_heavy(t.value("species", static_cast<int>(analysis::kLight)));
     g.x = doubles_of(t, "x");
     g.z = doubles_of(t, "z");
     d.tracks.push_back(std::move(g));

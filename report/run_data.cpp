@@ -64,7 +64,7 @@ struct FrameCollector {
       s.title = "t = " + num(m.frame.time, 2) + " s";
       s.x = m.frame.x;
       s.z = m.frame.z;
-      s.species.assign(grains.species.begin(), grains.species.end());
+      s.heavy = grains.heavy();
       s.radius = grains.radius;
       animation.push_back(std::move(s));
     }
@@ -84,8 +84,8 @@ std::vector<size_t> pick_tracks(const GrainTable& grains, int count, std::vector
       const size_t pick = of[(static_cast<size_t>(k) * 2 + 1) * of.size() / (2 * static_cast<size_t>(want))];
       tracked.push_back(pick);
       plots::GrainTrack t;
-      t.species = s == kHeavy ? 1 : 0;
-      t.label = std::string(t.species ? "heavy" : "light") + " grain " + std::to_string(grains.id[pick]);
+      t.heavy = s == kHeavy;
+      t.label = std::string(t.heavy ? "heavy" : "light") + " grain " + std::to_string(grains.id[pick]);
       tracks.push_back(std::move(t));
     }
   }
@@ -316,7 +316,7 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   data.last_frame.title = s.name + ": " + s.classification.label + ", t = " + num(c.last_t, 1) + " s";
   data.last_frame.x = std::move(c.last_x);
   data.last_frame.z = std::move(c.last_z);
-  data.last_frame.species.assign(grains.species.begin(), grains.species.end());
+  data.last_frame.heavy = grains.heavy();
   data.last_frame.radius = grains.radius;
   mass_centre_figure(data, c, title);
   flow_figure(data, c, r, o.analysis.regions, grains.size() ? grains.radius[0] : 0.002, title);

@@ -132,7 +132,7 @@ Snapshot snapshot(const std::string& title, int light, int heavy) {
   for (int i = 0; i < light + heavy; ++i) {
     s.x.push_back(-0.03 + 0.004 * i);
     s.z.push_back(0.01 + 0.002 * (i % 3));
-    s.species.push_back(i < light ? 0 : 1);
+    s.heavy.push_back(i >= light);
     s.radius.push_back(0.0015);
   }
   return s;
@@ -171,8 +171,8 @@ TEST(PlotsFig3b, BadInputThrowsAndWritesNothing) {
   expect_rejected([&](const std::string& p) { plot_snapshots(p, {good}, 0.0); }, "drum radius 0");
   expect_rejected([&](const std::string& p) { plot_snapshots(p, {with([](Snapshot& s) { s.z.pop_back(); })}, kR); },
                   "z shorter than x");
-  expect_rejected([&](const std::string& p) { plot_snapshots(p, {with([](Snapshot& s) { s.species[1] = 2; })}, kR); },
-                  "species 2");
+  expect_rejected([&](const std::string& p) { plot_snapshots(p, {with([](Snapshot& s) { s.heavy.pop_back(); })}, kR); },
+                  "heavy shorter than x");
   expect_rejected([&](const std::string& p) { plot_snapshots(p, {with([](Snapshot& s) { s.radius[0] = 0; })}, kR); },
                   "radius 0");
   expect_rejected([&](const std::string& p) { plot_snapshots(p, {with([](Snapshot& s) { s.x[0] = NAN; })}, kR); },
@@ -198,8 +198,8 @@ MassCentreSeries centres(const std::string& title, int n) {
   return s;
 }
 
-GrainTrack track(const std::string& label, int species) {
-  GrainTrack g{label, {}, {}, species};
+GrainTrack track(const std::string& label, bool heavy) {
+  GrainTrack g{label, {}, {}, heavy};
   for (int p = 0; p < 20; ++p) {
     g.x.push_back(0.01 * std::cos(0.3 * p));
     g.z.push_back(0.03 + 0.01 * std::sin(0.3 * p));
@@ -210,7 +210,7 @@ GrainTrack track(const std::string& label, int species) {
 TEST(PlotsFig5, SvgShowsMassCentresAndTracks) {
   constexpr int kTimes = 10;  // few enough that every time gets a symbol
   const std::string svg = render(".svg", [](const std::string& path) {
-    plot_mass_centres(path, {centres("Φ = 0.48", kTimes)}, {{track("grain 17", 1), track("grain 42", 0)}}, kR);
+    plot_mass_centres(path, {centres("Φ = 0.48", kTimes)}, {{track("grain 17", true), track("grain 42", false)}}, kR);
   });
   for (const char* title : {"(a₁) Φ = 0.48", "(a₂) Φ = 0.48", "(a₃) Φ = 0.48"}) EXPECT_TRUE(has(svg, title)) << title;
   for (const char* label : {">t [s]<", ">z̄ [mm]<", ">x̄ [mm]<", ">x [mm]<", ">z [mm]<"})
@@ -243,9 +243,7 @@ TEST(PlotsFig5, BadInputThrowsAndWritesNothing) {
   expect_rejected([&](const std::string& p) { plot_mass_centres(p, {spoilt}, no_tracks, kR); }, "t repeated");
   expect_rejected([&](const std::string& p) { plot_mass_centres(p, {centres("one", 1)}, no_tracks, kR); },
                   "one time only");
-  auto bad_track = track("g", 3);
-  expect_rejected([&](const std::string& p) { plot_mass_centres(p, {good}, {{bad_track}}, kR); }, "species 3");
-  bad_track = track("g", 0);
+  auto bad_track = track("g", false);
   bad_track.z.pop_back();
   expect_rejected([&](const std::string& p) { plot_mass_centres(p, {good}, {{bad_track}}, kR); }, "track z short");
 }

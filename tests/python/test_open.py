@@ -111,3 +111,13 @@ def test_types_choose_the_species(tmp_path):
     written = write_dump(path, frames=1)
     f = next(iter(drumseg.open(str(path), frame="drum", heavy_types=[1])))  # type 1 is glass: now "heavy"
     assert np.array_equal(f.species, 1 - written[0]["heavy"].astype(int))
+
+
+def test_species_ids_are_exported(h5_path):
+    """drumseg.HEAVY and drumseg.LIGHT are the ids of Frame.species (and of the file's /particles/grains/species)."""
+    assert (drumseg.LIGHT, drumseg.HEAVY) == (0, 1)
+    with h5py.File(h5_path, "r") as h:
+        species = h["particles/grains/species"][:]
+    f = next(iter(drumseg.open(h5_path)))
+    assert set(np.unique(f.species)) == {drumseg.LIGHT, drumseg.HEAVY}
+    assert np.count_nonzero(f.species == drumseg.HEAVY) == np.count_nonzero(species == drumseg.HEAVY)
