@@ -13,12 +13,14 @@
 
 #include "analysis/analyze.h"
 #include "analysis/blocking.h"
+#include "analysis/option_table.h"
 #include "analysis/options.h"
 #include "drumseg_version.h"
 #include "errors.h"
 #include "frames.h"
 #include "json_to_python.h"
 #include "keyword_options.h"
+#include "sim/species.h"
 #include "theory/table.h"
 
 namespace py = pybind11;
@@ -60,6 +62,8 @@ PYBIND11_MODULE(drumseg, m) {
       "classify(path): the pattern and its deciding numbers (as `drumseg classify --json`);\n"
       "blocking_error(series): drumseg's standard error of a correlated mean; flow_boxes: the Q_z,j grid.";
   m.attr("__version__") = kVersion;
+  m.attr("LIGHT") = static_cast<int>(sim::kLight);  // the species ids of Frame.species (sim/species.h)
+  m.attr("HEAVY") = static_cast<int>(sim::kHeavy);
   python::register_error_translators();
   python::bind_frames(m);
 
@@ -121,6 +125,20 @@ PYBIND11_MODULE(drumseg, m) {
     m.attr("flow_boxes") = d;  // the Q_z,j grid of analysis/flow_rate.h (sim/trajectory_layout.h)
   }
 
+  const theory::TableSpec defaults;  // the paper's drum and grains, as `drumseg theory`
+  const auto n = [](double v) { return analysis::number_text(v); };
+  static const std::string table_doc =
+      "table(mu=" + n(defaults.mu) + ", gamma=" + n(defaults.gamma) + ", Phi=None, *, rho_heavy=" +
+      n(defaults.rho_heavy) + ", rho_light=" + n(defaults.rho_light) + ", diameter=" +
+      n(defaults.diameter) + ", g=" + n(defaults.g) +
+      ") -> dict:\n"
+      "`drumseg theory --json` for these values, its table as a dict of numpy arrays (columns Phi, phi_rad,\n"
+      "H_f_m, Fbar_over_mg, direction, drive_to_buoyancy). Phi: filling fractions in [0, 1] (default\n"
+      "0, 0.01, ..., 1). Drum radius " + n(defaults.R) + " m. Raises ValueError naming a value out of range.";
+  static const std::string zero_crossings_doc =
+      "zero_crossings(mu=" + n(defaults.mu) + ", gamma=" + n(defaults.gamma) +
+      ") -> {'Phi': array, 'phi_rad': array}: the filling fractions and\n"
+      "angles where Eq. 4's wall drive changes sign (phi = 0 excluded), as `drumseg theory --json`.";
   py::module_ theory = m.def_submodule("theory", "Closed forms of the paper: Eq. 4 (wall drive), Eq. 5 (buoyancy).");
   theory.def(
       "table",
@@ -143,13 +161,9 @@ PYBIND11_MODULE(drumseg, m) {
         d["table"] = python::to_columns(j["table"]);
         return d;
       },
-      py::arg("mu") = 0.28, py::arg("gamma") = 2.4, py::arg("Phi") = py::none(), py::kw_only(),
-      py::arg("rho_heavy") = 7900.0, py::arg("rho_light") = 2500.0, py::arg("diameter") = 0.004,
-      py::arg("g") = 9.8,
-      "table(mu=0.28, gamma=2.4, Phi=None, *, rho_heavy=7900, rho_light=2500, diameter=0.004, g=9.8) -> dict:\n"
-      "`drumseg theory --json` for these values, its table as a dict of numpy arrays (columns Phi, phi_rad,\n"
-      "H_f_m, Fbar_over_mg, direction, drive_to_buoyancy). Phi: filling fractions in [0, 1] (default\n"
-      "0, 0.01, ..., 1). Drum radius 0.05 m. Raises ValueError naming a value out of range.");
+      py::arg("mu") = defaults.mu, py::arg("gamma") = defaults.gamma, py::arg("Phi") = py::none(),
+      py::kw_only(), py::arg("rho_heavy") = defaults.rho_heavy, py::arg("rho_light") = defaults.rho_light,
+      py::arg("diameter") = defaults.diameter, py::arg("g") = defaults.g, table_doc.c_str());
   theory.def(
       "zero_crossings",
       [](double mu, double gamma) {
@@ -163,9 +177,8 @@ PYBIND11_MODULE(drumseg, m) {
         d["phi_rad"] = python::to_python(j["zero_crossings_phi_rad"]);
         return d;
       },
-      py::arg("mu") = 0.28, py::arg("gamma") = 2.4,
-      "zero_crossings(mu=0.28, gamma=2.4) -> {'Phi': array, 'phi_rad': array}: the filling fractions and\n"
-      "angles where Eq. 4's wall drive changes sign (phi = 0 excluded), as `drumseg theory --json`.");
+      py::arg("mu") = defaults.mu, py::arg("gamma") = defaults.gamma,
+      zero_crossings_doc.c_str());
   // `import drumseg.theory` and `from drumseg.theory import table` work too.
   py::module_::import("sys").attr("modules")["drumseg.theory"] = theory;
 }

@@ -7,6 +7,7 @@
 #include "plots/fig8b.h"
 #include "qbar_curves.h"
 #include "text.h"
+#include "theory/paper_parameters.h"
 
 namespace drumseg::report {
 
@@ -97,7 +98,7 @@ void fig6(FigureWriter& figs, const std::vector<RunData>& data) {
 }
 
 void fig8b(FigureWriter& figs, const std::vector<RunSummary>& summaries) {
-  std::vector<double> mus = {0.1, 0.28};  // the paper's, then the runs'
+  std::vector<double> mus(theory::kPaperFrictions.begin(), theory::kPaperFrictions.end());  // the paper's, then the runs'
   for (const auto& s : summaries)
     if (std::none_of(mus.begin(), mus.end(), [&](double m) { return mu_key(m) == mu_key(s.drum.mu); }) && mus.size() < 6)
       mus.push_back(s.drum.mu);

@@ -10,6 +10,8 @@
 #include <boost/program_options.hpp>
 
 #include "contact.h"
+#include "theory/paper_parameters.h"
+#include "theory/wall_drive.h"
 
 namespace drumseg::sim {
 
@@ -26,15 +28,15 @@ struct SimConfig {
   double nominal_phi = -1.0;   // the paper's Phi for this case; < 0: none
   double target_phi = -1.0;    // fill to this measured Phi (choosing N, 1:1); < 0: use the counts
   // [drum]
-  double drum_radius = 0.05;     // R [m]
+  double drum_radius = theory::kPaperDrumRadius;  // R [m]
   double drum_thickness = 0.02;  // T_c [m]
   // [vibration]
   double frequency = 20.0;  // f [Hz]
   double gamma = 2.4;       // Gamma = A (2 pi f)^2 / g
-  double g = 9.8;           // [m/s^2]
+  double g = theory::kStandardGravity;  // [m/s^2]
   // [grains]: species 0 = light (glass), 1 = heavy (steel)
-  SpeciesConfig light{1200, 0.004, 2500.0, {1e7, 0.22}};
-  SpeciesConfig heavy{1200, 0.004, 7900.0, {1e7, 0.30}};
+  SpeciesConfig light{1200, theory::kGrainDiameter, theory::kGlassDensity, {1e7, 0.22}};
+  SpeciesConfig heavy{1200, theory::kGrainDiameter, theory::kSteelDensity, {1e7, 0.30}};
   // [wall]: the cylindrical rim
   Material wall{1e7, 0.30};
   // [plate]: the two flat end plates (y = 0 and y = T_c); -1: the wall's value

@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "theory/table.h"
+
 namespace drumseg::sim {
 namespace {
 
@@ -21,6 +23,19 @@ std::string refusal(const SimConfig& c) {
     return e.what();
   }
   return "";
+}
+
+// The paper's drum and grains are theory's (theory/paper_parameters.h): the
+// simulation's defaults and `drumseg theory`'s are the same numbers.
+TEST(Config, DefaultsAreThePapersDrumAndGrainsAsTheory) {
+  const drumseg::sim::SimConfig c;
+  const drumseg::theory::TableSpec t;
+  EXPECT_EQ(c.heavy.density, t.rho_heavy);
+  EXPECT_EQ(c.light.density, t.rho_light);
+  EXPECT_EQ(c.heavy.diameter, t.diameter);
+  EXPECT_EQ(c.light.diameter, t.diameter);
+  EXPECT_EQ(c.drum_radius, t.R);
+  EXPECT_EQ(c.g, t.g);
 }
 
 TEST(Config, PlatesDefaultToTheRimAndCanDiffer) {

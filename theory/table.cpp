@@ -1,5 +1,6 @@
 #include "table.h"
 
+#include <charconv>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -11,27 +12,30 @@
 namespace drumseg::theory {
 namespace {
 
-void check_range(const std::string& key, double value, double lo, double hi) {
-  if (value >= lo && value <= hi) return;
-  std::ostringstream msg;
-  msg << key << " = " << value << " is out of range; allowed: [" << lo << ", " << hi << "]";
-  throw std::invalid_argument(msg.str());
+std::string number_text(double v) {
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+void check_range(const std::string& key, double value, const Range& r) {
+  if (r.contains(value)) return;
+  throw std::invalid_argument(key + " = " + number_text(value) + " is out of range; allowed: " + range_text(r));
 }
 
 }  // namespace
 
+std::string range_text(const Range& r) {
+  return (r.lo_open ? "(" : "[") + number_text(r.lo) + ", " + number_text(r.hi) + "]";
+}
+
 void validate(const TableSpec& s) {
-  check_range("mu", s.mu, 0.0, 10.0);
-  if (!(s.gamma > 0 && s.gamma <= 100)) {
-    std::ostringstream msg;
-    msg << "gamma = " << s.gamma << " is out of range; allowed: (0, 100]";
-    throw std::invalid_argument(msg.str());
-  }
-  for (const double Phi : s.Phis) check_range("Phi", Phi, 0.0, 1.0);
-  check_range("rho-heavy", s.rho_heavy, 1.0, 1e5);
-  check_range("rho-light", s.rho_light, 1.0, 1e5);
-  check_range("diameter", s.diameter, 1e-6, 0.1);
-  check_range("g", s.g, 0.1, 100.0);
+  check_range("mu", s.mu, kMuRange);
+  check_range("gamma", s.gamma, kGammaRange);
+  for (const double Phi : s.Phis) check_range("Phi", Phi, kPhiRange);
+  check_range("rho-heavy", s.rho_heavy, kDensityRange);
+  check_range("rho-light", s.rho_light, kDensityRange);
+  check_range("diameter", s.diameter, kDiameterRange);
+  check_range("g", s.g, kGravityRange);
   if (!(s.rho_heavy > s.rho_light)) {
     std::ostringstream msg;
     msg << "rho-heavy = " << s.rho_heavy << " must exceed rho-light = " << s.rho_light;

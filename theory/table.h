@@ -7,19 +7,41 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
+
+#include "theory/paper_parameters.h"
+#include "theory/wall_drive.h"
 
 namespace drumseg::theory {
 
+// The allowed values of a table parameter: [lo, hi], or (lo, hi] when
+// lo_open. The command line's option table and validate() both use these.
+struct Range {
+  double lo, hi;
+  bool lo_open = false;
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
+};
+inline constexpr Range kMuRange{0.0, 10.0};
+inline constexpr Range kGammaRange{0.0, 100.0, true};
+inline constexpr Range kPhiRange{0.0, 1.0};
+inline constexpr Range kDensityRange{1.0, 1e5};
+inline constexpr Range kDiameterRange{1e-6, 0.1};
+inline constexpr Range kGravityRange{0.1, 100.0};
+
+// "[lo, hi]" or "(lo, hi]", each number in its shortest text (1e+05).
+std::string range_text(const Range& r);
+
+// The defaults are the paper's (paper_parameters.h).
 struct TableSpec {
-  double mu = 0.28;            // grain-wall friction, in [0, 10]
-  double gamma = 2.4;          // Gamma, in (0, 100]
-  std::vector<double> Phis;    // each in [0, 1]
-  double rho_heavy = 7900;     // [kg/m^3], in [1, 1e5], above rho_light
-  double rho_light = 2500;     // [kg/m^3], in [1, 1e5]
-  double diameter = 0.004;     // [m], in [1e-6, 0.1]
-  double g = 9.8;              // [m/s^2], in [0.1, 100]
-  double R = 0.05;             // drum radius [m], the paper's drum (2R = 100 mm)
+  double mu = 0.28;                      // grain-wall friction, in kMuRange
+  double gamma = 2.4;                    // Gamma, in kGammaRange
+  std::vector<double> Phis;              // each in kPhiRange
+  double rho_heavy = kSteelDensity;      // [kg/m^3], in kDensityRange, above rho_light
+  double rho_light = kGlassDensity;      // [kg/m^3], in kDensityRange
+  double diameter = kGrainDiameter;      // [m], in kDiameterRange
+  double g = kStandardGravity;           // [m/s^2], in kGravityRange
+  double R = kPaperDrumRadius;           // drum radius [m]
 };
 
 // Throws std::invalid_argument naming the first field out of range and the

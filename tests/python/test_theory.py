@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import drumseg
-from conftest import assert_same, cli_error, cli_json
+from conftest import assert_same, cli_error, cli_json, run_cli
 
 
 def as_cli(module_table):
@@ -76,3 +76,16 @@ def test_zero_crossings_reject_bad_gamma():
 def test_submodule_imports_by_name():
     from drumseg.theory import table
     assert table is drumseg.theory.table
+
+
+def test_version_is_the_command_lines():
+    code, out, _ = run_cli("--version")
+    assert code == 0
+    assert out.strip() == f"drumseg {drumseg.__version__}"
+
+
+def test_defaults_are_the_command_lines():
+    """The keyword defaults are the theory table's (the paper's drum and grains), as `drumseg theory`."""
+    module = drumseg.theory.table(Phi=[0.5])
+    cli = cli_json("theory", "--json", "--Phi", "0.5")
+    assert module["parameters"] == cli["parameters"]

@@ -1,0 +1,18 @@
+// The paper's drum and grains (Section 2), defined once: the simulation's
+// config (sim/config.h), the table of `drumseg theory` (table.h) and the
+// Python module default to these.
+#pragma once
+
+#include <array>
+
+namespace drumseg::theory {
+
+inline constexpr double kSteelDensity = 7900.0;    // heavy grains [kg/m^3]
+inline constexpr double kGlassDensity = 2500.0;    // light grains [kg/m^3]
+inline constexpr double kGrainDiameter = 0.004;    // both species [m]
+inline constexpr double kPaperDrumRadius = 0.05;   // R [m] (2R = 100 mm)
+
+// The two grain-wall frictions mu the paper compares (its Fig. 8b).
+inline constexpr std::array<double, 2> kPaperFrictions{0.1, 0.28};
+
+}  // namespace drumseg::theory
