@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <sstream>
 
 namespace drumseg::analysis {
 
@@ -13,6 +14,7 @@ std::string long_name(const Option& o) { return o.name.substr(0, o.name.find(','
 std::string help_of(const Option& o) {
   const bool bounded = std::isfinite(o.lo) || std::isfinite(o.hi);
   if ((o.kind == OptionKind::real || o.kind == OptionKind::integer) && bounded) return o.help + ", in " + allowed_text(o);
+  if (o.kind == OptionKind::numbers) return o.help + ", each in " + allowed_text(o);
   if (!o.words.empty()) return o.help + ", one of: " + allowed_text(o);
   return o.help;
 }
@@ -69,6 +71,19 @@ Option integer(const std::string& name, int lo, int hi, const std::string& defau
   return o;
 }
 
+Option numbers(const std::string& name, double lo, double hi, const std::string& default_value,
+               const std::string& help) {
+  Option o = option(name, OptionKind::numbers, help, default_value);
+  o.lo = lo;
+  o.hi = hi;
+  return o;
+}
+
+Option repeatable(Option o) {
+  o.repeatable = true;
+  return o;
+}
+
 Option open_below(Option o) {
   o.lo_open = true;
   return o;
@@ -82,6 +97,12 @@ Option open_above(Option o) {
 std::string number_text(double v) {
   char buf[64];
   return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+std::string numbers_text(const std::vector<double>& values) {
+  std::string s;
+  for (const double v : values) s += (s.empty() ? "" : ",") + number_text(v);
+  return s;
 }
 
 std::string allowed_text(const Option& o) {
@@ -101,6 +122,13 @@ boost::program_options::options_description describe(const std::string& caption,
     const std::string help = help_of(o);
     switch (o.kind) {
       case OptionKind::flag: d.add_options()(o.name.c_str(), po::bool_switch(), help.c_str()); break;
+      case OptionKind::numbers:
+        if (!o.repeatable) {
+          if (def.empty()) d.add_options()(o.name.c_str(), po::value<std::string>(), help.c_str());
+          else d.add_options()(o.name.c_str(), po::value<std::string>()->default_value(def), help.c_str());
+          break;
+        }
+        [[fallthrough]];
       case OptionKind::texts:
         if (def.empty()) d.add_options()(o.name.c_str(), po::value<std::vector<std::string>>()->composing(), help.c_str());
         else
@@ -130,6 +158,8 @@ void check(const boost::program_options::variables_map& vm, const OptionTable& t
     if (!vm.count(name)) continue;
     if (o.kind == OptionKind::real || o.kind == OptionKind::integer) {
       check_number(o, o.kind == OptionKind::real ? vm[name].as<double>() : vm[name].as<int>());
+    } else if (o.kind == OptionKind::numbers) {
+      (void)numbers_value(vm, table, name);
     } else if (o.kind == OptionKind::text && !o.words.empty()) {
       const std::string v = vm[name].as<std::string>();
       if (std::find(o.words.begin(), o.words.end(), v) == o.words.end())
@@ -138,10 +168,71 @@ void check(const boost::program_options::variables_map& vm, const OptionTable& t
   }
 }
 
-void check_value(const OptionTable& table, const std::string& name, double v) {
+const Option& option_named(const OptionTable& table, const std::string& name) {
   for (const Option& o : table)
-    if (long_name(o) == name) return check_number(o, v);
+    if (long_name(o) == name) return o;
   throw std::logic_error("no option " + name + " in the table");
+}
+
+void check_value(const OptionTable& table, const std::string& name, double v) {
+  check_number(option_named(table, name), v);
+}
+
+void check_value(const Option& option, double v) { check_number(option, v); }
+
+std::vector<double> parse_numbers(const Option& o, const std::string& text) {
+  const std::string key = long_name(o);
+  auto number = [&](const std::string& s) {
+    try {
+      size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used == s.size()) return v;
+    } catch (const std::exception&) {
+    }
+    throw OptionError(key + ": '" + s + "' is not a number (expected a,b,c or start:stop:step; allowed: " +
+                      allowed_text(o) + ")");
+  };
+  auto checked = [&](const std::string& s) {
+    const double v = number(s);
+    check_number(o, v);  // also refuses inf and nan
+    return v;
+  };
+  std::vector<std::string> parts;
+  const char sep = text.find(':') != std::string::npos ? ':' : ',';
+  std::string part;
+  std::istringstream in(text);
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  if (parts.empty()) throw OptionError(key + ": empty list");
+
+  std::vector<double> values;
+  if (sep == ':') {
+    if (parts.size() != 3) throw OptionError(key + ": a range is start:stop:step");
+    const double start = checked(parts[0]), stop = checked(parts[1]);
+    const double step = number(parts[2]);
+    if (!(step > 0 && std::isfinite(step)) || stop < start)
+      throw OptionError(key + ": range needs a finite step > 0 and stop >= start");
+    // Counted in double first: a huge span would not fit the integer.
+    const double span = std::floor((stop - start) / step + 1e-9);
+    if (!(span < 1e6)) throw OptionError(key + ": range has more than 1e6 values");
+    const auto n = static_cast<long>(span);
+    for (long i = 0; i <= n; ++i) values.push_back(start + static_cast<double>(i) * step);
+  } else {
+    for (const auto& p : parts) values.push_back(checked(p));
+  }
+  return values;
+}
+
+std::vector<double> numbers_value(const boost::program_options::variables_map& vm, const OptionTable& table,
+                                  const std::string& name) {
+  const Option& o = option_named(table, name);
+  if (o.kind != OptionKind::numbers) throw std::logic_error(name + " is not a list option");
+  std::vector<double> values;
+  if (!vm.count(name)) return values;
+  const std::vector<std::string> lists =
+      o.repeatable ? vm[name].as<std::vector<std::string>>() : std::vector<std::string>{vm[name].as<std::string>()};
+  for (const auto& text : lists)
+    for (const double v : parse_numbers(o, text)) values.push_back(v);
+  return values;
 }
 
 bool given(const boost::program_options::variables_map& vm, const std::string& name) {

@@ -32,6 +32,7 @@ enum class OptionKind {
   texts,    // strings, repeatable / positional
   real,     // double
   integer,  // int
+  numbers,  // doubles: a comma list a,b,c or a range start:stop:step, each in [lo, hi]
 };
 
 struct Option {
@@ -44,6 +45,7 @@ struct Option {
   bool lo_open = false;            // the range excludes lo
   bool hi_open = false;            // the range excludes hi
   std::vector<std::string> words;  // text: the allowed values (empty: any)
+  bool repeatable = false;         // numbers: may be given more than once, the lists joined
 };
 using OptionTable = std::vector<Option>;
 
@@ -54,6 +56,13 @@ Option choice(const std::string& name, const std::vector<std::string>& words, co
               const std::string& help);
 Option real(const std::string& name, double lo, double hi, const std::string& default_value, const std::string& help);
 Option integer(const std::string& name, int lo, int hi, const std::string& default_value, const std::string& help);
+// A list of numbers, "a,b,c" or "start:stop:step" (stop included when it lies
+// on the step grid), every value (and a range's start and stop) in [lo, hi];
+// the help ends with ", each in [lo, hi]".
+Option numbers(const std::string& name, double lo, double hi, const std::string& default_value,
+               const std::string& help);
+// The same list option, given any number of times (its lists joined).
+Option repeatable(Option o);
 // The same option with the range open at lo: (lo, hi].
 Option open_below(Option o);
 // The same option with the range open at hi: [lo, hi).
@@ -67,6 +76,18 @@ void check(const boost::program_options::variables_map& vm, const OptionTable& t
 // Throws OptionError, with check()'s message, unless v lies in the range of
 // the table's number option `name` (for values set without a command line).
 void check_value(const OptionTable& table, const std::string& name, double v);
+// The same for one option (e.g. the table's option with a range narrowed by
+// another option's value).
+void check_value(const Option& option, double v);
+// The table's option `name`; std::logic_error when there is none.
+const Option& option_named(const OptionTable& table, const std::string& name);
+
+// The values of a list option (numbers): parsed and checked as check() does,
+// in the order given; empty when absent.
+std::vector<double> numbers_value(const boost::program_options::variables_map& vm, const OptionTable& table,
+                                  const std::string& name);
+// One list of a list option, parsed and checked; OptionError names the option.
+std::vector<double> parse_numbers(const Option& option, const std::string& text);
 
 // A flag's value: given or not.
 bool given(const boost::program_options::variables_map& vm, const std::string& name);
@@ -78,5 +99,7 @@ std::string allowed_text(const Option& o);
 // The shortest text that reads back as v (0.05, not 0.050000000000000003):
 // a default written from its constant.
 std::string number_text(double v);
+// "a,b,c" of number_text: a list option's default written from its constants.
+std::string numbers_text(const std::vector<double>& values);
 
 }  // namespace drumseg::analysis

@@ -27,6 +27,10 @@ struct PaperCase {
 // A, B, C, D in increasing Phi.
 const std::vector<PaperCase>& paper_cases();
 
+// The paper averages over this many vibration periods from its stable state
+// (stable_from): 25 s at its 20 Hz.
+inline constexpr int kPaperAveragingPeriods = 500;
+
 // A run's nominal Phi is the paper's case when within this of its Phi (the
 // paper's Phi have two digits).
 inline constexpr double kPaperCaseTolerance = 0.005;

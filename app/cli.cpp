@@ -1,6 +1,5 @@
 #include "cli.h"
 
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -50,49 +49,6 @@ void print_help(std::ostream& out, const std::string& usage,
       << "  -h [ --help ]          print this help and exit\n"
       << "  --config arg           read options from this INI file (key = value);\n"
       << "                         command-line values override the file\n";
-}
-
-std::vector<double> parse_number_list(const std::string& key, const std::string& text, double lo, double hi) {
-  auto number = [&](const std::string& s) {
-    try {
-      size_t used = 0;
-      const double v = std::stod(s, &used);
-      if (used == s.size()) return v;
-    } catch (const std::exception&) {
-    }
-    std::ostringstream msg;
-    msg << key << ": '" << s << "' is not a number (expected a,b,c or start:stop:step; allowed: [" << lo << ", " << hi
-        << "])";
-    throw UsageError(msg.str());
-  };
-  auto to_double = [&](const std::string& s) {
-    const double v = number(s);
-    check_range(key, v, lo, hi);  // also refuses inf and nan
-    return v;
-  };
-  std::vector<std::string> parts;
-  const char sep = text.find(':') != std::string::npos ? ':' : ',';
-  std::string cur;
-  std::istringstream in(text);
-  while (std::getline(in, cur, sep)) parts.push_back(cur);
-  if (parts.empty()) throw UsageError(key + ": empty list");
-
-  std::vector<double> values;
-  if (sep == ':') {
-    if (parts.size() != 3) throw UsageError(key + ": a range is start:stop:step");
-    const double start = to_double(parts[0]), stop = to_double(parts[1]);
-    const double step = number(parts[2]);
-    if (!(step > 0 && std::isfinite(step)) || stop < start)
-      throw UsageError(key + ": range needs a finite step > 0 and stop >= start");
-    // Counted in double first: a huge span would not fit the integer.
-    const double span = std::floor((stop - start) / step + 1e-9);
-    if (!(span < 1e6)) throw UsageError(key + ": range has more than 1e6 values");
-    const auto n = static_cast<long>(span);
-    for (long i = 0; i <= n; ++i) values.push_back(start + static_cast<double>(i) * step);
-  } else {
-    for (const auto& p : parts) values.push_back(to_double(p));
-  }
-  return values;
 }
 
 void check_output_directory(const std::string& dir, bool force) {

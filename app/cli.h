@@ -1,6 +1,7 @@
 // Shared plumbing of the drumseg subcommands: option parsing from the command
-// line and an INI file (--config), range checks that name the key, and the
-// exception type main() turns into a one-line error and exit code 2.
+// line and an INI file (--config), the rules for output files and
+// directories, and the exception type main() turns into a one-line error and
+// exit code 2. Ranges are checked by the option tables (analysis/option_table.h).
 #pragma once
 
 #include <boost/program_options.hpp>
@@ -17,15 +18,21 @@ namespace po = boost::program_options;
 
 // Every command's own options are a table (analysis/option_table.h).
 using analysis::check;
+using analysis::check_value;
 using analysis::choice;
 using analysis::describe;
 using analysis::flag;
 using analysis::given;
 using analysis::integer;
+using analysis::numbers;
+using analysis::numbers_value;
+using analysis::open_above;
 using analysis::open_below;
 using analysis::Option;
+using analysis::option_named;
 using analysis::OptionTable;
 using analysis::real;
+using analysis::repeatable;
 using analysis::text;
 using analysis::text_value;
 using analysis::texts;
@@ -58,21 +65,5 @@ Parsed parse_command(const std::vector<std::string>& args,
 // Prints "usage: drumseg CMD ..." and the option table.
 void print_help(std::ostream& out, const std::string& usage,
                 const po::options_description& opts);
-
-// Throws UsageError unless lo <= value <= hi, naming the key and the range.
-template <class T>
-void check_range(const std::string& key, T value, T lo, T hi) {
-  if (!(value >= lo && value <= hi)) {
-    std::ostringstream msg;
-    msg << key << " = " << value << " is out of range; allowed: [" << lo << ", " << hi << "]";
-    throw UsageError(msg.str());
-  }
-}
-
-// Parses a comma list "a,b,c" or a range "start:stop:step" (stop included
-// when it lies on the step grid) into doubles, in the given order. Every
-// value, and a range's start and stop, must lie in [lo, hi] (so inf and nan
-// never do); errors name `key` and that range.
-std::vector<double> parse_number_list(const std::string& key, const std::string& text, double lo, double hi);
 
 }  // namespace drumseg::app

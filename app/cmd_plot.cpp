@@ -26,6 +26,8 @@
 #include "report/figure_data.h"
 #include "report/qbar_curves.h"
 #include "report/run_data.h"
+#include "theory/paper_parameters.h"
+#include "theory/table.h"
 
 namespace drumseg::app {
 namespace {
@@ -62,8 +64,11 @@ int plot_fig8b(const Args& args) {
   const OptionTable table = {
       text("figure", "fig8b"),
       text("out", "output file"),
-      text("mu", "friction coefficients, comma list (1 to 6), each in [0, 10]", "0.1,0.28"),
-      real("gamma", 1e-6, 100.0, "2.4", "Gamma = A (2 pi f)^2 / g"),
+      numbers("mu", theory::kMuRange.lo, theory::kMuRange.hi,
+              analysis::numbers_text({theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()}),
+              "friction coefficients, comma list (1 to 6)"),
+      open_below(real("gamma", theory::kGammaRange.lo, theory::kGammaRange.hi,
+                      analysis::number_text(theory::TableSpec{}.gamma), "Gamma = A (2 pi f)^2 / g")),
       flag("force", "overwrite an existing output file"),
   };
   const po::options_description opts = describe("plot fig8b options", table);
@@ -79,7 +84,7 @@ int plot_fig8b(const Args& args) {
   if (!vm.count("out")) throw UsageError("--out FILE is required");
   const std::string out = vm["out"].as<std::string>();
   check_out("fig8b", out, given(vm, "force"));
-  const std::vector<double> mus = parse_number_list("mu", vm["mu"].as<std::string>(), 0.0, 10.0);
+  const std::vector<double> mus = numbers_value(vm, table, "mu");
   if (mus.empty() || mus.size() > 6) throw UsageError("mu: give 1 to 6 values");
   const double gamma = vm["gamma"].as<double>();
   plots::plot_fig8b(out, mus, gamma);

@@ -38,7 +38,7 @@ namespace {
 
 struct Settings {
   std::string out, states = std::string(DRUMSEG_SOURCE_DIR) + "/data/states", cases = "ABCD";
-  double duration = 5.0, average_from = 1.0, mu = 0.28;
+  double duration = 5.0, average_from = 1.0, mu = sim::SimConfig{}.friction;
   int jobs = 1, threads = 1;
   bool full = false, from_scratch = false, force = false, quiet = false;
 };
@@ -91,7 +91,7 @@ CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::v
               (state->complete() ? "" : ", in progress") + ") for " + number_text(s.duration) + " s";
     r.cost = double(state->grains) * s.duration;
   } else {
-    c.duration = s.full ? pc.stable_from + 25.0 : s.duration;  // 500 periods at 20 Hz = 25 s
+    c.duration = s.full ? pc.stable_from + analysis::kPaperAveragingPeriods / c.frequency : s.duration;
     c.average_from = s.full ? pc.stable_from : s.average_from;
     c.frame_interval = s.full ? 0.1 : 0.02;
     const std::string ini = (runs_dir / (c.name + ".ini")).string();
@@ -132,12 +132,14 @@ std::optional<Settings> parse_settings(const Args& args) {
                      "paper's Phi, seed 1, latest)", s.states),
       text("cases", "the paper's cases to run, e.g. BD", s.cases),
       flag("from-scratch", "pour and settle each case instead of continuing a shipped state"),
-      flag("full", "the paper's durations from the pour: average from its stable times (30-130 s) over 500 periods"),
-      real("duration", 0.05, 1e5, "5", "simulated seconds per case (default run)"),
-      real("average-from", 0.0, 1e5, "1", "start of the in-situ averages [s] (--from-scratch)"),
-      real("mu", 0.0, 10.0, "0.28", "friction coefficient, grain-grain and grain-wall"),
+      flag("full", "the paper's durations from the pour: average from its stable times (30-130 s) over " +
+                       std::to_string(analysis::kPaperAveragingPeriods) + " periods"),
+      real("duration", 0.05, 1e5, analysis::number_text(s.duration), "simulated seconds per case (default run)"),
+      real("average-from", 0.0, 1e5, analysis::number_text(s.average_from),
+           "start of the in-situ averages [s] (--from-scratch)"),
+      real("mu", 0.0, 10.0, analysis::number_text(s.mu), "friction coefficient, grain-grain and grain-wall"),
       integer("jobs", 1, 64, std::to_string(s.jobs), "cases run side by side (default: the cores, up to 4)"),
-      integer("threads", 1, 1024, "1", "OpenMP threads per case"),
+      integer("threads", 1, 1024, std::to_string(s.threads), "OpenMP threads per case"),
       flag("force", "rerun every case, overwriting earlier runs"),
       flag("quiet,q", "no progress output"),
   };

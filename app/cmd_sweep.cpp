@@ -29,6 +29,7 @@
 #include "paper_cases.h"
 #include "run_support.h"
 #include "sim/trajectory_reader.h"
+#include "theory/paper_parameters.h"
 
 namespace drumseg::app {
 
@@ -132,8 +133,9 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
   SweepOptions o;
   const OptionTable table = {
       text("out,o", "output directory (required)"),
-      text("Phi", "target filling fractions: a,b,c or start:stop:step, each in [0.05, 0.99]", "0.3:0.98:0.05"),
-      text("mu", "friction coefficients, each in [0, 10]", "0.1,0.28"),
+      numbers("Phi", 0.05, 0.99, "0.3:0.98:0.05", "target filling fractions: a,b,c or start:stop:step"),
+      numbers("mu", 0.0, 10.0, analysis::numbers_text({theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()}),
+              "friction coefficients"),
       real("duration", 0.05, 1e5, "4", "simulated seconds per run"),
       real("average-from", 0.0, 1e5, "1", "start of the averages [s], before --duration"),
       integer("jobs", 1, 256, "1", "runs at once"),
@@ -161,9 +163,11 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
   o.jobs = p.vm["jobs"].as<int>();
   o.threads = p.vm["threads"].as<int>();
   if (p.vm.count("vary")) o.vary = p.vm["vary"].as<std::vector<std::string>>();
-  check_range("average-from", o.average_from, 0.0, o.duration * (1 - 1e-9));  // below --duration
-  o.phis = parse_number_list("Phi", text_value(p.vm, "Phi"), 0.05, 0.99);
-  o.mus = parse_number_list("mu", text_value(p.vm, "mu"), 0.0, 10.0);
+  Option below_duration = option_named(table, "average-from");  // its range, ending below --duration
+  below_duration.hi = o.duration;
+  check_value(open_above(below_duration), o.average_from);
+  o.phis = numbers_value(p.vm, table, "Phi");
+  o.mus = numbers_value(p.vm, table, "mu");
   o.quiet = given(p.vm, "quiet");
   o.emit_jobs = given(p.vm, "emit-jobs");
   if (p.vm.count("config")) o.config = p.vm["config"].as<std::string>();

@@ -2,11 +2,10 @@
 // Fbar_tau/(m g) of Eq. 4, the predicted convection direction, the ratio of
 // the drive to the net buoyant force of Eq. 5, and the zero crossings of
 // Eq. 4 — for a list of filling fractions Phi. --plot draws the paper's
-// Fig. 8b. Drum radius R = 0.05 m (the paper's drum) for the fill height.
+// Fig. 8b. The fill height is for the paper's drum (theory::kPaperDrumRadius).
 #include <cmath>
 #include <iomanip>
 #include <iostream>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -20,82 +19,70 @@
 #include "plots/terminal.h"
 #include "theory/buoyancy.h"
 #include "theory/geometry.h"
+#include "theory/paper_parameters.h"
 #include "theory/table.h"
 #include "theory/wall_drive.h"
 
 namespace drumseg::app {
 namespace {
 
-constexpr double kDrumRadius = 0.05;  // m, the paper's drum (2R = 100 mm)
 constexpr size_t kMaxPlottedMus = 6;
 
 struct TheoryOptions {
-  std::vector<double> mus;       // the table uses mus.front()
-  bool mus_defaulted = true;     // no --mu given: plot the paper's 0.1 and 0.28
-  double gamma = 2.4;
-  std::vector<double> Phis;
-  double rho_heavy = 7900;
-  double rho_light = 2500;
-  double diameter = 0.004;
-  double g = 9.8;
+  theory::TableSpec spec;        // the table's values; spec.mu: the first --mu
+  std::vector<double> mus;       // --plot draws all
+  bool mus_defaulted = true;     // no --mu given: plot the paper's Fig. 8b frictions
   bool json = false;
   std::string plot;
 };
 
-// The numbers' ranges are theory::validate's (theory/table.h), which the
-// Python module shares: checked there, named here in the help.
-po::options_description theory_options() {
-  const auto number = [](const char* name, const char* def, const char* help) {
-    return real(name, -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), def, help);
+// A number option over a theory range (theory/table.h), its default the
+// table's (the paper's drum and grains).
+Option in_range(const std::string& name, const theory::Range& r, double default_value, const std::string& help) {
+  const Option o = real(name, r.lo, r.hi, analysis::number_text(default_value), help);
+  return r.lo_open ? open_below(o) : o;
+}
+
+// The ranges are theory::validate's (theory/table.h), which the Python
+// module shares; the defaults are theory::TableSpec's.
+OptionTable theory_table() {
+  using namespace theory;
+  const TableSpec d;
+  return {
+      repeatable(numbers("mu", kMuRange.lo, kMuRange.hi, analysis::number_text(d.mu),
+                         "grain-wall friction coefficient(s); repeat the option or give a comma list; the table uses "
+                         "the first, --plot draws all (without --mu: the paper's " +
+                             analysis::numbers_text({kPaperFrictions.begin(), kPaperFrictions.end()}) + ")")),
+      in_range("gamma", kGammaRange, d.gamma, "dimensionless vibration acceleration Gamma = A (2 pi f)^2 / g"),
+      numbers("Phi", kPhiRange.lo, kPhiRange.hi, "0:1:0.01", "filling fractions, comma list a,b,c or range start:stop:step"),
+      in_range("rho-heavy", kDensityRange, d.rho_heavy, "heavy grain density [kg/m^3]"),
+      in_range("rho-light", kDensityRange, d.rho_light, "light grain density [kg/m^3]"),
+      in_range("diameter", kDiameterRange, d.diameter, "grain diameter [m]"),
+      in_range("g", kGravityRange, d.g, "gravitational acceleration [m/s^2]"),
+      flag("json", "print one JSON object instead of the table"),
+      text("plot", "write Fig. 8b to this file (.png, .pdf or .svg)"),
   };
-  return describe(
-      "theory options",
-      {texts("mu", "grain-wall friction coefficient(s), each in [0, 10]; repeat the option or give a comma list; the "
-                   "table uses the first, --plot draws all (without --mu: the paper's 0.1 and 0.28)", "0.28"),
-       number("gamma", "2.4", "dimensionless vibration acceleration Gamma = A (2 pi f)^2 / g, in (0, 100]"),
-       text("Phi", "filling fractions, comma list a,b,c or range start:stop:step, each in [0, 1]", "0:1:0.01"),
-       number("rho-heavy", "7900", "heavy grain density [kg/m^3], in [1, 1e5]"),
-       number("rho-light", "2500", "light grain density [kg/m^3], in [1, 1e5]"),
-       number("diameter", "0.004", "grain diameter [m], in [1e-6, 0.1]"),
-       number("g", "9.8", "gravitational acceleration [m/s^2], in [0.1, 100]"),
-       flag("json", "print one JSON object instead of the table"),
-       text("plot", "write Fig. 8b to this file (.png, .pdf or .svg)")});
 }
 
-theory::TableSpec table_spec(const TheoryOptions& o) {
-  theory::TableSpec s;
-  s.mu = o.mus.front();
-  s.gamma = o.gamma;
-  s.Phis = o.Phis;
-  s.rho_heavy = o.rho_heavy;
-  s.rho_light = o.rho_light;
-  s.diameter = o.diameter;
-  s.g = o.g;
-  s.R = kDrumRadius;
-  return s;
-}
-
-TheoryOptions read_options(const po::variables_map& vm) {
+TheoryOptions read_options(const po::variables_map& vm, const OptionTable& table) {
+  check(vm, table);
   TheoryOptions o;
-  for (const auto& text : vm["mu"].as<std::vector<std::string>>()) {
-    for (const double mu : parse_number_list("mu", text, 0.0, 10.0)) o.mus.push_back(mu);
-  }
+  o.mus = numbers_value(vm, table, "mu");
   o.mus_defaulted = vm["mu"].defaulted();
-
-  o.gamma = vm["gamma"].as<double>();
-  const auto Phi_text = vm["Phi"].as<std::string>();
-  const bool is_range = Phi_text.find(':') != std::string::npos;
-  for (double Phi : parse_number_list("Phi", Phi_text, 0.0, 1.0)) {
+  o.spec.mu = o.mus.front();
+  o.spec.gamma = vm["gamma"].as<double>();
+  const bool is_range = vm["Phi"].as<std::string>().find(':') != std::string::npos;
+  for (double Phi : numbers_value(vm, table, "Phi")) {
     // start + i*step carries rounding error (0.07000000000000001): keep 12 decimals.
     if (is_range) Phi = std::round(Phi * 1e12) / 1e12;
-    o.Phis.push_back(Phi);
+    o.spec.Phis.push_back(Phi);
   }
-  o.rho_heavy = vm["rho-heavy"].as<double>();
-  o.rho_light = vm["rho-light"].as<double>();
-  o.diameter = vm["diameter"].as<double>();
-  o.g = vm["g"].as<double>();
+  o.spec.rho_heavy = vm["rho-heavy"].as<double>();
+  o.spec.rho_light = vm["rho-light"].as<double>();
+  o.spec.diameter = vm["diameter"].as<double>();
+  o.spec.g = vm["g"].as<double>();
   try {
-    theory::validate(table_spec(o));
+    theory::validate(o.spec);  // what the table cannot say: rho-heavy above rho-light
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -122,10 +109,11 @@ void print_json(std::ostream& out, const TheoryOptions& o, nlohmann::ordered_jso
 
 void print_table(std::ostream& out, const TheoryOptions& o, const nlohmann::ordered_json& j) {
   const auto& b = j["buoyancy"];
+  const theory::TableSpec& s = o.spec;
   out << "Eq. 4 wall drive and Eq. 5 buoyancy (right half of the drum, + = counterclockwise)\n"
-      << "  mu = " << j["mu"].get<double>() << ", Gamma = " << o.gamma << ", rho_h = " << o.rho_heavy
-      << " kg/m^3, rho_l = " << o.rho_light << " kg/m^3, d = " << o.diameter << " m, g = " << o.g
-      << " m/s^2, R = " << kDrumRadius << " m\n"
+      << "  mu = " << j["mu"].get<double>() << ", Gamma = " << s.gamma << ", rho_h = " << s.rho_heavy
+      << " kg/m^3, rho_l = " << s.rho_light << " kg/m^3, d = " << s.diameter << " m, g = " << s.g
+      << " m/s^2, R = " << s.R << " m\n"
       << "  F_B = " << b["F_B_N"].get<double>() << " N, net vertical force: heavy "
       << b["net_force_heavy_N"].get<double>() << " N, light " << b["net_force_light_N"].get<double>() << " N\n"
       << "  drive/buoyancy = |Fbar_tau| / |F_B - m_p g| with m = rho_eff V0\n\n";
@@ -156,22 +144,24 @@ void print_table(std::ostream& out, const TheoryOptions& o, const nlohmann::orde
 }  // namespace
 
 int run_theory(const Args& args) {
-  const auto opts = theory_options();
+  const OptionTable table = theory_table();
+  const auto opts = describe("theory options", table);
   const Parsed parsed = parse_command(args, opts);
   if (parsed.help) {
     print_help(std::cout, "drumseg theory [options]", opts);
     return 0;
   }
-  const TheoryOptions o = read_options(parsed.vm);
-  const auto table = theory::table_json(table_spec(o));
+  const TheoryOptions o = read_options(parsed.vm, table);
+  const auto result = theory::table_json(o.spec);
   if (!o.plot.empty()) {
-    const std::vector<double> plotted = o.mus_defaulted ? std::vector<double>{0.1, 0.28} : o.mus;
-    plots::plot_fig8b(o.plot, plotted, o.gamma);
+    const std::vector<double> plotted =
+        o.mus_defaulted ? std::vector<double>(theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()) : o.mus;
+    plots::plot_fig8b(o.plot, plotted, o.spec.gamma);
   }
   if (o.json) {
-    print_json(std::cout, o, table);
+    print_json(std::cout, o, result);
   } else {
-    print_table(std::cout, o, table);
+    print_table(std::cout, o, result);
   }
   return 0;
 }

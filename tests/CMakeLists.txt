@@ -81,6 +81,7 @@ drumseg_add_test(analysis_readers_test LIBS drumseg::analysis drumseg::sim ZLIB:
 drumseg_add_test(analysis_theory_comparison_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_zero_crossings_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_paper_cases_test LIBS drumseg::analysis)
+drumseg_add_test(analysis_option_table_test LIBS drumseg::analysis)
 drumseg_add_test(app_analysis_cli_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)
 target_compile_definitions(app_analysis_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_analysis_cli_test drumseg)
