@@ -56,7 +56,8 @@ const ShippedState* state_for_case(const analysis::PaperCase& c, const std::vect
   // Smaller is better: complete, paper's Phi, low seed, late time.
   auto rank = [](const ShippedState& s) { return std::make_tuple(!s.complete(), !s.target_fill, s.seed, -s.time); };
   for (const auto& s : states) {
-    if (std::abs(s.nominal_Phi - c.Phi) > 0.005) continue;
+    const analysis::PaperCase* near = analysis::paper_case_near(s.nominal_Phi);  // within kPaperCaseTolerance
+    if (!near || near->letter != c.letter) continue;
     if (!best || rank(s) < rank(*best)) best = &s;
   }
   return best;

@@ -27,7 +27,7 @@ struct ShippedState {
 // files that are not states are skipped. An empty list when `dir` does not exist.
 std::vector<ShippedState> find_shipped_states(const std::string& dir);
 
-// The state that stands for paper case `c` (nominal Phi within 0.005): a
+// The state that stands for paper case `c` (analysis::paper_case_near its nominal Phi): a
 // complete run before one in progress, the paper's Phi before its grain
 // counts, the lower seed, then the later time. Null when none matches.
 const ShippedState* state_for_case(const analysis::PaperCase& c, const std::vector<ShippedState>& states);

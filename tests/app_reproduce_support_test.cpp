@@ -45,6 +45,17 @@ TEST(ShippedStates, CompleteBeatsInProgressThenThePapersPhiThenSeedThenTime) {
   EXPECT_EQ(state_for_case(case_letter('B'), two)->path, "b_target_s1_done");
 }
 
+// A state stands for a case by the one rule of analysis::paper_case_near.
+TEST(ShippedStates, ACaseIsMatchedWithinThePaperCaseTolerance) {
+  using drumseg::analysis::kPaperCaseTolerance;
+  const auto& b = case_letter('B');
+  const std::vector<ShippedState> inside{state("b_near", b.Phi + 0.9 * kPaperCaseTolerance, true, 1, 130, 130)};
+  const std::vector<ShippedState> outside{state("b_off", b.Phi + 1.1 * kPaperCaseTolerance, true, 1, 130, 130)};
+  ASSERT_NE(state_for_case(b, inside), nullptr);
+  EXPECT_EQ(state_for_case(b, inside)->path, "b_near");
+  EXPECT_EQ(state_for_case(b, outside), nullptr);
+}
+
 TEST(ShippedStates, ADirectionWithoutStatesGivesNone) {
   EXPECT_TRUE(find_shipped_states("/nonexistent/drumseg/states").empty());
   const fs::path dir = fs::temp_directory_path() / ("states_" + std::to_string(::getpid()));
