@@ -51,6 +51,22 @@ void print_help(std::ostream& out, const std::string& usage,
       << "                         command-line values override the file\n";
 }
 
+std::string output_exists_text(const std::string& path) {
+  return "output " + path + " exists; pass --force to overwrite it";
+}
+
+void check_output_file(const std::string& path, bool force) {
+  namespace fs = std::filesystem;
+  if (fs::is_directory(path)) throw UsageError("output " + path + " is a directory");
+  if (fs::exists(path) && !force) throw UsageError(output_exists_text(path));
+}
+
+void check_output_files(const std::string& dir, const std::vector<std::string>& names, bool force) {
+  namespace fs = std::filesystem;
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw UsageError("--out " + dir + " is not a directory");
+  for (const auto& name : names) check_output_file((fs::path(dir) / name).string(), force);
+}
+
 void check_output_directory(const std::string& dir, bool force) {
   namespace fs = std::filesystem;
   if (fs::exists(dir) && !fs::is_directory(dir)) throw UsageError("--out " + dir + " is not a directory");

@@ -48,11 +48,22 @@ struct Parsed {
   bool help = false;
 };
 
-// The rule for an output directory (--out DIR) of several files: it may be
-// new or empty; one that holds files only with --force, so that nothing is
-// overwritten by accident. Throws UsageError naming it otherwise (also when
-// it is not a directory).
+// The output rules, one for every command, so that nothing is overwritten by
+// accident:
+// - an output file (--out FILE) may be new; one that exists only with
+//   --force. Throws UsageError with output_exists_text(path) otherwise (and
+//   when it is a directory).
+void check_output_file(const std::string& path, bool force);
+// "output PATH exists; pass --force to overwrite it"
+std::string output_exists_text(const std::string& path);
+// - an output directory (--out DIR) that the command fills may be new or
+//   empty; one that holds files only with --force. Throws UsageError naming
+//   it otherwise (also when it is not a directory).
 void check_output_directory(const std::string& dir, bool force);
+// - an output directory that the command writes the given files into (and
+//   nothing else: other files may be there) may be new or an existing
+//   directory; each of the files by check_output_file.
+void check_output_files(const std::string& dir, const std::vector<std::string>& names, bool force);
 
 // Parses the arguments after the subcommand name. Adds --help and --config.
 // Values on the command line override those of the INI file given by

@@ -131,11 +131,7 @@ int run_export(const Args& args) {
   const LammpsConstants constants = lammps_constants(r->config);
   (void)deck_text(r->config, constants, r->deck);
   const fs::path dir(r->out);
-  if (fs::exists(dir) && !fs::is_directory(dir)) throw UsageError("--out " + r->out + " exists and is not a directory");
-  if (!r->force)
-    for (const char* name : kFiles)
-      if (fs::exists(dir / name))
-        throw UsageError("--out " + r->out + " already holds " + name + "; pass --force to overwrite");
+  check_output_files(r->out, {std::begin(kFiles), std::end(kFiles)}, r->force);
   const bool quiet = r->quiet;
   auto note = [quiet](const std::string& line) {
     if (!quiet) std::cerr << "export: " << line << "\n";

@@ -55,7 +55,7 @@ void check_out(const std::string& figure, const std::string& out, bool force) {
       throw UsageError(std::string("--out: ") + e.what());
     }
   }
-  if (fs::exists(out) && !force) throw UsageError("--out " + out + " exists; pass --force to overwrite it");
+  check_output_file(out, force);
   const fs::path parent = fs::path(out).parent_path();
   if (!parent.empty() && !fs::is_directory(parent)) throw UsageError("--out " + out + ": no directory " + parent.string());
 }

@@ -34,8 +34,7 @@ int run_state(const Args& args) {
   if (run.empty()) throw UsageError("no run given (drumseg state RUN.h5 --out STATE.h5)");
   if (out.empty()) throw UsageError("--out is required");
   if (!std::filesystem::is_regular_file(run)) throw UsageError(run + " is not a file");
-  if (std::filesystem::exists(out) && !given(p.vm, "force"))
-    throw UsageError("output " + out + " exists; pass --force to overwrite it");
+  check_output_file(out, given(p.vm, "force"));
   sim::Simulation sim(sim::read_config(run));
   sim.restore(sim::read_checkpoint_state(run));
   const auto params = sim::read_parameters(run);

@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
       std::cerr << "drumseg " << name << ": " << e.what() << "\n";
       return 130;
     } catch (const drumseg::sim::OutputExists& e) {
-      std::cerr << "drumseg " << name << ": error: output " << e.path
-                << " exists; pass --force to overwrite it or --resume to continue it\n";
+      std::cerr << "drumseg " << name << ": error: " << drumseg::app::output_exists_text(e.path)
+                << " or --resume to continue it\n";
       return 2;
     } catch (const drumseg::app::UsageError& e) {
       std::cerr << "drumseg " << name << ": error: " << e.what() << "\n";

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "cli_runner.h"
 
@@ -16,6 +17,7 @@ namespace fs = std::filesystem;
 using testing::Result;
 using testing::TempDir;
 using testing::run_drumseg;
+using testing::slurp;
 
 // The help with each run of blanks and line breaks one space (the help wraps).
 std::string squeezed(const std::string& s) {
@@ -76,6 +78,43 @@ TEST(OptionsCli, ABadValueIsOneLineNamingTheOptionAndItsRange) {
     EXPECT_NE(r.err.find("error: " + c.line + "\n"), std::string::npos) << c.args << ": " << r.err;
   }
   for (const char* ext : {"", ".h5", ".png", ".gif"}) EXPECT_FALSE(fs::exists(out + ext)) << ext;
+}
+
+// One output rule for every command (app/cli.h): an existing output file,
+// or a directory with files, is refused without --force, with the same
+// words, exit 2 and nothing changed.
+TEST(OptionsCli, EveryCommandRefusesAnExistingOutputWithoutForce) {
+  TempDir dir;
+  const auto touch = [](const fs::path& p, const std::string& text = "keep") { std::ofstream(p) << text; };
+  const fs::path run = dir / "run.h5", png = dir / "old.png", gif = dir / "old.gif", h5 = dir / "old.h5";
+  const fs::path full = dir / "full", deck = dir / "deck";
+  for (const auto& p : {run, png, gif, h5}) touch(p);
+  fs::create_directories(full);
+  touch(full / "other.txt");
+  fs::create_directories(deck);
+  touch(deck / "drum.in");
+  const std::string file_rule = "exists; pass --force to overwrite it";
+  const std::string dir_rule = "output directory " + full.string() + " exists and is not empty; pass --force";
+  const struct {
+    std::string args, line;
+  } cases[] = {
+      {"state " + run.string() + " --out " + h5.string(), "output " + h5.string() + " " + file_rule},
+      {"plot fig8b --out " + png.string(), "output " + png.string() + " " + file_rule},
+      {"plot fig3b --out " + png.string() + " " + run.string(), "output " + png.string() + " " + file_rule},
+      {"plot animation --out " + gif.string() + " " + run.string(), "output " + gif.string() + " " + file_rule},
+      {"export lammps --quiet --out " + deck.string(), "output " + (deck / "drum.in").string() + " " + file_rule},
+      {"simulate --out " + h5.string(), "output " + h5.string() + " " + file_rule + " or --resume to continue it"},
+      {"analyze " + run.string() + " --out " + full.string(), dir_rule},
+      {"report " + run.string() + " --out " + full.string(), dir_rule},
+  };
+  for (const auto& c : cases) {
+    const Result r = run_drumseg(dir, c.args);
+    EXPECT_EQ(r.code, 2) << c.args << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << c.args << ": " << r.err;
+    EXPECT_NE(r.err.find("error: " + c.line), std::string::npos) << c.args << ": " << r.err;
+  }
+  for (const auto& p : {png, gif, h5, full / "other.txt", deck / "drum.in"}) EXPECT_EQ(slurp(p), "keep") << p;
+  EXPECT_EQ(std::distance(fs::directory_iterator(full), fs::directory_iterator()), 1);
 }
 
 TEST(OptionsCli, TheHelpShowsTheRangeAndTheDefault) {
