@@ -14,25 +14,30 @@ top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
 work="${1:-/tmp/drumseg-dcal}"
 out="$top/data/results/calibration"
+source "$top/data/case_ini.sh"
 mkdir -p "$work" "$out"
 csv="$out/diameter_fill.csv"
 echo "case,Phi_paper,N_heavy,N_light,d_mm,seed,Phi_settled,H_f_mm,refused" > "$csv"
-# case letter, paper Phi, grains per species (paper_values.json)
-cases=("A 0.48 600" "B 0.73 850" "C 0.87 1100" "D 0.95 1200")
+# case letter and its case file, which holds the paper's Phi and grain counts
+cases=("A phi048_mu028" "B phi073_mu028" "C phi087_mu028" "D phi095_mu028")
 for c in "${cases[@]}"; do
-  read -r letter phi n <<<"$c"
+  read -r letter ini <<<"$c"
+  ini="$top/data/cases/$ini.ini"
+  phi=$(ini_value "$ini" case.nominal_Phi)
+  nh=$(ini_value "$ini" heavy.count)
+  nl=$(ini_value "$ini" light.count)
   for d in 4.0 4.1 4.2 4.3 4.4 4.5 4.6; do
     for seed in 1 2; do
       run="$work/${letter}_d${d}_s${seed}"
       dm=$(/usr/bin/python3 -c "print($d/1000)")
       if [ ! -s "$run/summary.json" ]; then
-        "$exe" simulate --quiet --force --light.count "$n" --heavy.count "$n" \
+        "$exe" simulate --quiet --force --light.count "$nl" --heavy.count "$nh" \
           --light.diameter "$dm" --heavy.diameter "$dm" --run.seed "$seed" --run.duration 0 \
-          --out "$run.h5" 2>"$run.err" || { echo "$letter,$phi,$n,$n,$d,$seed,,,\"$(tail -1 "$run.err" | tr -d '"')\"" >>"$csv"; continue; }
+          --out "$run.h5" 2>"$run.err" || { echo "$letter,$phi,$nh,$nl,$d,$seed,,,\"$(tail -1 "$run.err" | tr -d '"')\"" >>"$csv"; continue; }
         rm -rf "$run"
         "$exe" analyze "$run.h5" --out "$run" >/dev/null 2>&1
       fi
-      /usr/bin/python3 - "$run/summary.json" "$letter,$phi,$n,$n,$d,$seed" >>"$csv" <<'PY'
+      /usr/bin/python3 - "$run/summary.json" "$letter,$phi,$nh,$nl,$d,$seed" >>"$csv" <<'PY'
 import json, sys
 f = json.load(open(sys.argv[1]))["filling"]
 print(f"{sys.argv[2]},{f['Phi_measured']:.4f},{1000 * f['H_f_m']:.2f},")

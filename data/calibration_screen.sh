@@ -23,6 +23,7 @@ set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"  # DRUMSEG: a copy, so that rebuilds do not touch a running queue
 source "$top/data/queue.sh"
+source "$top/data/case_ini.sh"
 summarise=0
 [ "${1:-}" = --summarise ] && { summarise=1; shift; }
 work="${1:-/tmp/drumseg-screen}"
@@ -31,12 +32,13 @@ mkdir -p "$work"
 # set: d[mm] pf e E dt
 sets=("4.0 0.28 0.9 1e7 1e-5" "4.2 0.1 0.9 1e7 1e-5" "4.2 0.28 0.8 1e7 1e-5" "4.0 0.1 0.8 1e7 1e-5"
       "4.2 0.28 0.9 1e8 4e-6" "4.0 0.1 0.9 1e8 4e-6" "4.0 0.28 0.8 1e8 4e-6" "4.2 0.1 0.8 1e8 4e-6")
-cases=("B phi073_mu028 0.73" "D phi095_mu028 0.95")
+cases=("B phi073_mu028" "D phi095_mu028")  # letter and case file (its nominal_Phi is the fill target)
 names=()
 for s in "${sets[@]}"; do
   read -r d pf e E dt <<<"$s"
   for c in "${cases[@]}"; do
-    read -r letter ini Phi <<<"$c"
+    read -r letter ini <<<"$c"
+    Phi=$(ini_value "$top/data/cases/$ini.ini" case.nominal_Phi)
     name="${letter}_d${d}_pf${pf}_e${e}_E${E}"
     names+=("$name")
     [ $summarise = 1 ] && continue

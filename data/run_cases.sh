@@ -30,6 +30,7 @@ exe="${DRUMSEG:-$top/build/app/drumseg}"  # DRUMSEG: a copy, so that rebuilds do
 work="${1:-/tmp/drumseg-cases}"
 filter="${2:-.}"
 source "$top/data/queue.sh"
+source "$top/data/case_ini.sh"
 mkdir -p "$work"
 set_args=(); set_tag=""
 if [ -n "${SET:-}" ]; then
@@ -50,7 +51,7 @@ run() {
               --output.checkpoint_interval 300 --threads 1 "${set_args[@]}")
   if [ "$fill" = target ]; then
     local Phi
-    Phi=$(grep -E '^nominal_Phi' "$top/data/cases/$case.ini" | sed 's/.*= *//')
+    Phi=$(ini_value "$top/data/cases/$case.ini" case.nominal_Phi)
     args+=(--case.target_Phi "$Phi")
   fi
   queue_run "$work" "$name" "${args[@]}"
