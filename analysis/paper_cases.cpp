@@ -21,4 +21,8 @@ const PaperCase* paper_case_near(double nominal_Phi) {
   return nullptr;
 }
 
+PaperMatch paper_match(const PaperCase& c, const std::string& label, theory::Direction measured) {
+  return {label == c.pattern, measured == c.convection};
+}
+
 }  // namespace drumseg::analysis

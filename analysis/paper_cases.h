@@ -38,4 +38,16 @@ inline constexpr double kPaperCaseTolerance = 0.005;
 // The paper case within kPaperCaseTolerance of nominal_Phi, or nullptr.
 const PaperCase* paper_case_near(double nominal_Phi);
 
+// "As the paper", the one rule: a run at case c has the paper's pattern when
+// its label is c.pattern, and the paper's roll when its measured direction
+// (theory_comparison.h's measured_direction of the Q̄ the label used: none
+// unless significant) is c.convection. The report's verdict panel words
+// both; report.json carries them (paper_match) for the scripts.
+struct PaperMatch {
+  bool pattern = false;
+  bool roll = false;
+  bool both() const { return pattern && roll; }
+};
+PaperMatch paper_match(const PaperCase& c, const std::string& label, theory::Direction measured);
+
 }  // namespace drumseg::analysis

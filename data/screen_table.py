@@ -9,7 +9,10 @@ one column group per paper case in the report (B, D): drumseg's label, the
 transport Q̄ with its error and claim, how far the run had got, and whether
 label and roll sense are the paper's. A documented reader of drumseg's
 output, not a second analysis: label, Q̄, claim and measured direction come
-from the report.json (runs[].pattern, estimates[], time_s; paper_reference).
+from the report.json (runs[].pattern, estimates[], time_s; paper_reference),
+and "as the paper" is its paper_match (analysis::paper_match: the label is
+the paper's and so is the measured roll sense). A report.json older than
+paper_match is refused: rebuild it with `drumseg report OLD/report.json --out DIR`.
 """
 import json
 import sys
@@ -24,10 +27,9 @@ def transport(run):
     return next(e for e in run["estimates"] if e["name"] == "transport")
 
 
-def cell(run, paper):
+def cell(run, match):
     t = transport(run)
-    sense = t["direction"] if t["claim"] == "significant" else "none"
-    same = run["pattern"] == paper["pattern"] and sense == paper["convection"]
+    same = match["pattern"] and match["roll"]
     ran = run["time_s"]["last"]
     return (f"{run['pattern']}, {t['Qbar']:+.1f} ± {t['std_error']:.1f} ({t['claim']}), "
             f"Φ {run.get('filling', run)['Phi_measured']:.2f}, N {run['grains']['heavy'] + run['grains']['light']}, "
@@ -37,6 +39,9 @@ def cell(run, paper):
 def main(path):
     report = json.load(open(path))
     papers = {p["case"]: p for p in report["paper_reference"]}
+    if "paper_match" not in report:
+        sys.exit(f"{path}: report.json without paper_match; rebuild it with drumseg report OLD/report.json --out DIR")
+    matches = {m["file"]: m for m in report["paper_match"]}
     sets, cases = {}, []
     for run in report["runs"]:
         key = tuple(f(run["parameters"].get(k, "?")) for k, _, f in SET_KEYS)
@@ -49,7 +54,7 @@ def main(path):
           + " | ".join(f"{c} (paper: {papers[c]['pattern']}, {'no' if papers[c]['convection'] == 'none' else papers[c]['convection']} roll)" for c in cases) + " |")
     print("|" + "---|" * (len(SET_KEYS) + len(cases)))
     for key in sorted(sets):
-        row = [cell(sets[key][c], papers[c]) if c in sets[key] else "—" for c in cases]
+        row = [cell(sets[key][c], matches[sets[key][c]["file"]]) if c in sets[key] else "—" for c in cases]
         print("| " + " | ".join(key) + " | " + " | ".join(row) + " |")
     print()
     print("Each cell: drumseg's label, the transport Q̄ [s⁻¹] ± its blocking-scan error "

@@ -48,11 +48,14 @@ std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
   p.case_text = c->name() + " (Φ " + num(c->Phi, 2) + ")";
   p.paper = analysis::pattern_words(c->pattern) + "; roll: " + roll_words(c->convection) + " (Q̄ = " +
             sig(c->qbar, 3) + " s⁻¹)";
-  p.drumseg = analysis::pattern_words(r.classification.label) + (r.classification.label == c->pattern ? " — as the paper" : " — the paper differs") +
-              " (measured Φ " + num(r.filling.Phi, 3) + ")";
+  const analysis::PaperMatch match = analysis::paper_match(*c, r.classification.label, r.measured_direction);
+  const auto as_paper = [](bool same) { return same ? " — as the paper" : " — the paper differs"; };
+  p.drumseg = analysis::pattern_words(r.classification.label) + as_paper(match.pattern) + " (measured Φ " +
+              num(r.filling.Phi, 3) + ")";
   p.roll = "Q̄ = " + qbar_text(r) + " (" + to_string(r.used.kind) + "): " +
            (r.measured_direction == theory::Direction::none ? std::string("not significant")
-                                                            : roll_words(r.measured_direction));
+                                                            : roll_words(r.measured_direction)) +
+           as_paper(match.roll);
   p.theory = r.theory.direction ? roll_words(*r.theory.direction) + " (F̄τ/(mg) = " + signed_num(r.theory.eq4_over_mg) + ")"
                                 : std::string("n/a (no measured filling)");
   p.mark = mark_of(r.verdict);

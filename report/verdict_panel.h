@@ -20,8 +20,8 @@ namespace drumseg::report {
 struct PanelRow {
   std::string case_text;     // "B (Φ 0.73)"
   std::string paper;         // the paper's pattern in words, and its roll
-  std::string drumseg;       // the label in words, "same as the paper" or not
-  std::string roll;          // "Q̄ = -12.3 ± 4.1 s⁻¹ (transport): counterclockwise"
+  std::string drumseg;       // the label in words, "as the paper" or not (analysis::paper_match)
+  std::string roll;          // "Q̄ = -12.3 ± 4.1 s⁻¹ (transport): counterclockwise — as the paper"
   std::string theory;        // "counterclockwise (F̄τ/(mg) = +0.0123 at Φ 0.745)"
   std::string verdict;       // "agree", "disagree", "not significant", "window too short", "no claim"
   Mark mark = Mark::none;

@@ -94,6 +94,14 @@ Json report_json(const Inputs& in, const ReportOptions& o, const std::string& ge
     pj.push_back({{"case", c.name()}, {"Phi", c.Phi}, {"N_heavy", c.n_heavy}, {"N_light", c.n_light},
                   {"pattern", c.pattern}, {"convection", theory::to_string(c.convection)}, {"Qbar_s-1", c.qbar}});
   j["paper_reference"] = std::move(pj);
+  // Each run at a paper case against it, by the one rule (analysis::paper_match).
+  Json mj = Json::array();
+  for (const auto& s : in.summaries)
+    if (const analysis::PaperCase* c = analysis::paper_case_near(s.filling.nominal_Phi)) {
+      const analysis::PaperMatch m = analysis::paper_match(*c, s.classification.label, s.measured_direction);
+      mj.push_back({{"file", s.path}, {"case", c->name()}, {"pattern", m.pattern}, {"roll", m.roll}});
+    }
+  j["paper_match"] = std::move(mj);
   j["figures"] = std::move(figures);
   Json fd = Json::array();
   for (const auto& d : in.data) fd.push_back(figure_data_json(d));

@@ -287,6 +287,14 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_GT(z["measured"][0]["interpolated_Phi"].get<double>(), ccw["filling"]["Phi_measured"].get<double>());
   EXPECT_LT(z["measured"][0]["interpolated_Phi"].get<double>(), cw["filling"]["Phi_measured"].get<double>());
   EXPECT_EQ(j["paper_reference"].size(), 4u);
+  // The runs at paper cases against them (analysis::paper_match), for the scripts.
+  ASSERT_EQ(j["paper_match"].size(), 2u);
+  for (const auto& m : j["paper_match"]) {
+    const auto& run = m["case"] == "D" ? cw : ccw;
+    EXPECT_EQ(m["file"], run["file"]);
+    EXPECT_EQ(m["pattern"], true) << m;  // cw-two-eye at D, ccw-two-eye at B: the paper's labels
+    EXPECT_EQ(m["roll"], run["measured_direction"] == (m["case"] == "D" ? "cw" : "ccw")) << m;
+  }
   EXPECT_EQ(j["figures"]["fig6_wall_force_maps"]["files"].size(), 2u);
 }
 

@@ -40,7 +40,7 @@ TEST(VerdictPanel, CaseBWithTheRollOfThePaperAgrees) {
   EXPECT_EQ(p.case_text, "B (Φ 0.73)");
   EXPECT_NE(p.paper.find("counterclockwise two-eye"), std::string::npos);
   EXPECT_NE(p.drumseg.find("as the paper"), std::string::npos);
-  EXPECT_NE(p.roll.find(": counterclockwise"), std::string::npos);
+  EXPECT_NE(p.roll.find(": counterclockwise — as the paper"), std::string::npos) << p.roll;
   EXPECT_EQ(p.verdict, "agree");
   EXPECT_EQ(p.mark, Mark::agree);
   EXPECT_NE(p.reason.find("5 se"), std::string::npos);
@@ -52,13 +52,14 @@ TEST(VerdictPanel, OppositeSensesDisagreeAndSayBoth) {
   EXPECT_EQ(p.mark, Mark::disagree);
   EXPECT_NE(p.reason.find("turns counterclockwise, Eq. 4 predicts clockwise"), std::string::npos);
   EXPECT_NE(p.drumseg.find("the paper differs"), std::string::npos);
+  EXPECT_NE(p.roll.find("counterclockwise — the paper differs"), std::string::npos) << p.roll;  // D rolls cw
 }
 
 TEST(VerdictPanel, AWeakRollIsNotSignificantAndTheThresholdIsNamed) {
   const auto p = *panel_row(run_at(0.48, "bne", Direction::none, Direction::cw, Verdict::no_convection_measured), 2.5);
   EXPECT_EQ(p.verdict, "not significant");
   EXPECT_NE(p.reason.find("< 2.5 se"), std::string::npos);
-  EXPECT_NE(p.roll.find("not significant"), std::string::npos);
+  EXPECT_NE(p.roll.find("not significant — as the paper"), std::string::npos) << p.roll;  // A: no roll
   const auto q = *panel_row(run_at(0.48, "bne", Direction::none, Direction::cw, Verdict::window_too_short), 3);
   EXPECT_EQ(q.verdict, "not significant");
   EXPECT_NE(q.reason.find("too short"), std::string::npos);
