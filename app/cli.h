@@ -42,6 +42,10 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The caption of the simulation keys (sim::sim_options) in a command's help.
+inline constexpr const char* kSimKeysCaption =
+    "Simulation parameters (INI section.key, or --section.key on the command line)";
+
 // Result of parsing one subcommand's arguments.
 struct Parsed {
   po::variables_map vm;

@@ -73,7 +73,7 @@ std::optional<ExportRequest> parse_export(const Args& args) {
       flag("quiet,q", "no progress output on stderr"),
   };
   po::options_description all;
-  all.add(describe("Export options", table)).add(sim::sim_options(r.config));
+  all.add(describe("Export options", table)).add(sim::sim_options(r.config, kSimKeysCaption));
   const std::string usage =
       "drumseg export lammps (--config CASE.ini | --from-state STATE.h5 --duration S) --out DIR [--force] "
       "[--duration S] [--dump-interval S] [--threads N] [sim options]";

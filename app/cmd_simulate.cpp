@@ -28,7 +28,7 @@ int run_simulate(const Args& args) {
       flag("quiet,q", "no progress output on stderr"),
   };
   po::options_description all;
-  all.add(describe("Run options", table)).add(sim::sim_options(config));
+  all.add(describe("Run options", table)).add(sim::sim_options(config, kSimKeysCaption));
   const Parsed p = parse_command(args, all);
   if (p.help) {
     print_help(std::cout,

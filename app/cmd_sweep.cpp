@@ -145,7 +145,7 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
       flag("quiet,q", "no progress output"),
   };
   po::options_description all;
-  all.add(describe("Sweep options", table)).add(sim::sim_options(o.base));
+  all.add(describe("Sweep options", table)).add(sim::sim_options(o.base, kSimKeysCaption));
   const Parsed p = parse_command(args, all);
   if (p.help) {
     print_help(std::cout,

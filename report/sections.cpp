@@ -106,7 +106,7 @@ void varied_section(Document& doc, const std::vector<RunSummary>& runs) {
   const std::vector<std::string> keys = varied_keys(params);
   if (keys.empty()) return;
   doc.h2("What differs between the runs");
-  doc.para("The simulation keys whose values differ between the runs (a `sweep --vary` screen, seeds, fills); "
+  doc.para("The simulation keys whose values differ between the runs (a screen of varied keys, seeds, fills); "
            "every other key is the same in all of them.");
   std::vector<std::string> header{"run"};
   header.insert(header.end(), keys.begin(), keys.end());
@@ -411,7 +411,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
   doc.h2("Cross-check with a peer code");
   doc.para("A LAMMPS/LIGGGHTS dump of the same drum (same contact constants, deck from `drumseg export lammps`) next "
            "to the drumseg run of the same μ and Φ: window means of the mass centres [mm], the Q̄ ± se each is "
-           "judged by (--flow; the Eulerian ones of a drumseg run come from its in-situ accumulators, a dump's from "
+           "judged by (the analysis key `flow`; the Eulerian ones of a drumseg run come from its in-situ accumulators, a dump's from "
            "its frames), the transport Q̄ of both (from the frames of both: the like-for-like comparison) and "
            "the label; Fig. 5 shows both species' mass centres of both runs over time.");
   doc.table({"run", "code", "N", "Φ measured", "window [s]", "z̄_h", "z̄_l", "x̄_h", "x̄_l", "Q̄ ± se (used)",

@@ -235,8 +235,8 @@ void validate(const SimConfig& config) {
   }
 }
 
-po::options_description sim_options(SimConfig& c) {
-  po::options_description d("Simulation parameters (INI section.key, or --section.key on the command line)");
+po::options_description sim_options(SimConfig& c, const std::string& caption) {
+  po::options_description d(caption);
   // Parsed as text (set_from_text), so that a bad value's error names the range.
   for (const auto& f : fields(c))
     d.add_options()(f.key, po::value<std::string>()->default_value(text_of(f))->notifier([f](const std::string& t) {

@@ -107,10 +107,12 @@ struct TimeStepLimit {
 };
 TimeStepLimit max_time_step(const SimConfig& c);
 
-// The INI / command-line options for every key, bound to `c` (its current
-// values are the defaults). Keys: drum.radius, vibration.gamma, light.count,
-// heavy.density, contact.tangential (paper|mindlin), run.dt, output.frame_interval, ...
-boost::program_options::options_description sim_options(SimConfig& c);
+// The options for every key, bound to `c` (its current values are the
+// defaults), under `caption`. Keys: drum.radius, vibration.gamma,
+// light.count, heavy.density, contact.tangential (paper|mindlin), run.dt,
+// output.frame_interval, ...
+boost::program_options::options_description sim_options(SimConfig& c,
+                                                          const std::string& caption = "Simulation keys (INI section.key)");
 
 // Completes a SimConfig after the options were parsed: converts strings
 // (contact.tangential) and copies defaults that depend on others.
