@@ -13,8 +13,8 @@
 # The in-situ averages start at 2 s in blocks of 1 s; the analysis keeps the
 # blocks after the steady-state time of the mass centres (analyze_file).
 # Reruns skip what is complete and resume what was interrupted. The durations
-# were set by the session's compute budget (about 75 min on 2 cores), not by
-# the physics: see data/results/science/README.md.
+# fit a compute budget of about 75 min on 2 cores, not the physics: see
+# data/results/science/README.md.
 #
 #   bash data/run_science.sh [WORKDIR]      (default /tmp/drumseg-science)
 set -uo pipefail
@@ -67,7 +67,7 @@ stream_b() {
 stream_a > "$work/stream_a.log" 2>&1 &
 stream_b > "$work/stream_b.log" 2>&1
 wait
-# Cases B and C extended at the end (the session's last 20 min of 2 cores).
+# Cases B and C extended at the end (about 20 min of 2 cores).
 "$exe" simulate --resume --duration 60 --threads 1 --out "$work/sweep/phi073_mu028.h5"
 "$exe" simulate --resume --duration 65 --threads 1 --out "$work/sweep/phi087_mu028.h5"
 # Then the runs of data/run_science_more.sh (B and C to 140 s, Eq. 4's

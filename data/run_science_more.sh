@@ -27,8 +27,8 @@
 #   seed_c3   case C with seed 3, 180 s, then 240 s
 #
 # Two streams run side by side; reruns skip what is complete and resume what
-# was interrupted. Named stages run just those, in order (as this session did
-# while B and C were still being extended by hand):
+# was interrupted. Named stages run just those, in order (e.g. while B and C
+# are still being extended by hand):
 #
 #   bash data/run_science_more.sh [WORKDIR [STAGE...]]   (default /tmp/drumseg-science)
 #   STAGE: crossing_a crossing_b long_b long_c sens_d (= sens_d_e08 sens_d_E1e8)

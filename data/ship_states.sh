@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The newest checkpoint of each run of data/run_cases.sh as a small state
 # file under data/states/ (complete runs) or data/states/in_progress/ (runs
-# still going or interrupted: the next session or another machine goes on
-# from them with `drumseg simulate --from-state`). Safe while the runs write:
+# still going or interrupted: a later run, here or on another machine, goes
+# on from them with `drumseg simulate --from-state`). Safe while the runs write:
 # their files are opened without HDF5 file locking, and the checkpoint read
 # is the newest one sealed on disk. WORKDIR/COMMIT, when present, names the
 # commit of the drumseg binary that made the runs.
