@@ -101,7 +101,10 @@ std::string number_text(double v) {
 
 std::string numbers_text(const std::vector<double>& values) {
   std::string s;
-  for (const double v : values) s += (s.empty() ? "" : ",") + number_text(v);
+  for (const double v : values) {
+    if (!s.empty()) s += ',';
+    s += number_text(v);
+  }
   return s;
 }
 
