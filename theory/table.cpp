@@ -25,7 +25,11 @@ void check_range(const std::string& key, double value, const Range& r) {
 }  // namespace
 
 std::string range_text(const Range& r) {
-  return (r.lo_open ? "(" : "[") + number_text(r.lo) + ", " + number_text(r.hi) + "]";
+  std::string s(r.lo_open ? "(" : "[");
+  s += number_text(r.lo);
+  s += ", ";
+  s += number_text(r.hi);
+  return s + "]";
 }
 
 void validate(const TableSpec& s) {
