@@ -111,10 +111,18 @@ std::string numbers_text(const std::vector<double>& values) {
 std::string allowed_text(const Option& o) {
   if (!o.words.empty()) {
     std::string s;
-    for (const auto& w : o.words) s += (s.empty() ? "" : ", ") + w;
+    for (const auto& w : o.words) {
+      if (!s.empty()) s += ", ";
+      s += w;
+    }
     return s;
   }
-  return (o.lo_open ? "(" : "[") + number_text(o.lo) + ", " + number_text(o.hi) + (o.hi_open ? ")" : "]");
+  std::string s(o.lo_open ? "(" : "[");  // appended in place: GCC 12 warns (-Wrestrict) on literal + temporary
+  s += number_text(o.lo);
+  s += ", ";
+  s += number_text(o.hi);
+  s += o.hi_open ? ')' : ']';
+  return s;
 }
 
 boost::program_options::options_description describe(const std::string& caption, const OptionTable& table) {

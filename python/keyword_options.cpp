@@ -32,7 +32,10 @@ std::string allowed_keywords(const po::options_description& options) {
 std::string text_of(const py::handle& value) {
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
     std::string joined;
-    for (const auto& item : value) joined += (joined.empty() ? "" : ",") + std::string(py::str(item));
+    for (const auto& item : value) {
+      if (!joined.empty()) joined += ',';
+      joined += std::string(py::str(item));
+    }
     return joined;
   }
   return py::str(value);
