@@ -23,6 +23,7 @@ add_library(drumseg_analysis
   classify.cpp
   analyze.cpp
   json_fields.cpp
+  run_record.cpp
   options.cpp
   option_table.cpp
   steady_state.cpp

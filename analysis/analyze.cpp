@@ -15,55 +15,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// k: the significance threshold (significance.h).
-nlohmann::ordered_json flow_json(const FlowRateEstimate& e, double k) {
-  nlohmann::ordered_json j;
-  j["Qbar"] = json_number(e.q_bar);
-  j["Qbar_plus"] = json_number(e.q_plus);
-  j["Qbar_minus"] = json_number(e.q_minus);
-  j["std_error"] = json_number(e.std_error);
-  j["samples"] = e.samples;
-  j["block_length"] = e.block_length;
-  j["block_time_s"] = json_number(e.block_time);
-  j["effective_samples"] = json_number(e.effective_samples);
-  j["window_too_short"] = e.window_too_short;
-  j["claim"] = to_string(significance_claim(e.q_bar, e.std_error, e.window_too_short, k));
-  j["column_grains"] = json_number(e.column_grains);
-  j["Qbar_j"] = json_numbers(e.mean);
-  return j;
-}
-
-nlohmann::ordered_json difference_json(const FlowDifference& d) {
-  return {{"Qbar", json_number(d.value)}, {"std_error", json_number(d.std_error)}};
-}
-
 }  // namespace
-
-nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r) {
-  nlohmann::ordered_json out;
-  for (const FlowEstimator e : kFlowEstimators) {
-    nlohmann::ordered_json j = flow_json(r.flow(e), r.thresholds.significance);
-    j["source"] = r.flow_source(e);
-    const std::optional<InSituFlowRate>& in_situ = e == FlowEstimator::eulerian_lab ? r.in_situ_lab : r.in_situ_drum;
-    if (e != FlowEstimator::transport && in_situ) {
-      j["first_time"] = in_situ->first_time;
-      j["last_time"] = in_situ->last_time;
-      j["blocks"] = in_situ->blocks;
-      const FlowRateEstimate& frames = e == FlowEstimator::eulerian_lab ? r.frames_lab : r.frames_drum;
-      j["from_frames"] = {{"Qbar", json_number(frames.q_bar)}, {"std_error", json_number(frames.std_error)}};
-    }
-    if (e != FlowEstimator::transport) j["minus_transport"] = difference_json(r.minus_transport(e));
-    if (e == FlowEstimator::period_mean_eulerian) {
-      j["frames_per_cycle"] = r.period_mean.frames_per_cycle;
-      if (!r.period_mean.unavailable.empty()) j["unavailable"] = r.period_mean.unavailable;
-      j["frames_minus_paired"] = {{to_string(FlowEstimator::eulerian_lab), difference_json(r.period_mean.lab_minus)},
-                                  {to_string(FlowEstimator::eulerian_drum), difference_json(r.period_mean.drum_minus)}};
-    }
-    out[to_string(e)] = std::move(j);
-  }
-  out["legacy_in_situ_ignored"] = r.legacy_in_situ;
-  return out;
-}
 
 const FlowRateEstimate& AnalysisResult::flow(FlowEstimator e) const {
   switch (e) {
@@ -99,7 +51,10 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
                                 " light grains; a segregation pattern needs both species (for a dump: "
                                 "heavy-types/light-types)");
   r.thresholds = thresholds;
-  r.gamma = drum.gamma;
+  r.drum.gamma = drum.gamma;
+  r.drum.frequency = drum.frequency;
+  r.drum.g = drum.g;
+  r.drum.densities = densities_of(grains, run);
 
   FlowRegions regions = o.regions;
   if (regions.y_min == FlowRegions{}.y_min && regions.y_max == FlowRegions{}.y_max) regions.y_max = drum.thickness;
@@ -123,8 +78,8 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
     throw std::invalid_argument("the window [" + std::to_string(r.t_from) + ", " + std::to_string(r.t_to) +
                                 "] s is empty (to before from)");
 
-  r.mu = o.wall_friction;
-  if (std::isnan(r.mu)) r.mu = std::isnan(run.wall_friction) ? 0.28 : run.wall_friction;
+  r.drum.mu = o.wall_friction;
+  if (std::isnan(r.drum.mu)) r.drum.mu = std::isnan(run.wall_friction) ? 0.28 : run.wall_friction;
   r.nominal_Phi = nominal_filling_fraction(grains.radius, drum.radius, drum.thickness, o.packing);
   r.nominal_Phi_source = "grain volume";
   if (!std::isnan(run.nominal_Phi)) {
@@ -199,7 +154,8 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
     r.filling.phi = theory::filling_angle_from_height(std::clamp(r.filling.height, 0.0, 2 * drum.radius), drum.radius);
     r.filling.Phi = theory::filling_fraction(r.filling.phi);
   }
-  r.eq4_drive_over_mg = eq4_at_filling(r.filling.phi, r.mu, drum.gamma);
+  r.theory = predict_at_filling(r.filling.phi, r.filling.Phi, r.drum.mu, r.drum.gamma, r.drum.densities.heavy,
+                                r.drum.densities.light);
   // Frames at a few fixed phases carry the bounce as an oscillation faster
   // than any block: the error scan starts from means over whole periods
   // (blocking.h), the fewest frames that span one (1 when none up to 64 do).
@@ -243,10 +199,10 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   if (r.wall_map) r.drive = wall_drive(*r.wall_map);
   const double gamma = std::max(drum.gamma, 1e-12);
   if (run.drive) {
-    r.drive_in_situ = measure_wall_drive(*run.drive, r.filling.phi, r.mu, gamma, r.t_from, r.t_to);
+    r.drive_in_situ = measure_wall_drive(*run.drive, r.filling.phi, r.drum.mu, gamma, r.t_from, r.t_to);
     if (r.drive_in_situ->blocks == 0) r.drive_in_situ.reset();
   }
-  if (record_series) r.drive_record = measure_wall_drive(*record_series, r.filling.phi, r.mu, gamma);
+  if (record_series) r.drive_record = measure_wall_drive(*record_series, r.filling.phi, r.drum.mu, gamma);
   if (r.drive_in_situ && (r.drive_in_situ->blocks >= 2 || !r.drive_record)) {
     r.drive_used = DriveSource::in_situ;
   } else if (r.drive_record) {
@@ -264,6 +220,8 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
     evidence.source += ": no two frames at one phase in the window";
   if (used->samples == 0 && r.flow_used == FlowEstimator::period_mean_eulerian) evidence.source = r.period_mean.unavailable;
   r.classification = classify(r.indices, evidence, thresholds);
+  r.measured_direction = measured_direction(used->q_bar, r.classification.convection);
+  r.verdict = verdict_of(r.theory.direction, r.measured_direction, r.classification.claim);
   return r;
 }
 
@@ -317,93 +275,63 @@ const WallDriveMeasure* used_wall_drive(const AnalysisResult& r) {
   return nullptr;
 }
 
-namespace {
-// k: the significance threshold (significance.h).
-nlohmann::ordered_json wall_drive_json(const WallDriveMeasure& m, double k) {
-  nlohmann::ordered_json j;
-  j["source"] = m.source;
-  j["blocks"] = m.blocks;
-  j["first_time"] = m.t_first;
-  j["last_time"] = m.t_last;
-  j["contacts"] = m.contacts;
-  j["sampled_steps"] = m.steps;
-  j["mean_contacts"] = json_number(m.mean_contacts);
-  j["phase_bins"] = m.phase_bins;
-  j["phase_bins_sampled"] = m.phase_bins_sampled;
-  j["friction_over_mg"] = json_number(m.friction);
-  j["friction_std_error"] = json_number(m.friction_error);
-  j["gravity_over_mg"] = json_number(m.gravity);
-  j["gravity_std_error"] = json_number(m.gravity_error);
-  j["total_over_mg"] = json_number(m.total);
-  j["total_std_error"] = json_number(m.total_error);
-  j["total_block_time_s"] = json_number(m.total_block_time);
-  j["total_effective_blocks"] = json_number(m.total_effective_blocks);
-  j["window_too_short"] = m.window_too_short;
-  j["friction_rise_over_mg"] = json_number(m.friction_rise);
-  j["friction_descent_over_mg"] = json_number(m.friction_descent);
-  j["gravity_rise_over_mg"] = json_number(m.gravity_rise);
-  j["gravity_descent_over_mg"] = json_number(m.gravity_descent);
-  j["verdict"] = to_string(wall_drive_verdict(m, k));
-  return j;
+FlowEntry AnalysisResult::flow_entry(FlowEstimator e) const {
+  FlowEntry x;
+  x.name = to_string(e);
+  x.source = flow_source(e);
+  x.estimate = flow(e);
+  x.claim = significance_claim(x.estimate.q_bar, x.estimate.std_error, x.estimate.window_too_short,
+                               thresholds.significance);
+  if (e != FlowEstimator::transport) x.minus_transport = minus_transport(e);
+  const std::optional<InSituFlowRate>& in_situ = e == FlowEstimator::eulerian_lab ? in_situ_lab : in_situ_drum;
+  if ((e == FlowEstimator::eulerian_lab || e == FlowEstimator::eulerian_drum) && in_situ) {
+    const FlowRateEstimate& frames = e == FlowEstimator::eulerian_lab ? frames_lab : frames_drum;
+    x.in_situ = FlowEntry::InSitu{in_situ->first_time, in_situ->last_time, in_situ->blocks,
+                                  FlowDifference{frames.q_bar, frames.std_error}};
+  }
+  if (e == FlowEstimator::period_mean_eulerian)
+    x.cycles = FlowEntry::Cycles{period_mean.frames_per_cycle, period_mean.unavailable, period_mean.lab_minus,
+                                 period_mean.drum_minus};
+  judge(x, theory.direction);
+  return x;
 }
-}  // namespace
+
+RunRecord AnalysisResult::record() const {
+  RunRecord s;
+  s.path = path;
+  s.format = format;
+  s.grains = grains;
+  s.heavy = heavy;
+  s.light = light;
+  s.frames = frames;
+  s.window_frames = window_frames;
+  s.time = time();
+  s.filling = filling_summary();
+  s.drum = drum;
+  s.theory = theory;
+  s.flow_used = to_string(flow_used);
+  for (const FlowEstimator e : kFlowEstimators) s.flow.push_back(flow_entry(e));
+  s.legacy_in_situ = legacy_in_situ;
+  s.classification = classification;
+  s.measured_direction = measured_direction;
+  s.verdict = verdict;
+  s.indices = indices;
+  s.centres = centres;
+  if (this->drive && wall_map) s.wall_friction = WallFrictionProfile{wall_map_source, wall_map->periods(), *this->drive};
+  if (const WallDriveMeasure* m = used_wall_drive(*this)) {
+    s.grain_drive = *m;
+    s.grain_drive_verdict = wall_drive_verdict(*m, thresholds.significance);
+  }
+  return s;
+}
 
 nlohmann::ordered_json to_json(const AnalysisResult& r) {
-  using Json = nlohmann::ordered_json;
-  const FlowRateEstimate& used = r.used_flow();
-  Json j;
-  j["file"] = r.path;
-  j["format"] = to_string(r.format);
-  j["pattern"] = r.classification.label;
-  j["reason"] = r.classification.reason;
-  j["Qbar"] = json_number(used.q_bar);
-  j["Qbar_std_error"] = json_number(used.std_error);
-  j["Qbar_estimator"] = to_string(r.flow_used);
-  j["Qbar_source"] = r.flow_source(r.flow_used);
-  j["convection"] = r.classification.convection;
-  j["column_speed_m_s"] = json_number(r.classification.column_speed);
-  j["Qbar_significance"] = json_number(r.classification.significance);
-  j["Qbar_claim"] = to_string(r.classification.claim);
-  j["Qbar_block_time_s"] = json_number(used.block_time);
-  j["Qbar_effective_samples"] = json_number(used.effective_samples);
-  j["Qbar_window_too_short"] = used.window_too_short;
-  j["indices"] = r.indices;
-  j["grains"] = {{"total", r.grains}, {"heavy", r.heavy}, {"light", r.light}};
-  j["frames"] = {{"read", r.frames}, {"in_window", r.window_frames}};
-  j["time_s"] = r.time();
+  nlohmann::ordered_json j = r.record();
   j["steady_state"] = {{"found", r.steady.found},
                        {"time", r.steady.found ? json_number(r.steady.time) : nullptr},
                        {"detector_window_s", json_number(r.steady_window)},
                        {"worst_drift", r.steady.found ? json_number(r.steady.drift) : nullptr}};
-  j["mass_centres_m"] = r.centres;
-  j["filling"] = r.filling_summary();
-  j["flow"] = flow_estimates_json(r);
-  Json t;
-  t["vertical"] = r.thresholds.vertical;
-  t["radial"] = r.thresholds.radial;
-  t["eyes"] = r.thresholds.eyes;
-  t["significance"] = r.thresholds.significance;
-  t["min_column_speed_m_s"] = r.thresholds.min_column_speed;
-  t["min_qbar"] = r.thresholds.min_qbar;
-  j["thresholds"] = std::move(t);
-  Json theory;
-  theory["mu"] = r.mu;
-  theory["Gamma"] = r.gamma;
-  theory["eq4_drive_over_mg_at_measured_phi"] = json_number(r.eq4_drive_over_mg);
-  if (const WallDriveMeasure* m = used_wall_drive(r)) {
-    theory["eq4_friction_over_mg"] = json_number(m->eq4.friction());
-    theory["eq4_lift_over_mg"] = json_number(m->eq4.lift);
-    theory["eq4_push_over_mg"] = json_number(m->eq4.push);
-    theory["eq4_gravity_over_mg"] = json_number(m->eq4.gravity);
-    theory["per_grain"] = wall_drive_json(*m, r.thresholds.significance);
-  }
-  // The other source, when the file has both, as a check.
-  if (r.drive_in_situ && r.drive_used != DriveSource::in_situ) theory["per_grain_in_situ"] = wall_drive_json(*r.drive_in_situ, r.thresholds.significance);
-  if (r.drive_record && r.drive_used != DriveSource::wall_contacts)
-    theory["per_grain_wall_contacts"] = wall_drive_json(*r.drive_record, r.thresholds.significance);
-  // The older measure: the summed friction on all right-half wall grains, which statics alone makes > 0.
-  if (r.drive) theory["summed_friction_right_half_over_mg"] = json_number(r.drive->right_half_total_over_mg);
-  j["wall_drive"] = std::move(theory);
+  j["thresholds"] = r.thresholds;
   if (r.wall_map) {
     j["wall_map"] = {{"source", r.wall_map_source},
                      {"rows", r.wall_map->rows},
@@ -412,17 +340,25 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
                      {"theta_bins", r.wall_map->theta_bins},
                      {"phase_bins", r.wall_map->phase_bins}};
   }
+  // The other measure of the drive per wall grain, when the file has both, as a check.
+  const WallDriveMeasure* other = nullptr;
+  if (r.drive_in_situ && r.drive_used != DriveSource::in_situ) other = &*r.drive_in_situ;
+  if (r.drive_record && r.drive_used != DriveSource::wall_contacts) other = &*r.drive_record;
+  if (other) {
+    j["wall_drive_per_grain_check"] = *other;
+    j["wall_drive_per_grain_check"]["verdict"] = to_string(wall_drive_verdict(*other, r.thresholds.significance));
+  }
   return j;
 }
 
 nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   const nlohmann::ordered_json full = to_json(r);
   nlohmann::ordered_json j;
-  for (const char* key : {"file", "pattern", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
+  for (const char* key : {"file", "pattern", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
                           "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "convection",
-                          "column_speed_m_s", "indices", "reason", "flow", "wall_drive"})
-    j[key] = full.at(key);
-  j["window_s"] = {r.t_from, r.t_to};
+                          "column_speed_m_s", "indices", "theory", "measured_direction", "verdict", "flow", "time_s",
+                          "wall_drive_per_grain"})
+    if (full.contains(key)) j[key] = full.at(key);
   return j;
 }
 

@@ -20,9 +20,12 @@
 // its case.target_Phi (a run filled to a target), else
 // nominal_filling_fraction() of the grain volume at AnalysisOptions::packing.
 //
-// Eq. 4 for comparison is evaluated at the measured phi with mu = the file's
-// grain-wall friction (drumseg files) or AnalysisOptions::wall_friction
-// (default 0.28, the paper's) and the drum's Gamma. The measured wall drive
+// The comparison with theory is made here, once (theory_comparison.h): Eq. 4
+// and the drive/buoyancy ratio at the measured phi and Phi (theory) with mu
+// = the file's grain-wall friction (drumseg files) or
+// AnalysisOptions::wall_friction (default 0.28, the paper's), the drum's
+// Gamma and the densities (densities_of); the measured direction of the
+// classifier's Q̄ and the verdict. The measured wall drive
 // per wall grain (wall_drive_measure.h), set against it like with like,
 // comes from the file's in-situ blocks in the window (drive_in_situ) and
 // from its wall-contact rows in the window (drive_record, phase_bins bins,
@@ -47,6 +50,7 @@
 #include "open_trajectory.h"
 #include "period_mean.h"
 #include "run_metadata.h"
+#include "run_record.h"
 #include "segregation.h"
 #include "steady_state.h"
 #include "theory_comparison.h"
@@ -138,11 +142,18 @@ struct AnalysisResult {
   std::optional<WallDrive> drive;
   std::optional<WallDriveMeasure> drive_in_situ, drive_record;
   DriveSource drive_used = DriveSource::none;
-  double mu = 0.28;
-  double gamma = 0;
-  double eq4_drive_over_mg = std::numeric_limits<double>::quiet_NaN();  // Eq. 4 at the measured phi (theory_comparison.h)
+  DrumParameters drum;              // mu, Gamma, frequency, g, densities
+  TheoryPrediction theory;          // at the measured filling
   ClassifierThresholds thresholds;
   Classification classification;
+  theory::Direction measured_direction = theory::Direction::none;  // of the used Q̄
+  Verdict verdict = Verdict::no_convection_measured;
+
+  // Estimate e with where it came from, its claim at thresholds.significance
+  // and its verdict alone against theory.
+  FlowEntry flow_entry(FlowEstimator e) const;
+  // What summary.json and report.json share (run_record.h).
+  RunRecord record() const;
 };
 
 // The frames (and wall-contact rows, when given) of one run with what its
@@ -168,22 +179,19 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
 // The measured drive per wall grain analyze chose, or nullptr.
 const WallDriveMeasure* used_wall_drive(const AnalysisResult& r);
 
-// summary.json content.
+// summary.json content: record() (json_fields.h) and steady_state {found,
+// time, detector_window_s, worst_drift}, thresholds, wall_map {source,
+// rows, samples, periods, theta_bins, phase_bins} and, when the file has
+// both measures of the drive per wall grain, the one not used as
+// wall_drive_per_grain_check.
 nlohmann::ordered_json to_json(const AnalysisResult& r);
-// Its "flow" object: per estimator name {Qbar, Qbar_plus, Qbar_minus,
-// std_error, samples, column_grains, Qbar_j, source; in-situ: first_time,
-// last_time, blocks, from_frames {Qbar, std_error}; all but the transport:
-// minus_transport {Qbar, std_error}; period-mean-eulerian: frames_per_cycle,
-// unavailable (why no estimate, when none), frames_minus_paired
-// {eulerian-lab, eulerian-drum: {Qbar, std_error}} (period_mean.h)}, and
-// legacy_in_situ_ignored.
-nlohmann::ordered_json flow_estimates_json(const AnalysisResult& r);
 
 // The object `drumseg classify --json` prints for one file: the label and its
-// deciding numbers (file, pattern, Qbar, Qbar_std_error, Qbar_estimator,
-// Qbar_source, Qbar_claim, Qbar_block_time_s, Qbar_effective_samples,
-// convection, column_speed_m_s, indices, reason), flow (all four estimates,
-// as summary.json), wall_drive and window_s [from, to].
+// deciding numbers, as summary.json names them (file, pattern, reason,
+// Qbar, Qbar_std_error, Qbar_estimator, Qbar_source, Qbar_claim,
+// Qbar_block_time_s, Qbar_effective_samples, convection, column_speed_m_s,
+// indices, theory, measured_direction, verdict, flow, time_s and, when
+// measured, wall_drive_per_grain).
 nlohmann::ordered_json classification_json(const AnalysisResult& r);
 
 }  // namespace drumseg::analysis

@@ -1,5 +1,7 @@
 #include "json_fields.h"
 
+#include <algorithm>
+
 namespace drumseg::analysis {
 
 namespace {
@@ -15,6 +17,8 @@ FieldError wrong(const char* key, const char* expected, const nlohmann::json& v)
 }
 
 }  // namespace
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 nlohmann::ordered_json json_numbers(const std::vector<double>& v) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
@@ -50,6 +54,10 @@ long integer(const nlohmann::json& j, const char* key) {
   const auto& v = present(j, key);
   if (!v.is_number_integer()) throw wrong(key, "an integer", v);
   return v.get<long>();
+}
+
+long integer_or(const nlohmann::json& j, const char* key, long fallback) {
+  return j.is_object() && j.contains(key) ? integer(j, key) : fallback;
 }
 
 bool boolean(const nlohmann::json& j, const char* key) {
@@ -150,6 +158,448 @@ void from_json(const nlohmann::json& j, TimeWindow& t) {
   if (w.empty()) return;
   t.source = window_source_from(w);
   if (!t.source) throw FieldError("window_source", "\"" + w + "\" is not one of given, steady state, second half");
+}
+
+namespace {
+
+SignificanceClaim claim_word(const std::string& t) {
+  if (const auto c = significance_claim_from(t)) return *c;
+  throw std::invalid_argument("\"" + t + "\" is not one of significant, not significant, window too short");
+}
+
+// A claim, or for a file from before the blocking scan (no claim) its
+// fixed-block error judged by today's rule, window not flagged.
+SignificanceClaim claim_or_judged(const nlohmann::json& j, const char* key, double q, double se) {
+  if (j.contains(key)) return word(j, key, claim_word);
+  return significance_claim(q, se, false, kSignificanceThreshold);
+}
+
+theory::Direction measured_word(const std::string& t) {
+  const auto d = direction_from_text(t);
+  if (!d) throw std::invalid_argument("\"" + t + "\" is not one of ccw, cw, none");
+  return *d;
+}
+
+// The read-back of an object-valued field, errors prefixed with its key.
+template <class F>
+auto within(const nlohmann::json& j, const char* key, F read) {
+  if (!j.contains(key)) throw FieldError(key, "missing");
+  try {
+    return read(j.at(key));
+  } catch (const FieldError& e) {
+    throw e.within(key);
+  }
+}
+
+// The order entries are kept in: today's estimators (kFlowEstimators), then
+// an older drumseg's mixed ones. (A JSON object read back has lost its order.)
+int entry_rank(const std::string& name) {
+  int k = 0;
+  for (const FlowEstimator e : kFlowEstimators) {
+    if (name == to_string(e)) return k;
+    ++k;
+  }
+  return name == "frames (mixed)" ? k : k + 1;
+}
+
+FlowEntry named_entry(const nlohmann::json& v, const std::string& name) {
+  FlowEntry e = v.get<FlowEntry>();
+  e.name = name;
+  return e;
+}
+
+}  // namespace
+
+void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e) {
+  j = {{"Qbar", json_number(e.q_bar)},
+       {"Qbar_plus", json_number(e.q_plus)},
+       {"Qbar_minus", json_number(e.q_minus)},
+       {"std_error", json_se(e.std_error)},
+       {"samples", e.samples},
+       {"block_length", e.block_length},
+       {"block_time_s", json_number(e.block_time)},
+       {"effective_samples", json_number(e.effective_samples)},
+       {"window_too_short", e.window_too_short},
+       {"column_grains", json_number(e.column_grains)},
+       {"Qbar_j", json_numbers(e.mean)}};
+}
+
+void from_json(const nlohmann::json& j, FlowRateEstimate& e) {
+  e = FlowRateEstimate{};
+  e.q_bar = number(j, "Qbar");
+  e.q_plus = number(j, "Qbar_plus");
+  e.q_minus = number(j, "Qbar_minus");
+  e.std_error = number(j, "std_error");
+  e.samples = integer(j, "samples");
+  // Fields an older report.json did not write.
+  e.block_length = integer_or(j, "block_length", 0);
+  e.block_time = number_or(j, "block_time_s", kNaN);
+  e.effective_samples = number_or(j, "effective_samples", kNaN);
+  e.window_too_short = boolean_or(j, "window_too_short", false);
+  e.column_grains = number_or(j, "column_grains", kNaN);
+  if (j.contains("Qbar_j")) e.mean = numbers(j, "Qbar_j");
+}
+
+void to_json(nlohmann::ordered_json& j, const FlowDifference& d) {
+  j = {{"Qbar", json_number(d.value)}, {"std_error", json_se(d.std_error)}};
+}
+
+void from_json(const nlohmann::json& j, FlowDifference& d) {
+  d.value = number(j, "Qbar");
+  d.std_error = number(j, "std_error");
+}
+
+void to_json(nlohmann::ordered_json& j, const FlowEntry& e) {
+  j = e.estimate;
+  j["source"] = e.source;
+  j["claim"] = to_string(e.claim);
+  if (e.minus_transport) j["minus_transport"] = *e.minus_transport;
+  if (e.in_situ) {
+    j["first_time"] = e.in_situ->first_time;
+    j["last_time"] = e.in_situ->last_time;
+    j["blocks"] = e.in_situ->blocks;
+    j["from_frames"] = e.in_situ->from_frames;
+  }
+  if (e.cycles) {
+    j["frames_per_cycle"] = e.cycles->frames_per_cycle;
+    if (!e.cycles->unavailable.empty()) j["unavailable"] = e.cycles->unavailable;
+    j["frames_minus_paired"] = {{to_string(FlowEstimator::eulerian_lab), e.cycles->lab_minus},
+                                {to_string(FlowEstimator::eulerian_drum), e.cycles->drum_minus}};
+  }
+  j["direction"] = theory::to_string(e.direction);
+  j["verdict"] = to_string(e.verdict);
+}
+
+void from_json(const nlohmann::json& j, FlowEntry& e) {
+  e = FlowEntry{};
+  e.estimate = j.get<FlowRateEstimate>();
+  e.source = text_or(j, "source", "");
+  e.claim = claim_or_judged(j, "claim", e.estimate.q_bar, e.estimate.std_error);
+  if (j.contains("minus_transport")) {
+    if (j.at("minus_transport").is_object()) {
+      e.minus_transport = field<FlowDifference>(j, "minus_transport");
+    } else {  // an older report.json: flat, NaN for the transport
+      const FlowDifference d{number(j, "minus_transport"), number_or(j, "minus_transport_std_error", kNaN)};
+      if (!std::isnan(d.value)) e.minus_transport = d;
+    }
+  }
+  if (j.contains("first_time")) {
+    FlowEntry::InSitu& s = e.in_situ.emplace();
+    s.first_time = number(j, "first_time");
+    s.last_time = number(j, "last_time");
+    s.blocks = integer(j, "blocks");
+    s.from_frames = field<FlowDifference>(j, "from_frames");
+  }
+  if (j.contains("frames_per_cycle")) {
+    FlowEntry::Cycles& c = e.cycles.emplace();
+    c.frames_per_cycle = static_cast<int>(integer(j, "frames_per_cycle"));
+    c.unavailable = text_or(j, "unavailable", "");
+    within(j, "frames_minus_paired", [&](const nlohmann::json& p) {
+      c.lab_minus = field<FlowDifference>(p, to_string(FlowEstimator::eulerian_lab));
+      c.drum_minus = field<FlowDifference>(p, to_string(FlowEstimator::eulerian_drum));
+    });
+  }
+}
+
+std::string estimate_name_from(const std::string& text) {
+  if (flow_estimator_from(text) || text == "frames (mixed)" || text == "in-situ (mixed)") return text;
+  // An older drumseg's names of the same estimates.
+  if (text == "stroboscopic") return "transport";
+  if (text == "frames") return "frames (mixed)";
+  if (text == "in-situ") return "in-situ (mixed)";
+  throw std::invalid_argument("\"" + text + "\" is not one of transport, eulerian-lab, eulerian-drum, period-mean-eulerian, "
+                              "frames (mixed), in-situ (mixed) (or an older stroboscopic, frames, in-situ)");
+}
+
+nlohmann::ordered_json flow_json(const std::vector<FlowEntry>& entries) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const FlowEntry& e : entries) j[e.name] = e;
+  return j;
+}
+
+std::vector<FlowEntry> flow_from_json(const nlohmann::json& j) {
+  if (!j.is_object()) throw FieldError("flow", std::string("expected an object, got ") + j.type_name());
+  std::vector<FlowEntry> out;
+  for (const auto& [key, value] : j.items()) {
+    std::string name;
+    try {
+      name = estimate_name_from(key);
+    } catch (const std::invalid_argument& e) {
+      throw FieldError(key, e.what());
+    }
+    try {
+      out.push_back(named_entry(value, name));
+    } catch (const FieldError& e) {
+      throw e.within(key);
+    } catch (const nlohmann::json::exception& e) {
+      throw FieldError(key, e.what());
+    }
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const FlowEntry& a, const FlowEntry& b) { return entry_rank(a.name) < entry_rank(b.name); });
+  return out;
+}
+
+void to_json(nlohmann::ordered_json& j, const TheoryPrediction& t) {
+  j = {{"eq4_drive_over_mg", json_number(t.eq4_over_mg)},
+       {"direction", direction_text(t.direction)},
+       {"drive_buoyancy_ratio", json_number(t.drive_buoyancy_ratio)}};
+}
+
+void from_json(const nlohmann::json& j, TheoryPrediction& t) {
+  t.eq4_over_mg = number(j, "eq4_drive_over_mg");
+  t.direction = word(j, "direction", direction_from_text);
+  t.drive_buoyancy_ratio = number(j, "drive_buoyancy_ratio");
+}
+
+void to_json(nlohmann::ordered_json& j, const Classification& c) {
+  j = {{"pattern", c.label},
+       {"reason", c.reason},
+       {"convection", c.convection},
+       {"column_speed_m_s", json_number(c.column_speed)},
+       {"Qbar_significance", json_number(c.significance)},
+       {"Qbar_claim", to_string(c.claim)}};
+}
+
+void from_json(const nlohmann::json& j, Classification& c) {
+  c.label = text(j, "pattern");
+  c.reason = text(j, "reason");
+  c.convection = boolean(j, "convection");
+  c.column_speed = number(j, "column_speed_m_s");
+  c.significance = number(j, "Qbar_significance");
+  c.claim = j.contains("Qbar_claim") ? word(j, "Qbar_claim", claim_word) : SignificanceClaim::not_significant;
+}
+
+void to_json(nlohmann::ordered_json& j, const DrumParameters& d) {
+  j = {{"mu", d.mu},
+       {"Gamma", d.gamma},
+       {"frequency_hz", d.frequency},
+       {"g_m_s2", d.g},
+       {"densities_kg_m3",
+        {{"heavy", json_number(d.densities.heavy)},
+         {"light", json_number(d.densities.light)},
+         {"source", d.densities.source}}}};
+}
+
+void from_json(const nlohmann::json& j, DrumParameters& d) {
+  d.mu = number(j, "mu");
+  d.gamma = number(j, "Gamma");
+  d.frequency = number(j, "frequency_hz");
+  d.g = number(j, "g_m_s2");
+  within(j, "densities_kg_m3", [&](const nlohmann::json& r) {
+    d.densities.heavy = number(r, "heavy");
+    d.densities.light = number(r, "light");
+    d.densities.source = text(r, "source");
+  });
+}
+
+void to_json(nlohmann::ordered_json& j, const ClassifierThresholds& t) {
+  j = {{"vertical", t.vertical},
+       {"radial", t.radial},
+       {"eyes", t.eyes},
+       {"significance", t.significance},
+       {"min_column_speed_m_s", t.min_column_speed},
+       {"min_qbar", t.min_qbar}};
+}
+
+void to_json(nlohmann::ordered_json& j, const WallDriveMeasure& m) {
+  j = {{"source", m.source},
+       {"blocks", m.blocks},
+       {"first_time", m.t_first},
+       {"last_time", m.t_last},
+       {"contacts", m.contacts},
+       {"sampled_steps", m.steps},
+       {"mean_contacts", json_number(m.mean_contacts)},
+       {"phase_bins", m.phase_bins},
+       {"phase_bins_sampled", m.phase_bins_sampled},
+       {"friction_over_mg", json_number(m.friction)},
+       {"friction_std_error", json_se(m.friction_error)},
+       {"gravity_over_mg", json_number(m.gravity)},
+       {"gravity_std_error", json_se(m.gravity_error)},
+       {"total_over_mg", json_number(m.total)},
+       {"total_std_error", json_se(m.total_error)},
+       {"total_block_time_s", json_number(m.total_block_time)},
+       {"total_effective_blocks", json_number(m.total_effective_blocks)},
+       {"window_too_short", m.window_too_short},
+       {"friction_rise_over_mg", json_number(m.friction_rise)},
+       {"friction_descent_over_mg", json_number(m.friction_descent)},
+       {"gravity_rise_over_mg", json_number(m.gravity_rise)},
+       {"gravity_descent_over_mg", json_number(m.gravity_descent)},
+       {"eq4_lift_over_mg", json_number(m.eq4.lift)},
+       {"eq4_push_over_mg", json_number(m.eq4.push)},
+       {"eq4_gravity_over_mg", json_number(m.eq4.gravity)}};
+}
+
+void from_json(const nlohmann::json& j, WallDriveMeasure& m) {
+  m = WallDriveMeasure{};
+  m.source = text(j, "source");
+  m.blocks = integer(j, "blocks");
+  m.mean_contacts = number(j, "mean_contacts");
+  m.friction = number(j, "friction_over_mg");
+  m.friction_error = number(j, "friction_std_error");
+  m.gravity = number(j, "gravity_over_mg");
+  m.gravity_error = number(j, "gravity_std_error");
+  m.total = number(j, "total_over_mg");
+  m.total_error = number(j, "total_std_error");
+  m.friction_rise = number(j, "friction_rise_over_mg");
+  m.friction_descent = number(j, "friction_descent_over_mg");
+  m.gravity_rise = number(j, "gravity_rise_over_mg");
+  m.gravity_descent = number(j, "gravity_descent_over_mg");
+  m.eq4.lift = number(j, "eq4_lift_over_mg");
+  m.eq4.push = number(j, "eq4_push_over_mg");
+  m.eq4.gravity = number(j, "eq4_gravity_over_mg");
+  // Fields an older report.json did not write.
+  m.t_first = number_or(j, "first_time", kNaN);
+  m.t_last = number_or(j, "last_time", kNaN);
+  m.contacts = number_or(j, "contacts", kNaN);
+  m.steps = number_or(j, "sampled_steps", kNaN);
+  m.phase_bins = static_cast<int>(integer_or(j, "phase_bins", 0));
+  m.phase_bins_sampled = static_cast<int>(integer_or(j, "phase_bins_sampled", 0));
+  m.total_block_time = number_or(j, "total_block_time_s", kNaN);
+  m.total_effective_blocks = number_or(j, "total_effective_blocks", kNaN);
+  m.window_too_short = boolean_or(j, "window_too_short", false);
+}
+
+void to_json(nlohmann::ordered_json& j, const WallFrictionProfile& w) {
+  j = {{"source", w.source},
+       {"periods", w.periods},
+       {"right_half_total_over_mg", json_number(w.drive.right_half_total_over_mg)},
+       {"theta_rad", w.drive.theta},
+       {"total_over_mg", json_numbers(w.drive.total_over_mg)},
+       {"per_contact_over_mg", json_numbers(w.drive.per_contact_over_mg)},
+       {"rows", w.drive.rows}};
+}
+
+void from_json(const nlohmann::json& j, WallFrictionProfile& w) {
+  w.source = text(j, "source");
+  w.periods = number(j, "periods");
+  w.drive.right_half_total_over_mg = number(j, "right_half_total_over_mg");
+  w.drive.theta = numbers(j, "theta_rad");
+  w.drive.total_over_mg = numbers(j, "total_over_mg");
+  w.drive.per_contact_over_mg = numbers(j, "per_contact_over_mg");
+  w.drive.rows = field<std::vector<long>>(j, "rows");
+  const size_t n = w.drive.theta.size();
+  if (w.drive.total_over_mg.size() != n || w.drive.per_contact_over_mg.size() != n || w.drive.rows.size() != n)
+    throw FieldError("theta_rad", "total_over_mg, per_contact_over_mg and rows must have its length");
+}
+
+void to_json(nlohmann::ordered_json& j, const RunRecord& r) {
+  using Json = nlohmann::ordered_json;
+  j = Json::object();
+  j["file"] = r.path;
+  j["format"] = to_string(r.format);
+  j["grains"] = {{"total", r.grains}, {"heavy", r.heavy}, {"light", r.light}};
+  j["frames"] = {{"read", r.frames}, {"in_window", r.window_frames}};
+  j["time_s"] = r.time;
+  j["filling"] = r.filling;
+  j.update(Json(r.drum));
+  j["theory"] = r.theory;
+  j.update(Json(r.classification));
+  const FlowEntry& used = r.used_flow();
+  j["Qbar"] = json_number(used.estimate.q_bar);
+  j["Qbar_std_error"] = json_se(used.estimate.std_error);
+  j["Qbar_plus"] = json_number(used.estimate.q_plus);
+  j["Qbar_minus"] = json_number(used.estimate.q_minus);
+  j["Qbar_estimator"] = r.flow_used;
+  j["Qbar_source"] = used.source;
+  j["Qbar_block_time_s"] = json_number(used.estimate.block_time);
+  j["Qbar_effective_samples"] = json_number(used.estimate.effective_samples);
+  j["Qbar_window_too_short"] = used.estimate.window_too_short;
+  j["measured_direction"] = theory::to_string(r.measured_direction);
+  j["verdict"] = to_string(r.verdict);
+  j["flow"] = flow_json(r.flow);
+  j["legacy_in_situ_ignored"] = r.legacy_in_situ;
+  j["indices"] = r.indices;
+  j["mass_centres_m"] = r.centres;
+  if (r.wall_friction) j["wall_friction"] = *r.wall_friction;
+  if (r.grain_drive) {
+    j["wall_drive_per_grain"] = *r.grain_drive;
+    j["wall_drive_per_grain"]["verdict"] = to_string(r.grain_drive_verdict);
+  }
+}
+
+void from_json(const nlohmann::json& j, RunRecord& r) {
+  if (!j.is_object()) throw FieldError("run", std::string("expected an object, got ") + j.type_name());
+  r = RunRecord{};
+  r.path = text(j, "file");
+  r.format = word(j, "format", [](const std::string& t) {
+    if (const auto f = file_format_from(t)) return *f;
+    throw std::invalid_argument("\"" + t + "\" is not one of drumseg-hdf5, lammps-dump");
+  });
+  within(j, "grains", [&](const nlohmann::json& g) {
+    r.heavy = integer(g, "heavy");
+    r.light = integer(g, "light");
+    r.grains = integer_or(g, "total", r.heavy + r.light);  // an older report.json: no total
+  });
+  within(j, "frames", [&](const nlohmann::json& f) {
+    r.frames = integer(f, "read");
+    r.window_frames = integer(f, "in_window");
+  });
+  r.time = field<TimeWindow>(j, "time_s");
+  if (j.contains("filling")) {
+    r.filling = field<Filling>(j, "filling");
+  } else {  // an older report.json: flat fields, no wall-grain count
+    r.filling.nominal_Phi = number(j, "Phi_nominal");
+    r.filling.nominal_Phi_source = text(j, "Phi_nominal_source");
+    r.filling.Phi = number(j, "Phi_measured");
+    r.filling.phi = number(j, "phi_measured_rad");
+    r.filling.height = number(j, "H_f_m");
+    r.filling.wall_grains = 0;
+  }
+  r.drum = j.get<DrumParameters>();
+  r.theory = field<TheoryPrediction>(j, "theory");
+  if (j.contains("flow")) {
+    r.flow = within(j, "flow", flow_from_json);
+  } else {  // an older report.json: "estimates" [{name, ...}]
+    if (!j.contains("estimates")) throw FieldError("flow", "missing");
+    const auto& a = j.at("estimates");
+    if (!a.is_array()) throw FieldError("estimates", std::string("expected an array, got ") + a.type_name());
+    for (size_t k = 0; k < a.size(); ++k) {
+      const std::string at = "estimates[" + std::to_string(k) + "]";
+      try {
+        r.flow.push_back(named_entry(a[k], word(a[k], "name", estimate_name_from)));
+      } catch (const FieldError& e) {
+        throw e.within(at);
+      } catch (const nlohmann::json::exception& e) {
+        throw FieldError(at, e.what());
+      }
+    }
+    std::stable_sort(r.flow.begin(), r.flow.end(),
+                     [](const FlowEntry& a, const FlowEntry& b) { return entry_rank(a.name) < entry_rank(b.name); });
+  }
+  if (j.contains("Qbar_estimator")) {
+    r.flow_used = word(j, "Qbar_estimator", estimate_name_from);
+  } else {  // an older drumseg: its Qbar_source named the estimator
+    r.flow_used = word(j, "Qbar_source", estimate_name_from);
+  }
+  if (!r.flow_entry(r.flow_used))
+    throw FieldError("Qbar_estimator", "\"" + r.flow_used + "\" has no entry in flow");
+  r.legacy_in_situ = boolean_or(j, "legacy_in_situ_ignored", false);
+  r.classification = j.get<Classification>();
+  if (!j.contains("Qbar_claim"))  // an older report.json: judged by today's rule
+    r.classification.claim = claim_or_judged(j, "Qbar_claim", r.used_flow().estimate.q_bar, r.used_flow().estimate.std_error);
+  r.measured_direction = word(j, "measured_direction", measured_word);
+  r.verdict = word(j, "verdict", verdict_from_string);
+  r.judge_flow();  // by today's rules, whatever the file says
+  r.indices = field<SegregationIndices>(j, "indices");
+  r.centres = field<MassCentres>(j, "mass_centres_m");
+  if (j.contains("wall_friction")) {
+    r.wall_friction = field<WallFrictionProfile>(j, "wall_friction");
+  } else if (j.contains("wall_drive")) {  // an older report.json's name of the summed friction
+    r.wall_friction = field<WallFrictionProfile>(j, "wall_drive");
+  }
+  if (j.contains("wall_drive_per_grain")) {
+    r.grain_drive = field<WallDriveMeasure>(j, "wall_drive_per_grain");
+    r.grain_drive->phi = r.filling.phi;
+    r.grain_drive->mu = r.drum.mu;
+    r.grain_drive->gamma = r.drum.gamma;
+    r.grain_drive_verdict = within(j, "wall_drive_per_grain", [](const nlohmann::json& g) {
+      return word(g, "verdict", [](const std::string& t) {
+        if (const auto v = drive_verdict_from(t)) return *v;
+        throw std::invalid_argument("\"" + t + "\" is not one of agree, disagree, undecided, window too short");
+      });
+    });
+  }
 }
 
 }  // namespace drumseg::analysis

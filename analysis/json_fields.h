@@ -1,5 +1,8 @@
 // JSON both ways, field by field, for drumseg's output files (summary.json,
-// report.json). Written: NaN as null, an infinite standard error as "inf".
+// report.json, sweep.json): every analysis struct they carry has its
+// to_json / from_json here, and the files are composed of them (one set of
+// names, run_record.h). Written: NaN as null, an infinite standard error (or
+// any +infinity) as "inf", in every file.
 // Read: a missing required field or a field of the wrong type throws
 // FieldError naming the field's path, e.g.
 //   time_s.first: expected a number, got string
@@ -15,6 +18,7 @@
 #include <vector>
 
 #include "bed_measures.h"
+#include "run_record.h"
 #include "segregation.h"
 #include "time_window.h"
 
@@ -52,6 +56,7 @@ double number_or(const nlohmann::json& j, const char* key, double fallback);
 std::string text(const nlohmann::json& j, const char* key);
 std::string text_or(const nlohmann::json& j, const char* key, const std::string& fallback);
 long integer(const nlohmann::json& j, const char* key);
+long integer_or(const nlohmann::json& j, const char* key, long fallback);
 bool boolean(const nlohmann::json& j, const char* key);
 bool boolean_or(const nlohmann::json& j, const char* key, bool fallback);
 std::vector<double> numbers(const nlohmann::json& j, const char* key);
@@ -90,6 +95,18 @@ std::vector<T> elements(const nlohmann::json& j, const char* key) {
   return out;
 }
 
+// An enum field read through its from-text function (which throws
+// std::invalid_argument for an unknown word), the error naming the field.
+template <class F>
+auto word(const nlohmann::json& j, const char* key, F from) {
+  const std::string t = text(j, key);
+  try {
+    return from(t);
+  } catch (const std::invalid_argument& e) {
+    throw FieldError(key, e.what());
+  }
+}
+
 // summary.json's and report.json's "mass_centres_m" {z_heavy, z_light,
 // x_heavy, x_light} and "indices" {vertical, radial, eyes, eye_symmetry;
 // eye_symmetry NaN when absent: older report.json}.
@@ -106,5 +123,72 @@ void from_json(const nlohmann::json& j, Filling& f);
 // empty: none (an older report.json), another unknown word refused.
 void to_json(nlohmann::ordered_json& j, const TimeWindow& t);
 void from_json(const nlohmann::json& j, TimeWindow& t);
+
+// An estimate of Q̄ {Qbar, Qbar_plus, Qbar_minus, std_error, samples,
+// block_length, block_time_s, effective_samples, window_too_short,
+// column_grains, Qbar_j}; an older report.json wrote only the first five
+// (and block_time_s, effective_samples): the others read as unknown.
+void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e);
+void from_json(const nlohmann::json& j, FlowRateEstimate& e);
+// A difference of estimates {Qbar, std_error}.
+void to_json(nlohmann::ordered_json& j, const FlowDifference& d);
+void from_json(const nlohmann::json& j, FlowDifference& d);
+// A "flow" entry: the estimate's fields, source, claim, minus_transport
+// {Qbar, std_error} (all but the transport), in-situ ones first_time,
+// last_time, blocks, from_frames {Qbar, std_error}; period-mean-eulerian
+// frames_per_cycle, unavailable (when no estimate), frames_minus_paired
+// {eulerian-lab, eulerian-drum: {Qbar, std_error}}; direction and verdict
+// (written; read back by judge, today's rules). Read: an older report.json's
+// flat minus_transport, minus_transport_std_error; a claim judged by
+// today's rule when absent.
+void to_json(nlohmann::ordered_json& j, const FlowEntry& e);
+void from_json(const nlohmann::json& j, FlowEntry& e);
+// The name of an estimate: one of today's four estimators or the two
+// mixed-frame ones of an older drumseg ("frames (mixed)", "in-situ (mixed)");
+// an older drumseg's "stroboscopic", "frames", "in-situ" read as
+// "transport" and the two mixed ones. Throws std::invalid_argument naming the text.
+std::string estimate_name_from(const std::string& text);
+// "flow": {name: entry} in the entries' order; read: the names by estimate_name_from.
+nlohmann::ordered_json flow_json(const std::vector<FlowEntry>& entries);
+std::vector<FlowEntry> flow_from_json(const nlohmann::json& j);
+
+// "theory" {eq4_drive_over_mg, direction (ccw, cw, none, n/a), drive_buoyancy_ratio}.
+void to_json(nlohmann::ordered_json& j, const TheoryPrediction& t);
+void from_json(const nlohmann::json& j, TheoryPrediction& t);
+// The classification's fields at a run object's top level: pattern, reason,
+// convection, column_speed_m_s, Qbar_significance, Qbar_claim (absent in an
+// older report.json: not significant, which RunRecord's reader re-judges).
+void to_json(nlohmann::ordered_json& j, const Classification& c);
+void from_json(const nlohmann::json& j, Classification& c);
+// The drum's parameters at a run object's top level: mu, Gamma,
+// frequency_hz, g_m_s2, densities_kg_m3 {heavy, light, source}.
+void to_json(nlohmann::ordered_json& j, const DrumParameters& d);
+void from_json(const nlohmann::json& j, DrumParameters& d);
+// The classifier's thresholds (summary.json "thresholds").
+void to_json(nlohmann::ordered_json& j, const ClassifierThresholds& t);
+
+// "wall_drive_per_grain" (wall_drive_measure.h): source, blocks,
+// first_time, last_time, contacts, sampled_steps, mean_contacts, phase_bins,
+// phase_bins_sampled, friction_over_mg, friction_std_error, gravity_over_mg,
+// gravity_std_error, total_over_mg, total_std_error, total_block_time_s,
+// total_effective_blocks, window_too_short, friction_{rise,descent}_over_mg,
+// gravity_{rise,descent}_over_mg, eq4_{lift,push,gravity}_over_mg (Eq. 4's
+// terms at the measured phi). The phase profile is not written; phi, mu and
+// gamma are the run's (RunRecord's reader sets them). An older report.json
+// did not write the counts, spans and the total's scan: read as unknown.
+void to_json(nlohmann::ordered_json& j, const WallDriveMeasure& m);
+void from_json(const nlohmann::json& j, WallDriveMeasure& m);
+// "wall_friction" {source, periods, right_half_total_over_mg, theta_rad,
+// total_over_mg, per_contact_over_mg, rows}; theta_rad's length must be the
+// others'.
+void to_json(nlohmann::ordered_json& j, const WallFrictionProfile& w);
+void from_json(const nlohmann::json& j, WallFrictionProfile& w);
+
+// A run object (run_record.h's names). Read also an older report.json's run
+// entry: flat filling fields, grains without total, "estimates" [{name, ...}]
+// for "flow", Qbar_source naming the estimator (no Qbar_estimator), no
+// Qbar_claim, "wall_drive" for "wall_friction".
+void to_json(nlohmann::ordered_json& j, const RunRecord& r);
+void from_json(const nlohmann::json& j, RunRecord& r);
 
 }  // namespace drumseg::analysis

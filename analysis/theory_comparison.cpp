@@ -37,6 +37,20 @@ Verdict verdict_from_string(const std::string& text) {
                               "no convection measured, theory predicts no drive, n/a (no measured filling)");
 }
 
+Densities densities_of(const GrainTable& grains, const RunMetadata& run) {
+  if (run.format == FileFormat::drumseg_hdf5) return {run.heavy_density, run.light_density, "file config"};
+  double vol[2] = {0, 0}, mass[2] = {0, 0};
+  bool masses = true;
+  for (size_t k = 0; k < grains.size(); ++k) {
+    const double r3 = grains.radius[k] * grains.radius[k] * grains.radius[k];
+    if (!std::isfinite(grains.mass[k])) masses = false;
+    vol[grains.species[k] == kHeavy] += 4.0 / 3.0 * std::numbers::pi * r3;
+    mass[grains.species[k] == kHeavy] += grains.mass[k];
+  }
+  if (masses && vol[0] > 0 && vol[1] > 0) return {mass[1] / vol[1], mass[0] / vol[0], "dump mass and radius columns"};
+  return {7900, 2500, "assumed steel/glass (the dump has no mass column)"};
+}
+
 double eq4_at_filling(double phi, double mu, double gamma) {
   if (!std::isfinite(phi) || !(gamma > 0)) return std::numeric_limits<double>::quiet_NaN();
   return theory::mean_tangential_drive_over_mg(std::clamp(phi, 0.0, std::numbers::pi), mu, gamma);

@@ -9,6 +9,12 @@
 // numbers NaN); a ratio the buoyancy law cannot give (e.g. equal
 // densities) is NaN.
 //
+// Densities (densities_of): a drumseg file's config; a dump's mass and
+// radius columns (mass / volume of each species), else assumed steel/glass
+// (7900, 2500 kg/m^3). The drum's parameters the theory needs
+// (DrumParameters): mu, Gamma, frequency, g and the densities, as analyze()
+// found them.
+//
 // Measured direction (measured_direction): Q̄ > 0 is upward flow at the
 // centre = clockwise convection on the right half, Q̄ < 0 counterclockwise;
 // none unless the classifier found significant convection (classify.h).
@@ -25,6 +31,8 @@
 #include <optional>
 #include <string>
 
+#include "frame.h"
+#include "run_metadata.h"
 #include "significance.h"
 #include "theory/wall_drive.h"
 
@@ -42,6 +50,17 @@ struct TheoryPrediction {
   double eq4_over_mg = std::numeric_limits<double>::quiet_NaN();
   std::optional<theory::Direction> direction;  // empty: no prediction
   double drive_buoyancy_ratio = std::numeric_limits<double>::quiet_NaN();
+};
+
+struct Densities {
+  double heavy = 0, light = 0;  // [kg/m^3]
+  std::string source;           // "file config", "dump mass and radius columns" or "assumed steel/glass (...)"
+};
+Densities densities_of(const GrainTable& grains, const RunMetadata& run);
+
+struct DrumParameters {
+  double mu = 0, gamma = 0, frequency = 0, g = 9.8;
+  Densities densities;
 };
 
 // Eq. 4 at phi [rad] (clamped to [0, pi]); NaN when phi is not finite or gamma <= 0.

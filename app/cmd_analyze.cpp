@@ -145,7 +145,7 @@ void write_wall_files(const fs::path& out_dir, const AnalysisResult& r) {
     drive << "theta_rad,total_over_mg,per_contact_over_mg,rows,eq4_over_mg_at_measured_phi\n";
     for (size_t k = 0; k < r.drive->theta.size(); ++k)
       drive << r.drive->theta[k] << "," << r.drive->total_over_mg[k] << "," << r.drive->per_contact_over_mg[k] << ","
-            << r.drive->rows[k] << "," << r.eq4_drive_over_mg << "\n";
+            << r.drive->rows[k] << "," << r.theory.eq4_over_mg << "\n";
   }
   if (const WallDriveMeasure* grain = used_wall_drive(r)) {
     std::ofstream phase = open_csv(out_dir / "wall_drive_phase.csv");

@@ -1,15 +1,15 @@
 // drumseg classify: the segregation pattern of each trajectory file (drumseg
 // HDF5 or LAMMPS / LIGGGHTS dump), one line per file — file, label, Q̄ with
 // its standard error and estimator (--flow), the indices — or, with --json, a
-// JSON array of objects {file, pattern, Qbar [1/s], Qbar_std_error,
-// Qbar_estimator, Qbar_source, Qbar_claim (significant, not significant,
-// window too short: analysis/significance.h), Qbar_block_time_s,
-// Qbar_effective_samples (the error's blocking scan, analysis/blocking.h),
-// convection, column_speed_m_s, indices{vertical, radial, eyes}, reason, flow
-// (all three estimates with their errors and the Eulerian-minus-transport
-// differences, as summary.json), wall_drive (as in analyze's summary.json:
-// Eq. 4 at the measured phi and, from a drumseg file's in-situ blocks, the
-// drive per wall grain), window_s}.
+// JSON array of objects with summary.json's names (analysis::classification_json):
+// file, pattern, reason, Qbar [1/s], Qbar_std_error, Qbar_estimator,
+// Qbar_source, Qbar_claim (significant, not significant, window too short:
+// analysis/significance.h), Qbar_block_time_s, Qbar_effective_samples (the
+// error's blocking scan, analysis/blocking.h), convection, column_speed_m_s,
+// indices, theory (Eq. 4 at the measured filling), measured_direction,
+// verdict, flow (all four estimates with their errors and the
+// Eulerian-minus-transport differences), time_s and, from a drumseg file's
+// in-situ blocks, wall_drive_per_grain.
 // A file that cannot be read gets an error line (or {"file", "error"}) and
 // the exit code becomes 1; the other files are still classified.
 #include <iomanip>

@@ -282,19 +282,19 @@ nlohmann::ordered_json sweep_row(const SweepRun& r) {
   std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f%s  Qbar %9.3f +- %-8.3f %s\n", case_name(r.phi, r.mu).c_str(),
               a.filling.Phi, r.phi, r.mu, varied_text.c_str(), est.q_bar, est.std_error,
               a.classification.label.c_str());
-  return {{"name", r.name}, {"file", r.path}, {"target_Phi", r.phi}, {"mu", r.mu},
-          {"settled_Phi", number("fill.measured_Phi")}, {"measured_Phi", a.filling.Phi},
-          {"grains", a.grains}, {"Qbar", est.q_bar}, {"Qbar_std_error", est.std_error},
-          {"Qbar_plus", est.q_plus}, {"Qbar_minus", est.q_minus}, {"Qbar_estimator", analysis::to_string(a.flow_used)},
-          {"flow", analysis::flow_estimates_json(a)},
-          {"pattern", a.classification.label}, {"varied", varied_json(r.varied)},
-          {"window_s", {a.t_from, a.t_to}},
-          {"window_source", analysis::to_string(a.window_source)},
-          {"steady_time_s", a.steady.found ? nlohmann::ordered_json(a.steady.time) : nullptr},
-          {"fill_wall_seconds", number("fill.wall_seconds")},
-          {"run_wall_seconds", number("run.wall_seconds")},
-          {"particle_steps_per_second", number("run.particle_steps_per_second")},
-          {"threads", number("run.threads")}};
+  // The run's own fields as summary.json names them (analysis/json_fields.h).
+  const nlohmann::ordered_json summary = analysis::to_json(a);
+  nlohmann::ordered_json row = {{"name", r.name}, {"target_Phi", r.phi}, {"settled_Phi", number("fill.measured_Phi")}};
+  for (const char* key : {"file", "grains", "time_s", "steady_state", "filling", "mu", "Qbar", "Qbar_std_error",
+                          "Qbar_plus", "Qbar_minus", "Qbar_estimator", "Qbar_source", "Qbar_claim", "pattern",
+                          "measured_direction", "verdict", "flow"})
+    row[key] = summary.at(key);
+  row["varied"] = varied_json(r.varied);
+  row["fill_wall_seconds"] = number("fill.wall_seconds");
+  row["run_wall_seconds"] = number("run.wall_seconds");
+  row["particle_steps_per_second"] = number("run.particle_steps_per_second");
+  row["threads"] = number("run.threads");
+  return row;
 }
 
 }  // namespace

@@ -21,14 +21,12 @@ std::string caveat_of(const fs::path& verdict_md) {
 }
 
 Row verdict_row(const RunSummary& r) {
-  const Estimate* transport = nullptr;
-  for (const auto& e : r.estimates)
-    if (e.kind == EstimateKind::transport) transport = &e;
+  const analysis::FlowEntry* transport = r.flow_entry("transport");
   const analysis::PaperCase* c = analysis::paper_case_near(r.filling.nominal_Phi);
   std::string q = "—", verdict = "—";
   Mark mark = Mark::none;
-  if (transport) {  // judged when read back (RunSummary::judge_estimates)
-    q = signed_num(transport->qbar, 1) + " ± " + sig(transport->se, 2);
+  if (transport) {  // judged when read back (RunRecord::judge_flow)
+    q = signed_num(transport->estimate.q_bar, 1) + " ± " + sig(transport->estimate.std_error, 2);
     verdict = to_string(transport->verdict);
     mark = mark_of(transport->verdict);
   }

@@ -32,21 +32,16 @@ std::vector<MuGroup> groups_by_mu(const std::vector<RunSummary>& runs) {
 double plotted_Phi(const RunSummary& r) { return std::isfinite(r.filling.Phi) ? r.filling.Phi : r.filling.nominal_Phi; }
 
 
-std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, std::optional<EstimateKind> estimate) {
+std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, std::optional<analysis::FlowEstimator> estimate) {
   std::vector<plots::QbarCurve> curves;
   for (const auto& g : groups_by_mu(runs)) {
     plots::QbarCurve c;
     c.mu = g.mu;
     for (const RunSummary* r : g.runs) {
       const double Phi = plotted_Phi(*r);
-      double q = r->used.qbar, se = r->used.se;
-      if (estimate) {
-        const auto it = std::find_if(r->estimates.begin(), r->estimates.end(),
-                                     [&](const Estimate& e) { return e.kind == *estimate; });
-        if (it == r->estimates.end()) continue;
-        q = it->qbar;
-        se = it->se;
-      }
+      const analysis::FlowEntry* e = estimate ? r->flow_entry(analysis::to_string(*estimate)) : &r->used_flow();
+      if (!e) continue;
+      const double q = e->estimate.q_bar, se = e->estimate.std_error;
       if (!std::isfinite(Phi) || !std::isfinite(q)) continue;
       c.points.push_back({std::clamp(Phi, 0.0, 1.0), q, std::isfinite(se) ? se : 0.0});
     }
@@ -59,8 +54,8 @@ std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, s
 std::vector<plots::QbarPanel> qbar_panels(const std::vector<RunSummary>& runs) {
   std::vector<plots::QbarPanel> panels;
   for (const auto& [kind, title] :
-       {std::pair<EstimateKind, const char*>{EstimateKind::transport, "transport: the grains' drift (the roll)"},
-        {EstimateKind::eulerian_lab, "eulerian-lab: fixed boxes, lab v_z (the paper's Eq. 6)"}}) {
+       {std::pair<analysis::FlowEstimator, const char*>{analysis::FlowEstimator::transport, "transport: the grains' drift (the roll)"},
+        {analysis::FlowEstimator::eulerian_lab, "eulerian-lab: fixed boxes, lab v_z (the paper's Eq. 6)"}}) {
     auto curves = qbar_curves(runs, kind);
     if (!curves.empty()) panels.push_back({title, std::move(curves)});
   }

@@ -25,7 +25,7 @@ double plotted_Phi(const RunSummary& r);
 // Fig. 10's curves of the Q̄ the labels used, or of the named estimate (runs
 // without it are left out), and its letters (runs at a paper case).
 std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs,
-                                          std::optional<EstimateKind> estimate = std::nullopt);
+                                          std::optional<analysis::FlowEstimator> estimate = std::nullopt);
 std::vector<std::pair<std::string, double>> qbar_letters(const std::vector<RunSummary>& runs);
 // Fig. 10's panels: the transport and the paper's Eq. 6 (eulerian-lab) side
 // by side; a panel no run has is left out (an older report.json has no

@@ -92,37 +92,17 @@ std::vector<size_t> pick_tracks(const GrainTable& grains, int count, std::vector
   return tracked;
 }
 
-// Densities and parameters: a drumseg file's config; a dump's mass and
-// radius columns (else steel/glass) and the reader's drum description.
-void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult& r, const GrainTable& grains,
-                   const DrumDescription& drum, const DumpOptions& dump) {
+// Parameters: a drumseg file's config and case name; a dump's reader
+// drum description.
+void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult& r, const DrumDescription& drum,
+                   const DumpOptions& dump) {
   if (r.format == analysis::FileFormat::drumseg_hdf5) {
     const RunMetadata run = read_run_metadata(path);
     s.parameters = run.parameters;
     const auto it = s.parameters.find("case.name");
     if (it != s.parameters.end() && !it->second.empty() && it->second != "drum") s.name = it->second;
-    s.drum.rho_heavy = run.heavy_density;
-    s.drum.rho_light = run.light_density;
-    s.drum.density_source = "file config";
     s.drumseg_version = run.drumseg_version;
     return;
-  }
-  double vol[2] = {0, 0}, mass[2] = {0, 0};
-  bool masses = true;
-  for (size_t k = 0; k < grains.size(); ++k) {
-    const double r3 = grains.radius[k] * grains.radius[k] * grains.radius[k];
-    if (!std::isfinite(grains.mass[k])) masses = false;
-    vol[grains.species[k] == kHeavy] += 4.0 / 3.0 * std::numbers::pi * r3;
-    mass[grains.species[k] == kHeavy] += grains.mass[k];
-  }
-  if (masses && vol[0] > 0 && vol[1] > 0) {
-    s.drum.rho_heavy = mass[1] / vol[1];
-    s.drum.rho_light = mass[0] / vol[0];
-    s.drum.density_source = "dump mass and radius columns";
-  } else {
-    s.drum.rho_heavy = 7900;
-    s.drum.rho_light = 2500;
-    s.drum.density_source = "assumed steel/glass (the dump has no mass column)";
   }
   std::ostringstream dt;
   dt << dump.dt;
@@ -139,85 +119,16 @@ void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult&
                   {"reader.dt", std::isfinite(dump.dt) ? dt.str() : "ITEM: TIME"}};
 }
 
-void flow_summary(RunSummary& s, const AnalysisResult& r) {
-  const FlowRateEstimate& used = r.used_flow();
-  s.used = {estimate_kind_of(r.flow_used), r.flow_source(r.flow_used), used.q_bar, used.std_error, used.q_plus,
-            used.q_minus, used.block_time, used.effective_samples};
-  for (const FlowEstimator e : analysis::kFlowEstimators) {
-    const FlowRateEstimate& f = r.flow(e);
-    Estimate x;
-    x.kind = estimate_kind_of(e);
-    x.qbar = f.q_bar;
-    x.se = f.std_error;
-    x.plus = f.q_plus;
-    x.minus = f.q_minus;
-    x.samples = f.samples;
-    x.source = r.flow_source(e);
-    x.block_time = f.block_time;
-    x.effective_samples = f.effective_samples;
-    x.claim = analysis::significance_claim(f.q_bar, f.std_error, f.window_too_short, r.thresholds.significance);
-    if (e != FlowEstimator::transport) {
-      const FlowDifference d = r.minus_transport(e);
-      x.minus_transport = d.value;
-      x.minus_transport_se = d.std_error;
-    }
-    s.estimates.push_back(std::move(x));
-  }
-  s.judge_estimates();
-  s.legacy_in_situ = r.legacy_in_situ;
-}
-
-void wall_drive_summary(RunSummary& s, const AnalysisResult& r) {
-  if (r.drive && r.wall_map) s.drive = WallDriveProfile{r.wall_map_source, r.wall_map->periods(), *r.drive};
-  const WallDriveMeasure* m = used_wall_drive(r);
-  if (!m) return;
-  GrainDrive& g = s.grain_drive.emplace();
-  g.source = m->source;
-  g.verdict = wall_drive_verdict(*m, r.thresholds.significance);
-  g.blocks = m->blocks;
-  g.mean_contacts = m->mean_contacts;
-  g.friction = m->friction;
-  g.friction_se = m->friction_error;
-  g.gravity = m->gravity;
-  g.gravity_se = m->gravity_error;
-  g.total = m->total;
-  g.total_se = m->total_error;
-  g.friction_rise = m->friction_rise;
-  g.friction_descent = m->friction_descent;
-  g.gravity_rise = m->gravity_rise;
-  g.gravity_descent = m->gravity_descent;
-  g.eq4_lift = m->eq4.lift;
-  g.eq4_push = m->eq4.push;
-  g.eq4_gravity = m->eq4.gravity;
-}
-
-RunSummary summary_of(const std::string& path, const AnalysisResult& r, const GrainTable& grains,
-                      const DrumDescription& drum, const DumpOptions& dump) {
+// The analysis's record (its comparison with theory included) and what
+// only the report has.
+RunSummary summary_of(const std::string& path, const AnalysisResult& r, const DrumDescription& drum,
+                      const DumpOptions& dump) {
   RunSummary s;
+  static_cast<analysis::RunRecord&>(s) = r.record();
   s.path = path;
-  s.format = r.format;
-  s.heavy = r.heavy;
-  s.light = r.light;
-  s.frames = r.frames;
-  s.window_frames = r.window_frames;
-  s.time = r.time();
-  s.filling = r.filling_summary();
-  s.drum.mu = r.mu;
-  s.drum.gamma = r.gamma;
-  s.drum.frequency = drum.frequency;
-  s.drum.g = drum.g;
   s.name = stem_of(path);
-  file_metadata(s, path, r, grains, drum, dump);
+  file_metadata(s, path, r, drum, dump);
   s.file_date = file_date(path);
-  s.theory = predict_at_filling(s.filling.phi, s.filling.Phi, s.drum.mu, s.drum.gamma, s.drum.rho_heavy,
-                                s.drum.rho_light);
-  flow_summary(s, r);
-  s.classification = r.classification;
-  s.measured_direction = analysis::measured_direction(s.used.qbar, s.classification.convection);
-  s.verdict = analysis::verdict_of(s.theory.direction, s.measured_direction, r.classification.claim);
-  s.indices = r.indices;
-  s.centres = r.centres;
-  wall_drive_summary(s, r);
   if (const PaperCase* c = paper_case_near(s.filling.nominal_Phi)) s.paper_case = c->name();
   return s;
 }
@@ -308,7 +219,7 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   }
   const AnalysisResult r =
       analyze_file(path, o.dump, o.analysis, o.thresholds, [&](const FrameMeasures& m) { c(m); }, warn);
-  data.summary = summary_of(path, r, grains, drum, o.dump);
+  data.summary = summary_of(path, r, drum, o.dump);
   const RunSummary& s = data.summary;
 
   const std::string title = s.name + " (Φ = " + num(s.filling.Phi, 2) + ")";

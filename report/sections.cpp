@@ -33,8 +33,8 @@ std::string verdict_sentence(const RunSummary& r) {
   s << r.name << ": theory (Eq. 4 at the measured Φ = " << num(r.filling.Phi, 3) << ", μ = " << sig(r.drum.mu) << ", Γ = "
     << sig(r.drum.gamma) << ") gives F̄τ/(mg) = " << signed_num(r.theory.eq4_over_mg) << ", i.e. "
     << direction_words(r.theory.direction) << " drive; the simulation measures Q̄ = " << qbar_text(r) << " ("
-    << to_string(r.used.kind) << ", " << num(r.classification.significance, 1) << " standard errors; "
-    << scan_text(r.used.block_time, r.used.effective_samples) << ")";
+    << r.flow_used << ", " << num(r.classification.significance, 1) << " standard errors; "
+    << scan_text(r.used_flow().estimate.block_time, r.used_flow().estimate.effective_samples) << ")";
   if (r.verdict == Verdict::window_too_short) {
     s << ", but the window is too short for a claim on Q̄ (its error has not levelled off with enough blocks): "
          "the direction cannot be checked.";
@@ -163,7 +163,7 @@ void zero_crossing_section(Document& doc, const std::vector<RunSummary>& runs, J
     for (const double p : theory) theory_text += (theory_text.empty() ? "" : ", ") + num(p, 4);
     if (theory_text.empty()) theory_text = "none";
     std::vector<QbarPoint> points;
-    for (const RunSummary* r : g.runs) points.push_back({r->filling.Phi, r->filling.nominal_Phi, r->used.qbar, r->classification.convection});
+    for (const RunSummary* r : g.runs) points.push_back({r->filling.Phi, r->filling.nominal_Phi, r->used_flow().estimate.q_bar, r->classification.convection});
     const ZeroCrossingComparison z = compare_zero_crossings(points, theory);
     std::string measured, comparison;
     Json jm = Json::array();
@@ -229,39 +229,39 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs) {
            " blocks, " + num(r.grain_drive->mean_contacts, 1) + " right-half wall contacts per step)");
     const theory::Direction measured_dir =
         std::isfinite(r.grain_drive->total) ? theory::direction_of(r.grain_drive->total) : theory::Direction::none;
-    const double eq4_total = r.grain_drive->eq4_lift + r.grain_drive->eq4_push + r.grain_drive->eq4_gravity;
-    doc.para("Measured total = " + pm(r.grain_drive->total, r.grain_drive->total_se) + " (" + direction_words(measured_dir) +
+    const double eq4_total = r.grain_drive->eq4.lift + r.grain_drive->eq4.push + r.grain_drive->eq4.gravity;
+    doc.para("Measured total = " + pm(r.grain_drive->total, r.grain_drive->total_error) + " (" + direction_words(measured_dir) +
              "); Eq. 4 at φ = " + num(r.filling.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
              direction_words(r.theory.direction) + "): " +
-             (r.grain_drive->verdict == analysis::DriveVerdict::agree      ? "the signs agree."
-              : r.grain_drive->verdict == analysis::DriveVerdict::disagree ? "the signs disagree."
-              : r.grain_drive->verdict == analysis::DriveVerdict::window_too_short
+             (r.grain_drive_verdict == analysis::DriveVerdict::agree      ? "the signs agree."
+              : r.grain_drive_verdict == analysis::DriveVerdict::disagree ? "the signs disagree."
+              : r.grain_drive_verdict == analysis::DriveVerdict::window_too_short
                   ? "window too short (the total's error has not levelled off over enough blocks: no claim)."
                   : "undecided (the measured total is not significant, or has no error bar)."));
     doc.table({"term (× φ, per wall grain, / mg)", "measured", "Eq. 4 at φ"},
-              {{"friction, drum rising", signed_num(r.grain_drive->friction_rise), signed_num(r.grain_drive->eq4_lift)},
-               {"friction, drum descending", signed_num(r.grain_drive->friction_descent), signed_num(r.grain_drive->eq4_push)},
-               {"friction, whole period", pm(r.grain_drive->friction, r.grain_drive->friction_se),
-                signed_num(r.grain_drive->eq4_lift + r.grain_drive->eq4_push)},
+              {{"friction, drum rising", signed_num(r.grain_drive->friction_rise), signed_num(r.grain_drive->eq4.lift)},
+               {"friction, drum descending", signed_num(r.grain_drive->friction_descent), signed_num(r.grain_drive->eq4.push)},
+               {"friction, whole period", pm(r.grain_drive->friction, r.grain_drive->friction_error),
+                signed_num(r.grain_drive->eq4.lift + r.grain_drive->eq4.push)},
                {"weight −sin θ, drum rising", signed_num(r.grain_drive->gravity_rise), "—"},
-               {"weight −sin θ, drum descending", signed_num(r.grain_drive->gravity_descent), signed_num(r.grain_drive->eq4_gravity)},
-               {"weight, whole period", pm(r.grain_drive->gravity, r.grain_drive->gravity_se), signed_num(r.grain_drive->eq4_gravity)},
-               {"total", pm(r.grain_drive->total, r.grain_drive->total_se), signed_num(eq4_total)}});
-    if (!r.drive.has_value()) continue;
+               {"weight −sin θ, drum descending", signed_num(r.grain_drive->gravity_descent), signed_num(r.grain_drive->eq4.gravity)},
+               {"weight, whole period", pm(r.grain_drive->gravity, r.grain_drive->gravity_error), signed_num(r.grain_drive->eq4.gravity)},
+               {"total", pm(r.grain_drive->total, r.grain_drive->total_error), signed_num(eq4_total)}});
+    if (!r.wall_friction.has_value()) continue;
     // The θ profile of the wall-force map; its summed column is the older measure.
     std::vector<Row> rows;
-    for (size_t k = 0; k < r.drive->drive.theta.size(); ++k) {
-      if (r.drive->drive.rows[k] == 0) continue;
-      const double deg = r.drive->drive.theta[k] * 180 / std::numbers::pi;
-      rows.push_back({num(deg, 1), signed_num(r.drive->drive.per_contact_over_mg[k]), signed_num(-std::sin(r.drive->drive.theta[k])),
-                      signed_num(r.drive->drive.total_over_mg[k]), std::to_string(r.drive->drive.rows[k]),
-                      r.drive->drive.theta[k] <= r.filling.phi ? "yes" : "no"});
+    for (size_t k = 0; k < r.wall_friction->drive.theta.size(); ++k) {
+      if (r.wall_friction->drive.rows[k] == 0) continue;
+      const double deg = r.wall_friction->drive.theta[k] * 180 / std::numbers::pi;
+      rows.push_back({num(deg, 1), signed_num(r.wall_friction->drive.per_contact_over_mg[k]), signed_num(-std::sin(r.wall_friction->drive.theta[k])),
+                      signed_num(r.wall_friction->drive.total_over_mg[k]), std::to_string(r.wall_friction->drive.rows[k]),
+                      r.wall_friction->drive.theta[k] <= r.filling.phi ? "yes" : "no"});
     }
     if (!rows.empty()) {
-      doc.para("Profile over θ (wall-force map, " + r.drive->source + ", " + num(r.drive->periods, 1) +
+      doc.para("Profile over θ (wall-force map, " + r.wall_friction->source + ", " + num(r.wall_friction->periods, 1) +
                " periods). The summed friction on all wall grains of a bin (older measure, in mean grain weights) is "
                "counterclockwise from statics alone — wall friction holds the bed up against its weight — and is not "
-               "Eq. 4's quantity; its right-half sum is " + signed_num(r.drive->drive.right_half_total_over_mg) + ".");
+               "Eq. 4's quantity; its right-half sum is " + signed_num(r.wall_friction->drive.right_half_total_over_mg) + ".");
       doc.table({"θ [°]", "friction per contact F_τ/(mg)", "weight −sin θ", "summed F_τ / (m̄g)", "rows",
                  "θ ≤ φ (wetted)"},
                 rows);
@@ -292,27 +292,29 @@ std::vector<Row> run_rows(const RunSummary& r) {
                      " s)"},
       {"theory F̄τ/(mg) at measured Φ", signed_num(r.theory.eq4_over_mg)},
       {"theory direction", direction_words(r.theory.direction)},
-      {"drive / buoyancy ratio", num(r.theory.drive_buoyancy_ratio, 3) + " (ρ_h = " + sig(r.drum.rho_heavy) + ", ρ_l = " +
-                                     sig(r.drum.rho_light) + " kg/m³, " + r.drum.density_source + ")"},
-      {"Q̄ ± se", qbar_text(r) + " (" + to_string(r.used.kind) + ")"},
-      {"Q̄⁺", sig(r.used.plus, 4) + " s⁻¹"},
-      {"Q̄⁻", sig(r.used.minus, 4) + " s⁻¹"},
+      {"drive / buoyancy ratio", num(r.theory.drive_buoyancy_ratio, 3) + " (ρ_h = " + sig(r.drum.densities.heavy) + ", ρ_l = " +
+                                     sig(r.drum.densities.light) + " kg/m³, " + r.drum.densities.source + ")"},
+      {"Q̄ ± se", qbar_text(r) + " (" + r.flow_used + ")"},
+      {"Q̄⁺", sig(r.used_flow().estimate.q_plus, 4) + " s⁻¹"},
+      {"Q̄⁻", sig(r.used_flow().estimate.q_minus, 4) + " s⁻¹"},
   };
-  for (const auto& e : r.estimates) {
-    std::string text = sig(e.qbar, 4) + " ± " + sig(e.se, 2) + " s⁻¹ (Q̄⁺ " + sig(e.plus, 4) + ", Q̄⁻ " +
-                       sig(e.minus, 4) + ", " + std::to_string(e.samples) + " samples" +
-                       (e.source.empty() ? "" : ", " + e.source) + "; " +
-                       scan_text(e.block_time, e.effective_samples) + "; " + analysis::to_string(e.claim) + ")";
-    if (std::isfinite(e.minus_transport))
-      text += "; − transport = " + sig(e.minus_transport, 4) + " ± " + sig(e.minus_transport_se, 2) + " s⁻¹";
-    rows.push_back({"estimate: " + std::string(to_string(e.kind)), text});
+  for (const auto& entry : r.flow) {
+    const analysis::FlowRateEstimate& e = entry.estimate;
+    std::string text = sig(e.q_bar, 4) + " ± " + sig(e.std_error, 2) + " s⁻¹ (Q̄⁺ " + sig(e.q_plus, 4) + ", Q̄⁻ " +
+                       sig(e.q_minus, 4) + ", " + std::to_string(e.samples) + " samples" +
+                       (entry.source.empty() ? "" : ", " + entry.source) + "; " +
+                       scan_text(e.block_time, e.effective_samples) + "; " + analysis::to_string(entry.claim) + ")";
+    if (entry.minus_transport && std::isfinite(entry.minus_transport->value))
+      text += "; − transport = " + sig(entry.minus_transport->value, 4) + " ± " +
+              sig(entry.minus_transport->std_error, 2) + " s⁻¹";
+    rows.push_back({"estimate: " + entry.name, text});
   }
   if (r.legacy_in_situ)
     rows.push_back({"in-situ flow rate", "older file: its mixed-frame in-situ Q̄ (drum boxes, lab v_z) is ignored; "
                                          "the Eulerian estimates come from the frames"});
   rows.push_back({"significance", num(r.classification.significance, 1) + " se; column speed u_c = " + sig(r.classification.column_speed, 3) +
                                       " m/s; Q̄ " + analysis::to_string(r.classification.claim) + " (" +
-                                      scan_text(r.used.block_time, r.used.effective_samples) + "); convection " +
+                                      scan_text(r.used_flow().estimate.block_time, r.used_flow().estimate.effective_samples) + "); convection " +
                                       (r.classification.convection ? "significant" : "not significant")});
   rows.push_back({"label", r.classification.label});
   rows.push_back({"reason", r.classification.reason});
@@ -375,8 +377,8 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
                     : !(std::abs(own.filling.nominal_Phi - peer.filling.nominal_Phi) <= 0.03 || std::abs(own.filling.Phi - peer.filling.Phi) <= 0.03))
         continue;
       auto strobe = [](const RunSummary& r) {
-        for (const auto& e : r.estimates)
-          if (e.kind == EstimateKind::transport) return sig(e.qbar, 4) + " ± " + sig(e.se, 2);
+        if (const analysis::FlowEntry* e = r.flow_entry("transport"))
+          return sig(e->estimate.q_bar, 4) + " ± " + sig(e->estimate.std_error, 2);
         return std::string("n/a");
       };
       auto row = [&](const RunSummary& r) {
@@ -384,7 +386,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
                                         std::to_string(r.heavy + r.light), num(r.filling.Phi, 3),
                                         num(r.time.from, 1) + " … " + num(r.time.to, 1),
                                         num(r.centres.z_heavy * 1e3, 2), num(r.centres.z_light * 1e3, 2), num(r.centres.x_heavy * 1e3, 2),
-                                        num(r.centres.x_light * 1e3, 2), qbar_text(r) + " (" + to_string(r.used.kind) + ")",
+                                        num(r.centres.x_light * 1e3, 2), qbar_text(r) + " (" + r.flow_used + ")",
                                         strobe(r), r.classification.label, theory::to_string(r.measured_direction)};
       };
       rows.push_back(row(own));
@@ -393,10 +395,9 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
       // Transport sense: Q̄ < 0 ccw, > 0 cw, when significant
       // (analysis/significance.h); "window too short" when it cannot say.
       auto strobe_sense = [](const RunSummary& r) {
-        for (const auto& e : r.estimates) {
-          if (e.kind != EstimateKind::transport) continue;
-          if (e.claim == analysis::SignificanceClaim::significant) return std::string(e.qbar < 0 ? "ccw" : "cw");
-          if (e.claim == analysis::SignificanceClaim::window_too_short) return std::string(analysis::to_string(e.claim));
+        if (const analysis::FlowEntry* e = r.flow_entry("transport")) {
+          if (e->claim == analysis::SignificanceClaim::significant) return std::string(e->estimate.q_bar < 0 ? "ccw" : "cw");
+          if (e->claim == analysis::SignificanceClaim::window_too_short) return std::string(analysis::to_string(e->claim));
         }
         return std::string("none");
       };

@@ -58,7 +58,10 @@ std::string direction_words(const std::optional<theory::Direction>& d) {
   return analysis::direction_text(d);
 }
 
-std::string qbar_text(const RunSummary& r) { return sig(r.used.qbar, 4) + " ± " + sig(r.used.se, 2) + " s⁻¹"; }
+std::string qbar_text(const RunSummary& r) {
+  const analysis::FlowRateEstimate& e = r.used_flow().estimate;
+  return sig(e.q_bar, 4) + " ± " + sig(e.std_error, 2) + " s⁻¹";
+}
 
 std::string scan_text(double block_time, double effective_samples) {
   if (!std::isfinite(effective_samples) || effective_samples <= 0) return "error scan n/a";

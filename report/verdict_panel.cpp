@@ -50,7 +50,7 @@ std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
             sig(c->qbar, 3) + " s⁻¹)";
   p.drumseg = analysis::pattern_words(r.classification.label) + (r.classification.label == c->pattern ? " — as the paper" : " — the paper differs") +
               " (measured Φ " + num(r.filling.Phi, 3) + ")";
-  p.roll = "Q̄ = " + qbar_text(r) + " (" + to_string(r.used.kind) + "): " +
+  p.roll = "Q̄ = " + qbar_text(r) + " (" + r.flow_used + "): " +
            (r.measured_direction == theory::Direction::none ? std::string("not significant")
                                                             : roll_words(r.measured_direction));
   p.theory = r.theory.direction ? roll_words(*r.theory.direction) + " (F̄τ/(mg) = " + signed_num(r.theory.eq4_over_mg) + ")"

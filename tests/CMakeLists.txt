@@ -102,6 +102,8 @@ add_test(NAME report_render_in_chromium
 set_tests_properties(report_render_in_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 drumseg_add_test(report_varied_parameters_test LIBS drumseg::report)
 drumseg_add_test(report_run_summary_test LIBS drumseg::report)
+target_compile_definitions(report_run_summary_test PRIVATE DRUMSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+drumseg_add_test(analysis_run_record_test LIBS drumseg::report drumseg::sim ZLIB::ZLIB)
 drumseg_add_test(app_report_test LIBS nlohmann_json::nlohmann_json drumseg::sim ZLIB::ZLIB)
 target_compile_definitions(app_report_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>")
 add_dependencies(app_report_test drumseg)

@@ -400,7 +400,7 @@ TEST(FlowEstimators, InSituAccumulatorsGiveTheEulerianEstimates) {
   EXPECT_EQ(j["flow"]["eulerian-lab"]["source"], "in-situ");
   EXPECT_EQ(j["flow"]["eulerian-lab"]["blocks"], 4);
   EXPECT_DOUBLE_EQ(j["flow"]["eulerian-lab"]["from_frames"]["Qbar"].get<double>(), a.frames_lab.q_bar);
-  EXPECT_FALSE(j["flow"]["legacy_in_situ_ignored"].get<bool>());
+  EXPECT_FALSE(j["legacy_in_situ_ignored"].get<bool>());
   fs::remove(with);
   fs::remove(without);
 }
@@ -419,7 +419,7 @@ TEST(FlowEstimators, Format1MixedInSituFlowRateIsIgnored) {
   EXPECT_FALSE(r.in_situ_lab.has_value());
   EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_lab), "frames");
   EXPECT_EQ(r.flow(FlowEstimator::eulerian_lab).q_bar, r.frames_lab.q_bar);
-  EXPECT_TRUE(to_json(r)["flow"]["legacy_in_situ_ignored"].get<bool>());
+  EXPECT_TRUE(to_json(r)["legacy_in_situ_ignored"].get<bool>());
   EXPECT_EQ(r.classification.label, "ccw-two-eye");
   fs::remove(path);
 }

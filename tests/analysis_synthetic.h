@@ -234,6 +234,40 @@ inline void write_hdf5(Trajectory& t, const std::string& path,
   w.mark_complete();
 }
 
+// A drumseg file of `t` with a case name and nominal Phi, and, with
+// `walls`, one wall-contact row per grain within one diameter of the
+// cylinder at every frame: F_n = m g (1 + sin psi) inward and F_tau =
+// +0.2 m g (counterclockwise) on the right half, -0.2 m g on the left.
+inline void write_case(Trajectory& t, const std::string& path, const std::string& name, double nominal,
+                       bool walls) {
+  const Spec& s = t.spec();
+  int heavy = 0;
+  for (const int v : t.species()) heavy += v;
+  sim::SimConfig c = config_of(s, heavy, s.grains - heavy);
+  c.name = name;
+  c.nominal_phi = nominal;
+  sim::TrajectoryWriter w(path, c, t.species(), t.radius(), t.mass(), true,
+                         {{"fill.measured_Phi", "0.5"}, {"run.wall_seconds", "12.5"}});
+  std::vector<sim::Vec3> x(s.grains), v(s.grains), om(s.grains, sim::Vec3::Zero());
+  for (int k = 0; k < t.frames(); ++k) {
+    const State st = t.frame(k);
+    std::vector<sim::WallContact> contacts;
+    for (int i = 0; i < s.grains; ++i) {
+      x[i] = sim::Vec3(st.x[i], st.y[i], st.z[i]);
+      v[i] = sim::Vec3(st.vx[i], st.vy[i], st.vz[i]);
+      const double rho = std::hypot(st.x[i], st.z[i] - s.R);
+      if (walls && s.R - rho < 2 * s.radius) {
+        const double mg = t.mass()[i] * s.g;
+        const double theta = std::atan2(st.x[i], s.R - st.z[i]);
+        contacts.push_back({i, theta, mg * (1 + std::sin(st.phase)), (theta >= 0 ? 0.2 : -0.2) * mg});
+      }
+    }
+    w.append_frame({k * 1250L, st.time, st.drum_position, st.phase, x, v, om});
+    if (walls) w.append_wall_contacts(st.time, st.phase, contacts);
+  }
+  w.mark_complete();
+}
+
 struct DumpStyle {
   bool gzip = false;
   bool with_time = true;      // ITEM: TIME

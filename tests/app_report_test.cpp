@@ -30,39 +30,7 @@ using namespace drumseg::analysis;
 using drumseg::testing::Result;
 using drumseg::testing::slurp;
 
-// A drumseg file of `t` with a case name and nominal Phi, and, with
-// `walls`, one wall-contact row per grain within one diameter of the
-// cylinder at every frame: F_n = m g (1 + sin psi) inward and F_tau =
-// +0.2 m g (counterclockwise) on the right half, -0.2 m g on the left.
-void write_case(synthetic::Trajectory& t, const std::string& path, const std::string& name, double nominal,
-                bool walls) {
-  const synthetic::Spec& s = t.spec();
-  int heavy = 0;
-  for (const int v : t.species()) heavy += v;
-  drumseg::sim::SimConfig c = synthetic::config_of(s, heavy, s.grains - heavy);
-  c.name = name;
-  c.nominal_phi = nominal;
-  drumseg::sim::TrajectoryWriter w(path, c, t.species(), t.radius(), t.mass(), true,
-                                   {{"fill.measured_Phi", "0.5"}, {"run.wall_seconds", "12.5"}});
-  std::vector<drumseg::sim::Vec3> x(s.grains), v(s.grains), om(s.grains, drumseg::sim::Vec3::Zero());
-  for (int k = 0; k < t.frames(); ++k) {
-    const synthetic::State st = t.frame(k);
-    std::vector<drumseg::sim::WallContact> contacts;
-    for (int i = 0; i < s.grains; ++i) {
-      x[i] = drumseg::sim::Vec3(st.x[i], st.y[i], st.z[i]);
-      v[i] = drumseg::sim::Vec3(st.vx[i], st.vy[i], st.vz[i]);
-      const double rho = std::hypot(st.x[i], st.z[i] - s.R);
-      if (walls && s.R - rho < 2 * s.radius) {
-        const double mg = t.mass()[i] * s.g;
-        const double theta = std::atan2(st.x[i], s.R - st.z[i]);
-        contacts.push_back({i, theta, mg * (1 + std::sin(st.phase)), (theta >= 0 ? 0.2 : -0.2) * mg});
-      }
-    }
-    w.append_frame({k * 1250L, st.time, st.drum_position, st.phase, x, v, om});
-    if (walls) w.append_wall_contacts(st.time, st.phase, contacts);
-  }
-  w.mark_complete();
-}
+using synthetic::write_case;
 
 class ReportCli : public ::testing::Test {
  protected:
@@ -246,7 +214,7 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   // Mean grain mass: ratio = |drive| (rho_h + rho_l)/(rho_h - rho_l).
   EXPECT_NEAR(cw["theory"]["drive_buoyancy_ratio"].get<double>(),
               std::abs(cw["theory"]["eq4_drive_over_mg"].get<double>()) * (7900.0 + 2500) / (7900 - 2500), 1e-9);
-  EXPECT_GT(cw["wall_drive"]["right_half_total_over_mg"].get<double>(), 0);
+  EXPECT_GT(cw["wall_friction"]["right_half_total_over_mg"].get<double>(), 0);
   // Per wall grain: F_tau = 0.2 m g at every right-half contact gives a
   // friction of 0.2 phi in Eq. 4's normalisation; the weight is < 0 there.
   const auto& grain = cw["wall_drive_per_grain"];
@@ -276,7 +244,7 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
   EXPECT_EQ(bne["pattern"], "bne");
   EXPECT_EQ(bne["verdict"], "no convection measured");
   EXPECT_EQ(bne["convection"], false);
-  EXPECT_FALSE(bne.contains("wall_drive"));
+  EXPECT_FALSE(bne.contains("wall_friction"));
   // One mu group; theory Phi* = 2 atan(0.672)/pi; the measured sign change.
   ASSERT_EQ(j["zero_crossings"].size(), 1u);
   const auto& z = j["zero_crossings"][0];
@@ -318,15 +286,16 @@ TEST_F(ReportCli, RefusesToOverwriteAndRebuildsFromJson) {
   const Result q = run("plot fig10 --out q.svg rep1/report.json bne.dump --heavy-types 2");
   EXPECT_EQ(q.code, 0) << q.err;
   EXPECT_TRUE(is_svg(path("q.svg")));
-  // A report.json of an older drumseg names its estimates frames,
-  // stroboscopic and in-situ: read back as the transport and the mixed ones,
-  // so Fig. 10 has the transport panel only.
+  // A report.json of an older drumseg lists its estimates as "estimates"
+  // [{name, ...}] named frames, stroboscopic and in-situ: read back as the
+  // transport and the mixed ones, so Fig. 10 has the transport panel only.
   auto old = nlohmann::json::parse(slurp(path("rep1/report.json")));
   for (auto& r : old["runs"]) {
-    auto& e = r["estimates"];
-    e = nlohmann::json::array({e[0], e[1]});
+    nlohmann::json e = nlohmann::json::array({r["flow"]["transport"], r["flow"]["eulerian-lab"]});
     e[0]["name"] = "stroboscopic";
     e[1]["name"] = "in-situ";
+    r.erase("flow");
+    r["estimates"] = e;
   }
   std::ofstream(path("old.json")) << old.dump();
   const Result o = run("plot fig10 --out old.svg old.json");
@@ -336,8 +305,9 @@ TEST_F(ReportCli, RefusesToOverwriteAndRebuildsFromJson) {
   EXPECT_EQ(old_svg.find("eulerian-lab:"), std::string::npos);
   ASSERT_EQ(run("report old.json --out oldrep --quiet").code, 0);
   const auto reread = nlohmann::json::parse(slurp(path("oldrep/report.json")));
-  EXPECT_EQ(reread["runs"][0]["estimates"][0]["name"], "transport");
-  EXPECT_EQ(reread["runs"][0]["estimates"][1]["name"], "in-situ (mixed)");
+  EXPECT_TRUE(reread["runs"][0]["flow"].contains("transport"));
+  EXPECT_TRUE(reread["runs"][0]["flow"].contains("in-situ (mixed)"));
+  EXPECT_FALSE(reread["runs"][0].contains("estimates"));
 }
 
 TEST_F(ReportCli, PlotDrawsOneFigure) {

@@ -94,7 +94,7 @@ TEST(SweepCliSlow, RunsSkipsWhatIsDoneAndWritesTheTable) {
   ASSERT_EQ(table.size(), 1u);
   EXPECT_EQ(table[0].at("name"), "phi030_mu028");
   EXPECT_NEAR(table[0].at("target_Phi").get<double>(), 0.3, 1e-12);
-  EXPECT_GT(table[0].at("grains").get<int>(), 200);
+  EXPECT_GT(table[0].at("grains").at("total").get<int>(), 200);  // summary.json's names
   EXPECT_TRUE(table[0].at("Qbar").is_number());
   // Nothing left to do: no job emitted, and a rerun skips the finished run.
   const Result emit = run_drumseg(dir, args + " --emit-jobs");

@@ -1,7 +1,8 @@
 // report.json both ways: a run summary with every field set, written and
 // read back, writes the same JSON again (NaN as null, an infinite error as
-// "inf", enums as their words); an older file's estimator names are read as
-// today's; a missing or mistyped field is refused with its path named.
+// "inf", enums as their words); an older file's names ("estimates",
+// "wall_drive", its estimator names) are read as today's; a missing or
+// mistyped field is refused with its path named.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,20 +22,25 @@ using drumseg::theory::Direction;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-Estimate estimate(EstimateKind kind, double qbar, double se, const char* source, double minus_transport,
-                  SignificanceClaim claim) {
-  Estimate e;
-  e.kind = kind;
-  e.qbar = qbar;
-  e.se = se;
-  e.plus = qbar + 1.5;
-  e.minus = -1.5;
-  e.samples = 40;
+using drumseg::analysis::FlowEntry;
+
+FlowEntry estimate(const char* name, double qbar, double se, const char* source, double minus_transport,
+                   SignificanceClaim claim) {
+  FlowEntry e;
+  e.name = name;
+  e.estimate.q_bar = qbar;
+  e.estimate.std_error = se;
+  e.estimate.q_plus = qbar + 1.5;
+  e.estimate.q_minus = -1.5;
+  e.estimate.samples = 40;
+  e.estimate.block_length = 4;
+  e.estimate.block_time = 2.0;
+  e.estimate.effective_samples = 12.0;
+  e.estimate.window_too_short = claim == SignificanceClaim::window_too_short;
+  e.estimate.column_grains = 300;
+  e.estimate.mean = {qbar - 1, 1};
   e.source = source;
-  e.minus_transport = minus_transport;
-  e.minus_transport_se = std::isnan(minus_transport) ? kNaN : 0.6;
-  e.block_time = 2.0;
-  e.effective_samples = 12.0;
+  if (!std::isnan(minus_transport)) e.minus_transport = drumseg::analysis::FlowDifference{minus_transport, 0.6};
   e.claim = claim;
   return e;
 }
@@ -45,23 +51,25 @@ RunSummary sample() {
   s.path = "runs/phi073.h5";
   s.format = FileFormat::lammps_dump;
   s.name = "phi073_mu028";
+  s.grains = 1701;
   s.heavy = 850;
   s.light = 851;
   s.frames = 400;
   s.window_frames = 200;
   s.time = {0.5, 30.0, 15.0, 29.5, drumseg::analysis::WindowSource::steady_state};
   s.filling = {0.75, "case.target_Phi", 0.731, 2.04, kNaN, 57};
-  s.drum = {0.28, 2.4, 12.0, 9.81, 7900, 2500, "file config"};
+  s.drum = {0.28, 2.4, 12.0, 9.81, {7900, 2500, "file config"}};
   s.theory.eq4_over_mg = -0.1;
   s.theory.direction = Direction::cw;
   s.theory.drive_buoyancy_ratio = 3.5;
-  s.used = {EstimateKind::eulerian_drum, "in-situ", -4.2, 0.5, 1.0, -5.2, 2.5, 11.0};
-  s.estimates.push_back(estimate(EstimateKind::transport, -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
-  s.estimates.push_back(
-      estimate(EstimateKind::eulerian_lab, 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
-  s.estimates.push_back(
-      estimate(EstimateKind::eulerian_drum, 6.0, 1.0, "in-situ", 10.2, SignificanceClaim::window_too_short));
-  s.judge_estimates();
+  s.flow_used = "eulerian-drum";
+  s.flow.push_back(estimate("transport", -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
+  s.flow.push_back(estimate("eulerian-lab", 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
+  s.flow.back().in_situ = FlowEntry::InSitu{15.0, 29.5, 7, {0.4, 0.2}};
+  s.flow.push_back(estimate("eulerian-drum", 6.0, 1.0, "in-situ", 10.2, SignificanceClaim::window_too_short));
+  s.flow.push_back(estimate("period-mean-eulerian", -3.0, 0.5, "frames", 1.2, SignificanceClaim::significant));
+  s.flow.back().cycles = FlowEntry::Cycles{5, "", {0.1, 0.05}, {-0.2, kInf}};
+  s.judge_flow();
   s.legacy_in_situ = true;
   s.classification.label = "ccw-two-eye";
   s.classification.reason = "Q̄ = -4.2";
@@ -73,9 +81,32 @@ RunSummary sample() {
   s.verdict = Verdict::disagree;
   s.indices = {0.1, 0.2, 0.3, 0.4};
   s.centres = {0.01, 0.02, -0.03, 0.04, 0, 0};
-  s.drive = WallDriveProfile{"wall contacts", 12.5, {{0.1, 0.3}, {0.01, kNaN}, {0.2, 0.4}, {3, 0}, 0.05}};
-  GrainDrive& g = s.grain_drive.emplace();
-  g = {"in-situ", drumseg::analysis::DriveVerdict::disagree, 6, 30.5, 0.1, 0.01, -0.2, 0.02, -0.1, kInf, 0.3, -0.1, -0.4, 0.05, 0.2, 0.1, -0.3};
+  s.wall_friction = drumseg::analysis::WallFrictionProfile{"wall contacts", 12.5, {{0.1, 0.3}, {0.01, kNaN}, {0.2, 0.4}, {3, 0}, 0.05}};
+  drumseg::analysis::WallDriveMeasure& g = s.grain_drive.emplace();
+  g.source = "in-situ";
+  g.blocks = 6;
+  g.t_first = 15.0;
+  g.t_last = 29.0;
+  g.contacts = 1200;
+  g.steps = 40;
+  g.mean_contacts = 30.5;
+  g.phase_bins = 24;
+  g.phase_bins_sampled = 20;
+  g.friction = 0.1;
+  g.friction_error = 0.01;
+  g.gravity = -0.2;
+  g.gravity_error = 0.02;
+  g.total = -0.1;
+  g.total_error = kInf;
+  g.total_block_time = 2.0;
+  g.total_effective_blocks = 3.0;
+  g.window_too_short = true;
+  g.friction_rise = 0.3;
+  g.friction_descent = -0.1;
+  g.gravity_rise = -0.4;
+  g.gravity_descent = 0.05;
+  g.eq4 = {0.2, 0.1, -0.3};
+  s.grain_drive_verdict = drumseg::analysis::DriveVerdict::disagree;
   s.parameters = {{"case.name", "phi073_mu028"}, {"contact.friction", "0.28"}};
   s.drumseg_version = "1.2.3";
   s.file_date = "2026-12-01 10:00 UTC";
@@ -94,20 +125,24 @@ TEST(ReportRunSummary, WrittenAndReadBackWritesTheSameJson) {
   // And the typed values themselves, where the JSON has a special form.
   EXPECT_EQ(b.format, FileFormat::lammps_dump);
   EXPECT_TRUE(std::isnan(b.filling.height));
-  EXPECT_TRUE(std::isinf(b.estimates[1].se));
-  EXPECT_TRUE(std::isnan(b.estimates[0].minus_transport));
-  EXPECT_EQ(b.used.kind, EstimateKind::eulerian_drum);
+  EXPECT_TRUE(std::isinf(b.flow[1].estimate.std_error));
+  EXPECT_EQ(written(a)["flow"]["eulerian-lab"]["std_error"], "inf");
+  EXPECT_FALSE(b.flow[0].minus_transport);
+  EXPECT_EQ(b.flow_used, "eulerian-drum");
   EXPECT_EQ(written(a)["Qbar_estimator"], "eulerian-drum");  // the names of summary.json
   EXPECT_EQ(written(a)["Qbar_source"], "in-situ");
-  EXPECT_EQ(b.estimates[2].claim, SignificanceClaim::window_too_short);
+  EXPECT_EQ(b.flow[2].claim, SignificanceClaim::window_too_short);
+  ASSERT_TRUE(b.flow[1].in_situ && b.flow[3].cycles);
+  EXPECT_EQ(b.flow[1].in_situ->blocks, 7);
+  EXPECT_TRUE(std::isinf(b.flow[3].cycles->drum_minus.std_error));
   EXPECT_EQ(b.theory.direction, Direction::cw);
   EXPECT_EQ(b.measured_direction, Direction::ccw);
   EXPECT_EQ(b.verdict, Verdict::disagree);
-  ASSERT_TRUE(b.drive && b.grain_drive);
-  EXPECT_TRUE(std::isnan(b.drive->drive.total_over_mg[1]));
-  EXPECT_EQ(b.drive->drive.rows[0], 3);
-  EXPECT_TRUE(std::isinf(b.grain_drive->total_se));
-  EXPECT_EQ(b.grain_drive->verdict, drumseg::analysis::DriveVerdict::disagree);
+  ASSERT_TRUE(b.wall_friction && b.grain_drive);
+  EXPECT_TRUE(std::isnan(b.wall_friction->drive.total_over_mg[1]));
+  EXPECT_EQ(b.wall_friction->drive.rows[0], 3);
+  EXPECT_TRUE(std::isinf(b.grain_drive->total_error));
+  EXPECT_EQ(b.grain_drive_verdict, drumseg::analysis::DriveVerdict::disagree);
   EXPECT_DOUBLE_EQ(b.indices.eye_symmetry, 0.4);
   EXPECT_DOUBLE_EQ(b.centres.x_heavy, -0.03);
 }
@@ -124,20 +159,35 @@ TEST(ReportRunSummary, NoPredictionIsWrittenAsNa) {
   EXPECT_EQ(b.verdict, Verdict::no_measured_filling);
 }
 
+// An older report.json: "estimates" [{name, ...}] with an older drumseg's
+// names, the used estimator named by Qbar_source.
+nlohmann::ordered_json with_estimates_array(nlohmann::ordered_json j, const std::vector<std::string>& names) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  size_t k = 0;
+  for (auto& [name, e] : j["flow"].items()) {
+    if (k >= names.size()) break;
+    e["name"] = names[k++];
+    a.push_back(e);
+  }
+  j.erase("flow");
+  j["estimates"] = a;
+  return j;
+}
+
 TEST(ReportRunSummary, OlderEstimatorNamesAreReadAsToday) {
-  auto j = written(sample());
-  j["estimates"][0]["name"] = "stroboscopic";
-  j["estimates"][1]["name"] = "in-situ";
-  j["estimates"][2]["name"] = "frames";
+  auto j = with_estimates_array(written(sample()), {"stroboscopic", "in-situ", "frames"});
   j.erase("Qbar_estimator");  // an older drumseg named the estimator Qbar_source
   j["Qbar_source"] = "stroboscopic";
   const RunSummary b = read_back(j);
-  EXPECT_EQ(b.estimates[0].kind, EstimateKind::transport);
-  EXPECT_EQ(b.estimates[1].kind, EstimateKind::in_situ_mixed);
-  EXPECT_EQ(b.estimates[2].kind, EstimateKind::frames_mixed);
-  EXPECT_EQ(b.used.kind, EstimateKind::transport);
-  EXPECT_EQ(b.used.source, "frames");  // the transport entry's
-  EXPECT_STREQ(to_string(EstimateKind::in_situ_mixed), "in-situ (mixed)");
+  ASSERT_EQ(b.flow.size(), 3u);
+  EXPECT_EQ(b.flow[0].name, "transport");
+  EXPECT_EQ(b.flow[1].name, "frames (mixed)");  // today's first, then the mixed ones
+  EXPECT_EQ(b.flow[2].name, "in-situ (mixed)");
+  EXPECT_EQ(b.flow_used, "transport");
+  EXPECT_EQ(b.used_flow().source, "frames");  // the transport entry's
+  // Written back with today's names.
+  EXPECT_TRUE(written(b)["flow"].contains("in-situ (mixed)"));
+  EXPECT_EQ(written(b)["Qbar_estimator"], "transport");
 }
 
 // The message of the error reading j, or "" when it reads.
@@ -187,11 +237,18 @@ TEST(ReportRunSummary, AnOlderReportsFlatFillingIsRead) {
 }
 
 TEST(ReportRunSummary, EstimateNamesReadBackAndOthersAreRejected) {
-  for (const EstimateKind k : {EstimateKind::transport, EstimateKind::eulerian_lab, EstimateKind::eulerian_drum,
-                               EstimateKind::period_mean_eulerian, EstimateKind::frames_mixed,
-                               EstimateKind::in_situ_mixed})
-    EXPECT_EQ(estimate_kind_from(to_string(k)), k);
-  EXPECT_THROW(estimate_kind_from("eulerian_lab"), std::invalid_argument);
+  using drumseg::analysis::estimate_name_from;
+  for (const char* k : {"transport", "eulerian-lab", "eulerian-drum", "period-mean-eulerian", "frames (mixed)",
+                        "in-situ (mixed)"})
+    EXPECT_EQ(estimate_name_from(k), k);
+  EXPECT_THROW(estimate_name_from("eulerian_lab"), std::invalid_argument);
+  auto j = written(sample());
+  j["flow"]["sideways"] = j["flow"]["transport"];
+  EXPECT_NE(refusal(j).find("flow.sideways: \"sideways\" is not one of"), std::string::npos) << refusal(j);
+  j = written(sample());
+  j["Qbar_estimator"] = "frames (mixed)";
+  EXPECT_NE(refusal(j).find("Qbar_estimator: \"frames (mixed)\" has no entry in flow"), std::string::npos)
+      << refusal(j);
 }
 
 TEST(ReportRunSummary, AMissingFieldIsRefusedByName) {
@@ -208,8 +265,8 @@ TEST(ReportRunSummary, AMissingFieldIsRefusedByName) {
 
 TEST(ReportRunSummary, AMistypedFieldIsRefusedByName) {
   auto j = written(sample());
-  j["estimates"][1]["Qbar"] = "large";
-  EXPECT_NE(refusal(j).find("estimates[1].Qbar: expected a number"), std::string::npos) << refusal(j);
+  j["flow"]["eulerian-lab"]["Qbar"] = "large";
+  EXPECT_NE(refusal(j).find("flow.eulerian-lab.Qbar: expected a number"), std::string::npos) << refusal(j);
   j = written(sample());
   j["convection"] = "yes";
   EXPECT_NE(refusal(j).find("convection: expected true or false, got string"), std::string::npos) << refusal(j);
@@ -220,8 +277,8 @@ TEST(ReportRunSummary, AMistypedFieldIsRefusedByName) {
   j["format"] = "xyz";
   EXPECT_NE(refusal(j).find("format: \"xyz\" is not one of drumseg-hdf5, lammps-dump"), std::string::npos);
   j = written(sample());
-  j["estimates"][0]["claim"] = "very";
-  EXPECT_NE(refusal(j).find("estimates[0].claim: \"very\" is not one of"), std::string::npos) << refusal(j);
+  j["flow"]["transport"]["claim"] = "very";
+  EXPECT_NE(refusal(j).find("flow.transport.claim: \"very\" is not one of"), std::string::npos) << refusal(j);
   j = written(sample());
   j["wall_drive_per_grain"]["verdict"] = "maybe";
   EXPECT_NE(refusal(j).find("wall_drive_per_grain.verdict: \"maybe\" is not one of agree, disagree"), std::string::npos)
@@ -230,8 +287,8 @@ TEST(ReportRunSummary, AMistypedFieldIsRefusedByName) {
   j["time_s"]["window_source"] = "first half";
   EXPECT_NE(refusal(j).find("time_s.window_source: \"first half\" is not one of"), std::string::npos) << refusal(j);
   j = written(sample());
-  j["wall_drive"]["rows"] = {1};
-  EXPECT_NE(refusal(j).find("wall_drive.theta_rad"), std::string::npos) << refusal(j);
+  j["wall_friction"]["rows"] = {1};
+  EXPECT_NE(refusal(j).find("wall_friction.theta_rad"), std::string::npos) << refusal(j);
 }
 
 TEST(ReportRunSummary, AReportFileNamesTheRunOfABadField) {
@@ -257,23 +314,45 @@ TEST(ReportRunSummary, AReportFileNamesTheRunOfABadField) {
 // Fields an older drumseg did not write are optional: no claims (judged by
 // today's rule from the fixed-block error), no scan, no window source.
 TEST(ReportRunSummary, AnOlderFileWithoutTheNewerFieldsIsRead) {
-  auto j = written(sample());
-  for (const char* k : {"Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "legacy_in_situ_ignored",
-                        "wall_drive", "wall_drive_per_grain"})
+  auto j = with_estimates_array(written(sample()), {"transport", "eulerian-lab", "eulerian-drum"});
+  for (const char* k : {"Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "Qbar_window_too_short",
+                        "legacy_in_situ_ignored", "wall_friction", "wall_drive_per_grain"})
     j.erase(k);
+  j["Qbar_estimator"] = "transport";
+  j["grains"].erase("total");
   j["time_s"].erase("window_source");
   j["indices"].erase("eye_symmetry");
-  for (auto& e : j["estimates"])
-    for (const char* k : {"claim", "source", "minus_transport", "minus_transport_std_error", "block_time_s",
-                          "effective_samples", "direction", "verdict"})
+  for (auto& e : j["estimates"]) {
+    for (const char* k : {"claim", "source", "minus_transport", "block_length", "block_time_s", "effective_samples",
+                          "window_too_short", "column_grains", "Qbar_j", "first_time", "last_time", "blocks",
+                          "from_frames", "direction", "verdict"})
       e.erase(k);
+  }
+  j["estimates"][1]["minus_transport"] = 4.5;  // flat, as an older drumseg wrote it
+  j["estimates"][1]["minus_transport_std_error"] = 0.6;
   const RunSummary b = read_back(j);
+  EXPECT_EQ(b.grains, 1701);  // heavy + light
   EXPECT_EQ(b.classification.claim, SignificanceClaim::significant);  // 4.2 / 0.5 > 3
-  EXPECT_EQ(b.estimates[1].claim, SignificanceClaim::not_significant);
-  EXPECT_EQ(b.estimates[2].claim, SignificanceClaim::significant);  // 6 / 1: no window flag in old files
-  EXPECT_TRUE(std::isnan(b.used.block_time));
+  EXPECT_EQ(b.flow[1].claim, SignificanceClaim::not_significant);
+  EXPECT_EQ(b.flow[2].claim, SignificanceClaim::significant);  // 6 / 1: no window flag in old files
+  ASSERT_TRUE(b.flow[1].minus_transport);
+  EXPECT_DOUBLE_EQ(b.flow[1].minus_transport->std_error, 0.6);
+  EXPECT_TRUE(std::isnan(b.used_flow().estimate.block_time));
   EXPECT_FALSE(b.time.source);
-  EXPECT_FALSE(b.drive || b.grain_drive);
+  EXPECT_FALSE(b.wall_friction || b.grain_drive);
+  // An older report.json's "wall_drive" is today's wall_friction; its drive
+  // per grain lacks the counts and the total's scan.
+  auto w = written(sample());
+  w["wall_drive"] = w["wall_friction"];
+  w.erase("wall_friction");
+  for (const char* k : {"first_time", "last_time", "contacts", "sampled_steps", "phase_bins", "phase_bins_sampled",
+                        "total_block_time_s", "total_effective_blocks", "window_too_short"})
+    w["wall_drive_per_grain"].erase(k);
+  const RunSummary c = read_back(w);
+  ASSERT_TRUE(c.wall_friction && c.grain_drive);
+  EXPECT_EQ(c.wall_friction->source, "wall contacts");
+  EXPECT_DOUBLE_EQ(c.grain_drive->eq4.push, 0.1);
+  EXPECT_EQ(c.grain_drive->phase_bins, 0);
 }
 
 // Each estimate judged alone against Eq. 4 (cw here): a significant
@@ -282,32 +361,60 @@ TEST(ReportRunSummary, AnOlderFileWithoutTheNewerFieldsIsRead) {
 // and read back, and recomputed for a file that lacks them.
 TEST(ReportRunSummary, EachEstimateIsJudgedAgainstEq4ByTheLibraryRules) {
   RunSummary s = sample();
-  s.estimates.clear();
-  s.estimates.push_back(estimate(EstimateKind::transport, -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
-  s.estimates.push_back(
-      estimate(EstimateKind::eulerian_lab, 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
-  s.estimates.push_back(estimate(EstimateKind::eulerian_drum, 6.0, 1.0, "in-situ", 10.2, SignificanceClaim::significant));
-  s.estimates.push_back(estimate(EstimateKind::frames_mixed, 6.0, 1.0, "frames", 0, SignificanceClaim::window_too_short));
-  s.judge_estimates();
+  s.flow.clear();
+  s.flow.push_back(estimate("transport", -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
+  s.flow.push_back(estimate("eulerian-lab", 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
+  s.flow.push_back(estimate("eulerian-drum", 6.0, 1.0, "in-situ", 10.2, SignificanceClaim::significant));
+  s.flow.push_back(estimate("frames (mixed)", 6.0, 1.0, "frames", 0, SignificanceClaim::window_too_short));
+  s.judge_flow();
   const Direction directions[] = {Direction::ccw, Direction::none, Direction::cw, Direction::none};
   const Verdict verdicts[] = {Verdict::disagree, Verdict::no_convection_measured, Verdict::agree,
                               Verdict::window_too_short};
   auto j = written(s);
   const RunSummary back = read_back(j);
-  for (auto& e : j["estimates"]) {
+  for (auto& [name, e] : j["flow"].items()) {
     e["direction"] = "cw";  // not trusted: judged again
     e.erase("verdict");
   }
   const RunSummary old = read_back(j);
   for (size_t k = 0; k < 4; ++k) {
-    EXPECT_EQ(s.estimates[k].direction, directions[k]) << k;
-    EXPECT_EQ(s.estimates[k].verdict, verdicts[k]) << k;
-    EXPECT_EQ(back.estimates[k].verdict, verdicts[k]) << k;
-    EXPECT_EQ(old.estimates[k].verdict, verdicts[k]) << k;
-    EXPECT_EQ(old.estimates[k].direction, directions[k]) << k;
+    EXPECT_EQ(s.flow[k].direction, directions[k]) << k;
+    EXPECT_EQ(s.flow[k].verdict, verdicts[k]) << k;
+    EXPECT_EQ(back.flow[k].verdict, verdicts[k]) << k;
+    EXPECT_EQ(old.flow[k].verdict, verdicts[k]) << k;
+    EXPECT_EQ(old.flow[k].direction, directions[k]) << k;
   }
-  EXPECT_EQ(written(s)["estimates"][2]["verdict"], "agree");
-  EXPECT_EQ(written(s)["estimates"][0]["direction"], "ccw");
+  EXPECT_EQ(written(s)["flow"]["eulerian-drum"]["verdict"], "agree");
+  EXPECT_EQ(written(s)["flow"]["transport"]["direction"], "ccw");
+}
+
+// The report.json files committed under data/results, written by older
+// drumsegs (flat filling, "estimates" [{name, ...}], "wall_drive", the
+// estimator in Qbar_source), still read, and read again as written.
+TEST(ReportRunSummary, CommittedReportJsonFilesStillRead) {
+  int files = 0;
+  for (const auto& f : std::filesystem::recursive_directory_iterator(DRUMSEG_SOURCE_DIR "/data/results")) {
+    if (f.path().filename() != "report.json") continue;
+    ++files;
+    std::vector<RunSummary> runs;
+    ASSERT_NO_THROW(runs = read_report_json(f.path().string())) << f.path();
+    ASSERT_FALSE(runs.empty()) << f.path();
+    for (const RunSummary& r : runs) {
+      EXPECT_TRUE(r.flow_entry("transport")) << f.path() << " " << r.name;
+      EXPECT_TRUE(r.flow_entry(r.flow_used)) << f.path() << " " << r.name;
+      EXPECT_TRUE(r.theory.direction) << f.path() << " " << r.name;
+      EXPECT_EQ(r.grains, r.heavy + r.light);
+      const RunSummary again = read_back(written(r));
+      EXPECT_EQ(written(again).dump(), written(r).dump()) << f.path() << " " << r.name;
+    }
+  }
+  EXPECT_GE(files, 2);
+  // The oldest: the classifier used the mixed in-situ estimate; the summed
+  // wall friction was "wall_drive".
+  const auto science = read_report_json(DRUMSEG_SOURCE_DIR "/data/results/science/report/report.json");
+  EXPECT_EQ(science[0].flow_used, "in-situ (mixed)");
+  EXPECT_TRUE(science[0].wall_friction);
+  EXPECT_EQ(written(science[0])["flow"]["in-situ (mixed)"]["Qbar"], written(science[0])["Qbar"]);
 }
 
 }  // namespace

@@ -1,0 +1,106 @@
+// What summary.json and a report.json run entry both say about one run,
+// made of the analysis structs (AnalysisResult::record() builds it; the
+// report's RunSummary extends it). Serialised in json_fields.h only, so the
+// two files use one set of names:
+//
+//   file, format, grains {total, heavy, light}, frames {read, in_window},
+//   time_s, filling, mu, Gamma, frequency_hz, g_m_s2, densities_kg_m3,
+//   theory {eq4_drive_over_mg, direction, drive_buoyancy_ratio},
+//   the classification (pattern, reason, convection, column_speed_m_s,
+//   Qbar_significance, Qbar_claim), the used estimate's Qbar,
+//   Qbar_std_error, Qbar_plus, Qbar_minus, Qbar_estimator, Qbar_source,
+//   Qbar_block_time_s, Qbar_effective_samples, Qbar_window_too_short,
+//   measured_direction, verdict, flow {estimator name: FlowEntry},
+//   legacy_in_situ_ignored, indices, mass_centres_m,
+//   wall_friction (the summed-friction profile of the wall-force map) and
+//   wall_drive_per_grain (the measured drive per wall grain beside Eq. 4's
+//   terms, and its verdict).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bed_measures.h"
+#include "classify.h"
+#include "flow_rate.h"
+#include "open_trajectory.h"
+#include "segregation.h"
+#include "theory_comparison.h"
+#include "time_window.h"
+#include "wall_drive_measure.h"
+#include "wall_forces.h"
+
+namespace drumseg::analysis {
+
+// One estimate of Q̄ with where it came from ("flow" entries, keyed by name).
+struct FlowEntry {
+  // The estimator (flow_rate.h to_string), or an older drumseg's
+  // mixed-frame "frames (mixed)", "in-situ (mixed)" read from its report.json.
+  std::string name;
+  std::string source;  // "frames" or "in-situ" (empty: an older report.json)
+  FlowRateEstimate estimate;
+  SignificanceClaim claim = SignificanceClaim::not_significant;  // at the classifier's k
+  std::optional<FlowDifference> minus_transport;                 // all but the transport
+  // An in-situ estimate: the span of the stored blocks used, and the
+  // frames' estimate of the same estimator beside it.
+  struct InSitu {
+    double first_time = 0, last_time = 0;
+    long blocks = 0;
+    FlowDifference from_frames;  // the frames' Q̄ and its error
+  };
+  std::optional<InSitu> in_situ;
+  // period-mean-eulerian (period_mean.h): frames per cycle, why no estimate
+  // (empty when there is one), the frames' Eulerian totals minus it.
+  struct Cycles {
+    int frames_per_cycle = 0;
+    std::string unavailable;
+    FlowDifference lab_minus, drum_minus;
+  };
+  std::optional<Cycles> cycles;
+  // This estimate alone against Eq. 4 (judge).
+  theory::Direction direction = theory::Direction::none;
+  Verdict verdict = Verdict::no_convection_measured;
+};
+
+// Sets e's direction (measured_direction when its claim is significant) and
+// verdict (verdict_of that direction, the theory's and the claim).
+void judge(FlowEntry& e, const std::optional<theory::Direction>& theory);
+
+// The summed friction of the wall-force map (wall_forces.h) with the map's
+// source ("wall contacts" or "in-situ") and the periods it spans.
+struct WallFrictionProfile {
+  std::string source;
+  double periods = 0;
+  WallDrive drive;
+};
+
+struct RunRecord {
+  std::string path;
+  FileFormat format = FileFormat::drumseg_hdf5;
+  long grains = 0, heavy = 0, light = 0, frames = 0, window_frames = 0;
+  TimeWindow time;
+  Filling filling;
+  DrumParameters drum;
+  TheoryPrediction theory;                      // Eq. 4 at the measured filling
+  std::string flow_used = "transport";          // the name of the estimate the classifier used
+  std::vector<FlowEntry> flow;                  // in kFlowEstimators order (older mixed ones last)
+  bool legacy_in_situ = false;                  // a format-1 in-situ flow rate was ignored
+  Classification classification;
+  theory::Direction measured_direction = theory::Direction::none;
+  Verdict verdict = Verdict::no_convection_measured;
+  SegregationIndices indices;
+  MassCentres centres{};
+  std::optional<WallFrictionProfile> wall_friction;
+  std::optional<WallDriveMeasure> grain_drive;  // the one analyze used
+  DriveVerdict grain_drive_verdict = DriveVerdict::undecided;
+
+  // The entry of that name, or nullptr.
+  const FlowEntry* flow_entry(const std::string& name) const;
+  // The entry of flow_used; an empty transport entry when there is none.
+  const FlowEntry& used_flow() const;
+  // judge() of every entry with theory.direction.
+  void judge_flow();
+};
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,148 @@
+// What summary.json and report.json share (analysis/run_record.h): analyze()
+// compares with theory once (Eq. 4 at the measured filling, the measured
+// direction, the verdict), summary.json reads back into the same record, and
+// a report.json run entry of the same file carries the same keys with the
+// same values (one serialiser, analysis/json_fields.h).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "analysis/analyze.h"
+#include "analysis/json_fields.h"
+#include "analysis_synthetic.h"
+#include "report/run_data.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace drumseg::analysis;
+using drumseg::theory::Direction;
+
+// A ccw roll at Phi 0.65 and a cw one at 0.9 (drumseg files, the cw one with
+// wall contacts), a layered bed as a dump: Eq. 4 predicts cw at both fillings
+// (mu = 0.28, Gamma = 2.4: zero crossing at Phi = 0.38).
+class RunRecordFiles : public ::testing::Test {
+ protected:
+  static fs::path dir() {
+    static const fs::path d = [] {
+      const fs::path p = fs::temp_directory_path() / ("drumseg_run_record_test_" + std::to_string(::getpid()));
+      fs::create_directories(p);
+      synthetic::Spec ccw;
+      ccw.pattern = synthetic::Pattern::ccw_two_eye;
+      ccw.grains = 300;
+      ccw.Phi = 0.65;
+      synthetic::Trajectory a(ccw);
+      synthetic::write_case(a, (p / "ccw.h5").string(), "ccw073", 0.73, false);
+      synthetic::Spec cw = ccw;
+      cw.pattern = synthetic::Pattern::cw_two_eye;
+      cw.Phi = 0.9;
+      cw.grains = 400;
+      cw.seed = 11;
+      synthetic::Trajectory b(cw);
+      synthetic::write_case(b, (p / "cw.h5").string(), "cw095", 0.95, true);
+      synthetic::Spec bne = ccw;
+      bne.pattern = synthetic::Pattern::bne;
+      bne.Phi = 0.45;
+      bne.grains = 250;
+      bne.seed = 5;
+      synthetic::Trajectory d(bne);
+      synthetic::write_dump(d, (p / "bne.dump").string());
+      return p;
+    }();
+    return d;
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir()); }
+  static std::string file(const char* name) { return (dir() / name).string(); }
+  static AnalysisResult analysed(const char* name) {
+    return analyze_file(file(name), {}, {}, {}, {}, [](const std::string&) {});
+  }
+};
+
+TEST_F(RunRecordFiles, AnalyzeComparesTheMeasuredRollWithEq4) {
+  const AnalysisResult cw = analysed("cw.h5");
+  ASSERT_EQ(cw.classification.label, "cw-two-eye") << cw.classification.reason;
+  EXPECT_DOUBLE_EQ(cw.theory.eq4_over_mg, eq4_at_filling(cw.filling.phi, 0.28, 2.4));
+  EXPECT_LT(cw.theory.eq4_over_mg, 0);
+  EXPECT_EQ(cw.theory.direction, Direction::cw);
+  EXPECT_EQ(cw.measured_direction, Direction::cw);
+  EXPECT_EQ(cw.verdict, Verdict::agree);
+  EXPECT_EQ(cw.drum.densities.source, "file config");
+  EXPECT_DOUBLE_EQ(cw.theory.drive_buoyancy_ratio,
+                   predict_at_filling(cw.filling.phi, cw.filling.Phi, 0.28, 2.4, cw.drum.densities.heavy,
+                                      cw.drum.densities.light)
+                       .drive_buoyancy_ratio);
+  const auto j = to_json(cw);
+  EXPECT_EQ(j["verdict"], "agree");
+  EXPECT_EQ(j["measured_direction"], "cw");
+  EXPECT_EQ(j["theory"]["direction"], "cw");
+
+  const AnalysisResult ccw = analysed("ccw.h5");
+  ASSERT_EQ(ccw.classification.label, "ccw-two-eye") << ccw.classification.reason;
+  EXPECT_EQ(ccw.theory.direction, Direction::cw);
+  EXPECT_EQ(ccw.measured_direction, Direction::ccw);
+  EXPECT_EQ(ccw.verdict, Verdict::disagree);
+
+  // A dump: densities from its mass and radius columns (steel, glass).
+  const AnalysisResult bne = analysed("bne.dump");
+  EXPECT_EQ(bne.classification.label, "bne");
+  EXPECT_EQ(bne.verdict, Verdict::no_convection_measured);
+  EXPECT_EQ(bne.drum.densities.source, "dump mass and radius columns");
+  EXPECT_NEAR(bne.drum.densities.heavy, 7900, 0.01);  // masses written to 10 digits
+  EXPECT_NEAR(bne.drum.densities.light, 2500, 0.01);
+}
+
+TEST_F(RunRecordFiles, SummaryJsonReadsBackIntoTheSameRecord) {
+  for (const char* name : {"cw.h5", "ccw.h5", "bne.dump"}) {
+    const AnalysisResult r = analysed(name);
+    const nlohmann::ordered_json summary = to_json(r);
+    const RunRecord back = nlohmann::json::parse(summary.dump()).get<RunRecord>();
+    const nlohmann::ordered_json written = back;
+    EXPECT_EQ(written.dump(), nlohmann::ordered_json(r.record()).dump()) << name;
+    // summary.json is the record and a few fields of its own.
+    for (const auto& [key, value] : written.items()) EXPECT_EQ(summary.at(key).dump(), value.dump()) << name << " " << key;
+    for (const auto& [key, value] : summary.items()) {
+      if (written.contains(key)) continue;
+      EXPECT_TRUE(key == "steady_state" || key == "thresholds" || key == "wall_map" ||
+                  key == "wall_drive_per_grain_check")
+          << name << " " << key;
+    }
+  }
+  // The wall contacts give both measures of the wall drive.
+  const AnalysisResult cw = analysed("cw.h5");
+  EXPECT_TRUE(to_json(cw).contains("wall_drive_per_grain"));
+  EXPECT_TRUE(to_json(cw).contains("wall_friction"));
+}
+
+TEST_F(RunRecordFiles, AReportRunEntryUsesSummaryJsonsNamesAndValues) {
+  for (const char* name : {"cw.h5", "bne.dump"}) {
+    drumseg::report::ReportOptions o;
+    o.warn = [](const std::string&) {};
+    const nlohmann::ordered_json entry = drumseg::report::collect_run(file(name), o, false).summary;
+    const nlohmann::ordered_json summary =
+        to_json(analyze_file(file(name), o.dump, o.analysis, o.thresholds, {}, [](const std::string&) {}));
+    // The used estimate: the same object in both.
+    ASSERT_EQ(entry["Qbar_estimator"], summary["Qbar_estimator"]);
+    const std::string used = summary["Qbar_estimator"];
+    EXPECT_EQ(entry["flow"][used].dump(), summary["flow"][used].dump()) << name;
+    for (const char* key : {"file", "grains", "time_s", "filling", "mu", "Gamma", "densities_kg_m3", "theory",
+                            "measured_direction", "verdict", "flow", "Qbar", "Qbar_std_error", "pattern",
+                            "indices", "mass_centres_m"}) {
+      ASSERT_TRUE(entry.contains(key) && summary.contains(key)) << name << " " << key;
+      EXPECT_EQ(entry[key].dump(), summary[key].dump()) << name << " " << key;
+    }
+    for (const auto& [key, value] : summary.items()) {
+      if (entry.contains(key)) {
+        EXPECT_EQ(entry[key].dump(), value.dump()) << name << " " << key;
+      }
+    }
+    const bool walls = std::string(name) == "cw.h5";
+    EXPECT_EQ(entry.contains("wall_drive_per_grain"), walls);
+    EXPECT_EQ(summary.contains("wall_drive_per_grain"), walls);
+    EXPECT_EQ(entry.contains("wall_friction"), walls);
+  }
+}
+
+}  // namespace
