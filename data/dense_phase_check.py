@@ -34,6 +34,11 @@ def in_column(x, z):
     return (np.abs(x) < HALF_WIDTH) & (z >= 0.0) & (z < COUNT * L_Z)
 
 
+def se(v):
+    """A standard error; None for "inf" (fewer than 2 blocks)."""
+    return None if v == "inf" else v
+
+
 def drumseg_estimates(path, t_from):
     """drumseg's estimates of [t_from, end]: in-situ and from-frames Eulerian, and the transport."""
     flow = drumseg.analyze(path, from_=t_from)["flow"]
@@ -43,16 +48,16 @@ def drumseg_estimates(path, t_from):
     out = {}
     for name in ("eulerian-lab", "eulerian-drum"):
         e = flow[name]
-        out["in_situ_" + name.replace("-", "_")] = [e["Qbar"], e["std_error"], e["window_too_short"]]
-        out["frames_" + name.split("-")[1]] = [e["from_frames"]["Qbar"], e["from_frames"]["std_error"], None]
+        out["in_situ_" + name.replace("-", "_")] = [e["Qbar"], se(e["std_error"]), e["window_too_short"]]
+        out["frames_" + name.split("-")[1]] = [e["from_frames"]["Qbar"], se(e["from_frames"]["std_error"]), None]
     t = flow["transport"]
-    out["stroboscopic"] = [t["Qbar"], t["std_error"], t["window_too_short"]]
+    out["stroboscopic"] = [t["Qbar"], se(t["std_error"]), t["window_too_short"]]
     pm = flow["period-mean-eulerian"]
     if "unavailable" in pm:
         sys.exit(f"{path}: {pm['unavailable']}")
-    out["period_mean_eulerian"] = [pm["Qbar"], pm["std_error"], pm["window_too_short"]]
+    out["period_mean_eulerian"] = [pm["Qbar"], se(pm["std_error"]), pm["window_too_short"]]
     paired = pm["frames_minus_paired"]["eulerian-drum"]
-    out["frames_drum_minus_period_mean"] = [paired["Qbar"], paired["std_error"], None]
+    out["frames_drum_minus_period_mean"] = [paired["Qbar"], se(paired["std_error"]), None]
     return out
 
 

@@ -9,7 +9,8 @@ one column group per paper case in the report (B, D): drumseg's label, the
 transport Q̄ with its error and claim, how far the run had got, and whether
 label and roll sense are the paper's. A documented reader of drumseg's
 output, not a second analysis: label, Q̄, claim and measured direction come
-from the report.json (runs[].pattern, estimates[], time_s; paper_reference).
+from the report.json (runs[].pattern, flow.transport (an older report.json:
+estimates[]), time_s; paper_reference).
 """
 import json
 import sys
@@ -21,7 +22,9 @@ SET_KEYS = [("light.diameter", "d [mm]", lambda v: f"{1000 * float(v):.1f}"),
 
 
 def transport(run):
-    return next(e for e in run["estimates"] if e["name"] == "transport")
+    if "flow" in run:
+        return run["flow"]["transport"]
+    return next(e for e in run["estimates"] if e["name"] == "transport")  # an older report.json
 
 
 def cell(run, paper):
@@ -29,7 +32,8 @@ def cell(run, paper):
     sense = t["direction"] if t["claim"] == "significant" else "none"
     same = run["pattern"] == paper["pattern"] and sense == paper["convection"]
     ran = run["time_s"]["last"]
-    return (f"{run['pattern']}, {t['Qbar']:+.1f} ± {t['std_error']:.1f} ({t['claim']}), "
+    se = "∞" if t["std_error"] == "inf" else f"{t['std_error']:.1f}"
+    return (f"{run['pattern']}, {t['Qbar']:+.1f} ± {se} ({t['claim']}), "
             f"Φ {run.get('filling', run)['Phi_measured']:.2f}, N {run['grains']['heavy'] + run['grains']['light']}, "
             f"{ran:.0f} s{' — **as the paper**' if same else ''}")
 

@@ -39,9 +39,14 @@ import drumseg  # PYTHONPATH=build/python
 COUNT, HALF_WIDTH, L_Z = (drumseg.flow_boxes[k] for k in ("count", "half_width_m", "height_m"))
 
 
+def std_error(e):
+    """An estimate's standard error; None for "inf" (fewer than 2 blocks)."""
+    return None if e.get("std_error") == "inf" else e.get("std_error")
+
+
 def triple(e):
     """[Q̄, se, window too short] of one of drumseg's estimates."""
-    return [e["Qbar"], e["std_error"], e["window_too_short"]]
+    return [e["Qbar"], std_error(e), e["window_too_short"]]
 
 
 def estimators(path, t_from, t_to):
@@ -64,10 +69,11 @@ OLD_NAMES = {"eulerian-lab": "in-situ", "transport": "stroboscopic"}
 
 
 def estimate(run, name):
+    flow = run["flow"] if "flow" in run else {e["name"]: e for e in run.get("estimates", [])}
     for wanted in (name, OLD_NAMES.get(name)):
-        for e in run.get("estimates", []):
-            if e.get("name") == wanted:
-                return [e.get("Qbar"), e.get("std_error"), e.get("claim") == "window too short"]
+        if wanted in flow:
+            e = flow[wanted]
+            return [e.get("Qbar"), std_error(e), e.get("claim") == "window too short"]
     return [None, None, False]
 
 

@@ -20,8 +20,8 @@ verdict against Eq. 4, the averaging window and the time to result.
 A documented reader of drumseg's output, not a second analysis: every claim
 and verdict comes from the report.json (runs[]: grains, filling.Phi_nominal,
 filling.Phi_measured (an older report.json: both at the top), mu, pattern, theory.direction, verdict, time_s, parameters,
-and per estimate estimates[]: name, Qbar, std_error, claim, direction and
-verdict, the
+and per estimate flow{name: ...} (an older report.json: estimates[] with a
+name): Qbar, std_error ("inf" below 2 blocks), claim, direction and verdict, the
 rules of analysis/significance.h and analysis/theory_comparison.h). A
 report.json of a drumseg older than the per-estimate claims and verdicts is
 refused: rebuild it with `drumseg report OLD/report.json --out DIR`, which
@@ -40,7 +40,7 @@ import sys
 def pm(q, se):
     if q is None:
         return "n/a"
-    if se is None or not math.isfinite(se):
+    if se is None or se == "inf" or not math.isfinite(se):  # "inf": fewer than 2 blocks
         return f"{q:+.1f} (no error: < 2 blocks)"
     return f"{q:+.1f} ± {se:.1f}"
 
@@ -48,16 +48,21 @@ def pm(q, se):
 OLD_NAMES = {"eulerian-lab": "in-situ", "transport": "stroboscopic"}
 
 
+def flow_of(run):
+    """The run's estimates by name: "flow", or an older report.json's "estimates" list."""
+    return run["flow"] if "flow" in run else {e["name"]: e for e in run.get("estimates", [])}
+
+
 def estimate(run, name):
     """Qbar, std_error, the sense it shows and its verdict (Nones when the run has none)."""
     for wanted in (name, OLD_NAMES.get(name)):
-        for e in run.get("estimates", []):
-            if e.get("name") == wanted:
-                if not all(k in e for k in ("claim", "direction", "verdict")):
-                    sys.exit(f'{run["file"]}: report.json without per-estimate claims and verdicts; '
-                             "rebuild it with drumseg report OLD/report.json --out DIR")
-                shown = e["claim"] if e["claim"] == "window too short" else e["direction"]
-                return e.get("Qbar"), e.get("std_error"), shown, e["verdict"]
+        e = flow_of(run).get(wanted)
+        if e is not None:
+            if not all(k in e for k in ("claim", "direction", "verdict")):
+                sys.exit(f'{run["file"]}: report.json without per-estimate claims and verdicts; '
+                         "rebuild it with drumseg report OLD/report.json --out DIR")
+            shown = e["claim"] if e["claim"] == "window too short" else e["direction"]
+            return e.get("Qbar"), e.get("std_error"), shown, e["verdict"]
     return None, None, "none", "n/a"
 
 

@@ -39,7 +39,7 @@ def main():
 
     t, z_heavy, z_light = mass_centres(args.file, **options)
     label = drumseg.classify(args.file, **options)
-    start, end = label["window_s"]
+    start, end = label["time_s"]["from"], label["time_s"]["to"]
 
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.axvspan(start, end, color="0.9", label="averaging window")
