@@ -111,7 +111,7 @@ TEST(RunMetadata, AnalyzeUsesTheMetadataItIsHanded) {
   auto frames = open_frames(path, DumpOptions{}, [](const std::string&) {});
   const AnalysisResult r = analyze(*frames, nullptr, m, AnalysisOptions{});
   EXPECT_EQ(r.format, FileFormat::drumseg_hdf5);
-  EXPECT_DOUBLE_EQ(r.mu, 0.41);
+  EXPECT_DOUBLE_EQ(r.drum.mu, 0.41);
   EXPECT_DOUBLE_EQ(r.nominal_Phi, 0.6);
   EXPECT_EQ(r.nominal_Phi_source, "case.nominal_Phi");
   ASSERT_TRUE(r.in_situ_lab.has_value());

@@ -19,10 +19,13 @@ RunSummary run_at(double nominal_Phi, const std::string& label, Direction measur
   r.filling.nominal_Phi = nominal_Phi;
   r.filling.Phi = nominal_Phi + 0.01;
   r.classification.label = label;
-  r.used.qbar = measured == Direction::ccw ? -20 : measured == Direction::cw ? 20 : 1;
-  r.used.se = 4;
-  r.classification.significance = std::abs(r.used.qbar) / r.used.se;
-  r.used.kind = EstimateKind::transport;
+  drumseg::analysis::FlowEntry used;
+  used.name = "transport";
+  used.estimate.q_bar = measured == Direction::ccw ? -20 : measured == Direction::cw ? 20 : 1;
+  used.estimate.std_error = 4;
+  r.flow = {used};
+  r.flow_used = "transport";
+  r.classification.significance = std::abs(used.estimate.q_bar) / used.estimate.std_error;
   r.measured_direction = measured;
   r.theory.direction = theory;
   r.theory.eq4_over_mg = theory == Direction::ccw ? 0.1 : -0.1;
