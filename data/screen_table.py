@@ -9,10 +9,11 @@ one column group per paper case in the report (B, D): drumseg's label, the
 transport Q̄ with its error and claim, how far the run had got, and whether
 label and roll sense are the paper's. A documented reader of drumseg's
 output, not a second analysis: label, Q̄, claim and measured direction come
-from the report.json (runs[].pattern, estimates[], time_s; paper_reference),
-and "as the paper" is its paper_match (analysis::paper_match: the label is
-the paper's and so is the measured roll sense). A report.json older than
-paper_match is refused: rebuild it with `drumseg report OLD/report.json --out DIR`.
+from the report.json (runs[].pattern, flow.transport (an older report.json:
+estimates[]), time_s; paper_reference), and "as the paper" is its
+paper_match (analysis::paper_match: the label is the paper's and so is the
+measured roll sense). A report.json older than paper_match is refused:
+rebuild it with `drumseg report OLD/report.json --out DIR`.
 """
 import json
 import sys
@@ -24,14 +25,17 @@ SET_KEYS = [("light.diameter", "d [mm]", lambda v: f"{1000 * float(v):.1f}"),
 
 
 def transport(run):
-    return next(e for e in run["estimates"] if e["name"] == "transport")
+    if "flow" in run:
+        return run["flow"]["transport"]
+    return next(e for e in run["estimates"] if e["name"] == "transport")  # an older report.json
 
 
 def cell(run, match):
     t = transport(run)
     same = match["pattern"] and match["roll"]
     ran = run["time_s"]["last"]
-    return (f"{run['pattern']}, {t['Qbar']:+.1f} ± {t['std_error']:.1f} ({t['claim']}), "
+    se = "∞" if t["std_error"] == "inf" else f"{t['std_error']:.1f}"
+    return (f"{run['pattern']}, {t['Qbar']:+.1f} ± {se} ({t['claim']}), "
             f"Φ {run.get('filling', run)['Phi_measured']:.2f}, N {run['grains']['heavy'] + run['grains']['light']}, "
             f"{ran:.0f} s{' — **as the paper**' if same else ''}")
 
