@@ -1,12 +1,13 @@
 // Statistical agreement of two builds of the DEM (bench/README.md): the
 // drum-2400 workload (drum_bench.cpp's), filled and settled from each seed,
-// then `--time` s of vibration on one thread; prints per seed the mean
+// then `--time` s of vibration on `--threads` threads (default 1; the fill
+// is on one thread whatever the count, so a seed's bed is the same); prints per seed the mean
 // kinetic energy and the mean heights z_h, z_l of the heavy and light mass
 // centres (drum frame), sampled every 100 steps over the whole run. Built
 // from two versions of sim/, the same seeds give statistically independent
 // runs (the last-bit differences grow), so the seeds' spread is the error bar.
 //
-//   build/bench/drum_agreement [--time 2] [--seeds 1,2,3]
+//   build/bench/drum_agreement [--time 2] [--seeds 1,2,3] [--threads 1]
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -22,6 +23,7 @@ using namespace drumseg::sim;
 int main(int argc, char** argv) {
   double sim_time = 2.0;
   std::vector<unsigned long> seeds{1, 2, 3};
+  int threads = 1;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--time")) {
       sim_time = std::stod(argv[i + 1]);
@@ -29,8 +31,10 @@ int main(int argc, char** argv) {
       seeds.clear();
       std::stringstream s(argv[i + 1]);
       for (std::string t; std::getline(s, t, ',');) seeds.push_back(std::stoul(t));
+    } else if (!std::strcmp(argv[i], "--threads")) {
+      threads = std::stoi(argv[i + 1]);
     } else {
-      std::fprintf(stderr, "usage: drum_agreement [--time S] [--seeds 1,2,3]\n");
+      std::fprintf(stderr, "usage: drum_agreement [--time S] [--seeds 1,2,3] [--threads N]\n");
       return 2;
     }
   }
@@ -45,8 +49,10 @@ int main(int argc, char** argv) {
   const long steps = std::lround(sim_time / c.dt), every = 100;
   for (const unsigned long seed : seeds) {
     c.seed = seed;
-    Simulation sim(c, 1);
-    pour_and_settle(sim);
+    Simulation fill(c, 1);
+    pour_and_settle(fill);
+    Simulation sim(c, threads);
+    sim.restore(fill.save());
     sim.start_vibration();
     double ke = 0, zh = 0, zl = 0;
     long samples = 0;
