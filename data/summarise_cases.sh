@@ -33,7 +33,9 @@ for run in "$work"/*.h5; do
   echo "$name: $("$py" -c '
 import json, sys
 r = json.load(open(sys.argv[1]))[0]
-print(r["pattern"], "transport Q̄ = %+.1f ± %.1f s⁻¹ (%s)" % (r["Qbar"], r["Qbar_std_error"], r["Qbar_claim"]))' "$dest/$name.classify.json")"
+se = r["Qbar_std_error"]
+se = "∞" if se in ("inf", None) else "%.1f" % se  # an infinite error is written "inf"
+print(r["pattern"], "transport Q̄ = %+.1f ± %s s⁻¹ (%s)" % (r["Qbar"], se, r["Qbar_claim"]))' "$dest/$name.classify.json")"
 done
 if [ ${#complete_runs[@]} -gt 0 ]; then
   "$exe" report "${complete_runs[@]}" --out "$out/report" --force --quiet
