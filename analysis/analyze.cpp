@@ -7,6 +7,7 @@
 
 #include "json_fields.h"
 #include "theory/geometry.h"
+#include "theory/paper_parameters.h"
 #include "theory/wall_drive.h"
 
 namespace drumseg::analysis {
@@ -79,7 +80,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
                                 "] s is empty (to before from)");
 
   r.drum.mu = o.wall_friction;
-  if (std::isnan(r.drum.mu)) r.drum.mu = std::isnan(run.wall_friction) ? 0.28 : run.wall_friction;
+  if (std::isnan(r.drum.mu)) r.drum.mu = std::isnan(run.wall_friction) ? theory::kDefaultFriction : run.wall_friction;
   r.nominal_Phi = nominal_filling_fraction(grains.radius, drum.radius, drum.thickness, o.packing);
   r.nominal_Phi_source = "grain volume";
   if (!std::isnan(run.nominal_Phi)) {

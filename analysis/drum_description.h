@@ -14,30 +14,32 @@
 // Lab vertical velocity v_z,lab = v_z,drum + z_vib'(t). SI units; the
 // phase psi = (2 pi f t + psi0) mod 2 pi lies in [0, 2 pi).
 //
-// Defaults: the paper's drum (R = 0.05, T = 0.02, f = 20 Hz, Gamma = 2.4,
-// g = 9.8), axis along y, bottom at z = 0 and front plate at y = 0 at rest,
-// lab frame, psi0 = 0. An INI file (`--drum FILE`) holds `key = value` lines
+// Defaults: the paper's drum (theory/paper_parameters.h), axis along y,
+// bottom at z = 0 and front plate at y = 0 at rest, lab frame, psi0 = 0. An INI file (`--drum FILE`) holds `key = value` lines
 // with the keys of set_drum_key (an optional [drum] section header and
 // #/; comments are allowed).
 #pragma once
 
 #include <string>
 
+#include "theory/paper_parameters.h"
+#include "theory/wall_drive.h"
+
 namespace drumseg::analysis {
 
 struct DrumDescription {
   double centre_x = 0.0;    // [m] file coordinates of the drum centre at rest
-  double centre_y = 0.01;   // [m]
-  double centre_z = 0.05;   // [m]
-  double radius = 0.05;     // R [m]
-  double thickness = 0.02;  // T_c [m]
+  double centre_y = 0.5 * theory::kPaperDrumThickness;  // [m]
+  double centre_z = theory::kPaperDrumRadius;  // [m]: bottom at z = 0
+  double radius = theory::kPaperDrumRadius;  // R [m]
+  double thickness = theory::kPaperDrumThickness;  // T_c [m]
   char axis = 'y';          // 'y' or 'x': the file axis the drum axis lies along
   bool lab_frame = true;    // file coordinates move with the drum (lab) or not
-  double frequency = 20.0;  // f [Hz]
-  double gamma = 2.4;       // Gamma = A (2 pi f)^2 / g
-  double g = 9.8;           // [m/s^2]
+  double frequency = theory::kPaperFrequency;  // f [Hz]
+  double gamma = theory::kPaperGamma;  // Gamma = A (2 pi f)^2 / g
+  double g = theory::kStandardGravity;  // [m/s^2]
   double phase0 = 0.0;      // psi0 [rad]
-  double grain_diameter = 0.004;  // [m] used when a dump has no radius/diameter column
+  double grain_diameter = theory::kGrainDiameter;  // [m] used when a dump has no radius/diameter column
 
   double omega() const;                  // 2 pi f
   double amplitude() const;              // A

@@ -1,8 +1,8 @@
 // JSON both ways, field by field, for drumseg's output files (summary.json,
 // report.json, sweep.json): every analysis struct they carry has its
 // to_json / from_json here, and the files are composed of them (one set of
-// names, run_record.h). Written: NaN as null, an infinite standard error (or
-// any +infinity) as "inf", in every file.
+// names, run_record.h). Written: NaN as null, an infinite standard error as
+// "inf" (json_se; other infinite numbers as null), in every file.
 // Read: a missing required field or a field of the wrong type throws
 // FieldError naming the field's path, e.g.
 //   time_s.first: expected a number, got string

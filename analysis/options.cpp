@@ -4,6 +4,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "theory/paper_parameters.h"
+
 namespace drumseg::analysis {
 
 namespace po = boost::program_options;
@@ -33,22 +35,25 @@ std::vector<long> parse_id_list(const std::string& key, const std::string& text)
 const OptionTable& reader_table() {
   // The drum keys are checked by the drum description (drum_description.h),
   // after the --drum file and these options are merged.
+  const DrumDescription d;
+  const auto dflt = [](double v) { return " (default " + number_text(v) + ")"; };
   static const OptionTable table = {
       open_above(open_below(real("dt", 0, 1e3, "", "seconds per timestep, for dumps without ITEM: TIME"))),
       text("heavy-types", "atom types of the heavy grains, comma list (others: light)"),
       text("light-types", "atom types of the light grains, comma list (others: heavy)"),
       text("drum", "INI file describing the drum (keys: centre, radius, thickness, axis, "
                    "frame, frequency, gamma, g, phase0, grain_diameter)"),
-      text("drum-centre", "drum centre x,y,z at rest [m] (default 0,0.01,0.05: bottom at z = 0)"),
-      real("drum-radius", -kInf, kInf, "", "drum radius R [m] (default 0.05)"),
-      real("drum-thickness", -kInf, kInf, "", "drum thickness T_c [m] (default 0.02)"),
+      text("drum-centre", "drum centre x,y,z at rest [m] (default " + numbers_text({d.centre_x, d.centre_y, d.centre_z}) +
+                              ": bottom at z = 0)"),
+      real("drum-radius", -kInf, kInf, "", "drum radius R [m]" + dflt(d.radius)),
+      real("drum-thickness", -kInf, kInf, "", "drum thickness T_c [m]" + dflt(d.thickness)),
       text("drum-axis", "file axis along the drum axis: y (default) or x"),
       text("frame", "dump coordinates: lab (default; drum moves A sin(2 pi f t + psi0)) or drum"),
-      real("frequency", -kInf, kInf, "", "vibration frequency f [Hz] (default 20)"),
-      real("gamma", -kInf, kInf, "", "Gamma = A (2 pi f)^2 / g (default 2.4)"),
-      real("g", -kInf, kInf, "", "gravitational acceleration [m/s^2] (default 9.8)"),
-      real("phase0", -kInf, kInf, "", "vibration phase psi0 at t = 0 [rad] (default 0)"),
-      real("grain-diameter", -kInf, kInf, "", "grain diameter [m] when a dump has no radius column (default 0.004)"),
+      real("frequency", -kInf, kInf, "", "vibration frequency f [Hz]" + dflt(d.frequency)),
+      real("gamma", -kInf, kInf, "", "Gamma = A (2 pi f)^2 / g" + dflt(d.gamma)),
+      real("g", -kInf, kInf, "", "gravitational acceleration [m/s^2]" + dflt(d.g)),
+      real("phase0", -kInf, kInf, "", "vibration phase psi0 at t = 0 [rad]" + dflt(d.phase0)),
+      real("grain-diameter", -kInf, kInf, "", "grain diameter [m] when a dump has no radius column" + dflt(d.grain_diameter)),
   };
   return table;
 }
@@ -115,7 +120,7 @@ const OptionTable& analysis_table() {
                 "fewest blocks at the plateau of the standard error's blocking scan (fewer: window too short)"),
         integer("theta-bins", 1, 10000, number_text(d.theta_bins), "wall-force map bins in theta"),
         integer("phase-bins", 1, 10000, number_text(d.phase_bins), "wall-force map bins in phase"),
-        real("mu", 0, 10, "", "grain-wall friction for Eq. 4 (default: the file's, else 0.28)"),
+        real("mu", 0, 10, "", "grain-wall friction for Eq. 4 (default: the file's, else " + number_text(theory::kDefaultFriction) + ")"),
     };
   }();
   return table;

@@ -23,10 +23,12 @@
 
 #include <vector>
 
+#include "theory/paper_parameters.h"
+
 namespace drumseg::analysis {
 
 struct SegregationGeometry {
-  double drum_radius = 0.05;      // R [m]
+  double drum_radius = theory::kPaperDrumRadius;  // R [m]
   double axis_half_width = 0.2;   // a / R
   double lobe_outer = 0.7;        // b / R
   double wall_band = 1.5;         // in grain diameters

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "theory/buoyancy.h"
+#include "theory/paper_parameters.h"
 
 namespace drumseg::analysis {
 
@@ -48,7 +49,7 @@ Densities densities_of(const GrainTable& grains, const RunMetadata& run) {
     mass[grains.species[k] == kHeavy] += grains.mass[k];
   }
   if (masses && vol[0] > 0 && vol[1] > 0) return {mass[1] / vol[1], mass[0] / vol[0], "dump mass and radius columns"};
-  return {7900, 2500, "assumed steel/glass (the dump has no mass column)"};
+  return {theory::kSteelDensity, theory::kGlassDensity, "assumed steel/glass (the dump has no mass column)"};
 }
 
 double eq4_at_filling(double phi, double mu, double gamma) {

@@ -85,7 +85,8 @@ int plot_fig8b(const Args& args) {
   const std::string out = vm["out"].as<std::string>();
   check_out("fig8b", out, given(vm, "force"));
   const std::vector<double> mus = numbers_value(vm, table, "mu");
-  if (mus.empty() || mus.size() > 6) throw UsageError("mu: give 1 to 6 values");
+  if (mus.empty() || mus.size() > plots::kFig8bMaxCurves)
+    throw UsageError("mu: give 1 to " + std::to_string(plots::kFig8bMaxCurves) + " values");
   const double gamma = vm["gamma"].as<double>();
   plots::plot_fig8b(out, mus, gamma);
   std::cout << "wrote " << out << "\n";

@@ -25,6 +25,7 @@
 #include "report/write_report.h"
 #include "run_support.h"
 #include "shipped_states.h"
+#include "theory/table.h"
 
 #ifndef DRUMSEG_SOURCE_DIR
 #define DRUMSEG_SOURCE_DIR "."
@@ -137,7 +138,7 @@ std::optional<Settings> parse_settings(const Args& args) {
       real("duration", 0.05, 1e5, analysis::number_text(s.duration), "simulated seconds per case (default run)"),
       real("average-from", 0.0, 1e5, analysis::number_text(s.average_from),
            "start of the in-situ averages [s] (--from-scratch)"),
-      real("mu", 0.0, 10.0, analysis::number_text(s.mu), "friction coefficient, grain-grain and grain-wall"),
+      real("mu", theory::kMuRange.lo, theory::kMuRange.hi, analysis::number_text(s.mu), "friction coefficient, grain-grain and grain-wall"),
       integer("jobs", 1, 64, std::to_string(s.jobs), "cases run side by side (default: the cores, up to 4)"),
       integer("threads", 1, 1024, std::to_string(s.threads), "OpenMP threads per case"),
       flag("force", "rerun every case, overwriting earlier runs"),

@@ -30,6 +30,7 @@
 #include "run_support.h"
 #include "sim/trajectory_reader.h"
 #include "theory/paper_parameters.h"
+#include "theory/table.h"
 
 namespace drumseg::app {
 
@@ -134,7 +135,7 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
   const OptionTable table = {
       text("out,o", "output directory (required)"),
       numbers("Phi", 0.05, 0.99, "0.3:0.98:0.05", "target filling fractions: a,b,c or start:stop:step"),
-      numbers("mu", 0.0, 10.0, analysis::numbers_text({theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()}),
+      numbers("mu", theory::kMuRange.lo, theory::kMuRange.hi, analysis::numbers_text({theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()}),
               "friction coefficients"),
       real("duration", 0.05, 1e5, "4", "simulated seconds per run"),
       real("average-from", 0.0, 1e5, "1", "start of the averages [s], before --duration"),

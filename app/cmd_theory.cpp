@@ -26,7 +26,6 @@
 namespace drumseg::app {
 namespace {
 
-constexpr size_t kMaxPlottedMus = 6;
 
 struct TheoryOptions {
   theory::TableSpec spec;        // the table's values; spec.mu: the first --mu
@@ -61,6 +60,7 @@ OptionTable theory_table() {
       in_range("g", kGravityRange, d.g, "gravitational acceleration [m/s^2]"),
       flag("json", "print one JSON object instead of the table"),
       text("plot", "write Fig. 8b to this file (.png, .pdf or .svg)"),
+      flag("force", "overwrite an existing --plot file"),
   };
 }
 
@@ -95,8 +95,9 @@ TheoryOptions read_options(const po::variables_map& vm, const OptionTable& table
     } catch (const std::invalid_argument& e) {
       throw UsageError(std::string("plot: ") + e.what());
     }
-    if (!o.mus_defaulted && o.mus.size() > kMaxPlottedMus)
-      throw UsageError("mu: --plot draws at most " + std::to_string(kMaxPlottedMus) + " values, got " +
+    check_output_file(o.plot, given(vm, "force"));
+    if (!o.mus_defaulted && o.mus.size() > plots::kFig8bMaxCurves)
+      throw UsageError("mu: --plot draws at most " + std::to_string(plots::kFig8bMaxCurves) + " values, got " +
                        std::to_string(o.mus.size()));
   }
   return o;

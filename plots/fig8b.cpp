@@ -23,8 +23,8 @@ struct Marker {
 
 // gnuplot point types: squares, circles, up triangles, down triangles,
 // diamonds, pentagons (open, filled).
-constexpr std::array<Marker, 6> kMarkers{{{4, 5}, {6, 7}, {8, 9}, {10, 11}, {12, 13}, {14, 15}}};
-constexpr std::array<const char*, 6> kColours{"#1f5fa8", "#c0392b", "#2e8b57",
+constexpr std::array<Marker, kFig8bMaxCurves> kMarkers{{{4, 5}, {6, 7}, {8, 9}, {10, 11}, {12, 13}, {14, 15}}};
+constexpr std::array<const char*, kFig8bMaxCurves> kColours{"#1f5fa8", "#c0392b", "#2e8b57",
                                               "#8e44ad", "#d35400", "#555555"};
 
 constexpr double kDegree = std::numbers::pi / 180.0;

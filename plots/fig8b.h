@@ -8,13 +8,17 @@
 // zero_crossing_angles, labelled with phi* and Phi*) are drawn.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace drumseg::plots {
 
-// Renders Fig. 8b to `path` (.png, .pdf or .svg, see terminal.h). mus: 1 to 6
-// values, each >= 0; gamma > 0. Throws std::invalid_argument on bad input and
+// The most curves (values of mu) one Fig. 8b draws.
+inline constexpr std::size_t kFig8bMaxCurves = 6;
+
+// Renders Fig. 8b to `path` (.png, .pdf or .svg, see terminal.h). mus: 1 to
+// kFig8bMaxCurves values, each >= 0; gamma > 0. Throws std::invalid_argument on bad input and
 // std::runtime_error if gnuplot fails to write the file.
 void plot_fig8b(const std::string& path, const std::vector<double>& mus, double gamma);
 

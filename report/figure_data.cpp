@@ -9,6 +9,7 @@
 
 #include "json_numbers.h"
 #include "thin.h"
+#include "theory/paper_parameters.h"
 
 namespace drumseg::report {
 
@@ -103,7 +104,7 @@ namespace {
 RunData figure_data_from_json(const nlohmann::json& j, RunSummary summary) {
   RunData d;
   d.summary = std::move(summary);
-  d.drum_radius = j.value("drum_radius_m", 0.05);
+  d.drum_radius = j.value("drum_radius_m", theory::kPaperDrumRadius);
   const auto& f = j.at("last_frame");
   d.last_frame.title = f.value("title", "");
   d.last_frame.x = doubles_of(f, "x");

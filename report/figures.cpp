@@ -100,7 +100,7 @@ void fig6(FigureWriter& figs, const std::vector<RunData>& data) {
 void fig8b(FigureWriter& figs, const std::vector<RunSummary>& summaries) {
   std::vector<double> mus(theory::kPaperFrictions.begin(), theory::kPaperFrictions.end());  // the paper's, then the runs'
   for (const auto& s : summaries)
-    if (std::none_of(mus.begin(), mus.end(), [&](double m) { return mu_key(m) == mu_key(s.drum.mu); }) && mus.size() < 6)
+    if (std::none_of(mus.begin(), mus.end(), [&](double m) { return mu_key(m) == mu_key(s.drum.mu); }) && mus.size() < plots::kFig8bMaxCurves)
       mus.push_back(s.drum.mu);
   std::sort(mus.begin(), mus.end());
   const double gamma = summaries.front().drum.gamma;
@@ -166,7 +166,7 @@ std::vector<Figure> draw_figures(const fs::path& out_dir, const std::vector<RunD
                                  const std::vector<RunSummary>& summaries, const ReportOptions& o,
                                  const std::function<void(const std::string&)>& warn) {
   FigureWriter figs(out_dir, warn);
-  const double R = data.empty() ? 0.05 : data.front().drum_radius;
+  const double R = data.empty() ? theory::kPaperDrumRadius : data.front().drum_radius;
   fig3b(figs, data, R);
   fig5(figs, data, R);
   fig6(figs, data);

@@ -16,6 +16,7 @@
 #include "plots/fig6.h"
 #include "plots/fig9.h"
 #include "run_summary.h"
+#include "theory/paper_parameters.h"
 
 namespace drumseg::report {
 
@@ -43,7 +44,7 @@ struct RunData {
   int box_bottom = 0, box_middle = 0, box_top = 0;
   std::optional<plots::WallForceMap> wall_map;  // theta, phase bins >= 2
   std::vector<plots::Snapshot> animation;
-  double drum_radius = 0.05;
+  double drum_radius = theory::kPaperDrumRadius;
 };
 
 // Analyses one trajectory; animation frames only when `with_animation`.

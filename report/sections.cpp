@@ -229,7 +229,7 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs) {
            " blocks, " + num(r.grain_drive->mean_contacts, 1) + " right-half wall contacts per step)");
     const theory::Direction measured_dir =
         std::isfinite(r.grain_drive->total) ? theory::direction_of(r.grain_drive->total) : theory::Direction::none;
-    const double eq4_total = r.grain_drive->eq4.lift + r.grain_drive->eq4.push + r.grain_drive->eq4.gravity;
+    const double eq4_total = r.grain_drive->eq4.total();
     doc.para("Measured total = " + pm(r.grain_drive->total, r.grain_drive->total_error) + " (" + direction_words(measured_dir) +
              "); Eq. 4 at φ = " + num(r.filling.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
              direction_words(r.theory.direction) + "): " +
@@ -392,12 +392,11 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
       rows.push_back(row(own));
       rows.push_back(row(peer));
       const bool same_sign = own.measured_direction == peer.measured_direction;
-      // Transport sense: Q̄ < 0 ccw, > 0 cw, when significant
-      // (analysis/significance.h); "window too short" when it cannot say.
+      // The transport's judged sense (analysis::judge); "window too short" when it cannot say.
       auto strobe_sense = [](const RunSummary& r) {
         if (const analysis::FlowEntry* e = r.flow_entry("transport")) {
-          if (e->claim == analysis::SignificanceClaim::significant) return std::string(e->estimate.q_bar < 0 ? "ccw" : "cw");
           if (e->claim == analysis::SignificanceClaim::window_too_short) return std::string(analysis::to_string(e->claim));
+          return std::string(theory::to_string(e->direction));
         }
         return std::string("none");
       };

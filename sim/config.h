@@ -29,10 +29,10 @@ struct SimConfig {
   double target_phi = -1.0;    // fill to this measured Phi (choosing N, 1:1); < 0: use the counts
   // [drum]
   double drum_radius = theory::kPaperDrumRadius;  // R [m]
-  double drum_thickness = 0.02;  // T_c [m]
+  double drum_thickness = theory::kPaperDrumThickness;  // T_c [m]
   // [vibration]
-  double frequency = 20.0;  // f [Hz]
-  double gamma = 2.4;       // Gamma = A (2 pi f)^2 / g
+  double frequency = theory::kPaperFrequency;  // f [Hz]
+  double gamma = theory::kPaperGamma;  // Gamma = A (2 pi f)^2 / g
   double g = theory::kStandardGravity;  // [m/s^2]
   // [grains]: species 0 = light (glass), 1 = heavy (steel)
   SpeciesConfig light{1200, theory::kGrainDiameter, theory::kGlassDensity, {1e7, 0.22}};
@@ -43,7 +43,7 @@ struct SimConfig {
   Material plate{-1.0, -1.0};
   // [contact]
   double restitution = 0.9;
-  double friction = 0.28;        // grain-grain
+  double friction = theory::kDefaultFriction;  // grain-grain
   double wall_friction = -1.0;   // grain-rim; < 0: same as friction
   double plate_friction = -1.0;  // grain-plate; < 0: same as the grain-rim friction
   int limit_damping = 0;         // 1: F_n >= 0, no attraction at the end of a contact

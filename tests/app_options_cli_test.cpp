@@ -100,6 +100,7 @@ TEST(OptionsCli, EveryCommandRefusesAnExistingOutputWithoutForce) {
   } cases[] = {
       {"state " + run.string() + " --out " + h5.string(), "output " + h5.string() + " " + file_rule},
       {"plot fig8b --out " + png.string(), "output " + png.string() + " " + file_rule},
+      {"theory --plot " + png.string(), "output " + png.string() + " " + file_rule},
       {"plot fig3b --out " + png.string() + " " + run.string(), "output " + png.string() + " " + file_rule},
       {"plot animation --out " + gif.string() + " " + run.string(), "output " + gif.string() + " " + file_rule},
       {"export lammps --quiet --out " + deck.string(), "output " + (deck / "drum.in").string() + " " + file_rule},
