@@ -278,7 +278,7 @@ const WallDriveMeasure* used_wall_drive(const AnalysisResult& r) {
 
 FlowEntry AnalysisResult::flow_entry(FlowEstimator e) const {
   FlowEntry x;
-  x.name = to_string(e);
+  x.estimator = e;
   x.source = flow_source(e);
   x.estimate = flow(e);
   x.claim = significance_claim(x.estimate.q_bar, x.estimate.std_error, x.estimate.window_too_short,
@@ -310,7 +310,7 @@ RunRecord AnalysisResult::record() const {
   s.filling = filling_summary();
   s.drum = drum;
   s.theory = theory;
-  s.flow_used = to_string(flow_used);
+  s.flow_used = flow_used;
   for (const FlowEstimator e : kFlowEstimators) s.flow.push_back(flow_entry(e));
   s.legacy_in_situ = legacy_in_situ;
   s.classification = classification;

@@ -191,20 +191,25 @@ auto within(const nlohmann::json& j, const char* key, F read) {
   }
 }
 
-// The order entries are kept in: today's estimators (kFlowEstimators), then
-// an older drumseg's mixed ones. (A JSON object read back has lost its order.)
-int entry_rank(const std::string& name) {
+// The order entries are kept in: kFlowEstimators'. (A JSON object read back
+// has lost its order.)
+int entry_rank(const FlowEntry& e) {
   int k = 0;
-  for (const FlowEstimator e : kFlowEstimators) {
-    if (name == to_string(e)) return k;
+  for (const FlowEstimator x : kFlowEstimators) {
+    if (x == e.estimator) return k;
     ++k;
   }
-  return name == "frames (mixed)" ? k : k + 1;
+  return k;
 }
 
-FlowEntry named_entry(const nlohmann::json& v, const std::string& name) {
+void sort_entries(std::vector<FlowEntry>& entries) {
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const FlowEntry& a, const FlowEntry& b) { return entry_rank(a) < entry_rank(b); });
+}
+
+FlowEntry entry_of(const nlohmann::json& v, FlowEstimator estimator) {
   FlowEntry e = v.get<FlowEntry>();
-  e.name = name;
+  e.estimator = estimator;
   return e;
 }
 
@@ -301,19 +306,20 @@ void from_json(const nlohmann::json& j, FlowEntry& e) {
   }
 }
 
-std::string estimate_name_from(const std::string& text) {
-  if (flow_estimator_from(text) || text == "frames (mixed)" || text == "in-situ (mixed)") return text;
-  // An older drumseg's names of the same estimates.
-  if (text == "stroboscopic") return "transport";
-  if (text == "frames") return "frames (mixed)";
-  if (text == "in-situ") return "in-situ (mixed)";
-  throw std::invalid_argument("\"" + text + "\" is not one of transport, eulerian-lab, eulerian-drum, period-mean-eulerian, "
-                              "frames (mixed), in-situ (mixed) (or an older stroboscopic, frames, in-situ)");
+std::optional<FlowEstimator> estimator_of_entry(const std::string& text) {
+  if (const auto e = flow_estimator_from(text)) return e;
+  if (text == "stroboscopic") return FlowEstimator::transport;  // an older drumseg's name of the transport
+  // An older drumseg's mixed-frame measures (drum boxes summing lab v_z, its
+  // frames' and its in-situ one; "frames", "in-situ" before they were
+  // called mixed): no estimator of today measures them, so they are skipped.
+  if (text == "frames (mixed)" || text == "in-situ (mixed)" || text == "frames" || text == "in-situ") return std::nullopt;
+  throw std::invalid_argument("\"" + text + "\" is not one of transport, eulerian-lab, eulerian-drum, period-mean-eulerian "
+                              "(or an older stroboscopic, or a mixed-frame frames (mixed), in-situ (mixed), frames, in-situ)");
 }
 
 nlohmann::ordered_json flow_json(const std::vector<FlowEntry>& entries) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
-  for (const FlowEntry& e : entries) j[e.name] = e;
+  for (const FlowEntry& e : entries) j[to_string(e.estimator)] = e;
   return j;
 }
 
@@ -321,22 +327,22 @@ std::vector<FlowEntry> flow_from_json(const nlohmann::json& j) {
   if (!j.is_object()) throw FieldError("flow", std::string("expected an object, got ") + j.type_name());
   std::vector<FlowEntry> out;
   for (const auto& [key, value] : j.items()) {
-    std::string name;
+    std::optional<FlowEstimator> estimator;
     try {
-      name = estimate_name_from(key);
+      estimator = estimator_of_entry(key);
     } catch (const std::invalid_argument& e) {
       throw FieldError(key, e.what());
     }
+    if (!estimator) continue;  // an older drumseg's mixed-frame measure (estimator_of_entry)
     try {
-      out.push_back(named_entry(value, name));
+      out.push_back(entry_of(value, *estimator));
     } catch (const FieldError& e) {
       throw e.within(key);
     } catch (const nlohmann::json::exception& e) {
       throw FieldError(key, e.what());
     }
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const FlowEntry& a, const FlowEntry& b) { return entry_rank(a.name) < entry_rank(b.name); });
+  sort_entries(out);
   return out;
 }
 
@@ -500,7 +506,7 @@ void to_json(nlohmann::ordered_json& j, const RunRecord& r) {
   j["Qbar_std_error"] = json_se(used.estimate.std_error);
   j["Qbar_plus"] = json_number(used.estimate.q_plus);
   j["Qbar_minus"] = json_number(used.estimate.q_minus);
-  j["Qbar_estimator"] = r.flow_used;
+  j["Qbar_estimator"] = to_string(r.flow_used);
   j["Qbar_source"] = used.source;
   j["Qbar_block_time_s"] = json_number(used.estimate.block_time);
   j["Qbar_effective_samples"] = json_number(used.estimate.effective_samples);
@@ -557,23 +563,25 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
     for (size_t k = 0; k < a.size(); ++k) {
       const std::string at = "estimates[" + std::to_string(k) + "]";
       try {
-        r.flow.push_back(named_entry(a[k], word(a[k], "name", estimate_name_from)));
+        const auto estimator = word(a[k], "name", estimator_of_entry);
+        if (!estimator) continue;  // an older drumseg's mixed-frame measure (estimator_of_entry)
+        r.flow.push_back(entry_of(a[k], *estimator));
       } catch (const FieldError& e) {
         throw e.within(at);
       } catch (const nlohmann::json::exception& e) {
         throw FieldError(at, e.what());
       }
     }
-    std::stable_sort(r.flow.begin(), r.flow.end(),
-                     [](const FlowEntry& a, const FlowEntry& b) { return entry_rank(a.name) < entry_rank(b.name); });
+    sort_entries(r.flow);
   }
-  if (j.contains("Qbar_estimator")) {
-    r.flow_used = word(j, "Qbar_estimator", estimate_name_from);
-  } else {  // an older drumseg: its Qbar_source named the estimator
-    r.flow_used = word(j, "Qbar_source", estimate_name_from);
-  }
+  // An older drumseg's classifier may have used a mixed-frame measure, whose
+  // entry is skipped: the transport stands in (the record's Qbar is then the
+  // transport's; its pattern, reason and verdict are still the file's).
+  const auto used = j.contains("Qbar_estimator") ? word(j, "Qbar_estimator", estimator_of_entry)
+                                                 : word(j, "Qbar_source", estimator_of_entry);  // an older drumseg's name
+  r.flow_used = used.value_or(FlowEstimator::transport);
   if (!r.flow_entry(r.flow_used))
-    throw FieldError("Qbar_estimator", "\"" + r.flow_used + "\" has no entry in flow");
+    throw FieldError("Qbar_estimator", std::string("\"") + to_string(r.flow_used) + "\" has no entry in flow");
   r.legacy_in_situ = boolean_or(j, "legacy_in_situ_ignored", false);
   r.classification = j.get<Classification>();
   if (!j.contains("Qbar_claim"))  // an older report.json: judged by today's rule

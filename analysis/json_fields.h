@@ -143,12 +143,14 @@ void from_json(const nlohmann::json& j, FlowDifference& d);
 // today's rule when absent.
 void to_json(nlohmann::ordered_json& j, const FlowEntry& e);
 void from_json(const nlohmann::json& j, FlowEntry& e);
-// The name of an estimate: one of today's four estimators or the two
-// mixed-frame ones of an older drumseg ("frames (mixed)", "in-situ (mixed)");
-// an older drumseg's "stroboscopic", "frames", "in-situ" read as
-// "transport" and the two mixed ones. Throws std::invalid_argument naming the text.
-std::string estimate_name_from(const std::string& text);
-// "flow": {name: entry} in the entries' order; read: the names by estimate_name_from.
+// The estimator of a "flow" key or an older "estimates" name: one of today's
+// four (to_string), an older drumseg's "stroboscopic" read as the transport;
+// nullopt for an older drumseg's mixed-frame measures ("frames (mixed)",
+// "in-situ (mixed)", before that "frames", "in-situ"), whose entries are
+// skipped. Throws std::invalid_argument naming any other text.
+std::optional<FlowEstimator> estimator_of_entry(const std::string& text);
+// "flow": {to_string(estimator): entry} in the entries' order; read: the keys
+// by estimator_of_entry, the mixed-frame entries skipped.
 nlohmann::ordered_json flow_json(const std::vector<FlowEntry>& entries);
 std::vector<FlowEntry> flow_from_json(const nlohmann::json& j);
 

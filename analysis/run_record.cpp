@@ -7,18 +7,14 @@ void judge(FlowEntry& e, const std::optional<theory::Direction>& theory) {
   e.verdict = verdict_of(theory, e.direction, e.claim);
 }
 
-const FlowEntry* RunRecord::flow_entry(const std::string& name) const {
+const FlowEntry* RunRecord::flow_entry(FlowEstimator estimator) const {
   for (const FlowEntry& e : flow)
-    if (e.name == name) return &e;
+    if (e.estimator == estimator) return &e;
   return nullptr;
 }
 
 const FlowEntry& RunRecord::used_flow() const {
-  static const FlowEntry none = [] {
-    FlowEntry e;
-    e.name = "transport";
-    return e;
-  }();
+  static const FlowEntry none;  // a transport entry
   const FlowEntry* e = flow_entry(flow_used);
   return e ? *e : none;
 }

@@ -33,11 +33,11 @@
 
 namespace drumseg::analysis {
 
-// One estimate of Q̄ with where it came from ("flow" entries, keyed by name).
+// One estimate of Q̄ with where it came from ("flow" entries, keyed by the
+// estimator's to_string). An older drumseg's mixed-frame entries ("frames
+// (mixed)", "in-situ (mixed)") are skipped when its report.json is read.
 struct FlowEntry {
-  // The estimator (flow_rate.h to_string), or an older drumseg's
-  // mixed-frame "frames (mixed)", "in-situ (mixed)" read from its report.json.
-  std::string name;
+  FlowEstimator estimator = FlowEstimator::transport;
   std::string source;  // "frames" or "in-situ" (empty: an older report.json)
   FlowRateEstimate estimate;
   SignificanceClaim claim = SignificanceClaim::not_significant;  // at the classifier's k
@@ -83,8 +83,8 @@ struct RunRecord {
   Filling filling;
   DrumParameters drum;
   TheoryPrediction theory;                      // Eq. 4 at the measured filling
-  std::string flow_used = "transport";          // the name of the estimate the classifier used
-  std::vector<FlowEntry> flow;                  // in kFlowEstimators order (older mixed ones last)
+  FlowEstimator flow_used = FlowEstimator::transport;  // the estimate the classifier used
+  std::vector<FlowEntry> flow;                          // in kFlowEstimators order
   bool legacy_in_situ = false;                  // a format-1 in-situ flow rate was ignored
   Classification classification;
   theory::Direction measured_direction = theory::Direction::none;
@@ -95,8 +95,8 @@ struct RunRecord {
   std::optional<WallDriveMeasure> grain_drive;  // the one analyze used
   DriveVerdict grain_drive_verdict = DriveVerdict::undecided;
 
-  // The entry of that name, or nullptr.
-  const FlowEntry* flow_entry(const std::string& name) const;
+  // The entry of that estimator, or nullptr.
+  const FlowEntry* flow_entry(FlowEstimator estimator) const;
   // The entry of flow_used; an empty transport entry when there is none.
   const FlowEntry& used_flow() const;
   // judge() of every entry with theory.direction.

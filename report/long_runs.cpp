@@ -21,7 +21,7 @@ std::string caveat_of(const fs::path& verdict_md) {
 }
 
 Row verdict_row(const RunSummary& r) {
-  const analysis::FlowEntry* transport = r.flow_entry("transport");
+  const analysis::FlowEntry* transport = r.flow_entry(analysis::FlowEstimator::transport);
   const analysis::PaperCase* c = analysis::paper_case_near(r.filling.nominal_Phi);
   std::string q = "—", verdict = "—";
   Mark mark = Mark::none;

@@ -39,7 +39,7 @@ std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, s
     c.mu = g.mu;
     for (const RunSummary* r : g.runs) {
       const double Phi = plotted_Phi(*r);
-      const analysis::FlowEntry* e = estimate ? r->flow_entry(analysis::to_string(*estimate)) : &r->used_flow();
+      const analysis::FlowEntry* e = estimate ? r->flow_entry(*estimate) : &r->used_flow();
       if (!e) continue;
       const double q = e->estimate.q_bar, se = e->estimate.std_error;
       if (!std::isfinite(Phi) || !std::isfinite(q)) continue;

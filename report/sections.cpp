@@ -33,7 +33,7 @@ std::string verdict_sentence(const RunSummary& r) {
   s << r.name << ": theory (Eq. 4 at the measured Φ = " << num(r.filling.Phi, 3) << ", μ = " << sig(r.drum.mu) << ", Γ = "
     << sig(r.drum.gamma) << ") gives F̄τ/(mg) = " << signed_num(r.theory.eq4_over_mg) << ", i.e. "
     << direction_words(r.theory.direction) << " drive; the simulation measures Q̄ = " << qbar_text(r) << " ("
-    << r.flow_used << ", " << num(r.classification.significance, 1) << " standard errors; "
+    << analysis::to_string(r.flow_used) << ", " << num(r.classification.significance, 1) << " standard errors; "
     << scan_text(r.used_flow().estimate.block_time, r.used_flow().estimate.effective_samples) << ")";
   if (r.verdict == Verdict::window_too_short) {
     s << ", but the window is too short for a claim on Q̄ (its error has not levelled off with enough blocks): "
@@ -294,7 +294,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
       {"theory direction", direction_words(r.theory.direction)},
       {"drive / buoyancy ratio", num(r.theory.drive_buoyancy_ratio, 3) + " (ρ_h = " + sig(r.drum.densities.heavy) + ", ρ_l = " +
                                      sig(r.drum.densities.light) + " kg/m³, " + r.drum.densities.source + ")"},
-      {"Q̄ ± se", qbar_text(r) + " (" + r.flow_used + ")"},
+      {"Q̄ ± se", qbar_text(r) + " (" + analysis::to_string(r.flow_used) + ")"},
       {"Q̄⁺", sig(r.used_flow().estimate.q_plus, 4) + " s⁻¹"},
       {"Q̄⁻", sig(r.used_flow().estimate.q_minus, 4) + " s⁻¹"},
   };
@@ -307,7 +307,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
     if (entry.minus_transport && std::isfinite(entry.minus_transport->value))
       text += "; − transport = " + sig(entry.minus_transport->value, 4) + " ± " +
               sig(entry.minus_transport->std_error, 2) + " s⁻¹";
-    rows.push_back({"estimate: " + entry.name, text});
+    rows.push_back({"estimate: " + std::string(analysis::to_string(entry.estimator)), text});
   }
   if (r.legacy_in_situ)
     rows.push_back({"in-situ flow rate", "older file: its mixed-frame in-situ Q̄ (drum boxes, lab v_z) is ignored; "
@@ -377,7 +377,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
                     : !(std::abs(own.filling.nominal_Phi - peer.filling.nominal_Phi) <= 0.03 || std::abs(own.filling.Phi - peer.filling.Phi) <= 0.03))
         continue;
       auto strobe = [](const RunSummary& r) {
-        if (const analysis::FlowEntry* e = r.flow_entry("transport"))
+        if (const analysis::FlowEntry* e = r.flow_entry(analysis::FlowEstimator::transport))
           return sig(e->estimate.q_bar, 4) + " ± " + sig(e->estimate.std_error, 2);
         return std::string("n/a");
       };
@@ -386,7 +386,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
                                         std::to_string(r.heavy + r.light), num(r.filling.Phi, 3),
                                         num(r.time.from, 1) + " … " + num(r.time.to, 1),
                                         num(r.centres.z_heavy * 1e3, 2), num(r.centres.z_light * 1e3, 2), num(r.centres.x_heavy * 1e3, 2),
-                                        num(r.centres.x_light * 1e3, 2), qbar_text(r) + " (" + r.flow_used + ")",
+                                        num(r.centres.x_light * 1e3, 2), qbar_text(r) + " (" + analysis::to_string(r.flow_used) + ")",
                                         strobe(r), r.classification.label, theory::to_string(r.measured_direction)};
       };
       rows.push_back(row(own));
@@ -394,7 +394,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
       const bool same_sign = own.measured_direction == peer.measured_direction;
       // The transport's judged sense (analysis::judge); "window too short" when it cannot say.
       auto strobe_sense = [](const RunSummary& r) {
-        if (const analysis::FlowEntry* e = r.flow_entry("transport")) {
+        if (const analysis::FlowEntry* e = r.flow_entry(analysis::FlowEstimator::transport)) {
           if (e->claim == analysis::SignificanceClaim::window_too_short) return std::string(analysis::to_string(e->claim));
           return std::string(theory::to_string(e->direction));
         }

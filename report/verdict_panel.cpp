@@ -52,7 +52,7 @@ std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
   const auto as_paper = [](bool same) { return same ? " — as the paper" : " — the paper differs"; };
   p.drumseg = analysis::pattern_words(r.classification.label) + as_paper(match.pattern) + " (measured Φ " +
               num(r.filling.Phi, 3) + ")";
-  p.roll = "Q̄ = " + qbar_text(r) + " (" + r.flow_used + "): " +
+  p.roll = "Q̄ = " + qbar_text(r) + " (" + std::string(analysis::to_string(r.flow_used)) + "): " +
            (r.measured_direction == theory::Direction::none ? std::string("not significant")
                                                             : roll_words(r.measured_direction)) +
            as_paper(match.roll);

@@ -297,7 +297,7 @@ TEST_F(ReportCli, RefusesToOverwriteAndRebuildsFromJson) {
   EXPECT_TRUE(is_svg(path("q.svg")));
   // A report.json of an older drumseg lists its estimates as "estimates"
   // [{name, ...}] named frames, stroboscopic and in-situ: read back as the
-  // transport and the mixed ones, so Fig. 10 has the transport panel only.
+  // transport, the mixed-frame ones skipped, so Fig. 10 has the transport panel only.
   auto old = nlohmann::json::parse(slurp(path("rep1/report.json")));
   for (auto& r : old["runs"]) {
     nlohmann::json e = nlohmann::json::array({r["flow"]["transport"], r["flow"]["eulerian-lab"]});
@@ -315,7 +315,7 @@ TEST_F(ReportCli, RefusesToOverwriteAndRebuildsFromJson) {
   ASSERT_EQ(run("report old.json --out oldrep --quiet").code, 0);
   const auto reread = nlohmann::json::parse(slurp(path("oldrep/report.json")));
   EXPECT_TRUE(reread["runs"][0]["flow"].contains("transport"));
-  EXPECT_TRUE(reread["runs"][0]["flow"].contains("in-situ (mixed)"));
+  EXPECT_FALSE(reread["runs"][0]["flow"].contains("in-situ (mixed)"));
   EXPECT_FALSE(reread["runs"][0].contains("estimates"));
 }
 

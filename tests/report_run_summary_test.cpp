@@ -23,11 +23,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using drumseg::analysis::FlowEntry;
+using drumseg::analysis::FlowEstimator;
 
-FlowEntry estimate(const char* name, double qbar, double se, const char* source, double minus_transport,
+FlowEntry estimate(FlowEstimator estimator, double qbar, double se, const char* source, double minus_transport,
                    SignificanceClaim claim) {
   FlowEntry e;
-  e.name = name;
+  e.estimator = estimator;
   e.estimate.q_bar = qbar;
   e.estimate.std_error = se;
   e.estimate.q_plus = qbar + 1.5;
@@ -62,12 +63,12 @@ RunSummary sample() {
   s.theory.eq4_over_mg = -0.1;
   s.theory.direction = Direction::cw;
   s.theory.drive_buoyancy_ratio = 3.5;
-  s.flow_used = "eulerian-drum";
-  s.flow.push_back(estimate("transport", -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
-  s.flow.push_back(estimate("eulerian-lab", 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
+  s.flow_used = FlowEstimator::eulerian_drum;
+  s.flow.push_back(estimate(FlowEstimator::transport, -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
+  s.flow.push_back(estimate(FlowEstimator::eulerian_lab, 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
   s.flow.back().in_situ = FlowEntry::InSitu{15.0, 29.5, 7, {0.4, 0.2}};
-  s.flow.push_back(estimate("eulerian-drum", 6.0, 1.0, "in-situ", 10.2, SignificanceClaim::window_too_short));
-  s.flow.push_back(estimate("period-mean-eulerian", -3.0, 0.5, "frames", 1.2, SignificanceClaim::significant));
+  s.flow.push_back(estimate(FlowEstimator::eulerian_drum, 6.0, 1.0, "in-situ", 10.2, SignificanceClaim::window_too_short));
+  s.flow.push_back(estimate(FlowEstimator::period_mean_eulerian, -3.0, 0.5, "frames", 1.2, SignificanceClaim::significant));
   s.flow.back().cycles = FlowEntry::Cycles{5, "", {0.1, 0.05}, {-0.2, kInf}};
   s.judge_flow();
   s.legacy_in_situ = true;
@@ -128,7 +129,7 @@ TEST(ReportRunSummary, WrittenAndReadBackWritesTheSameJson) {
   EXPECT_TRUE(std::isinf(b.flow[1].estimate.std_error));
   EXPECT_EQ(written(a)["flow"]["eulerian-lab"]["std_error"], "inf");
   EXPECT_FALSE(b.flow[0].minus_transport);
-  EXPECT_EQ(b.flow_used, "eulerian-drum");
+  EXPECT_EQ(b.flow_used, FlowEstimator::eulerian_drum);
   EXPECT_EQ(written(a)["Qbar_estimator"], "eulerian-drum");  // the names of summary.json
   EXPECT_EQ(written(a)["Qbar_source"], "in-situ");
   EXPECT_EQ(b.flow[2].claim, SignificanceClaim::window_too_short);
@@ -179,14 +180,32 @@ TEST(ReportRunSummary, OlderEstimatorNamesAreReadAsToday) {
   j.erase("Qbar_estimator");  // an older drumseg named the estimator Qbar_source
   j["Qbar_source"] = "stroboscopic";
   const RunSummary b = read_back(j);
-  ASSERT_EQ(b.flow.size(), 3u);
-  EXPECT_EQ(b.flow[0].name, "transport");
-  EXPECT_EQ(b.flow[1].name, "frames (mixed)");  // today's first, then the mixed ones
-  EXPECT_EQ(b.flow[2].name, "in-situ (mixed)");
-  EXPECT_EQ(b.flow_used, "transport");
+  // The mixed-frame "in-situ" and "frames" (an older drumseg's measures) are skipped.
+  ASSERT_EQ(b.flow.size(), 1u);
+  EXPECT_EQ(b.flow[0].estimator, FlowEstimator::transport);
+  EXPECT_EQ(b.flow_used, FlowEstimator::transport);
   EXPECT_EQ(b.used_flow().source, "frames");  // the transport entry's
   // Written back with today's names.
-  EXPECT_TRUE(written(b)["flow"].contains("in-situ (mixed)"));
+  EXPECT_TRUE(written(b)["flow"].contains("transport"));
+  EXPECT_FALSE(written(b)["flow"].contains("in-situ (mixed)"));
+  EXPECT_EQ(written(b)["Qbar_estimator"], "transport");
+}
+
+// A report.json of an older drumseg with its mixed-frame entries ("frames
+// (mixed)", "in-situ (mixed)": drum boxes summing lab v_z): they are skipped,
+// not an error; when its classifier used one, the transport stands in.
+TEST(ReportRunSummary, AnOlderReportsMixedFrameEntriesAreSkipped) {
+  auto j = written(sample());
+  j["flow"]["in-situ (mixed)"] = j["flow"]["eulerian-drum"];
+  j["flow"]["frames (mixed)"] = nlohmann::json::parse(R"({"Qbar": 6.5, "Qbar_plus": 7.0, "Qbar_minus": -0.5,
+      "std_error": 1.0, "samples": 40, "source": "frames", "minus_transport": 10.7})");
+  RunSummary b;
+  ASSERT_NO_THROW(b = read_back(j));
+  EXPECT_EQ(written(b).dump(), written(sample()).dump());
+  j["Qbar_estimator"] = "in-situ (mixed)";
+  ASSERT_NO_THROW(b = read_back(j));
+  EXPECT_EQ(b.flow.size(), 4u);
+  EXPECT_EQ(b.flow_used, FlowEstimator::transport);
   EXPECT_EQ(written(b)["Qbar_estimator"], "transport");
 }
 
@@ -237,17 +256,20 @@ TEST(ReportRunSummary, AnOlderReportsFlatFillingIsRead) {
 }
 
 TEST(ReportRunSummary, EstimateNamesReadBackAndOthersAreRejected) {
-  using drumseg::analysis::estimate_name_from;
-  for (const char* k : {"transport", "eulerian-lab", "eulerian-drum", "period-mean-eulerian", "frames (mixed)",
-                        "in-situ (mixed)"})
-    EXPECT_EQ(estimate_name_from(k), k);
-  EXPECT_THROW(estimate_name_from("eulerian_lab"), std::invalid_argument);
+  using drumseg::analysis::estimator_of_entry;
+  for (const FlowEstimator e : drumseg::analysis::kFlowEstimators)
+    EXPECT_EQ(estimator_of_entry(drumseg::analysis::to_string(e)), e);
+  EXPECT_EQ(estimator_of_entry("stroboscopic"), FlowEstimator::transport);
+  for (const char* k : {"frames (mixed)", "in-situ (mixed)", "frames", "in-situ"})
+    EXPECT_FALSE(estimator_of_entry(k)) << k;  // an older drumseg's mixed-frame measures: skipped
+  EXPECT_THROW(estimator_of_entry("eulerian_lab"), std::invalid_argument);
   auto j = written(sample());
   j["flow"]["sideways"] = j["flow"]["transport"];
   EXPECT_NE(refusal(j).find("flow.sideways: \"sideways\" is not one of"), std::string::npos) << refusal(j);
   j = written(sample());
-  j["Qbar_estimator"] = "frames (mixed)";
-  EXPECT_NE(refusal(j).find("Qbar_estimator: \"frames (mixed)\" has no entry in flow"), std::string::npos)
+  j["flow"].erase("transport");
+  j["Qbar_estimator"] = "transport";
+  EXPECT_NE(refusal(j).find("Qbar_estimator: \"transport\" has no entry in flow"), std::string::npos)
       << refusal(j);
 }
 
@@ -362,10 +384,10 @@ TEST(ReportRunSummary, AnOlderFileWithoutTheNewerFieldsIsRead) {
 TEST(ReportRunSummary, EachEstimateIsJudgedAgainstEq4ByTheLibraryRules) {
   RunSummary s = sample();
   s.flow.clear();
-  s.flow.push_back(estimate("transport", -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
-  s.flow.push_back(estimate("eulerian-lab", 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
-  s.flow.push_back(estimate("eulerian-drum", 6.0, 1.0, "in-situ", 10.2, SignificanceClaim::significant));
-  s.flow.push_back(estimate("frames (mixed)", 6.0, 1.0, "frames", 0, SignificanceClaim::window_too_short));
+  s.flow.push_back(estimate(FlowEstimator::transport, -4.2, 0.5, "frames", kNaN, SignificanceClaim::significant));
+  s.flow.push_back(estimate(FlowEstimator::eulerian_lab, 0.3, kInf, "in-situ", 4.5, SignificanceClaim::not_significant));
+  s.flow.push_back(estimate(FlowEstimator::eulerian_drum, 6.0, 1.0, "in-situ", 10.2, SignificanceClaim::significant));
+  s.flow.push_back(estimate(FlowEstimator::period_mean_eulerian, 6.0, 1.0, "frames", 0, SignificanceClaim::window_too_short));
   s.judge_flow();
   const Direction directions[] = {Direction::ccw, Direction::none, Direction::cw, Direction::none};
   const Verdict verdicts[] = {Verdict::disagree, Verdict::no_convection_measured, Verdict::agree,
@@ -400,7 +422,7 @@ TEST(ReportRunSummary, CommittedReportJsonFilesStillRead) {
     ASSERT_NO_THROW(runs = read_report_json(f.path().string())) << f.path();
     ASSERT_FALSE(runs.empty()) << f.path();
     for (const RunSummary& r : runs) {
-      EXPECT_TRUE(r.flow_entry("transport")) << f.path() << " " << r.name;
+      EXPECT_TRUE(r.flow_entry(FlowEstimator::transport)) << f.path() << " " << r.name;
       EXPECT_TRUE(r.flow_entry(r.flow_used)) << f.path() << " " << r.name;
       EXPECT_TRUE(r.theory.direction) << f.path() << " " << r.name;
       EXPECT_EQ(r.grains, r.heavy + r.light);
@@ -409,12 +431,13 @@ TEST(ReportRunSummary, CommittedReportJsonFilesStillRead) {
     }
   }
   EXPECT_GE(files, 2);
-  // The oldest: the classifier used the mixed in-situ estimate; the summed
-  // wall friction was "wall_drive".
+  // The oldest: the classifier used the mixed in-situ estimate, which is
+  // skipped (the transport stands in); the summed wall friction was "wall_drive".
   const auto science = read_report_json(DRUMSEG_SOURCE_DIR "/data/results/science/report/report.json");
-  EXPECT_EQ(science[0].flow_used, "in-situ (mixed)");
+  EXPECT_EQ(science[0].flow_used, FlowEstimator::transport);
   EXPECT_TRUE(science[0].wall_friction);
-  EXPECT_EQ(written(science[0])["flow"]["in-situ (mixed)"]["Qbar"], written(science[0])["Qbar"]);
+  EXPECT_FALSE(written(science[0])["flow"].contains("in-situ (mixed)"));
+  EXPECT_EQ(written(science[0])["flow"]["transport"]["Qbar"], written(science[0])["Qbar"]);
 }
 
 }  // namespace
