@@ -576,7 +576,8 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   }
   // An older drumseg's classifier may have used a mixed-frame measure, whose
   // entry is skipped: the transport stands in (the record's Qbar is then the
-  // transport's; its pattern, reason and verdict are still the file's).
+  // transport's, and so is the claim of a file without Qbar_claim; its
+  // pattern, reason, significance and verdict are still the file's).
   const auto used = j.contains("Qbar_estimator") ? word(j, "Qbar_estimator", estimator_of_entry)
                                                  : word(j, "Qbar_source", estimator_of_entry);  // an older drumseg's name
   r.flow_used = used.value_or(FlowEstimator::transport);
