@@ -289,14 +289,14 @@ void from_json(const nlohmann::json& j, FlowEntry& e) {
     }
   }
   if (j.contains("first_time")) {
-    FlowEntry::InSitu& s = e.in_situ.emplace();
+    FlowEntry::InSitu& s = e.in_situ.emplace(FlowEntry::InSitu{});  // clang: no emplace() of a nested struct with initialisers
     s.first_time = number(j, "first_time");
     s.last_time = number(j, "last_time");
     s.blocks = integer(j, "blocks");
     s.from_frames = field<FlowDifference>(j, "from_frames");
   }
   if (j.contains("frames_per_cycle")) {
-    FlowEntry::Cycles& c = e.cycles.emplace();
+    FlowEntry::Cycles& c = e.cycles.emplace(FlowEntry::Cycles{});
     c.frames_per_cycle = static_cast<int>(integer(j, "frames_per_cycle"));
     c.unavailable = text_or(j, "unavailable", "");
     within(j, "frames_minus_paired", [&](const nlohmann::json& p) {
