@@ -254,4 +254,27 @@ std::string text_value(const boost::program_options::variables_map& vm, const st
   return vm.count(name) ? vm[name].as<std::string>() : std::string();
 }
 
+namespace {
+
+// The substitutions are protected; a derived class may name them.
+struct SubstitutionsOf : boost::program_options::error_with_option_name {
+  using error_with_option_name::m_substitutions;
+};
+
+}  // namespace
+
+std::string error_text(const boost::program_options::error& e) {
+  const auto* named = dynamic_cast<const boost::program_options::error_with_option_name*>(&e);
+  if (!named) return e.what();
+  // The values' '%' become a byte no message holds while the message is made.
+  constexpr char kStandIn = '\x1f';
+  auto& substitutions =
+      const_cast<boost::program_options::error_with_option_name*>(named)->*(&SubstitutionsOf::m_substitutions);
+  for (auto& entry : substitutions) std::replace(entry.second.begin(), entry.second.end(), '%', kStandIn);
+  std::string text = named->what();
+  for (auto& entry : substitutions) std::replace(entry.second.begin(), entry.second.end(), kStandIn, '%');
+  std::replace(text.begin(), text.end(), kStandIn, '%');
+  return text;
+}
+
 }  // namespace drumseg::analysis

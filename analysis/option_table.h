@@ -102,4 +102,9 @@ std::string number_text(double v);
 // "a,b,c" of number_text: a list option's default written from its constants.
 std::string numbers_text(const std::vector<double>& values);
 
+// The message of a Boost.Program_options error. Use it, never e.what():
+// Boost fills a message by replacing each %token% until none is left, so a
+// value holding its own token (a config line "x %invalid_line%") never ends.
+std::string error_text(const boost::program_options::error& e);
+
 }  // namespace drumseg::analysis

@@ -17,7 +17,7 @@ void register_error_translators() {
     } catch (const py::builtin_exception&) {
       throw;  // pybind11's own (StopIteration, ...), derived from std::runtime_error
     } catch (const boost::program_options::error& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      PyErr_SetString(PyExc_ValueError, analysis::error_text(e).c_str());
     } catch (const std::invalid_argument& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const std::domain_error& e) {

@@ -1,8 +1,13 @@
 // The list option of analysis/option_table.h: its range is written once (the
 // help is generated from it), check() validates every value of every list,
-// and numbers_value() gives them in order.
+// and numbers_value() gives them in order; error_text() makes Boost's
+// messages in finite time whatever the bad input holds.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <future>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -64,4 +69,32 @@ TEST(OptionTableNumbers, ADefaultListIsWrittenFromItsConstants) {
   EXPECT_EQ(number_text(1e5), "1e+05");
 }
 
+// error_text(e) within ten seconds; a message still being made then (Boost's
+// endless substitution) fails the test and ends the process, whose thread
+// cannot be stopped.
+std::string text_within_ten_seconds(const po::error& e) {
+  auto text = std::async(std::launch::async, [&] { return error_text(e); });
+  if (text.wait_for(std::chrono::seconds(10)) == std::future_status::ready) return text.get();
+  ADD_FAILURE() << "error_text did not return within 10 s";
+  std::cerr << "error_text did not return within 10 s\n";
+  std::_Exit(1);
+}
+
+TEST(OptionTableErrors, AValueHoldingBoostsOwnTokenIsWrittenAsGiven) {
+  const po::invalid_config_file_syntax line("x %invalid_line% y", po::invalid_syntax::unrecognized_line);
+  EXPECT_EQ(text_within_ten_seconds(line),
+            "the options configuration file contains an invalid line 'x %invalid_line% y'");
+  po::invalid_option_value value("%value%");
+  value.set_option_name("threads");
+  EXPECT_EQ(text_within_ten_seconds(value), "the argument ('%value%') for option 'threads' is invalid");
+  // The message can be made again: the values are given back as they were.
+  EXPECT_EQ(text_within_ten_seconds(value), "the argument ('%value%') for option 'threads' is invalid");
+}
+
+TEST(OptionTableErrors, AnErrorWithoutSubstitutionsIsItsWhat) {
+  const po::too_many_positional_options_error e;
+  EXPECT_EQ(error_text(e), e.what());
+}
+
 }  // namespace
+

@@ -80,6 +80,22 @@ TEST(OptionsCli, ABadValueIsOneLineNamingTheOptionAndItsRange) {
   for (const char* ext : {"", ".h5", ".png", ".gif"}) EXPECT_FALSE(fs::exists(out + ext)) << ext;
 }
 
+// Boost.Program_options never ends a message whose value holds its own
+// %token%; a config line or value holding one is refused like any other.
+TEST(OptionsCli, AConfigLineHoldingAPlaceholderIsRefusedInOneLine) {
+  TempDir dir;
+  const auto ini = dir / "bad.ini";
+  std::ofstream(ini) << "light.count 70 %invalid_line%\nheavy.count = 70\n";
+  const Result line = run_drumseg(dir, "simulate --config " + ini.string() + " --out " + (dir / "o.h5").string());
+  EXPECT_EQ(line.code, 2) << line.err;
+  EXPECT_EQ(count_lines(line.err), 1) << line.err;
+  EXPECT_NE(line.err.find("invalid line 'light.count 70 %invalid_line%'"), std::string::npos) << line.err;
+  const Result value = run_drumseg(dir, "simulate --threads %value% --out " + (dir / "o.h5").string());
+  EXPECT_EQ(value.code, 2) << value.err;
+  EXPECT_NE(value.err.find("'%value%'"), std::string::npos) << value.err;
+  EXPECT_FALSE(fs::exists(dir / "o.h5"));
+}
+
 // One output rule for every command (app/cli.h): an existing output file,
 // or a directory with files, is refused without --force, with the same
 // words, exit 2 and nothing changed.
