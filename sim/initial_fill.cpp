@@ -52,6 +52,8 @@ std::vector<Vec3> lattice_sites(const DrumGeometry& drum, double diameter, doubl
 
 namespace {
 
+constexpr int kSparseBatches = 25;
+
 // Whether a grain centred at p with clearance/2 of room is clear of every grain.
 bool clear_of_grains(const Vec3& p, const Simulation& sim, double clearance) {
   const auto& x = sim.positions();
@@ -116,31 +118,29 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
     const double d = sc.diameter;
     const auto sites = lattice_sites(drum, d, 1.04 * d);
     int left = sc.count;
-    int idle = 0, top_ups = 0;
+    // A bed up to the top of the drum takes a few grains per batch (each
+    // batch costs 80 ms of fall) and may go on doing so for ever: more than
+    // kSparseBatches batches that each fit under 1 % of the grains mean the
+    // drum is overfull.
+    const int sparse_size = std::max(1, sc.count / 100);
+    int sparse = 0;
     while (left > 0) {
       auto batch = free_sites(sites, sim, 1.01 * d, left);
       for (auto& p : batch) {  // jitter in the x-z plane, within the lattice's slack
         p.x() += 0.02 * d * jitter(rng);
         p.z() += 0.02 * d * jitter(rng);
       }
-      // Random top-ups fit a few grains per batch: a drum that needs more
-      // than 50 of them is overfull (each batch costs 80 ms of fall).
-      if (batch.empty()) {
-        batch = random_free_sites(drum, sim, d, 1.01 * d, left, rng);
-        if (!batch.empty() && ++top_ups > 50) {
-          batch.clear();
-          idle = 50;  // fail at once below
-        }
+      // No lattice site free (the bed's surface blocks the rows above it):
+      // random points may still fit a few grains.
+      if (batch.empty()) batch = random_free_sites(drum, sim, d, 1.01 * d, left, rng);
+      if (static_cast<int>(batch.size()) < sparse_size && ++sparse > kSparseBatches) {
+        std::ostringstream msg;
+        msg << "cannot fit " << left << " more " << (s == kLight ? "light" : "heavy") << " grains into the drum: "
+            << kSparseBatches << " pour batches fitted fewer than " << sparse_size
+            << " each (light.count/heavy.count too large for the drum)";
+        throw std::invalid_argument(msg.str());
       }
-      if (batch.empty()) {
-        if (++idle > 50) {
-          std::ostringstream msg;
-          msg << "cannot fit " << left << " more " << (s == kLight ? "light" : "heavy")
-              << " grains into the drum (light.count/heavy.count too large for the drum)";
-          throw std::invalid_argument(msg.str());
-        }
-      } else {
-        idle = 0;
+      if (!batch.empty()) {
         sim.add_grains(s, batch);
         left -= static_cast<int>(batch.size());
         ++report.batches;

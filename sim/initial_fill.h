@@ -32,7 +32,9 @@ struct FillReport {
 
 // Pours config.light.count light and then config.heavy.count heavy grains
 // into an empty simulation and settles them. `progress` (may be empty) gets
-// a line of text now and then.
+// a line of text now and then. A drum too small for the counts throws
+// std::invalid_argument: when 25 pour batches of 80 ms have each fitted under
+// 1 % of a species' grains (a bed up to the top takes a few a batch, without end).
 FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::string&)>& progress = {});
 
 // Filling to a target filling fraction: chooses the number of

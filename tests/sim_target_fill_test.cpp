@@ -3,6 +3,8 @@
 // target inside a jump of Phi(N) keeps the closer of the two beds.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "analysis/bed_measures.h"
 #include "sim/initial_fill.h"
 
@@ -54,6 +56,32 @@ TEST(TargetFill, TargetInAJumpKeepsTheCloserBed) {
   EXPECT_DOUBLE_EQ(t.measured_phi, 0.50);
   EXPECT_EQ(t.sim.size(), 2u * static_cast<size_t>(t.count_per_species));
   EXPECT_LE(t.attempts, 30);
+}
+
+// 196 + 196 grains fill a 20 mm drum up to its top: the last few go in one
+// a batch or fewer (52 batches of 80 ms in all). A pour that fits under 1 %
+// of the grains per batch 25 times is refused as overfull, not trickled on;
+// 180 + 180 fit in a handful of batches.
+TEST(PourAndSettleSlow, ATrickleUpToTheTopIsRefusedAsOverfull) {
+  SimConfig c;
+  c.drum_radius = 0.02;
+  c.settle_max_time = 0.05;
+  c.light.count = c.heavy.count = 196;
+  int batches = 0;
+  const auto count = [&](const std::string& line) { batches += line.rfind("pouring", 0) == 0; };
+  Simulation full(c, 1);
+  try {
+    pour_and_settle(full, count);
+    ADD_FAILURE() << "196 + 196 grains poured in " << batches << " batches";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot fit"), std::string::npos) << e.what();
+  }
+  EXPECT_LE(batches, 40);
+  c.light.count = c.heavy.count = 180;
+  Simulation fits(c, 1);
+  const FillReport report = pour_and_settle(fits, {});
+  EXPECT_EQ(fits.size(), 360u);
+  EXPECT_LE(report.batches, 10);
 }
 
 }  // namespace
