@@ -6,6 +6,8 @@
 #include <ios>
 #include <stdexcept>
 
+#include "analysis/option_table.h"
+
 namespace drumseg::python {
 
 namespace py = pybind11;

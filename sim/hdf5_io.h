@@ -110,7 +110,11 @@ auto with_hdf5_errors(const std::string& path, F&& f) {
     record_errors();
     return f();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error(path + ": " + error_text(e));
+    const std::string text = error_text(e);
+    // Errors left on HDF5's stack when a worker thread ends make the
+    // library print "infinite loop closing library" at exit.
+    H5Eclear2(H5E_DEFAULT);
+    throw std::runtime_error(path + ": " + text);
   }
 }
 

@@ -41,6 +41,7 @@ std::string read_creator_version(const std::string& path) {
     a.read(a.getStrType(), v);
     return v;
   } catch (const H5::Exception&) {
+    H5Eclear2(H5E_DEFAULT);  // as hdf5::with_hdf5_errors does
     return "";
   }
 }

@@ -83,6 +83,24 @@ TEST(SweepCli, BadInputIsOneLine) {
   }
 }
 
+// A stop request while a run's drum is filling: the sweep says so and exits
+// 130, with no message of HDF5's from the worker thread's failed probe of
+// the run's (not yet written) file.
+TEST(SweepCli, AStopDuringTheFillEndsCleanly) {
+  TempDir dir;
+  const auto err = dir / "stderr";
+  const std::string cmd = "'" + std::string(DRUMSEG_EXE) + "' sweep --Phi 0.8 --mu 0.28 --duration 1 --average-from 0.5 --out '" +
+                          (dir / "sw").string() + "' 2>'" + err.string() + "' & pid=$!; " +
+                          "for k in $(seq 600); do grep -q pouring '" + err.string() + "' && break; sleep 0.05; done; " +
+                          "kill -INT $pid; wait $pid";
+  const int status = std::system(cmd.c_str());
+  const std::string text = testing::slurp(err);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 130) << text;
+  EXPECT_NE(text.find("sweep: interrupted; rerun the same command to continue"), std::string::npos) << text;
+  EXPECT_EQ(text.find("HDF5"), std::string::npos) << text;
+  EXPECT_FALSE(std::filesystem::exists(dir / "sw" / "phi080_mu028.h5"));
+}
+
 TEST(SweepCliSlow, RunsSkipsWhatIsDoneAndWritesTheTable) {
   TempDir dir;
   const std::string args = "sweep --Phi 0.3 --mu 0.28 --duration 0.1 --average-from 0.02 --quiet --out " +

@@ -58,6 +58,8 @@ def test_classify_of_a_drumseg_file_equals_the_command_line(h5_path):
     (dict(flow="sideways"), ["--flow", "sideways"]),
     (dict(from_="soon"), ["--from", "soon"]),
     (dict(significance=-1), ["--significance=-1"]),
+    # Boost's message of a value holding its own placeholder never ended.
+    (dict(blocks="%value%"), ["--blocks", "%value%"]),
 ])
 def test_bad_options_raise_value_error_with_the_command_lines_message(tmp_path, h5_path, kwargs, args):
     for call in (drumseg.analyze, drumseg.classify):
