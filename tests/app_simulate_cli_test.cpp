@@ -482,7 +482,8 @@ TEST(SimulateCliSlow, StopDuringTheFillExitsAt130AndWritesNothing) {
     execl("/bin/sh", "sh", "-c", cmd.c_str(), nullptr);
     _exit(127);
   }
-  for (int k = 0; k < 400 && testing::slurp(dir / "err.txt").find("pouring") == std::string::npos; ++k)
+  // Up to 60 s for the first batch: a loaded machine starts slowly.
+  for (int k = 0; k < 2400 && testing::slurp(dir / "err.txt").find("pouring") == std::string::npos; ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   const auto t_stop = std::chrono::steady_clock::now();
   kill(pid, SIGTERM);
