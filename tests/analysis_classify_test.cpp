@@ -73,10 +73,13 @@ TEST(ClassifyRule, ConvectionDirectionAndHeavyArrangement) {
   EXPECT_NE(c.reason.find("I_e = 0.3"), std::string::npos) << c.reason;
 }
 
-// The classifier's column speed uses the Q_z,j box grid of the file layout,
-// not a height of its own.
-TEST(ClassifyRule, BoxHeightIsTheLayoutGrid) {
-  EXPECT_EQ(FlowEvidence{}.box_height, drumseg::sim::layout::kFlowBoxHeight);
+// The classifier's column speed uses the paper's Q_z,j boxes (its Section 3:
+// 25 boxes of L_x = 20 mm by L_z = 5 mm), the grid of the file layout.
+TEST(ClassifyRule, BoxHeightIsThePapersGrid) {
+  EXPECT_EQ(FlowEvidence{}.box_height, 0.005);
+  EXPECT_EQ(drumseg::sim::layout::kFlowBoxHeight, 0.005);
+  EXPECT_EQ(drumseg::sim::layout::kFlowBoxWidth, 0.02);
+  EXPECT_EQ(drumseg::sim::layout::kFlowBoxes, 25);
 }
 
 // Every threshold approached from both sides: at 0.9x and 1.1x of it the

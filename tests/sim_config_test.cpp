@@ -27,13 +27,26 @@ std::string refusal(const SimConfig& c) {
 
 // The paper's drum and grains are theory's (theory/paper_parameters.h): the
 // simulation's defaults and `drumseg theory`'s are the same numbers.
+// The paper's drum and vibration (its Section 2: 2R = 100 mm, T_c = 20 mm,
+// f = 20 Hz, Gamma = 2.4, g = 9.8 m/s^2) and the grains of
+// reference/parameters.md (steel 7900 and glass 2500 kg/m^3, d = 4 mm),
+// written here as numbers: a constant that drifts from them fails. Theory's
+// table defaults to the same.
 TEST(Config, DefaultsAreThePapersDrumAndGrainsAsTheory) {
   const drumseg::sim::SimConfig c;
+  EXPECT_EQ(c.drum_radius, 0.05);
+  EXPECT_EQ(c.drum_thickness, 0.02);
+  EXPECT_EQ(c.frequency, 20.0);
+  EXPECT_EQ(c.gamma, 2.4);
+  EXPECT_EQ(c.g, 9.8);
+  EXPECT_EQ(c.heavy.density, 7900.0);
+  EXPECT_EQ(c.light.density, 2500.0);
+  EXPECT_EQ(c.heavy.diameter, 0.004);
+  EXPECT_EQ(c.light.diameter, 0.004);
   const drumseg::theory::TableSpec t;
   EXPECT_EQ(c.heavy.density, t.rho_heavy);
   EXPECT_EQ(c.light.density, t.rho_light);
   EXPECT_EQ(c.heavy.diameter, t.diameter);
-  EXPECT_EQ(c.light.diameter, t.diameter);
   EXPECT_EQ(c.drum_radius, t.R);
   EXPECT_EQ(c.g, t.g);
 }
