@@ -114,14 +114,14 @@ add_dependencies(app_report_test drumseg)
 if(DRUMSEG_BUILD_PYTHON)
   set(DRUMSEG_PYTHON_TEST_ENV "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "DRUMSEG_EXE=$<TARGET_FILE:drumseg>"
       "DRUMSEG_H5=${CMAKE_CURRENT_BINARY_DIR}/h5md_check.h5" "MPLBACKEND=Agg")
-  # -rs prints the reason of a skipped test ("SKIPPED [1] ...: pvbatch is not installed"); CTest then
-  # reports the test as skipped.
+  # -rs prints the reason of a skipped test ("SKIPPED [1] ...: pvbatch is not installed"); a file of
+  # which every test was skipped exits 77 (conftest.py) and CTest reports it skipped.
   foreach(name theory open analyze examples sweep_jobs paraview)
     add_test(NAME python_${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
     set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${DRUMSEG_PYTHON_TEST_ENV}" FIXTURES_REQUIRED h5md_file
-                         SKIP_REGULAR_EXPRESSION "SKIPPED \\[")
+                         SKIP_RETURN_CODE 77)
   endforeach()
 endif()
 

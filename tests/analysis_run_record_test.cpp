@@ -4,6 +4,9 @@
 // a report.json run entry of the same file carries the same keys with the
 // same values (one serialiser, analysis/json_fields.h).
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
 #include <unistd.h>
 
 #include <filesystem>
@@ -64,16 +67,21 @@ class RunRecordFiles : public ::testing::Test {
 TEST_F(RunRecordFiles, AnalyzeComparesTheMeasuredRollWithEq4) {
   const AnalysisResult cw = analysed("cw.h5");
   ASSERT_EQ(cw.classification.label, "cw-two-eye") << cw.classification.reason;
-  EXPECT_DOUBLE_EQ(cw.theory.eq4_over_mg, eq4_at_filling(cw.filling.phi, 0.28, 2.4));
+  // The paper's Eq. 4 at the measured fill angle, mu Gamma = 0.28 x 2.4.
+  const double phi = cw.filling.phi;
+  const double eq4 = phi <= std::numbers::pi / 2 ? 0.5 * (0.672 * std::sin(phi) + std::cos(phi) - 1)
+                                                 : 0.5 * (0.672 * std::sin(phi) - 1);
+  EXPECT_NEAR(cw.theory.eq4_over_mg, eq4, 1e-12);
   EXPECT_LT(cw.theory.eq4_over_mg, 0);
   EXPECT_EQ(cw.theory.direction, Direction::cw);
   EXPECT_EQ(cw.measured_direction, Direction::cw);
   EXPECT_EQ(cw.verdict, Verdict::agree);
   EXPECT_EQ(cw.drum.densities.source, "file config");
-  EXPECT_DOUBLE_EQ(cw.theory.drive_buoyancy_ratio,
-                   predict_at_filling(cw.filling.phi, cw.filling.Phi, 0.28, 2.4, cw.drum.densities.heavy,
-                                      cw.drum.densities.light)
-                       .drive_buoyancy_ratio);
+  EXPECT_EQ(cw.drum.densities.heavy, 7900);
+  EXPECT_EQ(cw.drum.densities.light, 2500);
+  EXPECT_NEAR(cw.filling.Phi, phi / std::numbers::pi, 1e-12);
+  // |Eq. 4| (rho_h + rho_l) / (rho_h - rho_l).
+  EXPECT_NEAR(cw.theory.drive_buoyancy_ratio, std::abs(eq4) * 10400 / 5400, 1e-12);
   const auto j = to_json(cw);
   EXPECT_EQ(j["verdict"], "agree");
   EXPECT_EQ(j["measured_direction"], "cw");

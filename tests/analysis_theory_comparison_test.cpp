@@ -20,10 +20,12 @@ TEST(TheoryComparison, PredictionAtAQuarterFillAngleIsTheClosedForm) {
   EXPECT_NEAR(cw.eq4_over_mg, 0.5 * (0.28 * 2.4 - 1), 1e-12);
   ASSERT_TRUE(cw.direction);
   EXPECT_EQ(*cw.direction, Direction::cw);
-  EXPECT_GT(cw.drive_buoyancy_ratio, 0);
+  // |F/mg| (rho_h + rho_l) / (rho_h - rho_l) = 0.164 x 10400 / 5400.
+  EXPECT_NEAR(cw.drive_buoyancy_ratio, 0.3158519, 1e-6);
   const TheoryPrediction ccw = predict_at_filling(kHalfPi, 0.5, 0.5, 2.4, 7900, 2500);
   EXPECT_NEAR(ccw.eq4_over_mg, 0.5 * (0.5 * 2.4 - 1), 1e-12);
   EXPECT_EQ(ccw.direction, Direction::ccw);
+  EXPECT_NEAR(ccw.drive_buoyancy_ratio, 0.1925926, 1e-6);  // 0.1 x 10400 / 5400
 }
 
 TEST(TheoryComparison, OnTheZeroCrossingTheoryHasNoDirection) {

@@ -100,7 +100,7 @@ TEST(WallDriveMeasure, EquationFourBedGivesItsFrictionAndTwiceItsWeight) {
   EXPECT_NEAR(m.friction, eq4_friction, kMidpoint * eq4_friction);
   EXPECT_NEAR(m.gravity, -(1 - std::cos(s.phi)), kMidpoint);
   EXPECT_NEAR(m.gravity, 2 * m.eq4.gravity, kMidpoint);
-  EXPECT_DOUBLE_EQ(m.total, m.friction + m.gravity);
+  EXPECT_NEAR(m.total, eq4_friction - (1 - std::cos(s.phi)), kMidpoint * (1 + eq4_friction));
   // All the friction during the rise, as Eq. 4's lift; the weight evenly,
   // its descent half Eq. 4's weight.
   EXPECT_NEAR(m.friction_rise, m.eq4.lift, kMidpoint * eq4_friction);
@@ -245,8 +245,10 @@ TEST(WallDriveMeasure, CorrelatedBlocksGetTheBlockingError) {
   const double exact = sd / std::sqrt(n) * std::sqrt((1 + a) / (1 - a));
   EXPECT_NEAR(m.total_error / exact, 1.0, 0.2);
   EXPECT_FALSE(m.window_too_short);
-  EXPECT_GT(m.total_effective_blocks, 0.0);
-  EXPECT_LT(m.total_effective_blocks, n / 5.0);
+  // n_eff ~ n (1-a)/(1+a) = 107.8 blocks; the 20 % on the error allows 1/1.2² .. 1/0.8².
+  const double n_eff = n * (1 - a) / (1 + a);
+  EXPECT_GT(m.total_effective_blocks, n_eff / 1.44);
+  EXPECT_LT(m.total_effective_blocks, n_eff / 0.64);
 }
 
 TEST(WallDriveMeasure, BadInput) {

@@ -352,7 +352,6 @@ TEST(ExportDeck, ContinuedDeckAndDrumIniAgreeOnTheDrumFrame) {
   const std::string deck = app::deck_text(c, app::lammps_constants(c), o);
   EXPECT_NE(deck.find("variable        t0 equal 0.3125"), std::string::npos);
   EXPECT_NE(deck.find("zvib equal v_A*(sin(2*PI*v_f*(step*dt+v_t0))-sin(2*PI*v_f*v_t0))"), std::string::npos);
-  EXPECT_EQ(app::drum_ini_text(c), app::drum_ini_text(c, 0.0));
   EXPECT_NE(app::drum_ini_text(c).find("phase0 = 0\n"), std::string::npos) << "a poured bed starts at phase 0";
   EXPECT_NE(app::deck_text(c, app::lammps_constants(c), {}).find("zvib equal v_A*sin(2*PI*v_f*step*dt)"),
             std::string::npos);

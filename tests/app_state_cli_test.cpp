@@ -46,7 +46,7 @@ TEST(StateCli, ContinuedRunEqualsTheExtendedRunBitwise) {
   TempDir dir;
   const auto a = (dir / "a.h5").string(), b = (dir / "b.h5").string(), s = (dir / "s.h5").string(),
              c = (dir / "c.h5").string();
-  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --contact.friction 0.28 --duration 0.2 --out " + a).code, 0);
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --contact.friction 0.41 --duration 0.2 --out " + a).code, 0);
   std::filesystem::copy_file(a, b);
   const Result st = run_drumseg(dir, "state " + a + " --out " + s + " --made-by 'the test'");
   ASSERT_EQ(st.code, 0) << st.err;
@@ -63,7 +63,7 @@ TEST(StateCli, ContinuedRunEqualsTheExtendedRunBitwise) {
   EXPECT_EQ(p.at("state.made_by"), "the test");
   EXPECT_NEAR(std::stod(p.at("state.time")), 0.2, 1e-9);
   EXPECT_NEAR(std::stod(p.at("run.duration")), 0.3, 1e-9) << "stored: the end time";
-  EXPECT_NEAR(std::stod(p.at("contact.friction")), 0.28, 1e-12) << "the state's config is the base";
+  EXPECT_NEAR(std::stod(p.at("contact.friction")), 0.41, 1e-12) << "the state's config is the base (not the default 0.28)";
   // The state file is small: no frames, chunks of about its datasets' size
   // (a 1024-row chunk for one row of the open wall-drive block alone took
   // 1.3 MB), the grain arrays deflated. 120 grains: 0.32 MB, mostly the

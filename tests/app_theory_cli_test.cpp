@@ -57,7 +57,8 @@ TEST_F(TheoryCli, JsonGivesThePaperNumbers) {
   EXPECT_NEAR(table[1].at("Fbar_over_mg").get<double>(), -0.248, 1e-3);
   EXPECT_EQ(table[1].at("direction"), "cw");
   EXPECT_NEAR(table[1].at("H_f_m").get<double>(), 0.05 * (1 - std::cos(0.73 * M_PI)), 1e-12);
-  EXPECT_GT(table[1].at("drive_to_buoyancy").get<double>(), 0.0);
+  // (1 - 0.672 sin 0.73 pi) / 2 x (7900 + 2500) / (7900 - 2500).
+  EXPECT_NEAR(table[1].at("drive_to_buoyancy").get<double>(), 0.4775578, 1e-6);
 }
 
 TEST_F(TheoryCli, DefaultGridIsZeroToOneInHundredths) {

@@ -30,8 +30,8 @@ std::string refusal(const SimConfig& c) {
 // The paper's drum and vibration (its Section 2: 2R = 100 mm, T_c = 20 mm,
 // f = 20 Hz, Gamma = 2.4, g = 9.8 m/s^2) and the grains of
 // reference/parameters.md (steel 7900 and glass 2500 kg/m^3, d = 4 mm),
-// written here as numbers: a constant that drifts from them fails. Theory's
-// table defaults to the same.
+// written here as numbers: a constant that drifts from them fails; the
+// paper's mu = 0.28. Theory's table defaults to the same.
 TEST(Config, DefaultsAreThePapersDrumAndGrainsAsTheory) {
   const drumseg::sim::SimConfig c;
   EXPECT_EQ(c.drum_radius, 0.05);
@@ -43,12 +43,15 @@ TEST(Config, DefaultsAreThePapersDrumAndGrainsAsTheory) {
   EXPECT_EQ(c.light.density, 2500.0);
   EXPECT_EQ(c.heavy.diameter, 0.004);
   EXPECT_EQ(c.light.diameter, 0.004);
+  EXPECT_EQ(c.friction, 0.28);  // the paper's four cases
   const drumseg::theory::TableSpec t;
-  EXPECT_EQ(c.heavy.density, t.rho_heavy);
-  EXPECT_EQ(c.light.density, t.rho_light);
-  EXPECT_EQ(c.heavy.diameter, t.diameter);
-  EXPECT_EQ(c.drum_radius, t.R);
-  EXPECT_EQ(c.g, t.g);
+  EXPECT_EQ(t.rho_heavy, 7900.0);
+  EXPECT_EQ(t.rho_light, 2500.0);
+  EXPECT_EQ(t.diameter, 0.004);
+  EXPECT_EQ(t.R, 0.05);
+  EXPECT_EQ(t.g, 9.8);
+  EXPECT_EQ(t.gamma, 2.4);
+  EXPECT_EQ(t.mu, 0.28);
 }
 
 TEST(Config, PlatesDefaultToTheRimAndCanDiffer) {

@@ -23,8 +23,10 @@ TEST(TheoryBuoyancy, SphereVolumeAndEffectiveDensity) {
 
 TEST(TheoryBuoyancy, BuoyantForceIsRhoEffGV0) {
   const double V0 = sphere_volume(kD);
-  EXPECT_DOUBLE_EQ(buoyant_force(5200.0, V0, kG), 5200.0 * kG * V0);
-  EXPECT_DOUBLE_EQ(buoyant_force(5200.0, V0), 5200.0 * 9.8 * V0);
+  // 5200 kg/m^3 x 9.8 m/s^2 x pi (4 mm)^3 / 6.
+  EXPECT_NEAR(buoyant_force(5200.0, V0, kG), 1.7076860e-3, 1e-9);
+  EXPECT_NEAR(buoyant_force(5200.0, V0), 1.7076860e-3, 1e-9);
+  EXPECT_NEAR(buoyant_force(5200.0, V0, 1.62), 2.8229095e-4, 1e-11);  // g on the Moon
 }
 
 TEST(TheoryBuoyancy, HeavySinksLightRisesWithEqualMagnitude) {
@@ -51,12 +53,12 @@ TEST(TheoryBuoyancy, RatioWithMeanMassIsDriveTimesDensityFactor) {
   EXPECT_NEAR(drive_to_buoyancy_ratio(0.73, 0.28, 2.4, kRhoH, kRhoL), 0.248 * 10400.0 / 5400.0, 2e-3);
 }
 
+// At Phi = 0.9 Eq. 4b gives |F/mg| = (1 - 0.672 sin 0.9 pi) / 2 = 0.3961703;
+// with m = rho V0 of one species over (rho_h - rho_l) g V0 / 2:
+// x 2 (7900) / 5400 and x 2 (2500) / 5400.
 TEST(TheoryBuoyancy, RatioPerSpeciesMass) {
-  const double drive = std::abs(mean_tangential_drive_over_mg(filling_angle(0.9), 0.28, 2.4));
-  EXPECT_NEAR(drive_to_buoyancy_ratio(0.9, 0.28, 2.4, kRhoH, kRhoL, DriveMass::heavy),
-              drive * 2 * kRhoH / (kRhoH - kRhoL), 1e-14);
-  EXPECT_NEAR(drive_to_buoyancy_ratio(0.9, 0.28, 2.4, kRhoH, kRhoL, DriveMass::light),
-              drive * 2 * kRhoL / (kRhoH - kRhoL), 1e-14);
+  EXPECT_NEAR(drive_to_buoyancy_ratio(0.9, 0.28, 2.4, kRhoH, kRhoL, DriveMass::heavy), 1.1591649, 1e-6);
+  EXPECT_NEAR(drive_to_buoyancy_ratio(0.9, 0.28, 2.4, kRhoH, kRhoL, DriveMass::light), 0.3668243, 1e-6);
 }
 
 TEST(TheoryBuoyancy, RatioVanishesAtDriveZero) {

@@ -122,12 +122,12 @@ TEST(TheoryWallDrive, UpperWallNeedsAbsCosToReachEq4b) {
   EXPECT_GT(std::abs(signed_cos - closed), 0.1);
 }
 
+// Eq. 4 in newtons: m g (0.672 sin 1 + cos 1 - 1) / 2 (4a, phi = 1 rad) and
+// m g (0.24 sin 2 - 1) / 2 (4b, phi = 2 rad, mu = 0.1), m = 0.2 g.
 TEST(TheoryWallDrive, NewtonVersionScalesByMassAndGravity) {
   const double m = 2.0e-4;
-  EXPECT_DOUBLE_EQ(mean_tangential_drive(1.0, 0.28, 2.4, m),
-                   m * 9.8 * mean_tangential_drive_over_mg(1.0, 0.28, 2.4));
-  EXPECT_DOUBLE_EQ(mean_tangential_drive(2.0, 0.1, 2.4, m, 9.81),
-                   m * 9.81 * mean_tangential_drive_over_mg(2.0, 0.1, 2.4));
+  EXPECT_NEAR(mean_tangential_drive(1.0, 0.28, 2.4, m), 1.0365539e-4, 1e-10);
+  EXPECT_NEAR(mean_tangential_drive(2.0, 0.1, 2.4, m, 9.81), -7.6691501e-4, 1e-10);
 }
 
 TEST(TheoryWallDrive, ContinuousAtHalfPi) {

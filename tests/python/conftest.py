@@ -11,6 +11,20 @@ import subprocess
 import numpy as np
 import pytest
 
+# CTest counts a file as skipped on exit code 77 (tests/CMakeLists.txt): only
+# when every test in it was skipped, never when one failed or passed.
+SKIPPED_FILE = 77
+
+
+def pytest_sessionfinish(session, exitstatus):
+    reporter = session.config.pluginmanager.get_plugin("terminalreporter")
+    if reporter is None or exitstatus != 0:
+        return
+    stats = reporter.stats
+    if stats.get("skipped") and not stats.get("passed") and not stats.get("failed") and not stats.get("error"):
+        session.exitstatus = SKIPPED_FILE
+
+
 R, T = 0.05, 0.02  # the default drum of the dump reader [m]
 RADIUS = 0.002     # grain radius [m]
 

@@ -107,7 +107,8 @@ def test_blocking_error_is_the_librarys_rule_on_closed_forms():
 def test_flow_boxes_are_the_grid_of_summary_jsons_qbar_j(h5_path):
     boxes = drumseg.flow_boxes
     assert boxes["count"] == len(drumseg.analyze(h5_path)["flow"]["transport"]["Qbar_j"])
-    assert boxes["height_m"] > 0 and boxes["half_width_m"] > 0
+    # The paper's subregions (its Section 3): 25 of L_x = 20 mm by L_z = 5 mm from the drum bottom.
+    assert boxes == {"count": 25, "half_width_m": 0.01, "height_m": 0.005, "bottom_m": 0.0}
 
 
 def test_period_mean_eulerian_needs_frames_spanning_whole_periods(tmp_path):

@@ -89,3 +89,7 @@ def test_defaults_are_the_command_lines():
     module = drumseg.theory.table(Phi=[0.5])
     cli = cli_json("theory", "--json", "--Phi", "0.5")
     assert module["parameters"] == cli["parameters"]
+    # The paper's drum (2R = 100 mm), g, and the grains of reference/parameters.md.
+    assert module["parameters"] == {"rho_heavy": 7900.0, "rho_light": 2500.0, "diameter_m": 0.004, "g": 9.8,
+                                    "R_m": 0.05}
+    assert (module["mu"], module["gamma"]) == (0.28, 2.4)
