@@ -22,6 +22,7 @@ TEST(Contact, BetaFromRestitution) {
   EXPECT_DOUBLE_EQ(beta_from_restitution(1.0), 0.0);
   const double e = 0.9, l = std::log(e);
   EXPECT_NEAR(beta_from_restitution(e), l / std::sqrt(l * l + kPi * kPi), 1e-15);
+  EXPECT_NEAR(beta_from_restitution(e), -0.0335184491, 1e-10);  // ln 0.9 / sqrt(ln² 0.9 + pi²)
   EXPECT_LT(beta_from_restitution(0.5), 0.0);
   EXPECT_THROW(beta_from_restitution(0.0), std::invalid_argument);
   EXPECT_THROW(beta_from_restitution(1.01), std::invalid_argument);
@@ -50,7 +51,8 @@ TEST(Contact, WallIsInfiniteMassAndRadius) {
   const PairConstants wall = pair_constants(m, r, mass, m, kInf, kInf, 0.9, 0.28, TangentialStiffness::paper);
   const double e_star = 1.0 / (2 * (1 - 0.09) / 1e7);
   EXPECT_NEAR(wall.hertz, 4.0 / 3.0 * e_star * std::sqrt(r), 1e-9);
-  EXPECT_NEAR(wall.damping, -2.0 * std::sqrt(5.0 / 6.0) * beta_from_restitution(0.9) * std::sqrt(mass), 1e-15);
+  // -2 sqrt(5/6) beta sqrt(m*) with beta(0.9) = -0.0335184 and m* = m against the wall's infinite mass.
+  EXPECT_NEAR(wall.damping, 5.4735398e-4, 1e-11);
 }
 
 TEST(Contact, MindlinUsesShearModulus) {
