@@ -157,7 +157,16 @@ int main(int argc, char** argv) try {
   int shuffle_seed = 0;
   int reps = 3;
   std::vector<int> thread_counts{1, 2};
-  for (int i = 1; i + 1 < argc; i += 2) {
+  const char* usage =
+      "usage: drum_bench [--workload drum-1200|drum-2400|drum-20k] [--time S | --steps N] "
+      "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED]\n";
+  for (int i = 1; i < argc; i += 2) {
+    // A lone or unknown word (--help) prints the usage; it never starts a run.
+    if (i + 1 == argc || !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+      (help ? std::cout : std::cerr) << usage;
+      return help ? 0 : 2;
+    }
     if (!std::strcmp(argv[i], "--time")) sim_time = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--steps")) steps = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--reps")) reps = std::stoi(argv[i + 1]);
@@ -171,8 +180,7 @@ int main(int argc, char** argv) try {
       std::stringstream s(argv[i + 1]);
       for (std::string t; std::getline(s, t, ',');) thread_counts.push_back(std::stoi(t));
     } else {
-      std::cerr << "usage: drum_bench [--workload drum-1200|drum-2400|drum-20k] [--time S | --steps N] "
-                   "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED]\n";
+      std::cerr << usage;
       return 2;
     }
   }
