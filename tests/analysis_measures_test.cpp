@@ -384,8 +384,15 @@ TEST(Filling, NominalFromVolume) {
   const double v = 4.0 / 3.0 * kPi * r * r * r;
   const int n = static_cast<int>(std::lround(0.5 * kPi * R * R * T * 0.6 / v));
   const double Phi = nominal_filling_fraction(std::vector<double>(n, r), R, T, 0.6);
-  EXPECT_NEAR(drumseg::theory::filled_area_fraction(kPi * Phi), n * v / (0.6 * T) / (kPi * R * R), 1e-9);
-  EXPECT_NEAR(Phi, 0.5, 0.002);
+  // Near a half drum the segment's area fraction (phi - sin phi cos phi)/pi
+  // grows as 2 (Phi - 1/2): n rounded off gives Phi = 1/2 + (A - 1/2)/2.
+  const double area = n * v / (0.6 * T) / (kPi * R * R);
+  EXPECT_NEAR(Phi, 0.5 + (area - 0.5) / 2, 1e-7);
+  // One grain of the volume of a bed at Phi = 1/3 (phi = pi/3): A(pi/3) =
+  // (pi/3 - sin(pi/3) cos(pi/3)) / pi = 0.1955011 of the cross-section at packing 0.6.
+  const double third = (kPi / 3 - std::sin(kPi / 3) * std::cos(kPi / 3)) / kPi;
+  const double r_third = std::cbrt(third * kPi * R * R * 0.6 * T * 3 / (4 * kPi));
+  EXPECT_NEAR(nominal_filling_fraction({r_third}, R, T, 0.6), 1.0 / 3.0, 1e-12);
   EXPECT_THROW(nominal_filling_fraction({r}, R, T, 0.0), std::invalid_argument);
 }
 
