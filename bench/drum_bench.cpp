@@ -162,8 +162,8 @@ int main(int argc, char** argv) try {
       "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED]\n";
   for (int i = 1; i < argc; i += 2) {
     // A lone or unknown word (--help) prints the usage; it never starts a run.
-    if (i + 1 == argc || !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-      const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+    const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
+    if (help || i + 1 == argc) {
       (help ? std::cout : std::cerr) << usage;
       return help ? 0 : 2;
     }

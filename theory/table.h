@@ -34,7 +34,7 @@ std::string range_text(const Range& r);
 
 // The defaults are the paper's (paper_parameters.h).
 struct TableSpec {
-  double mu = kDefaultFriction;                      // grain-wall friction, in kMuRange
+  double mu = kDefaultFriction;          // grain-wall friction, in kMuRange
   double gamma = kPaperGamma;            // Gamma, in kGammaRange
   std::vector<double> Phis;              // each in kPhiRange
   double rho_heavy = kSteelDensity;      // [kg/m^3], in kDensityRange, above rho_light
