@@ -128,7 +128,7 @@ int run_export(const Args& args) {
   std::optional<ExportRequest> r = parse_export(args);
   if (!r) return 0;
   // Everything that can be checked is checked before the (slow) pour.
-  const LammpsConstants constants = lammps_constants(r->config);
+  const sim::LammpsConstants constants = sim::lammps_constants(r->config);
   (void)deck_text(r->config, constants, r->deck);
   const fs::path dir(r->out);
   check_output_files(r->out, {std::begin(kFiles), std::end(kFiles)}, r->force);

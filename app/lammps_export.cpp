@@ -15,10 +15,9 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-// The bracket on which tsuji_alpha falls monotonically (its derivative is
-// < -0.11 there) from 11.33 to -0.031, enclosing every target in [0, sqrt 5].
-constexpr double kTsujiLo = -0.5;
-constexpr double kTsujiHi = 1.1;
+const sim::SpeciesConfig& species_config(const sim::SimConfig& c, int s) {
+  return s == sim::kLight ? c.light : c.heavy;
+}
 
 std::string sig(double v, int digits = 6) {
   std::ostringstream s;
@@ -27,39 +26,14 @@ std::string sig(double v, int digits = 6) {
   return s.str();
 }
 
-const sim::SpeciesConfig& species_config(const sim::SimConfig& c, int s) {
-  return s == sim::kLight ? c.light : c.heavy;
-}
-
-// One contact between materials a and b (b = the wall for a wall contact).
-// `wall_fix` selects the fix wall/gran form of E*, E/(2(1 - nu)).
-LammpsContact contact_for(const sim::Material& a, const sim::Material& b, double mu,
-                          sim::TangentialStiffness t, bool wall_fix) {
-  LammpsContact k{};
-  k.e_star = sim::effective_youngs(a, b);
-  k.g_star = sim::effective_shear(a, b);
-  // Any nu works once E is chosen to match: take the mean, so that equal
-  // materials get back their own E and nu (wall: E/(1 + nu)).
-  k.poisson = 0.5 * (a.poisson_ratio + b.poisson_ratio);
-  k.youngs = wall_fix ? 2.0 * (1.0 - k.poisson) * k.e_star
-                      : 2.0 * (1.0 - k.poisson * k.poisson) * k.e_star;
-  if (a.youngs_modulus == b.youngs_modulus && a.poisson_ratio == b.poisson_ratio && !wall_fix)
-    k.youngs = a.youngs_modulus;  // the same value without round-off
-  const double t_mod = t == sim::TangentialStiffness::paper ? k.e_star : k.g_star;
-  k.kt = 8.0 * t_mod;
-  k.x_gamma_t = std::sqrt(k.kt / (2.0 * k.e_star));  // sqrt(S_t / S_n)
-  k.mu = mu;
-  return k;
-}
-
 // "hertz/material E e_in nu tangential mindlin k_t x_gamma_t mu damping tsuji [limit_damping]"
-std::string model_args(const LammpsContact& c, const LammpsConstants& k) {
+std::string model_args(const sim::LammpsContact& c, const sim::LammpsConstants& k) {
   return "hertz/material " + number(c.youngs) + " " + number(k.tsuji_input) + " " + number(c.poisson) +
          " tangential mindlin " + number(c.kt) + " " + number(c.x_gamma_t) + " " + number(c.mu) +
          " damping tsuji" + (k.limit_damping ? " limit_damping" : "");
 }
 
-std::string contact_line(const std::string& what, const LammpsContact& c) {
+std::string contact_line(const std::string& what, const sim::LammpsContact& c) {
   return "# " + what + ": E* = " + sig(c.e_star, 9) + " Pa, E passed = " + sig(c.youngs, 9) +
          " Pa, nu passed = " + number(c.poisson) + ", k_t = " + sig(c.kt, 9) + " Pa, x_gamma_t = " +
          sig(c.x_gamma_t, 9) + ", mu = " + number(c.mu) + "\n";
@@ -73,28 +47,6 @@ std::string number(double v) {
   return std::string(buf, end);
 }
 
-double tsuji_alpha(double e) {
-  return 1.2728 - 4.2783 * e + 11.087 * e * e - 22.348 * std::pow(e, 3) + 27.467 * std::pow(e, 4) -
-         18.022 * std::pow(e, 5) + 4.8218 * std::pow(e, 6);
-}
-
-double tsuji_target_alpha(double e) {
-  if (!(e > 0.0 && e <= 1.0))
-    throw std::invalid_argument("contact.restitution = " + number(e) + " is out of range; allowed: (0, 1]");
-  return std::sqrt(5.0) * std::abs(sim::beta_from_restitution(e));
-}
-
-double tsuji_input_for_restitution(double e) {
-  const double target = tsuji_target_alpha(e);
-  double lo = kTsujiLo, hi = kTsujiHi;  // alpha(lo) > target >= alpha(hi)
-  while (true) {
-    const double mid = 0.5 * (lo + hi);
-    if (mid <= lo || mid >= hi) break;  // the bracket is two adjacent doubles
-    (tsuji_alpha(mid) > target ? lo : hi) = mid;
-  }
-  return std::abs(tsuji_alpha(lo) - target) < std::abs(tsuji_alpha(hi) - target) ? lo : hi;
-}
-
 long steps_for(double seconds, double dt, const std::string& what) {
   if (!(seconds > 0.0) || !std::isfinite(seconds))
     throw std::invalid_argument(what + " = " + number(seconds) + " is out of range; allowed: > 0 s");
@@ -103,42 +55,10 @@ long steps_for(double seconds, double dt, const std::string& what) {
   return static_cast<long>(n);
 }
 
-LammpsConstants lammps_constants(const sim::SimConfig& c) {
-  sim::validate(c);
-  LammpsConstants k{};
-  k.restitution = c.restitution;
-  k.beta = sim::beta_from_restitution(c.restitution);
-  k.alpha = tsuji_target_alpha(c.restitution);
-  k.tsuji_input = tsuji_input_for_restitution(c.restitution);
-  k.tangential = c.tangential;
-  const sim::Material& ml = c.light.material;
-  const sim::Material& mh = c.heavy.material;
-  k.pair[0] = contact_for(ml, ml, c.friction, c.tangential, false);
-  k.pair[1] = contact_for(ml, mh, c.friction, c.tangential, false);
-  k.pair[2] = contact_for(mh, mh, c.friction, c.tangential, false);
-  k.wall[0] = contact_for(ml, c.wall, c.grain_wall_friction(), c.tangential, true);
-  k.wall[1] = contact_for(mh, c.wall, c.grain_wall_friction(), c.tangential, true);
-  const sim::Material plate = c.plate_material();
-  k.plate[0] = contact_for(ml, plate, c.grain_plate_friction(), c.tangential, true);
-  k.plate[1] = contact_for(mh, plate, c.grain_plate_friction(), c.tangential, true);
-  k.separate_plates = plate.youngs_modulus != c.wall.youngs_modulus || plate.poisson_ratio != c.wall.poisson_ratio ||
-                      c.grain_plate_friction() != c.grain_wall_friction();
-  k.limit_damping = c.limit_damping != 0;
-  k.radius = c.drum_radius;
-  k.thickness = c.drum_thickness;
-  k.frequency = c.frequency;
-  k.gamma = c.gamma;
-  k.g = c.g;
-  k.amplitude = c.amplitude();
-  k.dt = c.dt;
-  k.skin = c.skin;
-  return k;
-}
-
 namespace {
 
 // The deck's comment header and its variables (drum, vibration, time step).
-void deck_header(std::ostream& d, const sim::SimConfig& c, const LammpsConstants& k, const DeckOptions& o, long nsteps,
+void deck_header(std::ostream& d, const sim::SimConfig& c, const sim::LammpsConstants& k, const DeckOptions& o, long nsteps,
                  long every) {
   d << "# drum.in: LAMMPS input deck for drumseg case '" << c.name << "', written by `drumseg export lammps`.\n"
     << "# The same drum, grains, contact model (paper Eqs. 1-2) and initial bed as\n"
@@ -174,7 +94,7 @@ void deck_header(std::ostream& d, const sim::SimConfig& c, const LammpsConstants
 }
 
 // The contact model's comments: how Eqs. 1-2 map onto pair granular.
-void deck_contact_model(std::ostream& d, const LammpsConstants& k) {
+void deck_contact_model(std::ostream& d, const sim::LammpsConstants& k) {
   const bool paper = k.tangential == sim::TangentialStiffness::paper;
   const char* pair_what[3] = {"light-light", "light-heavy", "heavy-heavy"};
   d << "# ---- contact model (paper Eqs. 1-2) in pair granular\n"
@@ -187,7 +107,7 @@ void deck_contact_model(std::ostream& d, const LammpsConstants& k) {
     << "#   e = " << number(k.restitution) << " (contact.restitution): beta = ln e / sqrt(ln^2 e + pi^2) = "
     << sig(k.beta, 9) << ", alpha = " << sig(k.alpha, 9) << ";\n"
     << "#   P(e_in) = alpha by bisection: e_in = " << sig(k.tsuji_input, 9) << " (passing e itself would give alpha = "
-    << sig(tsuji_alpha(k.restitution), 6) << ").\n"
+    << sig(sim::tsuji_alpha(k.restitution), 6) << ").\n"
     << "# Eq. 2 with tangential mindlin k_t x_gamma_t mu: F_t = -k_t a d_t - x_gamma_t alpha sqrt(m* 4/3 E* a) V_t,\n"
     << "#   capped at mu |F_n|. Eq. 2's S_t d_t - 2 sqrt(5/6) beta sqrt(S_t m*) V_t needs k_t = S_t / a and\n"
     << "#   x_gamma_t = sqrt(S_t / S_n), both passed explicitly (NULL would be LAMMPS' own k_t).\n";
@@ -215,7 +135,7 @@ void deck_contact_model(std::ostream& d, const LammpsConstants& k) {
 }
 
 // The drum wall's comments: one region or rim and plates, and the wall fixes' caveats.
-void deck_wall(std::ostream& d, const LammpsConstants& k) {
+void deck_wall(std::ostream& d, const sim::LammpsConstants& k) {
   if (!k.separate_plates)
     d << "# ---- the drum wall: region drum, a cylinder along y (axis (x, z) = (0, R), y in [0, Tc])\n"
       << "# whose side is the cylindrical wall and whose two closed ends are the end plates, moving with\n"
@@ -243,7 +163,7 @@ void deck_wall(std::ostream& d, const LammpsConstants& k) {
 }
 
 // Set-up, pair coefficients, the moving drum region(s) and the fixes.
-void deck_setup(std::ostream& d, const LammpsConstants& k, const DeckOptions& o) {
+void deck_setup(std::ostream& d, const sim::LammpsConstants& k, const DeckOptions& o) {
   const char* pair_names[3] = {"1 1", "1 2", "2 2"};
   d << "\n"
     << "# ---- set-up\n"
@@ -288,7 +208,7 @@ void deck_setup(std::ostream& d, const LammpsConstants& k, const DeckOptions& o)
 }
 
 // Thermo, the dump drumseg reads, and the run.
-void deck_output(std::ostream& d, const sim::SimConfig& c, const LammpsConstants& k, const DeckOptions& o) {
+void deck_output(std::ostream& d, const sim::SimConfig& c, const sim::LammpsConstants& k, const DeckOptions& o) {
   const bool both = c.light.count > 0 && c.heavy.count > 0;
   d << "\n"
     << "# ---- output: thermo (kinetic energies [J], z_vib [m], mass centres in the drum frame [m])\n"
@@ -315,7 +235,7 @@ void deck_output(std::ostream& d, const sim::SimConfig& c, const LammpsConstants
 
 }  // namespace
 
-std::string deck_text(const sim::SimConfig& c, const LammpsConstants& k, const DeckOptions& o) {
+std::string deck_text(const sim::SimConfig& c, const sim::LammpsConstants& k, const DeckOptions& o) {
   const long nsteps = steps_for(o.duration, k.dt, "--duration");
   const long every = steps_for(o.dump_interval, k.dt, "--dump-interval");
   if (every > nsteps)

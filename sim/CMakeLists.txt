@@ -2,12 +2,13 @@
 # integrator, initial fill, HDF5 trajectory output), in two libraries:
 #
 # drumseg::sim_data — what a run is and stores, without the simulation: the
-# config, the contact constants, the in-situ accumulators (observables.h),
+# config, the contact constants (and LAMMPS's for the same model), the in-situ accumulators (observables.h),
 # the HDF5 layout (trajectory_layout.h), its HDF5 helpers and the reader of
 # /parameters. analysis/ depends on this one only.
 add_library(drumseg_sim_data
   config.cpp
   contact.cpp
+  lammps_contact.cpp
   observables.cpp
   hdf5_io.cpp
   trajectory_reader.cpp

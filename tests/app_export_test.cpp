@@ -1,4 +1,5 @@
-// Tests of `drumseg export lammps` (app/lammps_export.h and the command):
+// Tests of `drumseg export lammps` (sim/lammps_contact.h, app/lammps_export.h
+// and the command):
 // the tsuji inversion (alpha(e_in) = sqrt(5)|beta(e)|, 0.86212 for e = 0.9);
 // the deck's constants for a known config (k_t, x_gamma_t, E_wall, the
 // region line) against the values worked out in bench/peers/lammps; the data
@@ -24,6 +25,7 @@
 
 #include "analysis/drum_description.h"
 #include "app/lammps_export.h"
+#include "sim/lammps_contact.h"
 #include "cli_runner.h"
 #include "sim/checkpoint.h"
 #include "sim/initial_fill.h"
@@ -33,7 +35,7 @@
 namespace drumseg {
 namespace {
 
-using app::LammpsConstants;
+using sim::LammpsConstants;
 using testing::Result;
 using testing::TempDir;
 using testing::run_drumseg;
@@ -78,25 +80,25 @@ double after(const std::vector<std::string>& t, const std::string& word, int off
 // ---- (1) tsuji inversion -------------------------------------------------
 
 TEST(ExportTsuji, PointNineGivesTheCorrectedInput) {
-  EXPECT_NEAR(app::tsuji_input_for_restitution(0.9), 0.86212, 1e-4);
-  EXPECT_NEAR(app::tsuji_target_alpha(0.9), 0.074950, 1e-6);  // bench/peers/README.md
-  EXPECT_NEAR(app::tsuji_alpha(0.9), 0.0529, 1e-4) << "passing e itself damps too little";
+  EXPECT_NEAR(sim::tsuji_input_for_restitution(0.9), 0.86212, 1e-4);
+  EXPECT_NEAR(sim::tsuji_target_alpha(0.9), 0.074950, 1e-6);  // bench/peers/README.md
+  EXPECT_NEAR(sim::tsuji_alpha(0.9), 0.0529, 1e-4) << "passing e itself damps too little";
 }
 
 TEST(ExportTsuji, InputGivesSqrt5BetaForAnyRestitution) {
   for (double e : {1e-3, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.8, 0.9, 0.95, 0.99, 0.9999, 1.0}) {
-    const double e_in = app::tsuji_input_for_restitution(e);
-    EXPECT_NEAR(app::tsuji_alpha(e_in), std::sqrt(5.0) * std::abs(beta_of(e)), 1e-10) << "e = " << e;
+    const double e_in = sim::tsuji_input_for_restitution(e);
+    EXPECT_NEAR(sim::tsuji_alpha(e_in), std::sqrt(5.0) * std::abs(beta_of(e)), 1e-10) << "e = " << e;
   }
   // Outside [0, 1] where the polynomial cannot reach the target on it.
-  EXPECT_LT(app::tsuji_input_for_restitution(0.05), 0.0);
-  EXPECT_GT(app::tsuji_input_for_restitution(1.0), 1.0);
+  EXPECT_LT(sim::tsuji_input_for_restitution(0.05), 0.0);
+  EXPECT_GT(sim::tsuji_input_for_restitution(1.0), 1.0);
 }
 
 TEST(ExportTsuji, RejectsRestitutionOutsideZeroOne) {
-  EXPECT_THROW(app::tsuji_input_for_restitution(0.0), std::invalid_argument);
-  EXPECT_THROW(app::tsuji_input_for_restitution(1.2), std::invalid_argument);
-  EXPECT_THROW(app::tsuji_input_for_restitution(NAN), std::invalid_argument);
+  EXPECT_THROW(sim::tsuji_input_for_restitution(0.0), std::invalid_argument);
+  EXPECT_THROW(sim::tsuji_input_for_restitution(1.2), std::invalid_argument);
+  EXPECT_THROW(sim::tsuji_input_for_restitution(NAN), std::invalid_argument);
 }
 
 // ---- (2) deck constants and data file -------------------------------------
@@ -111,7 +113,7 @@ sim::SimConfig peers_config(sim::TangentialStiffness t) {
 
 TEST(ExportDeck, MindlinConstantsMatchThePeerDecks) {
   const sim::SimConfig c = peers_config(sim::TangentialStiffness::mindlin);
-  const LammpsConstants k = app::lammps_constants(c);
+  const LammpsConstants k = sim::lammps_constants(c);
   const std::string deck = app::deck_text(c, k, {});
   for (const char* pair : {"pair_coeff      1 1 ", "pair_coeff      1 2 ", "pair_coeff      2 2 "}) {
     const auto t = line_tokens(deck, pair);
@@ -156,7 +158,7 @@ TEST(ExportDeck, MindlinConstantsMatchThePeerDecks) {
 TEST(ExportDeck, PaperTangentialAndMixedMaterials) {
   sim::SimConfig c;  // defaults: light nu 0.22, heavy and wall nu 0.30, paper S_t = 8 E* a
   c.wall_friction = 0.1;
-  const LammpsConstants k = app::lammps_constants(c);
+  const LammpsConstants k = sim::lammps_constants(c);
   const double es_ll = 1e7 / (2 * (1 - 0.22 * 0.22));
   const double es_lh = 1.0 / ((1 - 0.22 * 0.22) / 1e7 + (1 - 0.3 * 0.3) / 1e7);
   EXPECT_NEAR(k.pair[0].e_star, es_ll, 1e-6);
@@ -187,13 +189,13 @@ TEST(ExportDeck, PaperTangentialAndMixedMaterials) {
 
 TEST(ExportDeck, PlatesOfTheirOwnAndLimitDamping) {
   sim::SimConfig c = peers_config(sim::TangentialStiffness::paper);
-  const std::string plain = app::deck_text(c, app::lammps_constants(c), {});
+  const std::string plain = app::deck_text(c, sim::lammps_constants(c), {});
   EXPECT_EQ(plain.find("limit_damping\n"), std::string::npos) << "off by default";
   EXPECT_EQ(plain.find("region          rim"), std::string::npos) << "one closed region when the plates are the rim's";
   c.plate = {2e7, 0.4};
   c.plate_friction = 0.1;
   c.limit_damping = 1;
-  const LammpsConstants k = app::lammps_constants(c);
+  const LammpsConstants k = sim::lammps_constants(c);
   EXPECT_TRUE(k.separate_plates);
   EXPECT_TRUE(k.limit_damping);
   const std::string deck = app::deck_text(c, k, {});
@@ -230,20 +232,20 @@ TEST(ExportDeck, PlatesOfTheirOwnAndLimitDamping) {
   // A plate friction of its own alone is enough to separate the plates.
   sim::SimConfig f = peers_config(sim::TangentialStiffness::paper);
   f.plate_friction = 0.1;
-  EXPECT_TRUE(app::lammps_constants(f).separate_plates);
+  EXPECT_TRUE(sim::lammps_constants(f).separate_plates);
   f.plate_friction = 0.28;
-  EXPECT_FALSE(app::lammps_constants(f).separate_plates) << "equal to the rim's";
+  EXPECT_FALSE(sim::lammps_constants(f).separate_plates) << "equal to the rim's";
 }
 
 TEST(ExportDeck, RejectsBadTimesAndConfigs) {
   const sim::SimConfig c;
-  const LammpsConstants k = app::lammps_constants(c);
+  const LammpsConstants k = sim::lammps_constants(c);
   EXPECT_THROW(app::deck_text(c, k, {0.0, 0.01}), std::invalid_argument);
   EXPECT_THROW(app::deck_text(c, k, {1.0, -0.01}), std::invalid_argument);
   EXPECT_THROW(app::deck_text(c, k, {0.01, 0.1}), std::invalid_argument);
   sim::SimConfig bad;
   bad.restitution = 1.5;
-  EXPECT_THROW(app::lammps_constants(bad), std::invalid_argument);
+  EXPECT_THROW(sim::lammps_constants(bad), std::invalid_argument);
 }
 
 // Parsed Atoms section of a data file: id -> {type, diameter, density, x, y, z}.
@@ -349,11 +351,11 @@ TEST(ExportDeck, ContinuedDeckAndDrumIniAgreeOnTheDrumFrame) {
   }
   app::DeckOptions o;
   o.start_time = kStateTime;
-  const std::string deck = app::deck_text(c, app::lammps_constants(c), o);
+  const std::string deck = app::deck_text(c, sim::lammps_constants(c), o);
   EXPECT_NE(deck.find("variable        t0 equal 0.3125"), std::string::npos);
   EXPECT_NE(deck.find("zvib equal v_A*(sin(2*PI*v_f*(step*dt+v_t0))-sin(2*PI*v_f*v_t0))"), std::string::npos);
   EXPECT_NE(app::drum_ini_text(c).find("phase0 = 0\n"), std::string::npos) << "a poured bed starts at phase 0";
-  EXPECT_NE(app::deck_text(c, app::lammps_constants(c), {}).find("zvib equal v_A*sin(2*PI*v_f*step*dt)"),
+  EXPECT_NE(app::deck_text(c, sim::lammps_constants(c), {}).find("zvib equal v_A*sin(2*PI*v_f*step*dt)"),
             std::string::npos);
 }
 
