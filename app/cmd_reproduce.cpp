@@ -25,6 +25,7 @@
 #include "report/write_report.h"
 #include "run_support.h"
 #include "shipped_states.h"
+#include "sim/trajectory_reader.h"
 #include "theory/table.h"
 
 #ifndef DRUMSEG_SOURCE_DIR
@@ -72,7 +73,7 @@ CaseRun plan_case(const analysis::PaperCase& pc, const Settings& s, const std::v
   r.path = (runs_dir / (c.name + ".h5")).string();
   r.job.name = pc.name();
   r.job.log = (runs_dir / (c.name + ".log")).string();
-  if (!s.force && run_complete(r.path)) {
+  if (!s.force && sim::run_complete(r.path)) {
     r.skip = true;
     r.start = "already complete, skipped";
     return r;

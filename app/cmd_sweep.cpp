@@ -210,7 +210,7 @@ void emit_jobs(const SweepOptions& o, const std::vector<SweepRun>& runs) {
   sim::SimConfig probe;  // only for the option names
   const po::options_description sim_keys = sim::sim_options(probe);
   for (const auto& r : runs) {
-    if (run_complete(r.path)) continue;
+    if (sim::run_complete(r.path)) continue;
     const sim::SimConfig c = config_of(o, r);
     std::ostringstream cmd;
     cmd << shell_quote(exe) << " simulate";
@@ -242,7 +242,7 @@ int run_all(const SweepOptions& o, const std::vector<SweepRun>& runs) {
   auto worker = [&] {
     for (size_t k = next++; k < runs.size() && !stop_requested(); k = next++) {
       const SweepRun& r = runs[k];
-      if (run_complete(r.path)) {
+      if (sim::run_complete(r.path)) {
         std::lock_guard<std::mutex> lock(log_mutex);
         if (!o.quiet) std::cerr << "sweep: " << r.name << " already complete, skipped\n";
         continue;
@@ -320,7 +320,7 @@ int run_sweep(const Args& args) {
   }
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   for (const auto& r : runs)
-    if (run_complete(r.path)) table.push_back(sweep_row(r));
+    if (sim::run_complete(r.path)) table.push_back(sweep_row(r));
   std::ofstream(fs::path(o->out) / "sweep.json") << table.dump(2) << "\n";
   return failures > 0 ? 1 : 0;
 }

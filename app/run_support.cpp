@@ -100,14 +100,6 @@ std::string config_ini(const sim::SimConfig& c, const std::string& comment) {
   return s.str();
 }
 
-bool run_complete(const std::string& path) {
-  try {
-    return sim::read_parameters(path).count("run.wall_seconds") > 0;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
-
 sim::SimConfig config_from_state_file(const std::string& path, const sim::SimConfig& given, const po::variables_map& vm) {
   if (!std::filesystem::is_regular_file(path)) throw UsageError("--from-state: " + path + " is not a file");
   std::set<std::string> keys;

@@ -55,7 +55,4 @@ std::string config_ini(const sim::SimConfig& config, const std::string& comment)
 // drum given do not fit the state's (sim::state_mismatch).
 sim::SimConfig config_from_state_file(const std::string& path, const sim::SimConfig& given, const po::variables_map& vm);
 
-// True when `path` holds a run that finished (its wall time was recorded).
-bool run_complete(const std::string& path);
-
 }  // namespace drumseg::app

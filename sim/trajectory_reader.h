@@ -23,5 +23,8 @@ SimConfig read_config(const std::string& path);
 // The version of the drumseg that wrote the file (/h5md/creator); empty when
 // it names none or cannot be read.
 std::string read_creator_version(const std::string& path);
+// Whether the file's run reached its duration (the root's `complete`
+// attribute, 1 when it did); false for a file that cannot be read.
+bool run_complete(const std::string& path);
 
 }  // namespace drumseg::sim

@@ -1,7 +1,7 @@
 // The pieces of a drumseg file other than the frames, each on a small file
 // written here: an existing output is refused and left as it was;
-// /parameters read back as strings and as the config
-// (trajectory_reader.h); the checkpoint's newest valid slot, and the older
+// /parameters read back as strings and as the config, a run complete only
+// when marked (trajectory_reader.h); the checkpoint's newest valid slot, and the older
 // one when the newest was cut while being written (checkpoint.h); the XDMF
 // sidecar's one grid per frame with its time (xdmf.h).
 #include <unistd.h>
@@ -58,6 +58,24 @@ TEST(TrajectoryReader, ParametersAndConfigComeBackAsWritten) {
   EXPECT_EQ(back.heavy.count, 1);
   std::filesystem::remove(path);
   EXPECT_THROW(read_parameters(path), std::runtime_error);
+}
+
+// Complete is the root's mark (set when the run reached its duration), not a
+// wall time found in /parameters.
+TEST(TrajectoryReader, ARunIsCompleteOnlyWhenMarked) {
+  const std::string path = temp_path("complete.h5");
+  const Simulation s = bed(two_grains());
+  {
+    TrajectoryWriter w(path, s, true);
+    w.set_attribute("run.wall_seconds", "12.5");
+    EXPECT_FALSE(run_complete(path));
+    w.mark_complete();
+  }
+  EXPECT_TRUE(run_complete(path));
+  { std::ofstream(path) << "not hdf5"; }
+  EXPECT_FALSE(run_complete(path));
+  std::filesystem::remove(path);
+  EXPECT_FALSE(run_complete(path));
 }
 
 TEST(TrajectoryWriter, AnExistingOutputIsKeptAndNamedWithoutCommandLineWords) {
