@@ -21,7 +21,12 @@
 #include "commands.h"
 #include "analysis/option_table.h"
 #include "plots/animation.h"
+#include "plots/fig10.h"
+#include "plots/fig3b.h"
+#include "plots/fig5.h"
+#include "plots/fig6.h"
 #include "plots/fig8b.h"
+#include "plots/fig9.h"
 #include "plots/terminal.h"
 #include "report/figure_data.h"
 #include "report/qbar_curves.h"
@@ -140,13 +145,13 @@ void draw_figure(const std::string& figure, const std::vector<std::string>& runs
     return data;
   };
   if (figure == "fig3b") {
-    limit(8);
+    limit(plots::kFig3bMaxPanels);
     std::vector<plots::Snapshot> panels;
     const auto data = trajectories();
     for (const auto& d : data) panels.push_back(d.last_frame);
     plots::plot_snapshots(out, panels, data.front().drum_radius);
   } else if (figure == "fig5") {
-    limit(6);
+    limit(plots::kFig5MaxCases);
     const auto data = trajectories();
     std::vector<plots::MassCentreSeries> series;
     std::vector<std::vector<plots::GrainTrack>> tracks;
@@ -157,7 +162,7 @@ void draw_figure(const std::string& figure, const std::vector<std::string>& runs
     }
     plots::plot_mass_centres(out, series, tracks, data.front().drum_radius);
   } else if (figure == "fig6") {
-    limit(6);
+    limit(plots::kFig6MaxMaps);
     std::vector<plots::WallForceMap> maps;
     for (const auto& d : trajectories()) {
       if (!d.wall_map)
@@ -166,7 +171,7 @@ void draw_figure(const std::string& figure, const std::vector<std::string>& runs
     }
     plots::plot_wall_force_maps(out, maps);
   } else if (figure == "fig9") {
-    limit(8);
+    limit(plots::kFig9MaxSeries);
     std::vector<plots::FlowRateSeries> series;
     for (const auto& d : trajectories()) {
       if (!d.flow) throw UsageError(d.summary.path + ": fewer than 2 frames in the window");
@@ -185,8 +190,9 @@ void draw_figure(const std::string& figure, const std::vector<std::string>& runs
     const auto panels = qbar_panels(summaries);
     if (panels.empty()) throw UsageError("fig10: no run with a finite Q̄ and Phi");
     for (const auto& p : panels)
-      if (p.curves.size() > 6)
-        throw UsageError("fig10 draws at most 6 values of mu, got " + std::to_string(p.curves.size()));
+      if (p.curves.size() > plots::kFig10MaxFrictions)
+        throw UsageError("fig10 draws at most " + std::to_string(plots::kFig10MaxFrictions) + " values of mu, got " +
+                         std::to_string(p.curves.size()));
     plots::plot_qbar_panels(out, panels, qbar_letters(summaries));
   } else {
     limit(1);

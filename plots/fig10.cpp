@@ -17,7 +17,7 @@ namespace {
 
 // gnuplot point types by rank of μ: filled squares, circles, up triangles,
 // down triangles, diamonds, pentagons.
-constexpr std::array<int, 6> kPoints{5, 7, 9, 11, 13, 15};
+constexpr std::array<int, kFig10MaxFrictions> kPoints{5, 7, 9, 11, 13, 15};
 constexpr double kNearPhi = 0.03;
 
 void check_curve(const QbarCurve& c, const std::string& what) {

@@ -8,6 +8,7 @@
 // chosen cases (the paper's A-D). Optionally two panels side by side.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,6 +50,7 @@ struct QbarPanel {
 // title: the default one); markers and colours follow μ across the panels.
 // The same checks per panel, and throws std::invalid_argument for no or more
 // than 2 panels.
+inline constexpr std::size_t kFig10MaxFrictions = 6;  // values of mu over all panels
 void plot_qbar_panels(const std::string& path, const std::vector<QbarPanel>& panels,
                       const std::vector<std::pair<std::string, double>>& labelled_points);
 

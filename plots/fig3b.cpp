@@ -11,7 +11,7 @@
 namespace drumseg::plots {
 namespace {
 
-constexpr size_t kMaxPanels = 8;
+constexpr size_t kMaxPanels = kFig3bMaxPanels;
 // Pixels: each panel is a square plot area with its z axis on the left;
 // room below for the x axis, above for the title and the figure's key.
 constexpr int kPlotSide = 380;

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <ostream>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,7 @@ struct Snapshot {
 // valid for check_snapshot; drum_radius > 0 [m]. Throws std::invalid_argument
 // on bad input (before any file is written) and std::runtime_error if gnuplot
 // fails.
+inline constexpr std::size_t kFig3bMaxPanels = 8;
 void plot_snapshots(const std::string& path, const std::vector<Snapshot>& panels, double drum_radius);
 
 // Building blocks shared with animation.h.

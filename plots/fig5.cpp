@@ -12,8 +12,9 @@
 namespace drumseg::plots {
 namespace {
 
-constexpr size_t kMaxCases = 6;
-constexpr size_t kMaxTracks = style::kSeries.size();
+constexpr size_t kMaxCases = kFig5MaxCases;
+constexpr size_t kMaxTracks = kFig5MaxTracks;
+static_assert(kMaxTracks <= style::kSeries.size());
 constexpr int kSymbolsPerCurve = 28;
 
 // Pixels. A row: title, plot area kPlotHeight high, x axis; columns: z̄(t),

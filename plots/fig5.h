@@ -6,6 +6,7 @@
 // light grains; positions are drawn in mm, time in s.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ struct GrainTrack {
 // empty), at most 6 tracks per case, each with >= 1 finite point and x, z of
 // equal length; drum_radius > 0 [m]. Throws std::invalid_argument on bad
 // input (before any file is written) and std::runtime_error if gnuplot fails.
+inline constexpr std::size_t kFig5MaxCases = 6;
+inline constexpr std::size_t kFig5MaxTracks = 6;  // per case
 void plot_mass_centres(const std::string& path, const std::vector<MassCentreSeries>& series,
                        const std::vector<std::vector<GrainTrack>>& tracks_per_case, double drum_radius);
 

@@ -14,7 +14,7 @@
 namespace drumseg::plots {
 namespace {
 
-constexpr size_t kMaxCases = 6;
+constexpr size_t kMaxCases = kFig6MaxMaps;
 constexpr int kMaxBins = 3600;
 constexpr double kFirstT = 0.5, kLastT = 2.0;  // t/T shown, as the paper
 constexpr double kDrumAxisHalfRange = 1.3;     // y2 axis: z_vib/A in [-1.3, 1.3]

@@ -9,6 +9,7 @@
 // sin(2π t/T) dotted (line L) on the second y axis. Bins without data are grey.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct WallForceMap {
 // 2..3600, fn and ftau of theta_bins * phase_bins values that are finite or
 // NaN, and finite periods_averaged >= 0. Throws std::invalid_argument on bad
 // input (before any file is written) and std::runtime_error if gnuplot fails.
+inline constexpr std::size_t kFig6MaxMaps = 6;
 void plot_wall_force_maps(const std::string& path, const std::vector<WallForceMap>& maps);
 
 }  // namespace drumseg::plots

@@ -12,7 +12,7 @@
 namespace drumseg::plots {
 namespace {
 
-constexpr size_t kMaxCases = 8;
+constexpr size_t kMaxCases = kFig9MaxSeries;
 
 // Pixels: a column holds the Q axis, the plot area and the z_vib axis; a row
 // the title, the key, the plot area and the t axis.

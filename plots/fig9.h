@@ -6,6 +6,7 @@
 // Each panel's title quotes Q̄ = Q̄⁺ + Q̄⁻ (> 0: clockwise convection).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct FlowRateSeries {
 // times and finite values of the same length. Throws std::invalid_argument on
 // bad input (before any file is written) and std::runtime_error if gnuplot
 // fails.
+inline constexpr std::size_t kFig9MaxSeries = 8;
 void plot_flow_rates(const std::string& path, const std::vector<FlowRateSeries>& series);
 
 }  // namespace drumseg::plots

@@ -4,7 +4,11 @@
 
 #include "plots/animation.h"
 #include "plots/fig10.h"
+#include "plots/fig3b.h"
+#include "plots/fig5.h"
+#include "plots/fig6.h"
 #include "plots/fig8b.h"
+#include "plots/fig9.h"
 #include "qbar_curves.h"
 #include "text.h"
 #include "theory/paper_parameters.h"
@@ -51,10 +55,10 @@ const char* kNoTrajectory = "no trajectory among the runs";
 void fig3b(FigureWriter& figs, const std::vector<RunData>& data, double R) {
   if (data.empty()) return figs.skip("fig3b_snapshots", kNoTrajectory);
   std::vector<plots::Snapshot> panels;
-  for (size_t k = 0; k < std::min<size_t>(data.size(), 8); ++k) panels.push_back(data[k].last_frame);
+  for (size_t k = 0; k < std::min(data.size(), plots::kFig3bMaxPanels); ++k) panels.push_back(data[k].last_frame);
   figs.draw("fig3b_snapshots",
             "Fig. 3b: front view of the last frame of each run (pale: light glass, dark: heavy steel)" +
-                std::string(data.size() > 8 ? "; the first 8 runs" : "") +
+                (data.size() > plots::kFig3bMaxPanels ? "; the first " + std::to_string(plots::kFig3bMaxPanels) + " runs" : "") +
                 ". Look at where the dark grains sit: at the bottom (Brazil-nut), in a central core (dumpling), in "
                 "two off-axis eyes (two-eye) or still on top (as poured).",
             [&](const std::string& p) { plots::plot_snapshots(p, panels, R); });
@@ -64,12 +68,12 @@ void fig5(FigureWriter& figs, const std::vector<RunData>& data, double R) {
   std::vector<plots::MassCentreSeries> series;
   std::vector<std::vector<plots::GrainTrack>> tracks;
   for (const auto& d : data) {
-    if (series.size() == 6) break;
+    if (series.size() == plots::kFig5MaxCases) break;
     if (d.centres.t.size() < 2) continue;
     series.push_back(d.centres);
     std::vector<plots::GrainTrack> t;
     for (const auto& g : d.tracks)
-      if (!g.x.empty() && t.size() < 6) t.push_back(g);
+      if (!g.x.empty() && t.size() < plots::kFig5MaxTracks) t.push_back(g);
     tracks.push_back(std::move(t));
   }
   if (series.empty())
@@ -77,7 +81,7 @@ void fig5(FigureWriter& figs, const std::vector<RunData>& data, double R) {
   figs.draw("fig5_mass_centres",
             "Fig. 5: mass centres z̄ and x̄ of heavy (solid) and light (open) grains vs time, and a few grain "
             "tracks over the analysis window" +
-                std::string(data.size() > 6 ? "; the first 6 runs" : "") +
+                (data.size() > plots::kFig5MaxCases ? "; the first " + std::to_string(plots::kFig5MaxCases) + " runs" : "") +
                 ". Look at whether the heavy and light z̄ still move apart (segregation under way) or run flat (a "
                 "developed pattern), and at the sense in which the tracks loop (the roll).",
             [&](const std::string& p) { plots::plot_mass_centres(p, series, tracks, R); });
@@ -86,7 +90,7 @@ void fig5(FigureWriter& figs, const std::vector<RunData>& data, double R) {
 void fig6(FigureWriter& figs, const std::vector<RunData>& data) {
   std::vector<plots::WallForceMap> maps;
   for (const auto& d : data)
-    if (d.wall_map && maps.size() < 6) maps.push_back(*d.wall_map);
+    if (d.wall_map && maps.size() < plots::kFig6MaxMaps) maps.push_back(*d.wall_map);
   if (maps.empty())
     return figs.skip("fig6_wall_force_maps",
                      "no run has a wall-force map (dumps carry none; drumseg files need wall samples or in-situ maps)");
@@ -116,7 +120,7 @@ void fig9(FigureWriter& figs, const std::vector<RunData>& data) {
   std::vector<plots::FlowRateSeries> series;
   std::string boxes;
   for (const auto& d : data) {
-    if (!d.flow || series.size() == 8) continue;
+    if (!d.flow || series.size() == plots::kFig9MaxSeries) continue;
     series.push_back(*d.flow);
     boxes += (boxes.empty() ? "" : "; ") + d.summary.name + ": j = " + std::to_string(d.box_bottom) + ", " +
              std::to_string(d.box_middle) + ", " + std::to_string(d.box_top);

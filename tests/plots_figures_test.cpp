@@ -178,6 +178,8 @@ TEST(PlotsFig3b, BadInputThrowsAndWritesNothing) {
   expect_rejected([&](const std::string& p) { plot_snapshots(p, {with([](Snapshot& s) { s.x[0] = NAN; })}, kR); },
                   "NaN x");
   expect_rejected([&](const std::string& p) { plot_snapshots(p, {Snapshot{}}, kR); }, "no grains");
+  expect_rejected([&](const std::string& p) { plot_snapshots(p, std::vector<Snapshot>(9, good), kR); }, "9 panels");
+  static_assert(kFig3bMaxPanels == 8);
   const auto xyz = temp_file(".xyz");
   EXPECT_THROW(plot_snapshots(xyz.string(), {good}, kR), std::invalid_argument);
   EXPECT_FALSE(fs::exists(xyz));
@@ -246,6 +248,11 @@ TEST(PlotsFig5, BadInputThrowsAndWritesNothing) {
   auto bad_track = track("g", false);
   bad_track.z.pop_back();
   expect_rejected([&](const std::string& p) { plot_mass_centres(p, {good}, {{bad_track}}, kR); }, "track z short");
+  expect_rejected([&](const std::string& p) { plot_mass_centres(p, std::vector(7, good), std::vector(7, no_tracks[0]), kR); },
+                  "7 cases");
+  expect_rejected([&](const std::string& p) { plot_mass_centres(p, {good}, {std::vector(7, track("g", false))}, kR); },
+                  "7 tracks");
+  static_assert(kFig5MaxCases == 6 && kFig5MaxTracks == 6);
 }
 
 // --- fig6.h ---
@@ -300,6 +307,8 @@ TEST(PlotsFig6, BadInputThrowsAndWritesNothing) {
   m = force_map("x");
   m.periods_averaged = -1;
   expect_rejected([&](const std::string& p) { plot_wall_force_maps(p, {m}); }, "negative periods");
+  expect_rejected([&](const std::string& p) { plot_wall_force_maps(p, std::vector(7, force_map("x"))); }, "7 maps");
+  static_assert(kFig6MaxMaps == 6);
 }
 
 // --- fig9.h ---
@@ -352,6 +361,8 @@ TEST(PlotsFig9, BadInputThrowsAndWritesNothing) {
   s = flow("x", 1, -1);
   s.q_middle[0] = NAN;
   expect_rejected([&](const std::string& p) { plot_flow_rates(p, {s}); }, "NaN q_middle");
+  expect_rejected([&](const std::string& p) { plot_flow_rates(p, std::vector(9, flow("x", 1, -1))); }, "9 cases");
+  static_assert(kFig9MaxSeries == 8);
 }
 
 // --- fig10.h ---
@@ -423,6 +434,10 @@ TEST(PlotsFig10, BadInputThrowsAndWritesNothing) {
   expect_rejected([&](const std::string& p) { plot_qbar_vs_phi(p, {c}, {}); }, "zero crossing < 0");
   expect_rejected([&](const std::string& p) { plot_qbar_vs_phi(p, {good}, {{"", 0.5}}); }, "empty label");
   expect_rejected([&](const std::string& p) { plot_qbar_vs_phi(p, {good}, {{"A", 1.5}}); }, "label Phi > 1");
+  std::vector<QbarCurve> seven;
+  for (int k = 0; k < 7; ++k) seven.push_back(qbar_curve(0.05 * (k + 1), 3, {}));
+  expect_rejected([&](const std::string& p) { plot_qbar_vs_phi(p, seven, {}); }, "7 values of mu");
+  static_assert(kFig10MaxFrictions == 6);
 }
 
 // --- animation.h ---
