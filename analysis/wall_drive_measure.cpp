@@ -197,10 +197,17 @@ WallDriveMeasure measure_wall_drive(const WallDriveSeries& series, double phi, d
 DriveVerdict wall_drive_verdict(const WallDriveMeasure& m, double significance) {
   const SignificanceClaim claim = significance_claim(m.total, m.total_error, m.window_too_short, significance);
   if (claim == SignificanceClaim::window_too_short) return DriveVerdict::window_too_short;
-  if (claim != SignificanceClaim::significant || !std::isfinite(m.eq4.total())) return DriveVerdict::undecided;
-  const theory::Direction eq4 = theory::direction_of(m.eq4.total());
-  if (eq4 == theory::Direction::none) return DriveVerdict::undecided;
-  return (m.total > 0) == (eq4 == theory::Direction::ccw) ? DriveVerdict::agree : DriveVerdict::disagree;
+  const theory::Direction eq4 = eq4_drive_direction(m);
+  if (claim != SignificanceClaim::significant || eq4 == theory::Direction::none) return DriveVerdict::undecided;
+  return measured_drive_direction(m) == eq4 ? DriveVerdict::agree : DriveVerdict::disagree;
+}
+
+theory::Direction measured_drive_direction(const WallDriveMeasure& m) {
+  return std::isfinite(m.total) ? theory::direction_of(m.total) : theory::Direction::none;
+}
+
+theory::Direction eq4_drive_direction(const WallDriveMeasure& m) {
+  return std::isfinite(m.eq4.total()) ? theory::direction_of(m.eq4.total()) : theory::Direction::none;
 }
 
 const char* to_string(DriveVerdict v) {

@@ -125,6 +125,10 @@ WallDriveMeasure measure_wall_drive(const WallDriveSeries& series, double phi, d
 // sign.
 enum class DriveVerdict { agree, disagree, undecided, window_too_short };
 DriveVerdict wall_drive_verdict(const WallDriveMeasure& m, double significance = kSignificanceThreshold);
+// The sense of the measured total (ccw when > 0) whatever its significance,
+// and of Eq. 4's total at phi; none when the value is not finite or zero.
+theory::Direction measured_drive_direction(const WallDriveMeasure& m);
+theory::Direction eq4_drive_direction(const WallDriveMeasure& m);
 // "agree", "disagree", "undecided", "window too short".
 const char* to_string(DriveVerdict v);
 // The inverse of to_string; nothing for another text.

@@ -227,12 +227,11 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs) {
     any = true;
     doc.h3(r.name + " — wall drive per grain (" + r.grain_drive->source + ", " + std::to_string(r.grain_drive->blocks) +
            " blocks, " + num(r.grain_drive->mean_contacts, 1) + " right-half wall contacts per step)");
-    const theory::Direction measured_dir =
-        std::isfinite(r.grain_drive->total) ? theory::direction_of(r.grain_drive->total) : theory::Direction::none;
     const double eq4_total = r.grain_drive->eq4.total();
-    doc.para("Measured total = " + pm(r.grain_drive->total, r.grain_drive->total_error) + " (" + direction_words(measured_dir) +
-             "); Eq. 4 at φ = " + num(r.filling.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
-             direction_words(r.theory.direction) + "): " +
+    doc.para("Measured total = " + pm(r.grain_drive->total, r.grain_drive->total_error) + " (" +
+             direction_words(analysis::measured_drive_direction(*r.grain_drive)) + "); Eq. 4 at φ = " +
+             num(r.filling.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
+             direction_words(analysis::eq4_drive_direction(*r.grain_drive)) + "): " +
              (r.grain_drive_verdict == analysis::DriveVerdict::agree      ? "the signs agree."
               : r.grain_drive_verdict == analysis::DriveVerdict::disagree ? "the signs disagree."
               : r.grain_drive_verdict == analysis::DriveVerdict::window_too_short

@@ -208,6 +208,26 @@ TEST(WallDriveMeasure, Verdict) {
   EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::window_too_short);
 }
 
+// Eq. 4's terms written out: ccw (> 0) at 0.8 rad and cw at 2.5 rad for
+// mu 0.28, Gamma 2.4 (its one crossing near 1.18 rad); a measured total by
+// its sign.
+TEST(WallDriveMeasure, DirectionsOfTheMeasuredAndEquationFourTotals) {
+  WallDriveMeasure m;
+  EXPECT_EQ(measured_drive_direction(m), theory::Direction::none);  // NaN total
+  EXPECT_EQ(eq4_drive_direction(m), theory::Direction::none);       // zero terms
+  m.total = 0.02;
+  m.total_error = 1.0;  // not significant: the sign still is the sign
+  EXPECT_EQ(measured_drive_direction(m), theory::Direction::ccw);
+  m.total = -0.02;
+  EXPECT_EQ(measured_drive_direction(m), theory::Direction::cw);
+  m.eq4 = {0.5 * 0.28 * 2.4 * std::sin(0.8), 0.0, -0.5 * (1 - std::cos(0.8))};
+  EXPECT_EQ(eq4_drive_direction(m), theory::Direction::ccw);
+  m.eq4 = {0.5 * 0.28 * 2.4, -0.5 * 0.28 * 2.4 * (1 - std::sin(2.5)), -0.5};
+  EXPECT_EQ(eq4_drive_direction(m), theory::Direction::cw);
+  m.eq4.lift = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(eq4_drive_direction(m), theory::Direction::none);
+}
+
 TEST(WallDriveMeasure, VerdictWordsReadBackAndOthersAreRejected) {
   for (const DriveVerdict v :
        {DriveVerdict::agree, DriveVerdict::disagree, DriveVerdict::undecided, DriveVerdict::window_too_short})
