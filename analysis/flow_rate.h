@@ -58,6 +58,7 @@
 #include "blocking.h"
 #include "frame.h"
 #include "sim/trajectory_layout.h"
+#include "theory/paper_parameters.h"
 
 namespace drumseg::analysis {
 
@@ -75,7 +76,7 @@ struct FlowRegions {
   int count = sim::layout::kFlowBoxes;
   double half_width = sim::layout::kFlowBoxWidth / 2;  // L_x / 2 [m]
   double y_min = 0.0;                                  // [m]
-  double y_max = 0.020;                                // [m]
+  double y_max = theory::kPaperDrumThickness;          // [m]
   double height = sim::layout::kFlowBoxHeight;         // L_z [m]
   double bottom = 0.0;                                 // z of the lowest box's floor [m]
 };

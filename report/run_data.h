@@ -24,7 +24,6 @@ struct ReportOptions {
   analysis::DumpOptions dump;            // LAMMPS dumps only
   analysis::AnalysisOptions analysis;    // window, bins, mu override
   analysis::ClassifierThresholds thresholds;
-  bool force = false;                    // write into an existing non-empty out_dir
   bool animation = true;                 // animation.gif of the first run
   int animation_frames = 48;             // at most this many frames, evenly spaced
   double animation_delay = 0.1;          // [s] per frame

@@ -81,25 +81,25 @@ void read_drive_state(const H5::Group& g, WallDriveAccumulator& d) {
 void write_flow_state(H5::Group& g, const FlowRateAccumulator& a) {
   const auto f = a.save();
   const hsize_t bins = static_cast<hsize_t>(a.grid().bins);
-  put_doubles(g, flow_key(a, "sum"), f.sum);
-  put_doubles(g, flow_key(a, "block_sum"), f.block_sum);
-  put_doubles(g, flow_key(a, "blocks"), flatten(f.blocks), bins);
-  put_doubles(g, flow_key(a, "scalars"), {static_cast<double>(f.samples), static_cast<double>(f.block_samples),
+  put_doubles(g, flow_key(a, names::kFlowSum), f.sum);
+  put_doubles(g, flow_key(a, names::kFlowBlockSum), f.block_sum);
+  put_doubles(g, flow_key(a, names::kFlowBlocks), flatten(f.blocks), bins);
+  put_doubles(g, flow_key(a, names::kFlowScalars), {static_cast<double>(f.samples), static_cast<double>(f.block_samples),
                                           f.first_time, f.last_time, f.block_start});
 }
 
 void read_flow_state(const H5::Group& g, FlowRateAccumulator& a) {
-  const auto sc = get_doubles(g, flow_key(a, "scalars"));
-  if (sc.size() != 5) throw std::runtime_error("checkpoint: bad " + flow_key(a, "scalars"));
+  const auto sc = get_doubles(g, flow_key(a, names::kFlowScalars));
+  if (sc.size() != 5) throw std::runtime_error("checkpoint: bad " + flow_key(a, names::kFlowScalars));
   FlowRateAccumulator::State f;
   f.samples = static_cast<long>(sc[0]);
   f.block_samples = static_cast<long>(sc[1]);
   f.first_time = sc[2];
   f.last_time = sc[3];
   f.block_start = sc[4];
-  f.sum = get_doubles(g, flow_key(a, "sum"));
-  f.block_sum = get_doubles(g, flow_key(a, "block_sum"));
-  const auto flat = get_doubles(g, flow_key(a, "blocks"));
+  f.sum = get_doubles(g, flow_key(a, names::kFlowSum));
+  f.block_sum = get_doubles(g, flow_key(a, names::kFlowBlockSum));
+  const auto flat = get_doubles(g, flow_key(a, names::kFlowBlocks));
   const size_t bins = static_cast<size_t>(a.grid().bins);
   for (size_t k = 0; k + bins <= flat.size(); k += bins) f.blocks.emplace_back(flat.begin() + k, flat.begin() + k + bins);
   a.restore(f);
@@ -117,7 +117,7 @@ void write_averages(H5::Group& g, const Averages& a) {
 }
 
 void read_averages(const H5::Group& g, Averages& a, const std::string& path) {
-  if (!g.nameExists(flow_key(a.flow_lab, "scalars")))
+  if (!g.nameExists(flow_key(a.flow_lab, names::kFlowScalars)))
     throw std::runtime_error(path + ": the checkpoint was written by an older drumseg (format 1, one mixed-frame "
                                     "flow-rate accumulator) and cannot be resumed by this version; start the run again");
   read_flow_state(g, a.flow_lab);

@@ -139,6 +139,10 @@ inline constexpr const char* kSortedStep = "sorted_step";
 // the wall drive's blocks (rows t_start, t_end, steps, contacts, friction,
 // gravity).
 inline constexpr const char* kFlowPrefix = "flow_";
+inline constexpr const char* kFlowSum = "sum";
+inline constexpr const char* kFlowBlockSum = "block_sum";
+inline constexpr const char* kFlowBlocks = "blocks";
+inline constexpr const char* kFlowScalars = "scalars";
 inline constexpr const char* kMapSamples = "map_samples";
 inline constexpr const char* kMapFn = "map_fn";
 inline constexpr const char* kMapFtau = "map_ftau";
