@@ -1,8 +1,9 @@
 # The dependency graph of docs/DESIGN.md, checked on the sources' own
-# #include lines: theory <- analysis <- report <- app, plots <- report, and
-# analysis reaches sim/ only through sim_data's headers (the HDF5 layout,
-# the /parameters reader, the in-situ accumulators and what they include),
-# never the simulation. Run as
+# #include lines: theory <- sim, theory <- analysis <- report <- app,
+# plots <- report, theory and analysis <- python, and analysis and python
+# reach sim/ only through sim_data's headers (the HDF5 layout, the
+# /parameters reader, the in-situ accumulators and what they include), never
+# the simulation. Run as
 #   cmake -DROOT=<source dir> -P layering_check.cmake
 # It prints every include that breaks a rule and fails when there is one.
 if(NOT ROOT)
@@ -10,17 +11,20 @@ if(NOT ROOT)
 endif()
 
 # sim_data's headers (sim/CMakeLists.txt, drumseg_sim_data).
-set(sim_data_headers config.h contact.h hdf5_io.h observables.h species.h trajectory_layout.h trajectory_reader.h
-    wall_contact.h)
+set(sim_data_headers config.h contact.h hdf5_io.h lammps_contact.h observables.h species.h trajectory_layout.h
+    trajectory_reader.h wall_contact.h)
 # What each folder may include of ours, besides its own files.
 set(allowed_theory "")
+set(allowed_sim theory)
 set(allowed_plots theory)
 set(allowed_analysis theory sim)  # sim: sim_data's headers only, below
 set(allowed_report theory analysis plots)
+set(allowed_python theory analysis sim)  # sim: as analysis
+set(folders theory sim plots analysis report python)
 
 set(violations "")
 list(JOIN sim_data_headers ", " sim_data_text)
-foreach(folder theory plots analysis report)
+foreach(folder IN LISTS folders)
   list(JOIN allowed_${folder} ", " allowed_text_${folder})
 endforeach()
 
@@ -35,7 +39,7 @@ function(quoted_includes file out)
   set(${out} "${result}" PARENT_SCOPE)
 endfunction()
 
-foreach(folder theory plots analysis report)
+foreach(folder IN LISTS folders)
   file(GLOB sources "${ROOT}/${folder}/*.h" "${ROOT}/${folder}/*.cpp")
   foreach(src IN LISTS sources)
     quoted_includes("${src}" incs)
@@ -55,7 +59,7 @@ foreach(folder theory plots analysis report)
       list(FIND allowed_${folder} "${top}" ok)
       if(ok EQUAL -1)
         list(APPEND violations "${src}: includes \"${inc}\" (${folder}/ may include only: ${allowed_text_${folder}})")
-      elseif(top STREQUAL "sim")
+      elseif(top STREQUAL "sim" AND NOT folder STREQUAL "sim")
         list(FIND sim_data_headers "${rest}" in_data)
         if(in_data EQUAL -1)
           list(APPEND violations "${src}: includes \"${inc}\", not a sim_data header (${sim_data_text})")
@@ -86,4 +90,4 @@ if(violations)
   list(JOIN violations "\n  " text)
   message(FATAL_ERROR "layering broken:\n  ${text}")
 endif()
-message(STATUS "layering: theory <- analysis <- report, plots <- report, analysis -> sim_data headers only: ok")
+message(STATUS "layering: theory <- sim, theory <- analysis <- report, plots <- report, analysis and python -> sim_data headers only: ok")
