@@ -25,11 +25,12 @@ Writes OUT_DIR/estimators.json, OUT_DIR/estimators.md (a table) and, with
 gnuplot, OUT_DIR/estimators.png (the three Q̄ against Phi for each mu; the
 report's runs only, the checks' runs are in the table).
 Boxes: drumseg's Q_z,j grid (`drumseg.flow_boxes`) on the centre line from
-the drum bottom. The in-situ − period-mean column combines the two errors as
-if independent (hypot).
+the drum bottom. The last column is drumseg's paired difference of the
+frames' eulerian-lab Eq. 6 and the period-mean Eulerian Q̄, cycle by cycle
+(its `frames_minus_paired`, analysis/period_mean.h): the flux of the motion
+inside a period.
 """
 import json
-import math
 import os
 import subprocess
 import sys
@@ -57,8 +58,11 @@ def estimators(path, t_from, t_to):
     if "unavailable" in pm:  # no estimate: n/a in the table, no point in the figure
         print(f"transport_estimators: {path}: {pm['unavailable']}", file=sys.stderr)
         period_mean = [None, None, True]
+    paired = pm.get("frames_minus_paired", {}).get("eulerian-lab")
+    frames_minus = [None, None, False] if paired is None or period_mean[0] is None else \
+        [paired["Qbar"], None if paired["std_error"] == "inf" else paired["std_error"], False]
     return {"frames_per_cycle": pm["frames_per_cycle"], "stroboscopic": triple(flow["transport"]),
-            "period_mean_eulerian": period_mean,
+            "period_mean_eulerian": period_mean, "frames_minus_period_mean": frames_minus,
             "column_grains": flow["eulerian-drum"]["column_grains"]}
 
 
@@ -113,15 +117,11 @@ def main():
               open(os.path.join(out, "estimators.json"), "w"), indent=1)
     with open(os.path.join(out, "estimators.md"), "w") as md:
         md.write("| case | μ | Φ measured | window [s] | Q̄ in-situ (Eq. 6) | Q̄ stroboscopic | "
-                 "Q̄ period-mean Eulerian | in-situ − period-mean |\n|---|---|---|---|---|---|---|---|\n")
+                 "Q̄ period-mean Eulerian | frames' Eq. 6 − period-mean (paired) |\n|---|---|---|---|---|---|---|---|\n")
         for e in rows:
-            qi, si, _ = e["in_situ"]
-            qp, sp, _ = e["period_mean_eulerian"]
-            known = None not in (qi, qp, si, sp)
-            diff = f"{qi - qp:+.1f} ± {math.hypot(si, sp):.1f}" if known else "n/a"
             md.write(f"| {e['case']} | {e['mu']} | {e['Phi_measured']:.3f} | {e['window_s'][0]:.1f}–"
                      f"{e['window_s'][1]:.1f} | {pm(e['in_situ'])} | {pm(e['stroboscopic'])} | "
-                     f"{pm(e['period_mean_eulerian'])} | {diff} |\n")
+                     f"{pm(e['period_mean_eulerian'])} | {pm(e['frames_minus_period_mean'])} |\n")
 
 
 def figure(out, rows):

@@ -19,7 +19,8 @@ verdict against Eq. 4, the averaging window and the time to result.
 
 A documented reader of drumseg's output, not a second analysis: every claim
 and verdict comes from the report.json (runs[]: grains, filling.Phi_nominal,
-filling.Phi_measured (an older report.json: both at the top), mu, pattern, theory.direction, verdict, time_s, parameters,
+filling.Phi_measured (an older report.json: both at the top), paper_case
+(the paper case drumseg matched), mu, pattern, theory.direction, verdict, time_s, parameters,
 and per estimate flow{name: ...} (an older report.json: estimates[] with a
 name): Qbar, std_error ("inf" below 2 blocks), claim, direction and verdict, the
 rules of analysis/significance.h and analysis/theory_comparison.h). A
@@ -74,7 +75,7 @@ def table(rows, peers, paper):
         n = r["grains"]["heavy"] + r["grains"]["light"]
         filling = r.get("filling", r)  # an older report.json: flat fields
         nominal = filling.get("Phi_nominal")
-        p = paper.get(round(nominal, 2)) if nominal else None
+        p = paper.get(r.get("paper_case"))  # drumseg's match (analysis::paper_case_near); "" for none
         paper_text = "—"
         if p:
             sign = {"none": "no convection", "ccw": "Q̄ < 0 (ccw)", "cw": "Q̄ > 0 (cw)"}[p["convection"]]
@@ -103,7 +104,7 @@ def table(rows, peers, paper):
 
 def main(paths):
     reports = [json.load(open(p)) for p in paths]
-    paper = {round(c["Phi"], 2): c for c in reports[0].get("paper_reference", [])}
+    paper = {c["case"]: c for c in reports[0].get("paper_reference", [])}
     peers = [r for rep in reports for r in rep["runs"] if r.get("format") == "lammps-dump"]
     main_rows = [r for r in reports[0]["runs"] if r.get("format") == "drumseg-hdf5"]
     table(main_rows, peers, paper)
