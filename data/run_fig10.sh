@@ -30,4 +30,4 @@ mkdir -p "$out"
 export HDF5_USE_FILE_LOCKING=FALSE
 "$exe" report "$work"/mu*/*.h5 --out "$out/report" --force --quiet --no-animation
 rm -f "$out/report/figures/"*.svg
-cp "$work"/mu*/sweep.json "$out/" 2>/dev/null || true
+for d in "$work"/mu*/; do [ -e "$d/sweep.json" ] && cp "$d/sweep.json" "$out/sweep_$(basename "$d").json"; done
