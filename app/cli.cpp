@@ -55,16 +55,30 @@ std::string output_exists_text(const std::string& path) {
   return "output " + path + " exists; pass --force to overwrite it";
 }
 
+namespace {
+
+void check_new_or_forced(const std::string& path, bool force) {
+  if (std::filesystem::is_directory(path)) throw UsageError("output " + path + " is a directory");
+  if (std::filesystem::exists(path) && !force) throw UsageError(output_exists_text(path));
+}
+
+}  // namespace
+
+void check_output_parent(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent))
+    throw UsageError("--out " + path + ": no directory " + parent.string());
+}
+
 void check_output_file(const std::string& path, bool force) {
-  namespace fs = std::filesystem;
-  if (fs::is_directory(path)) throw UsageError("output " + path + " is a directory");
-  if (fs::exists(path) && !force) throw UsageError(output_exists_text(path));
+  check_new_or_forced(path, force);
+  check_output_parent(path);
 }
 
 void check_output_files(const std::string& dir, const std::vector<std::string>& names, bool force) {
   namespace fs = std::filesystem;
   if (fs::exists(dir) && !fs::is_directory(dir)) throw UsageError("--out " + dir + " is not a directory");
-  for (const auto& name : names) check_output_file((fs::path(dir) / name).string(), force);
+  for (const auto& name : names) check_new_or_forced((fs::path(dir) / name).string(), force);
 }
 
 void check_output_directory(const std::string& dir, bool force) {

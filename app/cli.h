@@ -56,8 +56,12 @@ struct Parsed {
 // accident:
 // - an output file (--out FILE) may be new; one that exists only with
 //   --force. Throws UsageError with output_exists_text(path) otherwise (and
-//   when it is a directory).
+//   when it is a directory), or when its directory does not exist
+//   (check_output_parent).
 void check_output_file(const std::string& path, bool force);
+// Throws UsageError "--out PATH: no directory DIR" when PATH's directory
+// does not exist (a file could not be made there).
+void check_output_parent(const std::string& path);
 // "output PATH exists; pass --force to overwrite it"
 std::string output_exists_text(const std::string& path);
 // - an output directory (--out DIR) that the command fills may be new or

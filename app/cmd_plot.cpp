@@ -61,8 +61,6 @@ void check_out(const std::string& figure, const std::string& out, bool force) {
     }
   }
   check_output_file(out, force);
-  const fs::path parent = fs::path(out).parent_path();
-  if (!parent.empty() && !fs::is_directory(parent)) throw UsageError("--out " + out + ": no directory " + parent.string());
 }
 
 int plot_fig8b(const Args& args) {

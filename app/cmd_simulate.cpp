@@ -40,6 +40,7 @@ int run_simulate(const Args& args) {
   check(p.vm, table);
   const std::string out = text_value(p.vm, "out");
   if (out.empty()) throw UsageError("--out is required");
+  check_output_parent(out);
   sim::RunOptions options;
   options.out = out;
   options.threads = p.vm["threads"].as<int>();

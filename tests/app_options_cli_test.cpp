@@ -134,6 +134,25 @@ TEST(OptionsCli, EveryCommandRefusesAnExistingOutputWithoutForce) {
   EXPECT_EQ(std::distance(fs::directory_iterator(full), fs::directory_iterator()), 1);
 }
 
+// An output file in a directory that does not exist is refused in one line
+// naming the directory (it was an HDF5 trace for state and simulate).
+TEST(OptionsCli, AnOutputFileInAMissingDirectoryIsOneLine) {
+  TempDir dir;
+  const fs::path run = dir / "run.h5", missing = dir / "no" / "such";
+  { std::ofstream(run) << "not read"; }
+  const std::string line = ": no directory " + missing.string();
+  for (const std::string& args : {"state " + run.string() + " --out " + (missing / "s.h5").string(),
+                                  "simulate --quiet --light.count 4 --heavy.count 4 --out " + (missing / "r.h5").string(),
+                                  "plot fig8b --out " + (missing / "f.png").string(),
+                                  "theory --plot " + (missing / "t.png").string()}) {
+    const Result r = run_drumseg(dir, args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(line), std::string::npos) << args << ": " << r.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "no"));
+}
+
 TEST(OptionsCli, TheHelpShowsTheRangeAndTheDefault) {
   TempDir dir;
   const Result r = run_drumseg(dir, "reproduce --help");
