@@ -7,6 +7,7 @@
 #include <iostream>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "frame_check.h"
 #include "sim/hdf5_io.h"
@@ -250,6 +251,14 @@ bool Hdf5WallContactSource::next(WallContactBlock& b) {
     b.ftau = read_1d<double>(columns_[4], PredType::NATIVE_DOUBLE, first, count);
     b.grain = read_1d<int>(columns_[5], PredType::NATIVE_INT, first, count);
   });
+  // A row the map and the drive cannot bin (a damaged or hostile file).
+  const std::pair<const char*, const std::vector<double>*> columns[] = {
+      {"time", &b.time}, {"phase", &b.phase}, {"theta", &b.theta}, {"fn", &b.fn}, {"ftau", &b.ftau}};
+  for (const auto& [name, values] : columns)
+    for (size_t r = 0; r < values->size(); ++r)
+      if (!std::isfinite((*values)[r]))
+        throw std::runtime_error(path_ + ": wall contact row " + std::to_string(cursor_ + static_cast<long>(r)) +
+                                 ": " + name + " is not finite");
   cursor_ += static_cast<long>(count);
   return true;
 }
