@@ -1,12 +1,12 @@
 #include "lammps_export.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/number_text.h"
 #include "sim/simulation.h"
 
 namespace drumseg::app {
@@ -41,11 +41,7 @@ std::string contact_line(const std::string& what, const sim::LammpsContact& c) {
 
 }  // namespace
 
-std::string number(double v) {
-  char buf[64];
-  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
-  return std::string(buf, end);
-}
+std::string number(double v) { return sim::shortest_text(v); }
 
 long steps_for(double seconds, double dt, const std::string& what) {
   if (!(seconds > 0.0) || !std::isfinite(seconds))

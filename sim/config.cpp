@@ -13,9 +13,16 @@
 #include <variant>
 #include <vector>
 
+#include "number_text.h"
+
 namespace drumseg::sim {
 
 namespace po = boost::program_options;
+
+std::string shortest_text(double v) {
+  char buf[64];
+  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
 
 namespace {
 
@@ -89,11 +96,6 @@ std::string text_of(const Field& f) {
   }, f.ptr);
 }
 
-// Shortest text that reads back as v (0.3, not 0.29999999999999999).
-std::string format_value(double v) {
-  char buf[64];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
 
 std::string range_text(const Field& f) {
   std::ostringstream s;
@@ -102,7 +104,7 @@ std::string range_text(const Field& f) {
 }
 
 [[noreturn]] void out_of_range(const std::string& key, double v, const std::string& allowed) {
-  throw std::invalid_argument(key + " = " + format_value(v) + " is out of range; allowed: " + allowed);
+  throw std::invalid_argument(key + " = " + shortest_text(v) + " is out of range; allowed: " + allowed);
 }
 
 // Sets a field from text: the whole text must be a finite number of the
@@ -189,7 +191,7 @@ void validate(const SimConfig& config) {
   for (const auto* s : {&c.light, &c.heavy}) {
     const char* name = s == &c.light ? "light.diameter" : "heavy.diameter";
     if (s->diameter >= c.drum_thickness)
-      out_of_range(name, s->diameter, "(0, drum.thickness = " + format_value(c.drum_thickness) + ")");
+      out_of_range(name, s->diameter, "(0, drum.thickness = " + shortest_text(c.drum_thickness) + ")");
   }
   // Grains that cannot fit: their volume at random close packing (0.64) must
   // fit in the drum's volume. A fill to case.target_Phi chooses its own
@@ -215,7 +217,7 @@ void validate(const SimConfig& config) {
     else
       why << " (normal mode: a " << limit.what << " Hertz contact at contact.impact_speed lasts "
           << std::setprecision(6) << limit.time << " s and needs >= 20 steps)";
-    out_of_range("run.dt", c.dt, "(0, " + format_value(limit.dt_max) + "]" + why.str());
+    out_of_range("run.dt", c.dt, "(0, " + shortest_text(limit.dt_max) + "]" + why.str());
   }
   if (c.skin > c.light.diameter || c.skin > c.heavy.diameter)
     out_of_range("run.skin", c.skin, "(0, smallest diameter]");

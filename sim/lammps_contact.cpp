@@ -1,6 +1,7 @@
 #include "lammps_contact.h"
 
-#include <charconv>
+#include "number_text.h"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,11 +13,6 @@ namespace {
 // < -0.11 there) from 11.33 to -0.031, enclosing every target in [0, sqrt 5].
 constexpr double kTsujiLo = -0.5;
 constexpr double kTsujiHi = 1.1;
-
-std::string number(double v) {
-  char buf[64];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
 
 // One contact between materials a and b (b = the wall for a wall contact).
 // `wall_fix` selects the fix wall/gran form of E*, E/(2(1 - nu)).
@@ -48,7 +44,7 @@ double tsuji_alpha(double e) {
 
 double tsuji_target_alpha(double e) {
   if (!(e > 0.0 && e <= 1.0))
-    throw std::invalid_argument("contact.restitution = " + number(e) + " is out of range; allowed: (0, 1]");
+    throw std::invalid_argument("contact.restitution = " + shortest_text(e) + " is out of range; allowed: (0, 1]");
   return std::sqrt(5.0) * std::abs(beta_from_restitution(e));
 }
 
