@@ -21,6 +21,7 @@ add_library(drumseg_analysis
   wall_forces.cpp
   wall_drive_measure.cpp
   classify.cpp
+  recorded_frames.cpp
   analyze.cpp
   json_fields.cpp
   run_record.cpp

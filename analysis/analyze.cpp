@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "json_fields.h"
+#include "recorded_frames.h"
 #include "theory/geometry.h"
 #include "theory/paper_parameters.h"
 #include "theory/wall_drive.h"
@@ -226,23 +227,26 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   return r;
 }
 
-AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,
-                            const ClassifierThresholds& thresholds, const FrameObserver& observer, WarningSink warn,
-                            bool use_wall_contacts) {
+AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls, const RunMetadata& run,
+                              const AnalysisOptions& options, const ClassifierThresholds& thresholds,
+                              const FrameObserver& observer, WarningSink warn) {
   AnalysisOptions o = options;
+  if (!std::isnan(o.t_from) && !std::isnan(o.t_to)) return analyze(*open(warn), walls, run, o, thresholds, observer);
+  auto first_pass = open(warn);
+  const GrainTable& grains = first_pass->grains();
+  RecordedFrames kept(*first_pass, o.frame_memory_bytes);
+  std::vector<double> t, zh, zl;
+  Frame fr;
+  while (first_pass->next(fr)) {
+    const MassCentres c = mass_centres(grains.species, fr.x, fr.z);
+    t.push_back(fr.time);
+    zh.push_back(c.z_heavy);
+    zl.push_back(c.z_light);
+    kept.keep(std::move(fr));
+  }
   SteadyState steady;
   double window = 0;
   if (std::isnan(o.t_from) && o.steady_window) {
-    auto first_pass = open_frames(path, dump, [](const std::string&) {});  // warnings come from the main pass
-    const GrainTable& grains = first_pass->grains();
-    std::vector<double> t, zh, zl;
-    Frame fr;
-    while (first_pass->next(fr)) {
-      const MassCentres c = mass_centres(grains.species, fr.x, fr.z);
-      t.push_back(fr.time);
-      zh.push_back(c.z_heavy);
-      zl.push_back(c.z_light);
-    }
     std::vector<std::vector<double>> series;
     for (auto* s : {&zh, &zl})
       if (!s->empty() && std::all_of(s->begin(), s->end(), [](double v) { return std::isfinite(v); }))
@@ -261,13 +265,30 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
       if (steady.found) o.t_from = steady.time;
     }
   }
-  auto frames = open_frames(path, dump, warn);
-  auto walls = use_wall_contacts ? open_wall_contacts(path) : nullptr;
-  AnalysisResult r = analyze(*frames, walls.get(), read_run_metadata(path), o, thresholds, observer);
+  // The first pass knows the time range: no source is scanned for it again.
+  WindowSource source = steady.found ? WindowSource::steady_state : WindowSource::given;
+  if (!t.empty()) {
+    if (std::isnan(o.t_from)) {
+      o.t_from = 0.5 * (t.front() + t.back());
+      source = WindowSource::second_half;
+    }
+    if (std::isnan(o.t_to)) o.t_to = t.back();
+  }
+  std::unique_ptr<FrameSource> again;
+  if (!kept.complete()) again = open([](const std::string&) {});  // its warnings came with the first pass
+  AnalysisResult r = analyze(again ? *again : static_cast<FrameSource&>(kept), walls, run, o, thresholds, observer);
+  if (!t.empty()) r.window_source = source;
   r.steady = steady;
   r.steady_window = window;
-  if (steady.found) r.window_source = WindowSource::steady_state;
   return r;
+}
+
+AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,
+                            const ClassifierThresholds& thresholds, const FrameObserver& observer, WarningSink warn,
+                            bool use_wall_contacts) {
+  auto walls = use_wall_contacts ? open_wall_contacts(path) : nullptr;
+  const FrameOpener open = [&](WarningSink w) { return open_frames(path, dump, std::move(w)); };
+  return analyze_frames(open, walls.get(), read_run_metadata(path), options, thresholds, observer, std::move(warn));
 }
 
 const WallDriveMeasure* used_wall_drive(const AnalysisResult& r) {

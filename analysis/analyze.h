@@ -37,6 +37,7 @@
 
 #include <functional>
 #include <limits>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -87,6 +88,11 @@ struct AnalysisOptions {
   // pattern (the vibrated beds' centres wander by ~0.5 mm = d/8 over seconds;
   // segregating species move apart by 3-4 d).
   double steady_floor_diameters = 0.25;
+  // analyze_file without a given window reads the file once for the
+  // detector and the time range and analyses the frames it kept in memory,
+  // up to this many bytes of their arrays (7 doubles per grain and frame;
+  // 1 GiB: 2400 grains over 8000 frames); a longer file is read again.
+  size_t frame_memory_bytes = size_t{1} << 30;
 };
 
 // What the observer sees of each frame.
@@ -170,11 +176,25 @@ AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const RunM
 // steady-state time (steady_state.h, window min(W, span/3), W =
 // options.steady.window); without one, or for a file shorter than 1.5 W
 // (a detector window under W/2), the window is the second half. The
-// in-situ Q̄ of a drumseg file then uses its blocks after t_from.
-// use_wall_contacts = false skips the raw wall-contact rows (classify).
+// in-situ Q̄ of a drumseg file then uses its blocks after t_from. The file
+// is read once when its frames fit in options.frame_memory_bytes
+// (analyze_frames). use_wall_contacts = false skips the raw wall-contact
+// rows (classify).
 AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,
                             const ClassifierThresholds& thresholds = {}, const FrameObserver& observer = {},
                             WarningSink warn = stderr_warnings(), bool use_wall_contacts = true);
+
+// The frames of one file from their start, each call a new source whose
+// reader warnings go to the sink.
+using FrameOpener = std::function<std::unique_ptr<FrameSource>(WarningSink)>;
+
+// analyze_file's window and passes on frames from `open`: opened once when
+// options give the window [t_from, t_to]; else read once for the time range
+// and the detector, then analysed from memory (options.frame_memory_bytes),
+// or opened a second time (its warnings dropped) when they did not fit.
+AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls, const RunMetadata& run,
+                              const AnalysisOptions& options, const ClassifierThresholds& thresholds = {},
+                              const FrameObserver& observer = {}, WarningSink warn = stderr_warnings());
 
 // The measured drive per wall grain analyze chose, or nullptr.
 const WallDriveMeasure* used_wall_drive(const AnalysisResult& r);

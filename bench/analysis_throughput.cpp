@@ -1,10 +1,11 @@
 // Analysis throughput in grain-frames per second (one core): writes a
 // synthetic convecting bed (tests/analysis_synthetic.h; 2400 grains by
 // default) as a drumseg HDF5 trajectory and as a gzip LAMMPS dump into /tmp,
-// then times (1) reading the frames alone, (2) the analyze() pass as
-// `drumseg classify` runs it (indices and filling in the window, the last
-// half) and (3) with a frame observer as `drumseg analyze` runs it (every
-// measure on every frame; the observer itself does nothing here). Files are
+// then times (1) reading the frames alone, (2) analyze_file as `drumseg
+// classify` runs it (the steady-state window; indices and filling in the
+// window; no wall rows) and (3) with a frame observer as `drumseg analyze`
+// runs it (every measure on every frame; the observer itself does nothing
+// here). Files are
 // read right after being written, so from the page cache. The default dump is
 // the size of a 30 s run (2400 frames at 4 per period of 20 Hz).
 // Usage: analysis_throughput [grains [hdf5_frames [dump_frames [keep_dir]]]]
@@ -33,6 +34,7 @@ double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC
 
 void time_file(const char* what, const std::string& path, long grains) {
   const DumpOptions dump;
+  const WarningSink quiet = [](const std::string&) {};
   double best_read = 1e30, best_full = 1e30, best_observed = 1e30;
   double cpu_read = 1e30, cpu_full = 1e30, cpu_observed = 1e30;
   long frames = 0;
@@ -45,17 +47,15 @@ void time_file(const char* what, const std::string& path, long grains) {
     while (src->next(fr)) ++frames;
     best_read = std::min(best_read, seconds_since(t0));
     cpu_read = std::min(cpu_read, cpu_seconds() - c0);
-    auto again = open_frames(path, dump);
     const auto t1 = Clock::now();
     c0 = cpu_seconds();
-    const AnalysisResult r = analyze(*again, nullptr, read_run_metadata(path), AnalysisOptions{});
+    const AnalysisResult r = analyze_file(path, dump, AnalysisOptions{}, {}, {}, quiet, false);
     best_full = std::min(best_full, seconds_since(t1));
     cpu_full = std::min(cpu_full, cpu_seconds() - c0);
-    auto third = open_frames(path, dump);
     long seen = 0;
     const auto t2 = Clock::now();
     c0 = cpu_seconds();
-    analyze(*third, nullptr, read_run_metadata(path), AnalysisOptions{}, ClassifierThresholds{}, [&](const FrameMeasures&) { ++seen; });
+    analyze_file(path, dump, AnalysisOptions{}, {}, [&](const FrameMeasures&) { ++seen; }, quiet);
     best_observed = std::min(best_observed, seconds_since(t2));
     cpu_observed = std::min(cpu_observed, cpu_seconds() - c0);
     if (seen != frames) std::printf("observer saw %ld of %ld frames\n", seen, frames);

@@ -1,7 +1,8 @@
 // Steady-state detector on series with a known answer: an exponential
 // relaxation into noise, pure noise, a steady drift, a late jump; and
 // analyze_file's window on a drumseg file whose species exchange heights
-// linearly until 8 s and then stay put.
+// linearly until 8 s and then stay put, read once when its frames fit in
+// memory.
 #include "analysis/steady_state.h"
 
 #include <unistd.h>
@@ -13,6 +14,8 @@
 #include <random>
 
 #include "analysis/analyze.h"
+#include "analysis/open_trajectory.h"
+#include "analysis/recorded_frames.h"
 #include "sim/trajectory_writer.h"
 
 namespace drumseg::analysis {
@@ -137,6 +140,79 @@ TEST(AnalyzeFile, WithoutTheDetectorTheSecondHalf) {
 
 namespace drumseg::analysis {
 namespace {
+
+// An opener that counts how often the file is opened.
+struct CountingOpener {
+  std::string path;
+  int opens = 0;
+  FrameOpener opener() {
+    return [this](WarningSink w) {
+      ++opens;
+      return open_frames(path, {}, std::move(w));
+    };
+  }
+};
+
+TEST(AnalyzeFrames, AFileThatFitsInMemoryIsReadOnce) {
+  CountingOpener fits{exchange_file("drumseg_read_once_a.h5")}, spills{fits.path};
+  AnalysisOptions o;
+  const AnalysisResult once = analyze_frames(fits.opener(), nullptr, RunMetadata{}, o);
+  EXPECT_EQ(fits.opens, 1);
+  o.frame_memory_bytes = 40 * 7 * sizeof(double) * 100;  // 100 of the 601 frames
+  const AnalysisResult twice = analyze_frames(spills.opener(), nullptr, RunMetadata{}, o);
+  EXPECT_EQ(spills.opens, 2);
+  // The same window and measures either way.
+  ASSERT_TRUE(once.steady.found);
+  EXPECT_EQ(once.window_source, WindowSource::steady_state);
+  EXPECT_EQ(once.frames, 601);
+  EXPECT_EQ(to_json(once).dump(), to_json(twice).dump());
+}
+
+TEST(AnalyzeFrames, TheSecondHalfAndAGivenWindowReadTheFileOnce) {
+  CountingOpener half{exchange_file("drumseg_read_once_b.h5")}, given{half.path};
+  AnalysisOptions o;
+  o.steady_window = false;
+  const AnalysisResult h = analyze_frames(half.opener(), nullptr, RunMetadata{}, o);
+  EXPECT_EQ(half.opens, 1);
+  EXPECT_EQ(h.window_source, WindowSource::second_half);
+  EXPECT_DOUBLE_EQ(h.t_from, 15.0);
+  EXPECT_DOUBLE_EQ(h.t_to, 30.0);
+  o.t_from = 12.0;
+  o.t_to = 20.0;
+  const AnalysisResult g = analyze_frames(given.opener(), nullptr, RunMetadata{}, o);
+  EXPECT_EQ(given.opens, 1);
+  EXPECT_EQ(g.window_source, WindowSource::given);
+  EXPECT_EQ(g.window_frames, 161);  // 12.00, 12.05, ..., 20.00 s
+}
+
+TEST(RecordedFrames, KeepsFramesUpToItsBudgetThenNone) {
+  auto src = open_frames(exchange_file("drumseg_recorded.h5"), {});
+  const size_t frame_bytes = 40 * 7 * sizeof(double);
+  RecordedFrames small(*src, 3 * frame_bytes), big(*src, 1000 * frame_bytes);
+  Frame f;
+  int read = 0;
+  std::vector<double> times;
+  while (src->next(f)) {
+    times.push_back(f.time);
+    Frame copy = f;
+    EXPECT_EQ(small.keep(std::move(copy)), read < 3);
+    EXPECT_TRUE(big.keep(std::move(f)));
+    ++read;
+  }
+  EXPECT_FALSE(small.complete());
+  EXPECT_FALSE(small.next(f));  // past the budget nothing is kept
+  ASSERT_TRUE(big.complete());
+  const TimeRange r = big.time_range();
+  EXPECT_EQ(r.frames, 601);
+  EXPECT_DOUBLE_EQ(r.first, 0.0);
+  EXPECT_DOUBLE_EQ(r.last, 30.0);
+  for (const double t : times) {
+    ASSERT_TRUE(big.next(f));
+    EXPECT_EQ(f.time, t);
+    EXPECT_EQ(f.size(), 40u);
+  }
+  EXPECT_FALSE(big.next(f));
+}
 
 TEST(AnalyzeFile, WindowSourceWordsReadBackAndOthersAreRejected) {
   for (const WindowSource w : {WindowSource::given, WindowSource::steady_state, WindowSource::second_half})
