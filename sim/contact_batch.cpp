@@ -3,13 +3,14 @@
 namespace drumseg::sim {
 
 // The default build targets baseline x86-64 (SSE2, two doubles a vector);
-// on x86-64 an AVX2 copy of each loop (four doubles) is chosen at load time
-// when the CPU has it. Neither uses FMA (sim builds with -ffp-contract=off),
+// on x86-64 an AVX-512 copy (eight doubles) or an AVX2 copy (four) of each
+// loop is chosen at load time when the CPU has it (AVX-512: 1.12x the whole
+// step of drum-2400 over AVX2 on an AMD EPYC, bench/README.md). Neither uses FMA (sim builds with -ffp-contract=off),
 // so both give bitwise the same results as the scalar law.
 // GCC only: clang 14 names a target_clones member function apart from its
 // declaration, so that other translation units (the tests) cannot link it.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
-#define SIMD_CLONES [[gnu::target_clones("avx2", "default")]]
+#define SIMD_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
 #else
 #define SIMD_CLONES
 #endif
