@@ -286,9 +286,13 @@ AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls,
 AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,
                             const ClassifierThresholds& thresholds, const FrameObserver& observer, WarningSink warn,
                             bool use_wall_contacts) {
+  AnalysisOptions o = options;
+  // A drumseg file's frames are read again faster (4e7 grain-frames/s) than
+  // a copy of them is paged in: only a dump's (parsed text) are kept.
+  if (detect_format(path) == FileFormat::drumseg_hdf5) o.frame_memory_bytes = 0;
   auto walls = use_wall_contacts ? open_wall_contacts(path) : nullptr;
   const FrameOpener open = [&](WarningSink w) { return open_frames(path, dump, std::move(w)); };
-  return analyze_frames(open, walls.get(), read_run_metadata(path), options, thresholds, observer, std::move(warn));
+  return analyze_frames(open, walls.get(), read_run_metadata(path), o, thresholds, observer, std::move(warn));
 }
 
 const WallDriveMeasure* used_wall_drive(const AnalysisResult& r) {

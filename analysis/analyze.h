@@ -88,10 +88,11 @@ struct AnalysisOptions {
   // pattern (the vibrated beds' centres wander by ~0.5 mm = d/8 over seconds;
   // segregating species move apart by 3-4 d).
   double steady_floor_diameters = 0.25;
-  // analyze_file without a given window reads the file once for the
-  // detector and the time range and analyses the frames it kept in memory,
-  // up to this many bytes of their arrays (7 doubles per grain and frame;
-  // 1 GiB: 2400 grains over 8000 frames); a longer file is read again.
+  // analyze_file without a given window reads a dump once for the detector
+  // and the time range and analyses the frames it kept in memory, up to
+  // this many bytes of their arrays (7 doubles per grain and frame; 1 GiB:
+  // 2400 grains over 8000 frames); a longer dump, and a drumseg file, are
+  // read a second time.
   size_t frame_memory_bytes = size_t{1} << 30;
 };
 
@@ -176,7 +177,7 @@ AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const RunM
 // steady-state time (steady_state.h, window min(W, span/3), W =
 // options.steady.window); without one, or for a file shorter than 1.5 W
 // (a detector window under W/2), the window is the second half. The
-// in-situ Q̄ of a drumseg file then uses its blocks after t_from. The file
+// in-situ Q̄ of a drumseg file then uses its blocks after t_from. A dump
 // is read once when its frames fit in options.frame_memory_bytes
 // (analyze_frames). use_wall_contacts = false skips the raw wall-contact
 // rows (classify).
