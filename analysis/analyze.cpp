@@ -231,7 +231,12 @@ AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls,
                               const AnalysisOptions& options, const ClassifierThresholds& thresholds,
                               const FrameObserver& observer, WarningSink warn) {
   AnalysisOptions o = options;
-  if (!std::isnan(o.t_from) && !std::isnan(o.t_to)) return analyze(*open(warn), walls, run, o, thresholds, observer);
+  // One pass when nothing needs the frames before the analysis: a given
+  // window, or no detector and no frames to keep (analyze() then takes the
+  // time range from the source).
+  const bool detector = std::isnan(o.t_from) && o.steady_window;
+  if ((!std::isnan(o.t_from) && !std::isnan(o.t_to)) || (!detector && o.frame_memory_bytes == 0))
+    return analyze(*open(warn), walls, run, o, thresholds, observer);
   auto first_pass = open(warn);
   const GrainTable& grains = first_pass->grains();
   RecordedFrames kept(*first_pass, o.frame_memory_bytes);
@@ -246,7 +251,7 @@ AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls,
   }
   SteadyState steady;
   double window = 0;
-  if (std::isnan(o.t_from) && o.steady_window) {
+  if (detector) {
     std::vector<std::vector<double>> series;
     for (auto* s : {&zh, &zl})
       if (!s->empty() && std::all_of(s->begin(), s->end(), [](double v) { return std::isfinite(v); }))

@@ -190,9 +190,10 @@ AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, co
 using FrameOpener = std::function<std::unique_ptr<FrameSource>(WarningSink)>;
 
 // analyze_file's window and passes on frames from `open`: opened once when
-// options give the window [t_from, t_to]; else read once for the time range
-// and the detector, then analysed from memory (options.frame_memory_bytes),
-// or opened a second time (its warnings dropped) when they did not fit.
+// options give the window [t_from, t_to], or need no detector and keep no
+// frames (frame_memory_bytes 0); else read once for the time range and the
+// detector, then analysed from memory (options.frame_memory_bytes), or
+// opened a second time (its warnings dropped) when they did not fit.
 AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls, const RunMetadata& run,
                               const AnalysisOptions& options, const ClassifierThresholds& thresholds = {},
                               const FrameObserver& observer = {}, WarningSink warn = stderr_warnings());

@@ -5,9 +5,9 @@
 // classify` runs it (the steady-state window; indices and filling in the
 // window; no wall rows) and (3) with a frame observer as `drumseg analyze`
 // runs it (every measure on every frame; the observer itself does nothing
-// here). Files are
-// read right after being written, so from the page cache. The default dump is
-// the size of a 30 s run (2400 frames at 4 per period of 20 Hz).
+// here). Files are read right after being written, so from the page cache.
+// The default dump is the size of a 30 s run (2400 frames at 4 per period of
+// 20 Hz).
 // Usage: analysis_throughput [grains [hdf5_frames [dump_frames [keep_dir]]]]
 // keep_dir: write the files there and keep them; files already there (from
 // an earlier run with the same arguments) are reused, not rewritten.

@@ -5,8 +5,9 @@ namespace drumseg::sim {
 // The default build targets baseline x86-64 (SSE2, two doubles a vector);
 // on x86-64 an AVX-512 copy (eight doubles) or an AVX2 copy (four) of each
 // loop is chosen at load time when the CPU has it (AVX-512: 1.12x the whole
-// step of drum-2400 over AVX2 on an AMD EPYC, bench/README.md). Neither uses FMA (sim builds with -ffp-contract=off),
-// so both give bitwise the same results as the scalar law.
+// step of drum-2400 over AVX2 on an AMD EPYC, bench/README.md). None uses
+// FMA (sim builds with -ffp-contract=off), so every copy gives bitwise the
+// same results as the scalar law.
 // GCC only: clang 14 names a target_clones member function apart from its
 // declaration, so that other translation units (the tests) cannot link it.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__AVX2__)
