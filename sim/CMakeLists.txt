@@ -29,6 +29,7 @@ add_library(drumseg_sim
   state.cpp
   trajectory_writer.cpp
   checkpoint.cpp
+  stored_end_of_file.cpp
   xdmf.cpp
 )
 add_library(drumseg::sim ALIAS drumseg_sim)

@@ -13,6 +13,7 @@
 #include "initial_fill.h"
 #include "averages.h"
 #include "state.h"
+#include "stored_end_of_file.h"
 #include "checkpoint.h"
 #include "trajectory_reader.h"
 #include "trajectory_writer.h"
@@ -50,6 +51,7 @@ LoopTotals loop_totals(const std::map<std::string, std::string>& p) {
 // The time a file to resume has reached; a file killed before its first
 // checkpoint was complete holds nothing to go on from, and says so.
 double resumable_time(const std::string& path) {
+  extend_to_stored_end_of_file(path);  // a kill during a flush
   try {
     return checkpoint_time(path);
   } catch (const std::runtime_error& e) {

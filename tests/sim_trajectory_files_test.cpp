@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "sim/checkpoint.h"
+#include "sim/stored_end_of_file.h"
 #include "sim/trajectory_layout.h"
 #include "sim/trajectory_reader.h"
 #include "sim/trajectory_writer.h"
@@ -205,6 +206,54 @@ TEST(Xdmf, OneGridPerFrameWithItsTimeAndTheFileByName) {
   EXPECT_EQ(s.find("/some/dir"), std::string::npos) << "named by file name, to move with the sidecar";
   std::filesystem::remove(path);
   EXPECT_THROW(write_xdmf("/nonexistent-dir/x.xdmf", "run.h5", 1, {0.0}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace drumseg::sim
+
+namespace drumseg::sim {
+namespace {
+
+// A file whose superblock records an end past its physical end (as a kill
+// between HDF5's superblock write and its extension of the file leaves it)
+// is refused by H5Fopen and opens once extended with zeros to that end.
+TEST(StoredEndOfFile, AFileShorterThanItsSuperblockSaysIsExtendedAndOpens) {
+  const std::string path = temp_path("short_of_eof.h5");
+  {
+    H5::H5File f(path, H5F_ACC_TRUNC);
+    const hsize_t n = 1000;
+    H5::DataSpace space(1, &n);
+    std::vector<double> v(n, 2.5);
+    f.createDataSet("x", H5::PredType::NATIVE_DOUBLE, space).write(v.data(), H5::PredType::NATIVE_DOUBLE);
+  }
+  const uintmax_t size = std::filesystem::file_size(path);
+  EXPECT_FALSE(extend_to_stored_end_of_file(path)) << "a whole file is left as is";
+  {  // record an end 4096 bytes past the file's: superblock v0, end of file at byte 40
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    unsigned char b[8];
+    uint64_t end = size + 4096;
+    for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(end >> (8 * k));
+    f.seekp(40);
+    f.write(reinterpret_cast<const char*>(b), 8);
+  }
+  EXPECT_THROW(H5::H5File(path, H5F_ACC_RDONLY), H5::Exception);
+  EXPECT_TRUE(extend_to_stored_end_of_file(path));
+  EXPECT_EQ(std::filesystem::file_size(path), size + 4096);
+  H5::H5File f(path, H5F_ACC_RDONLY);
+  std::vector<double> v(1000);
+  f.openDataSet("x").read(v.data(), H5::PredType::NATIVE_DOUBLE);
+  EXPECT_EQ(v[999], 2.5);
+  EXPECT_FALSE(extend_to_stored_end_of_file(path));
+  std::filesystem::remove(path);
+}
+
+TEST(StoredEndOfFile, AnythingButAnHdf5FileIsLeftAsIs) {
+  const std::string path = temp_path("not_hdf5.txt");
+  std::ofstream(path) << "ITEM: TIMESTEP\n0\n" << std::string(100, 'x');
+  EXPECT_FALSE(extend_to_stored_end_of_file(path));
+  EXPECT_EQ(std::filesystem::file_size(path), 117u);
+  EXPECT_FALSE(extend_to_stored_end_of_file(temp_path("does_not_exist.h5")));
+  std::filesystem::remove(path);
 }
 
 }  // namespace
