@@ -19,6 +19,9 @@
 //                          [--sort STEPS]   (steps between the grains' renumberings; 0: never)
 //                          [--shuffle SEED] (start from the grains in a random order, as after
 //                                            a long run has mixed them, instead of the fill's)
+//                          [--steps-per-run K] (the steps in calls of run(K), as `drumseg
+//                                            simulate` does between samples: K = 7 once the
+//                                            averages sample; default all in one call)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -155,11 +158,13 @@ int main(int argc, char** argv) try {
   double sim_time = 0.5, skin = -1.0;
   long steps = -1, sort_interval = -1;
   int shuffle_seed = 0;
+  long steps_per_run = 0;
   int reps = 3;
   std::vector<int> thread_counts{1, 2};
   const char* usage =
       "usage: drum_bench [--workload drum-1200|drum-2400|drum-20k] [--time S | --steps N] "
-      "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED]\n";
+      "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED] "
+      "[--steps-per-run K]\n";
   for (int i = 1; i < argc; i += 2) {
     // A lone or unknown word (--help) prints the usage; it never starts a run.
     const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
@@ -175,6 +180,7 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--skin")) skin = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--sort")) sort_interval = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--shuffle")) shuffle_seed = std::stoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--steps-per-run")) steps_per_run = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) {
       thread_counts.clear();
       std::stringstream s(argv[i + 1]);
@@ -216,7 +222,8 @@ int main(int argc, char** argv) try {
   if (steps < 0) steps = std::lround(sim_time / c.dt);
   if (skin > 0.0) c.skin = skin;  // after the fill: the cached state does not depend on it
   std::ostringstream json;
-  json << "{\"workload\": \"" << w->name << "\", \"grains\": " << start.x.size() << ", \"steps\": " << steps;
+  json << "{\"workload\": \"" << w->name << "\", \"grains\": " << start.x.size() << ", \"steps\": " << steps
+       << ", \"steps_per_run\": " << (steps_per_run > 0 ? steps_per_run : steps);
   for (int threads : thread_counts) {
     std::vector<double> rates;
     for (int r = 0; r < reps; ++r) {
@@ -225,7 +232,8 @@ int main(int argc, char** argv) try {
       sim.restore(start);
       const auto a = std::chrono::steady_clock::now();
       const double cpu0 = cpu_seconds();
-      sim.run(steps);
+      const long per_run = steps_per_run > 0 ? steps_per_run : steps;
+      for (long done = 0; done < steps; done += per_run) sim.run(std::min(per_run, steps - done));
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
       const double cpu = cpu_seconds() - cpu0;
       rates.push_back(static_cast<double>(sim.size()) * static_cast<double>(steps) / wall);

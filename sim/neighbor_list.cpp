@@ -115,6 +115,12 @@ void NeighborList::build_rows(const std::vector<Vec3>& x, const std::vector<doub
 
 void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& radius, int slabs, int threads) {
   if (slabs < 1) throw std::invalid_argument("NeighborList: slabs must be >= 1");
+  const int nt = std::max(1, std::min(threads, static_cast<int>(x.size()) / 256 + 1));
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  build_in_team(x, radius, slabs);
+}
+
+void NeighborList::prepare_build(const std::vector<Vec3>& x, const std::vector<double>& radius, int slabs, int team) {
   const int n = static_cast<int>(x.size());
   const int ncells = nx_ * ny_ * nz_;
   // Counting sort of grains into cells (ascending index within a cell).
@@ -143,42 +149,48 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     cell_key_[k] = static_cast<long>(slab_of_[j]) * n + j;
   }
 
-  // Each thread builds the rows of a contiguous range of grains into its own
-  // buffer; the buffers are then copied in order, so the list is the same
-  // for any number of threads.
-  const int nt = std::max(1, std::min(threads, n / 256 + 1));
-  thread_partner_.resize(nt);
-  thread_spring_.resize(nt);
+  thread_partner_.resize(team);
+  thread_spring_.resize(team);
   new_offset_.assign(n + 1, 0);
-#pragma omp parallel num_threads(nt) if (nt > 1)
-  {
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    const int lo = static_cast<int>(static_cast<long>(n) * t / team);
-    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
-    // The thread's buffers as locals while it fills them: vector objects side by
-    // side in thread_partner_ share a cache line, and every push_back would
-    // pull it from the other core.
-    std::vector<int> partner = std::move(thread_partner_[t]);
-    std::vector<Vec3> spring = std::move(thread_spring_[t]);
-    build_rows(x, radius, lo, hi, partner, spring);
+}
+
+// Each thread builds the rows of a contiguous range of grains into its own
+// buffer; the buffers are then copied in order, so the list is the same for
+// any number of threads.
+void NeighborList::build_in_team(const std::vector<Vec3>& x, const std::vector<double>& radius, int slabs) {
+  const int n = static_cast<int>(x.size());
+  const int t = omp_get_thread_num(), team = omp_get_num_threads();
+#pragma omp single
+  prepare_build(x, radius, slabs, team);
+  const int lo = static_cast<int>(static_cast<long>(n) * t / team);
+  const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
+  // The thread's buffers as locals while it fills them: vector objects side by
+  // side in thread_partner_ share a cache line, and every push_back would
+  // pull it from the other core.
+  std::vector<int> partner = std::move(thread_partner_[t]);
+  std::vector<Vec3> spring = std::move(thread_spring_[t]);
+  build_rows(x, radius, lo, hi, partner, spring);
 #pragma omp barrier
 #pragma omp single
-    {
-      for (int i = 0; i < n; ++i) new_offset_[i + 1] += new_offset_[i];
-      new_partner_.resize(new_offset_[n]);
-      new_spring_.resize(new_offset_[n]);
-    }
-    std::copy(partner.begin(), partner.end(), new_partner_.begin() + new_offset_[lo]);
-    std::copy(spring.begin(), spring.end(), new_spring_.begin() + new_offset_[lo]);
-    thread_partner_[t] = std::move(partner);
-    thread_spring_[t] = std::move(spring);
+  {
+    for (int i = 0; i < n; ++i) new_offset_[i + 1] += new_offset_[i];
+    new_partner_.resize(new_offset_[n]);
+    new_spring_.resize(new_offset_[n]);
   }
-  offset_.swap(new_offset_);
-  partner_.swap(new_partner_);
-  spring_.swap(new_spring_);
-  x_ref_ = x;
-  stale_ = false;
-  ++builds_;
+  std::copy(partner.begin(), partner.end(), new_partner_.begin() + new_offset_[lo]);
+  std::copy(spring.begin(), spring.end(), new_spring_.begin() + new_offset_[lo]);
+  thread_partner_[t] = std::move(partner);
+  thread_spring_[t] = std::move(spring);
+#pragma omp barrier
+#pragma omp single
+  {
+    offset_.swap(new_offset_);
+    partner_.swap(new_partner_);
+    spring_.swap(new_spring_);
+    x_ref_ = x;
+    stale_ = false;
+    ++builds_;
+  }
 }
 
 bool NeighborList::rows_fit_slabs() const {

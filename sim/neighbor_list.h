@@ -48,6 +48,9 @@ class NeighborList {
   // Builds the list for `slabs` >= 1 slabs, on up to `threads` threads (the
   // result does not depend on `threads`).
   void build(const std::vector<Vec3>& x, const std::vector<double>& radius, int slabs = 1, int threads = 1);
+  // The same build by the threads of the enclosing OpenMP team: all of them
+  // call it (it has barriers); `slabs` >= 1.
+  void build_in_team(const std::vector<Vec3>& x, const std::vector<double>& radius, int slabs);
 
   int rows() const { return static_cast<int>(offset_.size()) - 1; }
   int row_begin(int i) const { return offset_[i]; }
@@ -110,6 +113,8 @@ class NeighborList {
   std::vector<std::vector<Vec3>> thread_spring_;
 
   int cell_index(const Vec3& p, int& cx, int& cy, int& cz) const;
+  // The serial start of a build: cells, slabs and buffers for `team` threads.
+  void prepare_build(const std::vector<Vec3>& x, const std::vector<double>& radius, int slabs, int team);
   void assign_slabs(const std::vector<Vec3>& x, int slabs);
   bool rows_fit_slabs() const;
   // Rows of grains [lo, hi) appended to `partner`/`spring`, lengths into new_offset_[i + 1].

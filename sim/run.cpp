@@ -22,6 +22,8 @@ namespace drumseg::sim {
 
 namespace {
 using Clock = std::chrono::steady_clock;
+// Steps between two looks at the clock, the stop flag and the progress.
+constexpr long kMaxStepsPerRun = 100;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 std::string text(double v) {
   std::ostringstream s;
@@ -172,11 +174,19 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     return t;
   };
   while (sim.step_count() < total && !(o.stop && *o.stop)) {
-    const long next = sim.step_count() + 1;
-    const bool sample = wall_every > 0 && next % wall_every == 0;
-    const bool average = Averages::sampled(config, next, static_cast<double>(next) * config.dt);
+    // The steps up to the next one that is looked at go in one run(): on
+    // threads, a run of steps costs less than as many single steps.
+    long next = sim.step_count();
+    bool sample = false, average = false;
+    for (long cap = next + kMaxStepsPerRun; next < total && next < cap;) {
+      ++next;
+      sample = wall_every > 0 && next % wall_every == 0;
+      average = Averages::sampled(config, next, static_cast<double>(next) * config.dt);
+      if (sample || average || next % frame_every == 0) break;
+    }
+    // Recording in the steps before the last changes nothing: each step starts from zero.
     sim.set_record_wall_contacts(sample || average);
-    sim.step();
+    sim.run(next - sim.step_count());
     if (sample) writer->append_wall_contacts(sim);
     if (average) averages.add(sim);
     if (next % frame_every == 0) writer->append_frame(sim);

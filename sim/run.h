@@ -27,7 +27,7 @@ struct RunOptions {
   // Phi of a settled bed, needed with case.target_Phi (analysis::measured_filling).
   std::function<double(const Simulation&)> measure_phi;
   std::function<void(const std::string&)> note;                      // a line of news
-  std::function<void(long step, long total, double time, int grains)> progress;  // every step
+  std::function<void(long step, long total, double time, int grains)> progress;  // every <= 100 steps
   const std::atomic<bool>* stop = nullptr;  // set: checkpoint and return early (during the fill: Interrupted)
 };
 

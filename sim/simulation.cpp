@@ -68,7 +68,7 @@ void Simulation::add_grains(Species s, const std::vector<Vec3>& positions) {
     wall_fn_.push_back(0.0);
     wall_ftau_.push_back(0.0);
   }
-  evaluate(false);
+  evaluate_at_rest();
 }
 
 void Simulation::start_vibration() {
@@ -76,7 +76,7 @@ void Simulation::start_vibration() {
   time_ = 0.0;
   step_ = 0;
   sorted_step_ = 0;  // steps count from the start of the vibration, the renumbering too
-  evaluate(false);
+  evaluate_at_rest();
 }
 
 double Simulation::drum_position() const {
@@ -89,33 +89,64 @@ double Simulation::phase() const {
   const double p = std::fmod(config_.omega() * time_, 2.0 * std::numbers::pi);
   return p < 0.0 ? p + 2.0 * std::numbers::pi : p;
 }
-double Simulation::gravity_z() const {
+double Simulation::gravity_z(double t) const {
   const double w = config_.omega();
-  return -config_.g + (vibrating_ ? config_.amplitude() * w * w * std::sin(w * time_) : 0.0);
+  return -config_.g + (vibrating_ ? config_.amplitude() * w * w * std::sin(w * t) : 0.0);
 }
 
-void Simulation::step() {
-  ++step_;
-  time_ = vibrating_ ? static_cast<double>(step_) * config_.dt : time_ + config_.dt;
-  evaluate(true);
+void Simulation::step() { run(1); }
+
+// All steps in one parallel region: a fork and a join cost more than a
+// barrier, and the steps need three barriers each (after the drift, after
+// each pair colour). Each step's clock is worked out by every thread, so
+// that no thread reads what another writes without a barrier between.
+void Simulation::run(long steps) {
+  if (steps <= 0) return;
+  const int nt = active_threads();
+  std::vector<ThreadMax> moved(nt);
+  const long step0 = step_;
+  const double time0 = time_;
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  {
+    double t = time0;
+    for (long k = 1; k <= steps; ++k) {
+      const long step = step0 + k;
+      t = vibrating_ ? static_cast<double>(step) * config_.dt : t + config_.dt;
+#pragma omp masked
+      {
+        step_ = step;
+        time_ = t;
+        ++version_;
+      }
+      evaluate_in_team(true, gravity_z(t), moved.data());
+    }
+  }
+}
+
+void Simulation::evaluate_at_rest() {
+  ++version_;
+  const int nt = active_threads();
+  std::vector<ThreadMax> moved(nt);
+#pragma omp parallel num_threads(nt) if (nt > 1)
+  evaluate_in_team(false, gravity_z(time_), moved.data());
 }
 
 // One pass per grain (first half kick, drift, gravity and walls), the
 // neighbour list if a grain has moved too far, the grain pairs slab colour
 // by colour, and the second half kick. Grain i's force is summed in a fixed
 // order: gravity, the three walls, then its pairs in the order of their rows.
-void Simulation::evaluate(bool in_step) {
-  ++version_;
-  const int n = size();
-  const int nt = active_threads(), slabs = slab_count();
-  const double dt = config_.dt, half = 0.5 * dt, gz = gravity_z();
+// The half kick and the next step's first pass need no barrier between them:
+// both give grain i to the same thread (the same static schedule).
+void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved) {
+  const int t = omp_get_thread_num(), team = omp_get_num_threads();
+  const int n = size(), slabs = slab_count();
+  const double dt = config_.dt, half = 0.5 * dt;
   const std::vector<Vec3>& x_ref = nlist_.reference_positions();
   const bool listed = !nlist_.stale() && static_cast<int>(x_ref.size()) == n && nlist_.slabs() == slabs;
-  double move2 = 0.0;
-#pragma omp parallel num_threads(nt) if (nt > 1)
   {
+    double move2 = 0.0;
     WallContactBatch walls;
-#pragma omp for schedule(static) reduction(max : move2) nowait
+#pragma omp for schedule(static) nowait
     for (int i = 0; i < n; ++i) {
       if (in_step) {
         v_[i] += half * inv_mass_[i] * f_[i];
@@ -134,29 +165,32 @@ void Simulation::evaluate(bool in_step) {
       }
     }
     add_wall_forces(walls, in_step);
+    moved[t].value = move2;
   }
-  if (!listed || move2 > nlist_.rebuild_distance2()) {
-    // (A last renumbering "after" this step comes from a state saved before
-    // start_vibration restarted the steps: renumber now.)
-    const bool due = step_ - sorted_step_ >= sort_interval_ || step_ < sorted_step_;
-    if (in_step && sort_interval_ > 0 && due) sort_grains();
-    nlist_.build(x_, radius_, slabs, nt);
+#pragma omp barrier
+  double most = 0.0;
+  for (int s = 0; s < team; ++s) most = std::max(most, moved[s].value);
+  if (!listed || most > nlist_.rebuild_distance2()) {
+#pragma omp single
+    {
+      // (A last renumbering "after" this step comes from a state saved before
+      // start_vibration restarted the steps: renumber now.)
+      const bool due = step_ - sorted_step_ >= sort_interval_ || step_ < sorted_step_;
+      if (in_step && sort_interval_ > 0 && due) sort_grains();
+    }
+    nlist_.build_in_team(x_, radius_, slabs);
   }
 
-#pragma omp parallel num_threads(nt) if (nt > 1)
-  {
-    // Slabs of one colour (parity) touch disjoint grains (neighbor_list.h).
-    const int t = omp_get_thread_num(), team = omp_get_num_threads();
-    for (int colour = 0; colour < std::min(slabs, 2); ++colour) {
-      for (int s = 2 * t + colour; s < slabs; s += 2 * team) add_pair_forces(nlist_.slab_grains(s), in_step);
+  // Slabs of one colour (parity) touch disjoint grains (neighbor_list.h).
+  for (int colour = 0; colour < std::min(slabs, 2); ++colour) {
+    for (int s = 2 * t + colour; s < slabs; s += 2 * team) add_pair_forces(nlist_.slab_grains(s), in_step);
 #pragma omp barrier
-    }
-    if (in_step) {  // second half kick of velocity Verlet (the region's end is its barrier)
+  }
+  if (in_step) {  // second half kick of velocity Verlet
 #pragma omp for schedule(static) nowait
-      for (int i = 0; i < n; ++i) {
-        v_[i] += half * inv_mass_[i] * f_[i];
-        w_[i] += half * inv_inertia_[i] * torque_[i];
-      }
+    for (int i = 0; i < n; ++i) {
+      v_[i] += half * inv_mass_[i] * f_[i];
+      w_[i] += half * inv_inertia_[i] * torque_[i];
     }
   }
 }

@@ -67,9 +67,7 @@ class Simulation {
   void start_vibration();
 
   void step();
-  void run(long steps) {
-    for (long k = 0; k < steps; ++k) step();
-  }
+  void run(long steps);  // `steps` steps, faster on threads than as many step()s
 
   const SimConfig& config() const { return config_; }
   int size() const { return static_cast<int>(x_.size()); }
@@ -170,13 +168,19 @@ class Simulation {
   // Slabs of the neighbour list: two per thread, so that each thread works
   // on one slab of each colour.
   int slab_count() const { return active_threads() == 1 ? 1 : 2 * active_threads(); }
-  double gravity_z() const;  // effective gravity in the drum frame at time_
-  // Forces and torques at the current state. In a step (`in_step`) also the
-  // first half kick and the drift before and the second half kick after, and
-  // the tangential springs advance by dt; without (the set-up evaluations of
-  // add_grains and start_vibration) every spring is left as it is, since no
-  // time passes.
-  void evaluate(bool in_step);
+  double gravity_z(double t) const;  // effective gravity in the drum frame at time t
+  // A thread's largest squared move since the list build, in a cache line of its own.
+  struct alignas(64) ThreadMax {
+    double value = 0.0;
+  };
+  // Forces and torques at the current state, by the threads of the enclosing
+  // team (all call it; `moved` has a slot per thread), with gravity gz. In a
+  // step (`in_step`) also the first half kick and the drift before and the
+  // second half kick after, and the tangential springs advance by dt;
+  // without (the set-up evaluations of add_grains and start_vibration) every
+  // spring is left as it is, since no time passes.
+  void evaluate_in_team(bool in_step, double gz, ThreadMax* moved);
+  void evaluate_at_rest();  // the set-up evaluation, on its own team
   // Grain-pair forces of the rows of `rows`, added to both grains of each
   // pair; with `advance` the springs step on.
   void add_pair_forces(std::span<const int> rows, bool advance);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <map>
 #include <random>
+#include <string>
 
 #include "sim/initial_fill.h"
 
@@ -351,6 +352,36 @@ TEST(Simulation, ThreadsChangeOnlyTheSummationOrder) {
     EXPECT_LT(worst, 1e-12) << threads << " threads";
     EXPECT_NE(worst, 0.0) << threads << " threads: no reordering at all? (then this test checks nothing)";
   }
+}
+
+// run(k) takes its k steps in one parallel region; it must be the same as k
+// single steps to the last bit: in the clock (at rest it is a sum of dt's),
+// the list rebuilds and renumberings inside the run, and on any thread count.
+TEST(Simulation, ARunOfStepsEqualsAsManySingleSteps) {
+  SimConfig c;
+  for (const bool vibrating : {false, true})
+    for (int threads : {1, 2, 3}) {
+      Simulation runs = dense_bed(c, 2000, 31, threads), steps = dense_bed(c, 2000, 31, threads);
+      for (Simulation* s : {&runs, &steps}) {
+        s->set_sort_interval(40);
+        if (vibrating) s->start_vibration();
+      }
+      for (long k : {1, 7, 93, 199}) runs.run(k);
+      for (int k = 0; k < 300; ++k) steps.step();
+      const std::string what = (vibrating ? "vibrating, " : "at rest, ") + std::to_string(threads) + " threads";
+      ASSERT_GT(runs.neighbors().builds(), 2) << what;
+      ASSERT_GT(runs.sorts(), 2) << what;
+      EXPECT_EQ(runs.neighbors().builds(), steps.neighbors().builds()) << what;
+      EXPECT_EQ(runs.sorts(), steps.sorts()) << what;
+      EXPECT_EQ(runs.step_count(), steps.step_count()) << what;
+      EXPECT_EQ(runs.time(), steps.time()) << what;
+      for (int i = 0; i < runs.size(); ++i) {
+        ASSERT_EQ(runs.positions()[i], steps.positions()[i]) << what << ", grain " << i;
+        ASSERT_EQ(runs.velocities()[i], steps.velocities()[i]) << what << ", grain " << i;
+        ASSERT_EQ(runs.angular_velocities()[i], steps.angular_velocities()[i]) << what << ", grain " << i;
+        ASSERT_EQ(runs.forces()[i], steps.forces()[i]) << what << ", grain " << i;
+      }
+    }
 }
 
 TEST(Simulation, RestoreOnAnotherThreadCountRebuildsTheList) {
