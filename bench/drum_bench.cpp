@@ -22,6 +22,8 @@
 //                          [--steps-per-run K] (the steps in calls of run(K), as `drumseg
 //                                            simulate` does between samples: K = 7 once the
 //                                            averages sample; default all in one call)
+//                          [--count-pairs-from S] (then the listed and touching pairs per grain,
+//                                            means over steps S to the end, from a run of its own)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -151,6 +153,34 @@ DynamicState shuffled(const DynamicState& s, int seed) {
   return t;
 }
 
+// The work of a step besides the grains themselves, per grain: listed pairs
+// (a distance each) and touching ones (the contact law; a touching pair has
+// a non-zero tangential spring after its first step). Means over steps
+// [from, steps) of a run from `start`, sampled every 50 steps; a run of its
+// own, not timed (run(50)s give the timed run's steps bit for bit).
+struct PairCounts {
+  double listed = 0.0, touching = 0.0;
+};
+PairCounts pair_counts(const SimConfig& c, int threads, long sort_interval, const DynamicState& start, long from,
+                       long steps) {
+  Simulation sim(c, threads);
+  if (sort_interval >= 0) sim.set_sort_interval(sort_interval);
+  sim.restore(start);
+  sim.run(from);
+  PairCounts mean;
+  long samples = 0;
+  for (long k = from; k < steps; k += 50, ++samples) {
+    sim.run(std::min(50L, steps - k));
+    const NeighborList& list = sim.neighbors();
+    long touching = 0;
+    for (int q = 0; q < list.size(); ++q) touching += list.spring(q) != Vec3::Zero();
+    mean.listed += static_cast<double>(list.size()) / sim.size();
+    mean.touching += static_cast<double>(touching) / sim.size();
+  }
+  if (samples > 0) mean.listed /= samples, mean.touching /= samples;
+  return mean;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) try {
@@ -158,13 +188,13 @@ int main(int argc, char** argv) try {
   double sim_time = 0.5, skin = -1.0;
   long steps = -1, sort_interval = -1;
   int shuffle_seed = 0;
-  long steps_per_run = 0;
+  long steps_per_run = 0, count_from = -1;
   int reps = 3;
   std::vector<int> thread_counts{1, 2};
   const char* usage =
       "usage: drum_bench [--workload drum-1200|drum-2400|drum-20k] [--time S | --steps N] "
       "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED] "
-      "[--steps-per-run K]\n";
+      "[--steps-per-run K] [--count-pairs-from STEP]\n";
   for (int i = 1; i < argc; i += 2) {
     // A lone or unknown word (--help) prints the usage; it never starts a run.
     const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
@@ -181,6 +211,7 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--sort")) sort_interval = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--shuffle")) shuffle_seed = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--steps-per-run")) steps_per_run = std::stol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--count-pairs-from")) count_from = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) {
       thread_counts.clear();
       std::stringstream s(argv[i + 1]);
@@ -244,6 +275,11 @@ int main(int argc, char** argv) try {
     std::sort(rates.begin(), rates.end());
     json << ", \"threads_" << threads << "_median\": " << rates[rates.size() / 2] << ", \"threads_" << threads
          << "_best\": " << rates.back();
+    if (count_from >= 0) {
+      const PairCounts pairs = pair_counts(c, threads, sort_interval, start, count_from, steps);
+      json << ", \"threads_" << threads << "_listed_pairs_per_grain\": " << pairs.listed << ", \"threads_" << threads
+           << "_touching_pairs_per_grain\": " << pairs.touching;
+    }
   }
   json << "}";
   std::printf("%s\n", json.str().c_str());

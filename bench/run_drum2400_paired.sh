@@ -8,19 +8,22 @@
 # means another process took the cores).
 #
 #   bash bench/run_drum2400_paired.sh [--reps 5] [--steps 50000] [--baseline DRUM_BENCH]
+#        [--steps-per-run K]  (this build's steps in calls of run(K), as drumseg simulate
+#        does; not passed to --baseline, whose run() may not have it)
 #        (needs: apt-get install -y lammps; settles LAMMPS' bed once)
 # --baseline: another build's drum_bench (e.g. main's) run right after this
 # build's in each pair, from the same settled state (code "baseline").
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 top="$(cd "$here/.." && pwd)"
-reps=5; steps=50000; baseline=""
+reps=5; steps=50000; baseline=""; per_run=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --reps) reps=$2; shift 2 ;;
     --steps) steps=$2; shift 2 ;;
     --baseline) baseline=$2; shift 2 ;;
-    *) echo "unknown argument: $1 (allowed: --reps K, --steps N, --baseline DRUM_BENCH)" >&2; exit 2 ;;
+    --steps-per-run) per_run=(--steps-per-run "$2"); shift 2 ;;
+    *) echo "unknown argument: $1 (allowed: --reps K, --steps N, --baseline DRUM_BENCH, --steps-per-run K)" >&2; exit 2 ;;
   esac
 done
 cmake --build "$top/build" -j2 --target drum_bench >/dev/null
@@ -35,7 +38,7 @@ printf 'rep\tcores\tcode\tpsps\town_cores\n' > "$rows"
 for rep in $(seq 1 "$reps"); do
   for np in 1 2; do
     line=$(/usr/bin/time -f '%U %S %e' -o "$out/time_ours" \
-           "$top/build/bench/drum_bench" --steps "$steps" --reps 1 --threads "$np" 2>/dev/null | tail -n 1)
+           "$top/build/bench/drum_bench" --steps "$steps" --reps 1 --threads "$np" "${per_run[@]}" 2>/dev/null | tail -n 1)
     psps=$(echo "$line" | sed -n "s/.*\"threads_${np}_median\": \([0-9.e+]*\).*/\1/p")
     own=$(awk '{ printf "%.2f", ($1 + $2) / $3 }' "$out/time_ours")
     printf '%s\t%s\tdrumseg\t%s\t%s\n' "$rep" "$np" "$psps" "$own" | tee -a "$rows"

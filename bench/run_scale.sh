@@ -3,7 +3,8 @@
 # vibrated bed, past the start of the vibration: each workload runs FIRST
 # and FIRST + M steps from its settled state, M = MORE x 20000 / grains
 # (the same particle-steps for each), and the cost is the difference of the
-# two runs' CPU seconds over M x grains. The first
+# two runs' CPU seconds over M x grains, with the listed and touching
+# pairs per grain over the same M steps (from a run of their own). The first
 # steps after the settled bed starts to shake cost more (a 20 000-grain bed
 # 1.9x per step over its first 1000), so a short run's mean rate mixes that
 # start with the steady cost.
@@ -24,17 +25,22 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -x "$bench" ] || { echo "run_scale: $bench is not built (cmake -DDRUMSEG_BUILD_BENCH=ON)" >&2; exit 2; }
-cpu_of() {  # STEPS WORKLOAD -> CPU seconds of the stepping loop
-  "$bench" --workload "$2" --steps "$1" --reps 1 --threads 1 | sed -n 's/.* s wall, \([0-9.]*\) s cpu.*/\1/p'
+run_of() {  # STEPS WORKLOAD [drum_bench options] -> drum_bench's output
+  "$bench" --workload "$2" --steps "$1" --reps 1 --threads 1 "${@:3}"
 }
-printf "workload\tgrains\tround\tcpu_first_s\tcpu_all_s\tns_per_particle_step\n"
+cpu_in() { sed -n 's/.* s wall, \([0-9.]*\) s cpu.*/\1/p'; }  # CPU seconds of the stepping loop
+json_in() { sed -n "s/.*\"threads_1_$1\": \([0-9.e+-]*\).*/\1/p"; }
+printf "workload\tgrains\tround\tcpu_first_s\tcpu_all_s\tns_per_particle_step\tlisted_pairs_per_grain\ttouching_pairs_per_grain\n"
 for r in $(seq "$rounds"); do
   for w in "drum-1200 1200" "drum-2400 2400" "drum-20k 20000"; do
     set -- $w
     m=$((more * 20000 / $2))
-    a=$(cpu_of "$first" "$1")
-    b=$(cpu_of $((first + m)) "$1")
+    a=$(run_of "$first" "$1" | cpu_in)
+    out=$(run_of $((first + m)) "$1" --count-pairs-from "$first")
+    b=$(echo "$out" | cpu_in)
     ns=$(awk -v a="$a" -v b="$b" -v n="$2" -v m="$m" 'BEGIN { printf "%.1f", (b - a) / (n * m) * 1e9 }')
-    printf "%s\t%s\t%s\t%s\t%s\t%s\n" "$1" "$2" "$r" "$a" "$b" "$ns"
+    listed=$(echo "$out" | json_in listed_pairs_per_grain)
+    touching=$(echo "$out" | json_in touching_pairs_per_grain)
+    printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n" "$1" "$2" "$r" "$a" "$b" "$ns" "$listed" "$touching"
   done
 done
