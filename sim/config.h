@@ -53,7 +53,7 @@ struct SimConfig {
   double dt = 1e-5;                 // [s]
   double duration = 2.0;            // [s] of vibration after settling
   unsigned long seed = 1;
-  double skin = 0.0004;             // Verlet skin [m]
+  double skin = 0.001;              // Verlet skin [m] (0.4-1.3 mm measured: bench/README.md)
   double settle_velocity = 0.01;    // rms speed [m/s] below which the bed counts as settled
   double settle_max_time = 3.0;     // [s] of settling at most
   // [output]

@@ -61,9 +61,13 @@ TEST(TargetFill, TargetInAJumpKeepsTheCloserBed) {
 // 196 + 196 grains fill a 20 mm drum up to its top: the last few go in one
 // a batch or fewer (52 batches of 80 ms in all). A pour that fits under 1 %
 // of the grains per batch 25 times is refused as overfull, not trickled on;
-// 180 + 180 fit in a handful of batches.
+// 180 + 180 fit in a handful of batches. The skin is pinned at the one this
+// edge case was found with: at the drum's capacity, whether the last grains
+// trickle in depends on the last bits of the pour (with a 1 mm skin the same
+// 392 grains go in, in 35 batches).
 TEST(PourAndSettleSlow, ATrickleUpToTheTopIsRefusedAsOverfull) {
   SimConfig c;
+  c.skin = 0.0004;
   c.drum_radius = 0.02;
   c.settle_max_time = 0.05;
   c.light.count = c.heavy.count = 196;
