@@ -2,8 +2,9 @@
 // ../shared/reference/peers.md). "drum-2400" is the Phi = 0.95 case, 1200
 // light + 1200 heavy grains, d = 4 mm, E = 1e7 Pa, nu = 0.3, e = 0.9,
 // mu = 0.28 (grain-grain and grain-wall), Mindlin tangential stiffness,
-// dt = 1e-5 s, f = 20 Hz, Gamma = 2.4. "drum-1200" and "drum-20k" are the
-// same drum narrowed / widened along its axis (T_c proportional to N), so
+// dt = 1e-5 s, f = 20 Hz, Gamma = 2.4. "drum-1200", "drum-5k", "drum-10k"
+// and "drum-20k" are the same drum narrowed / widened along its axis (T_c
+// proportional to N; drum-1200's 11 mm is a little wider), so
 // that every workload fills the drum to the same height (Phi ~ 0.8
 // measured): cost per particle-step against N. From the settled state,
 // `--time` s of vibration (default 0.5 s) or `--steps` steps. Prints
@@ -55,7 +56,11 @@ struct Workload {
 // drum-1200: 10 mm holds only two layers of the fill's lattice, too few for
 // 1200 grains, so it is 11 mm (three layers; the bed is ~9 % lower).
 constexpr Workload kWorkloads[] = {
-    {"drum-1200", 600, 0.011}, {"drum-2400", 1200, 0.020}, {"drum-20k", 10000, 0.020 * 20000.0 / 2400.0}};
+    {"drum-1200", 600, 0.011},
+    {"drum-2400", 1200, 0.020},
+    {"drum-5k", 2500, 0.020 * 5000.0 / 2400.0},
+    {"drum-10k", 5000, 0.020 * 10000.0 / 2400.0},
+    {"drum-20k", 10000, 0.020 * 20000.0 / 2400.0}};
 
 SimConfig workload_config(const Workload& w) {
   SimConfig c;
@@ -192,7 +197,7 @@ int main(int argc, char** argv) try {
   int reps = 3;
   std::vector<int> thread_counts{1, 2};
   const char* usage =
-      "usage: drum_bench [--workload drum-1200|drum-2400|drum-20k] [--time S | --steps N] "
+      "usage: drum_bench [--workload drum-1200|drum-2400|drum-5k|drum-10k|drum-20k] [--time S | --steps N] "
       "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED] "
       "[--steps-per-run K] [--count-pairs-from STEP]\n";
   for (int i = 1; i < argc; i += 2) {
@@ -225,7 +230,7 @@ int main(int argc, char** argv) try {
   for (const auto& k : kWorkloads)
     if (workload == k.name) w = &k;
   if (!w) {
-    std::cerr << "--workload = " << workload << " is unknown; allowed: drum-1200, drum-2400, drum-20k\n";
+    std::cerr << "--workload = " << workload << " is unknown; allowed: drum-1200, drum-2400, drum-5k, drum-10k, drum-20k\n";
     return 2;
   }
   SimConfig c = workload_config(*w);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cost per particle-step of drum-1200, drum-2400 and drum-20k in the
+# Cost per particle-step of drum-1200, -2400, -5k, -10k and -20k in the
 # vibrated bed, past the start of the vibration: each workload runs FIRST
 # and FIRST + M steps from its settled state, M = MORE x 20000 / grains
 # (the same particle-steps for each), and the cost is the difference of the
@@ -32,7 +32,7 @@ cpu_in() { sed -n 's/.* s wall, \([0-9.]*\) s cpu.*/\1/p'; }  # CPU seconds of t
 json_in() { sed -n "s/.*\"threads_1_$1\": \([0-9.e+-]*\).*/\1/p"; }
 printf "workload\tgrains\tround\tcpu_first_s\tcpu_all_s\tns_per_particle_step\tlisted_pairs_per_grain\ttouching_pairs_per_grain\n"
 for r in $(seq "$rounds"); do
-  for w in "drum-1200 1200" "drum-2400 2400" "drum-20k 20000"; do
+  for w in "drum-1200 1200" "drum-2400 2400" "drum-5k 5000" "drum-10k 10000" "drum-20k 20000"; do
     set -- $w
     m=$((more * 20000 / $2))
     a=$(run_of "$first" "$1" | cpu_in)
