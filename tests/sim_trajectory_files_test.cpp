@@ -208,12 +208,6 @@ TEST(Xdmf, OneGridPerFrameWithItsTimeAndTheFileByName) {
   EXPECT_THROW(write_xdmf("/nonexistent-dir/x.xdmf", "run.h5", 1, {0.0}), std::runtime_error);
 }
 
-}  // namespace
-}  // namespace drumseg::sim
-
-namespace drumseg::sim {
-namespace {
-
 // A file whose superblock records an end past its physical end (as a kill
 // between HDF5's superblock write and its extension of the file leaves it)
 // is refused by H5Fopen and opens once extended with zeros to that end.
