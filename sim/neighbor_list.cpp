@@ -176,9 +176,12 @@ void NeighborList::build_in_team(const std::vector<Vec3>& x, const std::vector<d
     for (int i = 0; i < n; ++i) new_offset_[i + 1] += new_offset_[i];
     new_partner_.resize(new_offset_[n]);
     new_spring_.resize(new_offset_[n]);
+    new_row_of_.resize(new_offset_[n]);
   }
   std::copy(partner.begin(), partner.end(), new_partner_.begin() + new_offset_[lo]);
   std::copy(spring.begin(), spring.end(), new_spring_.begin() + new_offset_[lo]);
+  for (int i = lo; i < hi; ++i)
+    std::fill(new_row_of_.begin() + new_offset_[i], new_row_of_.begin() + new_offset_[i + 1], i);
   thread_partner_[t] = std::move(partner);
   thread_spring_[t] = std::move(spring);
 #pragma omp barrier
@@ -187,6 +190,7 @@ void NeighborList::build_in_team(const std::vector<Vec3>& x, const std::vector<d
     offset_.swap(new_offset_);
     partner_.swap(new_partner_);
     spring_.swap(new_spring_);
+    row_of_.swap(new_row_of_);
     x_ref_ = x;
     stale_ = false;
     ++builds_;
@@ -212,6 +216,13 @@ void NeighborList::restore(State s, int slabs) {
   spring_ = std::move(s.spring);
   x_ref_ = std::move(s.x_ref);
   if (offset_.empty()) offset_.assign(1, 0);
+  const int entries = static_cast<int>(partner_.size());
+  bool ordered = offset_.front() == 0 && offset_.back() == entries && spring_.size() == partner_.size();
+  for (int i = 0; ordered && i < rows(); ++i) ordered = offset_[i] <= offset_[i + 1];
+  for (int k = 0; ordered && k < entries; ++k) ordered = partner_[k] >= 0 && partner_[k] < rows();
+  if (!ordered) throw std::invalid_argument("neighbour list: the row offsets, partners or springs do not fit together");
+  row_of_.resize(entries);
+  for (int i = 0; i < rows(); ++i) std::fill(row_of_.begin() + offset_[i], row_of_.begin() + offset_[i + 1], i);
   assign_slabs(x_ref_, slabs);
   stale_ = !rows_fit_slabs();
 }

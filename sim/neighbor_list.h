@@ -62,6 +62,7 @@ class NeighborList {
   // The arrays behind row_begin/partner/spring, for the force loop.
   const int* offsets() const { return offset_.data(); }
   const int* partners() const { return partner_.data(); }
+  const int* rows_of() const { return row_of_.data(); }  // the row each entry is in
   Vec3* springs() { return spring_.data(); }
   long builds() const { return builds_; }
 
@@ -75,6 +76,8 @@ class NeighborList {
   // The whole state, for checkpoints. restore() replaces it and derives the
   // slabs (`slabs` of them) from the saved build positions; rows saved for
   // another slab count make the list stale (rebuilt before use, springs kept).
+  // Offsets that do not split the entries into rows, a partner that is not a
+  // row or springs of another length throw std::invalid_argument.
   struct State {
     std::vector<int> offset, partner;
     std::vector<Vec3> spring, x_ref;
@@ -97,7 +100,7 @@ class NeighborList {
   double cell_size_;
   double skin_;
   int nx_, ny_, nz_;
-  std::vector<int> offset_{0}, partner_;
+  std::vector<int> offset_{0}, partner_, row_of_;
   std::vector<Vec3> spring_, x_ref_;
   long builds_ = 0;
   bool stale_ = false;
@@ -107,7 +110,7 @@ class NeighborList {
   std::vector<Vec3> cell_x_;
   std::vector<double> cell_r_;
   std::vector<long> cell_key_;
-  std::vector<int> new_offset_, new_partner_;
+  std::vector<int> new_offset_, new_partner_, new_row_of_;
   std::vector<Vec3> new_spring_;
   std::vector<std::vector<int>> thread_partner_;
   std::vector<std::vector<Vec3>> thread_spring_;

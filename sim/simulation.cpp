@@ -195,14 +195,21 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved) {
   }
 }
 
-// Pairs in contact go into a batch (contact_batch.h); a full batch is
-// evaluated and its forces added before the next pairs are gathered. A
-// set-up evaluation (no `advance`) leaves every spring as it is.
+// Pairs in contact go into a batch (contact_batch.h); a batch is evaluated
+// and its forces added before the next pairs are gathered. A set-up
+// evaluation (no `advance`) leaves every spring as it is.
+//
+// The rows go as runs of consecutive rows, each run's entries one stretch of
+// the list, in chunks that fit the batch. A chunk's first loop writes every
+// entry at the batch's end and moves the end on only for a touching pair: no
+// branch on the pair's distance, which a predictor cannot learn once the
+// list has more entries than it remembers (drum-20k in bench/README.md).
+// The second loop gathers the touching pairs.
 void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
   const Vec3 *x = x_.data(), *v = v_.data(), *w = w_.data();
   const double* radius = radius_.data();
   const int* species = species_.data();
-  const int *offset = nlist_.offsets(), *partner = nlist_.partners();
+  const int *offset = nlist_.offsets(), *partner = nlist_.partners(), *row_of = nlist_.rows_of();
   Vec3* springs = nlist_.springs();
   ContactBatch batch;
   auto flush = [&] {
@@ -219,28 +226,40 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
     }
     batch.count = 0;
   };
-  for (const int i : rows) {
-    const Vec3 xi = x[i], vi = v[i], wi = w[i];
-    const double ri = radius[i];
-    const int pi = species[i] * 2;
-    for (int k = offset[i], end = offset[i + 1]; k < end; ++k) {
-      const int j = partner[k];
-      const Vec3 d = xi - x[j];
-      const double rj = radius[j], cut = ri + rj;
-      if (d.squaredNorm() >= cut * cut) {
-        if (advance) springs[k].setZero();
-        continue;
+  // Evaluated once this full: the law's loop runs on at least 96 pairs.
+  constexpr int kEvaluateAt = ContactBatch::kSize - 32;
+  auto add_stretch = [&](int k, int end) {
+    while (k < end) {
+      const int q0 = batch.count, chunk_begin = k, chunk_end = std::min(end, k + (ContactBatch::kSize - q0));
+      int q = q0;
+      for (; k < chunk_end; ++k) {
+        const int i = row_of[k], j = partner[k];
+        const Vec3 d = x[i] - x[j];
+        const double cut = radius[i] + radius[j];
+        batch.entry[q] = k;
+        q += d.squaredNorm() < cut * cut;
       }
-      const int q = batch.count++;
-      const Vec3 dv = vi - v[j], &wj = w[j], &s = springs[k];
-      batch.i[q] = i, batch.j[q] = j, batch.entry[q] = k, batch.pair[q] = pi + species[j];
-      batch.dx[q] = d.x(), batch.dy[q] = d.y(), batch.dz[q] = d.z(), batch.ri[q] = ri, batch.rj[q] = rj;
-      batch.dvx[q] = dv.x(), batch.dvy[q] = dv.y(), batch.dvz[q] = dv.z();
-      batch.wix[q] = wi.x(), batch.wiy[q] = wi.y(), batch.wiz[q] = wi.z();
-      batch.wjx[q] = wj.x(), batch.wjy[q] = wj.y(), batch.wjz[q] = wj.z();
-      batch.sx[q] = s.x(), batch.sy[q] = s.y(), batch.sz[q] = s.z();
-      if (batch.full()) flush();
+      for (int r = q0; r < q; ++r) {
+        const int e = batch.entry[r], i = row_of[e], j = partner[e];
+        const Vec3 d = x[i] - x[j], dv = v[i] - v[j], &wi = w[i], &wj = w[j], &s = springs[e];
+        batch.i[r] = i, batch.j[r] = j, batch.pair[r] = species[i] * 2 + species[j];
+        batch.dx[r] = d.x(), batch.dy[r] = d.y(), batch.dz[r] = d.z(), batch.ri[r] = radius[i], batch.rj[r] = radius[j];
+        batch.dvx[r] = dv.x(), batch.dvy[r] = dv.y(), batch.dvz[r] = dv.z();
+        batch.wix[r] = wi.x(), batch.wiy[r] = wi.y(), batch.wiz[r] = wi.z();
+        batch.wjx[r] = wj.x(), batch.wjy[r] = wj.y(), batch.wjz[r] = wj.z();
+        batch.sx[r] = s.x(), batch.sy[r] = s.y(), batch.sz[r] = s.z();
+      }
+      // Pairs apart lose their springs; the touching ones get theirs back from the batch.
+      if (advance) std::fill(springs + chunk_begin, springs + chunk_end, Vec3::Zero());
+      batch.count = q;
+      if (batch.count > kEvaluateAt) flush();
     }
+  };
+  for (size_t a = 0; a < rows.size();) {
+    size_t b = a + 1;
+    while (b < rows.size() && rows[b] == rows[b - 1] + 1) ++b;
+    add_stretch(offset[rows[a]], offset[rows[b - 1] + 1]);
+    a = b;
   }
   flush();
 }

@@ -282,5 +282,47 @@ TEST(NeighborList, RestoreForAnotherSlabCountIsStaleUntilRebuilt) {
       ASSERT_EQ(other.spring(k), before.at({i, other.partner(k)}));
 }
 
+// The force loop takes the entries as flat stretches and finds each one's
+// row in rows_of(): after a build on any number of threads, and after a
+// restore of a saved or renumbered list.
+TEST(NeighborList, EachEntryKnowsItsRow) {
+  const Box box{Vec3(-0.05, 0, 0), Vec3(0.05, 0.02, 0.1)};
+  const Packing p = random_packing(3000, 9, box);
+  auto expect_rows = [](const NeighborList& nl, const char* what) {
+    ASSERT_GT(nl.size(), 1000) << what;
+    for (int i = 0; i < nl.rows(); ++i)
+      for (int k = nl.row_begin(i); k < nl.row_end(i); ++k) ASSERT_EQ(nl.rows_of()[k], i) << what << ", entry " << k;
+  };
+  NeighborList nl(box, 0.005, 0.001);
+  nl.build(p.x, p.r, 1, 1);
+  expect_rows(nl, "serial build");
+  nl.build(p.x, p.r, 6, 3);
+  expect_rows(nl, "build on 3 threads");
+  std::vector<int> reversed(p.x.size());
+  for (size_t o = 0; o < reversed.size(); ++o) reversed[o] = static_cast<int>(reversed.size() - 1 - o);
+  NeighborList restored(box, 0.005, 0.001);
+  restored.restore(NeighborList::renumbered(nl.save(), reversed), 6);
+  expect_rows(restored, "renumbered and restored");
+}
+
+TEST(NeighborList, RestoreRefusesOffsetsThatDoNotSplitTheEntries) {
+  const Box box{Vec3(-0.05, 0, 0), Vec3(0.05, 0.02, 0.1)};
+  const Packing p = random_packing(500, 10, box);
+  NeighborList nl(box, 0.005, 0.001);
+  nl.build(p.x, p.r);
+  auto refused = [&](auto spoil) {
+    NeighborList::State s = nl.save();
+    spoil(s);
+    NeighborList other(box, 0.005, 0.001);
+    EXPECT_THROW(other.restore(s), std::invalid_argument);
+  };
+  refused([](NeighborList::State& s) { s.offset.back() += 1; });
+  refused([](NeighborList::State& s) { std::swap(s.offset[10], s.offset[200]); });
+  refused([](NeighborList::State& s) { s.partner[3] = 500; });
+  refused([](NeighborList::State& s) { s.spring.pop_back(); });
+  NeighborList ok(box, 0.005, 0.001);
+  EXPECT_NO_THROW(ok.restore(nl.save()));
+}
+
 }  // namespace
 }  // namespace drumseg::sim

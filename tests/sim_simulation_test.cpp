@@ -354,6 +354,83 @@ TEST(Simulation, ThreadsChangeOnlyTheSummationOrder) {
   }
 }
 
+// The pair loop against a direct sum over all pairs. A jittered lattice at
+// the contact distance (about half of the listed pairs touch) in a random
+// order, with random velocities and spins; the set-up evaluation of
+// start_vibration (springs zero, no time step) gives each grain gravity and
+// the contact law over every touching pair, its torque -l n x F_t. On one
+// thread (one slab, the rows in one run of batches) and on two (four slabs,
+// the rows of a slab scattered over the numbering).
+TEST(Simulation, PairForcesEqualTheContactLawOverEveryTouchingPair) {
+  SimConfig c;
+  c.drum_radius = 0.08;  // every grain far from the walls
+  const double a = c.light.diameter;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.04 * a, 0.04 * a), speed(-0.2, 0.2), spin(-20.0, 20.0);
+  std::vector<Vec3> sites;
+  for (int ix = 0; ix < 20; ++ix)
+    for (int iy = 0; iy < 4; ++iy)
+      for (int iz = 0; iz < 16; ++iz)
+        sites.emplace_back((ix - 9.5) * a + jitter(rng), 0.5 * c.drum_thickness + (iy - 1.5) * a + jitter(rng),
+                           c.drum_radius + (iz - 7.5) * a + jitter(rng));
+  std::shuffle(sites.begin(), sites.end(), rng);
+  const int n = static_cast<int>(sites.size());
+  std::vector<Vec3> v(n), w(n);
+  for (int i = 0; i < n; ++i) v[i] = Vec3(speed(rng), speed(rng), speed(rng)), w[i] = Vec3(spin(rng), spin(rng), spin(rng));
+
+  // The direct sum.
+  const std::array<const SpeciesConfig*, 2> sp{&c.light, &c.heavy};
+  auto species_of = [&](int i) { return i < n / 2 ? 0 : 1; };
+  std::vector<Vec3> f(n), torque(n, Vec3::Zero());
+  for (int i = 0; i < n; ++i) {
+    const double r = sp[species_of(i)]->diameter / 2.0;
+    f[i] = Vec3(0.0, 0.0, -c.g * sp[species_of(i)]->density * 4.0 / 3.0 * std::numbers::pi * r * r * r);
+  }
+  int touching = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      const SpeciesConfig &si = *sp[species_of(i)], &sj = *sp[species_of(j)];
+      const double ri = si.diameter / 2.0, rj = sj.diameter / 2.0;
+      const Vec3 d = sites[i] - sites[j];
+      const double dist = d.norm(), overlap = ri + rj - dist;
+      if (overlap <= 0.0) continue;
+      ++touching;
+      const Vec3 nrm = d / dist;
+      const double li = ri - overlap / 2.0, lj = rj - overlap / 2.0;
+      const Vec3 v_rel = v[i] - v[j] - (li * w[i] + lj * w[j]).cross(nrm);
+      auto mass = [](const SpeciesConfig& s, double r) { return s.density * 4.0 / 3.0 * std::numbers::pi * r * r * r; };
+      const PairConstants pc = pair_constants(si.material, ri, mass(si, ri), sj.material, rj, mass(sj, rj),
+                                              c.restitution, c.friction, c.tangential, c.limit_damping != 0);
+      Vec3 spring = Vec3::Zero();
+      const ContactForce cf = hertz_contact(nrm, overlap, v_rel, pc, 0.0, spring);
+      f[i] += cf.force;
+      f[j] -= cf.force;
+      torque[i] -= li * nrm.cross(cf.tangential);
+      torque[j] -= lj * nrm.cross(cf.tangential);
+    }
+  ASSERT_GT(touching, 1000);
+
+  for (int threads : {1, 2}) {
+    Simulation sim(c, threads);
+    sim.add_grains(kLight, std::vector<Vec3>(sites.begin(), sites.begin() + n / 2));
+    sim.add_grains(kHeavy, std::vector<Vec3>(sites.begin() + n / 2, sites.end()));
+    DynamicState s = sim.save();
+    s.v = v;
+    s.w = w;
+    sim.restore(s);
+    sim.start_vibration();
+    EXPECT_GT(sim.neighbors().size(), 3 * touching / 2) << "too few listed pairs that do not touch";
+    const DynamicState e = sim.save();
+    double f_max = 0.0, t_max = 0.0, f_err = 0.0, t_err = 0.0;
+    for (int i = 0; i < n; ++i) {
+      f_max = std::max(f_max, f[i].norm()), t_max = std::max(t_max, torque[i].norm());
+      f_err = std::max(f_err, (e.f[i] - f[i]).norm()), t_err = std::max(t_err, (e.torque[i] - torque[i]).norm());
+    }
+    EXPECT_LT(f_err, 1e-12 * f_max) << threads << " threads";
+    EXPECT_LT(t_err, 1e-12 * t_max) << threads << " threads";
+  }
+}
+
 // run(k) takes its k steps in one parallel region; it must be the same as k
 // single steps to the last bit: in the clock (at rest it is a sum of dt's),
 // the list rebuilds and renumberings inside the run, and on any thread count.
