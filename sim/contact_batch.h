@@ -29,8 +29,6 @@ struct alignas(64) ContactBatch {
   // Out: force on i, n x F_t and the levers (torque on i is -l_i n x F_t, on j -l_j n x F_t).
   alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize], li[kSize], lj[kSize];
 
-  bool full() const { return count == kSize; }
-
   // The contact law on pairs [0, count); `pairs` indexed by pair[].
   void evaluate(const PairConstants* pairs, double dt);
 };
