@@ -8,6 +8,13 @@
 
 namespace drumseg::sim {
 
+namespace {
+// row_of[k] = i for the entries [offset[i], offset[i + 1]) of rows [lo, hi).
+void mark_rows(const std::vector<int>& offset, int lo, int hi, std::vector<int>& row_of) {
+  for (int i = lo; i < hi; ++i) std::fill(row_of.begin() + offset[i], row_of.begin() + offset[i + 1], i);
+}
+}  // namespace
+
 NeighborList::NeighborList(Box box, double max_diameter, double skin)
     : box_(box), cell_size_(max_diameter + skin), skin_(skin) {
   if (!(max_diameter > 0.0) || !(skin > 0.0))
@@ -180,8 +187,7 @@ void NeighborList::build_in_team(const std::vector<Vec3>& x, const std::vector<d
   }
   std::copy(partner.begin(), partner.end(), new_partner_.begin() + new_offset_[lo]);
   std::copy(spring.begin(), spring.end(), new_spring_.begin() + new_offset_[lo]);
-  for (int i = lo; i < hi; ++i)
-    std::fill(new_row_of_.begin() + new_offset_[i], new_row_of_.begin() + new_offset_[i + 1], i);
+  mark_rows(new_offset_, lo, hi, new_row_of_);
   thread_partner_[t] = std::move(partner);
   thread_spring_[t] = std::move(spring);
 #pragma omp barrier
@@ -201,8 +207,7 @@ bool NeighborList::rows_fit_slabs() const {
   if (rows() != static_cast<int>(x_ref_.size())) return false;
   for (int i = 0; i < rows(); ++i)
     for (int k = row_begin(i); k < row_end(i); ++k) {
-      const int j = partner_[k];
-      if (j < 0 || j >= rows()) return false;
+      const int j = partner_[k];  // in [0, rows()): restore() checked
       const int si = slab_of_[i], sj = slab_of_[j];
       if (sj < si || sj > si + 1 || (sj == si && j <= i)) return false;
     }
@@ -222,7 +227,7 @@ void NeighborList::restore(State s, int slabs) {
   for (int k = 0; ordered && k < entries; ++k) ordered = partner_[k] >= 0 && partner_[k] < rows();
   if (!ordered) throw std::invalid_argument("neighbour list: the row offsets, partners or springs do not fit together");
   row_of_.resize(entries);
-  for (int i = 0; i < rows(); ++i) std::fill(row_of_.begin() + offset_[i], row_of_.begin() + offset_[i + 1], i);
+  mark_rows(offset_, 0, rows(), row_of_);
   assign_slabs(x_ref_, slabs);
   stale_ = !rows_fit_slabs();
 }

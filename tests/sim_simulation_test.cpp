@@ -381,11 +381,12 @@ TEST(Simulation, PairForcesEqualTheContactLawOverEveryTouchingPair) {
   // The direct sum.
   const std::array<const SpeciesConfig*, 2> sp{&c.light, &c.heavy};
   auto species_of = [&](int i) { return i < n / 2 ? 0 : 1; };
+  auto mass = [](const SpeciesConfig& s) {
+    const double r = s.diameter / 2.0;
+    return s.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  };
   std::vector<Vec3> f(n), torque(n, Vec3::Zero());
-  for (int i = 0; i < n; ++i) {
-    const double r = sp[species_of(i)]->diameter / 2.0;
-    f[i] = Vec3(0.0, 0.0, -c.g * sp[species_of(i)]->density * 4.0 / 3.0 * std::numbers::pi * r * r * r);
-  }
+  for (int i = 0; i < n; ++i) f[i] = Vec3(0.0, 0.0, -c.g * mass(*sp[species_of(i)]));
   int touching = 0;
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j) {
@@ -398,8 +399,7 @@ TEST(Simulation, PairForcesEqualTheContactLawOverEveryTouchingPair) {
       const Vec3 nrm = d / dist;
       const double li = ri - overlap / 2.0, lj = rj - overlap / 2.0;
       const Vec3 v_rel = v[i] - v[j] - (li * w[i] + lj * w[j]).cross(nrm);
-      auto mass = [](const SpeciesConfig& s, double r) { return s.density * 4.0 / 3.0 * std::numbers::pi * r * r * r; };
-      const PairConstants pc = pair_constants(si.material, ri, mass(si, ri), sj.material, rj, mass(sj, rj),
+      const PairConstants pc = pair_constants(si.material, ri, mass(si), sj.material, rj, mass(sj),
                                               c.restitution, c.friction, c.tangential, c.limit_damping != 0);
       Vec3 spring = Vec3::Zero();
       const ContactForce cf = hertz_contact(nrm, overlap, v_rel, pc, 0.0, spring);
