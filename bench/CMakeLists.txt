@@ -8,3 +8,6 @@ target_link_libraries(analysis_throughput PRIVATE drumseg::analysis drumseg::sim
 # Statistical agreement of two versions of sim/ (2 s drum-2400 runs, 3 seeds).
 add_executable(drum_agreement drum_agreement.cpp)
 target_link_libraries(drum_agreement PRIVATE drumseg::sim drumseg_options)
+# What a barrier and a cache line between the two cores cost on this host.
+add_executable(core_link core_link.cpp)
+target_link_libraries(core_link PRIVATE OpenMP::OpenMP_CXX drumseg_options)

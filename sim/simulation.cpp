@@ -105,6 +105,7 @@ void Simulation::run(long steps) {
   if (steps <= 0) return;
   const int nt = active_threads();
   std::vector<ThreadMax> moved(nt);
+  SpinBarrier barrier;
   const long step0 = step_;
   const double time0 = time_;
 #pragma omp parallel num_threads(nt) if (nt > 1)
@@ -119,7 +120,7 @@ void Simulation::run(long steps) {
         time_ = t;
         ++version_;
       }
-      evaluate_in_team(true, gravity_z(t), moved.data());
+      evaluate_in_team(true, gravity_z(t), moved.data(), barrier);
     }
   }
 }
@@ -128,8 +129,9 @@ void Simulation::evaluate_at_rest() {
   ++version_;
   const int nt = active_threads();
   std::vector<ThreadMax> moved(nt);
+  SpinBarrier barrier;
 #pragma omp parallel num_threads(nt) if (nt > 1)
-  evaluate_in_team(false, gravity_z(time_), moved.data());
+  evaluate_in_team(false, gravity_z(time_), moved.data(), barrier);
 }
 
 // One pass per grain (first half kick, drift, gravity and walls), the
@@ -138,7 +140,7 @@ void Simulation::evaluate_at_rest() {
 // order: gravity, the three walls, then its pairs in the order of their rows.
 // The half kick and the next step's first pass need no barrier between them:
 // both give grain i to the same thread (the same static schedule).
-void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved) {
+void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, SpinBarrier& barrier) {
   const int t = omp_get_thread_num(), team = omp_get_num_threads();
   const int n = size(), slabs = slab_count();
   const double dt = config_.dt, half = 0.5 * dt;
@@ -168,7 +170,7 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved) {
     add_wall_forces(walls, in_step);
     moved[t].value = move2;
   }
-#pragma omp barrier
+  barrier.wait(team);
   double most = 0.0;
   for (int s = 0; s < team; ++s) most = std::max(most, moved[s].value);
   if (!listed || most > nlist_.rebuild_distance2()) {
@@ -185,7 +187,7 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved) {
   // Slabs of one colour (parity) touch disjoint grains (neighbor_list.h).
   for (int colour = 0; colour < std::min(slabs, 2); ++colour) {
     for (int s = 2 * t + colour; s < slabs; s += 2 * team) add_pair_forces(nlist_.slab_grains(s), in_step);
-#pragma omp barrier
+    barrier.wait(team);
   }
   if (in_step) {  // second half kick of velocity Verlet
 #pragma omp for schedule(static) nowait

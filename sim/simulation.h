@@ -33,6 +33,7 @@
 #include "drum.h"
 #include "neighbor_list.h"
 #include "species.h"
+#include "spin_barrier.h"
 #include "wall_contact.h"
 
 namespace drumseg::sim {
@@ -179,7 +180,7 @@ class Simulation {
   // second half kick after, and the tangential springs advance by dt;
   // without (the set-up evaluations of add_grains and start_vibration) every
   // spring is left as it is, since no time passes.
-  void evaluate_in_team(bool in_step, double gz, ThreadMax* moved);
+  void evaluate_in_team(bool in_step, double gz, ThreadMax* moved, SpinBarrier& barrier);
   void evaluate_at_rest();  // the set-up evaluation, on its own team
   // Grain-pair forces of the rows of `rows`, added to both grains of each
   // pair; with `advance` the springs step on.

@@ -1,0 +1,50 @@
+// A barrier for the threads of an OpenMP team that waits by spinning on one
+// cache line. libgomp's barrier wakes its waiters with a futex system call
+// every time, and in the VM this code is measured on that costs about 1 us
+// where handing a cache line to the other core costs 0.05-0.3 us
+// (bench/core_link.cpp). A drum step has three barriers.
+//
+// After a long spin (a busy machine, more threads than cores) a waiter
+// yields its core at each check, so a descheduled thread still gets to run.
+#pragma once
+
+#include <atomic>
+#include <thread>
+
+namespace drumseg::sim {
+
+class SpinBarrier {
+ public:
+  // Returns once all `team` threads have called wait() for this round; what
+  // each thread wrote before its call is visible to all after it.
+  void wait(int team) {
+    if (team <= 1) return;
+    // Read before arriving: the round cannot end before this thread arrives.
+    const unsigned round = round_.load(std::memory_order_relaxed);
+    if (arrived_.fetch_add(1, std::memory_order_acq_rel) == team - 1) {
+      arrived_.store(0, std::memory_order_relaxed);
+      round_.store(round + 1, std::memory_order_release);
+      return;
+    }
+    for (long spins = 0; round_.load(std::memory_order_acquire) == round; ++spins) {
+      if (spins < kSpins)
+        pause();
+      else
+        std::this_thread::yield();
+    }
+  }
+
+ private:
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    asm volatile("yield");
+#endif
+  }
+  static constexpr long kSpins = 2048;  // about 40 us here: longer than a step's imbalance
+  alignas(64) std::atomic<int> arrived_{0};
+  alignas(64) std::atomic<unsigned> round_{0};
+};
+
+}  // namespace drumseg::sim
