@@ -5,7 +5,8 @@
 # so that both codes see the same machine load. Same workload, model and dt
 # (bench/README.md). Prints each pair, the medians and the ratios, and also
 # each run's CPU seconds per wall second (own_cores: below the core count
-# means another process took the cores).
+# means another process took the cores), and after each repetition what a
+# barrier and a cache line between the cores cost at that time (core_link).
 #
 #   bash bench/run_drum2400_paired.sh [--reps 5] [--steps 50000] [--baseline DRUM_BENCH]
 #        [--steps-per-run K]  (this build's steps in calls of run(K), as drumseg simulate
@@ -26,7 +27,7 @@ while [ $# -gt 0 ]; do
     *) echo "unknown argument: $1 (allowed: --reps K, --steps N, --baseline DRUM_BENCH, --steps-per-run K)" >&2; exit 2 ;;
   esac
 done
-cmake --build "$top/build" -j2 --target drum_bench >/dev/null
+cmake --build "$top/build" -j2 --target drum_bench core_link >/dev/null
 lmpdir="$here/peers/lammps"; out="$lmpdir/out"; mkdir -p "$out"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 if [ ! -s "$out/drum_settled.restart" ]; then
@@ -56,6 +57,7 @@ for rep in $(seq 1 "$reps"); do
     own=$(awk '{ printf "%.2f", ($1 + $2) / $3 }' "$out/time_lmp")
     printf '%s\t%s\tlammps\t%s\t%s\n' "$rep" "$np" "$psps" "$own" | tee -a "$rows"
   done
+  echo "$rep host: $("$top/build/bench/core_link" | head -n 1)"  # what sharing costs now (core_link.cpp)
 done
 /usr/bin/python3 - "$rows" <<'PY'
 import statistics, sys
