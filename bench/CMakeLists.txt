@@ -10,4 +10,5 @@ add_executable(drum_agreement drum_agreement.cpp)
 target_link_libraries(drum_agreement PRIVATE drumseg::sim drumseg_options)
 # What a barrier and a cache line between the two cores cost on this host.
 add_executable(core_link core_link.cpp)
+target_include_directories(core_link PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(core_link PRIVATE OpenMP::OpenMP_CXX drumseg_options)

@@ -1,10 +1,10 @@
 // What sharing data between two threads costs on this host: an OpenMP
-// barrier, a one-way hand-over of one cache line (half a ping-pong), and the
-// cost per line when one thread writes a block of lines and the other then
-// reads it (as the grains at a slab boundary go between the cores every
-// step). A two-thread drum step has three barriers and such a block each
-// way, so these figures say how much of a second core the host lets a
-// shared-memory code keep; they change when the host moves its vCPUs.
+// barrier and sim/'s spinning one (spin_barrier.h), the one-way hand-over
+// of one cache line (half a ping-pong), and the cost per line when one
+// thread writes a block of lines and the other then reads it. A two-thread
+// drum step has three barriers, and the data of the grains at the slab
+// boundary goes between the cores each step. These figures change when the
+// host moves its vCPUs (bench/README.md: its fast and slow states).
 //
 //   build/bench/core_link [--rounds 20000]     (two threads: OMP_NUM_THREADS is ignored)
 #include <omp.h>
@@ -15,6 +15,8 @@
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "sim/spin_barrier.h"
 
 namespace {
 
@@ -40,6 +42,21 @@ double barrier_us(int rounds) {
     for (int k = 0; k < rounds; ++k) {
 #pragma omp barrier
     }
+#pragma omp masked
+    t1 = omp_get_wtime();
+  }
+  return (t1 - t0) / rounds * 1e6;
+}
+
+double spin_barrier_us(int rounds) {
+  drumseg::sim::SpinBarrier barrier;
+  double t0 = 0.0, t1 = 0.0;
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp barrier
+#pragma omp masked
+    t0 = omp_get_wtime();
+    for (int k = 0; k < rounds; ++k) barrier.wait(2);
 #pragma omp masked
     t1 = omp_get_wtime();
   }
@@ -102,7 +119,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "core_link: needs two threads, OpenMP gave %d\n", team);
     return 1;
   }
-  const double barrier = barrier_us(rounds);
+  const double barrier = barrier_us(rounds), spin = spin_barrier_us(rounds);
   const double ping = block_round_s(0, rounds);   // two hand-overs of one flag line
   const double small = block_round_s(160, rounds / 4 + 1);  // about a drum-2400 boundary's x, v and w
   const double large = block_round_s(1280, rounds / 20 + 1);
@@ -110,9 +127,13 @@ int main(int argc, char** argv) {
   // Each line of the block goes over twice a round: to the reader, and back
   // to the writer (its copy invalidated) at the next write.
   const double line_160_ns = (small - ping) / (2 * 160) * 1e9, line_1280_ns = (large - ping) / (2 * 1280) * 1e9;
-  std::printf("barrier %.3f us, hand-over of one line %.3f us, a line of a block of 160 %.1f ns, of 1280 %.1f ns\n",
-              barrier, hand_over_us, line_160_ns, line_1280_ns);
-  std::printf("{\"barrier_us\": %.4g, \"hand_over_us\": %.4g, \"line_ns_block_160\": %.4g, \"line_ns_block_1280\": %.4g}\n",
-              barrier, hand_over_us, line_160_ns, line_1280_ns);
+  std::printf(
+      "barrier: OpenMP %.3f us, spinning %.3f us; hand-over of one line %.3f us; a line of a block of 160 %.1f ns, "
+      "of 1280 %.1f ns\n",
+      barrier, spin, hand_over_us, line_160_ns, line_1280_ns);
+  std::printf(
+      "{\"omp_barrier_us\": %.4g, \"spin_barrier_us\": %.4g, \"hand_over_us\": %.4g, \"line_ns_block_160\": %.4g, "
+      "\"line_ns_block_1280\": %.4g}\n",
+      barrier, spin, hand_over_us, line_160_ns, line_1280_ns);
   return 0;
 }

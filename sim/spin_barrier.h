@@ -5,11 +5,11 @@
 // (bench/core_link.cpp). A drum step has three barriers.
 //
 // After a long spin (a busy machine, more threads than cores) a waiter
-// yields its core at each check, so a descheduled thread still gets to run.
+// sleeps until the last thread wakes it, as libgomp's do, so that it does
+// not keep a core from the thread it waits for.
 #pragma once
 
 #include <atomic>
-#include <thread>
 
 namespace drumseg::sim {
 
@@ -24,13 +24,16 @@ class SpinBarrier {
     if (arrived_.fetch_add(1, std::memory_order_acq_rel) == team - 1) {
       arrived_.store(0, std::memory_order_relaxed);
       round_.store(round + 1, std::memory_order_release);
+      round_.notify_all();  // a system call only if a waiter sleeps
       return;
     }
     for (long spins = 0; round_.load(std::memory_order_acquire) == round; ++spins) {
-      if (spins < kSpins)
+      if (spins < kSpins) {
         pause();
-      else
-        std::this_thread::yield();
+      } else {
+        round_.wait(round, std::memory_order_acquire);  // sleeps until notified
+        break;
+      }
     }
   }
 
