@@ -4,12 +4,14 @@
 // where handing a cache line to the other core costs 0.05-0.3 us
 // (bench/core_link.cpp). A drum step has three barriers.
 //
-// After a long spin (a busy machine, more threads than cores) a waiter
-// sleeps until the last thread wakes it, as libgomp's do, so that it does
-// not keep a core from the thread it waits for.
+// After a long spin (a busy machine), or a short one when there are more
+// threads than cores, a waiter sleeps until the last thread wakes it, as
+// libgomp's do, so that it does not keep a core from the thread it waits for.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
+#include <thread>
 
 namespace drumseg::sim {
 
@@ -27,8 +29,9 @@ class SpinBarrier {
       round_.notify_all();  // a system call only if a waiter sleeps
       return;
     }
+    const long limit = team <= cores_ ? kSpins : kSpinsOversubscribed;
     for (long spins = 0; round_.load(std::memory_order_acquire) == round; ++spins) {
-      if (spins < kSpins) {
+      if (spins < limit) {
         pause();
       } else {
         round_.wait(round, std::memory_order_acquire);  // sleeps until notified
@@ -45,7 +48,11 @@ class SpinBarrier {
     asm volatile("yield");
 #endif
   }
-  static constexpr long kSpins = 2048;  // about 40 us here: longer than a step's imbalance
+  // About 0.6 ms here: a step's imbalance on drum-20k is tens of us, and a
+  // sleeper's wake-up costs more than that. With more threads than cores
+  // (as libgomp does) the spin is short: the awaited thread may need the core.
+  static constexpr long kSpins = 1L << 15, kSpinsOversubscribed = 64;
+  const int cores_ = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   alignas(64) std::atomic<int> arrived_{0};
   alignas(64) std::atomic<unsigned> round_{0};
 };
