@@ -25,7 +25,9 @@ class SpinBarrier {
     const unsigned round = round_.load(std::memory_order_relaxed);
     if (arrived_.fetch_add(1, std::memory_order_acq_rel) == team - 1) {
       arrived_.store(0, std::memory_order_relaxed);
-      round_.store(round + 1, std::memory_order_release);
+      // Sequentially consistent, so that the store cannot pass notify_all's
+      // check for sleepers: a waiter either sees the new round or is woken.
+      round_.store(round + 1, std::memory_order_seq_cst);
       round_.notify_all();  // a system call only if a waiter sleeps
       return;
     }
