@@ -31,7 +31,7 @@ class SpinBarrier {
       round_.notify_all();  // a system call only if a waiter sleeps
       return;
     }
-    const long limit = team <= cores_ ? kSpins : kSpinsOversubscribed;
+    const long limit = team <= cores() ? kSpins : kSpinsOversubscribed;
     for (long spins = 0; round_.load(std::memory_order_acquire) == round; ++spins) {
       if (spins < limit) {
         pause();
@@ -54,7 +54,10 @@ class SpinBarrier {
   // sleeper's wake-up costs more than that. With more threads than cores
   // (as libgomp does) the spin is short: the awaited thread may need the core.
   static constexpr long kSpins = 1L << 15, kSpinsOversubscribed = 64;
-  const int cores_ = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  static int cores() {  // asked once: it reads /sys
+    static const int n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return n;
+  }
   alignas(64) std::atomic<int> arrived_{0};
   alignas(64) std::atomic<unsigned> round_{0};
 };
