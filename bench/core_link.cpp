@@ -29,7 +29,7 @@ struct alignas(64) Line {
 };
 
 void wait_for(const Flag& f, long k) {
-  while (f.value.load(std::memory_order_acquire) != k) __builtin_ia32_pause();
+  while (f.value.load(std::memory_order_acquire) != k) drumseg::sim::cpu_relax();
 }
 
 double barrier_us(int rounds) {

@@ -15,6 +15,15 @@
 
 namespace drumseg::sim {
 
+// Tells the core that this thread is spinning on a flag.
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
 class SpinBarrier {
  public:
   // Returns once all `team` threads have called wait() for this round; what
@@ -34,7 +43,7 @@ class SpinBarrier {
     const long limit = team <= cores() ? kSpins : kSpinsOversubscribed;
     for (long spins = 0; round_.load(std::memory_order_acquire) == round; ++spins) {
       if (spins < limit) {
-        pause();
+        cpu_relax();
       } else {
         round_.wait(round, std::memory_order_acquire);  // sleeps until notified
         break;
@@ -43,13 +52,6 @@ class SpinBarrier {
   }
 
  private:
-  static void pause() {
-#if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();
-#elif defined(__aarch64__)
-    asm volatile("yield");
-#endif
-  }
   // About 0.6 ms here: a step's imbalance on drum-20k is tens of us, and a
   // sleeper's wake-up costs more than that. With more threads than cores
   // (as libgomp does) the spin is short: the awaited thread may need the core.

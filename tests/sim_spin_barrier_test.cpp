@@ -43,8 +43,8 @@ TEST(SpinBarrier, EveryThreadSeesWhatAllWroteBeforeTheBarrier) {
   EXPECT_EQ(stale_reads(3, 5000), 0);
 }
 
-// More threads than this machine's two cores: waiters must yield so that the
-// thread they wait for gets a core.
+// More threads than this machine's two cores: waiters must go to sleep so
+// that the thread they wait for gets a core, and be woken.
 TEST(SpinBarrier, FinishesWithMoreThreadsThanCores) {
   omp_set_dynamic(0);
   EXPECT_EQ(stale_reads(8, 300), 0);
