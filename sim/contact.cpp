@@ -60,6 +60,8 @@ PairConstants pair_constants(const Material& a, double r_i, double m_i, const Ma
   c.st_coeff = 8.0 * t_mod * std::sqrt(r_star);
   c.damping = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(m_star);
   c.mu = mu;
+  c.gn_coeff = c.damping * std::sqrt(c.sn_coeff);
+  c.gt_coeff = c.damping * std::sqrt(c.st_coeff);
   c.normal_floor = limit_damping ? 0.0 : -std::numeric_limits<double>::infinity();
   return c;
 }

@@ -39,6 +39,9 @@ struct PairConstants {
   double st_coeff;    // S_t / sqrt(d_n) = 8 E* sqrt(R*) or 8 G* sqrt(R*)
   double damping;     // -2 sqrt(5/6) beta sqrt(m*) (>= 0); damping force = damping sqrt(S) V
   double mu;          // Coulomb friction coefficient
+  // damping sqrt(S_n) / d_n^{1/4} and damping sqrt(S_t) / d_n^{1/4}: both
+  // damping forces go with d_n^{1/4}, one root for the two.
+  double gn_coeff = 0.0, gt_coeff = 0.0;
   // F_n = max(F_n, normal_floor): 0 with limit_damping, -inf without (a
   // double, not a flag, so that the law vectorises over contacts).
   double normal_floor = -std::numeric_limits<double>::infinity();
@@ -91,11 +94,10 @@ struct ContactLawResult {
 // vectorises.
 inline ContactLawResult contact_law(const Triple& n, double overlap, const Triple& v_rel, const PairConstants& c,
                                     double dt, Triple spring) {
-  const double sqrt_d = std::sqrt(overlap);
+  const double sqrt_d = std::sqrt(overlap), root4_d = std::sqrt(sqrt_d);
   const double vn = dot(v_rel, n);
   const Triple vt = v_rel - vn * n;
-  const double sn = c.sn_coeff * sqrt_d;
-  const double fn = std::max(c.hertz * overlap * sqrt_d - c.damping * std::sqrt(sn) * vn, c.normal_floor);
+  const double fn = std::max(c.hertz * overlap * sqrt_d - c.gn_coeff * root4_d * vn, c.normal_floor);
 
   // Keep the spring in the tangent plane, preserving its length (rotation;
   // a zero spring stays zero).
@@ -106,14 +108,14 @@ inline ContactLawResult contact_law(const Triple& n, double overlap, const Tripl
   spring = spring + dt * vt;
 
   const double st = c.st_coeff * sqrt_d;
-  const double gt = c.damping * std::sqrt(st);
+  const double gt = c.gt_coeff * root4_d;
   Triple ft = (-st) * spring - gt * vt;
   const double f_max = c.mu * std::max(fn, 0.0);
   const double ft2 = dot(ft, ft);
   if (ft2 > f_max * f_max) {
     // Coulomb sliding: cap |F_t| and set the spring to the value that gives it.
     ft = (f_max / std::sqrt(ft2)) * ft;
-    spring = st > 0.0 ? -(ft + gt * vt) / st : Triple{0.0, 0.0, 0.0};
+    spring = st > 0.0 ? (-1.0 / st) * (ft + gt * vt) : Triple{0.0, 0.0, 0.0};
   }
   return {fn * n + ft, ft, spring, fn};
 }

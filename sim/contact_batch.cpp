@@ -21,15 +21,19 @@ namespace {
 // reads them as vectors (GCC does not vectorise a loop that gathers structs).
 template <int N>
 struct ConstantsByContact {
-  alignas(64) double hertz[N], sn[N], st[N], damping[N], mu[N], floor[N];
+  alignas(64) double hertz[N], st[N], gn[N], gt[N], mu[N], floor[N];
   ConstantsByContact(const PairConstants* table, const int* pair, int m) {
     for (int q = 0; q < m; ++q) {
       const PairConstants& c = table[pair[q]];
-      hertz[q] = c.hertz, sn[q] = c.sn_coeff, st[q] = c.st_coeff, damping[q] = c.damping, mu[q] = c.mu;
+      hertz[q] = c.hertz, st[q] = c.st_coeff, gn[q] = c.gn_coeff, gt[q] = c.gt_coeff, mu[q] = c.mu;
       floor[q] = c.normal_floor;
     }
   }
-  PairConstants operator[](int q) const { return {hertz[q], sn[q], st[q], damping[q], mu[q], floor[q]}; }
+  PairConstants operator[](int q) const {
+    PairConstants c{};
+    c.hertz = hertz[q], c.st_coeff = st[q], c.gn_coeff = gn[q], c.gt_coeff = gt[q], c.mu = mu[q], c.normal_floor = floor[q];
+    return c;
+  }
 };
 }  // namespace
 
@@ -42,7 +46,7 @@ SIMD_CLONES void ContactBatch::evaluate(const PairConstants* pairs, double dt) {
   for (int q = 0; q < m; ++q) {
     const Triple d{dx[q], dy[q], dz[q]};
     const double dist = std::sqrt(dot(d, d));
-    const Triple n = d / dist;
+    const Triple n = (1.0 / dist) * d;
     const double overlap = ri[q] + rj[q] - dist;
     const double lever_i = ri[q] - 0.5 * overlap, lever_j = rj[q] - 0.5 * overlap;
     const Triple w = lever_i * Triple{wix[q], wiy[q], wiz[q]} + lever_j * Triple{wjx[q], wjy[q], wjz[q]};

@@ -54,7 +54,7 @@ TEST(ContactBatch, EvaluatesEachPairAsTheScalarLaw) {
     for (int q = 0; q < count; ++q) {
       const Pair& p = pairs[q];
       const double dist = p.d.norm();
-      const Vec3 n = p.d / dist;
+      const Vec3 n = (1.0 / dist) * p.d;
       const double overlap = p.ri + p.rj - dist;
       const double li = p.ri - 0.5 * overlap, lj = p.rj - 0.5 * overlap;
       const Vec3 v_rel = p.dv - (li * p.wi + lj * p.wj).cross(n);

@@ -45,6 +45,31 @@ TEST(Contact, HertzForceMatchesClosedForm) {
   }
 }
 
+// Eq. 1's normal damping 2 sqrt(5/6) |beta| sqrt(S_n m*) V_n and Eq. 2's
+// tangential one with S_t = 8 G* sqrt(R* d_n) (Mindlin), from the materials.
+// With dt = 0 the spring stays zero and mu is large, so F_t is the damping alone.
+TEST(Contact, DampingForcesMatchEqs1And2) {
+  const Material glass{1e7, 0.22}, steel{2e7, 0.3};
+  const double ri = 0.002, rj = 0.003, mi = 1e-4, mj = 3e-4;
+  const PairConstants c = pair_constants(glass, ri, mi, steel, rj, mj, 0.9, 10.0, TangentialStiffness::mindlin);
+  const double e_star = 1.0 / ((1 - 0.22 * 0.22) / 1e7 + (1 - 0.09) / 2e7);
+  const double g_star = 1.0 / (2 * (2 - 0.22) * 1.22 / 1e7 + 2 * (2 - 0.3) * 1.3 / 2e7);
+  const double r_star = ri * rj / (ri + rj), m_star = mi * mj / (mi + mj);
+  const double beta = std::abs(std::log(0.9)) / std::sqrt(std::log(0.9) * std::log(0.9) + kPi * kPi);
+  const double vn = -0.3, vt = 0.2;
+  for (double d : {1e-7, 1e-5, 4e-5}) {
+    Vec3 spring = Vec3::Zero();
+    const ContactForce f = hertz_contact(Vec3(0, 0, 1), d, Vec3(vt, 0, vn), c, 0.0, spring);
+    const double s_n = 2 * e_star * std::sqrt(r_star * d), s_t = 8 * g_star * std::sqrt(r_star * d);
+    const double fn = 4.0 / 3.0 * e_star * std::sqrt(r_star) * std::pow(d, 1.5) -
+                      2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(s_n * m_star) * vn;
+    const double ft = -2 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(s_t * m_star) * vt;
+    EXPECT_NEAR(f.normal, fn, 1e-12 * std::abs(fn)) << d;
+    EXPECT_NEAR(f.tangential.x(), ft, 1e-12 * std::abs(ft)) << d;
+    EXPECT_EQ(spring, Vec3::Zero());
+  }
+}
+
 TEST(Contact, WallIsInfiniteMassAndRadius) {
   const Material m{1e7, 0.3};
   const double r = 0.002, mass = 8e-5;
