@@ -25,6 +25,8 @@
 //                                            averages sample; default all in one call)
 //                          [--count-pairs-from S] (then the listed and touching pairs per grain,
 //                                            means over steps S to the end, from a run of its own)
+//                          [--warm-up W] (W steps from the settled state first, once, untimed:
+//                                            the timed runs and the counts start from there)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -193,13 +195,13 @@ int main(int argc, char** argv) try {
   double sim_time = 0.5, skin = -1.0;
   long steps = -1, sort_interval = -1;
   int shuffle_seed = 0;
-  long steps_per_run = 0, count_from = -1;
+  long steps_per_run = 0, count_from = -1, warm_up = 0;
   int reps = 3;
   std::vector<int> thread_counts{1, 2};
   const char* usage =
       "usage: drum_bench [--workload drum-1200|drum-2400|drum-5k|drum-10k|drum-20k] [--time S | --steps N] "
       "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED] "
-      "[--steps-per-run K] [--count-pairs-from STEP]\n";
+      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS]\n";
   for (int i = 1; i < argc; i += 2) {
     // A lone or unknown word (--help) prints the usage; it never starts a run.
     const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
@@ -217,6 +219,7 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--shuffle")) shuffle_seed = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--steps-per-run")) steps_per_run = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--count-pairs-from")) count_from = std::stol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--warm-up")) warm_up = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) {
       thread_counts.clear();
       std::stringstream s(argv[i + 1]);
@@ -225,6 +228,10 @@ int main(int argc, char** argv) try {
       std::cerr << usage;
       return 2;
     }
+  }
+  if (warm_up < 0) {
+    std::cerr << "--warm-up = " << warm_up << " is out of range; allowed: >= 0 steps\n";
+    return 2;
   }
   const Workload* w = nullptr;
   for (const auto& k : kWorkloads)
@@ -257,8 +264,17 @@ int main(int argc, char** argv) try {
   if (shuffle_seed != 0) start = shuffled(start, shuffle_seed);
   if (steps < 0) steps = std::lround(sim_time / c.dt);
   if (skin > 0.0) c.skin = skin;  // after the fill: the cached state does not depend on it
+  if (warm_up > 0) {  // the first steps of a shaken settled bed cost more than later ones
+    Simulation sim(c, thread_counts.front());
+    if (sort_interval >= 0) sim.set_sort_interval(sort_interval);
+    sim.restore(start);
+    sim.run(warm_up);
+    start = sim.save();
+    std::printf("warmed up: %ld steps\n", warm_up);
+  }
   std::ostringstream json;
-  json << "{\"workload\": \"" << w->name << "\", \"grains\": " << start.x.size() << ", \"steps\": " << steps
+  json << "{\"workload\": \"" << w->name << "\", \"grains\": " << start.x.size() << ", \"warm_up\": " << warm_up
+       << ", \"steps\": " << steps
        << ", \"steps_per_run\": " << (steps_per_run > 0 ? steps_per_run : steps);
   for (int threads : thread_counts) {
     std::vector<double> rates;
