@@ -119,7 +119,7 @@ Bed export_bed(ExportRequest& r, const std::function<void(const std::string&)>& 
     sim::pour_and_settle(*simulation, note);
   }
   return {simulation->species(), simulation->positions(), simulation->velocities(),
-          simulation->angular_velocities(), r.deck.start_time};
+          simulation->angular_velocities(), r.deck.start_time, simulation->radius()};
 }
 
 }  // namespace

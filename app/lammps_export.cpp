@@ -248,11 +248,11 @@ std::string deck_text(const sim::SimConfig& c, const sim::LammpsConstants& k, co
 
 std::string data_text(const sim::SimConfig& c, const Bed& bed) {
   const size_t n = bed.species.size();
-  if (bed.x.size() != n || bed.v.size() != n || bed.w.size() != n)
-    throw std::invalid_argument("data_text: species, x, v, w must have the same length");
+  if (bed.x.size() != n || bed.v.size() != n || bed.w.size() != n || (!bed.radius.empty() && bed.radius.size() != n))
+    throw std::invalid_argument("data_text: species, x, v, w (and radius) must have the same length");
   const double a = c.amplitude();
   const double v_drum = a * c.omega() * std::cos(c.omega() * bed.time);  // z_vib'(t0)
-  const double pad = std::max(c.light.diameter, c.heavy.diameter);
+  const double pad = c.largest_diameter();
   std::ostringstream d;
   d << "LAMMPS data file: drumseg case '" << c.name << "', " << n
     << (bed.time == 0.0 ? std::string(" grains poured and settled by drumseg (drum frame at rest = lab frame at t = 0)")
@@ -268,7 +268,8 @@ std::string data_text(const sim::SimConfig& c, const Bed& bed) {
     const int s = bed.species[i];
     if (s != sim::kLight && s != sim::kHeavy) throw std::invalid_argument("data_text: bad species " + std::to_string(s));
     const sim::SpeciesConfig& sc = species_config(c, s);
-    d << i + 1 << " " << s + 1 << " " << number(sc.diameter) << " " << number(sc.density) << " "
+    const double diameter = bed.radius.empty() ? sc.diameter : 2.0 * bed.radius[i];
+    d << i + 1 << " " << s + 1 << " " << number(diameter) << " " << number(sc.density) << " "
       << number(bed.x[i].x()) << " " << number(bed.x[i].y()) << " " << number(bed.x[i].z()) << "\n";
   }
   d << "\nVelocities\n\n";

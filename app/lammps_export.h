@@ -42,6 +42,7 @@ struct Bed {
   std::vector<int> species;  // sim::kLight / sim::kHeavy
   std::vector<sim::Vec3> x, v, w;
   double time = 0.0;  // t0 [s]: the drum's phase is 2 pi f t0
+  std::vector<double> radius;  // [m] per grain; empty: each species' diameter / 2
 };
 
 // The LAMMPS data file (atom_style sphere): header with the box (the drum

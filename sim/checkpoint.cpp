@@ -145,6 +145,8 @@ void write_state(H5::Group& g, const DynamicState& s) {
     write_resizable(g, name, v.data(), v.size(), 1, PredType::STD_I32LE, PredType::NATIVE_INT, true);
   };
   put_ints(names::kSpecies, s.species);
+  write_resizable(g, names::kRadius, s.radius.data(), s.radius.size(), 1, PredType::IEEE_F64LE,
+                  PredType::NATIVE_DOUBLE, true);
   put_ints(names::kNeighborOffset, s.neighbors.offset);
   put_ints(names::kNeighborPartner, s.neighbors.partner);
   // Always written: a slot is rewritten in place, and an order left from an
@@ -162,6 +164,7 @@ DynamicState read_state(const H5::Group& g) {
   s.time = get_attr<double>(g, names::kTime, PredType::NATIVE_DOUBLE);
   s.vibrating = get_attr<int>(g, names::kVibrating, PredType::NATIVE_INT) != 0;
   s.species = read_all<int>(g.openDataSet(names::kSpecies), PredType::NATIVE_INT);
+  if (g.nameExists(names::kRadius)) s.radius = read_all<double>(g.openDataSet(names::kRadius), PredType::NATIVE_DOUBLE);
   const auto vectors = vectors_of(s);
   for (size_t k = 0; k < vectors.size(); ++k)
     *vectors[k] = to_vec3(read_all<double>(g.openDataSet(names::kVectors[k]), PredType::NATIVE_DOUBLE));

@@ -51,16 +51,21 @@ std::vector<Field> fields(SimConfig& c) {
       {"light.density", "light grain density [kg/m^3]", &c.light.density, 0.0, 1e6, true},
       {"light.youngs", "light grain Young's modulus [Pa]", &c.light.material.youngs_modulus, 0.0, 1e13, true},
       {"light.poisson", "light grain Poisson ratio", &c.light.material.poisson_ratio, -1.0, 0.4999, true},
+      {"light.diameter_spread", "relative half-width of the light grains' uniform diameter distribution (0: all alike)", &c.light.diameter_spread, 0.0, 0.3, false},
       {"heavy.count", "number of heavy grains", &c.heavy.count, 0, 1e8, false},
       {"heavy.diameter", "heavy grain diameter [m]", &c.heavy.diameter, 0.0, 1.0, true},
       {"heavy.density", "heavy grain density [kg/m^3]", &c.heavy.density, 0.0, 1e6, true},
       {"heavy.youngs", "heavy grain Young's modulus [Pa]", &c.heavy.material.youngs_modulus, 0.0, 1e13, true},
       {"heavy.poisson", "heavy grain Poisson ratio", &c.heavy.material.poisson_ratio, -1.0, 0.4999, true},
+      {"heavy.diameter_spread", "relative half-width of the heavy grains' uniform diameter distribution (0: all alike)", &c.heavy.diameter_spread, 0.0, 0.3, false},
       {"wall.youngs", "cylindrical wall (rim) Young's modulus [Pa]", &c.wall.youngs_modulus, 0.0, 1e13, true},
       {"wall.poisson", "cylindrical wall (rim) Poisson ratio", &c.wall.poisson_ratio, -1.0, 0.4999, true},
       {"plate.youngs", "end plates' Young's modulus [Pa] (-1: wall.youngs)", &c.plate.youngs_modulus, -1.0, 1e13, false},
       {"plate.poisson", "end plates' Poisson ratio (-1: wall.poisson)", &c.plate.poisson_ratio, -1.0, 0.4999, false},
       {"contact.restitution", "coefficient of restitution e (all contacts)", &c.restitution, 0.0, 1.0, true},
+      {"contact.wall_restitution", "grain-rim restitution (-1: same as contact.restitution)", &c.wall_restitution, -1.0, 1.0, false},
+      {"contact.plate_restitution", "grain-plate restitution (-1: same as contact.restitution)", &c.plate_restitution, -1.0, 1.0, false},
+      {"contact.rolling_friction", "rolling friction mu_r: torque mu_r R* F_n against the rolling (constant directional torque; 0: none)", &c.rolling_friction, 0.0, 1.0, false},
       {"contact.friction", "grain-grain friction coefficient mu", &c.friction, 0.0, 10.0, false},
       {"contact.wall_friction", "grain-rim friction coefficient (-1: same as contact.friction)", &c.wall_friction, -1.0, 10.0, false},
       {"contact.plate_friction", "grain-plate friction coefficient (-1: same as the grain-rim friction)", &c.plate_friction, -1.0, 10.0, false},
@@ -132,6 +137,7 @@ void set_from_text(const Field& f, const std::string& text) {
 const char* to_string(TangentialStiffness t) {
   return t == TangentialStiffness::paper ? "paper" : "mindlin";
 }
+const char* to_string(FillMethod m) { return m == FillMethod::pour ? "pour" : "lattice"; }
 
 }  // namespace
 
@@ -161,7 +167,9 @@ TimeStepLimit max_time_step(const SimConfig& c) {
                                     ? 4.0
                                     : 4.0 * effective_shear(s->material, b) / effective_youngs(s->material, b);
       const double kappa = std::sqrt(3.5 * st_over_sn);
-      const double t_c = hertz_contact_time(*s, partner, c.impact_speed);
+      SpeciesConfig smallest = *s;  // t_c goes as the diameter: the smallest grains set it
+      smallest.diameter = s->smallest_diameter();
+      const double t_c = hertz_contact_time(smallest, partner, c.impact_speed);
       if (t_c / kNormalSteps < best.dt_max) best = {t_c / kNormalSteps, false, what, t_c, kappa};
       if (t_c / kappa / kTangentialSteps < best.dt_max)
         best = {t_c / kappa / kTangentialSteps, true, what, t_c / kappa, kappa};
@@ -185,21 +193,25 @@ void validate(const SimConfig& config) {
     out_of_range("contact.wall_friction", c.wall_friction, "-1 (same as contact.friction) or [0, 10]");
   if (c.plate_friction < 0.0 && c.plate_friction != -1.0)
     out_of_range("contact.plate_friction", c.plate_friction, "-1 (same as the grain-rim friction) or [0, 10]");
+  for (const auto& [key, e] : {std::pair<const char*, double>{"contact.wall_restitution", c.wall_restitution},
+                                {"contact.plate_restitution", c.plate_restitution}})
+    if (e <= 0.0 && e != -1.0) out_of_range(key, e, "-1 (same as contact.restitution) or (0, 1]");
   if (c.plate.youngs_modulus <= 0.0 && c.plate.youngs_modulus != -1.0)
     out_of_range("plate.youngs", c.plate.youngs_modulus, "-1 (same as wall.youngs) or (0, 1e13]");
   if (c.total_grains() < 1) throw std::invalid_argument("light.count + heavy.count = 0; need at least one grain");
   for (const auto* s : {&c.light, &c.heavy}) {
     const char* name = s == &c.light ? "light.diameter" : "heavy.diameter";
-    if (s->diameter >= c.drum_thickness)
-      out_of_range(name, s->diameter, "(0, drum.thickness = " + shortest_text(c.drum_thickness) + ")");
+    if (s->largest_diameter() >= c.drum_thickness)
+      out_of_range(name, s->diameter, "(0, drum.thickness / (1 + diameter_spread) = " +
+                                          shortest_text(c.drum_thickness / (1.0 + s->diameter_spread)) + ")");
   }
   // Grains that cannot fit: their volume at random close packing (0.64) must
   // fit in the drum's volume. A fill to case.target_Phi chooses its own
   // counts: light.count and heavy.count are not used.
   const double v_drum = std::numbers::pi * c.drum_radius * c.drum_radius * c.drum_thickness;
-  const double v_grains = std::numbers::pi / 6.0 *
-                          (c.light.count * std::pow(c.light.diameter, 3) +
-                           c.heavy.count * std::pow(c.heavy.diameter, 3));
+  // <(1 + s u)^3> = 1 + s^2 for u uniform in [-1, 1].
+  auto mean_cube = [](const SpeciesConfig& s) { return std::pow(s.diameter, 3) * (1.0 + s.diameter_spread * s.diameter_spread); };
+  const double v_grains = std::numbers::pi / 6.0 * (c.light.count * mean_cube(c.light) + c.heavy.count * mean_cube(c.heavy));
   if (c.target_phi < 0.0 && v_grains > 0.64 * v_drum) {
     std::ostringstream s;
     s << "light.count + heavy.count = " << c.total_grains()
@@ -219,7 +231,7 @@ void validate(const SimConfig& config) {
           << std::setprecision(6) << limit.time << " s and needs >= 20 steps)";
     out_of_range("run.dt", c.dt, "(0, " + shortest_text(limit.dt_max) + "]" + why.str());
   }
-  if (c.skin > c.light.diameter || c.skin > c.heavy.diameter)
+  if (c.skin > c.light.smallest_diameter() || c.skin > c.heavy.smallest_diameter())
     out_of_range("run.skin", c.skin, "(0, smallest diameter]");
   // The in-situ averages sample every average_every steps; only a step
   // count coprime with the steps per period walks through every phase, so
@@ -245,8 +257,12 @@ po::options_description sim_options(SimConfig& c, const std::string& caption) {
       set_from_text(f, t);
     }), f.help);
   d.add_options()("case.name", po::value<std::string>(&c.name)->default_value(c.name), "name of the case");
-  d.add_options()("contact.tangential", po::value<std::string>()->default_value("paper"),
-                  "tangential stiffness: paper (S_t = 8 E* sqrt(R* d)) or mindlin (8 G* sqrt(R* d))");
+  d.add_options()("contact.tangential", po::value<std::string>()->default_value(to_string(c.tangential)),
+                  "tangential stiffness: mindlin (S_t = 8 G* sqrt(R* d), LIGGGHTS' gran model hertz) or paper "
+                  "(8 E* sqrt(R* d), Eq. 2 as printed)");
+  d.add_options()("fill.method", po::value<std::string>()->default_value(to_string(c.fill)),
+                  "initial fill: pour (random positions in batches above the bed, light first) or lattice "
+                  "(jittered lattice sites, the fill of the first runs)");
   return d;
 }
 
@@ -257,6 +273,12 @@ void finish_options(SimConfig& c, const po::variables_map& vm) {
     else if (t == "mindlin") c.tangential = TangentialStiffness::mindlin;
     else throw std::invalid_argument("contact.tangential = " + t + " is not allowed; allowed: paper, mindlin");
   }
+  if (vm.count("fill.method")) {
+    const auto m = vm["fill.method"].as<std::string>();
+    if (m == "pour") c.fill = FillMethod::pour;
+    else if (m == "lattice") c.fill = FillMethod::lattice;
+    else throw std::invalid_argument("fill.method = " + m + " is not allowed; allowed: pour, lattice");
+  }
 }
 
 std::map<std::string, std::string> to_key_values(const SimConfig& config) {
@@ -264,12 +286,17 @@ std::map<std::string, std::string> to_key_values(const SimConfig& config) {
   std::map<std::string, std::string> kv;
   for (const auto& f : fields(c)) kv[f.key] = text_of(f);
   kv["contact.tangential"] = to_string(c.tangential);
+  kv["fill.method"] = to_string(c.fill);
   kv["case.name"] = c.name;
   return kv;
 }
 
 SimConfig from_key_values(const std::map<std::string, std::string>& kv) {
   SimConfig c;
+  // Texts without these keys were written by runs made before them.
+  c.light.diameter_spread = c.heavy.diameter_spread = 0.0;
+  c.fill = FillMethod::lattice;
+  c.tangential = TangentialStiffness::paper;
   for (auto& f : fields(c)) {
     const auto it = kv.find(f.key);
     if (it != kv.end()) set_from_text(f, it->second);
@@ -277,6 +304,8 @@ SimConfig from_key_values(const std::map<std::string, std::string>& kv) {
   if (const auto it = kv.find("case.name"); it != kv.end()) c.name = it->second;
   if (const auto it = kv.find("contact.tangential"); it != kv.end())
     c.tangential = it->second == "mindlin" ? TangentialStiffness::mindlin : TangentialStiffness::paper;
+  if (const auto it = kv.find("fill.method"); it != kv.end())
+    c.fill = it->second == "pour" ? FillMethod::pour : FillMethod::lattice;
   return c;
 }
 

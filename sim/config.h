@@ -4,6 +4,7 @@
 // names the key and its allowed range. SI units throughout.
 #pragma once
 
+#include <algorithm>
 #include <map>
 #include <string>
 
@@ -17,10 +18,19 @@ namespace drumseg::sim {
 
 struct SpeciesConfig {
   int count;
-  double diameter;  // [m]
+  double diameter;  // [m] the mean diameter
   double density;   // [kg/m^3]
   Material material;
+  // Each grain's diameter is drawn uniformly from diameter (1 +- spread): a
+  // slightly polydisperse bed does not crystallise as a monodisperse one
+  // does under vibration (0: every grain of the species alike).
+  double diameter_spread = 0.05;
+  double largest_diameter() const { return diameter * (1.0 + diameter_spread); }
+  double smallest_diameter() const { return diameter * (1.0 - diameter_spread); }
 };
+
+// How the drum is filled before the vibration (initial_fill.h).
+enum class FillMethod { pour, lattice };
 
 struct SimConfig {
   // [case]
@@ -43,12 +53,19 @@ struct SimConfig {
   Material plate{-1.0, -1.0};
   // [contact]
   double restitution = 0.9;
+  double wall_restitution = -1.0;   // grain-rim; < 0: same as restitution
+  double plate_restitution = -1.0;  // grain-plate; < 0: same as restitution
+  double rolling_friction = 0.0;    // mu_r of the constant directional torque (all contacts)
   double friction = theory::kDefaultFriction;  // grain-grain
   double wall_friction = -1.0;   // grain-rim; < 0: same as friction
   double plate_friction = -1.0;  // grain-plate; < 0: same as the grain-rim friction
   int limit_damping = 0;         // 1: F_n >= 0, no attraction at the end of a contact
-  TangentialStiffness tangential = TangentialStiffness::paper;
+  // S_t = 8 G* sqrt(R* d) as LIGGGHTS' gran model hertz, whose terms Eq. 2
+  // reproduces (parameters.md: the printed E* is read as a typo for G*).
+  TangentialStiffness tangential = TangentialStiffness::mindlin;
   double impact_speed = 0.5;  // [m/s] speed at which dt must resolve a collision
+  // [fill]
+  FillMethod fill = FillMethod::pour;
   // [run]
   double dt = 1e-5;                 // [s]
   double duration = 2.0;            // [s] of vibration after settling
@@ -74,7 +91,10 @@ struct SimConfig {
     return {plate.youngs_modulus < 0.0 ? wall.youngs_modulus : plate.youngs_modulus,
             plate.poisson_ratio == -1.0 ? wall.poisson_ratio : plate.poisson_ratio};
   }
+  double grain_wall_restitution() const { return wall_restitution < 0.0 ? restitution : wall_restitution; }
+  double grain_plate_restitution() const { return plate_restitution < 0.0 ? restitution : plate_restitution; }
   int total_grains() const { return light.count + heavy.count; }
+  double largest_diameter() const { return std::max(light.largest_diameter(), heavy.largest_diameter()); }
 };
 
 // Throws std::invalid_argument("KEY = VALUE is out of range; allowed: ...")
@@ -121,7 +141,10 @@ void finish_options(SimConfig& c, const boost::program_options::variables_map& v
 // Every key and its value as text, for HDF5 attributes and reports.
 std::map<std::string, std::string> to_key_values(const SimConfig& c);
 
-// Reads an INI text (as written by to_key_values) back into a SimConfig.
+// Reads an INI text (as written by to_key_values) back into a SimConfig. A
+// key the text lacks keeps its default, except the keys that came after the
+// first runs: their absence means the model of those runs (fill.method =
+// lattice, *.diameter_spread = 0, contact.tangential = paper).
 SimConfig from_key_values(const std::map<std::string, std::string>& kv);
 
 }  // namespace drumseg::sim

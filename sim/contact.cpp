@@ -37,32 +37,36 @@ double effective_shear(const Material& a, const Material& b) {
                 2.0 * (2.0 - b.poisson_ratio) * (1.0 + b.poisson_ratio) / b.youngs_modulus);
 }
 
+ContactMaterial contact_material(const Material& a, const Material& b, double restitution, double mu,
+                                 TangentialStiffness stiffness, bool limit_damping) {
+  require_material(a);
+  require_material(b);
+  if (!(mu >= 0.0)) throw std::invalid_argument("friction must be >= 0, got " + std::to_string(mu));
+  const double e_star = effective_youngs(a, b);
+  const double t_mod = stiffness == TangentialStiffness::paper ? e_star : effective_shear(a, b);
+  const double damping = -2.0 * std::sqrt(5.0 / 6.0) * beta_from_restitution(restitution);
+  ContactMaterial k{};
+  k.hertz_unit = 4.0 / 3.0 * e_star;
+  k.st_unit = 8.0 * t_mod;
+  k.gn_unit = damping * std::sqrt(2.0 * e_star);
+  k.gt_unit = damping * std::sqrt(k.st_unit);
+  k.mu = mu;
+  k.normal_floor = limit_damping ? 0.0 : -std::numeric_limits<double>::infinity();
+  return k;
+}
+
 PairConstants pair_constants(const Material& a, double r_i, double m_i, const Material& b,
                              double r_j, double m_j, double restitution, double mu,
                              TangentialStiffness stiffness, bool limit_damping) {
-  require_material(a);
-  require_material(b);
   require_positive("radius", r_i);
   require_positive("radius", r_j);
   require_positive("mass", m_i);
   require_positive("mass", m_j);
-  if (!(mu >= 0.0)) throw std::invalid_argument("friction must be >= 0, got " + std::to_string(mu));
-
-  const double r_star = 1.0 / (1.0 / r_i + 1.0 / r_j);  // 1/inf = 0: a wall gives r_i
-  const double m_star = 1.0 / (1.0 / m_i + 1.0 / m_j);
-  const double e_star = effective_youngs(a, b);
-  const double t_mod = stiffness == TangentialStiffness::paper ? e_star : effective_shear(a, b);
-  const double beta = beta_from_restitution(restitution);
-
-  PairConstants c{};
-  c.hertz = 4.0 / 3.0 * e_star * std::sqrt(r_star);
-  c.sn_coeff = 2.0 * e_star * std::sqrt(r_star);
-  c.st_coeff = 8.0 * t_mod * std::sqrt(r_star);
-  c.damping = -2.0 * std::sqrt(5.0 / 6.0) * beta * std::sqrt(m_star);
-  c.mu = mu;
-  c.gn_coeff = c.damping * std::sqrt(c.sn_coeff);
-  c.gt_coeff = c.damping * std::sqrt(c.st_coeff);
-  c.normal_floor = limit_damping ? 0.0 : -std::numeric_limits<double>::infinity();
+  const ContactMaterial k = contact_material(a, b, restitution, mu, stiffness, limit_damping);
+  const double r_star = reduced(r_i, r_j), m_star = reduced(m_i, m_j);
+  PairConstants c = constants_at(k, r_star, m_star);
+  c.sn_coeff = 2.0 * effective_youngs(a, b) * std::sqrt(r_star);
+  c.damping = -2.0 * std::sqrt(5.0 / 6.0) * beta_from_restitution(restitution) * std::sqrt(m_star);
   return c;
 }
 

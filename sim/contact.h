@@ -55,6 +55,43 @@ double effective_youngs(const Material& a, const Material& b);
 // 1/G* = 2(2 - nu_i)(1 + nu_i)/E_i + 2(2 - nu_j)(1 + nu_j)/E_j (Mindlin).
 double effective_shear(const Material& a, const Material& b);
 
+// The part of PairConstants that depends on the two materials only (per
+// species pair, or grain species and wall): each constant of a contact is
+// one of these times a power of its R* and m*, so that grains of their own
+// size need only their radii and masses at the contact:
+//   hertz = hertz_unit sqrt(R*),  st_coeff = st_unit sqrt(R*),
+//   gn_coeff = gn_unit sqrt(m* sqrt(R*)),  gt_coeff = gt_unit sqrt(m* sqrt(R*)).
+struct ContactMaterial {
+  double hertz_unit;  // 4/3 E*
+  double st_unit;     // 8 E* or 8 G*
+  double gn_unit;     // -2 sqrt(5/6) beta sqrt(2 E*)
+  double gt_unit;     // -2 sqrt(5/6) beta sqrt(st_unit)
+  double mu;
+  double normal_floor = -std::numeric_limits<double>::infinity();
+};
+
+// Throws std::invalid_argument on non-positive moduli, e outside (0, 1] or mu < 0.
+ContactMaterial contact_material(const Material& a, const Material& b, double restitution, double mu,
+                                 TangentialStiffness stiffness, bool limit_damping = false);
+
+// R* or m* of two partners, a b / (a + b); a wall (b = +infinity) gives a.
+// One expression for the scalar set-up and the vectorised batches, so that
+// both give the same bits.
+inline double reduced(double a, double b) { return std::isinf(b) ? a : a * b / (a + b); }
+
+// The constants of one contact of reduced radius r_star and mass m_star.
+inline PairConstants constants_at(const ContactMaterial& k, double r_star, double m_star) {
+  const double sr = std::sqrt(r_star), sm = std::sqrt(m_star * sr);
+  PairConstants c{};
+  c.hertz = k.hertz_unit * sr;
+  c.st_coeff = k.st_unit * sr;
+  c.gn_coeff = k.gn_unit * sm;
+  c.gt_coeff = k.gt_unit * sm;
+  c.mu = k.mu;
+  c.normal_floor = k.normal_floor;
+  return c;
+}
+
 // Constants for a pair of grains of radii r_i, r_j and masses m_i, m_j.
 // A wall is given by r_j = m_j = +infinity. Throws std::invalid_argument on
 // non-positive radii, masses or moduli, e outside (0, 1] or mu < 0.
@@ -76,6 +113,25 @@ inline Triple operator-(const Triple& a) { return {-a.x, -a.y, -a.z}; }
 inline double dot(const Triple& a, const Triple& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Triple cross(const Triple& a, const Triple& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+
+// Rolling resistance, the constant directional torque model (LIGGGHTS'
+// rolling_friction cdt): on grain i a torque of magnitude mu_r R* F_n
+// against the rolling part of the relative angular velocity w_i - w_j (its
+// component in the tangent plane; the twist about n is not resisted), and
+// the opposite on j. A constant torque against a sign chatters about
+// w = 0: its magnitude is capped at what stops the relative rolling in one
+// step, |w_roll| / (dt (1/I_i + 1/I_j)) (inv_inertia_sum; a wall adds 0),
+// so a grain that has stopped rolling stays stopped and one at rest gets
+// no torque.
+inline Triple rolling_torque(const Triple& n, const Triple& w_rel, double normal_force, double r_star,
+                             double mu_r, double inv_inertia_sum, double dt) {
+  const Triple w_roll = w_rel - dot(w_rel, n) * n;
+  const double mag = std::sqrt(dot(w_roll, w_roll));
+  if (!(mag > 0.0) || !(mu_r > 0.0) || !(normal_force > 0.0)) return {0.0, 0.0, 0.0};
+  double torque = mu_r * r_star * normal_force;
+  if (dt > 0.0) torque = std::min(torque, mag / (dt * inv_inertia_sum));
+  return (-torque / mag) * w_roll;
 }
 
 // Result of one contact evaluation, acting on grain i (j gets the opposite).

@@ -21,25 +21,30 @@ struct alignas(64) ContactBatch {
   int count = 0;
   // In: grains, list entry and species pair of each contact, and their state.
   int i[kSize], j[kSize], entry[kSize], pair[kSize];
-  alignas(64) double dx[kSize], dy[kSize], dz[kSize], ri[kSize], rj[kSize];
+  alignas(64) double dx[kSize], dy[kSize], dz[kSize], ri[kSize], rj[kSize], mi[kSize], mj[kSize];
   alignas(64) double dvx[kSize], dvy[kSize], dvz[kSize];
   alignas(64) double wix[kSize], wiy[kSize], wiz[kSize], wjx[kSize], wjy[kSize], wjz[kSize];
   // In and out: the tangential spring.
   alignas(64) double sx[kSize], sy[kSize], sz[kSize];
-  // Out: force on i, n x F_t and the levers (torque on i is -l_i n x F_t, on j -l_j n x F_t).
+  // Out: force on i, n x F_t and the levers (torque on i is -l_i n x F_t, on
+  // j -l_j n x F_t), and F_n.
   alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize], li[kSize], lj[kSize];
+  alignas(64) double fn[kSize];
 
-  // The contact law on pairs [0, count); `pairs` indexed by pair[].
-  void evaluate(const PairConstants* pairs, double dt);
+  // The contact law on pairs [0, count); `materials` indexed by pair[], each
+  // contact's constants from its grains' radii and masses (R*, m*).
+  void evaluate(const ContactMaterial* materials, double dt);
 };
 
 // Grain-wall contacts in the same form: the caller fills the normal n (into
-// the grain), the overlap and the contact point's velocity v - r w x n.
+// the grain), the overlap, the contact point's velocity v - r w x n and the
+// grain's radius and mass (a wall's R* and m*).
 struct alignas(64) WallContactBatch {
   static constexpr int kSize = 64;
   int count = 0;
   int grain[kSize], wall[kSize], pair[kSize];
   alignas(64) double nx[kSize], ny[kSize], nz[kSize], overlap[kSize], vx[kSize], vy[kSize], vz[kSize];
+  alignas(64) double radius[kSize], mass[kSize];
   alignas(64) double sx[kSize], sy[kSize], sz[kSize];  // in and out
   // Out: force on the grain, its tangential part and F_n.
   alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize], fn[kSize];
@@ -48,7 +53,7 @@ struct alignas(64) WallContactBatch {
   bool full() const { return count > kSize - 3; }
 
   // The contact law on contacts [0, count); `walls` indexed by pair[].
-  void evaluate(const PairConstants* walls, double dt);
+  void evaluate(const ContactMaterial* walls, double dt);
 };
 
 }  // namespace drumseg::sim

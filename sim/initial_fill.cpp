@@ -53,6 +53,7 @@ std::vector<Vec3> lattice_sites(const DrumGeometry& drum, double diameter, doubl
 namespace {
 
 constexpr int kSparseBatches = 25;
+constexpr double kPourSpeed = 0.05;  // [m/s] largest initial speed of a poured grain, per component
 
 // Whether a grain centred at p with clearance/2 of room is clear of every grain.
 bool clear_of_grains(const Vec3& p, const Simulation& sim, double clearance) {
@@ -100,7 +101,55 @@ std::vector<Vec3> random_free_sites(const DrumGeometry& drum, const Simulation& 
   return out;
 }
 
+// Each grain's radius, drawn from the species' uniform distribution (none
+// drawn for a monodisperse species, so that such fills stay as they were).
+std::vector<double> grain_radii(const SpeciesConfig& sc, std::mt19937_64& rng) {
+  std::vector<double> r(sc.count, sc.diameter / 2.0);
+  if (sc.diameter_spread > 0.0) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (double& v : r) v *= 1.0 + sc.diameter_spread * u(rng);
+  }
+  return r;
+}
+
+// The top of the highest grain, max(z + r) (0 in an empty drum).
+double bed_top(const Simulation& sim) {
+  double top = 0.0;
+  const auto& x = sim.positions();
+  const auto& r = sim.radius();
+  for (size_t i = 0; i < x.size(); ++i) top = std::max(top, x[i].z() + r[i]);
+  return top;
+}
+
 }  // namespace
+
+std::vector<Vec3> random_pour_sites(const DrumGeometry& drum, double z_lo, double z_hi, const std::vector<double>& radii,
+                                    std::mt19937_64& rng) {
+  std::vector<Vec3> out;
+  if (radii.empty() || !(z_hi > z_lo)) return out;
+  const double gap = 1e-3 * 2.0 * radii.front();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  // Random sequential addition: the next grain's radius is tried at random
+  // points until one is clear; the batch ends when a grain has found no
+  // room in kTries points.
+  constexpr int kTries = 400;
+  for (const double r : radii) {
+    bool placed = false;
+    for (int t = 0; t < kTries && !placed; ++t) {
+      const Vec3 p(-drum.radius + 2.0 * drum.radius * unit(rng), r + gap + (drum.thickness - 2 * (r + gap)) * unit(rng),
+                   z_lo + r + (z_hi - z_lo - 2 * r) * unit(rng));
+      if (z_hi - z_lo < 2 * r || std::hypot(p.x(), p.z() - drum.radius) + r + gap > drum.radius) continue;
+      placed = true;
+      for (size_t k = 0; k < out.size() && placed; ++k) {
+        const double c = r + radii[k] + gap;
+        placed = (out[k] - p).squaredNorm() >= c * c;
+      }
+      if (placed) out.push_back(p);
+    }
+    if (!placed) break;
+  }
+  return out;
+}
 
 FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::string&)>& progress) {
   if (sim.size() != 0 || sim.vibrating())
@@ -112,11 +161,13 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
   const double t0 = sim.time();
   const long batch_steps = std::max(1L, static_cast<long>(0.08 / c.dt));  // 80 ms of fall per batch
   FillReport report{0.0, 0.0, false, 0};
+  const bool pour = c.fill == FillMethod::pour;
 
   for (const Species s : {kLight, kHeavy}) {
     const SpeciesConfig& sc = s == kLight ? c.light : c.heavy;
-    const double d = sc.diameter;
-    const auto sites = lattice_sites(drum, d, 1.04 * d);
+    const double d = sc.largest_diameter();
+    const std::vector<double> radii = grain_radii(sc, rng);
+    const auto sites = pour ? std::vector<Vec3>{} : lattice_sites(drum, d, 1.04 * d);
     int left = sc.count;
     // A bed up to the top of the drum takes a few grains per batch (each
     // batch costs 80 ms of fall) and may go on doing so for ever: more than
@@ -125,13 +176,24 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
     const int sparse_size = std::max(1, sc.count / 100);
     int sparse = 0;
     while (left > 0) {
-      auto batch = free_sites(sites, sim, 1.01 * d, left);
-      for (auto& p : batch) {  // jitter in the x-z plane, within the lattice's slack
-        p.x() += 0.02 * d * jitter(rng);
-        p.z() += 0.02 * d * jitter(rng);
+      const int next = sc.count - left;
+      const std::vector<double> wanted(radii.begin() + next, radii.end());
+      std::vector<Vec3> batch;
+      if (pour) {
+        // A layer of kPourLayers diameters above everything already in (the
+        // grains of the last batch may still be falling).
+        constexpr double kPourLayers = 5.0;
+        const double z_lo = bed_top(sim) + 0.05 * d;
+        batch = random_pour_sites(drum, z_lo, std::min(z_lo + kPourLayers * d, 2.0 * c.drum_radius), wanted, rng);
+      } else {
+        batch = free_sites(sites, sim, 1.01 * d, left);
+        for (auto& p : batch) {  // jitter in the x-z plane, within the lattice's slack
+          p.x() += 0.02 * d * jitter(rng);
+          p.z() += 0.02 * d * jitter(rng);
+        }
       }
-      // No lattice site free (the bed's surface blocks the rows above it):
-      // random points may still fit a few grains.
+      // No room above the bed or no lattice site free (the bed's surface
+      // blocks the rows above it): random points may still fit a few grains.
       if (batch.empty()) batch = random_free_sites(drum, sim, d, 1.01 * d, left, rng);
       if (static_cast<int>(batch.size()) < sparse_size && ++sparse > kSparseBatches) {
         std::ostringstream msg;
@@ -141,7 +203,13 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
         throw std::invalid_argument(msg.str());
       }
       if (!batch.empty()) {
-        sim.add_grains(s, batch);
+        const std::vector<double> r(radii.begin() + next, radii.begin() + next + batch.size());
+        std::vector<Vec3> v;
+        if (pour) {  // small random velocities, so that no two pours fall alike
+          for (size_t k = 0; k < batch.size(); ++k)
+            v.emplace_back(kPourSpeed * jitter(rng), kPourSpeed * jitter(rng), kPourSpeed * jitter(rng));
+        }
+        sim.add_grains(s, batch, r, v);
         left -= static_cast<int>(batch.size());
         ++report.batches;
       }
@@ -183,8 +251,11 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
                           const std::function<void(const std::string&)>& progress) {
   if (!(target > 0.0 && target < 1.0))
     throw std::invalid_argument("case.target_Phi = " + std::to_string(target) + " is out of range; allowed: (0, 1)");
-  const double r_l = config.light.diameter / 2, r_h = config.heavy.diameter / 2;
-  const double v_pair = 4.0 / 3.0 * std::numbers::pi * (r_l * r_l * r_l + r_h * r_h * r_h);
+  // <r^3> = (d/2)^3 (1 + s^2) for diameters uniform in d (1 +- s).
+  auto mean_cube = [](const SpeciesConfig& s) {
+    return std::pow(s.diameter / 2, 3) * (1.0 + s.diameter_spread * s.diameter_spread);
+  };
+  const double v_pair = 4.0 / 3.0 * std::numbers::pi * (mean_cube(config.light) + mean_cube(config.heavy));
   const double drum_area = std::numbers::pi * config.drum_radius * config.drum_radius;
   const double area_target = theory::filled_area_fraction(theory::filling_angle(target));
   auto pairs_for = [&](double area_fraction, double packing) {

@@ -1,8 +1,16 @@
 // Initial state of the paper (Section 2): light grains poured first at the
 // bottom, heavy grains on top (the reverse Brazil-nut state, RBNE), settled
-// under gravity without vibration.
+// under gravity without vibration. Each grain's diameter is drawn from its
+// species' distribution (*.diameter_spread) with the seed.
 //
-// Pouring: grains are placed at the lowest free sites of a loose hexagonal
+// fill.method = pour (the paper's "randomly poured"): each batch is placed
+// by random sequential addition at non-overlapping random points in all
+// three coordinates of a layer five diameters deep above the highest grain,
+// with random velocities of up to 5 cm/s per component; it falls for 80 ms
+// and the next batch goes in above it. Independent seeds give independent
+// beds.
+//
+// fill.method = lattice (the fill of the first runs): grains are placed at the lowest free sites of a loose hexagonal
 // lattice filling the drum (free: no overlap with any grain already there),
 // with a small random jitter from the seed; the batch falls for a while and
 // the next batch goes into the sites freed above it, until every grain of the
@@ -12,6 +20,7 @@
 #pragma once
 
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -22,6 +31,12 @@ namespace drumseg::sim {
 // Lattice sites for grains of diameter d in the drum, in ascending z (then x,
 // then y). Spacing `spacing` >= d in the x-z plane, layers in y spaced >= d.
 std::vector<Vec3> lattice_sites(const DrumGeometry& drum, double diameter, double spacing);
+
+// Random sequential addition of grains of `radii` (in order, until one
+// finds no room) in the part of the slab z_lo < z < z_hi inside the drum;
+// the points are clear of each other, not of grains already in the drum.
+std::vector<Vec3> random_pour_sites(const DrumGeometry& drum, double z_lo, double z_hi,
+                                    const std::vector<double>& radii, std::mt19937_64& rng);
 
 struct FillReport {
   double settle_time;  // [s] simulated, pouring and settling

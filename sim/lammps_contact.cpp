@@ -61,6 +61,16 @@ double tsuji_input_for_restitution(double e) {
 
 LammpsConstants lammps_constants(const SimConfig& c) {
   validate(c);
+  // The deck has one damping per pair style and no rolling model.
+  if (c.rolling_friction != 0.0)
+    throw std::invalid_argument("contact.rolling_friction = " + shortest_text(c.rolling_friction) +
+                                " has no counterpart in the exported LAMMPS deck; allowed: 0");
+  for (const auto& [key, e] : {std::pair<const char*, double>{"contact.wall_restitution", c.wall_restitution},
+                               {"contact.plate_restitution", c.plate_restitution}})
+    if (e >= 0.0 && e != c.restitution)
+      throw std::invalid_argument(std::string(key) + " = " + shortest_text(e) +
+                                  " differs from contact.restitution, which the exported LAMMPS deck uses for every "
+                                  "contact; allowed: -1 or contact.restitution");
   LammpsConstants k{};
   k.restitution = c.restitution;
   k.beta = beta_from_restitution(c.restitution);

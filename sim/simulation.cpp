@@ -14,10 +14,7 @@ namespace drumseg::sim {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double sphere_mass(const SpeciesConfig& s) {
-  const double r = s.diameter / 2.0;
-  return s.density * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-}
+double sphere_mass(double density, double r) { return density * 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
 Box drum_box(const SimConfig& c) {
   return {Vec3(-c.drum_radius, 0.0, 0.0), Vec3(c.drum_radius, c.drum_thickness, 2.0 * c.drum_radius)};
@@ -28,46 +25,57 @@ Simulation::Simulation(const SimConfig& config, int threads)
     : config_((validate(config), config)),
       threads_(threads),
       drum_{config.drum_radius, config.drum_thickness},
-      nlist_(drum_box(config), std::max(config.light.diameter, config.heavy.diameter), config.skin) {
+      nlist_(drum_box(config), config.largest_diameter(), config.skin) {
   if (threads < 1 || threads > 1024)
     throw std::invalid_argument("threads = " + std::to_string(threads) + " is out of range; allowed: [1, 1024]");
   const std::array<const SpeciesConfig*, 2> sp{&config_.light, &config_.heavy};
   for (int a = 0; a < 2; ++a) {
     species_radius_[a] = sp[a]->diameter / 2.0;
-    species_mass_[a] = sphere_mass(*sp[a]);
+    species_density_[a] = sp[a]->density;
   }
   const bool limit = config_.limit_damping != 0;
   for (int a = 0; a < 2; ++a) {
     for (int b = 0; b < 2; ++b)
-      pair_[a * 2 + b] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a],
-                                        sp[b]->material, species_radius_[b], species_mass_[b],
-                                        config_.restitution, config_.friction, config_.tangential, limit);
-    rim_[a] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a], config_.wall, kInf, kInf,
-                             config_.restitution, config_.grain_wall_friction(), config_.tangential, limit);
-    plate_[a] = pair_constants(sp[a]->material, species_radius_[a], species_mass_[a], config_.plate_material(),
-                               kInf, kInf, config_.restitution, config_.grain_plate_friction(),
-                               config_.tangential, limit);
+      pair_[a * 2 + b] = contact_material(sp[a]->material, sp[b]->material, config_.restitution, config_.friction,
+                                          config_.tangential, limit);
+    wall_[a] = contact_material(sp[a]->material, config_.wall, config_.grain_wall_restitution(),
+                                config_.grain_wall_friction(), config_.tangential, limit);
+    wall_[2 + a] = contact_material(sp[a]->material, config_.plate_material(), config_.grain_plate_restitution(),
+                                    config_.grain_plate_friction(), config_.tangential, limit);
   }
 }
 
-void Simulation::add_grains(Species s, const std::vector<Vec3>& positions) {
-  const double r = species_radius_[s], m = species_mass_[s];
-  for (const auto& p : positions) {
-    order_.push_back(size());
-    slot_.push_back(size());
-    species_.push_back(s);
-    radius_.push_back(r);
-    mass_.push_back(m);
-    inv_mass_.push_back(1.0 / m);
-    inv_inertia_.push_back(1.0 / (0.4 * m * r * r));
-    x_.push_back(p);
-    v_.push_back(Vec3::Zero());
+void Simulation::append_grain(int s, double r) {
+  const double m = sphere_mass(species_density_[s], r);
+  order_.push_back(size());
+  slot_.push_back(size());
+  species_.push_back(s);
+  radius_.push_back(r);
+  mass_.push_back(m);
+  inv_mass_.push_back(1.0 / m);
+  inv_inertia_.push_back(1.0 / (0.4 * m * r * r));
+  wall_fn_.push_back(0.0);
+  wall_ftau_.push_back(0.0);
+}
+
+void Simulation::add_grains(Species s, const std::vector<Vec3>& positions, const std::vector<double>& radii,
+                            const std::vector<Vec3>& velocities) {
+  if ((!radii.empty() && radii.size() != positions.size()) ||
+      (!velocities.empty() && velocities.size() != positions.size()))
+    throw std::invalid_argument("add_grains: positions, radii and velocities differ in length");
+  const double largest = config_.largest_diameter() / 2.0;
+  for (size_t k = 0; k < positions.size(); ++k) {
+    const double r = radii.empty() ? species_radius_[s] : radii[k];
+    if (!(r > 0.0 && r <= largest * (1.0 + 1e-12)))
+      throw std::invalid_argument("add_grains: radius " + std::to_string(r) + " m is out of range; allowed: (0, " +
+                                  std::to_string(largest) + "] (the largest diameter the config allows / 2)");
+    append_grain(s, r);
+    x_.push_back(positions[k]);
+    v_.push_back(velocities.empty() ? Vec3::Zero() : velocities[k]);
     w_.push_back(Vec3::Zero());
     f_.push_back(Vec3::Zero());
     torque_.push_back(Vec3::Zero());
-    for (int k = 0; k < kWallCount; ++k) wall_spring_.push_back(Vec3::Zero());
-    wall_fn_.push_back(0.0);
-    wall_ftau_.push_back(0.0);
+    for (int m = 0; m < kWallCount; ++m) wall_spring_.push_back(Vec3::Zero());
   }
   evaluate_at_rest();
 }
@@ -210,8 +218,9 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
 // The second loop gathers the touching pairs.
 void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
   const Vec3 *x = x_.data(), *v = v_.data(), *w = w_.data();
-  const double* radius = radius_.data();
+  const double *radius = radius_.data(), *mass = mass_.data(), *inv_inertia = inv_inertia_.data();
   const int* species = species_.data();
+  const double mu_r = config_.rolling_friction;
   const int *offset = nlist_.offsets(), *partner = nlist_.partners(), *row_of = nlist_.rows_of();
   Vec3* springs = nlist_.springs();
   ContactBatch batch;
@@ -225,6 +234,15 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
       f[j] -= fq;
       torque[i] -= batch.li[q] * tq;
       torque[j] -= batch.lj[q] * tq;
+      if (mu_r > 0.0) {
+        const Vec3 d(batch.dx[q], batch.dy[q], batch.dz[q]), w_rel = w[i] - w[j];
+        const Vec3 n = d / d.norm();
+        const Triple m = rolling_torque({n.x(), n.y(), n.z()}, {w_rel.x(), w_rel.y(), w_rel.z()}, batch.fn[q],
+                                        reduced(radius[i], radius[j]), mu_r, inv_inertia[i] + inv_inertia[j],
+                                        config_.dt);
+        torque[i] += Vec3(m.x, m.y, m.z);
+        torque[j] -= Vec3(m.x, m.y, m.z);
+      }
       if (advance) springs[batch.entry[q]] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
     }
     batch.count = 0;
@@ -247,6 +265,7 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
         const Vec3 d = x[i] - x[j], dv = v[i] - v[j], &wi = w[i], &wj = w[j], &s = springs[e];
         batch.i[r] = i, batch.j[r] = j, batch.pair[r] = species[i] * 2 + species[j];
         batch.dx[r] = d.x(), batch.dy[r] = d.y(), batch.dz[r] = d.z(), batch.ri[r] = radius[i], batch.rj[r] = radius[j];
+        batch.mi[r] = mass[i], batch.mj[r] = mass[j];
         batch.dvx[r] = dv.x(), batch.dvy[r] = dv.y(), batch.dvz[r] = dv.z();
         batch.wix[r] = wi.x(), batch.wiy[r] = wi.y(), batch.wiz[r] = wi.z();
         batch.wjx[r] = wj.x(), batch.wjy[r] = wj.y(), batch.wjz[r] = wj.z();
@@ -281,6 +300,7 @@ void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advan
     const int q = batch.count++;
     batch.grain[q] = i, batch.wall[q] = wall, batch.pair[q] = (wall == kCylinder ? 0 : 2) + species_[i];
     batch.nx[q] = nrm.x(), batch.ny[q] = nrm.y(), batch.nz[q] = nrm.z(), batch.overlap[q] = overlap;
+    batch.radius[q] = r, batch.mass[q] = mass_[i];
     batch.vx[q] = v_rel.x(), batch.vy[q] = v_rel.y(), batch.vz[q] = v_rel.z();
     batch.sx[q] = spring.x(), batch.sy[q] = spring.y(), batch.sz[q] = spring.z();
   };
@@ -290,13 +310,18 @@ void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advan
 }
 
 void Simulation::add_wall_forces(WallContactBatch& batch, bool advance) {
-  const PairConstants walls[4] = {rim_[0], rim_[1], plate_[0], plate_[1]};  // batch.pair's order
-  batch.evaluate(walls, advance ? config_.dt : 0.0);
+  batch.evaluate(wall_.data(), advance ? config_.dt : 0.0);
+  const double mu_r = config_.rolling_friction;
   for (int q = 0; q < batch.count; ++q) {
     const int i = batch.grain[q], wall = batch.wall[q];
     const Vec3 nrm(batch.nx[q], batch.ny[q], batch.nz[q]), ft(batch.tx[q], batch.ty[q], batch.tz[q]);
     f_[i] += Vec3(batch.fx[q], batch.fy[q], batch.fz[q]);
     torque_[i] -= radius_[i] * nrm.cross(ft);
+    if (mu_r > 0.0) {
+      const Triple m = rolling_torque({nrm.x(), nrm.y(), nrm.z()}, {w_[i].x(), w_[i].y(), w_[i].z()}, batch.fn[q],
+                                      radius_[i], mu_r, inv_inertia_[i], config_.dt);
+      torque_[i] += Vec3(m.x, m.y, m.z);
+    }
     if (advance) wall_spring_[3 * i + wall] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
     if (wall == kCylinder && record_wall_) {
       // CCW tangent (cos theta, 0, sin theta) = (n_z, 0, -n_x) with n inward.
@@ -367,18 +392,20 @@ double Simulation::gravitational_energy() const {
 
 double Simulation::elastic_energy() const {
   double e = 0.0;
-  auto hertz_energy = [](const PairConstants& c, double d) { return 0.4 * c.hertz * d * d * std::sqrt(d); };
+  auto hertz_energy = [](const ContactMaterial& k, double r_star, double d) {
+    return 0.4 * k.hertz_unit * std::sqrt(r_star) * d * d * std::sqrt(d);
+  };
   for (const int i : slot_) {
     for (int k = nlist_.row_begin(i); k < nlist_.row_end(i); ++k) {
       const int j = nlist_.partner(k);
       const double d = radius_[i] + radius_[j] - (x_[i] - x_[j]).norm();
-      if (d > 0.0) e += hertz_energy(pair_[species_[i] * 2 + species_[j]], d);
+      if (d > 0.0) e += hertz_energy(pair_[species_[i] * 2 + species_[j]], reduced(radius_[i], radius_[j]), d);
     }
     Vec3 nrm;
     const double rim = drum_.cylinder_overlap(x_[i], radius_[i], nrm);
-    if (rim > 0.0) e += hertz_energy(rim_[species_[i]], rim);
+    if (rim > 0.0) e += hertz_energy(wall_[species_[i]], radius_[i], rim);
     for (double d : {drum_.front_overlap(x_[i], radius_[i], nrm), drum_.back_overlap(x_[i], radius_[i], nrm)})
-      if (d > 0.0) e += hertz_energy(plate_[species_[i]], d);
+      if (d > 0.0) e += hertz_energy(wall_[2 + species_[i]], radius_[i], d);
   }
   return e;
 }
@@ -389,6 +416,7 @@ DynamicState Simulation::save() const {
   s.time = time_;
   s.vibrating = vibrating_;
   s.species = species();
+  s.radius = radius();
   s.x = positions();
   s.v = velocities();
   s.w = angular_velocities();
@@ -408,7 +436,7 @@ DynamicState Simulation::save() const {
 
 void Simulation::restore(const DynamicState& s) {
   const size_t n = s.x.size();
-  if (s.species.size() != n || s.v.size() != n || s.w.size() != n || s.f.size() != n || s.torque.size() != n ||
+  if (s.species.size() != n || (!s.radius.empty() && s.radius.size() != n) || s.v.size() != n || s.w.size() != n || s.f.size() != n || s.torque.size() != n ||
       s.wall_spring.size() != kWallCount * n)
     throw std::invalid_argument("checkpoint: inconsistent array sizes");
   std::vector<int> order(n), slot(n, -1);
@@ -429,11 +457,11 @@ void Simulation::restore(const DynamicState& s) {
   for (size_t k = 0; k < n; ++k) {
     const int g = order[k], sp = s.species[g];
     if (sp != kLight && sp != kHeavy) throw std::invalid_argument("checkpoint: bad species");
-    species_.push_back(sp);
-    radius_.push_back(species_radius_[sp]);
-    mass_.push_back(species_mass_[sp]);
-    inv_mass_.push_back(1.0 / species_mass_[sp]);
-    inv_inertia_.push_back(1.0 / (0.4 * species_mass_[sp] * species_radius_[sp] * species_radius_[sp]));
+    const double r = s.radius.empty() ? species_radius_[sp] : s.radius[g];
+    if (!(r > 0.0 && r <= config_.largest_diameter() / 2.0 * (1.0 + 1e-12)))
+      throw std::invalid_argument("checkpoint: a grain radius " + std::to_string(r) +
+                                  " m is out of range; allowed: (0, the config's largest diameter / 2]");
+    append_grain(sp, r);
     x_.push_back(s.x[g]);
     v_.push_back(s.v[g]);
     w_.push_back(s.w[g]);
@@ -444,8 +472,6 @@ void Simulation::restore(const DynamicState& s) {
   step_ = s.step;
   time_ = s.time;
   vibrating_ = s.vibrating;
-  wall_fn_.assign(n, 0.0);
-  wall_ftau_.assign(n, 0.0);
   order_ = std::move(order);
   slot_ = std::move(slot);
   renumbered_ = false;

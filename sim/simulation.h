@@ -47,6 +47,7 @@ struct DynamicState {
   double time = 0.0;
   bool vibrating = false;
   std::vector<int> species;
+  std::vector<double> radius;  // empty: each grain of its species' diameter
   std::vector<Vec3> x, v, w, f, torque;
   std::vector<Vec3> wall_spring;  // 3 per grain, in WallId order
   NeighborList::State neighbors;  // grains numbered as in the arrays above
@@ -62,8 +63,11 @@ class Simulation {
   // without vibration, at t = 0.
   explicit Simulation(const SimConfig& config, int threads = 1);
 
-  // Appends grains at rest (drum frame).
-  void add_grains(Species s, const std::vector<Vec3>& positions);
+  // Appends grains at rest (drum frame), of radius radii[k] (empty: the
+  // species' diameter / 2) and of the species' density; with `velocities`
+  // (empty: at rest) moving.
+  void add_grains(Species s, const std::vector<Vec3>& positions, const std::vector<double>& radii = {},
+                  const std::vector<Vec3>& velocities = {});
   // Switches the vibration on and restarts the clock: t = 0, step = 0.
   void start_vibration();
 
@@ -116,9 +120,12 @@ class Simulation {
   SimConfig config_;
   int threads_;
   DrumGeometry drum_;
-  std::array<PairConstants, 4> pair_;  // [species_i * 2 + species_j]
-  std::array<PairConstants, 2> rim_, plate_;  // grain-wall, [species]
-  std::array<double, 2> species_radius_, species_mass_;
+  // Each contact's constants are these scaled by its R* and m* (contact.h).
+  std::array<ContactMaterial, 4> pair_;  // [species_i * 2 + species_j]
+  std::array<ContactMaterial, 4> wall_;  // [rim light, rim heavy, plate light, plate heavy]
+  std::array<double, 2> species_radius_, species_density_;
+  // Appends one grain's per-grain entries (not its position or motion).
+  void append_grain(int species, double radius);
 
   long step_ = 0;
   double time_ = 0.0;

@@ -10,7 +10,8 @@ bool same(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(std::
 
 std::string state_mismatch(const SimConfig& state, const SimConfig& run) {
   const auto s = to_key_values(state), r = to_key_values(run);
-  for (const char* key : {"light.count", "heavy.count", "light.diameter", "heavy.diameter", "light.density",
+  for (const char* key : {"light.count", "heavy.count", "light.diameter", "heavy.diameter", "light.diameter_spread",
+                          "heavy.diameter_spread", "light.density",
                           "heavy.density", "drum.radius", "drum.thickness"}) {
     const double a = std::stod(s.at(key)), b = std::stod(r.at(key));
     if (!same(a, b))

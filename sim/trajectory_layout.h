@@ -127,6 +127,9 @@ inline constexpr const char* kParameters = "parameters";
 // [N][3] float64 (wall_spring [3N][3], the neighbour list's own lengths).
 inline constexpr const char* kVectors[] = {"x", "v", "w", "f", "torque", "wall_spring", "nl_spring", "nl_xref"};
 inline constexpr const char* kSpecies = "species";        // [N] int32
+// [N] float64 [m], each grain's radius; a checkpoint without it holds
+// grains of their species' diameter.
+inline constexpr const char* kRadius = "radius";
 inline constexpr const char* kNeighborOffset = "nl_offset";
 inline constexpr const char* kNeighborPartner = "nl_partner";
 // The simulation's inner numbering of the grains (DynamicState::order, [N]

@@ -156,7 +156,8 @@ TEST(ExportDeck, MindlinConstantsMatchThePeerDecks) {
 }
 
 TEST(ExportDeck, PaperTangentialAndMixedMaterials) {
-  sim::SimConfig c;  // defaults: light nu 0.22, heavy and wall nu 0.30, paper S_t = 8 E* a
+  sim::SimConfig c;  // defaults: light nu 0.22, heavy and wall nu 0.30
+  c.tangential = sim::TangentialStiffness::paper;  // S_t = 8 E* a
   c.wall_friction = 0.1;
   const LammpsConstants k = sim::lammps_constants(c);
   const double es_ll = 1e7 / (2 * (1 - 0.22 * 0.22));
@@ -185,6 +186,23 @@ TEST(ExportDeck, PaperTangentialAndMixedMaterials) {
   EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        nsteps "), "index"), 50000);
   EXPECT_DOUBLE_EQ(after(line_tokens(deck, "variable        dumpevery "), "index"), 2000);
   EXPECT_NE(deck.find("contact.tangential = paper"), std::string::npos);
+}
+
+// What the deck cannot carry is refused, naming the key, not dropped.
+TEST(ExportDeck, RefusesRollingFrictionAndRestitutionsOfTheirOwn) {
+  sim::SimConfig c;
+  c.rolling_friction = 0.01;
+  EXPECT_THROW(
+      try { sim::lammps_constants(c); } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("contact.rolling_friction = 0.01"), std::string::npos) << e.what();
+        throw;
+      },
+      std::invalid_argument);
+  c.rolling_friction = 0.0;
+  c.plate_restitution = 0.5;
+  EXPECT_THROW(sim::lammps_constants(c), std::invalid_argument);
+  c.plate_restitution = c.restitution;  // the same value is what the deck uses
+  EXPECT_NO_THROW(sim::lammps_constants(c));
 }
 
 TEST(ExportDeck, PlatesOfTheirOwnAndLimitDamping) {
@@ -307,7 +325,7 @@ TEST(ExportData, AtomsVelocitiesAndBox) {
   EXPECT_NEAR(atoms.at(2).vz, 0.001 + v_drum, 1e-15);
   EXPECT_NE(text.find("2 atom types"), std::string::npos);
   EXPECT_NE(text.find("Atoms # sphere"), std::string::npos);
-  const double pad = 0.005, a = c.amplitude();  // the box: the drum, +-A in z, one diameter around
+  const double pad = 0.005 * (1 + c.heavy.diameter_spread), a = c.amplitude();  // the drum, +-A in z, the largest diameter around
   EXPECT_NE(text.find(app::number(-0.05 - pad) + " " + app::number(0.05 + pad) + " xlo xhi"), std::string::npos);
   EXPECT_NE(text.find(app::number(-a - pad) + " " + app::number(0.1 + a + pad) + " zlo zhi"), std::string::npos);
   bed.w.pop_back();
@@ -472,6 +490,8 @@ TEST(ExportLammps, SmallCaseRunsAndClassifies) {
     EXPECT_TRUE(fs::exists(deck / f)) << f;
 
   // The data file: 200 grains of the right types, sizes and densities, inside the drum.
+  const sim::SimConfig defaults;  // what the export used
+  std::set<double> diameters;
   long declared = 0;
   const auto atoms = parse_data(slurp(deck / "drum.data"), &declared);
   EXPECT_EQ(declared, 200);
@@ -480,13 +500,16 @@ TEST(ExportLammps, SmallCaseRunsAndClassifies) {
   for (const auto& [id, a] : atoms) {
     (a.type == 1 ? light : heavy) += 1;
     EXPECT_TRUE(a.type == 1 || a.type == 2);
-    EXPECT_DOUBLE_EQ(a.diameter, 0.004);
+    EXPECT_GE(a.diameter, 0.004 * (1 - defaults.light.diameter_spread)) << "each grain's own diameter";
+    EXPECT_LE(a.diameter, 0.004 * (1 + defaults.light.diameter_spread));
+    diameters.insert(a.diameter);
     EXPECT_DOUBLE_EQ(a.density, a.type == 1 ? 2500.0 : 7900.0);
     const double r_grain = a.diameter / 2, tol = 1e-4;  // settled grains press into the wall by < 0.1 mm
     EXPECT_LE(std::hypot(a.x, a.z - 0.05) + r_grain, 0.05 + tol) << "grain " << id;
     EXPECT_GE(a.y - r_grain, -tol) << "grain " << id;
     EXPECT_LE(a.y + r_grain, 0.02 + tol) << "grain " << id;
   }
+  EXPECT_GT(diameters.size(), 150u) << "a polydisperse bed";
   EXPECT_EQ(light, 100);
   EXPECT_EQ(heavy, 100);
   const std::string readme = slurp(deck / "README.txt");
@@ -589,8 +612,13 @@ TEST(ExportLammps, ExportedRunFollowsDrumsegsMassCentres) {
   if (!has_lmp()) GTEST_SKIP() << "lmp (Debian package lammps) not installed: skipped";
   TempDir dir;
   const fs::path deck = dir / "deck";
+  // The lattice fill: the two codes' trajectories part as a chaotic system's
+  // do, and a poured bed, looser and rearranging under the first shakes,
+  // parts faster (same contact model and spread: light worst 1.19 mm, mean
+  // 0.38 mm poured; 0.48 and 0.09 mm on the lattice). The bounds below are
+  // for agreement, not chaos, so the test takes the calmer bed.
   const std::string keys = "--light.count 100 --heavy.count 100 --run.settle_max_time 0.5 "
-                           "--contact.limit_damping 1 --contact.plate_friction 0.1";
+                           "--contact.limit_damping 1 --contact.plate_friction 0.1 --fill.method lattice";
   const Result r = run_drumseg(dir, "export lammps --quiet " + keys + " --duration 0.5 --dump-interval 0.01 "
                                     "--threads 1 --out " + deck.string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -609,6 +637,7 @@ TEST(ExportLammps, ExportedRunFollowsDrumsegsMassCentres) {
   c.settle_max_time = 0.5;
   c.limit_damping = 1;
   c.plate_friction = 0.1;
+  c.fill = sim::FillMethod::lattice;
   sim::Simulation sim(c, 1);
   sim::pour_and_settle(sim);
   long declared = 0;

@@ -231,7 +231,7 @@ TEST(SimulateCli, BadInputIsOneLineNamingTheKey) {
       {"--contact.restitution 0", "contact.restitution"},
       {"--contact.friction -0.1", "contact.friction"},
       {"--run.dt 1e-3", "run.dt"},
-      {"--run.dt 1.5e-5", "tangential mode"},
+      {"--run.dt 1.5e-5 --contact.tangential paper", "tangential mode"},
       {"--plate.youngs 0", "plate.youngs"},
       {"--contact.plate_friction -0.5", "contact.plate_friction"},
       {"--contact.limit_damping 2", "contact.limit_damping"},

@@ -114,7 +114,9 @@ double allowed_max(const std::string& m) {
 }
 
 TEST(Config, TimeStepCheckCoversTheTangentialMode) {
-  SimConfig c;  // paper S_t: kappa = sqrt(7/2 * 4) = 3.74
+  SimConfig c;
+  c.tangential = TangentialStiffness::paper;  // kappa = sqrt(7/2 * 4) = 3.74
+  c.light.diameter_spread = c.heavy.diameter_spread = 0.0;  // grains of the species' diameter
   const TimeStepLimit lim = max_time_step(c);
   EXPECT_TRUE(lim.tangential);
   EXPECT_EQ(lim.what, "light-light") << "the lightest, softest pair is the fastest";
@@ -139,6 +141,54 @@ TEST(Config, TimeStepCheckCoversTheTangentialMode) {
   m = refusal(c);
   EXPECT_NE(m.find("normal mode: a light-light Hertz contact"), std::string::npos) << m;
   EXPECT_NEAR(allowed_max(m), t_c / 20.0, 1e-9 * t_c);
+}
+
+// The Hertz contact time goes as the grain size (m*^2/R* ~ r^5 under the
+// fifth root), so the smallest grains of a spread set the limit.
+TEST(Config, TimeStepLimitFollowsTheSmallestGrains) {
+  SimConfig c;
+  c.light.diameter_spread = c.heavy.diameter_spread = 0.0;
+  const double alike = max_time_step(c).dt_max;
+  c.light.diameter_spread = c.heavy.diameter_spread = 0.2;
+  EXPECT_NEAR(max_time_step(c).dt_max, 0.8 * alike, 1e-9 * alike);
+}
+
+// A file without the keys of the poured, polydisperse model was written by
+// a run of the first model: reading it back must give that model.
+TEST(Config, KeysAbsentFromOldFilesMeanTheOldModel) {
+  const SimConfig fresh;
+  EXPECT_EQ(fresh.fill, FillMethod::pour);
+  EXPECT_EQ(fresh.tangential, TangentialStiffness::mindlin);
+  EXPECT_GT(fresh.light.diameter_spread, 0.0);
+  auto kv = to_key_values(fresh);
+  const SimConfig same = from_key_values(kv);
+  EXPECT_EQ(same.fill, FillMethod::pour);
+  EXPECT_EQ(same.tangential, TangentialStiffness::mindlin);
+  EXPECT_EQ(same.heavy.diameter_spread, fresh.heavy.diameter_spread);
+  for (const char* key : {"fill.method", "contact.tangential", "light.diameter_spread", "heavy.diameter_spread"})
+    kv.erase(key);
+  const SimConfig old = from_key_values(kv);
+  EXPECT_EQ(old.fill, FillMethod::lattice);
+  EXPECT_EQ(old.tangential, TangentialStiffness::paper);
+  EXPECT_EQ(old.light.diameter_spread, 0.0);
+  EXPECT_EQ(old.heavy.diameter_spread, 0.0);
+}
+
+TEST(Config, RestitutionsPerContactTypeFallBackToTheGrainsOne) {
+  SimConfig c;
+  c.restitution = 0.8;
+  EXPECT_EQ(c.grain_wall_restitution(), 0.8);
+  EXPECT_EQ(c.grain_plate_restitution(), 0.8);
+  c.wall_restitution = 0.5;
+  c.plate_restitution = 0.6;
+  EXPECT_EQ(c.grain_wall_restitution(), 0.5);
+  EXPECT_EQ(c.grain_plate_restitution(), 0.6);
+  c.plate_restitution = 0.0;
+  EXPECT_NE(refusal(c).find("contact.plate_restitution = 0 is out of range"), std::string::npos) << refusal(c);
+  c.plate_restitution = -1;
+  c.light.diameter_spread = 0.31;
+  EXPECT_NE(refusal(c).find("light.diameter_spread = 0.31 is out of range; allowed: [0, 0.3]"), std::string::npos)
+      << refusal(c);
 }
 
 TEST(Config, StiffPlatesShortenTheirContacts) {

@@ -194,6 +194,7 @@ TEST(Simulation, FrictionalCollisionBalancesEnergy) {
 TEST(Simulation, TangentialModeIsSqrt14TimesFasterThanTheNormalOne) {
   auto period = [](const Vec3& v0, bool tangential) {
     SimConfig c = one_grain_config();
+    c.tangential = TangentialStiffness::paper;
     c.restitution = 1.0;
     c.friction = c.wall_friction = 10.0;
     c.dt = 1e-6;
@@ -642,10 +643,12 @@ TEST(Simulation, PourAndSettleBuildsReverseBrazilNut) {
   double zl = 0, zh = 0;
   for (int i = 0; i < sim.size(); ++i) (sim.species()[i] == kLight ? zl : zh) += sim.positions()[i].z();
   EXPECT_GT(zh / 150, zl / 150 + 0.005) << "heavy on top (RBNE)";
-  for (const auto& x : sim.positions()) {
-    EXPECT_LT(std::hypot(x.x(), x.z() - c.drum_radius), c.drum_radius - 0.0019);
-    EXPECT_GT(x.y(), 0.0019);
-    EXPECT_LT(x.y(), c.drum_thickness - 0.0019);
+  for (int i = 0; i < sim.size(); ++i) {  // inside the walls, up to 0.1 mm of overlap
+    const Vec3& x = sim.positions()[i];
+    const double r = sim.radius()[i] - 1e-4;
+    EXPECT_LT(std::hypot(x.x(), x.z() - c.drum_radius), c.drum_radius - r);
+    EXPECT_GT(x.y(), r);
+    EXPECT_LT(x.y(), c.drum_thickness - r);
   }
 }
 

@@ -67,6 +67,8 @@ TEST(TargetFill, TargetInAJumpKeepsTheCloserBed) {
 // 392 grains go in, in 35 batches).
 TEST(PourAndSettleSlow, ATrickleUpToTheTopIsRefusedAsOverfull) {
   SimConfig c;
+  c.fill = FillMethod::lattice;  // the edge case is the lattice fill's
+  c.light.diameter_spread = c.heavy.diameter_spread = 0.0;
   c.skin = 0.0004;
   c.drum_radius = 0.02;
   c.settle_max_time = 0.05;
@@ -86,6 +88,22 @@ TEST(PourAndSettleSlow, ATrickleUpToTheTopIsRefusedAsOverfull) {
   const FillReport report = pour_and_settle(fits, {});
   EXPECT_EQ(fits.size(), 360u);
   EXPECT_LE(report.batches, 10);
+}
+
+// The random pour packs the same small drum more densely than the lattice
+// (392 grains in 14 batches), but a count beyond its capacity is refused too.
+TEST(PourAndSettleSlow, ARandomPourBeyondTheDrumsCapacityIsRefused) {
+  SimConfig c;
+  c.drum_radius = 0.02;
+  c.settle_max_time = 0.05;
+  c.light.count = c.heavy.count = 225;  // a packing of 0.60 over the whole drum
+  Simulation full(c, 1);
+  try {
+    pour_and_settle(full);
+    ADD_FAILURE() << "225 + 225 grains poured into the drum";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot fit"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -186,6 +187,32 @@ TEST(Checkpoint, GrainOrderAndSortedStepRoundTrip) {
   const DynamicState back = read_checkpoint_state(path);
   EXPECT_EQ(back.order, state.order);
   EXPECT_EQ(back.sorted_step, 1234);
+  std::filesystem::remove(path);
+}
+
+// Each grain's radius survives a checkpoint file, and a restored simulation
+// has grains of those radii and the masses that go with them.
+TEST(Checkpoint, GrainRadiiRoundTrip) {
+  const std::string path = temp_path("radii.h5");
+  SimConfig c = two_grains();
+  c.light.count = 2;
+  c.heavy.count = 0;
+  c.light.diameter_spread = 0.2;
+  Simulation s(c);
+  s.add_grains(kLight, {Vec3(-0.01, 0.01, 0.01), Vec3(0.01, 0.01, 0.01)}, {0.0017, 0.0023});
+  const Averages av(c);
+  { TrajectoryWriter w(path, s, true); }
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    write_checkpoint_slot(f, 0, s.save(), av, OutputMark{0, 0}, {});
+  }
+  const DynamicState back = read_checkpoint_state(path);
+  EXPECT_EQ(back.radius, (std::vector<double>{0.0017, 0.0023}));
+  Simulation t(c);
+  t.restore(back);
+  EXPECT_EQ(t.radius(), s.radius());
+  EXPECT_EQ(t.mass(), s.mass());
+  EXPECT_NEAR(t.mass()[1] / t.mass()[0], std::pow(23.0 / 17.0, 3), 1e-12);
   std::filesystem::remove(path);
 }
 
