@@ -2,7 +2,9 @@
 # LIGGGHTS text dumps (plain or gzip), streaming one frame at a time, and
 # pure measures on the frames: mass centres, local flow rates Q_z,j and Q̄
 # (frame and stroboscopic estimates), wall-force maps, segregation indices,
-# measured filling, and the pattern classifier.
+# measured filling, the order of the bed (layering across the gap, q6
+# crystalline fraction) and its lateral segregation, and the pattern
+# classifier.
 find_package(Threads REQUIRED)  # line_reader: decompression in its own thread
 add_library(drumseg_analysis
   drum_description.cpp
@@ -18,6 +20,9 @@ add_library(drumseg_analysis
   period_mean.cpp
   blocking.cpp
   segregation.cpp
+  gap_layering.cpp
+  bond_order.cpp
+  bed_structure.cpp
   wall_forces.cpp
   wall_drive_measure.cpp
   classify.cpp

@@ -92,6 +92,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   if (run.flow_drum) r.in_situ_drum = in_situ_flow_rate(*run.flow_drum, r.t_from, o.blocks);
   r.legacy_in_situ = run.legacy_in_situ;
 
+  BedStructureAverage structure(o.structure, drum.radius, drum.thickness, r.t_to);
   FlowRateAverage lab_avg(regions.count), drum_avg(regions.count);
   StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
   PeriodMeanFlowRate period_mean(regions, drum.frequency);
@@ -128,6 +129,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
       const long inside_drum = local_flow_rates(regions, FlowEstimator::eulerian_drum, fr, q_drum);
       drum_avg.add(q_drum, inside_drum, fr.time);
       strobe.add(fr);
+      structure.add(fr, grains);
       period_mean.add(fr, std::accumulate(q.begin(), q.end(), 0.0), std::accumulate(q_drum.begin(), q_drum.end(), 0.0));
       const double cs[4] = {c.z_heavy, c.z_light, c.x_heavy, c.x_light};
       for (int k = 0; k < 4; ++k) sum_c[k] += cs[k];
@@ -164,6 +166,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   int cycle = 0;
   if (r.window_frames > 1 && window_last > window_first)
     cycle = frames_per_cycle((window_last - window_first) / static_cast<double>(r.window_frames - 1), drum.frequency);
+  r.structure = structure.result(o.blocks, std::max(cycle, 1));
   r.frames_lab = lab_avg.result(o.blocks, std::max(cycle, 1));
   r.frames_drum = drum_avg.result(o.blocks, std::max(cycle, 1));
   r.transport = strobe.result(o.blocks);
@@ -348,6 +351,7 @@ RunRecord AnalysisResult::record() const {
   s.verdict = verdict;
   s.indices = indices;
   s.centres = centres;
+  s.structure = structure;
   if (this->drive && wall_map) s.wall_friction = WallFrictionProfile{wall_map_source, wall_map->periods(), *this->drive};
   if (const WallDriveMeasure* m = used_wall_drive(*this)) {
     s.grain_drive = *m;
@@ -387,7 +391,7 @@ nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   nlohmann::ordered_json j;
   for (const char* key : {"file", "pattern", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
                           "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "convection",
-                          "column_speed_m_s", "indices", "theory", "measured_direction", "verdict", "flow", "time_s",
+                          "column_speed_m_s", "indices", "bed_structure", "theory", "measured_direction", "verdict", "flow", "time_s",
                           "wall_drive_per_grain"})
     if (full.contains(key)) j[key] = full.at(key);
   return j;

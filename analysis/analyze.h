@@ -15,7 +15,10 @@
 // names its patterns by the roll); N_c for an in-situ estimate is the
 // frames' mean box count. A format-1 file's single mixed-frame in-situ flow
 // rate is ignored (legacy_in_situ) and its Eulerian estimates come from the
-// frames.//
+// frames. The window's frames also give the bed's order and sideways
+// segregation (bed_structure.h: layering across the gap, q6 crystalline
+// fraction on up to structure.bond_order_frames of them, I_x).
+//
 // Nominal Phi: the file's case.nominal_Phi when a drumseg file has it, else
 // its case.target_Phi (a run filled to a target), else
 // nominal_filling_fraction() of the grain volume at AnalysisOptions::packing.
@@ -44,6 +47,7 @@
 #include <vector>
 
 #include "bed_measures.h"
+#include "bed_structure.h"
 #include "classify.h"
 #include "flow_rate.h"
 #include "frame.h"
@@ -94,6 +98,8 @@ struct AnalysisOptions {
   // 2400 grains over 8000 frames); a longer dump, and a drumseg file, are
   // read a second time.
   size_t frame_memory_bytes = size_t{1} << 30;
+  // Layering across the gap, bond order and I_x over the window (bed_structure.h).
+  BedStructureOptions structure;
 };
 
 // What the observer sees of each frame.
@@ -123,6 +129,7 @@ struct AnalysisResult {
   MassCentres centres{};        // window means
   SegregationIndices indices;   // window means
   MeasuredFilling filling{};    // window means (frames with a finite H_f)
+  BedStructure structure;       // order and sideways segregation, window means
   double nominal_Phi = 0;
   std::string nominal_Phi_source;  // "case.nominal_Phi", "case.target_Phi" (drumseg file) or "grain volume"
   // filling and the nominal Phi, as summary.json's and report.json's "filling".
@@ -212,8 +219,8 @@ nlohmann::ordered_json to_json(const AnalysisResult& r);
 // deciding numbers, as summary.json names them (file, pattern, reason,
 // Qbar, Qbar_std_error, Qbar_estimator, Qbar_source, Qbar_claim,
 // Qbar_block_time_s, Qbar_effective_samples, convection, column_speed_m_s,
-// indices, theory, measured_direction, verdict, flow, time_s and, when
-// measured, wall_drive_per_grain).
+// indices, bed_structure, theory, measured_direction, verdict, flow, time_s
+// and, when measured, wall_drive_per_grain).
 nlohmann::ordered_json classification_json(const AnalysisResult& r);
 
 }  // namespace drumseg::analysis

@@ -125,6 +125,70 @@ void from_json(const nlohmann::json& j, SegregationIndices& s) {
   s.eye_symmetry = number_or(j, "eye_symmetry", std::numeric_limits<double>::quiet_NaN());
 }
 
+void to_json(nlohmann::ordered_json& j, const BlockingError& e) {
+  j = {{"mean", json_number(e.mean)},
+       {"std_error", json_se(e.std_error)},
+       {"frames", e.samples},
+       {"block_length", e.block_length},
+       {"block_time_s", json_number(e.block_time)},
+       {"effective_samples", json_number(e.effective_samples)},
+       {"window_too_short", e.window_too_short}};
+}
+
+void from_json(const nlohmann::json& j, BlockingError& e) {
+  e = BlockingError{};
+  e.mean = number(j, "mean");
+  e.std_error = number(j, "std_error");
+  e.samples = integer(j, "frames");
+  e.block_length = integer(j, "block_length");
+  e.block_time = number(j, "block_time_s");
+  e.effective_samples = number(j, "effective_samples");
+  e.window_too_short = boolean(j, "window_too_short");
+}
+
+void to_json(nlohmann::ordered_json& j, const BedStructure& s) {
+  const BedStructureOptions& o = s.options;
+  j = {{"gap_layering_contrast", s.gap_layering_contrast},
+       {"mean_q6", s.mean_q6},
+       {"crystalline_fraction", s.crystalline_fraction},
+       {"lateral_segregation_index", s.lateral_segregation_index},
+       {"bond_order_grains", json_number(s.bond_order_grains)},
+       {"layering_bins", s.layering_bins},
+       {"settings",
+        {{"layering_margin_m", o.layering.margin},
+         {"layering_bin_width_m", o.layering.bin_width},
+         {"neighbour_cutoff_over_radii_sum", o.bond_order.cutoff},
+         {"solid_bond_threshold", o.bond_order.solid_bond_threshold},
+         {"min_solid_bonds", o.bond_order.min_solid_bonds},
+         {"wall_exclusion_diameters", o.bond_order.wall_exclusion},
+         {"bond_order_frames", o.bond_order_frames}}}};
+}
+
+void from_json(const nlohmann::json& j, BedStructure& s) {
+  s = BedStructure{};
+  s.gap_layering_contrast = field<BlockingError>(j, "gap_layering_contrast");
+  s.mean_q6 = field<BlockingError>(j, "mean_q6");
+  s.crystalline_fraction = field<BlockingError>(j, "crystalline_fraction");
+  s.lateral_segregation_index = field<BlockingError>(j, "lateral_segregation_index");
+  s.bond_order_grains = number(j, "bond_order_grains");
+  s.layering_bins = static_cast<int>(integer(j, "layering_bins"));
+  const auto read_settings = [&](const nlohmann::json& o) {
+    s.options.layering.margin = number(o, "layering_margin_m");
+    s.options.layering.bin_width = number(o, "layering_bin_width_m");
+    s.options.bond_order.cutoff = number(o, "neighbour_cutoff_over_radii_sum");
+    s.options.bond_order.solid_bond_threshold = number(o, "solid_bond_threshold");
+    s.options.bond_order.min_solid_bonds = static_cast<int>(integer(o, "min_solid_bonds"));
+    s.options.bond_order.wall_exclusion = number(o, "wall_exclusion_diameters");
+    s.options.bond_order_frames = static_cast<int>(integer(o, "bond_order_frames"));
+  };
+  if (!j.contains("settings")) throw FieldError("settings", "missing");
+  try {
+    read_settings(j.at("settings"));
+  } catch (const FieldError& e) {
+    throw e.within("settings");
+  }
+}
+
 const char* to_string(WindowSource w) {
   switch (w) {
     case WindowSource::given: return "given";
@@ -517,6 +581,7 @@ void to_json(nlohmann::ordered_json& j, const RunRecord& r) {
   j["legacy_in_situ_ignored"] = r.legacy_in_situ;
   j["indices"] = r.indices;
   j["mass_centres_m"] = r.centres;
+  if (r.structure) j["bed_structure"] = *r.structure;
   if (r.wall_friction) j["wall_friction"] = *r.wall_friction;
   if (r.grain_drive) {
     j["wall_drive_per_grain"] = *r.grain_drive;
@@ -592,6 +657,7 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   r.judge_flow();  // by today's rules, whatever the file says
   r.indices = field<SegregationIndices>(j, "indices");
   r.centres = field<MassCentres>(j, "mass_centres_m");
+  if (j.contains("bed_structure")) r.structure = field<BedStructure>(j, "bed_structure");
   if (j.contains("wall_friction")) {
     r.wall_friction = field<WallFrictionProfile>(j, "wall_friction");
   } else if (j.contains("wall_drive")) {  // an older report.json's name of the summed friction

@@ -18,6 +18,8 @@
 #include <vector>
 
 #include "bed_measures.h"
+#include "bed_structure.h"
+#include "blocking.h"
 #include "run_record.h"
 #include "segregation.h"
 #include "time_window.h"
@@ -118,6 +120,19 @@ void from_json(const nlohmann::json& j, SegregationIndices& s);
 // wall_grains}.
 void to_json(nlohmann::ordered_json& j, const Filling& f);
 void from_json(const nlohmann::json& j, Filling& f);
+
+// A per-frame measure's window mean (blocking.h) {mean, std_error, frames,
+// block_length, block_time_s, effective_samples, window_too_short}.
+void to_json(nlohmann::ordered_json& j, const BlockingError& e);
+void from_json(const nlohmann::json& j, BlockingError& e);
+// "bed_structure" (bed_structure.h) {gap_layering_contrast, mean_q6,
+// crystalline_fraction, lateral_segregation_index (each a window mean),
+// bond_order_grains, layering_bins, settings {layering_margin_m,
+// layering_bin_width_m, neighbour_cutoff_over_radii_sum,
+// solid_bond_threshold, min_solid_bonds, wall_exclusion_diameters,
+// bond_order_frames}}.
+void to_json(nlohmann::ordered_json& j, const BedStructure& s);
+void from_json(const nlohmann::json& j, BedStructure& s);
 
 // "time_s" {first, last, from, to, window_source}; window_source absent or
 // empty: none (an older report.json), another unknown word refused.

@@ -11,7 +11,9 @@
 //   Qbar_std_error, Qbar_plus, Qbar_minus, Qbar_estimator, Qbar_source,
 //   Qbar_block_time_s, Qbar_effective_samples, Qbar_window_too_short,
 //   measured_direction, verdict, flow {estimator name: FlowEntry},
-//   legacy_in_situ_ignored, indices, mass_centres_m,
+//   legacy_in_situ_ignored, indices, mass_centres_m, bed_structure (the
+//   layering, bond order and lateral segregation of the window; absent in
+//   an older report.json),
 //   wall_friction (the summed-friction profile of the wall-force map) and
 //   wall_drive_per_grain (the measured drive per wall grain beside Eq. 4's
 //   terms, and its verdict).
@@ -22,6 +24,7 @@
 #include <vector>
 
 #include "bed_measures.h"
+#include "bed_structure.h"
 #include "classify.h"
 #include "flow_rate.h"
 #include "open_trajectory.h"
@@ -91,6 +94,7 @@ struct RunRecord {
   Verdict verdict = Verdict::no_convection_measured;
   SegregationIndices indices;
   MassCentres centres{};
+  std::optional<BedStructure> structure;
   std::optional<WallFrictionProfile> wall_friction;
   std::optional<WallDriveMeasure> grain_drive;  // the one analyze used
   DriveVerdict grain_drive_verdict = DriveVerdict::undecided;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/analyze.h"
+#include "analysis/bed_structure.h"
 #include "analysis/blocking.h"
 #include "analysis/option_table.h"
 #include "analysis/options.h"
@@ -60,7 +61,8 @@ PYBIND11_MODULE(drumseg, m) {
       "theory.table, theory.zero_crossings: the closed forms (as `drumseg theory --json`);\n"
       "open(path): the frames of a trajectory; analyze(path): summary.json's content;\n"
       "classify(path): the pattern and its deciding numbers (as `drumseg classify --json`);\n"
-      "blocking_error(series): drumseg's standard error of a correlated mean; flow_boxes: the Q_z,j grid.";
+      "blocking_error(series): drumseg's standard error of a correlated mean; flow_boxes: the Q_z,j grid;\n"
+      "bed_structure(x, y, z, radius, species): one frame's layering, q6 crystalline fraction and I_x.";
   m.attr("__version__") = kVersion;
   m.attr("LIGHT") = static_cast<int>(sim::kLight);  // the species ids of Frame.species (sim/species.h)
   m.attr("HEAVY") = static_cast<int>(sim::kHeavy);
@@ -115,6 +117,48 @@ PYBIND11_MODULE(drumseg, m) {
       "(inf below 2 samples), window_too_short (no plateau: no significance claim), samples, block_length,\n"
       "block_time (block_length x spacing [s]), blocks, effective_samples. Raises ValueError for\n"
       "min_blocks < 2, base_block < 1 or spacing <= 0.");
+  {
+    const analysis::GapLayeringOptions layering;
+    const analysis::BondOrderOptions bonds;
+    const analysis::DrumDescription drum;
+    const auto v = [](double x) { return analysis::number_text(x); };
+    static const std::string doc =
+        "bed_structure(x, y, z, radius, species, drum_radius=" + v(drum.radius) + ", thickness=" +
+        v(drum.thickness) + ", *, margin=" + v(layering.margin) + ", bin_width=" + v(layering.bin_width) +
+        ", cutoff=" + v(bonds.cutoff) + ", solid_bond_threshold=" + v(bonds.solid_bond_threshold) +
+        ", min_solid_bonds=" + std::to_string(bonds.min_solid_bonds) + ", wall_exclusion=" +
+        v(bonds.wall_exclusion) +
+        ") -> dict:\n"
+        "one frame's order and sideways segregation (analysis/bed_structure.h), drum frame, SI (a Frame's x, y,\n"
+        "z, radius, species): gap_layering_contrast (std/mean of the centres' y profile between the margins),\n"
+        "layering_bins, mean_q6 and crystalline_fraction (grains away from the walls; solid-like bonds\n"
+        "d6 > solid_bond_threshold, at least min_solid_bonds of them), bond_order_grains (those counted) and\n"
+        "lateral_segregation_index (x_heavy - x_light) / R. Raises ValueError for bad values.";
+    m.def(
+        "bed_structure",
+        [](const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z,
+           const std::vector<double>& radius, const std::vector<int>& species, double drum_radius, double thickness,
+           double margin, double bin_width, double cutoff, double solid_bond_threshold, int min_solid_bonds,
+           double wall_exclusion) {
+          const analysis::GapLayeringOptions lo{margin, bin_width};
+          const analysis::BondOrderOptions bo{cutoff, solid_bond_threshold, min_solid_bonds, wall_exclusion};
+          py::dict d;
+          d["gap_layering_contrast"] = analysis::gap_layering_contrast(y, thickness, lo);
+          d["layering_bins"] = analysis::gap_layering_bins(thickness, lo);
+          const analysis::BondOrder b = analysis::bond_order(x, y, z, radius, drum_radius, thickness, bo);
+          d["mean_q6"] = b.mean_q6;
+          d["crystalline_fraction"] = b.crystalline_fraction;
+          d["bond_order_grains"] = b.grains;
+          d["lateral_segregation_index"] = analysis::lateral_segregation_index(species, x, drum_radius);
+          return d;
+        },
+        py::arg("x"), py::arg("y"), py::arg("z"), py::arg("radius"), py::arg("species"),
+        py::arg("drum_radius") = drum.radius, py::arg("thickness") = drum.thickness, py::kw_only(),
+        py::arg("margin") = layering.margin, py::arg("bin_width") = layering.bin_width,
+        py::arg("cutoff") = bonds.cutoff, py::arg("solid_bond_threshold") = bonds.solid_bond_threshold,
+        py::arg("min_solid_bonds") = bonds.min_solid_bonds, py::arg("wall_exclusion") = bonds.wall_exclusion,
+        doc.c_str());
+  }
   {
     const analysis::FlowRegions boxes;
     py::dict d;

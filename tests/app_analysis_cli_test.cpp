@@ -1,7 +1,8 @@
 // End-to-end tests of `drumseg analyze` and `drumseg classify`: runs the
 // built executable (DRUMSEG_EXE) on synthetic files and checks exit codes,
 // the files written, summary.json, --force, the JSON array of classify,
-// --flow, and the one-line errors for bad input.
+// --flow, the bed's order and lateral segregation, and the one-line errors
+// for bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -115,7 +116,15 @@ TEST_F(AnalysisCli, ClassifyJsonArrayForBothFormats) {
     EXPECT_TRUE(e["indices"].contains("vertical"));
     EXPECT_TRUE(e["indices"].contains("radial"));
     EXPECT_TRUE(e["indices"].contains("eyes"));
+    // Random centres, mirror-symmetric eyes: no crystal, no side taken.
+    const auto& s = e.at("bed_structure");
+    EXPECT_LT(std::abs(s["lateral_segregation_index"]["mean"].get<double>()), 0.1) << s.dump();
+    EXPECT_LT(s["crystalline_fraction"]["mean"].get<double>(), 0.1) << s.dump();
+    EXPECT_LT(s["gap_layering_contrast"]["mean"].get<double>(), 0.8) << s.dump();
+    EXPECT_GT(s["mean_q6"]["frames"].get<long>(), 1);
   }
+  EXPECT_NEAR(j[0]["bed_structure"]["lateral_segregation_index"]["mean"].get<double>(),
+              j[1]["bed_structure"]["lateral_segregation_index"]["mean"].get<double>(), 1e-5);
   EXPECT_EQ(j[0]["file"], "ccw.h5");
   EXPECT_EQ(j[1]["file"], "ccw.dump.gz");
   // The two formats agree (float32 in HDF5, 9 digits in the dump).

@@ -127,3 +127,27 @@ def test_period_mean_eulerian_needs_frames_spanning_whole_periods(tmp_path):
     write_dump(path, frames=30, period=0.01)
     pm = drumseg.analyze(path, frame="drum", from_=0.0)["flow"]["period-mean-eulerian"]
     assert pm["frames_per_cycle"] == 5 and pm["samples"] == 5 and "unavailable" not in pm
+
+
+def test_bed_structure_of_a_layered_frame_with_known_species_means():
+    # 4 planes inside the margins (5.2, 8.4, 11.6, 14.8 mm), 2 in them: 4 of 52 bins.
+    y = np.repeat(0.002 + 0.0032 * np.arange(6), 50)
+    x = np.tile(np.linspace(-0.02, 0.02, 50), 6)
+    z = np.full_like(y, 0.03)
+    species = np.where(np.arange(len(y)) % 2 == 0, drumseg.HEAVY, drumseg.LIGHT)
+    x = np.where(species == drumseg.HEAVY, x + 0.005, x)
+    s = drumseg.bed_structure(x, y, z, np.full_like(y, 0.002), species)
+    assert s["layering_bins"] == 52
+    assert s["gap_layering_contrast"] == pytest.approx(np.sqrt(52 / 4 - 1), abs=1e-12)
+    expected = (x[species == drumseg.HEAVY].mean() - x[species == drumseg.LIGHT].mean()) / 0.05
+    assert s["lateral_segregation_index"] == pytest.approx(expected, abs=1e-15)
+    assert 0 <= s["crystalline_fraction"] <= 1
+    with pytest.raises(ValueError):
+        drumseg.bed_structure(x, y, z, np.full_like(y, 0.002), species, bin_width=0)
+
+
+def test_analyze_reports_the_bed_structure(h5_path):
+    s = drumseg.analyze(h5_path)["bed_structure"]
+    for key in ("gap_layering_contrast", "mean_q6", "crystalline_fraction", "lateral_segregation_index"):
+        assert s[key]["frames"] >= 1
+    assert s["settings"]["min_solid_bonds"] == 7
