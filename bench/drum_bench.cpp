@@ -27,6 +27,10 @@
 //                                            means over steps S to the end, from a run of its own)
 //                          [--warm-up W] (W steps from the settled state first, once, untimed:
 //                                            the timed runs and the counts start from there)
+//                          [--spread S] (the same workload poured at random with diameters
+//                                            uniform in d (1 +- S); state <workload>-spread<S>.state.
+//                                            Default 0: the named workloads' monodisperse
+//                                            lattice fill, as the peers' decks were made from)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -73,6 +77,8 @@ SimConfig workload_config(const Workload& w) {
   c.restitution = 0.9;
   c.friction = 0.28;
   c.dt = 1e-5;
+  c.fill = FillMethod::lattice;
+  c.light.diameter_spread = c.heavy.diameter_spread = 0.0;
   return c;
 }
 
@@ -100,8 +106,10 @@ double cpu_seconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// 02 adds the inner grain order and its step; an 01 file has neither (the identity).
-constexpr char kMagic[8] = {'d', 'r', 'u', 'm', 's', 't', '0', '2'};
+// 03 adds each grain's radius; 02 the inner grain order and its step; an
+// 01 file has neither (the identity).
+constexpr char kMagic[8] = {'d', 'r', 'u', 'm', 's', 't', '0', '3'};
+constexpr char kMagic02[8] = {'d', 'r', 'u', 'm', 's', 't', '0', '2'};
 constexpr char kMagic01[8] = {'d', 'r', 'u', 'm', 's', 't', '0', '1'};
 
 void save_state(const std::string& path, const DynamicState& s) {
@@ -116,6 +124,7 @@ void save_state(const std::string& path, const DynamicState& s) {
   put(o, s.neighbors.offset), put(o, s.neighbors.partner), put(o, s.neighbors.spring), put(o, s.neighbors.x_ref);
   put(o, s.order);
   o.write(reinterpret_cast<const char*>(&s.sorted_step), sizeof s.sorted_step);
+  put(o, s.radius);
   if (!o) throw std::runtime_error("cannot write " + path);
 }
 
@@ -125,8 +134,8 @@ bool load_state(const std::string& path, DynamicState& s) {
   char magic[8];
   in.read(magic, sizeof magic);
   if (!in) return false;
-  const bool v01 = !std::memcmp(magic, kMagic01, sizeof magic);
-  if (!v01 && std::memcmp(magic, kMagic, sizeof magic)) return false;
+  const bool v01 = !std::memcmp(magic, kMagic01, sizeof magic), v02 = !std::memcmp(magic, kMagic02, sizeof magic);
+  if (!v01 && !v02 && std::memcmp(magic, kMagic, sizeof magic)) return false;
   in.read(reinterpret_cast<char*>(&s.step), sizeof s.step);
   in.read(reinterpret_cast<char*>(&s.time), sizeof s.time);
   char vib = 0;
@@ -139,6 +148,7 @@ bool load_state(const std::string& path, DynamicState& s) {
     get(in, s.order);
     in.read(reinterpret_cast<char*>(&s.sorted_step), sizeof s.sorted_step);
   }
+  if (!v01 && !v02) get(in, s.radius);
   return static_cast<bool>(in);
 }
 
@@ -153,6 +163,7 @@ DynamicState shuffled(const DynamicState& s, int seed) {
     const int k = to[i];
     t.species[k] = s.species[i], t.x[k] = s.x[i], t.v[k] = s.v[i], t.w[k] = s.w[i];
     t.f[k] = s.f[i], t.torque[k] = s.torque[i];
+    if (!s.radius.empty()) t.radius[k] = s.radius[i];
     for (int m = 0; m < 3; ++m) t.wall_spring[3 * k + m] = s.wall_spring[3 * i + m];
   }
   t.neighbors = NeighborList::renumbered(s.neighbors, to);
@@ -192,7 +203,7 @@ PairCounts pair_counts(const SimConfig& c, int threads, long sort_interval, cons
 
 int main(int argc, char** argv) try {
   std::string workload = "drum-2400", state_path;
-  double sim_time = 0.5, skin = -1.0;
+  double sim_time = 0.5, skin = -1.0, spread = 0.0;
   long steps = -1, sort_interval = -1;
   int shuffle_seed = 0;
   long steps_per_run = 0, count_from = -1, warm_up = 0;
@@ -201,7 +212,7 @@ int main(int argc, char** argv) try {
   const char* usage =
       "usage: drum_bench [--workload drum-1200|drum-2400|drum-5k|drum-10k|drum-20k] [--time S | --steps N] "
       "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED] "
-      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS]\n";
+      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS] [--spread S]\n";
   for (int i = 1; i < argc; i += 2) {
     // A lone or unknown word (--help) prints the usage; it never starts a run.
     const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
@@ -220,6 +231,7 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--steps-per-run")) steps_per_run = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--count-pairs-from")) count_from = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--warm-up")) warm_up = std::stol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--spread")) spread = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) {
       thread_counts.clear();
       std::stringstream s(argv[i + 1]);
@@ -241,8 +253,17 @@ int main(int argc, char** argv) try {
     return 2;
   }
   SimConfig c = workload_config(*w);
+  std::string state_name = workload;
+  if (spread != 0.0) {
+    c.fill = FillMethod::pour;
+    c.light.diameter_spread = c.heavy.diameter_spread = spread;
+    validate(c);  // names the key and its range
+    std::ostringstream name;
+    name << workload << "-spread" << spread;
+    state_name = name.str();
+  }
   if (state_path.empty())
-    state_path = (std::filesystem::canonical("/proc/self/exe").parent_path() / (workload + ".state")).string();
+    state_path = (std::filesystem::canonical("/proc/self/exe").parent_path() / (state_name + ".state")).string();
 
   DynamicState start;
   if (load_state(state_path, start) && static_cast<int>(start.x.size()) == c.total_grains()) {
@@ -273,7 +294,7 @@ int main(int argc, char** argv) try {
     std::printf("warmed up: %ld steps\n", warm_up);
   }
   std::ostringstream json;
-  json << "{\"workload\": \"" << w->name << "\", \"grains\": " << start.x.size() << ", \"warm_up\": " << warm_up
+  json << "{\"workload\": \"" << w->name << "\", \"spread\": " << spread << ", \"grains\": " << start.x.size() << ", \"warm_up\": " << warm_up
        << ", \"steps\": " << steps
        << ", \"steps_per_run\": " << (steps_per_run > 0 ? steps_per_run : steps);
   for (int threads : thread_counts) {

@@ -23,6 +23,7 @@ target_link_libraries(drumseg_sim_data PUBLIC Eigen3::Eigen Boost::program_optio
 add_library(drumseg_sim
   neighbor_list.cpp
   contact_batch.cpp
+  grain_store.cpp
   simulation.cpp
   initial_fill.cpp
   run.cpp

@@ -12,10 +12,6 @@
 namespace drumseg::sim {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double sphere_mass(double density, double r) { return density * 4.0 / 3.0 * std::numbers::pi * r * r * r; }
-
 Box drum_box(const SimConfig& c) {
   return {Vec3(-c.drum_radius, 0.0, 0.0), Vec3(c.drum_radius, c.drum_thickness, 2.0 * c.drum_radius)};
 }
@@ -45,19 +41,6 @@ Simulation::Simulation(const SimConfig& config, int threads)
   }
 }
 
-void Simulation::append_grain(int s, double r) {
-  const double m = sphere_mass(species_density_[s], r);
-  order_.push_back(size());
-  slot_.push_back(size());
-  species_.push_back(s);
-  radius_.push_back(r);
-  mass_.push_back(m);
-  inv_mass_.push_back(1.0 / m);
-  inv_inertia_.push_back(1.0 / (0.4 * m * r * r));
-  wall_fn_.push_back(0.0);
-  wall_ftau_.push_back(0.0);
-}
-
 void Simulation::add_grains(Species s, const std::vector<Vec3>& positions, const std::vector<double>& radii,
                             const std::vector<Vec3>& velocities) {
   if ((!radii.empty() && radii.size() != positions.size()) ||
@@ -69,13 +52,10 @@ void Simulation::add_grains(Species s, const std::vector<Vec3>& positions, const
     if (!(r > 0.0 && r <= largest * (1.0 + 1e-12)))
       throw std::invalid_argument("add_grains: radius " + std::to_string(r) + " m is out of range; allowed: (0, " +
                                   std::to_string(largest) + "] (the largest diameter the config allows / 2)");
-    append_grain(s, r);
-    x_.push_back(positions[k]);
-    v_.push_back(velocities.empty() ? Vec3::Zero() : velocities[k]);
-    w_.push_back(Vec3::Zero());
-    f_.push_back(Vec3::Zero());
-    torque_.push_back(Vec3::Zero());
-    for (int m = 0; m < kWallCount; ++m) wall_spring_.push_back(Vec3::Zero());
+    order_.push_back(size());
+    slot_.push_back(size());
+    g_.append(s, r, species_density_[s], positions[k], velocities.empty() ? Vec3::Zero() : velocities[k],
+              Vec3::Zero());
   }
   evaluate_at_rest();
 }
@@ -160,19 +140,19 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
 #pragma omp for schedule(static) nowait
     for (int i = 0; i < n; ++i) {
       if (in_step) {
-        v_[i] += half * inv_mass_[i] * f_[i];
-        w_[i] += half * inv_inertia_[i] * torque_[i];
-        x_[i] += dt * v_[i];
+        g_.v[i] += half * g_.inv_mass[i] * g_.f[i];
+        g_.w[i] += half * g_.inv_inertia[i] * g_.torque[i];
+        g_.x[i] += dt * g_.v[i];
       }
-      if (listed) move2 = std::max(move2, (x_[i] - x_ref[i]).squaredNorm());
-      f_[i] = Vec3(0.0, 0.0, mass_[i] * gz);
-      torque_[i].setZero();
-      wall_fn_[i] = wall_ftau_[i] = 0.0;
-      if (drum_.touches_wall(x_[i], radius_[i])) {
+      if (listed) move2 = std::max(move2, (g_.x[i] - x_ref[i]).squaredNorm());
+      g_.f[i] = Vec3(0.0, 0.0, g_.mass[i] * gz);
+      g_.torque[i].setZero();
+      g_.wall_fn[i] = g_.wall_ftau[i] = 0.0;
+      if (drum_.touches_wall(g_.x[i], g_.radius[i])) {
         gather_wall_contacts(i, walls, in_step);
         if (walls.full()) add_wall_forces(walls, in_step);
       } else if (in_step) {  // most grains: no square root
-        for (int k = 0; k < kWallCount; ++k) wall_spring_[3 * i + k].setZero();
+        for (int k = 0; k < kWallCount; ++k) g_.wall_spring[3 * i + k].setZero();
       }
     }
     add_wall_forces(walls, in_step);
@@ -189,7 +169,7 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
       const bool due = step_ - sorted_step_ >= sort_interval_ || step_ < sorted_step_;
       if (in_step && sort_interval_ > 0 && due) sort_grains();
     }
-    nlist_.build_in_team(x_, radius_, slabs);
+    nlist_.build_in_team(g_.x, g_.radius, slabs);
   }
 
   // Slabs of one colour (parity) touch disjoint grains (neighbor_list.h).
@@ -200,8 +180,8 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
   if (in_step) {  // second half kick of velocity Verlet
 #pragma omp for schedule(static) nowait
     for (int i = 0; i < n; ++i) {
-      v_[i] += half * inv_mass_[i] * f_[i];
-      w_[i] += half * inv_inertia_[i] * torque_[i];
+      g_.v[i] += half * g_.inv_mass[i] * g_.f[i];
+      g_.w[i] += half * g_.inv_inertia[i] * g_.torque[i];
     }
   }
 }
@@ -217,16 +197,16 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
 // list has more entries than it remembers (drum-20k in bench/README.md).
 // The second loop gathers the touching pairs.
 void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
-  const Vec3 *x = x_.data(), *v = v_.data(), *w = w_.data();
-  const double *radius = radius_.data(), *mass = mass_.data(), *inv_inertia = inv_inertia_.data();
-  const int* species = species_.data();
+  const Vec3 *x = g_.x.data(), *v = g_.v.data(), *w = g_.w.data();
+  const double *radius = g_.radius.data(), *mass = g_.mass.data(), *inv_inertia = g_.inv_inertia.data();
+  const int* species = g_.species.data();
   const double mu_r = config_.rolling_friction;
   const int *offset = nlist_.offsets(), *partner = nlist_.partners(), *row_of = nlist_.rows_of();
   Vec3* springs = nlist_.springs();
   ContactBatch batch;
   auto flush = [&] {
     batch.evaluate(pair_.data(), advance ? config_.dt : 0.0);
-    Vec3 *f = f_.data(), *torque = torque_.data();
+    Vec3 *f = g_.f.data(), *torque = g_.torque.data();
     for (int q = 0; q < batch.count; ++q) {
       const int i = batch.i[q], j = batch.j[q];
       const Vec3 fq(batch.fx[q], batch.fy[q], batch.fz[q]), tq(batch.tx[q], batch.ty[q], batch.tz[q]);
@@ -287,20 +267,20 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
 }
 
 void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advance) {
-  const double r = radius_[i];
-  const Vec3 xi = x_[i];
+  const double r = g_.radius[i];
+  const Vec3 xi = g_.x[i];
   Vec3 nrm = Vec3::Zero();
   auto add = [&](int wall, double overlap) {
-    Vec3& spring = wall_spring_[3 * i + wall];
+    Vec3& spring = g_.wall_spring[3 * i + wall];
     if (overlap <= 0.0) {
       if (advance) spring.setZero();
       return;
     }
-    const Vec3 v_rel = v_[i] - r * w_[i].cross(nrm);
+    const Vec3 v_rel = g_.v[i] - r * g_.w[i].cross(nrm);
     const int q = batch.count++;
-    batch.grain[q] = i, batch.wall[q] = wall, batch.pair[q] = (wall == kCylinder ? 0 : 2) + species_[i];
+    batch.grain[q] = i, batch.wall[q] = wall, batch.pair[q] = (wall == kCylinder ? 0 : 2) + g_.species[i];
     batch.nx[q] = nrm.x(), batch.ny[q] = nrm.y(), batch.nz[q] = nrm.z(), batch.overlap[q] = overlap;
-    batch.radius[q] = r, batch.mass[q] = mass_[i];
+    batch.radius[q] = r, batch.mass[q] = g_.mass[i];
     batch.vx[q] = v_rel.x(), batch.vy[q] = v_rel.y(), batch.vz[q] = v_rel.z();
     batch.sx[q] = spring.x(), batch.sy[q] = spring.y(), batch.sz[q] = spring.z();
   };
@@ -315,18 +295,18 @@ void Simulation::add_wall_forces(WallContactBatch& batch, bool advance) {
   for (int q = 0; q < batch.count; ++q) {
     const int i = batch.grain[q], wall = batch.wall[q];
     const Vec3 nrm(batch.nx[q], batch.ny[q], batch.nz[q]), ft(batch.tx[q], batch.ty[q], batch.tz[q]);
-    f_[i] += Vec3(batch.fx[q], batch.fy[q], batch.fz[q]);
-    torque_[i] -= radius_[i] * nrm.cross(ft);
+    g_.f[i] += Vec3(batch.fx[q], batch.fy[q], batch.fz[q]);
+    g_.torque[i] -= g_.radius[i] * nrm.cross(ft);
     if (mu_r > 0.0) {
-      const Triple m = rolling_torque({nrm.x(), nrm.y(), nrm.z()}, {w_[i].x(), w_[i].y(), w_[i].z()}, batch.fn[q],
-                                      radius_[i], mu_r, inv_inertia_[i], config_.dt);
-      torque_[i] += Vec3(m.x, m.y, m.z);
+      const Triple m = rolling_torque({nrm.x(), nrm.y(), nrm.z()}, {g_.w[i].x(), g_.w[i].y(), g_.w[i].z()}, batch.fn[q],
+                                      g_.radius[i], mu_r, g_.inv_inertia[i], config_.dt);
+      g_.torque[i] += Vec3(m.x, m.y, m.z);
     }
-    if (advance) wall_spring_[3 * i + wall] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
+    if (advance) g_.wall_spring[3 * i + wall] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
     if (wall == kCylinder && record_wall_) {
       // CCW tangent (cos theta, 0, sin theta) = (n_z, 0, -n_x) with n inward.
-      wall_fn_[i] = batch.fn[q];
-      wall_ftau_[i] = ft.x() * nrm.z() - ft.z() * nrm.x();
+      g_.wall_fn[i] = batch.fn[q];
+      g_.wall_ftau[i] = ft.x() * nrm.z() - ft.z() * nrm.x();
     }
   }
   batch.count = 0;
@@ -334,20 +314,13 @@ void Simulation::add_wall_forces(WallContactBatch& batch, bool advance) {
 
 void Simulation::sort_grains() {
   const int n = size();
-  const std::vector<int> from = nlist_.spatial_order(x_);  // new slot k takes old slot from[k]
+  const std::vector<int> from = nlist_.spatial_order(g_.x);  // new slot k takes old slot from[k]
   std::vector<int> to(n);                                  // old slot -> new slot
   for (int k = 0; k < n; ++k) to[from[k]] = k;
-  auto permute = [&](auto& a) {
-    auto old = a;
-    for (int k = 0; k < n; ++k) a[k] = old[from[k]];
-  };
-  permute(species_), permute(radius_), permute(mass_), permute(inv_mass_), permute(inv_inertia_);
-  permute(x_), permute(v_), permute(w_), permute(f_), permute(torque_), permute(wall_fn_), permute(wall_ftau_);
-  permute(order_);
+  g_.permute(from);
   {
-    const std::vector<Vec3> old = wall_spring_;
-    for (int k = 0; k < n; ++k)
-      for (int m = 0; m < kWallCount; ++m) wall_spring_[kWallCount * k + m] = old[kWallCount * from[k] + m];
+    const std::vector<int> old = order_;
+    for (int k = 0; k < n; ++k) order_[k] = old[from[k]];
   }
   renumbered_ = false;
   for (int k = 0; k < n; ++k) {
@@ -364,8 +337,8 @@ void Simulation::sort_grains() {
 std::vector<WallContact> Simulation::wall_contacts() const {
   std::vector<WallContact> out;
   for (const int i : slot_)  // in the grains' own order
-    if (wall_fn_[i] != 0.0 || wall_ftau_[i] != 0.0)
-      out.push_back({order_[i], drum_.wall_angle(x_[i]), wall_fn_[i], wall_ftau_[i]});
+    if (g_.wall_fn[i] != 0.0 || g_.wall_ftau[i] != 0.0)
+      out.push_back({order_[i], drum_.wall_angle(g_.x[i]), g_.wall_fn[i], g_.wall_ftau[i]});
   return out;
 }
 
@@ -373,20 +346,20 @@ std::vector<WallContact> Simulation::wall_contacts() const {
 double Simulation::kinetic_energy() const {
   double e = 0.0;
   for (const int i : slot_)
-    e += 0.5 * mass_[i] * v_[i].squaredNorm() + 0.5 / inv_inertia_[i] * w_[i].squaredNorm();
+    e += 0.5 * g_.mass[i] * g_.v[i].squaredNorm() + 0.5 / g_.inv_inertia[i] * g_.w[i].squaredNorm();
   return e;
 }
 
 double Simulation::rms_speed() const {
   if (size() == 0) return 0.0;
   double s = 0.0;
-  for (const int i : slot_) s += v_[i].squaredNorm();
+  for (const int i : slot_) s += g_.v[i].squaredNorm();
   return std::sqrt(s / size());
 }
 
 double Simulation::gravitational_energy() const {
   double e = 0.0;
-  for (const int i : slot_) e += mass_[i] * config_.g * x_[i].z();
+  for (const int i : slot_) e += g_.mass[i] * config_.g * g_.x[i].z();
   return e;
 }
 
@@ -398,14 +371,14 @@ double Simulation::elastic_energy() const {
   for (const int i : slot_) {
     for (int k = nlist_.row_begin(i); k < nlist_.row_end(i); ++k) {
       const int j = nlist_.partner(k);
-      const double d = radius_[i] + radius_[j] - (x_[i] - x_[j]).norm();
-      if (d > 0.0) e += hertz_energy(pair_[species_[i] * 2 + species_[j]], reduced(radius_[i], radius_[j]), d);
+      const double d = g_.radius[i] + g_.radius[j] - (g_.x[i] - g_.x[j]).norm();
+      if (d > 0.0) e += hertz_energy(pair_[g_.species[i] * 2 + g_.species[j]], reduced(g_.radius[i], g_.radius[j]), d);
     }
     Vec3 nrm;
-    const double rim = drum_.cylinder_overlap(x_[i], radius_[i], nrm);
-    if (rim > 0.0) e += hertz_energy(wall_[species_[i]], radius_[i], rim);
-    for (double d : {drum_.front_overlap(x_[i], radius_[i], nrm), drum_.back_overlap(x_[i], radius_[i], nrm)})
-      if (d > 0.0) e += hertz_energy(wall_[2 + species_[i]], radius_[i], d);
+    const double rim = drum_.cylinder_overlap(g_.x[i], g_.radius[i], nrm);
+    if (rim > 0.0) e += hertz_energy(wall_[g_.species[i]], g_.radius[i], rim);
+    for (double d : {drum_.front_overlap(g_.x[i], g_.radius[i], nrm), drum_.back_overlap(g_.x[i], g_.radius[i], nrm)})
+      if (d > 0.0) e += hertz_energy(wall_[2 + g_.species[i]], g_.radius[i], d);
   }
   return e;
 }
@@ -421,11 +394,11 @@ DynamicState Simulation::save() const {
   s.v = velocities();
   s.w = angular_velocities();
   s.f = forces();
-  s.torque = outside(torque_, out_torque_);
+  s.torque = outside(g_.torque, out_torque_);
   s.neighbors = nlist_.save();
-  s.wall_spring.resize(wall_spring_.size());
+  s.wall_spring.resize(g_.wall_spring.size());
   for (int k = 0; k < size(); ++k)
-    for (int m = 0; m < kWallCount; ++m) s.wall_spring[kWallCount * order_[k] + m] = wall_spring_[kWallCount * k + m];
+    for (int m = 0; m < kWallCount; ++m) s.wall_spring[kWallCount * order_[k] + m] = g_.wall_spring[kWallCount * k + m];
   if (renumbered_) {
     s.neighbors = NeighborList::renumbered(s.neighbors, order_);
     s.order = order_;
@@ -461,13 +434,10 @@ void Simulation::restore(const DynamicState& s) {
     if (!(r > 0.0 && r <= config_.largest_diameter() / 2.0 * (1.0 + 1e-12)))
       throw std::invalid_argument("checkpoint: a grain radius " + std::to_string(r) +
                                   " m is out of range; allowed: (0, the config's largest diameter / 2]");
-    append_grain(sp, r);
-    x_.push_back(s.x[g]);
-    v_.push_back(s.v[g]);
-    w_.push_back(s.w[g]);
-    f_.push_back(s.f[g]);
-    torque_.push_back(s.torque[g]);
-    for (int m = 0; m < kWallCount; ++m) wall_spring_.push_back(s.wall_spring[kWallCount * g + m]);
+    g_.append(sp, r, species_density_[sp], s.x[g], s.v[g], s.w[g]);
+    g_.f.back() = s.f[g];
+    g_.torque.back() = s.torque[g];
+    for (int m = 0; m < kWallCount; ++m) g_.wall_spring[kWallCount * k + m] = s.wall_spring[kWallCount * g + m];
   }
   step_ = s.step;
   time_ = s.time;

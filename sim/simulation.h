@@ -31,6 +31,7 @@
 #include "config.h"
 #include "contact.h"
 #include "drum.h"
+#include "grain_store.h"
 #include "neighbor_list.h"
 #include "species.h"
 #include "spin_barrier.h"
@@ -75,7 +76,7 @@ class Simulation {
   void run(long steps);  // `steps` steps, faster on threads than as many step()s
 
   const SimConfig& config() const { return config_; }
-  int size() const { return static_cast<int>(x_.size()); }
+  int size() const { return g_.size(); }
   long step_count() const { return step_; }
   double time() const { return time_; }
   bool vibrating() const { return vibrating_; }
@@ -86,13 +87,13 @@ class Simulation {
   // Per grain, in the order the grains were added. The references stay
   // valid, but their contents are those of the call's time: call again
   // after a step.
-  const std::vector<int>& species() const { return outside(species_, out_species_); }
-  const std::vector<double>& radius() const { return outside(radius_, out_radius_); }
-  const std::vector<double>& mass() const { return outside(mass_, out_mass_); }
-  const std::vector<Vec3>& positions() const { return outside(x_, out_x_); }
-  const std::vector<Vec3>& velocities() const { return outside(v_, out_v_); }  // drum frame
-  const std::vector<Vec3>& angular_velocities() const { return outside(w_, out_w_); }
-  const std::vector<Vec3>& forces() const { return outside(f_, out_f_); }
+  const std::vector<int>& species() const { return outside(g_.species, out_species_); }
+  const std::vector<double>& radius() const { return outside(g_.radius, out_radius_); }
+  const std::vector<double>& mass() const { return outside(g_.mass, out_mass_); }
+  const std::vector<Vec3>& positions() const { return outside(g_.x, out_x_); }
+  const std::vector<Vec3>& velocities() const { return outside(g_.v, out_v_); }  // drum frame
+  const std::vector<Vec3>& angular_velocities() const { return outside(g_.w, out_w_); }
+  const std::vector<Vec3>& forces() const { return outside(g_.f, out_f_); }
   // The list in the inner numbering (for counts and statistics).
   const NeighborList& neighbors() const { return nlist_; }
   // Steps between renumberings (0: never), and how many there were.
@@ -124,19 +125,13 @@ class Simulation {
   std::array<ContactMaterial, 4> pair_;  // [species_i * 2 + species_j]
   std::array<ContactMaterial, 4> wall_;  // [rim light, rim heavy, plate light, plate heavy]
   std::array<double, 2> species_radius_, species_density_;
-  // Appends one grain's per-grain entries (not its position or motion).
-  void append_grain(int species, double radius);
 
   long step_ = 0;
   double time_ = 0.0;
   bool vibrating_ = false;
   bool record_wall_ = false;
 
-  std::vector<int> species_;
-  std::vector<double> radius_, mass_, inv_mass_, inv_inertia_;
-  std::vector<Vec3> x_, v_, w_, f_, torque_;
-  std::vector<Vec3> wall_spring_;
-  std::vector<double> wall_fn_, wall_ftau_;
+  GrainStore g_;  // in the inner numbering
   NeighborList nlist_;
 
   // The inner numbering: slot k holds grain order_[k]; grain g is in slot slot_[g].
