@@ -39,6 +39,26 @@ std::string start_text(const RunSummary& r) {
          "; this run: t = " + sig(r.time.first, 4) + "–" + sig(r.time.last, 4) + " s";
 }
 
+// The model of the bed (keys absent: a run of the first model, config.h's
+// from_key_values) and, when the analysis measured it, its order and
+// sideways segregation: "bed: lattice fill, monodisperse, paper S_t; ...".
+std::string bed_text(const RunSummary& r) {
+  if (r.format != analysis::FileFormat::drumseg_hdf5) return "";
+  const std::string fill = parameter(r, "fill.method"), spread = parameter(r, "light.diameter_spread"),
+                    tangential = parameter(r, "contact.tangential");
+  const double s = spread.empty() ? 0.0 : std::stod(spread);
+  std::string t = "bed: " + (fill.empty() ? std::string("lattice") : fill) + " fill, " +
+                  (s > 0.0 ? "diameters ±" + sig(100.0 * s, 2) + " %" : std::string("monodisperse")) + ", " +
+                  (tangential.empty() ? std::string("paper") : tangential) + " S_t";
+  if (r.structure) {
+    const analysis::BedStructure& b = *r.structure;
+    t += "; layering across the gap " + sig(b.gap_layering_contrast.mean, 3) + " (random ≈ 0.7–1.0, six sharp layers > 1.4)"
+         ", crystalline fraction " + sig(b.crystalline_fraction.mean, 2) + ", I_x = " +
+         signed_num(b.lateral_segregation_index.mean) + " ± " + sig(b.lateral_segregation_index.std_error, 2);
+  }
+  return t;
+}
+
 }  // namespace
 
 std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
@@ -89,6 +109,7 @@ std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
       break;
   }
   p.start = start_text(r);
+  if (const std::string bed = bed_text(r); !bed.empty()) p.start += "; " + bed;
   return p;
 }
 

@@ -76,12 +76,32 @@ TEST(VerdictPanel, TheStartNamesTheStateAndItsTime) {
   r.time.last = 50.9332;
   EXPECT_EQ(panel_row(r, 3)->start,
             "continued from the state at t = 45.93 s of the run made by bash data/run_cases.sh (drumseg abc1234), "
-            "run C_target_s1; this run: t = 45.93–50.93 s");
+            "run C_target_s1; this run: t = 45.93–50.93 s; bed: lattice fill, monodisperse, paper S_t");
   r.parameters["state.run_duration"] = "155";
   EXPECT_NE(panel_row(r, 3)->start.find("run C_target_s1 (that run was still going: it is to reach 155 s)"),
             std::string::npos);
   r.parameters["state.run_duration"] = "45.9332";
   EXPECT_EQ(panel_row(r, 3)->start.find("still going"), std::string::npos);
+}
+
+// Which model made the bed: a run without the keys is of the first model
+// (lattice, monodisperse, the paper's S_t); the measured order follows.
+TEST(VerdictPanel, TheStartNamesTheBedsModelAndOrder) {
+  RunSummary r = run_at(0.87, "dumpling", Direction::none, Direction::cw, Verdict::no_convection_measured);
+  EXPECT_NE(panel_row(r, 3)->start.find("bed: lattice fill, monodisperse, paper S_t"), std::string::npos);
+  r.parameters["fill.method"] = "pour";
+  r.parameters["light.diameter_spread"] = "0.05";
+  r.parameters["contact.tangential"] = "mindlin";
+  drumseg::analysis::BedStructure b;
+  b.gap_layering_contrast.mean = 0.925;
+  b.crystalline_fraction.mean = 0.32;
+  b.lateral_segregation_index.mean = 0.0717;
+  b.lateral_segregation_index.std_error = 0.0055;
+  r.structure = b;
+  const std::string start = panel_row(r, 3)->start;
+  EXPECT_NE(start.find("bed: pour fill, diameters ±5 %, mindlin S_t; layering across the gap 0.925"), std::string::npos)
+      << start;
+  EXPECT_NE(start.find("crystalline fraction 0.32, I_x = +0.0717 ± 0.0055"), std::string::npos) << start;
 }
 
 TEST(VerdictPanel, SectionOrdersRowsByCaseAndSkipsOtherRuns) {
