@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <numbers>
 
 namespace drumseg::sim {
@@ -196,6 +197,8 @@ TEST(PourSlow, SeedsGiveIndependentBeds) {
       volume += 4.0 / 3.0 * kPi * std::pow(a.radius()[i], 3);
   }
   const double packing = volume / ((hi - lo) * 2 * half_w * (y1 - y0));
+  std::cout << "shared sites: poured " << poured << ", lattice " << lattice << "; packing of the poured bed " << packing
+            << "\n";
   EXPECT_GT(packing, 0.5);
   EXPECT_LT(packing, 0.66);
 }
