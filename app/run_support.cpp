@@ -1,5 +1,7 @@
 #include "run_support.h"
 
+#include "sim/number_text.h"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -87,6 +89,13 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
   };
   options.measure_phi = measured_phi;
   options.stop = &stop_requested();
+  if (config.dt_auto) {
+    const sim::TimeStepLimit limit = sim::max_time_step(config);
+    std::ostringstream s;
+    s << "run.dt = auto: " << sim::shortest_text(config.dt) << " s (the limit " << limit.dt_max << " s is set by the "
+      << (limit.tangential ? "tangential" : "normal") << " mode of a " << limit.what << " contact)";
+    progress.note(s.str());
+  }
   const sim::RunResult r = sim::run_case(config, options);
   progress.update(std::lround(r.time / config.dt), r.time, end_time, grains, true);
   progress.done();

@@ -12,6 +12,7 @@
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
+source "$top/data/first_model.sh"
 work="${1:-/tmp/drumseg-dcal}"
 out="$top/data/results/calibration"
 source "$top/data/case_ini.sh"
@@ -32,7 +33,7 @@ for c in "${cases[@]}"; do
       dm=$(/usr/bin/python3 -c "print($d/1000)")
       if [ ! -s "$run/summary.json" ]; then
         "$exe" simulate --quiet --force --light.count "$nl" --heavy.count "$nh" \
-          --light.diameter "$dm" --heavy.diameter "$dm" --run.seed "$seed" --run.duration 0 \
+          --light.diameter "$dm" --heavy.diameter "$dm" --run.seed "$seed" --run.duration 0 "${first_model[@]}" \
           --out "$run.h5" 2>"$run.err" || { echo "$letter,$phi,$nh,$nl,$d,$seed,,,\"$(tail -1 "$run.err" | tr -d '"')\"" >>"$csv"; continue; }
         rm -rf "$run"
         "$exe" analyze "$run.h5" --out "$run" >/dev/null 2>&1

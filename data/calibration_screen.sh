@@ -24,6 +24,7 @@ top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"  # DRUMSEG: a copy, so that rebuilds do not touch a running queue
 source "$top/data/queue.sh"
 source "$top/data/case_ini.sh"
+source "$top/data/first_model.sh"
 summarise=0
 [ "${1:-}" = --summarise ] && { summarise=1; shift; }
 work="${1:-/tmp/drumseg-screen}"
@@ -47,7 +48,7 @@ for s in "${sets[@]}"; do
       --light.diameter "$dm" --heavy.diameter "$dm" --contact.plate_friction "$pf" --contact.restitution "$e" \
       --light.youngs "$E" --heavy.youngs "$E" --wall.youngs "$E" --run.dt "$dt" --run.seed 1 --run.duration 20 \
       --output.frame_interval 0.05 --output.average_from 2 --output.wall_sample_interval 0 \
-      --output.checkpoint_interval 300 --threads 1
+      --output.checkpoint_interval 300 --threads 1 "${first_model[@]}"
   done
 done
 [ $summarise = 1 ] || exit 0

@@ -20,6 +20,7 @@
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
+source "$top/data/first_model.sh"
 work="${1:-/tmp/drumseg-science}"
 dest="$top/data/results/science"
 mkdir -p "$dest"
@@ -30,7 +31,7 @@ c="$work/cross"
 # The sweep table (every run complete: nothing is rerun).
 table() {
 "$exe" sweep --out "$work/sweep" --mu 0.1,0.28 --Phi 0.15,0.2,0.25,0.3,0.4,0.48,0.6,0.73,0.8,0.87,0.95 --duration 20 \
-  --average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1 --quiet |
+  --average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1 --quiet "${first_model[@]}" |
   tee "$dest/sweep_table.txt"
 cp "$work/sweep/sweep.json" "$dest/sweep.json"
 }

@@ -31,6 +31,7 @@ work="${1:-/tmp/drumseg-cases}"
 filter="${2:-.}"
 source "$top/data/queue.sh"
 source "$top/data/case_ini.sh"
+source "$top/data/first_model.sh"
 mkdir -p "$work"
 set_args=(); set_tag=""
 if [ -n "${SET:-}" ]; then
@@ -48,7 +49,7 @@ run() {
   [[ "$name" =~ $filter ]] || return 0
   local args=(--config "$top/data/cases/$case.ini" --case.name "$name" --run.seed "$seed" --run.duration "$duration"
               --output.frame_interval 0.05 --output.average_from 2 --output.wall_sample_interval 0
-              --output.checkpoint_interval 300 --threads 1 "${set_args[@]}")
+              --output.checkpoint_interval 300 --threads 1 "${set_args[@]}" "${first_model[@]}")
   if [ "$fill" = target ]; then
     local Phi
     Phi=$(ini_value "$top/data/cases/$case.ini" case.nominal_Phi)

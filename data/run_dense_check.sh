@@ -8,6 +8,7 @@
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
+source "$top/data/first_model.sh"
 work="${1:-/tmp/drumseg-science}"
 mkdir -p "$work/dense"
 f="$work/dense/dense048.h5"
@@ -15,6 +16,6 @@ f="$work/dense/dense048.h5"
 /usr/bin/python3 -c "import h5py, sys; sys.exit(0 if h5py.File('$f', 'r').attrs.get('complete', 0) == 1 else 1)" 2>/dev/null ||
   "$exe" simulate --case.name dense048 --light.count 604 --heavy.count 604 --run.seed 1 --contact.friction 0.28 \
     --run.duration 12 --output.average_from 5 --output.block_time 1 --output.frame_interval 0.0025 \
-    --output.wall_sample_interval 0 --threads 1 --out "$f" $r
+    --output.wall_sample_interval 0 --threads 1 "${first_model[@]}" --out "$f" $r
 mkdir -p "$top/data/results/science/transport"
 PYTHONPATH="$top/build/python" /usr/bin/python3 "$top/data/dense_phase_check.py" "$f" 5 "$top/data/results/science/transport/dense_phase.json"

@@ -13,6 +13,7 @@
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
+source "$top/data/first_model.sh"
 summarise=0
 [ "${1:-}" = --summarise ] && { summarise=1; shift; }
 work="${1:-/tmp/drumseg-fig10}"
@@ -21,7 +22,7 @@ declare -A phis=([0.28]="0.26,0.30,0.34,0.38,0.43,0.48,0.55,0.64,0.73,0.81,0.87,
 if [ $summarise = 0 ]; then
   for mu in ${2:-0.28 0.1}; do
     "$exe" sweep --out "$work/mu$mu" --mu "$mu" --Phi "${phis[$mu]}" --duration 20 --average-from 2 --jobs 1 \
-      --threads 1 --output.frame_interval 0.05 --output.wall_sample_interval 0 --output.checkpoint_interval 300
+      --threads 1 --output.frame_interval 0.05 --output.wall_sample_interval 0 --output.checkpoint_interval 300 "${first_model[@]}"
   done
   exit 0
 fi

@@ -14,7 +14,7 @@
 #
 #   bash data/run_pour.sh [WORKDIR] [FILTER]   (default /tmp/drumseg-pour)
 #
-# Then `bash data/summarise_pour.sh WORKDIR` writes data/results/pour/.
+# Then `/usr/bin/python3 data/pour_summary.py WORKDIR data/results/pour/pour.csv`.
 # Frames every 0.05 s (one per period), about 0.2 GB per run.
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"

@@ -20,9 +20,10 @@
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="$top/build/app/drumseg"
+source "$top/data/first_model.sh"
 work="${1:-/tmp/drumseg-science}"
 mkdir -p "$work/sweep" "$work/sens"
-common=(--average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1)
+common=(--average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1 "${first_model[@]}")
 sweep() { "$exe" sweep --out "$work/sweep" "${common[@]}" "$@"; }
 
 stream_a() {
@@ -33,9 +34,9 @@ stream_a() {
   [ -e "$work/sweep/phi095_mu028.h5" ] && r=--resume || r=
   "$exe" simulate --case.name phi095_mu028 --case.nominal_Phi 0.95 --light.count 1341 --heavy.count 1341 \
     --contact.friction 0.28 --run.duration 30 --output.average_from 2 --output.block_time 1 \
-    --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1 --out "$work/sweep/phi095_mu028.h5" $r
+    --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1 "${first_model[@]}" --out "$work/sweep/phi095_mu028.h5" $r
   local sens=(--case.target_Phi 0.3 --contact.friction 0.28 --run.duration 20 --output.average_from 2
-              --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1)
+              --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1 "${first_model[@]}")
   [ -e "$work/sens/E1e8.h5" ] && r=--resume || r=
   "$exe" simulate "${sens[@]}" --case.name phi030_mu028_E1e8 --light.youngs 1e8 --heavy.youngs 1e8 \
     --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/E1e8.h5" $r
@@ -43,7 +44,7 @@ stream_a() {
   "$exe" simulate "${sens[@]}" --case.name phi030_mu028_e08 --contact.restitution 0.8 --out "$work/sens/e08.h5" $r
   # The same two at Phi 0.48 (15 s), where the base run's Q̄ is significant.
   local s48=(--case.target_Phi 0.48 --contact.friction 0.28 --run.duration 15 --output.average_from 2
-             --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1)
+             --output.block_time 1 --output.frame_interval 0.02 --output.wall_sample_interval 0 --threads 1 "${first_model[@]}")
   [ -e "$work/sens/phi048_E1e8.h5" ] && r=--resume || r=
   "$exe" simulate "${s48[@]}" --case.name phi048_mu028_E1e8 --light.youngs 1e8 --heavy.youngs 1e8 \
     --wall.youngs 1e8 --run.dt 3.98e-6 --out "$work/sens/phi048_E1e8.h5" $r

@@ -8,6 +8,7 @@ namespace {
 bool describes_the_run_not_the_physics(const std::string& key) {
   static const std::set<std::string> kOf = {"case.name", "run.wall_seconds", "run.particle_steps_per_second",
                                             "run.loop_wall_seconds", "run.loop_particle_steps", "run.threads"};
+  if (key == "fill.method") return false;  // how the bed was made is physics; the other fill.* report how it went
   for (const char* prefix : {"fill.", "state.", "reader."})
     if (key.rfind(prefix, 0) == 0) return true;
   return kOf.count(key) > 0;

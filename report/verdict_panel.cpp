@@ -44,12 +44,22 @@ std::string start_text(const RunSummary& r) {
 // sideways segregation: "bed: lattice fill, monodisperse, paper S_t; ...".
 std::string bed_text(const RunSummary& r) {
   if (r.format != analysis::FileFormat::drumseg_hdf5) return "";
-  const std::string fill = parameter(r, "fill.method"), spread = parameter(r, "light.diameter_spread"),
-                    tangential = parameter(r, "contact.tangential");
-  const double s = spread.empty() ? 0.0 : std::stod(spread);
-  std::string t = "bed: " + (fill.empty() ? std::string("lattice") : fill) + " fill, " +
-                  (s > 0.0 ? "diameters ±" + sig(100.0 * s, 2) + " %" : std::string("monodisperse")) + ", " +
+  auto number = [&](const std::string& key, double absent) {
+    const std::string v = parameter(r, key);
+    return v.empty() ? absent : std::stod(v);
+  };
+  const std::string fill = parameter(r, "fill.method"), tangential = parameter(r, "contact.tangential");
+  const double sl = number("light.diameter_spread", 0.0), sh = number("heavy.diameter_spread", 0.0);
+  const auto percent = [](double s) { return "±" + sig(100.0 * s, 2) + " %"; };
+  const std::string sizes = sl == 0.0 && sh == 0.0 ? std::string("monodisperse")
+                            : sl == sh           ? "diameters " + percent(sl)
+                                                 : "diameters light " + percent(sl) + ", heavy " + percent(sh);
+  std::string t = "bed: " + (fill.empty() ? std::string("lattice") : fill) + " fill, " + sizes + ", " +
                   (tangential.empty() ? std::string("paper") : tangential) + " S_t";
+  if (const double mu_r = number("contact.rolling_friction", 0.0); mu_r > 0.0) t += ", rolling friction " + sig(mu_r, 3);
+  for (const auto& [key, what] : {std::pair<const char*, const char*>{"contact.wall_restitution", "rim"},
+                                  {"contact.plate_restitution", "plate"}})
+    if (const double e = number(key, -1.0); e >= 0.0) t += std::string(", ") + what + " restitution " + sig(e, 3);
   if (r.structure) {
     const analysis::BedStructure& b = *r.structure;
     t += "; layering across the gap " + sig(b.gap_layering_contrast.mean, 3) + " (random ≈ 0.7–1.0, six sharp layers > 1.4)"

@@ -27,6 +27,7 @@ std::string shortest_text(double v) {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kAutoTimeStep = -1.0;  // run.dt = auto until finish_options
 
 // One scalar key: where it lives in SimConfig and its allowed range.
 struct Field {
@@ -71,7 +72,7 @@ std::vector<Field> fields(SimConfig& c) {
       {"contact.plate_friction", "grain-plate friction coefficient (-1: same as the grain-rim friction)", &c.plate_friction, -1.0, 10.0, false},
       {"contact.limit_damping", "1: no attractive normal force at the end of a contact (F_n >= 0, LAMMPS' limit_damping); 0: Eq. 1 as printed", &c.limit_damping, 0, 1, false},
       {"contact.impact_speed", "impact speed [m/s] that dt must resolve with >= 20 steps", &c.impact_speed, 0.0, 100.0, true},
-      {"run.dt", "time step [s]", &c.dt, 0.0, 1.0, true},
+      {"run.dt", "time step [s], or auto: the largest the contacts allow (>= 20 steps per Hertz contact at contact.impact_speed, >= 10 per half period of its tangential mode, for every species and wall pair)", &c.dt, 0.0, 1.0, true},
       {"run.duration", "simulated time of vibration [s]", &c.duration, 0.0, 1e6, false},
       {"run.seed", "random seed of the initial fill", &c.seed, 0.0, 1.8e19, false},
       {"run.skin", "Verlet-list skin [m]", &c.skin, 0.0, 1.0, true},
@@ -139,6 +140,17 @@ const char* to_string(TangentialStiffness t) {
 }
 const char* to_string(FillMethod m) { return m == FillMethod::pour ? "pour" : "lattice"; }
 
+TangentialStiffness parse_tangential(const std::string& t) {
+  if (t == "paper") return TangentialStiffness::paper;
+  if (t == "mindlin") return TangentialStiffness::mindlin;
+  throw std::invalid_argument("contact.tangential = " + t + " is not allowed; allowed: paper, mindlin");
+}
+FillMethod parse_fill(const std::string& m) {
+  if (m == "pour") return FillMethod::pour;
+  if (m == "lattice") return FillMethod::lattice;
+  throw std::invalid_argument("fill.method = " + m + " is not allowed; allowed: pour, lattice");
+}
+
 }  // namespace
 
 double SimConfig::amplitude() const { return gamma * g / (omega() * omega()); }
@@ -151,6 +163,18 @@ double hertz_contact_time(const SpeciesConfig& s, const Material* wall, double v
   const double m_star = wall ? m : m / 2.0;
   const double e_star = effective_youngs(s.material, wall ? *wall : s.material);
   return 2.8683 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2);
+}
+
+double auto_time_step(const SimConfig& c) {
+  const double limit = max_time_step(c).dt_max;
+  const double unit = std::pow(10.0, std::floor(std::log10(limit)) - 2.0);
+  double dt = std::floor(limit / unit) * unit;  // three significant digits, never above the limit
+  long per_period = std::max(1L, std::lround(1.0 / (c.frequency * dt)));
+  while (std::gcd(static_cast<long>(c.average_every), per_period) != 1) {
+    ++per_period;  // a shorter step: exactly per_period steps a period
+    dt = 1.0 / (c.frequency * static_cast<double>(per_period));
+  }
+  return dt;
 }
 
 TimeStepLimit max_time_step(const SimConfig& c) {
@@ -253,8 +277,9 @@ po::options_description sim_options(SimConfig& c, const std::string& caption) {
   po::options_description d(caption);
   // Parsed as text (set_from_text), so that a bad value's error names the range.
   for (const auto& f : fields(c))
-    d.add_options()(f.key, po::value<std::string>()->default_value(text_of(f))->notifier([f](const std::string& t) {
-      set_from_text(f, t);
+    d.add_options()(f.key, po::value<std::string>()->default_value(text_of(f))->notifier([f, &c](const std::string& t) {
+      if (std::string_view(f.key) == "run.dt" && t == "auto") c.dt = kAutoTimeStep;  // resolved by finish_options
+      else set_from_text(f, t);
     }), f.help);
   d.add_options()("case.name", po::value<std::string>(&c.name)->default_value(c.name), "name of the case");
   d.add_options()("contact.tangential", po::value<std::string>()->default_value(to_string(c.tangential)),
@@ -267,17 +292,16 @@ po::options_description sim_options(SimConfig& c, const std::string& caption) {
 }
 
 void finish_options(SimConfig& c, const po::variables_map& vm) {
-  if (vm.count("contact.tangential")) {
-    const auto t = vm["contact.tangential"].as<std::string>();
-    if (t == "paper") c.tangential = TangentialStiffness::paper;
-    else if (t == "mindlin") c.tangential = TangentialStiffness::mindlin;
-    else throw std::invalid_argument("contact.tangential = " + t + " is not allowed; allowed: paper, mindlin");
-  }
-  if (vm.count("fill.method")) {
-    const auto m = vm["fill.method"].as<std::string>();
-    if (m == "pour") c.fill = FillMethod::pour;
-    else if (m == "lattice") c.fill = FillMethod::lattice;
-    else throw std::invalid_argument("fill.method = " + m + " is not allowed; allowed: pour, lattice");
+  if (vm.count("contact.tangential")) c.tangential = parse_tangential(vm["contact.tangential"].as<std::string>());
+  if (vm.count("fill.method")) c.fill = parse_fill(vm["fill.method"].as<std::string>());
+  // Last: the limit depends on the strings converted above.
+  if (c.dt == kAutoTimeStep) {
+    const double dt = auto_time_step(c);
+    if (!(dt > 0.0 && dt <= 1.0))
+      throw std::invalid_argument("run.dt = auto: the contacts give no time step in (0, 1] s (got " + shortest_text(dt) +
+                                  "); check the materials, diameters and contact.impact_speed");
+    c.dt = dt;
+    c.dt_auto = true;
   }
 }
 
@@ -302,10 +326,8 @@ SimConfig from_key_values(const std::map<std::string, std::string>& kv) {
     if (it != kv.end()) set_from_text(f, it->second);
   }
   if (const auto it = kv.find("case.name"); it != kv.end()) c.name = it->second;
-  if (const auto it = kv.find("contact.tangential"); it != kv.end())
-    c.tangential = it->second == "mindlin" ? TangentialStiffness::mindlin : TangentialStiffness::paper;
-  if (const auto it = kv.find("fill.method"); it != kv.end())
-    c.fill = it->second == "pour" ? FillMethod::pour : FillMethod::lattice;
+  if (const auto it = kv.find("contact.tangential"); it != kv.end()) c.tangential = parse_tangential(it->second);
+  if (const auto it = kv.find("fill.method"); it != kv.end()) c.fill = parse_fill(it->second);
   return c;
 }
 

@@ -67,7 +67,8 @@ struct SimConfig {
   // [fill]
   FillMethod fill = FillMethod::pour;
   // [run]
-  double dt = 1e-5;                 // [s]
+  double dt = 1e-5;                 // [s]; run.dt = auto: auto_time_step()
+  bool dt_auto = false;             // dt was chosen by run.dt = auto (not stored: the run keeps the value)
   double duration = 2.0;            // [s] of vibration after settling
   unsigned long seed = 1;
   double skin = 0.001;              // Verlet skin [m] (0.4-1.3 mm measured: bench/README.md)
@@ -127,6 +128,14 @@ struct TimeStepLimit {
 };
 TimeStepLimit max_time_step(const SimConfig& c);
 
+// run.dt = auto: the largest dt that max_time_step allows, rounded down to
+// three significant digits; if the steps per period, 1/(f dt) rounded,
+// share a factor with output.average_every (validate()), the dt of the next
+// larger whole number of steps per period that does not. At it a head-on
+// impact keeps its Hertz duration within 2 % and its restitution within
+// 1 % for e >= 0.7 (1-2 % low at e = 0.5-0.6; tests/sim_time_step_test.cpp).
+double auto_time_step(const SimConfig& c);
+
 // The options for every key, bound to `c` (its current values are the
 // defaults), under `caption`. Keys: drum.radius, vibration.gamma,
 // light.count, heavy.density, contact.tangential (paper|mindlin), run.dt,
@@ -135,7 +144,8 @@ boost::program_options::options_description sim_options(SimConfig& c,
                                                           const std::string& caption = "Simulation keys (INI section.key)");
 
 // Completes a SimConfig after the options were parsed: converts strings
-// (contact.tangential) and copies defaults that depend on others.
+// (contact.tangential, fill.method), copies defaults that depend on others
+// and resolves run.dt = auto (setting dt_auto).
 void finish_options(SimConfig& c, const boost::program_options::variables_map& vm);
 
 // Every key and its value as text, for HDF5 attributes and reports.

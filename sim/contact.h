@@ -120,17 +120,24 @@ inline Triple cross(const Triple& a, const Triple& b) {
 // against the rolling part of the relative angular velocity w_i - w_j (its
 // component in the tangent plane; the twist about n is not resisted), and
 // the opposite on j. A constant torque against a sign chatters about
-// w = 0: its magnitude is capped at what stops the relative rolling in one
-// step, |w_roll| / (dt (1/I_i + 1/I_j)) (inv_inertia_sum; a wall adds 0),
-// so a grain that has stopped rolling stays stopped and one at rest gets
-// no torque.
+// w = 0, and a grain feels it at each of its contacts: the magnitude is
+// capped at 1/kRollingContacts of what would stop the contact's relative
+// rolling in one step, |w_roll| / (kRollingContacts dt (1/I_i + 1/I_j))
+// (inv_inertia_sum; a wall adds 0). So a grain with up to kRollingContacts
+// contacts slows its spin by at most all of it in a step and never reverses
+// it (a steady roll at |w_roll| above the cap feels the full torque), and a
+// grain at rest gets no torque. The price: below the cap the torque grows
+// with the spin, so a torque tau on a grain is held not at rest but at a
+// creep of about kRollingContacts dt tau / I (EPSD's rolling spring would
+// hold it still).
+inline constexpr double kRollingContacts = 20.0;  // above the contacts of a grain at these size spreads
 inline Triple rolling_torque(const Triple& n, const Triple& w_rel, double normal_force, double r_star,
                              double mu_r, double inv_inertia_sum, double dt) {
   const Triple w_roll = w_rel - dot(w_rel, n) * n;
   const double mag = std::sqrt(dot(w_roll, w_roll));
   if (!(mag > 0.0) || !(mu_r > 0.0) || !(normal_force > 0.0)) return {0.0, 0.0, 0.0};
   double torque = mu_r * r_star * normal_force;
-  if (dt > 0.0) torque = std::min(torque, mag / (dt * inv_inertia_sum));
+  if (dt > 0.0) torque = std::min(torque, mag / (kRollingContacts * dt * inv_inertia_sum));
   return (-torque / mag) * w_roll;
 }
 

@@ -18,6 +18,10 @@ std::string state_mismatch(const SimConfig& state, const SimConfig& run) {
       return std::string(key) + " = " + r.at(key) + " in the config, " + s.at(key) +
              " in the state (allowed: the state's grains and drum)";
   }
+  // The state's grains were made by its fill: a run cannot say otherwise.
+  if (s.at("fill.method") != r.at("fill.method"))
+    return "fill.method = " + r.at("fill.method") + " in the config, " + s.at("fill.method") +
+           " in the state (allowed: the state's grains and drum)";
   return "";
 }
 

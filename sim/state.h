@@ -4,8 +4,9 @@
 // A state is any drumseg file with a checkpoint: a run, or a state file
 // (trajectory_writer.h write_state_file, the states under data/states/). A
 // run continues it only with the same grains and drum: light.count,
-// heavy.count, *.diameter, *.density, drum.radius and drum.thickness equal
-// (to 1e-12 relative); everything else (friction, Gamma, dt, ...) may
+// heavy.count, *.diameter, *.diameter_spread, *.density, drum.radius and
+// drum.thickness equal (to 1e-12 relative) and fill.method the same;
+// everything else (friction, Gamma, dt, ...) may
 // change, so that one developed bed can be driven on with other parameters.
 #pragma once
 

@@ -21,5 +21,13 @@ TEST(VariedKeys, OnlyTheSimulatedKeysThatDiffer) {
   EXPECT_TRUE(varied_keys({}).empty());
 }
 
+// The fill's method makes the bed (lattice or poured): a difference a
+// report must show, though the other fill.* keys say how the fill went.
+TEST(VariedKeys, TheFillMethodIsPhysics) {
+  const std::vector<std::map<std::string, std::string>> runs = {
+      {{"fill.method", "lattice"}, {"fill.attempts", "2"}}, {{"fill.method", "pour"}, {"fill.attempts", "3"}}};
+  EXPECT_EQ(varied_keys(runs), (std::vector<std::string>{"fill.method"}));
+}
+
 }  // namespace
 }  // namespace drumseg::report

@@ -91,6 +91,7 @@ TEST(VerdictPanel, TheStartNamesTheBedsModelAndOrder) {
   EXPECT_NE(panel_row(r, 3)->start.find("bed: lattice fill, monodisperse, paper S_t"), std::string::npos);
   r.parameters["fill.method"] = "pour";
   r.parameters["light.diameter_spread"] = "0.05";
+  r.parameters["heavy.diameter_spread"] = "0.05";
   r.parameters["contact.tangential"] = "mindlin";
   drumseg::analysis::BedStructure b;
   b.gap_layering_contrast.mean = 0.925;
@@ -102,6 +103,16 @@ TEST(VerdictPanel, TheStartNamesTheBedsModelAndOrder) {
   EXPECT_NE(start.find("bed: pour fill, diameters ±5 %, mindlin S_t; layering across the gap 0.925"), std::string::npos)
       << start;
   EXPECT_NE(start.find("crystalline fraction 0.32, I_x = +0.0717 ± 0.0055"), std::string::npos) << start;
+  r.parameters["light.diameter_spread"] = "0";
+  r.parameters["heavy.diameter_spread"] = "0.1";
+  r.parameters["contact.rolling_friction"] = "0.02";
+  r.parameters["contact.plate_restitution"] = "0.6";
+  r.parameters["contact.wall_restitution"] = "-1";
+  const std::string other = panel_row(r, 3)->start;
+  EXPECT_NE(other.find("pour fill, diameters light ±0 %, heavy ±10 %, mindlin S_t, rolling friction 0.02, plate "
+                       "restitution 0.6;"),
+            std::string::npos)
+      << other;
 }
 
 TEST(VerdictPanel, SectionOrdersRowsByCaseAndSkipsOtherRuns) {

@@ -3,6 +3,7 @@
 // contact modes, where the tangential mode (kappa = sqrt(14) with the paper's
 // S_t) sets the limit, each refusal naming run.dt, its maximum and the mode.
 #include "sim/config.h"
+#include "sim/state.h"
 
 #include <gtest/gtest.h>
 
@@ -172,6 +173,28 @@ TEST(Config, KeysAbsentFromOldFilesMeanTheOldModel) {
   EXPECT_EQ(old.tangential, TangentialStiffness::paper);
   EXPECT_EQ(old.light.diameter_spread, 0.0);
   EXPECT_EQ(old.heavy.diameter_spread, 0.0);
+}
+
+TEST(Config, UnknownModelNamesInAFileAreRefusedNotReadAsTheOldModel) {
+  auto kv = to_key_values(SimConfig{});
+  kv["fill.method"] = "Pour";
+  EXPECT_THROW(from_key_values(kv), std::invalid_argument);
+  kv["fill.method"] = "pour";
+  kv["contact.tangential"] = "Mindlin";
+  EXPECT_THROW(from_key_values(kv), std::invalid_argument);
+}
+
+TEST(Config, AStateIsContinuedOnlyOnItsOwnFill) {
+  SimConfig state;
+  state.fill = FillMethod::lattice;
+  SimConfig run = state;
+  EXPECT_EQ(state_mismatch(state, run), "");
+  run.fill = FillMethod::pour;
+  EXPECT_EQ(state_mismatch(state, run).rfind("fill.method = pour in the config, lattice in the state", 0), 0u)
+      << state_mismatch(state, run);
+  run.fill = FillMethod::lattice;
+  run.heavy.diameter_spread = 0.1;
+  EXPECT_EQ(state_mismatch(state, run).rfind("heavy.diameter_spread", 0), 0u) << state_mismatch(state, run);
 }
 
 TEST(Config, RestitutionsPerContactTypeFallBackToTheGrainsOne) {

@@ -3,6 +3,8 @@
 #include "sim/initial_fill.h"
 #include "sim/simulation.h"
 
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -71,6 +73,7 @@ TEST(Polydisperse, BidisperseFrictionalCollisionConservesMomentum) {
   SimConfig c;
   c.g = 0.0;
   c.friction = 0.5;
+  c.rolling_friction = 0.05;  // a torque pair of its own: it must cancel too
   c.light.diameter_spread = c.heavy.diameter_spread = 0.3;
   Simulation sim(c);
   sim.add_grains(kLight, {Vec3(-0.003, 0.01, 0.05)}, {0.0015}, {Vec3(0.3, 0.0, 0.1)});
@@ -92,6 +95,54 @@ TEST(Polydisperse, BidisperseFrictionalCollisionConservesMomentum) {
   EXPECT_LT((l1 - l0).norm(), 1e-9 * l0.norm());
 }
 
+// A dense polydisperse bed with rolling friction: grains of their own
+// radius on the sites of a loose lattice, random velocities and spins.
+Simulation rolling_bed(const SimConfig& c, int threads) {
+  Simulation sim(c, threads);
+  const DrumGeometry drum{c.drum_radius, c.drum_thickness};
+  const double d = c.largest_diameter();
+  auto sites = lattice_sites(drum, d, 1.02 * d);
+  sites.resize(2000);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> radii(1000);
+  for (double& r : radii) r = c.light.diameter / 2 * (1 + c.light.diameter_spread * u(rng));
+  sim.add_grains(kLight, std::vector<Vec3>(sites.begin(), sites.begin() + 1000), radii);
+  for (double& r : radii) r = c.heavy.diameter / 2 * (1 + c.heavy.diameter_spread * u(rng));
+  sim.add_grains(kHeavy, std::vector<Vec3>(sites.begin() + 1000, sites.end()), radii);
+  DynamicState s = sim.save();
+  for (auto& v : s.v) v = Vec3(0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng));
+  for (auto& w : s.w) w = Vec3(50 * u(rng), 50 * u(rng), 50 * u(rng));
+  sim.restore(s);
+  return sim;
+}
+
+// Its radii, masses and rolling torques go through the renumbering and a
+// restore bit for bit, on one thread and on two.
+TEST(Polydisperse, RestoreAfterRenumberingContinuesBitwiseWithRollingFriction) {
+  SimConfig c;
+  c.light.diameter_spread = c.heavy.diameter_spread = 0.1;
+  c.rolling_friction = 0.05;
+  for (int threads : {1, 2}) {
+    Simulation a = rolling_bed(c, threads);
+    a.set_sort_interval(40);
+    a.run(130);
+    const DynamicState mid = a.save();
+    ASSERT_GE(a.sorts(), 1);
+    a.run(200);
+    Simulation b(c, threads);
+    b.set_sort_interval(40);
+    b.restore(mid);
+    b.run(200);
+    EXPECT_EQ(b.radius(), a.radius());
+    EXPECT_EQ(b.mass(), a.mass());
+    for (int i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.positions()[i], b.positions()[i]) << "threads " << threads << " grain " << i;
+      ASSERT_EQ(a.angular_velocities()[i], b.angular_velocities()[i]);
+    }
+  }
+}
+
 // The rolling-torque law alone.
 TEST(RollingFriction, TorqueOpposesTheRollingAndNeverTheTwist) {
   const Triple n{0, 0, 1};
@@ -104,15 +155,15 @@ TEST(RollingFriction, TorqueOpposesTheRollingAndNeverTheTwist) {
   EXPECT_NEAR(m.y, mu_r * r * fn * 0.8, 1e-18);
   EXPECT_EQ(m.z, 0.0);
   EXPECT_EQ(dot(rolling_torque(n, {30, -40, 7}, 0.0, r, mu_r, inv_i, dt), Triple{1, 1, 1}), 0.0) << "no load";
-  // A slow roll is stopped in one step, not reversed.
+  // A slow roll is slowed by 1/kRollingContacts of itself a step, never reversed.
   const Triple slow = rolling_torque(n, {1e-3, 0, 0}, fn, r, mu_r, inv_i, dt);
-  EXPECT_NEAR(slow.x, -1e-3 / (dt * inv_i), 1e-20);
+  EXPECT_NEAR(slow.x, -1e-3 / (kRollingContacts * dt * inv_i), 1e-22);
 }
 
 // A sphere rolling without slipping on the bottom of a wide drum (R = 1 m)
 // decelerates under the rolling torque mu_r r m g: (m + I/r^2) a = -mu_r m g,
 // a = -5/7 mu_r g, and the bottom's curvature adds g s / R; the energy
-// 7/10 v0^2 = mu_r g s + g s^2 / (2R) gives where it stops. Then it stays.
+// 7/10 v0^2 = mu_r g s + g s^2 / (2R) gives where it stops.
 TEST(RollingFriction, RollingSphereStopsAfterTheClosedFormDistance) {
   auto roll = [](double mu_r, double duration) {
     SimConfig c;
@@ -142,10 +193,44 @@ TEST(RollingFriction, RollingSphereStopsAfterTheClosedFormDistance) {
   const double s = R * (-mu_r + std::sqrt(mu_r * mu_r + 1.4 * v0 * v0 / (g * R)));
   auto [x_max, sim] = roll(mu_r, 0.4);  // it stops at 5/7 mu_r g t = v0, t = 0.14 s
   EXPECT_NEAR(x_max, s, 0.02 * s);
-  EXPECT_LT(sim.angular_velocities()[0].norm(), 1e-3) << "stopped and stays stopped";
+  // Then it creeps back down the slope g s / R: below the cap the torque
+  // grows with the spin (contact.h), so it holds the weight's torque
+  // m g (s/R) r at w = kRollingContacts dt g s / (0.4 R r) instead of at rest.
+  const double r = 0.002, w_creep = kRollingContacts * 1e-5 * g * s / (0.4 * R * r);
+  EXPECT_NEAR(sim.angular_velocities()[0].norm(), w_creep, 0.2 * w_creep) << "creeps, slowly";
   EXPECT_LT(sim.velocities()[0].norm(), 1e-4);
   // Without rolling friction the sphere rolls on, 4.5 times as far here.
   EXPECT_GT(roll(0.0, 0.4).first, 3.0 * s);
+}
+
+// A grain with several contacts: on the floor and against the front plate,
+// spinning about x (in both tangent planes, without friction so that
+// nothing else acts on the spin). Both contacts resist it; a cap that stops
+// each contact's roll in one step would reverse the spin every step (or
+// grow it with more contacts). It must decay without changing sign.
+TEST(RollingFriction, ASpinResistedAtTwoContactsDecaysWithoutReversing) {
+  SimConfig c;
+  c.light.count = 1;
+  c.heavy.count = 0;
+  c.friction = c.wall_friction = c.plate_friction = 0.0;
+  c.rolling_friction = 0.1;
+  Simulation sim(c);
+  const double r = c.light.diameter / 2;
+  sim.add_grains(kLight, {Vec3(0, r - 2e-6, r - 2e-6)}, {r});
+  DynamicState s = sim.save();
+  s.w[0] = Vec3(0.5, 0, 0);
+  sim.restore(s);
+  int reversals = 0;
+  double w_prev = 0.5;
+  for (int k = 0; k < 3000; ++k) {
+    sim.step();
+    const double wx = sim.angular_velocities()[0].x();
+    reversals += (wx < 0) != (w_prev < 0);
+    w_prev = wx;
+  }
+  EXPECT_EQ(reversals, 0);
+  EXPECT_LT(std::abs(w_prev), 1e-6) << "the spin has stopped";
+  EXPECT_GE(w_prev, 0.0);
 }
 
 // The settled beds of two seeds share no more positions than independent

@@ -1,0 +1,138 @@
+// run.dt = auto: the largest time step the contacts allow, and what a
+// collision looks like at it: for every contact type, a head-on impact at
+// contact.impact_speed keeps its restitution within 1 % of e and its
+// duration within 2 % of Hertz's.
+#include "sim/config.h"
+#include "sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+namespace drumseg::sim {
+namespace {
+
+namespace po = boost::program_options;
+
+SimConfig parsed(const std::vector<std::string>& args) {
+  SimConfig c;
+  po::options_description d = sim_options(c);
+  std::vector<const char*> argv{"test"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  po::variables_map vm;
+  po::store(po::parse_command_line(static_cast<int>(argv.size()), argv.data(), d), vm);
+  po::notify(vm);
+  finish_options(c, vm);
+  return c;
+}
+
+TEST(AutoTimeStep, IsTheLimitRoundedDownAndSamplesEveryPhase) {
+  for (const auto& extra : {std::vector<std::string>{}, {"--contact.tangential", "paper"},
+                            {"--light.youngs", "1e8", "--heavy.youngs", "1e8", "--wall.youngs", "1e8"},
+                            {"--output.average_every", "11"}}) {
+    std::vector<std::string> args{"--run.dt", "auto"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const SimConfig c = parsed(args);
+    EXPECT_TRUE(c.dt_auto);
+    const double limit = max_time_step(c).dt_max;
+    EXPECT_LE(c.dt, limit);
+    EXPECT_GT(c.dt, 0.995 * limit) << "close to the limit";
+    const long per_period = std::lround(1.0 / (c.frequency * c.dt));
+    EXPECT_EQ(std::gcd(static_cast<long>(c.average_every), per_period), 1L) << per_period;
+    EXPECT_NO_THROW(validate(c));
+  }
+  const SimConfig given = parsed({"--run.dt", "1e-5"});
+  EXPECT_FALSE(given.dt_auto);
+  EXPECT_EQ(given.dt, 1e-5);
+}
+
+// A head-on impact at speed v of grain (species s, radius r) on a partner:
+// another grain (species t, radius rt) or, with rt = 0, the front plate.
+struct Impact {
+  double contact_time, restitution;
+};
+Impact impact(const SimConfig& base, Species s, double r, Species t, double rt, double v) {
+  SimConfig c = base;
+  c.g = 0.0;
+  c.friction = c.wall_friction = c.plate_friction = 0.0;
+  Simulation sim(c);
+  const double y0 = 0.01, gap0 = 1e-4;
+  sim.add_grains(s, {Vec3(0, y0, 0.05)}, {r}, {Vec3(0, rt > 0 ? 0.5 * v : -v, 0)});
+  if (rt > 0) sim.add_grains(t, {Vec3(0, y0 + r + rt + gap0, 0.05)}, {rt}, {Vec3(0, -0.5 * v, 0)});
+  else {  // start just off the plate
+    DynamicState st = sim.save();
+    st.x[0].y() = r + gap0;
+    sim.restore(st);
+  }
+  auto gap = [&] {
+    return rt > 0 ? (sim.positions()[1] - sim.positions()[0]).norm() - r - rt : sim.positions()[0].y() - r;
+  };
+  double prev = gap(), t_in = -1, t_out = -1;
+  for (int k = 0; k < 100000 && t_out < 0; ++k) {
+    sim.step();
+    const double g = gap(), t = sim.time() - c.dt * g / (g - prev);
+    if (prev > 0 && g <= 0) t_in = t;
+    if (prev <= 0 && g > 0) t_out = t;
+    prev = g;
+  }
+  const double v_out = rt > 0 ? sim.velocities()[0].y() - sim.velocities()[1].y() : sim.velocities()[0].y();
+  return {t_out - t_in, std::abs(v_out) / v};
+}
+
+TEST(AutoTimeStep, EveryContactTypeKeepsItsRestitutionAndHertzTime) {
+  const SimConfig c = parsed({"--run.dt", "auto"});
+  const double v = c.impact_speed;
+  const Material plate = c.plate_material();
+  // Down to e = 0.7 (every restitution the calibration considers): within
+  // 1 %. Stronger damping is resolved less well by 20 steps a contact:
+  // e = 0.6 comes out 0.591-0.593 and e = 0.5 0.490-0.494 (1-2 % low), so
+  // those are held to 2.5 %, which says so rather than hides it.
+  for (const double e : {0.95, 0.9, 0.8, 0.7, 0.5}) {
+    SimConfig ce = c;
+    ce.restitution = e;
+    SimConfig elastic = c;
+    elastic.restitution = 1.0;
+    // The smallest grains have the shortest contacts: both ends of the spread.
+    for (const double scale : {1.0 - c.light.diameter_spread, 1.0 + c.light.diameter_spread}) {
+      const double rl = scale * c.light.diameter / 2, rh = scale * c.heavy.diameter / 2;
+      const double ml = c.light.density * 4.0 / 3.0 * M_PI * rl * rl * rl;
+      const double mh = c.heavy.density * 4.0 / 3.0 * M_PI * rh * rh * rh;
+      struct Case {
+        const char* name;
+        Species s, t;
+        double r, rt, m_star, r_star, e_star;
+      };
+      const Case cases[] = {
+          {"light-light", kLight, kLight, rl, rl, ml / 2, rl / 2, effective_youngs(c.light.material, c.light.material)},
+          {"heavy-heavy", kHeavy, kHeavy, rh, rh, mh / 2, rh / 2, effective_youngs(c.heavy.material, c.heavy.material)},
+          {"light-heavy", kLight, kHeavy, rl, rh, reduced(ml, mh), reduced(rl, rh),
+           effective_youngs(c.light.material, c.heavy.material)},
+          {"light-plate", kLight, kLight, rl, 0.0, ml, rl, effective_youngs(c.light.material, plate)},
+          {"heavy-plate", kHeavy, kHeavy, rh, 0.0, mh, rh, effective_youngs(c.heavy.material, plate)},
+      };
+      for (const Case& k : cases) {
+        const double t_hertz = 2.8683 * std::pow(k.m_star * k.m_star / (k.r_star * k.e_star * k.e_star * v), 0.2);
+        const Impact a = impact(elastic, k.s, k.r, k.t, k.rt, v);
+        EXPECT_NEAR(a.contact_time, t_hertz, 0.02 * t_hertz) << k.name << " at dt " << c.dt;
+        const Impact b = impact(ce, k.s, k.r, k.t, k.rt, v);
+        EXPECT_NEAR(b.restitution, e, (e >= 0.7 ? 0.01 : 0.025) * e) << k.name << " e = " << e << " at dt " << c.dt;
+      }
+    }
+  }
+}
+
+// Each contact type's own restitution: plates and rim apart from the grains'.
+TEST(RestitutionPerContactType, PlatesAndRimBounceWithTheirOwn) {
+  SimConfig c;
+  c.restitution = 0.9;
+  c.plate_restitution = 0.5;
+  const double r = c.light.diameter / 2;
+  EXPECT_NEAR(impact(c, kLight, r, kLight, 0.0, 0.5).restitution, 0.5, 0.005);
+  EXPECT_NEAR(impact(c, kLight, r, kLight, r, 0.5).restitution, 0.9, 0.009) << "grains keep contact.restitution";
+  c.plate_restitution = -1;
+  EXPECT_NEAR(impact(c, kLight, r, kLight, 0.0, 0.5).restitution, 0.9, 0.009) << "-1: contact.restitution";
+}
+
+}  // namespace
+}  // namespace drumseg::sim
