@@ -2,6 +2,10 @@
 
   /usr/bin/python3 data/pour_summary.py WORKDIR OUT.csv
 
+and beside OUT.csv, OUT.md: per case and fill, over the window 30-60 s, the
+mean over the runs (pours) of each measure with the between-run standard
+error (sd / sqrt(n); none for one run), the labels and the transport's signs.
+
 For each complete run WORKDIR/*.h5, `drumseg classify --json` over the
 settled bed before the shaking has acted (0-1 s) and over the window 30-60 s:
 the label, the transport Q-bar with its blocking error, the layering
@@ -97,7 +101,39 @@ def main():
         w.writeheader()
         for r in rows:
             w.writerow({k: (f"{v:.4g}" if isinstance(v, float) else v) for k, v in r.items()})
+    write_case_table(rows, out_csv[:-4] + ".md" if out_csv.endswith(".csv") else out_csv + ".md")
     print(f"{out_csv}: {len(rows)} rows")
+
+
+def mean_se(values):
+    v = np.asarray(values, dtype=float)
+    if len(v) == 0:
+        return "", ""
+    return f"{v.mean():.3g}", (f"{v.std(ddof=1) / np.sqrt(len(v)):.2g}" if len(v) > 1 else "–")
+
+
+def write_case_table(rows, path):
+    lines = ["| case | fill (model) | runs | window | layering | crystalline fraction | mean q6 | I_x | Q̄ [s⁻¹] | labels (Q̄/se) |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    groups = {}
+    for r in rows:
+        if r["window_s"] != "30-60" and "one frame" not in str(r["window_s"]):
+            continue
+        key = (r["case"], r["fill"], "one frame" in str(r["window_s"]))
+        groups.setdefault(key, []).append(r)
+    for (case, fill, state), rs in sorted(groups.items()):
+        cell = lambda k: "%s ± %s" % mean_se([x[k] for x in rs]) if len(rs) > 1 else f"{float(rs[0][k]):.3g}"
+        model = f"{fill}, ±{float(rs[0]['diameter_spread']) * 100:g} %, {rs[0]['tangential']}"
+        window = rs[0]["window_s"] if state else "30-60 s"
+        if state:
+            lines.append(f"| {case} | {model} (shipped state) | 1 | {window} | {cell('layering')} | "
+                         f"{cell('crystalline_fraction')} | {cell('mean_q6')} | {cell('I_x')} | | |")
+            continue
+        labels = ", ".join(f"{x['label']} ({float(x['Qbar']) / float(x['Qbar_se']):+.1f})" for x in rs)
+        lines.append(f"| {case} | {model} | {len(rs)} | {window} | {cell('layering')} | {cell('crystalline_fraction')} | "
+                     f"{cell('mean_q6')} | {cell('I_x')} | {cell('Qbar')} | {labels} |")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":
