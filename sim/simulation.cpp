@@ -171,6 +171,7 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
     }
     nlist_.build_in_team(g_.x, g_.radius, slabs);
   }
+  refresh_pair_factors();
 
   // Slabs of one colour (parity) touch disjoint grains (neighbor_list.h).
   for (int colour = 0; colour < std::min(slabs, 2); ++colour) {
@@ -186,6 +187,26 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
   }
 }
 
+void Simulation::refresh_pair_factors() {
+  // Every thread reads the same list state here; the one write below comes
+  // after the loop's barrier and before the next read (a barrier or more
+  // later, in the next evaluation).
+  if (factors_build_ == nlist_.builds() && static_cast<int>(pair_sr_.size()) == nlist_.size()) return;
+#pragma omp single
+  {
+    pair_sr_.resize(nlist_.size());
+    pair_sm_.resize(nlist_.size());
+  }
+  const int *row_of = nlist_.rows_of(), *partner = nlist_.partners();
+#pragma omp for schedule(static)
+  for (int k = 0; k < nlist_.size(); ++k) {
+    const int i = row_of[k], j = partner[k];
+    pair_size_factors(g_.radius[i], g_.radius[j], g_.mass[i], g_.mass[j], pair_sr_[k], pair_sm_[k]);
+  }
+#pragma omp masked
+  factors_build_ = nlist_.builds();
+}
+
 // Pairs in contact go into a batch (contact_batch.h); a batch is evaluated
 // and its forces added before the next pairs are gathered. A set-up
 // evaluation (no `advance`) leaves every spring as it is.
@@ -198,7 +219,8 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
 // The second loop gathers the touching pairs.
 void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
   const Vec3 *x = g_.x.data(), *v = g_.v.data(), *w = g_.w.data();
-  const double *radius = g_.radius.data(), *mass = g_.mass.data(), *inv_inertia = g_.inv_inertia.data();
+  const double* radius = g_.radius.data();
+  const double *pair_sr = pair_sr_.data(), *pair_sm = pair_sm_.data();
   const int* species = g_.species.data();
   const double mu_r = config_.rolling_friction;
   const int *offset = nlist_.offsets(), *partner = nlist_.partners(), *row_of = nlist_.rows_of();
@@ -214,17 +236,9 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
       f[j] -= fq;
       torque[i] -= batch.li[q] * tq;
       torque[j] -= batch.lj[q] * tq;
-      if (mu_r > 0.0) {
-        const Vec3 d(batch.dx[q], batch.dy[q], batch.dz[q]), w_rel = w[i] - w[j];
-        const Vec3 n = d / d.norm();
-        const Triple m = rolling_torque({n.x(), n.y(), n.z()}, {w_rel.x(), w_rel.y(), w_rel.z()}, batch.fn[q],
-                                        reduced(radius[i], radius[j]), mu_r, inv_inertia[i] + inv_inertia[j],
-                                        config_.dt);
-        torque[i] += Vec3(m.x, m.y, m.z);
-        torque[j] -= Vec3(m.x, m.y, m.z);
-      }
       if (advance) springs[batch.entry[q]] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
     }
+    if (mu_r > 0.0) add_rolling_torques(batch);  // a loop of its own: the common one stays small
     batch.count = 0;
   };
   // Evaluated once this full: the law's loop runs on at least 96 pairs.
@@ -245,7 +259,7 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
         const Vec3 d = x[i] - x[j], dv = v[i] - v[j], &wi = w[i], &wj = w[j], &s = springs[e];
         batch.i[r] = i, batch.j[r] = j, batch.pair[r] = species[i] * 2 + species[j];
         batch.dx[r] = d.x(), batch.dy[r] = d.y(), batch.dz[r] = d.z(), batch.ri[r] = radius[i], batch.rj[r] = radius[j];
-        batch.mi[r] = mass[i], batch.mj[r] = mass[j];
+        batch.sr[r] = pair_sr[e], batch.sm[r] = pair_sm[e];
         batch.dvx[r] = dv.x(), batch.dvy[r] = dv.y(), batch.dvz[r] = dv.z();
         batch.wix[r] = wi.x(), batch.wiy[r] = wi.y(), batch.wiz[r] = wi.z();
         batch.wjx[r] = wj.x(), batch.wjy[r] = wj.y(), batch.wjz[r] = wj.z();
@@ -266,6 +280,20 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
   flush();
 }
 
+void Simulation::add_rolling_torques(const ContactBatch& batch) {
+  const double mu_r = config_.rolling_friction;
+  for (int q = 0; q < batch.count; ++q) {
+    const int i = batch.i[q], j = batch.j[q];
+    const Vec3 d(batch.dx[q], batch.dy[q], batch.dz[q]), w_rel = g_.w[i] - g_.w[j];
+    const Vec3 n = d / d.norm();
+    const Triple m = rolling_torque({n.x(), n.y(), n.z()}, {w_rel.x(), w_rel.y(), w_rel.z()}, batch.fn[q],
+                                    reduced(g_.radius[i], g_.radius[j]), mu_r, g_.inv_inertia[i] + g_.inv_inertia[j],
+                                    config_.dt);
+    g_.torque[i] += Vec3(m.x, m.y, m.z);
+    g_.torque[j] -= Vec3(m.x, m.y, m.z);
+  }
+}
+
 void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advance) {
   const double r = g_.radius[i];
   const Vec3 xi = g_.x[i];
@@ -280,7 +308,7 @@ void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advan
     const int q = batch.count++;
     batch.grain[q] = i, batch.wall[q] = wall, batch.pair[q] = (wall == kCylinder ? 0 : 2) + g_.species[i];
     batch.nx[q] = nrm.x(), batch.ny[q] = nrm.y(), batch.nz[q] = nrm.z(), batch.overlap[q] = overlap;
-    batch.radius[q] = r, batch.mass[q] = g_.mass[i];
+    batch.sr[q] = g_.wall_sr[i], batch.sm[q] = g_.wall_sm[i];
     batch.vx[q] = v_rel.x(), batch.vy[q] = v_rel.y(), batch.vz[q] = v_rel.z();
     batch.sx[q] = spring.x(), batch.sy[q] = spring.y(), batch.sz[q] = spring.z();
   };

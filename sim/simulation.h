@@ -39,6 +39,7 @@
 
 namespace drumseg::sim {
 
+struct ContactBatch;
 struct WallContactBatch;
 
 // Everything that evolves, for checkpoints: restoring it continues a run
@@ -132,6 +133,13 @@ class Simulation {
   bool record_wall_ = false;
 
   GrainStore g_;  // in the inner numbering
+  // Per listed pair of the neighbour list, its size factors
+  // (pair_size_factors), and the list build they were computed for.
+  std::vector<double> pair_sr_, pair_sm_;
+  long factors_build_ = -1;
+  // Computes the size factors of every listed pair when the list has
+  // changed since; by the threads of the enclosing team (all call it).
+  void refresh_pair_factors();
   NeighborList nlist_;
 
   // The inner numbering: slot k holds grain order_[k]; grain g is in slot slot_[g].
@@ -187,6 +195,8 @@ class Simulation {
   // Grain-pair forces of the rows of `rows`, added to both grains of each
   // pair; with `advance` the springs step on.
   void add_pair_forces(std::span<const int> rows, bool advance);
+  // The rolling torques of the batch's pairs (contact.rolling_friction > 0).
+  void add_rolling_torques(const ContactBatch& batch);
   // Grain i's wall contacts into the batch (with `advance`, springs of the
   // walls it does not touch zeroed).
   void gather_wall_contacts(int i, WallContactBatch& batch, bool advance);
