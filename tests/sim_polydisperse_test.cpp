@@ -271,21 +271,25 @@ TEST(PourSlow, SeedsGiveIndependentBeds) {
     EXPECT_LE(a.radius()[i], c.light.diameter / 2 * (1 + c.light.diameter_spread));
   }
   EXPECT_GT(zh, zl + 0.005 * c.heavy.count);
-  // A random loose packing, between random loose (0.55) and random close
-  // (0.64) packing: the grains' volume whose centres lie in a box inside
-  // the light bed, over the box's volume.
-  const double lo = 0.012, hi = 0.022, half_w = 0.02, y0 = 0.004, y1 = 0.016;
-  double volume = 0.0;
-  for (int i = 0; i < a.size(); ++i) {
-    const Vec3& x = a.positions()[i];
-    if (x.z() > lo && x.z() < hi && std::abs(x.x()) < half_w && x.y() > y0 && x.y() < y1)
-      volume += 4.0 / 3.0 * kPi * std::pow(a.radius()[i], 3);
-  }
-  const double packing = volume / ((hi - lo) * 2 * half_w * (y1 - y0));
-  std::cout << "shared sites: poured " << poured << ", lattice " << lattice << "; packing of the poured bed " << packing
-            << "\n";
-  EXPECT_GT(packing, 0.5);
-  EXPECT_LT(packing, 0.66);
+  // The packing inside the light bed: the grains' volume whose centres lie
+  // in a box away from the walls and the surface, over the box's volume.
+  auto packing = [](const Simulation& sim) {
+    const double lo = 0.012, hi = 0.022, half_w = 0.02, y0 = 0.004, y1 = 0.016;
+    double volume = 0.0;
+    for (int i = 0; i < sim.size(); ++i) {
+      const Vec3& x = sim.positions()[i];
+      if (x.z() > lo && x.z() < hi && std::abs(x.x()) < half_w && x.y() > y0 && x.y() < y1)
+        volume += 4.0 / 3.0 * kPi * std::pow(sim.radius()[i], 3);
+    }
+    return volume / ((hi - lo) * 2 * half_w * (y1 - y0));
+  };
+  const double poured_packing = packing(a), lattice_packing = packing(la);
+  std::cout << "shared sites: poured " << poured << ", lattice " << lattice << "; packing poured " << poured_packing
+            << ", lattice " << lattice_packing << "\n";
+  // A random packing of frictional spheres settles between random loose
+  // (0.55) and random close (0.64) packing.
+  EXPECT_GT(poured_packing, 0.55);
+  EXPECT_LT(poured_packing, 0.645);
 }
 
 }  // namespace
