@@ -223,6 +223,15 @@ void validate(const SimConfig& config) {
   if (c.plate.youngs_modulus <= 0.0 && c.plate.youngs_modulus != -1.0)
     out_of_range("plate.youngs", c.plate.youngs_modulus, "-1 (same as wall.youngs) or (0, 1e13]");
   if (c.total_grains() < 1) throw std::invalid_argument("light.count + heavy.count = 0; need at least one grain");
+  // The name goes into LAMMPS decks, INI files and reports line by line: a
+  // newline in it would start a line of its own there.
+  for (const unsigned char ch : c.name)
+    if (ch < 0x20 || ch == 0x7f) {
+      std::ostringstream s;
+      s << "case.name has a control character (code " << static_cast<int>(ch)
+        << "); allowed: printable text without newlines or tabs";
+      throw std::invalid_argument(s.str());
+    }
   for (const auto* s : {&c.light, &c.heavy}) {
     const char* name = s == &c.light ? "light.diameter" : "heavy.diameter";
     if (s->largest_diameter() >= c.drum_thickness)
@@ -255,6 +264,13 @@ void validate(const SimConfig& config) {
           << std::setprecision(6) << limit.time << " s and needs >= 20 steps)";
     out_of_range("run.dt", c.dt, "(0, " + shortest_text(limit.dt_max) + "]" + why.str());
   }
+  // Not so small that a contact takes more than kMostStepsPerContact steps
+  // (1e-300 s would "settle" a bed in a few steps of nothing happening).
+  constexpr double kMostStepsPerContact = 1e5;
+  const double dt_min = limit.dt_max * (limit.tangential ? 10.0 : 20.0) / kMostStepsPerContact;
+  if (c.dt < dt_min)
+    out_of_range("run.dt", c.dt, "[" + shortest_text(dt_min) + ", " + shortest_text(limit.dt_max) +
+                                     "] (below, a " + limit.what + " contact would take more than 1e5 steps)");
   if (c.skin > c.light.smallest_diameter() || c.skin > c.heavy.smallest_diameter())
     out_of_range("run.skin", c.skin, "(0, smallest diameter]");
   // The in-situ averages sample every average_every steps; only a step

@@ -175,6 +175,29 @@ TEST(Config, KeysAbsentFromOldFilesMeanTheOldModel) {
   EXPECT_EQ(old.heavy.diameter_spread, 0.0);
 }
 
+// A name is written line by line into decks and INI files: a newline in it
+// would make a line of its own there (a LAMMPS `shell` command, say).
+TEST(Config, NamesWithControlCharactersAreRefused) {
+  SimConfig c;
+  c.name = "x\nshell touch PWN\n#";
+  EXPECT_NE(refusal(c).find("case.name has a control character (code 10)"), std::string::npos) << refusal(c);
+  c.name = "tab\there";
+  EXPECT_NE(refusal(c).find("code 9"), std::string::npos);
+  c.name = "phi073 μ=0.28 (seed 2)";  // UTF-8 and punctuation are fine
+  EXPECT_EQ(refusal(c), "");
+}
+
+// A time step so small that a contact takes more than 1e5 steps is refused:
+// it would run for ever, or "settle" a bed in steps where nothing happens.
+TEST(Config, TimeStepsFarBelowTheContactsAreRefused) {
+  SimConfig c;
+  c.dt = 1e-300;
+  EXPECT_NE(refusal(c).find("run.dt = 1e-300 is out of range; allowed: ["), std::string::npos) << refusal(c);
+  EXPECT_NE(refusal(c).find("more than 1e5 steps"), std::string::npos);
+  c.dt = 1e-8;  // 45 000 steps per light-light contact: slow, but a choice
+  EXPECT_EQ(refusal(c), "");
+}
+
 TEST(Config, UnknownModelNamesInAFileAreRefusedNotReadAsTheOldModel) {
   auto kv = to_key_values(SimConfig{});
   kv["fill.method"] = "Pour";
