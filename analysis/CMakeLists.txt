@@ -25,6 +25,7 @@ add_library(drumseg_analysis
   bed_structure.cpp
   wall_forces.cpp
   wall_drive_measure.cpp
+  wall_load_drive.cpp
   classify.cpp
   recorded_frames.cpp
   analyze.cpp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 
@@ -202,6 +203,12 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
     r.wall_map_source = "in-situ";
   }
   if (r.wall_map) r.drive = wall_drive(*r.wall_map);
+  if (r.wall_map && r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi) {
+    double mean_mass = 0;
+    for (const double m : grains.mass) mean_mass += std::isfinite(m) ? m : 0.0;
+    mean_mass /= static_cast<double>(std::max<size_t>(1, grains.size()));
+    r.load_drive = wall_load_drive(*r.wall_map, r.filling.phi, r.drum.mu, mean_mass);
+  }
   const double gamma = std::max(drum.gamma, 1e-12);
   if (run.drive) {
     r.drive_in_situ = measure_wall_drive(*run.drive, r.filling.phi, r.drum.mu, gamma, r.t_from, r.t_to);
@@ -374,6 +381,20 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
                      {"periods", r.wall_map->periods()},
                      {"theta_bins", r.wall_map->theta_bins},
                      {"phase_bins", r.wall_map->phase_bins}};
+  }
+  if (r.load_drive) {
+    const WallLoadDrive& d = *r.load_drive;
+    nlohmann::ordered_json crossings_phi = nlohmann::ordered_json::array(), crossings_Phi = nlohmann::ordered_json::array();
+    for (const double c : d.zero_crossings) {
+      crossings_phi.push_back(json_number(c));
+      crossings_Phi.push_back(json_number(theory::filling_fraction(c)));
+    }
+    j["measured_load_drive"] = {
+        {"phi", json_number(d.phi)}, {"mu", json_number(d.mu)}, {"lift_over_mg", json_number(d.terms.lift)},
+        {"push_over_mg", json_number(d.terms.push)}, {"gravity_over_mg", json_number(d.terms.gravity)},
+        {"total_over_mg", json_number(d.terms.total())},
+        {"eq4_total_over_mg", json_number(theory::mean_tangential_drive_over_mg(d.phi, d.mu, std::max(r.drum.gamma, 1e-12)))},
+        {"zero_crossings_phi", crossings_phi}, {"zero_crossings_Phi", crossings_Phi}};
   }
   // The other measure of the drive per wall grain, when the file has both, as a check.
   const WallDriveMeasure* other = nullptr;

@@ -62,6 +62,7 @@
 #include "time_window.h"
 #include "wall_drive_measure.h"
 #include "wall_forces.h"
+#include "wall_load_drive.h"
 
 namespace drumseg::analysis {
 
@@ -154,6 +155,7 @@ struct AnalysisResult {
   std::optional<WallForceMap> wall_map;
   std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 
   std::optional<WallDrive> drive;
+  std::optional<WallLoadDrive> load_drive;  // Eq. 4 with the map's measured load (wall_load_drive.h)
   std::optional<WallDriveMeasure> drive_in_situ, drive_record;
   DriveSource drive_used = DriveSource::none;
   DrumParameters drum;              // mu, Gamma, frequency, g, densities
