@@ -7,7 +7,7 @@
 // crossings beside Eq. 4's phi* (the sliding limit, as Eq. 4). The phases
 // are Eq. 4's: the lower wall's friction counts during the rise only, the
 // upper wall's during the descent only. On drumseg's beds the lower wall
-// carries the bed's weight (a poured A: lift 5.96 m g where Eq. 4 has 0.84),
+// carries the bed's weight (a poured A: lift 5.96 m g where Eq. 4 has 0.34),
 // so this drive is ccw at every phi and has no crossing; counting each
 // wall's friction over the whole period instead is another model, not
 // built here.
