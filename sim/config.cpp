@@ -167,6 +167,7 @@ double hertz_contact_time(const SpeciesConfig& s, const Material* wall, double v
 
 double auto_time_step(const SimConfig& c) {
   const double limit = max_time_step(c).dt_max;
+  if (!(limit > 0.0 && limit <= 1.0) || !(c.frequency > 0.0)) return limit;  // finish_options refuses it
   const double unit = std::pow(10.0, std::floor(std::log10(limit)) - 2.0);
   double dt = std::floor(limit / unit) * unit;  // three significant digits, never above the limit
   long per_period = std::max(1L, std::lround(1.0 / (c.frequency * dt)));

@@ -42,6 +42,8 @@ TEST(AutoTimeStep, IsTheLimitRoundedDownAndSamplesEveryPhase) {
     EXPECT_EQ(std::gcd(static_cast<long>(c.average_every), per_period), 1L) << per_period;
     EXPECT_NO_THROW(validate(c));
   }
+  // Contacts that allow no time step in (0, 1] s are refused in one line.
+  EXPECT_THROW(parsed({"--run.dt", "auto", "--contact.impact_speed", "1e-300"}), std::exception);
   const SimConfig given = parsed({"--run.dt", "1e-5"});
   EXPECT_FALSE(given.dt_auto);
   EXPECT_EQ(given.dt, 1e-5);
