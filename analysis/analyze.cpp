@@ -195,20 +195,16 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
       r.wall_map_source = "wall contacts";
     }
   }
+  double mean_mass = 0;  // NaN when the file carries no masses
+  for (const double m : grains.mass) mean_mass += m;
+  mean_mass /= static_cast<double>(std::max<size_t>(1, grains.size()));
   if (!r.wall_map && run.wall_map) {
-    double mean_mass = 0;
-    for (const double m : grains.mass) mean_mass += m;
-    mean_mass /= static_cast<double>(std::max<size_t>(1, grains.size()));
     r.wall_map = wall_force_map_of(*run.wall_map, drum.frequency, mean_mass, drum.g);
     r.wall_map_source = "in-situ";
   }
   if (r.wall_map) r.drive = wall_drive(*r.wall_map);
-  if (r.wall_map && r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi) {
-    double mean_mass = 0;
-    for (const double m : grains.mass) mean_mass += std::isfinite(m) ? m : 0.0;
-    mean_mass /= static_cast<double>(std::max<size_t>(1, grains.size()));
+  if (r.wall_map && r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi)
     r.load_drive = wall_load_drive(*r.wall_map, r.filling.phi, r.drum.mu, mean_mass);
-  }
   const double gamma = std::max(drum.gamma, 1e-12);
   if (run.drive) {
     r.drive_in_situ = measure_wall_drive(*run.drive, r.filling.phi, r.drum.mu, gamma, r.t_from, r.t_to);

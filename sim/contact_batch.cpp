@@ -20,17 +20,20 @@ namespace {
 // The constants of each contact laid out by field, so that the law's loop
 // reads them as vectors (GCC does not vectorise a loop that gathers
 // structs): the materials gathered by pair type, then scaled by each
-// contact's size factors sqrt(R*), sqrt(m* sqrt(R*)) (constants_at).
+// contact's R* and m* (constants_at) in a loop that vectorises.
 template <int N>
 struct ConstantsByContact {
   alignas(64) double hertz[N], st[N], gn[N], gt[N], mu[N], floor[N];
-  ConstantsByContact(const ContactMaterial* table, const int* pair, const double* sr, const double* sm, int m) {
+  ConstantsByContact(const ContactMaterial* table, const int* pair, const double* r_star, const double* m_star, int m) {
     for (int q = 0; q < m; ++q) {
       const ContactMaterial& k = table[pair[q]];
       hertz[q] = k.hertz_unit, st[q] = k.st_unit, gn[q] = k.gn_unit, gt[q] = k.gt_unit, mu[q] = k.mu;
       floor[q] = k.normal_floor;
     }
-    for (int q = 0; q < m; ++q) hertz[q] *= sr[q], st[q] *= sr[q], gn[q] *= sm[q], gt[q] *= sm[q];
+    for (int q = 0; q < m; ++q) {
+      const double sr = std::sqrt(r_star[q]), sm = std::sqrt(m_star[q] * sr);
+      hertz[q] *= sr, st[q] *= sr, gn[q] *= sm, gt[q] *= sm;
+    }
   }
   PairConstants operator[](int q) const {
     PairConstants c{};
@@ -42,7 +45,9 @@ struct ConstantsByContact {
 
 SIMD_CLONES void ContactBatch::evaluate(const ContactMaterial* materials, double dt) {
   const int m = count;
-  const ConstantsByContact<kSize> c(materials, pair, sr, sm, m);
+  alignas(64) double r_star[kSize], m_star[kSize];
+  for (int q = 0; q < m; ++q) r_star[q] = ri[q] * rj[q] / (ri[q] + rj[q]), m_star[q] = mi[q] * mj[q] / (mi[q] + mj[q]);
+  const ConstantsByContact<kSize> c(materials, pair, r_star, m_star, m);
 #if !defined(__clang__)
 #pragma GCC ivdep
 #endif
@@ -66,7 +71,7 @@ SIMD_CLONES void ContactBatch::evaluate(const ContactMaterial* materials, double
 
 SIMD_CLONES void WallContactBatch::evaluate(const ContactMaterial* walls, double dt) {
   const int m = count;
-  const ConstantsByContact<kSize> c(walls, pair, sr, sm, m);
+  const ConstantsByContact<kSize> c(walls, pair, radius, mass, m);
 #if !defined(__clang__)
 #pragma GCC ivdep
 #endif

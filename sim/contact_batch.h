@@ -16,24 +16,12 @@
 
 namespace drumseg::sim {
 
-// The size factors of a pair of grains of radii r_i, r_j and masses m_i,
-// m_j: sqrt(R*) and sqrt(m* sqrt(R*)), what constants_at scales a
-// material's constants by. They change only with the pair, so the force
-// loop keeps them per listed pair from one list build to the next.
-inline void pair_size_factors(double r_i, double r_j, double m_i, double m_j, double& sr, double& sm) {
-  const double r_star = r_i * r_j / (r_i + r_j), m_star = m_i * m_j / (m_i + m_j);
-  sr = std::sqrt(r_star);
-  sm = std::sqrt(m_star * sr);
-}
-
 struct alignas(64) ContactBatch {
   static constexpr int kSize = 128;  // a batch fits in the L1 cache
   int count = 0;
   // In: grains, list entry and species pair of each contact, and their state.
   int i[kSize], j[kSize], entry[kSize], pair[kSize];
-  alignas(64) double dx[kSize], dy[kSize], dz[kSize], ri[kSize], rj[kSize];
-  // The pair's size factors sqrt(R*) and sqrt(m* sqrt(R*)) (pair_size_factors).
-  alignas(64) double sr[kSize], sm[kSize];
+  alignas(64) double dx[kSize], dy[kSize], dz[kSize], ri[kSize], rj[kSize], mi[kSize], mj[kSize];
   alignas(64) double dvx[kSize], dvy[kSize], dvz[kSize];
   alignas(64) double wix[kSize], wiy[kSize], wiz[kSize], wjx[kSize], wjy[kSize], wjz[kSize];
   // In and out: the tangential spring.
@@ -44,19 +32,19 @@ struct alignas(64) ContactBatch {
   alignas(64) double fn[kSize];
 
   // The contact law on pairs [0, count); `materials` indexed by pair[], each
-  // contact's constants scaled by its size factors (constants_at).
+  // contact's constants from its grains' radii and masses (R*, m*).
   void evaluate(const ContactMaterial* materials, double dt);
 };
 
 // Grain-wall contacts in the same form: the caller fills the normal n (into
 // the grain), the overlap, the contact point's velocity v - r w x n and the
-// grain's size factors against a wall.
+// grain's radius and mass (a wall's R* and m*).
 struct alignas(64) WallContactBatch {
   static constexpr int kSize = 64;
   int count = 0;
   int grain[kSize], wall[kSize], pair[kSize];
   alignas(64) double nx[kSize], ny[kSize], nz[kSize], overlap[kSize], vx[kSize], vy[kSize], vz[kSize];
-  alignas(64) double sr[kSize], sm[kSize];  // the grain's size factors (R* = r, m* = m)
+  alignas(64) double radius[kSize], mass[kSize];
   alignas(64) double sx[kSize], sy[kSize], sz[kSize];  // in and out
   // Out: force on the grain, its tangential part and F_n.
   alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize], fn[kSize];

@@ -1,6 +1,5 @@
 #include "grain_store.h"
 
-#include <cmath>
 #include <numbers>
 
 namespace drumseg::sim {
@@ -13,8 +12,6 @@ void GrainStore::append(int species_id, double r, double rho, const Vec3& positi
   mass.push_back(m);
   inv_mass.push_back(1.0 / m);
   inv_inertia.push_back(1.0 / (0.4 * m * r * r));
-  wall_sr.push_back(std::sqrt(r));
-  wall_sm.push_back(std::sqrt(m * wall_sr.back()));
   x.push_back(position);
   v.push_back(velocity);
   w.push_back(angular_velocity);
@@ -31,7 +28,7 @@ void GrainStore::permute(const std::vector<int>& from) {
     const auto old = a;
     for (int k = 0; k < n; ++k) a[k] = old[from[k]];
   };
-  apply(species), apply(radius), apply(mass), apply(inv_mass), apply(inv_inertia), apply(wall_sr), apply(wall_sm);
+  apply(species), apply(radius), apply(mass), apply(inv_mass), apply(inv_inertia);
   apply(x), apply(v), apply(w), apply(f), apply(torque), apply(wall_fn), apply(wall_ftau);
   const std::vector<Vec3> old = wall_spring;
   for (int k = 0; k < n; ++k)

@@ -16,7 +16,6 @@ namespace drumseg::sim {
 struct GrainStore {
   std::vector<int> species;
   std::vector<double> radius, mass, inv_mass, inv_inertia;
-  std::vector<double> wall_sr, wall_sm;  // size factors against a wall (R* = r, m* = m): sqrt(r), sqrt(m sqrt(r))
   std::vector<Vec3> x, v, w, f, torque;
   std::vector<Vec3> wall_spring;         // kWallCount per grain, in WallId order
   std::vector<double> wall_fn, wall_ftau;  // cylinder contact of the last recorded evaluation

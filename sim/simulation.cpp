@@ -171,7 +171,6 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
     }
     nlist_.build_in_team(g_.x, g_.radius, slabs);
   }
-  refresh_pair_factors();
 
   // Slabs of one colour (parity) touch disjoint grains (neighbor_list.h).
   for (int colour = 0; colour < std::min(slabs, 2); ++colour) {
@@ -187,26 +186,6 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
   }
 }
 
-void Simulation::refresh_pair_factors() {
-  // Every thread reads the same list state here; the one write below comes
-  // after the loop's barrier and before the next read (a barrier or more
-  // later, in the next evaluation).
-  if (factors_build_ == nlist_.builds() && static_cast<int>(pair_sr_.size()) == nlist_.size()) return;
-#pragma omp single
-  {
-    pair_sr_.resize(nlist_.size());
-    pair_sm_.resize(nlist_.size());
-  }
-  const int *row_of = nlist_.rows_of(), *partner = nlist_.partners();
-#pragma omp for schedule(static)
-  for (int k = 0; k < nlist_.size(); ++k) {
-    const int i = row_of[k], j = partner[k];
-    pair_size_factors(g_.radius[i], g_.radius[j], g_.mass[i], g_.mass[j], pair_sr_[k], pair_sm_[k]);
-  }
-#pragma omp masked
-  factors_build_ = nlist_.builds();
-}
-
 // Pairs in contact go into a batch (contact_batch.h); a batch is evaluated
 // and its forces added before the next pairs are gathered. A set-up
 // evaluation (no `advance`) leaves every spring as it is.
@@ -219,8 +198,7 @@ void Simulation::refresh_pair_factors() {
 // The second loop gathers the touching pairs.
 void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
   const Vec3 *x = g_.x.data(), *v = g_.v.data(), *w = g_.w.data();
-  const double* radius = g_.radius.data();
-  const double *pair_sr = pair_sr_.data(), *pair_sm = pair_sm_.data();
+  const double *radius = g_.radius.data(), *mass = g_.mass.data();
   const int* species = g_.species.data();
   const double mu_r = config_.rolling_friction;
   const int *offset = nlist_.offsets(), *partner = nlist_.partners(), *row_of = nlist_.rows_of();
@@ -259,7 +237,7 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
         const Vec3 d = x[i] - x[j], dv = v[i] - v[j], &wi = w[i], &wj = w[j], &s = springs[e];
         batch.i[r] = i, batch.j[r] = j, batch.pair[r] = species[i] * 2 + species[j];
         batch.dx[r] = d.x(), batch.dy[r] = d.y(), batch.dz[r] = d.z(), batch.ri[r] = radius[i], batch.rj[r] = radius[j];
-        batch.sr[r] = pair_sr[e], batch.sm[r] = pair_sm[e];
+        batch.mi[r] = mass[i], batch.mj[r] = mass[j];
         batch.dvx[r] = dv.x(), batch.dvy[r] = dv.y(), batch.dvz[r] = dv.z();
         batch.wix[r] = wi.x(), batch.wiy[r] = wi.y(), batch.wiz[r] = wi.z();
         batch.wjx[r] = wj.x(), batch.wjy[r] = wj.y(), batch.wjz[r] = wj.z();
@@ -308,7 +286,7 @@ void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advan
     const int q = batch.count++;
     batch.grain[q] = i, batch.wall[q] = wall, batch.pair[q] = (wall == kCylinder ? 0 : 2) + g_.species[i];
     batch.nx[q] = nrm.x(), batch.ny[q] = nrm.y(), batch.nz[q] = nrm.z(), batch.overlap[q] = overlap;
-    batch.sr[q] = g_.wall_sr[i], batch.sm[q] = g_.wall_sm[i];
+    batch.radius[q] = r, batch.mass[q] = g_.mass[i];
     batch.vx[q] = v_rel.x(), batch.vy[q] = v_rel.y(), batch.vz[q] = v_rel.z();
     batch.sx[q] = spring.x(), batch.sy[q] = spring.y(), batch.sz[q] = spring.z();
   };

@@ -133,13 +133,6 @@ class Simulation {
   bool record_wall_ = false;
 
   GrainStore g_;  // in the inner numbering
-  // Per listed pair of the neighbour list, its size factors
-  // (pair_size_factors), and the list build they were computed for.
-  std::vector<double> pair_sr_, pair_sm_;
-  long factors_build_ = -1;
-  // Computes the size factors of every listed pair when the list has
-  // changed since; by the threads of the enclosing team (all call it).
-  void refresh_pair_factors();
   NeighborList nlist_;
 
   // The inner numbering: slot k holds grain order_[k]; grain g is in slot slot_[g].

@@ -46,7 +46,7 @@ TEST(ContactBatch, EvaluatesEachPairAsTheScalarLaw) {
       pairs.push_back(p);
       batch.i[q] = q, batch.j[q] = q + 1, batch.entry[q] = q, batch.pair[q] = p.type;
       batch.dx[q] = p.d.x(), batch.dy[q] = p.d.y(), batch.dz[q] = p.d.z(), batch.ri[q] = p.ri, batch.rj[q] = p.rj;
-      pair_size_factors(p.ri, p.rj, p.mi, p.mj, batch.sr[q], batch.sm[q]);
+      batch.mi[q] = p.mi, batch.mj[q] = p.mj;
       batch.dvx[q] = p.dv.x(), batch.dvy[q] = p.dv.y(), batch.dvz[q] = p.dv.z();
       batch.wix[q] = p.wi.x(), batch.wiy[q] = p.wi.y(), batch.wiz[q] = p.wi.z();
       batch.wjx[q] = p.wj.x(), batch.wjy[q] = p.wj.y(), batch.wjz[q] = p.wj.z();
