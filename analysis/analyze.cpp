@@ -406,7 +406,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
 nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   const nlohmann::ordered_json full = to_json(r);
   nlohmann::ordered_json j;
-  for (const char* key : {"file", "pattern", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
+  for (const char* key : {"file", "pattern", "structure", "roll_sense", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
                           "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "convection",
                           "column_speed_m_s", "indices", "bed_structure", "theory", "measured_direction", "verdict", "flow", "time_s",
                           "wall_drive_per_grain"})

@@ -75,7 +75,43 @@ Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, 
     why << "no layering or core (|I_v| < " << t.vertical << ", I_r < " << t.radial << ")";
   }
   c.reason = why.str();
+  c.structure = structure_of(ix, t);
+  c.roll.direction = q < 0 ? "ccw" : q > 0 ? "cw" : "none";
+  c.roll.claimed = c.convection;
+  c.roll.claim = c.claim;
+  c.roll.significance = c.significance;
   return c;
+}
+
+StructureCall structure_of(const SegregationIndices& ix, const ClassifierThresholds& t) {
+  std::ostringstream why;
+  why.precision(3);
+  StructureCall s;
+  if (ix.eyes >= t.eyes) {
+    s.label = "two-eye";
+    why << "I_e = " << ix.eyes << " >= " << t.eyes << " (heavy eyes)";
+  } else if (ix.vertical >= t.vertical) {
+    s.label = "bne";
+    why << "I_v = " << ix.vertical << " >= " << t.vertical << " (light on top)";
+  } else if (ix.vertical <= -t.vertical) {
+    s.label = "rbne";
+    why << "I_v = " << ix.vertical << " <= -" << t.vertical << " (heavy on top)";
+  } else if (ix.radial >= t.radial) {
+    s.label = "dumpling";
+    why << "I_r = " << ix.radial << " >= " << t.radial << " (heavy core)";
+  } else {
+    s.label = "mixed";
+    why << "no eyes, layering or core (I_e = " << ix.eyes << ", I_v = " << ix.vertical << ", I_r = " << ix.radial
+        << ")";
+  }
+  s.reason = why.str();
+  return s;
+}
+
+std::string RollSense::text() const {
+  if (claimed || direction == "none") return direction;
+  return direction + ", " +
+         (claim == SignificanceClaim::significant ? std::string("below the convection floor") : to_string(claim));
 }
 
 std::string pattern_words(const std::string& label) {

@@ -54,9 +54,35 @@ struct FlowEvidence {
   bool window_too_short = false;  // the error's blocking scan found no plateau (blocking.h)
 };
 
+// The bed's arrangement alone, from the indices; first match wins:
+//   I_e >= eyes -> two-eye;  I_v >= vertical -> bne;  I_v <= -vertical -> rbne;
+//   I_r >= radial -> dumpling;  else mixed.
+struct StructureCall {
+  std::string label;   // two-eye, bne, rbne, dumpling, mixed
+  std::string reason;  // the deciding index, in words
+};
+StructureCall structure_of(const SegregationIndices& indices, const ClassifierThresholds& thresholds = {});
+
+// The roll alone: its direction is the sign of Q̄ (Q̄ < 0 ccw, Q̄ > 0 cw,
+// 0 none); it is claimed when the classifier counts it as convection
+// (significant, |u_c| >= min_column_speed, |Q̄| >= min_qbar).
+struct RollSense {
+  std::string direction = "none";  // ccw, cw, none
+  bool claimed = false;
+  SignificanceClaim claim = SignificanceClaim::not_significant;  // of Q̄
+  double significance = 0.0;                                     // |Q̄| / se
+  // What an ensemble counts: the direction when claimed, else "none".
+  std::string counted() const { return claimed ? direction : "none"; }
+  // "ccw"; "ccw, not significant"; "cw, window too short"; "cw, below the
+  // convection floor" (significant but too slow); "none".
+  std::string text() const;
+};
+
 struct Classification {
-  std::string label;
+  std::string label;    // the paper's combined name (pattern)
   std::string reason;   // the deciding numbers, in words
+  StructureCall structure;
+  RollSense roll;
   bool convection = false;
   double column_speed = 0.0;  // u_c [m/s]
   double significance = 0.0;  // |Q̄| / se
@@ -68,7 +94,10 @@ struct Classification {
 // when it is not one of the six.
 std::string pattern_words(const std::string& label);
 
-// Throws std::runtime_error when an index or Q̄ is not finite (NaN).
+// Throws std::runtime_error when an index or Q̄ is not finite (NaN). The
+// label (the rule above) combines structure and roll; `structure` and
+// `roll` give each alone (a two-eye bed whose ccw roll is 2.4 sigma: label
+// "mixed", structure "two-eye", roll "ccw, not significant").
 Classification classify(const SegregationIndices& indices, const FlowEvidence& flow,
                         const ClassifierThresholds& thresholds = {});
 

@@ -428,7 +428,15 @@ void to_json(nlohmann::ordered_json& j, const Classification& c) {
        {"convection", c.convection},
        {"column_speed_m_s", json_number(c.column_speed)},
        {"Qbar_significance", json_number(c.significance)},
-       {"Qbar_claim", to_string(c.claim)}};
+       {"Qbar_claim", to_string(c.claim)},
+       {"structure", {{"label", c.structure.label}, {"reason", c.structure.reason}}},
+       {"roll_sense",
+        {{"text", c.roll.text()},
+         {"direction", c.roll.direction},
+         {"claimed", c.roll.claimed},
+         {"counted", c.roll.counted()},
+         {"Qbar_claim", to_string(c.roll.claim)},
+         {"Qbar_significance", json_number(c.roll.significance)}}}};
 }
 
 void from_json(const nlohmann::json& j, Classification& c) {
@@ -438,6 +446,23 @@ void from_json(const nlohmann::json& j, Classification& c) {
   c.column_speed = number(j, "column_speed_m_s");
   c.significance = number(j, "Qbar_significance");
   c.claim = j.contains("Qbar_claim") ? word(j, "Qbar_claim", claim_word) : SignificanceClaim::not_significant;
+  // An older file without them: the roll from the fields above, its
+  // direction from the label (RunRecord, which has Q̄ and the indices, sets
+  // both).
+  c.roll.direction = c.label.rfind("ccw", 0) == 0 ? "ccw" : c.label.rfind("cw", 0) == 0 ? "cw" : "none";
+  c.roll.claimed = c.convection;
+  c.roll.claim = c.claim;
+  c.roll.significance = c.significance;
+  if (j.contains("structure")) {
+    const auto& s = j.at("structure");
+    c.structure.label = text(s, "label");
+    c.structure.reason = text(s, "reason");
+  }
+  if (j.contains("roll_sense")) {
+    const auto& r = j.at("roll_sense");
+    c.roll.direction = text(r, "direction");
+    c.roll.claimed = boolean(r, "claimed");
+  }
 }
 
 void to_json(nlohmann::ordered_json& j, const DrumParameters& d) {
@@ -656,6 +681,11 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   r.verdict = word(j, "verdict", verdict_from_string);
   r.judge_flow();  // by today's rules, whatever the file says
   r.indices = field<SegregationIndices>(j, "indices");
+  if (!j.contains("structure")) {  // an older file: from its indices and Q̄
+    r.classification.structure = structure_of(r.indices);
+    const double q = r.used_flow().estimate.q_bar;
+    r.classification.roll.direction = q < 0 ? "ccw" : q > 0 ? "cw" : "none";
+  }
   r.centres = field<MassCentres>(j, "mass_centres_m");
   if (j.contains("bed_structure")) r.structure = field<BedStructure>(j, "bed_structure");
   if (j.contains("wall_friction")) {

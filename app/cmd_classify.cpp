@@ -2,7 +2,8 @@
 // HDF5 or LAMMPS / LIGGGHTS dump), one line per file — file, label, Q̄ with
 // its standard error and estimator (--flow), the indices — or, with --json, a
 // JSON array of objects with summary.json's names (analysis::classification_json):
-// file, pattern, reason, Qbar [1/s], Qbar_std_error, Qbar_estimator,
+// file, pattern (the paper's combined name), structure and roll_sense (each
+// alone, analysis/classify.h), reason, Qbar [1/s], Qbar_std_error, Qbar_estimator,
 // Qbar_source, Qbar_claim (significant, not significant, window too short:
 // analysis/significance.h), Qbar_block_time_s, Qbar_effective_samples (the
 // error's blocking scan, analysis/blocking.h), convection, column_speed_m_s,
@@ -63,7 +64,8 @@ int run_classify(const Args& args) {
       } else {
         const FlowRateEstimate& e = r.used_flow();
         std::ostringstream line;
-        line << std::setprecision(4) << file << "  " << r.classification.label << "  Qbar = " << e.q_bar << " +- "
+        line << std::setprecision(4) << file << "  " << r.classification.label << "  (structure "
+             << r.classification.structure.label << ", roll " << r.classification.roll.text() << ")  Qbar = " << e.q_bar << " +- "
              << e.std_error << " 1/s (" << to_string(r.flow_used) << ", " << to_string(r.classification.claim)
              << ", n_eff = " << e.effective_samples << ")  I_v = " << r.indices.vertical
              << "  I_r = " << r.indices.radial << "  I_e = " << r.indices.eyes;

@@ -73,6 +73,45 @@ TEST(ClassifyRule, ConvectionDirectionAndHeavyArrangement) {
   EXPECT_NE(c.reason.find("I_e = 0.3"), std::string::npos) << c.reason;
 }
 
+// Structure and roll sense apart: the example, a two-eye bed whose
+// ccw roll is only 2.4 sigma, is "mixed" as a pattern but "two-eye" with a
+// "ccw, not significant" roll; each index decides its structure alone.
+TEST(ClassifyRule, StructureAndRollSenseAreReportedApart) {
+  const Classification weak = classify(indices(0.1, 0.0, 0.3), flow(-24, 10));
+  EXPECT_EQ(weak.label, "mixed");
+  EXPECT_EQ(weak.structure.label, "two-eye");
+  EXPECT_EQ(weak.roll.direction, "ccw");
+  EXPECT_FALSE(weak.roll.claimed);
+  EXPECT_EQ(weak.roll.text(), "ccw, not significant");
+  EXPECT_EQ(weak.roll.counted(), "none");
+  EXPECT_DOUBLE_EQ(weak.roll.significance, 2.4);
+
+  const Classification strong = classify(indices(0.1, 0.0, 0.3), flow(40, 5));
+  EXPECT_EQ(strong.label, "cw-two-eye");
+  EXPECT_EQ(strong.structure.label, "two-eye");
+  EXPECT_EQ(strong.roll.text(), "cw");
+  EXPECT_EQ(strong.roll.counted(), "cw");
+
+  // A claimed cw roll without eyes: pattern mixed, structure from the layering.
+  const Classification layered = classify(indices(0.8, 0.0, 0.0), flow(40, 5));
+  EXPECT_EQ(layered.label, "mixed");
+  EXPECT_EQ(layered.structure.label, "bne");
+  EXPECT_EQ(layered.roll.counted(), "cw");
+
+  // Significant but slower than the column-speed floor: not counted.
+  const Classification slow = classify(indices(0.0, 0.0, 0.0), flow(0.2, 0.01));
+  EXPECT_EQ(slow.roll.text(), "cw, below the convection floor");
+  EXPECT_EQ(slow.roll.counted(), "none");
+  EXPECT_EQ(classify(indices(0.0, 0.0, 0.0), flow(0.0, 1.0)).roll.text(), "none");
+
+  EXPECT_EQ(structure_of(indices(-0.6, 0.3, 0.0)).label, "rbne");
+  EXPECT_EQ(structure_of(indices(0.1, 0.3, -0.2)).label, "dumpling");
+  EXPECT_EQ(structure_of(indices(0.1, 0.05, 0.1)).label, "mixed");
+  ClassifierThresholds t;
+  t.eyes = 0.5;  // the threshold is the structure's too
+  EXPECT_EQ(structure_of(indices(0.1, 0.0, 0.3), t).label, "mixed");
+}
+
 // The classifier's column speed uses the paper's Q_z,j boxes (its Section 3:
 // 25 boxes of L_x = 20 mm by L_z = 5 mm), the grid of the file layout.
 TEST(ClassifyRule, BoxHeightIsThePapersGrid) {

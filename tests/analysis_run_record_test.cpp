@@ -118,6 +118,17 @@ TEST_F(RunRecordFiles, SummaryJsonReadsBackIntoTheSameRecord) {
           << name << " " << key;
     }
   }
+  // A file written before structure and roll sense were apart: both come
+  // back from its indices and Q̄, as the classifier gives them.
+  for (const char* name : {"cw.h5", "ccw.h5", "bne.dump"}) {
+    const AnalysisResult r = analysed(name);
+    nlohmann::json older = nlohmann::json::parse(to_json(r).dump());
+    older.erase("structure");
+    older.erase("roll_sense");
+    const RunRecord back = older.get<RunRecord>();
+    EXPECT_EQ(back.classification.structure.label, r.classification.structure.label) << name;
+    EXPECT_EQ(back.classification.roll.text(), r.classification.roll.text()) << name;
+  }
   // The wall contacts give both measures of the wall drive.
   const AnalysisResult cw = analysed("cw.h5");
   EXPECT_TRUE(to_json(cw).contains("wall_drive_per_grain"));

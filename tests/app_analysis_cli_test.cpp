@@ -112,6 +112,9 @@ TEST_F(AnalysisCli, ClassifyJsonArrayForBothFormats) {
   ASSERT_EQ(j.size(), 2u);
   for (const auto& e : j) {
     EXPECT_EQ(e["pattern"], "ccw-two-eye") << e.dump();
+    EXPECT_EQ(e["structure"]["label"], "two-eye") << e.dump();
+    EXPECT_EQ(e["roll_sense"]["text"], "ccw") << e.dump();
+    EXPECT_EQ(e["roll_sense"]["counted"], "ccw") << e.dump();
     EXPECT_LT(e["Qbar"].get<double>(), 0);
     EXPECT_TRUE(e["indices"].contains("vertical"));
     EXPECT_TRUE(e["indices"].contains("radial"));
@@ -132,7 +135,7 @@ TEST_F(AnalysisCli, ClassifyJsonArrayForBothFormats) {
 
   const Result text = run("classify ccw.h5");
   EXPECT_EQ(text.code, 0) << text.err;
-  EXPECT_EQ(text.out.rfind("ccw.h5  ccw-two-eye  Qbar = -", 0), 0u) << text.out;
+  EXPECT_EQ(text.out.rfind("ccw.h5  ccw-two-eye  (structure two-eye, roll ccw)  Qbar = -", 0), 0u) << text.out;
 }
 
 // --flow names the Q̄ the label uses (default: the transport); all three
