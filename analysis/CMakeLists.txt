@@ -27,6 +27,7 @@ add_library(drumseg_analysis
   wall_drive_measure.cpp
   wall_load_drive.cpp
   classify.cpp
+  ensemble.cpp
   recorded_frames.cpp
   analyze.cpp
   json_fields.cpp

@@ -78,8 +78,6 @@ Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, 
   c.structure = structure_of(ix, t);
   c.roll.direction = q < 0 ? "ccw" : q > 0 ? "cw" : "none";
   c.roll.claimed = c.convection;
-  c.roll.claim = c.claim;
-  c.roll.significance = c.significance;
   return c;
 }
 
@@ -108,9 +106,9 @@ StructureCall structure_of(const SegregationIndices& ix, const ClassifierThresho
   return s;
 }
 
-std::string RollSense::text() const {
-  if (claimed || direction == "none") return direction;
-  return direction + ", " +
+std::string Classification::roll_text() const {
+  if (roll.claimed || roll.direction == "none") return roll.direction;
+  return roll.direction + ", " +
          (claim == SignificanceClaim::significant ? std::string("below the convection floor") : to_string(claim));
 }
 

@@ -69,13 +69,8 @@ StructureCall structure_of(const SegregationIndices& indices, const ClassifierTh
 struct RollSense {
   std::string direction = "none";  // ccw, cw, none
   bool claimed = false;
-  SignificanceClaim claim = SignificanceClaim::not_significant;  // of Q̄
-  double significance = 0.0;                                     // |Q̄| / se
   // What an ensemble counts: the direction when claimed, else "none".
   std::string counted() const { return claimed ? direction : "none"; }
-  // "ccw"; "ccw, not significant"; "cw, window too short"; "cw, below the
-  // convection floor" (significant but too slow); "none".
-  std::string text() const;
 };
 
 struct Classification {
@@ -87,6 +82,10 @@ struct Classification {
   double column_speed = 0.0;  // u_c [m/s]
   double significance = 0.0;  // |Q̄| / se
   SignificanceClaim claim = SignificanceClaim::not_significant;  // of Q̄
+  // The roll in words: "ccw"; "ccw, not significant"; "cw, window too
+  // short"; "cw, below the convection floor" (significant but too slow);
+  // "none".
+  std::string roll_text() const;
 };
 
 // A label in words for a reader who does not know the abbreviations, e.g.

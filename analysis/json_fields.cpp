@@ -431,12 +431,7 @@ void to_json(nlohmann::ordered_json& j, const Classification& c) {
        {"Qbar_claim", to_string(c.claim)},
        {"structure", {{"label", c.structure.label}, {"reason", c.structure.reason}}},
        {"roll_sense",
-        {{"text", c.roll.text()},
-         {"direction", c.roll.direction},
-         {"claimed", c.roll.claimed},
-         {"counted", c.roll.counted()},
-         {"Qbar_claim", to_string(c.roll.claim)},
-         {"Qbar_significance", json_number(c.roll.significance)}}}};
+        {{"text", c.roll_text()}, {"direction", c.roll.direction}, {"claimed", c.roll.claimed}, {"counted", c.roll.counted()}}}};
 }
 
 void from_json(const nlohmann::json& j, Classification& c) {
@@ -451,8 +446,6 @@ void from_json(const nlohmann::json& j, Classification& c) {
   // both).
   c.roll.direction = c.label.rfind("ccw", 0) == 0 ? "ccw" : c.label.rfind("cw", 0) == 0 ? "cw" : "none";
   c.roll.claimed = c.convection;
-  c.roll.claim = c.claim;
-  c.roll.significance = c.significance;
   if (j.contains("structure")) {
     const auto& s = j.at("structure");
     c.structure.label = text(s, "label");

@@ -14,6 +14,7 @@ add_library(drumseg_report
   figures.cpp
   verdict_panel.cpp
   long_runs.cpp
+  ensembles.cpp
   write_report.cpp
 )
 add_library(drumseg::report ALIAS drumseg_report)

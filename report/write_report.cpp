@@ -10,6 +10,7 @@
 #include "drumseg_version.h"
 #include "figure_data.h"
 #include "figures.h"
+#include "ensembles.h"
 #include "long_runs.h"
 #include "verdict_panel.h"
 #include "json_numbers.h"
@@ -144,6 +145,8 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   const double k = o.thresholds.significance;
   intro_section(doc, in.summaries.size(), o, generated);
   verdict_panel_section(doc, in.summaries, draw_panel_snapshots(out, in.data, warn), k);
+  const std::vector<CaseEnsemble> ensembles = case_ensembles(in.summaries);
+  ensembles_section(doc, ensembles);
   Json fig_json = figures_section(doc, figures);
   long_runs_section(doc, out, o.long_runs_dir, k, warn);
   conventions_section(doc, o);
@@ -162,8 +165,9 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   write_file(out / "report.html", doc.html(out, "drumseg report"));
   // Compact: the decimated figure arrays of a 20-run sweep are 4 MB (6.5 MB
   // indented); report.md is the human-readable view.
-  write_file(out / "report.json",
-             report_json(in, o, generated, std::move(zero_json), std::move(fig_json)).dump() + "\n");
+  Json j = report_json(in, o, generated, std::move(zero_json), std::move(fig_json));
+  j["ensembles"] = ensembles_json(ensembles);
+  write_file(out / "report.json", j.dump() + "\n");
 }
 
 }  // namespace drumseg::report

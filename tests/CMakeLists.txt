@@ -74,6 +74,7 @@ add_test(NAME h5md_read_by_h5py
 set_tests_properties(h5md_read_by_h5py PROPERTIES FIXTURES_REQUIRED h5md_file)
 # --- analysis/ ---
 drumseg_add_test(analysis_classify_test LIBS drumseg::analysis drumseg::sim ZLIB::ZLIB)
+drumseg_add_test(analysis_ensemble_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_steady_state_test LIBS drumseg::analysis drumseg::sim)
 drumseg_add_test(analysis_in_situ_test LIBS drumseg::analysis drumseg::sim)
 drumseg_add_test(analysis_run_metadata_test LIBS drumseg::analysis drumseg::sim ZLIB::ZLIB)
@@ -106,6 +107,7 @@ add_dependencies(app_export_test drumseg)
 # --- report ---
 drumseg_add_test(report_document_test LIBS drumseg::report)
 drumseg_add_test(report_verdict_panel_test LIBS drumseg::report)
+drumseg_add_test(report_ensembles_test LIBS drumseg::report)
 # The report's HTML in headless Chromium (skipped when none is installed).
 add_test(NAME report_render_in_chromium
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_render_test.py $<TARGET_FILE:drumseg>

@@ -82,14 +82,14 @@ TEST(ClassifyRule, StructureAndRollSenseAreReportedApart) {
   EXPECT_EQ(weak.structure.label, "two-eye");
   EXPECT_EQ(weak.roll.direction, "ccw");
   EXPECT_FALSE(weak.roll.claimed);
-  EXPECT_EQ(weak.roll.text(), "ccw, not significant");
+  EXPECT_EQ(weak.roll_text(), "ccw, not significant");
   EXPECT_EQ(weak.roll.counted(), "none");
-  EXPECT_DOUBLE_EQ(weak.roll.significance, 2.4);
+  EXPECT_DOUBLE_EQ(weak.significance, 2.4);
 
   const Classification strong = classify(indices(0.1, 0.0, 0.3), flow(40, 5));
   EXPECT_EQ(strong.label, "cw-two-eye");
   EXPECT_EQ(strong.structure.label, "two-eye");
-  EXPECT_EQ(strong.roll.text(), "cw");
+  EXPECT_EQ(strong.roll_text(), "cw");
   EXPECT_EQ(strong.roll.counted(), "cw");
 
   // A claimed cw roll without eyes: pattern mixed, structure from the layering.
@@ -100,9 +100,9 @@ TEST(ClassifyRule, StructureAndRollSenseAreReportedApart) {
 
   // Significant but slower than the column-speed floor: not counted.
   const Classification slow = classify(indices(0.0, 0.0, 0.0), flow(0.2, 0.01));
-  EXPECT_EQ(slow.roll.text(), "cw, below the convection floor");
+  EXPECT_EQ(slow.roll_text(), "cw, below the convection floor");
   EXPECT_EQ(slow.roll.counted(), "none");
-  EXPECT_EQ(classify(indices(0.0, 0.0, 0.0), flow(0.0, 1.0)).roll.text(), "none");
+  EXPECT_EQ(classify(indices(0.0, 0.0, 0.0), flow(0.0, 1.0)).roll_text(), "none");
 
   EXPECT_EQ(structure_of(indices(-0.6, 0.3, 0.0)).label, "rbne");
   EXPECT_EQ(structure_of(indices(0.1, 0.3, -0.2)).label, "dumpling");

@@ -127,7 +127,7 @@ TEST_F(RunRecordFiles, SummaryJsonReadsBackIntoTheSameRecord) {
     older.erase("roll_sense");
     const RunRecord back = older.get<RunRecord>();
     EXPECT_EQ(back.classification.structure.label, r.classification.structure.label) << name;
-    EXPECT_EQ(back.classification.roll.text(), r.classification.roll.text()) << name;
+    EXPECT_EQ(back.classification.roll_text(), r.classification.roll_text()) << name;
   }
   // The wall contacts give both measures of the wall drive.
   const AnalysisResult cw = analysed("cw.h5");
