@@ -65,7 +65,7 @@ int run_classify(const Args& args) {
         const FlowRateEstimate& e = r.used_flow();
         std::ostringstream line;
         line << std::setprecision(4) << file << "  " << r.classification.label << "  (structure "
-             << r.classification.structure.label << ", roll " << r.classification.roll.text() << ")  Qbar = " << e.q_bar << " +- "
+             << r.classification.structure.label << ", roll " << r.classification.roll_text() << ")  Qbar = " << e.q_bar << " +- "
              << e.std_error << " 1/s (" << to_string(r.flow_used) << ", " << to_string(r.classification.claim)
              << ", n_eff = " << e.effective_samples << ")  I_v = " << r.indices.vertical
              << "  I_r = " << r.indices.radial << "  I_e = " << r.indices.eyes;

@@ -80,22 +80,33 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
                                  bool quiet) {
   Progress progress(prefix, quiet, std::lround(config.duration / config.dt));
   int grains = config.total_grains();
-  options.note = [&](const std::string& s) { progress.note(s); };
+  // The chosen dt is said once the run has started (its output checked):
+  // before the first note or progress line.
+  bool dt_said = !config.dt_auto;
+  const auto say_dt = [&] {
+    if (dt_said) return;
+    dt_said = true;
+    const sim::TimeStepLimit limit = sim::max_time_step(config);
+    std::ostringstream s;
+    s << "run.dt = auto: " << std::setprecision(6) << config.dt << " s, "
+      << std::lround(1.0 / (config.frequency * config.dt)) << " steps a period (the limit " << limit.dt_max
+      << " s is set by the " << (limit.tangential ? "tangential" : "normal") << " mode of a " << limit.what
+      << " contact)";
+    progress.note(s.str());
+  };
+  options.note = [&](const std::string& s) {
+    say_dt();
+    progress.note(s);
+  };
   double end_time = config.duration;  // a run continued from a state ends later: the callback's total says when
   options.progress = [&](long step, long total, double t, int n) {
+    say_dt();
     grains = n;
     end_time = static_cast<double>(total) * config.dt;
     progress.update(step, t, end_time, n, false, total);
   };
   options.measure_phi = measured_phi;
   options.stop = &stop_requested();
-  if (config.dt_auto) {
-    const sim::TimeStepLimit limit = sim::max_time_step(config);
-    std::ostringstream s;
-    s << "run.dt = auto: " << sim::shortest_text(config.dt) << " s (the limit " << limit.dt_max << " s is set by the "
-      << (limit.tangential ? "tangential" : "normal") << " mode of a " << limit.what << " contact)";
-    progress.note(s.str());
-  }
   const sim::RunResult r = sim::run_case(config, options);
   progress.update(std::lround(r.time / config.dt), r.time, end_time, grains, true);
   progress.done();

@@ -38,7 +38,8 @@ top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
 work="${1:-/tmp/drumseg-science}"
 mkdir -p "$work/sweep" "$work/sens" "$work/seeds"
-common=(--average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1)
+source "$top/data/first_model.sh"
+common=(--average-from 2 --output.block_time 1 --output.frame_interval 0.02 --threads 1 "${first_model[@]}")
 sweep() { "$exe" sweep --out "$work/sweep" "${common[@]}" "$@"; }
 # Continue a run to `duration` seconds unless it is complete that far.
 extend() {

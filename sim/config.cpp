@@ -72,7 +72,7 @@ std::vector<Field> fields(SimConfig& c) {
       {"contact.plate_friction", "grain-plate friction coefficient (-1: same as the grain-rim friction)", &c.plate_friction, -1.0, 10.0, false},
       {"contact.limit_damping", "1: no attractive normal force at the end of a contact (F_n >= 0, LAMMPS' limit_damping); 0: Eq. 1 as printed", &c.limit_damping, 0, 1, false},
       {"contact.impact_speed", "impact speed [m/s] that dt must resolve with >= 20 steps", &c.impact_speed, 0.0, 100.0, true},
-      {"run.dt", "time step [s], or auto: the largest the contacts allow (>= 20 steps per Hertz contact at contact.impact_speed, >= 10 per half period of its tangential mode, for every species and wall pair)", &c.dt, 0.0, 1.0, true},
+      {"run.dt", "time step [s], or auto (the default of a new run): the largest the contacts allow (>= 20 steps per Hertz contact at contact.impact_speed, >= 10 per half period of its tangential mode, for every species and wall pair; bench/README.md validates it)", &c.dt, 0.0, 1.0, true},
       {"run.duration", "simulated time of vibration [s]", &c.duration, 0.0, 1e6, false},
       {"run.seed", "random seed of the initial fill", &c.seed, 0.0, 1.8e19, false},
       {"run.skin", "Verlet-list skin [m]", &c.skin, 0.0, 1.0, true},
@@ -294,7 +294,7 @@ po::options_description sim_options(SimConfig& c, const std::string& caption) {
   po::options_description d(caption);
   // Parsed as text (set_from_text), so that a bad value's error names the range.
   for (const auto& f : fields(c))
-    d.add_options()(f.key, po::value<std::string>()->default_value(text_of(f))->notifier([f, &c](const std::string& t) {
+    d.add_options()(f.key, po::value<std::string>()->default_value(std::string_view(f.key) == "run.dt" ? kNewRunTimeStep : text_of(f))->notifier([f, &c](const std::string& t) {
       if (std::string_view(f.key) == "run.dt" && t == "auto") c.dt = kAutoTimeStep;  // resolved by finish_options
       else set_from_text(f, t);
     }), f.help);

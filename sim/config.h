@@ -67,7 +67,7 @@ struct SimConfig {
   // [fill]
   FillMethod fill = FillMethod::pour;
   // [run]
-  double dt = 1e-5;                 // [s]; run.dt = auto: auto_time_step()
+  double dt = 1e-5;                 // [s]; a new run's default is kNewRunTimeStep (sim_options)
   bool dt_auto = false;             // dt was chosen by run.dt = auto (not stored: the run keeps the value)
   double duration = 2.0;            // [s] of vibration after settling
   unsigned long seed = 1;
@@ -136,8 +136,14 @@ TimeStepLimit max_time_step(const SimConfig& c);
 // 1 % for e >= 0.7 (1-2 % low at e = 0.5-0.6; tests/sim_time_step_test.cpp).
 double auto_time_step(const SimConfig& c);
 
+// run.dt of a new run made from the options (sim_options' default, resolved
+// by finish_options): the largest step the contacts allow, which the drum's
+// statistics validate against 1e-5 s (bench/README.md). A resumed or
+// continued run keeps the dt it was made with.
+inline constexpr const char* kNewRunTimeStep = "auto";
+
 // The options for every key, bound to `c` (its current values are the
-// defaults), under `caption`. Keys: drum.radius, vibration.gamma,
+// defaults, except run.dt: kNewRunTimeStep), under `caption`. Keys: drum.radius, vibration.gamma,
 // light.count, heavy.density, contact.tangential (paper|mindlin), run.dt,
 // output.frame_interval, ...
 boost::program_options::options_description sim_options(SimConfig& c,

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "initial_fill.h"
+#include "schedule.h"
 #include "averages.h"
 #include "state.h"
 #include "stored_end_of_file.h"
@@ -155,9 +156,10 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
 
   Simulation& sim = *simulation;
   const long total = std::lround(config.duration / config.dt);
-  const long frame_every = std::max(1L, std::lround(config.frame_interval / config.dt));
-  const long wall_every =
-      config.wall_sample_interval > 0 ? std::max(1L, std::lround(config.wall_sample_interval / config.dt)) : 0;
+  const auto frame_step = [&](long step) { return on_schedule(step, config.frame_interval, config.dt); };
+  const auto wall_step = [&](long step) {
+    return config.wall_sample_interval > 0 && on_schedule(step, config.wall_sample_interval, config.dt);
+  };
   const long first = sim.step_count();
   auto last_checkpoint = Clock::now();
   const auto t_run = Clock::now();
@@ -180,16 +182,16 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     bool sample = false, average = false;
     for (long cap = next + kMaxStepsPerRun; next < total && next < cap;) {
       ++next;
-      sample = wall_every > 0 && next % wall_every == 0;
+      sample = wall_step(next);
       average = Averages::sampled(config, next, static_cast<double>(next) * config.dt);
-      if (sample || average || next % frame_every == 0) break;
+      if (sample || average || frame_step(next)) break;
     }
     // Recording in the steps before the last changes nothing: each step starts from zero.
     sim.set_record_wall_contacts(sample || average);
     sim.run(next - sim.step_count());
     if (sample) writer->append_wall_contacts(sim);
     if (average) averages.add(sim);
-    if (next % frame_every == 0) writer->append_frame(sim);
+    if (frame_step(next)) writer->append_frame(sim);
     if (seconds_since(last_checkpoint) >= config.checkpoint_interval) {
       checkpoint();
       last_checkpoint = Clock::now();

@@ -482,8 +482,9 @@ std::string coefficients_of(const std::string& line) {
 TEST(ExportLammps, SmallCaseRunsAndClassifies) {
   TempDir dir;
   const fs::path deck = dir / "deck";
+  // dt = 1e-5 s: frames every 500 steps, the dump's timestep numbers below.
   const Result r = run_drumseg(dir, "export lammps --quiet --light.count 100 --heavy.count 100 --duration 0.05 "
-                                    "--dump-interval 0.005 --run.settle_max_time 0.5 --threads 1 --out " +
+                                    "--dump-interval 0.005 --run.settle_max_time 0.5 --run.dt 1e-5 --threads 1 --out " +
                                         deck.string());
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"drum.in", "drum.data", "drum.ini", "case.ini", "README.txt"})
@@ -618,7 +619,8 @@ TEST(ExportLammps, ExportedRunFollowsDrumsegsMassCentres) {
   // 0.38 mm poured; 0.48 and 0.09 mm on the lattice). The bounds below are
   // for agreement, not chaos, so the test takes the calmer bed.
   const std::string keys = "--light.count 100 --heavy.count 100 --run.settle_max_time 0.5 "
-                           "--contact.limit_damping 1 --contact.plate_friction 0.1 --fill.method lattice";
+                           "--contact.limit_damping 1 --contact.plate_friction 0.1 --fill.method lattice "
+                           "--run.dt 1e-5";  // the SimConfig below's: thermo every 1000 steps is every 0.01 s
   const Result r = run_drumseg(dir, "export lammps --quiet " + keys + " --duration 0.5 --dump-interval 0.01 "
                                     "--threads 1 --out " + deck.string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -692,8 +694,9 @@ TEST(ExportLammps, ContinuedStateFollowsDrumsegsMassCentres) {
   if (!has_lmp()) GTEST_SKIP() << "lmp (Debian package lammps) not installed: skipped";
   TempDir dir;
   const fs::path run = dir / "run.h5", deck = dir / "deck";
+  // dt = 1e-5 s: 0.01 s a whole number of steps, for LAMMPS' thermo as for drumseg's frames.
   Result r = run_drumseg(dir, "simulate --quiet --light.count 100 --heavy.count 100 --run.settle_max_time 0.5 "
-                              "--run.duration 0.3125 --out " + run.string());
+                              "--run.dt 1e-5 --run.duration 0.3125 --out " + run.string());
   ASSERT_EQ(r.code, 0) << r.err;
   r = run_drumseg(dir, "export lammps --quiet --from-state " + run.string() + " --duration 0.3 --dump-interval 0.01 --out " +
                            deck.string());

@@ -25,7 +25,7 @@ TEST(HelpCli, DefaultsAreWrittenAsGiven) {
     EXPECT_FALSE(std::regex_search(r.out, m, long_number)) << command << ": " << m.str();
   }
   const Result sim = run_drumseg(dir, "simulate --help");
-  for (const char* shown : {"--drum.radius arg (=0.05)", "--contact.friction arg (=0.28)", "--run.dt arg (=1e-05)",
+  for (const char* shown : {"--drum.radius arg (=0.05)", "--contact.friction arg (=0.28)", "--run.dt arg (=auto)",
                             "--vibration.gamma arg (=2.4)"})
     EXPECT_NE(sim.out.find(shown), std::string::npos) << shown;
 }

@@ -113,7 +113,7 @@ TEST(SimulateCli, ExtendedRunKeepsTheWallTimeOfEverySegment) {
   const auto both = sim::read_parameters(out);
   EXPECT_GT(std::stod(both.at("run.wall_seconds")), wall1);
   const double steps = std::stod(both.at("run.loop_particle_steps"));
-  EXPECT_NEAR(steps, 120.0 * 0.5 / 1e-5, 1.0);
+  EXPECT_NEAR(steps, 120.0 * std::round(0.5 / std::stod(both.at("run.dt"))), 1.0);
   EXPECT_NEAR(std::stod(both.at("run.particle_steps_per_second")), steps / std::stod(both.at("run.wall_seconds")),
               1e-6 * steps);
 }
@@ -174,7 +174,9 @@ TEST(SimulateCli, ResumeGoesThroughChunksAKilledWriteLeftUnsealed) {
   ASSERT_NO_THROW(all = numeric_datasets(out));
   const auto& t = all.at("particles/grains/position/time");
   ASSERT_EQ(t.size(), 31u);
-  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], 0.01 * static_cast<double>(k), 1e-12) << k;
+  // Frames at the step nearest each 0.01 s (sim/schedule.h): within dt/2.
+  const double dt = std::stod(sim::read_parameters(out).at("run.dt"));
+  for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], 0.01 * static_cast<double>(k), dt / 2 + 1e-12) << k;
   EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
 }
 
@@ -248,9 +250,10 @@ TEST(SimulateCli, BadInputIsOneLineNamingTheKey) {
       {"--run.dt abc", "run.dt = 'abc' is not a finite number; allowed: (0, 1]"},
       {"--run.dt inf", "run.dt = 'inf' is not a finite number"},
       {"--config " + dir.path().string(), "--config: '" + dir.path().string() + "' is a directory"},
-      // 1/(f dt) = 5000 steps per period: 10 and 25 share a factor with it.
-      {"--output.average_every 10", "output.average_every = 10 shares a factor with the 5000 steps per vibration period"},
-      {"--output.average_every 25 --vibration.frequency 20", "output.average_every"},
+      // At dt = 1e-5 s, 1/(f dt) = 5000 steps per period: 10 and 25 share a
+      // factor with it (run.dt = auto chooses a count without one).
+      {"--run.dt 1e-5 --output.average_every 10", "output.average_every = 10 shares a factor with the 5000 steps per vibration period"},
+      {"--run.dt 1e-5 --output.average_every 25 --vibration.frequency 20", "output.average_every"},
       {"--run.dt 7.142857e-6", "output.average_every = 7 shares a factor with the 7000"},  // the default 7
   };
   for (const auto& [args, key] : cases) {

@@ -44,6 +44,11 @@ TEST(AutoTimeStep, IsTheLimitRoundedDownAndSamplesEveryPhase) {
   }
   // Contacts that allow no time step in (0, 1] s are refused in one line.
   EXPECT_THROW(parsed({"--run.dt", "auto", "--contact.impact_speed", "1e-300"}), std::exception);
+  // A new run without run.dt takes the auto step; a given one is kept.
+  const SimConfig fresh = parsed({});
+  EXPECT_TRUE(fresh.dt_auto);
+  EXPECT_EQ(fresh.dt, auto_time_step(fresh));
+  EXPECT_GT(fresh.dt, 2e-5) << "the default bed's contacts allow more than 2e-5 s";
   const SimConfig given = parsed({"--run.dt", "1e-5"});
   EXPECT_FALSE(given.dt_auto);
   EXPECT_EQ(given.dt, 1e-5);
