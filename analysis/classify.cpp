@@ -85,15 +85,15 @@ StructureCall structure_of(const SegregationIndices& ix, const ClassifierThresho
   std::ostringstream why;
   why.precision(3);
   StructureCall s;
-  if (ix.eyes >= t.eyes) {
-    s.label = "two-eye";
-    why << "I_e = " << ix.eyes << " >= " << t.eyes << " (heavy eyes)";
-  } else if (ix.vertical >= t.vertical) {
+  if (ix.vertical >= t.vertical) {
     s.label = "bne";
     why << "I_v = " << ix.vertical << " >= " << t.vertical << " (light on top)";
   } else if (ix.vertical <= -t.vertical) {
     s.label = "rbne";
     why << "I_v = " << ix.vertical << " <= -" << t.vertical << " (heavy on top)";
+  } else if (ix.eyes >= t.eyes) {
+    s.label = "two-eye";
+    why << "I_e = " << ix.eyes << " >= " << t.eyes << " (heavy eyes)";
   } else if (ix.radial >= t.radial) {
     s.label = "dumpling";
     why << "I_r = " << ix.radial << " >= " << t.radial << " (heavy core)";

@@ -54,9 +54,13 @@ struct FlowEvidence {
   bool window_too_short = false;  // the error's blocking scan found no plateau (blocking.h)
 };
 
-// The bed's arrangement alone, from the indices; first match wins:
-//   I_e >= eyes -> two-eye;  I_v >= vertical -> bne;  I_v <= -vertical -> rbne;
+// The bed's arrangement alone, from the indices; first match wins, in the
+// order of the rule without a roll, heavy eyes before the core:
+//   I_v >= vertical -> bne;  I_v <= -vertical -> rbne;  I_e >= eyes -> two-eye;
 //   I_r >= radial -> dumpling;  else mixed.
+// Layering first: a Brazil-nut bed in the round drum has I_e > 0 by its
+// shape alone (its shallow flanks hold more of the heavy bottom layer than
+// the deep axis column: I_e = 0.17 in a poured case A at I_v = 0.40).
 struct StructureCall {
   std::string label;   // two-eye, bne, rbne, dumpling, mixed
   std::string reason;  // the deciding index, in words

@@ -104,6 +104,8 @@ TEST(ClassifyRule, StructureAndRollSenseAreReportedApart) {
   EXPECT_EQ(slow.roll.counted(), "none");
   EXPECT_EQ(classify(indices(0.0, 0.0, 0.0), flow(0.0, 1.0)).roll_text(), "none");
 
+  // A Brazil-nut bed whose flanks make I_e > 0 (a poured case A) is bne.
+  EXPECT_EQ(structure_of(indices(0.40, 0.14, 0.17)).label, "bne");
   EXPECT_EQ(structure_of(indices(-0.6, 0.3, 0.0)).label, "rbne");
   EXPECT_EQ(structure_of(indices(0.1, 0.3, -0.2)).label, "dumpling");
   EXPECT_EQ(structure_of(indices(0.1, 0.05, 0.1)).label, "mixed");
