@@ -27,6 +27,8 @@
 //                                            means over steps S to the end, from a run of its own)
 //                          [--warm-up W] (W steps from the settled state first, once, untimed:
 //                                            the timed runs and the counts start from there)
+//                          [--team K] (each chunk of steps on min(K, threads) threads;
+//                                            default 0: the team chooser decides per chunk)
 //                          [--spread S] (the same workload poured at random with diameters
 //                                            uniform in d (1 +- S); state <workload>-spread<S>.state.
 //                                            Default 0: the named workloads' monodisperse
@@ -205,14 +207,14 @@ int main(int argc, char** argv) try {
   std::string workload = "drum-2400", state_path;
   double sim_time = 0.5, skin = -1.0, spread = 0.0;
   long steps = -1, sort_interval = -1;
-  int shuffle_seed = 0;
+  int shuffle_seed = 0, team = 0;
   long steps_per_run = 0, count_from = -1, warm_up = 0;
   int reps = 3;
   std::vector<int> thread_counts{1, 2};
   const char* usage =
       "usage: drum_bench [--workload drum-1200|drum-2400|drum-5k|drum-10k|drum-20k] [--time S | --steps N] "
       "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED] "
-      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS] [--spread S]\n";
+      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS] [--spread S] [--team K]\n";
   for (int i = 1; i < argc; i += 2) {
     // A lone or unknown word (--help) prints the usage; it never starts a run.
     const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
@@ -227,6 +229,7 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--state")) state_path = argv[i + 1];
     else if (!std::strcmp(argv[i], "--skin")) skin = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--sort")) sort_interval = std::stol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--team")) team = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--shuffle")) shuffle_seed = std::stoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--steps-per-run")) steps_per_run = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--count-pairs-from")) count_from = std::stol(argv[i + 1]);
@@ -302,6 +305,7 @@ int main(int argc, char** argv) try {
     for (int r = 0; r < reps; ++r) {
       Simulation sim(c, threads);
       if (sort_interval >= 0) sim.set_sort_interval(sort_interval);
+      sim.set_team(team);
       sim.restore(start);
       const auto a = std::chrono::steady_clock::now();
       const double cpu0 = cpu_seconds();
@@ -310,8 +314,10 @@ int main(int argc, char** argv) try {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
       const double cpu = cpu_seconds() - cpu0;
       rates.push_back(static_cast<double>(sim.size()) * static_cast<double>(steps) / wall);
-      std::printf("threads %d rep %d: %.3e particle-steps/s (%.2f s wall, %.2f s cpu, %ld neighbour builds, %ld sorts)\n",
-                  threads, r, rates.back(), wall, cpu, sim.neighbors().builds(), sim.sorts());
+      std::printf("threads %d rep %d: %.3e particle-steps/s (%.2f s wall, %.2f s cpu, %ld neighbour builds, %ld sorts; "
+                  "chunks last measured at %.1f us/step on the team, %.1f alone)\n",
+                  threads, r, rates.back(), wall, cpu, sim.neighbors().builds(), sim.sorts(),
+                  1e6 * sim.team_chooser().full_seconds_per_step(), 1e6 * sim.team_chooser().single_seconds_per_step());
       std::fflush(stdout);
     }
     std::sort(rates.begin(), rates.end());

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -85,18 +86,37 @@ double Simulation::gravity_z(double t) const {
 
 void Simulation::step() { run(1); }
 
-// All steps in one parallel region: a fork and a join cost more than a
-// barrier, and the steps need three barriers each (after the drift, after
-// each pair colour). Each step's clock is worked out by every thread, so
-// that no thread reads what another writes without a barrier between.
+// The steps go in chunks of kStepsPerTeamChoice (kStepsPerProbe when the
+// chooser is timing a team), each on the team that the chooser
+// (team_chooser.h) or set_team() gives it: the work is split for
+// all active_threads() whichever team runs it, so the bits do not depend on
+// the choice.
 void Simulation::run(long steps) {
-  if (steps <= 0) return;
   const int nt = active_threads();
-  std::vector<ThreadMax> moved(nt);
+  if (chooser_.team() != nt) chooser_ = TeamChooser(nt);
+  for (long done = 0; done < steps;) {
+    const bool choose = nt > 1 && fixed_team_ == 0;
+    const int team = nt == 1 ? 1 : fixed_team_ > 0 ? std::min(fixed_team_, nt) : chooser_.next();
+    const long chunk = std::min(steps - done, choose && chooser_.measuring() ? kStepsPerProbe : kStepsPerTeamChoice);
+    const auto t0 = std::chrono::steady_clock::now();
+    run_on_team(chunk, team);
+    if (choose)
+      chooser_.record(team, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+                                static_cast<double>(chunk));
+    done += chunk;
+  }
+}
+
+// All steps of a chunk in one parallel region: a fork and a join cost more
+// than a barrier, and the steps need three barriers each (after the drift,
+// after each pair colour). Each step's clock is worked out by every thread,
+// so that no thread reads what another writes without a barrier between.
+void Simulation::run_on_team(long steps, int team) {
+  std::vector<ThreadMax> moved(team);
   SpinBarrier barrier;
   const long step0 = step_;
   const double time0 = time_;
-#pragma omp parallel num_threads(nt) if (nt > 1)
+#pragma omp parallel num_threads(team) if (team > 1)
   {
     double t = time0;
     for (long k = 1; k <= steps; ++k) {
@@ -431,8 +451,10 @@ void Simulation::restore(const DynamicState& s) {
     slot[g] = static_cast<int>(k);
   }
   const long interval = sort_interval_;
+  const int team = fixed_team_;
   *this = Simulation(config_, threads_);
-  sort_interval_ = interval;
+  sort_interval_ = interval;  // settings, not state: they outlive a restore
+  fixed_team_ = team;
   for (size_t k = 0; k < n; ++k) {
     const int g = order[k], sp = s.species[g];
     if (sp != kLight && sp != kHeavy) throw std::invalid_argument("checkpoint: bad species");

@@ -8,7 +8,8 @@
 // rows are split into slabs along x; threads work on the slabs of one colour
 // at a time and add forces straight into both grains of a pair, so each
 // grain's force is summed in a fixed order and a run is bitwise
-// reproducible for a given thread count), grain-wall for the cylinder
+// reproducible for a given thread count, whichever team runs each chunk:
+// set_team()), grain-wall for the cylinder
 // (wall.*, contact.wall_friction) and the two plates (plate.*,
 // contact.plate_friction), each wall a partner of infinite mass and radius.
 // Torques from the tangential forces, I = 2/5 m r^2; between grains they act
@@ -35,6 +36,7 @@
 #include "neighbor_list.h"
 #include "species.h"
 #include "spin_barrier.h"
+#include "team_chooser.h"
 #include "wall_contact.h"
 
 namespace drumseg::sim {
@@ -118,9 +120,24 @@ class Simulation {
   DynamicState save() const;
   void restore(const DynamicState& s);
 
+  // Threads that run each chunk of steps: 0 (the default) lets the chooser
+  // decide per chunk (team_chooser.h: all of them, or one when another
+  // process slows the team down); k > 0 fixes min(k, threads). The results
+  // are the same bits either way.
+  void set_team(int threads) { fixed_team_ = threads; }
+  const TeamChooser& team_chooser() const { return chooser_; }
+
  private:
   SimConfig config_;
   int threads_;
+  int fixed_team_ = 0;
+  TeamChooser chooser_{1};
+  // Steps between two choices of team. Each chunk is a parallel region of
+  // its own; beside a nice-19 busy process, 32-step chunks cost two threads
+  // 40 % (the idle worker lets the neighbour in, and waking it takes long),
+  // 256-step ones nothing measurable (bench/README.md).
+  static constexpr long kStepsPerTeamChoice = 256;
+  static constexpr long kStepsPerProbe = 4;
   DrumGeometry drum_;
   // Each contact's constants are these scaled by its R* and m* (contact.h).
   std::array<ContactMaterial, 4> pair_;  // [species_i * 2 + species_j]
@@ -185,6 +202,7 @@ class Simulation {
   // spring is left as it is, since no time passes.
   void evaluate_in_team(bool in_step, double gz, ThreadMax* moved, SpinBarrier& barrier);
   void evaluate_at_rest();  // the set-up evaluation, on its own team
+  void run_on_team(long steps, int team);  // `steps` steps on `team` threads
   // Grain-pair forces of the rows of `rows`, added to both grains of each
   // pair; with `advance` the springs step on.
   void add_pair_forces(std::span<const int> rows, bool advance);

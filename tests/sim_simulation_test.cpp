@@ -355,6 +355,34 @@ TEST(Simulation, ThreadsChangeOnlyTheSummationOrder) {
   }
 }
 
+// The team that runs a chunk changes nothing: a two-thread simulation run
+// by one thread throughout, by two, or by either chunk by chunk (as the
+// chooser does beside a busy process) gives the same bits, walls, list
+// rebuilds and renumberings included.
+TEST(Simulation, TheTeamOfAChunkChangesNoBit) {
+  SimConfig c;
+  c.light.count = c.heavy.count = 1000;
+  Simulation two = dense_bed(c, 2000, 11, 2), one = dense_bed(c, 2000, 11, 2), mixed = dense_bed(c, 2000, 11, 2);
+  two.set_team(2);
+  one.set_team(1);
+  one.restore(one.save());  // the setting outlives a restore
+  for (Simulation* s : {&two, &one}) s->run(300);
+  EXPECT_EQ(one.team_chooser().full_seconds_per_step(), 0.0) << "a fixed team is not timed";
+  EXPECT_EQ(one.team_chooser().single_seconds_per_step(), 0.0);
+  for (int k = 0; k < 10; ++k) {
+    mixed.set_team(1 + k % 2);
+    mixed.run(30);
+  }
+  ASSERT_GT(two.neighbors().builds(), 1);
+  for (int i = 0; i < two.size(); ++i) {
+    ASSERT_EQ(two.positions()[i], one.positions()[i]) << "grain " << i;
+    ASSERT_EQ(two.velocities()[i], one.velocities()[i]) << "grain " << i;
+    ASSERT_EQ(two.angular_velocities()[i], one.angular_velocities()[i]) << "grain " << i;
+    ASSERT_EQ(two.positions()[i], mixed.positions()[i]) << "grain " << i;
+    ASSERT_EQ(two.angular_velocities()[i], mixed.angular_velocities()[i]) << "grain " << i;
+  }
+}
+
 // The pair loop against a direct sum over all pairs. A jittered lattice at
 // the contact distance (about half of the listed pairs touch) in a random
 // order, with random velocities and spins; the set-up evaluation of
