@@ -1,5 +1,8 @@
 #include "hdf5_io.h"
 
+#include <cstdint>
+#include <cstdio>
+
 #include <algorithm>
 #include <sstream>
 
@@ -182,6 +185,39 @@ std::map<std::string, std::string> string_attributes(const H5::Group& g) {
     a.read(type, v);
     kv[a.getName()] = v;
   }
+  return kv;
+}
+
+std::string text_digest(const std::map<std::string, std::string>& kv) {
+  std::uint64_t h = 14695981039346656037ull;
+  const auto add = [&](const std::string& t) {
+    for (const unsigned char c : t) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0xffu) * 1099511628211ull;  // a separator no UTF-8 text holds: "ab","c" is not "a","bc"
+  };
+  for (const auto& [k, v] : kv) {
+    add(k);
+    add(v);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
+void seal_parameters(H5::Group& g) {
+  std::map<std::string, std::string> kv = string_attributes(g);
+  kv.erase(kDigestAttr);
+  set_str_attr(g, kDigestAttr, text_digest(kv));
+}
+
+std::map<std::string, std::string> checked_parameters(const H5::Group& g, const std::string& file) {
+  std::map<std::string, std::string> kv = string_attributes(g);
+  const auto it = kv.find(kDigestAttr);
+  if (it == kv.end()) return kv;
+  const std::string stored = it->second;
+  kv.erase(it);
+  if (text_digest(kv) != stored)
+    throw std::runtime_error(file + ": /parameters does not match its digest: the file is damaged (a changed byte in a "
+                             "parameter's text); refusing to use its parameters");
   return kv;
 }
 

@@ -79,6 +79,19 @@ T get_attr(const H5::H5Object& obj, const std::string& name, const H5::DataType&
 // Every variable-length string attribute of `g`, by name.
 std::map<std::string, std::string> string_attributes(const H5::Group& g);
 
+// /parameters carries a digest of its text (FNV-1a 64 of every key and
+// value in order, as 16 hex digits) in the attribute kDigestAttr, so that a
+// changed byte in a value (HDF5 checksums no attribute of these files) is
+// refused instead of run with, say, mu = 0.78.
+inline constexpr const char* kDigestAttr = "drumseg.digest";
+std::string text_digest(const std::map<std::string, std::string>& kv);
+// (Re)writes g's digest over its other string attributes.
+void seal_parameters(H5::Group& g);
+// g's string attributes without the digest; throws std::runtime_error
+// naming `file` when the digest does not match them. A group without one (files written
+// before it) is read as it is.
+std::map<std::string, std::string> checked_parameters(const H5::Group& g, const std::string& file);
+
 // An H5MD time series group at `path`: step, time and value[frames][inner...].
 void make_series(H5::H5File& f, const std::string& path, const H5::DataType& type, std::vector<hsize_t> inner);
 void append_series(H5::H5File& f, const std::string& path, long step, double time, const void* value,

@@ -16,12 +16,13 @@ std::map<std::string, std::string> read_parameters(const std::string& path) {
     } catch (const H5::Exception&) {
       kv.clear();  // a damaged checkpoint: /parameters alone
     }
-    if (kv.empty()) return hdf5::string_attributes(f.openGroup(layout::kParameters));
+    if (kv.empty()) return hdf5::checked_parameters(f.openGroup(layout::kParameters), path);
     // The run's own keys written at its end (run.wall_seconds, ...) are in
     // /parameters only; a damaged /parameters does not hide the slot's copy.
     try {
-      for (auto& [k, v] : hdf5::string_attributes(f.openGroup(layout::kParameters))) kv.emplace(k, v);
+      for (auto& [k, v] : hdf5::checked_parameters(f.openGroup(layout::kParameters), path)) kv.emplace(k, v);
     } catch (const H5::Exception&) {
+    } catch (const std::runtime_error&) {  // its digest does not match: the slot's copy alone
     }
     return kv;
   });

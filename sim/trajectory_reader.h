@@ -16,7 +16,9 @@ namespace drumseg::sim {
 // report and run.wall_seconds): the copy in the newest valid checkpoint slot
 // (as of that checkpoint, with the loop's totals) completed by the string
 // attributes of /parameters. Throws std::runtime_error naming the file when
-// neither can be read.
+// neither can be read, or when /parameters alone is there and does not
+// match its digest (hdf5_io.h; a damaged /parameters beside a slot's copy
+// adds nothing to it).
 std::map<std::string, std::string> read_parameters(const std::string& path);
 // The config stored in /parameters.
 SimConfig read_config(const std::string& path);

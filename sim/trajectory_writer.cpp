@@ -137,6 +137,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
     parameters_ = to_key_values(c);
     for (const auto& [k, v] : extra) parameters_[k] = v;
     for (const auto& [k, v] : parameters_) set_str_attr(params, k, v);
+    seal_parameters(params);
     ensure_group(file_, layout::kCheckpoint);
     flush();
   });
@@ -161,7 +162,7 @@ TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& s
       const Checkpoint c = read_newest_checkpoint(old, path, &averages);
       sim.restore(c.state);
       std::map<std::string, std::string> parameters =
-          c.parameters.empty() ? string_attributes(old.openGroup(layout::kParameters)) : c.parameters;
+          c.parameters.empty() ? checked_parameters(old.openGroup(layout::kParameters), path) : c.parameters;
       for (const auto& [k, v] : changed) parameters[k] = v;
       w.emplace(fresh, sim, true, parameters);
       for (const char* p : {layout::kPosition, layout::kVelocity, layout::kAngularVelocity, layout::kDrumPosition,
@@ -255,6 +256,7 @@ void TrajectoryWriter::set_attribute(const std::string& key, const std::string& 
   with_hdf5_errors(path_, [&] {
     H5::Group params = file_.openGroup(layout::kParameters);
     set_str_attr(params, key, value);
+    seal_parameters(params);
   });
 }
 

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "sim/checkpoint.h"
+#include "sim/hdf5_io.h"
 #include "sim/stored_end_of_file.h"
 #include "sim/trajectory_layout.h"
 #include "sim/trajectory_reader.h"
@@ -60,6 +61,47 @@ TEST(TrajectoryReader, ParametersAndConfigComeBackAsWritten) {
   EXPECT_EQ(back.heavy.count, 1);
   std::filesystem::remove(path);
   EXPECT_THROW(read_parameters(path), std::runtime_error);
+}
+
+// /parameters is sealed by a digest of its text: one changed value (a bit
+// flip in the attribute's string, here "0.28" -> "0.78" as the audit made
+// it) is refused by name, an unchanged file and one set through the writer
+// read back, and a file without the digest (written before it) is read as
+// it is.
+TEST(TrajectoryReader, AChangedParameterIsRefusedByItsDigest) {
+  const std::string path = temp_path("sealed.h5");
+  {
+    TrajectoryWriter w(path, bed(two_grains()), true, {});
+    w.set_attribute("run.wall_seconds", "12.5");  // resealed
+  }
+  EXPECT_EQ(read_parameters(path).at("run.wall_seconds"), "12.5");
+  EXPECT_EQ(read_parameters(path).count(hdf5::kDigestAttr), 0u) << "the digest is not a parameter";
+  const auto rewrite = [&](const char* key, const char* value) {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    H5::Group g = f.openGroup(layout::kParameters);
+    g.removeAttr(key);
+    const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    g.createAttribute(key, type, H5::DataSpace(H5S_SCALAR)).write(type, std::string(value));
+  };
+  rewrite("contact.friction", "0.78");
+  try {
+    read_parameters(path);
+    ADD_FAILURE() << "a changed parameter was read";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("digest"), std::string::npos) << what;
+  }
+  EXPECT_THROW(read_config(path), std::runtime_error);
+  {  // an older file: no digest
+    H5::H5File f(path, H5F_ACC_RDWR);
+    f.openGroup(layout::kParameters).removeAttr(hdf5::kDigestAttr);
+  }
+  EXPECT_DOUBLE_EQ(read_config(path).friction, 0.78);
+  std::filesystem::remove(path);
+  // The digest tells a shifted boundary between key and value apart.
+  EXPECT_NE(hdf5::text_digest({{"ab", "c"}}), hdf5::text_digest({{"a", "bc"}}));
+  EXPECT_EQ(hdf5::text_digest({{"a", "1"}}).size(), 16u);
 }
 
 // Complete is the root's mark (set when the run reached its duration), not a
