@@ -130,8 +130,11 @@ class ByteSource {
   std::unique_ptr<inflate_state> state_ = std::make_unique<inflate_state>();
 };
 
-LineReader::LineReader(const std::string& path, size_t chunk_bytes, size_t queue_depth)
-    : path_(path), chunk_bytes_(chunk_bytes > 0 ? chunk_bytes : 1), queue_depth_(queue_depth > 0 ? queue_depth : 1) {
+LineReader::LineReader(const std::string& path, size_t chunk_bytes, size_t queue_depth, size_t max_line_bytes)
+    : path_(path),
+      chunk_bytes_(chunk_bytes > 0 ? chunk_bytes : 1),
+      queue_depth_(queue_depth > 0 ? queue_depth : 1),
+      max_line_bytes_(max_line_bytes) {
   source_ = std::make_unique<ByteSource>(path);
   producer_ = std::thread([this] { produce(); });
 }
@@ -212,6 +215,13 @@ bool LineReader::next(std::string_view& line, bool& terminated) {
     const char* nl = left > 0 ? static_cast<const char*>(std::memchr(start, '\n', left)) : nullptr;
     if (nl) {
       const size_t len = static_cast<size_t>(nl - start);
+      if (carry_.size() + len > max_line_bytes_) {
+        pos_ = current_.data.size();
+        carry_.clear();
+        throw std::runtime_error(path_ + ": line " + std::to_string(line_number_ + 1) + " is longer than " +
+                                 std::to_string(max_line_bytes_ >> 20) + " MiB (" + std::to_string(max_line_bytes_) +
+                                 " bytes): not a text dump, or a damaged one");
+      }
       pos_ += len + 1;
       if (carry_.empty()) {
         line = std::string_view(start, len);
@@ -225,6 +235,10 @@ bool LineReader::next(std::string_view& line, bool& terminated) {
       ++line_number_;
       return true;
     }
+    if (carry_.size() + left > max_line_bytes_)
+      throw std::runtime_error(path_ + ": line " + std::to_string(line_number_ + 1) + " is longer than " +
+                               std::to_string(max_line_bytes_ >> 20) + " MiB (" + std::to_string(max_line_bytes_) +
+                               " bytes): not a text dump, or a damaged one");
     carry_.append(start, left);
     pos_ = current_.data.size();
     if (!take_chunk()) {

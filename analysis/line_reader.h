@@ -22,7 +22,12 @@ class ByteSource;
 
 class LineReader {
  public:
-  explicit LineReader(const std::string& path, size_t chunk_bytes = size_t{1} << 20, size_t queue_depth = 8);
+  // A line longer than max_line_bytes is an error naming the file and the
+  // line: a dump's lines hold one atom or a header (< 1 kB); a gzip bomb of
+  // one 3 GB line would otherwise take gigabytes before failing.
+  static constexpr size_t kMaxLineBytes = size_t{64} << 20;
+  explicit LineReader(const std::string& path, size_t chunk_bytes = size_t{1} << 20, size_t queue_depth = 8,
+                      size_t max_line_bytes = kMaxLineBytes);
   ~LineReader();
   LineReader(const LineReader&) = delete;
   LineReader& operator=(const LineReader&) = delete;
@@ -47,7 +52,7 @@ class LineReader {
 
   std::string path_;
   std::unique_ptr<ByteSource> source_;
-  size_t chunk_bytes_, queue_depth_;
+  size_t chunk_bytes_, queue_depth_, max_line_bytes_;
 
   std::mutex mutex_;
   std::condition_variable filled_, drained_;

@@ -491,6 +491,38 @@ TEST_F(Readers, LineReaderStopsWhenDroppedEarly) {
   }
 }
 
+// A line past the cap (a gzip bomb's one huge line) is an error naming the
+// file and the line, raised once the carried text passes the cap, not after
+// reading it all; the lines before it read as written.
+TEST_F(Readers, ALineLongerThanTheCapIsAnErrorNamingFileAndLine) {
+  const std::string text = "first\n" + std::string(5000, 'x') + "\nlast\n";
+  for (const bool gz : {false, true}) {
+    const std::string path = write(gz ? "long.gz" : "long.txt", text, gz);
+    for (const size_t chunk : {size_t{64}, size_t{1} << 20}) {
+      LineReader in(path, chunk, 2, 1000);
+      std::string_view line;
+      bool terminated = false;
+      ASSERT_TRUE(in.next(line, terminated));
+      EXPECT_EQ(line, "first");
+      try {
+        in.next(line, terminated);
+        ADD_FAILURE() << "a 5000-byte line passed a 1000-byte cap";
+      } catch (const std::runtime_error& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(path + ": line 2 is longer than"), std::string::npos) << what;
+      }
+    }
+    LineReader fits(path, 64, 2, 5000);  // exactly the cap: read
+    std::string_view line;
+    bool terminated = false;
+    ASSERT_TRUE(fits.next(line, terminated));
+    ASSERT_TRUE(fits.next(line, terminated));
+    EXPECT_EQ(line.size(), 5000u);
+    ASSERT_TRUE(fits.next(line, terminated));
+    EXPECT_EQ(line, "last");
+  }
+}
+
 // Damaged deflate data is an error naming the file and the line reached.
 TEST_F(Readers, CorruptGzipIsAnErrorNamingTheLine) {
   std::string text;
