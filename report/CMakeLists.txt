@@ -15,6 +15,7 @@ add_library(drumseg_report
   verdict_panel.cpp
   long_runs.cpp
   ensembles.cpp
+  plate_view.cpp
   write_report.cpp
 )
 add_library(drumseg::report ALIAS drumseg_report)

@@ -57,7 +57,8 @@ void fig3b(FigureWriter& figs, const std::vector<RunData>& data, double R) {
   std::vector<plots::Snapshot> panels;
   for (size_t k = 0; k < std::min(data.size(), plots::kFig3bMaxPanels); ++k) panels.push_back(data[k].last_frame);
   figs.draw("fig3b_snapshots",
-            "Fig. 3b: front view of the last frame of each run (pale: light glass, dark: heavy steel)" +
+            "Fig. 3b: the last frame of each run as the paper's camera sees it, through the front plate: the grains "
+            "within one diameter of it (pale: light glass, dark: heavy steel)" +
                 (data.size() > plots::kFig3bMaxPanels ? "; the first " + std::to_string(plots::kFig3bMaxPanels) + " runs" : "") +
                 ". Look at where the dark grains sit: at the bottom (Brazil-nut), in a central core (dumpling), in "
                 "two off-axis eyes (two-eye) or still on top (as poured).",
@@ -153,7 +154,8 @@ void animation(FigureWriter& figs, const std::vector<RunData>& data, double R, d
   if (first == data.end()) return figs.skip("animation", kNoTrajectory);
   figs.draw("animation",
             "Animation of " + first->summary.name + " (" + std::to_string(first->animation.size()) +
-                " frames). Look at the dark (heavy) grains: whether they drift as a roll or stay put.",
+                " frames, the grains at the front plate as the paper's camera sees them). Look at the dark (heavy) "
+                "grains: whether they drift as a roll or stay put.",
             [&](const std::string& p) { plots::animate_snapshots(p, first->animation, R, delay); }, {".gif"});
 }
 

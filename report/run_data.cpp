@@ -1,5 +1,7 @@
 #include "run_data.h"
 
+#include "plate_view.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -31,7 +33,7 @@ struct FrameCollector {
   std::vector<double> mc_t{}, mc_zh{}, mc_zl{}, mc_xh{}, mc_xl{};
   std::vector<double> flow_t{}, flow_drum{};
   std::vector<std::vector<double>> flow_q{};
-  std::vector<double> last_x{}, last_z{};
+  std::vector<double> last_x{}, last_y{}, last_z{};
   double last_t = 0;
   long index = 0;
 
@@ -57,16 +59,12 @@ struct FrameCollector {
       }
     }
     last_x = m.frame.x;
+    last_y = m.frame.y;
     last_z = m.frame.z;
     last_t = m.frame.time;
     if (index % stride == 0 && static_cast<int>(animation.size()) < animation_frames) {
-      plots::Snapshot s;
-      s.title = "t = " + num(m.frame.time, 2) + " s";
-      s.x = m.frame.x;
-      s.z = m.frame.z;
-      s.heavy = grains.heavy();
-      s.radius = grains.radius;
-      animation.push_back(std::move(s));
+      animation.push_back(front_plate_view("t = " + num(m.frame.time, 2) + " s", m.frame.x, m.frame.y, m.frame.z,
+                                           grains.heavy(), grains.radius));
     }
     ++index;
   }
@@ -224,11 +222,8 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
 
   const std::string title = s.name + " (Φ = " + num(s.filling.Phi, 2) + ")";
   // Fig. 3b: the last frame.
-  data.last_frame.title = s.name + ": " + s.classification.label + ", t = " + num(c.last_t, 1) + " s";
-  data.last_frame.x = std::move(c.last_x);
-  data.last_frame.z = std::move(c.last_z);
-  data.last_frame.heavy = grains.heavy();
-  data.last_frame.radius = grains.radius;
+  data.last_frame = front_plate_view(s.name + ": " + s.classification.label + ", t = " + num(c.last_t, 1) + " s",
+                                     c.last_x, c.last_y, c.last_z, grains.heavy(), grains.radius);
   mass_centre_figure(data, c, title);
   flow_figure(data, c, r, o.analysis.regions, grains.size() ? grains.radius[0] : 0.002, title);
   wall_map_figure(data, r, title);

@@ -110,6 +110,7 @@ add_dependencies(app_export_test drumseg)
 drumseg_add_test(report_document_test LIBS drumseg::report)
 drumseg_add_test(report_verdict_panel_test LIBS drumseg::report)
 drumseg_add_test(report_ensembles_test LIBS drumseg::report)
+drumseg_add_test(report_plate_view_test LIBS drumseg::report)
 # The report's HTML in headless Chromium (skipped when none is installed).
 add_test(NAME report_render_in_chromium
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report_render_test.py $<TARGET_FILE:drumseg>
