@@ -204,6 +204,12 @@ bool LineReader::take_chunk() {
   return true;
 }
 
+void LineReader::throw_too_long() const {
+  throw std::runtime_error(path_ + ": line " + std::to_string(line_number_ + 1) + " is longer than " +
+                           std::to_string(max_line_bytes_ >> 20) + " MiB (" + std::to_string(max_line_bytes_) +
+                           " bytes): not a text dump, or a damaged one");
+}
+
 bool LineReader::next(std::string_view& line, bool& terminated) {
   if (carry_returned_) {
     carry_.clear();
@@ -218,9 +224,7 @@ bool LineReader::next(std::string_view& line, bool& terminated) {
       if (carry_.size() + len > max_line_bytes_) {
         pos_ = current_.data.size();
         carry_.clear();
-        throw std::runtime_error(path_ + ": line " + std::to_string(line_number_ + 1) + " is longer than " +
-                                 std::to_string(max_line_bytes_ >> 20) + " MiB (" + std::to_string(max_line_bytes_) +
-                                 " bytes): not a text dump, or a damaged one");
+        throw_too_long();
       }
       pos_ += len + 1;
       if (carry_.empty()) {
@@ -236,9 +240,7 @@ bool LineReader::next(std::string_view& line, bool& terminated) {
       return true;
     }
     if (carry_.size() + left > max_line_bytes_)
-      throw std::runtime_error(path_ + ": line " + std::to_string(line_number_ + 1) + " is longer than " +
-                               std::to_string(max_line_bytes_ >> 20) + " MiB (" + std::to_string(max_line_bytes_) +
-                               " bytes): not a text dump, or a damaged one");
+      throw_too_long();
     carry_.append(start, left);
     pos_ = current_.data.size();
     if (!take_chunk()) {

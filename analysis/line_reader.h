@@ -49,6 +49,7 @@ class LineReader {
   };
   void produce();       // the producer thread's loop
   bool take_chunk();    // the next chunk into current_; false when there is none
+  [[noreturn]] void throw_too_long() const;  // the line being read passed max_line_bytes_
 
   std::string path_;
   std::unique_ptr<ByteSource> source_;
