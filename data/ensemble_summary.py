@@ -86,8 +86,10 @@ def main():
     lines = ["| case | window | pours | paper | structure | roll | structure as the paper | roll as the paper | "
              "both | Q̄ [s⁻¹] between pours (within) | I_x |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for case, start, e in summary:
-        if e is None:
-            lines.append(f"| {case} | {start:g} s - end | 1 | | | | | | | | |")
+        if e is None:  # one pour: its own values, no interval worth the name
+            r = next(r for r in rows if r["case"] == case)
+            lines.append(f"| {case} | {start:g} s - end | 1 | | {r['structure']} | {r['roll']} | | | | "
+                         f"{number(r['Qbar'])} ± {number(r['Qbar_se'], 2)} (within) | {number(r['I_x'], 2)} |")
             continue
         q, x = e["Qbar_s-1"], e["lateral_segregation_index"]
         lines.append(f"| {case} | {start:g} s - end | {e['runs']} | {e['paper']['structure']}, {e['paper']['roll']} | "
