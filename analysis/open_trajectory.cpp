@@ -14,6 +14,8 @@ std::optional<FileFormat> file_format_from(const std::string& name) {
 }
 
 FileFormat detect_format(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw std::invalid_argument(path + ": is a directory, not a trajectory file");
   if (!std::filesystem::is_regular_file(path)) throw std::invalid_argument(path + ": no such file");
   return is_hdf5_file(path) ? FileFormat::drumseg_hdf5 : FileFormat::lammps_dump;
 }

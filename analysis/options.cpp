@@ -103,7 +103,7 @@ const OptionTable& analysis_table() {
     std::vector<std::string> flows;
     for (const FlowEstimator e : kFlowEstimators) flows.push_back(to_string(e));
     return OptionTable{
-        real("from", -kInf, kInf, "",
+        real("from", 0.0, kInf, "",
              "start of the averaging window [s] (default: the steady-state time of the mass centres, else the middle "
              "of the file)"),
         real("steady-window", 0, 1e6, number_text(d.steady.window),
@@ -111,7 +111,7 @@ const OptionTable& analysis_table() {
              "file"),
         real("steady-floor", 0, 100, number_text(d.steady_floor_diameters),
              "drift the steady-state detector ignores, in grain diameters"),
-        real("to", -kInf, kInf, "", "end of the averaging window [s] (default: the end of the file)"),
+        real("to", 0.0, kInf, "", "end of the averaging window [s] (default: the end of the file)"),
         choice("flow", flows, to_string(d.flow),
                "the Q̄ the classifier uses: transport (the grains' drift over whole periods, the roll), eulerian-lab "
                "(boxes fixed in the lab, lab v_z: the paper's Eq. 6), eulerian-drum (boxes and v_z in the drum frame) "

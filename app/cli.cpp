@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 
 namespace drumseg::app {
@@ -29,10 +30,18 @@ Parsed parse_command(const std::vector<std::string>& args,
       // An ifstream opens a directory without complaint and reads nothing.
       if (std::filesystem::is_directory(path))
         throw UsageError("--config: '" + path + "' is a directory, not an INI file");
+      if (std::filesystem::exists(path) && !std::filesystem::is_regular_file(path))
+        throw UsageError("--config: '" + path + "' is not a regular file (a device or a pipe), not an INI file");
       std::ifstream in(path);
       if (!in) throw UsageError("--config: cannot open '" + path + "'");
+      // A UTF-8 byte-order mark (some editors write one) is not part of the first line.
+      std::stringstream text;
+      text << in.rdbuf();
+      std::string body = text.str();
+      if (body.rfind("\xEF\xBB\xBF", 0) == 0) body.erase(0, 3);
+      std::istringstream ini(body);
       // Values already stored from the command line take precedence.
-      po::store(po::parse_config_file(in, opts, /*allow_unregistered=*/false), parsed.vm);
+      po::store(po::parse_config_file(ini, opts, /*allow_unregistered=*/false), parsed.vm);
     }
     po::notify(parsed.vm);
   } catch (const po::unknown_option& e) {

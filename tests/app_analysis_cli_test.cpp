@@ -179,6 +179,14 @@ TEST_F(AnalysisCli, BadInputGivesOneClearLine) {
   const Result missing = run("analyze nothing.h5 --out x");
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("nothing.h5: no such file"), std::string::npos) << missing.err;
+  // A directory is named as one; a window before t = 0 is a usage error.
+  const Result directory = run("classify " + dir_.string());
+  EXPECT_EQ(directory.code, 1);
+  EXPECT_NE(directory.err.find(dir_.string() + ": is a directory, not a trajectory file"), std::string::npos)
+      << directory.err;
+  const Result negative = run("classify ccw.h5 --to -5");
+  EXPECT_EQ(negative.code, 2);
+  EXPECT_NE(negative.err.find("to = -5 is out of range"), std::string::npos) << negative.err;
   const Result bad_option = run("classify ccw.h5 --frame sideways");
   EXPECT_EQ(bad_option.code, 2);
   EXPECT_NE(bad_option.err.find("frame"), std::string::npos) << bad_option.err;

@@ -250,6 +250,7 @@ TEST(SimulateCli, BadInputIsOneLineNamingTheKey) {
       {"--run.dt abc", "run.dt = 'abc' is not a finite number; allowed: (0, 1]"},
       {"--run.dt inf", "run.dt = 'inf' is not a finite number"},
       {"--config " + dir.path().string(), "--config: '" + dir.path().string() + "' is a directory"},
+      {"--config /dev/zero", "--config: '/dev/zero' is not a regular file"},
       // At dt = 1e-5 s, 1/(f dt) = 5000 steps per period: 10 and 25 share a
       // factor with it (run.dt = auto chooses a count without one).
       {"--run.dt 1e-5 --output.average_every 10", "output.average_every = 10 shares a factor with the 5000 steps per vibration period"},
@@ -267,6 +268,12 @@ TEST(SimulateCli, BadInputIsOneLineNamingTheKey) {
   const Result r = run_drumseg(dir, "simulate --quiet --out " + out + " --config " + (dir / "case.ini").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("contact.bogus"), std::string::npos) << r.err;
+  // A UTF-8 byte-order mark before the first section is not part of it: the
+  // key after it is read (and refused here for its value).
+  std::ofstream(dir / "bom.ini") << "\xEF\xBB\xBF[contact]\nrestitution = 1.5\n";
+  const Result bom = run_drumseg(dir, "simulate --quiet --out " + out + " --config " + (dir / "bom.ini").string());
+  EXPECT_EQ(bom.code, 2);
+  EXPECT_NE(bom.err.find("contact.restitution = 1.5 is out of range"), std::string::npos) << bom.err;
 }
 
 // Number of frames the XDMF sidecar lists (it is rewritten after every
