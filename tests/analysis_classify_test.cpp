@@ -73,7 +73,7 @@ TEST(ClassifyRule, ConvectionDirectionAndHeavyArrangement) {
   EXPECT_NE(c.reason.find("I_e = 0.3"), std::string::npos) << c.reason;
 }
 
-// Structure and roll sense apart: the example, a two-eye bed whose
+// Structure and roll sense apart: a two-eye bed whose
 // ccw roll is only 2.4 sigma, is "mixed" as a pattern but "two-eye" with a
 // "ccw, not significant" roll; each index decides its structure alone.
 TEST(ClassifyRule, StructureAndRollSenseAreReportedApart) {
