@@ -441,10 +441,8 @@ void from_json(const nlohmann::json& j, Classification& c) {
   c.column_speed = number(j, "column_speed_m_s");
   c.significance = number(j, "Qbar_significance");
   c.claim = j.contains("Qbar_claim") ? word(j, "Qbar_claim", claim_word) : SignificanceClaim::not_significant;
-  // An older file without them: the roll from the fields above, its
-  // direction from the label (RunRecord, which has Q̄ and the indices, sets
-  // both).
-  c.roll.direction = c.label.rfind("ccw", 0) == 0 ? "ccw" : c.label.rfind("cw", 0) == 0 ? "cw" : "none";
+  // An older file without them: claimed from the field above; RunRecord,
+  // which has Q̄ and the indices, sets the direction and the structure.
   c.roll.claimed = c.convection;
   if (j.contains("structure")) {
     const auto& s = j.at("structure");
