@@ -17,6 +17,7 @@ add_library(drumseg_analysis
   in_situ.cpp
   bed_measures.cpp
   flow_rate.cpp
+  flow_units.cpp
   period_mean.cpp
   blocking.cpp
   segregation.cpp

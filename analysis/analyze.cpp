@@ -6,6 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "flow_units.h"
 #include "json_fields.h"
 #include "recorded_frames.h"
 #include "theory/geometry.h"
@@ -98,7 +99,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
   PeriodMeanFlowRate period_mean(regions, drum.frequency);
   Frame fr;
-  std::vector<double> q, q_drum;
+  std::vector<double> q, q_drum, counts, counts_drum;
   double sum_c[4] = {0, 0, 0, 0};
   double sum_ix[4] = {0, 0, 0, 0};
   double sum_fill[3] = {0, 0, 0};
@@ -114,7 +115,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
     r.t_last = fr.time;
     ++r.frames;
     const MassCentres c = mass_centres(grains.species, fr.x, fr.z);
-    const long inside = local_flow_rates(regions, FlowEstimator::eulerian_lab, fr, q);
+    local_flow_rates(regions, FlowEstimator::eulerian_lab, fr, q, &counts);
     const bool in_window = fr.time >= r.t_from && fr.time <= r.t_to;
     SegregationIndices ix;
     MeasuredFilling fill{kNaN, kNaN, kNaN, 0};
@@ -126,9 +127,9 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
       if (r.window_frames == 0) window_first = fr.time;
       window_last = fr.time;
       ++r.window_frames;
-      lab_avg.add(q, inside, fr.time);
-      const long inside_drum = local_flow_rates(regions, FlowEstimator::eulerian_drum, fr, q_drum);
-      drum_avg.add(q_drum, inside_drum, fr.time);
+      lab_avg.add(q, counts, fr.time);
+      local_flow_rates(regions, FlowEstimator::eulerian_drum, fr, q_drum, &counts_drum);
+      drum_avg.add(q_drum, counts_drum, fr.time);
       strobe.add(fr);
       structure.add(fr, grains);
       period_mean.add(fr, std::accumulate(q.begin(), q.end(), 0.0), std::accumulate(q_drum.begin(), q_drum.end(), 0.0));
@@ -174,8 +175,13 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   r.period_mean = period_mean.result(o.blocks);
   if (o.flow == FlowEstimator::period_mean_eulerian && r.period_mean.frames_unfit)
     throw std::invalid_argument(r.path + ": " + r.period_mean.unavailable);
-  if (r.in_situ_lab) r.in_situ_lab->estimate.column_grains = r.frames_lab.column_grains;
-  if (r.in_situ_drum) r.in_situ_drum->estimate.column_grains = r.frames_drum.column_grains;
+  if (r.in_situ_lab) set_box_grains(*r.in_situ_lab, r.frames_lab.box_grains, o.blocks);
+  if (r.in_situ_drum) set_box_grains(*r.in_situ_drum, r.frames_drum.box_grains, o.blocks);
+  const double grain_volume = mean_grain_volume(grains.radius);
+  for (FlowRateEstimate* e : {&r.frames_lab, &r.frames_drum, &r.transport, &r.period_mean.estimate,
+                              r.in_situ_lab ? &r.in_situ_lab->estimate : nullptr,
+                              r.in_situ_drum ? &r.in_situ_drum->estimate : nullptr})
+    if (e) e->volume_flux = volume_flux_reading(e->q_bar, e->std_error, grain_volume, regions);
   r.flow_used = o.flow;
   const FlowRateEstimate* used = &r.used_flow();
 
@@ -407,7 +413,8 @@ nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   const nlohmann::ordered_json full = to_json(r);
   nlohmann::ordered_json j;
   for (const char* key : {"file", "pattern", "structure", "roll_sense", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
-                          "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "convection",
+                          "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "Qbar_volume_flux",
+                          "Qbar_volume_flux_std_error", "Qbar_box_mean", "Qbar_box_mean_std_error", "convection",
                           "column_speed_m_s", "indices", "bed_structure", "theory", "measured_direction", "verdict", "flow", "time_s",
                           "wall_drive_per_grain"})
     if (full.contains(key)) j[key] = full.at(key);

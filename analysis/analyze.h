@@ -220,7 +220,8 @@ nlohmann::ordered_json to_json(const AnalysisResult& r);
 // The object `drumseg classify --json` prints for one file: the label and its
 // deciding numbers, as summary.json names them (file, pattern, reason,
 // Qbar, Qbar_std_error, Qbar_estimator, Qbar_source, Qbar_claim,
-// Qbar_block_time_s, Qbar_effective_samples, convection, column_speed_m_s,
+// Qbar_block_time_s, Qbar_effective_samples, Qbar_volume_flux, Qbar_box_mean
+// (each with _std_error), convection, column_speed_m_s,
 // indices, bed_structure, theory, measured_direction, verdict, flow, time_s
 // and, when measured, wall_drive_per_grain).
 nlohmann::ordered_json classification_json(const AnalysisResult& r);

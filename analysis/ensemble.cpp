@@ -75,18 +75,24 @@ Ensemble summarize_ensemble(const std::vector<EnsembleMember>& members) {
   Ensemble e;
   e.runs = static_cast<long>(members.size());
   std::vector<std::string> structures, rolls;
-  std::vector<double> q, q_se, x, x_se;
+  std::vector<double> q, q_se, vf, vf_se, bm, bm_se, x, x_se;
   for (const EnsembleMember& m : members) {
     structures.push_back(m.structure);
     rolls.push_back(m.roll);
     q.push_back(m.q_bar);
     q_se.push_back(m.q_std_error);
+    vf.push_back(m.q_volume_flux);
+    vf_se.push_back(m.q_volume_flux_std_error);
+    bm.push_back(m.q_box_mean);
+    bm_se.push_back(m.q_box_mean_std_error);
     x.push_back(m.lateral);
     x_se.push_back(m.lateral_std_error);
   }
   e.structures = shares(structures, kStructures, "structure");
   e.rolls = shares(rolls, kRollSenses, "roll sense");
   e.q_bar = between_runs(q, q_se);
+  e.q_volume_flux = between_runs(vf, vf_se);
+  e.q_box_mean = between_runs(bm, bm_se);
   e.lateral = between_runs(x, x_se);
   return e;
 }

@@ -6,6 +6,7 @@
 // beside the runs' own (within-run) errors.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct EnsembleMember {
   double q_std_error = 0.0;
   double lateral = 0.0;    // I_x
   double lateral_std_error = 0.0;
+  double q_volume_flux = NAN, q_volume_flux_std_error = NAN;  // Q̄ in the paper's units (flow_units.h)
+  double q_box_mean = NAN, q_box_mean_std_error = NAN;
 };
 
 struct LabelShare {
@@ -52,7 +55,7 @@ struct Ensemble {
   long runs = 0;
   std::vector<LabelShare> structures;  // every label of kStructures, in that order
   std::vector<LabelShare> rolls;       // ccw, cw, none
-  BetweenRuns q_bar, lateral;
+  BetweenRuns q_bar, q_volume_flux, q_box_mean, lateral;
 };
 
 inline const std::vector<std::string> kStructures = {"bne", "rbne", "dumpling", "two-eye", "mixed"};

@@ -4,6 +4,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "flow_units.h"
+
 namespace drumseg::analysis {
 
 const char* to_string(FlowEstimator e) {
@@ -28,41 +30,44 @@ void validate(const FlowRegions& r) {
     throw std::invalid_argument("flow regions: need half_width > 0, height > 0 and y_max > y_min");
 }
 
-long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const std::vector<double>& y,
-                      const std::vector<double>& z, const std::vector<double>& vz, std::vector<double>& q) {
-  const size_t n = x.size();
-  if (y.size() != n || z.size() != n || vz.size() != n)
-    throw std::invalid_argument("local_flow_rates: x, y, z and vz differ in length");
+namespace {
+// Q_z,j of grains at heights z with velocities vz (the one frame-of-reference
+// loop of both estimators), counts per box when asked.
+long box_rates(const FlowRegions& r, const std::vector<double>& x, const std::vector<double>& y,
+               const std::vector<double>& z, double z_shift, const std::vector<double>& vz, std::vector<double>& q,
+               std::vector<double>* counts) {
   q.assign(static_cast<size_t>(r.count), 0.0);
+  if (counts) counts->assign(static_cast<size_t>(r.count), 0.0);
   long inside = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const int j = flow_region_index(r, x[i], y[i], z[i]);
+  for (size_t i = 0; i < x.size(); ++i) {
+    const int j = flow_region_index(r, x[i], y[i], z[i] + z_shift);
     if (j < 0) continue;
     q[static_cast<size_t>(j)] += vz[i];
+    if (counts) (*counts)[static_cast<size_t>(j)] += 1;
     ++inside;
   }
   const double inv = 1.0 / r.height;
   for (double& v : q) v *= inv;
   return inside;
 }
+}  // namespace
 
-long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& fr, std::vector<double>& q) {
+long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const std::vector<double>& y,
+                      const std::vector<double>& z, const std::vector<double>& vz, std::vector<double>& q,
+                      std::vector<double>* counts) {
+  const size_t n = x.size();
+  if (y.size() != n || z.size() != n || vz.size() != n)
+    throw std::invalid_argument("local_flow_rates: x, y, z and vz differ in length");
+  return box_rates(r, x, y, z, 0.0, vz, q, counts);
+}
+
+long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& fr, std::vector<double>& q,
+                      std::vector<double>* counts) {
   if (e == FlowEstimator::transport || e == FlowEstimator::period_mean_eulerian)
     throw std::invalid_argument(std::string("local_flow_rates: ") + to_string(e) + " has no per-frame flow rates");
-  if (e == FlowEstimator::eulerian_drum) return local_flow_rates(r, fr.x, fr.y, fr.z, fr.vz, q);
-  const size_t n = fr.size();
-  if (fr.vz_lab.size() != n) throw std::invalid_argument("local_flow_rates: frame without lab velocities");
-  q.assign(static_cast<size_t>(r.count), 0.0);
-  long inside = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const int j = flow_region_index(r, fr.x[i], fr.y[i], fr.z[i] + fr.drum_position);
-    if (j < 0) continue;
-    q[static_cast<size_t>(j)] += fr.vz_lab[i];
-    ++inside;
-  }
-  const double inv = 1.0 / r.height;
-  for (double& v : q) v *= inv;
-  return inside;
+  if (e == FlowEstimator::eulerian_drum) return local_flow_rates(r, fr.x, fr.y, fr.z, fr.vz, q, counts);
+  if (fr.vz_lab.size() != fr.size()) throw std::invalid_argument("local_flow_rates: frame without lab velocities");
+  return box_rates(r, fr.x, fr.y, fr.z, fr.drum_position, fr.vz_lab, q, counts);
 }
 
 double block_standard_error(const std::vector<double>& series, int blocks) {
@@ -106,33 +111,42 @@ FlowDifference difference(const FlowRateEstimate& a, const FlowRateEstimate& b) 
   return {a.q_bar - b.q_bar, std::hypot(a.std_error, b.std_error)};
 }
 
-FlowRateAverage::FlowRateAverage(int regions) : sum_(static_cast<size_t>(regions), 0.0) {}
+FlowRateAverage::FlowRateAverage(int regions)
+    : sum_(static_cast<size_t>(regions), 0.0), count_sum_(static_cast<size_t>(regions), 0.0) {}
 
-void FlowRateAverage::add(const std::vector<double>& q, long grains_in_boxes, double time) {
-  if (q.size() != sum_.size()) throw std::invalid_argument("FlowRateAverage: wrong number of subregions");
-  double total = 0;
+void FlowRateAverage::add(const std::vector<double>& q, const std::vector<double>& counts, double time) {
+  if (q.size() != sum_.size() || counts.size() != sum_.size())
+    throw std::invalid_argument("FlowRateAverage: wrong number of subregions");
   for (size_t j = 0; j < q.size(); ++j) {
     sum_[j] += q[j];
-    total += q[j];
+    count_sum_[j] += counts[j];
   }
-  total_.push_back(total);
-  grains_ += static_cast<double>(grains_in_boxes);
-  if (total_.size() == 1) first_time_ = time;
+  rows_.insert(rows_.end(), q.begin(), q.end());
+  if (rows_.size() == q.size()) first_time_ = time;
   last_time_ = time;
 }
 
 namespace {
-// The estimate from per-subregion sums, the per-sample totals (spanning
-// first..last seconds) and the summed grain counts of `samples =
-// total.size()` samples.
-FlowRateEstimate estimate_from(const std::vector<double>& sum, const std::vector<double>& total, double grains,
-                               double first, double last, int min_blocks, int base_block) {
+// The estimate from per-subregion sums of the rates and the grain counts
+// and the per-sample rates `rows` (samples x boxes, spanning first..last
+// seconds).
+FlowRateEstimate estimate_from(const std::vector<double>& sum, const std::vector<double>& count_sum,
+                               const std::vector<double>& rows, double first, double last, int min_blocks,
+                               int base_block) {
   FlowRateEstimate e;
-  e.samples = static_cast<long>(total.size());
-  e.mean.assign(sum.size(), 0.0);
+  const size_t boxes = sum.size();
+  e.samples = boxes > 0 ? static_cast<long>(rows.size() / boxes) : 0;
+  e.mean.assign(boxes, 0.0);
+  e.box_grains.assign(boxes, 0.0);
+  std::vector<double> total(static_cast<size_t>(e.samples), 0.0);
+  for (size_t s = 0; s < total.size(); ++s)
+    for (size_t j = 0; j < boxes; ++j) total[s] += rows[s * boxes + j];
   if (e.samples > 0) {
-    for (size_t j = 0; j < sum.size(); ++j) e.mean[j] = sum[j] / static_cast<double>(e.samples);
-    e.column_grains = grains / static_cast<double>(e.samples);
+    for (size_t j = 0; j < boxes; ++j) {
+      e.mean[j] = sum[j] / static_cast<double>(e.samples);
+      e.box_grains[j] = count_sum[j] / static_cast<double>(e.samples);
+      e.column_grains += e.box_grains[j];
+    }
   }
   split_signs(e);
   BlockingOptions o;
@@ -140,18 +154,19 @@ FlowRateEstimate estimate_from(const std::vector<double>& sum, const std::vector
   o.base_block = base_block;
   if (e.samples > 1 && last > first) o.spacing = (last - first) / static_cast<double>(e.samples - 1);
   set_error(e, blocking_error(total, o));
+  e.box_mean = box_mean_reading(rows, e.box_grains, o);
   return e;
 }
 }  // namespace
 
 FlowRateEstimate FlowRateAverage::result(int min_blocks, int base_block) const {
-  return estimate_from(sum_, total_, grains_, first_time_, last_time_, min_blocks, base_block);
+  return estimate_from(sum_, count_sum_, rows_, first_time_, last_time_, min_blocks, base_block);
 }
 
 StroboscopicFlowRate::StroboscopicFlowRate(const FlowRegions& regions, double frequency,
                                            const StroboscopicOptions& options)
     : regions_(regions), frequency_(frequency), options_(options),
-      sum_(static_cast<size_t>(regions.count), 0.0), pair_q_(static_cast<size_t>(regions.count), 0.0) {
+      sum_(static_cast<size_t>(regions.count), 0.0), count_sum_(sum_), pair_q_(sum_), pair_count_(sum_) {
   validate(regions);
   if (!(frequency > 0)) throw std::invalid_argument("StroboscopicFlowRate: frequency must be > 0");
   if (!(options.phase_tolerance > 0) || options.history < 1 || !(options.min_elapsed_periods >= 0) ||
@@ -178,19 +193,21 @@ void StroboscopicFlowRate::add(const Frame& fr) {
   }
   if (partner && partner->z.size() == n) {
     std::fill(pair_q_.begin(), pair_q_.end(), 0.0);
+    std::fill(pair_count_.begin(), pair_count_.end(), 0.0);
     for (size_t i = 0; i < n; ++i) {
       const int j = partner->box[i];
-      if (j >= 0) pair_q_[static_cast<size_t>(j)] += fr.z[i] - partner->z[i];
+      if (j < 0) continue;
+      pair_q_[static_cast<size_t>(j)] += fr.z[i] - partner->z[i];
+      pair_count_[static_cast<size_t>(j)] += 1;
     }
     const double scale = 1.0 / ((fr.time - partner->time) * regions_.height);
-    double total = 0;
     for (size_t j = 0; j < pair_q_.size(); ++j) {
-      sum_[j] += pair_q_[j] * scale;
-      total += pair_q_[j] * scale;
+      pair_q_[j] *= scale;
+      sum_[j] += pair_q_[j];
+      count_sum_[j] += pair_count_[j];
     }
-    total_.push_back(total);
-    grains_ += static_cast<double>(partner->in_boxes);
-    if (total_.size() == 1) first_time_ = fr.time;
+    rows_.insert(rows_.end(), pair_q_.begin(), pair_q_.end());
+    if (rows_.size() == pair_q_.size()) first_time_ = fr.time;
     last_time_ = fr.time;
   }
   Kept k;
@@ -202,17 +219,12 @@ void StroboscopicFlowRate::add(const Frame& fr) {
   k.phase = fr.phase;
   k.z.assign(fr.z.begin(), fr.z.end());
   k.box.resize(n);
-  long inside = 0;
-  for (size_t i = 0; i < n; ++i) {
-    k.box[i] = flow_region_index(regions_, fr.x[i], fr.y[i], fr.z[i]);
-    inside += k.box[i] >= 0 ? 1 : 0;
-  }
-  k.in_boxes = inside;
+  for (size_t i = 0; i < n; ++i) k.box[i] = flow_region_index(regions_, fr.x[i], fr.y[i], fr.z[i]);
   kept_.push_back(std::move(k));
 }
 
 FlowRateEstimate StroboscopicFlowRate::result(int min_blocks) const {
-  return estimate_from(sum_, total_, grains_, first_time_, last_time_, min_blocks, 1);
+  return estimate_from(sum_, count_sum_, rows_, first_time_, last_time_, min_blocks, 1);
 }
 
 }  // namespace drumseg::analysis

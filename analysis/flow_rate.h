@@ -46,7 +46,8 @@
 // (drum-frame z: at equal phase the drum displacement is zero). Pairs are
 // averaged like frames; the error from the blocking scan of the pairs. column_grains
 // is the mean number of grains in all boxes (per frame, or per pair's first
-// frame).
+// frame). box_grains: the mean number per box; volume_flux and box_mean Q̄
+// in the paper's units (flow_units.h).
 #pragma once
 
 #include <deque>
@@ -93,20 +94,28 @@ inline int flow_region_index(const FlowRegions& r, double x, double y, double z)
 }
 
 // Q_z,j of one frame into q (resized to r.count) from heights z and
-// velocities vz of one frame of reference; returns the number of grains
-// inside the boxes.
+// velocities vz of one frame of reference, and the grains per box into
+// counts when given; returns the number of grains inside the boxes.
 long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const std::vector<double>& y,
-                      const std::vector<double>& z, const std::vector<double>& vz, std::vector<double>& q);
+                      const std::vector<double>& z, const std::vector<double>& vz, std::vector<double>& q,
+                      std::vector<double>* counts = nullptr);
 
 // Q_z,j of an Eulerian estimator (eulerian_lab or eulerian_drum; transport
 // and period_mean_eulerian, which have none per frame, throw std::invalid_argument) of one frame, as above.
-long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& frame, std::vector<double>& q);
+long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& frame, std::vector<double>& q,
+                      std::vector<double>* counts = nullptr);
 
 // Standard error of the mean of `series` from `blocks` contiguous blocks of
 // equal length (the remainder goes to the last blocks): sd(block means) /
 // sqrt(blocks); +infinity with fewer than 2 samples or blocks < 2. Fixed
 // blocks understate the error of a correlated series (blocking.h scans).
 double block_standard_error(const std::vector<double>& series, int blocks);
+
+// A Q̄ in another unit, with its standard error (NaN: not measured).
+struct PaperUnitFlow {
+  double value = std::numeric_limits<double>::quiet_NaN();
+  double std_error = std::numeric_limits<double>::quiet_NaN();
+};
 
 struct FlowRateEstimate {
   std::vector<double> mean;  // Q̄_j [s^-1]
@@ -123,6 +132,9 @@ struct FlowRateEstimate {
   double effective_samples = 0;
   bool window_too_short = true;
   double column_grains = 0;  // mean grains in the boxes
+  std::vector<double> box_grains;  // N̄_j, mean grains per box
+  PaperUnitFlow volume_flux;       // Q̄ in the paper's units, two readings (flow_units.h) [s^-1]
+  PaperUnitFlow box_mean;
 };
 
 // Q̄⁺, Q̄⁻, Q̄ of a list of Q̄_j.
@@ -144,8 +156,9 @@ void set_error(FlowRateEstimate& e, const BlockingError& b);
 class FlowRateAverage {
  public:
   explicit FlowRateAverage(int regions);
-  // time [s] of the sample, for the block time (NaN: unknown).
-  void add(const std::vector<double>& q, long grains_in_boxes,
+  // q: Q_z,j of the sample, counts: its grains per box; time [s] of the
+  // sample, for the block time (NaN: unknown).
+  void add(const std::vector<double>& q, const std::vector<double>& counts,
            double time = std::numeric_limits<double>::quiet_NaN());
   // The error from a blocking scan needing min_blocks blocks at its
   // plateau, starting from means of base_block samples (blocking.h: whole
@@ -153,9 +166,8 @@ class FlowRateAverage {
   FlowRateEstimate result(int min_blocks, int base_block = 1) const;
 
  private:
-  std::vector<double> sum_;
-  std::vector<double> total_;  // sum_j Q_z,j per sample, for the error
-  double grains_ = 0;
+  std::vector<double> sum_, count_sum_;
+  std::vector<double> rows_;  // Q_z,j per sample, for the errors
   double first_time_ = std::numeric_limits<double>::quiet_NaN(), last_time_ = first_time_;
 };
 
@@ -178,15 +190,13 @@ class StroboscopicFlowRate {
     double time, phase;
     std::vector<double> z;
     std::vector<int> box;
-    long in_boxes;
   };
   FlowRegions regions_;
   double frequency_;
   StroboscopicOptions options_;
   std::deque<Kept> kept_;
-  std::vector<double> sum_, pair_q_;
-  std::vector<double> total_;
-  double grains_ = 0;
+  std::vector<double> sum_, count_sum_, pair_q_, pair_count_;
+  std::vector<double> rows_;  // Q_z,j per pair
   double first_time_ = std::numeric_limits<double>::quiet_NaN(), last_time_ = first_time_;  // of the pairs
 };
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "flow_units.h"
 #include "sim/hdf5_io.h"
 #include "sim/trajectory_layout.h"
 
@@ -120,6 +121,7 @@ std::optional<InSituFlowRate> in_situ_flow_rate(const InSituFlowRecord& record, 
     double sum = 0;
     for (const double v : blocks[k]) sum += v;
     totals.push_back(sum);
+    r.rows.insert(r.rows.end(), blocks[k].begin(), blocks[k].end());
   }
   r.blocks = static_cast<long>(totals.size());
   BlockingOptions o;
@@ -127,6 +129,16 @@ std::optional<InSituFlowRate> in_situ_flow_rate(const InSituFlowRecord& record, 
   if (r.block_time > 0) o.spacing = r.block_time;
   set_error(r.estimate, blocking_error(totals, o));
   return r;
+}
+
+void set_box_grains(InSituFlowRate& r, const std::vector<double>& box_grains, int min_blocks) {
+  r.estimate.box_grains = box_grains;
+  r.estimate.column_grains = 0;
+  for (const double n : box_grains) r.estimate.column_grains += n;
+  BlockingOptions o;
+  o.min_blocks = min_blocks;
+  if (r.block_time > 0) o.spacing = r.block_time;
+  r.estimate.box_mean = box_mean_reading(r.rows, box_grains, o);
 }
 
 std::optional<InSituFlowRate> read_in_situ_flow_rate(const std::string& path, FlowEstimator estimator,

@@ -290,7 +290,12 @@ void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e) {
        {"effective_samples", json_number(e.effective_samples)},
        {"window_too_short", e.window_too_short},
        {"column_grains", json_number(e.column_grains)},
-       {"Qbar_j", json_numbers(e.mean)}};
+       {"Qbar_j", json_numbers(e.mean)},
+       {"box_grains", json_numbers(e.box_grains)},
+       {"Qbar_volume_flux", json_number(e.volume_flux.value)},
+       {"Qbar_volume_flux_std_error", json_se(e.volume_flux.std_error)},
+       {"Qbar_box_mean", json_number(e.box_mean.value)},
+       {"Qbar_box_mean_std_error", json_se(e.box_mean.std_error)}};
 }
 
 void from_json(const nlohmann::json& j, FlowRateEstimate& e) {
@@ -307,6 +312,9 @@ void from_json(const nlohmann::json& j, FlowRateEstimate& e) {
   e.window_too_short = boolean_or(j, "window_too_short", false);
   e.column_grains = number_or(j, "column_grains", kNaN);
   if (j.contains("Qbar_j")) e.mean = numbers(j, "Qbar_j");
+  if (j.contains("box_grains")) e.box_grains = numbers(j, "box_grains");
+  e.volume_flux = {number_or(j, "Qbar_volume_flux", kNaN), number_or(j, "Qbar_volume_flux_std_error", kNaN)};
+  e.box_mean = {number_or(j, "Qbar_box_mean", kNaN), number_or(j, "Qbar_box_mean_std_error", kNaN)};
 }
 
 void to_json(nlohmann::ordered_json& j, const FlowDifference& d) {
@@ -591,6 +599,10 @@ void to_json(nlohmann::ordered_json& j, const RunRecord& r) {
   j["Qbar_block_time_s"] = json_number(used.estimate.block_time);
   j["Qbar_effective_samples"] = json_number(used.estimate.effective_samples);
   j["Qbar_window_too_short"] = used.estimate.window_too_short;
+  j["Qbar_volume_flux"] = json_number(used.estimate.volume_flux.value);
+  j["Qbar_volume_flux_std_error"] = json_se(used.estimate.volume_flux.std_error);
+  j["Qbar_box_mean"] = json_number(used.estimate.box_mean.value);
+  j["Qbar_box_mean_std_error"] = json_se(used.estimate.box_mean.std_error);
   j["measured_direction"] = theory::to_string(r.measured_direction);
   j["verdict"] = to_string(r.verdict);
   j["flow"] = flow_json(r.flow);

@@ -141,7 +141,8 @@ void from_json(const nlohmann::json& j, TimeWindow& t);
 
 // An estimate of Q̄ {Qbar, Qbar_plus, Qbar_minus, std_error, samples,
 // block_length, block_time_s, effective_samples, window_too_short,
-// column_grains, Qbar_j}; an older report.json wrote only the first five
+// column_grains, Qbar_j, box_grains, Qbar_volume_flux(_std_error),
+// Qbar_box_mean(_std_error)}; an older report.json wrote only the first five
 // (and block_time_s, effective_samples): the others read as unknown.
 void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e);
 void from_json(const nlohmann::json& j, FlowRateEstimate& e);

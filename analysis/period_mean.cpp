@@ -70,26 +70,26 @@ void PeriodMeanFlowRate::close_cycle() {
   const double start = first_time_ + static_cast<double>(frames_ - k_) * spacing_;
   std::vector<double> z(n);
   std::vector<int> box(n);
-  long in_boxes = 0;
   for (size_t i = 0; i < n; ++i) {
     z[i] = sz_[i] * inv_k;
     box[i] = flow_region_index(regions_, sx_[i] * inv_k, sy_[i] * inv_k, z[i]);
-    in_boxes += box[i] >= 0 ? 1 : 0;
   }
   if (have_prev_) {
-    std::vector<double> q(static_cast<size_t>(regions_.count), 0.0);
+    std::vector<double> q(static_cast<size_t>(regions_.count), 0.0), counts(q.size(), 0.0);
     const double scale = 1.0 / (cycle_time * regions_.height);
-    for (size_t i = 0; i < n; ++i)
-      if (prev_box_[i] >= 0) q[static_cast<size_t>(prev_box_[i])] += (z[i] - prev_z_[i]) * scale;
+    for (size_t i = 0; i < n; ++i) {
+      if (prev_box_[i] < 0) continue;
+      q[static_cast<size_t>(prev_box_[i])] += (z[i] - prev_z_[i]) * scale;
+      counts[static_cast<size_t>(prev_box_[i])] += 1;
+    }
     double total = 0;
     for (const double v : q) total += v;
-    average_.add(q, prev_in_boxes_, prev_time_);
+    average_.add(q, counts, prev_time_);
     lab_minus_.push_back(prev_lab_ - total);
     drum_minus_.push_back(prev_drum_ - total);
   }
   prev_z_ = std::move(z);
   prev_box_ = std::move(box);
-  prev_in_boxes_ = in_boxes;
   prev_lab_ = lab_sum_ * inv_k;
   prev_drum_ = drum_sum_ * inv_k;
   prev_time_ = start;

@@ -71,7 +71,6 @@ class PeriodMeanFlowRate {
   double lab_sum_ = 0, drum_sum_ = 0;       // its Eulerian totals' sums
   std::vector<double> prev_z_;              // mean z of the last closed cycle
   std::vector<int> prev_box_;               // its grains' boxes
-  long prev_in_boxes_ = 0;
   double prev_lab_ = 0, prev_drum_ = 0, prev_time_ = 0;
   bool have_prev_ = false;
   FlowRateAverage average_;

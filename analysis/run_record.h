@@ -10,6 +10,7 @@
 //   Qbar_significance, Qbar_claim), the used estimate's Qbar,
 //   Qbar_std_error, Qbar_plus, Qbar_minus, Qbar_estimator, Qbar_source,
 //   Qbar_block_time_s, Qbar_effective_samples, Qbar_window_too_short,
+//   Qbar_volume_flux(_std_error), Qbar_box_mean(_std_error) (flow_units.h),
 //   measured_direction, verdict, flow {estimator name: FlowEntry},
 //   legacy_in_situ_ignored, indices, mass_centres_m, bed_structure (the
 //   layering, bond order and lateral segregation of the window; absent in

@@ -6,7 +6,9 @@
 // alone, analysis/classify.h), reason, Qbar [1/s], Qbar_std_error, Qbar_estimator,
 // Qbar_source, Qbar_claim (significant, not significant, window too short:
 // analysis/significance.h), Qbar_block_time_s, Qbar_effective_samples (the
-// error's blocking scan, analysis/blocking.h), convection, column_speed_m_s,
+// error's blocking scan, analysis/blocking.h), Qbar_volume_flux and
+// Qbar_box_mean with their _std_error (Q̄ in the paper's units, two readings
+// of its Eq. 6: analysis/flow_units.h), convection, column_speed_m_s,
 // indices, theory (Eq. 4 at the measured filling), measured_direction,
 // verdict, flow (all four estimates with their errors and the
 // Eulerian-minus-transport differences), time_s and, from a drumseg file's
@@ -67,7 +69,9 @@ int run_classify(const Args& args) {
         line << std::setprecision(4) << file << "  " << r.classification.label << "  (structure "
              << r.classification.structure.label << ", roll " << r.classification.roll_text() << ")  Qbar = " << e.q_bar << " +- "
              << e.std_error << " 1/s (" << to_string(r.flow_used) << ", " << to_string(r.classification.claim)
-             << ", n_eff = " << e.effective_samples << ")  I_v = " << r.indices.vertical
+             << ", n_eff = " << e.effective_samples << "; as volume flux " << e.volume_flux.value << " +- "
+             << e.volume_flux.std_error << ", as box mean " << e.box_mean.value << " +- " << e.box_mean.std_error
+             << ")  I_v = " << r.indices.vertical
              << "  I_r = " << r.indices.radial << "  I_e = " << r.indices.eyes;
         std::cout << line.str() << "\n";
       }

@@ -38,9 +38,17 @@ analysis::EnsembleMember member_of(const RunSummary& r) {
   m.roll = r.classification.roll.counted();
   m.q_bar = r.used_flow().estimate.q_bar;
   m.q_std_error = r.used_flow().estimate.std_error;
+  m.q_volume_flux = r.used_flow().estimate.volume_flux.value;
+  m.q_volume_flux_std_error = r.used_flow().estimate.volume_flux.std_error;
+  m.q_box_mean = r.used_flow().estimate.box_mean.value;
+  m.q_box_mean_std_error = r.used_flow().estimate.box_mean.std_error;
   m.lateral = r.structure ? r.structure->lateral_segregation_index.mean : NAN;
   m.lateral_std_error = r.structure ? r.structure->lateral_segregation_index.std_error : NAN;
   return m;
+}
+
+std::string between_text(const analysis::BetweenRuns& b) {
+  return b.runs > 0 ? sig(b.mean, 3) + " ± " + sig(b.std_error, 2) : std::string("n/a");
 }
 
 std::string share_text(const analysis::Proportion& p) {
@@ -103,7 +111,8 @@ void ensembles_section(Document& doc, const std::vector<CaseEnsemble>& ensembles
       "dumpling, mixed, from the segregation indices); roll: the sense the classifier claims (ccw, cw; none when "
       "the roll is not significant or slower than the convection floor). Q̄ of the estimate each label used: the "
       "mean over the runs ± the between-run standard error, and in brackets the runs' own (within-run, rms) "
-      "error.");
+      "error; beside it in the paper's units, read as volume flux and as box mean (n/a for runs analysed before "
+      "they were measured), and the paper's own value.");
   std::vector<Row> rows;
   for (const CaseEnsemble& e : ensembles) {
     const analysis::Ensemble& s = e.summary;
@@ -114,10 +123,11 @@ void ensembles_section(Document& doc, const std::vector<CaseEnsemble>& ensembles
                     shares_text(s.structures), shares_text(s.rolls), share_text(e.paper_structure),
                     share_text(e.paper_roll), share_text(e.paper_both),
                     sig(s.q_bar.mean, 3) + " ± " + sig(s.q_bar.std_error, 2) + " (" + sig(s.q_bar.within_error, 2) + ")",
+                    between_text(s.q_volume_flux) + " / " + between_text(s.q_box_mean) + "; paper " + sig(e.paper->qbar, 3),
                     signed_num(s.lateral.mean, 3) + " ± " + sig(s.lateral.std_error, 2)});
   }
   doc.table({"case", "runs", "paper", "structure", "roll", "structure as the paper", "roll as the paper", "both",
-             "Q̄ [s⁻¹]", "I_x"},
+             "Q̄ [s⁻¹]", "Q̄ as volume flux / box mean [s⁻¹]", "I_x"},
             rows);
 }
 
@@ -151,6 +161,9 @@ nlohmann::ordered_json ensembles_json(const std::vector<CaseEnsemble>& ensembles
                    {"roll", proportion(e.paper_roll)},
                    {"both", proportion(e.paper_both)}}},
                  {"Qbar_s-1", between(e.summary.q_bar)},
+                 {"Qbar_volume_flux_s-1", between(e.summary.q_volume_flux)},
+                 {"Qbar_box_mean_s-1", between(e.summary.q_box_mean)},
+                 {"paper_Qbar_s-1", json_number(e.paper->qbar)},
                  {"lateral_segregation_index", between(e.summary.lateral)}});
   }
   return a;

@@ -296,6 +296,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
       {"Q̄ ± se", qbar_text(r) + " (" + analysis::to_string(r.flow_used) + ")"},
       {"Q̄⁺", sig(r.used_flow().estimate.q_plus, 4) + " s⁻¹"},
       {"Q̄⁻", sig(r.used_flow().estimate.q_minus, 4) + " s⁻¹"},
+      {"Q̄ in the paper's units", paper_units_text(r.used_flow().estimate)},
   };
   for (const auto& entry : r.flow) {
     const analysis::FlowRateEstimate& e = entry.estimate;

@@ -63,6 +63,14 @@ std::string qbar_text(const RunSummary& r) {
   return sig(e.q_bar, 4) + " ± " + sig(e.std_error, 2) + " s⁻¹";
 }
 
+std::string paper_units_text(const analysis::FlowRateEstimate& e) {
+  auto one = [](const analysis::PaperUnitFlow& q) {
+    return std::isfinite(q.value) ? sig(q.value, 3) + " ± " + sig(q.std_error, 2) + " s⁻¹" : std::string("n/a");
+  };
+  return "as volume flux " + one(e.volume_flux) + ", as box mean " + one(e.box_mean) +
+         " (two readings of the paper's q_i,z; Q̄ above takes q_i,z = v_z)";
+}
+
 std::string scan_text(double block_time, double effective_samples) {
   if (!std::isfinite(effective_samples) || effective_samples <= 0) return "error scan n/a";
   return (std::isfinite(block_time) ? "blocks of " + sig(block_time, 2) + " s, " : std::string()) +

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "analysis/flow_rate.h"
 #include "theory/wall_drive.h"
 
 namespace drumseg::report {
@@ -22,6 +23,8 @@ std::string file_date(const std::string& path);    // its modification time, or 
 std::string direction_words(const std::optional<theory::Direction>& d);
 // "Q̄ ± se s⁻¹" of the estimate the label used.
 std::string qbar_text(const RunSummary& r);
+// Q̄ in the paper's units (analysis/flow_units.h): both readings with their errors, "n/a" where not measured.
+std::string paper_units_text(const analysis::FlowRateEstimate& e);
 // An error's scan in words: "blocks of 3.2 s, 14 independent samples".
 std::string scan_text(double block_time, double effective_samples);
 // A run's name from its path: the file name without .gz, .h5, .hdf5, .dump,

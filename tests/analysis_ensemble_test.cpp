@@ -77,6 +77,15 @@ TEST(SummarizeEnsemble, CountsEveryLabelAndRefusesUnknownOnes) {
   EXPECT_EQ(total, 4);
   EXPECT_DOUBLE_EQ(e.q_bar.mean, 5.0);
   EXPECT_DOUBLE_EQ(e.lateral.mean, 0.0);
+  EXPECT_EQ(e.q_volume_flux.runs, 0);  // not measured: left out, not averaged as 0
+  m[0].q_volume_flux = 0.1;
+  m[1].q_volume_flux = 0.3;
+  m[0].q_box_mean = 1.0;
+  const Ensemble paper_units = summarize_ensemble(m);
+  EXPECT_EQ(paper_units.q_volume_flux.runs, 2);
+  EXPECT_DOUBLE_EQ(paper_units.q_volume_flux.mean, 0.2);
+  EXPECT_NEAR(paper_units.q_volume_flux.std_error, 0.1, 1e-15);  // sd sqrt(0.02) over sqrt(2)
+  EXPECT_EQ(paper_units.q_box_mean.runs, 1);
   m.push_back({"dumplin", "cw", 1, 1, 0, 0});
   EXPECT_THROW(summarize_ensemble(m), std::invalid_argument);
   m.back() = {"dumpling", "clockwise", 1, 1, 0, 0};

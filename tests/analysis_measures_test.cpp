@@ -88,8 +88,8 @@ TEST(FlowRate, BlockStandardError) {
 
 TEST(FlowRate, TimeAverageAndSignSums) {
   FlowRateAverage avg(3);
-  avg.add({2, -1, 0.5}, 10);
-  avg.add({4, -3, -1.5}, 20);
+  avg.add({2, -1, 0.5}, {2, 3, 5});
+  avg.add({4, -3, -1.5}, {4, 7, 9});
   const FlowRateEstimate e = avg.result(2);
   EXPECT_DOUBLE_EQ(e.mean[0], 3);
   EXPECT_DOUBLE_EQ(e.mean[1], -2);
@@ -101,6 +101,15 @@ TEST(FlowRate, TimeAverageAndSignSums) {
   // Block totals 1.5 and -0.5: se = |1.5 - (-0.5)| / 2 = 1.
   EXPECT_DOUBLE_EQ(e.std_error, 1.0);
   EXPECT_EQ(e.samples, 2);
+  ASSERT_EQ(e.box_grains.size(), 3u);
+  EXPECT_DOUBLE_EQ(e.box_grains[0], 3);
+  EXPECT_DOUBLE_EQ(e.box_grains[1], 5);
+  EXPECT_DOUBLE_EQ(e.box_grains[2], 7);
+  // The box mean: each box's rate over its mean occupancy, 3/3 - 2/5 - 0.5/7;
+  // per sample 2/3 - 1/5 + 0.5/7 and 4/3 - 3/5 - 1.5/7, se half their gap.
+  EXPECT_NEAR(e.box_mean.value, 1.0 - 0.4 - 0.5 / 7, 1e-14);
+  EXPECT_NEAR(e.box_mean.std_error, std::abs((2.0 / 3 - 0.2 + 0.5 / 7) - (4.0 / 3 - 0.6 - 1.5 / 7)) / 2, 1e-14);
+  EXPECT_TRUE(std::isnan(e.volume_flux.value));  // needs the grain volume, set by analyze
 }
 
 // Grains rise at u through the column while bouncing with a 4th harmonic of
@@ -113,7 +122,7 @@ TEST(FlowRate, StroboscopicEstimateRemovesAnAliasedBounce) {
   StroboscopicFlowRate strobe(regions, f);
   FlowRateAverage frames(regions.count);
   const int n = 50;
-  std::vector<double> q;
+  std::vector<double> q, counts;
   for (int k = 0; k < 80; ++k) {
     Frame fr;
     fr.time = k * 0.75 / f;
@@ -125,9 +134,9 @@ TEST(FlowRate, StroboscopicEstimateRemovesAnAliasedBounce) {
       fr.z[i] = 0.002 + 0.0015 * i + u * fr.time + B * std::sin(4 * w * fr.time);
       fr.vz[i] = u + 4 * B * w * std::cos(4 * w * fr.time);
     }
-    const long inside = local_flow_rates(regions, fr.x, fr.y, fr.z, fr.vz, q);
+    const long inside = local_flow_rates(regions, fr.x, fr.y, fr.z, fr.vz, q, &counts);
     EXPECT_EQ(inside, n);
-    frames.add(q, inside);
+    frames.add(q, counts);
     strobe.add(fr);
   }
   const FlowRateEstimate s = strobe.result(5), a = frames.result(5);
@@ -185,7 +194,7 @@ TEST(FlowRate, BounceLoopsAcrossTheColumnEdgeGiveEq6FluxButNoTransport) {
   options.phase_tolerance = kPi / per_period;  // and no nearer phase
   StroboscopicFlowRate strobe(regions, f, options);
   FlowRateAverage frames(regions.count);
-  std::vector<double> q;
+  std::vector<double> q, counts;
   for (int k = 0; k < 10 * per_period; ++k) {
     Frame fr;
     fr.time = (k + 0.5) / (per_period * f);  // off the loop's crossing phases
@@ -197,8 +206,8 @@ TEST(FlowRate, BounceLoopsAcrossTheColumnEdgeGiveEq6FluxButNoTransport) {
       fr.z[i] = 0.01 + 0.004 * i + b * std::sin(fr.phase);
       fr.vz[i] = b * w * std::cos(fr.phase);
     }
-    const long inside = local_flow_rates(regions, fr.x, fr.y, fr.z, fr.vz, q);
-    frames.add(q, inside);
+    local_flow_rates(regions, fr.x, fr.y, fr.z, fr.vz, q, &counts);
+    frames.add(q, counts);
     strobe.add(fr);
   }
   const FlowRateEstimate s = strobe.result(5), e = frames.result(5);
