@@ -23,6 +23,16 @@ def test_analyze_of_a_drumseg_file_is_its_summary_json(tmp_path, h5_path):
     for estimator in ("transport", "eulerian-lab", "eulerian-drum", "period-mean-eulerian"):
         assert isinstance(module["flow"][estimator]["Qbar_j"], np.ndarray)
         assert len(module["flow"][estimator]["Qbar_j"]) == 25
+    # Q̄ in the paper's units: the volume-flux reading is Q̄ times one grain's
+    # share of a 20 x 20 x 5 mm box, 4/3 pi (2 mm)^3 / 2e-6 m^3 = 0.01676 for the
+    # default 4 mm grains (a +-5 % pour moves the mean volume by < 1 %).
+    for estimator in ("transport", "eulerian-lab", "eulerian-drum"):
+        e = module["flow"][estimator]
+        assert e["Qbar_volume_flux"] == pytest.approx(e["Qbar"] * 0.016755, rel=0.01)
+        assert len(e["box_grains"]) == 25
+        if e["samples"] > 0:  # the 0.05 s fixture is too short for a transport pair
+            assert np.isfinite(e["Qbar_box_mean"])
+    assert module["Qbar_volume_flux"] == module["flow"][module["Qbar_estimator"]]["Qbar_volume_flux"]
 
 
 def test_analyze_of_a_dump_with_options_is_its_summary_json(tmp_path):
