@@ -18,6 +18,8 @@ add_library(drumseg_analysis
   bed_measures.cpp
   flow_rate.cpp
   flow_units.cpp
+  stroboscopic.cpp
+  flow_field.cpp
   period_mean.cpp
   blocking.cpp
   segregation.cpp

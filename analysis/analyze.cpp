@@ -97,6 +97,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   BedStructureAverage structure(o.structure, drum.radius, drum.thickness, r.t_to);
   FlowRateAverage lab_avg(regions.count), drum_avg(regions.count);
   StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
+  FlowFieldAverage field(grains.heavy(), drum.radius, drum.frequency, kFlowFieldCell, o.strobe);
   PeriodMeanFlowRate period_mean(regions, drum.frequency);
   Frame fr;
   std::vector<double> q, q_drum, counts, counts_drum;
@@ -131,6 +132,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
       local_flow_rates(regions, FlowEstimator::eulerian_drum, fr, q_drum, &counts_drum);
       drum_avg.add(q_drum, counts_drum, fr.time);
       strobe.add(fr);
+      field.add(fr);
       structure.add(fr, grains);
       period_mean.add(fr, std::accumulate(q.begin(), q.end(), 0.0), std::accumulate(q_drum.begin(), q_drum.end(), 0.0));
       const double cs[4] = {c.z_heavy, c.z_light, c.x_heavy, c.x_light};
@@ -172,6 +174,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   r.frames_lab = lab_avg.result(o.blocks, std::max(cycle, 1));
   r.frames_drum = drum_avg.result(o.blocks, std::max(cycle, 1));
   r.transport = strobe.result(o.blocks);
+  r.flow_field = field.result(thresholds.significance, o.blocks);
   r.period_mean = period_mean.result(o.blocks);
   if (o.flow == FlowEstimator::period_mean_eulerian && r.period_mean.frames_unfit)
     throw std::invalid_argument(r.path + ": " + r.period_mean.unavailable);
@@ -398,6 +401,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
         {"eq4_total_over_mg", json_number(theory::mean_tangential_drive_over_mg(d.phi, d.mu, std::max(r.drum.gamma, 1e-12)))},
         {"zero_crossings_phi", crossings_phi}, {"zero_crossings_Phi", crossings_Phi}};
   }
+  j["flow_field"] = flow_field_json(r.flow_field);
   // The other measure of the drive per wall grain, when the file has both, as a check.
   const WallDriveMeasure* other = nullptr;
   if (r.drive_in_situ && r.drive_used != DriveSource::in_situ) other = &*r.drive_in_situ;
@@ -415,8 +419,8 @@ nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   for (const char* key : {"file", "pattern", "structure", "roll_sense", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
                           "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "Qbar_volume_flux",
                           "Qbar_volume_flux_std_error", "Qbar_box_mean", "Qbar_box_mean_std_error", "convection",
-                          "column_speed_m_s", "indices", "bed_structure", "theory", "measured_direction", "verdict", "flow", "time_s",
-                          "wall_drive_per_grain"})
+                          "column_speed_m_s", "indices", "bed_structure", "theory", "measured_direction", "verdict", "flow", "flow_field",
+                          "time_s", "wall_drive_per_grain"})
     if (full.contains(key)) j[key] = full.at(key);
   return j;
 }

@@ -49,6 +49,7 @@
 #include "bed_measures.h"
 #include "bed_structure.h"
 #include "classify.h"
+#include "flow_field.h"
 #include "flow_rate.h"
 #include "frame.h"
 #include "in_situ.h"
@@ -138,6 +139,7 @@ struct AnalysisResult {
     return {nominal_Phi, nominal_Phi_source, filling.Phi, filling.phi, filling.height, filling.wall_grains};
   }
   FlowRateEstimate transport;                // from stroboscopic frame pairs
+  FlowField flow_field;                      // the drift on the front view's grid, and its rolls
   FlowRateEstimate frames_lab, frames_drum;  // the Eulerian estimates from the frames
   PeriodMeanEstimate period_mean;            // Eq. 6 of cycle-mean trajectories (period_mean.h)
   std::optional<InSituFlowRate> in_situ_lab, in_situ_drum;  // drumseg files with in-situ averages

@@ -168,29 +168,12 @@ StroboscopicFlowRate::StroboscopicFlowRate(const FlowRegions& regions, double fr
     : regions_(regions), frequency_(frequency), options_(options),
       sum_(static_cast<size_t>(regions.count), 0.0), count_sum_(sum_), pair_q_(sum_), pair_count_(sum_) {
   validate(regions);
-  if (!(frequency > 0)) throw std::invalid_argument("StroboscopicFlowRate: frequency must be > 0");
-  if (!(options.phase_tolerance > 0) || options.history < 1 || !(options.min_elapsed_periods >= 0) ||
-      options.period_multiple < 1)
-    throw std::invalid_argument(
-        "StroboscopicFlowRate: need phase_tolerance > 0, history >= 1, min_elapsed_periods >= 0, "
-        "period_multiple >= 1");
+  validate_stroboscopic(frequency, options, "StroboscopicFlowRate");
 }
 
 void StroboscopicFlowRate::add(const Frame& fr) {
   const size_t n = fr.size();
-  const double two_pi = 2.0 * std::numbers::pi;
-  const double min_dt = options_.min_elapsed_periods / frequency_;
-  const Kept* partner = nullptr;
-  for (auto it = kept_.rbegin(); it != kept_.rend(); ++it) {
-    if (fr.time - it->time < min_dt || fr.time - it->time <= 0) continue;
-    double d = std::fmod(std::abs(fr.phase - it->phase), two_pi);
-    d = std::min(d, two_pi - d);
-    const long periods = std::lround((fr.time - it->time) * frequency_);
-    if (d <= options_.phase_tolerance && periods % options_.period_multiple == 0) {
-      partner = &*it;
-      break;
-    }
-  }
+  const Kept* partner = stroboscopic_partner(kept_, fr.time, fr.phase, frequency_, options_);
   if (partner && partner->z.size() == n) {
     std::fill(pair_q_.begin(), pair_q_.end(), 0.0);
     std::fill(pair_count_.begin(), pair_count_.end(), 0.0);

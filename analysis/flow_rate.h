@@ -58,6 +58,7 @@
 
 #include "blocking.h"
 #include "frame.h"
+#include "stroboscopic.h"
 #include "sim/trajectory_layout.h"
 #include "theory/paper_parameters.h"
 
@@ -169,13 +170,6 @@ class FlowRateAverage {
   std::vector<double> sum_, count_sum_;
   std::vector<double> rows_;  // Q_z,j per sample, for the errors
   double first_time_ = std::numeric_limits<double>::quiet_NaN(), last_time_ = first_time_;
-};
-
-struct StroboscopicOptions {
-  double phase_tolerance = 0.05;     // [rad]
-  int history = 256;                 // frames kept as candidate partners
-  double min_elapsed_periods = 1.5;  // partner at least this many periods older
-  int period_multiple = 2;           // and a multiple of this many periods older (1: any)
 };
 
 class StroboscopicFlowRate {

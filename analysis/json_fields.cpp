@@ -389,6 +389,16 @@ std::optional<FlowEstimator> estimator_of_entry(const std::string& text) {
                               "(or an older stroboscopic, or a mixed-frame frames (mixed), in-situ (mixed), frames, in-situ)");
 }
 
+nlohmann::ordered_json flow_field_json(const FlowField& f) {
+  const auto half = [](const HalfRotation& h) {
+    return nlohmann::ordered_json{{"omega_rad_s", json_number(h.omega)}, {"std_error", json_se(h.std_error)},
+                                  {"claim", to_string(h.claim)}};
+  };
+  return {{"rolls", f.rolls.count},   {"sense", f.rolls.sense},    {"mirrored", f.rolls.mirrored},
+          {"symmetric", f.rolls.symmetric}, {"pairs", f.pairs},   {"cell_m", json_number(f.cell)},
+          {"left", half(f.rolls.left)},  {"right", half(f.rolls.right)}};
+}
+
 nlohmann::ordered_json flow_json(const std::vector<FlowEntry>& entries) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const FlowEntry& e : entries) j[to_string(e.estimator)] = e;

@@ -20,6 +20,7 @@
 #include "bed_measures.h"
 #include "bed_structure.h"
 #include "blocking.h"
+#include "flow_field.h"
 #include "run_record.h"
 #include "segregation.h"
 #include "time_window.h"
@@ -168,6 +169,11 @@ std::optional<FlowEstimator> estimator_of_entry(const std::string& text);
 // "flow": {to_string(estimator): entry} in the entries' order; read: the keys
 // by estimator_of_entry, the mixed-frame entries skipped.
 nlohmann::ordered_json flow_json(const std::vector<FlowEntry>& entries);
+
+// The rolls of a flow field (flow_field.h): {rolls (0, 1, 2), sense,
+// mirrored, symmetric, pairs, cell_m, left and right {omega_rad_s,
+// std_error, claim}}; the grid itself is not written.
+nlohmann::ordered_json flow_field_json(const FlowField& f);
 std::vector<FlowEntry> flow_from_json(const nlohmann::json& j);
 
 // "theory" {eq4_drive_over_mg, direction (ccw, cw, none, n/a), drive_buoyancy_ratio}.

@@ -11,7 +11,8 @@
 // of its Eq. 6: analysis/flow_units.h), convection, column_speed_m_s,
 // indices, theory (Eq. 4 at the measured filling), measured_direction,
 // verdict, flow (all four estimates with their errors and the
-// Eulerian-minus-transport differences), time_s and, from a drumseg file's
+// Eulerian-minus-transport differences), flow_field (the rolls the drift
+// field holds: analysis/flow_field.h), time_s and, from a drumseg file's
 // in-situ blocks, wall_drive_per_grain.
 // A file that cannot be read gets an error line (or {"file", "error"}) and
 // the exit code becomes 1; the other files are still classified.
@@ -71,7 +72,9 @@ int run_classify(const Args& args) {
              << e.std_error << " 1/s (" << to_string(r.flow_used) << ", " << to_string(r.classification.claim)
              << ", n_eff = " << e.effective_samples << "; as volume flux " << e.volume_flux.value << " +- "
              << e.volume_flux.std_error << ", as box mean " << e.box_mean.value << " +- " << e.box_mean.std_error
-             << ")  I_v = " << r.indices.vertical
+             << ")  rolls " << r.flow_field.rolls.count << " " << r.flow_field.rolls.sense
+             << (r.flow_field.rolls.count == 2 ? (r.flow_field.rolls.symmetric ? " symmetric" : " unequal") : "")
+             << "  I_v = " << r.indices.vertical
              << "  I_r = " << r.indices.radial << "  I_e = " << r.indices.eyes;
         std::cout << line.str() << "\n";
       }

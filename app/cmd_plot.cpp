@@ -6,6 +6,8 @@
 //   fig6       wall-force maps of each RUN that has one (at most 6)
 //   fig9       Q_z,j of the bottom, middle, top subregions of each RUN (at most 8)
 //   fig10      Q̄ vs measured Phi, from RUN files and/or report.json files
+//   flow-field the grains' drift over 2 periods on the front view, over the
+//              heavy share, with the rolls found (at most 4 RUNs)
 //   animation  GIF of one RUN (--frames, --delay)
 // RUN files are drumseg HDF5 trajectories or LAMMPS dumps (reader options as
 // for analyze, window --from/--to as for analyze). An existing FILE is
@@ -27,6 +29,7 @@
 #include "plots/fig6.h"
 #include "plots/fig8b.h"
 #include "plots/fig9.h"
+#include "plots/flow_field.h"
 #include "plots/terminal.h"
 #include "report/figure_data.h"
 #include "report/qbar_curves.h"
@@ -44,7 +47,7 @@ using report::RunSummary;
 using report::looks_like_json;
 using report::read_report_json;
 
-constexpr const char* kFigures = "fig8b, fig3b, fig5, fig6, fig9, fig10, animation";
+constexpr const char* kFigures = "fig8b, fig3b, fig5, fig6, fig9, fig10, flow-field, animation";
 constexpr const char* kUsage = "drumseg plot FIGURE --out FILE [RUN...] [options]   (FIGURE: fig8b, fig3b, fig5, "
                                "fig6, fig9, fig10, animation)";
 
@@ -192,6 +195,17 @@ void draw_figure(const std::string& figure, const std::vector<std::string>& runs
         throw UsageError("fig10 draws at most " + std::to_string(plots::kFig10MaxFrictions) + " values of mu, got " +
                          std::to_string(p.curves.size()));
     plots::plot_qbar_panels(out, panels, qbar_letters(summaries));
+  } else if (figure == "flow-field") {
+    limit(plots::kFlowFieldMaxPanels);
+    std::vector<plots::FlowFieldMap> maps;
+    const auto data = trajectories();
+    for (const auto& d : data) {
+      if (!d.flow_field)
+        throw UsageError(d.summary.path + ": no stroboscopic pair of frames in the window (frames at the same phase, "
+                                          "at least 2 periods apart)");
+      maps.push_back(*d.flow_field);
+    }
+    plots::plot_flow_fields(out, maps, data.front().drum_radius);
   } else {
     limit(1);
     const auto data = trajectories();
@@ -209,7 +223,7 @@ int run_plot(const Args& args) {
   }
   const std::string figure = args[0];
   if (figure == "fig8b") return plot_fig8b(args);
-  const std::vector<std::string> known = {"fig3b", "fig5", "fig6", "fig9", "fig10", "animation"};
+  const std::vector<std::string> known = {"fig3b", "fig5", "fig6", "fig9", "fig10", "flow-field", "animation"};
   if (std::find(known.begin(), known.end(), figure) == known.end())
     throw UsageError("unknown figure '" + figure + "'; one of: " + kFigures);
 

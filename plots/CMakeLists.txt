@@ -5,7 +5,7 @@
 # whenever Boost >= 1.46, so it needs Boost::filesystem besides Boost::iostreams.
 find_package(Boost 1.74 REQUIRED COMPONENTS iostreams filesystem)
 
-add_library(drumseg_plots terminal.cpp render.cpp style.cpp fig8b.cpp fig3b.cpp fig5.cpp fig6.cpp fig9.cpp fig10.cpp
+add_library(drumseg_plots terminal.cpp render.cpp style.cpp fig8b.cpp fig3b.cpp fig5.cpp fig6.cpp fig9.cpp fig10.cpp flow_field.cpp
             animation.cpp)
 add_library(drumseg::plots ALIAS drumseg_plots)
 target_include_directories(drumseg_plots PUBLIC ${PROJECT_SOURCE_DIR})

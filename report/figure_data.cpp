@@ -96,6 +96,15 @@ Json figure_data_json(const RunData& d) {
                      {"fn", short_array(d.wall_map->fn, n)},
                      {"ftau", short_array(d.wall_map->ftau, n)}};
   }
+  if (d.flow_field) {
+    const plots::FlowFieldMap& m = *d.flow_field;
+    const size_t n = m.ux.size();
+    j["flow_field"] = {{"title", m.title},        {"nx", m.nx},
+                       {"nz", m.nz},              {"cell_m", m.cell},
+                       {"x0_m", m.x0},            {"z0_m", m.z0},
+                       {"ux", short_array(m.ux, n)}, {"uz", short_array(m.uz, n)},
+                       {"grains", short_array(m.grains, n)}, {"heavy_share", short_array(m.heavy_share, n)}};
+  }
   return j;
 }
 
@@ -155,6 +164,21 @@ RunData figure_data_from_json(const nlohmann::json& j, RunSummary summary) {
     w.fn = doubles_of(m, "fn");
     w.ftau = doubles_of(m, "ftau");
     d.wall_map = std::move(w);
+  }
+  if (j.contains("flow_field")) {
+    const auto& m = j.at("flow_field");
+    plots::FlowFieldMap f;
+    f.title = m.value("title", "");
+    f.nx = m.value("nx", 0);
+    f.nz = m.value("nz", 0);
+    f.cell = m.value("cell_m", 0.0);
+    f.x0 = m.value("x0_m", 0.0);
+    f.z0 = m.value("z0_m", 0.0);
+    f.ux = doubles_of(m, "ux");
+    f.uz = doubles_of(m, "uz");
+    f.grains = doubles_of(m, "grains");
+    f.heavy_share = doubles_of(m, "heavy_share");
+    d.flow_field = std::move(f);
   }
   return d;
 }

@@ -1,7 +1,8 @@
 // The per-run figure data report.json keeps ("figure_data": the last
 // frame, mass centres and grain tracks decimated to 1000 and 500 points,
-// Fig. 9's series, the wall-force map; five significant digits), so that
-// `drumseg report report.json` redraws Figs. 3b, 5, 6 and 9 without the runs.
+// Fig. 9's series, the wall-force map, the flow field; five significant
+// digits), so that `drumseg report report.json` redraws Figs. 3b, 5, 6, 9
+// and the flow field without the runs.
 #pragma once
 
 #include <nlohmann/json.hpp>

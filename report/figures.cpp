@@ -7,6 +7,7 @@
 #include "plots/fig3b.h"
 #include "plots/fig5.h"
 #include "plots/fig6.h"
+#include "plots/flow_field.h"
 #include "plots/fig8b.h"
 #include "plots/fig9.h"
 #include "qbar_curves.h"
@@ -137,6 +138,24 @@ void fig9(FigureWriter& figs, const std::vector<RunData>& data) {
             [&](const std::string& p) { plots::plot_flow_rates(p, series); });
 }
 
+void flow_field(FigureWriter& figs, const std::vector<RunData>& data, double R) {
+  std::vector<plots::FlowFieldMap> maps;
+  for (const auto& d : data)
+    if (d.flow_field && maps.size() < plots::kFlowFieldMaxPanels) maps.push_back(*d.flow_field);
+  if (maps.empty())
+    return figs.skip("flow_field", data.empty() ? kNoTrajectory : "no stroboscopic pair of frames in a window");
+  figs.draw("flow_field",
+            "The flow field: the grains' drift over two periods (stroboscopic pairs, the transport's) on 5 mm cells "
+            "of the front view, over the share of heavy grains per cell, with the rolls it holds (each half's "
+            "rigid-rotation rate, significant at the classifier's threshold)" +
+                (data.size() > plots::kFlowFieldMaxPanels
+                     ? "; the first " + std::to_string(plots::kFlowFieldMaxPanels) + " runs"
+                     : "") +
+                ". Look at the number of rolls and where they turn: the paper's patterns are two mirrored rolls; "
+                "a bed segregated sideways turns on one side only.",
+            [&](const std::string& p) { plots::plot_flow_fields(p, maps, R); });
+}
+
 void fig10(FigureWriter& figs, const std::vector<RunSummary>& summaries) {
   const auto panels = qbar_panels(summaries);
   const auto letters = qbar_letters(summaries);
@@ -163,8 +182,8 @@ void animation(FigureWriter& figs, const std::vector<RunData>& data, double R, d
 
 const std::vector<std::string>& figure_stems() {
   static const std::vector<std::string> stems = {"fig3b_snapshots", "fig5_mass_centres", "fig6_wall_force_maps",
-                                                 "fig8b_theory",    "fig9_flow_rates",   "fig10_qbar_vs_phi",
-                                                 "animation"};
+                                                 "fig8b_theory",    "fig9_flow_rates",   "flow_field",
+                                                 "fig10_qbar_vs_phi", "animation"};
   return stems;
 }
 
@@ -177,6 +196,7 @@ std::vector<Figure> draw_figures(const fs::path& out_dir, const std::vector<RunD
   fig5(figs, data, R);
   fig6(figs, data);
   fig9(figs, data);
+  flow_field(figs, data, R);
   fig10(figs, summaries);
   fig8b(figs, summaries);
   if (o.animation) animation(figs, data, R, o.animation_delay);

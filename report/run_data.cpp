@@ -199,6 +199,28 @@ void wall_map_figure(RunData& data, const AnalysisResult& r, const std::string& 
   data.wall_map = std::move(p);
 }
 
+// The drift field with its rolls in the title.
+void flow_field_figure(RunData& data, const AnalysisResult& r, const std::string& title) {
+  const analysis::FlowField& f = r.flow_field;
+  if (f.pairs == 0) return;
+  plots::FlowFieldMap m;
+  const analysis::FlowFieldRolls& rolls = f.rolls;
+  std::string said = rolls.count == 0 ? "no roll"
+                     : rolls.count == 1 ? "one roll, " + rolls.sense
+                                         : std::string("two rolls, ") + rolls.sense + (rolls.symmetric ? ", symmetric" : ", unequal");
+  m.title = title + ": " + said;
+  m.nx = f.nx;
+  m.nz = f.nz;
+  m.cell = f.cell;
+  m.x0 = f.x0;
+  m.z0 = f.z0;
+  m.ux = f.ux;
+  m.uz = f.uz;
+  m.grains = f.grains;
+  m.heavy_share = f.heavy_share;
+  data.flow_field = std::move(m);
+}
+
 }  // namespace
 
 RunData collect_run(const std::string& path, const ReportOptions& o, bool with_animation) {
@@ -227,6 +249,7 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
   mass_centre_figure(data, c, title);
   flow_figure(data, c, r, o.analysis.regions, grains.size() ? grains.radius[0] : 0.002, title);
   wall_map_figure(data, r, title);
+  flow_field_figure(data, r, title);
   return data;
 }
 

@@ -1,6 +1,7 @@
 // One run's analysis pass for the report (collect_run): the summary and
 // what the figures need (last frame, mass centres and grain tracks, Fig.
-// 9's Q_z,j of three subregions, the wall-force map, animation frames),
+// 9's Q_z,j of three subregions, the wall-force map, the flow field,
+// animation frames),
 // and that figure data in report.json, decimated, both ways.
 #pragma once
 
@@ -15,6 +16,7 @@
 #include "plots/fig5.h"
 #include "plots/fig6.h"
 #include "plots/fig9.h"
+#include "plots/flow_field.h"
 #include "run_summary.h"
 #include "theory/paper_parameters.h"
 
@@ -42,6 +44,7 @@ struct RunData {
   std::optional<plots::FlowRateSeries> flow;  // needs >= 2 window frames
   int box_bottom = 0, box_middle = 0, box_top = 0;
   std::optional<plots::WallForceMap> wall_map;  // theta, phase bins >= 2
+  std::optional<plots::FlowFieldMap> flow_field;  // needs >= 1 stroboscopic pair
   std::vector<plots::Snapshot> animation;
   double drum_radius = theory::kPaperDrumRadius;
 };

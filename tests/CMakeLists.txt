@@ -83,6 +83,7 @@ drumseg_add_test(analysis_run_metadata_test LIBS drumseg::analysis drumseg::sim 
 drumseg_add_test(analysis_flow_estimators_test LIBS drumseg::analysis drumseg::sim ZLIB::ZLIB)
 drumseg_add_test(analysis_measures_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_flow_units_test LIBS drumseg::analysis)
+drumseg_add_test(analysis_flow_field_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_blocking_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_gap_layering_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_bond_order_test LIBS drumseg::analysis)

@@ -368,6 +368,11 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
     EXPECT_FALSE(r.transport.window_too_short);
     EXPECT_EQ(r.flow_used, FlowEstimator::transport);
     EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_lab), "frames");
+    // The flow field finds the two mirrored rolls and names them as the paper.
+    EXPECT_EQ(r.flow_field.rolls.count, 2);
+    EXPECT_TRUE(r.flow_field.rolls.mirrored);
+    EXPECT_TRUE(r.flow_field.rolls.symmetric) << r.flow_field.rolls.left.omega << " " << r.flow_field.rolls.right.omega;
+    EXPECT_EQ(r.flow_field.rolls.sense, p == Pattern::cw_two_eye ? "cw" : "ccw");
   }
 }
 

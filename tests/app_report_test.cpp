@@ -162,9 +162,10 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
     EXPECT_EQ(html.compare(at, 10, "src=\"data:"), 0) << html.substr(at, 60);
     ++images;
   }
-  // fig3b, 5, 6, 8b, 9, 10, animation, and the first screen's snapshots of
-  // the two runs at paper cases (ccw073: B, cw095: D; the dump is at none).
-  EXPECT_EQ(images, 7 + 2);
+  // fig3b, 5, 6, 8b, 9, the flow field, 10, animation, and the first
+  // screen's snapshots of the two runs at paper cases (ccw073: B, cw095: D;
+  // the dump is at none).
+  EXPECT_EQ(images, 8 + 2);
   const size_t panel = md.find("## The paper's four cases: what drumseg finds");
   ASSERT_NE(panel, std::string::npos);
   EXPECT_LT(panel, md.find("## Figures"));
@@ -176,7 +177,7 @@ TEST_F(ReportCli, ReportOfThreeRuns) {
 
   // --- figures/ ---
   for (const char* stem : {"fig3b_snapshots", "fig5_mass_centres", "fig6_wall_force_maps", "fig8b_theory",
-                           "fig9_flow_rates", "fig10_qbar_vs_phi"}) {
+                           "fig9_flow_rates", "flow_field", "fig10_qbar_vs_phi"}) {
     const fs::path png = path(std::string("rep/figures/") + stem + ".png");
     const fs::path svg = path(std::string("rep/figures/") + stem + ".svg");
     EXPECT_TRUE(is_png(png)) << png;
@@ -285,7 +286,7 @@ TEST_F(ReportCli, RefusesToOverwriteAndRebuildsFromJson) {
   EXPECT_EQ(a["figure_data"], b["figure_data"]);  // decimated once, then carried as is
   EXPECT_LE(a["figure_data"][0]["mass_centres"]["t"].size(), 1000u);
   for (const char* fig : {"fig10_qbar_vs_phi", "fig3b_snapshots", "fig5_mass_centres", "fig6_wall_force_maps",
-                          "fig9_flow_rates"})
+                          "fig9_flow_rates", "flow_field"})
     EXPECT_TRUE(is_png(path(std::string("rebuilt/figures/") + fig + ".png"))) << fig;
   // Fig. 6 from report.json still names the run whose map it is.
   EXPECT_NE(slurp(path("rebuilt/figures/fig6_wall_force_maps.svg")).find("cw095"), std::string::npos);
@@ -336,6 +337,10 @@ TEST_F(ReportCli, PlotDrawsOneFigure) {
   EXPECT_TRUE(is_png(path("q10.png")));
   r = run("plot fig6 --out m.svg cw.h5");
   EXPECT_EQ(r.code, 0) << r.err;
+  r = run("plot flow-field --out ff.svg ccw.h5 cw.h5");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(path("ff.svg")).find("two rolls, ccw"), std::string::npos);
+  EXPECT_NE(slurp(path("ff.svg")).find("two rolls, cw"), std::string::npos);
   r = run("plot animation --out a.gif bne.dump --heavy-types 2 --frames 5");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_TRUE(is_gif(path("a.gif")));

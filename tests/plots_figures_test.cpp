@@ -27,6 +27,7 @@
 #include "plots/fig5.h"
 #include "plots/fig6.h"
 #include "plots/fig9.h"
+#include "plots/flow_field.h"
 #include "plots/render.h"
 #include "plots/style.h"
 
@@ -438,6 +439,47 @@ TEST(PlotsFig10, BadInputThrowsAndWritesNothing) {
   for (int k = 0; k < 7; ++k) seven.push_back(qbar_curve(0.05 * (k + 1), 3, {}));
   expect_rejected([&](const std::string& p) { plot_qbar_vs_phi(p, seven, {}); }, "7 values of mu");
   static_assert(kFig10MaxFrictions == 6);
+}
+
+// --- flow_field.h ---
+
+// A 4 x 4 grid over the drum (cells of R/2): 12 cell centres lie inside the
+// circle, the 4 corners outside; the left two columns heavy, the rest light;
+// every cell rises at 1 mm/s but the top row, which is empty of grains.
+FlowFieldMap rising_field() {
+  FlowFieldMap m;
+  m.title = "rising";
+  m.nx = m.nz = 4;
+  m.cell = kR / 2;
+  m.x0 = -kR;
+  for (int iz = 0; iz < 4; ++iz)
+    for (int ix = 0; ix < 4; ++ix) {
+      m.ux.push_back(0.0);
+      m.uz.push_back(1e-3);
+      m.grains.push_back(iz == 3 ? 0.0 : 2.0);
+      m.heavy_share.push_back(ix < 2 ? 1.0 : 0.0);
+    }
+  return m;
+}
+
+TEST(PlotsFlowField, DrawsTheCellsInsideTheDrumAndArrowsWhereGrainsAre) {
+  const std::string svg = render(".svg", [](const std::string& path) { plot_flow_fields(path, {rising_field()}, kR); });
+  EXPECT_TRUE(has(svg, "(a) rising"));
+  EXPECT_TRUE(has(svg, "arrow of one cell (25 mm): 1.11 mm/s"));  // all speeds 1 mm/s: the 90th percentile over 0.9
+  // 12 inside cells: 6 heavy, 6 light (the key adds one of each).
+  EXPECT_EQ(count(svg, "fill = '" + svg_fill(style::kSteelFill) + "'"), 6u + 1u);
+  EXPECT_EQ(count(svg, "fill = '" + svg_fill(style::kGlassFill) + "'"), 6u + 1u);
+}
+
+TEST(PlotsFlowField, BadInputThrowsAndWritesNothing) {
+  expect_rejected([&](const std::string& p) { plot_flow_fields(p, {}, kR); }, "no maps");
+  expect_rejected([&](const std::string& p) { plot_flow_fields(p, {rising_field()}, 0.0); }, "drum radius 0");
+  FlowFieldMap short_uz = rising_field();
+  short_uz.uz.pop_back();
+  expect_rejected([&](const std::string& p) { plot_flow_fields(p, {short_uz}, kR); }, "uz short");
+  FlowFieldMap no_cell = rising_field();
+  no_cell.cell = 0;
+  expect_rejected([&](const std::string& p) { plot_flow_fields(p, {no_cell}, kR); }, "cell 0");
 }
 
 // --- animation.h ---
