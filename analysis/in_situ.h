@@ -76,6 +76,9 @@ struct InSituWallMapRecord {
   int theta_bins = 0, phase_bins = 0;
   long samples = 0;
   std::vector<double> sum_fn, sum_ftau, count;
+  // Format 3 on (empty before): sums of the slip velocity and of the
+  // sliding contacts over slip_count contacts (sim/wall_contact.h).
+  std::vector<double> sum_slip, sliding, slip_count;
   double t_first = 0.0, t_last = 0.0;
 };
 

@@ -113,6 +113,9 @@ void write_averages(H5::Group& g, const Averages& a) {
   put_doubles(g, names::kMapFtau, a.map.sum_ftau());
   put_doubles(g, names::kMapCount, a.map.count());
   put_doubles(g, names::kMapPhaseSamples, a.map.phase_samples());
+  put_doubles(g, names::kMapSlip, a.map.sum_slip());
+  put_doubles(g, names::kMapSliding, a.map.sliding());
+  put_doubles(g, names::kMapSlipCount, a.map.slip_count());
   write_drive_state(g, a.drive);
 }
 
@@ -124,8 +127,13 @@ void read_averages(const H5::Group& g, Averages& a, const std::string& path) {
   read_flow_state(g, a.flow_drum);
   const auto samples = get_doubles(g, names::kMapSamples);
   if (samples.size() != 1) throw std::runtime_error("checkpoint: bad map_samples");
+  // A format-2 checkpoint has no slip sums: they start from the resume.
+  const bool slip = g.nameExists(names::kMapSlip);
   a.map.restore(static_cast<long>(samples[0]), get_doubles(g, names::kMapFn), get_doubles(g, names::kMapFtau),
-                get_doubles(g, names::kMapCount), get_doubles(g, names::kMapPhaseSamples));
+                get_doubles(g, names::kMapCount), get_doubles(g, names::kMapPhaseSamples),
+                slip ? get_doubles(g, names::kMapSlip) : std::vector<double>{},
+                slip ? get_doubles(g, names::kMapSliding) : std::vector<double>{},
+                slip ? get_doubles(g, names::kMapSlipCount) : std::vector<double>{});
   read_drive_state(g, a.drive);
 }
 

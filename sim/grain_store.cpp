@@ -20,6 +20,8 @@ void GrainStore::append(int species_id, double r, double rho, const Vec3& positi
   for (int k = 0; k < kWallCount; ++k) wall_spring.push_back(Vec3::Zero());
   wall_fn.push_back(0.0);
   wall_ftau.push_back(0.0);
+  wall_slip.push_back(0.0);
+  wall_sliding.push_back(0);
 }
 
 void GrainStore::permute(const std::vector<int>& from) {
@@ -29,7 +31,8 @@ void GrainStore::permute(const std::vector<int>& from) {
     for (int k = 0; k < n; ++k) a[k] = old[from[k]];
   };
   apply(species), apply(radius), apply(mass), apply(inv_mass), apply(inv_inertia);
-  apply(x), apply(v), apply(w), apply(f), apply(torque), apply(wall_fn), apply(wall_ftau);
+  apply(x), apply(v), apply(w), apply(f), apply(torque), apply(wall_fn), apply(wall_ftau), apply(wall_slip),
+      apply(wall_sliding);
   const std::vector<Vec3> old = wall_spring;
   for (int k = 0; k < n; ++k)
     for (int m = 0; m < kWallCount; ++m) wall_spring[kWallCount * k + m] = old[kWallCount * from[k] + m];

@@ -19,6 +19,8 @@ struct GrainStore {
   std::vector<Vec3> x, v, w, f, torque;
   std::vector<Vec3> wall_spring;         // kWallCount per grain, in WallId order
   std::vector<double> wall_fn, wall_ftau;  // cylinder contact of the last recorded evaluation
+  std::vector<double> wall_slip;           // ... its slip velocity [m/s], ccw +
+  std::vector<char> wall_sliding;          // ... at the Coulomb cap
 
   int size() const { return static_cast<int>(x.size()); }
 

@@ -167,7 +167,8 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
       if (listed) move2 = std::max(move2, (g_.x[i] - x_ref[i]).squaredNorm());
       g_.f[i] = Vec3(0.0, 0.0, g_.mass[i] * gz);
       g_.torque[i].setZero();
-      g_.wall_fn[i] = g_.wall_ftau[i] = 0.0;
+      g_.wall_fn[i] = g_.wall_ftau[i] = g_.wall_slip[i] = 0.0;
+      g_.wall_sliding[i] = 0;
       if (drum_.touches_wall(g_.x[i], g_.radius[i])) {
         gather_wall_contacts(i, walls, in_step);
         if (walls.full()) add_wall_forces(walls, in_step);
@@ -333,6 +334,9 @@ void Simulation::add_wall_forces(WallContactBatch& batch, bool advance) {
       // CCW tangent (cos theta, 0, sin theta) = (n_z, 0, -n_x) with n inward.
       g_.wall_fn[i] = batch.fn[q];
       g_.wall_ftau[i] = ft.x() * nrm.z() - ft.z() * nrm.x();
+      g_.wall_slip[i] = batch.vx[q] * nrm.z() - batch.vz[q] * nrm.x();  // the wall is still in the drum frame
+      const double cap = wall_[batch.pair[q]].mu * std::max(batch.fn[q], 0.0);
+      g_.wall_sliding[i] = cap > 0.0 && ft.squaredNorm() >= (1.0 - 1e-9) * cap * cap;
     }
   }
   batch.count = 0;
@@ -364,7 +368,8 @@ std::vector<WallContact> Simulation::wall_contacts() const {
   std::vector<WallContact> out;
   for (const int i : slot_)  // in the grains' own order
     if (g_.wall_fn[i] != 0.0 || g_.wall_ftau[i] != 0.0)
-      out.push_back({order_[i], drum_.wall_angle(g_.x[i]), g_.wall_fn[i], g_.wall_ftau[i]});
+      out.push_back({order_[i], drum_.wall_angle(g_.x[i]), g_.wall_fn[i], g_.wall_ftau[i], g_.wall_slip[i],
+                     g_.wall_sliding[i] != 0});
   return out;
 }
 

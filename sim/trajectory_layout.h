@@ -25,7 +25,9 @@
 //   /observables/wall_force_map/{sum_fn,sum_ftau,count,phase_samples}  in-situ
 //        sums over cylinder contacts in [theta_bins][phase_bins] (theta from
 //        -pi, phase from 0, uniform bins) and sampled steps per phase bin;
-//        attribute samples
+//        attribute samples; from format 3 also {sum_slip,sliding,slip_count}:
+//        the sums of the contacts' slip velocity [m/s] (ccw +) and of the
+//        sliding contacts (sim/wall_contact.h), over slip_count contacts
 //   /observables/wall_drive/{t_start,t_end,steps,contacts,friction,gravity}
 //        in-situ sums for the wall drive per wall grain (sim/observables.h
 //        WallDriveAccumulator): per completed block [blocks] its first and
@@ -95,7 +97,7 @@ inline constexpr const char* kWallColumns[] = {"time", "phase", "theta", "fn", "
 
 // Attributes of the root group.
 inline constexpr const char* kFormatAttr = "drumseg_format";  // = kFormatVersion
-inline constexpr int kFormatVersion = 2;  // 1: the mixed kLegacyFlowRate
+inline constexpr int kFormatVersion = 3;  // 1: the mixed kLegacyFlowRate; 2: no wall slip
 inline constexpr const char* kFrameAttr = "frame";            // = "drum"
 inline constexpr const char* kCompleteAttr = "complete";      // 1 when the run finished
 
@@ -151,6 +153,9 @@ inline constexpr const char* kMapFn = "map_fn";
 inline constexpr const char* kMapFtau = "map_ftau";
 inline constexpr const char* kMapCount = "map_count";
 inline constexpr const char* kMapPhaseSamples = "map_phase_samples";
+inline constexpr const char* kMapSlip = "map_slip";
+inline constexpr const char* kMapSliding = "map_sliding";
+inline constexpr const char* kMapSlipCount = "map_slip_count";
 inline constexpr const char* kDriveBlocks = "drive_blocks";
 inline constexpr const char* kDriveOpen = "drive_open";
 }  // namespace checkpoint

@@ -77,6 +77,9 @@ void write_results(H5::H5File& f, const Averages& a) {
   put_doubles(map, "sum_ftau", a.map.sum_ftau(), np);
   put_doubles(map, "count", a.map.count(), np);
   put_doubles(map, "phase_samples", a.map.phase_samples());
+  put_doubles(map, "sum_slip", a.map.sum_slip(), np);
+  put_doubles(map, "sliding", a.map.sliding(), np);
+  put_doubles(map, "slip_count", a.map.slip_count(), np);
   set_attr(map, "samples", a.map.samples(), PredType::NATIVE_LONG);
   write_drive_results(f, a.drive);
 }

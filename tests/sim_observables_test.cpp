@@ -243,6 +243,28 @@ TEST(WallMap, BinsByThetaAndPhase) {
   EXPECT_EQ(map.phase_samples()[1], 1.0);
 }
 
+TEST(WallMap, SumsTheSlipAndTheSlidingContacts) {
+  WallMapAccumulator map(4, 2);
+  map.add(0.5, {{0, 0.1, 2.0, -0.5, 0.3, true}, {1, 0.2, 1.0, 0.1, -0.1, false}});
+  map.add(0.6, {{0, 0.1, 2.0, -0.5, 0.2, true}});
+  const size_t k = 2 * 2 + 0;
+  EXPECT_DOUBLE_EQ(map.sum_slip()[k], 0.4);
+  EXPECT_EQ(map.sliding()[k], 2.0);
+  EXPECT_EQ(map.slip_count()[k], 3.0);
+  // A restore without slip sums (an older checkpoint) starts them at zero;
+  // with the wrong number of bins it is refused.
+  WallMapAccumulator resumed(4, 2);
+  resumed.restore(map.samples(), map.sum_fn(), map.sum_ftau(), map.count(), map.phase_samples());
+  EXPECT_EQ(resumed.slip_count()[k], 0.0);
+  EXPECT_EQ(resumed.count()[k], 3.0);
+  EXPECT_THROW(resumed.restore(map.samples(), map.sum_fn(), map.sum_ftau(), map.count(), map.phase_samples(),
+                               {1.0}, {1.0}, {1.0}),
+               std::invalid_argument);
+  resumed.restore(map.samples(), map.sum_fn(), map.sum_ftau(), map.count(), map.phase_samples(), map.sum_slip(),
+                  map.sliding(), map.slip_count());
+  EXPECT_EQ(resumed.sliding()[k], 2.0);
+}
+
 // Two phase bins; grains of mass 1 and 2 kg under g = 10: the right-half
 // contacts give F_tau/(m g) and -sin(theta), the left-half one is left out;
 // the block closes on the first step at least 0.2 s after its first, and a restore goes on

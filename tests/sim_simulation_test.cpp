@@ -299,6 +299,30 @@ TEST(Simulation, WallContactSignsOnTheRightOfTheBottom) {
   EXPECT_GT(contacts[0].ftau, 0.0);
 }
 
+TEST(Simulation, AGrainThrownAlongTheBottomSlidesThenRolls) {
+  // Thrown at +x (counterclockwise at the bottom) without spin, a sphere
+  // slides with friction mu m g against its slip until it rolls, after
+  // 2 v0 / (7 mu g) (0.015 s here); then its contact point is still.
+  SimConfig c = one_grain_config();
+  c.restitution = 0.5;
+  c.rolling_friction = 0.0;
+  Simulation sim(c);
+  const double v0 = 0.2, mu = c.grain_wall_friction();
+  sim.add_grains(kLight, {Vec3(0.0, 0.01, 0.002 - 1e-6)}, {}, {Vec3(v0, 0.0, 0.0)});
+  sim.set_record_wall_contacts(true);
+  sim.run(300);  // 3 ms: the tangential spring has reached its cap
+  auto contacts = sim.wall_contacts();
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_TRUE(contacts[0].sliding);
+  EXPECT_GT(contacts[0].slip, 0.5 * v0);
+  EXPECT_NEAR(contacts[0].ftau, -mu * contacts[0].fn, 1e-9 * contacts[0].fn);
+  sim.run(3000);  // 33 ms: rolling
+  contacts = sim.wall_contacts();
+  ASSERT_EQ(contacts.size(), 1u);
+  EXPECT_FALSE(contacts[0].sliding);
+  EXPECT_LT(std::abs(contacts[0].slip), 0.01 * v0);
+}
+
 TEST(Simulation, SameInputsGiveBitwiseIdenticalRuns) {
   SimConfig c;
   // 1200 grains: fewer than 1000 would run on one thread whatever is asked.

@@ -70,6 +70,44 @@ TEST(MeasuredLoadDrive, TheZeroCrossingFollowsTheLoad) {
   EXPECT_GT(roots[0], 2 * std::atan(mu * gamma) + 0.3) << "the weight on the wall turns the drive later";
 }
 
+// Over the whole period a constant load c drives mu c min(phi, pi/2) up on
+// the lower wall and mu c (phi - pi/2) down on the upper; Eq. 4's own load
+// is zero on the lower wall during the descent and on the upper during the
+// rise, so counting both walls over the whole period changes nothing.
+TEST(MeasuredLoadDrive, TheWholePeriodCountsEachWallAlways) {
+  const double c = 1.7, mu = 0.28;
+  WallLoadMap constant{8, 8, std::vector<double>(64, c)};
+  for (const double phi : {1.0, 2.5}) {
+    const DriveTerms t = measured_load_drive_over_mg(constant, phi, mu, DrivePhases::whole_period);
+    EXPECT_NEAR(t.lift, mu * c * std::min(phi, kPi / 2), 1e-12) << phi;
+    EXPECT_NEAR(t.push, -mu * c * std::max(0.0, phi - kPi / 2), 1e-12) << phi;
+  }
+  const WallLoadMap eq4 = eq4_load_map(2.4, 16, 8);
+  for (const double phi : {kPi / 4, 3 * kPi / 4}) {
+    const DriveTerms a = measured_load_drive_over_mg(eq4, phi, mu), b = measured_load_drive_over_mg(eq4, phi, mu, DrivePhases::whole_period);
+    EXPECT_NEAR(a.total(), b.total(), 1e-12) << phi;
+  }
+}
+
+// Friction against the slip where the grains slide: a constant load c, all
+// sliding clockwise (slip < 0), drives mu c phi counterclockwise; half of
+// them sliding, half that; sliding ccw in half the phases and cw in the
+// other half, nothing; sticking, nothing.
+TEST(MeasuredLoadDrive, TheSlipWeightedDriveOpposesTheSlip) {
+  const double c = 1.3, mu = 0.28, phi = 2.0;  // phi cuts a theta bin
+  const WallLoadMap load{8, 4, std::vector<double>(32, c)};
+  const std::vector<double> all(32, 1.0), half(32, 0.5), none(32, 0.0), cw(32, -0.01);
+  std::vector<double> turning(32, -0.01);
+  for (int k = 0; k < 16; ++k) turning[static_cast<size_t>(k)] = 0.02;  // phase bins 0 and 1 ccw
+  EXPECT_NEAR(slip_weighted_drive_over_mg(load, all, cw, phi, mu), mu * c * phi, 1e-12);
+  EXPECT_NEAR(slip_weighted_drive_over_mg(load, half, cw, phi, mu), 0.5 * mu * c * phi, 1e-12);
+  EXPECT_NEAR(slip_weighted_drive_over_mg(load, all, turning, phi, mu), 0.0, 1e-12);
+  EXPECT_EQ(slip_weighted_drive_over_mg(load, none, cw, phi, mu), 0.0);
+  EXPECT_THROW(slip_weighted_drive_over_mg(load, std::vector<double>(31, 1.0), cw, phi, mu), std::invalid_argument);
+  EXPECT_THROW(slip_weighted_drive_over_mg(load, std::vector<double>(32, 1.5), cw, phi, mu), std::invalid_argument);
+  EXPECT_THROW(slip_weighted_drive_over_mg(load, all, cw, 4.0, mu), std::invalid_argument);
+}
+
 TEST(MeasuredLoadDrive, BadInputIsRefused) {
   const WallLoadMap map = eq4_load_map(2.4, 36, 24);
   EXPECT_THROW(measured_load_drive_over_mg(map, -0.1, 0.28), std::invalid_argument);

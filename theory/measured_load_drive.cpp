@@ -39,21 +39,49 @@ double theta_integral(const WallLoadMap& m, int p, double lo, double hi) {
   return sum;
 }
 
-}  // namespace
-
-DriveTerms measured_load_drive_over_mg(const WallLoadMap& map, double phi, double mu) {
-  check(map);
+void check_angle_and_friction(double phi, double mu) {
   if (!(phi >= 0 && phi <= kPi)) throw std::invalid_argument("phi = " + std::to_string(phi) + " is out of range; allowed: [0, pi]");
   if (!(mu >= 0) || !std::isfinite(mu)) throw std::invalid_argument("mu = " + std::to_string(mu) + " is out of range; allowed: [0, inf)");
+}
+
+}  // namespace
+
+DriveTerms measured_load_drive_over_mg(const WallLoadMap& map, double phi, double mu, DrivePhases phases) {
+  check(map);
+  check_angle_and_friction(phi, mu);
   const double lower = std::min(phi, kPi / 2);
   DriveTerms t;
   for (int p = 0; p < map.phase_bins; ++p) {
-    const double rise = rise_share(p, map.phase_bins), descent = 1.0 / map.phase_bins - rise;
+    const double whole = 1.0 / map.phase_bins;
+    const double rise = phases == DrivePhases::eq4 ? rise_share(p, map.phase_bins) : whole;
+    const double descent = phases == DrivePhases::eq4 ? whole - rise : whole;
     t.lift += mu * rise * theta_integral(map, p, 0.0, lower);
     if (phi > kPi / 2) t.push -= mu * descent * theta_integral(map, p, kPi / 2, phi);
   }
   t.gravity = -0.5 * (1.0 - std::cos(lower));  // the descent is half the period
   return t;
+}
+
+double slip_weighted_drive_over_mg(const WallLoadMap& load, const std::vector<double>& sliding,
+                                   const std::vector<double>& slip, double phi, double mu) {
+  check(load);
+  check_angle_and_friction(phi, mu);
+  if (sliding.size() != load.load.size() || slip.size() != load.load.size())
+    throw std::invalid_argument("slip-weighted drive: " + std::to_string(sliding.size()) + " sliding shares and " +
+                                std::to_string(slip.size()) + " slips for " + std::to_string(load.load.size()) +
+                                " bins; allowed: one per bin of the load map");
+  for (size_t k = 0; k < sliding.size(); ++k)
+    if (!(sliding[k] >= 0 && sliding[k] <= 1) || !std::isfinite(slip[k]))
+      throw std::invalid_argument("slip-weighted drive: a sliding share outside [0, 1] or a slip not finite");
+  const double w = kPi / load.theta_bins;
+  double sum = 0.0;
+  for (int p = 0; p < load.phase_bins; ++p)
+    for (int k = 0; k < load.theta_bins; ++k) {
+      const size_t i = static_cast<size_t>(p) * load.theta_bins + k;
+      const double sense = slip[i] > 0 ? 1.0 : slip[i] < 0 ? -1.0 : 0.0;
+      sum -= mu * load.load[i] * sliding[i] * sense * overlap(k * w, (k + 1) * w, 0.0, phi);
+    }
+  return sum / load.phase_bins;
 }
 
 WallLoadMap eq4_load_map(double gamma, int theta_bins, int phase_bins) {

@@ -34,10 +34,35 @@ struct WallLoadMap {
   double at(int phase, int theta) const { return load[static_cast<size_t>(phase) * theta_bins + theta]; }
 };
 
+// When each wall's friction counts: Eq. 4's phases (the lower wall during
+// the rise, the upper during the descent), or the whole period for both
+// (the measured load says when a wall is loaded; Eq. 4 assumes it).
+enum class DrivePhases { eq4, whole_period };
+
 // Throws std::invalid_argument for a map whose size is not theta_bins x
 // phase_bins (both >= 1) or holds a non-finite load, phi outside [0, pi] or
 // mu < 0.
-DriveTerms measured_load_drive_over_mg(const WallLoadMap& map, double phi, double mu);
+DriveTerms measured_load_drive_over_mg(const WallLoadMap& map, double phi, double mu,
+                                       DrivePhases phases = DrivePhases::eq4);
+
+// The slip-weighted drive: friction only where the grains slide, against
+// their slip. In bin (theta, psi) of the right half a share s of the wall
+// contacts slides with mean slip velocity v (the grain's contact point along
+// the wall, ccw +); their friction on the grains is mu F_n against the slip:
+//
+//   F̄τ_slip / (m g) = -(1/T) int_0^T int_0^phi mu n s sgn(v) dtheta dt
+//
+// n = F_n / (m g) per grain at the wall (the load map), both walls and the
+// whole period alike: the measured slip says where and in which sense the
+// friction drives, which Eq. 4 assumes (the lower wall dragging the grains
+// up during the rise, the upper pushing them down during the descent, all
+// contacts sliding). No weight term: the weight acts on sliding and sticking
+// grains alike, and a sticking contact's static friction only balances the
+// other forces on the grain. sliding and slip: per bin, in the map's order
+// (a bin without contacts: 0 and 0). Throws std::invalid_argument as above
+// or for sliding / slip of another size, non-finite or sliding outside [0, 1].
+double slip_weighted_drive_over_mg(const WallLoadMap& load, const std::vector<double>& sliding,
+                                   const std::vector<double>& slip, double phi, double mu);
 
 // The model's load as such a map (bin means of Gamma cos theta on the
 // lower wall during the rise, Gamma |cos theta| on the upper wall during
