@@ -29,6 +29,7 @@ add_library(drumseg_analysis
   wall_forces.cpp
   wall_drive_measure.cpp
   wall_load_drive.cpp
+  wall_slip.cpp
   classify.cpp
   ensemble.cpp
   recorded_frames.cpp

@@ -214,6 +214,8 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   if (r.wall_map) r.drive = wall_drive(*r.wall_map);
   if (r.wall_map && r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi)
     r.load_drive = wall_load_drive(*r.wall_map, r.filling.phi, r.drum.mu, mean_mass);
+  if (run.wall_map && r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi)
+    r.wall_slip = wall_slip(*run.wall_map, r.filling.phi, r.drum.mu, mean_mass, drum.g);
   const double gamma = std::max(drum.gamma, 1e-12);
   if (run.drive) {
     r.drive_in_situ = measure_wall_drive(*run.drive, r.filling.phi, r.drum.mu, gamma, r.t_from, r.t_to);
@@ -394,12 +396,30 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
       crossings_phi.push_back(json_number(c));
       crossings_Phi.push_back(json_number(theory::filling_fraction(c)));
     }
-    j["measured_load_drive"] = {
+    j["wall_drive"]["measured_load"] = {
         {"phi", json_number(d.phi)}, {"mu", json_number(d.mu)}, {"lift_over_mg", json_number(d.terms.lift)},
         {"push_over_mg", json_number(d.terms.push)}, {"gravity_over_mg", json_number(d.terms.gravity)},
         {"total_over_mg", json_number(d.terms.total())},
         {"eq4_total_over_mg", json_number(theory::mean_tangential_drive_over_mg(d.phi, d.mu, std::max(r.drum.gamma, 1e-12)))},
-        {"zero_crossings_phi", crossings_phi}, {"zero_crossings_Phi", crossings_Phi}};
+        {"zero_crossings_phi", crossings_phi}, {"zero_crossings_Phi", crossings_Phi},
+        {"whole_period", {{"lift_over_mg", json_number(d.whole_period.lift)},
+                          {"push_over_mg", json_number(d.whole_period.push)},
+                          {"gravity_over_mg", json_number(d.whole_period.gravity)},
+                          {"total_over_mg", json_number(d.whole_period.total())}}}};
+  }
+  if (r.wall_slip) {
+    const WallSlip& w = *r.wall_slip;
+    const auto part = [](const WallSlipPart& p) {
+      return nlohmann::ordered_json{{"sliding_share", json_number(p.sliding)}, {"slip_m_s", json_number(p.slip)},
+                                    {"contacts", json_number(p.contacts)}};
+    };
+    j["wall_drive"]["slip"] = {{"phi", json_number(w.phi)},
+                               {"mu", json_number(w.mu)},
+                               {"slip_weighted_over_mg", json_number(w.drive_over_mg)},
+                               {"lower_wall_rise", part(w.lower_rise)},
+                               {"lower_wall_descent", part(w.lower_descent)},
+                               {"upper_wall_rise", part(w.upper_rise)},
+                               {"upper_wall_descent", part(w.upper_descent)}};
   }
   j["flow_field"] = flow_field_json(r.flow_field);
   // The other measure of the drive per wall grain, when the file has both, as a check.
@@ -420,7 +440,7 @@ nlohmann::ordered_json classification_json(const AnalysisResult& r) {
                           "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "Qbar_volume_flux",
                           "Qbar_volume_flux_std_error", "Qbar_box_mean", "Qbar_box_mean_std_error", "convection",
                           "column_speed_m_s", "indices", "bed_structure", "theory", "measured_direction", "verdict", "flow", "flow_field",
-                          "time_s", "wall_drive_per_grain"})
+                          "time_s", "wall_drive_per_grain", "wall_drive"})
     if (full.contains(key)) j[key] = full.at(key);
   return j;
 }

@@ -58,6 +58,7 @@
 #include "run_metadata.h"
 #include "run_record.h"
 #include "segregation.h"
+#include "wall_slip.h"
 #include "steady_state.h"
 #include "theory_comparison.h"
 #include "time_window.h"
@@ -155,6 +156,7 @@ struct AnalysisResult {
   // flow(e) - transport (zero for e = transport).
   FlowDifference minus_transport(FlowEstimator e) const { return difference(flow(e), transport); }
   std::optional<WallForceMap> wall_map;
+  std::optional<WallSlip> wall_slip;  // drumseg files of format 3 on
   std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 
   std::optional<WallDrive> drive;
   std::optional<WallLoadDrive> load_drive;  // Eq. 4 with the map's measured load (wall_load_drive.h)

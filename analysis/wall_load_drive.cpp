@@ -28,6 +28,7 @@ std::optional<WallLoadDrive> wall_load_drive(const WallForceMap& map, double phi
   d.phi = phi;
   d.mu = mu;
   d.terms = theory::measured_load_drive_over_mg(*load, phi, mu);
+  d.whole_period = theory::measured_load_drive_over_mg(*load, phi, mu, theory::DrivePhases::whole_period);
   d.zero_crossings = theory::measured_load_zero_crossings(*load, mu, 512);
   d.load = std::move(*load);
   return d;

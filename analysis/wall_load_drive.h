@@ -8,9 +8,9 @@
 // are Eq. 4's: the lower wall's friction counts during the rise only, the
 // upper wall's during the descent only. On drumseg's beds the lower wall
 // carries the bed's weight (a poured A: lift 5.96 m g where Eq. 4 has 0.34),
-// so this drive is ccw at every phi and has no crossing; counting each
-// wall's friction over the whole period instead is another model, not
-// built here.
+// so this drive is ccw at every phi and has no crossing. whole_period counts
+// each wall's friction over the whole period instead (the measured load
+// says when a wall is loaded).
 #pragma once
 
 #include <optional>
@@ -24,7 +24,8 @@ namespace drumseg::analysis {
 struct WallLoadDrive {
   double phi = 0.0;                       // the filling angle it is evaluated at [rad]
   double mu = 0.0;                        // the grain-wall friction used
-  theory::DriveTerms terms;               // over m g
+  theory::DriveTerms terms;               // over m g, Eq. 4's phases
+  theory::DriveTerms whole_period;        // each wall's friction over the whole period
   std::vector<double> zero_crossings;     // filling angles [rad], ascending
   theory::WallLoadMap load;               // the right half's load map
 };

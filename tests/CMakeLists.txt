@@ -84,6 +84,7 @@ drumseg_add_test(analysis_flow_estimators_test LIBS drumseg::analysis drumseg::s
 drumseg_add_test(analysis_measures_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_flow_units_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_flow_field_test LIBS drumseg::analysis)
+drumseg_add_test(analysis_wall_slip_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_blocking_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_gap_layering_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_bond_order_test LIBS drumseg::analysis)

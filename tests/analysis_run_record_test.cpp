@@ -114,7 +114,7 @@ TEST_F(RunRecordFiles, SummaryJsonReadsBackIntoTheSameRecord) {
     for (const auto& [key, value] : summary.items()) {
       if (written.contains(key)) continue;
       EXPECT_TRUE(key == "steady_state" || key == "thresholds" || key == "wall_map" ||
-                  key == "wall_drive_per_grain_check" || key == "measured_load_drive" || key == "flow_field")
+                  key == "wall_drive_per_grain_check" || key == "wall_drive" || key == "flow_field")
           << name << " " << key;
     }
   }

@@ -33,6 +33,9 @@ def test_analyze_of_a_drumseg_file_is_its_summary_json(tmp_path, h5_path):
         if e["samples"] > 0:  # the 0.05 s fixture is too short for a transport pair
             assert np.isfinite(e["Qbar_box_mean"])
     assert module["Qbar_volume_flux"] == module["flow"][module["Qbar_estimator"]]["Qbar_volume_flux"]
+    # A file of this version says how the grains at the wall slip.
+    lower = module["wall_drive"]["slip"]["lower_wall_rise"]
+    assert lower["contacts"] > 0 and 0.0 <= lower["sliding_share"] <= 1.0
 
 
 def test_analyze_of_a_dump_with_options_is_its_summary_json(tmp_path):
