@@ -436,7 +436,7 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
 nlohmann::ordered_json classification_json(const AnalysisResult& r) {
   const nlohmann::ordered_json full = to_json(r);
   nlohmann::ordered_json j;
-  for (const char* key : {"file", "pattern", "structure", "roll_sense", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
+  for (const char* key : {"file", "filling", "pattern", "structure", "roll_sense", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
                           "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "Qbar_volume_flux",
                           "Qbar_volume_flux_std_error", "Qbar_box_mean", "Qbar_box_mean_std_error", "convection",
                           "column_speed_m_s", "indices", "bed_structure", "theory", "measured_direction", "verdict", "flow", "flow_field",

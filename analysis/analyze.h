@@ -222,7 +222,7 @@ const WallDriveMeasure* used_wall_drive(const AnalysisResult& r);
 nlohmann::ordered_json to_json(const AnalysisResult& r);
 
 // The object `drumseg classify --json` prints for one file: the label and its
-// deciding numbers, as summary.json names them (file, pattern, reason,
+// deciding numbers, as summary.json names them (file, filling, pattern, reason,
 // Qbar, Qbar_std_error, Qbar_estimator, Qbar_source, Qbar_claim,
 // Qbar_block_time_s, Qbar_effective_samples, Qbar_volume_flux, Qbar_box_mean
 // (each with _std_error), convection, column_speed_m_s,

@@ -2,7 +2,7 @@
 // HDF5 or LAMMPS / LIGGGHTS dump), one line per file — file, label, Q̄ with
 // its standard error and estimator (--flow), the indices — or, with --json, a
 // JSON array of objects with summary.json's names (analysis::classification_json):
-// file, pattern (the paper's combined name), structure and roll_sense (each
+// file, filling (measured Phi and phi), pattern (the paper's combined name), structure and roll_sense (each
 // alone, analysis/classify.h), reason, Qbar [1/s], Qbar_std_error, Qbar_estimator,
 // Qbar_source, Qbar_claim (significant, not significant, window too short:
 // analysis/significance.h), Qbar_block_time_s, Qbar_effective_samples (the
