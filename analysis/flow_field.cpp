@@ -136,6 +136,8 @@ FlowFieldRolls rolls_of(const HalfRotation& left, const HalfRotation& right, dou
   } else if (left.turns() || right.turns()) {
     r.count = 1;
     r.sense = seen(left.turns() ? left.omega : right.omega);
+  } else if (left.claim == SignificanceClaim::window_too_short || right.claim == SignificanceClaim::window_too_short) {
+    r.sense = "undecided";
   }
   return r;
 }

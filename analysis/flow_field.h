@@ -30,6 +30,7 @@
 //     half's;
 //   one roll: one half turns, or both turn the same way (the whole bed
 //     turns as one: sense that of the bed as seen, not mirrored);
+//   undecided: no half turns and a half's window is too short for a claim;
 //   none.
 #pragma once
 
@@ -61,7 +62,7 @@ struct FlowFieldRolls {
   int count = 0;            // 0, 1 or 2
   bool mirrored = false;    // two rolls in mirror senses
   bool symmetric = false;   // ... of equal rates within the errors
-  std::string sense;        // "cw", "ccw" (the paper's, by the right half; one roll: as seen) or "none"
+  std::string sense;        // "cw", "ccw" (the paper's, by the right half; one roll: as seen), "none" or "undecided"
   HalfRotation left, right;
 };
 

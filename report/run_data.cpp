@@ -205,7 +205,8 @@ void flow_field_figure(RunData& data, const AnalysisResult& r, const std::string
   if (f.pairs == 0) return;
   plots::FlowFieldMap m;
   const analysis::FlowFieldRolls& rolls = f.rolls;
-  std::string said = rolls.count == 0 ? "no roll"
+  std::string said = rolls.sense == "undecided" ? "rolls undecided (window too short)"
+                     : rolls.count == 0          ? "no roll"
                      : rolls.count == 1 ? "one roll, " + rolls.sense
                                          : std::string("two rolls, ") + rolls.sense + (rolls.symmetric ? ", symmetric" : ", unequal");
   m.title = title + ": " + said;

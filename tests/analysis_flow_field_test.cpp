@@ -119,6 +119,11 @@ TEST(FlowField, OneTurningHalfIsOneRoll) {
   EXPECT_EQ(r.sense, "ccw");
   r = rolls_of(still, still, 3.0);
   EXPECT_EQ(r.count, 0);
+  EXPECT_EQ(r.sense, "none");
+  const HalfRotation unsure{0.3, 0.05, SignificanceClaim::window_too_short};
+  r = rolls_of(unsure, still, 3.0);
+  EXPECT_EQ(r.count, 0);
+  EXPECT_EQ(r.sense, "undecided");
   // Mirror images within kRollSymmetry of their mean rate are symmetric
   // whatever their errors; 30 % apart they are not.
   const HalfRotation left{0.50, 1e-4, SignificanceClaim::significant}, near{-0.45, 1e-4, SignificanceClaim::significant},
