@@ -226,8 +226,9 @@ nlohmann::ordered_json to_json(const AnalysisResult& r);
 // Qbar, Qbar_std_error, Qbar_estimator, Qbar_source, Qbar_claim,
 // Qbar_block_time_s, Qbar_effective_samples, Qbar_volume_flux, Qbar_box_mean
 // (each with _std_error), convection, column_speed_m_s,
-// indices, bed_structure, theory, measured_direction, verdict, flow, time_s
-// and, when measured, wall_drive_per_grain).
+// indices, bed_structure, theory, measured_direction, verdict, flow,
+// flow_field, time_s and, when measured, wall_drive_per_grain and
+// wall_drive {measured_load, slip}).
 nlohmann::ordered_json classification_json(const AnalysisResult& r);
 
 }  // namespace drumseg::analysis

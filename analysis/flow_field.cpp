@@ -135,7 +135,7 @@ FlowFieldRolls rolls_of(const HalfRotation& left, const HalfRotation& right, dou
     }
   } else if (left.turns() || right.turns()) {
     r.count = 1;
-    r.sense = seen(left.turns() ? left.omega : right.omega);
+    r.sense = seen(left.turns() ? -left.omega : right.omega);  // the left half mirrored
   } else if (left.claim == SignificanceClaim::window_too_short || right.claim == SignificanceClaim::window_too_short) {
     r.sense = "undecided";
   }

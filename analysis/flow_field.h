@@ -14,7 +14,8 @@
 // rotation rate of the rigid rotation that best fits its drift about its
 // grains' centroid (r_i = (x_i - x̄, z_i - z̄) at the midpoints, u_i the drift):
 //   omega = sum_i (r_i x u_i) / sum_i |r_i|^2   [rad/s, + counterclockwise]
-// (exact for a rigid rotation, the vorticity's mean / 2 for a smooth field),
+// (exact for a rigid rotation; for another field it weighs the shear in x
+// and in z by the grains' spread in z and in x about the centroid),
 // averaged over the pairs, its error from the blocking scan (blocking.h).
 // The paper names a roll by the right half: upward flow at the centre,
 // down at the wall, is clockwise (omega < 0 on the right, its mirror image
@@ -28,8 +29,10 @@
 //     the same rate fit rates a few per cent apart, 3.6 % in the synthetic
 //     two-eye beds of the tests, at 0.25 % errors); the sense is the right
 //     half's;
-//   one roll: one half turns, or both turn the same way (the whole bed
-//     turns as one: sense that of the bed as seen, not mirrored);
+//   one roll: one half turns (its sense as the paper's naming gives it:
+//     the left half's mirrored, so that cw is up the centre on either
+//     side), or both turn the same way (the whole bed turns as one: sense
+//     that of the bed as seen);
 //   undecided: no half turns and a half's window is too short for a claim;
 //   none.
 #pragma once
@@ -62,7 +65,7 @@ struct FlowFieldRolls {
   int count = 0;            // 0, 1 or 2
   bool mirrored = false;    // two rolls in mirror senses
   bool symmetric = false;   // ... of equal rates within the errors
-  std::string sense;        // "cw", "ccw" (the paper's, by the right half; one roll: as seen), "none" or "undecided"
+  std::string sense;        // "cw", "ccw" (the paper's: up the centre is cw), "none" or "undecided"
   HalfRotation left, right;
 };
 

@@ -169,9 +169,10 @@ std::optional<InSituWallMapRecord> read_in_situ_wall_map_record(const std::strin
     if (grp.nameExists("slip_count")) {
       m.sum_slip = read_doubles(grp, "sum_slip", d2);
       m.sliding = read_doubles(grp, "sliding", d2);
+      m.sliding_signed_fn = read_doubles(grp, "sliding_signed_fn", d2);
       m.slip_count = read_doubles(grp, "slip_count", d2);
       if (m.sum_slip.size() != m.count.size() || m.sliding.size() != m.count.size() ||
-          m.slip_count.size() != m.count.size())
+          m.sliding_signed_fn.size() != m.count.size() || m.slip_count.size() != m.count.size())
         throw std::runtime_error(path + ": " + layout::kWallMap + " slip sums and counts differ in shape");
     }
     const char* span = f.nameExists(layout::kFlowRateLab) ? layout::kFlowRateLab : layout::kLegacyFlowRate;

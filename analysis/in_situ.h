@@ -76,9 +76,10 @@ struct InSituWallMapRecord {
   int theta_bins = 0, phase_bins = 0;
   long samples = 0;
   std::vector<double> sum_fn, sum_ftau, count;
-  // Format 3 on (empty before): sums of the slip velocity and of the
-  // sliding contacts over slip_count contacts (sim/wall_contact.h).
-  std::vector<double> sum_slip, sliding, slip_count;
+  // Format 3 on (empty before): sums of the slip velocity, of the sliding
+  // contacts and of their F_n sgn(slip) over slip_count contacts
+  // (sim/wall_contact.h).
+  std::vector<double> sum_slip, sliding, sliding_signed_fn, slip_count;
   double t_first = 0.0, t_last = 0.0;
 };
 
@@ -87,11 +88,6 @@ std::optional<InSituWallMapRecord> read_in_situ_wall_map_record(const std::strin
 // The record as a WallForceMap of a drum at `frequency`; the per-theta drive
 // sums use mean_mass [kg] (the map does not know which grain touched).
 WallForceMap wall_force_map_of(const InSituWallMapRecord& record, double frequency, double mean_mass, double g);
-// The occupancies the file does not store, from the frames' estimate of
-// the same boxes: box_grains, column_grains and the box-mean reading of Q̄
-// (flow_units.h, over the stored blocks).
-void set_box_grains(InSituFlowRate& r, const std::vector<double>& box_grains, int min_blocks);
-
 // The two above in one call.
 std::optional<WallForceMap> read_in_situ_wall_map(const std::string& path, double frequency, double mean_mass,
                                                   double g);

@@ -703,7 +703,8 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   if (j.contains("bed_structure")) r.structure = field<BedStructure>(j, "bed_structure");
   if (j.contains("wall_friction")) {
     r.wall_friction = field<WallFrictionProfile>(j, "wall_friction");
-  } else if (j.contains("wall_drive")) {  // an older report.json's name of the summed friction
+  } else if (j.contains("wall_drive") && j.at("wall_drive").contains("theta_rad")) {
+    // an older report.json's name of the summed friction (today's wall_drive holds the drive models)
     r.wall_friction = field<WallFrictionProfile>(j, "wall_drive");
   }
   if (j.contains("wall_drive_per_grain")) {

@@ -7,8 +7,8 @@ namespace drumseg::analysis {
 
 std::optional<WallSlip> wall_slip(const InSituWallMapRecord& r, double phi, double mu, double mean_mass, double g) {
   const size_t bins = r.count.size();
-  if (r.slip_count.size() != bins || r.sum_slip.size() != bins || r.sliding.size() != bins || r.theta_bins % 2 != 0 ||
-      r.phase_bins < 1)
+  if (r.slip_count.size() != bins || r.sum_slip.size() != bins || r.sliding.size() != bins ||
+      r.sliding_signed_fn.size() != bins || r.theta_bins % 2 != 0 || r.phase_bins < 1 || !(mean_mass > 0))
     return std::nullopt;
   double counted = 0;
   for (const double c : r.slip_count) counted += c;
@@ -17,17 +17,17 @@ std::optional<WallSlip> wall_slip(const InSituWallMapRecord& r, double phi, doub
   WallSlip w;
   w.phi = phi;
   w.mu = mu;
-  w.load = {half, np, std::vector<double>(static_cast<size_t>(half) * np, 0.0)};
-  w.sliding = w.slip = w.load.load;
+  w.signed_sliding_load = {half, np, std::vector<double>(static_cast<size_t>(half) * np, 0.0)};
+  w.sliding = w.slip = w.signed_sliding_load.load;
   struct Sums {
     double sliding = 0, slip = 0, contacts = 0;
   } parts[4];  // lower rise, lower descent, upper rise, upper descent
   for (int k = 0; k < half; ++k)
     for (int p = 0; p < np; ++p) {
       const size_t from = static_cast<size_t>(half + k) * np + p, to = static_cast<size_t>(p) * half + k;
-      if (r.count[from] > 0 && mean_mass > 0) w.load.load[to] = r.sum_fn[from] / r.count[from] / (mean_mass * g);
       const double n = r.slip_count[from];
       if (!(n > 0)) continue;
+      w.signed_sliding_load.load[to] = r.sliding_signed_fn[from] / n / (mean_mass * g);
       w.sliding[to] = r.sliding[from] / n;
       w.slip[to] = r.sum_slip[from] / n;
       const bool upper = (k + 0.5) * std::numbers::pi / half > std::numbers::pi / 2;
@@ -45,7 +45,7 @@ std::optional<WallSlip> wall_slip(const InSituWallMapRecord& r, double phi, doub
       out[q]->slip = parts[q].slip / parts[q].contacts;
     }
   }
-  w.drive_over_mg = theory::slip_weighted_drive_over_mg(w.load, w.sliding, w.slip, phi, mu);
+  w.drive_over_mg = theory::slip_weighted_drive_over_mg(w.signed_sliding_load, phi, mu);
   return w;
 }
 

@@ -3,8 +3,10 @@
 // share of contacts at the Coulomb cap and their mean slip velocity (the
 // grain's contact point along the wall, ccw +), summed up over the lower
 // wall (theta < pi/2) and the upper wall, each during the rise (cos psi > 0)
-// and the descent; and the slip-weighted drive (theory/measured_load_drive.h)
-// at the measured filling angle, with the load of the same map.
+// and the descent (a bin by where its centre lies); and the slip-weighted
+// drive (theory/measured_load_drive.h) at the measured filling angle. All
+// over the contacts the slip sums count: in a run continued from a format-2
+// checkpoint, those since the continuation.
 #pragma once
 
 #include <limits>
@@ -23,8 +25,10 @@ struct WallSlipPart {
 };
 
 struct WallSlip {
-  theory::WallLoadMap load;            // the right half's load, per [phase][theta]
-  std::vector<double> sliding, slip;   // per bin of `load` (0 where no contact)
+  // The right half's F_n sgn(slip) of the sliding contacts (0 for the
+  // others) per contact over m g, per [phase][theta] (0 where no contact).
+  theory::WallLoadMap signed_sliding_load;
+  std::vector<double> sliding, slip;   // per bin of that map (0 where no contact)
   WallSlipPart lower_rise, lower_descent, upper_rise, upper_descent;
   double phi = 0.0, mu = 0.0;
   double drive_over_mg = std::numeric_limits<double>::quiet_NaN();  // slip-weighted, ccw +

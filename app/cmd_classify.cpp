@@ -13,7 +13,8 @@
 // verdict, flow (all four estimates with their errors and the
 // Eulerian-minus-transport differences), flow_field (the rolls the drift
 // field holds: analysis/flow_field.h), time_s and, from a drumseg file's
-// in-situ blocks, wall_drive_per_grain.
+// in-situ blocks, wall_drive_per_grain and wall_drive (Eq. 4 with the
+// measured load, and how the grains at the wall slip).
 // A file that cannot be read gets an error line (or {"file", "error"}) and
 // the exit code becomes 1; the other files are still classified.
 #include <iomanip>

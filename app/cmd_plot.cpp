@@ -49,7 +49,7 @@ using report::read_report_json;
 
 constexpr const char* kFigures = "fig8b, fig3b, fig5, fig6, fig9, fig10, flow-field, animation";
 constexpr const char* kUsage = "drumseg plot FIGURE --out FILE [RUN...] [options]   (FIGURE: fig8b, fig3b, fig5, "
-                               "fig6, fig9, fig10, animation)";
+                               "fig6, fig9, fig10, flow-field, animation)";
 
 void check_out(const std::string& figure, const std::string& out, bool force) {
   if (figure == "animation") {

@@ -1,8 +1,10 @@
 """Which drive model predicts the roll (data/run_drive_models.sh): for each
-continued run, over its last 25 s, Eq. 4 at the measured filling angle, the
-measured-load drive with Eq. 4's phases and over the whole period, and the
-slip-weighted drive (all over m g, positive = counterclockwise), beside the
-transport Q̄ (positive = clockwise roll) and the rolls of the flow field.
+continued run, Eq. 4 at the measured filling angle, the measured-load drive
+with Eq. 4's phases and over the whole period (the in-situ load sums: the
+ensemble's window and the continuation, 50 s), and the slip-weighted drive
+(the in-situ slip sums: the 25 s continuation), all over m g, positive =
+counterclockwise, beside the transport Q̄ (positive = clockwise roll), the
+filling and the rolls of the flow field over the last 25 s.
 A model "predicts" a run's roll when the roll is significant (the
 classifier's claim) and the model's sense is the roll's: ccw drive with
 Q̄ < 0, cw drive with Q̄ > 0.

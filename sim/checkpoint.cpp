@@ -109,13 +109,17 @@ void write_averages(H5::Group& g, const Averages& a) {
   write_flow_state(g, a.flow_lab);
   write_flow_state(g, a.flow_drum);
   put_doubles(g, names::kMapSamples, {static_cast<double>(a.map.samples())});
-  put_doubles(g, names::kMapFn, a.map.sum_fn());
-  put_doubles(g, names::kMapFtau, a.map.sum_ftau());
-  put_doubles(g, names::kMapCount, a.map.count());
+  // The map's sums deflated: mostly zeros (bins no grain reaches), 0.1 MB
+  // each of a state file otherwise.
+  constexpr bool kDeflate = true;
+  put_doubles(g, names::kMapFn, a.map.sum_fn(), 1, kDeflate);
+  put_doubles(g, names::kMapFtau, a.map.sum_ftau(), 1, kDeflate);
+  put_doubles(g, names::kMapCount, a.map.count(), 1, kDeflate);
   put_doubles(g, names::kMapPhaseSamples, a.map.phase_samples());
-  put_doubles(g, names::kMapSlip, a.map.sum_slip());
-  put_doubles(g, names::kMapSliding, a.map.sliding());
-  put_doubles(g, names::kMapSlipCount, a.map.slip_count());
+  put_doubles(g, names::kMapSlip, a.map.sum_slip(), 1, kDeflate);
+  put_doubles(g, names::kMapSliding, a.map.sliding(), 1, kDeflate);
+  put_doubles(g, names::kMapSlidingSignedFn, a.map.sliding_signed_fn(), 1, kDeflate);
+  put_doubles(g, names::kMapSlipCount, a.map.slip_count(), 1, kDeflate);
   write_drive_state(g, a.drive);
 }
 
@@ -128,12 +132,12 @@ void read_averages(const H5::Group& g, Averages& a, const std::string& path) {
   const auto samples = get_doubles(g, names::kMapSamples);
   if (samples.size() != 1) throw std::runtime_error("checkpoint: bad map_samples");
   // A format-2 checkpoint has no slip sums: they start from the resume.
-  const bool slip = g.nameExists(names::kMapSlip);
+  WallMapAccumulator::SlipSums slip;
+  if (g.nameExists(names::kMapSlip))
+    slip = {get_doubles(g, names::kMapSlip), get_doubles(g, names::kMapSliding),
+            get_doubles(g, names::kMapSlidingSignedFn), get_doubles(g, names::kMapSlipCount)};
   a.map.restore(static_cast<long>(samples[0]), get_doubles(g, names::kMapFn), get_doubles(g, names::kMapFtau),
-                get_doubles(g, names::kMapCount), get_doubles(g, names::kMapPhaseSamples),
-                slip ? get_doubles(g, names::kMapSlip) : std::vector<double>{},
-                slip ? get_doubles(g, names::kMapSliding) : std::vector<double>{},
-                slip ? get_doubles(g, names::kMapSlipCount) : std::vector<double>{});
+                get_doubles(g, names::kMapCount), get_doubles(g, names::kMapPhaseSamples), std::move(slip));
   read_drive_state(g, a.drive);
 }
 

@@ -128,8 +128,9 @@ void copy_rows(const H5::DataSet& from, H5::DataSet& to, hsize_t rows) {
   }
 }
 
-void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols) {
-  write_resizable(g, name, v.data(), cols > 0 ? v.size() / cols : 0, cols, PredType::IEEE_F64LE, PredType::NATIVE_DOUBLE);
+void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols, bool compress) {
+  write_resizable(g, name, v.data(), cols > 0 ? v.size() / cols : 0, cols, PredType::IEEE_F64LE, PredType::NATIVE_DOUBLE,
+                  compress);
 }
 
 std::vector<double> get_doubles(const H5::Group& g, const std::string& name) {

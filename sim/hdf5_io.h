@@ -44,8 +44,9 @@ void write_resizable(H5::Group& g, const std::string& name, const void* data, hs
 // the checksum check: a kill can cut the write of the chunk that holds the
 // last rows kept, leaving its checksum stale while those rows are intact.
 void copy_rows(const H5::DataSet& from, H5::DataSet& to, hsize_t rows);
-// float64 [rows][cols] from v (v.size() / cols rows).
-void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols = 1);
+// float64 [rows][cols] from v (v.size() / cols rows); `compress` as make_growing.
+void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols = 1,
+                 bool compress = false);
 std::vector<double> get_doubles(const H5::Group& g, const std::string& name);
 
 template <class T>

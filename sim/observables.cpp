@@ -78,7 +78,7 @@ WallMapAccumulator::WallMapAccumulator(int theta_bins, int phase_bins)
     : nt_(theta_bins), np_(phase_bins) {
   if (nt_ < 1 || np_ < 1) throw std::invalid_argument("WallMapAccumulator: bins must be >= 1");
   fn_.assign(static_cast<size_t>(nt_) * np_, 0.0);
-  ft_ = count_ = slip_ = sliding_ = slip_count_ = fn_;
+  ft_ = count_ = slip_ = sliding_ = sliding_fn_ = slip_count_ = fn_;
   phase_samples_.assign(np_, 0.0);
 }
 
@@ -94,23 +94,24 @@ void WallMapAccumulator::add(double phase, const std::vector<WallContact>& conta
     count_[k] += 1.0;
     slip_[k] += c.slip;
     sliding_[k] += c.sliding ? 1.0 : 0.0;
+    if (c.sliding) sliding_fn_[k] += c.slip > 0 ? c.fn : c.slip < 0 ? -c.fn : 0.0;
     slip_count_[k] += 1.0;
   }
   ++samples_;
 }
 
 void WallMapAccumulator::restore(long samples, std::vector<double> fn, std::vector<double> ft,
-                                 std::vector<double> count, std::vector<double> phase_samples,
-                                 std::vector<double> slip, std::vector<double> sliding,
-                                 std::vector<double> slip_count) {
-  if (slip.empty() && sliding.empty() && slip_count.empty()) slip = sliding = slip_count = std::vector<double>(fn_.size(), 0.0);
+                                 std::vector<double> count, std::vector<double> phase_samples, SlipSums slip) {
+  if (slip.slip.empty() && slip.sliding.empty() && slip.sliding_signed_fn.empty() && slip.count.empty())
+    slip.slip = slip.sliding = slip.sliding_signed_fn = slip.count = std::vector<double>(fn_.size(), 0.0);
   if (fn.size() != fn_.size() || ft.size() != fn_.size() || count.size() != fn_.size() ||
-      phase_samples.size() != phase_samples_.size() || slip.size() != fn_.size() || sliding.size() != fn_.size() ||
-      slip_count.size() != fn_.size())
+      phase_samples.size() != phase_samples_.size() || slip.slip.size() != fn_.size() ||
+      slip.sliding.size() != fn_.size() || slip.sliding_signed_fn.size() != fn_.size() || slip.count.size() != fn_.size())
     throw std::invalid_argument("WallMapAccumulator: checkpoint has a different number of bins");
-  slip_ = std::move(slip);
-  sliding_ = std::move(sliding);
-  slip_count_ = std::move(slip_count);
+  slip_ = std::move(slip.slip);
+  sliding_ = std::move(slip.sliding);
+  sliding_fn_ = std::move(slip.sliding_signed_fn);
+  slip_count_ = std::move(slip.count);
   samples_ = samples;
   fn_ = std::move(fn);
   ft_ = std::move(ft);

@@ -104,21 +104,24 @@ class WallMapAccumulator {
   const std::vector<double>& count() const { return count_; }
   // Number of steps sampled in each phase bin (to turn sums into means per step).
   const std::vector<double>& phase_samples() const { return phase_samples_; }
-  // Sums of the contacts' slip velocity and of the sliding ones, and the
-  // contacts they count (fewer than count() in a run resumed from a
-  // checkpoint written without them).
+  // Sums of the contacts' slip velocity, of the sliding ones and of the
+  // sliding ones' F_n sgn(slip) [N], and the contacts they count (fewer
+  // than count() in a run resumed from a checkpoint written without them).
   const std::vector<double>& sum_slip() const { return slip_; }
   const std::vector<double>& sliding() const { return sliding_; }
+  const std::vector<double>& sliding_signed_fn() const { return sliding_fn_; }
   const std::vector<double>& slip_count() const { return slip_count_; }
-  // Empty slip, sliding and slip_count: none yet (an older checkpoint).
+  // Empty slip sums: none yet (an older checkpoint).
+  struct SlipSums {
+    std::vector<double> slip, sliding, sliding_signed_fn, count;
+  };
   void restore(long samples, std::vector<double> fn, std::vector<double> ft, std::vector<double> count,
-               std::vector<double> phase_samples, std::vector<double> slip = {}, std::vector<double> sliding = {},
-               std::vector<double> slip_count = {});
+               std::vector<double> phase_samples, SlipSums slip = {});
 
  private:
   int nt_, np_;
   long samples_ = 0;
-  std::vector<double> fn_, ft_, count_, phase_samples_, slip_, sliding_, slip_count_;
+  std::vector<double> fn_, ft_, count_, phase_samples_, slip_, sliding_, sliding_fn_, slip_count_;
 };
 
 // One block of WallDriveAccumulator: sums per phase bin.

@@ -25,9 +25,11 @@
 //   /observables/wall_force_map/{sum_fn,sum_ftau,count,phase_samples}  in-situ
 //        sums over cylinder contacts in [theta_bins][phase_bins] (theta from
 //        -pi, phase from 0, uniform bins) and sampled steps per phase bin;
-//        attribute samples; from format 3 also {sum_slip,sliding,slip_count}:
-//        the sums of the contacts' slip velocity [m/s] (ccw +) and of the
-//        sliding contacts (sim/wall_contact.h), over slip_count contacts
+//        attribute samples; from format 3 also
+//        {sum_slip,sliding,sliding_signed_fn,slip_count}: the sums of the
+//        contacts' slip velocity [m/s] (ccw +), of the sliding contacts and
+//        of their F_n sgn(slip) [N] (sim/wall_contact.h), over slip_count
+//        contacts
 //   /observables/wall_drive/{t_start,t_end,steps,contacts,friction,gravity}
 //        in-situ sums for the wall drive per wall grain (sim/observables.h
 //        WallDriveAccumulator): per completed block [blocks] its first and
@@ -155,6 +157,7 @@ inline constexpr const char* kMapCount = "map_count";
 inline constexpr const char* kMapPhaseSamples = "map_phase_samples";
 inline constexpr const char* kMapSlip = "map_slip";
 inline constexpr const char* kMapSliding = "map_sliding";
+inline constexpr const char* kMapSlidingSignedFn = "map_sliding_signed_fn";
 inline constexpr const char* kMapSlipCount = "map_slip_count";
 inline constexpr const char* kDriveBlocks = "drive_blocks";
 inline constexpr const char* kDriveOpen = "drive_open";

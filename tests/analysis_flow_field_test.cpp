@@ -65,7 +65,7 @@ TEST(FlowField, JitteredMirrorImagesAreSymmetricAndUnequalRatesAreNot) {
   EXPECT_EQ(same.rolls.count, 2);
   EXPECT_EQ(same.rolls.sense, "ccw");
   EXPECT_TRUE(same.rolls.symmetric);
-  EXPECT_GT(same.rolls.right.std_error, 0.0);
+  EXPECT_TRUE(std::isfinite(same.rolls.right.std_error) && same.rolls.right.std_error > 0.0);
   const FlowField unequal = turning_rings(-0.2, 0.6, 2e-5);
   EXPECT_EQ(unequal.rolls.count, 2);
   EXPECT_FALSE(unequal.rolls.symmetric);
@@ -114,7 +114,12 @@ TEST(FlowField, AUniformRiseFillsTheCellsItCrosses) {
 
 TEST(FlowField, OneTurningHalfIsOneRoll) {
   HalfRotation turning{0.3, 0.05, SignificanceClaim::significant}, still{0.01, 0.05, SignificanceClaim::not_significant};
+  // The left half turning ccw goes up the centre: cw as the paper names it;
+  // the right half turning ccw goes down the centre: ccw.
   FlowFieldRolls r = rolls_of(turning, still, 3.0);
+  EXPECT_EQ(r.count, 1);
+  EXPECT_EQ(r.sense, "cw");
+  r = rolls_of(still, turning, 3.0);
   EXPECT_EQ(r.count, 1);
   EXPECT_EQ(r.sense, "ccw");
   r = rolls_of(still, still, 3.0);
@@ -125,7 +130,7 @@ TEST(FlowField, OneTurningHalfIsOneRoll) {
   EXPECT_EQ(r.count, 0);
   EXPECT_EQ(r.sense, "undecided");
   // Mirror images within kRollSymmetry of their mean rate are symmetric
-  // whatever their errors; 30 % apart they are not.
+  // whatever their errors; 35 % of their mean apart they are not.
   const HalfRotation left{0.50, 1e-4, SignificanceClaim::significant}, near{-0.45, 1e-4, SignificanceClaim::significant},
       far{-0.35, 1e-4, SignificanceClaim::significant};
   EXPECT_TRUE(rolls_of(left, near, 3.0).symmetric);

@@ -246,10 +246,11 @@ TEST(WallMap, BinsByThetaAndPhase) {
 TEST(WallMap, SumsTheSlipAndTheSlidingContacts) {
   WallMapAccumulator map(4, 2);
   map.add(0.5, {{0, 0.1, 2.0, -0.5, 0.3, true}, {1, 0.2, 1.0, 0.1, -0.1, false}});
-  map.add(0.6, {{0, 0.1, 2.0, -0.5, 0.2, true}});
+  map.add(0.6, {{0, 0.1, 3.0, -0.5, -0.2, true}});
   const size_t k = 2 * 2 + 0;
-  EXPECT_DOUBLE_EQ(map.sum_slip()[k], 0.4);
+  EXPECT_NEAR(map.sum_slip()[k], 0.3 - 0.1 - 0.2, 1e-15);
   EXPECT_EQ(map.sliding()[k], 2.0);
+  EXPECT_EQ(map.sliding_signed_fn()[k], 2.0 - 3.0);  // the sticking contact's 1 N left out
   EXPECT_EQ(map.slip_count()[k], 3.0);
   // A restore without slip sums (an older checkpoint) starts them at zero;
   // with the wrong number of bins it is refused.
@@ -258,11 +259,12 @@ TEST(WallMap, SumsTheSlipAndTheSlidingContacts) {
   EXPECT_EQ(resumed.slip_count()[k], 0.0);
   EXPECT_EQ(resumed.count()[k], 3.0);
   EXPECT_THROW(resumed.restore(map.samples(), map.sum_fn(), map.sum_ftau(), map.count(), map.phase_samples(),
-                               {1.0}, {1.0}, {1.0}),
+                               {{1.0}, {1.0}, {1.0}, {1.0}}),
                std::invalid_argument);
-  resumed.restore(map.samples(), map.sum_fn(), map.sum_ftau(), map.count(), map.phase_samples(), map.sum_slip(),
-                  map.sliding(), map.slip_count());
+  resumed.restore(map.samples(), map.sum_fn(), map.sum_ftau(), map.count(), map.phase_samples(),
+                  {map.sum_slip(), map.sliding(), map.sliding_signed_fn(), map.slip_count()});
   EXPECT_EQ(resumed.sliding()[k], 2.0);
+  EXPECT_EQ(resumed.sliding_signed_fn()[k], -1.0);
 }
 
 // Two phase bins; grains of mass 1 and 2 kg under g = 10: the right-half

@@ -89,23 +89,23 @@ TEST(MeasuredLoadDrive, TheWholePeriodCountsEachWallAlways) {
   }
 }
 
-// Friction against the slip where the grains slide: a constant load c, all
-// sliding clockwise (slip < 0), drives mu c phi counterclockwise; half of
-// them sliding, half that; sliding ccw in half the phases and cw in the
-// other half, nothing; sticking, nothing.
+// Friction against the slip where the grains slide: every contact sliding
+// clockwise under a load c (n_s = -c) drives mu c phi counterclockwise;
+// sliding ccw in half the phases and cw in the other half, nothing; only
+// the lower wall's contacts sliding cw, mu c min(phi, pi/2).
 TEST(MeasuredLoadDrive, TheSlipWeightedDriveOpposesTheSlip) {
   const double c = 1.3, mu = 0.28, phi = 2.0;  // phi cuts a theta bin
-  const WallLoadMap load{8, 4, std::vector<double>(32, c)};
-  const std::vector<double> all(32, 1.0), half(32, 0.5), none(32, 0.0), cw(32, -0.01);
-  std::vector<double> turning(32, -0.01);
-  for (int k = 0; k < 16; ++k) turning[static_cast<size_t>(k)] = 0.02;  // phase bins 0 and 1 ccw
-  EXPECT_NEAR(slip_weighted_drive_over_mg(load, all, cw, phi, mu), mu * c * phi, 1e-12);
-  EXPECT_NEAR(slip_weighted_drive_over_mg(load, half, cw, phi, mu), 0.5 * mu * c * phi, 1e-12);
-  EXPECT_NEAR(slip_weighted_drive_over_mg(load, all, turning, phi, mu), 0.0, 1e-12);
-  EXPECT_EQ(slip_weighted_drive_over_mg(load, none, cw, phi, mu), 0.0);
-  EXPECT_THROW(slip_weighted_drive_over_mg(load, std::vector<double>(31, 1.0), cw, phi, mu), std::invalid_argument);
-  EXPECT_THROW(slip_weighted_drive_over_mg(load, std::vector<double>(32, 1.5), cw, phi, mu), std::invalid_argument);
-  EXPECT_THROW(slip_weighted_drive_over_mg(load, all, cw, 4.0, mu), std::invalid_argument);
+  const WallLoadMap cw{8, 4, std::vector<double>(32, -c)};
+  WallLoadMap turning = cw, lower = cw;
+  for (int k = 0; k < 16; ++k) turning.load[static_cast<size_t>(k)] = c;  // phase bins 0 and 1 ccw
+  for (int p = 0; p < 4; ++p)
+    for (int k = 4; k < 8; ++k) lower.load[static_cast<size_t>(p * 8 + k)] = 0.0;  // the upper wall sticks
+  EXPECT_NEAR(slip_weighted_drive_over_mg(cw, phi, mu), mu * c * phi, 1e-12);
+  EXPECT_NEAR(slip_weighted_drive_over_mg(turning, phi, mu), 0.0, 1e-12);
+  EXPECT_NEAR(slip_weighted_drive_over_mg(lower, phi, mu), mu * c * kPi / 2, 1e-12);
+  EXPECT_THROW(slip_weighted_drive_over_mg(cw, 4.0, mu), std::invalid_argument);
+  EXPECT_THROW(slip_weighted_drive_over_mg(WallLoadMap{8, 4, std::vector<double>(31, 1.0)}, phi, mu),
+               std::invalid_argument);
 }
 
 TEST(MeasuredLoadDrive, BadInputIsRefused) {

@@ -62,26 +62,12 @@ DriveTerms measured_load_drive_over_mg(const WallLoadMap& map, double phi, doubl
   return t;
 }
 
-double slip_weighted_drive_over_mg(const WallLoadMap& load, const std::vector<double>& sliding,
-                                   const std::vector<double>& slip, double phi, double mu) {
-  check(load);
+double slip_weighted_drive_over_mg(const WallLoadMap& signed_sliding_load, double phi, double mu) {
+  check(signed_sliding_load);
   check_angle_and_friction(phi, mu);
-  if (sliding.size() != load.load.size() || slip.size() != load.load.size())
-    throw std::invalid_argument("slip-weighted drive: " + std::to_string(sliding.size()) + " sliding shares and " +
-                                std::to_string(slip.size()) + " slips for " + std::to_string(load.load.size()) +
-                                " bins; allowed: one per bin of the load map");
-  for (size_t k = 0; k < sliding.size(); ++k)
-    if (!(sliding[k] >= 0 && sliding[k] <= 1) || !std::isfinite(slip[k]))
-      throw std::invalid_argument("slip-weighted drive: a sliding share outside [0, 1] or a slip not finite");
-  const double w = kPi / load.theta_bins;
   double sum = 0.0;
-  for (int p = 0; p < load.phase_bins; ++p)
-    for (int k = 0; k < load.theta_bins; ++k) {
-      const size_t i = static_cast<size_t>(p) * load.theta_bins + k;
-      const double sense = slip[i] > 0 ? 1.0 : slip[i] < 0 ? -1.0 : 0.0;
-      sum -= mu * load.load[i] * sliding[i] * sense * overlap(k * w, (k + 1) * w, 0.0, phi);
-    }
-  return sum / load.phase_bins;
+  for (int p = 0; p < signed_sliding_load.phase_bins; ++p) sum -= mu * theta_integral(signed_sliding_load, p, 0.0, phi);
+  return sum / signed_sliding_load.phase_bins;
 }
 
 WallLoadMap eq4_load_map(double gamma, int theta_bins, int phase_bins) {

@@ -46,23 +46,22 @@ DriveTerms measured_load_drive_over_mg(const WallLoadMap& map, double phi, doubl
                                        DrivePhases phases = DrivePhases::eq4);
 
 // The slip-weighted drive: friction only where the grains slide, against
-// their slip. In bin (theta, psi) of the right half a share s of the wall
-// contacts slides with mean slip velocity v (the grain's contact point along
-// the wall, ccw +); their friction on the grains is mu F_n against the slip:
+// their slip. A sliding contact (at the Coulomb cap) feels mu F_n against
+// its slip velocity v (the grain's contact point along the wall, ccw +), so
+// over the period and the wall
 //
-//   F̄τ_slip / (m g) = -(1/T) int_0^T int_0^phi mu n s sgn(v) dtheta dt
+//   F̄τ_slip / (m g) = -(1/T) int_0^T int_0^phi mu n_s dtheta dt,
+//   n_s(theta, psi) = < F_n sgn(v) over the sliding contacts, 0 for the others > / (m g)
 //
-// n = F_n / (m g) per grain at the wall (the load map), both walls and the
-// whole period alike: the measured slip says where and in which sense the
-// friction drives, which Eq. 4 assumes (the lower wall dragging the grains
-// up during the rise, the upper pushing them down during the descent, all
-// contacts sliding). No weight term: the weight acts on sliding and sticking
-// grains alike, and a sticking contact's static friction only balances the
-// other forces on the grain. sliding and slip: per bin, in the map's order
-// (a bin without contacts: 0 and 0). Throws std::invalid_argument as above
-// or for sliding / slip of another size, non-finite or sliding outside [0, 1].
-double slip_weighted_drive_over_mg(const WallLoadMap& load, const std::vector<double>& sliding,
-                                   const std::vector<double>& slip, double phi, double mu);
+// per wall contact of the bin (`signed_sliding_load`, a map like the load
+// map): both walls and the whole period alike, the measured slip saying
+// where and in which sense the friction drives, which Eq. 4 assumes (the
+// lower wall dragging the grains up during the rise, the upper pushing them
+// down during the descent, all contacts sliding). No weight term: the weight
+// acts on sliding and sticking grains alike, and a sticking contact's static
+// friction only balances the other forces on the grain. Throws
+// std::invalid_argument as measured_load_drive_over_mg.
+double slip_weighted_drive_over_mg(const WallLoadMap& signed_sliding_load, double phi, double mu);
 
 // The model's load as such a map (bin means of Gamma cos theta on the
 // lower wall during the rise, Gamma |cos theta| on the upper wall during
