@@ -113,6 +113,9 @@ def main(work, out):
     q.errorbar([r["Phi"] for r in rows], [-r["Qbar"] for r in rows], yerr=[r["Qbar_se"] for r in rows], fmt="x",
                color="#c0392b", label="−Q̄ transport (+ ccw roll)")
     q.set_ylabel("−Q̄ [s⁻¹], + counterclockwise roll", color="#c0392b")
+    for axis in (ax, q):  # both zeros on one line: a sign reads across
+        top = max(abs(v) for v in axis.get_ylim())
+        axis.set_ylim(-top, top)
     h1, l1 = ax.get_legend_handles_labels()
     h2, l2 = q.get_legend_handles_labels()
     ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="best")
