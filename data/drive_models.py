@@ -60,6 +60,25 @@ def predicts(drive, row):
     return (drive > 0) == (row["Qbar"] < 0)
 
 
+def crossing_text(rows, value):
+    """The Φ where value(row) changes sign, from the mean per Φ (rounded to
+    0.01) of the runs that have it, interpolated linearly."""
+    by_phi = {}
+    for r in rows:
+        v = value(r)
+        if v is not None:
+            by_phi.setdefault(round(r["Phi"], 2), []).append(v)
+    points = sorted((phi, sum(v) / len(v)) for phi, v in by_phi.items())
+    found = []
+    for (p0, v0), (p1, v1) in zip(points, points[1:]):
+        if v0 == 0 or v0 * v1 < 0:
+            at = p0 if v0 == 0 else p0 + (p1 - p0) * v0 / (v0 - v1)
+            found.append(f"{at:.2f} ({'ccw → cw' if v0 > 0 else 'cw → ccw'}, between Φ {p0:.2f} and {p1:.2f})")
+    if not found:
+        return f"none over Φ {points[0][0]:.2f}-{points[-1][0]:.2f}" if points else "no runs"
+    return "; ".join(found)
+
+
 def fmt(v, digits=3):
     return "n/a" if v is None else f"{v:+.{digits}f}" if isinstance(v, float) else str(v)
 
@@ -89,12 +108,17 @@ def main(work, out):
     for key, name in MODELS:
         judged = [predicts(r[key], r) for r in significant if r[key] is not None]
         counts.append(f"- {name}: predicts {sum(judged)} of {len(judged)} significant rolls")
+    crossings = [f"- {name}: " + crossing_text(rows, lambda r, k=key: r[k]) for key, name in MODELS]
+    crossings.append("- transport (−Q̄): " + crossing_text(rows, lambda r: -r["Qbar"]))
     with open(os.path.join(out, "drive_models.md"), "w") as f:
         f.write("# Which drive model predicts the roll\n\n"
                 f"Made by `/usr/bin/python3 data/drive_models.py {work} {out}` from the runs of "
                 "`data/run_drive_models.sh`. Drives over m g, positive = counterclockwise; Q̄ the transport, "
                 "positive = clockwise. ✓: the model's sense is the significant roll's, ✗: it is not.\n\n")
-        f.write("\n".join(lines) + "\n\n" + "\n".join(counts) + "\n")
+        f.write("\n".join(lines) + "\n\n" + "\n".join(counts) + "\n\n")
+        f.write("Where each changes sign in Φ (the runs' mean per Φ, interpolated linearly between neighbours of "
+                "opposite sign; counterclockwise below → clockwise above, or the reverse):\n\n")
+        f.write("\n".join(crossings) + "\n")
     try:
         import matplotlib
         matplotlib.use("Agg")
