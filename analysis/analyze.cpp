@@ -371,6 +371,16 @@ RunRecord AnalysisResult::record() const {
     s.grain_drive = *m;
     s.grain_drive_verdict = wall_drive_verdict(*m, thresholds.significance);
   }
+  if (filling.phi >= 0.0 && filling.phi <= std::numbers::pi) {
+    RunRecord::DriveModels d;
+    d.eq4 = theory::mean_tangential_drive_over_mg(filling.phi, drum.mu, std::max(drum.gamma, 1e-12));
+    if (load_drive) {
+      d.measured_load = load_drive->terms.total();
+      d.measured_load_whole_period = load_drive->whole_period.total();
+    }
+    if (wall_slip) d.slip_weighted = wall_slip->drive_over_mg;
+    s.drive_models = d;
+  }
   return s;
 }
 

@@ -625,6 +625,11 @@ void to_json(nlohmann::ordered_json& j, const RunRecord& r) {
     j["wall_drive_per_grain"] = *r.grain_drive;
     j["wall_drive_per_grain"]["verdict"] = to_string(r.grain_drive_verdict);
   }
+  if (r.drive_models)
+    j["drive_models"] = {{"eq4_over_mg", json_number(r.drive_models->eq4)},
+                         {"measured_load_over_mg", json_number(r.drive_models->measured_load)},
+                         {"measured_load_whole_period_over_mg", json_number(r.drive_models->measured_load_whole_period)},
+                         {"slip_weighted_over_mg", json_number(r.drive_models->slip_weighted)}};
 }
 
 void from_json(const nlohmann::json& j, RunRecord& r) {
@@ -706,6 +711,12 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   } else if (j.contains("wall_drive") && j.at("wall_drive").contains("theta_rad")) {
     // an older report.json's name of the summed friction (today's wall_drive holds the drive models)
     r.wall_friction = field<WallFrictionProfile>(j, "wall_drive");
+  }
+  if (j.contains("drive_models")) {
+    const auto& d = j.at("drive_models");
+    r.drive_models = RunRecord::DriveModels{number_or(d, "eq4_over_mg", kNaN), number_or(d, "measured_load_over_mg", kNaN),
+                                            number_or(d, "measured_load_whole_period_over_mg", kNaN),
+                                            number_or(d, "slip_weighted_over_mg", kNaN)};
   }
   if (j.contains("wall_drive_per_grain")) {
     r.grain_drive = field<WallDriveMeasure>(j, "wall_drive_per_grain");

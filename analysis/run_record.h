@@ -17,9 +17,11 @@
 //   an older report.json),
 //   wall_friction (the summed-friction profile of the wall-force map) and
 //   wall_drive_per_grain (the measured drive per wall grain beside Eq. 4's
-//   terms, and its verdict).
+//   terms, and its verdict), drive_models {eq4, measured_load,
+//   measured_load_whole_period, slip_weighted}_over_mg.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -99,6 +101,16 @@ struct RunRecord {
   std::optional<WallFrictionProfile> wall_friction;
   std::optional<WallDriveMeasure> grain_drive;  // the one analyze used
   DriveVerdict grain_drive_verdict = DriveVerdict::undecided;
+  // The drive models' totals at the measured phi over m g (ccw +; NaN where
+  // the file cannot give one): Eq. 4, Eq. 4 with the measured load (Eq. 4's
+  // phases, the whole period), the slip-weighted drive (wall_slip.h).
+  struct DriveModels {
+    double eq4 = std::numeric_limits<double>::quiet_NaN();
+    double measured_load = std::numeric_limits<double>::quiet_NaN();
+    double measured_load_whole_period = std::numeric_limits<double>::quiet_NaN();
+    double slip_weighted = std::numeric_limits<double>::quiet_NaN();
+  };
+  std::optional<DriveModels> drive_models;  // absent in an older report.json
 
   // The entry of that estimator, or nullptr.
   const FlowEntry* flow_entry(FlowEstimator estimator) const;

@@ -291,6 +291,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
                      " s)"},
       {"theory F̄τ/(mg) at measured Φ", signed_num(r.theory.eq4_over_mg)},
       {"theory direction", direction_words(r.theory.direction)},
+      {"drive models at measured φ (F̄τ/mg, + ccw)", drive_models_text(r)},
       {"drive / buoyancy ratio", num(r.theory.drive_buoyancy_ratio, 3) + " (ρ_h = " + sig(r.drum.densities.heavy) + ", ρ_l = " +
                                      sig(r.drum.densities.light) + " kg/m³, " + r.drum.densities.source + ")"},
       {"Q̄ ± se", qbar_text(r) + " (" + analysis::to_string(r.flow_used) + ")"},

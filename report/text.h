@@ -23,6 +23,9 @@ std::string file_date(const std::string& path);    // its modification time, or 
 std::string direction_words(const std::optional<theory::Direction>& d);
 // "Q̄ ± se s⁻¹" of the estimate the label used.
 std::string qbar_text(const RunSummary& r);
+// The drive models' totals (RunRecord::drive_models), each marked by
+// whether its sense is the significant roll's; "n/a" for an older report.json.
+std::string drive_models_text(const RunSummary& r);
 // Q̄ in the paper's units (analysis/flow_units.h): both readings with their errors, "n/a" where not measured.
 std::string paper_units_text(const analysis::FlowRateEstimate& e);
 // An error's scan in words: "blocks of 3.2 s, 14 independent samples".

@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "report/run_summary.h"
+#include "report/text.h"
 
 namespace {
 
@@ -108,6 +109,7 @@ RunSummary sample() {
   g.gravity_descent = 0.05;
   g.eq4 = {0.2, 0.1, -0.3};
   s.grain_drive_verdict = drumseg::analysis::DriveVerdict::disagree;
+  s.drive_models = drumseg::analysis::RunRecord::DriveModels{-0.3, 2.0, 1.5, 0.5};
   s.parameters = {{"case.name", "phi073_mu028"}, {"contact.friction", "0.28"}};
   s.drumseg_version = "1.2.3";
   s.file_date = "2026-12-01 10:00 UTC";
@@ -146,6 +148,23 @@ TEST(ReportRunSummary, WrittenAndReadBackWritesTheSameJson) {
   EXPECT_EQ(b.grain_drive_verdict, drumseg::analysis::DriveVerdict::disagree);
   EXPECT_DOUBLE_EQ(b.indices.eye_symmetry, 0.4);
   EXPECT_DOUBLE_EQ(b.centres.x_heavy, -0.03);
+}
+
+// The drive models against the significant ccw transport (Q̄ = -4.2): a ccw
+// drive (> 0) has the roll's sense, a cw one not; a missing one is n/a.
+TEST(ReportRunSummary, DriveModelsAreMarkedByTheRollsSense) {
+  RunSummary s = sample();
+  s.flow_used = FlowEstimator::transport;
+  s.drive_models->measured_load_whole_period = kNaN;
+  const std::string t = drumseg::report::drive_models_text(s);
+  EXPECT_NE(t.find("Eq. 4 -0.300 ✗"), std::string::npos) << t;
+  EXPECT_NE(t.find("measured load +2.000 ✓"), std::string::npos) << t;
+  EXPECT_NE(t.find("measured load, whole period n/a"), std::string::npos) << t;
+  EXPECT_NE(t.find("slip-weighted +0.500 ✓"), std::string::npos) << t;
+  s.flow_used = FlowEstimator::eulerian_lab;  // not significant: nothing to judge by
+  EXPECT_EQ(drumseg::report::drive_models_text(s).find("✓"), std::string::npos);
+  s.drive_models.reset();
+  EXPECT_EQ(drumseg::report::drive_models_text(s), "n/a (an older report.json)");
 }
 
 TEST(ReportRunSummary, NoPredictionIsWrittenAsNa) {
