@@ -62,16 +62,11 @@ void FlowFieldAverage::add(const Frame& fr) {
     }
     times_.push_back(fr.time);
   }
-  Kept k;
-  if (static_cast<int>(kept_.size()) >= options_.history) {
-    k = std::move(kept_.front());
-    kept_.pop_front();
-  }
+  Kept& k = next_kept(kept_, options_.history);
   k.time = fr.time;
   k.phase = fr.phase;
   k.x.assign(fr.x.begin(), fr.x.end());
   k.z.assign(fr.z.begin(), fr.z.end());
-  kept_.push_back(std::move(k));
 }
 
 FlowField FlowFieldAverage::result(double k, int min_blocks) const {

@@ -193,17 +193,12 @@ void StroboscopicFlowRate::add(const Frame& fr) {
     if (rows_.size() == pair_q_.size()) first_time_ = fr.time;
     last_time_ = fr.time;
   }
-  Kept k;
-  if (static_cast<int>(kept_.size()) >= options_.history) {
-    k = std::move(kept_.front());
-    kept_.pop_front();
-  }
+  Kept& k = next_kept(kept_, options_.history);
   k.time = fr.time;
   k.phase = fr.phase;
   k.z.assign(fr.z.begin(), fr.z.end());
   k.box.resize(n);
   for (size_t i = 0; i < n; ++i) k.box[i] = flow_region_index(regions_, fr.x[i], fr.y[i], fr.z[i]);
-  kept_.push_back(std::move(k));
 }
 
 FlowRateEstimate StroboscopicFlowRate::result(int min_blocks) const {

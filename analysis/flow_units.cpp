@@ -1,15 +1,17 @@
 #include "flow_units.h"
 
 #include <cmath>
-#include <numbers>
+#include <limits>
+
+#include "theory/buoyancy.h"
 
 namespace drumseg::analysis {
 
 double mean_grain_volume(const std::vector<double>& radius) {
   if (radius.empty()) return std::numeric_limits<double>::quiet_NaN();
   double sum = 0;
-  for (const double r : radius) sum += r * r * r;
-  return 4.0 / 3.0 * std::numbers::pi * sum / static_cast<double>(radius.size());
+  for (const double r : radius) sum += theory::sphere_volume(2 * r);
+  return sum / static_cast<double>(radius.size());
 }
 
 PaperUnitFlow volume_flux_reading(double q_bar, double std_error, double grain_volume, const FlowRegions& r) {

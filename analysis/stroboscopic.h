@@ -41,4 +41,18 @@ const Kept* stroboscopic_partner(const std::deque<Kept>& kept, double time, doub
   return nullptr;
 }
 
+// A slot for the newest frame at the back of `kept`: the oldest one's,
+// recycled (its vectors keep their memory), once `history` are kept.
+template <class Kept>
+Kept& next_kept(std::deque<Kept>& kept, int history) {
+  if (static_cast<int>(kept.size()) >= history) {
+    Kept k = std::move(kept.front());
+    kept.pop_front();
+    kept.push_back(std::move(k));
+  } else {
+    kept.emplace_back();
+  }
+  return kept.back();
+}
+
 }  // namespace drumseg::analysis

@@ -12,13 +12,7 @@ namespace drumseg::plots {
 namespace {
 
 constexpr size_t kMaxPanels = kFig3bMaxPanels;
-// Pixels: each panel is a square plot area with its z axis on the left;
-// room below for the x axis, above for the title and the figure's key.
-constexpr int kPlotSide = 380;
-constexpr int kAxisWidth = 92;
-constexpr int kRightPad = 15;
-constexpr int kBottomPad = 62;
-constexpr int kTopPad = 92;
+constexpr style::PanelRow kRow{380, 92, 15, 62, 92};  // pixels (style.h)
 
 }  // namespace
 
@@ -78,21 +72,16 @@ void plot_snapshots(const std::string& path, const std::vector<Snapshot>& panels
   image_format_for_path(path);  // reject a bad extension before any work
 
   const int n = static_cast<int>(panels.size());
-  const CanvasSize size{n * (kAxisWidth + kPlotSide) + kRightPad, kBottomPad + kPlotSide + kTopPad};
+  const CanvasSize size = kRow.canvas(n);
   render_to_file(
       path,
       [&](std::ostream& gp) {
         style::write_base(gp);
         gp << "set multiplot\n";
-        const double axis = static_cast<double>(kAxisWidth) / size.width;
-        const style::Box frame{axis, 1.0 - static_cast<double>(kRightPad) / size.width,
-                               static_cast<double>(kBottomPad) / size.height,
-                               1.0 - static_cast<double>(kTopPad) / size.height};
-        for (int i = 0; i < n; ++i) {
-          style::write_margins(gp, style::grid_cell(0, i, 1, n, frame, axis, 0.0));
+        style::write_panel_row(gp, kRow, n, [&](int i) {
           write_snapshot_plot(gp, panels[static_cast<size_t>(i)], drum_radius,
                               style::panel_label(static_cast<size_t>(i)) + " " + panels[static_cast<size_t>(i)].title);
-        }
+        });
         write_snapshot_key(gp, 1.0 - 40.0 / size.height);
         gp << "unset multiplot\n";
       },

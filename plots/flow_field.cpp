@@ -11,12 +11,7 @@
 namespace drumseg::plots {
 namespace {
 
-// Pixels, as fig3b: square plot areas, room for the axes, title and key.
-constexpr int kPlotSide = 420;
-constexpr int kAxisWidth = 92;
-constexpr int kRightPad = 15;
-constexpr int kBottomPad = 84;
-constexpr int kTopPad = 92;
+constexpr style::PanelRow kRow{420, 92, 15, 84, 92};  // pixels (style.h); room below for the scale
 constexpr const char* kArrow = "#d35400";
 
 void check_map(const FlowFieldMap& m, const std::string& what) {
@@ -106,21 +101,16 @@ void plot_flow_fields(const std::string& path, const std::vector<FlowFieldMap>& 
   image_format_for_path(path);
 
   const int n = static_cast<int>(maps.size());
-  const CanvasSize size{n * (kAxisWidth + kPlotSide) + kRightPad, kBottomPad + kPlotSide + kTopPad};
+  const CanvasSize size = kRow.canvas(n);
   render_to_file(
       path,
       [&](std::ostream& gp) {
         style::write_base(gp);
         gp << "set multiplot\n";
-        const double axis = static_cast<double>(kAxisWidth) / size.width;
-        const style::Box frame{axis, 1.0 - static_cast<double>(kRightPad) / size.width,
-                               static_cast<double>(kBottomPad) / size.height,
-                               1.0 - static_cast<double>(kTopPad) / size.height};
-        for (int i = 0; i < n; ++i) {
-          style::write_margins(gp, style::grid_cell(0, i, 1, n, frame, axis, 0.0));
+        style::write_panel_row(gp, kRow, n, [&](int i) {
           write_panel(gp, maps[static_cast<size_t>(i)], drum_radius,
                       style::panel_label(static_cast<size_t>(i)) + " " + maps[static_cast<size_t>(i)].title);
-        }
+        });
         style::write_key_strip(
             gp, {0, 1, 1.0 - 40.0 / size.height, 1},
             std::string("keyentry with boxes fs solid 1.0 noborder fc rgb '") + style::kGlassFill +

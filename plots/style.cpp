@@ -70,6 +70,18 @@ Box grid_cell(int row, int col, int rows, int cols, const Box& frame, double hga
   return {left, left + width, top - height, top};
 }
 
+void write_panel_row(std::ostream& gp, const PanelRow& row, int panels, const std::function<void(int)>& draw) {
+  const CanvasSize size = row.canvas(panels);
+  const double axis = static_cast<double>(row.axis_width) / size.width;
+  const Box frame{axis, 1.0 - static_cast<double>(row.right_pad) / size.width,
+                  static_cast<double>(row.bottom_pad) / size.height,
+                  1.0 - static_cast<double>(row.top_pad) / size.height};
+  for (int i = 0; i < panels; ++i) {
+    write_margins(gp, grid_cell(0, i, 1, panels, frame, axis, 0.0));
+    draw(i);
+  }
+}
+
 void write_margins(std::ostream& gp, const Box& box) {
   gp << "set lmargin at screen " << box.left << "\nset rmargin at screen " << box.right << "\nset bmargin at screen "
      << box.bottom << "\nset tmargin at screen " << box.top << "\n";

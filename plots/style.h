@@ -8,9 +8,12 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "plots/terminal.h"
 
 namespace drumseg::plots::style {
 
@@ -64,6 +67,19 @@ struct Box {
 Box grid_cell(int row, int col, int rows, int cols, const Box& frame, double hgap, double vgap);
 // `set lmargin/rmargin/bmargin/tmargin at screen ...` for `box`.
 void write_margins(std::ostream& gp, const Box& box);
+
+// Square panels side by side (fig3b, the flow field), in pixels: each
+// panel's plot area with room for its z axis on its left, padding right,
+// below (x axis) and above (title and the figure's key).
+struct PanelRow {
+  int plot_side, axis_width, right_pad, bottom_pad, top_pad;
+  CanvasSize canvas(int panels) const {
+    return {panels * (axis_width + plot_side) + right_pad, bottom_pad + plot_side + top_pad};
+  }
+};
+// Sets each of `panels` panels' margins on a canvas of row.canvas(panels)
+// and calls draw(i) for it, left to right (inside a multiplot).
+void write_panel_row(std::ostream& gp, const PanelRow& row, int panels, const std::function<void(int)>& draw);
 
 // A figure-wide key: a plot without axes in the strip `box` holding only the
 // key, laid out in one row. `entries` are plot clauses (e.g. "keyentry with
