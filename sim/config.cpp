@@ -168,6 +168,10 @@ double hertz_contact_time(const SpeciesConfig& s, const Material* wall, double v
 double auto_time_step(const SimConfig& c) {
   const double limit = max_time_step(c).dt_max;
   if (!(limit > 0.0 && limit <= 1.0) || !(c.frequency > 0.0)) return limit;  // finish_options refuses it
+  // Only a sampling stride of at least 1 has a coprime period (gcd(0, n) = n);
+  // validate refuses the others, and a period beyond a long has no stride to match.
+  const double steps = 1.0 / (c.frequency * limit);
+  if (c.average_every < 1 || !(steps < 1e15)) return limit;
   const double unit = std::pow(10.0, std::floor(std::log10(limit)) - 2.0);
   double dt = std::floor(limit / unit) * unit;  // three significant digits, never above the limit
   long per_period = std::max(1L, std::lround(1.0 / (c.frequency * dt)));

@@ -44,6 +44,15 @@ TEST(AutoTimeStep, IsTheLimitRoundedDownAndSamplesEveryPhase) {
   }
   // Contacts that allow no time step in (0, 1] s are refused in one line.
   EXPECT_THROW(parsed({"--run.dt", "auto", "--contact.impact_speed", "1e-300"}), std::exception);
+  // A sampling stride validate refuses (0 has no coprime period) leaves the
+  // limit to validate at once; so does a period too long to count in steps.
+  for (const auto* every : {"0", "-6"}) {
+    const SimConfig c = parsed({"--run.dt", "auto", "--output.average_every", every});
+    EXPECT_EQ(c.dt, max_time_step(c).dt_max) << every;
+    EXPECT_THROW(validate(c), std::exception) << every;
+  }
+  const SimConfig slow = parsed({"--run.dt", "auto", "--vibration.frequency", "1e-300"});
+  EXPECT_EQ(slow.dt, max_time_step(slow).dt_max);
   // A new run without run.dt takes the auto step; a given one is kept.
   const SimConfig fresh = parsed({});
   EXPECT_TRUE(fresh.dt_auto);
