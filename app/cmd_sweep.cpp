@@ -4,7 +4,11 @@
 // once; --emit-jobs prints one `drumseg simulate` command per run that is
 // still to do (for GNU parallel or a Slurm array) instead of running them.
 // --vary KEY=v1,v2 (repeatable) adds any simulation key: the runs are the
-// product of its values with every other --vary and (Phi, mu).
+// product of its values with every other --vary and (Phi, mu). --sets FILE
+// reads parameter sets, one a line (KEY=VALUE ...; # comments), each run as
+// set NN of the file: a design's points rather than a product.
+// --mu is the paper's mu: grain-rim friction always, grain-grain friction
+// too unless contact.friction is varied or set.
 // Ends with sweep.json: measured Phi, Q̄ ± error, Q̄±, label, varied keys per run.
 #include <omp.h>
 #include <unistd.h>
@@ -13,6 +17,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <nlohmann/json.hpp>
@@ -40,51 +45,76 @@ namespace {
 
 using Varied = std::vector<std::pair<std::string, std::string>>;  // key, value
 
+// The keys and values one run adds to the base, and the name they give it:
+// "_light.diameter-0.0042" per --vary key, "_set07" for a line of --sets.
+struct Variant {
+  std::string label;
+  Varied varied;
+};
+
 struct SweepRun {
   double phi, mu;
   Varied varied;
   std::string name, path;
 };
 
-// Keys the sweep sets itself for every run: not for --vary.
-const std::set<std::string> kSetPerRun = {"case.name", "case.target_Phi", "contact.friction", "contact.wall_friction",
-                                          "run.duration", "output.average_from", "output.block_time",
-                                          "output.wall_sample_interval"};
+// Keys the sweep sets itself for every run: not for --vary or --sets.
+const std::set<std::string> kSetPerRun = {"case.name", "case.target_Phi", "case.nominal_Phi", "contact.wall_friction", "run.duration",
+                                          "output.average_from", "output.block_time", "output.wall_sample_interval"};
+
+// The config of `base_keys` with `varied` set; run.dt = auto stays auto:
+// the step is that of the new contacts (a stiffer or smaller grain needs a
+// shorter one).
+sim::SimConfig with_varied(std::map<std::string, std::string> base_keys, const Varied& varied, bool dt_auto) {
+  for (const auto& [key, value] : varied) base_keys[key] = value;
+  sim::SimConfig c = sim::from_key_values(base_keys);
+  if (dt_auto) {
+    c.dt = sim::auto_time_step(c);
+    c.dt_auto = true;
+  }
+  return c;
+}
+
+// Refuses a key the sweep cannot vary and values the config's own checks
+// refuse together (its message names the key); `where` starts the message.
+void check_varied(const std::string& where, const Varied& varied, const sim::SimConfig& base) {
+  const auto base_keys = sim::to_key_values(base);
+  for (const auto& [key, value] : varied) {
+    if (!base_keys.count(key)) throw UsageError(where + ": unknown simulation key '" + key + "'");
+    if (kSetPerRun.count(key))
+      throw UsageError(where + ": " + key + " is set by the sweep itself (use --Phi, --mu, --duration, --average-from)");
+  }
+  try {
+    sim::validate(with_varied(base_keys, varied, base.dt_auto));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(where + ": " + e.what());
+  }
+}
 
 // The product of the --vary values: [{(k1, a), (k2, c)}, {(k1, a), (k2, d)}, ...]
-// (one empty combination without --vary). Each value is checked by setting it
-// on `base` (the config's own range check names the key).
-std::vector<Varied> vary_product(const std::vector<std::string>& specs, const sim::SimConfig& base) {
-  std::vector<Varied> out{{}};
-  const auto keys = sim::to_key_values(base);
+// (one empty combination without --vary).
+std::vector<Variant> vary_product(const std::vector<std::string>& specs, const sim::SimConfig& base) {
+  std::vector<Variant> out{{}};
   std::set<std::string> seen;
   for (const auto& spec : specs) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
       throw UsageError("--vary '" + spec + "': expected KEY=v1,v2,... (e.g. light.diameter=0.004,0.0042)");
     const std::string key = spec.substr(0, eq);
-    if (!keys.count(key)) throw UsageError("--vary: unknown simulation key '" + key + "'");
-    if (kSetPerRun.count(key))
-      throw UsageError("--vary: " + key + " is set by the sweep itself (use --Phi, --mu, --duration, --average-from)");
     if (!seen.insert(key).second) throw UsageError("--vary: " + key + " given twice");
     std::vector<std::string> values;
     std::stringstream in(spec.substr(eq + 1));
     for (std::string v; std::getline(in, v, ',');) {
       if (v.empty()) throw UsageError("--vary " + key + ": empty value in '" + spec + "'");
-      auto kv = keys;
-      kv[key] = v;
-      try {
-        sim::validate(sim::from_key_values(kv));
-      } catch (const std::invalid_argument& e) {
-        throw UsageError(std::string("--vary: ") + e.what());
-      }
+      check_varied("--vary", {{key, v}}, base);
       values.push_back(v);
     }
-    std::vector<Varied> next;
+    std::vector<Variant> next;
     for (const auto& combo : out)
       for (const auto& v : values) {
-        Varied c = combo;
-        c.emplace_back(key, v);
+        Variant c = combo;
+        c.label += "_" + key + "-" + v;
+        c.varied.emplace_back(key, v);
         next.push_back(std::move(c));
       }
     out = std::move(next);
@@ -92,11 +122,41 @@ std::vector<Varied> vary_product(const std::vector<std::string>& specs, const si
   return out;
 }
 
-// "phi073_mu028" plus "_light.diameter-0.0042" per varied key.
-std::string run_name(double phi, double mu, const Varied& varied) {
-  std::string name = case_name(phi, mu);
-  for (const auto& [key, value] : varied) name += "_" + key + "-" + value;
-  return name;
+// The parameter sets of a --sets file, "_set01" onwards in line order (blank
+// and # lines not counted).
+std::vector<Variant> read_sets(const std::string& path, const sim::SimConfig& base) {
+  std::ifstream in(path);
+  if (!in) throw UsageError("--sets " + path + ": cannot read the file");
+  std::vector<Variant> sets;
+  int line_number = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++line_number;
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    Variant set;
+    std::set<std::string> seen;
+    const std::string where = "--sets " + path + ":" + std::to_string(line_number);
+    for (std::string word; words >> word;) {
+      const auto eq = word.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == word.size())
+        throw UsageError(where + ": '" + word + "': expected KEY=VALUE (e.g. contact.restitution=0.8)");
+      const std::string key = word.substr(0, eq), value = word.substr(eq + 1);
+      if (!seen.insert(key).second) throw UsageError(where + ": " + key + " given twice");
+      set.varied.emplace_back(key, value);
+    }
+    if (set.varied.empty()) continue;
+    check_varied(where, set.varied, base);
+    char label[16];
+    std::snprintf(label, sizeof label, "_set%02zu", sets.size() + 1);
+    set.label = label;
+    sets.push_back(std::move(set));
+  }
+  if (sets.empty()) throw UsageError("--sets " + path + ": no parameter set in the file (one a line: KEY=VALUE ...)");
+  return sets;
+}
+
+bool varies(const Varied& varied, const std::string& key) {
+  return std::any_of(varied.begin(), varied.end(), [&](const auto& v) { return v.first == key; });
 }
 
 std::string self_exe() {
@@ -124,6 +184,7 @@ struct SweepOptions {
   int jobs = 1, threads = 1;
   std::vector<double> phis, mus;
   std::vector<std::string> vary;
+  std::optional<std::string> sets;  // --sets FILE
   bool emit_jobs = false, quiet = false;
   std::optional<std::string> config;  // --config, passed on to emitted jobs
   po::variables_map vm;               // for the simulation keys given on the command line
@@ -142,6 +203,7 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
       integer("jobs", 1, 256, "1", "runs at once"),
       integer("threads", 1, 1024, "1", "OpenMP threads per run"),
       texts("vary", "KEY=v1,v2,...: also vary a simulation key (repeatable; the runs are the product of all values)"),
+      text("sets", "file of parameter sets, one a line (KEY=VALUE ...): each set a run per (Phi, mu), named _setNN"),
       flag("emit-jobs", "print one command per run still to do, and run nothing"),
       flag("quiet,q", "no progress output"),
   };
@@ -164,6 +226,7 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
   o.jobs = p.vm["jobs"].as<int>();
   o.threads = p.vm["threads"].as<int>();
   if (p.vm.count("vary")) o.vary = p.vm["vary"].as<std::vector<std::string>>();
+  if (!text_value(p.vm, "sets").empty()) o.sets = text_value(p.vm, "sets");
   Option below_duration = option_named(table, "average-from");  // its range, ending below --duration
   below_duration.hi = o.duration;
   check_value(open_above(below_duration), o.average_from);
@@ -176,27 +239,54 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
   return o;
 }
 
+// Every set with every --vary combination; a key in both is refused.
+std::vector<Variant> variants(const SweepOptions& o) {
+  const std::vector<Variant> product = vary_product(o.vary, o.base);
+  if (!o.sets) return product;
+  std::vector<Variant> out;
+  for (const auto& set : read_sets(*o.sets, o.base))
+    for (const auto& combo : product) {
+      Variant v = set;
+      for (const auto& [key, value] : combo.varied) {
+        if (varies(set.varied, key)) throw UsageError("--vary: " + key + " is also in --sets " + *o.sets);
+        v.varied.emplace_back(key, value);
+      }
+      v.label += combo.label;
+      out.push_back(std::move(v));
+    }
+  return out;
+}
+
 std::vector<SweepRun> sweep_runs(const SweepOptions& o) {
   std::vector<SweepRun> runs;
-  for (const auto& varied : vary_product(o.vary, o.base))
+  for (const auto& variant : variants(o))
     for (double mu : o.mus)
       for (double phi : o.phis) {
-        const std::string name = run_name(phi, mu, varied);
-        runs.push_back({phi, mu, varied, name, (fs::path(o.out) / (name + ".h5")).string()});
+        const std::string name = case_name(phi, mu) + variant.label;
+        runs.push_back({phi, mu, variant.varied, name, (fs::path(o.out) / (name + ".h5")).string()});
       }
   return runs;
+}
+
+// A run filled to a paper case's Phi is that case (the reports group by it);
+// any other target is no case of the paper.
+double nominal_phi_of(double target_phi) {
+  return analysis::paper_case_near(target_phi) ? target_phi : -1.0;
 }
 
 // The base config with the run's varied keys, its target Phi and mu, and the
 // sweep's duration and averages.
 sim::SimConfig config_of(const SweepOptions& o, const SweepRun& r) {
-  auto kv = sim::to_key_values(o.base);
-  for (const auto& [key, value] : r.varied) kv[key] = value;
-  sim::SimConfig c = sim::from_key_values(kv);
+  sim::SimConfig c = with_varied(sim::to_key_values(o.base), r.varied, o.base.dt_auto);
   c.name = r.name;
   c.target_phi = r.phi;
-  c.friction = r.mu;
-  c.wall_friction = -1.0;
+  c.nominal_phi = nominal_phi_of(r.phi);
+  if (varies(r.varied, "contact.friction")) {
+    c.wall_friction = r.mu;
+  } else {
+    c.friction = r.mu;
+    c.wall_friction = -1.0;
+  }
   c.duration = o.duration;
   c.average_from = o.average_from;
   c.block_time = std::min(c.block_time, (o.duration - o.average_from) / 10.0);
@@ -218,13 +308,14 @@ void emit_jobs(const SweepOptions& o, const std::vector<SweepRun>& runs) {
     // Simulation keys given to the sweep (--drum.radius 0.02) reach each job as they reach its own runs.
     for (const auto& option : sim_keys.options()) {
       const std::string& key = option->long_name();
-      if (!o.vm.count(key) || o.vm[key].defaulted() || kSetPerRun.count(key)) continue;
-      if (std::any_of(r.varied.begin(), r.varied.end(), [&](const auto& v) { return v.first == key; })) continue;
+      if (!o.vm.count(key) || o.vm[key].defaulted() || kSetPerRun.count(key) || key == "contact.friction") continue;
+      if (varies(r.varied, key)) continue;
       cmd << " --" << key << " " << shell_quote(o.vm[key].as<std::string>());
     }
     for (const auto& [key, value] : r.varied) cmd << " --" << key << " " << shell_quote(value);
-    cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --contact.friction " << r.mu
-        << " --contact.wall_friction -1 --run.duration " << c.duration << " --output.average_from "
+    cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --case.nominal_Phi " << c.nominal_phi;
+    if (!varies(r.varied, "contact.friction")) cmd << " --contact.friction " << r.mu;
+    cmd << " --contact.wall_friction " << c.wall_friction << " --run.duration " << c.duration << " --output.average_from "
         << c.average_from << " --output.block_time " << c.block_time << " --output.wall_sample_interval 0"
         << " --threads " << o.threads << " --quiet" << (fs::exists(r.path) ? " --resume" : "")
         << " --out " << shell_quote(r.path);

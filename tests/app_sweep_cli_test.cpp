@@ -2,6 +2,7 @@
 // skipping finished runs, the summary table, bad input.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -31,9 +32,10 @@ TEST(SweepCli, EmitJobsPrintsOneCommandPerRun) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto cmds = lines(r.out);
   ASSERT_EQ(cmds.size(), 6u);
-  EXPECT_NE(cmds[0].find("--case.target_Phi 0.3 --contact.friction 0.1 "), std::string::npos) << cmds[0];
-  EXPECT_NE(cmds[5].find("--case.target_Phi 0.5 --contact.friction 0.28 "), std::string::npos) << cmds[5];
+  EXPECT_NE(cmds[0].find("--case.target_Phi 0.3 --case.nominal_Phi -1 --contact.friction 0.1 "), std::string::npos) << cmds[0];
+  EXPECT_NE(cmds[5].find("--case.target_Phi 0.5 --case.nominal_Phi -1 --contact.friction 0.28 "), std::string::npos) << cmds[5];
   EXPECT_NE(cmds[5].find("phi050_mu028.h5"), std::string::npos) << cmds[5];
+  EXPECT_NE(cmds[5].find(" --case.nominal_Phi -1 "), std::string::npos) << "0.5 is no paper case: " << cmds[5];
   for (const auto& c : cmds) EXPECT_NE(c.find(" simulate "), std::string::npos);
 }
 
@@ -72,10 +74,75 @@ TEST(SweepCli, VaryGivesTheProductOfItsValues) {
   EXPECT_NE(r.out.find("phi073_mu028_light.diameter-0.0042_contact.restitution-0.8.h5"), std::string::npos) << r.out;
 }
 
+TEST(SweepCli, SetsGiveOneRunPerLineAndCase) {
+  TempDir dir;
+  const auto design = dir / "design.txt";
+  std::ofstream(design) << "# a design of two points\n"
+                           "light.diameter=0.0042 contact.friction=0.15 contact.restitution=0.6\n\n"
+                           "light.diameter=0.0040 contact.restitution=0.9   # grain friction at --mu\n";
+  const Result r = run_drumseg(dir, "sweep --Phi 0.48,0.73 --mu 0.28 --duration 2 --sets " + design.string() +
+                                        " --vary run.seed=1,2 --emit-jobs --out " + (dir / "sw").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto cmds = lines(r.out);
+  ASSERT_EQ(cmds.size(), 8u) << r.out;  // 2 sets x 2 seeds x 2 Phi
+  EXPECT_NE(cmds[0].find("phi048_mu028_set01_run.seed-1.h5"), std::string::npos) << cmds[0];
+  EXPECT_NE(cmds[7].find("phi073_mu028_set02_run.seed-2.h5"), std::string::npos) << cmds[7];
+  // Each run is the paper case of its Phi, not that of a --config it starts from.
+  EXPECT_NE(cmds[0].find(" --case.nominal_Phi 0.48 "), std::string::npos) << cmds[0];
+  EXPECT_NE(cmds[7].find(" --case.nominal_Phi 0.73 "), std::string::npos) << cmds[7];
+  for (size_t k = 0; k < 4; ++k) {  // set 1: its own grain friction, the rim at mu
+    EXPECT_NE(cmds[k].find(" --light.diameter '0.0042'"), std::string::npos) << cmds[k];
+    EXPECT_NE(cmds[k].find(" --contact.friction '0.15'"), std::string::npos) << cmds[k];
+    EXPECT_EQ(cmds[k].find("--contact.friction 0.28"), std::string::npos) << cmds[k];
+    EXPECT_NE(cmds[k].find(" --contact.wall_friction 0.28 "), std::string::npos) << cmds[k];
+  }
+  for (size_t k = 4; k < 8; ++k) {  // set 2: mu for both
+    EXPECT_NE(cmds[k].find(" --contact.restitution '0.9'"), std::string::npos) << cmds[k];
+    EXPECT_NE(cmds[k].find(" --contact.friction 0.28 --contact.wall_friction -1 "), std::string::npos) << cmds[k];
+  }
+}
+
+// With run.dt = auto each set is checked, and run, at the step of its own
+// contacts: stiffer and smaller grains than the base's need a shorter one.
+TEST(SweepCli, SetsWithStifferGrainsTakeTheirOwnAutoStep) {
+  TempDir dir;
+  const auto design = dir / "design.txt";
+  std::ofstream(design) << "light.youngs=1e8 heavy.youngs=1e8 wall.youngs=1e8 light.diameter=0.0038\n";
+  const Result r = run_drumseg(dir, "sweep --Phi 0.48 --mu 0.28 --duration 2 --run.dt auto --sets " + design.string() +
+                                        " --emit-jobs --out " + (dir / "sw").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(lines(r.out).size(), 1u) << r.out;
+  EXPECT_NE(r.out.find(" --run.dt 'auto'"), std::string::npos) << r.out;
+}
+
+TEST(SweepCli, BadSetsNameTheFileLineAndKey) {
+  TempDir dir;
+  const auto design = dir / "design.txt";
+  for (const auto& [text, says] : std::vector<std::pair<std::string, std::string>>{
+           {"light.diameter=0.004\ncontact.restitution=1.5\n", "design.txt:2: contact.restitution"},
+           {"no.such=1\n", "design.txt:1: unknown simulation key 'no.such'"},
+           {"contact.wall_friction=0.1\n", "contact.wall_friction is set by the sweep itself"},
+           {"run.seed=1 run.seed=2\n", "run.seed given twice"},
+           {"light.diameter\n", "expected KEY=VALUE"},
+           {"# only a comment\n", "no parameter set"},
+           {"run.seed=4\n", "run.seed is also in --sets"}}) {
+    std::ofstream(design) << text;
+    const Result r = run_drumseg(dir, "sweep --emit-jobs --vary run.seed=1,2 --sets " + design.string() + " --out " +
+                                          (dir / "sw").string());
+    EXPECT_EQ(r.code, 2) << text;
+    EXPECT_EQ(lines(r.err).size(), 1u) << text << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << text << ": " << r.err;
+  }
+  const Result missing = run_drumseg(dir, "sweep --emit-jobs --sets " + (dir / "none.txt").string() + " --out " +
+                                              (dir / "sw").string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("cannot read the file"), std::string::npos) << missing.err;
+}
+
 TEST(SweepCli, BadInputIsOneLine) {
   TempDir dir;
   for (const std::string args : {"--Phi 1.5", "--mu -1", "--jobs 0", "--Phi 0.3:0.2:0.1", "--vary light.diameter",
-                                 "--vary no.such=1", "--vary contact.friction=0.1,0.2", "--vary contact.restitution=0.9,1.5",
+                                 "--vary no.such=1", "--vary contact.wall_friction=0.1,0.2", "--vary contact.restitution=0.9,1.5",
                                  "--vary run.seed=1 --vary run.seed=2"}) {
     const Result r = run_drumseg(dir, "sweep --emit-jobs --out " + (dir / "sw").string() + " " + args);
     EXPECT_EQ(r.code, 2) << args;
