@@ -61,7 +61,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS program_options iostreams)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)
-# ISA-L's igzip inflates gzip dumps 2-3x faster than zlib (analysis/line_reader).
+# ISA-L's igzip inflates gzip dumps 2-3x faster than zlib (io/line_reader).
 find_path(ISAL_INCLUDE_DIR isa-l/igzip_lib.h REQUIRED)
 find_library(ISAL_LIBRARY isal REQUIRED)
 add_library(isal INTERFACE IMPORTED)
@@ -90,7 +90,10 @@ target_compile_definitions(drumseg_hdf5 INTERFACE ${HDF5_DEFINITIONS})
 
 add_subdirectory(theory)
 add_subdirectory(sim)
+add_subdirectory(options)
+add_subdirectory(io)
 add_subdirectory(analysis)
+add_subdirectory(schema)
 
 
 add_subdirectory(plots)

@@ -1,19 +1,10 @@
-# drumseg::analysis — readers for drumseg HDF5 trajectories and LAMMPS /
-# LIGGGHTS text dumps (plain or gzip), streaming one frame at a time, and
-# pure measures on the frames: mass centres, local flow rates Q_z,j and Q̄
-# (frame and stroboscopic estimates), wall-force maps, segregation indices,
-# measured filling, the order of the bed (layering across the gap, q6
-# crystalline fraction) and its lateral segregation, and the pattern
-# classifier.
-find_package(Threads REQUIRED)  # line_reader: decompression in its own thread
+# drumseg::analysis — pure measures on the frames io/ reads: mass centres,
+# local flow rates Q_z,j and Q̄ (frame and stroboscopic estimates, the
+# in-situ records' estimates), wall-force maps and drives, segregation
+# indices, measured filling, the order of the bed (layering across the gap,
+# q6 crystalline fraction) and its lateral segregation, the pattern
+# classifier and analyze(), which runs them over one file.
 add_library(drumseg_analysis
-  drum_description.cpp
-  hdf5_reader.cpp
-  line_reader.cpp
-  dump_reader.cpp
-  frame_check.cpp
-  open_trajectory.cpp
-  run_metadata.cpp
   in_situ.cpp
   bed_measures.cpp
   flow_rate.cpp
@@ -32,12 +23,8 @@ add_library(drumseg_analysis
   wall_slip.cpp
   classify.cpp
   ensemble.cpp
-  recorded_frames.cpp
   analyze.cpp
-  json_fields.cpp
   run_record.cpp
-  options.cpp
-  option_table.cpp
   steady_state.cpp
   theory_comparison.cpp
   zero_crossings.cpp
@@ -46,5 +33,5 @@ add_library(drumseg_analysis
 add_library(drumseg::analysis ALIAS drumseg_analysis)
 target_include_directories(drumseg_analysis PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumseg_analysis
-  PUBLIC drumseg::theory drumseg::sim_data drumseg_hdf5 nlohmann_json::nlohmann_json Boost::program_options
-  PRIVATE isal Threads::Threads drumseg_options)
+  PUBLIC drumseg::io drumseg::options drumseg::theory drumseg::sim_data
+  PRIVATE drumseg_hdf5 drumseg_options)

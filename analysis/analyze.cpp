@@ -7,8 +7,7 @@
 #include <stdexcept>
 
 #include "flow_units.h"
-#include "json_fields.h"
-#include "recorded_frames.h"
+#include "io/recorded_frames.h"
 #include "theory/geometry.h"
 #include "theory/paper_parameters.h"
 #include "theory/wall_drive.h"
@@ -37,18 +36,18 @@ const char* AnalysisResult::flow_source(FlowEstimator e) const {
   return "frames";
 }
 
-AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMetadata& run, const AnalysisOptions& o,
+AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const io::RunMetadata& run, const AnalysisOptions& o,
                        const ClassifierThresholds& thresholds, const FrameObserver& observer) {
   validate(thresholds);
   if (o.blocks < 2) throw std::invalid_argument("blocks = " + std::to_string(o.blocks) + " must be >= 2");
-  const GrainTable& grains = src.grains();
-  const DrumDescription& drum = src.drum();
+  const io::GrainTable& grains = src.grains();
+  const io::DrumDescription& drum = src.drum();
   AnalysisResult r;
   r.path = src.path();
   r.format = run.format;
   r.grains = static_cast<long>(grains.size());
-  r.heavy = static_cast<long>(grains.count(kHeavy));
-  r.light = static_cast<long>(grains.count(kLight));
+  r.heavy = static_cast<long>(grains.count(sim::kHeavy));
+  r.light = static_cast<long>(grains.count(sim::kLight));
   if (r.heavy == 0 || r.light == 0)  // every index would be 0 and the label "mixed"
     throw std::invalid_argument(r.path + ": the bed has " + std::to_string(r.heavy) + " heavy and " +
                                 std::to_string(r.light) +
@@ -69,7 +68,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   r.t_from = o.t_from;
   r.t_to = o.t_to;
   if (std::isnan(r.t_from) || std::isnan(r.t_to)) {
-    const TimeRange range = src.time_range();
+    const io::TimeRange range = src.time_range();
     r.t_first = range.first;
     r.t_last = range.last;
     if (std::isnan(r.t_from)) {
@@ -99,7 +98,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
   FlowFieldAverage field(grains.heavy(), drum.radius, drum.frequency, kFlowFieldCell, o.strobe);
   PeriodMeanFlowRate period_mean(regions, drum.frequency);
-  Frame fr;
+  io::Frame fr;
   std::vector<double> q, q_drum, counts, counts_drum;
   double sum_c[4] = {0, 0, 0, 0};
   double sum_ix[4] = {0, 0, 0, 0};
@@ -192,7 +191,7 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   if (walls) {
     WallForceMap map = make_wall_force_map(o.theta_bins, o.phase_bins, drum.frequency);
     WallDriveRecord record(o.phase_bins, run.drive_block_time, drum.g);
-    WallContactBlock block;
+    io::WallContactBlock block;
     while (walls->next(block)) {
       accumulate_wall_contacts(map, block, r.t_from, r.t_to, grains.mass, drum.g);
       record.add(block, r.t_from, r.t_to, grains.mass);
@@ -244,9 +243,9 @@ AnalysisResult analyze(FrameSource& src, WallContactSource* walls, const RunMeta
   return r;
 }
 
-AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls, const RunMetadata& run,
+AnalysisResult analyze_frames(const FrameOpener& open, io::WallContactSource* walls, const io::RunMetadata& run,
                               const AnalysisOptions& options, const ClassifierThresholds& thresholds,
-                              const FrameObserver& observer, WarningSink warn) {
+                              const FrameObserver& observer, io::WarningSink warn) {
   AnalysisOptions o = options;
   // One pass when nothing needs the frames before the analysis: a given
   // window, or no detector and no frames to keep (analyze() then takes the
@@ -255,10 +254,10 @@ AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls,
   if ((!std::isnan(o.t_from) && !std::isnan(o.t_to)) || (!detector && o.frame_memory_bytes == 0))
     return analyze(*open(warn), walls, run, o, thresholds, observer);
   auto first_pass = open(warn);
-  const GrainTable& grains = first_pass->grains();
-  RecordedFrames kept(*first_pass, o.frame_memory_bytes);
+  const io::GrainTable& grains = first_pass->grains();
+  io::RecordedFrames kept(*first_pass, o.frame_memory_bytes);
   std::vector<double> t, zh, zl;
-  Frame fr;
+  io::Frame fr;
   while (first_pass->next(fr)) {
     const MassCentres c = mass_centres(grains.species, fr.x, fr.z);
     t.push_back(fr.time);
@@ -296,25 +295,25 @@ AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls,
     }
     if (std::isnan(o.t_to)) o.t_to = t.back();
   }
-  std::unique_ptr<FrameSource> again;
+  std::unique_ptr<io::FrameSource> again;
   if (!kept.complete()) again = open([](const std::string&) {});  // its warnings came with the first pass
-  AnalysisResult r = analyze(again ? *again : static_cast<FrameSource&>(kept), walls, run, o, thresholds, observer);
+  AnalysisResult r = analyze(again ? *again : static_cast<io::FrameSource&>(kept), walls, run, o, thresholds, observer);
   if (!t.empty()) r.window_source = source;
   r.steady = steady;
   r.steady_window = window;
   return r;
 }
 
-AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,
-                            const ClassifierThresholds& thresholds, const FrameObserver& observer, WarningSink warn,
+AnalysisResult analyze_file(const std::string& path, const io::DumpOptions& dump, const AnalysisOptions& options,
+                            const ClassifierThresholds& thresholds, const FrameObserver& observer, io::WarningSink warn,
                             bool use_wall_contacts) {
   AnalysisOptions o = options;
   // A drumseg file's frames are read again faster (4e7 grain-frames/s) than
   // a copy of them is paged in: only a dump's (parsed text) are kept.
-  if (detect_format(path) == FileFormat::drumseg_hdf5) o.frame_memory_bytes = 0;
-  auto walls = use_wall_contacts ? open_wall_contacts(path) : nullptr;
-  const FrameOpener open = [&](WarningSink w) { return open_frames(path, dump, std::move(w)); };
-  return analyze_frames(open, walls.get(), read_run_metadata(path), o, thresholds, observer, std::move(warn));
+  if (io::detect_format(path) == io::FileFormat::drumseg_hdf5) o.frame_memory_bytes = 0;
+  auto walls = use_wall_contacts ? io::open_wall_contacts(path) : nullptr;
+  const FrameOpener open = [&](io::WarningSink w) { return io::open_frames(path, dump, std::move(w)); };
+  return analyze_frames(open, walls.get(), io::read_run_metadata(path), o, thresholds, observer, std::move(warn));
 }
 
 const WallDriveMeasure* used_wall_drive(const AnalysisResult& r) {
@@ -382,77 +381,6 @@ RunRecord AnalysisResult::record() const {
     s.drive_models = d;
   }
   return s;
-}
-
-nlohmann::ordered_json to_json(const AnalysisResult& r) {
-  nlohmann::ordered_json j = r.record();
-  j["steady_state"] = {{"found", r.steady.found},
-                       {"time", r.steady.found ? json_number(r.steady.time) : nullptr},
-                       {"detector_window_s", json_number(r.steady_window)},
-                       {"worst_drift", r.steady.found ? json_number(r.steady.drift) : nullptr}};
-  j["thresholds"] = r.thresholds;
-  if (r.wall_map) {
-    j["wall_map"] = {{"source", r.wall_map_source},
-                     {"rows", r.wall_map->rows},
-                     {"samples", r.wall_map->samples},
-                     {"periods", r.wall_map->periods()},
-                     {"theta_bins", r.wall_map->theta_bins},
-                     {"phase_bins", r.wall_map->phase_bins}};
-  }
-  if (r.load_drive) {
-    const WallLoadDrive& d = *r.load_drive;
-    nlohmann::ordered_json crossings_phi = nlohmann::ordered_json::array(), crossings_Phi = nlohmann::ordered_json::array();
-    for (const double c : d.zero_crossings) {
-      crossings_phi.push_back(json_number(c));
-      crossings_Phi.push_back(json_number(theory::filling_fraction(c)));
-    }
-    j["wall_drive"]["measured_load"] = {
-        {"phi", json_number(d.phi)}, {"mu", json_number(d.mu)}, {"lift_over_mg", json_number(d.terms.lift)},
-        {"push_over_mg", json_number(d.terms.push)}, {"gravity_over_mg", json_number(d.terms.gravity)},
-        {"total_over_mg", json_number(d.terms.total())},
-        {"eq4_total_over_mg", json_number(theory::mean_tangential_drive_over_mg(d.phi, d.mu, std::max(r.drum.gamma, 1e-12)))},
-        {"zero_crossings_phi", crossings_phi}, {"zero_crossings_Phi", crossings_Phi},
-        {"whole_period", {{"lift_over_mg", json_number(d.whole_period.lift)},
-                          {"push_over_mg", json_number(d.whole_period.push)},
-                          {"gravity_over_mg", json_number(d.whole_period.gravity)},
-                          {"total_over_mg", json_number(d.whole_period.total())}}}};
-  }
-  if (r.wall_slip) {
-    const WallSlip& w = *r.wall_slip;
-    const auto part = [](const WallSlipPart& p) {
-      return nlohmann::ordered_json{{"sliding_share", json_number(p.sliding)}, {"slip_m_s", json_number(p.slip)},
-                                    {"contacts", json_number(p.contacts)}};
-    };
-    j["wall_drive"]["slip"] = {{"phi", json_number(w.phi)},
-                               {"mu", json_number(w.mu)},
-                               {"slip_weighted_over_mg", json_number(w.drive_over_mg)},
-                               {"lower_wall_rise", part(w.lower_rise)},
-                               {"lower_wall_descent", part(w.lower_descent)},
-                               {"upper_wall_rise", part(w.upper_rise)},
-                               {"upper_wall_descent", part(w.upper_descent)}};
-  }
-  j["flow_field"] = flow_field_json(r.flow_field);
-  // The other measure of the drive per wall grain, when the file has both, as a check.
-  const WallDriveMeasure* other = nullptr;
-  if (r.drive_in_situ && r.drive_used != DriveSource::in_situ) other = &*r.drive_in_situ;
-  if (r.drive_record && r.drive_used != DriveSource::wall_contacts) other = &*r.drive_record;
-  if (other) {
-    j["wall_drive_per_grain_check"] = *other;
-    j["wall_drive_per_grain_check"]["verdict"] = to_string(wall_drive_verdict(*other, r.thresholds.significance));
-  }
-  return j;
-}
-
-nlohmann::ordered_json classification_json(const AnalysisResult& r) {
-  const nlohmann::ordered_json full = to_json(r);
-  nlohmann::ordered_json j;
-  for (const char* key : {"file", "filling", "pattern", "structure", "roll_sense", "reason", "Qbar", "Qbar_std_error", "Qbar_estimator", "Qbar_source",
-                          "Qbar_claim", "Qbar_block_time_s", "Qbar_effective_samples", "Qbar_volume_flux",
-                          "Qbar_volume_flux_std_error", "Qbar_box_mean", "Qbar_box_mean_std_error", "convection",
-                          "column_speed_m_s", "indices", "bed_structure", "theory", "measured_direction", "verdict", "flow", "flow_field",
-                          "time_s", "wall_drive_per_grain", "wall_drive"})
-    if (full.contains(key)) j[key] = full.at(key);
-  return j;
 }
 
 }  // namespace drumseg::analysis

@@ -41,7 +41,6 @@
 #include <functional>
 #include <limits>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,11 +50,11 @@
 #include "classify.h"
 #include "flow_field.h"
 #include "flow_rate.h"
-#include "frame.h"
+#include "io/frame.h"
 #include "in_situ.h"
-#include "open_trajectory.h"
+#include "io/open_trajectory.h"
 #include "period_mean.h"
-#include "run_metadata.h"
+#include "io/run_metadata.h"
 #include "run_record.h"
 #include "segregation.h"
 #include "wall_slip.h"
@@ -107,7 +106,7 @@ struct AnalysisOptions {
 
 // What the observer sees of each frame.
 struct FrameMeasures {
-  const Frame& frame;
+  const io::Frame& frame;
   const MassCentres& centres;
   const std::vector<double>& q;  // Q_z,j of this frame, eulerian-lab (the paper's Eq. 6)
   const SegregationIndices& indices;
@@ -121,7 +120,7 @@ enum class DriveSource { none, in_situ, wall_contacts };
 
 struct AnalysisResult {
   std::string path;
-  FileFormat format = FileFormat::lammps_dump;
+  io::FileFormat format = io::FileFormat::lammps_dump;
   long grains = 0, heavy = 0, light = 0;
   long frames = 0, window_frames = 0;
   double t_first = 0, t_last = 0, t_from = 0, t_to = 0;
@@ -180,7 +179,7 @@ struct AnalysisResult {
 // file says about it (run_metadata.h; RunMetadata{} for a dump). Throws
 // std::invalid_argument for bad options (naming them), an empty window or a
 // bed of one species; reader errors propagate.
-AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const RunMetadata& run,
+AnalysisResult analyze(io::FrameSource& frames, io::WallContactSource* walls, const io::RunMetadata& run,
                        const AnalysisOptions& options, const ClassifierThresholds& thresholds = {},
                        const FrameObserver& observer = {});
 
@@ -194,41 +193,24 @@ AnalysisResult analyze(FrameSource& frames, WallContactSource* walls, const RunM
 // is read once when its frames fit in options.frame_memory_bytes
 // (analyze_frames). use_wall_contacts = false skips the raw wall-contact
 // rows (classify).
-AnalysisResult analyze_file(const std::string& path, const DumpOptions& dump, const AnalysisOptions& options,
+AnalysisResult analyze_file(const std::string& path, const io::DumpOptions& dump, const AnalysisOptions& options,
                             const ClassifierThresholds& thresholds = {}, const FrameObserver& observer = {},
-                            WarningSink warn = stderr_warnings(), bool use_wall_contacts = true);
+                            io::WarningSink warn = io::stderr_warnings(), bool use_wall_contacts = true);
 
 // The frames of one file from their start, each call a new source whose
 // reader warnings go to the sink.
-using FrameOpener = std::function<std::unique_ptr<FrameSource>(WarningSink)>;
+using FrameOpener = std::function<std::unique_ptr<io::FrameSource>(io::WarningSink)>;
 
 // analyze_file's window and passes on frames from `open`: opened once when
 // options give the window [t_from, t_to], or need no detector and keep no
 // frames (frame_memory_bytes 0); else read once for the time range and the
 // detector, then analysed from memory (options.frame_memory_bytes), or
 // opened a second time (its warnings dropped) when they did not fit.
-AnalysisResult analyze_frames(const FrameOpener& open, WallContactSource* walls, const RunMetadata& run,
+AnalysisResult analyze_frames(const FrameOpener& open, io::WallContactSource* walls, const io::RunMetadata& run,
                               const AnalysisOptions& options, const ClassifierThresholds& thresholds = {},
-                              const FrameObserver& observer = {}, WarningSink warn = stderr_warnings());
+                              const FrameObserver& observer = {}, io::WarningSink warn = io::stderr_warnings());
 
 // The measured drive per wall grain analyze chose, or nullptr.
 const WallDriveMeasure* used_wall_drive(const AnalysisResult& r);
-
-// summary.json content: record() (json_fields.h) and steady_state {found,
-// time, detector_window_s, worst_drift}, thresholds, wall_map {source,
-// rows, samples, periods, theta_bins, phase_bins} and, when the file has
-// both measures of the drive per wall grain, the one not used as
-// wall_drive_per_grain_check.
-nlohmann::ordered_json to_json(const AnalysisResult& r);
-
-// The object `drumseg classify --json` prints for one file: the label and its
-// deciding numbers, as summary.json names them (file, filling, pattern, reason,
-// Qbar, Qbar_std_error, Qbar_estimator, Qbar_source, Qbar_claim,
-// Qbar_block_time_s, Qbar_effective_samples, Qbar_volume_flux, Qbar_box_mean
-// (each with _std_error), convection, column_speed_m_s,
-// indices, bed_structure, theory, measured_direction, verdict, flow,
-// flow_field, time_s and, when measured, wall_drive_per_grain and
-// wall_drive {measured_load, slip}).
-nlohmann::ordered_json classification_json(const AnalysisResult& r);
 
 }  // namespace drumseg::analysis

@@ -23,7 +23,7 @@ MassCentres mass_centres(const std::vector<int>& species, const std::vector<doub
   double sx[2] = {0, 0}, sz[2] = {0, 0};
   long n[2] = {0, 0};
   for (size_t i = 0; i < species.size(); ++i) {
-    const int s = species[i] == sim::kHeavy ? sim::kHeavy : sim::kLight;  // [kLight], [kHeavy]
+    const int s = species[i] == sim::kHeavy ? sim::kHeavy : sim::kLight;  // [sim::kLight], [sim::kHeavy]
     sx[s] += x[i];
     sz[s] += z[i];
     ++n[s];

@@ -34,7 +34,7 @@ double lateral_segregation_index(const std::vector<int>& species, const std::vec
   double sum[2] = {0, 0};
   long n[2] = {0, 0};
   for (size_t i = 0; i < x.size(); ++i) {
-    const int s = species[i] == kHeavy ? 1 : 0;
+    const int s = species[i] == sim::kHeavy ? 1 : 0;
     sum[s] += x[i];
     ++n[s];
   }
@@ -55,7 +55,7 @@ BedStructureAverage::BedStructureAverage(const BedStructureOptions& options, dou
   validate(options);
 }
 
-void BedStructureAverage::add(const Frame& fr, const GrainTable& grains) {
+void BedStructureAverage::add(const io::Frame& fr, const io::GrainTable& grains) {
   time_.push_back(fr.time);
   contrast_.push_back(gap_layering_contrast(fr.y, thickness_, options_.layering));
   lateral_.push_back(lateral_segregation_index(grains.species, fr.x, radius_));

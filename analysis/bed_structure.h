@@ -21,7 +21,7 @@
 
 #include "blocking.h"
 #include "bond_order.h"
-#include "frame.h"
+#include "io/frame.h"
 #include "gap_layering.h"
 
 namespace drumseg::analysis {
@@ -50,7 +50,7 @@ class BedStructureAverage {
   // Throws std::invalid_argument for bad options.
   BedStructureAverage(const BedStructureOptions& options, double drum_radius, double thickness, double t_to);
   // One frame of the window, in time order.
-  void add(const Frame& frame, const GrainTable& grains);
+  void add(const io::Frame& frame, const io::GrainTable& grains);
   // The window means and errors: min_blocks as blocking.h's, frames_per_cycle
   // the base block of the series of every frame (1 when unknown).
   BedStructure result(int min_blocks, int frames_per_cycle) const;

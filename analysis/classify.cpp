@@ -4,18 +4,19 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "options.h"
+#include "options/option_table.h"
 
 namespace drumseg::analysis {
 
+const ThresholdLimit& threshold_limit(const std::string& key) {
+  for (const ThresholdLimit& l : kThresholdLimits)
+    if (key == l.key) return l;
+  throw std::logic_error("no classifier threshold '" + key + "'");
+}
+
 void validate(const ClassifierThresholds& t) {
-  const OptionTable& table = classifier_table();
-  check_value(table, "vertical-threshold", t.vertical);
-  check_value(table, "radial-threshold", t.radial);
-  check_value(table, "eyes-threshold", t.eyes);
-  check_value(table, "significance", t.significance);
-  check_value(table, "min-column-speed", t.min_column_speed);
-  check_value(table, "min-qbar", t.min_qbar);
+  for (const ThresholdLimit& l : kThresholdLimits)
+    options::check_value(options::real(l.key, l.lo, l.hi, "", ""), t.*l.value);
 }
 
 Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, const ClassifierThresholds& t) {

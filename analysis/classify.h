@@ -40,8 +40,26 @@ struct ClassifierThresholds {
   double min_qbar = 0.0;             // [s^-1]
 };
 
-// Throws OptionError (a std::invalid_argument) naming a threshold out of the
-// range of its option (classifier_table(), options.h).
+// Each threshold's key (as an option and INI key) and allowed range [lo, hi]:
+// validate() and the option table (schema/analysis_options.h) read these.
+struct ThresholdLimit {
+  const char* key;
+  double ClassifierThresholds::*value;
+  double lo, hi;
+};
+inline constexpr ThresholdLimit kThresholdLimits[] = {
+    {"vertical-threshold", &ClassifierThresholds::vertical, 0, 1},
+    {"radial-threshold", &ClassifierThresholds::radial, 0, 1},
+    {"eyes-threshold", &ClassifierThresholds::eyes, 0, 1},
+    {"significance", &ClassifierThresholds::significance, 0, 1e6},
+    {"min-column-speed", &ClassifierThresholds::min_column_speed, 0, 1e3},
+    {"min-qbar", &ClassifierThresholds::min_qbar, 0, 1e9},
+};
+// The limit of `key`; std::logic_error when there is none.
+const ThresholdLimit& threshold_limit(const std::string& key);
+
+// Throws options::OptionError (a std::invalid_argument) naming a threshold
+// out of its range.
 void validate(const ClassifierThresholds& t);
 
 // The flow evidence the classifier uses.

@@ -20,7 +20,7 @@ FlowFieldAverage::FlowFieldAverage(std::vector<bool> heavy, double drum_radius, 
     for (auto* v : {&sum_ux_[s], &sum_uz_[s], &count_[s]}) v->assign(static_cast<size_t>(n_) * n_, 0.0);
 }
 
-void FlowFieldAverage::add(const Frame& fr) {
+void FlowFieldAverage::add(const io::Frame& fr) {
   const size_t n = fr.size();
   if (n != heavy_.size()) throw std::invalid_argument("flow field: a frame of another grain count");
   if (const Kept* a = stroboscopic_partner(kept_, fr.time, fr.phase, frequency_, options_)) {

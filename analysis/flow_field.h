@@ -42,7 +42,7 @@
 #include <string>
 #include <vector>
 
-#include "frame.h"
+#include "io/frame.h"
 #include "significance.h"
 #include "stroboscopic.h"
 
@@ -90,7 +90,7 @@ class FlowFieldAverage {
                    const StroboscopicOptions& options = {});
   // Uses the frame's time, phase and drum-frame x, z. Throws
   // std::invalid_argument for a frame of another grain count.
-  void add(const Frame& frame);
+  void add(const io::Frame& frame);
   // k: the significance threshold in standard errors; min_blocks: the
   // blocking scan's.
   FlowField result(double k, int min_blocks) const;

@@ -61,7 +61,7 @@ long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const 
   return box_rates(r, x, y, z, 0.0, vz, q, counts);
 }
 
-long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& fr, std::vector<double>& q,
+long local_flow_rates(const FlowRegions& r, FlowEstimator e, const io::Frame& fr, std::vector<double>& q,
                       std::vector<double>* counts) {
   if (e == FlowEstimator::transport || e == FlowEstimator::period_mean_eulerian)
     throw std::invalid_argument(std::string("local_flow_rates: ") + to_string(e) + " has no per-frame flow rates");
@@ -171,7 +171,7 @@ StroboscopicFlowRate::StroboscopicFlowRate(const FlowRegions& regions, double fr
   validate_stroboscopic(frequency, options, "StroboscopicFlowRate");
 }
 
-void StroboscopicFlowRate::add(const Frame& fr) {
+void StroboscopicFlowRate::add(const io::Frame& fr) {
   const size_t n = fr.size();
   const Kept* partner = stroboscopic_partner(kept_, fr.time, fr.phase, frequency_, options_);
   if (partner && partner->z.size() == n) {

@@ -57,7 +57,7 @@
 #include <vector>
 
 #include "blocking.h"
-#include "frame.h"
+#include "io/frame.h"
 #include "stroboscopic.h"
 #include "sim/trajectory_layout.h"
 #include "theory/paper_parameters.h"
@@ -103,7 +103,7 @@ long local_flow_rates(const FlowRegions& r, const std::vector<double>& x, const 
 
 // Q_z,j of an Eulerian estimator (eulerian_lab or eulerian_drum; transport
 // and period_mean_eulerian, which have none per frame, throw std::invalid_argument) of one frame, as above.
-long local_flow_rates(const FlowRegions& r, FlowEstimator e, const Frame& frame, std::vector<double>& q,
+long local_flow_rates(const FlowRegions& r, FlowEstimator e, const io::Frame& frame, std::vector<double>& q,
                       std::vector<double>* counts = nullptr);
 
 // Standard error of the mean of `series` from `blocks` contiguous blocks of
@@ -176,7 +176,7 @@ class StroboscopicFlowRate {
  public:
   StroboscopicFlowRate(const FlowRegions& regions, double frequency, const StroboscopicOptions& options = {});
   // Uses the frame's time, phase and drum-frame x, y, z.
-  void add(const Frame& frame);
+  void add(const io::Frame& frame);
   FlowRateEstimate result(int min_blocks) const;
 
  private:

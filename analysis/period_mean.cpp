@@ -24,7 +24,7 @@ PeriodMeanFlowRate::PeriodMeanFlowRate(const FlowRegions& regions, double freque
   if (!(frequency > 0)) throw std::invalid_argument("PeriodMeanFlowRate: frequency must be > 0");
 }
 
-void PeriodMeanFlowRate::add(const Frame& fr, double lab_total, double drum_total) {
+void PeriodMeanFlowRate::add(const io::Frame& fr, double lab_total, double drum_total) {
   if (!unavailable_.empty()) return;
   const size_t n = fr.size();
   if (frames_ == 0) {

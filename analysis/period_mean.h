@@ -26,7 +26,7 @@
 #include <vector>
 
 #include "flow_rate.h"
-#include "frame.h"
+#include "io/frame.h"
 
 namespace drumseg::analysis {
 
@@ -54,7 +54,7 @@ class PeriodMeanFlowRate {
   PeriodMeanFlowRate(const FlowRegions& regions, double frequency);
   // Uses the frame's time and drum-frame x, y, z; lab_total and drum_total
   // are its Eulerian sum_j Q_z,j (for the paired differences).
-  void add(const Frame& frame, double lab_total, double drum_total);
+  void add(const io::Frame& frame, double lab_total, double drum_total);
   PeriodMeanEstimate result(int min_blocks) const;
 
  private:

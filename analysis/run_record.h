@@ -30,7 +30,7 @@
 #include "bed_structure.h"
 #include "classify.h"
 #include "flow_rate.h"
-#include "open_trajectory.h"
+#include "io/open_trajectory.h"
 #include "segregation.h"
 #include "theory_comparison.h"
 #include "time_window.h"
@@ -83,7 +83,7 @@ struct WallFrictionProfile {
 
 struct RunRecord {
   std::string path;
-  FileFormat format = FileFormat::drumseg_hdf5;
+  io::FileFormat format = io::FileFormat::drumseg_hdf5;
   long grains = 0, heavy = 0, light = 0, frames = 0, window_frames = 0;
   TimeWindow time;
   Filling filling;

@@ -23,7 +23,7 @@ SegregationIndices segregation_indices(const std::vector<int>& species, const st
   double zs[2] = {0, 0};
   long count[2] = {0, 0};
   for (size_t i = 0; i < n; ++i) {
-    const int s = species[i] == sim::kHeavy ? sim::kHeavy : sim::kLight;  // [kLight], [kHeavy]
+    const int s = species[i] == sim::kHeavy ? sim::kHeavy : sim::kLight;  // [sim::kLight], [sim::kHeavy]
     sx += x[i];
     sz += z[i];
     szz += z[i] * z[i];
@@ -43,7 +43,7 @@ SegregationIndices segregation_indices(const std::vector<int>& species, const st
   // Heavy and total counts in: axis column, left lobe, right lobe.
   long heavy_in[3] = {0, 0, 0}, all_in[3] = {0, 0, 0};
   for (size_t i = 0; i < n; ++i) {
-    const int s = species[i] == sim::kHeavy ? sim::kHeavy : sim::kLight;  // [kLight], [kHeavy]
+    const int s = species[i] == sim::kHeavy ? sim::kHeavy : sim::kLight;  // [sim::kLight], [sim::kHeavy]
     const double dx = x[i] - xc, dz = z[i] - zc;
     r2[s] += dx * dx + dz * dz;
     const double ax = std::abs(x[i]);

@@ -38,15 +38,15 @@ Verdict verdict_from_string(const std::string& text) {
                               "no convection measured, theory predicts no drive, n/a (no measured filling)");
 }
 
-Densities densities_of(const GrainTable& grains, const RunMetadata& run) {
-  if (run.format == FileFormat::drumseg_hdf5) return {run.heavy_density, run.light_density, "file config"};
+Densities densities_of(const io::GrainTable& grains, const io::RunMetadata& run) {
+  if (run.format == io::FileFormat::drumseg_hdf5) return {run.heavy_density, run.light_density, "file config"};
   double vol[2] = {0, 0}, mass[2] = {0, 0};
   bool masses = true;
   for (size_t k = 0; k < grains.size(); ++k) {
     const double r3 = grains.radius[k] * grains.radius[k] * grains.radius[k];
     if (!std::isfinite(grains.mass[k])) masses = false;
-    vol[grains.species[k] == kHeavy] += 4.0 / 3.0 * std::numbers::pi * r3;
-    mass[grains.species[k] == kHeavy] += grains.mass[k];
+    vol[grains.species[k] == sim::kHeavy] += 4.0 / 3.0 * std::numbers::pi * r3;
+    mass[grains.species[k] == sim::kHeavy] += grains.mass[k];
   }
   if (masses && vol[0] > 0 && vol[1] > 0) return {mass[1] / vol[1], mass[0] / vol[0], "dump mass and radius columns"};
   return {theory::kSteelDensity, theory::kGlassDensity, "assumed steel/glass (the dump has no mass column)"};

@@ -31,8 +31,8 @@
 #include <optional>
 #include <string>
 
-#include "frame.h"
-#include "run_metadata.h"
+#include "io/frame.h"
+#include "io/run_metadata.h"
 #include "significance.h"
 #include "theory/wall_drive.h"
 
@@ -56,7 +56,7 @@ struct Densities {
   double heavy = 0, light = 0;  // [kg/m^3]
   std::string source;           // "file config", "dump mass and radius columns" or "assumed steel/glass (...)"
 };
-Densities densities_of(const GrainTable& grains, const RunMetadata& run);
+Densities densities_of(const io::GrainTable& grains, const io::RunMetadata& run);
 
 struct DrumParameters {
   double mu = 0, gamma = 0, frequency = 0, g = 9.8;

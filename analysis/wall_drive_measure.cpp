@@ -89,7 +89,7 @@ void WallDriveRecord::flush(const std::vector<double>& mass) {
   pending_ = false;
 }
 
-void WallDriveRecord::add(const WallContactBlock& rows, double t_from, double t_to, const std::vector<double>& mass) {
+void WallDriveRecord::add(const io::WallContactBlock& rows, double t_from, double t_to, const std::vector<double>& mass) {
   for (size_t r = 0; r < rows.size(); ++r) {
     const double t = rows.time[r];
     if (!(t >= t_from && t <= t_to)) continue;

@@ -44,22 +44,15 @@
 #include <string>
 #include <vector>
 
-#include "frame.h"
+#include "io/frame.h"
+#include "io/in_situ_records.h"
 #include "significance.h"
 #include "sim/observables.h"
 #include "theory/wall_drive.h"
 
 namespace drumseg::analysis {
 
-// Blocks of wall-drive sums (sim/observables.h), from a file's in-situ
-// accumulator or its wall-contact record.
-struct WallDriveSeries {
-  int phase_bins = 0;
-  double block_time = 0.0;  // [s]
-  double g = 9.8;           // [m/s^2] of the weights
-  std::string source;       // "in-situ" or "wall contacts"
-  std::vector<sim::WallDriveBlock> blocks;
-};
+using io::WallDriveSeries;
 
 // Turns a wall-contact record (rows in time order, rows of one sampled step
 // sharing its time) into blocks: the same accumulator as a run's, fed one
@@ -69,7 +62,7 @@ class WallDriveRecord {
  public:
   WallDriveRecord(int phase_bins, double block_time, double g);
   // mass[grain] [kg]; a grain index outside it throws std::runtime_error.
-  void add(const WallContactBlock& rows, double t_from, double t_to, const std::vector<double>& mass);
+  void add(const io::WallContactBlock& rows, double t_from, double t_to, const std::vector<double>& mass);
   // Adds the last step; completed blocks only (as in situ).
   WallDriveSeries finish(const std::vector<double>& mass);
 

@@ -48,7 +48,7 @@ WallForceMap make_wall_force_map(int theta_bins, int phase_bins, double frequenc
   return m;
 }
 
-void accumulate_wall_contacts(WallForceMap& m, const WallContactBlock& b, double t_from, double t_to,
+void accumulate_wall_contacts(WallForceMap& m, const io::WallContactBlock& b, double t_from, double t_to,
                               const std::vector<double>& mass, double g) {
   if (!(g > 0)) throw std::invalid_argument("accumulate_wall_contacts: g must be > 0");
   m.g = g;

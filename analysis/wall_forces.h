@@ -23,7 +23,7 @@
 
 #include <vector>
 
-#include "frame.h"
+#include "io/frame.h"
 
 namespace drumseg::analysis {
 
@@ -54,7 +54,7 @@ WallForceMap make_wall_force_map(int theta_bins, int phase_bins, double frequenc
 // give the weights (a NaN mass leaves the row out of the drive, not the map).
 // Rows must come in time order (as written); a grain index outside mass
 // throws std::runtime_error.
-void accumulate_wall_contacts(WallForceMap& map, const WallContactBlock& block, double t_from, double t_to,
+void accumulate_wall_contacts(WallForceMap& map, const io::WallContactBlock& block, double t_from, double t_to,
                               const std::vector<double>& mass, double g);
 
 struct WallDrive {

@@ -3,7 +3,7 @@ add_executable(drumseg main.cpp cli.cpp cmd_theory.cpp cmd_simulate.cpp run_supp
                cmd_plot.cpp)
 target_compile_definitions(drumseg PRIVATE DRUMSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(drumseg PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(drumseg PRIVATE drumseg::theory drumseg::sim drumseg::analysis drumseg::plots drumseg::report Boost::program_options
+target_link_libraries(drumseg PRIVATE drumseg::theory drumseg::sim drumseg::analysis drumseg::schema drumseg::plots drumseg::report Boost::program_options
                       nlohmann_json::nlohmann_json drumseg_options)
 
 # drumseg export lammps: the pure part (constants, deck, data file) is a small
@@ -18,5 +18,5 @@ target_link_libraries(drumseg PRIVATE drumseg::lammps_export)
 # side): a library so that its unit tests can link it.
 add_library(drumseg_reproduce_support STATIC shipped_states.cpp job_runner.cpp)
 add_library(drumseg::reproduce_support ALIAS drumseg_reproduce_support)
-target_link_libraries(drumseg_reproduce_support PUBLIC drumseg::sim drumseg::analysis PRIVATE drumseg_options)
+target_link_libraries(drumseg_reproduce_support PUBLIC drumseg::sim drumseg::schema PRIVATE drumseg_options)
 target_link_libraries(drumseg PRIVATE drumseg::reproduce_support)

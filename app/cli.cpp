@@ -47,7 +47,7 @@ Parsed parse_command(const std::vector<std::string>& args,
   } catch (const po::unknown_option& e) {
     throw UsageError("unknown option or config key '" + e.get_option_name() + "'");
   } catch (const po::error& e) {
-    throw UsageError(analysis::error_text(e));
+    throw UsageError(options::error_text(e));
   }
   return parsed;
 }

@@ -1,7 +1,7 @@
 // Shared plumbing of the drumseg subcommands: option parsing from the command
 // line and an INI file (--config), the rules for output files and
 // directories, and the exception type main() turns into a one-line error and
-// exit code 2. Ranges are checked by the option tables (analysis/option_table.h).
+// exit code 2. Ranges are checked by the option tables (options/option_table.h).
 #pragma once
 
 #include <boost/program_options.hpp>
@@ -10,32 +10,32 @@
 #include <string>
 #include <vector>
 
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 
 namespace drumseg::app {
 
 namespace po = boost::program_options;
 
-// Every command's own options are a table (analysis/option_table.h).
-using analysis::check;
-using analysis::check_value;
-using analysis::choice;
-using analysis::describe;
-using analysis::flag;
-using analysis::given;
-using analysis::integer;
-using analysis::numbers;
-using analysis::numbers_value;
-using analysis::open_above;
-using analysis::open_below;
-using analysis::Option;
-using analysis::option_named;
-using analysis::OptionTable;
-using analysis::real;
-using analysis::repeatable;
-using analysis::text;
-using analysis::text_value;
-using analysis::texts;
+// Every command's own options are a table (options/option_table.h).
+using options::check;
+using options::check_value;
+using options::choice;
+using options::describe;
+using options::flag;
+using options::given;
+using options::integer;
+using options::numbers;
+using options::numbers_value;
+using options::open_above;
+using options::open_below;
+using options::Option;
+using options::option_named;
+using options::OptionTable;
+using options::real;
+using options::repeatable;
+using options::text;
+using options::text_value;
+using options::texts;
 
 // Bad input from the user: main() prints "drumseg CMD: error: what()" and exits 2.
 struct UsageError : std::runtime_error {

@@ -25,17 +25,19 @@
 #include <vector>
 
 #include "analysis/analyze.h"
-#include "analysis/open_trajectory.h"
-#include "analysis/options.h"
+#include "schema/summary_json.h"
+#include "io/open_trajectory.h"
+#include "schema/analysis_options.h"
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 
 namespace drumseg::app {
 namespace {
 
 namespace fs = std::filesystem;
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 
 std::ofstream open_csv(const fs::path& path) {
   std::ofstream out(path);

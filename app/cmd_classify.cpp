@@ -25,15 +25,17 @@
 #include <vector>
 
 #include "analysis/analyze.h"
-#include "analysis/open_trajectory.h"
-#include "analysis/options.h"
+#include "schema/summary_json.h"
+#include "io/open_trajectory.h"
+#include "schema/analysis_options.h"
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 
 namespace drumseg::app {
 
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 
 int run_classify(const Args& args) {
   const OptionTable table = {

@@ -20,7 +20,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 #include "run_support.h"
 #include "lammps_export.h"
 #include "sim/checkpoint.h"

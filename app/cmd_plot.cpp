@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/options.h"
+#include "schema/analysis_options.h"
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 #include "plots/animation.h"
 #include "plots/fig10.h"
 #include "plots/fig3b.h"
@@ -71,10 +71,10 @@ int plot_fig8b(const Args& args) {
       text("figure", "fig8b"),
       text("out", "output file"),
       numbers("mu", theory::kMuRange.lo, theory::kMuRange.hi,
-              analysis::numbers_text({theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()}),
+              options::numbers_text({theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()}),
               "friction coefficients, comma list (1 to 6)"),
       open_below(real("gamma", theory::kGammaRange.lo, theory::kGammaRange.hi,
-                      analysis::number_text(theory::TableSpec{}.gamma), "Gamma = A (2 pi f)^2 / g")),
+                      options::number_text(theory::TableSpec{}.gamma), "Gamma = A (2 pi f)^2 / g")),
       flag("force", "overwrite an existing output file"),
   };
   const po::options_description opts = describe("plot fig8b options", table);

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/options.h"
+#include "schema/analysis_options.h"
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 #include "report/write_report.h"
 
 namespace drumseg::app {

@@ -16,10 +16,10 @@
 #include <thread>
 
 #include "analysis/analyze.h"
-#include "analysis/open_trajectory.h"
+#include "io/open_trajectory.h"
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 #include "job_runner.h"
 #include "paper_cases.h"
 #include "report/write_report.h"
@@ -136,10 +136,10 @@ std::optional<Settings> parse_settings(const Args& args) {
       flag("from-scratch", "pour and settle each case instead of continuing a shipped state"),
       flag("full", "the paper's durations from the pour: average from its stable times (30-130 s) over " +
                        std::to_string(analysis::kPaperAveragingPeriods) + " periods"),
-      real("duration", 0.05, 1e5, analysis::number_text(s.duration), "simulated seconds per case (default run)"),
-      real("average-from", 0.0, 1e5, analysis::number_text(s.average_from),
+      real("duration", 0.05, 1e5, options::number_text(s.duration), "simulated seconds per case (default run)"),
+      real("average-from", 0.0, 1e5, options::number_text(s.average_from),
            "start of the in-situ averages [s] (--from-scratch)"),
-      real("mu", theory::kMuRange.lo, theory::kMuRange.hi, analysis::number_text(s.mu), "friction coefficient, grain-grain and grain-wall"),
+      real("mu", theory::kMuRange.lo, theory::kMuRange.hi, options::number_text(s.mu), "friction coefficient, grain-grain and grain-wall"),
       integer("jobs", 1, 64, std::to_string(s.jobs), "cases run side by side (default: the cores, up to 4)"),
       integer("threads", 1, 1024, std::to_string(s.threads), "OpenMP threads per case"),
       flag("force", "rerun every case, overwriting earlier runs"),

@@ -9,7 +9,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 #include "run_support.h"
 #include "sim/trajectory_reader.h"
 

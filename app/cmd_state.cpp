@@ -7,7 +7,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 #include "sim/checkpoint.h"
 #include "sim/trajectory_reader.h"
 #include "sim/trajectory_writer.h"

@@ -27,10 +27,11 @@
 #include <thread>
 
 #include "analysis/analyze.h"
-#include "analysis/open_trajectory.h"
+#include "schema/summary_json.h"
+#include "io/open_trajectory.h"
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 #include "paper_cases.h"
 #include "run_support.h"
 #include "sim/trajectory_reader.h"
@@ -196,7 +197,7 @@ std::optional<SweepOptions> parse_sweep_options(const Args& args) {
   const OptionTable table = {
       text("out,o", "output directory (required)"),
       numbers("Phi", 0.05, 0.99, "0.3:0.98:0.05", "target filling fractions: a,b,c or start:stop:step"),
-      numbers("mu", theory::kMuRange.lo, theory::kMuRange.hi, analysis::numbers_text({theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()}),
+      numbers("mu", theory::kMuRange.lo, theory::kMuRange.hi, options::numbers_text({theory::kPaperFrictions.begin(), theory::kPaperFrictions.end()}),
               "friction coefficients"),
       real("duration", 0.05, 1e5, "4", "simulated seconds per run"),
       real("average-from", 0.0, 1e5, "1", "start of the averages [s], before --duration"),
@@ -378,7 +379,7 @@ nlohmann::ordered_json sweep_row(const SweepRun& r) {
   std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f%s  Qbar %9.3f +- %-8.3f %s\n", case_name(r.phi, r.mu).c_str(),
               a.filling.Phi, r.phi, r.mu, varied_text.c_str(), est.q_bar, est.std_error,
               a.classification.label.c_str());
-  // The run's own fields as summary.json names them (analysis/json_fields.h).
+  // The run's own fields as summary.json names them (schema/json_fields.h).
   const nlohmann::ordered_json summary = analysis::to_json(a);
   nlohmann::ordered_json row = {{"name", r.name}, {"target_Phi", r.phi}, {"settled_Phi", number("fill.measured_Phi")}};
   for (const char* key : {"file", "grains", "time_s", "steady_state", "filling", "mu", "Qbar", "Qbar_std_error",

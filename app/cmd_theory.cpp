@@ -14,7 +14,7 @@
 
 #include "cli.h"
 #include "commands.h"
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 #include "plots/fig8b.h"
 #include "plots/terminal.h"
 #include "theory/buoyancy.h"
@@ -38,7 +38,7 @@ struct TheoryOptions {
 // A number option over a theory range (theory/table.h), its default the
 // table's (the paper's drum and grains).
 Option in_range(const std::string& name, const theory::Range& r, double default_value, const std::string& help) {
-  const Option o = real(name, r.lo, r.hi, analysis::number_text(default_value), help);
+  const Option o = real(name, r.lo, r.hi, options::number_text(default_value), help);
   return r.lo_open ? open_below(o) : o;
 }
 
@@ -48,10 +48,10 @@ OptionTable theory_table() {
   using namespace theory;
   const TableSpec d;
   return {
-      repeatable(numbers("mu", kMuRange.lo, kMuRange.hi, analysis::number_text(d.mu),
+      repeatable(numbers("mu", kMuRange.lo, kMuRange.hi, options::number_text(d.mu),
                          "grain-wall friction coefficient(s); repeat the option or give a comma list; the table uses "
                          "the first, --plot draws all (without --mu: the paper's " +
-                             analysis::numbers_text({kPaperFrictions.begin(), kPaperFrictions.end()}) + ")")),
+                             options::numbers_text({kPaperFrictions.begin(), kPaperFrictions.end()}) + ")")),
       in_range("gamma", kGammaRange, d.gamma, "dimensionless vibration acceleration Gamma = A (2 pi f)^2 / g"),
       numbers("Phi", kPhiRange.lo, kPhiRange.hi, "0:1:0.01", "filling fractions, comma list a,b,c or range start:stop:step"),
       in_range("rho-heavy", kDensityRange, d.rho_heavy, "heavy grain density [kg/m^3]"),

@@ -282,7 +282,7 @@ std::string data_text(const sim::SimConfig& c, const Bed& bed) {
 std::string drum_ini_text(const sim::SimConfig& c, double t0) {
   const double phase = std::fmod(c.omega() * t0, 2.0 * kPi);
   std::ostringstream d;
-  d << "# The drum of the LAMMPS dump (analysis/drum_description.h keys): `drumseg classify --drum drum.ini`.\n";
+  d << "# The drum of the LAMMPS dump (io/drum_description.h keys): `drumseg classify --drum drum.ini`.\n";
   if (t0 != 0.0)
     d << "# The deck continues drumseg's state at t0 = " << number(t0) << " s: its drum is displaced by\n"
       << "# z_vib(t0 + t) - z_vib(t0), i.e. phase0 = 2 pi f t0 and a centre lowered by z_vib(t0).\n";

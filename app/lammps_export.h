@@ -55,7 +55,7 @@ struct Bed {
 // std::invalid_argument for mismatched array sizes or a bad species.
 std::string data_text(const sim::SimConfig& config, const Bed& bed);
 
-// Drum description for `drumseg classify --drum FILE` (analysis/drum_description.h)
+// Drum description for `drumseg classify --drum FILE` (io/drum_description.h)
 // of the deck's dump: radius, thickness, axis y, lab frame, f, Gamma, g; for
 // a deck starting at drumseg's time t0, phase0 = 2 pi f t0 (mod 2 pi) and
 // centre (0, T_c/2, R - z_vib(t0)), since the deck's drum is displaced by

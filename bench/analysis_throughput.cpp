@@ -19,12 +19,13 @@
 #include <string>
 
 #include "analysis/analyze.h"
-#include "analysis/open_trajectory.h"
+#include "io/open_trajectory.h"
 #include "analysis_synthetic.h"
 
 namespace {
 
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }

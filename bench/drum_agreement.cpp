@@ -35,8 +35,8 @@ using namespace drumseg::sim;
 
 namespace {
 
-analysis::Frame drum_frame(const Simulation& sim) {
-  analysis::Frame f;
+io::Frame drum_frame(const Simulation& sim) {
+  io::Frame f;
   f.time = sim.time();
   f.phase = sim.phase();
   f.resize(static_cast<size_t>(sim.size()));

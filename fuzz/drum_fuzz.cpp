@@ -1,17 +1,17 @@
 // libFuzzer harness: a drum-description file (--drum FILE,
-// analysis/drum_description.h). Expected outcomes: a description that passes
+// io/drum_description.h). Expected outcomes: a description that passes
 // validate() and maps a grain at the drum centre to finite drum-frame
 // coordinates, or a std::exception.
 #include <cmath>
 #include <cstdint>
 #include <exception>
 
-#include "analysis/drum_description.h"
+#include "io/drum_description.h"
 #include "fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = drumseg::fuzz::write_scratch("drum.ini", data, size);
-  using namespace drumseg::analysis;
+  using namespace drumseg::io;
   drumseg::fuzz::expect_result_or_error([&] {
     const DrumDescription d = read_drum_file(path);
     validate(d);

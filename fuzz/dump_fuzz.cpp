@@ -12,10 +12,11 @@
 #include <vector>
 
 #include "analysis/analyze.h"
-#include "analysis/dump_reader.h"
+#include "io/dump_reader.h"
 #include "fuzz_input.h"
 
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "analysis/analyze.h"
-#include "analysis/hdf5_reader.h"
+#include "io/hdf5_reader.h"
 #include "analysis/in_situ.h"
 #include "fuzz_input.h"
 #include "sim/trajectory_layout.h"
@@ -134,6 +134,7 @@ void mutate(const std::string& path, FuzzedDataProvider& in) {
 
 void read_all(const std::string& path) {
   using namespace drumseg::analysis;
+  using namespace drumseg::io;
   drumseg::fuzz::expect_result_or_error([&] {
     Hdf5FrameSource src(path, [](const std::string&) {});
     src.time_range();

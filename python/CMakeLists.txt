@@ -16,7 +16,7 @@ endif()
 pybind11_add_module(drumseg_python MODULE NO_EXTRAS module.cpp frames.cpp json_to_python.cpp keyword_options.cpp errors.cpp)
 set_target_properties(drumseg_python PROPERTIES OUTPUT_NAME drumseg
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(drumseg_python PRIVATE drumseg::theory drumseg::analysis drumseg_options)
+target_link_libraries(drumseg_python PRIVATE drumseg::theory drumseg::schema drumseg_options)
 
 set(DRUMSEG_PYTHON_INSTALL_DIR
     "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"

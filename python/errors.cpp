@@ -6,7 +6,7 @@
 #include <ios>
 #include <stdexcept>
 
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 
 namespace drumseg::python {
 
@@ -19,7 +19,7 @@ void register_error_translators() {
     } catch (const py::builtin_exception&) {
       throw;  // pybind11's own (StopIteration, ...), derived from std::runtime_error
     } catch (const boost::program_options::error& e) {
-      PyErr_SetString(PyExc_ValueError, analysis::error_text(e).c_str());
+      PyErr_SetString(PyExc_ValueError, options::error_text(e).c_str());
     } catch (const std::invalid_argument& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     } catch (const std::domain_error& e) {
@@ -55,7 +55,7 @@ void check_readable(const std::string& path) {
   if (!std::ifstream(path)) raise(PyExc_PermissionError, path, ": cannot be opened for reading");
 }
 
-analysis::WarningSink python_warnings() {
+io::WarningSink python_warnings() {
   return [](const std::string& message) {
     py::gil_scoped_acquire gil;
     if (PyErr_WarnEx(PyExc_RuntimeWarning, message.c_str(), 1) < 0) throw py::error_already_set();

@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "analysis/hdf5_reader.h"
+#include "io/hdf5_reader.h"
 
 namespace drumseg::python {
 
@@ -22,6 +22,6 @@ void register_error_translators();
 void check_readable(const std::string& path);
 
 // Reader warnings as Python RuntimeWarnings (takes the GIL).
-analysis::WarningSink python_warnings();
+io::WarningSink python_warnings();
 
 }  // namespace drumseg::python

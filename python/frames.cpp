@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/open_trajectory.h"
-#include "analysis/options.h"
+#include "io/open_trajectory.h"
+#include "schema/analysis_options.h"
 #include "errors.h"
 #include "keyword_options.h"
 
@@ -16,9 +16,9 @@ namespace drumseg::python {
 namespace {
 
 namespace py = pybind11;
-using analysis::Frame;
-using analysis::FrameSource;
-using analysis::GrainTable;
+using io::Frame;
+using io::FrameSource;
+using io::GrainTable;
 
 struct PyFrame {
   std::shared_ptr<const Frame> frame;
@@ -47,19 +47,19 @@ py::array_t<double> columns3(const std::vector<double>& a, const std::vector<dou
   return out;
 }
 
-const char* format_name(analysis::FileFormat f) {
-  return analysis::to_string(f);
+const char* format_name(io::FileFormat f) {
+  return io::to_string(f);
 }
 
 class Trajectory {
  public:
   Trajectory(const std::string& path, const py::kwargs& kwargs) : path_(path) {
     const auto vm = parse_keywords(kwargs, analysis::reader_options());
-    const analysis::DumpOptions dump = analysis::dump_options_from(vm);
+    const io::DumpOptions dump = analysis::dump_options_from(vm);
     check_readable(path);
-    format_ = format_name(analysis::detect_format(path));
+    format_ = format_name(io::detect_format(path));
     py::gil_scoped_release nogil;
-    source_ = analysis::open_frames(path, dump, python_warnings());
+    source_ = io::open_frames(path, dump, python_warnings());
     grains_ = std::make_shared<const GrainTable>(source_->grains());
   }
 
@@ -80,7 +80,7 @@ class Trajectory {
 
   py::tuple time_range() {
     if (!source_) throw std::invalid_argument(path_ + ": the trajectory is closed");
-    analysis::TimeRange r;
+    io::TimeRange r;
     {
       py::gil_scoped_release nogil;
       r = source_->time_range();

@@ -1,5 +1,5 @@
 // Python keyword arguments -> the command line's options, parsed by the same
-// Boost.Program_options descriptions (analysis/options.h), so that the module
+// Boost.Program_options descriptions (schema/analysis_options.h), so that the module
 // accepts exactly the options of `drumseg analyze` / `classify`, with their
 // defaults, checks and messages, and follows them when they change.
 // Spelling: the option's name with '-' written '_' (steady_window=5 is

@@ -14,8 +14,9 @@
 #include "analysis/analyze.h"
 #include "analysis/bed_structure.h"
 #include "analysis/blocking.h"
-#include "analysis/option_table.h"
-#include "analysis/options.h"
+#include "options/option_table.h"
+#include "schema/analysis_options.h"
+#include "schema/summary_json.h"
 #include "drumseg_version.h"
 #include "errors.h"
 #include "frames.h"
@@ -39,7 +40,7 @@ po::options_description analysis_keywords() {
 
 analysis::AnalysisResult analyze_path(const std::string& path, const py::kwargs& kwargs, bool use_wall_contacts) {
   const auto vm = python::parse_keywords(kwargs, analysis_keywords());
-  const analysis::DumpOptions dump = analysis::dump_options_from(vm);
+  const io::DumpOptions dump = analysis::dump_options_from(vm);
   const analysis::AnalysisOptions options = analysis::analysis_options_from(vm);
   const analysis::ClassifierThresholds thresholds = analysis::thresholds_from(vm);
   python::check_readable(path);
@@ -120,8 +121,8 @@ PYBIND11_MODULE(drumseg, m) {
   {
     const analysis::GapLayeringOptions layering;
     const analysis::BondOrderOptions bonds;
-    const analysis::DrumDescription drum;
-    const auto v = [](double x) { return analysis::number_text(x); };
+    const io::DrumDescription drum;
+    const auto v = [](double x) { return options::number_text(x); };
     static const std::string doc =
         "bed_structure(x, y, z, radius, species, drum_radius=" + v(drum.radius) + ", thickness=" +
         v(drum.thickness) + ", *, margin=" + v(layering.margin) + ", bin_width=" + v(layering.bin_width) +
@@ -170,7 +171,7 @@ PYBIND11_MODULE(drumseg, m) {
   }
 
   const theory::TableSpec defaults;  // the paper's drum and grains, as `drumseg theory`
-  const auto n = [](double v) { return analysis::number_text(v); };
+  const auto n = [](double v) { return options::number_text(v); };
   static const std::string table_doc =
       "table(mu=" + n(defaults.mu) + ", gamma=" + n(defaults.gamma) + ", Phi=None, *, rho_heavy=" +
       n(defaults.rho_heavy) + ", rho_light=" + n(defaults.rho_light) + ", diameter=" +

@@ -21,5 +21,5 @@ add_library(drumseg_report
 add_library(drumseg::report ALIAS drumseg_report)
 target_include_directories(drumseg_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(drumseg_report
-  PUBLIC drumseg::analysis drumseg::theory drumseg::plots nlohmann_json::nlohmann_json
+  PUBLIC drumseg::analysis drumseg::schema drumseg::theory drumseg::plots nlohmann_json::nlohmann_json
   PRIVATE drumseg_options)

@@ -40,7 +40,7 @@ std::vector<double> doubles_of(const nlohmann::json& j, const char* key) {
 
 // The figures' heavy-or-not as the file's species ids (sim/species.h), which
 // report.json's figure data stores, and back.
-int species_id(bool heavy) { return heavy ? analysis::kHeavy : analysis::kLight; }
+int species_id(bool heavy) { return heavy ? sim::kHeavy : sim::kLight; }
 
 std::vector<int> species_ids(const std::vector<bool>& heavy) {
   std::vector<int> ids;
@@ -49,9 +49,9 @@ std::vector<int> species_ids(const std::vector<bool>& heavy) {
 }
 
 bool is_heavy(int id) {
-  if (id != analysis::kHeavy && id != analysis::kLight)
+  if (id != sim::kHeavy && id != sim::kLight)
     throw std::runtime_error("figure data: bad species " + std::to_string(id));
-  return id == analysis::kHeavy;
+  return id == sim::kHeavy;
 }
 
 }  // namespace
@@ -130,7 +130,7 @@ RunData figure_data_from_json(const nlohmann::json& j, RunSummary summary) {
   for (const auto& t : j.at("tracks")) {
     plots::GrainTrack g;
     g.label = t.value("label", "");
-    g.heavy = is_heavy(t.value("species", static_cast<int>(analysis::kLight)));
+    g.heavy = is_heavy(t.value("species", static_cast<int>(sim::kLight)));
     g.x = doubles_of(t, "x");
     g.z = doubles_of(t, "z");
     d.tracks.push_back(std::move(g));

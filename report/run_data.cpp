@@ -8,9 +8,9 @@
 #include <numbers>
 #include <sstream>
 
-#include "analysis/open_trajectory.h"
+#include "io/open_trajectory.h"
 #include "analysis/paper_cases.h"
-#include "analysis/run_metadata.h"
+#include "io/run_metadata.h"
 #include "text.h"
 #include "thin.h"
 
@@ -20,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 
 // What the observer keeps of the frames: mass-centre series, the window's
 // Q_z,j series and tracked grains, the last frame and the animation.
@@ -94,7 +95,7 @@ std::vector<size_t> pick_tracks(const GrainTable& grains, int count, std::vector
 // drum description.
 void file_metadata(RunSummary& s, const std::string& path, const AnalysisResult& r, const DrumDescription& drum,
                    const DumpOptions& dump) {
-  if (r.format == analysis::FileFormat::drumseg_hdf5) {
+  if (r.format == io::FileFormat::drumseg_hdf5) {
     const RunMetadata run = read_run_metadata(path);
     s.parameters = run.parameters;
     const auto it = s.parameters.find("case.name");

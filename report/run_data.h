@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "analysis/analyze.h"
-#include "analysis/dump_reader.h"
+#include "io/dump_reader.h"
 #include "plots/fig3b.h"
 #include "plots/fig5.h"
 #include "plots/fig6.h"
@@ -23,7 +23,7 @@
 namespace drumseg::report {
 
 struct ReportOptions {
-  analysis::DumpOptions dump;            // LAMMPS dumps only
+  io::DumpOptions dump;            // LAMMPS dumps only
   analysis::AnalysisOptions analysis;    // window, bins, mu override
   analysis::ClassifierThresholds thresholds;
   bool animation = true;                 // animation.gif of the first run

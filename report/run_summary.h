@@ -4,7 +4,7 @@
 //
 // RunSummary is the analysis's RunRecord (analysis/run_record.h: the
 // fields summary.json has too, under the same names, serialised in
-// analysis/json_fields.h) and what only the report has: the case name, the
+// schema/json_fields.h) and what only the report has: the case name, the
 // file's parameters, drumseg version and date, the paper case. Reading a
 // field that is missing or of the wrong type throws analysis::FieldError
 // naming it (e.g. "time_s.first: missing"); an older report.json's names
@@ -22,8 +22,8 @@
 #include "analysis/run_record.h"
 #include "analysis/classify.h"
 #include "analysis/flow_rate.h"
-#include "analysis/json_fields.h"
-#include "analysis/open_trajectory.h"
+#include "schema/json_fields.h"
+#include "io/open_trajectory.h"
 #include "analysis/theory_comparison.h"
 #include "analysis/wall_drive_measure.h"
 #include "analysis/wall_forces.h"

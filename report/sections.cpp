@@ -18,6 +18,7 @@ namespace drumseg::report {
 
 using Json = nlohmann::ordered_json;
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 
 const char* const kMagnitudes =
     "Magnitudes: the simulation's parameters are not tuned to the paper (DESIGN.md, \"Magnitudes\"). The paper's "
@@ -276,7 +277,7 @@ namespace {
 
 std::vector<Row> run_rows(const RunSummary& r) {
   std::vector<Row> rows = {
-      {"file", r.path + " (" + analysis::to_string(r.format) + ")"},
+      {"file", r.path + " (" + io::to_string(r.format) + ")"},
       {"case", r.name},
       {"grains", std::to_string(r.heavy) + " heavy + " + std::to_string(r.light) + " light"},
       {"Φ nominal", num(r.filling.nominal_Phi, 3) + " (" + r.filling.nominal_Phi_source + ")"},
@@ -339,7 +340,7 @@ void time_to_result_section(Document& doc, const std::vector<RunSummary>& runs) 
            "and the vibrated run, on the machine that made it. Dumps carry no timing.");
   std::vector<Row> rows;
   for (const auto& r : runs) {
-    if (r.format != analysis::FileFormat::drumseg_hdf5) continue;
+    if (r.format != io::FileFormat::drumseg_hdf5) continue;
     auto get = [&](const char* k) {
       const auto it = r.parameters.find(k);
       return it == r.parameters.end() ? std::string("n/a") : it->second;
@@ -364,16 +365,16 @@ void time_to_result_section(Document& doc, const std::vector<RunSummary>& runs) 
 void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
   std::vector<Row> rows;
   for (const auto& peer : runs) {
-    if (peer.format != analysis::FileFormat::lammps_dump) continue;
+    if (peer.format != io::FileFormat::lammps_dump) continue;
     // The drumseg run a dump was exported from: its name prefixes the dump's
     // (export's case.name convention, e.g. phi060_mu028 -> phi060_mu028_lammps);
     // without one, every drumseg run of the same mu and Phi (within 0.03).
     auto named = [&](const RunSummary& own) { return peer.name.rfind(own.name + "_", 0) == 0; };
     const bool any_named = std::any_of(runs.begin(), runs.end(), [&](const RunSummary& own) {
-      return own.format == analysis::FileFormat::drumseg_hdf5 && named(own);
+      return own.format == io::FileFormat::drumseg_hdf5 && named(own);
     });
     for (const auto& own : runs) {
-      if (own.format != analysis::FileFormat::drumseg_hdf5 || mu_key(own.drum.mu) != mu_key(peer.drum.mu)) continue;
+      if (own.format != io::FileFormat::drumseg_hdf5 || mu_key(own.drum.mu) != mu_key(peer.drum.mu)) continue;
       if (any_named ? !named(own)
                     : !(std::abs(own.filling.nominal_Phi - peer.filling.nominal_Phi) <= 0.03 || std::abs(own.filling.Phi - peer.filling.Phi) <= 0.03))
         continue;
@@ -383,7 +384,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
         return std::string("n/a");
       };
       auto row = [&](const RunSummary& r) {
-        return Row{r.name, r.format == analysis::FileFormat::lammps_dump ? "LAMMPS" : "drumseg",
+        return Row{r.name, r.format == io::FileFormat::lammps_dump ? "LAMMPS" : "drumseg",
                                         std::to_string(r.heavy + r.light), num(r.filling.Phi, 3),
                                         num(r.time.from, 1) + " … " + num(r.time.to, 1),
                                         num(r.centres.z_heavy * 1e3, 2), num(r.centres.z_light * 1e3, 2), num(r.centres.x_heavy * 1e3, 2),
@@ -429,11 +430,11 @@ void provenance_section(Document& doc, const std::vector<RunSummary>& runs) {
       return it == r.parameters.end() ? std::string("n/a") : it->second;
     };
     std::vector<std::string> items = {
-        "format: " + std::string(analysis::to_string(r.format)),
+        "format: " + std::string(io::to_string(r.format)),
         "drumseg version (file): " + (r.drumseg_version.empty() ? std::string("n/a") : r.drumseg_version),
         "file date (modified): " + (r.file_date.empty() ? std::string("n/a") : r.file_date),
     };
-    if (r.format == analysis::FileFormat::drumseg_hdf5) {
+    if (r.format == io::FileFormat::drumseg_hdf5) {
       items.push_back("fill: measured Φ " + get("fill.measured_Phi") + ", settle time " + get("fill.settle_time") +
                       " s, settled " + get("fill.settled") + ", wall seconds " + get("fill.wall_seconds"));
       items.push_back("run: wall seconds " + get("run.wall_seconds") + ", particle-steps/s " +

@@ -26,8 +26,8 @@ std::string parameter(const RunSummary& r, const std::string& key) {
 std::string start_text(const RunSummary& r) {
   const std::string time = parameter(r, "state.time");
   if (time.empty())
-    return r.format == analysis::FileFormat::drumseg_hdf5 ? "poured and settled, then vibrated from t = 0"
-                                                          : "read from a " + std::string(analysis::to_string(r.format)) + " file";
+    return r.format == io::FileFormat::drumseg_hdf5 ? "poured and settled, then vibrated from t = 0"
+                                                          : "read from a " + std::string(io::to_string(r.format)) + " file";
   std::string made_by = parameter(r, "state.made_by");
   if (made_by.empty()) made_by = parameter(r, "state.file");
   const double t = std::stod(time);
@@ -43,7 +43,7 @@ std::string start_text(const RunSummary& r) {
 // from_key_values) and, when the analysis measured it, its order and
 // sideways segregation: "bed: lattice fill, monodisperse, paper S_t; ...".
 std::string bed_text(const RunSummary& r) {
-  if (r.format != analysis::FileFormat::drumseg_hdf5) return "";
+  if (r.format != io::FileFormat::drumseg_hdf5) return "";
   auto number = [&](const std::string& key, double absent) {
     const std::string v = parameter(r, key);
     return v.empty() ? absent : std::stod(v);

@@ -11,6 +11,7 @@
 namespace {
 
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 constexpr double kR = 0.05, kT = 0.02;
 
 TEST(LateralSegregation, KnownSpeciesMeans) {

@@ -19,6 +19,7 @@
 namespace {
 
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 
 std::vector<double> ar1(double a, double sigma, long n, unsigned seed) {
   std::mt19937_64 rng(seed);

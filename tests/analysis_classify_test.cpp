@@ -13,14 +13,15 @@
 
 #include "analysis/analyze.h"
 #include "analysis/classify.h"
-#include "analysis/open_trajectory.h"
-#include "analysis/option_table.h"
+#include "io/open_trajectory.h"
+#include "options/option_table.h"
 #include "analysis_synthetic.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 using synthetic::Pattern;
 
 FlowEvidence flow(double q, double se, double column = 100) {
@@ -223,7 +224,7 @@ TEST(ClassifyRule, ThresholdsAreValidatedAgainstTheirOptionsRanges) {
   auto message = [](ClassifierThresholds t) {
     try {
       validate(t);
-    } catch (const OptionError& e) {
+    } catch (const drumseg::options::OptionError& e) {
       return std::string(e.what());
     }
     return std::string("accepted");

@@ -30,6 +30,7 @@
 #include <numbers>
 
 #include "analysis/analyze.h"
+#include "schema/summary_json.h"
 #include "analysis_synthetic.h"
 #include "sim/observables.h"
 #include "sim/trajectory_layout.h"
@@ -41,7 +42,7 @@ namespace fs = std::filesystem;
 constexpr double kPi = std::numbers::pi, kF = 20.0, kW = 2 * kPi * kF, kA = 2.4 * 9.8 / (kW * kW), kLz = 0.005;
 
 // Drum-frame positions and velocities of every grain at time t.
-using Kinematics = std::function<void(double t, Frame& frame)>;
+using Kinematics = std::function<void(double t, io::Frame& frame)>;
 
 // Frames at `per_period` uniform phases (offset by half a step from the
 // phases where the test grains cross a box side) over `periods` periods,
@@ -49,16 +50,16 @@ using Kinematics = std::function<void(double t, Frame& frame)>;
 // two periods earlier.
 AnalysisResult analyze_kinematics(int grains, const Kinematics& state, int per_period = 400, double periods = 4,
                                   FlowEstimator flow = FlowEstimator::transport) {
-  GrainTable g;
+  io::GrainTable g;
   for (int i = 0; i < grains; ++i) {
     g.id.push_back(i);
     g.species.push_back(i % 2);
     g.radius.push_back(0.002);
     g.mass.push_back(1e-4);
   }
-  std::vector<Frame> frames;
+  std::vector<io::Frame> frames;
   for (int k = 0; k < std::lround(per_period * periods); ++k) {
-    Frame fr;
+    io::Frame fr;
     fr.time = (k + 0.5) / (per_period * kF);
     fr.phase = std::fmod(kW * fr.time, 2 * kPi);
     fr.drum_position = kA * std::sin(kW * fr.time);
@@ -74,7 +75,7 @@ AnalysisResult analyze_kinematics(int grains, const Kinematics& state, int per_p
   o.strobe.history = 2 * per_period + 10;
   o.strobe.phase_tolerance = kPi / per_period;
   o.flow = flow;
-  return analyze(src, nullptr, RunMetadata{}, o);
+  return analyze(src, nullptr, io::RunMetadata{}, o);
 }
 
 double count_in(const std::vector<int>& boxes, int j) {
@@ -84,7 +85,7 @@ double count_in(const std::vector<int>& boxes, int j) {
 TEST(FlowEstimators, RigidBedMovingWithTheDrumGivesZero) {
   const std::vector<double> heights{0.0031, 0.0049, 0.0052, 0.0101, 0.0148, 0.0203, 0.0377, 0.0611};
   const int n = static_cast<int>(heights.size());
-  const AnalysisResult r = analyze_kinematics(n, [&](double, Frame& fr) {
+  const AnalysisResult r = analyze_kinematics(n, [&](double, io::Frame& fr) {
     for (int i = 0; i < n; ++i) {
       fr.x[i] = -0.008 + 0.002 * i;
       fr.y[i] = 0.01;
@@ -105,7 +106,7 @@ TEST(FlowEstimators, SidewaysGrainsInPhaseWithTheDrumAreLabFluxOnly) {
   const double B = 0.003;
   const std::vector<int> boxes{2, 2, 7, 11};
   const int n = static_cast<int>(boxes.size());
-  const AnalysisResult r = analyze_kinematics(n, [&](double t, Frame& fr) {
+  const AnalysisResult r = analyze_kinematics(n, [&](double t, io::Frame& fr) {
     for (int i = 0; i < n; ++i) {
       fr.x[i] = 0.010 - B * std::cos(kW * t);
       fr.vx[i] = B * kW * std::sin(kW * t);
@@ -129,7 +130,7 @@ TEST(FlowEstimators, LoopsAcrossTheColumnEdgeCarryEulerianFluxButNoTransport) {
   const double rho = 0.0005;
   const std::vector<int> boxes{4, 9, 9};
   const int n = static_cast<int>(boxes.size());
-  const AnalysisResult r = analyze_kinematics(n, [&](double t, Frame& fr) {
+  const AnalysisResult r = analyze_kinematics(n, [&](double t, io::Frame& fr) {
     for (int i = 0; i < n; ++i) {
       fr.x[i] = 0.010 + rho * std::cos(kW * t);
       fr.y[i] = 0.01;
@@ -153,7 +154,7 @@ TEST(FlowEstimators, SteadyConveyorGivesTheSameFluxInAllThree) {
   // each displaced by u per unit time.
   const double u = 0.0123;
   const int n = 165;
-  const AnalysisResult r = analyze_kinematics(n, [&](double t, Frame& fr) {
+  const AnalysisResult r = analyze_kinematics(n, [&](double t, io::Frame& fr) {
     for (int i = 0; i < n; ++i) {
       fr.y[i] = 0.01;
       fr.z[i] = -0.0205 + 0.001 * i + u * t;
@@ -176,7 +177,7 @@ TEST(FlowEstimators, NoTransportInAWindowShorterThanHalfAPeriodClaimsNoConvectio
   // claimed; eulerian-lab sees the flux, but a window shorter than one
   // period cannot average out the bounce: too short for a claim.
   const double u = 0.0123;
-  const auto conveyor = [&](double t, Frame& fr) {
+  const auto conveyor = [&](double t, io::Frame& fr) {
     for (int i = 0; i < 165; ++i) {
       fr.y[i] = 0.01;
       fr.z[i] = -0.0205 + 0.001 * i + u * t;
@@ -200,7 +201,7 @@ TEST(FlowEstimators, BedShiftedByLessThanABoxMovesBetweenLabBoxesOnly) {
   // Ten grains at drum heights 15.25 ... 19.75 mm (drum box 3) rising at u,
   // the drum 2 mm up: six in lab box 3, four in lab box 4.
   const double u = 0.05;
-  Frame fr;
+  io::Frame fr;
   fr.resize(10);
   fr.drum_position = 0.002;
   for (int i = 0; i < 10; ++i) {
@@ -230,7 +231,7 @@ TEST(FlowEstimators, PeriodMeanEulerianKeepsTheRollAndRemovesTheBounce) {
   const int ring = 720, bouncers = 24, per_period = 40;
   const double omega = 0.5, rho = 0.035, xc = -0.03, zc = 0.06, hw = 0.01;
   const double B = 0.003, eps = 1e-4, b = 0.001;
-  const AnalysisResult r = analyze_kinematics(ring + bouncers, [&](double t, Frame& fr) {
+  const AnalysisResult r = analyze_kinematics(ring + bouncers, [&](double t, io::Frame& fr) {
     for (int i = 0; i < ring; ++i) {
       const double th = 2 * kPi * i / ring + omega * t;
       fr.x[i] = xc + rho * std::cos(th);
@@ -290,8 +291,8 @@ TEST(FlowEstimators, FramesPerCycleSpanWholePeriods) {
 // A bed at rest in frames `spacing` seconds apart (one frame left out at
 // `gap`, unless negative), analysed with `flow`.
 AnalysisResult analyze_rest(double spacing, int frames, FlowEstimator flow, int gap = -1) {
-  GrainTable g;
-  std::vector<Frame> list;
+  io::GrainTable g;
+  std::vector<io::Frame> list;
   for (int i = 0; i < 4; ++i) {
     g.id.push_back(i);
     g.species.push_back(i % 2);
@@ -300,7 +301,7 @@ AnalysisResult analyze_rest(double spacing, int frames, FlowEstimator flow, int 
   }
   for (int k = 0; k < frames; ++k) {
     if (k == gap) continue;
-    Frame fr;
+    io::Frame fr;
     fr.time = k * spacing;
     fr.phase = std::fmod(kW * fr.time, 2 * kPi);
     fr.resize(4);
@@ -314,7 +315,7 @@ AnalysisResult analyze_rest(double spacing, int frames, FlowEstimator flow, int 
   AnalysisOptions o;
   o.t_from = 0.0;
   o.flow = flow;
-  return analyze(src, nullptr, RunMetadata{}, o);
+  return analyze(src, nullptr, io::RunMetadata{}, o);
 }
 
 TEST(FlowEstimators, PeriodMeanEulerianNeedsFramesThatSpanWholePeriods) {

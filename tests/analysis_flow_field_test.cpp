@@ -27,7 +27,7 @@ FlowField turning_rings(double omega_left, double omega_right, double jitter, in
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, jitter);
   for (int k = 0; k < frames; ++k) {
-    Frame fr;
+    io::Frame fr;
     fr.time = k * 0.25 / kF;
     fr.phase = std::fmod(2 * kPi * kF * fr.time, 2 * kPi);
     fr.resize(heavy.size());
@@ -88,7 +88,7 @@ TEST(FlowField, AUniformRiseFillsTheCellsItCrosses) {
   std::vector<bool> heavy = {true, true, false};
   FlowFieldAverage avg(heavy, kR, kF, 0.01);
   for (int k = 0; k < 40; ++k) {
-    Frame fr;
+    io::Frame fr;
     fr.time = k * 0.5 / kF;
     fr.phase = std::fmod(2 * kPi * kF * fr.time, 2 * kPi);
     fr.resize(3);
@@ -142,7 +142,7 @@ TEST(FlowField, RefusesABadGrid) {
   EXPECT_THROW(FlowFieldAverage({true}, kR, kF, 0.0), std::invalid_argument);
   EXPECT_THROW(FlowFieldAverage({true}, kR, 0.0), std::invalid_argument);
   FlowFieldAverage avg({true}, kR, kF);
-  Frame two;
+  io::Frame two;
   two.resize(2);
   EXPECT_THROW(avg.add(two), std::invalid_argument);
 }

@@ -152,7 +152,7 @@ TEST(InSituFlowRate, EachEulerianEstimatorHasItsOwnGroup) {
   EXPECT_NEAR(d->estimate.mean[5], 7.0, 1e-12);
   EXPECT_NEAR(d->estimate.q_bar, 7.0, 1e-12);
   EXPECT_EQ(d->estimate.std_error, 0.0);
-  EXPECT_FALSE(has_legacy_in_situ_flow_rate(path));
+  EXPECT_FALSE(io::has_legacy_in_situ_flow_rate(path));
   EXPECT_THROW(read_in_situ_flow_rate(path, FlowEstimator::transport), std::invalid_argument);
   H5::H5File f(path, H5F_ACC_RDONLY);
   H5::Attribute a = f.openGroup(sim::layout::kFlowRateDrum).openAttribute("estimator");
@@ -180,7 +180,7 @@ std::string make_format1(const std::string& name) {
 
 TEST(InSituFlowRate, Format1MixedFlowRateIsIgnored) {
   const std::string path = make_format1("drumseg_in_situ_format1.h5");
-  EXPECT_TRUE(has_legacy_in_situ_flow_rate(path));
+  EXPECT_TRUE(io::has_legacy_in_situ_flow_rate(path));
   EXPECT_FALSE(read_in_situ_flow_rate(path, FlowEstimator::eulerian_lab).has_value());
   EXPECT_FALSE(read_in_situ_flow_rate(path, FlowEstimator::eulerian_drum).has_value());
 }
@@ -224,7 +224,7 @@ TEST(InSituWallDrive, WrittenAndResumedUnchanged) {
     sim::TrajectoryWriter w(path, s, true, {});
     w.write_checkpoint(s, av);
   }
-  const auto series = read_in_situ_wall_drive(path);
+  const auto series = io::read_in_situ_wall_drive(path);
   ASSERT_TRUE(series.has_value());
   EXPECT_EQ(series->source, "in-situ");
   EXPECT_EQ(series->phase_bins, 4);

@@ -15,7 +15,7 @@
 #include <random>
 
 #include "analysis/bed_measures.h"
-#include "analysis/drum_description.h"
+#include "io/drum_description.h"
 #include "analysis/flow_rate.h"
 #include "analysis/segregation.h"
 #include "analysis/wall_forces.h"
@@ -24,6 +24,7 @@
 namespace {
 
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 constexpr double kPi = std::numbers::pi;
 
 TEST(MassCentres, PerSpeciesMeans) {

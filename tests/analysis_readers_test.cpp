@@ -19,16 +19,17 @@
 #include <random>
 #include <sstream>
 
-#include "analysis/dump_reader.h"
-#include "analysis/hdf5_reader.h"
-#include "analysis/line_reader.h"
-#include "analysis/open_trajectory.h"
+#include "io/dump_reader.h"
+#include "io/hdf5_reader.h"
+#include "io/line_reader.h"
+#include "io/open_trajectory.h"
 #include "analysis_synthetic.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 constexpr double kPi = std::numbers::pi;
 
 class Readers : public ::testing::Test {

@@ -6,7 +6,7 @@
 // frames of a dump with a hand-made RunMetadata report its friction, Phi and
 // in-situ Eulerian estimate. The in-situ estimate after a time keeps only
 // the whole blocks that start after it (in_situ_flow_rate on a record).
-#include "analysis/run_metadata.h"
+#include "io/run_metadata.h"
 
 #include <unistd.h>
 
@@ -53,8 +53,8 @@ std::string write_run(const std::string& name) {
 
 TEST(RunMetadata, ADrumsegFileGivesItsConfigValuesAndInSituAverages) {
   const std::string path = write_run("metadata.h5");
-  const RunMetadata m = read_run_metadata(path);
-  EXPECT_EQ(m.format, FileFormat::drumseg_hdf5);
+  const io::RunMetadata m = io::read_run_metadata(path);
+  EXPECT_EQ(m.format, io::FileFormat::drumseg_hdf5);
   EXPECT_DOUBLE_EQ(m.wall_friction, 0.37);
   EXPECT_DOUBLE_EQ(m.nominal_Phi, 0.48);
   EXPECT_EQ(m.nominal_Phi_source, "case.nominal_Phi");
@@ -78,13 +78,13 @@ TEST(RunMetadata, ADumpHasNone) {
   synthetic::Trajectory t(s);
   const std::string path = temp_path("metadata.dump");
   synthetic::write_dump(t, path);
-  const RunMetadata m = read_run_metadata(path);
-  EXPECT_EQ(m.format, FileFormat::lammps_dump);
+  const io::RunMetadata m = io::read_run_metadata(path);
+  EXPECT_EQ(m.format, io::FileFormat::lammps_dump);
   EXPECT_TRUE(std::isnan(m.wall_friction));
   EXPECT_TRUE(std::isnan(m.nominal_Phi));
   EXPECT_FALSE(m.flow_lab || m.flow_drum || m.wall_map || m.drive);
   std::filesystem::remove(path);
-  EXPECT_THROW(read_run_metadata(path), std::invalid_argument);
+  EXPECT_THROW(io::read_run_metadata(path), std::invalid_argument);
 }
 
 TEST(RunMetadata, AnalyzeUsesTheMetadataItIsHanded) {
@@ -94,8 +94,8 @@ TEST(RunMetadata, AnalyzeUsesTheMetadataItIsHanded) {
   synthetic::Trajectory t(s);
   const std::string path = temp_path("handed.dump");
   synthetic::write_dump(t, path);
-  RunMetadata m;
-  m.format = FileFormat::drumseg_hdf5;
+  io::RunMetadata m;
+  m.format = io::FileFormat::drumseg_hdf5;
   m.wall_friction = 0.41;
   m.nominal_Phi = 0.6;
   m.nominal_Phi_source = "case.nominal_Phi";
@@ -108,9 +108,9 @@ TEST(RunMetadata, AnalyzeUsesTheMetadataItIsHanded) {
   record.block_time = 0.1;
   record.blocks.assign(10, record.mean);
   m.flow_lab = record;
-  auto frames = open_frames(path, DumpOptions{}, [](const std::string&) {});
+  auto frames = io::open_frames(path, io::DumpOptions{}, [](const std::string&) {});
   const AnalysisResult r = analyze(*frames, nullptr, m, AnalysisOptions{});
-  EXPECT_EQ(r.format, FileFormat::drumseg_hdf5);
+  EXPECT_EQ(r.format, io::FileFormat::drumseg_hdf5);
   EXPECT_DOUBLE_EQ(r.drum.mu, 0.41);
   EXPECT_DOUBLE_EQ(r.nominal_Phi, 0.6);
   EXPECT_EQ(r.nominal_Phi_source, "case.nominal_Phi");

@@ -2,7 +2,7 @@
 // compares with theory once (Eq. 4 at the measured filling, the measured
 // direction, the verdict), summary.json reads back into the same record, and
 // a report.json run entry of the same file carries the same keys with the
-// same values (one serialiser, analysis/json_fields.h).
+// same values (one serialiser, schema/json_fields.h).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,7 +14,8 @@
 #include <string>
 
 #include "analysis/analyze.h"
-#include "analysis/json_fields.h"
+#include "schema/summary_json.h"
+#include "schema/json_fields.h"
 #include "analysis_synthetic.h"
 #include "report/run_data.h"
 
@@ -22,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 using drumseg::theory::Direction;
 
 // A ccw roll at Phi 0.65 and a cw one at 0.9 (drumseg files, the cw one with

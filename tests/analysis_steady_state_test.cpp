@@ -14,8 +14,9 @@
 #include <random>
 
 #include "analysis/analyze.h"
-#include "analysis/open_trajectory.h"
-#include "analysis/recorded_frames.h"
+#include "schema/summary_json.h"
+#include "io/open_trajectory.h"
+#include "io/recorded_frames.h"
 #include "sim/trajectory_writer.h"
 
 namespace drumseg::analysis {
@@ -146,9 +147,9 @@ struct CountingOpener {
   std::string path;
   int opens = 0;
   FrameOpener opener() {
-    return [this](WarningSink w) {
+    return [this](io::WarningSink w) {
       ++opens;
-      return open_frames(path, {}, std::move(w));
+      return io::open_frames(path, {}, std::move(w));
     };
   }
 };
@@ -156,10 +157,10 @@ struct CountingOpener {
 TEST(AnalyzeFrames, AFileThatFitsInMemoryIsReadOnce) {
   CountingOpener fits{exchange_file("drumseg_read_once_a.h5")}, spills{fits.path};
   AnalysisOptions o;
-  const AnalysisResult once = analyze_frames(fits.opener(), nullptr, RunMetadata{}, o);
+  const AnalysisResult once = analyze_frames(fits.opener(), nullptr, io::RunMetadata{}, o);
   EXPECT_EQ(fits.opens, 1);
   o.frame_memory_bytes = 40 * 7 * sizeof(double) * 100;  // 100 of the 601 frames
-  const AnalysisResult twice = analyze_frames(spills.opener(), nullptr, RunMetadata{}, o);
+  const AnalysisResult twice = analyze_frames(spills.opener(), nullptr, io::RunMetadata{}, o);
   EXPECT_EQ(spills.opens, 2);
   // The same window and measures either way.
   ASSERT_TRUE(once.steady.found);
@@ -172,29 +173,29 @@ TEST(AnalyzeFrames, TheSecondHalfAndAGivenWindowReadTheFileOnce) {
   CountingOpener half{exchange_file("drumseg_read_once_b.h5")}, given{half.path};
   AnalysisOptions o;
   o.steady_window = false;
-  const AnalysisResult h = analyze_frames(half.opener(), nullptr, RunMetadata{}, o);
+  const AnalysisResult h = analyze_frames(half.opener(), nullptr, io::RunMetadata{}, o);
   EXPECT_EQ(half.opens, 1);
   EXPECT_EQ(h.window_source, WindowSource::second_half);
   EXPECT_DOUBLE_EQ(h.t_from, 15.0);
   EXPECT_DOUBLE_EQ(h.t_to, 30.0);
   o.t_from = 12.0;
   o.t_to = 20.0;
-  const AnalysisResult g = analyze_frames(given.opener(), nullptr, RunMetadata{}, o);
+  const AnalysisResult g = analyze_frames(given.opener(), nullptr, io::RunMetadata{}, o);
   EXPECT_EQ(given.opens, 1);
   EXPECT_EQ(g.window_source, WindowSource::given);
   EXPECT_EQ(g.window_frames, 161);  // 12.00, 12.05, ..., 20.00 s
 }
 
 TEST(RecordedFrames, KeepsFramesUpToItsBudgetThenNone) {
-  auto src = open_frames(exchange_file("drumseg_recorded.h5"), {});
+  auto src = io::open_frames(exchange_file("drumseg_recorded.h5"), {});
   const size_t frame_bytes = 40 * 7 * sizeof(double);
-  RecordedFrames small(*src, 3 * frame_bytes), big(*src, 1000 * frame_bytes);
-  Frame f;
+  io::RecordedFrames small(*src, 3 * frame_bytes), big(*src, 1000 * frame_bytes);
+  io::Frame f;
   int read = 0;
   std::vector<double> times;
   while (src->next(f)) {
     times.push_back(f.time);
-    Frame copy = f;
+    io::Frame copy = f;
     EXPECT_EQ(small.keep(std::move(copy)), read < 3);
     EXPECT_TRUE(big.keep(std::move(f)));
     ++read;
@@ -202,7 +203,7 @@ TEST(RecordedFrames, KeepsFramesUpToItsBudgetThenNone) {
   EXPECT_FALSE(small.complete());
   EXPECT_FALSE(small.next(f));  // past the budget nothing is kept
   ASSERT_TRUE(big.complete());
-  const TimeRange r = big.time_range();
+  const io::TimeRange r = big.time_range();
   EXPECT_EQ(r.frames, 601);
   EXPECT_DOUBLE_EQ(r.first, 0.0);
   EXPECT_DOUBLE_EQ(r.last, 30.0);

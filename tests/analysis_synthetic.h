@@ -20,10 +20,12 @@
 #include <string>
 #include <vector>
 
-#include "analysis/frame.h"
+#include "io/frame.h"
 #include "sim/trajectory_writer.h"
 
 namespace drumseg::analysis::synthetic {
+
+using namespace drumseg::io;
 
 enum class Pattern { bne, rbne, ccw_two_eye, dumpling, cw_two_eye, mixed };
 

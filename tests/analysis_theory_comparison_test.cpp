@@ -12,6 +12,7 @@
 namespace {
 
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 using drumseg::theory::Direction;
 constexpr double kHalfPi = std::numbers::pi / 2;
 

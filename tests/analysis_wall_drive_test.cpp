@@ -43,9 +43,9 @@ std::vector<double> masses(const Synthetic& s) {
 }
 
 // Rows of the record, plus the same steps fed to the in-situ accumulator.
-WallContactBlock record(const Synthetic& s, sim::WallDriveAccumulator* in_situ = nullptr) {
+io::WallContactBlock record(const Synthetic& s, sim::WallDriveAccumulator* in_situ = nullptr) {
   const auto m = masses(s);
-  WallContactBlock b;
+  io::WallContactBlock b;
   for (int k = 0; k < s.periods * s.per_period; ++k) {
     // Half a sample off the bin edges.
     const double t = (k + 0.5) / (kF * s.per_period), psi = std::fmod(2 * kPi * kF * t, 2 * kPi);
@@ -273,7 +273,7 @@ TEST(WallDriveMeasure, CorrelatedBlocksGetTheBlockingError) {
 
 TEST(WallDriveMeasure, BadInput) {
   WallDriveRecord r(4, 1.0, kG);
-  WallContactBlock b{{0.1}, {0.2}, {0.3}, {1.0}, {0.5}, {7}};
+  io::WallContactBlock b{{0.1}, {0.2}, {0.3}, {1.0}, {0.5}, {7}};
   r.add(b, 0, 1, {1e-4});
   EXPECT_THROW(r.finish({1e-4}), std::runtime_error);
   WallDriveSeries s{4, 1.0, kG, "in-situ", {sim::WallDriveBlock(3)}};

@@ -18,6 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 
 struct Result {
   int code = -1;

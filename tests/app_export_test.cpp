@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/drum_description.h"
+#include "io/drum_description.h"
 #include "app/lammps_export.h"
 #include "sim/lammps_contact.h"
 #include "cli_runner.h"
@@ -359,7 +359,7 @@ TEST(ExportDeck, ContinuedDeckAndDrumIniAgreeOnTheDrumFrame) {
   for (double t0 : {kStateTime, 1.0 / 120.0, 130.0}) {
     TempDir dir;
     std::ofstream(dir / "drum.ini") << app::drum_ini_text(c, t0);
-    const analysis::DrumDescription d = analysis::read_drum_file((dir / "drum.ini").string());
+    const io::DrumDescription d = io::read_drum_file((dir / "drum.ini").string());
     const double z_drum = 0.012;
     for (double t : {0.0, 0.0137, 0.25}) {
       const double z_lab = z_drum + a * (std::sin(w * (t + t0)) - std::sin(w * t0));  // the deck's zvib

@@ -1,6 +1,6 @@
-// Every command's options come from one table (analysis/option_table.h), its
+// Every command's options come from one table (options/option_table.h), its
 // own and the reader, analysis and classifier options it shares with the
-// Python module (analysis/options.h): a bad value is one line naming the
+// Python module (schema/analysis_options.h): a bad value is one line naming the
 // option as its INI key and the allowed range or words, exit code 2, and
 // nothing written; --help shows the range.
 #include <gtest/gtest.h>

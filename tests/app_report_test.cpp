@@ -28,6 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace drumseg::analysis;
+using namespace drumseg::io;
 using drumseg::testing::Result;
 using drumseg::testing::slurp;
 

@@ -1,9 +1,10 @@
 # The dependency graph of docs/DESIGN.md, checked on the sources' own
-# #include lines: theory <- sim, theory <- analysis <- report <- app,
-# plots <- report, theory and analysis <- python, and analysis and python
-# reach sim/ only through sim_data's headers (the HDF5 layout, the
-# /parameters reader, the in-situ accumulators and what they include), never
-# the simulation. Run as
+# #include lines: theory <- options; theory <- sim; theory <- sim_data <- io
+# <- analysis <- schema <- report <- app; plots <- report; python -> schema
+# (and what schema rests on). io, analysis, schema and python reach sim/ only
+# through sim_data's headers (the HDF5 layout, the /parameters reader, the
+# in-situ accumulators and what they include), never the simulation.
+# analysis holds no JSON and no option tables: those are schema's. Run as
 #   cmake -DROOT=<source dir> -P layering_check.cmake
 # It prints every include that breaks a rule and fails when there is one.
 if(NOT ROOT)
@@ -15,12 +16,17 @@ set(sim_data_headers config.h contact.h hdf5_io.h lammps_contact.h number_text.h
     trajectory_reader.h wall_contact.h)
 # What each folder may include of ours, besides its own files.
 set(allowed_theory "")
-set(allowed_sim theory)
+set(allowed_options theory)
+set(allowed_sim theory options)
 set(allowed_plots theory)
-set(allowed_analysis theory sim)  # sim: sim_data's headers only, below
-set(allowed_report theory analysis plots)
-set(allowed_python theory analysis sim)  # sim: as analysis
-set(folders theory sim plots analysis report python)
+set(allowed_io theory sim)  # sim: sim_data's headers only, below
+set(allowed_analysis theory options sim io)
+set(allowed_schema theory options sim io analysis)
+set(allowed_report theory options io analysis schema plots)
+set(allowed_python theory options sim io analysis schema)
+set(folders theory options sim plots io analysis schema report python)
+# Headers no file of a folder includes: JSON and option parsing stay out of analysis.
+set(forbidden_analysis "nlohmann/json.hpp" "boost/program_options.hpp")
 
 set(violations "")
 list(JOIN sim_data_headers ", " sim_data_text)
@@ -42,6 +48,12 @@ endfunction()
 foreach(folder IN LISTS folders)
   file(GLOB sources "${ROOT}/${folder}/*.h" "${ROOT}/${folder}/*.cpp")
   foreach(src IN LISTS sources)
+    foreach(header IN LISTS forbidden_${folder})
+      file(STRINGS "${src}" hits REGEX "^[ \t]*#[ \t]*include[ \t]+<${header}>")
+      if(hits)
+        list(APPEND violations "${src}: includes <${header}> (not in ${folder}/: that is schema/'s job)")
+      endif()
+    endforeach()
     quoted_includes("${src}" incs)
     foreach(inc IN LISTS incs)
       if(NOT inc MATCHES "/")
@@ -90,4 +102,4 @@ if(violations)
   list(JOIN violations "\n  " text)
   message(FATAL_ERROR "layering broken:\n  ${text}")
 endif()
-message(STATUS "layering: theory <- sim, theory <- analysis <- report, plots <- report, analysis and python -> sim_data headers only: ok")
+message(STATUS "layering: theory <- options, sim; sim_data <- io <- analysis <- schema <- report; plots <- report; python -> schema; sim_data headers only outside sim/: ok")

@@ -10,13 +10,14 @@
 #include <fstream>
 #include <limits>
 
+#include "schema/summary_json.h"
 #include "report/run_summary.h"
 #include "report/text.h"
 
 namespace {
 
 using namespace drumseg::report;
-using drumseg::analysis::FileFormat;
+using drumseg::io::FileFormat;
 using drumseg::analysis::SignificanceClaim;
 using drumseg::analysis::Verdict;
 using drumseg::theory::Direction;

@@ -15,7 +15,7 @@ RunSummary run_at(double nominal_Phi, const std::string& label, Direction measur
   RunSummary r;
   r.name = "r";
   r.path = "r.h5";
-  r.format = drumseg::analysis::FileFormat::drumseg_hdf5;
+  r.format = drumseg::io::FileFormat::drumseg_hdf5;
   r.filling.nominal_Phi = nominal_Phi;
   r.filling.Phi = nominal_Phi + 0.01;
   r.classification.label = label;

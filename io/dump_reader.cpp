@@ -13,7 +13,7 @@
 #include <stdexcept>
 #include <string_view>
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 namespace {
 
@@ -476,4 +476,4 @@ TimeRange DumpFrameSource::time_range() {
   return r;
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

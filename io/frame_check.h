@@ -10,7 +10,7 @@
 
 #include "frame.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 // Faster than sound in steel (~6 km/s): no grain of a vibrated bed moves so.
 inline constexpr double kMaxGrainSpeed = 1e4;  // [m/s]
@@ -23,4 +23,4 @@ inline constexpr double kOutsideMarginDiameters = 5.0;
 // is outside the drum (...)" or "... speed ... m/s exceeds ...".
 std::string implausible_grain(const Frame& frame, const GrainTable& grains, const DrumDescription& drum);
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

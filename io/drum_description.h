@@ -25,7 +25,7 @@
 #include "theory/paper_parameters.h"
 #include "theory/wall_drive.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 struct DrumDescription {
   double centre_x = 0.0;    // [m] file coordinates of the drum centre at rest
@@ -69,4 +69,4 @@ struct DrumFrameState {
 DrumFrameState to_drum_frame(const DrumDescription& d, double z_vib, double v_vib, double fx, double fy, double fz,
                              double fvx, double fvy, double fvz);
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

@@ -18,7 +18,7 @@
 #include "drum_description.h"
 #include "sim/species.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 // The species ids of drumseg files, which dumps are mapped to (dump_reader.h).
 using sim::kHeavy;
@@ -91,4 +91,4 @@ class WallContactSource {
   virtual bool next(WallContactBlock& block) = 0;
 };
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

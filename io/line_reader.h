@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 class ByteSource;
 
@@ -71,4 +71,4 @@ class LineReader {
   long line_number_ = 0;
 };
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

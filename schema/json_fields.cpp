@@ -637,7 +637,7 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   r = RunRecord{};
   r.path = text(j, "file");
   r.format = word(j, "format", [](const std::string& t) {
-    if (const auto f = file_format_from(t)) return *f;
+    if (const auto f = io::file_format_from(t)) return *f;
     throw std::invalid_argument("\"" + t + "\" is not one of drumseg-hdf5, lammps-dump");
   });
   within(j, "grains", [&](const nlohmann::json& g) {

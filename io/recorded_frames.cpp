@@ -2,7 +2,7 @@
 
 #include <utility>
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 namespace {
 
@@ -44,4 +44,4 @@ TimeRange RecordedFrames::time_range() {
   return r;
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

@@ -40,7 +40,7 @@
 #include "frame.h"
 #include "hdf5_reader.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 struct DumpOptions {
   DrumDescription drum;
@@ -99,4 +99,4 @@ class DumpFrameSource : public FrameSource {
   std::vector<long> order_;  // scratch: file row -> grain index
 };
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

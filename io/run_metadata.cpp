@@ -2,7 +2,7 @@
 
 #include "sim/trajectory_reader.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 RunMetadata read_run_metadata(const std::string& path) {
   RunMetadata m;
@@ -28,12 +28,12 @@ RunMetadata read_run_metadata(const std::string& path) {
     } catch (const std::exception&) {
     }
   }
-  m.flow_lab = read_in_situ_flow_record(path, FlowEstimator::eulerian_lab);
-  m.flow_drum = read_in_situ_flow_record(path, FlowEstimator::eulerian_drum);
+  m.flow_lab = read_in_situ_flow_record(path, InSituFrame::lab);
+  m.flow_drum = read_in_situ_flow_record(path, InSituFrame::drum);
   m.legacy_in_situ = has_legacy_in_situ_flow_rate(path);
   m.wall_map = read_in_situ_wall_map_record(path);
   m.drive = read_in_situ_wall_drive(path);
   return m;
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 const char* to_string(FileFormat f) { return f == FileFormat::drumseg_hdf5 ? "drumseg-hdf5" : "lammps-dump"; }
 
@@ -32,4 +32,4 @@ std::unique_ptr<WallContactSource> open_wall_contacts(const std::string& path) {
   return source;
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

@@ -1,4 +1,4 @@
-// The list option of analysis/option_table.h: its range is written once (the
+// The list option of options/option_table.h: its range is written once (the
 // help is generated from it), check() validates every value of every list,
 // and numbers_value() gives them in order; error_text() makes Boost's
 // messages in finite time whatever the bad input holds.
@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "analysis/option_table.h"
+#include "options/option_table.h"
 
 namespace {
 
-using namespace drumseg::analysis;
+using namespace drumseg::options;
 namespace po = boost::program_options;
 
 po::variables_map parse(const OptionTable& table, const std::vector<std::string>& args) {

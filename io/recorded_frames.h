@@ -9,7 +9,7 @@
 
 #include "frame.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 class RecordedFrames final : public FrameSource {
  public:
@@ -40,4 +40,4 @@ class RecordedFrames final : public FrameSource {
   size_t next_ = 0;
 };
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

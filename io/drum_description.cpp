@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 namespace {
 
@@ -162,4 +162,4 @@ DrumFrameState to_drum_frame(const DrumDescription& d, double z_vib, double v_vi
   return s;
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

@@ -14,7 +14,7 @@
 #include "sim/trajectory_layout.h"
 #include "sim/trajectory_reader.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 namespace layout = drumseg::sim::layout;
 using H5::PredType;
@@ -263,4 +263,4 @@ bool Hdf5WallContactSource::next(WallContactBlock& b) {
   return true;
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

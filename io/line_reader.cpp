@@ -7,7 +7,7 @@
 #include <memory>
 #include <stdexcept>
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 // The bytes of a file, inflated when it is gzip (one member or several, as
 // zlib's gzread reads them) and as they are otherwise. The inflater is
@@ -254,4 +254,4 @@ bool LineReader::next(std::string_view& line, bool& terminated) {
   }
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

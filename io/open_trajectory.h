@@ -12,7 +12,7 @@
 #include "frame.h"
 #include "hdf5_reader.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 enum class FileFormat { drumseg_hdf5, lammps_dump };
 // "drumseg-hdf5", "lammps-dump" (the names summary.json and report.json use).
@@ -30,4 +30,4 @@ std::unique_ptr<FrameSource> open_frames(const std::string& path, const DumpOpti
 // them.
 std::unique_ptr<WallContactSource> open_wall_contacts(const std::string& path);
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

@@ -1,6 +1,6 @@
 // What analyze() takes from a drumseg file besides its frames and wall
 // contacts: the run's config values it needs, the nominal Phi it names and
-// the in-situ averages it stored (in_situ.h), read once when the file is
+// the in-situ averages it stored (in_situ_records.h), read once when the file is
 // opened. A LAMMPS dump carries none of these: RunMetadata{}.
 #pragma once
 
@@ -9,11 +9,10 @@
 #include <optional>
 #include <string>
 
-#include "in_situ.h"
+#include "in_situ_records.h"
 #include "open_trajectory.h"
-#include "wall_drive_measure.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 struct RunMetadata {
   FileFormat format = FileFormat::lammps_dump;
@@ -40,4 +39,4 @@ struct RunMetadata {
 // std::runtime_error naming it when its parameters or averages are unreadable.
 RunMetadata read_run_metadata(const std::string& path);
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

@@ -17,13 +17,13 @@
 #include <string>
 #include <vector>
 
-#include "bed_measures.h"
-#include "bed_structure.h"
-#include "blocking.h"
-#include "flow_field.h"
-#include "run_record.h"
-#include "segregation.h"
-#include "time_window.h"
+#include "analysis/bed_measures.h"
+#include "analysis/bed_structure.h"
+#include "analysis/blocking.h"
+#include "analysis/flow_field.h"
+#include "analysis/run_record.h"
+#include "analysis/segregation.h"
+#include "analysis/time_window.h"
 
 namespace drumseg::analysis {
 

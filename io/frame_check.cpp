@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 std::string implausible_grain(const Frame& fr, const GrainTable& grains, const DrumDescription& drum) {
   double r_max = 0.5 * drum.grain_diameter;
@@ -34,4 +34,4 @@ std::string implausible_grain(const Frame& fr, const GrainTable& grains, const D
   return "";
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

@@ -24,7 +24,7 @@
 
 #include "frame.h"
 
-namespace drumseg::analysis {
+namespace drumseg::io {
 
 using WarningSink = std::function<void(const std::string&)>;
 // Writes "warning: MESSAGE" to std::cerr.
@@ -77,4 +77,4 @@ class Hdf5WallContactSource : public WallContactSource {
   long block_rows_;
 };
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::io

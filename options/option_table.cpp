@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace drumseg::analysis {
+namespace drumseg::options {
 
 namespace {
 
@@ -277,4 +277,4 @@ std::string error_text(const boost::program_options::error& e) {
   return text;
 }
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::options

@@ -1,4 +1,4 @@
-#include "options.h"
+#include "analysis_options.h"
 
 #include <limits>
 #include <sstream>
@@ -9,6 +9,7 @@
 namespace drumseg::analysis {
 
 namespace po = boost::program_options;
+using namespace drumseg::options;
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -35,7 +36,7 @@ std::vector<long> parse_id_list(const std::string& key, const std::string& text)
 const OptionTable& reader_table() {
   // The drum keys are checked by the drum description (drum_description.h),
   // after the --drum file and these options are merged.
-  const DrumDescription d;
+  const io::DrumDescription d;
   const auto dflt = [](double v) { return " (default " + number_text(v) + ")"; };
   static const OptionTable table = {
       open_above(open_below(real("dt", 0, 1e3, "", "seconds per timestep, for dumps without ITEM: TIME"))),
@@ -62,10 +63,10 @@ po::options_description reader_options() {
   return describe("trajectory reader options (LAMMPS/LIGGGHTS dumps; drumseg files carry their own)", reader_table());
 }
 
-DumpOptions dump_options_from(const po::variables_map& vm) {
+io::DumpOptions dump_options_from(const po::variables_map& vm) {
   check(vm, reader_table());
-  DumpOptions d;
-  if (vm.count("drum")) d.drum = read_drum_file(vm["drum"].as<std::string>());
+  io::DumpOptions d;
+  if (vm.count("drum")) d.drum = io::read_drum_file(vm["drum"].as<std::string>());
   const std::pair<const char*, const char*> keys[] = {
       {"drum-centre", "centre"}, {"drum-radius", "radius"}, {"drum-thickness", "thickness"},
       {"drum-axis", "axis"},     {"frame", "frame"},        {"frequency", "frequency"},
@@ -79,7 +80,7 @@ DumpOptions dump_options_from(const po::variables_map& vm) {
     if (const auto* s = boost::any_cast<std::string>(&value)) text << *s;
     else text << boost::any_cast<double>(value);
     try {
-      set_drum_key(d.drum, key, text.str());
+      io::set_drum_key(d.drum, key, text.str());
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string(option) + ": " + e.what());
     }
@@ -149,16 +150,18 @@ AnalysisOptions analysis_options_from(const po::variables_map& vm) {
 
 const OptionTable& classifier_table() {
   const ClassifierThresholds t;
+  const auto threshold = [&](const char* key, const std::string& help) {
+    const ThresholdLimit& l = threshold_limit(key);
+    return real(key, l.lo, l.hi, number_text(t.*l.value), help);
+  };
   static const OptionTable table = {
-      real("vertical-threshold", 0, 1, number_text(t.vertical),
-           "|I_v| at or above which a weakly convecting bed is bne (light on top) or rbne"),
-      real("radial-threshold", 0, 1, number_text(t.radial),
-           "I_r at or above which the heavy grains form a core (dumpling; ccw-two-eye with Qbar < 0)"),
-      real("eyes-threshold", 0, 1, number_text(t.eyes), "I_e at or above which the heavy grains form two off-axis eyes"),
-      real("significance", 0, 1e6, number_text(t.significance), "convection needs |Qbar| >= this many standard errors"),
-      real("min-column-speed", 0, 1e3, number_text(t.min_column_speed),
-           "convection needs |Qbar| L_z / N_column >= this [m/s]"),
-      real("min-qbar", 0, 1e9, number_text(t.min_qbar), "convection needs |Qbar| >= this [1/s]"),
+      threshold("vertical-threshold", "|I_v| at or above which a weakly convecting bed is bne (light on top) or rbne"),
+      threshold("radial-threshold",
+                "I_r at or above which the heavy grains form a core (dumpling; ccw-two-eye with Qbar < 0)"),
+      threshold("eyes-threshold", "I_e at or above which the heavy grains form two off-axis eyes"),
+      threshold("significance", "convection needs |Qbar| >= this many standard errors"),
+      threshold("min-column-speed", "convection needs |Qbar| L_z / N_column >= this [m/s]"),
+      threshold("min-qbar", "convection needs |Qbar| >= this [1/s]"),
   };
   return table;
 }

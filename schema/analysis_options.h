@@ -11,30 +11,30 @@
 #include <boost/program_options.hpp>
 #include <vector>
 
-#include "analyze.h"
-#include "classify.h"
-#include "dump_reader.h"
-#include "option_table.h"
+#include "analysis/analyze.h"
+#include "analysis/classify.h"
+#include "io/dump_reader.h"
+#include "options/option_table.h"
 
 namespace drumseg::analysis {
 
 // --dt, --heavy-types, --light-types, --drum FILE, --drum-centre,
 // --drum-radius, --drum-thickness, --drum-axis, --frame, --frequency,
 // --gamma, --g, --phase0, --grain-diameter.
-const OptionTable& reader_table();
+const options::OptionTable& reader_table();
 boost::program_options::options_description reader_options();
-DumpOptions dump_options_from(const boost::program_options::variables_map& vm);
+io::DumpOptions dump_options_from(const boost::program_options::variables_map& vm);
 
 // --from, --to, --steady-window, --steady-floor,
 // --flow transport|eulerian-lab|eulerian-drum|period-mean-eulerian, --blocks, --theta-bins, --phase-bins, --mu.
-const OptionTable& analysis_table();
+const options::OptionTable& analysis_table();
 boost::program_options::options_description analysis_options();
 AnalysisOptions analysis_options_from(const boost::program_options::variables_map& vm);
 
 // --vertical-threshold, --radial-threshold, --eyes-threshold, --significance,
 // --min-column-speed, --min-qbar (defaults: ClassifierThresholds).
 // validate(ClassifierThresholds) checks against this table's ranges.
-const OptionTable& classifier_table();
+const options::OptionTable& classifier_table();
 boost::program_options::options_description classifier_options();
 ClassifierThresholds thresholds_from(const boost::program_options::variables_map& vm);
 

@@ -9,7 +9,7 @@
 // throw it (it names keys, never command-line words); the command line exits
 // 2 on it and the Python module raises ValueError. The commands' own tables
 // live in app/, the shared reader, analysis and classifier tables in
-// analysis/options.h; the simulation keys have their own field table
+// schema/analysis_options.h; the simulation keys have their own field table
 // (sim/config.h) with the same message.
 #pragma once
 
@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace drumseg::analysis {
+namespace drumseg::options {
 
 // A value outside its option's range or words.
 struct OptionError : std::invalid_argument {
@@ -107,4 +107,4 @@ std::string numbers_text(const std::vector<double>& values);
 // value holding its own token (a config line "x %invalid_line%") never ends.
 std::string error_text(const boost::program_options::error& e);
 
-}  // namespace drumseg::analysis
+}  // namespace drumseg::options
