@@ -1,0 +1,183 @@
+#!/usr/bin/python3
+"""The calibration's outcome (data/run_calibration.sh over the design of
+data/calibration_design.py): each complete run classified over the window
+from 15 s to its end (`drumseg classify --json --from 15`), its structure and
+roll sense against the paper's, and, once enough sets are complete, a model
+of the outcome per case.
+
+  /usr/bin/python3 data/calibration_summary.py WORKDIR [OUTDIR]   (default data/results/calibration/lhs)
+
+OUTDIR/outcomes.csv: one row per complete run (set, case, the set's factors,
+measured Phi, structure, roll sense, Q̄ ± se, as the paper or not);
+OUTDIR/outcomes.md: one row per set; OUTDIR/fit.json and the fit section of
+outcomes.md: per case, a logistic regression of "roll sense as the paper" on
+the standardised factors (ridge penalty LAMBDA: 24 points and 9 factors
+separate without one), the factors ranked by |coefficient|, and the largest
+predicted chance that all four cases match together, searched over the
+design's box (the product of the four cases' fitted chances, 20000 random
+points: the fits are independent, so this is a guide, not a probability).
+"""
+import csv
+import json
+import os
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+exe = os.environ.get("DRUMSEG", os.path.join(top, "build", "app", "drumseg"))
+CASES = [("A", "phi048_mu028", "bne", "none"), ("B", "phi073_mu028", "two-eye", "ccw"),
+         ("C", "phi087_mu028", "dumpling", "none"), ("D", "phi095_mu028", "two-eye", "cw")]
+WINDOW_FROM = 15.0
+LAMBDA = 1.0
+MIN_SETS_FOR_FIT = 6
+
+
+def complete(path):
+    try:
+        with h5py.File(path, "r") as f:
+            return int(f.attrs.get("complete", 0)) == 1
+    except OSError:
+        return False
+
+
+def run_seconds(path):
+    with h5py.File(path, "r") as f:
+        p = f["parameters"].attrs
+        return sum(float(p.get(k, 0) or 0) for k in ("run.wall_seconds", "fill.wall_seconds"))
+
+
+def factor_columns(design):
+    """Each factor as numbers: continuous ones as they are, two-level ones 0 / 1."""
+    names = [k for k in design[0] if k != "set"]
+    cols = {}
+    for n in names:
+        values = [row[n] for row in design]
+        try:
+            cols[n] = np.array([float(v) for v in values])
+        except ValueError:
+            levels = sorted(set(values))
+            cols[n] = np.array([float(levels.index(v)) for v in values])
+    return names, cols
+
+
+def fit_logistic(x, y, lam):
+    """Ridge logistic regression by Newton's method: w (intercept first, not penalised)."""
+    X = np.hstack([np.ones((len(x), 1)), x])
+    w = np.zeros(X.shape[1])
+    pen = lam * np.eye(X.shape[1])
+    pen[0, 0] = 0.0
+    for _ in range(100):
+        p = 1.0 / (1.0 + np.exp(-X @ w))
+        grad = X.T @ (p - y) + pen @ w
+        hess = X.T @ (X * (p * (1 - p))[:, None]) + pen
+        step = np.linalg.solve(hess, grad)
+        w -= step
+        if np.max(np.abs(step)) < 1e-10:
+            break
+    return w
+
+
+def main():
+    work = sys.argv[1]
+    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(top, "data/results/calibration/lhs")
+    with open(os.path.join(out, "design.csv")) as f:
+        design = list(csv.DictReader(f))
+    rows, seconds = [], 0.0
+    for s in design:
+        for case, stem, paper_structure, paper_roll in CASES:
+            path = os.path.join(work, f"{stem}_{s['set']}.h5")
+            if not complete(path):
+                continue
+            seconds += run_seconds(path)
+            text = subprocess.run([exe, "classify", "--json", "--from", str(WINDOW_FROM), path], check=True,
+                                  capture_output=True, text=True).stdout
+            j = json.loads(text)[0]
+            roll = j["roll_sense"]
+            counted = roll.get("counted", roll.get("direction", "none"))
+            structure = j["structure"]["label"]
+            rows.append({**s, "case": case, "Phi": j["filling"]["Phi_measured"], "structure": structure,
+                         "roll": roll["text"], "roll_counted": counted, "Qbar": j["Qbar"],
+                         "Qbar_se": j["Qbar_std_error"], "pattern": j["pattern"],
+                         "structure_as_paper": int(structure == paper_structure),
+                         "roll_as_paper": int(counted == paper_roll),
+                         "both": int(structure == paper_structure and counted == paper_roll)})
+    if not rows:
+        print("no complete run yet")
+        return
+    with open(os.path.join(out, "outcomes.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+
+    names, cols = factor_columns(design)
+    by_set = {}
+    for r in rows:
+        by_set.setdefault(r["set"], {})[r["case"]] = r
+    lines = ["| set | " + " | ".join(names) + " | A | B | C | D | roll as the paper |",
+             "|---|" + "---|" * (len(names) + 5)]
+    for s in design:
+        got = by_set.get(s["set"])
+        if not got:
+            continue
+        cells = []
+        for case, *_ in CASES:
+            r = got.get(case)
+            cells.append("—" if r is None else
+                         f"{r['structure']}, {r['roll']} ({r['Qbar']:+.0f} ± {r['Qbar_se']:.0f})"
+                         f"{' ✓' if r['roll_as_paper'] else ''}")
+        matched = sum(got[c]["roll_as_paper"] for c in got)
+        lines.append(f"| {s['set']} | " + " | ".join(str(s[n]) for n in names) + " | " + " | ".join(cells) +
+                     f" | {matched}/{len(got)} |")
+    done_sets = [k for k, v in by_set.items() if len(v) == len(CASES)]
+    all_four = [k for k in done_sets if all(by_set[k][c]["roll_as_paper"] for c, *_ in CASES)]
+    head = [f"# The calibration's outcome", "",
+            f"{len(rows)} complete runs, {len(done_sets)} of {len(design)} sets with all four cases, "
+            f"{seconds / 3600:.1f} core-hours (run and fill wall time, one thread each). Window: "
+            f"{WINDOW_FROM:g} s to the end (40 s runs). ✓: the roll sense (counted: significant, or its sign "
+            f"where the classifier counts it) as the paper's (A none, B ccw, C none, D cw).", "",
+            f"Sets with all four rolls as the paper: {len(all_four)} of {len(done_sets)}"
+            + (f" ({', '.join(all_four)})" if all_four else "") + ".", ""]
+    fit = {"lambda": LAMBDA, "window_from_s": WINDOW_FROM, "sets_complete": len(done_sets), "cases": {}}
+    fit_lines = []
+    if len(done_sets) >= MIN_SETS_FOR_FIT:
+        index = {s["set"]: k for k, s in enumerate(design)}
+        mean = {n: cols[n].mean() for n in names}
+        sd = {n: cols[n].std() or 1.0 for n in names}
+        z = lambda n, v: (v - mean[n]) / sd[n]
+        rng = np.random.default_rng(1)
+        box = np.column_stack([rng.uniform(cols[n].min(), cols[n].max(), 20000) if len(set(cols[n])) > 2
+                               else rng.integers(0, 2, 20000).astype(float) for n in names])
+        zbox = np.column_stack([z(n, box[:, k]) for k, n in enumerate(names)])
+        chance = np.ones(len(box))
+        fit_lines += ["## The fit", "", "| case | runs | as the paper | factors by |coefficient| (standardised) |",
+                      "|---|---|---|---|"]
+        for case, *_ in CASES:
+            rs = [r for r in rows if r["case"] == case]
+            x = np.array([[z(n, cols[n][index[r["set"]]]) for n in names] for r in rs])
+            y = np.array([r["roll_as_paper"] for r in rs], dtype=float)
+            w = fit_logistic(x, y, LAMBDA)
+            ranked = sorted(zip(names, w[1:]), key=lambda t: -abs(t[1]))
+            fit["cases"][case] = {"runs": len(rs), "as_paper": int(y.sum()), "intercept": w[0],
+                                  "coefficients": {n: c for n, c in zip(names, w[1:])}}
+            fit_lines.append(f"| {case} | {len(rs)} | {int(y.sum())} | " +
+                             ", ".join(f"{n} {c:+.2f}" for n, c in ranked[:4]) + " |")
+            chance *= 1.0 / (1.0 + np.exp(-(w[0] + zbox @ w[1:])))
+        best = int(np.argmax(chance))
+        fit["best_all_four"] = {"chance": chance[best], "factors": {n: box[best, k] for k, n in enumerate(names)}}
+        fit_lines += ["", f"Largest fitted chance that all four rolls match together, over the design's box: "
+                      f"{chance[best]:.2f}, at " + ", ".join(f"{n} {box[best, k]:.3g}" for k, n in enumerate(names))
+                      + ".", ""]
+    else:
+        fit_lines += [f"The fit waits for {MIN_SETS_FOR_FIT} sets with all four cases ({len(done_sets)} so far).", ""]
+    with open(os.path.join(out, "fit.json"), "w") as f:
+        json.dump(fit, f, indent=2)
+    with open(os.path.join(out, "outcomes.md"), "w") as f:
+        f.write("\n".join(head + lines + [""] + fit_lines))
+    print("\n".join(head + fit_lines))
+
+
+if __name__ == "__main__":
+    main()
