@@ -112,19 +112,56 @@ void write_resizable(H5::Group& g, const std::string& name, const void* data, hs
 
 void copy_rows(const H5::DataSet& from, H5::DataSet& to, hsize_t rows) {
   const H5::DataType type = from.getDataType();
-  const std::vector<hsize_t> dims = dims_of(from);
-  if (rows > dims[0]) throw std::runtime_error("copy_rows: asked for more rows than the dataset has");
+  const std::vector<hsize_t> dims = dims_of(from), to_dims = dims_of(to);
+  const std::string name = from.getObjName();
+  const auto shape = [](const std::vector<hsize_t>& d) {
+    std::string t;
+    for (size_t k = 1; k < d.size(); ++k) t += "[" + std::to_string(d[k]) + "]";
+    return t.empty() ? std::string("[]") : t;
+  };
+  // A damaged header can give a dataset another shape or element size: its
+  // bytes would then be copied as the run's rows.
+  if (dims.size() != to_dims.size() || !std::equal(dims.begin() + 1, dims.end(), to_dims.begin() + 1) ||
+      type.getSize() != to.getDataType().getSize())
+    throw std::runtime_error(name + " has rows of shape " + shape(dims) + " and " + std::to_string(type.getSize()) +
+                             "-byte elements where the run's are " + shape(to_dims) + " and " +
+                             std::to_string(to.getDataType().getSize()) + ": the file is damaged and cannot be resumed");
+  if (rows > dims[0]) throw std::runtime_error(name + ": the checkpoint keeps " + std::to_string(rows) +
+                                               " rows but it has " + std::to_string(dims[0]) +
+                                               ": the file is damaged and cannot be resumed");
   hsize_t row_bytes = type.getSize();
   for (size_t k = 1; k < dims.size(); ++k) row_bytes *= dims[k];
+  // Only the chunk that holds the last kept row can have been cut by a kill
+  // (rows appended to it after the checkpoint); every chunk before it was
+  // full before the checkpoint and is read with its checksum checked.
+  hsize_t checked_rows = rows;
+  const H5::DSetCreatPropList create = from.getCreatePlist();
+  if (rows > 0 && create.getLayout() == H5D_CHUNKED) {
+    std::vector<hsize_t> chunk(dims.size());
+    create.getChunk(static_cast<int>(chunk.size()), chunk.data());
+    checked_rows = (rows - 1) / chunk[0] * chunk[0];
+  }
   const hsize_t block = std::max<hsize_t>(1, (8u << 20) / std::max<hsize_t>(row_bytes, 1));
   std::vector<unsigned char> buffer;
-  for (hsize_t first = 0; first < rows; first += block) {
-    const hsize_t n = std::min(block, rows - first);
+  for (hsize_t first = 0; first < rows;) {
+    const bool checked = first < checked_rows;
+    const hsize_t n = std::min(block, (checked ? checked_rows : rows) - first);
     buffer.resize(n * row_bytes);
     H5::DataSpace mem_space;
     const H5::DataSpace file_space = row_selection(from, first, n, &mem_space);
-    from.read(buffer.data(), type, mem_space, file_space, unchecked());  // see the header
+    if (checked) {
+      try {
+        from.read(buffer.data(), type, mem_space, file_space);
+      } catch (const H5::Exception& e) {
+        throw std::runtime_error(name + ": rows " + std::to_string(first) + "-" + std::to_string(first + n - 1) +
+                                 " do not read back (" + error_text(e) +
+                                 "): the file is damaged before its last checkpoint and cannot be resumed");
+      }
+    } else {
+      from.read(buffer.data(), type, mem_space, file_space, unchecked());  // see the header
+    }
     append_rows(to, buffer.data(), n, type);
+    first += n;
   }
 }
 

@@ -39,10 +39,12 @@ void append_rows(H5::DataSet& ds, const void* data, hsize_t rows, const H5::Data
 // when missing). Its old chunks are dropped first, so that none is read back.
 void write_resizable(H5::Group& g, const std::string& name, const void* data, hsize_t rows, hsize_t cols,
                      const H5::DataType& file_type, const H5::DataType& mem_type, bool compress = false);
-// Appends the first `rows` rows of `from` to `to` (same shape past the rows,
-// same type), in blocks, without decoding them into numbers, and without
-// the checksum check: a kill can cut the write of the chunk that holds the
-// last rows kept, leaving its checksum stale while those rows are intact.
+// Appends the first `rows` rows of `from` to `to`, in blocks, without
+// decoding them into numbers. Refuses (std::runtime_error naming the
+// dataset) a `from` whose rows differ from `to`'s in shape or element size,
+// that has fewer rows, or whose chunks before the one holding the last kept
+// row fail their checksum. That last chunk is read without the check: a kill
+// can cut its write, leaving its checksum stale while the kept rows are intact.
 void copy_rows(const H5::DataSet& from, H5::DataSet& to, hsize_t rows);
 // float64 [rows][cols] from v (v.size() / cols rows); `compress` as make_growing.
 void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols = 1,

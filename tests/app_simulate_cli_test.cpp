@@ -180,6 +180,51 @@ TEST(SimulateCli, ResumeGoesThroughChunksAKilledWriteLeftUnsealed) {
   EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
 }
 
+// A chunk damaged before the last checkpoint (one flipped byte of the first
+// frame's positions) is never copied into a resumed file with a fresh
+// checksum: the resume refuses in one line naming the dataset, and the file
+// is left as it was.
+TEST(SimulateCli, ResumeRefusesAChunkDamagedBeforeTheLastCheckpoint) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+  flip_in_chunk(out, "/particles/grains/position/value", 0, 20);
+  const std::string before = testing::slurp(out);
+  const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.3 --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("position/value: rows 0-"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot be resumed"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::slurp(out), before) << "the damaged file is left as it was";
+}
+
+// A dataset whose header says another row shape (here: one grain more) is
+// refused, not copied byte for byte as the run's rows.
+TEST(SimulateCli, ResumeRefusesADatasetOfAnotherShape) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+  {
+    H5::H5File f(out, H5F_ACC_RDWR);
+    H5::Group g = f.openGroup("/particles/grains/position");
+    std::vector<hsize_t> dims(3), max_dims(3);
+    g.openDataSet("value").getSpace().getSimpleExtentDims(dims.data(), max_dims.data());
+    g.unlink("value");
+    dims[1] += 1;
+    max_dims[1] = dims[1];
+    H5::DSetCreatPropList props;
+    const hsize_t chunk[3] = {1, dims[1], 3};
+    props.setChunk(3, chunk);
+    const std::vector<float> zeros(dims[0] * dims[1] * 3, 0.5f);
+    g.createDataSet("value", H5::PredType::IEEE_F32LE, H5::DataSpace(3, dims.data(), max_dims.data()), props)
+        .write(zeros.data(), H5::PredType::NATIVE_FLOAT);
+  }
+  const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.3 --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("position/value has rows of shape"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot be resumed"), std::string::npos) << r.err;
+}
+
 // --resume extends a run and never cuts it: a duration below the time the
 // file has reached is refused (one line naming the key and the allowed
 // range, exit 2, the file still complete and unchanged); resuming a run
