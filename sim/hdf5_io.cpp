@@ -174,12 +174,33 @@ std::vector<double> get_doubles(const H5::Group& g, const std::string& name) {
   return read_all<double>(g.openDataSet(name), PredType::NATIVE_DOUBLE);
 }
 
+std::string string_value(const H5::Attribute& a) {
+  if (a.getTypeClass() != H5T_STRING)
+    throw std::runtime_error("attribute " + a.getName() + " is not a string: the file is damaged");
+  const H5::StrType file_type = a.getStrType();
+  if (!file_type.isVariableStr()) {
+    std::string v;
+    a.read(file_type, v);
+    return v;
+  }
+  // HDF5's C++ read of a variable-length string takes strlen of what the
+  // global heap gave, which is NULL when the heap is cut or damaged.
+  const H5::StrType mem_type(PredType::C_S1, H5T_VARIABLE);
+  char* text = nullptr;
+  if (H5Aread(a.getId(), mem_type.getId(), &text) < 0)
+    throw H5::AttributeIException("string_value", "H5Aread failed");
+  if (!text) throw std::runtime_error("attribute " + a.getName() + " holds no string: the file is damaged");
+  std::string v(text);
+  H5free_memory(text);
+  return v;
+}
+
 void set_str_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
   const H5::StrType type(PredType::C_S1, H5T_VARIABLE);
   if (obj.attrExists(name)) {
     H5::Attribute a = obj.openAttribute(name);
     std::string old;
-    if (a.getTypeClass() == H5T_STRING && a.getStrType().isVariableStr()) a.read(type, old);
+    if (a.getTypeClass() == H5T_STRING && a.getStrType().isVariableStr()) old = string_value(a);
     if (old == value) return;
     a.close();
     obj.removeAttr(name);
@@ -216,12 +237,9 @@ std::map<std::string, std::string> get_string_map(const H5::Group& g, const std:
 
 std::map<std::string, std::string> string_attributes(const H5::Group& g) {
   std::map<std::string, std::string> kv;
-  const H5::StrType type(PredType::C_S1, H5T_VARIABLE);
   for (int i = 0; i < g.getNumAttrs(); ++i) {
-    H5::Attribute a = g.openAttribute(static_cast<unsigned>(i));
-    std::string v;
-    a.read(type, v);
-    kv[a.getName()] = v;
+    const H5::Attribute a = g.openAttribute(static_cast<unsigned>(i));
+    kv[a.getName()] = string_value(a);
   }
   return kv;
 }

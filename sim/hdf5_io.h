@@ -66,6 +66,9 @@ void set_attr(H5::H5Object& obj, const std::string& name, const T& value, const 
                                          : obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
   a.write(type, &value);
 }
+// A string attribute's text; std::runtime_error naming it when it is not a
+// string or its variable-length text is missing (a cut or damaged heap).
+std::string string_value(const H5::Attribute& a);
 // Leaves an attribute that already holds `value` alone: a string attribute
 // rewritten moves through HDF5's global heap, which other attributes share.
 void set_str_attr(H5::H5Object& obj, const std::string& name, const std::string& value);

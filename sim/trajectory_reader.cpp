@@ -37,10 +37,10 @@ std::string read_creator_version(const std::string& path) {
     if (!f.nameExists(layout::kCreator)) return "";
     H5::Group g = f.openGroup(layout::kCreator);
     if (!g.attrExists("version")) return "";
-    H5::Attribute a = g.openAttribute("version");
-    std::string v;
-    a.read(a.getStrType(), v);
-    return v;
+    return hdf5::string_value(g.openAttribute("version"));
+  } catch (const std::runtime_error&) {  // a damaged version names no version
+    H5Eclear2(H5E_DEFAULT);
+    return "";
   } catch (const H5::Exception&) {
     H5Eclear2(H5E_DEFAULT);  // as hdf5::with_hdf5_errors does
     return "";

@@ -9,6 +9,7 @@
 #include <H5Cpp.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -223,6 +224,24 @@ TEST(SimulateCli, ResumeRefusesADatasetOfAnotherShape) {
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("position/value has rows of shape"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("cannot be resumed"), std::string::npos) << r.err;
+}
+
+// A run cut short by any of its last 400 bytes (a full disk, a copy stopped
+// early) is refused or read, never a crash: HDF5's C++ read of a string
+// whose heap is cut took strlen of NULL (a cut of 100 bytes did it).
+TEST(SimulateCli, ACutFileIsRefusedOrReadNeverACrash) {
+  TempDir dir;
+  const auto whole = (dir / "run.h5").string(), cut = (dir / "cut.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + whole).code, 0);
+  const auto size = std::filesystem::file_size(whole);
+  for (std::uintmax_t bytes = 10; bytes <= 400; bytes += 10) {
+    std::filesystem::copy_file(whole, cut, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(cut, size - bytes);
+    const Result c = run_drumseg(dir, "classify " + cut);
+    EXPECT_TRUE(c.code == 0 || c.code == 1 || c.code == 2) << bytes << " bytes cut: classify exit " << c.code << c.err;
+    const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.25 --out " + cut);
+    EXPECT_TRUE(r.code == 0 || r.code == 1 || r.code == 2) << bytes << " bytes cut: resume exit " << r.code << r.err;
+  }
 }
 
 // --resume extends a run and never cuts it: a duration below the time the
