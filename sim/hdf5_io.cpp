@@ -1,5 +1,10 @@
 #include "hdf5_io.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdint>
 #include <cstdio>
 
@@ -343,7 +348,23 @@ void record_errors() {
   H5Eset_auto2(H5E_DEFAULT, record_error, nullptr);
 }
 
+std::string locked_text() {
+  return "the file is open for writing in another process (HDF5's file lock): a run still being written? "
+         "Wait for it to end, or read a copy of the file";
+}
+
+bool locked_elsewhere(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return false;
+  const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  ::close(fd);
+  return locked;
+}
+
 std::string error_text(const H5::Exception& e) {
+  // HDF5's words for another process's lock on the file ("unable to lock
+  // file, errno = 11"): say what it means here.
+  if (last_error.find("unable to lock file") != std::string::npos) return locked_text();
   return "HDF5 error in " + e.getFuncName() + ": " + e.getDetailMsg() + (last_error.empty() ? "" : " (" + last_error + ")");
 }
 

@@ -117,8 +117,13 @@ std::string checkpoint_slot_name(long seq);
 // header"). HDF5 clears its error stack at the next API call (a destructor
 // while the C++ exception unwinds), so the automatic error handler records it.
 void record_errors();
+// What drumseg says of a file another process holds open through HDF5.
+std::string locked_text();
+// True when another process holds the file open through HDF5 (the flock
+// HDF5 takes; none when that process set HDF5_USE_FILE_LOCKING=FALSE).
+bool locked_elsewhere(const std::string& path);
 // "HDF5 error in FUNCTION: DETAIL (INNERMOST)" for an exception thrown after
-// record_errors().
+// record_errors(); locked_text() for another process's lock.
 std::string error_text(const H5::Exception& e);
 
 // f() with HDF5's own printing off; an H5::Exception becomes a

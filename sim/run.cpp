@@ -16,6 +16,7 @@
 #include "state.h"
 #include "stored_end_of_file.h"
 #include "checkpoint.h"
+#include "hdf5_io.h"
 #include "trajectory_reader.h"
 #include "trajectory_writer.h"
 
@@ -54,6 +55,7 @@ LoopTotals loop_totals(const std::map<std::string, std::string>& p) {
 // The time a file to resume has reached; a file killed before its first
 // checkpoint was complete holds nothing to go on from, and says so.
 double resumable_time(const std::string& path) {
+  if (hdf5::locked_elsewhere(path)) throw std::runtime_error(path + ": " + hdf5::locked_text());
   extend_to_stored_end_of_file(path);  // a kill during a flush
   try {
     return checkpoint_time(path);

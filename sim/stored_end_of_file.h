@@ -12,7 +12,9 @@ namespace drumseg::sim {
 
 // Extends the file with zeros to the end of file of its superblock (at
 // offset 0, 8-byte addresses; versions 0-3) when it is shorter; true if it
-// did. Anything else (not HDF5, another layout, long enough) is left as is.
+// did. Anything else (not HDF5, another layout, long enough, or open in
+// another process through HDF5, whose file lock it then holds) is left as
+// is. A writer run with HDF5_USE_FILE_LOCKING=FALSE holds no lock.
 bool extend_to_stored_end_of_file(const std::string& path);
 
 }  // namespace drumseg::sim

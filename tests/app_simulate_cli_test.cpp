@@ -3,7 +3,9 @@
 // are never overwritten without --force; a run killed with SIGKILL leaves a
 // readable file and --resume finishes it bitwise equal to an uninterrupted run.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <H5Cpp.h>
@@ -242,6 +244,27 @@ TEST(SimulateCli, ACutFileIsRefusedOrReadNeverACrash) {
     const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.25 --out " + cut);
     EXPECT_TRUE(r.code == 0 || r.code == 1 || r.code == 2) << bytes << " bytes cut: resume exit " << r.code << r.err;
   }
+}
+
+// A run held open by its writer (HDF5's flock, taken here on a descriptor of
+// the test's own) is neither read nor resumed, in one line that says why,
+// and its file is left as it was.
+TEST(SimulateCli, ARunBeingWrittenIsNamedAsSuch) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.1 --out " + out).code, 0);
+  const std::string before = testing::slurp(out);
+  const int writer = ::open(out.c_str(), O_RDWR);
+  ASSERT_GE(writer, 0);
+  ASSERT_EQ(::flock(writer, LOCK_EX | LOCK_NB), 0);
+  for (const std::string args : {"classify " + out, "simulate --quiet --resume --duration 0.2 --out " + out}) {
+    const Result r = run_drumseg(dir, args);
+    EXPECT_EQ(r.code, 1) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find("open for writing in another process"), std::string::npos) << r.err;
+  }
+  ::close(writer);
+  EXPECT_EQ(testing::slurp(out), before);
 }
 
 // --resume extends a run and never cuts it: a duration below the time the

@@ -8,6 +8,9 @@
 
 #include <H5Cpp.h>
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -307,6 +310,37 @@ TEST(StoredEndOfFile, AFileShorterThanItsSuperblockSaysIsExtendedAndOpens) {
   f.openDataSet("x").read(v.data(), H5::PredType::NATIVE_DOUBLE);
   EXPECT_EQ(v[999], 2.5);
   EXPECT_FALSE(extend_to_stored_end_of_file(path));
+  std::filesystem::remove(path);
+}
+
+// A file another process holds open through HDF5 (its flock, taken here on
+// a descriptor of our own) may be mid-write: it is never resized, though its
+// superblock records an end past its physical end.
+TEST(StoredEndOfFile, AFileLockedByItsWriterIsLeftAsIs) {
+  const std::string path = temp_path("locked_short_of_eof.h5");
+  {
+    H5::H5File f(path, H5F_ACC_TRUNC);
+    const hsize_t n = 100;
+    std::vector<double> v(n, 1.0);
+    f.createDataSet("x", H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, &n)).write(v.data(), H5::PredType::NATIVE_DOUBLE);
+  }
+  const uintmax_t size = std::filesystem::file_size(path);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    unsigned char b[8];
+    const uint64_t end = size + 4096;
+    for (int k = 0; k < 8; ++k) b[k] = static_cast<unsigned char>(end >> (8 * k));
+    f.seekp(40);
+    f.write(reinterpret_cast<const char*>(b), 8);
+  }
+  const int writer = ::open(path.c_str(), O_RDWR);
+  ASSERT_GE(writer, 0);
+  ASSERT_EQ(::flock(writer, LOCK_EX | LOCK_NB), 0);
+  EXPECT_FALSE(extend_to_stored_end_of_file(path));
+  EXPECT_EQ(std::filesystem::file_size(path), size) << "a locked file is not resized";
+  ::close(writer);
+  EXPECT_TRUE(extend_to_stored_end_of_file(path)) << "unlocked, it is repaired";
+  EXPECT_EQ(std::filesystem::file_size(path), size + 4096);
   std::filesystem::remove(path);
 }
 
