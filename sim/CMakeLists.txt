@@ -15,8 +15,9 @@ add_library(drumseg_sim_data
 )
 add_library(drumseg::sim_data ALIAS drumseg_sim_data)
 target_include_directories(drumseg_sim_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+find_package(Threads REQUIRED)  # hdf5_io: the read time bound's watchdog
 target_link_libraries(drumseg_sim_data PUBLIC Eigen3::Eigen Boost::program_options drumseg::theory drumseg_hdf5
-                      PRIVATE drumseg_options)
+                      PRIVATE Threads::Threads drumseg_options)
 
 # drumseg::sim — the simulation and its output: Simulation, the fill, the run
 # loop, the H5MD writer, the checkpoint and the XDMF sidecar.

@@ -5,6 +5,11 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
 #include <cstdint>
 #include <cstdio>
 
@@ -179,6 +184,46 @@ std::vector<double> get_doubles(const H5::Group& g, const std::string& name) {
   return read_all<double>(g.openDataSet(name), PredType::NATIVE_DOUBLE);
 }
 
+struct ReadTimeBound::Watch {
+  std::mutex mutex;
+  std::condition_variable done;
+  bool finished = false;
+  std::thread thread;
+};
+
+namespace {
+
+double read_time_bound() {
+  const char* text = std::getenv("DRUMSEG_READ_TIME_BOUND");
+  if (!text) return 60.0;
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  return end != text && *end == '\0' && v > 0.0 ? v : 60.0;
+}
+
+}  // namespace
+
+ReadTimeBound::ReadTimeBound(std::string what) : watch_(std::make_unique<Watch>()) {
+  const double bound = read_time_bound();
+  watch_->thread = std::thread([w = watch_.get(), what = std::move(what), bound] {
+    std::unique_lock<std::mutex> lock(w->mutex);
+    if (w->done.wait_for(lock, std::chrono::duration<double>(bound), [w] { return w->finished; })) return;
+    std::fprintf(stderr, "drumseg: %s did not end within %g s: the file's HDF5 metadata is damaged (an HDF5 loop; "
+                 "the global heap of its strings, most likely)\n", what.c_str(), bound);
+    std::fflush(stderr);
+    std::_Exit(1);
+  });
+}
+
+ReadTimeBound::~ReadTimeBound() {
+  {
+    std::lock_guard<std::mutex> lock(watch_->mutex);
+    watch_->finished = true;
+  }
+  watch_->done.notify_one();
+  watch_->thread.join();
+}
+
 std::string string_value(const H5::Attribute& a) {
   if (a.getTypeClass() != H5T_STRING)
     throw std::runtime_error("attribute " + a.getName() + " is not a string: the file is damaged");
@@ -241,6 +286,7 @@ std::map<std::string, std::string> get_string_map(const H5::Group& g, const std:
 }
 
 std::map<std::string, std::string> string_attributes(const H5::Group& g) {
+  const ReadTimeBound bound(g.getFileName() + ": reading the attributes of " + g.getObjName());
   std::map<std::string, std::string> kv;
   for (int i = 0; i < g.getNumAttrs(); ++i) {
     const H5::Attribute a = g.openAttribute(static_cast<unsigned>(i));

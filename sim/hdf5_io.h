@@ -8,6 +8,7 @@
 #include <H5Cpp.h>
 
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -66,6 +67,22 @@ void set_attr(H5::H5Object& obj, const std::string& name, const T& value, const 
                                          : obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
   a.write(type, &value);
 }
+// While one is alive, a watchdog ends the process (exit 1, one line on
+// stderr naming `what`) if it lives longer than the read time bound: HDF5
+// loops for ever on some damaged metadata (a zeroed global heap, where its
+// variable-length strings live), and a loop inside it cannot be interrupted.
+// The bound is DRUMSEG_READ_TIME_BOUND seconds (default 60).
+class ReadTimeBound {
+ public:
+  explicit ReadTimeBound(std::string what);
+  ~ReadTimeBound();
+  ReadTimeBound(const ReadTimeBound&) = delete;
+  ReadTimeBound& operator=(const ReadTimeBound&) = delete;
+
+ private:
+  struct Watch;
+  std::unique_ptr<Watch> watch_;
+};
 // A string attribute's text; std::runtime_error naming it when it is not a
 // string or its variable-length text is missing (a cut or damaged heap).
 std::string string_value(const H5::Attribute& a);

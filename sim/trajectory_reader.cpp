@@ -37,6 +37,7 @@ std::string read_creator_version(const std::string& path) {
     if (!f.nameExists(layout::kCreator)) return "";
     H5::Group g = f.openGroup(layout::kCreator);
     if (!g.attrExists("version")) return "";
+    const hdf5::ReadTimeBound bound(path + ": reading the version of the drumseg that wrote it");
     return hdf5::string_value(g.openAttribute("version"));
   } catch (const std::runtime_error&) {  // a damaged version names no version
     H5Eclear2(H5E_DEFAULT);

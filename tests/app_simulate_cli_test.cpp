@@ -267,6 +267,39 @@ TEST(SimulateCli, ARunBeingWrittenIsNamedAsSuch) {
   EXPECT_EQ(testing::slurp(out), before);
 }
 
+// A zeroed global heap (where the variable-length strings of /parameters
+// live) makes HDF5 loop for ever inside its heap parser. Every read of those
+// strings is time-bounded: classify ends with one line naming the file, exit 1.
+TEST(SimulateCli, AZeroedStringHeapEndsTheReadNotHangs) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.1 --out " + out).code, 0);
+  {
+    std::string bytes = testing::slurp(out);
+    const size_t at = bytes.find("GCOL");
+    ASSERT_NE(at, std::string::npos) << "the file has a global heap collection";
+    uint64_t size = 0;
+    for (int k = 7; k >= 0; --k) size = (size << 8) | static_cast<unsigned char>(bytes[at + 8 + k]);
+    ASSERT_GT(size, 16u);
+    std::fstream f(out, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(static_cast<std::streamoff>(at + 16));
+    const std::string zeros(size - 16, '\0');
+    f.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+  }
+  const auto err = dir / "stderr";
+  const std::string cmd = "DRUMSEG_READ_TIME_BOUND=2 timeout 60 '" + std::string(DRUMSEG_EXE) + "' classify '" + out +
+                          "' >/dev/null 2>'" + err.string() + "'";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int status = std::system(cmd.c_str());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string text = testing::slurp(err);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1) << text;
+  EXPECT_LT(seconds, 30.0);
+  EXPECT_NE(text.find("run.h5: reading the attributes of /parameters did not end within 2 s"), std::string::npos)
+      << text;
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1) << text;
+}
+
 // --resume extends a run and never cuts it: a duration below the time the
 // file has reached is refused (one line naming the key and the allowed
 // range, exit 2, the file still complete and unchanged); resuming a run
