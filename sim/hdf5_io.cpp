@@ -332,7 +332,10 @@ void make_series(H5::H5File& f, const std::string& path, const H5::DataType& typ
   H5::Group g = ensure_group(f, path);
   make_growing(g, layout::kStep, PredType::STD_I64LE, {}, 256);
   make_growing(g, layout::kTime, PredType::IEEE_F64LE, {}, 256);
-  make_growing(g, layout::kValue, type, inner, inner.empty() ? 256 : 1);
+  // Frames deflated: Fletcher-32 passes a zeroed chunk (the sum of zeros is
+  // zero), zlib does not (no stream starts with zeros; its Adler-32 checks
+  // the frame's bytes). A frame's chunk is written once, never rewritten.
+  make_growing(g, layout::kValue, type, inner, inner.empty() ? 256 : 1, !inner.empty());
 }
 
 void append_series(H5::H5File& f, const std::string& path, long step, double time, const void* value,

@@ -158,7 +158,7 @@ TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
     const hsize_t offset[3] = {3, 0, 0};
     unsigned mask = 0;
     ASSERT_GE(H5Dget_chunk_info_by_coord(ds.getId(), offset, &mask, &address, &bytes), 0);
-    ASSERT_GE(bytes, n * 3 * 4);
+    ASSERT_GE(bytes, 4 * 64u) << "the 64 flips below stay inside the (deflated) chunk";
   }
   {
     std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);

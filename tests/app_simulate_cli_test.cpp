@@ -183,6 +183,33 @@ TEST(SimulateCli, ResumeGoesThroughChunksAKilledWriteLeftUnsealed) {
   EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
 }
 
+// A frame's chunk zeroed on disk (a failed sector, a sparse copy) passes
+// Fletcher-32, whose sum of zeros is zero: the frames are deflated, so it is
+// a read error naming the dataset, not a bed of grains at the origin.
+TEST(SimulateCli, AZeroedFrameIsAReadErrorNotNumbers) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.1 --out " + out).code, 0);
+  haddr_t address = 0;
+  hsize_t bytes = 0;
+  {
+    H5::H5File f(out, H5F_ACC_RDONLY);
+    const H5::DataSet ds = f.openDataSet("/particles/grains/position/value");
+    const hsize_t coord[3] = {5, 0, 0};
+    unsigned mask = 0;
+    ASSERT_GE(H5Dget_chunk_info_by_coord(ds.getId(), coord, &mask, &address, &bytes), 0);
+  }
+  {
+    std::fstream io(out, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekp(static_cast<std::streamoff>(address));
+    const std::string zeros(bytes, '\0');
+    io.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+  }
+  const Result r = run_drumseg(dir, "classify " + out);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.err.find("position"), std::string::npos) << r.err;
+}
+
 // A chunk damaged before the last checkpoint (one flipped byte of the first
 // frame's positions) is never copied into a resumed file with a fresh
 // checksum: the resume refuses in one line naming the dataset, and the file
