@@ -210,7 +210,7 @@ void write_checkpoint_slot(H5::H5File& f, long seq, const DynamicState& s, const
   set_attr(g, names::kWallRows, mark.wall_rows, PredType::NATIVE_LONG);
   put_string_map(g, names::kParameters, parameters);
   f.flush(H5F_SCOPE_GLOBAL);
-  set_attr(g, names::kSeq, seq, PredType::NATIVE_LONG);
+  seal_checkpoint_slot(g, seq);
   f.flush(H5F_SCOPE_GLOBAL);
 }
 

@@ -361,6 +361,31 @@ std::string checkpoint_slot_name(long seq) {
   return std::string(layout::kCheckpoint) + "/" + layout::checkpoint::kSlotPrefix + std::to_string(seq % 2);
 }
 
+namespace {
+
+// The digest of a slot's scalar attributes, its seq taken as `seq`.
+std::uint64_t slot_digest(const H5::Group& g, long seq) {
+  namespace cp = layout::checkpoint;
+  std::map<std::string, std::string> kv{{cp::kSeq, std::to_string(seq)}};
+  for (const char* name : {cp::kStep, cp::kFrames, cp::kWallRows, cp::kSortedStep})
+    if (g.attrExists(name)) kv[name] = std::to_string(get_attr<long>(g, name, PredType::NATIVE_LONG));
+  if (g.attrExists(cp::kVibrating))
+    kv[cp::kVibrating] = std::to_string(get_attr<int>(g, cp::kVibrating, PredType::NATIVE_INT));
+  if (g.attrExists(cp::kTime)) {
+    char hex[40];
+    std::snprintf(hex, sizeof hex, "%a", get_attr<double>(g, cp::kTime, PredType::NATIVE_DOUBLE));
+    kv[cp::kTime] = hex;
+  }
+  return std::stoull(text_digest(kv), nullptr, 16);
+}
+
+}  // namespace
+
+void seal_checkpoint_slot(H5::Group& g, long seq) {
+  set_attr(g, layout::checkpoint::kDigest, slot_digest(g, seq), PredType::NATIVE_UINT64);
+  set_attr(g, layout::checkpoint::kSeq, seq, PredType::NATIVE_LONG);
+}
+
 std::pair<std::string, long> newest_checkpoint_slot(const H5::H5File& f) {
   std::pair<std::string, long> best{"", -1};
   for (int s = 0; s < 2; ++s) {
@@ -369,6 +394,10 @@ std::pair<std::string, long> newest_checkpoint_slot(const H5::H5File& f) {
     const H5::Group g = f.openGroup(name);
     if (!g.attrExists(layout::checkpoint::kSeq)) continue;
     const long seq = get_attr<long>(g, layout::checkpoint::kSeq, PredType::NATIVE_LONG);
+    if (seq < 0) continue;
+    if (g.attrExists(layout::checkpoint::kDigest) &&
+        get_attr<std::uint64_t>(g, layout::checkpoint::kDigest, PredType::NATIVE_UINT64) != slot_digest(g, seq))
+      continue;  // a changed attribute: the slot says no longer what was sealed
     if (seq > best.second) best = {name, seq};
   }
   return best;

@@ -123,8 +123,11 @@ void append_series(H5::H5File& f, const std::string& path, long step, double tim
 // same (existing) series of `to`.
 void copy_series(const H5::H5File& from, H5::H5File& to, const std::string& path, hsize_t rows);
 
-// The group of the checkpoint slot with the highest valid seq (>= 0) and that
-// seq; an empty name and -1 when there is none.
+// Seals a written slot: its digest (layout::checkpoint::kDigest), then seq.
+void seal_checkpoint_slot(H5::Group& g, long seq);
+// The group of the checkpoint slot with the highest valid seq (>= 0; a slot
+// whose attributes do not match its digest is not valid) and that seq; an
+// empty name and -1 when there is none.
 std::pair<std::string, long> newest_checkpoint_slot(const H5::H5File& f);
 // The group of the slot that checkpoint `seq` goes to.
 std::string checkpoint_slot_name(long seq);

@@ -123,6 +123,10 @@ inline constexpr const char* kTime = "time";
 inline constexpr const char* kVibrating = "vibrating";
 inline constexpr const char* kFrames = "frames";        // frames written when it was taken
 inline constexpr const char* kWallRows = "wall_rows";   // wall-contact rows then
+// uint64 FNV-1a digest of the slot's scalar attributes (seq, step, time,
+// vibrating, frames, wall_rows, sorted_step), set with seq: a slot whose
+// attributes no longer match it is not valid. Slots without one are older.
+inline constexpr const char* kDigest = "digest";
 // The run's /parameters as they were when it was taken, with the loop's
 // totals (run.loop_*) that /parameters gets only when the run ends: uint8
 // "key\0value\0"... (hdf5::put_string_map). A resume reads them here, never

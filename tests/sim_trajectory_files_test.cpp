@@ -235,6 +235,33 @@ TEST(Checkpoint, GrainOrderAndSortedStepRoundTrip) {
   std::filesystem::remove(path);
 }
 
+// A slot's attribute changed after it was sealed (its step: the resume
+// would go on from the wrong step, silently) makes the slot invalid: the
+// other, older slot is the newest valid one, and with both changed none is.
+TEST(Checkpoint, ASlotWhoseAttributesChangedIsNotValid) {
+  const std::string path = temp_path("tampered.h5");
+  const Simulation s = bed(two_grains());
+  const Averages av(two_grains());
+  DynamicState state = s.save();
+  { TrajectoryWriter w(path, s, true); }
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    state.step = 100;
+    write_checkpoint_slot(f, 4, state, av, OutputMark{3, 0}, {});
+    state.step = 200;
+    write_checkpoint_slot(f, 5, state, av, OutputMark{6, 0}, {});
+    EXPECT_EQ(hdf5::newest_checkpoint_slot(f).second, 5);
+    H5::Group g = f.openGroup(hdf5::checkpoint_slot_name(5));
+    hdf5::set_attr(g, layout::checkpoint::kStep, 201L, H5::PredType::NATIVE_LONG);
+    EXPECT_EQ(hdf5::newest_checkpoint_slot(f).second, 4) << "the changed slot is skipped";
+    H5::Group older = f.openGroup(hdf5::checkpoint_slot_name(4));
+    hdf5::set_attr(older, layout::checkpoint::kFrames, 2L, H5::PredType::NATIVE_LONG);
+    EXPECT_EQ(hdf5::newest_checkpoint_slot(f).second, -1);
+  }
+  EXPECT_THROW(read_checkpoint_state(path), std::runtime_error);
+  std::filesystem::remove(path);
+}
+
 // Each grain's radius survives a checkpoint file, and a restored simulation
 // has grains of those radii and the masses that go with them.
 TEST(Checkpoint, GrainRadiiRoundTrip) {
