@@ -7,6 +7,9 @@ of the outcome per case.
 
   /usr/bin/python3 data/calibration_summary.py WORKDIR [OUTDIR]   (default data/results/calibration/lhs)
 
+A run whose pour cannot reach the paper's Phi (NAME.failed beside it) is an
+outcome too: "no bed", not as the paper.
+
 OUTDIR/outcomes.csv: one row per complete run (set, case, the set's factors,
 measured Phi, structure, roll sense, Q̄ ± se, as the paper or not);
 OUTDIR/outcomes.md: one row per set; OUTDIR/fit.json and the fit section of
@@ -89,6 +92,13 @@ def main():
     for s in design:
         for case, stem, paper_structure, paper_roll in CASES:
             path = os.path.join(work, f"{stem}_{s['set']}.h5")
+            failed = os.path.join(work, f"{stem}_{s['set']}.failed")
+            if os.path.exists(failed):  # the pour cannot reach the paper's Phi with these grains
+                rows.append({**s, "case": case, "Phi": None, "structure": "no bed", "roll": "no bed",
+                             "roll_counted": "", "Qbar": None, "Qbar_se": None,
+                             "pattern": "no bed: " + open(failed).read().strip(), "structure_as_paper": 0,
+                             "roll_as_paper": 0, "both": 0})
+                continue
             if not complete(path):
                 continue
             seconds += run_seconds(path)
@@ -125,9 +135,13 @@ def main():
         cells = []
         for case, *_ in CASES:
             r = got.get(case)
-            cells.append("—" if r is None else
-                         f"{r['structure']}, {r['roll']} ({r['Qbar']:+.0f} ± {r['Qbar_se']:.0f})"
-                         f"{' ✓' if r['roll_as_paper'] else ''}")
+            if r is None:
+                cells.append("—")
+            elif r["Qbar"] is None:
+                cells.append("no bed (the pour cannot reach the paper's Φ)")
+            else:
+                cells.append(f"{r['structure']}, {r['roll']} ({r['Qbar']:+.0f} ± {r['Qbar_se']:.0f})"
+                             f"{' ✓' if r['roll_as_paper'] else ''}")
         matched = sum(got[c]["roll_as_paper"] for c in got)
         lines.append(f"| {s['set']} | " + " | ".join(str(s[n]) for n in names) + " | " + " | ".join(cells) +
                      f" | {matched}/{len(got)} |")

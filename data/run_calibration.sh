@@ -34,6 +34,9 @@ while IFS= read -r job; do
   name=$(basename "$out" .h5)
   [[ "$name" =~ $filter ]] || continue
   if queue_complete "$out"; then echo "$name: complete"; continue; fi
+  # A fill that cannot reach the paper's Phi with this set's grains is an
+  # outcome, not a failure to retry: its message is kept in NAME.failed.
+  if [ -e "$work/$name.failed" ]; then echo "$name: no bed ($(cat "$work/$name.failed"))"; continue; fi
   exec {lock}>"$work/$name.lock"
   if ! flock -n "$lock"; then echo "$name: being run by another copy"; exec {lock}>&-; continue; fi
   job=${job/ --resume / }
@@ -43,6 +46,9 @@ while IFS= read -r job; do
   echo "== $(date -u +%FT%TZ) $job" >> "$work/$name.log"
   eval "$job" >> "$work/$name.log" 2>&1
   rc=$?
+  if [ $rc -ne 0 ] && tail -n 1 "$work/$name.log" | grep -q "not reached within"; then
+    tail -n 1 "$work/$name.log" | sed 's/^drumseg simulate: error: //' > "$work/$name.failed"
+  fi
   exec {lock}>&-
   echo "$name: exit $rc after $((SECONDS - t0)) s wall $(date -u +%FT%TZ)"
 done <<<"$jobs"
