@@ -232,7 +232,7 @@ int run_reproduce(const Args& args) {
   }
   print_case_lines(runs);
   report::ReportOptions report;  // rebuilt from the runs every time, into the same folder
-  report.long_runs_dir = std::string(DRUMSEG_SOURCE_DIR) + "/data/results/science";
+  report.long_runs_dir = std::string(DRUMSEG_SOURCE_DIR) + "/data/results/ensembles";
   if (!s.quiet) report.note = [](const std::string& line) { std::cerr << "reproduce: " << line << "\n"; };
   const std::string report_dir = (fs::path(s.out) / "report").string();
   report::write_report(runs, report_dir, report);

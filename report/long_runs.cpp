@@ -1,6 +1,8 @@
 #include "long_runs.h"
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 
 #include "analysis/paper_cases.h"
 #include "run_summary.h"
@@ -12,12 +14,28 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The first paragraph of verdict.md when it is a "> ..." caveat.
-std::string caveat_of(const fs::path& verdict_md) {
-  std::ifstream in(verdict_md);
-  std::string line;
-  std::getline(in, line);
-  return line.rfind("> ", 0) == 0 ? line.substr(2) : std::string();
+// The first line of a results folder's verdict.md or README.md when it is a
+// "> ..." caveat: the folder's own word that its results were made with an
+// older model or measure.
+std::string caveat_of(const fs::path& dir) {
+  for (const char* name : {"verdict.md", "README.md"}) {
+    std::ifstream in(dir / name);
+    std::string line;
+    if (std::getline(in, line) && line.rfind("> ", 0) == 0) return line.substr(2);
+  }
+  return "";
+}
+
+// dir/report/report.json, else every dir/*/report.json in name order (an
+// ensemble's reports, one per case).
+std::vector<fs::path> report_files(const fs::path& dir) {
+  if (fs::exists(dir / "report" / "report.json")) return {dir / "report" / "report.json"};
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.is_directory() && fs::exists(entry.path() / "report.json")) files.push_back(entry.path() / "report.json");
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 Row verdict_row(const RunSummary& r) {
@@ -39,21 +57,30 @@ Row verdict_row(const RunSummary& r) {
 
 void long_runs_section(Document& doc, const fs::path& out_dir, const std::string& dir, double significance,
                        const std::function<void(const std::string&)>& warn) {
-  const fs::path json = fs::path(dir) / "report" / "report.json";
-  if (dir.empty() || !fs::exists(json)) return;
+  if (dir.empty() || !fs::is_directory(dir)) return;
+  const std::vector<fs::path> files = report_files(dir);
+  if (files.empty()) return;
+  // Results that say they were made with an older model or measure are not
+  // shown as if they were today's.
+  if (const std::string caveat = caveat_of(dir); !caveat.empty()) {
+    warn("long runs not shown: " + dir + " says its results are not today's: " + caveat.substr(0, 160));
+    return;
+  }
   std::vector<RunSummary> runs;
   try {
-    runs = read_report_json(json.string());
+    for (const auto& f : files) {
+      auto part = read_report_json(f.string());
+      runs.insert(runs.end(), std::make_move_iterator(part.begin()), std::make_move_iterator(part.end()));
+    }
   } catch (const std::exception& e) {
     warn("long runs not shown: " + std::string(e.what()));
     return;
   }
   doc.h2("Long runs committed with drumseg (not made by this report)");
-  doc.para("From " + json.string() + ": " + std::to_string(runs.size()) + " runs of 20-240 s each, made once (" +
-           (fs::path(dir) / "README.md").string() + " says how and in how many core-hours) and kept so that "
-           "nobody has to rerun them to see the whole Φ range. The transport Q̄ is the roll; its verdict against "
-           "Eq. 4 uses the same rule as the runs above (|Q̄| ≥ " + sig(significance, 2) + " se).");
-  if (const std::string caveat = caveat_of(fs::path(dir) / "verdict.md"); !caveat.empty()) doc.note(caveat);
+  doc.para("From " + dir + " (" + std::to_string(files.size()) + " report.json, " + std::to_string(runs.size()) +
+           " runs), made once (" + (fs::path(dir) / "README.md").string() + " says how and in how many "
+           "core-hours) and kept so that nobody has to rerun them. The transport Q̄ is the roll; its verdict "
+           "against Eq. 4 uses the same rule as the runs above (|Q̄| ≥ " + sig(significance, 2) + " se).");
   const fs::path fig = fs::path(dir) / "report" / "figures" / "fig10_qbar_vs_phi.png";
   if (fs::exists(fig)) {
     std::error_code ec;
@@ -61,8 +88,8 @@ void long_runs_section(Document& doc, const fs::path& out_dir, const std::string
     if (ec) warn("long runs' Fig. 10 not copied: " + ec.message());
     else
       doc.figure("figures/long_runs_fig10.png",
-                 "Committed long runs, Fig. 10: Q̄ vs measured Φ for μ = 0.1 and 0.28. Look at where Q̄ changes "
-                 "sign against the dashed Φ* of Eq. 4.",
+                 "Committed long runs, Fig. 10: Q̄ vs measured Φ. Look at where Q̄ changes sign against the "
+                 "dashed Φ* of Eq. 4.",
                  "");
   }
   std::vector<Row> rows;

@@ -111,6 +111,8 @@ target_compile_definitions(app_export_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:dr
 add_dependencies(app_export_test drumseg)
 # --- report ---
 drumseg_add_test(report_document_test LIBS drumseg::report)
+drumseg_add_test(report_long_runs_test LIBS drumseg::report)
+target_compile_definitions(report_long_runs_test PRIVATE DRUMSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 drumseg_add_test(report_verdict_panel_test LIBS drumseg::report)
 drumseg_add_test(report_ensembles_test LIBS drumseg::report)
 drumseg_add_test(report_plate_view_test LIBS drumseg::report)

@@ -46,12 +46,14 @@ TEST(ReproduceCli, ContinuesTheShippedStateOfACaseAndSaysSoInTheReport) {
   EXPECT_LT(panel, md.find("## Figures"));
   EXPECT_NE(md.find("continued from the state at t = 0.1 s of the run made by test bed"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report" / "figures" / "panel_0.png"));
-  // The committed long runs (data/results/science), after the figures, with their Fig. 10.
+  // The committed long runs (data/results/ensembles, today's poured beds and
+  // measures: no caveat note), after the figures: every pour of every case.
   const auto long_runs = md.find("## Long runs committed with drumseg");
   ASSERT_NE(long_runs, std::string::npos);
   EXPECT_LT(md.find("## Figures"), long_runs);
-  EXPECT_NE(md.find("| phi048_mu028 | 1208 | 0.514 |", long_runs), std::string::npos);
-  EXPECT_TRUE(std::filesystem::exists(dir / "out" / "report" / "figures" / "long_runs_fig10.png"));
+  EXPECT_NE(md.find("| A_s1 | 1204 | 0.516 |", long_runs), std::string::npos) << md.substr(long_runs, 2000);
+  EXPECT_NE(md.find("| D_s5 |", long_runs), std::string::npos);
+  EXPECT_EQ(md.find("old mixed in-situ estimator"), std::string::npos) << "no result made with the old measures";
   // The child's progress counts this run's steps: it ends at 100 %, however late the state's clock.
   const std::string log = slurp(dir / "out" / "runs" / "phi048_mu028.log");
   const auto pct = log.rfind("%  t = ");
