@@ -108,12 +108,15 @@ def main():
             roll = j["roll_sense"]
             counted = roll.get("counted", roll.get("direction", "none"))
             structure = j["structure"]["label"]
+            # A roll whose error has no plateau (window too short) is neither
+            # a roll nor its absence: never counted as the paper's.
+            undecided = "window too short" in roll["text"]
             rows.append({**s, "case": case, "Phi": j["filling"]["Phi_measured"], "structure": structure,
                          "roll": roll["text"], "roll_counted": counted, "Qbar": j["Qbar"],
                          "Qbar_se": j["Qbar_std_error"], "pattern": j["pattern"],
                          "structure_as_paper": int(structure == paper_structure),
-                         "roll_as_paper": int(counted == paper_roll),
-                         "both": int(structure == paper_structure and counted == paper_roll)})
+                         "roll_as_paper": int(counted == paper_roll and not undecided),
+                         "both": int(structure == paper_structure and counted == paper_roll and not undecided)})
     if not rows:
         print("no complete run yet")
         return
@@ -151,7 +154,8 @@ def main():
             f"{len(rows)} complete runs, {len(done_sets)} of {len(design)} sets with all four cases, "
             f"{seconds / 3600:.1f} core-hours (run and fill wall time, one thread each). Window: "
             f"{WINDOW_FROM:g} s to the end (40 s runs). ✓: the roll sense (counted: significant, or its sign "
-            f"where the classifier counts it) as the paper's (A none, B ccw, C none, D cw).", "",
+            f"where the classifier counts it) as the paper's (A none, B ccw, C none, D cw); a roll whose error "
+            f"found no plateau (window too short) is never counted as the paper's.", "",
             f"Sets with all four rolls as the paper: {len(all_four)} of {len(done_sets)}"
             + (f" ({', '.join(all_four)})" if all_four else "") + ".", ""]
     fit = {"lambda": LAMBDA, "window_from_s": WINDOW_FROM, "sets_complete": len(done_sets), "cases": {}}
