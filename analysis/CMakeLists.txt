@@ -23,6 +23,7 @@ add_library(drumseg_analysis
   wall_slip.cpp
   classify.cpp
   ensemble.cpp
+  window_accumulators.cpp
   analyze.cpp
   run_record.cpp
   steady_state.cpp

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "flow_units.h"
+#include "window_accumulators.h"
 #include "io/recorded_frames.h"
 #include "theory/geometry.h"
 #include "theory/paper_parameters.h"
@@ -36,10 +37,12 @@ const char* AnalysisResult::flow_source(FlowEstimator e) const {
   return "frames";
 }
 
-AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const io::RunMetadata& run, const AnalysisOptions& o,
-                       const ClassifierThresholds& thresholds, const FrameObserver& observer) {
-  validate(thresholds);
-  if (o.blocks < 2) throw std::invalid_argument("blocks = " + std::to_string(o.blocks) + " must be >= 2");
+namespace {
+
+// The file's grains and drum, the window, the friction and nominal Phi it
+// names and its in-situ flow rates: everything but the frames' measures.
+AnalysisResult describe_run(io::FrameSource& src, const io::RunMetadata& run, const AnalysisOptions& o,
+                            const ClassifierThresholds& thresholds) {
   const io::GrainTable& grains = src.grains();
   const io::DrumDescription& drum = src.drum();
   AnalysisResult r;
@@ -58,13 +61,6 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
   r.drum.frequency = drum.frequency;
   r.drum.g = drum.g;
   r.drum.densities = densities_of(grains, run);
-
-  FlowRegions regions = o.regions;
-  if (regions.y_min == FlowRegions{}.y_min && regions.y_max == FlowRegions{}.y_max) regions.y_max = drum.thickness;
-  validate(regions);
-  SegregationGeometry seg = o.segregation;
-  seg.drum_radius = drum.radius;
-
   r.t_from = o.t_from;
   r.t_to = o.t_to;
   if (std::isnan(r.t_from) || std::isnan(r.t_to)) {
@@ -80,7 +76,6 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
   if (r.t_to < r.t_from)
     throw std::invalid_argument("the window [" + std::to_string(r.t_from) + ", " + std::to_string(r.t_to) +
                                 "] s is empty (to before from)");
-
   r.drum.mu = o.wall_friction;
   if (std::isnan(r.drum.mu)) r.drum.mu = std::isnan(run.wall_friction) ? theory::kDefaultFriction : run.wall_friction;
   r.nominal_Phi = nominal_filling_fraction(grains.radius, drum.radius, drum.thickness, o.packing);
@@ -92,18 +87,28 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
   if (run.flow_lab) r.in_situ_lab = in_situ_flow_rate(*run.flow_lab, r.t_from, o.blocks);
   if (run.flow_drum) r.in_situ_drum = in_situ_flow_rate(*run.flow_drum, r.t_from, o.blocks);
   r.legacy_in_situ = run.legacy_in_situ;
+  return r;
+}
 
-  BedStructureAverage structure(o.structure, drum.radius, drum.thickness, r.t_to);
-  FlowRateAverage lab_avg(regions.count), drum_avg(regions.count);
-  StroboscopicFlowRate strobe(regions, drum.frequency, o.strobe);
-  FlowFieldAverage field(grains.heavy(), drum.radius, drum.frequency, kFlowFieldCell, o.strobe);
-  PeriodMeanFlowRate period_mean(regions, drum.frequency);
+// The options' flow regions, spanning the drum's depth unless given.
+FlowRegions regions_of(const AnalysisOptions& o, const io::DrumDescription& drum) {
+  FlowRegions regions = o.regions;
+  if (regions.y_min == FlowRegions{}.y_min && regions.y_max == FlowRegions{}.y_max) regions.y_max = drum.thickness;
+  validate(regions);
+  return regions;
+}
+
+// Reads every frame: each is measured (and shown to the observer), those in
+// the window go to the accumulators. Counts the frames into r.
+WindowEnd read_frames(io::FrameSource& src, AnalysisResult& r, const FlowRegions& regions, const AnalysisOptions& o,
+                      const std::vector<std::unique_ptr<WindowAccumulator>>& accumulators,
+                      const FrameObserver& observer) {
+  const io::GrainTable& grains = src.grains();
+  const io::DrumDescription& drum = src.drum();
+  SegregationGeometry seg = o.segregation;
+  seg.drum_radius = drum.radius;
   io::Frame fr;
   std::vector<double> q, q_drum, counts, counts_drum;
-  double sum_c[4] = {0, 0, 0, 0};
-  double sum_ix[4] = {0, 0, 0, 0};
-  double sum_fill[3] = {0, 0, 0};
-  long fill_frames = 0;
   double window_first = 0, window_last = 0;
   bool first = true;
   while (src.next(fr)) {
@@ -127,22 +132,9 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
       if (r.window_frames == 0) window_first = fr.time;
       window_last = fr.time;
       ++r.window_frames;
-      lab_avg.add(q, counts, fr.time);
       local_flow_rates(regions, FlowEstimator::eulerian_drum, fr, q_drum, &counts_drum);
-      drum_avg.add(q_drum, counts_drum, fr.time);
-      strobe.add(fr);
-      field.add(fr);
-      structure.add(fr, grains);
-      period_mean.add(fr, std::accumulate(q.begin(), q.end(), 0.0), std::accumulate(q_drum.begin(), q_drum.end(), 0.0));
-      const double cs[4] = {c.z_heavy, c.z_light, c.x_heavy, c.x_light};
-      for (int k = 0; k < 4; ++k) sum_c[k] += cs[k];
-      const double is[4] = {ix.vertical, ix.radial, ix.eyes, ix.eye_symmetry};
-      for (int k = 0; k < 4; ++k) sum_ix[k] += is[k];
-      if (std::isfinite(fill.height)) {
-        sum_fill[0] += fill.height;
-        sum_fill[1] += static_cast<double>(fill.wall_grains);
-        ++fill_frames;
-      }
+      const WindowFrame f{fr, grains, c, ix, fill, q, counts, q_drum, counts_drum};
+      for (const auto& a : accumulators) a->add(f);
     }
     if (observer) observer(FrameMeasures{fr, c, q, ix, fill, in_window});
   }
@@ -151,30 +143,19 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
     throw std::invalid_argument(r.path + ": no frame in the window [" + std::to_string(r.t_from) + ", " +
                                 std::to_string(r.t_to) + "] s (file spans " + std::to_string(r.t_first) + " to " +
                                 std::to_string(r.t_last) + " s)");
-  const double w = static_cast<double>(r.window_frames);
-  r.centres = MassCentres{sum_c[0] / w, sum_c[1] / w, sum_c[2] / w, sum_c[3] / w, r.heavy, r.light};
-  r.indices = SegregationIndices{sum_ix[0] / w, sum_ix[1] / w, sum_ix[2] / w, sum_ix[3] / w};
-  r.filling = MeasuredFilling{kNaN, kNaN, kNaN, 0};
-  if (fill_frames > 0) {
-    r.filling.height = sum_fill[0] / static_cast<double>(fill_frames);
-    r.filling.wall_grains = std::lround(sum_fill[1] / static_cast<double>(fill_frames));
-    r.filling.phi = theory::filling_angle_from_height(std::clamp(r.filling.height, 0.0, 2 * drum.radius), drum.radius);
-    r.filling.Phi = theory::filling_fraction(r.filling.phi);
-  }
-  r.theory = predict_at_filling(r.filling.phi, r.filling.Phi, r.drum.mu, r.drum.gamma, r.drum.densities.heavy,
-                                r.drum.densities.light);
   // Frames at a few fixed phases carry the bounce as an oscillation faster
   // than any block: the error scan starts from means over whole periods
   // (blocking.h), the fewest frames that span one (1 when none up to 64 do).
   int cycle = 0;
   if (r.window_frames > 1 && window_last > window_first)
     cycle = frames_per_cycle((window_last - window_first) / static_cast<double>(r.window_frames - 1), drum.frequency);
-  r.structure = structure.result(o.blocks, std::max(cycle, 1));
-  r.frames_lab = lab_avg.result(o.blocks, std::max(cycle, 1));
-  r.frames_drum = drum_avg.result(o.blocks, std::max(cycle, 1));
-  r.transport = strobe.result(o.blocks);
-  r.flow_field = field.result(thresholds.significance, o.blocks);
-  r.period_mean = period_mean.result(o.blocks);
+  return WindowEnd{o.blocks, std::max(cycle, 1)};
+}
+
+// What the flow estimates need beyond their accumulators: the in-situ
+// estimates' occupancies from the frames', every estimate's volume-flux
+// reading, the estimate the label uses.
+void finish_flows(AnalysisResult& r, const AnalysisOptions& o, const FlowRegions& regions, const io::GrainTable& grains) {
   if (o.flow == FlowEstimator::period_mean_eulerian && r.period_mean.frames_unfit)
     throw std::invalid_argument(r.path + ": " + r.period_mean.unavailable);
   if (r.in_situ_lab) set_box_grains(*r.in_situ_lab, r.frames_lab.box_grains, o.blocks);
@@ -185,8 +166,12 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
                               r.in_situ_drum ? &r.in_situ_drum->estimate : nullptr})
     if (e) e->volume_flux = volume_flux_reading(e->q_bar, e->std_error, grain_volume, regions);
   r.flow_used = o.flow;
-  const FlowRateEstimate* used = &r.used_flow();
+}
 
+// The wall-force map (from the wall-contact rows, else in situ), the drives
+// from it, the slip-weighted drive and the drive per wall grain.
+void wall_measures(AnalysisResult& r, io::WallContactSource* walls, const io::RunMetadata& run,
+                   const AnalysisOptions& o, const io::GrainTable& grains, const io::DrumDescription& drum) {
   std::optional<WallDriveSeries> record_series;
   if (walls) {
     WallForceMap map = make_wall_force_map(o.theta_bins, o.phase_bins, drum.frequency);
@@ -210,11 +195,10 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
     r.wall_map = wall_force_map_of(*run.wall_map, drum.frequency, mean_mass, drum.g);
     r.wall_map_source = "in-situ";
   }
+  const bool filled = r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi;
   if (r.wall_map) r.drive = wall_drive(*r.wall_map);
-  if (r.wall_map && r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi)
-    r.load_drive = wall_load_drive(*r.wall_map, r.filling.phi, r.drum.mu, mean_mass);
-  if (run.wall_map && r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi)
-    r.wall_slip = wall_slip(*run.wall_map, r.filling.phi, r.drum.mu, mean_mass, drum.g);
+  if (r.wall_map && filled) r.load_drive = wall_load_drive(*r.wall_map, r.filling.phi, r.drum.mu, mean_mass);
+  if (run.wall_map && filled) r.wall_slip = wall_slip(*run.wall_map, r.filling.phi, r.drum.mu, mean_mass, drum.g);
   const double gamma = std::max(drum.gamma, 1e-12);
   if (run.drive) {
     r.drive_in_situ = measure_wall_drive(*run.drive, r.filling.phi, r.drum.mu, gamma, r.t_from, r.t_to);
@@ -226,20 +210,44 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
   } else if (r.drive_record) {
     r.drive_used = DriveSource::wall_contacts;
   }
+}
 
+// Theory at the measured filling, the label from the indices and the used
+// flow estimate, the measured direction and the verdict.
+void decide(AnalysisResult& r, const ClassifierThresholds& thresholds, const FlowRegions& regions) {
+  r.theory = predict_at_filling(r.filling.phi, r.filling.Phi, r.drum.mu, r.drum.gamma, r.drum.densities.heavy,
+                                r.drum.densities.light);
+  const FlowRateEstimate& used = r.used_flow();
   FlowEvidence evidence;
-  evidence.q_bar = used->q_bar;
-  evidence.std_error = used->std_error;
-  evidence.window_too_short = used->window_too_short;
-  evidence.column_grains = used->column_grains;
+  evidence.q_bar = used.q_bar;
+  evidence.std_error = used.std_error;
+  evidence.window_too_short = used.window_too_short;
+  evidence.column_grains = used.column_grains;
   evidence.box_height = regions.height;
   evidence.source = to_string(r.flow_used);
-  if (used->samples == 0 && r.flow_used == FlowEstimator::transport)
+  if (used.samples == 0 && r.flow_used == FlowEstimator::transport)
     evidence.source += ": no two frames at one phase in the window";
-  if (used->samples == 0 && r.flow_used == FlowEstimator::period_mean_eulerian) evidence.source = r.period_mean.unavailable;
+  if (used.samples == 0 && r.flow_used == FlowEstimator::period_mean_eulerian) evidence.source = r.period_mean.unavailable;
   r.classification = classify(r.indices, evidence, thresholds);
-  r.measured_direction = measured_direction(used->q_bar, r.classification.convection);
+  r.measured_direction = measured_direction(used.q_bar, r.classification.convection);
   r.verdict = verdict_of(r.theory.direction, r.measured_direction, r.classification.claim);
+}
+
+}  // namespace
+
+AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const io::RunMetadata& run,
+                       const AnalysisOptions& o, const ClassifierThresholds& thresholds, const FrameObserver& observer) {
+  validate(thresholds);
+  if (o.blocks < 2) throw std::invalid_argument("blocks = " + std::to_string(o.blocks) + " must be >= 2");
+  AnalysisResult r = describe_run(src, run, o, thresholds);
+  const FlowRegions regions = regions_of(o, src.drum());
+  const auto accumulators =
+      window_accumulators(src.grains(), src.drum(), o, regions, r.t_to, thresholds.significance);
+  const WindowEnd end = read_frames(src, r, regions, o, accumulators, observer);
+  for (const auto& a : accumulators) a->finish(end, r);
+  finish_flows(r, o, regions, src.grains());
+  wall_measures(r, walls, run, o, src.grains(), src.drum());
+  decide(r, thresholds, regions);
   return r;
 }
 
