@@ -12,7 +12,9 @@ outcome too: "no bed", not as the paper.
 
 OUTDIR/outcomes.csv: one row per complete run (set, case, the set's factors,
 measured Phi, structure, roll sense, Q̄ ± se, as the paper or not);
-OUTDIR/outcomes.md: one row per set; OUTDIR/fit.json and the fit section of
+OUTDIR/outcomes.md: one row per set, and how often each drive model (Eq. 4,
+the measured-load drive, the slip-weighted drive) has the sign of a
+significant roll; OUTDIR/fit.json and the fit section of
 outcomes.md: per case, a logistic regression of "roll sense as the paper" on
 the standardised factors (ridge penalty LAMBDA: 24 points and 9 factors
 separate without one), the factors ranked by |coefficient|, and the largest
@@ -97,7 +99,9 @@ def main():
                 rows.append({**s, "case": case, "Phi": None, "structure": "no bed", "roll": "no bed",
                              "roll_counted": "", "Qbar": None, "Qbar_se": None,
                              "pattern": "no bed: " + open(failed).read().strip(), "structure_as_paper": 0,
-                             "roll_as_paper": 0, "both": 0})
+                             "roll_as_paper": 0, "both": 0, "eq4": None, "measured_load": None,
+                             "slip_weighted": None, "eq4_matches": None, "measured_load_matches": None,
+                             "slip_weighted_matches": None})
                 continue
             if not complete(path):
                 continue
@@ -111,12 +115,21 @@ def main():
             # A roll whose error has no plateau (window too short) is neither
             # a roll nor its absence: never counted as the paper's.
             undecided = "window too short" in roll["text"]
+            wall = j.get("wall_drive", {})
+            drives = {"eq4": j["theory"].get("eq4_drive_over_mg"),
+                      "measured_load": wall.get("measured_load", {}).get("total_over_mg"),
+                      "slip_weighted": wall.get("slip", {}).get("slip_weighted_over_mg")}
+            # A drive predicts the sense of a significant roll: F̄τ > 0 ccw (Q̄ < 0), F̄τ < 0 cw (Q̄ > 0).
+            significant = roll.get("claimed", False) and not undecided and counted in ("cw", "ccw")
+            matches = {f"{k}_matches": (None if v is None or not significant else
+                                        int((v < 0) == (counted == "cw"))) for k, v in drives.items()}
             rows.append({**s, "case": case, "Phi": j["filling"]["Phi_measured"], "structure": structure,
                          "roll": roll["text"], "roll_counted": counted, "Qbar": j["Qbar"],
                          "Qbar_se": j["Qbar_std_error"], "pattern": j["pattern"],
                          "structure_as_paper": int(structure == paper_structure),
                          "roll_as_paper": int(counted == paper_roll and not undecided),
-                         "both": int(structure == paper_structure and counted == paper_roll and not undecided)})
+                         "both": int(structure == paper_structure and counted == paper_roll and not undecided),
+                         **drives, **matches})
     if not rows:
         print("no complete run yet")
         return
@@ -158,6 +171,15 @@ def main():
             f"found no plateau (window too short) is never counted as the paper's.", "",
             f"Sets with all four rolls as the paper: {len(all_four)} of {len(done_sets)}"
             + (f" ({', '.join(all_four)})" if all_four else "") + ".", ""]
+    drive_lines = ["## Which drive predicts the roll", "",
+                   "Over the runs with a significant roll (the transport Q̄ claimed, cw or ccw): how often each "
+                   "drive's sign (F̄τ < 0 cw) is the roll's. Eq. 4 at the measured Φ; the measured-load drive "
+                   "(Eq. 4b with the measured wall loads); the slip-weighted drive (friction where grains slide, "
+                   "in the sense they slide).", "", "| drive | runs | matches |", "|---|---|---|"]
+    for k in ("eq4", "measured_load", "slip_weighted"):
+        got = [r[f"{k}_matches"] for r in rows if r[f"{k}_matches"] is not None]
+        drive_lines.append(f"| {k} | {len(got)} | {sum(got)} |")
+    drive_lines.append("")
     fit = {"lambda": LAMBDA, "window_from_s": WINDOW_FROM, "sets_complete": len(done_sets), "cases": {}}
     fit_lines = []
     if len(done_sets) >= MIN_SETS_FOR_FIT:
@@ -193,8 +215,8 @@ def main():
     with open(os.path.join(out, "fit.json"), "w") as f:
         json.dump(fit, f, indent=2)
     with open(os.path.join(out, "outcomes.md"), "w") as f:
-        f.write("\n".join(head + lines + [""] + fit_lines))
-    print("\n".join(head + fit_lines))
+        f.write("\n".join(head + lines + [""] + drive_lines + fit_lines))
+    print("\n".join(head + drive_lines + fit_lines))
 
 
 if __name__ == "__main__":
