@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "analysis/analyze.h"
+#include "schema/json_fields.h"
 #include "schema/summary_json.h"
 #include "io/open_trajectory.h"
 #include "schema/analysis_options.h"
@@ -202,7 +203,7 @@ int run_analyze(const Args& args) {
   write_wall_files(out_dir, r);
   const bool grain = used_wall_drive(r) != nullptr;
   std::ofstream summary(out_dir / "summary.json");
-  summary << to_json(r).dump(2) << "\n";
+  summary << json_text(to_json(r), 2) << "\n";
   if (!summary) throw std::runtime_error("cannot write " + (out_dir / "summary.json").string());
 
   std::cout << file << ": " << r.classification.label << " (" << r.classification.reason << ")\n"

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "analysis/analyze.h"
+#include "schema/json_fields.h"
 #include "schema/summary_json.h"
 #include "io/open_trajectory.h"
 #include "schema/analysis_options.h"
@@ -90,7 +91,7 @@ int run_classify(const Args& args) {
       }
     }
   }
-  if (json) std::cout << array.dump(2) << "\n";
+  if (json) std::cout << json_text(array, 2) << "\n";
   return code;
 }
 

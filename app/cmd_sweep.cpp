@@ -27,6 +27,7 @@
 #include <thread>
 
 #include "analysis/analyze.h"
+#include "schema/json_fields.h"
 #include "schema/summary_json.h"
 #include "io/open_trajectory.h"
 #include "cli.h"
@@ -413,7 +414,7 @@ int run_sweep(const Args& args) {
   nlohmann::ordered_json table = nlohmann::ordered_json::array();
   for (const auto& r : runs)
     if (sim::run_complete(r.path)) table.push_back(sweep_row(r));
-  std::ofstream(fs::path(o->out) / "sweep.json") << table.dump(2) << "\n";
+  std::ofstream(fs::path(o->out) / "sweep.json") << analysis::json_text(table, 2) << "\n";
   return failures > 0 ? 1 : 0;
 }
 

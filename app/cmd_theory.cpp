@@ -22,6 +22,7 @@
 #include "theory/paper_parameters.h"
 #include "theory/table.h"
 #include "theory/wall_drive.h"
+#include "schema/json_fields.h"
 
 namespace drumseg::app {
 namespace {
@@ -105,7 +106,7 @@ TheoryOptions read_options(const po::variables_map& vm, const OptionTable& table
 
 void print_json(std::ostream& out, const TheoryOptions& o, nlohmann::ordered_json j) {
   if (!o.plot.empty()) j["plot"] = o.plot;
-  out << j.dump(2) << "\n";
+  out << analysis::json_text(j, 2) << "\n";
 }
 
 void print_table(std::ostream& out, const TheoryOptions& o, const nlohmann::ordered_json& j) {

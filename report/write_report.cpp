@@ -16,6 +16,7 @@
 #include "json_numbers.h"
 #include "sections.h"
 #include "text.h"
+#include "schema/json_fields.h"
 
 namespace drumseg::report {
 
@@ -167,7 +168,7 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   // indented); report.md is the human-readable view.
   Json j = report_json(in, o, generated, std::move(zero_json), std::move(fig_json));
   j["ensembles"] = ensembles_json(ensembles);
-  write_file(out / "report.json", j.dump() + "\n");
+  write_file(out / "report.json", analysis::json_text(j) + "\n");
 }
 
 }  // namespace drumseg::report

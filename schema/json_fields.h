@@ -42,6 +42,14 @@ class FieldError : public std::invalid_argument {
   std::string field_, problem_;
 };
 
+// A JSON document as text: bytes that are not UTF-8 (a file name from a
+// non-UTF-8 file system, a parameter's text) written as U+FFFD rather than
+// the JSON library's exception.
+template <class Json>
+std::string json_text(const Json& j, int indent = -1) {
+  return j.dump(indent, ' ', false, Json::error_handler_t::replace);
+}
+
 inline nlohmann::ordered_json json_number(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }

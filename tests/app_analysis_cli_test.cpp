@@ -139,6 +139,18 @@ TEST_F(AnalysisCli, ClassifyJsonArrayForBothFormats) {
   EXPECT_EQ(text.out.rfind("ccw.h5  ccw-two-eye  (structure two-eye, roll ccw)  Qbar = -", 0), 0u) << text.out;
 }
 
+// A file name that is not UTF-8 (a byte 0xff from another file system's
+// encoding) is written into the JSON as U+FFFD, not refused with the JSON
+// library's exception.
+TEST_F(AnalysisCli, ClassifyJsonOfANonUtf8FileName) {
+  fs::copy_file(dir_ / "ccw.h5", dir_ / "bad\xff.h5", fs::copy_options::overwrite_existing);
+  const Result r = run("classify --json \"$(printf 'bad\\377.h5')\"");  // sh has no $'...'
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j[0]["file"], "bad\xef\xbf\xbd.h5");
+  EXPECT_EQ(j[0]["pattern"], "ccw-two-eye");
+}
+
 // --flow names the Q̄ the label uses (default: the transport); all three
 // estimates are in the JSON either way. The synthetic file has frames every
 // quarter period and no in-situ accumulators.
