@@ -72,11 +72,16 @@ int run_classify(const Args& args) {
         const FlowRateEstimate& e = r.used_flow();
         std::ostringstream line;
         line << std::setprecision(4) << file << "  " << r.classification.label << "  (structure "
-             << r.classification.structure.label << ", roll " << r.classification.roll_text() << ")  Qbar = " << e.q_bar << " +- "
-             << e.std_error << " 1/s (" << to_string(r.flow_used) << ", " << to_string(r.classification.claim)
-             << ", n_eff = " << e.effective_samples << "; as volume flux " << e.volume_flux.value << " +- "
-             << e.volume_flux.std_error << ", as box mean " << e.box_mean.value << " +- " << e.box_mean.std_error
-             << ")  rolls " << r.flow_field.rolls.count << " " << r.flow_field.rolls.sense
+             << r.classification.structure.label << ", roll " << r.classification.roll_text() << ")  ";
+        if (e.samples == 0) {  // no estimate: no number for it
+          line << "Qbar: none (" << to_string(r.flow_used) << ": no samples in the window)";
+        } else {
+          line << "Qbar = " << e.q_bar << " +- " << e.std_error << " 1/s (" << to_string(r.flow_used) << ", "
+               << to_string(r.classification.claim) << ", n_eff = " << e.effective_samples << "; as volume flux "
+               << e.volume_flux.value << " +- " << e.volume_flux.std_error << ", as box mean " << e.box_mean.value
+               << " +- " << e.box_mean.std_error << ")";
+        }
+        line << "  rolls " << r.flow_field.rolls.count << " " << r.flow_field.rolls.sense
              << (r.flow_field.rolls.count == 2 ? (r.flow_field.rolls.symmetric ? " symmetric" : " unequal") : "")
              << "  I_v = " << r.indices.vertical
              << "  I_r = " << r.indices.radial << "  I_e = " << r.indices.eyes;

@@ -183,6 +183,18 @@ TEST(SimulateCli, ResumeGoesThroughChunksAKilledWriteLeftUnsealed) {
   EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
 }
 
+// A run of one frame has no transport Q̄ (no two frames at one phase):
+// classify says so rather than print a number where there is none.
+TEST(SimulateCli, AOneFrameRunHasNoQbar) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.005 --out " + out).code, 0);
+  const Result r = run_drumseg(dir, "classify " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("Qbar: none (transport: no samples in the window)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;
+}
+
 // A frame's chunk zeroed on disk (a failed sector, a sparse copy) passes
 // Fletcher-32, whose sum of zeros is zero: the frames are deflated, so it is
 // a read error naming the dataset, not a bed of grains at the origin.
