@@ -65,6 +65,10 @@ int run_simulate(const Args& args) {
   omp_set_dynamic(0);
   install_stop_handlers();
   const sim::RunResult r = run_with_progress(config, options, "simulate", quiet);
+  if (!r.completed && !r.stop_reason.empty()) {
+    std::cerr << "drumseg simulate: error: " << r.stop_reason << "\n";
+    return 1;
+  }
   if (!r.completed) {
     std::cerr << "simulate: interrupted at t = " << r.time << " s; continue with --resume\n";
     return 130;

@@ -90,6 +90,17 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   if (o.resume && !exists) throw std::invalid_argument("resume: " + o.out + " does not exist");
   if (!o.resume && !o.force && exists) throw OutputExists(o.out);
   validate(config);
+  {  // before the fill: a run that cannot write its first checkpoint does not start
+    std::error_code ec;
+    const auto space = std::filesystem::space(std::filesystem::absolute(o.out).parent_path(), ec);
+    // A resume writes the run anew beside the old file before replacing it.
+    const double reserve = disk_reserve_bytes(config.light.count + config.heavy.count) +
+                           (o.resume ? static_cast<double>(std::filesystem::file_size(o.out)) : 0.0);
+    if (!ec && static_cast<double>(space.available) < reserve)
+      throw std::runtime_error("the disk holding " + o.out + " has " +
+                               text(static_cast<double>(space.available) / 1048576.0) + " MiB free, less than the " +
+                               text(reserve / 1048576.0) + " MiB a run keeps; nothing was run");
+  }
 
   std::optional<Simulation> simulation;
   std::optional<TrajectoryWriter> writer;
@@ -177,6 +188,11 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     writer->write_xdmf(xdmf_path_for(o.out));
     return t;
   };
+  // The disk is looked at after every frame: a full one stops the run at a
+  // checkpoint, with room left for it.
+  const double reserve = disk_reserve_bytes(static_cast<long>(sim.size()));
+  const std::filesystem::path out_dir = std::filesystem::absolute(o.out).parent_path();
+  std::string stop_reason;
   while (sim.step_count() < total && !(o.stop && *o.stop)) {
     // The steps up to the next one that is looked at go in one run(): on
     // threads, a run of steps costs less than as many single steps.
@@ -193,7 +209,19 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     sim.run(next - sim.step_count());
     if (sample) writer->append_wall_contacts(sim);
     if (average) averages.add(sim);
-    if (frame_step(next)) writer->append_frame(sim);
+    if (frame_step(next)) {
+      writer->append_frame(sim);
+      // After the frame: the checkpoint below then follows it, and a resume
+      // goes on from the next one.
+      std::error_code ec;
+      const auto space = std::filesystem::space(out_dir, ec);
+      if (!ec && static_cast<double>(space.available) < reserve) {
+        stop_reason = "the disk holding " + o.out + " has " + text(static_cast<double>(space.available) / 1048576.0) +
+                      " MiB free, less than the " + text(reserve / 1048576.0) + " MiB a run keeps: stopped at t = " +
+                      text(sim.time()) + " s with a checkpoint; free space, then continue with --resume";
+        break;
+      }
+    }
     if (seconds_since(last_checkpoint) >= config.checkpoint_interval) {
       checkpoint();
       last_checkpoint = Clock::now();
@@ -212,7 +240,16 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     writer->set_attribute("run.wall_seconds", text(all.wall_seconds));
     writer->mark_complete();
   }
-  return {completed, writer->frames(), sim.time(), wall, rate, sim.step_count() - first};
+  return {completed, writer->frames(), sim.time(), wall, rate, sim.step_count() - first, stop_reason};
+}
+
+double disk_reserve_bytes(long grains) {
+  if (const char* text = std::getenv("DRUMSEG_DISK_RESERVE_BYTES")) {
+    char* end = nullptr;
+    const double v = std::strtod(text, &end);
+    if (end != text && *end == '\0' && v >= 0.0) return v;
+  }
+  return 64.0 * 1048576.0 + 4096.0 * static_cast<double>(grains);
 }
 
 }  // namespace drumseg::sim

@@ -44,7 +44,15 @@ struct RunResult {
   double wall_seconds;       // of this segment's vibration loop (the file keeps all segments')
   double particle_steps_per_second;
   long steps;                // vibrated steps of this segment (0: a resumed run already at its duration)
+  // Why a run stopped early other than by a stop request (empty then): the
+  // disk nearly full, its file checkpointed and resumable.
+  std::string stop_reason = {};
 };
+
+// The free bytes a run keeps on its disk: below them it checkpoints and
+// stops rather than fail a write (HDF5 cannot recover a file from that).
+// 64 MiB and 4 kB per grain; DRUMSEG_DISK_RESERVE_BYTES overrides it.
+double disk_reserve_bytes(long grains);
 
 // Throws std::invalid_argument for a bad config, a state that does not fit
 // it or an existing output without force/resume, std::runtime_error for I/O

@@ -18,6 +18,7 @@
 #include <random>
 #include <chrono>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "cli_runner.h"
@@ -181,6 +182,46 @@ TEST(SimulateCli, ResumeGoesThroughChunksAKilledWriteLeftUnsealed) {
   const double dt = std::stod(sim::read_parameters(out).at("run.dt"));
   for (size_t k = 0; k < t.size(); ++k) EXPECT_NEAR(t[k], 0.01 * static_cast<double>(k), dt / 2 + 1e-12) << k;
   EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
+}
+
+// A disk that fills stops a run at a checkpoint before any write can fail
+// (HDF5 cannot recover a file from a failed write: it crashed at exit): one
+// line naming the disk, exit 1, a file that resumes once there is room. A
+// disk already short of the reserve runs nothing. The reserve is set here
+// to leave the run 1.5 MB of the disk's free space.
+TEST(SimulateCli, AFullDiskStopsTheRunAtACheckpoint) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  const std::string exe = std::string("'") + DRUMSEG_EXE + "' ";
+  const auto reserve_leaving = [&](double bytes) {
+    return "DRUMSEG_DISK_RESERVE_BYTES=" +
+           std::to_string(static_cast<double>(std::filesystem::space(dir.path()).available) - bytes) + " ";
+  };
+  const auto run_with = [&](const std::string& env, const std::string& args) {
+    const std::string cmd = env + exe + args + " >/dev/null 2>'" + (dir / "err").string() + "'";
+    const int status = std::system(cmd.c_str());
+    return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::slurp(dir / "err"));
+  };
+  const std::string run = "simulate --light.count 60 --heavy.count 60 --output.frame_interval 0.001 --quiet ";
+  auto [code, err] = run_with("DRUMSEG_DISK_RESERVE_BYTES=1e18 ", run + "--duration 1 --out " + out);
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(err.find("nothing was run"), std::string::npos) << err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  std::tie(code, err) = run_with(reserve_leaving(1.5e6), run + "--duration 1 --out " + out);
+  EXPECT_EQ(code, 1) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("free, less than the"), std::string::npos) << err;
+  EXPECT_NE(err.find("continue with --resume"), std::string::npos) << err;
+  long frames = 0;
+  last_positions(out, &frames);
+  EXPECT_GT(frames, 1);
+  EXPECT_LT(frames, 1001) << "stopped before the end";
+  std::tie(code, err) = run_with("DRUMSEG_DISK_RESERVE_BYTES=0 ", "simulate --quiet --resume --out " + out);
+  EXPECT_EQ(code, 0) << err;
+  EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
+  last_positions(out, &frames);
+  EXPECT_EQ(frames, 1001);
 }
 
 // A run of one frame has no transport Q̄ (no two frames at one phase):
