@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.h"
 #include "analysis/analyze.h"
 #include "schema/json_fields.h"
 #include "schema/summary_json.h"
@@ -40,15 +41,16 @@ namespace fs = std::filesystem;
 using namespace drumseg::analysis;
 using namespace drumseg::io;
 
-std::ofstream open_csv(const fs::path& path) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-  out << std::setprecision(10);
-  return out;
+// A CSV file written whole or not at all (io/atomic_file.h).
+io::AtomicFile open_csv(const fs::path& path) {
+  io::AtomicFile f(path);
+  f.stream() << std::setprecision(10);
+  return f;
 }
 
 void write_flow_summary(const fs::path& path, const AnalysisResult& r, const FlowRegions& regions) {
-  std::ofstream out = open_csv(path);
+  io::AtomicFile file = open_csv(path);
+  std::ofstream& out = file.stream();
   out << "j,z_low_m,z_high_m";
   for (const FlowEstimator e : kFlowEstimators) out << ",Qbar_" << to_string(e);
   out << "\n";
@@ -67,6 +69,7 @@ void write_flow_summary(const fs::path& path, const AnalysisResult& r, const Flo
     out << "# " << to_string(e) << "," << r.flow_source(e) << "," << f.q_plus << "," << f.q_minus << "," << f.q_bar
         << "," << f.std_error << "," << f.samples << "\n";
   }
+  file.commit();
 }
 
 }  // namespace
@@ -99,12 +102,17 @@ std::vector<size_t> tracked_grains(const po::variables_map& vm, const GrainTable
 
 // The four time series of analyze, one row per frame.
 struct SeriesFiles {
-  std::ofstream centres, indices, flows, tracks;
+  io::AtomicFile centres_file, indices_file, flows_file, tracks_file;
+  std::ofstream &centres, &indices, &flows, &tracks;
   SeriesFiles(const fs::path& out_dir, int boxes)
-      : centres(open_csv(out_dir / "mass_centres.csv")),
-        indices(open_csv(out_dir / "indices.csv")),
-        flows(open_csv(out_dir / "flow_rates.csv")),
-        tracks(open_csv(out_dir / "trajectories.csv")) {
+      : centres_file(open_csv(out_dir / "mass_centres.csv")),
+        indices_file(open_csv(out_dir / "indices.csv")),
+        flows_file(open_csv(out_dir / "flow_rates.csv")),
+        tracks_file(open_csv(out_dir / "trajectories.csv")),
+        centres(centres_file.stream()),
+        indices(indices_file.stream()),
+        flows(flows_file.stream()),
+        tracks(tracks_file.stream()) {
     centres << "time_s,z_heavy_m,z_light_m,x_heavy_m,x_light_m\n";
     indices << "time_s,vertical,radial,eyes,H_f_m,Phi_measured\n";
     flows << "time_s,drum_position_m,Q_sum";
@@ -127,9 +135,8 @@ struct SeriesFiles {
       tracks << t << "," << grains.id[k] << "," << (grains.species[k] == kHeavy ? "heavy" : "light") << ","
              << m.frame.x[k] << "," << m.frame.y[k] << "," << m.frame.z[k] << "\n";
   }
-  void finish(const fs::path& out_dir) {
-    for (std::ofstream* s : {&centres, &indices, &flows, &tracks})
-      if (!s->flush()) throw std::runtime_error("writing the time series in " + out_dir.string() + " failed");
+  void finish() {
+    for (io::AtomicFile* f : {&centres_file, &indices_file, &flows_file, &tracks_file}) f->commit();
   }
 };
 
@@ -138,23 +145,29 @@ struct SeriesFiles {
 void write_wall_files(const fs::path& out_dir, const AnalysisResult& r) {
   if (r.wall_map) {
     const WallForceMap& m = *r.wall_map;
-    std::ofstream map = open_csv(out_dir / "wall_map.csv");
+    io::AtomicFile map_file = open_csv(out_dir / "wall_map.csv");
+    std::ofstream& map = map_file.stream();
     map << "theta_rad,phase_rad,mean_fn_N,mean_ftau_N,count\n";
     for (int i = 0; i < m.theta_bins; ++i)
       for (int j = 0; j < m.phase_bins; ++j)
         map << m.theta_centre(i) << "," << m.phase_centre(j) << "," << m.mean_fn(i, j) << "," << m.mean_ftau(i, j)
             << "," << m.count[static_cast<size_t>(i * m.phase_bins + j)] << "\n";
-    std::ofstream drive = open_csv(out_dir / "wall_drive.csv");
+    map_file.commit();
+    io::AtomicFile drive_file = open_csv(out_dir / "wall_drive.csv");
+    std::ofstream& drive = drive_file.stream();
     drive << "theta_rad,total_over_mg,per_contact_over_mg,rows,eq4_over_mg_at_measured_phi\n";
     for (size_t k = 0; k < r.drive->theta.size(); ++k)
       drive << r.drive->theta[k] << "," << r.drive->total_over_mg[k] << "," << r.drive->per_contact_over_mg[k] << ","
             << r.drive->rows[k] << "," << r.theory.eq4_over_mg << "\n";
+    drive_file.commit();
   }
   if (const WallDriveMeasure* grain = used_wall_drive(r)) {
-    std::ofstream phase = open_csv(out_dir / "wall_drive_phase.csv");
+    io::AtomicFile phase_file = open_csv(out_dir / "wall_drive_phase.csv");
+    std::ofstream& phase = phase_file.stream();
     phase << "phase_rad,friction_over_mg,gravity_over_mg\n";
     for (size_t p = 0; p < grain->phase_centre.size(); ++p)
       phase << grain->phase_centre[p] << "," << grain->phase_friction[p] << "," << grain->phase_gravity[p] << "\n";
+    phase_file.commit();
   }
 }
 
@@ -196,15 +209,13 @@ int run_analyze(const Args& args) {
   SeriesFiles series(out_dir, options.regions.count);
   const auto observer = [&](const FrameMeasures& m) { series.add(m, grains, tracked); };
   const AnalysisResult r = analyze_file(file, dump, options, thresholds, observer);
-  series.finish(out_dir);
+  series.finish();
 
   FlowRegions regions = options.regions;
   write_flow_summary(out_dir / "flow_summary.csv", r, regions);
   write_wall_files(out_dir, r);
   const bool grain = used_wall_drive(r) != nullptr;
-  std::ofstream summary(out_dir / "summary.json");
-  summary << json_text(to_json(r), 2) << "\n";
-  if (!summary) throw std::runtime_error("cannot write " + (out_dir / "summary.json").string());
+  io::write_whole_file(out_dir / "summary.json", json_text(to_json(r), 2) + "\n");
 
   std::cout << file << ": " << r.classification.label << " (" << r.classification.reason << ")\n"
             << "wrote " << out_dir.string() << "/{summary.json, mass_centres.csv, indices.csv, flow_rates.csv, "

@@ -25,6 +25,7 @@
 #include "lammps_export.h"
 #include "sim/checkpoint.h"
 #include "sim/initial_fill.h"
+#include "io/atomic_file.h"
 
 namespace drumseg::app {
 
@@ -34,12 +35,7 @@ namespace fs = std::filesystem;
 
 constexpr const char* kFiles[] = {"drum.in", "drum.data", "drum.ini", "case.ini", "README.txt"};
 
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
+void write_file(const fs::path& path, const std::string& text) { io::write_whole_file(path, text); }
 
 struct ExportRequest {
   sim::SimConfig config;

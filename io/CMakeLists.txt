@@ -14,6 +14,7 @@ add_library(drumseg_io
   recorded_frames.cpp
   in_situ_records.cpp
   run_metadata.cpp
+  atomic_file.cpp
 )
 add_library(drumseg::io ALIAS drumseg_io)
 target_include_directories(drumseg_io PUBLIC ${PROJECT_SOURCE_DIR})

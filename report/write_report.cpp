@@ -16,6 +16,7 @@
 #include "json_numbers.h"
 #include "sections.h"
 #include "text.h"
+#include "io/atomic_file.h"
 #include "schema/json_fields.h"
 
 namespace drumseg::report {
@@ -111,11 +112,6 @@ Json report_json(const Inputs& in, const ReportOptions& o, const std::string& ge
   return j;
 }
 
-void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream f(p, std::ios::binary);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write " + p.string());
-}
 
 }  // namespace
 
@@ -162,13 +158,13 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   provenance_section(doc, in.summaries);
   runs_section(doc, in.summaries);
 
-  write_file(out / "report.md", doc.markdown());
-  write_file(out / "report.html", doc.html(out, "drumseg report"));
+  io::write_whole_file(out / "report.md", doc.markdown());
+  io::write_whole_file(out / "report.html", doc.html(out, "drumseg report"));
   // Compact: the decimated figure arrays of a 20-run sweep are 4 MB (6.5 MB
   // indented); report.md is the human-readable view.
   Json j = report_json(in, o, generated, std::move(zero_json), std::move(fig_json));
   j["ensembles"] = ensembles_json(ensembles);
-  write_file(out / "report.json", analysis::json_text(j) + "\n");
+  io::write_whole_file(out / "report.json", analysis::json_text(j) + "\n");
 }
 
 }  // namespace drumseg::report
