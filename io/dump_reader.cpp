@@ -320,6 +320,8 @@ void DumpFrameSource::set_up_grains(const Raw& raw) {
   if (!raw.mass.empty())
     for (size_t k = 0; k < n; ++k) grains_.mass[k] = raw.mass[perm[k]];
 
+  first_type_.resize(n);
+  for (size_t k = 0; k < n; ++k) first_type_[k] = raw.type[perm[k]];
   grains_.species.assign(n, kLight);
   const auto& heavy = options_.heavy_types;
   const auto& light = options_.light_types;
@@ -420,6 +422,9 @@ bool DumpFrameSource::next(Frame& fr) {
     if (k < 0) fail("atom id " + std::to_string(raw_.id[r]) + " is not in the first frame");
     if (order_[static_cast<size_t>(k)] >= 0) fail("atom id " + std::to_string(raw_.id[r]) + " appears twice");
     order_[static_cast<size_t>(k)] = static_cast<long>(r);
+    if (raw_.type[r] != first_type_[static_cast<size_t>(k)])
+      fail("atom id " + std::to_string(raw_.id[r]) + " has type " + std::to_string(raw_.type[r]) + " where frame 0 gave " +
+           std::to_string(first_type_[static_cast<size_t>(k)]) + ": a grain cannot change species");
     const DrumFrameState s = to_drum_frame(d, fr.drum_position, fr.drum_velocity, raw_.x[r], raw_.y[r], raw_.z[r],
                                            raw_.vx[r], raw_.vy[r], raw_.vz[r]);
     const size_t i = static_cast<size_t>(k);

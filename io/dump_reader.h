@@ -97,6 +97,7 @@ class DumpFrameSource : public FrameSource {
   bool contiguous_ids_ = false;
   std::unordered_map<long, long> id_index_;
   std::vector<long> order_;  // scratch: file row -> grain index
+  std::vector<int> first_type_;  // each grain's atom type in frame 0: a grain keeps its species
 };
 
 }  // namespace drumseg::io

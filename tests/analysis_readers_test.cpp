@@ -244,6 +244,29 @@ TEST_F(Readers, DumpColumnsOrderTimeAndFrames) {
   EXPECT_TRUE(warnings_.empty());
 }
 
+// A grain's atom type is its species: a later frame that gives it another
+// type is an error naming the frame and the atom, not a silent swap.
+TEST_F(Readers, DumpGrainChangingTypeIsAnError) {
+  const std::string header = "id type x y z vx vy vz";
+  const std::string path =
+      write("swap.dump", frame_text(0, header, {"1 1 0 0.01 0.02 0 0 0", "2 2 0 0.01 0.03 0 0 0"}) +
+                             frame_text(10, header, {"1 2 0 0.01 0.02 0 0 0", "2 2 0 0.01 0.03 0 0 0"}));
+  DumpOptions o;
+  o.dt = 1e-4;
+  o.heavy_types = {2};
+  DumpFrameSource src(path, o, recorder());
+  Frame fr;
+  ASSERT_TRUE(src.next(fr));
+  try {
+    src.next(fr);
+    ADD_FAILURE() << "a grain changed species silently";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(path + ": frame 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("atom id 1 has type 2 where frame 0 gave 1"), std::string::npos) << what;
+  }
+}
+
 TEST_F(Readers, DumpTimeFromTimestepAndDt) {
   const std::string header = "id type x y z vx vy vz";
   const std::string path = write("dt.dump", frame_text(0, header, {"1 1 0 0.01 0.02 0 0 0", "2 2 0 0.01 0.03 0 0 0"}) +
