@@ -239,8 +239,8 @@ AnalysisResult analyze(io::FrameSource& src, io::WallContactSource* walls, const
                        const AnalysisOptions& o, const ClassifierThresholds& thresholds, const FrameObserver& observer) {
   validate(thresholds);
   if (o.blocks < 2) throw std::invalid_argument("blocks = " + std::to_string(o.blocks) + " must be >= 2");
+  const FlowRegions regions = regions_of(o, src.drum());  // before describe_run's scan of a dump for its times
   AnalysisResult r = describe_run(src, run, o, thresholds);
-  const FlowRegions regions = regions_of(o, src.drum());
   const auto accumulators =
       window_accumulators(src.grains(), src.drum(), o, regions, r.t_to, thresholds.significance);
   const WindowEnd end = read_frames(src, r, regions, o, accumulators, observer);

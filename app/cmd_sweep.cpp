@@ -8,7 +8,7 @@
 // reads parameter sets, one a line (KEY=VALUE ...; # comments), each run as
 // set NN of the file: a design's points rather than a product.
 // --mu is the paper's mu: grain-rim friction always, grain-grain friction
-// too unless contact.friction is varied or set.
+// too unless contact.friction is in --vary or --sets.
 // Ends with sweep.json: measured Phi, Q̄ ± error, Q̄±, label, varied keys per run.
 #include <omp.h>
 #include <unistd.h>
@@ -347,7 +347,12 @@ int run_all(const SweepOptions& o, const std::vector<SweepRun>& runs) {
       try {
         const sim::RunResult res = run_with_progress(config_of(o, r), ro, "sweep " + r.name, o.quiet || o.jobs > 1);
         std::lock_guard<std::mutex> lock(log_mutex);
-        if (!o.quiet) std::cerr << "sweep: " << r.name << (res.completed ? " done" : " interrupted") << "\n";
+        if (!res.completed && !res.stop_reason.empty()) {  // a full disk: a failure, not a stop request
+          std::cerr << "sweep: " << r.name << ": error: " << res.stop_reason << "\n";
+          ++failures;
+        } else if (!o.quiet) {
+          std::cerr << "sweep: " << r.name << (res.completed ? " done" : " interrupted") << "\n";
+        }
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(log_mutex);
         std::cerr << "sweep: " << r.name << ": error: " << e.what() << "\n";

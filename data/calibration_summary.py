@@ -189,7 +189,7 @@ def main():
         z = lambda n, v: (v - mean[n]) / sd[n]
         rng = np.random.default_rng(1)
         box = np.column_stack([rng.uniform(cols[n].min(), cols[n].max(), 20000) if len(set(cols[n])) > 2
-                               else rng.integers(0, 2, 20000).astype(float) for n in names])
+                               else rng.choice(np.unique(cols[n]), 20000) for n in names])
         zbox = np.column_stack([z(n, box[:, k]) for k, n in enumerate(names)])
         chance = np.ones(len(box))
         fit_lines += ["## The fit", "", "| case | runs | as the paper | factors by |coefficient| (standardised) |",

@@ -198,7 +198,7 @@ double read_time_bound() {
   if (!text) return 60.0;
   char* end = nullptr;
   const double v = std::strtod(text, &end);
-  return end != text && *end == '\0' && v > 0.0 ? v : 60.0;
+  return end != text && *end == '\0' && v > 0.0 ? std::min(v, 1e6) : 60.0;  // a bound the clock can hold
 }
 
 }  // namespace
@@ -235,6 +235,8 @@ std::string string_value(const H5::Attribute& a) {
   }
   // HDF5's C++ read of a variable-length string takes strlen of what the
   // global heap gave, which is NULL when the heap is cut or damaged.
+  if (a.getSpace().getSimpleExtentNpoints() != 1)
+    throw std::runtime_error("attribute " + a.getName() + " holds more than one string: the file is damaged");
   const H5::StrType mem_type(PredType::C_S1, H5T_VARIABLE);
   char* text = nullptr;
   if (H5Aread(a.getId(), mem_type.getId(), &text) < 0)
@@ -434,7 +436,8 @@ std::string locked_text() {
 bool locked_elsewhere(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return false;
-  const bool locked = ::flock(fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK;
+  // Shared: it conflicts with a writer's exclusive lock only, not with readers'.
+  const bool locked = ::flock(fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK;
   ::close(fd);
   return locked;
 }

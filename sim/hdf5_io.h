@@ -20,8 +20,8 @@ namespace drumseg::sim::hdf5 {
 H5::Group ensure_group(H5::H5File& f, const std::string& path);
 
 // A chunked dataset whose first dimension grows: shape [rows][inner...];
-// `compress`: shuffled and deflated (the checkpoints' grain arrays: written
-// rarely, a third of their size, so that a state file stays small).
+// `compress`: shuffled and deflated (the checkpoints' grain arrays, a third
+// of their size; the frames, whose zeroed chunks zlib refuses).
 H5::DataSet make_growing(H5::Group& g, const std::string& name, const H5::DataType& type, std::vector<hsize_t> inner,
                          hsize_t chunk_rows, bool compress = false);
 // A fixed [n] dataset in one checksummed chunk.

@@ -52,6 +52,16 @@ LoopTotals loop_totals(const std::map<std::string, std::string>& p) {
   if (p.count("run.loop_wall_seconds")) return {num("run.loop_wall_seconds"), num("run.loop_particle_steps")};
   return {num("run.wall_seconds"), num("run.wall_seconds") * num("run.particle_steps_per_second")};
 }
+// "the disk holding OUT has X MiB free, less than the R MiB a run keeps"
+// when it has less than `reserve` bytes free; empty otherwise (or unknown).
+std::string disk_short_of(const std::string& out, double reserve) {
+  std::error_code ec;
+  const auto space = std::filesystem::space(std::filesystem::absolute(out).parent_path(), ec);
+  if (ec || static_cast<double>(space.available) >= reserve) return "";
+  return "the disk holding " + out + " has " + text(static_cast<double>(space.available) / 1048576.0) +
+         " MiB free, less than the " + text(reserve / 1048576.0) + " MiB a run keeps";
+}
+
 // The time a file to resume has reached; a file killed before its first
 // checkpoint was complete holds nothing to go on from, and says so.
 double resumable_time(const std::string& path) {
@@ -90,17 +100,12 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   if (o.resume && !exists) throw std::invalid_argument("resume: " + o.out + " does not exist");
   if (!o.resume && !o.force && exists) throw OutputExists(o.out);
   validate(config);
-  {  // before the fill: a run that cannot write its first checkpoint does not start
-    std::error_code ec;
-    const auto space = std::filesystem::space(std::filesystem::absolute(o.out).parent_path(), ec);
-    // A resume writes the run anew beside the old file before replacing it.
-    const double reserve = disk_reserve_bytes(config.light.count + config.heavy.count) +
-                           (o.resume ? static_cast<double>(std::filesystem::file_size(o.out)) : 0.0);
-    if (!ec && static_cast<double>(space.available) < reserve)
-      throw std::runtime_error("the disk holding " + o.out + " has " +
-                               text(static_cast<double>(space.available) / 1048576.0) + " MiB free, less than the " +
-                               text(reserve / 1048576.0) + " MiB a run keeps; nothing was run");
-  }
+  // Before the fill: a run that cannot write its first checkpoint does not
+  // start. A resume writes the run anew beside the old file before replacing it.
+  if (const std::string short_of = disk_short_of(o.out, disk_reserve_bytes(config.light.count + config.heavy.count) +
+                                                            (o.resume ? static_cast<double>(std::filesystem::file_size(o.out)) : 0.0));
+      !short_of.empty())
+    throw std::runtime_error(short_of + "; nothing was run");
 
   std::optional<Simulation> simulation;
   std::optional<TrajectoryWriter> writer;
@@ -191,7 +196,6 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   // The disk is looked at after every frame: a full one stops the run at a
   // checkpoint, with room left for it.
   const double reserve = disk_reserve_bytes(static_cast<long>(sim.size()));
-  const std::filesystem::path out_dir = std::filesystem::absolute(o.out).parent_path();
   std::string stop_reason;
   while (sim.step_count() < total && !(o.stop && *o.stop)) {
     // The steps up to the next one that is looked at go in one run(): on
@@ -213,12 +217,9 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
       writer->append_frame(sim);
       // After the frame: the checkpoint below then follows it, and a resume
       // goes on from the next one.
-      std::error_code ec;
-      const auto space = std::filesystem::space(out_dir, ec);
-      if (!ec && static_cast<double>(space.available) < reserve) {
-        stop_reason = "the disk holding " + o.out + " has " + text(static_cast<double>(space.available) / 1048576.0) +
-                      " MiB free, less than the " + text(reserve / 1048576.0) + " MiB a run keeps: stopped at t = " +
-                      text(sim.time()) + " s with a checkpoint; free space, then continue with --resume";
+      if (const std::string short_of = disk_short_of(o.out, reserve); !short_of.empty()) {
+        stop_reason = short_of + ": stopped at t = " + text(sim.time()) +
+                      " s with a checkpoint; free space, then continue with --resume";
         break;
       }
     }

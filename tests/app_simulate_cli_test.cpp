@@ -188,7 +188,8 @@ TEST(SimulateCli, ResumeGoesThroughChunksAKilledWriteLeftUnsealed) {
 // (HDF5 cannot recover a file from a failed write: it crashed at exit): one
 // line naming the disk, exit 1, a file that resumes once there is room. A
 // disk already short of the reserve runs nothing. The reserve is set here
-// to leave the run 1.5 MB of the disk's free space.
+// to leave the run 3 MB of the disk's free space (it writes about 7 MB;
+// other writers to the disk only make it stop sooner).
 TEST(SimulateCli, AFullDiskStopsTheRunAtACheckpoint) {
   TempDir dir;
   const auto out = (dir / "run.h5").string();
@@ -202,13 +203,13 @@ TEST(SimulateCli, AFullDiskStopsTheRunAtACheckpoint) {
     const int status = std::system(cmd.c_str());
     return std::make_pair(WIFEXITED(status) ? WEXITSTATUS(status) : -1, testing::slurp(dir / "err"));
   };
-  const std::string run = "simulate --light.count 60 --heavy.count 60 --output.frame_interval 0.001 --quiet ";
+  const std::string run = "simulate --light.count 60 --heavy.count 60 --output.frame_interval 0.0005 --quiet ";
   auto [code, err] = run_with("DRUMSEG_DISK_RESERVE_BYTES=1e18 ", run + "--duration 1 --out " + out);
   EXPECT_EQ(code, 1);
   EXPECT_NE(err.find("nothing was run"), std::string::npos) << err;
   EXPECT_FALSE(std::filesystem::exists(out));
 
-  std::tie(code, err) = run_with(reserve_leaving(1.5e6), run + "--duration 1 --out " + out);
+  std::tie(code, err) = run_with(reserve_leaving(3e6), run + "--duration 1 --out " + out);
   EXPECT_EQ(code, 1) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("free, less than the"), std::string::npos) << err;
@@ -216,12 +217,12 @@ TEST(SimulateCli, AFullDiskStopsTheRunAtACheckpoint) {
   long frames = 0;
   last_positions(out, &frames);
   EXPECT_GT(frames, 1);
-  EXPECT_LT(frames, 1001) << "stopped before the end";
+  EXPECT_LT(frames, 2001) << "stopped before the end";
   std::tie(code, err) = run_with("DRUMSEG_DISK_RESERVE_BYTES=0 ", "simulate --quiet --resume --out " + out);
   EXPECT_EQ(code, 0) << err;
   EXPECT_EQ(root_int_attr(out, sim::layout::kCompleteAttr), 1);
   last_positions(out, &frames);
-  EXPECT_EQ(frames, 1001);
+  EXPECT_EQ(frames, 2001);
 }
 
 // A run of one frame has no transport Q̄ (no two frames at one phase):
@@ -345,6 +346,13 @@ TEST(SimulateCli, ARunBeingWrittenIsNamedAsSuch) {
   }
   ::close(writer);
   EXPECT_EQ(testing::slurp(out), before);
+  // A reader's lock (shared) is no writer's: the resume goes on.
+  const int reader = ::open(out.c_str(), O_RDONLY);
+  ASSERT_GE(reader, 0);
+  ASSERT_EQ(::flock(reader, LOCK_SH | LOCK_NB), 0);
+  const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.2 --out " + out);
+  EXPECT_EQ(r.code, 0) << r.err;
+  ::close(reader);
 }
 
 // A zeroed global heap (where the variable-length strings of /parameters

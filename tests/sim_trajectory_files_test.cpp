@@ -371,6 +371,27 @@ TEST(StoredEndOfFile, AFileLockedByItsWriterIsLeftAsIs) {
   std::filesystem::remove(path);
 }
 
+// A /parameters attribute holding two strings where one belongs (a damaged
+// dataspace) is refused by name: read into one pointer, HDF5 would write two.
+TEST(TrajectoryReader, AParameterOfTwoStringsIsRefused) {
+  const std::string path = temp_path("two_strings.h5");
+  {
+    H5::H5File f(path, H5F_ACC_TRUNC);
+    H5::Group g = f.createGroup("/parameters");
+    const hsize_t two = 2;
+    const H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+    const char* values[2] = {"0.28", "0.78"};
+    g.createAttribute("contact.friction", type, H5::DataSpace(1, &two)).write(type, values);
+  }
+  try {
+    read_parameters(path);
+    ADD_FAILURE() << "two strings read as one";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("contact.friction holds more than one string"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(StoredEndOfFile, AnythingButAnHdf5FileIsLeftAsIs) {
   const std::string path = temp_path("not_hdf5.txt");
   std::ofstream(path) << "ITEM: TIMESTEP\n0\n" << std::string(100, 'x');
