@@ -31,6 +31,8 @@ import sys
 import h5py
 import numpy as np
 
+from ensemble_summary import complete  # data/: the script's own folder is on the path
+
 top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 exe = os.environ.get("DRUMSEG", os.path.join(top, "build", "app", "drumseg"))
 CASES = [("A", "phi048_mu028", "bne", "none"), ("B", "phi073_mu028", "two-eye", "ccw"),
@@ -38,14 +40,11 @@ CASES = [("A", "phi048_mu028", "bne", "none"), ("B", "phi073_mu028", "two-eye", 
 WINDOW_FROM = 15.0
 LAMBDA = 1.0
 MIN_SETS_FOR_FIT = 6
-
-
-def complete(path):
-    try:
-        with h5py.File(path, "r") as f:
-            return int(f.attrs.get("complete", 0)) == 1
-    except OSError:
-        return False
+# A run's outcome when its pour cannot reach the paper's Phi: every measured field empty.
+NO_BED = {"Phi": None, "structure": "no bed", "roll": "no bed", "roll_counted": "", "Qbar": None, "Qbar_se": None,
+          "structure_as_paper": 0, "roll_as_paper": 0, "both": 0,
+          **{k: None for k in ("eq4", "measured_load", "slip_weighted")},
+          **{f"{k}_matches": None for k in ("eq4", "measured_load", "slip_weighted")}}
 
 
 def run_seconds(path):
@@ -96,12 +95,7 @@ def main():
             path = os.path.join(work, f"{stem}_{s['set']}.h5")
             failed = os.path.join(work, f"{stem}_{s['set']}.failed")
             if os.path.exists(failed):  # the pour cannot reach the paper's Phi with these grains
-                rows.append({**s, "case": case, "Phi": None, "structure": "no bed", "roll": "no bed",
-                             "roll_counted": "", "Qbar": None, "Qbar_se": None,
-                             "pattern": "no bed: " + open(failed).read().strip(), "structure_as_paper": 0,
-                             "roll_as_paper": 0, "both": 0, "eq4": None, "measured_load": None,
-                             "slip_weighted": None, "eq4_matches": None, "measured_load_matches": None,
-                             "slip_weighted_matches": None})
+                rows.append({**s, **NO_BED, "case": case, "pattern": "no bed: " + open(failed).read().strip()})
                 continue
             if not complete(path):
                 continue

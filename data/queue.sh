@@ -16,6 +16,9 @@ queue_run() {
   local work=$1 name=$2; shift 2
   local out="$work/$name.h5"
   if queue_complete "$out"; then echo "$name: complete"; return 0; fi
+  # A fill that cannot reach its target Phi is an outcome, not a failure to
+  # retry: its message is kept in NAME.failed.
+  if [ -e "$work/$name.failed" ]; then echo "$name: no bed ($(cat "$work/$name.failed"))"; return 0; fi
   local lock
   exec {lock}>"$work/$name.lock"
   if ! flock -n "$lock"; then echo "$name: being run by another copy"; exec {lock}>&-; return 0; fi
@@ -26,6 +29,9 @@ queue_run() {
   echo "== $(date -u +%FT%TZ) ${args[*]}" >> "$work/$name.log"
   "$exe" simulate "${args[@]}" >> "$work/$name.log" 2>&1
   local rc=$?
+  if [ $rc -ne 0 ] && tail -n 1 "$work/$name.log" | grep -q "not reached within"; then
+    tail -n 1 "$work/$name.log" | sed 's/^drumseg simulate: error: //' > "$work/$name.failed"
+  fi
   exec {lock}>&-
   echo "$name: exit $rc after $((SECONDS - t0)) s wall $(date -u +%FT%TZ)"
 }

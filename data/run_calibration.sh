@@ -29,26 +29,14 @@ jobs=$("$exe" sweep --config "$top/data/cases/phi048_mu028.ini" --Phi 0.48,0.73,
   --duration 40 --average-from 15 --run.dt auto --run.seed 1 --output.frame_interval 0.05 \
   --output.checkpoint_interval 300 --threads 1 --emit-jobs --out "$work") || exit 1
 
+# Each emitted command is `EXE simulate ARGS... --out PATH`, with --resume
+# when its file existed: queue_run takes ARGS and adds --out and --resume itself.
 while IFS= read -r job; do
-  out=$(sed -E "s/.* --out '([^']*)'$/\1/" <<<"$job")
+  eval "words=($job)"
+  out=${words[-1]}
   name=$(basename "$out" .h5)
   [[ "$name" =~ $filter ]] || continue
-  if queue_complete "$out"; then echo "$name: complete"; continue; fi
-  # A fill that cannot reach the paper's Phi with this set's grains is an
-  # outcome, not a failure to retry: its message is kept in NAME.failed.
-  if [ -e "$work/$name.failed" ]; then echo "$name: no bed ($(cat "$work/$name.failed"))"; continue; fi
-  exec {lock}>"$work/$name.lock"
-  if ! flock -n "$lock"; then echo "$name: being run by another copy"; exec {lock}>&-; continue; fi
-  job=${job/ --resume / }
-  [ -e "$out" ] && job=${job/ --out / --resume --out }
-  echo "$name: start $(date -u +%FT%TZ)"
-  t0=$SECONDS
-  echo "== $(date -u +%FT%TZ) $job" >> "$work/$name.log"
-  eval "$job" >> "$work/$name.log" 2>&1
-  rc=$?
-  if [ $rc -ne 0 ] && tail -n 1 "$work/$name.log" | grep -q "not reached within"; then
-    tail -n 1 "$work/$name.log" | sed 's/^drumseg simulate: error: //' > "$work/$name.failed"
-  fi
-  exec {lock}>&-
-  echo "$name: exit $rc after $((SECONDS - t0)) s wall $(date -u +%FT%TZ)"
+  args=()
+  for w in "${words[@]:2:${#words[@]}-4}"; do [ "$w" != --resume ] && args+=("$w"); done
+  queue_run "$work" "$name" "${args[@]}"
 done <<<"$jobs"

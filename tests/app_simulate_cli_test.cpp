@@ -122,6 +122,22 @@ TEST(SimulateCli, ExtendedRunKeepsTheWallTimeOfEverySegment) {
               1e-6 * steps);
 }
 
+// Where the chunk of `ds` that holds its row `row` lies in the file.
+struct ChunkPlace {
+  haddr_t address = 0;
+  hsize_t bytes = 0;
+};
+ChunkPlace chunk_at(const H5::DataSet& ds, hsize_t row) {
+  const int rank = ds.getSpace().getSimpleExtentNdims();
+  std::vector<hsize_t> chunk(static_cast<size_t>(rank)), coord(chunk.size(), 0);
+  ds.getCreatePlist().getChunk(rank, chunk.data());
+  coord[0] = row - row % chunk[0];
+  unsigned mask = 0;
+  ChunkPlace p;
+  if (H5Dget_chunk_info_by_coord(ds.getId(), coord.data(), &mask, &p.address, &p.bytes) < 0) p.bytes = 0;
+  return p;
+}
+
 // Flips one byte of the chunk of `dataset` that holds its row `row`, at
 // `offset` bytes into the chunk; row -1: the chunk's last element, which lies
 // past the dataset's last row (asserted).
@@ -142,10 +158,10 @@ void flip_in_chunk(const std::string& path, const std::string& dataset, long row
       row = static_cast<long>(dims[0] - 1);
       offset = (chunk[0] - 1) * row_bytes;
     }
-    std::vector<hsize_t> coord(dims.size(), 0);
-    coord[0] = static_cast<hsize_t>(row) - static_cast<hsize_t>(row) % chunk[0];
-    unsigned mask = 0;
-    ASSERT_GE(H5Dget_chunk_info_by_coord(ds.getId(), coord.data(), &mask, &address, &bytes), 0) << dataset;
+    const ChunkPlace place = chunk_at(ds, static_cast<hsize_t>(row));
+    address = place.address;
+    bytes = place.bytes;
+    ASSERT_GT(bytes, 0u) << dataset;
     ASSERT_LT(offset, bytes) << dataset;
   }
   std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
@@ -244,19 +260,16 @@ TEST(SimulateCli, AZeroedFrameIsAReadErrorNotNumbers) {
   TempDir dir;
   const auto out = (dir / "run.h5").string();
   ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.1 --out " + out).code, 0);
-  haddr_t address = 0;
-  hsize_t bytes = 0;
+  ChunkPlace place;
   {
     H5::H5File f(out, H5F_ACC_RDONLY);
-    const H5::DataSet ds = f.openDataSet("/particles/grains/position/value");
-    const hsize_t coord[3] = {5, 0, 0};
-    unsigned mask = 0;
-    ASSERT_GE(H5Dget_chunk_info_by_coord(ds.getId(), coord, &mask, &address, &bytes), 0);
+    place = chunk_at(f.openDataSet("/particles/grains/position/value"), 5);
   }
+  ASSERT_GT(place.bytes, 0u);
   {
     std::fstream io(out, std::ios::in | std::ios::out | std::ios::binary);
-    io.seekp(static_cast<std::streamoff>(address));
-    const std::string zeros(bytes, '\0');
+    io.seekp(static_cast<std::streamoff>(place.address));
+    const std::string zeros(place.bytes, '\0');
     io.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
   }
   const Result r = run_drumseg(dir, "classify " + out);
@@ -338,7 +351,7 @@ TEST(SimulateCli, ARunBeingWrittenIsNamedAsSuch) {
   const int writer = ::open(out.c_str(), O_RDWR);
   ASSERT_GE(writer, 0);
   ASSERT_EQ(::flock(writer, LOCK_EX | LOCK_NB), 0);
-  for (const std::string args : {"classify " + out, "simulate --quiet --resume --duration 0.2 --out " + out}) {
+  for (const std::string& args : {"classify " + out, "simulate --quiet --resume --duration 0.2 --out " + out}) {
     const Result r = run_drumseg(dir, args);
     EXPECT_EQ(r.code, 1) << args;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
