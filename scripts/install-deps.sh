@@ -13,6 +13,8 @@ pkgs=("${run_pkgs[@]}" libgtest-dev libbenchmark-dev python3-h5py python3-numpy
       pybind11-dev python3-dev python3-pytest python3-matplotlib parallel
       lammps  # lmp, for the export tests that run an exported deck (~1 min to install)
       chromium  # tests/report_render_test.py: the report's HTML rendered headless
+      paraview python3-paraview xvfb  # tests/python/test_paraview.py: pvbatch reads and renders the XDMF sidecar
+      slurm-wlm munge  # tests/python/test_sweep_jobs.py: a one-node cluster runs an emitted job list
       clang libclang-rt-dev libomp-dev)  # scripts/sanitize.sh and fuzz.sh: ASan/UBSan, libFuzzer, clang's OpenMP
 case "${1:-all}" in
   run) pkgs=("${run_pkgs[@]}") ;;

@@ -307,6 +307,32 @@ TEST(Xdmf, OneGridPerFrameWithItsTimeAndTheFileByName) {
   EXPECT_THROW(write_xdmf("/nonexistent-dir/x.xdmf", "run.h5", 1, {0.0}), std::runtime_error);
 }
 
+TEST(Xdmf, FrameTimesReadBackToTheLastBit) {
+  const std::string path = temp_path("times.xdmf");
+  const double t = 0.010009036144578313;  // a frame on the step nearest 0.01 s at dt = auto
+  write_xdmf(path, "run.h5", 1, {0.0, t});
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  const size_t at = s.find("<Time Value=\"", s.find("frame1"));
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_EQ(std::stod(s.substr(at + 13)), t);
+  std::filesystem::remove(path);
+}
+
+TEST(Xdmf, AFileNameWithXmlCharactersIsEscaped) {
+  const std::string path = temp_path("escaped.xdmf");
+  write_xdmf(path, "/d/a&b<c>\"d'.h5", 1, {0.0});
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string s = text.str();
+  EXPECT_NE(s.find(">a&amp;b&lt;c&gt;&quot;d&apos;.h5:/particles/grains/position/value<"), std::string::npos);
+  EXPECT_EQ(s.find("a&b"), std::string::npos);
+  std::filesystem::remove(path);
+}
+
 // A file whose superblock records an end past its physical end (as a kill
 // between HDF5's superblock write and its extension of the file leaves it)
 // is refused by H5Fopen and opens once extended with zeros to that end.

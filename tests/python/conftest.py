@@ -25,6 +25,15 @@ def pytest_sessionfinish(session, exitstatus):
         session.exitstatus = SKIPPED_FILE
 
 
+def unavailable(reason):
+    """Skips a test whose tool is missing, saying which. Under CI=true it fails
+    instead: .ci/run installs every tool (scripts/install-deps.sh), so a skip
+    there would hide a test that never ran."""
+    if os.environ.get("CI") == "true":
+        pytest.fail(reason + "; CI installs it, so this test must run there", pytrace=False)
+    pytest.skip(reason)
+
+
 R, T = 0.05, 0.02  # the default drum of the dump reader [m]
 RADIUS = 0.002     # grain radius [m]
 

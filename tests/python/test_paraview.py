@@ -1,8 +1,9 @@
 """The XDMF sidecar of a drumseg file as ParaView's own XDMF Reader reads it
 (pvbatch runs tests/paraview_xdmf.py): the time steps, points and the
 velocity, species and radius arrays are the HDF5 file's, and the last frame
-renders coloured by species. Skipped, with the reason, without ParaView (CI
-does not install it: 142 Debian packages, 786 MB)."""
+renders coloured by species. Skipped, with the reason, without ParaView or
+a display; under CI=true that fails instead (scripts/install-deps.sh
+installs ParaView and Xvfb for the tests)."""
 import contextlib
 import json
 import os
@@ -14,10 +15,15 @@ import matplotlib.image
 import numpy as np
 import pytest
 
+from conftest import unavailable
+
 PVBATCH = shutil.which("pvbatch")
 SCRIPT = os.path.join(os.path.dirname(__file__), "..", "paraview_xdmf.py")
-needs_paraview = pytest.mark.skipif(
-    PVBATCH is None, reason="pvbatch is not installed (Debian: paraview python3-paraview; not in CI, too heavy)")
+
+
+def needs_paraview():
+    if PVBATCH is None:
+        unavailable("pvbatch is not installed (Debian: paraview python3-paraview)")
 
 
 @contextlib.contextmanager
@@ -66,8 +72,8 @@ def h5(h5_path):
                 ("position/value", "velocity/value", "position/time", "species", "radius")}
 
 
-@needs_paraview
 def test_paraview_reads_the_sidecar_as_drumseg_wrote_it(tmp_path, h5_path, h5):
+    needs_paraview()
     out = tmp_path / "read.json"
     pvbatch(h5_path[:-3] + ".xdmf", out)
     read = json.loads(out.read_text())
@@ -81,10 +87,10 @@ def test_paraview_reads_the_sidecar_as_drumseg_wrote_it(tmp_path, h5_path, h5):
     assert np.array_equal(read["arrays"]["radius"], h5["radius"])
 
 
-@needs_paraview
-@pytest.mark.skipif(not os.environ.get("DISPLAY") and shutil.which("Xvfb") is None,
-                    reason="no display for ParaView's renderer and no Xvfb (Debian: xvfb)")
 def test_paraview_renders_the_last_frame_coloured_by_species(tmp_path, h5_path):
+    needs_paraview()
+    if not os.environ.get("DISPLAY") and shutil.which("Xvfb") is None:
+        unavailable("no display for ParaView's renderer and no Xvfb (Debian: xvfb)")
     png = tmp_path / "last.png"
     pvbatch(h5_path[:-3] + ".xdmf", tmp_path / "read.json", png, render=True)
     rgb = matplotlib.image.imread(png)[:, :, :3]

@@ -1,6 +1,9 @@
 """`drumseg sweep --emit-jobs` as a job list: two tiny runs through GNU
 parallel, gathered by `drumseg report` and by the sweep itself; the same
-list through scripts/slurm_sweep.sh as Slurm array tasks would run it."""
+list through scripts/slurm_sweep.sh as an array job of a real one-node
+Slurm cluster (started and stopped by the test, slurm_cluster.py), and as
+array tasks would run it by hand."""
+import contextlib
 import json
 import os
 import shutil
@@ -9,7 +12,8 @@ import subprocess
 import h5py
 import pytest
 
-from conftest import run_cli
+import slurm_cluster
+from conftest import run_cli, unavailable
 
 SLURM = os.path.join(os.path.dirname(__file__), "..", "..", "scripts", "slurm_sweep.sh")
 # Two runs in a small drum (~100 grains), 0.1 s each: seconds, not minutes.
@@ -28,8 +32,9 @@ def complete(path):
         return int(f.attrs["complete"]) == 1
 
 
-@pytest.mark.skipif(shutil.which("parallel") is None, reason="GNU parallel is not installed (Debian: parallel)")
 def test_parallel_runs_the_emitted_jobs_and_report_gathers_them(tmp_path):
+    if shutil.which("parallel") is None:
+        unavailable("GNU parallel is not installed (Debian: parallel)")
     out = tmp_path / "sweep"
     jobs = emit(out, *SWEEP)
     assert len(jobs) == 2
@@ -54,6 +59,37 @@ def test_parallel_runs_the_emitted_jobs_and_report_gathers_them(tmp_path):
     assert code == 0, err
     table = json.loads((out / "sweep.json").read_text())
     assert [r["name"] for r in table] == ["phi030_mu028", "phi050_mu028"]
+
+
+def test_a_slurm_array_job_runs_the_emitted_jobs_and_the_sweep_gathers_them(tmp_path):
+    missing = slurm_cluster.missing_tools()
+    if missing:
+        unavailable("Slurm is not installed (Debian: slurm-wlm munge): no " + ", ".join(missing))
+    out = tmp_path / "sweep"
+    jobs = emit(out, *SWEEP)
+    listing = tmp_path / "jobs.txt"
+    listing.write_text("\n".join(jobs) + "\n")
+    with contextlib.ExitStack() as stack:
+        try:
+            env = stack.enter_context(slurm_cluster.cluster(tmp_path / "slurm"))
+        except RuntimeError as e:
+            unavailable(f"the one-node Slurm cluster did not start: {e}")
+        p = subprocess.run(["sbatch", "--wait", f"--array=1-{len(jobs)}", f"--output={tmp_path}/task-%a.log",
+                            SLURM, str(listing)], env=env, cwd=tmp_path, capture_output=True, text=True,
+                           timeout=300)
+        accounting = subprocess.run(["scontrol", "show", "job"], env=env, capture_output=True, text=True).stdout
+    logs = {k: (tmp_path / f"task-{k}.log").read_text() for k in (1, 2)}
+    assert p.returncode == 0, p.stderr + "\n".join(logs.values())
+    assert "Submitted batch job" in p.stdout
+    assert accounting.count("ArrayTaskId=") >= 1 and "JobState=COMPLETED" in accounting
+    for k, line in enumerate(jobs, start=1):  # task k ran line k
+        assert f"slurm_sweep: task {k} of {listing}: {line}" in logs[k]
+    for name in ("phi030_mu028", "phi050_mu028"):
+        assert complete(out / f"{name}.h5")
+    assert emit(out, *SWEEP) == []
+    code, _, err = run_cli(*SWEEP, "--out", out)
+    assert code == 0, err
+    assert [r["name"] for r in json.loads((out / "sweep.json").read_text())] == ["phi030_mu028", "phi050_mu028"]
 
 
 def test_slurm_script_runs_the_line_of_its_array_task(tmp_path):
