@@ -26,6 +26,7 @@ add_library(drumseg_analysis
   window_accumulators.cpp
   analyze.cpp
   run_record.cpp
+  drive_model_scores.cpp
   steady_state.cpp
   theory_comparison.cpp
   zero_crossings.cpp

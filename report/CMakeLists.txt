@@ -10,6 +10,7 @@ add_library(drumseg_report
   figure_data.cpp
   qbar_curves.cpp
   sections.cpp
+  drive_models_section.cpp
   varied_parameters.cpp
   figures.cpp
   verdict_panel.cpp

@@ -1,5 +1,6 @@
 #include "document.h"
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 
@@ -9,11 +10,28 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Text as markdown shows it and no more: HTML in a run's name (<img
+// onerror=...>) is shown, not run, by viewers that pass HTML through, and a
+// newline cannot start a heading or a list of its own. Only a '<' that can
+// open a tag (CommonMark: a letter, '/', '!' or '?' next) and an '&' that can
+// open an entity are escaped, so "Q̄ < 0" and "x & y" read as written.
+std::string md_text(const std::string& s) {
+  std::string out;
+  for (size_t i = 0; i < s.size(); ++i) {
+    const char c = s[i];
+    const unsigned char next = i + 1 < s.size() ? static_cast<unsigned char>(s[i + 1]) : 0;
+    if (c == '<' && (std::isalpha(next) || next == '/' || next == '!' || next == '?')) out += "&lt;";
+    else if (c == '&' && (std::isalnum(next) || next == '#')) out += "&amp;";
+    else if (c == '\n' || c == '\r') out += ' ';
+    else out += c;
+  }
+  return out;
+}
+
 std::string md_cell(const std::string& s) {
   std::string out;
-  for (const char c : s) {
+  for (const char c : md_text(s)) {
     if (c == '|') out += "\\|";
-    else if (c == '\n') out += ' ';
     else out += c;
   }
   return out;
@@ -145,19 +163,19 @@ std::string Document::markdown() const {
   std::ostringstream out;
   for (const Block& b : blocks_) {
     switch (b.kind) {
-      case Block::Kind::h1: out << "# " << b.text << "\n\n"; break;
-      case Block::Kind::h2: out << "## " << b.text << "\n\n"; break;
-      case Block::Kind::h3: out << "### " << b.text << "\n\n"; break;
+      case Block::Kind::h1: out << "# " << md_text(b.text) << "\n\n"; break;
+      case Block::Kind::h2: out << "## " << md_text(b.text) << "\n\n"; break;
+      case Block::Kind::h3: out << "### " << md_text(b.text) << "\n\n"; break;
       case Block::Kind::para:
-      case Block::Kind::note: out << b.text << "\n\n"; break;
+      case Block::Kind::note: out << md_text(b.text) << "\n\n"; break;
       case Block::Kind::list:
-        for (const auto& i : b.items) out << "- " << i << "\n";
+        for (const auto& i : b.items) out << "- " << md_text(i) << "\n";
         out << "\n";
         break;
       case Block::Kind::table: markdown_table(out, b); break;
       case Block::Kind::figure:
-        out << "![" << b.text << "](" << b.image << ")\n\n" << b.text;
-        if (!b.extra.empty()) out << " (also " << b.extra << ")";
+        out << "![" << md_text(b.text) << "](" << md_text(b.image) << ")\n\n" << md_text(b.text);
+        if (!b.extra.empty()) out << " (also " << md_text(b.extra) << ")";
         out << "\n\n";
         break;
     }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "analysis/paper_cases.h"
+#include "drive_models_section.h"
 #include "analysis/zero_crossings.h"
 #include "qbar_curves.h"
 #include "text.h"
@@ -80,6 +81,7 @@ void conventions_section(Document& doc, const ReportOptions& o) {
 
 void summary_section(Document& doc, const std::vector<RunSummary>& runs) {
   doc.h2("Summary");
+  const analysis::DriveModel alternative = analysis::best_alternative(drive_model_scores(runs));
   std::vector<Row> rows;
   for (const auto& r : runs) {
     std::string paper = "—", vs_paper = "—";
@@ -91,10 +93,14 @@ void summary_section(Document& doc, const std::vector<RunSummary>& runs) {
     rows.push_back({r.name, std::to_string(r.heavy + r.light), num(r.filling.nominal_Phi, 3), num(r.filling.Phi, 3), sig(r.drum.mu),
                     sig(r.drum.gamma), signed_num(r.theory.eq4_over_mg), analysis::direction_text(r.theory.direction),
                     num(r.theory.drive_buoyancy_ratio, 3), qbar_text(r), r.classification.label,
-                    Cell(to_string(r.verdict), mark_of(r.verdict)), paper, vs_paper});
+                    Cell(to_string(r.verdict), mark_of(r.verdict)), model_drive_text(r, alternative),
+                    Cell(to_string(analysis::model_verdict(r, alternative)),
+                         mark_of(analysis::model_verdict(r, alternative))),
+                    paper, vs_paper});
   }
   doc.table({"case", "N", "Φ nominal / target", "Φ measured", "μ", "Γ", "F̄τ/(mg) Eq. 4", "theory", "drive/buoyancy",
-             "Q̄ ± se", "label", "theory vs simulation", "paper (case: pattern, Q̄ s⁻¹)", "vs paper"},
+             "Q̄ ± se", "label", "theory vs simulation", "best other drive model (F̄τ/mg)", "its verdict",
+             "paper (case: pattern, Q̄ s⁻¹)", "vs paper"},
             rows);
   std::vector<std::string> sentences;
   for (const auto& r : runs) sentences.push_back(verdict_sentence(r));

@@ -10,6 +10,7 @@
 #include "drumseg_version.h"
 #include "figure_data.h"
 #include "figures.h"
+#include "drive_models_section.h"
 #include "ensembles.h"
 #include "long_runs.h"
 #include "verdict_panel.h"
@@ -153,6 +154,7 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   Json zero_json;
   zero_crossing_section(doc, in.summaries, zero_json);
   peer_section(doc, in.summaries);
+  Json drive_json = drive_models_section(doc, in.summaries);
   wall_drive_section(doc, in.summaries);
   time_to_result_section(doc, in.summaries);
   provenance_section(doc, in.summaries);
@@ -164,6 +166,7 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   // indented); report.md is the human-readable view.
   Json j = report_json(in, o, generated, std::move(zero_json), std::move(fig_json));
   j["ensembles"] = ensembles_json(ensembles);
+  j["drive_model_scores"] = std::move(drive_json);
   io::write_whole_file(out / "report.json", analysis::json_text(j) + "\n");
 }
 

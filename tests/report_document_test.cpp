@@ -27,7 +27,7 @@ TEST(ReportDocument, CellsAreStyledByTheirMarkNotTheirText) {
   EXPECT_EQ(html.find("class=\"disagree\""), std::string::npos);
 }
 
-TEST(ReportDocument, MarkdownTableEscapesPipesAndHtmlEscapesMarkup) {
+TEST(ReportDocument, MarkdownTableEscapesPipesAndMarkupAndHtmlEscapesMarkup) {
   Document doc;
   doc.h2("Runs");
   doc.table({"a|b"}, {{"x < y & \"z\""}});
@@ -38,6 +38,27 @@ TEST(ReportDocument, MarkdownTableEscapesPipesAndHtmlEscapesMarkup) {
   const std::string html = doc.html(".", "t");
   EXPECT_NE(html.find("<td>x &lt; y &amp; &quot;z&quot;</td>"), std::string::npos);
   EXPECT_NE(html.find("<p class=\"note\">Magnitudes: as measured</p>"), std::string::npos);
+}
+
+// A run named to inject: markup in it is shown as text, and its newlines
+// cannot open a heading, a list or a table row of their own.
+TEST(ReportDocument, ARunNameCannotInjectMarkupOrLinesIntoMarkdown) {
+  const std::string name = "x<img src=x onerror=alert(1)>\n# pwned\n| a | b |";
+  Document doc;
+  doc.h3(name);
+  doc.para("run " + name);
+  doc.list({name});
+  doc.table({"run"}, {{name}});
+  doc.figure("figures/f.png", name, "");
+  const std::string md = doc.markdown();
+  EXPECT_EQ(md.find("<img"), std::string::npos) << md;
+  EXPECT_EQ(md.find("\n# pwned"), std::string::npos) << md;
+  EXPECT_EQ(md.find("\n| a"), std::string::npos) << md;
+  EXPECT_NE(md.find("### x&lt;img src=x onerror=alert(1)> # pwned | a | b |\n\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| x&lt;img src=x onerror=alert(1)> # pwned \\| a \\| b \\| |"), std::string::npos) << md;
+  Document entities;
+  entities.para("&lt;script&gt; &#60;b&#62; </p> <!-- x -->");
+  EXPECT_EQ(entities.markdown(), "&amp;lt;script&amp;gt; &amp;#60;b&amp;#62; &lt;/p> &lt;!-- x -->\n\n");
 }
 
 TEST(ReportDocument, ACellImageIsLinkedInMarkdownAndEmbeddedInHtml) {

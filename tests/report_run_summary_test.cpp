@@ -12,6 +12,9 @@
 
 #include "schema/summary_json.h"
 #include "report/run_summary.h"
+#include "report/document.h"
+#include "report/drive_models_section.h"
+#include "report/sections.h"
 #include "report/text.h"
 
 namespace {
@@ -166,6 +169,43 @@ TEST(ReportRunSummary, DriveModelsAreMarkedByTheRollsSense) {
   EXPECT_EQ(drumseg::report::drive_models_text(s).find("✓"), std::string::npos);
   s.drive_models.reset();
   EXPECT_EQ(drumseg::report::drive_models_text(s), "n/a (an older report.json)");
+}
+
+// Two significant rolls, ccw (the sample) and cw: Eq. 4 (cw at both) has one,
+// the measured loads (ccw at both) one, the slip-weighted drive (ccw, then
+// cw) both; the whole-period load has none where it is missing. The report
+// sets the slip-weighted drive beside Eq. 4, in the summary with its verdict.
+TEST(ReportRunSummary, TheSummarySetsTheBestOtherDriveModelBesideEq4) {
+  RunSummary ccw = sample();
+  ccw.flow_used = FlowEstimator::transport;
+  ccw.drive_models->measured_load_whole_period = kNaN;
+  RunSummary cw = ccw;
+  cw.name = "cw_run";
+  cw.flow[0].estimate.q_bar = +4.2;
+  cw.measured_direction = Direction::cw;
+  cw.drive_models->slip_weighted = -0.2;
+  const std::vector<RunSummary> runs{ccw, cw};
+  const auto scores = drumseg::report::drive_model_scores(runs);
+  EXPECT_EQ(scores[0].matches, 1);  // Eq. 4
+  EXPECT_EQ(scores[1].matches, 1);  // measured load
+  EXPECT_EQ(scores[2].judged, 0);   // whole period: missing in both
+  EXPECT_EQ(scores[3].matches, 2);  // slip-weighted
+  drumseg::report::Document doc;
+  const auto j = drumseg::report::drive_models_section(doc, runs);
+  EXPECT_EQ(j["best_alternative"], "slip_weighted");
+  EXPECT_EQ(j["models"][3]["matches"], 2);
+  const std::string md = doc.markdown();
+  EXPECT_NE(md.find("the slip-weighted drive (2 of 2)"), std::string::npos) << md;
+  EXPECT_NE(md.find("beside Eq. 4 (1 of 2): it predicts the roll more often than Eq. 4."), std::string::npos) << md;
+
+  drumseg::report::Document summary;
+  drumseg::report::summary_section(summary, runs);
+  const std::string table = summary.markdown();
+  EXPECT_NE(table.find("best other drive model"), std::string::npos) << table;
+  EXPECT_NE(table.find("slip-weighted +0.500 (ccw)"), std::string::npos) << table;
+  EXPECT_NE(table.find("slip-weighted -0.200 (cw)"), std::string::npos) << table;
+  EXPECT_EQ(drumseg::analysis::model_verdict(cw, drumseg::analysis::DriveModel::slip_weighted), Verdict::agree);
+  EXPECT_EQ(drumseg::analysis::model_verdict(ccw, drumseg::analysis::DriveModel::eq4), Verdict::disagree);
 }
 
 TEST(ReportRunSummary, NoPredictionIsWrittenAsNa) {
