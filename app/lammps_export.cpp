@@ -1,4 +1,5 @@
 #include "lammps_export.h"
+#include "theory/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/number_text.h"
 #include "sim/simulation.h"
 
 namespace drumseg::app {
@@ -41,11 +41,11 @@ std::string contact_line(const std::string& what, const sim::LammpsContact& c) {
 
 }  // namespace
 
-std::string number(double v) { return sim::shortest_text(v); }
+std::string number(double v) { return theory::number_text(v); }
 
 long steps_for(double seconds, double dt, const std::string& what) {
   if (!(seconds > 0.0) || !std::isfinite(seconds))
-    throw std::invalid_argument(what + " = " + number(seconds) + " is out of range; allowed: > 0 s");
+    theory::throw_out_of_range(what, seconds, "> 0 s");
   const double n = std::max(1.0, std::round(seconds / dt));
   if (n > 4.6e18) throw std::invalid_argument(what + " = " + number(seconds) + " s is too many steps of " + number(dt) + " s");
   return static_cast<long>(n);
@@ -235,8 +235,7 @@ std::string deck_text(const sim::SimConfig& c, const sim::LammpsConstants& k, co
   const long nsteps = steps_for(o.duration, k.dt, "--duration");
   const long every = steps_for(o.dump_interval, k.dt, "--dump-interval");
   if (every > nsteps)
-    throw std::invalid_argument("--dump-interval = " + number(o.dump_interval) +
-                                " s is out of range; allowed: (0, duration = " + number(o.duration) + " s]");
+    theory::throw_out_of_range("--dump-interval", o.dump_interval, "(0, duration = " + number(o.duration) + " s]");
   std::ostringstream d;
   deck_header(d, c, k, o, nsteps, every);
   deck_contact_model(d, k);

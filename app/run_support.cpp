@@ -1,7 +1,5 @@
 #include "run_support.h"
 
-#include "sim/number_text.h"
-
 #include <unistd.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
 #include "drum_description.h"
+#include "theory/number_text.h"
 
 #include <cmath>
 #include <fstream>
@@ -29,9 +30,7 @@ double to_number(const std::string& key, const std::string& text) {
 
 void require(bool ok, const std::string& key, double value, const std::string& allowed) {
   if (ok) return;
-  std::ostringstream msg;
-  msg << "drum " << key << " = " << value << " is out of range; allowed: " << allowed;
-  throw std::invalid_argument(msg.str());
+  theory::throw_out_of_range("drum " + key, value, allowed);
 }
 
 }  // namespace

@@ -5,4 +5,4 @@
 add_library(drumseg_option_table option_table.cpp)
 add_library(drumseg::options ALIAS drumseg_option_table)
 target_include_directories(drumseg_option_table PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(drumseg_option_table PUBLIC Boost::program_options PRIVATE drumseg_options)
+target_link_libraries(drumseg_option_table PUBLIC Boost::program_options drumseg::theory PRIVATE drumseg_options)

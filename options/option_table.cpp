@@ -1,7 +1,7 @@
 #include "option_table.h"
+#include "theory/number_text.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -35,7 +35,7 @@ Option option(const std::string& name, OptionKind kind, const std::string& help,
 
 void check_number(const Option& o, double v) {
   if (!in_range(o, v))
-    throw OptionError(long_name(o) + " = " + number_text(v) + " is out of range; allowed: " + allowed_text(o));
+    throw OptionError(theory::out_of_range_message(long_name(o), v, allowed_text(o)));
 }
 
 }  // namespace
@@ -92,11 +92,6 @@ Option open_below(Option o) {
 Option open_above(Option o) {
   o.hi_open = true;
   return o;
-}
-
-std::string number_text(double v) {
-  char buf[64];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }
 
 std::string numbers_text(const std::vector<double>& values) {

@@ -19,6 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "theory/number_text.h"
+
 namespace drumseg::options {
 
 // A value outside its option's range or words.
@@ -98,7 +100,7 @@ std::string text_value(const boost::program_options::variables_map& vm, const st
 std::string allowed_text(const Option& o);
 // The shortest text that reads back as v (0.05, not 0.050000000000000003):
 // a default written from its constant.
-std::string number_text(double v);
+using theory::number_text;
 // "a,b,c" of number_text: a list option's default written from its constants.
 std::string numbers_text(const std::vector<double>& values);
 

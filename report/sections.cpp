@@ -87,8 +87,9 @@ void summary_section(Document& doc, const std::vector<RunSummary>& runs) {
     std::string paper = "—", vs_paper = "—";
     if (const PaperCase* c = paper_case_near(r.filling.nominal_Phi)) {
       paper = c->name() + ": " + c->pattern + ", Q̄ = " + sig(c->qbar, 5);
-      vs_paper = std::string(r.classification.label == c->pattern ? "pattern same" : "pattern differs") + "; " +
-                 (r.measured_direction == c->convection ? "convection same" : "convection differs");
+      const analysis::PaperMatch m = analysis::paper_match(*c, r.classification.label, r.measured_direction);
+      vs_paper = std::string(m.pattern ? "pattern same" : "pattern differs") + "; " +
+                 (m.roll ? "convection same" : "convection differs");
     }
     rows.push_back({r.name, std::to_string(r.heavy + r.light), num(r.filling.nominal_Phi, 3), num(r.filling.Phi, 3), sig(r.drum.mu),
                     sig(r.drum.gamma), signed_num(r.theory.eq4_over_mg), analysis::direction_text(r.theory.direction),
@@ -214,7 +215,7 @@ void zero_crossing_section(Document& doc, const std::vector<RunSummary>& runs, J
   doc.table({"μ", "Γ", "runs", "theory Φ* (Eq. 4)", "measured sign change of Q̄", "comparison"}, rows);
 }
 
-void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs) {
+void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs, double significance) {
   doc.h2("Measured tangential wall drive vs Eq. 4");
   doc.para(
       "Eq. 4 is a drive per grain at the wall: the wall friction while the drum rises minus the tangential weight "
@@ -225,8 +226,8 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs) {
       "velocity. Eq. 4's terms at the measured φ stand beside them: friction while rising ½μΓ sin(min(φ, π/2)), "
       "friction of the upper wall while descending −½μΓ(1 − sin φ) for φ > π/2, weight while descending "
       "−½(1 − cos φ) (−½ above π/2); Eq. 4 has no weight while rising. Errors: standard error over blocks of the "
-      "run's block time. Verdict: the measured total against the sign of Eq. 4's, undecided within 3 standard errors "
-      "of zero.");
+      "run's block time. Verdict: the measured total against the sign of Eq. 4's, undecided within " +
+      sig(significance, 2) + " standard errors of zero (the classifier's significance).");
   bool any = false;
   auto pm = [](double v, double se) { return signed_num(v) + " ± " + (std::isfinite(se) ? sig(se, 2) : "∞"); };
   for (const auto& r : runs) {

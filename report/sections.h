@@ -32,7 +32,8 @@ void paper_section(Document& doc, const std::vector<RunSummary>& runs);
 void zero_crossing_section(Document& doc, const std::vector<RunSummary>& runs, nlohmann::ordered_json& out);
 void peer_section(Document& doc, const std::vector<RunSummary>& runs);
 void time_to_result_section(Document& doc, const std::vector<RunSummary>& runs);
-void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs);
+// significance: the classifier's threshold, which the drive verdicts used.
+void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs, double significance);
 void provenance_section(Document& doc, const std::vector<RunSummary>& runs);
 
 }  // namespace drumseg::report

@@ -155,7 +155,7 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   zero_crossing_section(doc, in.summaries, zero_json);
   peer_section(doc, in.summaries);
   Json drive_json = drive_models_section(doc, in.summaries);
-  wall_drive_section(doc, in.summaries);
+  wall_drive_section(doc, in.summaries, k);
   time_to_result_section(doc, in.summaries);
   provenance_section(doc, in.summaries);
   runs_section(doc, in.summaries);

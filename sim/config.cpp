@@ -1,4 +1,5 @@
 #include "config.h"
+#include "theory/number_text.h"
 
 #include <algorithm>
 #include <charconv>
@@ -10,19 +11,14 @@
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
-#include "number_text.h"
 
 namespace drumseg::sim {
 
 namespace po = boost::program_options;
-
-std::string shortest_text(double v) {
-  char buf[64];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
 
 namespace {
 
@@ -96,9 +92,8 @@ double value_of(const Field& f) {
 // Shortest text that reads back to the same value.
 std::string text_of(const Field& f) {
   return std::visit([](auto* p) {
-    char buf[64];
-    const auto end = std::to_chars(buf, buf + sizeof buf, *p).ptr;
-    return std::string(buf, end);
+    if constexpr (std::is_floating_point_v<std::remove_pointer_t<decltype(p)>>) return theory::number_text(*p);
+    else return std::to_string(*p);
   }, f.ptr);
 }
 
@@ -110,7 +105,7 @@ std::string range_text(const Field& f) {
 }
 
 [[noreturn]] void out_of_range(const std::string& key, double v, const std::string& allowed) {
-  throw std::invalid_argument(key + " = " + shortest_text(v) + " is out of range; allowed: " + allowed);
+  theory::throw_out_of_range(key, v, allowed);
 }
 
 // Sets a field from text: the whole text must be a finite number of the
@@ -241,7 +236,7 @@ void validate(const SimConfig& config) {
     const char* name = s == &c.light ? "light.diameter" : "heavy.diameter";
     if (s->largest_diameter() >= c.drum_thickness)
       out_of_range(name, s->diameter, "(0, drum.thickness / (1 + diameter_spread) = " +
-                                          shortest_text(c.drum_thickness / (1.0 + s->diameter_spread)) + ")");
+                                          theory::number_text(c.drum_thickness / (1.0 + s->diameter_spread)) + ")");
   }
   // Grains that cannot fit: their volume at random close packing (0.64) must
   // fit in the drum's volume. A fill to case.target_Phi chooses its own
@@ -267,14 +262,14 @@ void validate(const SimConfig& config) {
     else
       why << " (normal mode: a " << limit.what << " Hertz contact at contact.impact_speed lasts "
           << std::setprecision(6) << limit.time << " s and needs >= 20 steps)";
-    out_of_range("run.dt", c.dt, "(0, " + shortest_text(limit.dt_max) + "]" + why.str());
+    out_of_range("run.dt", c.dt, "(0, " + theory::number_text(limit.dt_max) + "]" + why.str());
   }
   // Not so small that a contact takes more than kMostStepsPerContact steps
   // (1e-300 s would "settle" a bed in a few steps of nothing happening).
   constexpr double kMostStepsPerContact = 1e5;
   const double dt_min = limit.dt_max * (limit.tangential ? 10.0 : 20.0) / kMostStepsPerContact;
   if (c.dt < dt_min)
-    out_of_range("run.dt", c.dt, "[" + shortest_text(dt_min) + ", " + shortest_text(limit.dt_max) +
+    out_of_range("run.dt", c.dt, "[" + theory::number_text(dt_min) + ", " + theory::number_text(limit.dt_max) +
                                      "] (below, a " + limit.what + " contact would take more than 1e5 steps)");
   if (c.skin > c.light.smallest_diameter() || c.skin > c.heavy.smallest_diameter())
     out_of_range("run.skin", c.skin, "(0, smallest diameter]");
@@ -319,7 +314,7 @@ void finish_options(SimConfig& c, const po::variables_map& vm) {
   if (c.dt == kAutoTimeStep) {
     const double dt = auto_time_step(c);
     if (!(dt > 0.0 && dt <= 1.0))
-      throw std::invalid_argument("run.dt = auto: the contacts give no time step in (0, 1] s (got " + shortest_text(dt) +
+      throw std::invalid_argument("run.dt = auto: the contacts give no time step in (0, 1] s (got " + theory::number_text(dt) +
                                   "); check the materials, diameters and contact.impact_speed");
     c.dt = dt;
     c.dt_auto = true;

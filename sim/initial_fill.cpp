@@ -1,4 +1,5 @@
 #include "initial_fill.h"
+#include "theory/number_text.h"
 
 #include <algorithm>
 #include <limits>
@@ -250,7 +251,7 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
                           const std::function<double(const Simulation&)>& measure, int max_attempts,
                           const std::function<void(const std::string&)>& progress) {
   if (!(target > 0.0 && target < 1.0))
-    throw std::invalid_argument("case.target_Phi = " + std::to_string(target) + " is out of range; allowed: (0, 1)");
+    theory::throw_out_of_range("case.target_Phi", target, "(0, 1)");
   // <r^3> = (d/2)^3 (1 + s^2) for diameters uniform in d (1 +- s).
   auto mean_cube = [](const SpeciesConfig& s) {
     return std::pow(s.diameter / 2, 3) * (1.0 + s.diameter_spread * s.diameter_spread);

@@ -1,6 +1,6 @@
 #include "lammps_contact.h"
+#include "theory/number_text.h"
 
-#include "number_text.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -44,7 +44,7 @@ double tsuji_alpha(double e) {
 
 double tsuji_target_alpha(double e) {
   if (!(e > 0.0 && e <= 1.0))
-    throw std::invalid_argument("contact.restitution = " + shortest_text(e) + " is out of range; allowed: (0, 1]");
+    theory::throw_out_of_range("contact.restitution", e, "(0, 1]");
   return std::sqrt(5.0) * std::abs(beta_from_restitution(e));
 }
 
@@ -63,12 +63,12 @@ LammpsConstants lammps_constants(const SimConfig& c) {
   validate(c);
   // The deck has one damping per pair style and no rolling model.
   if (c.rolling_friction != 0.0)
-    throw std::invalid_argument("contact.rolling_friction = " + shortest_text(c.rolling_friction) +
+    throw std::invalid_argument("contact.rolling_friction = " + theory::number_text(c.rolling_friction) +
                                 " has no counterpart in the exported LAMMPS deck; allowed: 0");
   for (const auto& [key, e] : {std::pair<const char*, double>{"contact.wall_restitution", c.wall_restitution},
                                {"contact.plate_restitution", c.plate_restitution}})
     if (e >= 0.0 && e != c.restitution)
-      throw std::invalid_argument(std::string(key) + " = " + shortest_text(e) +
+      throw std::invalid_argument(std::string(key) + " = " + theory::number_text(e) +
                                   " differs from contact.restitution, which the exported LAMMPS deck uses for every "
                                   "contact; allowed: -1 or contact.restitution");
   LammpsConstants k{};

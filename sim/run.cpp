@@ -1,10 +1,10 @@
 #include "run.h"
+#include "theory/number_text.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <iomanip>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -27,11 +27,10 @@ using Clock = std::chrono::steady_clock;
 // Steps between two looks at the clock, the stop flag and the progress.
 constexpr long kMaxStepsPerRun = 100;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-std::string text(double v) {
-  std::ostringstream s;
-  s << std::setprecision(10) << v;
-  return s.str();
-}
+// Stored parameters and messages: the shortest text that reads back (a
+// particle-step count of 1e10 and more keeps every digit).
+std::string text(double v) { return theory::number_text(v); }
+std::string mebibytes(double bytes) { return theory::number_text(std::round(bytes / 1048576.0 * 10.0) / 10.0); }
 
 // Wall time and particle-steps of the vibration loop over all segments of a
 // run (a first run and its resumes), so that time-to-result of a resumed or
@@ -58,8 +57,8 @@ std::string disk_short_of(const std::string& out, double reserve) {
   std::error_code ec;
   const auto space = std::filesystem::space(std::filesystem::absolute(out).parent_path(), ec);
   if (ec || static_cast<double>(space.available) >= reserve) return "";
-  return "the disk holding " + out + " has " + text(static_cast<double>(space.available) / 1048576.0) +
-         " MiB free, less than the " + text(reserve / 1048576.0) + " MiB a run keeps";
+  return "the disk holding " + out + " has " + mebibytes(static_cast<double>(space.available)) +
+         " MiB free, less than the " + mebibytes(reserve) + " MiB a run keeps";
 }
 
 // The time a file to resume has reached; a file killed before its first

@@ -1,4 +1,5 @@
 #include "simulation.h"
+#include "theory/number_text.h"
 
 #include "contact_batch.h"
 
@@ -24,7 +25,7 @@ Simulation::Simulation(const SimConfig& config, int threads)
       drum_{config.drum_radius, config.drum_thickness},
       nlist_(drum_box(config), config.largest_diameter(), config.skin) {
   if (threads < 1 || threads > 1024)
-    throw std::invalid_argument("threads = " + std::to_string(threads) + " is out of range; allowed: [1, 1024]");
+    theory::throw_out_of_range("threads", threads, "[1, 1024]");
   const std::array<const SpeciesConfig*, 2> sp{&config_.light, &config_.heavy};
   for (int a = 0; a < 2; ++a) {
     species_radius_[a] = sp[a]->diameter / 2.0;
@@ -51,8 +52,8 @@ void Simulation::add_grains(Species s, const std::vector<Vec3>& positions, const
   for (size_t k = 0; k < positions.size(); ++k) {
     const double r = radii.empty() ? species_radius_[s] : radii[k];
     if (!(r > 0.0 && r <= largest * (1.0 + 1e-12)))
-      throw std::invalid_argument("add_grains: radius " + std::to_string(r) + " m is out of range; allowed: (0, " +
-                                  std::to_string(largest) + "] (the largest diameter the config allows / 2)");
+      theory::throw_out_of_range("add_grains: radius", r, "(0, " + theory::number_text(largest) +
+                                 "] m (the largest diameter the config allows / 2)");
     order_.push_back(size());
     slot_.push_back(size());
     g_.append(s, r, species_density_[s], positions[k], velocities.empty() ? Vec3::Zero() : velocities[k],
@@ -465,8 +466,7 @@ void Simulation::restore(const DynamicState& s) {
     if (sp != kLight && sp != kHeavy) throw std::invalid_argument("checkpoint: bad species");
     const double r = s.radius.empty() ? species_radius_[sp] : s.radius[g];
     if (!(r > 0.0 && r <= config_.largest_diameter() / 2.0 * (1.0 + 1e-12)))
-      throw std::invalid_argument("checkpoint: a grain radius " + std::to_string(r) +
-                                  " m is out of range; allowed: (0, the config's largest diameter / 2]");
+      theory::throw_out_of_range("checkpoint: a grain radius", r, "(0, the config's largest diameter / 2] m");
     g_.append(sp, r, species_density_[sp], s.x[g], s.v[g], s.w[g]);
     g_.f.back() = s.f[g];
     g_.torque.back() = s.torque[g];

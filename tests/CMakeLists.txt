@@ -20,6 +20,7 @@ drumseg_add_test(theory_geometry_test LIBS drumseg::theory)
 drumseg_add_test(theory_wall_drive_test LIBS drumseg::theory GSL::gsl)
 drumseg_add_test(theory_measured_load_drive_test LIBS drumseg::theory)
 drumseg_add_test(theory_buoyancy_test LIBS drumseg::theory)
+drumseg_add_test(theory_number_text_test LIBS drumseg::theory)
 # --- plots/ ---
 drumseg_add_test(plots_terminal_test LIBS drumseg::plots)
 drumseg_add_test(plots_fig8b_test LIBS drumseg::plots)

@@ -1,4 +1,5 @@
 #include "theory/buoyancy.h"
+#include "theory/number_text.h"
 
 #include <cmath>
 #include <numbers>
@@ -11,11 +12,7 @@ namespace drumseg::theory {
 namespace {
 
 void require_positive(const char* name, double value, const char* unit) {
-  if (!(value > 0) || !std::isfinite(value)) {
-    std::ostringstream msg;
-    msg << name << " = " << value << " is out of range; allowed: (0, inf) " << unit;
-    throw std::invalid_argument(msg.str());
-  }
+  if (!(value > 0) || !std::isfinite(value)) throw_out_of_range(name, value, std::string("(0, inf) ") + unit);
 }
 
 void require_pair(double rho_heavy, double rho_light) {

@@ -1,4 +1,5 @@
 #include "theory/geometry.h"
+#include "theory/number_text.h"
 
 #include <cmath>
 #include <numbers>
@@ -12,19 +13,11 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 void require_in(const char* name, double value, double lo, double hi, const char* range) {
-  if (!(value >= lo && value <= hi)) {
-    std::ostringstream msg;
-    msg << name << " = " << value << " is out of range; allowed: " << range;
-    throw std::invalid_argument(msg.str());
-  }
+  if (!(value >= lo && value <= hi)) throw_out_of_range(name, value, range);
 }
 
 void require_radius(double R) {
-  if (!(R > 0) || !std::isfinite(R)) {
-    std::ostringstream msg;
-    msg << "R = " << R << " is out of range; allowed: R > 0 (finite, metres)";
-    throw std::invalid_argument(msg.str());
-  }
+  if (!(R > 0) || !std::isfinite(R)) throw_out_of_range("R", R, "R > 0 (finite, metres)");
 }
 
 }  // namespace
@@ -47,11 +40,7 @@ double fill_height(double phi, double R) {
 
 double filling_angle_from_height(double H_f, double R) {
   require_radius(R);
-  if (!(H_f >= 0 && H_f <= 2 * R)) {
-    std::ostringstream msg;
-    msg << "H_f = " << H_f << " is out of range; allowed: [0, 2R] = [0, " << 2 * R << "]";
-    throw std::invalid_argument(msg.str());
-  }
+  if (!(H_f >= 0 && H_f <= 2 * R)) throw_out_of_range("H_f", H_f, "[0, 2R] = [0, " + number_text(2 * R) + "]");
   return std::acos(1.0 - H_f / R);
 }
 

@@ -1,4 +1,5 @@
 #include "measured_load_drive.h"
+#include "theory/number_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,8 +41,8 @@ double theta_integral(const WallLoadMap& m, int p, double lo, double hi) {
 }
 
 void check_angle_and_friction(double phi, double mu) {
-  if (!(phi >= 0 && phi <= kPi)) throw std::invalid_argument("phi = " + std::to_string(phi) + " is out of range; allowed: [0, pi]");
-  if (!(mu >= 0) || !std::isfinite(mu)) throw std::invalid_argument("mu = " + std::to_string(mu) + " is out of range; allowed: [0, inf)");
+  if (!(phi >= 0 && phi <= kPi)) throw_out_of_range("phi", phi, "[0, pi]");
+  if (!(mu >= 0) || !std::isfinite(mu)) throw_out_of_range("mu", mu, "[0, inf)");
 }
 
 }  // namespace
@@ -72,7 +73,7 @@ double slip_weighted_drive_over_mg(const WallLoadMap& signed_sliding_load, doubl
 
 WallLoadMap eq4_load_map(double gamma, int theta_bins, int phase_bins) {
   if (!(gamma > 0) || !std::isfinite(gamma))
-    throw std::invalid_argument("gamma = " + std::to_string(gamma) + " is out of range; allowed: (0, inf)");
+    throw_out_of_range("gamma", gamma, "(0, inf)");
   if (theta_bins < 1 || phase_bins < 1 || phase_bins % 4 != 0)
     throw std::invalid_argument("eq4_load_map: theta_bins >= 1 and phase_bins a multiple of 4 (the rise's edges on bin edges)");
   WallLoadMap m{theta_bins, phase_bins, std::vector<double>(static_cast<size_t>(theta_bins) * phase_bins, 0.0)};
@@ -93,7 +94,7 @@ WallLoadMap eq4_load_map(double gamma, int theta_bins, int phase_bins) {
 }
 
 std::vector<double> measured_load_zero_crossings(const WallLoadMap& map, double mu, int samples) {
-  if (samples < 2) throw std::invalid_argument("samples = " + std::to_string(samples) + " is out of range; allowed: >= 2");
+  if (samples < 2) throw_out_of_range("samples", samples, ">= 2");
   auto f = [&](double phi) { return measured_load_drive_over_mg(map, phi, mu).total(); };
   std::vector<double> roots;
   double a = kPi / samples, fa = f(a);

@@ -1,6 +1,6 @@
 #include "table.h"
+#include "theory/number_text.h"
 
-#include <charconv>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -12,14 +12,8 @@
 namespace drumseg::theory {
 namespace {
 
-std::string number_text(double v) {
-  char buf[64];
-  return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-}
-
 void check_range(const std::string& key, double value, const Range& r) {
-  if (r.contains(value)) return;
-  throw std::invalid_argument(key + " = " + number_text(value) + " is out of range; allowed: " + range_text(r));
+  if (!r.contains(value)) throw_out_of_range(key, value, range_text(r));
 }
 
 }  // namespace

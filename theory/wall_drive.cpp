@@ -1,4 +1,5 @@
 #include "theory/wall_drive.h"
+#include "theory/number_text.h"
 
 #include <cmath>
 #include <numbers>
@@ -12,11 +13,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-[[noreturn]] void reject(const char* name, double value, const char* range) {
-  std::ostringstream msg;
-  msg << name << " = " << value << " is out of range; allowed: " << range;
-  throw std::invalid_argument(msg.str());
-}
+[[noreturn]] void reject(const char* name, double value, const char* range) { throw_out_of_range(name, value, range); }
 
 void check_parameters(double mu, double gamma) {
   if (!(mu >= 0) || !std::isfinite(mu)) reject("mu", mu, "[0, inf)");
