@@ -97,7 +97,14 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
   if (!overwrite && std::filesystem::exists(path))
     throw OutputExists(path);
   with_hdf5_errors(path, [&] {
-    file_ = H5::H5File(path, H5F_ACC_TRUNC);
+    // Superblock v2 and version-2 object headers carry checksums: a changed
+    // byte in the superblock or in an object's header and attributes (a
+    // checkpoint's step) is refused on open instead of read. Not 1.10's
+    // latest (superblock v3): its consistency flags leave a killed writer's
+    // file unreadable until h5clear, and a run must survive a kill.
+    H5::FileAccPropList access;
+    access.setLibverBounds(H5F_LIBVER_V18, H5F_LIBVER_V18);
+    file_ = H5::H5File(path, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, access);
     const hsize_t n = static_cast<hsize_t>(n_);
     H5::Group root = file_.openGroup("/");
     set_attr(root, layout::kFormatAttr, layout::kFormatVersion, PredType::NATIVE_INT);

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "sim/checkpoint.h"
@@ -64,6 +65,46 @@ TEST(TrajectoryReader, ParametersAndConfigComeBackAsWritten) {
   EXPECT_EQ(back.heavy.count, 1);
   std::filesystem::remove(path);
   EXPECT_THROW(read_parameters(path), std::runtime_error);
+}
+
+// The file's metadata carries checksums (superblock v2, version-2 object
+// headers): every flipped bit of the superblock, and of the root group's
+// header, is refused on open. In the earliest format (superblock v0, what
+// the writer made before) a flip in a reserved or unused byte read on
+// silently, and an object header had no checksum at all.
+TEST(TrajectoryReader, AFlippedBitInTheSuperblockOrAnObjectHeaderIsRefused) {
+  const std::string path = temp_path("checksummed.h5");
+  { TrajectoryWriter w(path, bed(two_grains()), true, {}); }
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  ASSERT_GT(bytes.size(), 512u);
+  EXPECT_EQ(bytes[8], 2) << "superblock version";
+  auto refused_with = [&](size_t at) {
+    std::string changed = bytes;
+    changed[at] = static_cast<char>(changed[at] ^ 0x01);
+    {
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      out << changed;
+    }
+    try {
+      read_parameters(path);
+    } catch (const std::runtime_error&) {
+      return true;
+    }
+    return false;
+  };
+  // v2: signature 8, versions and sizes 4, base, extension, end-of-file and
+  // root addresses 4 x 8, checksum 4.
+  for (size_t at = 0; at < 48; ++at) EXPECT_TRUE(refused_with(at)) << "superblock byte " << at;
+  uint64_t root = 0;
+  for (int k = 7; k >= 0; --k) root = (root << 8) | static_cast<unsigned char>(bytes[36 + k]);
+  ASSERT_LT(root + 64, bytes.size());
+  ASSERT_EQ(bytes.substr(root, 4), "OHDR") << "a version-2 object header";
+  for (size_t at = root + 4; at < root + 48; ++at) EXPECT_TRUE(refused_with(at)) << "root header byte " << at - root;
+  std::filesystem::remove(path);
 }
 
 // /parameters is sealed by a digest of its text: one changed value (a bit
