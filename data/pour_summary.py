@@ -95,7 +95,7 @@ def main():
         for window in ((0, 1), (30, 60)):
             rows.append({**base, **row_for(path, window)})
     for name in ("A_target_s1.h5", "B_target_s1.h5", "C_target_s1.h5", "D_target_s1.h5"):
-        rows.append(state_row(os.path.join(top, "data", "states", name)))
+        rows.append(state_row(os.path.join(top, "data", "states", "first_model", name)))
     with open(out_csv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=FIELDS)
         w.writeheader()

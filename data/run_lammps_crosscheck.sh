@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Case B in another code: the developed bed of data/states/B_target_s1.h5
+# Case B in another code: the developed bed of data/states/first_model/B_target_s1.h5
 # (drumseg, t = 130 s) continued for 30 s in LAMMPS (`drumseg export lammps
 # --from-state`: the same grains, contact model, drum and phase) and in
 # drumseg itself from the same state, one frame per period in both; then both
@@ -21,7 +21,7 @@ summarise=0
 [ "${1:-}" = --summarise ] && { summarise=1; shift; }
 work="${1:-/tmp/drumseg-lammps}"
 name="${2:-B_target_s1}"
-state="$top/data/states/$name.h5"
+state="$top/data/states/first_model/$name.h5"
 duration=30
 out="$top/data/results/lammps_crosscheck"
 mkdir -p "$work" "$out"

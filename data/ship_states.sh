@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# The newest checkpoint of each run of data/run_cases.sh as a small state
-# file under data/states/ (complete runs) or data/states/in_progress/ (runs
-# still going or interrupted: a later run, here or on another machine, goes
+# The newest checkpoint of each run of data/run_cases.sh (the first bed
+# model) as a small state file under data/states/first_model/ (complete
+# runs) or its in_progress/ (runs still going or interrupted: a later run, here or on another machine, goes
 # on from them with `drumseg simulate --from-state`). Safe while the runs write:
 # their files are opened without HDF5 file locking, and the checkpoint read
 # is the newest one sealed on disk. WORKDIR/COMMIT, when present, names the
@@ -9,7 +9,8 @@
 #
 #   bash data/ship_states.sh [WORKDIR]     (default /tmp/drumseg-cases)
 #   STATES=DIR bash data/ship_states.sh WORKDIR   (another folder, e.g. one
-#        per calibration set: `drumseg reproduce` looks in data/states/ only)
+#        per calibration set: `drumseg reproduce` looks in data/states/ only,
+#        which holds the poured beds of the ensembles, data/states/README.md)
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"
@@ -17,7 +18,7 @@ work="${1:-/tmp/drumseg-cases}"
 py=/usr/bin/python3
 commit=$(git -C "$top" rev-parse --short HEAD)
 export HDF5_USE_FILE_LOCKING=FALSE
-states="${STATES:-$top/data/states}"
+states="${STATES:-$top/data/states/first_model}"
 mkdir -p "$states/in_progress"
 for run in "$work"/*.h5; do
   [ -e "$run" ] || continue
@@ -29,18 +30,5 @@ for run in "$work"/*.h5; do
     --made-by "bash data/run_cases.sh (drumseg $(cat "$work/COMMIT" 2>/dev/null || echo "$commit")), run $name"
 done
 # index.csv: one line per state (its time and the run's end time).
-"$py" - "$states" > "$states/index.csv" <<'PY'
-import glob, os, sys, h5py
-top = sys.argv[1]
-print("state,complete,t_s,run_duration_s,grains,made_by")
-for path in sorted(glob.glob(os.path.join(top, "*.h5")) + glob.glob(os.path.join(top, "in_progress", "*.h5"))):
-    with h5py.File(path, "r") as f:
-        slots = [g for g in f["checkpoint"].values() if int(g.attrs["seq"]) >= 0]
-        newest = max(slots, key=lambda g: int(g.attrs["seq"]))
-        p = f["parameters"].attrs
-        text = lambda k: (p[k].decode() if isinstance(p[k], bytes) else str(p[k])) if k in p else ""
-        grains = int(text("light.count")) + int(text("heavy.count"))
-        print(f'{os.path.relpath(path, top)},{int("in_progress" not in path)},{float(newest.attrs["time"]):.3f},'
-              f'{text("run.duration")},{grains},"{text("state.made_by")}"')
-PY
+"$py" "$top/data/states_index.py" "$states" > "$states/index.csv"
 cat "$states/index.csv"
