@@ -11,8 +11,11 @@
 #include "sim/checkpoint.h"
 #include "sim/trajectory_reader.h"
 #include "sim/trajectory_writer.h"
+#include "sim/trajectory_layout.h"
 
 namespace drumseg::app {
+
+namespace key = sim::layout::provenance;
 
 int run_state(const Args& args) {
   const OptionTable table = {
@@ -41,8 +44,8 @@ int run_state(const Args& args) {
   std::map<std::string, std::string> extra{{"state.source", std::filesystem::path(run).filename().string()}};
   for (const auto& [key, value] : params)
     if (key.rfind("fill.", 0) == 0) extra[key] = value;  // how the bed was poured
-  if (!made_by.empty()) extra["state.made_by"] = made_by;
-  else if (params.count("state.made_by")) extra["state.made_by"] = params.at("state.made_by");
+  if (!made_by.empty()) extra[key::kMadeBy] = made_by;
+  else if (params.count(key::kMadeBy)) extra[key::kMadeBy] = params.at(key::kMadeBy);
   sim::write_state_file(out, sim, true, extra);
   std::cerr << "state: wrote " << out << " (" << sim.size() << " grains at t = " << sim.time() << " s)\n";
   return 0;

@@ -38,8 +38,11 @@
 #include "sim/trajectory_reader.h"
 #include "theory/paper_parameters.h"
 #include "theory/table.h"
+#include "sim/trajectory_layout.h"
 
 namespace drumseg::app {
+
+namespace key = sim::layout::provenance;
 
 namespace fs = std::filesystem;
 
@@ -393,10 +396,10 @@ nlohmann::ordered_json sweep_row(const SweepRun& r) {
                           "measured_direction", "verdict", "flow"})
     row[key] = summary.at(key);
   row["varied"] = varied_json(r.varied);
-  row["fill_wall_seconds"] = number("fill.wall_seconds");
-  row["run_wall_seconds"] = number("run.wall_seconds");
-  row["particle_steps_per_second"] = number("run.particle_steps_per_second");
-  row["threads"] = number("run.threads");
+  row["fill_wall_seconds"] = number(key::kFillWallSeconds);
+  row["run_wall_seconds"] = number(key::kWallSeconds);
+  row["particle_steps_per_second"] = number(key::kParticleStepsPerSecond);
+  row["threads"] = number(key::kThreads);
   return row;
 }
 

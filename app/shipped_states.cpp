@@ -7,8 +7,11 @@
 
 #include "sim/checkpoint.h"
 #include "sim/trajectory_reader.h"
+#include "sim/trajectory_layout.h"
 
 namespace drumseg::app {
+
+namespace key = sim::layout::provenance;
 
 namespace fs = std::filesystem;
 
@@ -29,7 +32,7 @@ void add_states_in(const fs::path& dir, std::vector<ShippedState>& out) {
       const sim::SimConfig c = sim::read_config(s.path);
       s.run = c.name;
       const auto kv = sim::read_parameters(s.path);
-      if (const auto it = kv.find("state.made_by"); it != kv.end()) s.made_by = it->second;
+      if (const auto it = kv.find(key::kMadeBy); it != kv.end()) s.made_by = it->second;
       s.nominal_Phi = c.nominal_phi;
       s.target_fill = c.target_phi > 0;
       s.seed = static_cast<long>(c.seed);

@@ -11,8 +11,12 @@
 
 #include "in_situ_records.h"
 #include "open_trajectory.h"
+#include "sim/trajectory_layout.h"
 
 namespace drumseg::io {
+
+// The keys of a run's own record in /parameters (sim/trajectory_layout.h).
+namespace provenance = sim::layout::provenance;
 
 struct RunMetadata {
   FileFormat format = FileFormat::lammps_dump;

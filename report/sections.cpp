@@ -14,8 +14,11 @@
 #include "text.h"
 #include "theory/wall_drive.h"
 #include "drumseg_version.h"
+#include "io/run_metadata.h"
 
 namespace drumseg::report {
+
+namespace key = io::provenance;
 
 using Json = nlohmann::ordered_json;
 using namespace drumseg::analysis;
@@ -359,8 +362,8 @@ void time_to_result_section(Document& doc, const std::vector<RunSummary>& runs) 
         return std::string("n/a");
       }
     };
-    rows.push_back({r.name, std::to_string(r.heavy + r.light), number("run.duration", 4), number("fill.wall_seconds", 3),
-                    number("run.wall_seconds", 4), number("run.particle_steps_per_second", 3), get("run.threads")});
+    rows.push_back({r.name, std::to_string(r.heavy + r.light), number("run.duration", 4), number(key::kFillWallSeconds, 3),
+                    number(key::kWallSeconds, 4), number(key::kParticleStepsPerSecond, 3), get(key::kThreads)});
   }
   if (rows.empty()) doc.para("No drumseg run among the inputs.");
   else
@@ -443,9 +446,9 @@ void provenance_section(Document& doc, const std::vector<RunSummary>& runs) {
     };
     if (r.format == io::FileFormat::drumseg_hdf5) {
       items.push_back("fill: measured Φ " + get("fill.measured_Phi") + ", settle time " + get("fill.settle_time") +
-                      " s, settled " + get("fill.settled") + ", wall seconds " + get("fill.wall_seconds"));
-      items.push_back("run: wall seconds " + get("run.wall_seconds") + ", particle-steps/s " +
-                      get("run.particle_steps_per_second") + ", threads " + get("run.threads"));
+                      " s, settled " + get("fill.settled") + ", wall seconds " + get(key::kFillWallSeconds));
+      items.push_back("run: wall seconds " + get(key::kWallSeconds) + ", particle-steps/s " +
+                      get(key::kParticleStepsPerSecond) + ", threads " + get(key::kThreads));
     }
     doc.list(items);
     // Three key/value pairs per row, in key order down the columns.

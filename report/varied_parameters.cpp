@@ -2,12 +2,20 @@
 
 #include <set>
 
+#include "io/run_metadata.h"
+
 namespace drumseg::report {
+
+namespace provenance = io::provenance;
 
 namespace {
 bool describes_the_run_not_the_physics(const std::string& key) {
-  static const std::set<std::string> kOf = {"case.name", "run.wall_seconds", "run.particle_steps_per_second",
-                                            "run.loop_wall_seconds", "run.loop_particle_steps", "run.threads"};
+  static const std::set<std::string> kOf = {"case.name",
+                                            provenance::kWallSeconds,
+                                            provenance::kParticleStepsPerSecond,
+                                            provenance::kLoopWallSeconds,
+                                            provenance::kLoopParticleSteps,
+                                            provenance::kThreads};
   if (key == "fill.method") return false;  // how the bed was made is physics; the other fill.* report how it went
   for (const char* prefix : {"fill.", "state.", "reader."})
     if (key.rfind(prefix, 0) == 0) return true;

@@ -7,8 +7,11 @@
 #include "analysis/paper_cases.h"
 #include "plots/fig3b.h"
 #include "text.h"
+#include "io/run_metadata.h"
 
 namespace drumseg::report {
+
+namespace key = io::provenance;
 
 namespace fs = std::filesystem;
 
@@ -28,7 +31,7 @@ std::string start_text(const RunSummary& r) {
   if (time.empty())
     return r.format == io::FileFormat::drumseg_hdf5 ? "poured and settled, then vibrated from t = 0"
                                                           : "read from a " + std::string(io::to_string(r.format)) + " file";
-  std::string made_by = parameter(r, "state.made_by");
+  std::string made_by = parameter(r, key::kMadeBy);
   if (made_by.empty()) made_by = parameter(r, "state.file");
   const double t = std::stod(time);
   const std::string until = parameter(r, "state.run_duration");

@@ -19,8 +19,11 @@
 #include "hdf5_io.h"
 #include "trajectory_reader.h"
 #include "trajectory_writer.h"
+#include "trajectory_layout.h"
 
 namespace drumseg::sim {
+
+namespace key = layout::provenance;
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -48,8 +51,8 @@ LoopTotals loop_totals(const std::map<std::string, std::string>& p) {
     if (p.at(key).empty() || *end != '\0') throw std::runtime_error(std::string(key) + " = '" + p.at(key) + "' is not a number");
     return v;
   };
-  if (p.count("run.loop_wall_seconds")) return {num("run.loop_wall_seconds"), num("run.loop_particle_steps")};
-  return {num("run.wall_seconds"), num("run.wall_seconds") * num("run.particle_steps_per_second")};
+  if (p.count(key::kLoopWallSeconds)) return {num(key::kLoopWallSeconds), num(key::kLoopParticleSteps)};
+  return {num(key::kWallSeconds), num(key::kWallSeconds) * num(key::kParticleStepsPerSecond)};
 }
 // "the disk holding OUT has X MiB free, less than the R MiB a run keeps"
 // when it has less than `reserve` bytes free; empty otherwise (or unknown).
@@ -132,9 +135,9 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     if (!simulation->vibrating()) simulation->start_vibration();
     const auto from = read_parameters(o.from_state);
     std::map<std::string, std::string> attrs{{"state.file", o.from_state}, {"state.time", text(state.time)},
-                                             {"run.threads", std::to_string(o.threads)}};
+                                             {key::kThreads, std::to_string(o.threads)}};
     if (from.count("case.name")) attrs["state.case"] = from.at("case.name");
-    if (from.count("state.made_by")) attrs["state.made_by"] = from.at("state.made_by");
+    if (from.count(key::kMadeBy)) attrs[key::kMadeBy] = from.at(key::kMadeBy);
     if (from.count("run.duration")) attrs["state.run_duration"] = from.at("run.duration");  // what its run was going to
     writer.emplace(o.out, *simulation, o.force, attrs);
     writer->append_frame(*simulation);
@@ -163,8 +166,8 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     fill_attrs["fill.rms_speed"] = text(fill.rms_speed);
     fill_attrs["fill.settled"] = fill.settled ? "1" : "0";
     fill_attrs["fill.top_grain_z"] = text(z_top);
-    fill_attrs["fill.wall_seconds"] = text(seconds_since(t_fill));
-    fill_attrs["run.threads"] = std::to_string(o.threads);
+    fill_attrs[key::kFillWallSeconds] = text(seconds_since(t_fill));
+    fill_attrs[key::kThreads] = std::to_string(o.threads);
     writer.emplace(o.out, *simulation, o.force, fill_attrs);
     simulation->start_vibration();
     writer->append_frame(*simulation);
@@ -186,8 +189,8 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   };
   auto checkpoint = [&] {
     const LoopTotals t = totals();
-    writer->set_checkpointed_parameter("run.loop_wall_seconds", text(t.wall_seconds));
-    writer->set_checkpointed_parameter("run.loop_particle_steps", text(t.particle_steps));
+    writer->set_checkpointed_parameter(key::kLoopWallSeconds, text(t.wall_seconds));
+    writer->set_checkpointed_parameter(key::kLoopParticleSteps, text(t.particle_steps));
     writer->write_checkpoint(sim, averages);
     writer->write_xdmf(xdmf_path_for(o.out));
     return t;
@@ -233,11 +236,11 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
   const double rate = wall > 0 ? static_cast<double>(sim.step_count() - first) * sim.size() / wall : 0.0;
   const bool completed = sim.step_count() >= total;
   if (completed) {  // over every segment; the return value is this segment's
-    writer->set_attribute("run.loop_wall_seconds", text(all.wall_seconds));
-    writer->set_attribute("run.loop_particle_steps", text(all.particle_steps));
-    writer->set_attribute("run.particle_steps_per_second",
+    writer->set_attribute(key::kLoopWallSeconds, text(all.wall_seconds));
+    writer->set_attribute(key::kLoopParticleSteps, text(all.particle_steps));
+    writer->set_attribute(key::kParticleStepsPerSecond,
                           text(all.wall_seconds > 0 ? all.particle_steps / all.wall_seconds : 0.0));
-    writer->set_attribute("run.wall_seconds", text(all.wall_seconds));
+    writer->set_attribute(key::kWallSeconds, text(all.wall_seconds));
     writer->mark_complete();
   }
   return {completed, writer->frames(), sim.time(), wall, rate, sim.step_count() - first, stop_reason};

@@ -113,6 +113,18 @@ inline constexpr const char* kFirstTimeAttr = "first_time";
 inline constexpr const char* kLastTimeAttr = "last_time";
 inline constexpr const char* kBlockTimeAttr = "block_time";
 
+// The run's own record in kParameters, beside the config keys: who made a
+// state, and what the run cost (the report's time to result, sweep.json).
+namespace provenance {
+inline constexpr const char* kMadeBy = "state.made_by";
+inline constexpr const char* kThreads = "run.threads";
+inline constexpr const char* kWallSeconds = "run.wall_seconds";  // the last segment (older files: all)
+inline constexpr const char* kParticleStepsPerSecond = "run.particle_steps_per_second";
+inline constexpr const char* kLoopWallSeconds = "run.loop_wall_seconds";  // every segment of the run
+inline constexpr const char* kLoopParticleSteps = "run.loop_particle_steps";
+inline constexpr const char* kFillWallSeconds = "fill.wall_seconds";
+}  // namespace provenance
+
 // A checkpoint slot, kCheckpoint/slot0 or slot1 (checkpoint.h): its
 // attributes, the grains' state and the averages' state.
 namespace checkpoint {
