@@ -248,16 +248,19 @@ std::string string_value(const H5::Attribute& a) {
 }
 
 void set_str_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
-  const H5::StrType type(PredType::C_S1, H5T_VARIABLE);
+  // Fixed length, NUL-terminated: the text lies in the attribute itself,
+  // under the object header's checksum. A variable-length string lies in the
+  // global heap, which has none, and a damaged heap crashes HDF5's read.
+  H5::StrType type(PredType::C_S1, value.size() + 1);
+  type.setStrpad(H5T_STR_NULLTERM);
   if (obj.attrExists(name)) {
     H5::Attribute a = obj.openAttribute(name);
-    std::string old;
-    if (a.getTypeClass() == H5T_STRING && a.getStrType().isVariableStr()) old = string_value(a);
-    if (old == value) return;
+    const bool same = a.getTypeClass() == H5T_STRING && !a.getStrType().isVariableStr() && string_value(a) == value;
+    if (same) return;
     a.close();
     obj.removeAttr(name);
   }
-  obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value);
+  obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value.c_str());
 }
 
 void put_string_map(H5::Group& g, const std::string& name, const std::map<std::string, std::string>& kv) {

@@ -368,13 +368,46 @@ TEST(SimulateCli, ARunBeingWrittenIsNamedAsSuch) {
   ::close(reader);
 }
 
-// A zeroed global heap (where the variable-length strings of /parameters
-// live) makes HDF5 loop for ever inside its heap parser. Every read of those
-// strings is time-bounded: classify ends with one line naming the file, exit 1.
+// The text of /parameters lies in each attribute, under its object header's
+// checksum: a run has no global heap (HDF5's store of variable-length
+// strings, without a checksum; one flipped byte in it crashed every read in
+// H5HG_read). Bytes flipped anywhere in the file (every 1/150 of it) give a
+// result or one error, never a crash or a hang.
+TEST(SimulateCli, NoFlippedByteCrashesAReadAndNoStringIsInTheGlobalHeap) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string(), damaged = (dir / "damaged.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+  const std::string bytes = testing::slurp(out);
+  EXPECT_EQ(bytes.find("GCOL"), std::string::npos) << "a global heap collection";
+  EXPECT_EQ(drumseg::sim::read_parameters(out).at("contact.friction"), "0.28");
+  for (int k = 0; k < 150; ++k) {
+    std::string changed = bytes;
+    const size_t at = changed.size() * k / 150;
+    changed[at] = static_cast<char>(changed[at] ^ 0x5a);
+    {
+      std::ofstream f(damaged, std::ios::binary | std::ios::trunc);
+      f << changed;
+    }
+    const Result r = run_drumseg(dir, "classify " + damaged);
+    EXPECT_TRUE(r.code == 0 || r.code == 1) << "byte " << at << " flipped: classify exit " << r.code << r.err;
+  }
+}
+
+// A zeroed global heap (where an older run's variable-length strings of
+// /parameters live) makes HDF5 loop for ever inside its heap parser. Every
+// read of those strings is time-bounded: classify ends with one line naming
+// the file, exit 1.
 TEST(SimulateCli, AZeroedStringHeapEndsTheReadNotHangs) {
   TempDir dir;
   const auto out = (dir / "run.h5").string();
   ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.1 --out " + out).code, 0);
+  {  // one parameter as an older drumseg wrote them all: a variable-length string
+    H5::H5File f(out, H5F_ACC_RDWR);
+    H5::Group p = f.openGroup(drumseg::sim::layout::kParameters);
+    p.removeAttr("case.name");
+    const H5::StrType vlen(H5::PredType::C_S1, H5T_VARIABLE);
+    p.createAttribute("case.name", vlen, H5::DataSpace(H5S_SCALAR)).write(vlen, std::string("older"));
+  }
   {
     std::string bytes = testing::slurp(out);
     const size_t at = bytes.find("GCOL");
