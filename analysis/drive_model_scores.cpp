@@ -44,7 +44,10 @@ std::optional<theory::Direction> drive_sense(double drive_over_mg) {
 }
 
 Verdict model_verdict(const RunRecord& r, DriveModel m) {
-  return verdict_of(drive_sense(drive_of(r, m)), r.measured_direction, r.used_flow().claim);
+  // Eq. 4 keeps the prediction analyze() made (its zero band, no gamma).
+  const std::optional<theory::Direction> sense =
+      m == DriveModel::eq4 ? r.theory.direction : drive_sense(drive_of(r, m));
+  return verdict_of(sense, r.measured_direction, r.used_flow().claim);
 }
 
 std::vector<DriveModelScore> score_drive_models(const std::vector<const RunRecord*>& runs) {
@@ -63,16 +66,20 @@ std::vector<DriveModelScore> score_drive_models(const std::vector<const RunRecor
 }
 
 DriveModel best_alternative(const std::vector<DriveModelScore>& scores) {
-  DriveModel best = DriveModel::slip_weighted;
-  int most = -1;
+  // By share of matches, then by runs judged; a model that judged nothing
+  // never beats one that did.
+  auto better = [](const DriveModelScore& a, const DriveModelScore& b) {
+    if ((a.judged > 0) != (b.judged > 0)) return a.judged > 0;
+    const long lhs = static_cast<long>(a.matches) * b.judged, rhs = static_cast<long>(b.matches) * a.judged;
+    if (lhs != rhs) return lhs > rhs;
+    return a.judged > b.judged;
+  };
+  const DriveModelScore* best = nullptr;
   for (const DriveModel m :
        {DriveModel::slip_weighted, DriveModel::measured_load_whole_period, DriveModel::measured_load})
     for (const DriveModelScore& s : scores)
-      if (s.model == m && s.matches > most) {
-        best = m;
-        most = s.matches;
-      }
-  return best;
+      if (s.model == m && (!best || better(s, *best))) best = &s;
+  return best ? best->model : DriveModel::slip_weighted;
 }
 
 }  // namespace drumseg::analysis

@@ -1,5 +1,6 @@
 // Which drive model predicts the roll: each model's sense (its F̄τ/mg over
-// the measured φ, ccw +) against the sense of each run's significant roll
+// the measured φ, ccw +; for Eq. 4 the run's own prediction, with its zero
+// band) against the sense of each run's significant roll
 // (RunRecord::measured_direction, the estimate the classifier used), by the
 // same rule as Eq. 4's verdict (verdict_of). A run counts for a model when
 // its roll is significant and the model has a value (a format-2 file has no
@@ -28,7 +29,8 @@ const char* key_of(DriveModel m);
 double drive_of(const RunRecord& r, DriveModel m);
 // The sense of a drive: ccw above 0, cw below, none at 0; no prediction for NaN.
 std::optional<theory::Direction> drive_sense(double drive_over_mg);
-// The model against r's roll (verdict_of with the model's sense).
+// The model against r's roll (verdict_of with the model's sense; Eq. 4 with
+// r.theory.direction, so that its verdict is r.verdict).
 Verdict model_verdict(const RunRecord& r, DriveModel m);
 
 struct DriveModelScore {
@@ -40,10 +42,12 @@ struct DriveModelScore {
 // One score per model, in kDriveModels order.
 std::vector<DriveModelScore> score_drive_models(const std::vector<const RunRecord*>& runs);
 
-// The model other than Eq. 4 with the most matches, set beside Eq. 4 as the
-// alternative; on a tie (or with nothing judged) the first of slip-weighted,
-// measured load over the whole period, measured load: the order in which the
-// committed runs favour them (data/results/drive_models, fig10_poured).
+// The model other than Eq. 4 with the largest share of matches among the
+// runs it was judged on (then the most runs judged), set beside Eq. 4 as the
+// alternative; a model judged on no run ranks last. On a tie the first of
+// slip-weighted, measured load over the whole period, measured load: the
+// order in which the committed runs favour them (data/results/drive_models,
+// fig10_poured).
 DriveModel best_alternative(const std::vector<DriveModelScore>& scores);
 
 }  // namespace drumseg::analysis

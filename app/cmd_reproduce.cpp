@@ -27,12 +27,15 @@
 #include "shipped_states.h"
 #include "sim/trajectory_reader.h"
 #include "theory/table.h"
+#include "theory/number_text.h"
 
 #ifndef DRUMSEG_SOURCE_DIR
 #define DRUMSEG_SOURCE_DIR "."
 #endif
 
 namespace drumseg::app {
+
+using theory::number_text;
 
 namespace fs = std::filesystem;
 
@@ -53,12 +56,6 @@ struct CaseRun {
   Job job;
   bool skip = false;
 };
-
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 // The keys every new reproduce run sets, whatever its start.
 std::vector<std::string> run_keys(const Settings& s, const std::string& name) {
@@ -136,10 +133,10 @@ std::optional<Settings> parse_settings(const Args& args) {
       flag("from-scratch", "pour and settle each case instead of continuing a shipped state"),
       flag("full", "the paper's durations from the pour: average from its stable times (30-130 s) over " +
                        std::to_string(analysis::kPaperAveragingPeriods) + " periods"),
-      real("duration", 0.05, 1e5, options::number_text(s.duration), "simulated seconds per case (default run)"),
-      real("average-from", 0.0, 1e5, options::number_text(s.average_from),
+      real("duration", 0.05, 1e5, number_text(s.duration), "simulated seconds per case (default run)"),
+      real("average-from", 0.0, 1e5, number_text(s.average_from),
            "start of the in-situ averages [s] (--from-scratch)"),
-      real("mu", theory::kMuRange.lo, theory::kMuRange.hi, options::number_text(s.mu), "friction coefficient, grain-grain and grain-wall"),
+      real("mu", theory::kMuRange.lo, theory::kMuRange.hi, number_text(s.mu), "friction coefficient, grain-grain and grain-wall"),
       integer("jobs", 1, 64, std::to_string(s.jobs), "cases run side by side (default: the cores, up to 4)"),
       integer("threads", 1, 1024, std::to_string(s.threads), "OpenMP threads per case"),
       flag("force", "rerun every case, overwriting earlier runs"),

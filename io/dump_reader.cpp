@@ -2,6 +2,7 @@
 
 #include "frame_check.h"
 #include "line_reader.h"
+#include "theory/number_text.h"
 
 
 #include <algorithm>
@@ -142,7 +143,7 @@ DumpFrameSource::DumpFrameSource(const std::string& path, DumpOptions options, W
     : path_(path), options_(std::move(options)), warn_(std::move(warn)) {
   validate(options_.drum);
   if (!std::isnan(options_.dt) && !(options_.dt > 0))
-    throw std::invalid_argument("dt = " + std::to_string(options_.dt) + " must be > 0");
+    theory::throw_out_of_range("dt", options_.dt, "> 0 s");
   reader_ = std::make_unique<LineReader>(path);
   const Status s = read_raw(raw_);
   if (s == Status::end) throw std::runtime_error(path + ": no frame in the file (empty dump?)");

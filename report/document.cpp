@@ -11,10 +11,12 @@ namespace fs = std::filesystem;
 namespace {
 
 // Text as markdown shows it and no more: HTML in a run's name (<img
-// onerror=...>) is shown, not run, by viewers that pass HTML through, and a
-// newline cannot start a heading or a list of its own. Only a '<' that can
-// open a tag (CommonMark: a letter, '/', '!' or '?' next) and an '&' that can
-// open an entity are escaped, so "Q̄ < 0" and "x & y" read as written.
+// onerror=...>) is shown, not run, by viewers that pass HTML through; a
+// newline cannot start a heading or a list of its own; "[x](javascript:...)"
+// is no link and three backticks open no code block. Only a '<' that can
+// open a tag (CommonMark: a letter, '/', '!' or '?' next), an '&' that can
+// open an entity, the ']' of "](" and a backtick of three are escaped, so
+// "Q̄ < 0", "x & y", "[0, 1]" and the report's own `code` read as written.
 std::string md_text(const std::string& s) {
   std::string out;
   for (size_t i = 0; i < s.size(); ++i) {
@@ -22,9 +24,21 @@ std::string md_text(const std::string& s) {
     const unsigned char next = i + 1 < s.size() ? static_cast<unsigned char>(s[i + 1]) : 0;
     if (c == '<' && (std::isalpha(next) || next == '/' || next == '!' || next == '?')) out += "&lt;";
     else if (c == '&' && (std::isalnum(next) || next == '#')) out += "&amp;";
+    else if (c == ']' && next == '(') out += "\\]";
+    else if (c == '`' && s.compare(i, 3, "```") == 0) out += "\\`";
     else if (c == '\n' || c == '\r') out += ' ';
     else out += c;
   }
+  return out;
+}
+
+// A paragraph or list item that starts with what would open a block of its
+// own (a heading, quote, list, rule or fence) starts with it escaped.
+std::string md_block(const std::string& s) {
+  std::string out = md_text(s);
+  const size_t first = out.find_first_not_of(' ');
+  if (first != std::string::npos && std::string("#>-+*=_~").find(out[first]) != std::string::npos)
+    out.insert(first, "\\");
   return out;
 }
 
@@ -56,7 +70,7 @@ const char* css_class(Mark m) {
 
 // Fits any width from a phone's to a wide screen without scrolling the page
 // sideways: images shrink to their box, cells wrap at words, and a table
-// wider than the page (14 columns at 800 px) scrolls in its own box.
+// wider than the page (16 columns at 800 px) scrolls in its own box.
 const char* kStyle =
     "body{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;max-width:1250px;margin:2em auto;padding:0 1em;"
     "color:#222;line-height:1.45;overflow-wrap:break-word}\n"
@@ -167,9 +181,9 @@ std::string Document::markdown() const {
       case Block::Kind::h2: out << "## " << md_text(b.text) << "\n\n"; break;
       case Block::Kind::h3: out << "### " << md_text(b.text) << "\n\n"; break;
       case Block::Kind::para:
-      case Block::Kind::note: out << md_text(b.text) << "\n\n"; break;
+      case Block::Kind::note: out << md_block(b.text) << "\n\n"; break;
       case Block::Kind::list:
-        for (const auto& i : b.items) out << "- " << md_text(i) << "\n";
+        for (const auto& i : b.items) out << "- " << md_block(i) << "\n";
         out << "\n";
         break;
       case Block::Kind::table: markdown_table(out, b); break;

@@ -21,6 +21,12 @@ std::string model_drive_text(const RunSummary& r, analysis::DriveModel m) {
          analysis::direction_text(analysis::drive_sense(v)) + ")";
 }
 
+Cell model_verdict_cell(const RunSummary& r, analysis::DriveModel m) {
+  if (!std::isfinite(analysis::drive_of(r, m))) return Cell("n/a (not recorded)");
+  const analysis::Verdict v = analysis::model_verdict(r, m);
+  return Cell(to_string(v), mark_of(v));
+}
+
 nlohmann::ordered_json drive_models_section(Document& doc, const std::vector<RunSummary>& runs) {
   const auto scores = drive_model_scores(runs);
   const analysis::DriveModel best = analysis::best_alternative(scores);
@@ -39,7 +45,8 @@ nlohmann::ordered_json drive_models_section(Document& doc, const std::vector<Run
     models.push_back({{"model", to_string(s.model)}, {"key", analysis::key_of(s.model)}, {"judged", s.judged},
                       {"matches", s.matches}});
   }
-  doc.table({"drive model", "runs with a significant roll", "sense as the roll", "sense against the roll"}, rows);
+  doc.table({"drive model", "runs judged (a significant roll, a value)", "sense as the roll", "sense against the roll"},
+            rows);
   const analysis::DriveModelScore& eq4 = scores.front();  // kDriveModels starts with Eq. 4
   const analysis::DriveModelScore& alt = scores[static_cast<size_t>(best)];
   auto of = [](const analysis::DriveModelScore& s) {
@@ -48,14 +55,21 @@ nlohmann::ordered_json drive_models_section(Document& doc, const std::vector<Run
   // Rates, not counts: an older file has Eq. 4 but no slip.
   const double eq4_rate = eq4.judged ? double(eq4.matches) / eq4.judged : 0;
   const double alt_rate = alt.judged ? double(alt.matches) / alt.judged : 0;
-  doc.para(eq4.judged == 0 && alt.judged == 0
-               ? std::string("No run here has a significant roll that a model can be judged by. The summary sets "
-                             "the ") + to_string(best) + " drive beside Eq. 4."
-               : std::string("The summary sets the ") + to_string(best) + " drive (" + of(alt) +
-                     "), the alternative with the most matches here, beside Eq. 4 (" + of(eq4) + "): " +
-                     (alt_rate > eq4_rate    ? "it predicts the roll more often than Eq. 4."
-                      : alt_rate == eq4_rate ? "it predicts the roll as often as Eq. 4."
-                                             : "Eq. 4 predicts the roll more often."));
+  std::string verdict;
+  if (alt.judged == 0 && eq4.judged == 0)
+    verdict = "No run here has a significant roll that a model can be judged by. The summary sets the " +
+              std::string(to_string(best)) + " drive beside Eq. 4.";
+  else if (alt.judged == 0)
+    verdict = "Eq. 4 has " + of(eq4) + "; no other model has a value on a run with a significant roll (files "
+              "older than the wall slip have no slip-weighted drive), so none can be set against it.";
+  else
+    verdict = std::string("The summary sets the ") + to_string(best) + " drive (" + of(alt) +
+              "), the alternative with the largest share of matches here, beside Eq. 4 (" + of(eq4) + "): " +
+              (eq4.judged == 0          ? "Eq. 4 is judged on no run."
+               : alt_rate > eq4_rate    ? "it predicts the roll more often than Eq. 4."
+               : alt_rate == eq4_rate   ? "it predicts the roll as often as Eq. 4."
+                                        : "Eq. 4 predicts the roll more often.");
+  doc.para(verdict);
   return {{"best_alternative", analysis::key_of(best)}, {"models", std::move(models)}};
 }
 

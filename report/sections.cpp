@@ -98,8 +98,7 @@ void summary_section(Document& doc, const std::vector<RunSummary>& runs) {
                     sig(r.drum.gamma), signed_num(r.theory.eq4_over_mg), analysis::direction_text(r.theory.direction),
                     num(r.theory.drive_buoyancy_ratio, 3), qbar_text(r), r.classification.label,
                     Cell(to_string(r.verdict), mark_of(r.verdict)), model_drive_text(r, alternative),
-                    Cell(to_string(analysis::model_verdict(r, alternative)),
-                         mark_of(analysis::model_verdict(r, alternative))),
+                    model_verdict_cell(r, alternative),
                     paper, vs_paper});
   }
   doc.table({"case", "N", "Φ nominal / target", "Φ measured", "μ", "Γ", "F̄τ/(mg) Eq. 4", "theory", "drive/buoyancy",
@@ -230,7 +229,7 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs, doub
       "friction of the upper wall while descending −½μΓ(1 − sin φ) for φ > π/2, weight while descending "
       "−½(1 − cos φ) (−½ above π/2); Eq. 4 has no weight while rising. Errors: standard error over blocks of the "
       "run's block time. Verdict: the measured total against the sign of Eq. 4's, undecided within " +
-      sig(significance, 2) + " standard errors of zero (the classifier's significance).");
+      sig(significance, 2) + " standard errors of zero (the report's significance threshold).");
   bool any = false;
   auto pm = [](double v, double se) { return signed_num(v) + " ± " + (std::isfinite(se) ? sig(se, 2) : "∞"); };
   for (const auto& r : runs) {

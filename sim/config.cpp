@@ -99,9 +99,12 @@ std::string text_of(const Field& f) {
 
 
 std::string range_text(const Field& f) {
-  std::ostringstream s;
-  s << (f.lo_open ? "(" : "[") << f.lo << ", " << f.hi << "]";
-  return s.str();
+  std::string s(f.lo_open ? "(" : "[");
+  s += theory::number_text(f.lo);
+  s += ", ";
+  s += theory::number_text(f.hi);
+  s += "]";
+  return s;
 }
 
 [[noreturn]] void out_of_range(const std::string& key, double v, const std::string& allowed) {

@@ -395,15 +395,19 @@ std::pair<std::string, long> newest_checkpoint_slot(const H5::H5File& f) {
   std::pair<std::string, long> best{"", -1};
   for (int s = 0; s < 2; ++s) {
     const std::string name = checkpoint_slot_name(s);
-    if (!f.nameExists(name)) continue;
-    const H5::Group g = f.openGroup(name);
-    if (!g.attrExists(layout::checkpoint::kSeq)) continue;
-    const long seq = get_attr<long>(g, layout::checkpoint::kSeq, PredType::NATIVE_LONG);
-    if (seq < 0) continue;
-    if (g.attrExists(layout::checkpoint::kDigest) &&
-        get_attr<std::uint64_t>(g, layout::checkpoint::kDigest, PredType::NATIVE_UINT64) != slot_digest(g, seq))
-      continue;  // a changed attribute: the slot says no longer what was sealed
-    if (seq > best.second) best = {name, seq};
+    try {
+      if (!f.nameExists(name)) continue;
+      const H5::Group g = f.openGroup(name);
+      if (!g.attrExists(layout::checkpoint::kSeq)) continue;
+      const long seq = get_attr<long>(g, layout::checkpoint::kSeq, PredType::NATIVE_LONG);
+      if (seq < 0) continue;
+      if (g.attrExists(layout::checkpoint::kDigest) &&
+          get_attr<std::uint64_t>(g, layout::checkpoint::kDigest, PredType::NATIVE_UINT64) != slot_digest(g, seq))
+        continue;  // a changed attribute: the slot says no longer what was sealed
+      if (seq > best.second) best = {name, seq};
+    } catch (const H5::Exception&) {
+      // A slot whose header fails its checksum (a torn write): the other one stands.
+    }
   }
   return best;
 }

@@ -24,6 +24,7 @@ RunRecord run(SignificanceClaim claim, Direction roll, double eq4, double load, 
   r.flow_used = FlowEstimator::transport;
   r.measured_direction = roll;
   r.theory.eq4_over_mg = eq4;
+  r.theory.direction = drive_sense(eq4);
   r.drive_models = RunRecord::DriveModels{eq4, load, whole, slip};
   return r;
 }
@@ -72,6 +73,23 @@ TEST(DriveModelScores, TheAlternativeIsTheOtherModelWithMostMatchesAndSlipOnATie
   EXPECT_EQ(best_alternative(s), DriveModel::measured_load_whole_period);
   for (auto& x : s) x.matches = x.judged = 0;
   EXPECT_EQ(best_alternative(s), DriveModel::slip_weighted);
+  // By share, not count: 2 of 2 beats 3 of 4; judged on no run ranks last.
+  s = {{DriveModel::eq4, 4, 4}, {DriveModel::measured_load, 4, 3}, {DriveModel::measured_load_whole_period, 0, 0},
+       {DriveModel::slip_weighted, 2, 2}};
+  EXPECT_EQ(best_alternative(s), DriveModel::slip_weighted);
+  s[3] = {DriveModel::slip_weighted, 0, 0};
+  EXPECT_EQ(best_alternative(s), DriveModel::measured_load) << "older files: no slip anywhere";
+}
+
+// Eq. 4 is judged by the run's own prediction: inside its zero band (or with
+// no prediction) it predicts nothing, whatever the sign of the number.
+TEST(DriveModelScores, Eq4IsJudgedByTheRunsOwnPrediction) {
+  RunRecord r = run(SignificanceClaim::significant, Direction::cw, -1e-12, 5.0, 4.0, -0.3);
+  r.theory.direction = Direction::none;
+  EXPECT_EQ(model_verdict(r, DriveModel::eq4), Verdict::theory_no_drive);
+  r.theory.direction.reset();
+  EXPECT_EQ(model_verdict(r, DriveModel::eq4), Verdict::no_measured_filling);
+  EXPECT_EQ(score_drive_models({&r})[0].judged, 0);
 }
 
 TEST(DriveModelScores, TheSenseOfADrive) {

@@ -56,6 +56,9 @@ TEST(ReportDocument, ARunNameCannotInjectMarkupOrLinesIntoMarkdown) {
   EXPECT_EQ(md.find("\n| a"), std::string::npos) << md;
   EXPECT_NE(md.find("### x&lt;img src=x onerror=alert(1)> # pwned | a | b |\n\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| x&lt;img src=x onerror=alert(1)> # pwned \\| a \\| b \\| |"), std::string::npos) << md;
+  Document links;
+  links.list({"# x [y](javascript:alert(1)) ```", "run [0, 1] with `code`"});
+  EXPECT_EQ(links.markdown(), "- \\# x [y\\](javascript:alert(1)) \\```\n- run [0, 1] with `code`\n\n");
   Document entities;
   entities.para("&lt;script&gt; &#60;b&#62; </p> <!-- x -->");
   EXPECT_EQ(entities.markdown(), "&amp;lt;script&amp;gt; &amp;#60;b&amp;#62; &lt;/p> &lt;!-- x -->\n\n");

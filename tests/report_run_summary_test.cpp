@@ -195,7 +195,7 @@ TEST(ReportRunSummary, TheSummarySetsTheBestOtherDriveModelBesideEq4) {
   EXPECT_EQ(j["best_alternative"], "slip_weighted");
   EXPECT_EQ(j["models"][3]["matches"], 2);
   const std::string md = doc.markdown();
-  EXPECT_NE(md.find("the slip-weighted drive (2 of 2)"), std::string::npos) << md;
+  EXPECT_NE(md.find("the slip-weighted drive (2 of 2), the alternative with the largest share"), std::string::npos) << md;
   EXPECT_NE(md.find("beside Eq. 4 (1 of 2): it predicts the roll more often than Eq. 4."), std::string::npos) << md;
 
   drumseg::report::Document summary;

@@ -68,11 +68,12 @@ TEST(TrajectoryReader, ParametersAndConfigComeBackAsWritten) {
 }
 
 // The file's metadata carries checksums (superblock v2, version-2 object
-// headers): every flipped bit of the superblock, and of the root group's
-// header, is refused on open. In the earliest format (superblock v0, what
-// the writer made before) a flip in a reserved or unused byte read on
-// silently, and an object header had no checksum at all.
-TEST(TrajectoryReader, AFlippedBitInTheSuperblockOrAnObjectHeaderIsRefused) {
+// headers): bit 0 flipped in each byte of the superblock, and in each of the
+// first 44 bytes of the root group's header, is refused on open. In the
+// earliest format (superblock v0, what the writer made before) a flip in a
+// reserved or unused byte read on silently, and an object header had no
+// checksum at all.
+TEST(TrajectoryReader, AFlippedBitInTheSuperblockOrTheRootHeaderIsRefused) {
   const std::string path = temp_path("checksummed.h5");
   { TrajectoryWriter w(path, bed(two_grains()), true, {}); }
   std::string bytes;
@@ -300,6 +301,39 @@ TEST(Checkpoint, ASlotWhoseAttributesChangedIsNotValid) {
     EXPECT_EQ(hdf5::newest_checkpoint_slot(f).second, -1);
   }
   EXPECT_THROW(read_checkpoint_state(path), std::runtime_error);
+  std::filesystem::remove(path);
+}
+
+// A slot whose object header fails its checksum (a sector torn by a power
+// loss) is skipped like an invalid one: the other slot is the newest.
+TEST(Checkpoint, ASlotWhoseHeaderFailsItsChecksumLeavesTheOther) {
+  const std::string path = temp_path("torn.h5");
+  const Simulation s = bed(two_grains());
+  const Averages av(two_grains());
+  DynamicState state = s.save();
+  { TrajectoryWriter w(path, s, true); }
+  haddr_t header = 0;
+  {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    state.step = 100;
+    write_checkpoint_slot(f, 4, state, av, OutputMark{3, 0}, {});
+    state.step = 200;
+    write_checkpoint_slot(f, 5, state, av, OutputMark{6, 0}, {});
+    H5O_info_t info;
+    ASSERT_GE(H5Oget_info_by_name(f.getId(), hdf5::checkpoint_slot_name(5).c_str(), &info, H5P_DEFAULT), 0);
+    header = info.addr;
+  }
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekg(static_cast<std::streamoff>(header));
+    char sig[4];
+    f.read(sig, 4);
+    ASSERT_EQ(std::string(sig, 4), "OHDR");
+    f.seekp(static_cast<std::streamoff>(header + 6));
+    f.put('\x7f');
+  }
+  H5::H5File f(path, H5F_ACC_RDONLY);
+  EXPECT_EQ(hdf5::newest_checkpoint_slot(f).second, 4);
   std::filesystem::remove(path);
 }
 

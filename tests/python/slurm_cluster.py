@@ -8,9 +8,10 @@ import shutil
 import signal
 import socket
 import subprocess
+import tempfile
 import time
 
-DAEMONS = ("munged", "mungekey", "slurmctld", "slurmd", "sbatch", "sinfo", "scontrol")
+DAEMONS = ("munged", "mungekey", "slurmctld", "slurmd", "sbatch", "sinfo", "scontrol", "scancel", "squeue")
 
 
 def missing_tools():
@@ -23,10 +24,16 @@ def tool(name):
     return shutil.which(name) or "/usr/sbin/" + name
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+def free_ports(count):
+    """Ports free now, all different (held open together while chosen)."""
+    sockets = [socket.socket() for _ in range(count)]
+    try:
+        for s in sockets:
+            s.bind(("127.0.0.1", 0))
+        return [s.getsockname()[1] for s in sockets]
+    finally:
+        for s in sockets:
+            s.close()
 
 
 def node_line(node):
@@ -38,10 +45,11 @@ def node_line(node):
 
 
 def config(root, host, user):
+    ctld_port, slurmd_port = free_ports(2)
     return "\n".join([
         "ClusterName=drumsegtest",
         f"SlurmctldHost={host}(127.0.0.1)",
-        f"SlurmctldPort={free_port()}", f"SlurmdPort={free_port()}",
+        f"SlurmctldPort={ctld_port}", f"SlurmdPort={slurmd_port}",
         f"SlurmUser={user}", f"SlurmdUser={user}",
         "AuthType=auth/munge", "CredType=cred/munge", f"AuthInfo=socket={root}/munge/socket",
         f"StateSaveLocation={root}/state", f"SlurmdSpoolDir={root}/spool",
@@ -91,19 +99,19 @@ def stop(pid_file):
 
 
 @contextlib.contextmanager
-def cluster(root):
-    """Starts the cluster under `root` (an empty directory) and yields the
-    environment its clients need (SLURM_CONF). Raises RuntimeError, with the
-    daemons' logs, when it does not come up."""
-    root = str(root)
+def cluster():
+    """Starts the cluster in a new directory under /tmp (short: munge's socket
+    path must fit 108 bytes) and yields the environment its clients need
+    (SLURM_CONF). Raises RuntimeError, with the daemons' logs, when it does
+    not come up. On the way out every job is cancelled and waited for before
+    the daemons stop (a job step outlives slurmd), then the directory goes."""
+    root = tempfile.mkdtemp(prefix="drumseg-slurm-", dir="/tmp")
     os.makedirs(root + "/munge", mode=0o700)
     os.makedirs(root + "/state")
     os.makedirs(root + "/spool")
     host = socket.gethostname().split(".")[0]
     user = subprocess.run(["id", "-un"], capture_output=True, text=True, check=True).stdout.strip()
     conf = root + "/slurm.conf"
-    with open(conf, "w") as f:
-        f.write(config(root, host, user))
     env = dict(os.environ, SLURM_CONF=conf)
     munge = root + "/munge"
     logs = [root + "/start.err", munge + "/munged.log", root + "/slurmctld.log", root + "/slurmd.log"]
@@ -115,6 +123,11 @@ def cluster(root):
                 raise failure(f"{os.path.basename(cmd[0])} did not start", logs)
 
     try:
+        try:
+            with open(conf, "w") as f:
+                f.write(config(root, host, user))
+        except subprocess.CalledProcessError as e:
+            raise failure(f"slurmd -C failed: {e.stderr}", logs)
         start(tool("mungekey"), "--create", f"--keyfile={munge}/munge.key")
         start(tool("munged"), "--force", f"--key-file={munge}/munge.key", f"--socket={munge}/socket",
               f"--pid-file={munge}/munged.pid", f"--log-file={munge}/munged.log", f"--seed-file={munge}/seed")
@@ -125,7 +138,14 @@ def cluster(root):
         wait_for("the node did not come up idle", idle, 60, logs)
         yield env
     finally:
-        subprocess.run([tool("scontrol"), "shutdown"], env=env, capture_output=True)
+        quiet = dict(env=env, capture_output=True, timeout=30)
+        with contextlib.suppress(subprocess.SubprocessError, OSError, RuntimeError):
+            subprocess.run([tool("scancel"), "--full", f"--user={user}"], **quiet)
+            wait_for("the jobs did not end", lambda: not subprocess.run(
+                [tool("squeue"), "-h", "-o", "%i"], env=env, capture_output=True, text=True).stdout.strip(), 30, logs)
+        with contextlib.suppress(subprocess.SubprocessError, OSError):
+            subprocess.run([tool("scontrol"), "shutdown"], **quiet)
         stop(root + "/slurmd.pid")
         stop(root + "/slurmctld.pid")
         stop(munge + "/munged.pid")
+        shutil.rmtree(root, ignore_errors=True)

@@ -71,17 +71,18 @@ def test_a_slurm_array_job_runs_the_emitted_jobs_and_the_sweep_gathers_them(tmp_
     listing.write_text("\n".join(jobs) + "\n")
     with contextlib.ExitStack() as stack:
         try:
-            env = stack.enter_context(slurm_cluster.cluster(tmp_path / "slurm"))
+            env = stack.enter_context(slurm_cluster.cluster())
         except RuntimeError as e:
             unavailable(f"the one-node Slurm cluster did not start: {e}")
         p = subprocess.run(["sbatch", "--wait", f"--array=1-{len(jobs)}", f"--output={tmp_path}/task-%a.log",
                             SLURM, str(listing)], env=env, cwd=tmp_path, capture_output=True, text=True,
                            timeout=300)
         accounting = subprocess.run(["scontrol", "show", "job"], env=env, capture_output=True, text=True).stdout
-    logs = {k: (tmp_path / f"task-{k}.log").read_text() for k in (1, 2)}
+    logs = {k: (tmp_path / f"task-{k}.log").read_text() if (tmp_path / f"task-{k}.log").exists() else "(no log)"
+            for k in (1, 2)}
     assert p.returncode == 0, p.stderr + "\n".join(logs.values())
     assert "Submitted batch job" in p.stdout
-    assert accounting.count("ArrayTaskId=") >= 1 and "JobState=COMPLETED" in accounting
+    assert accounting.count("JobState=COMPLETED") == 2, accounting  # the two array tasks
     for k, line in enumerate(jobs, start=1):  # task k ran line k
         assert f"slurm_sweep: task {k} of {listing}: {line}" in logs[k]
     for name in ("phi030_mu028", "phi050_mu028"):
