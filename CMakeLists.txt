@@ -58,7 +58,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GSL REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options iostreams)
-find_package(HDF5 REQUIRED COMPONENTS C CXX)
+# 1.10.2: H5F_LIBVER_V18, the checksummed format runs are written in.
+find_package(HDF5 1.10.2 REQUIRED COMPONENTS C CXX)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)
 # ISA-L's igzip inflates gzip dumps 2-3x faster than zlib (io/line_reader).
