@@ -22,7 +22,11 @@ std::vector<double> read_doubles(const H5::Group& g, const char* name, std::vect
   hsize_t total = 1;
   for (const auto d : dims) total *= d;
   std::vector<double> out(total);
-  if (total > 0) ds.read(out.data(), PredType::NATIVE_DOUBLE);
+  try {
+    if (total > 0) ds.read(out.data(), PredType::NATIVE_DOUBLE);
+  } catch (const H5::Exception& e) {  // named: "HDF5 error in reading /observables/wall_drive/friction: ..."
+    throw H5::DataSetIException("reading " + g.getObjName() + "/" + name, e.getDetailMsg());
+  }
   return out;
 }
 

@@ -111,15 +111,14 @@ void write_averages(H5::Group& g, const Averages& a) {
   put_doubles(g, names::kMapSamples, {static_cast<double>(a.map.samples())});
   // The map's sums deflated: mostly zeros (bins no grain reaches), 0.1 MB
   // each of a state file otherwise.
-  constexpr bool kDeflate = true;
-  put_doubles(g, names::kMapFn, a.map.sum_fn(), 1, kDeflate);
-  put_doubles(g, names::kMapFtau, a.map.sum_ftau(), 1, kDeflate);
-  put_doubles(g, names::kMapCount, a.map.count(), 1, kDeflate);
+  put_doubles(g, names::kMapFn, a.map.sum_fn());
+  put_doubles(g, names::kMapFtau, a.map.sum_ftau());
+  put_doubles(g, names::kMapCount, a.map.count());
   put_doubles(g, names::kMapPhaseSamples, a.map.phase_samples());
-  put_doubles(g, names::kMapSlip, a.map.sum_slip(), 1, kDeflate);
-  put_doubles(g, names::kMapSliding, a.map.sliding(), 1, kDeflate);
-  put_doubles(g, names::kMapSlidingSignedFn, a.map.sliding_signed_fn(), 1, kDeflate);
-  put_doubles(g, names::kMapSlipCount, a.map.slip_count(), 1, kDeflate);
+  put_doubles(g, names::kMapSlip, a.map.sum_slip());
+  put_doubles(g, names::kMapSliding, a.map.sliding());
+  put_doubles(g, names::kMapSlidingSignedFn, a.map.sliding_signed_fn());
+  put_doubles(g, names::kMapSlipCount, a.map.slip_count());
   write_drive_state(g, a.drive);
 }
 

@@ -57,6 +57,7 @@ H5::DataSet make_fixed(H5::Group& g, const std::string& name, const H5::DataType
   H5::DSetCreatPropList props;
   const hsize_t chunk = std::max<hsize_t>(n, 1);
   props.setChunk(1, &chunk);
+  props.setDeflate(4);  // written once, whole: a zeroed chunk does not inflate
   props.setFletcher32();
   return g.createDataSet(name, type, H5::DataSpace(1, &n), props);
 }

@@ -47,9 +47,11 @@ void write_resizable(H5::Group& g, const std::string& name, const void* data, hs
 // row fail their checksum. That last chunk is read without the check: a kill
 // can cut its write, leaving its checksum stale while the kept rows are intact.
 void copy_rows(const H5::DataSet& from, H5::DataSet& to, hsize_t rows);
-// float64 [rows][cols] from v (v.size() / cols rows); `compress` as make_growing.
+// float64 [rows][cols] from v (v.size() / cols rows), written whole;
+// deflated (as make_growing's `compress`) so that a zeroed chunk, which
+// passes Fletcher-32, is a read error and not zeros (a wall drive of 0 ± 0).
 void put_doubles(H5::Group& g, const std::string& name, const std::vector<double>& v, hsize_t cols = 1,
-                 bool compress = false);
+                 bool compress = true);
 std::vector<double> get_doubles(const H5::Group& g, const std::string& name);
 
 template <class T>

@@ -73,15 +73,14 @@ void write_results(H5::H5File& f, const Averages& a) {
   write_flow_results(f, layout::kFlowRateDrum, a.flow_drum);
   H5::Group map = ensure_group(f, layout::kWallMap);
   const hsize_t np = static_cast<hsize_t>(a.map.phase_bins());
-  constexpr bool kDeflate = true;  // mostly zeros (bins no grain reaches)
-  put_doubles(map, "sum_fn", a.map.sum_fn(), np, kDeflate);
-  put_doubles(map, "sum_ftau", a.map.sum_ftau(), np, kDeflate);
-  put_doubles(map, "count", a.map.count(), np, kDeflate);
+  put_doubles(map, "sum_fn", a.map.sum_fn(), np);
+  put_doubles(map, "sum_ftau", a.map.sum_ftau(), np);
+  put_doubles(map, "count", a.map.count(), np);
   put_doubles(map, "phase_samples", a.map.phase_samples());
-  put_doubles(map, "sum_slip", a.map.sum_slip(), np, kDeflate);
-  put_doubles(map, "sliding", a.map.sliding(), np, kDeflate);
-  put_doubles(map, "sliding_signed_fn", a.map.sliding_signed_fn(), np, kDeflate);
-  put_doubles(map, "slip_count", a.map.slip_count(), np, kDeflate);
+  put_doubles(map, "sum_slip", a.map.sum_slip(), np);
+  put_doubles(map, "sliding", a.map.sliding(), np);
+  put_doubles(map, "sliding_signed_fn", a.map.sliding_signed_fn(), np);
+  put_doubles(map, "slip_count", a.map.slip_count(), np);
   set_attr(map, "samples", a.map.samples(), PredType::NATIVE_LONG);
   write_drive_results(f, a.drive);
 }

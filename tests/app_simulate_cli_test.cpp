@@ -277,6 +277,29 @@ TEST(SimulateCli, AZeroedFrameIsAReadErrorNotNumbers) {
   EXPECT_NE(r.err.find("position"), std::string::npos) << r.err;
 }
 
+// The in-situ results are deflated too: a zeroed chunk of the wall drive's
+// friction sums is a read error, not a drive of 0 ± 0.
+TEST(SimulateCli, AZeroedWallDriveIsAReadErrorNotZero) {
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+  ChunkPlace place;
+  {
+    H5::H5File f(out, H5F_ACC_RDONLY);
+    place = chunk_at(f.openDataSet(std::string(drumseg::sim::layout::kWallDrive) + "/friction"), 0);
+  }
+  ASSERT_GT(place.bytes, 0u);
+  {
+    std::fstream io(out, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekp(static_cast<std::streamoff>(place.address));
+    const std::string zeros(place.bytes, '\0');
+    io.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+  }
+  const Result r = run_drumseg(dir, "classify " + out);
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.err.find("reading /observables/wall_drive/friction: "), std::string::npos) << r.err;
+}
+
 // A chunk damaged before the last checkpoint (one flipped byte of the first
 // frame's positions) is never copied into a resumed file with a fresh
 // checksum: the resume refuses in one line naming the dataset, and the file
