@@ -72,8 +72,13 @@ struct TargetFill {
   FillReport fill;
   bool reached = true;   // false: the target lies in a jump of Phi(N); the closest bed is kept
 };
+// The search every command runs (simulate, export), so that both fill the
+// same bed from the same config.
+inline constexpr double kTargetFillTolerance = 0.02;  // |Phi measured - target|
+inline constexpr int kTargetFillAttempts = 10;
 TargetFill fill_to_target(const SimConfig& config, int threads, double target, double tolerance,
-                          const std::function<double(const Simulation&)>& measure, int max_attempts = 6,
+                          const std::function<double(const Simulation&)>& measure,
+                          int max_attempts = kTargetFillAttempts,
                           const std::function<void(const std::string&)>& progress = {});
 
 }  // namespace drumseg::sim

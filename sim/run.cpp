@@ -149,7 +149,8 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     FillReport fill{};
     if (config.target_phi > 0.0) {
       if (!o.measure_phi) throw std::invalid_argument("case.target_Phi needs a filling measure");
-      TargetFill t = fill_to_target(config, o.threads, config.target_phi, 0.02, o.measure_phi, 10, fill_note);
+      TargetFill t = fill_to_target(config, o.threads, config.target_phi, kTargetFillTolerance, o.measure_phi,
+                                    kTargetFillAttempts, fill_note);
       config.light.count = config.heavy.count = t.count_per_species;
       fill = t.fill;
       fill_attrs["fill.attempts"] = std::to_string(t.attempts);
