@@ -23,6 +23,7 @@
 
 #include "sim/trajectory_layout.h"
 #include "sim/trajectory_writer.h"
+#include "scratch_file.h"
 
 namespace drumseg::analysis {
 namespace {
@@ -31,7 +32,7 @@ namespace {
 // samples each) have totals totals[k] in bin 0, plus 0.5 in bin 1 and -1 in
 // the last bin.
 std::string write_file(const std::string& name, const std::vector<double>& totals, double block_time) {
-  const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "-" + name)).string();
+  const std::string path = testing_scratch::scratch_file(name);
   sim::SimConfig c;
   c.light.count = 1;
   c.heavy.count = 0;
@@ -206,7 +207,7 @@ TEST(InSituFlowRate, Format1CheckpointIsRefusedByResume) {
 // 0.1 s (two periods at 20 Hz) go to /observables/wall_drive as written, and
 // a resume restores the completed and the open blocks exactly.
 TEST(InSituWallDrive, WrittenAndResumedUnchanged) {
-  const std::string path = (std::filesystem::temp_directory_path() / "drumseg_in_situ_drive.h5").string();
+  const std::string path = testing_scratch::scratch_file("drumseg_in_situ_drive.h5");
   sim::SimConfig c;
   c.light.count = 3;
   c.heavy.count = 0;

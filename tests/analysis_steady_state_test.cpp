@@ -18,6 +18,7 @@
 #include "io/open_trajectory.h"
 #include "io/recorded_frames.h"
 #include "sim/trajectory_writer.h"
+#include "scratch_file.h"
 
 namespace drumseg::analysis {
 namespace {
@@ -86,7 +87,7 @@ TEST(SteadyState, ShortOrBadInput) {
 // from 20 to 40 mm until t = 8 s, then steady with 0.1 mm noise; 30 s of
 // frames every 0.05 s.
 std::string exchange_file(const std::string& name) {
-  const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "-" + name)).string();
+  const std::string path = testing_scratch::scratch_file(name);
   const int n = 40;
   sim::SimConfig c;
   c.heavy.count = c.light.count = n / 2;

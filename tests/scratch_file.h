@@ -1,0 +1,32 @@
+// A file a test binary writes for itself, under the temporary directory and
+// named by the process (CTest runs tests side by side): removed when the
+// process exits, so that runs of the suite do not pile files up in /tmp.
+#pragma once
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace testing_scratch {
+
+inline std::vector<std::string>& written() {
+  struct Files {
+    std::vector<std::string> paths;
+    ~Files() {
+      std::error_code ec;
+      for (const auto& p : paths) std::filesystem::remove(p, ec);
+    }
+  };
+  static Files files;
+  return files.paths;
+}
+
+inline std::string scratch_file(const std::string& name) {
+  const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "-" + name)).string();
+  written().push_back(path);
+  return path;
+}
+
+}  // namespace testing_scratch
