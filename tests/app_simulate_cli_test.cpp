@@ -253,6 +253,22 @@ TEST(SimulateCli, AOneFrameRunHasNoQbar) {
   EXPECT_EQ(r.out.find("inf"), std::string::npos) << r.out;
 }
 
+// Zeroes chunk k of a dataset on disk, as a failed sector would; false when
+// the dataset has no such chunk.
+bool zero_chunk(const std::string& path, const std::string& dataset, hsize_t k) {
+  ChunkPlace place;
+  {
+    H5::H5File f(path, H5F_ACC_RDONLY);
+    place = chunk_at(f.openDataSet(dataset), k);
+  }
+  if (place.bytes == 0) return false;
+  std::fstream io(path, std::ios::in | std::ios::out | std::ios::binary);
+  io.seekp(static_cast<std::streamoff>(place.address));
+  const std::string zeros(place.bytes, '\0');
+  io.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
+  return static_cast<bool>(io);
+}
+
 // A frame's chunk zeroed on disk (a failed sector, a sparse copy) passes
 // Fletcher-32, whose sum of zeros is zero: the frames are deflated, so it is
 // a read error naming the dataset, not a bed of grains at the origin.
@@ -260,18 +276,7 @@ TEST(SimulateCli, AZeroedFrameIsAReadErrorNotNumbers) {
   TempDir dir;
   const auto out = (dir / "run.h5").string();
   ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.1 --out " + out).code, 0);
-  ChunkPlace place;
-  {
-    H5::H5File f(out, H5F_ACC_RDONLY);
-    place = chunk_at(f.openDataSet("/particles/grains/position/value"), 5);
-  }
-  ASSERT_GT(place.bytes, 0u);
-  {
-    std::fstream io(out, std::ios::in | std::ios::out | std::ios::binary);
-    io.seekp(static_cast<std::streamoff>(place.address));
-    const std::string zeros(place.bytes, '\0');
-    io.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
-  }
+  ASSERT_TRUE(zero_chunk(out, "/particles/grains/position/value", 5));
   const Result r = run_drumseg(dir, "classify " + out);
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.err.find("position"), std::string::npos) << r.err;
@@ -283,18 +288,7 @@ TEST(SimulateCli, AZeroedWallDriveIsAReadErrorNotZero) {
   TempDir dir;
   const auto out = (dir / "run.h5").string();
   ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
-  ChunkPlace place;
-  {
-    H5::H5File f(out, H5F_ACC_RDONLY);
-    place = chunk_at(f.openDataSet(std::string(drumseg::sim::layout::kWallDrive) + "/friction"), 0);
-  }
-  ASSERT_GT(place.bytes, 0u);
-  {
-    std::fstream io(out, std::ios::in | std::ios::out | std::ios::binary);
-    io.seekp(static_cast<std::streamoff>(place.address));
-    const std::string zeros(place.bytes, '\0');
-    io.write(zeros.data(), static_cast<std::streamsize>(zeros.size()));
-  }
+  ASSERT_TRUE(zero_chunk(out, std::string(drumseg::sim::layout::kWallDrive) + "/friction", 0));
   const Result r = run_drumseg(dir, "classify " + out);
   EXPECT_EQ(r.code, 1) << r.out;
   EXPECT_NE(r.err.find("reading /observables/wall_drive/friction: "), std::string::npos) << r.err;
