@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "io/atomic_file.h"
+#include "io/staged_directory.h"
 #include "analysis/analyze.h"
 #include "schema/json_fields.h"
 #include "schema/summary_json.h"
@@ -200,22 +201,25 @@ int run_analyze(const Args& args) {
   const ClassifierThresholds thresholds = thresholds_from(vm);
   if (!fs::exists(file)) throw UsageError(file + ": no such file");
   check_output_directory(out_dir.string(), given(vm, "force"));
-  fs::create_directories(out_dir);
+  io::StagedDirectory staged(out_dir);  // written whole or not at all
+  const fs::path stage = staged.path();
 
   auto frames = open_frames(file, dump);
   auto walls = open_wall_contacts(file);
   const GrainTable& grains = frames->grains();
   const std::vector<size_t> tracked = tracked_grains(vm, grains, file);
-  SeriesFiles series(out_dir, options.regions.count);
+  SeriesFiles series(stage, options.regions.count);
   const auto observer = [&](const FrameMeasures& m) { series.add(m, grains, tracked); };
   const AnalysisResult r = analyze_file(file, dump, options, thresholds, observer);
   series.finish();
 
   FlowRegions regions = options.regions;
-  write_flow_summary(out_dir / "flow_summary.csv", r, regions);
-  write_wall_files(out_dir, r);
+  write_flow_summary(stage / "flow_summary.csv", r, regions);
+  write_wall_files(stage, r);
   const bool grain = used_wall_drive(r) != nullptr;
-  io::write_whole_file(out_dir / "summary.json", json_text(to_json(r), 2) + "\n");
+  io::write_whole_file(stage / "summary.json", json_text(to_json(r), 2) + "\n");
+
+  staged.commit();
 
   std::cout << file << ": " << r.classification.label << " (" << r.classification.reason << ")\n"
             << "wrote " << out_dir.string() << "/{summary.json, mass_centres.csv, indices.csv, flow_rates.csv, "

@@ -15,6 +15,7 @@ add_library(drumseg_io
   in_situ_records.cpp
   run_metadata.cpp
   atomic_file.cpp
+  staged_directory.cpp
 )
 add_library(drumseg::io ALIAS drumseg_io)
 target_include_directories(drumseg_io PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,15 +1,18 @@
 #include "write_report.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
+#include <system_error>
 
 #include "analysis/paper_cases.h"
 #include "document.h"
 #include "drumseg_version.h"
 #include "figure_data.h"
 #include "figures.h"
+#include "io/staged_directory.h"
 #include "drive_models_section.h"
 #include "ensembles.h"
 #include "long_runs.h"
@@ -114,6 +117,29 @@ Json report_json(const Inputs& in, const ReportOptions& o, const std::string& ge
 }
 
 
+
+// The figures an earlier report of `out` wrote that this one did not
+// (another run count, panel_*.png, long_runs_fig10.png).
+void remove_old_figures(const fs::path& out, const std::vector<fs::path>& written) {
+  const fs::path dir = out / "figures";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  const auto ours = [](const std::string& n) {
+    if (n.rfind("panel_", 0) == 0 || n == "long_runs_fig10.png") return true;
+    for (const auto& stem : figure_stems())
+      for (const char* ext : {".png", ".svg", ".gif"})
+        if (n == stem + ext) return true;
+    return false;
+  };
+  std::vector<fs::path> old;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const fs::path rel = fs::path("figures") / e.path().filename();
+    if (ours(e.path().filename().string()) && std::find(written.begin(), written.end(), rel) == written.end())
+      old.push_back(e.path());
+  }
+  for (const auto& p : old) fs::remove(p, ec);
+}
+
 }  // namespace
 
 void write_report(const std::vector<std::string>& runs, const std::string& out_dir, const ReportOptions& o) {
@@ -126,15 +152,13 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   for (const auto& r : runs)
     if (!fs::exists(r)) throw std::invalid_argument(r + ": no such file");
 
-  // Analyse everything before writing anything.
+  // Analyse everything before writing anything; write everything beside
+  // the directory, then move it in (io/staged_directory.h).
   const Inputs in = read_runs(runs, o, note);
-  fs::create_directories(out / "figures");
-  for (const auto& stem : figure_stems())
-    for (const char* ext : {".png", ".svg", ".gif"}) fs::remove(out / "figures" / (stem + ext));
-  for (const auto& e : fs::directory_iterator(out / "figures"))  // panel_*.png, long_runs_fig10.png of an older report
-    if (const auto n = e.path().filename().string(); n.rfind("panel_", 0) == 0 || n == "long_runs_fig10.png")
-      fs::remove(e.path());
-  const std::vector<Figure> figures = draw_figures(out, in.data, in.summaries, o, warn);
+  io::StagedDirectory staged(out);
+  const fs::path stage = staged.path();
+  fs::create_directories(stage / "figures");
+  const std::vector<Figure> figures = draw_figures(stage, in.data, in.summaries, o, warn);
 
   // The answer first (the paper's cases), then the figures, the committed
   // long runs, the tables, and every number of every run last.
@@ -142,11 +166,11 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   const std::string generated = now_iso();
   const double k = o.thresholds.significance;
   intro_section(doc, in.summaries.size(), o, generated);
-  verdict_panel_section(doc, in.summaries, draw_panel_snapshots(out, in.data, warn), k);
+  verdict_panel_section(doc, in.summaries, draw_panel_snapshots(stage, in.data, warn), k);
   const std::vector<CaseEnsemble> ensembles = case_ensembles(in.summaries);
   ensembles_section(doc, ensembles);
   Json fig_json = figures_section(doc, figures);
-  long_runs_section(doc, out, o.long_runs_dir, k, warn);
+  long_runs_section(doc, stage, o.long_runs_dir, k, warn);
   conventions_section(doc, o);
   summary_section(doc, in.summaries);
   varied_section(doc, in.summaries);
@@ -160,14 +184,16 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   provenance_section(doc, in.summaries);
   runs_section(doc, in.summaries);
 
-  io::write_whole_file(out / "report.md", doc.markdown());
-  io::write_whole_file(out / "report.html", doc.html(out, "drumseg report"));
+  note("writing " + out.string());
+  io::write_whole_file(stage / "report.md", doc.markdown());
+  io::write_whole_file(stage / "report.html", doc.html(stage, "drumseg report"));
   // Compact: the decimated figure arrays of a 20-run sweep are 4 MB (6.5 MB
   // indented); report.md is the human-readable view.
   Json j = report_json(in, o, generated, std::move(zero_json), std::move(fig_json));
   j["ensembles"] = ensembles_json(ensembles);
   j["drive_model_scores"] = std::move(drive_json);
-  io::write_whole_file(out / "report.json", analysis::json_text(j) + "\n");
+  io::write_whole_file(stage / "report.json", analysis::json_text(j) + "\n");
+  remove_old_figures(out, staged.commit());
 }
 
 }  // namespace drumseg::report

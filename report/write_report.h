@@ -13,9 +13,12 @@
 // with its blocking scan, the measured wall drive per grain against Eq. 4.
 // Magnitudes are reported as measured, not tuned (DESIGN.md "Magnitudes").
 //
-// Everything is analysed before anything is written; report files already
-// in out_dir are replaced (whether a non-empty out_dir may be written into
-// is the caller's rule). Throws std::invalid_argument for bad input (no run,
+// Everything is analysed before anything is written, and written beside
+// out_dir before any of it moves in (io/staged_directory.h): a failure
+// leaves an earlier report whole. Report files already in out_dir are
+// replaced, figures of an earlier report that this one does not draw are
+// removed, other files stay (whether a non-empty out_dir may be written
+// into is the caller's rule). Throws std::invalid_argument for bad input (no run,
 // a run that does not exist or is unreadable, out_dir not a directory),
 // std::runtime_error otherwise.
 #pragma once
