@@ -1,6 +1,6 @@
 # Fuzz harnesses, one per untrusted input: LAMMPS dumps (plain and gzip), the
-# --config INI file, the --drum description file, and the HDF5 readers'
-# metadata checks. Each harness is built twice:
+# --config INI file, the --drum description file, and the HDF5 readers
+# (their metadata checks, and damaged bytes). Each harness is built twice:
 #  - replay_<name> (every build): runs the harness once on each file of its
 #    seed corpus fuzz/corpus/<name>/, as the CTest test fuzz_replay_<name>,
 #    so that an input that once crashed stays a regression test;
@@ -24,7 +24,7 @@ endif()
 
 function(drumseg_add_fuzzer name)
   cmake_parse_arguments(F "" "" "SOURCES;DEFINITIONS" ${ARGN})
-  if(name STREQUAL "hdf5" AND drumseg_no_fdp)
+  if(name MATCHES "^hdf5" AND drumseg_no_fdp)
     return()
   endif()
   set(kinds replay)
@@ -41,7 +41,13 @@ function(drumseg_add_fuzzer name)
   target_sources(replay_${name} PRIVATE replay_main.cpp)
   add_test(NAME fuzz_replay_${name} COMMAND replay_${name} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   # Scratch files go to TMPDIR (std::filesystem::temp_directory_path).
-  set_tests_properties(fuzz_replay_${name} PROPERTIES ENVIRONMENT "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
+  set(environment "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}")
+  if(name STREQUAL "hdf5_bytes")
+    # libhdf5 (1.10) leaks on its error paths for damaged files
+    # (HDFGroup/hdf5#3790, #6677); scripts/fuzz.sh runs it the same way.
+    list(APPEND environment "ASAN_OPTIONS=detect_leaks=0:strict_string_checks=1:check_initialization_order=1")
+  endif()
+  set_tests_properties(fuzz_replay_${name} PROPERTIES ENVIRONMENT "${environment}")
   if(DRUMSEG_BUILD_FUZZ)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   endif()
@@ -52,3 +58,4 @@ drumseg_add_fuzzer(dump_gzip SOURCES dump_fuzz.cpp DEFINITIONS DRUMSEG_FUZZ_GZIP
 drumseg_add_fuzzer(config SOURCES config_fuzz.cpp ${PROJECT_SOURCE_DIR}/app/cli.cpp)
 drumseg_add_fuzzer(drum SOURCES drum_fuzz.cpp)
 drumseg_add_fuzzer(hdf5 SOURCES hdf5_fuzz.cpp)
+drumseg_add_fuzzer(hdf5_bytes SOURCES hdf5_fuzz.cpp DEFINITIONS DRUMSEG_FUZZ_BYTES)

@@ -1,19 +1,32 @@
-// libFuzzer harness: the metadata checks of the drumseg HDF5 readers. The
-// input does not become HDF5 bytes (that would fuzz libhdf5, not drumseg):
-// it drives a small valid trajectory written by sim::TrajectoryWriter and
-// then mutations of its structure — parameters set to arbitrary text, root
-// attributes removed or changed, datasets deleted or replaced by others of
-// arbitrary shape, type and content. The readers (Hdf5FrameSource,
-// Hdf5WallContactSource, the in-situ readers, analyze) must then give a
-// result or a std::exception; anything else (a crash, a sanitizer report, an
-// H5::Exception escaping, a label from a non-finite index) is a bug.
+// libFuzzer harness of the drumseg HDF5 readers, in two builds.
+//  - hdf5: the metadata checks. The input does not become HDF5 bytes (that
+//    would fuzz libhdf5, not drumseg): it drives a small valid trajectory
+//    written by sim::TrajectoryWriter and then mutations of its structure —
+//    parameters set to arbitrary text, root attributes removed or changed,
+//    datasets deleted or replaced by others of arbitrary shape, type and
+//    content.
+//  - hdf5_bytes (DRUMSEG_FUZZ_BYTES): the damage a disk or a copy does to
+//    such a file — bytes flipped, ranges zeroed (a zeroed heap or chunk),
+//    8-byte words copied over others (a shifted pointer), the file cut.
+//    libhdf5 leaks on some of its error paths (H5F open of a damaged file),
+//    so scripts/fuzz.sh runs this one without leak detection; the metadata
+//    harness keeps it.
+// The readers (Hdf5FrameSource, Hdf5WallContactSource, the in-situ readers,
+// analyze) must then give a result or a std::exception; anything else (a
+// crash, a hang, a sanitizer report, an H5::Exception escaping, a label
+// from a non-finite index) is a bug.
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <H5Cpp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "analysis/analyze.h"
@@ -28,6 +41,7 @@ namespace {
 using namespace drumseg;
 namespace layout = sim::layout;
 
+#ifndef DRUMSEG_FUZZ_BYTES
 const char* const kDatasets[] = {
     "/particles/grains/species",          "/particles/grains/radius",
     "/particles/grains/mass",             "/particles/grains/position/value",
@@ -41,6 +55,7 @@ const char* const kDatasets[] = {
     "/observables/flow_rate/mean",
     "/observables/wall_force_map/sum_fn", "/observables/wall_force_map/sum_ftau", "/observables/wall_force_map/count",
 };
+#endif
 
 void write_valid(const std::string& path, FuzzedDataProvider& in) {
   sim::SimConfig c;
@@ -60,6 +75,7 @@ void write_valid(const std::string& path, FuzzedDataProvider& in) {
   if (in.ConsumeBool()) w.mark_complete();
 }
 
+#ifndef DRUMSEG_FUZZ_BYTES
 void replace_dataset(H5::H5File& f, const std::string& name, FuzzedDataProvider& in) {
   if (f.nameExists(name)) f.unlink(name);
   const int rank = in.ConsumeIntegralInRange(0, 3);
@@ -132,6 +148,8 @@ void mutate(const std::string& path, FuzzedDataProvider& in) {
   }
 }
 
+#endif
+
 void read_all(const std::string& path) {
   using namespace drumseg::analysis;
   using namespace drumseg::io;
@@ -172,6 +190,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   return 0;
 }
 
+#ifndef DRUMSEG_FUZZ_BYTES
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FuzzedDataProvider in(data, size);
   const std::string path = drumseg::fuzz::scratch_path("trajectory.h5");
@@ -184,3 +203,54 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   read_all(path);
   return 0;
 }
+#else
+namespace {
+
+// One valid run of 4 grains, 3 frames and their wall contacts, complete.
+const std::string& valid_bytes() {
+  static const std::string bytes = [] {
+    const uint8_t choices[] = {3, 2, 1};  // n = 4, frames = 3, complete
+    FuzzedDataProvider in(choices, sizeof choices);
+    const std::string path = drumseg::fuzz::scratch_path("valid.h5");
+    write_valid(path, in);
+    std::ifstream f(path, std::ios::binary);
+    std::ostringstream s;
+    s << f.rdbuf();
+    std::filesystem::remove(path);
+    return s.str();
+  }();
+  return bytes;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  FuzzedDataProvider in(data, size);
+  std::string bytes = valid_bytes();
+  const int count = in.ConsumeIntegralInRange(1, 8);
+  for (int m = 0; m < count && !bytes.empty() && in.remaining_bytes() > 0; ++m) {
+    const size_t at = in.ConsumeIntegralInRange<size_t>(0, bytes.size() - 1);
+    switch (in.ConsumeIntegralInRange(0, 3)) {
+      case 0:  // a byte flipped
+        bytes[at] = static_cast<char>(bytes[at] ^ std::max<uint8_t>(1, in.ConsumeIntegral<uint8_t>()));
+        break;
+      case 1: {  // a range zeroed
+        const size_t n = std::min(bytes.size() - at, in.ConsumeIntegralInRange<size_t>(1, 4096));
+        std::fill_n(bytes.begin() + static_cast<std::ptrdiff_t>(at), n, '\0');
+        break;
+      }
+      case 2: {  // a word copied over another (a pointer shifted to another place)
+        const size_t from = in.ConsumeIntegralInRange<size_t>(0, bytes.size() - 1);
+        const size_t n = std::min({size_t{8}, bytes.size() - at, bytes.size() - from});
+        bytes.replace(at, n, bytes.substr(from, n));
+        break;
+      }
+      case 3:  // cut short
+        bytes.resize(at);
+        break;
+    }
+  }
+  read_all(drumseg::fuzz::write_scratch("damaged.h5", reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size()));
+  return 0;
+}
+#endif

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer harness of fuzz/ (built by scripts/sanitize.sh in
 # build-asan) for SECONDS seconds of wall time each, one per core at a time
-# (five harnesses on 2 cores: three rounds, 3 x SECONDS), so that each gets
+# (six harnesses on 2 cores: three rounds, 3 x SECONDS), so that each gets
 # its SECONDS of a core; starting from the seed corpus fuzz/corpus/<name>/
 # (left unchanged: new inputs go to a scratch corpus). A crash, sanitizer report, leak or timeout fails the run and
 # leaves the input in BUILD_DIR/fuzz-artifacts/: add it to
@@ -15,7 +15,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 dir=${2:-build-asan}
-targets=(dump dump_gzip config drum hdf5)
+targets=(dump dump_gzip config drum hdf5 hdf5_bytes)
 for t in "${targets[@]}"; do
   [ -x "$dir/fuzz/fuzz_$t" ] || { echo "fuzz.sh: $dir/fuzz/fuzz_$t not built (clang needed; scripts/sanitize.sh)" >&2; exit 1; }
 done
@@ -28,7 +28,12 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 run() {
   local t=$1
   mkdir -p "$scratch/$t"
-  if TMPDIR="$scratch" "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
+  # libhdf5 (1.10) leaks on its error paths for damaged files
+  # (HDFGroup/hdf5#3790, #6677): the byte-damage harness runs without leak
+  # detection, the others with it.
+  local asan=$ASAN_OPTIONS
+  [ "$t" = hdf5_bytes ] && asan="$asan:detect_leaks=0"
+  if ASAN_OPTIONS="$asan" TMPDIR="$scratch" "$dir/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 \
        -max_len=16384 -print_final_stats=1 -artifact_prefix="$artifacts/$t-" \
        "$scratch/$t" "fuzz/corpus/$t" >"$scratch/$t.log" 2>&1; then
     echo "fuzz $t: ok, $(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$scratch/$t.log" | grep -o '[0-9]*$') inputs in ${seconds} s"
