@@ -11,6 +11,7 @@
 
 #include "frame_check.h"
 #include "sim/hdf5_io.h"
+#include "sim/frame_digest.h"
 #include "sim/trajectory_layout.h"
 #include "sim/trajectory_reader.h"
 
@@ -115,6 +116,8 @@ Hdf5FrameSource::Hdf5FrameSource(const std::string& path, WarningSink warn) : pa
     step_ = file_.openDataSet(pos + "/" + layout::kStep);
     drum_position_ = file_.openDataSet(std::string(layout::kDrumPosition) + "/" + layout::kValue);
     phase_ = file_.openDataSet(std::string(layout::kDrumPhase) + "/" + layout::kValue);
+    if (file_.nameExists(layout::kFrameDigest))
+      digest_ = file_.openDataSet(std::string(layout::kFrameDigest) + "/" + layout::kValue);
 
     for (const H5::DataSet* ds : {&position_, &velocity_}) {
       const auto d = dims_of(*ds);
@@ -123,14 +126,16 @@ Hdf5FrameSource::Hdf5FrameSource(const std::string& path, WarningSink warn) : pa
                                  "/value has the wrong shape (expected [frames][" + std::to_string(n) + "][3])");
     }
     long lo = std::numeric_limits<long>::max(), hi = 0;
-    for (const H5::DataSet* ds : {&position_, &velocity_, &time_, &step_, &drum_position_, &phase_}) {
+    std::vector<const H5::DataSet*> series = {&position_, &velocity_, &time_, &step_, &drum_position_, &phase_};
+    if (digest_) series.push_back(&*digest_);
+    for (const H5::DataSet* ds : series) {
       const long f = static_cast<long>(dims_of(*ds).at(0));
       lo = std::min(lo, f);
       hi = std::max(hi, f);
     }
     if (hi - lo > 1)
       throw std::runtime_error(path + ": inconsistent frame counts (" + std::to_string(lo) + " to " +
-                               std::to_string(hi) + ") across position, velocity, time and drum series");
+                               std::to_string(hi) + ") across position, velocity, time, drum and digest series");
     if (hi != lo && warn)
       warn(path + ": frame " + std::to_string(lo) + " is only partly written (run killed?); skipped");
     frames_ = lo;
@@ -163,6 +168,9 @@ void Hdf5FrameSource::load_block(long first) {
           [&] { block_drum_position_ = read_1d<double>(drum_position_, PredType::NATIVE_DOUBLE, f, count); });
   reading(path_, first, phase + "/" + layout::kValue,
           [&] { block_phase_ = read_1d<double>(phase_, PredType::NATIVE_DOUBLE, f, count); });
+  if (digest_)
+    reading(path_, first, std::string(layout::kFrameDigest) + "/" + layout::kValue,
+            [&] { block_digest_ = read_1d<uint64_t>(*digest_, PredType::NATIVE_UINT64, f, count); });
   block_first_ = first;
 }
 
@@ -187,6 +195,7 @@ bool Hdf5FrameSource::next(Frame& fr) {
     hsize_t offset[3] = {static_cast<hsize_t>(k), 0, 0};
     hsize_t count[3] = {1, static_cast<hsize_t>(n), 3};
     H5::DataSpace mem_space(3, count);
+    sim::FrameDigest digest(fr.step, fr.time, fr.drum_position, fr.phase);
     const auto read_vec = [&](const H5::DataSet& ds, const std::string& name, std::vector<double>& a,
                               std::vector<double>& b, std::vector<double>& c) {
       reading(path_, k, name, [&] {
@@ -194,6 +203,7 @@ bool Hdf5FrameSource::next(Frame& fr) {
         file_space.selectHyperslab(H5S_SELECT_SET, count, offset);
         ds.read(buffer_.data(), PredType::NATIVE_FLOAT, mem_space, file_space);
       });
+      digest.add(buffer_.data(), buffer_.size());
       const float* p = buffer_.data();
       for (size_t i = 0; i < n; ++i) {
         a[i] = p[3 * i];
@@ -203,6 +213,10 @@ bool Hdf5FrameSource::next(Frame& fr) {
     };
     read_vec(position_, std::string(layout::kPosition) + "/" + layout::kValue, fr.x, fr.y, fr.z);
     read_vec(velocity_, std::string(layout::kVelocity) + "/" + layout::kValue, fr.vx, fr.vy, fr.vz);
+    if (digest_ && digest.value() != block_digest_[j])
+      throw std::runtime_error(path_ + ": frame " + std::to_string(k) +
+                               ": its rows do not match the frame's digest (damaged, or a chunk index pointing "
+                               "at another frame's data)");
     const double vvib = fr.drum_velocity;
     for (size_t i = 0; i < n; ++i) fr.vz_lab[i] = fr.vz[i] + vvib;
     if (const std::string bad = implausible_grain(fr, grains_, drum_); !bad.empty())

@@ -19,6 +19,8 @@
 
 #include <functional>
 #include <memory>
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +52,7 @@ class Hdf5FrameSource : public FrameSource {
   std::string path_;
   H5::H5File file_;
   H5::DataSet position_, velocity_, time_, step_, drum_position_, phase_;
+  std::optional<H5::DataSet> digest_;  // files of format 4 on (sim/frame_digest.h)
   GrainTable grains_;
   DrumDescription drum_;
   long frames_ = 0;
@@ -58,6 +61,7 @@ class Hdf5FrameSource : public FrameSource {
   long block_first_ = -1;
   std::vector<double> block_time_, block_drum_position_, block_phase_;
   std::vector<long> block_step_;
+  std::vector<uint64_t> block_digest_;
   std::vector<float> buffer_;
 };
 

@@ -6,6 +6,7 @@
 
 #include "checkpoint.h"
 #include "drumseg_version.h"
+#include "frame_digest.h"
 #include "hdf5_io.h"
 #include "trajectory_layout.h"
 #include "xdmf.h"
@@ -134,6 +135,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
     make_series(file_, layout::kAngularVelocity, PredType::IEEE_F32LE, {n, 3});
     make_series(file_, layout::kDrumPosition, PredType::IEEE_F64LE, {});
     make_series(file_, layout::kDrumPhase, PredType::IEEE_F64LE, {});
+    make_series(file_, layout::kFrameDigest, PredType::STD_U64LE, {});
 
     H5::Group grains = file_.openGroup(layout::kGrains);
     make_fixed(grains, "species", PredType::STD_I32LE, n).write(species.data(), PredType::NATIVE_INT);
@@ -179,6 +181,11 @@ TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& s
       for (const char* p : {layout::kPosition, layout::kVelocity, layout::kAngularVelocity, layout::kDrumPosition,
                             layout::kDrumPhase})
         copy_series(old, w->file_, p, c.mark.frames);
+      // A run begun before the digests goes on without them (its frames have none).
+      if (old.nameExists(layout::kFrameDigest))
+        copy_series(old, w->file_, layout::kFrameDigest, c.mark.frames);
+      else
+        w->drop_frame_digests();
       const H5::Group from = old.openGroup(layout::kWallContacts);
       H5::Group to = w->file_.openGroup(layout::kWallContacts);
       for (const char* col : layout::kWallColumns) {
@@ -201,6 +208,11 @@ TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& s
   return std::move(*w);
 }
 
+void TrajectoryWriter::drop_frame_digests() {
+  file_.unlink(layout::kFrameDigest);
+  frame_digests_ = false;
+}
+
 void TrajectoryWriter::append_frame(const Frame& fr) {
   if (static_cast<int>(fr.x.size()) != n_ || static_cast<int>(fr.v.size()) != n_ || static_cast<int>(fr.w.size()) != n_)
     throw std::invalid_argument("TrajectoryWriter: frame size differs from the number of grains");
@@ -214,6 +226,13 @@ void TrajectoryWriter::append_frame(const Frame& fr) {
     const double z = fr.drum_position, psi = fr.phase;
     append_series(file_, layout::kDrumPosition, step, t, &z, PredType::NATIVE_DOUBLE);
     append_series(file_, layout::kDrumPhase, step, t, &psi, PredType::NATIVE_DOUBLE);
+    if (frame_digests_) {  // last: a frame cut short by a kill has none
+      FrameDigest d(step, t, z, psi);
+      d.add(x.data(), x.size());
+      d.add(v.data(), v.size());
+      const uint64_t value = d.value();
+      append_series(file_, layout::kFrameDigest, step, t, &value, PredType::NATIVE_UINT64);
+    }
     frame_times_.push_back(t);
     flush();
   });

@@ -79,12 +79,15 @@ class TrajectoryWriter {
 
  private:
   void flush();
+  // For a run resumed from a file without frame digests.
+  void drop_frame_digests();
 
   std::string path_;
   H5::H5File file_;
   int n_;
   long wall_rows_ = 0;
   long checkpoint_seq_ = 0;
+  bool frame_digests_ = true;
   std::vector<double> frame_times_;
   std::map<std::string, std::string> parameters_;  // what /parameters holds, plus the checkpointed ones
 };

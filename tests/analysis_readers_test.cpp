@@ -193,6 +193,65 @@ TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
   EXPECT_FALSE(src.next(fr));
 }
 
+// HDF5 1.8's chunk index carries no checksum: a chunk pointer redirected to
+// another frame's chunk reads that frame's rows under a valid Fletcher-32.
+// Made here by storing frame 4's chunk, bytes as filtered, as frame 3's.
+// The frame digest refuses frame 3 and the frames around it still read;
+// without the digest (a format-3 file) frame 3 reads as frame 4's rows.
+TEST_F(Readers, Hdf5ChunkOfAnotherFrameFailsTheFrameDigest) {
+  drumseg::sim::SimConfig c;
+  c.light.count = 25;
+  c.heavy.count = 25;
+  const size_t n = 50;
+  std::vector<int> species(n);
+  for (size_t i = 0; i < n; ++i) species[i] = static_cast<int>(i % 2);
+  const std::string path = file("redirected.h5");
+  auto z_of = [](int k, size_t i) { return 0.005 + 0.0001 * static_cast<double>(i) + 0.001 * k; };
+  {
+    drumseg::sim::TrajectoryWriter w(path, c, species, std::vector<double>(n, 0.002), std::vector<double>(n, 1e-4),
+                                     false);
+    std::vector<drumseg::sim::Vec3> x(n), v(n, drumseg::sim::Vec3::Zero());
+    for (int k = 0; k < 6; ++k) {
+      for (size_t i = 0; i < n; ++i) x[i] = drumseg::sim::Vec3(0.0, 0.01, z_of(k, i));
+      w.append_frame({k, 0.01 * k, 0.0, 0.0, x, v, v});
+    }
+    w.mark_complete();
+  }
+  const auto redirect = [&] {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    const H5::DataSet ds = f.openDataSet("/particles/grains/position/value");
+    const hsize_t from[3] = {4, 0, 0}, to[3] = {3, 0, 0};
+    hsize_t bytes = 0;
+    ASSERT_GE(H5Dget_chunk_storage_size(ds.getId(), from, &bytes), 0);
+    std::vector<char> chunk(bytes);
+    uint32_t filters = 0;
+    ASSERT_GE(H5Dread_chunk(ds.getId(), H5P_DEFAULT, from, &filters, chunk.data()), 0);
+    ASSERT_GE(H5Dwrite_chunk(ds.getId(), H5P_DEFAULT, filters, to, bytes, chunk.data()), 0);
+  };
+  redirect();
+  {
+    Hdf5FrameSource src(path, recorder());
+    Frame fr;
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE(src.next(fr));
+    try {
+      src.next(fr);
+      ADD_FAILURE() << "frame 3 read another frame's rows without an error";
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path + ": frame 3: its rows do not match the frame's digest"), std::string::npos) << what;
+    }
+    ASSERT_TRUE(src.next(fr));
+    EXPECT_NEAR(fr.z[7], z_of(4, 7), 1e-8);
+    ASSERT_TRUE(src.next(fr));
+    EXPECT_FALSE(src.next(fr));
+  }
+  H5::H5File(path, H5F_ACC_RDWR).unlink("/observables/frame_digest");
+  Hdf5FrameSource src(path, recorder());
+  Frame fr;
+  for (int k = 0; k < 4; ++k) ASSERT_TRUE(src.next(fr));
+  EXPECT_NEAR(fr.z[7], z_of(4, 7), 1e-8) << "what the digest guards against: frame 3 holds frame 4's rows";
+}
+
 TEST_F(Readers, Hdf5NotADrumsegFile) {
   const std::string path = file("other.h5");
   H5::H5File(path, H5F_ACC_TRUNC).close();

@@ -312,6 +312,33 @@ TEST(SimulateCli, ResumeRefusesAChunkDamagedBeforeTheLastCheckpoint) {
   EXPECT_EQ(testing::slurp(out), before) << "the damaged file is left as it was";
 }
 
+// A run begun before the frame digests (format 3) resumes without them: its
+// copied frames have none to check, and the frames it adds carry none
+// either (a digest series shorter than the frames would be refused). A run
+// with them resumes with every frame's digest, which classify checks.
+TEST(SimulateCli, ResumeKeepsTheFrameDigestsOrTheirAbsence) {
+  TempDir dir;
+  for (const bool with : {true, false}) {
+    const auto out = (dir / (with ? "with.h5" : "without.h5")).string();
+    ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+    if (!with) H5::H5File(out, H5F_ACC_RDWR).unlink(drumseg::sim::layout::kFrameDigest);
+    const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.3 --out " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    {
+      H5::H5File f(out, H5F_ACC_RDONLY);
+      ASSERT_EQ(f.nameExists(drumseg::sim::layout::kFrameDigest), with);
+      if (with) {
+        hsize_t digests = 0, frames = 0;
+        f.openDataSet(std::string(drumseg::sim::layout::kFrameDigest) + "/value").getSpace().getSimpleExtentDims(&digests);
+        f.openDataSet("/particles/grains/position/time").getSpace().getSimpleExtentDims(&frames);
+        EXPECT_EQ(digests, frames);
+      }
+    }
+    const Result c = run_drumseg(dir, "classify " + out);
+    EXPECT_EQ(c.code, 0) << c.err;
+  }
+}
+
 // A dataset whose header says another row shape (here: one grain more) is
 // refused, not copied byte for byte as the run's rows.
 TEST(SimulateCli, ResumeRefusesADatasetOfAnotherShape) {
