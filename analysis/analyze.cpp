@@ -342,7 +342,7 @@ FlowEntry AnalysisResult::flow_entry(FlowEstimator e) const {
   if ((e == FlowEstimator::eulerian_lab || e == FlowEstimator::eulerian_drum) && in_situ) {
     const FlowRateEstimate& frames = e == FlowEstimator::eulerian_lab ? frames_lab : frames_drum;
     x.in_situ = FlowEntry::InSitu{in_situ->first_time, in_situ->last_time, in_situ->blocks,
-                                  FlowDifference{frames.q_bar, frames.std_error}};
+                                  Estimate{frames.q_bar, frames.std_error}};
   }
   if (e == FlowEstimator::period_mean_eulerian)
     x.cycles = FlowEntry::Cycles{period_mean.frames_per_cycle, period_mean.unavailable, period_mean.lab_minus,

@@ -153,7 +153,7 @@ struct AnalysisResult {
   const FlowRateEstimate& used_flow() const { return flow(flow_used); }
   const char* flow_source(FlowEstimator e) const;  // "frames" or "in-situ"
   // flow(e) - transport (zero for e = transport).
-  FlowDifference minus_transport(FlowEstimator e) const { return difference(flow(e), transport); }
+  Estimate minus_transport(FlowEstimator e) const { return difference(flow(e), transport); }
   std::optional<WallForceMap> wall_map;
   std::optional<WallSlip> wall_slip;  // drumseg files of format 3 on
   std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 

@@ -107,7 +107,7 @@ void split_signs(FlowRateEstimate& e) {
   e.q_bar = e.q_plus + e.q_minus;
 }
 
-FlowDifference difference(const FlowRateEstimate& a, const FlowRateEstimate& b) {
+Estimate difference(const FlowRateEstimate& a, const FlowRateEstimate& b) {
   return {a.q_bar - b.q_bar, std::hypot(a.std_error, b.std_error)};
 }
 

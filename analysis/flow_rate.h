@@ -57,6 +57,7 @@
 #include <vector>
 
 #include "blocking.h"
+#include "estimate.h"
 #include "io/frame.h"
 #include "stroboscopic.h"
 #include "sim/trajectory_layout.h"
@@ -112,12 +113,6 @@ long local_flow_rates(const FlowRegions& r, FlowEstimator e, const io::Frame& fr
 // blocks understate the error of a correlated series (blocking.h scans).
 double block_standard_error(const std::vector<double>& series, int blocks);
 
-// A Q̄ in another unit, with its standard error (NaN: not measured).
-struct PaperUnitFlow {
-  double value = std::numeric_limits<double>::quiet_NaN();
-  double std_error = std::numeric_limits<double>::quiet_NaN();
-};
-
 struct FlowRateEstimate {
   std::vector<double> mean;  // Q̄_j [s^-1]
   double q_plus = 0.0;       // Q̄⁺ [s^-1]
@@ -134,8 +129,9 @@ struct FlowRateEstimate {
   bool window_too_short = true;
   double column_grains = 0;  // mean grains in the boxes
   std::vector<double> box_grains;  // N̄_j, mean grains per box
-  PaperUnitFlow volume_flux;       // Q̄ in the paper's units, two readings (flow_units.h) [s^-1]
-  PaperUnitFlow box_mean;
+  // Q̄ in the paper's units, two readings (flow_units.h) [s^-1]; NaN: not measured.
+  Estimate volume_flux{.std_error = std::numeric_limits<double>::quiet_NaN()};
+  Estimate box_mean{.std_error = std::numeric_limits<double>::quiet_NaN()};
 };
 
 // Q̄⁺, Q̄⁻, Q̄ of a list of Q̄_j.
@@ -145,11 +141,7 @@ void split_signs(FlowRateEstimate& e);
 // Eulerian estimate and the transport share the roll's slow fluctuations
 // (positively correlated), which the difference cancels: the hypot then
 // overstates rather than understates the difference's error.
-struct FlowDifference {
-  double value = 0.0;
-  double std_error = std::numeric_limits<double>::infinity();
-};
-FlowDifference difference(const FlowRateEstimate& a, const FlowRateEstimate& b);
+Estimate difference(const FlowRateEstimate& a, const FlowRateEstimate& b);
 // std_error and the scan's fields of e from a blocking result.
 void set_error(FlowRateEstimate& e, const BlockingError& b);
 

@@ -14,16 +14,19 @@ double mean_grain_volume(const std::vector<double>& radius) {
   return sum / static_cast<double>(radius.size());
 }
 
-PaperUnitFlow volume_flux_reading(double q_bar, double std_error, double grain_volume, const FlowRegions& r) {
-  if (!(grain_volume > 0) || !std::isfinite(grain_volume)) return {};
+// Not measured (no grain volume, no boxes): NaN and NaN.
+constexpr Estimate kNotMeasured{.std_error = std::numeric_limits<double>::quiet_NaN()};
+
+Estimate volume_flux_reading(double q_bar, double std_error, double grain_volume, const FlowRegions& r) {
+  if (!(grain_volume > 0) || !std::isfinite(grain_volume)) return kNotMeasured;
   const double factor = grain_volume / (2 * r.half_width * (r.y_max - r.y_min) * r.height);
   return {q_bar * factor, std_error * factor};
 }
 
-PaperUnitFlow box_mean_reading(const std::vector<double>& rows, const std::vector<double>& box_grains,
-                               const BlockingOptions& options) {
+Estimate box_mean_reading(const std::vector<double>& rows, const std::vector<double>& box_grains,
+                          const BlockingOptions& options) {
   const size_t boxes = box_grains.size();
-  if (boxes == 0 || rows.empty() || rows.size() % boxes != 0) return {};
+  if (boxes == 0 || rows.empty() || rows.size() % boxes != 0) return kNotMeasured;
   std::vector<double> weight(boxes, 0.0);
   for (size_t j = 0; j < boxes; ++j)
     if (box_grains[j] > 0) weight[j] = 1.0 / box_grains[j];

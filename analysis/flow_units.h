@@ -34,12 +34,12 @@ double mean_grain_volume(const std::vector<double>& radius);
 
 // The volume-flux reading of Q̄ ± se. NaN for a grain volume that is not
 // positive or not finite.
-PaperUnitFlow volume_flux_reading(double q_bar, double std_error, double grain_volume, const FlowRegions& r);
+Estimate volume_flux_reading(double q_bar, double std_error, double grain_volume, const FlowRegions& r);
 
 // The box-mean reading of per-sample rates `rows` (samples x boxes, row-major,
 // Q_z,j of each sample) with the boxes' mean occupancies box_grains. NaN
 // when there is no sample or box_grains does not match the rows' width.
-PaperUnitFlow box_mean_reading(const std::vector<double>& rows, const std::vector<double>& box_grains,
+Estimate box_mean_reading(const std::vector<double>& rows, const std::vector<double>& box_grains,
                                const BlockingOptions& options);
 
 }  // namespace drumseg::analysis

@@ -46,7 +46,7 @@ struct PeriodMeanEstimate {
   std::string unavailable;  // why there is no estimate (empty when there is)
   bool frames_unfit = false;  // the frame times cannot be cut into cycles (unavailable says how)
   // The frames' Eulerian totals minus the period-mean one, paired cycle by cycle.
-  FlowDifference lab_minus, drum_minus;
+  Estimate lab_minus{.value = 0.0}, drum_minus{.value = 0.0};
 };
 
 class PeriodMeanFlowRate {

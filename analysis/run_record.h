@@ -47,13 +47,13 @@ struct FlowEntry {
   std::string source;  // "frames" or "in-situ" (empty: an older report.json)
   FlowRateEstimate estimate;
   SignificanceClaim claim = SignificanceClaim::not_significant;  // at the classifier's k
-  std::optional<FlowDifference> minus_transport;                 // all but the transport
+  std::optional<Estimate> minus_transport;                 // all but the transport
   // An in-situ estimate: the span of the stored blocks used, and the
   // frames' estimate of the same estimator beside it.
   struct InSitu {
     double first_time = 0, last_time = 0;
     long blocks = 0;
-    FlowDifference from_frames;  // the frames' Q̄ and its error
+    Estimate from_frames{.value = 0.0};  // the frames' Q̄ and its error
   };
   std::optional<InSitu> in_situ;
   // period-mean-eulerian (period_mean.h): frames per cycle, why no estimate
@@ -61,7 +61,7 @@ struct FlowEntry {
   struct Cycles {
     int frames_per_cycle = 0;
     std::string unavailable;
-    FlowDifference lab_minus, drum_minus;
+    Estimate lab_minus{.value = 0.0}, drum_minus{.value = 0.0};
   };
   std::optional<Cycles> cycles;
   // This estimate alone against Eq. 4 (judge).

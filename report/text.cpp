@@ -79,7 +79,7 @@ std::string drive_models_text(const RunSummary& r) {
 }
 
 std::string paper_units_text(const analysis::FlowRateEstimate& e) {
-  auto one = [](const analysis::PaperUnitFlow& q) {
+  auto one = [](const analysis::Estimate& q) {
     return std::isfinite(q.value) ? sig(q.value, 3) + " ± " + sig(q.std_error, 2) + " s⁻¹" : std::string("n/a");
   };
   return "as volume flux " + one(e.volume_flux) + ", as box mean " + one(e.box_mean) +

@@ -317,11 +317,11 @@ void from_json(const nlohmann::json& j, FlowRateEstimate& e) {
   e.box_mean = {number_or(j, "Qbar_box_mean", kNaN), number_or(j, "Qbar_box_mean_std_error", kNaN)};
 }
 
-void to_json(nlohmann::ordered_json& j, const FlowDifference& d) {
+void to_json(nlohmann::ordered_json& j, const Estimate& d) {
   j = {{"Qbar", json_number(d.value)}, {"std_error", json_se(d.std_error)}};
 }
 
-void from_json(const nlohmann::json& j, FlowDifference& d) {
+void from_json(const nlohmann::json& j, Estimate& d) {
   d.value = number(j, "Qbar");
   d.std_error = number(j, "std_error");
 }
@@ -354,9 +354,9 @@ void from_json(const nlohmann::json& j, FlowEntry& e) {
   e.claim = claim_or_judged(j, "claim", e.estimate.q_bar, e.estimate.std_error);
   if (j.contains("minus_transport")) {
     if (j.at("minus_transport").is_object()) {
-      e.minus_transport = field<FlowDifference>(j, "minus_transport");
+      e.minus_transport = field<Estimate>(j, "minus_transport");
     } else {  // an older report.json: flat, NaN for the transport
-      const FlowDifference d{number(j, "minus_transport"), number_or(j, "minus_transport_std_error", kNaN)};
+      const Estimate d{number(j, "minus_transport"), number_or(j, "minus_transport_std_error", kNaN)};
       if (!std::isnan(d.value)) e.minus_transport = d;
     }
   }
@@ -365,15 +365,15 @@ void from_json(const nlohmann::json& j, FlowEntry& e) {
     s.first_time = number(j, "first_time");
     s.last_time = number(j, "last_time");
     s.blocks = integer(j, "blocks");
-    s.from_frames = field<FlowDifference>(j, "from_frames");
+    s.from_frames = field<Estimate>(j, "from_frames");
   }
   if (j.contains("frames_per_cycle")) {
     FlowEntry::Cycles& c = e.cycles.emplace(FlowEntry::Cycles{});
     c.frames_per_cycle = static_cast<int>(integer(j, "frames_per_cycle"));
     c.unavailable = text_or(j, "unavailable", "");
     within(j, "frames_minus_paired", [&](const nlohmann::json& p) {
-      c.lab_minus = field<FlowDifference>(p, to_string(FlowEstimator::eulerian_lab));
-      c.drum_minus = field<FlowDifference>(p, to_string(FlowEstimator::eulerian_drum));
+      c.lab_minus = field<Estimate>(p, to_string(FlowEstimator::eulerian_lab));
+      c.drum_minus = field<Estimate>(p, to_string(FlowEstimator::eulerian_drum));
     });
   }
 }

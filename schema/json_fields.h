@@ -156,8 +156,8 @@ void from_json(const nlohmann::json& j, TimeWindow& t);
 void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e);
 void from_json(const nlohmann::json& j, FlowRateEstimate& e);
 // A difference of estimates {Qbar, std_error}.
-void to_json(nlohmann::ordered_json& j, const FlowDifference& d);
-void from_json(const nlohmann::json& j, FlowDifference& d);
+void to_json(nlohmann::ordered_json& j, const Estimate& d);
+void from_json(const nlohmann::json& j, Estimate& d);
 // A "flow" entry: the estimate's fields, source, claim, minus_transport
 // {Qbar, std_error} (all but the transport), in-situ ones first_time,
 // last_time, blocks, from_frames {Qbar, std_error}; period-mean-eulerian

@@ -416,7 +416,7 @@ TEST(SyntheticFlow, AliasedFramesAreNotTrusted) {
   const AnalysisResult r = analyze(src, nullptr, RunMetadata{}, AnalysisOptions{});
   EXPECT_GT(r.frames_lab.q_bar, 1000.0);                        // the alias: N 4 B omega / L_z
   EXPECT_LT(r.frames_lab.std_error, r.transport.std_error);     // with a smaller error bar
-  const FlowDifference d = r.minus_transport(FlowEstimator::eulerian_lab);
+  const Estimate d = r.minus_transport(FlowEstimator::eulerian_lab);
   EXPECT_GT(d.value, 10 * d.std_error);
   EXPECT_EQ(r.flow_used, FlowEstimator::transport);
   EXPECT_LT(std::abs(r.transport.q_bar), 3 * r.transport.std_error + 1e-9);

@@ -23,7 +23,7 @@ TEST(FlowUnits, MeanGrainVolume) {
 // s^-1 reads as 0.486 +- 0.168 of volume flux.
 TEST(FlowUnits, VolumeFluxOfAFourMillimetreGrainInThePapersBox) {
   const double v = 4.0 / 3.0 * kPi * 0.002 * 0.002 * 0.002;
-  const PaperUnitFlow q = volume_flux_reading(29.0, 10.0, v, FlowRegions{});
+  const Estimate q = volume_flux_reading(29.0, 10.0, v, FlowRegions{});
   EXPECT_NEAR(q.value, 29.0 * v / 2e-6, 1e-12);
   EXPECT_NEAR(q.value, 0.486, 5e-4);
   EXPECT_NEAR(q.std_error, 10.0 * v / 2e-6, 1e-12);

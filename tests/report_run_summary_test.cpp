@@ -46,7 +46,7 @@ FlowEntry estimate(FlowEstimator estimator, double qbar, double se, const char* 
   e.estimate.column_grains = 300;
   e.estimate.mean = {qbar - 1, 1};
   e.source = source;
-  if (!std::isnan(minus_transport)) e.minus_transport = drumseg::analysis::FlowDifference{minus_transport, 0.6};
+  if (!std::isnan(minus_transport)) e.minus_transport = drumseg::analysis::Estimate{minus_transport, 0.6};
   e.claim = claim;
   return e;
 }
