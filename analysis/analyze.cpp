@@ -164,7 +164,7 @@ void finish_flows(AnalysisResult& r, const AnalysisOptions& o, const FlowRegions
   for (FlowRateEstimate* e : {&r.frames_lab, &r.frames_drum, &r.transport, &r.period_mean.estimate,
                               r.in_situ_lab ? &r.in_situ_lab->estimate : nullptr,
                               r.in_situ_drum ? &r.in_situ_drum->estimate : nullptr})
-    if (e) e->volume_flux = volume_flux_reading(e->q_bar, e->std_error, grain_volume, regions);
+    if (e) e->volume_flux = volume_flux_reading(e->q_bar.value, e->q_bar.std_error, grain_volume, regions);
   r.flow_used = o.flow;
 }
 
@@ -219,9 +219,9 @@ void decide(AnalysisResult& r, const ClassifierThresholds& thresholds, const Flo
                                 r.drum.densities.light);
   const FlowRateEstimate& used = r.used_flow();
   FlowEvidence evidence;
-  evidence.q_bar = used.q_bar;
-  evidence.std_error = used.std_error;
-  evidence.window_too_short = used.window_too_short;
+  evidence.q_bar.value = used.q_bar.value;
+  evidence.q_bar.std_error = used.q_bar.std_error;
+  evidence.q_bar.window_too_short = used.q_bar.window_too_short;
   evidence.column_grains = used.column_grains;
   evidence.box_height = regions.height;
   evidence.source = to_string(r.flow_used);
@@ -229,7 +229,7 @@ void decide(AnalysisResult& r, const ClassifierThresholds& thresholds, const Flo
     evidence.source += ": no two frames at one phase in the window";
   if (used.samples == 0 && r.flow_used == FlowEstimator::period_mean_eulerian) evidence.source = r.period_mean.unavailable;
   r.classification = classify(r.indices, evidence, thresholds);
-  r.measured_direction = measured_direction(used.q_bar, r.classification.convection);
+  r.measured_direction = measured_direction(used.q_bar.value, r.classification.convection);
   r.verdict = verdict_of(r.theory.direction, r.measured_direction, r.classification.claim);
 }
 
@@ -335,14 +335,14 @@ FlowEntry AnalysisResult::flow_entry(FlowEstimator e) const {
   x.estimator = e;
   x.source = flow_source(e);
   x.estimate = flow(e);
-  x.claim = significance_claim(x.estimate.q_bar, x.estimate.std_error, x.estimate.window_too_short,
+  x.claim = significance_claim(x.estimate.q_bar.value, x.estimate.q_bar.std_error, x.estimate.q_bar.window_too_short,
                                thresholds.significance);
   if (e != FlowEstimator::transport) x.minus_transport = minus_transport(e);
   const std::optional<InSituFlowRate>& in_situ = e == FlowEstimator::eulerian_lab ? in_situ_lab : in_situ_drum;
   if ((e == FlowEstimator::eulerian_lab || e == FlowEstimator::eulerian_drum) && in_situ) {
     const FlowRateEstimate& frames = e == FlowEstimator::eulerian_lab ? frames_lab : frames_drum;
     x.in_situ = FlowEntry::InSitu{in_situ->first_time, in_situ->last_time, in_situ->blocks,
-                                  Estimate{frames.q_bar, frames.std_error}};
+                                  Estimate{frames.q_bar.value, frames.q_bar.std_error}};
   }
   if (e == FlowEstimator::period_mean_eulerian)
     x.cycles = FlowEntry::Cycles{period_mean.frames_per_cycle, period_mean.unavailable, period_mean.lab_minus,

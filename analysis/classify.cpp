@@ -21,22 +21,22 @@ void validate(const ClassifierThresholds& t) {
 
 Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, const ClassifierThresholds& t) {
   // A label is never drawn from NaN: every comparison below would be false.
-  if (!std::isfinite(ix.vertical) || !std::isfinite(ix.radial) || !std::isfinite(ix.eyes) || std::isnan(flow.q_bar)) {
+  if (!std::isfinite(ix.vertical) || !std::isfinite(ix.radial) || !std::isfinite(ix.eyes) || std::isnan(flow.q_bar.value)) {
     std::ostringstream msg;
     msg << "cannot classify: I_v = " << ix.vertical << ", I_r = " << ix.radial << ", I_e = " << ix.eyes
-        << ", Qbar = " << flow.q_bar << " (a non-finite input)";
+        << ", Qbar = " << flow.q_bar.value << " (a non-finite input)";
     throw std::runtime_error(msg.str());
   }
   Classification c;
-  const double q = flow.q_bar;
-  c.significance = flow.std_error > 0 ? std::abs(q) / flow.std_error : (q != 0 ? INFINITY : 0.0);
+  const double q = flow.q_bar.value;
+  c.significance = flow.q_bar.std_error > 0 ? std::abs(q) / flow.q_bar.std_error : (q != 0 ? INFINITY : 0.0);
   c.column_speed = flow.column_grains > 0 ? q * flow.box_height / flow.column_grains : 0.0;
-  c.claim = significance_claim(q, flow.std_error, flow.window_too_short, t.significance);
+  c.claim = significance_claim(q, flow.q_bar.std_error, flow.q_bar.window_too_short, t.significance);
   c.convection = c.claim == SignificanceClaim::significant && std::abs(c.column_speed) >= t.min_column_speed &&
                  std::abs(q) >= t.min_qbar;
   std::ostringstream why;
   why.precision(3);
-  why << "Qbar = " << q << " +- " << flow.std_error << " s^-1 (" << flow.source << ", " << c.significance
+  why << "Qbar = " << q << " +- " << flow.q_bar.std_error << " s^-1 (" << flow.source << ", " << c.significance
       << " sigma, u_c = " << c.column_speed << " m/s): "
       << (c.convection ? (q < 0 ? "significant counterclockwise convection; " : "significant clockwise convection; ")
           : c.claim == SignificanceClaim::window_too_short

@@ -25,6 +25,7 @@
 
 #include <string>
 
+#include "estimate.h"
 #include "segregation.h"
 #include "significance.h"
 #include "sim/trajectory_layout.h"
@@ -64,12 +65,10 @@ void validate(const ClassifierThresholds& t);
 
 // The flow evidence the classifier uses.
 struct FlowEvidence {
-  double q_bar = 0.0;          // [s^-1]
-  double std_error = 0.0;      // [s^-1]
+  Estimate q_bar{.value = 0.0, .std_error = 0.0};  // [s^-1]; window_too_short: no plateau in its scan (blocking.h)
   double column_grains = 0.0;  // N_c
   double box_height = sim::layout::kFlowBoxHeight;  // L_z [m], the Q_z,j box grid
   std::string source;          // the estimator (flow_rate.h), for the reason
-  bool window_too_short = false;  // the error's blocking scan found no plateau (blocking.h)
 };
 
 // The bed's arrangement alone, from the indices; first match wins, in the

@@ -79,14 +79,14 @@ Ensemble summarize_ensemble(const std::vector<EnsembleMember>& members) {
   for (const EnsembleMember& m : members) {
     structures.push_back(m.structure);
     rolls.push_back(m.roll);
-    q.push_back(m.q_bar);
-    q_se.push_back(m.q_std_error);
-    vf.push_back(m.q_volume_flux);
-    vf_se.push_back(m.q_volume_flux_std_error);
-    bm.push_back(m.q_box_mean);
-    bm_se.push_back(m.q_box_mean_std_error);
-    x.push_back(m.lateral);
-    x_se.push_back(m.lateral_std_error);
+    q.push_back(m.q_bar.value);
+    q_se.push_back(m.q_bar.std_error);
+    vf.push_back(m.q_volume_flux.value);
+    vf_se.push_back(m.q_volume_flux.std_error);
+    bm.push_back(m.q_box_mean.value);
+    bm_se.push_back(m.q_box_mean.std_error);
+    x.push_back(m.lateral.value);
+    x_se.push_back(m.lateral.std_error);
   }
   e.structures = shares(structures, kStructures, "structure");
   e.rolls = shares(rolls, kRollSenses, "roll sense");

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "estimate.h"
+
 namespace drumseg::analysis {
 
 // k of n with the Wilson score interval at z standard normal quantiles
@@ -38,12 +40,10 @@ BetweenRuns between_runs(const std::vector<double>& values, const std::vector<do
 struct EnsembleMember {
   std::string structure;   // StructureCall::label
   std::string roll;        // RollSense::counted(): ccw, cw or none
-  double q_bar = 0.0;      // [s^-1]
-  double q_std_error = 0.0;
-  double lateral = 0.0;    // I_x
-  double lateral_std_error = 0.0;
-  double q_volume_flux = NAN, q_volume_flux_std_error = NAN;  // Q̄ in the paper's units (flow_units.h)
-  double q_box_mean = NAN, q_box_mean_std_error = NAN;
+  Estimate q_bar{.value = 0.0, .std_error = 0.0};    // [s^-1]
+  Estimate lateral{.value = 0.0, .std_error = 0.0};  // I_x
+  // Q̄ in the paper's units (flow_units.h)
+  Estimate q_volume_flux{.std_error = NAN}, q_box_mean{.std_error = NAN};
 };
 
 struct LabelShare {

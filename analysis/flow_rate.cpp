@@ -94,21 +94,21 @@ double block_standard_error(const std::vector<double>& series, int blocks) {
 }
 
 void set_error(FlowRateEstimate& e, const BlockingError& b) {
-  e.std_error = b.std_error;
+  e.q_bar.std_error = b.std_error;
   e.block_length = b.block_length;
-  e.block_time = b.block_time;
-  e.effective_samples = b.effective_samples;
-  e.window_too_short = b.window_too_short;
+  e.q_bar.block_time = b.block_time;
+  e.q_bar.effective_samples = b.effective_samples;
+  e.q_bar.window_too_short = b.window_too_short;
 }
 
 void split_signs(FlowRateEstimate& e) {
   e.q_plus = e.q_minus = 0.0;
   for (const double v : e.mean) (v > 0 ? e.q_plus : e.q_minus) += v;
-  e.q_bar = e.q_plus + e.q_minus;
+  e.q_bar.value = e.q_plus + e.q_minus;
 }
 
 Estimate difference(const FlowRateEstimate& a, const FlowRateEstimate& b) {
-  return {a.q_bar - b.q_bar, std::hypot(a.std_error, b.std_error)};
+  return {a.q_bar.value - b.q_bar.value, std::hypot(a.q_bar.std_error, b.q_bar.std_error)};
 }
 
 FlowRateAverage::FlowRateAverage(int regions)

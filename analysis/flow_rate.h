@@ -117,16 +117,11 @@ struct FlowRateEstimate {
   std::vector<double> mean;  // Q̄_j [s^-1]
   double q_plus = 0.0;       // Q̄⁺ [s^-1]
   double q_minus = 0.0;      // Q̄⁻ [s^-1]
-  double q_bar = 0.0;        // Q̄ [s^-1]
-  double std_error = std::numeric_limits<double>::infinity();  // of Q̄ [s^-1]
-  long samples = 0;          // frames or frame pairs
-  // The error's blocking scan (blocking.h): samples per block at its
-  // plateau, the same in seconds (NaN: sample times unknown), independent
-  // samples, and no plateau with enough blocks (no significance claim).
-  long block_length = 0;
-  double block_time = std::numeric_limits<double>::quiet_NaN();
-  double effective_samples = 0;
-  bool window_too_short = true;
+  // Q̄ [s^-1] with its error from the blocking scan (blocking.h; block time
+  // NaN when the sample times are unknown).
+  Estimate q_bar{.value = 0.0, .window_too_short = true};
+  long samples = 0;       // frames or frame pairs
+  long block_length = 0;  // samples per block at the scan's plateau
   double column_grains = 0;  // mean grains in the boxes
   std::vector<double> box_grains;  // N̄_j, mean grains per box
   // Q̄ in the paper's units, two readings (flow_units.h) [s^-1]; NaN: not measured.

@@ -3,7 +3,7 @@
 namespace drumseg::analysis {
 
 void judge(FlowEntry& e, const std::optional<theory::Direction>& theory) {
-  e.direction = measured_direction(e.estimate.q_bar, e.claim == SignificanceClaim::significant);
+  e.direction = measured_direction(e.estimate.q_bar.value, e.claim == SignificanceClaim::significant);
   e.verdict = verdict_of(theory, e.direction, e.claim);
 }
 

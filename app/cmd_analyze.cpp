@@ -67,8 +67,8 @@ void write_flow_summary(const fs::path& path, const AnalysisResult& r, const Flo
   out << "\n# estimate,source,Qbar_plus,Qbar_minus,Qbar,std_error,samples\n";
   for (const FlowEstimator e : kFlowEstimators) {
     const FlowRateEstimate& f = r.flow(e);
-    out << "# " << to_string(e) << "," << r.flow_source(e) << "," << f.q_plus << "," << f.q_minus << "," << f.q_bar
-        << "," << f.std_error << "," << f.samples << "\n";
+    out << "# " << to_string(e) << "," << r.flow_source(e) << "," << f.q_plus << "," << f.q_minus << "," << f.q_bar.value
+        << "," << f.q_bar.std_error << "," << f.samples << "\n";
   }
   file.commit();
 }

@@ -76,8 +76,8 @@ int run_classify(const Args& args) {
         if (e.samples == 0) {  // no estimate: no number for it
           line << "Qbar: none (" << to_string(r.flow_used) << ": no samples in the window)";
         } else {
-          line << "Qbar = " << e.q_bar << " +- " << e.std_error << " 1/s (" << to_string(r.flow_used) << ", "
-               << to_string(r.classification.claim) << ", n_eff = " << e.effective_samples << "; as volume flux "
+          line << "Qbar = " << e.q_bar.value << " +- " << e.q_bar.std_error << " 1/s (" << to_string(r.flow_used) << ", "
+               << to_string(r.classification.claim) << ", n_eff = " << e.q_bar.effective_samples << "; as volume flux "
                << e.volume_flux.value << " +- " << e.volume_flux.std_error << ", as box mean " << e.box_mean.value
                << " +- " << e.box_mean.std_error << ")";
         }

@@ -386,7 +386,7 @@ nlohmann::ordered_json sweep_row(const SweepRun& r) {
   std::string varied_text;
   for (const auto& [key, value] : r.varied) varied_text += "  " + key + " " + value;
   std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f%s  Qbar %9.3f +- %-8.3f %s\n", case_name(r.phi, r.mu).c_str(),
-              a.filling.Phi, r.phi, r.mu, varied_text.c_str(), est.q_bar, est.std_error,
+              a.filling.Phi, r.phi, r.mu, varied_text.c_str(), est.q_bar.value, est.q_bar.std_error,
               a.classification.label.c_str());
   // The run's own fields as summary.json names them (schema/json_fields.h).
   const nlohmann::ordered_json summary = analysis::to_json(a);

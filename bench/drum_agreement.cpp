@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
     std::printf(
         "seed %lu: mean KE %.6e J, z_h %.6f mm, z_l %.6f mm, Q %.4f +- %.4f 1/s (%ld samples over %.2f s from t = "
         "%.3f s)\n",
-        seed, ke / samples, 1e3 * zh / samples, 1e3 * zl / samples, q.q_bar, q.std_error, samples, sim_time,
+        seed, ke / samples, 1e3 * zh / samples, 1e3 * zl / samples, q.q_bar.value, q.q_bar.std_error, samples, sim_time,
         t_start);
     std::fflush(stdout);
   }

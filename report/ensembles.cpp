@@ -36,14 +36,12 @@ analysis::EnsembleMember member_of(const RunSummary& r) {
   analysis::EnsembleMember m;
   m.structure = r.classification.structure.label;
   m.roll = r.classification.roll.counted();
-  m.q_bar = r.used_flow().estimate.q_bar;
-  m.q_std_error = r.used_flow().estimate.std_error;
-  m.q_volume_flux = r.used_flow().estimate.volume_flux.value;
-  m.q_volume_flux_std_error = r.used_flow().estimate.volume_flux.std_error;
-  m.q_box_mean = r.used_flow().estimate.box_mean.value;
-  m.q_box_mean_std_error = r.used_flow().estimate.box_mean.std_error;
-  m.lateral = r.structure ? r.structure->lateral_segregation_index.mean : NAN;
-  m.lateral_std_error = r.structure ? r.structure->lateral_segregation_index.std_error : NAN;
+  const analysis::FlowRateEstimate& used = r.used_flow().estimate;
+  m.q_bar = used.q_bar;
+  m.q_volume_flux = used.volume_flux;
+  m.q_box_mean = used.box_mean;
+  m.lateral.value = r.structure ? r.structure->lateral_segregation_index.mean : NAN;
+  m.lateral.std_error = r.structure ? r.structure->lateral_segregation_index.std_error : NAN;
   return m;
 }
 

@@ -44,7 +44,7 @@ Row verdict_row(const RunSummary& r) {
   std::string q = "—", verdict = "—";
   Mark mark = Mark::none;
   if (transport) {  // judged when read back (RunRecord::judge_flow)
-    q = signed_num(transport->estimate.q_bar, 1) + " ± " + sig(transport->estimate.std_error, 2);
+    q = signed_num(transport->estimate.q_bar.value, 1) + " ± " + sig(transport->estimate.q_bar.std_error, 2);
     verdict = to_string(transport->verdict);
     mark = mark_of(transport->verdict);
   }

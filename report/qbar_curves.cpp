@@ -41,7 +41,7 @@ std::vector<plots::QbarCurve> qbar_curves(const std::vector<RunSummary>& runs, s
       const double Phi = plotted_Phi(*r);
       const analysis::FlowEntry* e = estimate ? r->flow_entry(*estimate) : &r->used_flow();
       if (!e) continue;
-      const double q = e->estimate.q_bar, se = e->estimate.std_error;
+      const double q = e->estimate.q_bar.value, se = e->estimate.q_bar.std_error;
       if (!std::isfinite(Phi) || !std::isfinite(q)) continue;
       c.points.push_back({std::clamp(Phi, 0.0, 1.0), q, std::isfinite(se) ? se : 0.0});
     }

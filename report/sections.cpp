@@ -39,7 +39,7 @@ std::string verdict_sentence(const RunSummary& r) {
     << sig(r.drum.gamma) << ") gives F̄τ/(mg) = " << signed_num(r.theory.eq4_over_mg) << ", i.e. "
     << direction_words(r.theory.direction) << " drive; the simulation measures Q̄ = " << qbar_text(r) << " ("
     << analysis::to_string(r.flow_used) << ", " << num(r.classification.significance, 1) << " standard errors; "
-    << scan_text(r.used_flow().estimate.block_time, r.used_flow().estimate.effective_samples) << ")";
+    << scan_text(r.used_flow().estimate.q_bar.block_time, r.used_flow().estimate.q_bar.effective_samples) << ")";
   if (r.verdict == Verdict::window_too_short) {
     s << ", but the window is too short for a claim on Q̄ (its error has not levelled off with enough blocks): "
          "the direction cannot be checked.";
@@ -173,7 +173,7 @@ void zero_crossing_section(Document& doc, const std::vector<RunSummary>& runs, J
     for (const double p : theory) theory_text += (theory_text.empty() ? "" : ", ") + num(p, 4);
     if (theory_text.empty()) theory_text = "none";
     std::vector<QbarPoint> points;
-    for (const RunSummary* r : g.runs) points.push_back({r->filling.Phi, r->filling.nominal_Phi, r->used_flow().estimate.q_bar, r->classification.convection});
+    for (const RunSummary* r : g.runs) points.push_back({r->filling.Phi, r->filling.nominal_Phi, r->used_flow().estimate.q_bar.value, r->classification.convection});
     const ZeroCrossingComparison z = compare_zero_crossings(points, theory);
     std::string measured, comparison;
     Json jm = Json::array();
@@ -311,10 +311,10 @@ std::vector<Row> run_rows(const RunSummary& r) {
   };
   for (const auto& entry : r.flow) {
     const analysis::FlowRateEstimate& e = entry.estimate;
-    std::string text = sig(e.q_bar, 4) + " ± " + sig(e.std_error, 2) + " s⁻¹ (Q̄⁺ " + sig(e.q_plus, 4) + ", Q̄⁻ " +
+    std::string text = sig(e.q_bar.value, 4) + " ± " + sig(e.q_bar.std_error, 2) + " s⁻¹ (Q̄⁺ " + sig(e.q_plus, 4) + ", Q̄⁻ " +
                        sig(e.q_minus, 4) + ", " + std::to_string(e.samples) + " samples" +
                        (entry.source.empty() ? "" : ", " + entry.source) + "; " +
-                       scan_text(e.block_time, e.effective_samples) + "; " + analysis::to_string(entry.claim) + ")";
+                       scan_text(e.q_bar.block_time, e.q_bar.effective_samples) + "; " + analysis::to_string(entry.claim) + ")";
     if (entry.minus_transport && std::isfinite(entry.minus_transport->value))
       text += "; − transport = " + sig(entry.minus_transport->value, 4) + " ± " +
               sig(entry.minus_transport->std_error, 2) + " s⁻¹";
@@ -325,7 +325,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
                                          "the Eulerian estimates come from the frames"});
   rows.push_back({"significance", num(r.classification.significance, 1) + " se; column speed u_c = " + sig(r.classification.column_speed, 3) +
                                       " m/s; Q̄ " + analysis::to_string(r.classification.claim) + " (" +
-                                      scan_text(r.used_flow().estimate.block_time, r.used_flow().estimate.effective_samples) + "); convection " +
+                                      scan_text(r.used_flow().estimate.q_bar.block_time, r.used_flow().estimate.q_bar.effective_samples) + "); convection " +
                                       (r.classification.convection ? "significant" : "not significant")});
   rows.push_back({"label", r.classification.label});
   rows.push_back({"reason", r.classification.reason});
@@ -389,7 +389,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
         continue;
       auto strobe = [](const RunSummary& r) {
         if (const analysis::FlowEntry* e = r.flow_entry(analysis::FlowEstimator::transport))
-          return sig(e->estimate.q_bar, 4) + " ± " + sig(e->estimate.std_error, 2);
+          return sig(e->estimate.q_bar.value, 4) + " ± " + sig(e->estimate.q_bar.std_error, 2);
         return std::string("n/a");
       };
       auto row = [&](const RunSummary& r) {

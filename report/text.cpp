@@ -60,17 +60,17 @@ std::string direction_words(const std::optional<theory::Direction>& d) {
 
 std::string qbar_text(const RunSummary& r) {
   const analysis::FlowRateEstimate& e = r.used_flow().estimate;
-  return sig(e.q_bar, 4) + " ± " + sig(e.std_error, 2) + " s⁻¹";
+  return sig(e.q_bar.value, 4) + " ± " + sig(e.q_bar.std_error, 2) + " s⁻¹";
 }
 
 std::string drive_models_text(const RunSummary& r) {
   if (!r.drive_models) return "n/a (an older report.json)";
   const analysis::FlowEntry& used = r.used_flow();
-  const bool rolls = used.claim == analysis::SignificanceClaim::significant && used.estimate.q_bar != 0;
+  const bool rolls = used.claim == analysis::SignificanceClaim::significant && used.estimate.q_bar.value != 0;
   // ✓ / ✗: the model's sense is / is not the significant roll's (Q̄ > 0: cw, a drive < 0: cw).
   auto one = [&](const char* name, double v) {
     if (!std::isfinite(v)) return std::string(name) + " n/a";
-    return std::string(name) + " " + signed_num(v, 3) + (rolls ? ((v < 0) == (used.estimate.q_bar > 0) ? " ✓" : " ✗") : "");
+    return std::string(name) + " " + signed_num(v, 3) + (rolls ? ((v < 0) == (used.estimate.q_bar.value > 0) ? " ✓" : " ✗") : "");
   };
   const auto& d = *r.drive_models;
   return one("Eq. 4", d.eq4) + "; " + one("measured load", d.measured_load) + "; " +

@@ -280,15 +280,15 @@ FlowEntry entry_of(const nlohmann::json& v, FlowEstimator estimator) {
 }  // namespace
 
 void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e) {
-  j = {{"Qbar", json_number(e.q_bar)},
+  j = {{"Qbar", json_number(e.q_bar.value)},
        {"Qbar_plus", json_number(e.q_plus)},
        {"Qbar_minus", json_number(e.q_minus)},
-       {"std_error", json_se(e.std_error)},
+       {"std_error", json_se(e.q_bar.std_error)},
        {"samples", e.samples},
        {"block_length", e.block_length},
-       {"block_time_s", json_number(e.block_time)},
-       {"effective_samples", json_number(e.effective_samples)},
-       {"window_too_short", e.window_too_short},
+       {"block_time_s", json_number(e.q_bar.block_time)},
+       {"effective_samples", json_number(e.q_bar.effective_samples)},
+       {"window_too_short", e.q_bar.window_too_short},
        {"column_grains", json_number(e.column_grains)},
        {"Qbar_j", json_numbers(e.mean)},
        {"box_grains", json_numbers(e.box_grains)},
@@ -300,16 +300,16 @@ void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e) {
 
 void from_json(const nlohmann::json& j, FlowRateEstimate& e) {
   e = FlowRateEstimate{};
-  e.q_bar = number(j, "Qbar");
+  e.q_bar.value = number(j, "Qbar");
   e.q_plus = number(j, "Qbar_plus");
   e.q_minus = number(j, "Qbar_minus");
-  e.std_error = number(j, "std_error");
+  e.q_bar.std_error = number(j, "std_error");
   e.samples = integer(j, "samples");
   // Fields an older report.json did not write.
   e.block_length = integer_or(j, "block_length", 0);
-  e.block_time = number_or(j, "block_time_s", kNaN);
-  e.effective_samples = number_or(j, "effective_samples", kNaN);
-  e.window_too_short = boolean_or(j, "window_too_short", false);
+  e.q_bar.block_time = number_or(j, "block_time_s", kNaN);
+  e.q_bar.effective_samples = number_or(j, "effective_samples", kNaN);
+  e.q_bar.window_too_short = boolean_or(j, "window_too_short", false);
   e.column_grains = number_or(j, "column_grains", kNaN);
   if (j.contains("Qbar_j")) e.mean = numbers(j, "Qbar_j");
   if (j.contains("box_grains")) e.box_grains = numbers(j, "box_grains");
@@ -351,7 +351,7 @@ void from_json(const nlohmann::json& j, FlowEntry& e) {
   e = FlowEntry{};
   e.estimate = j.get<FlowRateEstimate>();
   e.source = text_or(j, "source", "");
-  e.claim = claim_or_judged(j, "claim", e.estimate.q_bar, e.estimate.std_error);
+  e.claim = claim_or_judged(j, "claim", e.estimate.q_bar.value, e.estimate.q_bar.std_error);
   if (j.contains("minus_transport")) {
     if (j.at("minus_transport").is_object()) {
       e.minus_transport = field<Estimate>(j, "minus_transport");
@@ -600,15 +600,15 @@ void to_json(nlohmann::ordered_json& j, const RunRecord& r) {
   j["theory"] = r.theory;
   j.update(Json(r.classification));
   const FlowEntry& used = r.used_flow();
-  j["Qbar"] = json_number(used.estimate.q_bar);
-  j["Qbar_std_error"] = json_se(used.estimate.std_error);
+  j["Qbar"] = json_number(used.estimate.q_bar.value);
+  j["Qbar_std_error"] = json_se(used.estimate.q_bar.std_error);
   j["Qbar_plus"] = json_number(used.estimate.q_plus);
   j["Qbar_minus"] = json_number(used.estimate.q_minus);
   j["Qbar_estimator"] = to_string(r.flow_used);
   j["Qbar_source"] = used.source;
-  j["Qbar_block_time_s"] = json_number(used.estimate.block_time);
-  j["Qbar_effective_samples"] = json_number(used.estimate.effective_samples);
-  j["Qbar_window_too_short"] = used.estimate.window_too_short;
+  j["Qbar_block_time_s"] = json_number(used.estimate.q_bar.block_time);
+  j["Qbar_effective_samples"] = json_number(used.estimate.q_bar.effective_samples);
+  j["Qbar_window_too_short"] = used.estimate.q_bar.window_too_short;
   j["Qbar_volume_flux"] = json_number(used.estimate.volume_flux.value);
   j["Qbar_volume_flux_std_error"] = json_se(used.estimate.volume_flux.std_error);
   j["Qbar_box_mean"] = json_number(used.estimate.box_mean.value);
@@ -694,14 +694,14 @@ void from_json(const nlohmann::json& j, RunRecord& r) {
   r.legacy_in_situ = boolean_or(j, "legacy_in_situ_ignored", false);
   r.classification = j.get<Classification>();
   if (!j.contains("Qbar_claim"))  // an older report.json: judged by today's rule
-    r.classification.claim = claim_or_judged(j, "Qbar_claim", r.used_flow().estimate.q_bar, r.used_flow().estimate.std_error);
+    r.classification.claim = claim_or_judged(j, "Qbar_claim", r.used_flow().estimate.q_bar.value, r.used_flow().estimate.q_bar.std_error);
   r.measured_direction = word(j, "measured_direction", measured_word);
   r.verdict = word(j, "verdict", verdict_from_string);
   r.judge_flow();  // by today's rules, whatever the file says
   r.indices = field<SegregationIndices>(j, "indices");
   if (!j.contains("structure")) {  // an older file: from its indices and Q̄
     r.classification.structure = structure_of(r.indices);
-    const double q = r.used_flow().estimate.q_bar;
+    const double q = r.used_flow().estimate.q_bar.value;
     r.classification.roll.direction = q < 0 ? "ccw" : q > 0 ? "cw" : "none";
   }
   r.centres = field<MassCentres>(j, "mass_centres_m");

@@ -26,8 +26,8 @@ using synthetic::Pattern;
 
 FlowEvidence flow(double q, double se, double column = 100) {
   FlowEvidence f;
-  f.q_bar = q;
-  f.std_error = se;
+  f.q_bar.value = q;
+  f.q_bar.std_error = se;
   f.column_grains = column;
   f.source = "frames";
   return f;
@@ -188,7 +188,7 @@ TEST(ClassifyRule, WindowTooShortMakesNoClaim) {
   // 8 sigma and fast, but the error scan found no plateau: no claim on Q̄,
   // judged as weak convection (the eyes alone do not make a two-eye label).
   FlowEvidence f = flow(80, 10);
-  f.window_too_short = true;
+  f.q_bar.window_too_short = true;
   const Classification c = classify(indices(0.0, 0.0, 0.3), f);
   EXPECT_FALSE(c.convection);
   EXPECT_EQ(c.claim, SignificanceClaim::window_too_short);
@@ -357,16 +357,16 @@ TEST(SyntheticFlow, RollDirectionGivesTheSignOfQbar) {
     fs::remove(path);
     const double sign = p == Pattern::cw_two_eye ? 1.0 : -1.0;
     for (const FlowEstimator e : {FlowEstimator::eulerian_lab, FlowEstimator::eulerian_drum})
-      EXPECT_GT(sign * r.flow(e).q_bar, 3 * r.flow(e).std_error) << to_string(e);
-    EXPECT_GT(sign * r.transport.q_bar, 10 * r.transport.std_error);
+      EXPECT_GT(sign * r.flow(e).q_bar.value, 3 * r.flow(e).q_bar.std_error) << to_string(e);
+    EXPECT_GT(sign * r.transport.q_bar.value, 10 * r.transport.q_bar.std_error);
     // No sub-period loops: the Eulerian and the transport estimates agree
     // within 3 combined standard errors.
     EXPECT_LT(std::abs(r.minus_transport(FlowEstimator::eulerian_lab).value),
               3 * r.minus_transport(FlowEstimator::eulerian_lab).std_error);
-    EXPECT_LT(r.frames_lab.std_error, 2 * r.transport.std_error);
+    EXPECT_LT(r.frames_lab.q_bar.std_error, 2 * r.transport.q_bar.std_error);
     EXPECT_EQ(r.frames_lab.block_length % 4, 0) << "whole periods";
-    EXPECT_FALSE(r.frames_lab.window_too_short);
-    EXPECT_FALSE(r.transport.window_too_short);
+    EXPECT_FALSE(r.frames_lab.q_bar.window_too_short);
+    EXPECT_FALSE(r.transport.q_bar.window_too_short);
     EXPECT_EQ(r.flow_used, FlowEstimator::transport);
     EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_lab), "frames");
     // The flow field finds the two mirrored rolls and names them as the paper.
@@ -414,12 +414,12 @@ TEST(SyntheticFlow, AliasedFramesAreNotTrusted) {
   }
   synthetic::VectorSource src(std::move(frames), g);
   const AnalysisResult r = analyze(src, nullptr, RunMetadata{}, AnalysisOptions{});
-  EXPECT_GT(r.frames_lab.q_bar, 1000.0);                        // the alias: N 4 B omega / L_z
-  EXPECT_LT(r.frames_lab.std_error, r.transport.std_error);     // with a smaller error bar
+  EXPECT_GT(r.frames_lab.q_bar.value, 1000.0);                        // the alias: N 4 B omega / L_z
+  EXPECT_LT(r.frames_lab.q_bar.std_error, r.transport.q_bar.std_error);     // with a smaller error bar
   const Estimate d = r.minus_transport(FlowEstimator::eulerian_lab);
   EXPECT_GT(d.value, 10 * d.std_error);
   EXPECT_EQ(r.flow_used, FlowEstimator::transport);
-  EXPECT_LT(std::abs(r.transport.q_bar), 3 * r.transport.std_error + 1e-9);
+  EXPECT_LT(std::abs(r.transport.q_bar.value), 3 * r.transport.q_bar.std_error + 1e-9);
   EXPECT_EQ(r.classification.label, "mixed") << r.classification.reason;
 }
 

@@ -19,7 +19,7 @@ RunRecord run(SignificanceClaim claim, Direction roll, double eq4, double load, 
   FlowEntry e;
   e.estimator = FlowEstimator::transport;
   e.claim = claim;
-  e.estimate.q_bar = roll == Direction::cw ? 100.0 : roll == Direction::ccw ? -100.0 : 0.0;
+  e.estimate.q_bar.value = roll == Direction::cw ? 100.0 : roll == Direction::ccw ? -100.0 : 0.0;
   r.flow = {e};
   r.flow_used = FlowEstimator::transport;
   r.measured_direction = roll;

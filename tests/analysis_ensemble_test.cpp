@@ -59,10 +59,10 @@ TEST(BetweenRuns, MeanStandardErrorAndWithinErrors) {
 }
 
 TEST(SummarizeEnsemble, CountsEveryLabelAndRefusesUnknownOnes) {
-  std::vector<EnsembleMember> m = {{"two-eye", "cw", 10, 1, 0.1, 0.01},
-                                   {"two-eye", "cw", 12, 1, -0.1, 0.01},
-                                   {"mixed", "none", 2, 1, 0.0, 0.01},
-                                   {"two-eye", "ccw", -4, 1, 0.0, 0.01}};
+  std::vector<EnsembleMember> m = {{"two-eye", "cw", {10, 1}, {0.1, 0.01}},
+                                   {"two-eye", "cw", {12, 1}, {-0.1, 0.01}},
+                                   {"mixed", "none", {2, 1}, {0.0, 0.01}},
+                                   {"two-eye", "ccw", {-4, 1}, {0.0, 0.01}}};
   const Ensemble e = summarize_ensemble(m);
   EXPECT_EQ(e.runs, 4);
   ASSERT_EQ(e.structures.size(), kStructures.size());
@@ -78,17 +78,17 @@ TEST(SummarizeEnsemble, CountsEveryLabelAndRefusesUnknownOnes) {
   EXPECT_DOUBLE_EQ(e.q_bar.mean, 5.0);
   EXPECT_DOUBLE_EQ(e.lateral.mean, 0.0);
   EXPECT_EQ(e.q_volume_flux.runs, 0);  // not measured: left out, not averaged as 0
-  m[0].q_volume_flux = 0.1;
-  m[1].q_volume_flux = 0.3;
-  m[0].q_box_mean = 1.0;
+  m[0].q_volume_flux.value = 0.1;
+  m[1].q_volume_flux.value = 0.3;
+  m[0].q_box_mean.value = 1.0;
   const Ensemble paper_units = summarize_ensemble(m);
   EXPECT_EQ(paper_units.q_volume_flux.runs, 2);
   EXPECT_DOUBLE_EQ(paper_units.q_volume_flux.mean, 0.2);
   EXPECT_NEAR(paper_units.q_volume_flux.std_error, 0.1, 1e-15);  // sd sqrt(0.02) over sqrt(2)
   EXPECT_EQ(paper_units.q_box_mean.runs, 1);
-  m.push_back({"dumplin", "cw", 1, 1, 0, 0});
+  m.push_back({"dumplin", "cw", {1, 1}, {0, 0}});
   EXPECT_THROW(summarize_ensemble(m), std::invalid_argument);
-  m.back() = {"dumpling", "clockwise", 1, 1, 0, 0};
+  m.back() = {"dumpling", "clockwise", {1, 1}, {0, 0}};
   EXPECT_THROW(summarize_ensemble(m), std::invalid_argument);
 }
 

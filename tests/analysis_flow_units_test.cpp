@@ -54,13 +54,13 @@ TEST(FlowUnits, BoxMeanCountsEachOccupiedBoxOnce) {
     avg.add(q, counts, 0.01 * k);
   }
   const FlowRateEstimate e = avg.result(2);
-  EXPECT_NEAR(e.q_bar, 14 * u / r.height, 1e-12);
+  EXPECT_NEAR(e.q_bar.value, 14 * u / r.height, 1e-12);
   EXPECT_DOUBLE_EQ(e.box_grains[2], 4);
   EXPECT_DOUBLE_EQ(e.box_grains[1], 0);
   EXPECT_NEAR(e.box_mean.value, 3 * u / r.height, 1e-12);
   EXPECT_NEAR(e.box_mean.std_error, 0.0, 1e-12);
   const double v = mean_grain_volume(std::vector<double>(14, 0.002));
-  EXPECT_NEAR(volume_flux_reading(e.q_bar, e.std_error, v, r).value, 14 * u * v / (2e-6 * r.height), 1e-12);
+  EXPECT_NEAR(volume_flux_reading(e.q_bar.value, e.q_bar.std_error, v, r).value, 14 * u * v / (2e-6 * r.height), 1e-12);
 }
 
 TEST(FlowUnits, BoxMeanOfMismatchedRowsIsNotMeasured) {

@@ -89,14 +89,14 @@ TEST(InSituFlowRate, AllBlocksWithoutAStartTime) {
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->blocks, 10);
   EXPECT_NEAR(r->estimate.mean[0], 4.5, 1e-12);
-  EXPECT_NEAR(r->estimate.q_bar, 4.5 + 0.5 - 1.0, 1e-12);
+  EXPECT_NEAR(r->estimate.q_bar.value, 4.5 + 0.5 - 1.0, 1e-12);
   EXPECT_NEAR(r->first_time, 2.0, 1e-12);
   // The ramp's error rises at every level: too short, the error from the
   // only level with 10 blocks.
-  EXPECT_NEAR(r->estimate.std_error, sd_over_sqrt_n(0, 9), 1e-9);
-  EXPECT_TRUE(r->estimate.window_too_short);
+  EXPECT_NEAR(r->estimate.q_bar.std_error, sd_over_sqrt_n(0, 9), 1e-9);
+  EXPECT_TRUE(r->estimate.q_bar.window_too_short);
   EXPECT_EQ(r->estimate.block_length, 1);
-  EXPECT_NEAR(r->estimate.block_time, 1.0, 1e-12);
+  EXPECT_NEAR(r->estimate.q_bar.block_time, 1.0, 1e-12);
 }
 
 TEST(InSituFlowRate, BlockingScanOfShortBlocksGivesTheAr1Error) {
@@ -118,10 +118,10 @@ TEST(InSituFlowRate, BlockingScanOfShortBlocksGivesTheAr1Error) {
   const auto r = read_in_situ_flow_rate(write_file("drumseg_in_situ_ar1.h5", totals, 0.1), FlowEstimator::eulerian_lab);
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->blocks, n);
-  EXPECT_NEAR(r->estimate.std_error / exact, 1.0, 0.2);
-  EXPECT_FALSE(r->estimate.window_too_short);
+  EXPECT_NEAR(r->estimate.q_bar.std_error / exact, 1.0, 0.2);
+  EXPECT_FALSE(r->estimate.q_bar.window_too_short);
   EXPECT_GT(r->estimate.block_length, 10) << "longer than the correlation time 1/(1-a) = 10 blocks";
-  EXPECT_NEAR(r->estimate.block_time, 0.1 * static_cast<double>(r->estimate.block_length), 1e-9);
+  EXPECT_NEAR(r->estimate.q_bar.block_time, 0.1 * static_cast<double>(r->estimate.block_length), 1e-9);
   // The stored blocks taken as independent: sqrt((1+a)/(1-a)) = 4.4 times too small.
   EXPECT_LT(block_standard_error(totals, static_cast<int>(n)), exact / 3);
 }
@@ -132,13 +132,13 @@ TEST(InSituFlowRate, OnlyTheBlocksAfterTheStartTime) {
   ASSERT_TRUE(r.has_value());
   EXPECT_EQ(r->blocks, 7);  // blocks starting at 5, 6, ..., 11 s
   EXPECT_NEAR(r->estimate.mean[0], 6.0, 1e-12);
-  EXPECT_NEAR(r->estimate.q_bar, 6.0 + 0.5 - 1.0, 1e-12);
+  EXPECT_NEAR(r->estimate.q_bar.value, 6.0 + 0.5 - 1.0, 1e-12);
   EXPECT_NEAR(r->estimate.q_plus, 6.5, 1e-12);
   EXPECT_NEAR(r->estimate.q_minus, -1.0, 1e-12);
   EXPECT_NEAR(r->first_time, 5.0, 1e-12);
   EXPECT_NEAR(r->last_time, 12.0, 1e-12);
   EXPECT_EQ(r->estimate.samples, 700);
-  EXPECT_NEAR(r->estimate.std_error, sd_over_sqrt_n(3, 9), 1e-9);
+  EXPECT_NEAR(r->estimate.q_bar.std_error, sd_over_sqrt_n(3, 9), 1e-9);
   // A start inside block 2 (4..5 s) keeps the blocks from 5 s on as well.
   EXPECT_EQ(read_in_situ_flow_rate(path, FlowEstimator::eulerian_lab, 4.5)->blocks, 7);
   // No whole block after the start: nothing.
@@ -151,8 +151,8 @@ TEST(InSituFlowRate, EachEulerianEstimatorHasItsOwnGroup) {
   ASSERT_TRUE(d.has_value());
   EXPECT_EQ(d->blocks, 2);
   EXPECT_NEAR(d->estimate.mean[5], 7.0, 1e-12);
-  EXPECT_NEAR(d->estimate.q_bar, 7.0, 1e-12);
-  EXPECT_EQ(d->estimate.std_error, 0.0);
+  EXPECT_NEAR(d->estimate.q_bar.value, 7.0, 1e-12);
+  EXPECT_EQ(d->estimate.q_bar.std_error, 0.0);
   EXPECT_FALSE(io::has_legacy_in_situ_flow_rate(path));
   EXPECT_THROW(read_in_situ_flow_rate(path, FlowEstimator::transport), std::invalid_argument);
   H5::H5File f(path, H5F_ACC_RDONLY);

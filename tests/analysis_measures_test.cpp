@@ -97,10 +97,10 @@ TEST(FlowRate, TimeAverageAndSignSums) {
   EXPECT_DOUBLE_EQ(e.mean[2], -0.5);
   EXPECT_DOUBLE_EQ(e.q_plus, 3);
   EXPECT_DOUBLE_EQ(e.q_minus, -2.5);
-  EXPECT_DOUBLE_EQ(e.q_bar, 0.5);
+  EXPECT_DOUBLE_EQ(e.q_bar.value, 0.5);
   EXPECT_DOUBLE_EQ(e.column_grains, 15);
   // Block totals 1.5 and -0.5: se = |1.5 - (-0.5)| / 2 = 1.
-  EXPECT_DOUBLE_EQ(e.std_error, 1.0);
+  EXPECT_DOUBLE_EQ(e.q_bar.std_error, 1.0);
   EXPECT_EQ(e.samples, 2);
   ASSERT_EQ(e.box_grains.size(), 3u);
   EXPECT_DOUBLE_EQ(e.box_grains[0], 3);
@@ -142,11 +142,11 @@ TEST(FlowRate, StroboscopicEstimateRemovesAnAliasedBounce) {
   }
   const FlowRateEstimate s = strobe.result(5), a = frames.result(5);
   EXPECT_GT(s.samples, 70);
-  EXPECT_NEAR(s.q_bar, n * u / 0.005, 1e-9 * n * u / 0.005);
-  EXPECT_NEAR(s.std_error, 0.0, 1e-6);
+  EXPECT_NEAR(s.q_bar.value, n * u / 0.005, 1e-9 * n * u / 0.005);
+  EXPECT_NEAR(s.q_bar.std_error, 0.0, 1e-6);
   // The frame estimate is off by the alias 4 B omega N / L_z, and its error bar does not show it.
-  EXPECT_NEAR(a.q_bar, n * (u + 4 * B * w) / 0.005, 1e-6 * a.q_bar);
-  EXPECT_LT(a.std_error, 1e-6 * a.q_bar);
+  EXPECT_NEAR(a.q_bar.value, n * (u + 4 * B * w) / 0.005, 1e-6 * a.q_bar.value);
+  EXPECT_LT(a.q_bar.std_error, 1e-6 * a.q_bar.value);
 }
 
 // A bed whose flight doubles its period (as the drum's beds do at Gamma =
@@ -175,9 +175,9 @@ TEST(FlowRate, StroboscopicEstimateIgnoresAPeriodDoubledBounce) {
   }
   const FlowRateEstimate s = strobe.result(10);
   EXPECT_EQ(s.samples, periods - 2);
-  EXPECT_NEAR(s.q_bar, n * u / regions.height, 1e-9 * n * u / regions.height);
-  EXPECT_NEAR(s.std_error, 0.0, 1e-6);
-  EXPECT_FALSE(s.window_too_short);
+  EXPECT_NEAR(s.q_bar.value, n * u / regions.height, 1e-9 * n * u / regions.height);
+  EXPECT_NEAR(s.q_bar.std_error, 0.0, 1e-6);
+  EXPECT_FALSE(s.q_bar.window_too_short);
 }
 
 // Why Eq. 6 and the grain transport can differ (data/results/science/
@@ -213,8 +213,8 @@ TEST(FlowRate, BounceLoopsAcrossTheColumnEdgeGiveEq6FluxButNoTransport) {
   }
   const FlowRateEstimate s = strobe.result(5), e = frames.result(5);
   const double eq6 = n * b * w / (kPi * regions.height);  // 120 s^-1
-  EXPECT_NEAR(e.q_bar, eq6, 1e-3 * eq6);                  // 400 phases: quadrature error ~1e-5
-  EXPECT_NEAR(s.q_bar, 0.0, 1e-9 * eq6);
+  EXPECT_NEAR(e.q_bar.value, eq6, 1e-3 * eq6);                  // 400 phases: quadrature error ~1e-5
+  EXPECT_NEAR(s.q_bar.value, 0.0, 1e-9 * eq6);
   EXPECT_GT(s.samples, 8 * per_period - 100);  // pairs from the third period on
 }
 

@@ -116,7 +116,7 @@ TEST(RunMetadata, AnalyzeUsesTheMetadataItIsHanded) {
   EXPECT_EQ(r.nominal_Phi_source, "case.nominal_Phi");
   ASSERT_TRUE(r.in_situ_lab.has_value());
   EXPECT_EQ(r.in_situ_lab->blocks, 5) << "the blocks from the window's start (t = 0.5 s) on";
-  EXPECT_DOUBLE_EQ(r.flow(FlowEstimator::eulerian_lab).q_bar, 40.0);
+  EXPECT_DOUBLE_EQ(r.flow(FlowEstimator::eulerian_lab).q_bar.value, 40.0);
   EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_lab), "in-situ");
   EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_drum), "frames");
   std::filesystem::remove(path);
@@ -132,7 +132,7 @@ TEST(InSituFlowRate, AfterATimeOnlyTheWholeBlocksThatStartAfterIt) {
   record.blocks = {{1.0, 0.0}, {3.0, -1.0}, {5.0, 0.0}};
   const auto all = in_situ_flow_rate(record);
   ASSERT_TRUE(all.has_value());
-  EXPECT_DOUBLE_EQ(all->estimate.q_bar, 3.0) << "the stored mean";
+  EXPECT_DOUBLE_EQ(all->estimate.q_bar.value, 3.0) << "the stored mean";
   EXPECT_EQ(all->blocks, 3);
   const auto late = in_situ_flow_rate(record, 2.5);
   ASSERT_TRUE(late.has_value());

@@ -53,8 +53,8 @@ TEST(WindowAccumulators, MeansOfCentresIndicesAndFillingOverTheWindow) {
   EXPECT_NEAR(r.filling.phi, theory::filling_angle_from_height(0.06, drum.radius), 1e-12);
   EXPECT_NEAR(r.filling.Phi, theory::filling_fraction(r.filling.phi), 1e-12);
   // Zero flow in every box: the Eulerian frames' Q̄ is zero.
-  EXPECT_EQ(r.frames_lab.q_bar, 0.0);
-  EXPECT_EQ(r.frames_drum.q_bar, 0.0);
+  EXPECT_EQ(r.frames_lab.q_bar.value, 0.0);
+  EXPECT_EQ(r.frames_drum.q_bar.value, 0.0);
 }
 
 }  // namespace

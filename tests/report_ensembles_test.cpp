@@ -19,8 +19,8 @@ RunSummary run(double nominal_Phi, const std::string& structure, const std::stri
   r.classification.roll.direction = roll == "none" ? (q < 0 ? "ccw" : "cw") : roll;
   r.classification.roll.claimed = roll != "none";
   drumseg::analysis::FlowEntry used;
-  used.estimate.q_bar = q;
-  used.estimate.std_error = 2;
+  used.estimate.q_bar.value = q;
+  used.estimate.q_bar.std_error = 2;
   r.flow = {used};
   r.flow_used = drumseg::analysis::FlowEstimator::transport;
   r.parameters = {{"fill.method", fill}, {"run.seed", std::to_string(static_cast<int>(q))}};

@@ -34,15 +34,15 @@ FlowEntry estimate(FlowEstimator estimator, double qbar, double se, const char* 
                    SignificanceClaim claim) {
   FlowEntry e;
   e.estimator = estimator;
-  e.estimate.q_bar = qbar;
-  e.estimate.std_error = se;
+  e.estimate.q_bar.value = qbar;
+  e.estimate.q_bar.std_error = se;
   e.estimate.q_plus = qbar + 1.5;
   e.estimate.q_minus = -1.5;
   e.estimate.samples = 40;
   e.estimate.block_length = 4;
-  e.estimate.block_time = 2.0;
-  e.estimate.effective_samples = 12.0;
-  e.estimate.window_too_short = claim == SignificanceClaim::window_too_short;
+  e.estimate.q_bar.block_time = 2.0;
+  e.estimate.q_bar.effective_samples = 12.0;
+  e.estimate.q_bar.window_too_short = claim == SignificanceClaim::window_too_short;
   e.estimate.column_grains = 300;
   e.estimate.mean = {qbar - 1, 1};
   e.source = source;
@@ -132,7 +132,7 @@ TEST(ReportRunSummary, WrittenAndReadBackWritesTheSameJson) {
   // And the typed values themselves, where the JSON has a special form.
   EXPECT_EQ(b.format, FileFormat::lammps_dump);
   EXPECT_TRUE(std::isnan(b.filling.height));
-  EXPECT_TRUE(std::isinf(b.flow[1].estimate.std_error));
+  EXPECT_TRUE(std::isinf(b.flow[1].estimate.q_bar.std_error));
   EXPECT_EQ(written(a)["flow"]["eulerian-lab"]["std_error"], "inf");
   EXPECT_FALSE(b.flow[0].minus_transport);
   EXPECT_EQ(b.flow_used, FlowEstimator::eulerian_drum);
@@ -181,7 +181,7 @@ TEST(ReportRunSummary, TheSummarySetsTheBestOtherDriveModelBesideEq4) {
   ccw.drive_models->measured_load_whole_period = kNaN;
   RunSummary cw = ccw;
   cw.name = "cw_run";
-  cw.flow[0].estimate.q_bar = +4.2;
+  cw.flow[0].estimate.q_bar.value = +4.2;
   cw.measured_direction = Direction::cw;
   cw.drive_models->slip_weighted = -0.2;
   const std::vector<RunSummary> runs{ccw, cw};
@@ -419,7 +419,7 @@ TEST(ReportRunSummary, AnOlderFileWithoutTheNewerFieldsIsRead) {
   EXPECT_EQ(b.flow[2].claim, SignificanceClaim::significant);  // 6 / 1: no window flag in old files
   ASSERT_TRUE(b.flow[1].minus_transport);
   EXPECT_DOUBLE_EQ(b.flow[1].minus_transport->std_error, 0.6);
-  EXPECT_TRUE(std::isnan(b.used_flow().estimate.block_time));
+  EXPECT_TRUE(std::isnan(b.used_flow().estimate.q_bar.block_time));
   EXPECT_FALSE(b.time.source);
   EXPECT_FALSE(b.wall_friction || b.grain_drive);
   // An older report.json's "wall_drive" is today's wall_friction; its drive

@@ -20,11 +20,11 @@ RunSummary run_at(double nominal_Phi, const std::string& label, Direction measur
   r.filling.Phi = nominal_Phi + 0.01;
   r.classification.label = label;
   drumseg::analysis::FlowEntry used;
-  used.estimate.q_bar = measured == Direction::ccw ? -20 : measured == Direction::cw ? 20 : 1;
-  used.estimate.std_error = 4;
+  used.estimate.q_bar.value = measured == Direction::ccw ? -20 : measured == Direction::cw ? 20 : 1;
+  used.estimate.q_bar.std_error = 4;
   r.flow = {used};
   r.flow_used = drumseg::analysis::FlowEstimator::transport;
-  r.classification.significance = std::abs(used.estimate.q_bar) / used.estimate.std_error;
+  r.classification.significance = std::abs(used.estimate.q_bar.value) / used.estimate.q_bar.std_error;
   r.measured_direction = measured;
   r.theory.direction = theory;
   r.theory.eq4_over_mg = theory == Direction::ccw ? 0.1 : -0.1;
