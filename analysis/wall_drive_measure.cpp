@@ -155,12 +155,12 @@ WallDriveMeasure measure_wall_drive(const WallDriveSeries& series, double phi, d
   m.contacts = all.contacts;
   m.phase_bins_sampled = all.sampled;
   m.mean_contacts = all.mean_contacts;
-  m.friction = all.mean_friction;
-  m.gravity = all.mean_gravity;
-  m.total = m.friction + m.gravity;
+  m.friction.value = all.mean_friction;
+  m.gravity.value = all.mean_gravity;
+  m.total.value = m.friction.value + m.gravity.value;
   m.phase_friction = all.friction;
   m.phase_gravity = all.gravity;
-  if (all.sampled > 0 && std::isfinite(m.friction)) {
+  if (all.sampled > 0 && std::isfinite(m.friction.value)) {
     double fr = 0, fd = 0, gr = 0, gd = 0;
     for (int p = 0; p < np; ++p) {
       if (std::isnan(all.friction[p])) continue;
@@ -184,18 +184,18 @@ WallDriveMeasure measure_wall_drive(const WallDriveSeries& series, double phi, d
     g.push_back(one.mean_gravity);
     t.push_back(one.mean_friction + one.mean_gravity);
   }
-  m.friction_error = scan(f, series.block_time).std_error;
-  m.gravity_error = scan(g, series.block_time).std_error;
+  m.friction.std_error = scan(f, series.block_time).std_error;
+  m.gravity.std_error = scan(g, series.block_time).std_error;
   const BlockingError total = scan(t, series.block_time);
-  m.total_error = total.std_error;
-  m.window_too_short = total.window_too_short;
-  m.total_block_time = total.block_time;
-  m.total_effective_blocks = total.effective_samples;
+  m.total.std_error = total.std_error;
+  m.total.window_too_short = total.window_too_short;
+  m.total.block_time = total.block_time;
+  m.total.effective_samples = total.effective_samples;
   return m;
 }
 
 DriveVerdict wall_drive_verdict(const WallDriveMeasure& m, double significance) {
-  const SignificanceClaim claim = significance_claim(m.total, m.total_error, m.window_too_short, significance);
+  const SignificanceClaim claim = significance_claim(m.total.value, m.total.std_error, m.total.window_too_short, significance);
   if (claim == SignificanceClaim::window_too_short) return DriveVerdict::window_too_short;
   const theory::Direction eq4 = eq4_drive_direction(m);
   if (claim != SignificanceClaim::significant || eq4 == theory::Direction::none) return DriveVerdict::undecided;
@@ -203,7 +203,7 @@ DriveVerdict wall_drive_verdict(const WallDriveMeasure& m, double significance) 
 }
 
 theory::Direction measured_drive_direction(const WallDriveMeasure& m) {
-  return std::isfinite(m.total) ? theory::direction_of(m.total) : theory::Direction::none;
+  return std::isfinite(m.total.value) ? theory::direction_of(m.total.value) : theory::Direction::none;
 }
 
 theory::Direction eq4_drive_direction(const WallDriveMeasure& m) {

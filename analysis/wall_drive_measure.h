@@ -44,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "estimate.h"
 #include "io/frame.h"
 #include "io/in_situ_records.h"
 #include "significance.h"
@@ -83,18 +84,11 @@ struct WallDriveMeasure {
   double contacts = 0.0, steps = 0.0;
   int phase_bins = 0, phase_bins_sampled = 0;
   double mean_contacts = std::numeric_limits<double>::quiet_NaN();  // touching grains per step
-  // Eq. 4's normalisation (phi x per-contact mean); see above.
-  double friction = std::numeric_limits<double>::quiet_NaN();
-  double gravity = std::numeric_limits<double>::quiet_NaN();
-  double total = std::numeric_limits<double>::quiet_NaN();
-  double friction_error = std::numeric_limits<double>::infinity();
-  double gravity_error = std::numeric_limits<double>::infinity();
-  double total_error = std::numeric_limits<double>::infinity();
-  // The total's blocking scan: no plateau with enough blocks (no claim),
-  // the block length at the plateau [s], independent blocks.
-  bool window_too_short = false;
-  double total_block_time = std::numeric_limits<double>::quiet_NaN();
-  double total_effective_blocks = 0.0;
+  // Eq. 4's normalisation (phi x per-contact mean); see above. The total's
+  // error is from a blocking scan of the blocks (its window_too_short: no
+  // plateau with enough blocks, no claim; effective_samples: independent
+  // blocks).
+  Estimate friction, gravity, total;
   double friction_rise = std::numeric_limits<double>::quiet_NaN();
   double friction_descent = std::numeric_limits<double>::quiet_NaN();
   double gravity_rise = std::numeric_limits<double>::quiet_NaN();

@@ -238,7 +238,7 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs, doub
     doc.h3(r.name + " — wall drive per grain (" + r.grain_drive->source + ", " + std::to_string(r.grain_drive->blocks) +
            " blocks, " + num(r.grain_drive->mean_contacts, 1) + " right-half wall contacts per step)");
     const double eq4_total = r.grain_drive->eq4.total();
-    doc.para("Measured total = " + pm(r.grain_drive->total, r.grain_drive->total_error) + " (" +
+    doc.para("Measured total = " + pm(r.grain_drive->total.value, r.grain_drive->total.std_error) + " (" +
              direction_words(analysis::measured_drive_direction(*r.grain_drive)) + "); Eq. 4 at φ = " +
              num(r.filling.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
              direction_words(analysis::eq4_drive_direction(*r.grain_drive)) + "): " +
@@ -250,12 +250,12 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs, doub
     doc.table({"term (× φ, per wall grain, / mg)", "measured", "Eq. 4 at φ"},
               {{"friction, drum rising", signed_num(r.grain_drive->friction_rise), signed_num(r.grain_drive->eq4.lift)},
                {"friction, drum descending", signed_num(r.grain_drive->friction_descent), signed_num(r.grain_drive->eq4.push)},
-               {"friction, whole period", pm(r.grain_drive->friction, r.grain_drive->friction_error),
+               {"friction, whole period", pm(r.grain_drive->friction.value, r.grain_drive->friction.std_error),
                 signed_num(r.grain_drive->eq4.lift + r.grain_drive->eq4.push)},
                {"weight −sin θ, drum rising", signed_num(r.grain_drive->gravity_rise), "—"},
                {"weight −sin θ, drum descending", signed_num(r.grain_drive->gravity_descent), signed_num(r.grain_drive->eq4.gravity)},
-               {"weight, whole period", pm(r.grain_drive->gravity, r.grain_drive->gravity_error), signed_num(r.grain_drive->eq4.gravity)},
-               {"total", pm(r.grain_drive->total, r.grain_drive->total_error), signed_num(eq4_total)}});
+               {"weight, whole period", pm(r.grain_drive->gravity.value, r.grain_drive->gravity.std_error), signed_num(r.grain_drive->eq4.gravity)},
+               {"total", pm(r.grain_drive->total.value, r.grain_drive->total.std_error), signed_num(eq4_total)}});
     if (!r.wall_friction.has_value()) continue;
     // The θ profile of the wall-force map; its summed column is the older measure.
     std::vector<Row> rows;

@@ -516,15 +516,15 @@ void to_json(nlohmann::ordered_json& j, const WallDriveMeasure& m) {
        {"mean_contacts", json_number(m.mean_contacts)},
        {"phase_bins", m.phase_bins},
        {"phase_bins_sampled", m.phase_bins_sampled},
-       {"friction_over_mg", json_number(m.friction)},
-       {"friction_std_error", json_se(m.friction_error)},
-       {"gravity_over_mg", json_number(m.gravity)},
-       {"gravity_std_error", json_se(m.gravity_error)},
-       {"total_over_mg", json_number(m.total)},
-       {"total_std_error", json_se(m.total_error)},
-       {"total_block_time_s", json_number(m.total_block_time)},
-       {"total_effective_blocks", json_number(m.total_effective_blocks)},
-       {"window_too_short", m.window_too_short},
+       {"friction_over_mg", json_number(m.friction.value)},
+       {"friction_std_error", json_se(m.friction.std_error)},
+       {"gravity_over_mg", json_number(m.gravity.value)},
+       {"gravity_std_error", json_se(m.gravity.std_error)},
+       {"total_over_mg", json_number(m.total.value)},
+       {"total_std_error", json_se(m.total.std_error)},
+       {"total_block_time_s", json_number(m.total.block_time)},
+       {"total_effective_blocks", json_number(m.total.effective_samples)},
+       {"window_too_short", m.total.window_too_short},
        {"friction_rise_over_mg", json_number(m.friction_rise)},
        {"friction_descent_over_mg", json_number(m.friction_descent)},
        {"gravity_rise_over_mg", json_number(m.gravity_rise)},
@@ -539,12 +539,12 @@ void from_json(const nlohmann::json& j, WallDriveMeasure& m) {
   m.source = text(j, "source");
   m.blocks = integer(j, "blocks");
   m.mean_contacts = number(j, "mean_contacts");
-  m.friction = number(j, "friction_over_mg");
-  m.friction_error = number(j, "friction_std_error");
-  m.gravity = number(j, "gravity_over_mg");
-  m.gravity_error = number(j, "gravity_std_error");
-  m.total = number(j, "total_over_mg");
-  m.total_error = number(j, "total_std_error");
+  m.friction.value = number(j, "friction_over_mg");
+  m.friction.std_error = number(j, "friction_std_error");
+  m.gravity.value = number(j, "gravity_over_mg");
+  m.gravity.std_error = number(j, "gravity_std_error");
+  m.total.value = number(j, "total_over_mg");
+  m.total.std_error = number(j, "total_std_error");
   m.friction_rise = number(j, "friction_rise_over_mg");
   m.friction_descent = number(j, "friction_descent_over_mg");
   m.gravity_rise = number(j, "gravity_rise_over_mg");
@@ -559,9 +559,9 @@ void from_json(const nlohmann::json& j, WallDriveMeasure& m) {
   m.steps = number_or(j, "sampled_steps", kNaN);
   m.phase_bins = static_cast<int>(integer_or(j, "phase_bins", 0));
   m.phase_bins_sampled = static_cast<int>(integer_or(j, "phase_bins_sampled", 0));
-  m.total_block_time = number_or(j, "total_block_time_s", kNaN);
-  m.total_effective_blocks = number_or(j, "total_effective_blocks", kNaN);
-  m.window_too_short = boolean_or(j, "window_too_short", false);
+  m.total.block_time = number_or(j, "total_block_time_s", kNaN);
+  m.total.effective_samples = number_or(j, "total_effective_blocks", kNaN);
+  m.total.window_too_short = boolean_or(j, "window_too_short", false);
 }
 
 void to_json(nlohmann::ordered_json& j, const WallFrictionProfile& w) {

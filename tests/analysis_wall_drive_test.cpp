@@ -97,27 +97,27 @@ TEST(WallDriveMeasure, EquationFourBedGivesItsFrictionAndTwiceItsWeight) {
   EXPECT_NEAR(m.eq4.friction(), eq4_friction, 1e-15);
   EXPECT_EQ(m.eq4.push, 0.0);
   EXPECT_NEAR(m.eq4.gravity, -0.5 * (1 - std::cos(s.phi)), 1e-15);
-  EXPECT_NEAR(m.friction, eq4_friction, kMidpoint * eq4_friction);
-  EXPECT_NEAR(m.gravity, -(1 - std::cos(s.phi)), kMidpoint);
-  EXPECT_NEAR(m.gravity, 2 * m.eq4.gravity, kMidpoint);
-  EXPECT_NEAR(m.total, eq4_friction - (1 - std::cos(s.phi)), kMidpoint * (1 + eq4_friction));
+  EXPECT_NEAR(m.friction.value, eq4_friction, kMidpoint * eq4_friction);
+  EXPECT_NEAR(m.gravity.value, -(1 - std::cos(s.phi)), kMidpoint);
+  EXPECT_NEAR(m.gravity.value, 2 * m.eq4.gravity, kMidpoint);
+  EXPECT_NEAR(m.total.value, eq4_friction - (1 - std::cos(s.phi)), kMidpoint * (1 + eq4_friction));
   // All the friction during the rise, as Eq. 4's lift; the weight evenly,
   // its descent half Eq. 4's weight.
   EXPECT_NEAR(m.friction_rise, m.eq4.lift, kMidpoint * eq4_friction);
   EXPECT_NEAR(m.gravity_descent, m.eq4.gravity, kMidpoint);
-  EXPECT_NEAR(m.friction_rise, m.friction, 1e-14);
+  EXPECT_NEAR(m.friction_rise, m.friction.value, 1e-14);
   EXPECT_NEAR(m.friction_descent, 0.0, 1e-14);
-  EXPECT_NEAR(m.gravity_rise, 0.5 * m.gravity, 1e-14);
-  EXPECT_NEAR(m.gravity_descent, 0.5 * m.gravity, 1e-14);
+  EXPECT_NEAR(m.gravity_rise, 0.5 * m.gravity.value, 1e-14);
+  EXPECT_NEAR(m.gravity_descent, 0.5 * m.gravity.value, 1e-14);
   // The phase profile: 2 friction in the rising bins (0, 1, 6, 7), 0 else; the weight flat.
   ASSERT_EQ(m.phase_friction.size(), 8u);
   for (int p = 0; p < 8; ++p) {
     const bool rise = p < 2 || p >= 6;
-    EXPECT_NEAR(m.phase_friction[p], rise ? 2 * m.friction : 0.0, 1e-12) << p;
-    EXPECT_NEAR(m.phase_gravity[p], m.gravity, 1e-12) << p;
+    EXPECT_NEAR(m.phase_friction[p], rise ? 2 * m.friction.value : 0.0, 1e-12) << p;
+    EXPECT_NEAR(m.phase_gravity[p], m.gravity.value, 1e-12) << p;
   }
   // Identical blocks: no spread.
-  EXPECT_NEAR(m.total_error, 0.0, 1e-12);
+  EXPECT_NEAR(m.total.std_error, 0.0, 1e-12);
 }
 
 TEST(WallDriveMeasure, GrainsLeavingTheWallGiveTheSameFromRecordAndInSitu) {
@@ -137,12 +137,12 @@ TEST(WallDriveMeasure, GrainsLeavingTheWallGiveTheSameFromRecordAndInSitu) {
   const double exact_sum = std::pow(std::sin(s.phi / 2), 2) / std::sin(s.phi / (2 * s.grains));  // sum sin theta_j
   double cos_sum = 0;
   for (int j = 0; j < s.grains; ++j) cos_sum += std::cos(theta_of(s, j));
-  EXPECT_NEAR(a.friction, s.phi * s.mu * s.gamma * cos_sum / s.grains, 1e-12);
-  EXPECT_NEAR(a.friction, s.mu * s.gamma * std::sin(s.phi), 1e-4);
-  EXPECT_NEAR(a.gravity, -s.phi * exact_sum / s.grains, 1e-12);
-  EXPECT_NEAR(b.friction, a.friction, 1e-12);
-  EXPECT_NEAR(b.gravity, a.gravity, 1e-12);
-  EXPECT_NEAR(b.friction_rise, b.friction, 1e-12);
+  EXPECT_NEAR(a.friction.value, s.phi * s.mu * s.gamma * cos_sum / s.grains, 1e-12);
+  EXPECT_NEAR(a.friction.value, s.mu * s.gamma * std::sin(s.phi), 1e-4);
+  EXPECT_NEAR(a.gravity.value, -s.phi * exact_sum / s.grains, 1e-12);
+  EXPECT_NEAR(b.friction.value, a.friction.value, 1e-12);
+  EXPECT_NEAR(b.gravity.value, a.gravity.value, 1e-12);
+  EXPECT_NEAR(b.friction_rise, b.friction.value, 1e-12);
 }
 
 TEST(WallDriveMeasure, BlockErrorsAndTheWindow) {
@@ -159,31 +159,31 @@ TEST(WallDriveMeasure, BlockErrorsAndTheWindow) {
     one.scale = [](int) { return 1.0; };
     return measure_wall_drive(from_record(one, 8, block), s.phi, s.mu, s.gamma);
   }();
-  const double f1 = unit.friction;
-  EXPECT_NEAR(m.friction, 2.5 * f1, 1e-12);
+  const double f1 = unit.friction.value;
+  EXPECT_NEAR(m.friction.value, 2.5 * f1, 1e-12);
   // sd of {1, 2, 3, 4} f1 over sqrt(4).
   const double se = std::sqrt(5.0 / 3.0) / 2.0 * f1;
-  EXPECT_NEAR(m.friction_error, se, 1e-12);
-  EXPECT_NEAR(m.total_error, se, 1e-12) << "the weight is the same in every block";
-  EXPECT_NEAR(m.gravity_error, 0.0, 1e-12);
+  EXPECT_NEAR(m.friction.std_error, se, 1e-12);
+  EXPECT_NEAR(m.total.std_error, se, 1e-12) << "the weight is the same in every block";
+  EXPECT_NEAR(m.gravity.std_error, 0.0, 1e-12);
   // Four blocks are fewer than the scan needs at a plateau: no claim.
-  EXPECT_TRUE(m.window_too_short);
+  EXPECT_TRUE(m.total.window_too_short);
   EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::window_too_short);
   // From t = 0.5 s (period 10): the last two blocks.
   const WallDriveMeasure late = measure_wall_drive(series, s.phi, s.mu, s.gamma, 0.5);
   EXPECT_EQ(late.blocks, 2);
-  EXPECT_NEAR(late.friction, 3.5 * f1, 1e-12);
+  EXPECT_NEAR(late.friction.value, 3.5 * f1, 1e-12);
   EXPECT_GE(late.t_first, 0.5);
   // A record cut at t = 0.5 s gives the same blocks.
   const WallDriveMeasure cut = measure_wall_drive(from_record(s, 8, block, 0.5), s.phi, s.mu, s.gamma);
   EXPECT_EQ(cut.blocks, 2);
-  EXPECT_NEAR(cut.friction, late.friction, 1e-12);
+  EXPECT_NEAR(cut.friction.value, late.friction.value, 1e-12);
   // One block: no error bar.
-  EXPECT_TRUE(std::isinf(measure_wall_drive(series, s.phi, s.mu, s.gamma, 0.75).total_error));
+  EXPECT_TRUE(std::isinf(measure_wall_drive(series, s.phi, s.mu, s.gamma, 0.75).total.std_error));
   // No block: NaN values, Eq. 4 still given.
   const WallDriveMeasure none = measure_wall_drive(series, s.phi, s.mu, s.gamma, 10.0);
   EXPECT_EQ(none.blocks, 0);
-  EXPECT_TRUE(std::isnan(none.total));
+  EXPECT_TRUE(std::isnan(none.total.value));
   EXPECT_NEAR(none.eq4.total(), theory::mean_tangential_drive_over_mg(s.phi, s.mu, s.gamma), 1e-15);
 }
 
@@ -191,20 +191,20 @@ TEST(WallDriveMeasure, Verdict) {
   WallDriveMeasure m;
   m.eq4 = theory::drive_terms_over_mg(0.8, 0.28, 2.4);  // > 0: ccw
   ASSERT_GT(m.eq4.total(), 0);
-  m.total = 0.3;
-  m.total_error = 0.05;
+  m.total.value = 0.3;
+  m.total.std_error = 0.05;
   EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::agree);
-  m.total = -0.3;
+  m.total.value = -0.3;
   EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::disagree);
-  m.total = -0.1;  // 2 se
+  m.total.value = -0.1;  // 2 se
   EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::undecided);
   EXPECT_EQ(wall_drive_verdict(m, 1.5), DriveVerdict::disagree);
-  m.total_error = std::numeric_limits<double>::infinity();
+  m.total.std_error = std::numeric_limits<double>::infinity();
   EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::undecided);
-  m.total_error = 0.01;
+  m.total.std_error = 0.01;
   m.eq4 = theory::drive_terms_over_mg(2.5, 0.28, 2.4);  // < 0: cw
   EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::agree);
-  m.window_too_short = true;  // the same numbers, no plateau in the error scan
+  m.total.window_too_short = true;  // the same numbers, no plateau in the error scan
   EXPECT_EQ(wall_drive_verdict(m), DriveVerdict::window_too_short);
 }
 
@@ -215,10 +215,10 @@ TEST(WallDriveMeasure, DirectionsOfTheMeasuredAndEquationFourTotals) {
   WallDriveMeasure m;
   EXPECT_EQ(measured_drive_direction(m), theory::Direction::none);  // NaN total
   EXPECT_EQ(eq4_drive_direction(m), theory::Direction::none);       // zero terms
-  m.total = 0.02;
-  m.total_error = 1.0;  // not significant: the sign still is the sign
+  m.total.value = 0.02;
+  m.total.std_error = 1.0;  // not significant: the sign still is the sign
   EXPECT_EQ(measured_drive_direction(m), theory::Direction::ccw);
-  m.total = -0.02;
+  m.total.value = -0.02;
   EXPECT_EQ(measured_drive_direction(m), theory::Direction::cw);
   m.eq4 = {0.5 * 0.28 * 2.4 * std::sin(0.8), 0.0, -0.5 * (1 - std::cos(0.8))};
   EXPECT_EQ(eq4_drive_direction(m), theory::Direction::ccw);
@@ -263,12 +263,12 @@ TEST(WallDriveMeasure, CorrelatedBlocksGetTheBlockingError) {
   const WallDriveMeasure m = measure_wall_drive(series, phi, 0.28, 2.4);
   const double sd = phi * 0.01 / std::sqrt(1 - a * a);
   const double exact = sd / std::sqrt(n) * std::sqrt((1 + a) / (1 - a));
-  EXPECT_NEAR(m.total_error / exact, 1.0, 0.2);
-  EXPECT_FALSE(m.window_too_short);
+  EXPECT_NEAR(m.total.std_error / exact, 1.0, 0.2);
+  EXPECT_FALSE(m.total.window_too_short);
   // n_eff ~ n (1-a)/(1+a) = 107.8 blocks; the 20 % on the error allows 1/1.2² .. 1/0.8².
   const double n_eff = n * (1 - a) / (1 + a);
-  EXPECT_GT(m.total_effective_blocks, n_eff / 1.44);
-  EXPECT_LT(m.total_effective_blocks, n_eff / 0.64);
+  EXPECT_GT(m.total.effective_samples, n_eff / 1.44);
+  EXPECT_LT(m.total.effective_samples, n_eff / 0.64);
 }
 
 TEST(WallDriveMeasure, BadInput) {
