@@ -106,9 +106,9 @@ Bed export_bed(ExportRequest& r, const std::function<void(const std::string&)>& 
   if (r.state) {
     simulation.emplace(r.config, r.threads);
     simulation->restore(*r.state);
-  } else if (r.config.target_phi > 0.0) {
-    sim::TargetFill t = sim::fill_to_target(r.config, r.threads, r.config.target_phi, sim::kTargetFillTolerance,
-                                             measured_phi, sim::kTargetFillAttempts, note);
+  } else if (r.config.target_Phi > 0.0) {
+    sim::TargetFill t = sim::fill_to_target(r.config, r.threads, r.config.target_Phi, sim::kTargetFillTolerance,
+                                             measured_Phi, sim::kTargetFillAttempts, note);
     r.config.light.count = r.config.heavy.count = t.count_per_species;
     simulation.emplace(std::move(t.sim));
   } else {

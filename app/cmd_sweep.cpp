@@ -275,8 +275,8 @@ std::vector<SweepRun> sweep_runs(const SweepOptions& o) {
 
 // A run filled to a paper case's Phi is that case (the reports group by it);
 // any other target is no case of the paper.
-double nominal_phi_of(double target_phi) {
-  return analysis::paper_case_near(target_phi) ? target_phi : -1.0;
+double nominal_Phi_of(double target_Phi) {
+  return analysis::paper_case_near(target_Phi) ? target_Phi : -1.0;
 }
 
 // The base config with the run's varied keys, its target Phi and mu, and the
@@ -284,8 +284,8 @@ double nominal_phi_of(double target_phi) {
 sim::SimConfig config_of(const SweepOptions& o, const SweepRun& r) {
   sim::SimConfig c = with_varied(sim::to_key_values(o.base), r.varied, o.base.dt_auto);
   c.name = r.name;
-  c.target_phi = r.phi;
-  c.nominal_phi = nominal_phi_of(r.phi);
+  c.target_Phi = r.phi;
+  c.nominal_Phi = nominal_Phi_of(r.phi);
   if (varies(r.varied, "contact.friction")) {
     c.wall_friction = r.mu;
   } else {
@@ -318,7 +318,7 @@ void emit_jobs(const SweepOptions& o, const std::vector<SweepRun>& runs) {
       cmd << " --" << key << " " << shell_quote(o.vm[key].as<std::string>());
     }
     for (const auto& [key, value] : r.varied) cmd << " --" << key << " " << shell_quote(value);
-    cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --case.nominal_Phi " << c.nominal_phi;
+    cmd << " --case.name " << r.name << " --case.target_Phi " << r.phi << " --case.nominal_Phi " << c.nominal_Phi;
     if (!varies(r.varied, "contact.friction")) cmd << " --contact.friction " << r.mu;
     cmd << " --contact.wall_friction " << c.wall_friction << " --run.duration " << c.duration << " --output.average_from "
         << c.average_from << " --output.block_time " << c.block_time << " --output.wall_sample_interval 0"

@@ -14,7 +14,7 @@ std::string case_name(double phi, double mu) {
 sim::SimConfig paper_case_config(const analysis::PaperCase& c, double mu, const sim::SimConfig& base) {
   sim::SimConfig s = base;
   s.name = case_name(c.Phi, mu);
-  s.nominal_phi = c.Phi;
+  s.nominal_Phi = c.Phi;
   s.light.count = c.n_light;
   s.heavy.count = c.n_heavy;
   s.friction = mu;

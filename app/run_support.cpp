@@ -65,7 +65,7 @@ void Progress::note(const std::string& line) const {
   if (!quiet_) std::cerr << prefix_ << ": " << line << "\n";
 }
 
-double measured_phi(const sim::Simulation& s) {
+double measured_Phi(const sim::Simulation& s) {
   std::vector<double> x, z;
   for (const auto& p : s.positions()) {
     x.push_back(p.x());
@@ -103,7 +103,7 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
     end_time = static_cast<double>(total) * config.dt;
     progress.update(step, t, end_time, n, false, total);
   };
-  options.measure_phi = measured_phi;
+  options.measure_phi = measured_Phi;
   options.stop = &stop_requested();
   const sim::RunResult r = sim::run_case(config, options);
   progress.update(std::lround(r.time / config.dt), r.time, end_time, grains, true);

@@ -39,9 +39,9 @@ const std::atomic<bool>& stop_requested();
 void install_stop_handlers();
 
 // Phi of a settled bed from its grains (analysis::measured_filling).
-double measured_phi(const sim::Simulation& s);
+double measured_Phi(const sim::Simulation& s);
 
-// sim::run_case with progress, notes, the stop flag and measured_phi.
+// sim::run_case with progress, notes, the stop flag and measured_Phi.
 sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions options, const std::string& prefix,
                                  bool quiet);
 

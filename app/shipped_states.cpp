@@ -33,8 +33,8 @@ void add_states_in(const fs::path& dir, std::vector<ShippedState>& out) {
       s.run = c.name;
       const auto kv = sim::read_parameters(s.path);
       if (const auto it = kv.find(key::kMadeBy); it != kv.end()) s.made_by = it->second;
-      s.nominal_Phi = c.nominal_phi;
-      s.target_fill = c.target_phi > 0;
+      s.nominal_Phi = c.nominal_Phi;
+      s.target_fill = c.target_Phi > 0;
       s.seed = static_cast<long>(c.seed);
       s.run_duration = c.duration;
       s.grains = c.total_grains();

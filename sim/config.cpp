@@ -36,8 +36,8 @@ struct Field {
 
 std::vector<Field> fields(SimConfig& c) {
   return {
-      {"case.nominal_Phi", "the paper's filling fraction of this case (-1: none)", &c.nominal_phi, -1.0, 1.0, false},
-      {"case.target_Phi", "fill to this measured Phi, choosing N at 1:1 (-1: use light.count, heavy.count)", &c.target_phi, -1.0, 0.999, false},
+      {"case.nominal_Phi", "the paper's filling fraction of this case (-1: none)", &c.nominal_Phi, -1.0, 1.0, false},
+      {"case.target_Phi", "fill to this measured Phi, choosing N at 1:1 (-1: use light.count, heavy.count)", &c.target_Phi, -1.0, 0.999, false},
       {"drum.radius", "drum inner radius R [m]", &c.drum_radius, 0.0, 10.0, true},
       {"drum.thickness", "drum thickness T_c (plate gap) [m]", &c.drum_thickness, 0.0, 10.0, true},
       {"vibration.frequency", "vibration frequency f [Hz]", &c.frequency, 0.0, 1e4, true},
@@ -212,10 +212,10 @@ void validate(const SimConfig& config) {
     const bool lo_ok = f.lo_open ? v > f.lo : v >= f.lo;
     if (!(lo_ok && v <= f.hi)) out_of_range(f.key, v, range_text(f));
   }
-  if (c.nominal_phi < 0.0 && c.nominal_phi != -1.0)
-    out_of_range("case.nominal_Phi", c.nominal_phi, "-1 (none) or [0, 1]");
-  if (c.target_phi <= 0.0 && c.target_phi != -1.0)
-    out_of_range("case.target_Phi", c.target_phi, "-1 (use the counts) or (0, 0.999]");
+  if (c.nominal_Phi < 0.0 && c.nominal_Phi != -1.0)
+    out_of_range("case.nominal_Phi", c.nominal_Phi, "-1 (none) or [0, 1]");
+  if (c.target_Phi <= 0.0 && c.target_Phi != -1.0)
+    out_of_range("case.target_Phi", c.target_Phi, "-1 (use the counts) or (0, 0.999]");
   if (c.wall_friction < 0.0 && c.wall_friction != -1.0)
     out_of_range("contact.wall_friction", c.wall_friction, "-1 (same as contact.friction) or [0, 10]");
   if (c.plate_friction < 0.0 && c.plate_friction != -1.0)
@@ -248,7 +248,7 @@ void validate(const SimConfig& config) {
   // <(1 + s u)^3> = 1 + s^2 for u uniform in [-1, 1].
   auto mean_cube = [](const SpeciesConfig& s) { return std::pow(s.diameter, 3) * (1.0 + s.diameter_spread * s.diameter_spread); };
   const double v_grains = std::numbers::pi / 6.0 * (c.light.count * mean_cube(c.light) + c.heavy.count * mean_cube(c.heavy));
-  if (c.target_phi < 0.0 && v_grains > 0.64 * v_drum) {
+  if (c.target_Phi < 0.0 && v_grains > 0.64 * v_drum) {
     std::ostringstream s;
     s << "light.count + heavy.count = " << c.total_grains()
       << " grains cannot fit the drum (their volume " << v_grains / v_drum

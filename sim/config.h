@@ -35,8 +35,8 @@ enum class FillMethod { pour, lattice };
 struct SimConfig {
   // [case]
   std::string name = "drum";   // label in reports
-  double nominal_phi = -1.0;   // the paper's Phi for this case; < 0: none
-  double target_phi = -1.0;    // fill to this measured Phi (choosing N, 1:1); < 0: use the counts
+  double nominal_Phi = -1.0;   // the paper's Phi for this case; < 0: none
+  double target_Phi = -1.0;    // fill to this measured Phi (choosing N, 1:1); < 0: use the counts
   // [drum]
   double drum_radius = theory::kPaperDrumRadius;  // R [m]
   double drum_thickness = theory::kPaperDrumThickness;  // T_c [m]

@@ -311,7 +311,7 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
         std::ostringstream msg;
         msg << "target Phi = " << target << " lies in a jump of Phi(N): " << phi_lo << " at " << lo << " + " << lo
             << " grains, " << phi_hi << " at " << hi << " + " << hi << "; keeping the closer bed (Phi = "
-            << best->measured_phi << ")";
+            << best->measured_Phi << ")";
         progress(msg.str());
       }
       best->attempts = attempt;

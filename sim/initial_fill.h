@@ -67,7 +67,7 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
 struct TargetFill {
   Simulation sim;        // settled, not vibrating
   int count_per_species;
-  double measured_phi;
+  double measured_Phi;
   int attempts;
   FillReport fill;
   bool reached = true;   // false: the target lies in a jump of Phi(N); the closest bed is kept

@@ -147,9 +147,9 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     const auto t_fill = Clock::now();
     std::map<std::string, std::string> fill_attrs;
     FillReport fill{};
-    if (config.target_phi > 0.0) {
+    if (config.target_Phi > 0.0) {
       if (!o.measure_phi) throw std::invalid_argument("case.target_Phi needs a filling measure");
-      TargetFill t = fill_to_target(config, o.threads, config.target_phi, kTargetFillTolerance, o.measure_phi,
+      TargetFill t = fill_to_target(config, o.threads, config.target_Phi, kTargetFillTolerance, o.measure_phi,
                                     kTargetFillAttempts, fill_note);
       config.light.count = config.heavy.count = t.count_per_species;
       fill = t.fill;

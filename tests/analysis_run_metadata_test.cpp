@@ -32,8 +32,8 @@ std::string write_run(const std::string& name) {
   sim::SimConfig c;
   c.light.count = c.heavy.count = 1;
   c.wall_friction = 0.37;
-  c.nominal_phi = 0.48;
-  c.target_phi = 0.5;
+  c.nominal_Phi = 0.48;
+  c.target_Phi = 0.5;
   c.block_time = 0.35;
   sim::Simulation s(c);
   s.add_grains(sim::kLight, {sim::Vec3(0.0, 0.01, 0.01)});

@@ -247,7 +247,7 @@ inline void write_case(Trajectory& t, const std::string& path, const std::string
   for (const int v : t.species()) heavy += v;
   sim::SimConfig c = config_of(s, heavy, s.grains - heavy);
   c.name = name;
-  c.nominal_phi = nominal;
+  c.nominal_Phi = nominal;
   sim::TrajectoryWriter w(path, c, t.species(), t.radius(), t.mass(), true,
                          {{"fill.measured_Phi", "0.5"}, {"run.wall_seconds", "12.5"}});
   std::vector<sim::Vec3> x(s.grains), v(s.grains), om(s.grains, sim::Vec3::Zero());

@@ -48,9 +48,9 @@ TEST(CaseFiles, EachIsAPaperCaseWithItsPhiAndCounts) {
     const std::string stem = entry.path().stem().string();
     SCOPED_TRACE(stem);
     const sim::SimConfig c = read_case_file(entry.path());
-    const analysis::PaperCase* pc = analysis::paper_case_near(c.nominal_phi);
-    ASSERT_NE(pc, nullptr) << "nominal_Phi " << c.nominal_phi << " is no paper case";
-    EXPECT_EQ(c.nominal_phi, pc->Phi);
+    const analysis::PaperCase* pc = analysis::paper_case_near(c.nominal_Phi);
+    ASSERT_NE(pc, nullptr) << "nominal_Phi " << c.nominal_Phi << " is no paper case";
+    EXPECT_EQ(c.nominal_Phi, pc->Phi);
     EXPECT_EQ(c.heavy.count, pc->n_heavy);
     EXPECT_EQ(c.light.count, pc->n_light);
     EXPECT_TRUE(c.friction == theory::kPaperFrictions[0] || c.friction == theory::kPaperFrictions[1]) << c.friction;

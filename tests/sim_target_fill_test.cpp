@@ -11,7 +11,7 @@
 namespace drumseg::sim {
 namespace {
 
-double measured_phi(const Simulation& s) {
+double measured_Phi(const Simulation& s) {
   std::vector<double> x, z;
   for (const auto& p : s.positions()) {
     x.push_back(p.x());
@@ -22,9 +22,9 @@ double measured_phi(const Simulation& s) {
 
 TEST(TargetFill, SettledBedIsWithinTolerance) {
   SimConfig c;
-  const TargetFill t = fill_to_target(c, 1, 0.35, 0.02, measured_phi);
-  EXPECT_NEAR(t.measured_phi, 0.35, 0.02);
-  EXPECT_NEAR(measured_phi(t.sim), t.measured_phi, 1e-12);
+  const TargetFill t = fill_to_target(c, 1, 0.35, 0.02, measured_Phi);
+  EXPECT_NEAR(t.measured_Phi, 0.35, 0.02);
+  EXPECT_NEAR(measured_Phi(t.sim), t.measured_Phi, 1e-12);
   EXPECT_EQ(t.sim.size(), 2 * t.count_per_species);
   int heavy = 0;
   for (int s : t.sim.species()) heavy += s == kHeavy;
@@ -35,10 +35,10 @@ TEST(TargetFill, SettledBedIsWithinTolerance) {
 
 TEST(TargetFill, RejectsATargetOutsideTheDrum) {
   SimConfig c;
-  EXPECT_THROW(fill_to_target(c, 1, 1.2, 0.02, measured_phi), std::invalid_argument);
+  EXPECT_THROW(fill_to_target(c, 1, 1.2, 0.02, measured_Phi), std::invalid_argument);
   c.drum_radius = 0.02;      // the unreachable tolerance fails whatever the bed: a small, quick one
   c.settle_max_time = 0.05;
-  EXPECT_THROW(fill_to_target(c, 1, 0.35, 1e-9, measured_phi, 1), std::runtime_error);
+  EXPECT_THROW(fill_to_target(c, 1, 0.35, 1e-9, measured_Phi, 1), std::runtime_error);
 }
 
 // A measure that jumps from 0.30 to 0.50 between 20 and 21 pairs (the real
@@ -53,7 +53,7 @@ TEST(TargetFill, TargetInAJumpKeepsTheCloserBed) {
   const TargetFill t = fill_to_target(c, 1, 0.42, 0.02, jump, 30);
   EXPECT_FALSE(t.reached);
   EXPECT_GE(t.count_per_species, 21);
-  EXPECT_DOUBLE_EQ(t.measured_phi, 0.50);
+  EXPECT_DOUBLE_EQ(t.measured_Phi, 0.50);
   EXPECT_EQ(t.sim.size(), 2u * static_cast<size_t>(t.count_per_species));
   EXPECT_LE(t.attempts, 30);
 }
