@@ -8,9 +8,13 @@ function(drumseg_add_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main drumseg_options)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # Test suites named *Slow carry the label "slow" as well.
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*"
+  # Test suites named *Slow carry the label "slow" as well; those named
+  # *Serial run alone (they measure something the other tests share, such as
+  # the free disk space).
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 TEST_FILTER "-*Slow.*:*Serial.*"
                        PROPERTIES LABELS "${T_LABELS}")
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 TEST_FILTER "*Serial.*"
+                       PROPERTIES LABELS "${T_LABELS}" RUN_SERIAL TRUE)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 TEST_FILTER "*Slow.*"
                        PROPERTIES LABELS "slow;${T_LABELS}")
 endfunction()

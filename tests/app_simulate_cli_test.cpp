@@ -206,7 +206,9 @@ TEST(SimulateCli, ResumeGoesThroughChunksAKilledWriteLeftUnsealed) {
 // disk already short of the reserve runs nothing. The reserve is set here
 // to leave the run 3 MB of the disk's free space (it writes about 7 MB;
 // other writers to the disk only make it stop sooner).
-TEST(SimulateCli, AFullDiskStopsTheRunAtACheckpoint) {
+// Serial: the free space it reserves against is the disk's, which tests
+// running beside it would fill and free.
+TEST(SimulateCliSerial, AFullDiskStopsTheRunAtACheckpoint) {
   TempDir dir;
   const auto out = (dir / "run.h5").string();
   const std::string exe = std::string("'") + DRUMSEG_EXE + "' ";
