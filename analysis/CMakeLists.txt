@@ -22,6 +22,7 @@ add_library(drumseg_analysis
   wall_load_drive.cpp
   wall_slip.cpp
   classify.cpp
+  pattern.cpp
   ensemble.cpp
   window_accumulators.cpp
   analyze.cpp

@@ -45,34 +45,34 @@ Classification classify(const SegregationIndices& ix, const FlowEvidence& flow, 
       << "I_v = " << ix.vertical << ", I_r = " << ix.radial << ", I_e = " << ix.eyes << " -> ";
   if (c.convection && q < 0) {
     if (ix.eyes >= t.eyes) {
-      c.label = "ccw-two-eye";
+      c.label = Pattern::ccw_two_eye;
       why << "I_e >= " << t.eyes << " (heavy eyes)";
     } else if (ix.radial >= t.radial) {
-      c.label = "ccw-two-eye";
+      c.label = Pattern::ccw_two_eye;
       why << "I_r >= " << t.radial << " (heavy core)";
     } else {
-      c.label = "mixed";
+      c.label = Pattern::mixed;
       why << "no heavy eyes or core (I_e < " << t.eyes << ", I_r < " << t.radial << ")";
     }
   } else if (c.convection) {
     if (ix.eyes >= t.eyes) {
-      c.label = "cw-two-eye";
+      c.label = Pattern::cw_two_eye;
       why << "I_e >= " << t.eyes << " (heavy eyes)";
     } else {
-      c.label = "mixed";
+      c.label = Pattern::mixed;
       why << "no heavy eyes (I_e < " << t.eyes << ")";
     }
   } else if (ix.vertical >= t.vertical) {
-    c.label = "bne";
+    c.label = Pattern::bne;
     why << "I_v >= " << t.vertical << " (light on top)";
   } else if (ix.vertical <= -t.vertical) {
-    c.label = "rbne";
+    c.label = Pattern::rbne;
     why << "I_v <= -" << t.vertical << " (heavy on top)";
   } else if (ix.radial >= t.radial) {
-    c.label = "dumpling";
+    c.label = Pattern::dumpling;
     why << "I_r >= " << t.radial << " (heavy core)";
   } else {
-    c.label = "mixed";
+    c.label = Pattern::mixed;
     why << "no layering or core (|I_v| < " << t.vertical << ", I_r < " << t.radial << ")";
   }
   c.reason = why.str();
@@ -87,19 +87,19 @@ StructureCall structure_of(const SegregationIndices& ix, const ClassifierThresho
   why.precision(3);
   StructureCall s;
   if (ix.vertical >= t.vertical) {
-    s.label = "bne";
+    s.label = Structure::bne;
     why << "I_v = " << ix.vertical << " >= " << t.vertical << " (light on top)";
   } else if (ix.vertical <= -t.vertical) {
-    s.label = "rbne";
+    s.label = Structure::rbne;
     why << "I_v = " << ix.vertical << " <= -" << t.vertical << " (heavy on top)";
   } else if (ix.eyes >= t.eyes) {
-    s.label = "two-eye";
+    s.label = Structure::two_eye;
     why << "I_e = " << ix.eyes << " >= " << t.eyes << " (heavy eyes)";
   } else if (ix.radial >= t.radial) {
-    s.label = "dumpling";
+    s.label = Structure::dumpling;
     why << "I_r = " << ix.radial << " >= " << t.radial << " (heavy core)";
   } else {
-    s.label = "mixed";
+    s.label = Structure::mixed;
     why << "no eyes, layering or core (I_e = " << ix.eyes << ", I_v = " << ix.vertical << ", I_r = " << ix.radial
         << ")";
   }
@@ -113,14 +113,5 @@ std::string Classification::roll_text() const {
          (claim == SignificanceClaim::significant ? std::string("below the convection floor") : to_string(claim));
 }
 
-std::string pattern_words(const std::string& label) {
-  if (label == "bne") return "Brazil-nut: heavy grains at the bottom, light on top";
-  if (label == "rbne") return "reverse Brazil-nut: heavy grains on top (as poured)";
-  if (label == "dumpling") return "dumpling: a core of heavy grains inside the light ones, no roll";
-  if (label == "ccw-two-eye") return "counterclockwise two-eye: heavy grains in two eyes, a counterclockwise roll";
-  if (label == "cw-two-eye") return "clockwise two-eye: heavy grains in two eyes, a clockwise roll";
-  if (label == "mixed") return "mixed: no clear segregation pattern";
-  return label;
-}
 
 }  // namespace drumseg::analysis

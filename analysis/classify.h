@@ -26,6 +26,7 @@
 #include <string>
 
 #include "estimate.h"
+#include "pattern.h"
 #include "segregation.h"
 #include "significance.h"
 #include "sim/trajectory_layout.h"
@@ -79,7 +80,7 @@ struct FlowEvidence {
 // shape alone (its shallow flanks hold more of the heavy bottom layer than
 // the deep axis column: I_e = 0.17 in a poured case A at I_v = 0.40).
 struct StructureCall {
-  std::string label;   // two-eye, bne, rbne, dumpling, mixed
+  Structure label = Structure::mixed;
   std::string reason;  // the deciding index, in words
 };
 StructureCall structure_of(const SegregationIndices& indices, const ClassifierThresholds& thresholds = {});
@@ -95,7 +96,7 @@ struct RollSense {
 };
 
 struct Classification {
-  std::string label;    // the paper's combined name (pattern)
+  Pattern label = Pattern::mixed;  // the paper's combined name
   std::string reason;   // the deciding numbers, in words
   StructureCall structure;
   RollSense roll;
@@ -108,11 +109,6 @@ struct Classification {
   // "none".
   std::string roll_text() const;
 };
-
-// A label in words for a reader who does not know the abbreviations, e.g.
-// "Brazil-nut: heavy grains at the bottom, light on top"; the label itself
-// when it is not one of the six.
-std::string pattern_words(const std::string& label);
 
 // Throws std::runtime_error when an index or Q̄ is not finite (NaN). The
 // label (the rule above) combines structure and roll; `structure` and

@@ -7,10 +7,10 @@ namespace drumseg::analysis {
 const std::vector<PaperCase>& paper_cases() {
   using theory::Direction;
   static const std::vector<PaperCase> cases = {
-      {'A', 0.48, 600, 600, "bne", Direction::none, 0.6242, 30.0},
-      {'B', 0.73, 850, 850, "ccw-two-eye", Direction::ccw, -4.4215, 105.0},
-      {'C', 0.87, 1100, 1100, "dumpling", Direction::none, 2.3449, 130.0},
-      {'D', 0.95, 1200, 1200, "cw-two-eye", Direction::cw, 16.6718, 130.0},
+      {'A', 0.48, 600, 600, Pattern::bne, Direction::none, 0.6242, 30.0},
+      {'B', 0.73, 850, 850, Pattern::ccw_two_eye, Direction::ccw, -4.4215, 105.0},
+      {'C', 0.87, 1100, 1100, Pattern::dumpling, Direction::none, 2.3449, 130.0},
+      {'D', 0.95, 1200, 1200, Pattern::cw_two_eye, Direction::cw, 16.6718, 130.0},
   };
   return cases;
 }
@@ -21,7 +21,7 @@ const PaperCase* paper_case_near(double nominal_Phi) {
   return nullptr;
 }
 
-PaperMatch paper_match(const PaperCase& c, const std::string& label, theory::Direction measured) {
+PaperMatch paper_match(const PaperCase& c, Pattern label, theory::Direction measured) {
   return {label == c.pattern, measured == c.convection};
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pattern.h"
 #include "theory/wall_drive.h"
 
 namespace drumseg::analysis {
@@ -17,7 +18,7 @@ struct PaperCase {
   char letter;
   double Phi;
   int n_heavy, n_light;
-  const char* pattern;            // classify.h's labels
+  Pattern pattern;
   theory::Direction convection;
   double qbar;                    // [1/s]
   double stable_from;             // [s]
@@ -48,6 +49,6 @@ struct PaperMatch {
   bool roll = false;
   bool both() const { return pattern && roll; }
 };
-PaperMatch paper_match(const PaperCase& c, const std::string& label, theory::Direction measured);
+PaperMatch paper_match(const PaperCase& c, Pattern label, theory::Direction measured);
 
 }  // namespace drumseg::analysis

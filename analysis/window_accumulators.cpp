@@ -103,9 +103,9 @@ class PeriodMean final : public WindowAccumulator {
   PeriodMeanFlowRate mean_;
 };
 
-class Structure final : public WindowAccumulator {
+class BedStructureOfWindow final : public WindowAccumulator {
  public:
-  Structure(const BedStructureOptions& o, const io::DrumDescription& drum, double t_to)
+  BedStructureOfWindow(const BedStructureOptions& o, const io::DrumDescription& drum, double t_to)
       : average_(o, drum.radius, drum.thickness, t_to) {}
   void add(const WindowFrame& f) override { average_.add(f.frame, f.grains); }
   void finish(const WindowEnd& end, AnalysisResult& r) override { r.structure = average_.result(end.blocks, end.cycle); }
@@ -128,7 +128,7 @@ std::vector<std::unique_ptr<WindowAccumulator>> window_accumulators(const io::Gr
   list.push_back(std::make_unique<Transport>(regions, drum.frequency, o.strobe));
   list.push_back(std::make_unique<FlowFieldOfWindow>(grains, drum, o.strobe, significance));
   list.push_back(std::make_unique<PeriodMean>(regions, drum.frequency));
-  list.push_back(std::make_unique<Structure>(o.structure, drum, t_to));
+  list.push_back(std::make_unique<BedStructureOfWindow>(o.structure, drum, t_to));
   return list;
 }
 

@@ -221,7 +221,7 @@ int run_analyze(const Args& args) {
 
   staged.commit();
 
-  std::cout << file << ": " << r.classification.label << " (" << r.classification.reason << ")\n"
+  std::cout << file << ": " << to_string(r.classification.label) << " (" << r.classification.reason << ")\n"
             << "wrote " << out_dir.string() << "/{summary.json, mass_centres.csv, indices.csv, flow_rates.csv, "
             << "flow_summary.csv, trajectories.csv" << (r.wall_map ? ", wall_map.csv, wall_drive.csv" : "")
             << (grain ? ", wall_drive_phase.csv" : "") << "}\n";

@@ -71,8 +71,8 @@ int run_classify(const Args& args) {
       } else {
         const FlowRateEstimate& e = r.used_flow();
         std::ostringstream line;
-        line << std::setprecision(4) << file << "  " << r.classification.label << "  (structure "
-             << r.classification.structure.label << ", roll " << r.classification.roll_text() << ")  ";
+        line << std::setprecision(4) << file << "  " << to_string(r.classification.label) << "  (structure "
+             << to_string(r.classification.structure.label) << ", roll " << r.classification.roll_text() << ")  ";
         if (e.samples == 0) {  // no estimate: no number for it
           line << "Qbar: none (" << to_string(r.flow_used) << ": no samples in the window)";
         } else {

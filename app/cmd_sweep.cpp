@@ -387,7 +387,7 @@ nlohmann::ordered_json sweep_row(const SweepRun& r) {
   for (const auto& [key, value] : r.varied) varied_text += "  " + key + " " + value;
   std::printf("%-14s Phi %.3f (target %.2f)  mu %.2f%s  Qbar %9.3f +- %-8.3f %s\n", case_name(r.phi, r.mu).c_str(),
               a.filling.Phi, r.phi, r.mu, varied_text.c_str(), est.q_bar.value, est.q_bar.std_error,
-              a.classification.label.c_str());
+              to_string(a.classification.label));
   // The run's own fields as summary.json names them (schema/json_fields.h).
   const nlohmann::ordered_json summary = analysis::to_json(a);
   nlohmann::ordered_json row = {{"name", r.name}, {"target_Phi", r.phi}, {"settled_Phi", number("fill.measured_Phi")}};

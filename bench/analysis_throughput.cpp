@@ -60,7 +60,7 @@ void time_file(const char* what, const std::string& path, long grains) {
     best_observed = std::min(best_observed, seconds_since(t2));
     cpu_observed = std::min(cpu_observed, cpu_seconds() - c0);
     if (seen != frames) std::printf("observer saw %ld of %ld frames\n", seen, frames);
-    if (rep == 0) std::printf("%s: %ld frames x %ld grains, pattern %s\n", what, frames, grains, r.classification.label.c_str());
+    if (rep == 0) std::printf("%s: %ld frames x %ld grains, pattern %s\n", what, frames, grains, to_string(r.classification.label));
   }
   const double gf = static_cast<double>(frames) * static_cast<double>(grains);
   std::printf("  read only     %8.3f s  %.3g grain-frames/s  (CPU %.3f s)\n", best_read, gf / best_read, cpu_read);

@@ -16,10 +16,7 @@ const std::vector<std::string> kModelKeys = {
     "contact.restitution",  "contact.wall_restitution", "contact.plate_restitution", "contact.rolling_friction",
     "vibration.gamma",      "vibration.frequency",      "run.dt"};
 
-std::string paper_structure(const analysis::PaperCase& c) {
-  const std::string p = c.pattern;
-  return p.size() > 8 && p.compare(p.size() - 8, 8, "-two-eye") == 0 ? std::string("two-eye") : p;
-}
+std::string paper_structure(const analysis::PaperCase& c) { return to_string(analysis::structure_of(c.pattern)); }
 
 namespace {
 
@@ -34,7 +31,7 @@ std::string model_of(const RunSummary& r) {
 
 analysis::EnsembleMember member_of(const RunSummary& r) {
   analysis::EnsembleMember m;
-  m.structure = r.classification.structure.label;
+  m.structure = to_string(r.classification.structure.label);
   m.roll = r.classification.roll.counted();
   const analysis::FlowRateEstimate& used = r.used_flow().estimate;
   m.q_bar = used.q_bar;

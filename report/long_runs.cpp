@@ -49,7 +49,7 @@ Row verdict_row(const RunSummary& r) {
     mark = mark_of(transport->verdict);
   }
   return {Cell(r.name), Cell(std::to_string(r.heavy + r.light)), Cell(num(r.filling.Phi, 3)), Cell(sig(r.drum.mu)),
-          Cell(c ? c->name() + ": " + c->pattern : "—"), Cell(r.classification.label), Cell(q),
+          Cell(c ? c->name() + ": " + to_string(c->pattern) : "—"), Cell(to_string(r.classification.label)), Cell(q),
           Cell(analysis::direction_text(r.theory.direction)), Cell(verdict, mark)};
 }
 

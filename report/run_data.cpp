@@ -246,7 +246,7 @@ RunData collect_run(const std::string& path, const ReportOptions& o, bool with_a
 
   const std::string title = s.name + " (Φ = " + num(s.filling.Phi, 2) + ")";
   // Fig. 3b: the last frame.
-  data.last_frame = front_plate_view(s.name + ": " + s.classification.label + ", t = " + num(c.last_t, 1) + " s",
+  data.last_frame = front_plate_view(s.name + ": " + to_string(s.classification.label) + ", t = " + num(c.last_t, 1) + " s",
                                      c.last_x, c.last_y, c.last_z, grains.heavy(), grains.radius);
   mass_centre_figure(data, c, title);
   flow_figure(data, c, r, o.analysis.regions, grains.size() ? grains.radius[0] : 0.002, title);

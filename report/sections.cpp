@@ -89,14 +89,14 @@ void summary_section(Document& doc, const std::vector<RunSummary>& runs) {
   for (const auto& r : runs) {
     std::string paper = "—", vs_paper = "—";
     if (const PaperCase* c = paper_case_near(r.filling.nominal_Phi)) {
-      paper = c->name() + ": " + c->pattern + ", Q̄ = " + sig(c->qbar, 5);
+      paper = c->name() + ": " + to_string(c->pattern) + ", Q̄ = " + sig(c->qbar, 5);
       const analysis::PaperMatch m = analysis::paper_match(*c, r.classification.label, r.measured_direction);
       vs_paper = std::string(m.pattern ? "pattern same" : "pattern differs") + "; " +
                  (m.roll ? "convection same" : "convection differs");
     }
     rows.push_back({r.name, std::to_string(r.heavy + r.light), num(r.filling.nominal_Phi, 3), num(r.filling.Phi, 3), sig(r.drum.mu),
                     sig(r.drum.gamma), signed_num(r.theory.eq4_over_mg), analysis::direction_text(r.theory.direction),
-                    num(r.theory.drive_buoyancy_ratio, 3), qbar_text(r), r.classification.label,
+                    num(r.theory.drive_buoyancy_ratio, 3), qbar_text(r), to_string(r.classification.label),
                     Cell(to_string(r.verdict), mark_of(r.verdict)), model_drive_text(r, alternative),
                     model_verdict_cell(r, alternative),
                     paper, vs_paper});
@@ -149,11 +149,11 @@ void paper_section(Document& doc, const std::vector<RunSummary>& runs) {
     std::string ours;
     for (const auto& r : runs)
       if (paper_case_near(r.filling.nominal_Phi) == &c)
-        ours += (ours.empty() ? "" : "; ") + r.name + ": " + r.classification.label + ", Q̄ = " + qbar_text(r) + " at Φ = " +
+        ours += (ours.empty() ? "" : "; ") + r.name + ": " + to_string(r.classification.label) + ", Q̄ = " + qbar_text(r) + " at Φ = " +
                 num(r.filling.Phi, 3) + " (μ = " + sig(r.drum.mu) + ")";
     if (ours.empty()) ours = "no run at this nominal Φ";
     rows.push_back({c.name(), num(c.Phi, 2), std::to_string(c.n_heavy) + " + " + std::to_string(c.n_light),
-                    c.pattern, theory::to_string(c.convection), sig(c.qbar, 6), ours});
+                    to_string(c.pattern), theory::to_string(c.convection), sig(c.qbar, 6), ours});
   }
   doc.table({"case", "Φ", "N_h + N_l", "paper pattern", "paper convection", "paper Q̄ [s⁻¹]", "ours"}, rows);
 }
@@ -327,7 +327,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
                                       " m/s; Q̄ " + analysis::to_string(r.classification.claim) + " (" +
                                       scan_text(r.used_flow().estimate.q_bar.block_time, r.used_flow().estimate.q_bar.effective_samples) + "); convection " +
                                       (r.classification.convection ? "significant" : "not significant")});
-  rows.push_back({"label", r.classification.label});
+  rows.push_back({"label", to_string(r.classification.label)});
   rows.push_back({"reason", r.classification.reason});
   rows.push_back({"indices", "I_v = " + num(r.indices.vertical, 3) + ", I_r = " + num(r.indices.radial, 3) + ", I_e = " +
                                  num(r.indices.eyes, 3)});
@@ -335,7 +335,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
   rows.push_back({"theory vs simulation", Cell(to_string(r.verdict), mark_of(r.verdict))});
   if (const PaperCase* c = paper_case_near(r.filling.nominal_Phi))
     rows.push_back({"paper (case " + c->name() + ", Φ = " + num(c->Phi, 2) + ")",
-                    std::string(c->pattern) + ", Q̄ = " + sig(c->qbar, 5) + " s⁻¹, convection " +
+                    std::string(to_string(c->pattern)) + ", Q̄ = " + sig(c->qbar, 5) + " s⁻¹, convection " +
                         theory::to_string(c->convection)});
   return rows;
 }
@@ -398,7 +398,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
                                         num(r.time.from, 1) + " … " + num(r.time.to, 1),
                                         num(r.centres.z_heavy * 1e3, 2), num(r.centres.z_light * 1e3, 2), num(r.centres.x_heavy * 1e3, 2),
                                         num(r.centres.x_light * 1e3, 2), qbar_text(r) + " (" + analysis::to_string(r.flow_used) + ")",
-                                        strobe(r), r.classification.label, theory::to_string(r.measured_direction)};
+                                        strobe(r), to_string(r.classification.label), theory::to_string(r.measured_direction)};
       };
       rows.push_back(row(own));
       rows.push_back(row(peer));

@@ -79,11 +79,11 @@ std::optional<PanelRow> panel_row(const RunSummary& r, double significance) {
   if (!c) return std::nullopt;
   PanelRow p;
   p.case_text = c->name() + " (Φ " + num(c->Phi, 2) + ")";
-  p.paper = analysis::pattern_words(c->pattern) + "; roll: " + roll_words(c->convection) + " (Q̄ = " +
+  p.paper = std::string(analysis::pattern_words(c->pattern)) + "; roll: " + roll_words(c->convection) + " (Q̄ = " +
             sig(c->qbar, 3) + " s⁻¹)";
   const analysis::PaperMatch match = analysis::paper_match(*c, r.classification.label, r.measured_direction);
   const auto as_paper = [](bool same) { return same ? " — as the paper" : " — the paper differs"; };
-  p.drumseg = analysis::pattern_words(r.classification.label) + as_paper(match.pattern) + " (measured Φ " +
+  p.drumseg = std::string(analysis::pattern_words(r.classification.label)) + as_paper(match.pattern) + " (measured Φ " +
               num(r.filling.Phi, 3) + ")";
   p.roll = "Q̄ = " + qbar_text(r) + " (" + std::string(analysis::to_string(r.flow_used)) + "): " +
            (r.measured_direction == theory::Direction::none ? std::string("not significant")

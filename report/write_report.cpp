@@ -99,7 +99,7 @@ Json report_json(const Inputs& in, const ReportOptions& o, const std::string& ge
   Json pj = Json::array();
   for (const auto& c : analysis::paper_cases())
     pj.push_back({{"case", c.name()}, {"Phi", c.Phi}, {"N_heavy", c.n_heavy}, {"N_light", c.n_light},
-                  {"pattern", c.pattern}, {"convection", theory::to_string(c.convection)}, {"Qbar_s-1", c.qbar}});
+                  {"pattern", to_string(c.pattern)}, {"convection", theory::to_string(c.convection)}, {"Qbar_s-1", c.qbar}});
   j["paper_reference"] = std::move(pj);
   // Each run at a paper case against it, by the one rule (analysis::paper_match).
   Json mj = Json::array();

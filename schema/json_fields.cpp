@@ -226,6 +226,16 @@ void from_json(const nlohmann::json& j, TimeWindow& t) {
 
 namespace {
 
+Pattern pattern_word(const std::string& t) {
+  if (const auto p = pattern_from(t)) return *p;
+  throw std::invalid_argument("\"" + t + "\" is not one of bne, rbne, dumpling, ccw-two-eye, cw-two-eye, mixed");
+}
+
+Structure structure_word(const std::string& t) {
+  if (const auto s = structure_from(t)) return *s;
+  throw std::invalid_argument("\"" + t + "\" is not one of bne, rbne, dumpling, two-eye, mixed");
+}
+
 SignificanceClaim claim_word(const std::string& t) {
   if (const auto c = significance_claim_from(t)) return *c;
   throw std::invalid_argument("\"" + t + "\" is not one of significant, not significant, window too short");
@@ -441,19 +451,19 @@ void from_json(const nlohmann::json& j, TheoryPrediction& t) {
 }
 
 void to_json(nlohmann::ordered_json& j, const Classification& c) {
-  j = {{"pattern", c.label},
+  j = {{"pattern", to_string(c.label)},
        {"reason", c.reason},
        {"convection", c.convection},
        {"column_speed_m_s", json_number(c.column_speed)},
        {"Qbar_significance", json_number(c.significance)},
        {"Qbar_claim", to_string(c.claim)},
-       {"structure", {{"label", c.structure.label}, {"reason", c.structure.reason}}},
+       {"structure", {{"label", to_string(c.structure.label)}, {"reason", c.structure.reason}}},
        {"roll_sense",
         {{"text", c.roll_text()}, {"direction", c.roll.direction}, {"claimed", c.roll.claimed}, {"counted", c.roll.counted()}}}};
 }
 
 void from_json(const nlohmann::json& j, Classification& c) {
-  c.label = text(j, "pattern");
+  c.label = word(j, "pattern", pattern_word);
   c.reason = text(j, "reason");
   c.convection = boolean(j, "convection");
   c.column_speed = number(j, "column_speed_m_s");
@@ -464,7 +474,7 @@ void from_json(const nlohmann::json& j, Classification& c) {
   c.roll.claimed = c.convection;
   if (j.contains("structure")) {
     const auto& s = j.at("structure");
-    c.structure.label = text(s, "label");
+    c.structure.label = word(s, "label", structure_word);
     c.structure.reason = text(s, "reason");
   }
   if (j.contains("roll_sense")) {

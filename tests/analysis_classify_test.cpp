@@ -42,21 +42,21 @@ SegregationIndices indices(double v, double r, double e) {
 }
 
 TEST(ClassifyRule, WeakConvectionLabels) {
-  EXPECT_EQ(classify(indices(0.6, 0.3, 0.0), flow(0.5, 1.0)).label, "bne");
-  EXPECT_EQ(classify(indices(-0.6, 0.3, 0.0), flow(0.5, 1.0)).label, "rbne");
-  EXPECT_EQ(classify(indices(0.1, 0.3, -0.2), flow(0.5, 1.0)).label, "dumpling");
-  EXPECT_EQ(classify(indices(0.1, 0.05, 0.0), flow(0.5, 1.0)).label, "mixed");
+  EXPECT_EQ(classify(indices(0.6, 0.3, 0.0), flow(0.5, 1.0)).label, drumseg::analysis::Pattern::bne);
+  EXPECT_EQ(classify(indices(-0.6, 0.3, 0.0), flow(0.5, 1.0)).label, drumseg::analysis::Pattern::rbne);
+  EXPECT_EQ(classify(indices(0.1, 0.3, -0.2), flow(0.5, 1.0)).label, drumseg::analysis::Pattern::dumpling);
+  EXPECT_EQ(classify(indices(0.1, 0.05, 0.0), flow(0.5, 1.0)).label, drumseg::analysis::Pattern::mixed);
 }
 
 TEST(ClassifyRule, ConvectionNeedsSignificanceAndSpeed) {
   // 4 sigma, u_c = 40 * 0.005 / 100 = 2e-3 m/s: convection.
   const Classification c = classify(indices(0.0, 0.0, 0.3), flow(40, 10));
   EXPECT_TRUE(c.convection);
-  EXPECT_EQ(c.label, "cw-two-eye");
+  EXPECT_EQ(c.label, drumseg::analysis::Pattern::cw_two_eye);
   EXPECT_DOUBLE_EQ(c.column_speed, 40 * 0.005 / 100);
   EXPECT_DOUBLE_EQ(c.significance, 4.0);
   // 2 sigma: weak, so the layering decides.
-  EXPECT_EQ(classify(indices(0.6, 0.0, 0.3), flow(20, 10)).label, "bne");
+  EXPECT_EQ(classify(indices(0.6, 0.0, 0.3), flow(20, 10)).label, drumseg::analysis::Pattern::bne);
   // Significant but slow (u_c = 1e-5 m/s < 2.5e-5): weak.
   EXPECT_FALSE(classify(indices(0.0, 0.0, 0.3), flow(0.2, 0.01)).convection);
   ClassifierThresholds t;
@@ -65,10 +65,10 @@ TEST(ClassifyRule, ConvectionNeedsSignificanceAndSpeed) {
 }
 
 TEST(ClassifyRule, ConvectionDirectionAndHeavyArrangement) {
-  EXPECT_EQ(classify(indices(0.0, 0.0, 0.3), flow(-40, 5)).label, "ccw-two-eye");
-  EXPECT_EQ(classify(indices(0.0, 0.3, -0.1), flow(-40, 5)).label, "ccw-two-eye");  // heavy core
-  EXPECT_EQ(classify(indices(0.0, 0.3, -0.1), flow(40, 5)).label, "mixed");        // cw needs eyes
-  EXPECT_EQ(classify(indices(0.8, 0.0, 0.0), flow(-40, 5)).label, "mixed");
+  EXPECT_EQ(classify(indices(0.0, 0.0, 0.3), flow(-40, 5)).label, drumseg::analysis::Pattern::ccw_two_eye);
+  EXPECT_EQ(classify(indices(0.0, 0.3, -0.1), flow(-40, 5)).label, drumseg::analysis::Pattern::ccw_two_eye);  // heavy core
+  EXPECT_EQ(classify(indices(0.0, 0.3, -0.1), flow(40, 5)).label, drumseg::analysis::Pattern::mixed);        // cw needs eyes
+  EXPECT_EQ(classify(indices(0.8, 0.0, 0.0), flow(-40, 5)).label, drumseg::analysis::Pattern::mixed);
   const Classification c = classify(indices(0.0, 0.0, 0.3), flow(-40, 5));
   EXPECT_NE(c.reason.find("Qbar = -40"), std::string::npos) << c.reason;
   EXPECT_NE(c.reason.find("I_e = 0.3"), std::string::npos) << c.reason;
@@ -79,8 +79,8 @@ TEST(ClassifyRule, ConvectionDirectionAndHeavyArrangement) {
 // "ccw, not significant" roll; each index decides its structure alone.
 TEST(ClassifyRule, StructureAndRollSenseAreReportedApart) {
   const Classification weak = classify(indices(0.1, 0.0, 0.3), flow(-24, 10));
-  EXPECT_EQ(weak.label, "mixed");
-  EXPECT_EQ(weak.structure.label, "two-eye");
+  EXPECT_EQ(weak.label, drumseg::analysis::Pattern::mixed);
+  EXPECT_EQ(weak.structure.label, drumseg::analysis::Structure::two_eye);
   EXPECT_EQ(weak.roll.direction, "ccw");
   EXPECT_FALSE(weak.roll.claimed);
   EXPECT_EQ(weak.roll_text(), "ccw, not significant");
@@ -88,15 +88,15 @@ TEST(ClassifyRule, StructureAndRollSenseAreReportedApart) {
   EXPECT_DOUBLE_EQ(weak.significance, 2.4);
 
   const Classification strong = classify(indices(0.1, 0.0, 0.3), flow(40, 5));
-  EXPECT_EQ(strong.label, "cw-two-eye");
-  EXPECT_EQ(strong.structure.label, "two-eye");
+  EXPECT_EQ(strong.label, drumseg::analysis::Pattern::cw_two_eye);
+  EXPECT_EQ(strong.structure.label, drumseg::analysis::Structure::two_eye);
   EXPECT_EQ(strong.roll_text(), "cw");
   EXPECT_EQ(strong.roll.counted(), "cw");
 
   // A claimed cw roll without eyes: pattern mixed, structure from the layering.
   const Classification layered = classify(indices(0.8, 0.0, 0.0), flow(40, 5));
-  EXPECT_EQ(layered.label, "mixed");
-  EXPECT_EQ(layered.structure.label, "bne");
+  EXPECT_EQ(layered.label, drumseg::analysis::Pattern::mixed);
+  EXPECT_EQ(layered.structure.label, drumseg::analysis::Structure::bne);
   EXPECT_EQ(layered.roll.counted(), "cw");
 
   // Significant but slower than the column-speed floor: not counted.
@@ -106,13 +106,13 @@ TEST(ClassifyRule, StructureAndRollSenseAreReportedApart) {
   EXPECT_EQ(classify(indices(0.0, 0.0, 0.0), flow(0.0, 1.0)).roll_text(), "none");
 
   // A Brazil-nut bed whose flanks make I_e > 0 (a poured case A) is bne.
-  EXPECT_EQ(structure_of(indices(0.40, 0.14, 0.17)).label, "bne");
-  EXPECT_EQ(structure_of(indices(-0.6, 0.3, 0.0)).label, "rbne");
-  EXPECT_EQ(structure_of(indices(0.1, 0.3, -0.2)).label, "dumpling");
-  EXPECT_EQ(structure_of(indices(0.1, 0.05, 0.1)).label, "mixed");
+  EXPECT_EQ(structure_of(indices(0.40, 0.14, 0.17)).label, drumseg::analysis::Structure::bne);
+  EXPECT_EQ(structure_of(indices(-0.6, 0.3, 0.0)).label, drumseg::analysis::Structure::rbne);
+  EXPECT_EQ(structure_of(indices(0.1, 0.3, -0.2)).label, drumseg::analysis::Structure::dumpling);
+  EXPECT_EQ(structure_of(indices(0.1, 0.05, 0.1)).label, drumseg::analysis::Structure::mixed);
   ClassifierThresholds t;
   t.eyes = 0.5;  // the threshold is the structure's too
-  EXPECT_EQ(structure_of(indices(0.1, 0.0, 0.3), t).label, "mixed");
+  EXPECT_EQ(structure_of(indices(0.1, 0.0, 0.3), t).label, drumseg::analysis::Structure::mixed);
 }
 
 // The classifier's column speed uses the paper's Q_z,j boxes (its Section 3:
@@ -146,7 +146,9 @@ TEST(ClassifyRule, EachThresholdSeparatesItsTwoLabels) {
     const FlowEvidence weak = flow(0.0, 1.0, 1000);
     const double q_strong = std::max({10 * t.min_qbar, 10 * t.min_column_speed * 1000 / lz, 1.0});
     auto strong = [&](double sign) { return evidence(sign * q_strong, 10 * t.significance, 10 * t.min_column_speed); };
-    auto label = [&](double v, double r, double e, const FlowEvidence& f) { return classify(indices(v, r, e), f, t).label; };
+    auto label = [&](double v, double r, double e, const FlowEvidence& f) {
+      return std::string(to_string(classify(indices(v, r, e), f, t).label));
+    };
     const double r_low = 0.5 * t.radial, e_low = 0.5 * t.eyes;
 
     // Weak convection: the layering, then the core.
@@ -192,7 +194,7 @@ TEST(ClassifyRule, WindowTooShortMakesNoClaim) {
   const Classification c = classify(indices(0.0, 0.0, 0.3), f);
   EXPECT_FALSE(c.convection);
   EXPECT_EQ(c.claim, SignificanceClaim::window_too_short);
-  EXPECT_EQ(c.label, "mixed");
+  EXPECT_EQ(c.label, drumseg::analysis::Pattern::mixed);
   EXPECT_NE(c.reason.find("window too short"), std::string::npos) << c.reason;
   EXPECT_EQ(classify(indices(0.0, 0.0, 0.3), flow(80, 10)).claim, SignificanceClaim::significant);
   EXPECT_EQ(classify(indices(0.0, 0.0, 0.3), flow(20, 10)).claim, SignificanceClaim::not_significant);
@@ -306,7 +308,7 @@ TEST_P(SyntheticPatterns, Hdf5) {
   const std::string path = (dir() / (std::string(synthetic::label_of(GetParam())) + ".h5")).string();
   synthetic::write_hdf5(t, path);
   const AnalysisResult r = run(path);
-  EXPECT_EQ(r.classification.label, synthetic::label_of(GetParam())) << r.classification.reason;
+  EXPECT_EQ(std::string(to_string(r.classification.label)), synthetic::label_of(GetParam())) << r.classification.reason;
   EXPECT_EQ(r.format, FileFormat::drumseg_hdf5);
   EXPECT_EQ(r.frames, t.frames());
   // Window: the last half.
@@ -320,7 +322,7 @@ TEST_P(SyntheticPatterns, GzipDump) {
   style.gzip = true;
   synthetic::write_dump(t, path, style);
   const AnalysisResult r = run(path);
-  EXPECT_EQ(r.classification.label, synthetic::label_of(GetParam())) << r.classification.reason;
+  EXPECT_EQ(std::string(to_string(r.classification.label)), synthetic::label_of(GetParam())) << r.classification.reason;
   EXPECT_EQ(r.format, FileFormat::lammps_dump);
   EXPECT_EQ(r.heavy, t.spec().grains / 2);
 }
@@ -420,16 +422,25 @@ TEST(SyntheticFlow, AliasedFramesAreNotTrusted) {
   EXPECT_GT(d.value, 10 * d.std_error);
   EXPECT_EQ(r.flow_used, FlowEstimator::transport);
   EXPECT_LT(std::abs(r.transport.q_bar.value), 3 * r.transport.q_bar.std_error + 1e-9);
-  EXPECT_EQ(r.classification.label, "mixed") << r.classification.reason;
+  EXPECT_EQ(r.classification.label, drumseg::analysis::Pattern::mixed) << r.classification.reason;
 }
 
 }  // namespace
 
-TEST(PatternWords, EveryLabelOfTheClassifierHasWords) {
-  for (const std::string label : {"bne", "rbne", "ccw-two-eye", "dumpling", "cw-two-eye", "mixed"}) {
-    const std::string words = drumseg::analysis::pattern_words(label);
-    EXPECT_NE(words, label);
-    EXPECT_NE(words.find(':'), std::string::npos) << label;  // "name: what the grains do"
+TEST(PatternWords, EveryLabelOfTheClassifierHasWordsAndReadsBack) {
+  using drumseg::analysis::Pattern;
+  using drumseg::analysis::Structure;
+  for (const Pattern p : drumseg::analysis::kPatterns) {
+    const std::string name = to_string(p), words = drumseg::analysis::pattern_words(p);
+    EXPECT_NE(words, name);
+    EXPECT_NE(words.find(':'), std::string::npos) << name;  // "name: what the grains do"
+    EXPECT_EQ(drumseg::analysis::pattern_from(name), p);
   }
-  EXPECT_EQ(drumseg::analysis::pattern_words("no-such-label"), "no-such-label");
+  for (const Structure s : drumseg::analysis::kStructureCalls) EXPECT_EQ(drumseg::analysis::structure_from(to_string(s)), s);
+  EXPECT_FALSE(drumseg::analysis::pattern_from("two-eye")) << "a structure, not a pattern";
+  EXPECT_FALSE(drumseg::analysis::structure_from("ccw-two-eye")) << "a pattern, not a structure";
+  EXPECT_FALSE(drumseg::analysis::pattern_from("Bne"));
+  EXPECT_EQ(drumseg::analysis::structure_of(Pattern::ccw_two_eye), Structure::two_eye);
+  EXPECT_EQ(drumseg::analysis::structure_of(Pattern::cw_two_eye), Structure::two_eye);
+  EXPECT_EQ(drumseg::analysis::structure_of(Pattern::dumpling), Structure::dumpling);
 }

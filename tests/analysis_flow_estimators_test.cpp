@@ -421,7 +421,7 @@ TEST(FlowEstimators, Format1MixedInSituFlowRateIsIgnored) {
   EXPECT_STREQ(r.flow_source(FlowEstimator::eulerian_lab), "frames");
   EXPECT_EQ(r.flow(FlowEstimator::eulerian_lab).q_bar.value, r.frames_lab.q_bar.value);
   EXPECT_TRUE(to_json(r)["legacy_in_situ_ignored"].get<bool>());
-  EXPECT_EQ(r.classification.label, "ccw-two-eye");
+  EXPECT_EQ(r.classification.label, drumseg::analysis::Pattern::ccw_two_eye);
   fs::remove(path);
 }
 

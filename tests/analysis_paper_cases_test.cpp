@@ -40,16 +40,16 @@ TEST(PaperCases, LettersFollowIncreasingFilling) {
 TEST(PaperCases, PaperMatchComparesLabelAndRollSense) {
   const PaperCase& b = paper_cases()[1];  // ccw-two-eye, ccw
   const PaperCase& a = paper_cases()[0];  // bne, no roll
-  EXPECT_TRUE(paper_match(b, "ccw-two-eye", Direction::ccw).both());
-  const PaperMatch label_only = paper_match(b, "ccw-two-eye", Direction::cw);
+  EXPECT_TRUE(paper_match(b, Pattern::ccw_two_eye, Direction::ccw).both());
+  const PaperMatch label_only = paper_match(b, Pattern::ccw_two_eye, Direction::cw);
   EXPECT_TRUE(label_only.pattern);
   EXPECT_FALSE(label_only.roll);
   EXPECT_FALSE(label_only.both());
-  const PaperMatch roll_only = paper_match(b, "mixed", Direction::ccw);
+  const PaperMatch roll_only = paper_match(b, Pattern::mixed, Direction::ccw);
   EXPECT_FALSE(roll_only.pattern);
   EXPECT_TRUE(roll_only.roll);
-  EXPECT_TRUE(paper_match(a, "bne", Direction::none).both());  // no significant roll, as the paper
-  EXPECT_FALSE(paper_match(a, "bne", Direction::cw).roll);
+  EXPECT_TRUE(paper_match(a, Pattern::bne, Direction::none).both());  // no significant roll, as the paper
+  EXPECT_FALSE(paper_match(a, Pattern::bne, Direction::cw).roll);
 }
 
 TEST(PaperCases, NearestCaseWithinTolerance) {

@@ -68,7 +68,7 @@ class RunRecordFiles : public ::testing::Test {
 
 TEST_F(RunRecordFiles, AnalyzeComparesTheMeasuredRollWithEq4) {
   const AnalysisResult cw = analysed("cw.h5");
-  ASSERT_EQ(cw.classification.label, "cw-two-eye") << cw.classification.reason;
+  ASSERT_EQ(cw.classification.label, drumseg::analysis::Pattern::cw_two_eye) << cw.classification.reason;
   // The paper's Eq. 4 at the measured fill angle, mu Gamma = 0.28 x 2.4.
   const double phi = cw.filling.phi;
   const double eq4 = phi <= std::numbers::pi / 2 ? 0.5 * (0.672 * std::sin(phi) + std::cos(phi) - 1)
@@ -90,14 +90,14 @@ TEST_F(RunRecordFiles, AnalyzeComparesTheMeasuredRollWithEq4) {
   EXPECT_EQ(j["theory"]["direction"], "cw");
 
   const AnalysisResult ccw = analysed("ccw.h5");
-  ASSERT_EQ(ccw.classification.label, "ccw-two-eye") << ccw.classification.reason;
+  ASSERT_EQ(ccw.classification.label, drumseg::analysis::Pattern::ccw_two_eye) << ccw.classification.reason;
   EXPECT_EQ(ccw.theory.direction, Direction::cw);
   EXPECT_EQ(ccw.measured_direction, Direction::ccw);
   EXPECT_EQ(ccw.verdict, Verdict::disagree);
 
   // A dump: densities from its mass and radius columns (steel, glass).
   const AnalysisResult bne = analysed("bne.dump");
-  EXPECT_EQ(bne.classification.label, "bne");
+  EXPECT_EQ(bne.classification.label, drumseg::analysis::Pattern::bne);
   EXPECT_EQ(bne.verdict, Verdict::no_convection_measured);
   EXPECT_EQ(bne.drum.densities.source, "dump mass and radius columns");
   EXPECT_NEAR(bne.drum.densities.heavy, 7900, 0.01);  // masses written to 10 digits

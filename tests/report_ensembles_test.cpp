@@ -15,7 +15,7 @@ RunSummary run(double nominal_Phi, const std::string& structure, const std::stri
   RunSummary r;
   r.path = "r.h5";
   r.filling.nominal_Phi = nominal_Phi;
-  r.classification.structure.label = structure;
+  r.classification.structure.label = drumseg::analysis::structure_from(structure).value();
   r.classification.roll.direction = roll == "none" ? (q < 0 ? "ccw" : "cw") : roll;
   r.classification.roll.claimed = roll != "none";
   drumseg::analysis::FlowEntry used;

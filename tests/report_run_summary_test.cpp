@@ -77,7 +77,7 @@ RunSummary sample() {
   s.flow.back().cycles = FlowEntry::Cycles{5, "", {0.1, 0.05}, {-0.2, kInf}};
   s.judge_flow();
   s.legacy_in_situ = true;
-  s.classification.label = "ccw-two-eye";
+  s.classification.label = drumseg::analysis::Pattern::ccw_two_eye;
   s.classification.reason = "Q̄ = -4.2";
   s.classification.convection = true;
   s.classification.significance = 8.4;

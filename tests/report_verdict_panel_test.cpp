@@ -18,7 +18,7 @@ RunSummary run_at(double nominal_Phi, const std::string& label, Direction measur
   r.format = drumseg::io::FileFormat::drumseg_hdf5;
   r.filling.nominal_Phi = nominal_Phi;
   r.filling.Phi = nominal_Phi + 0.01;
-  r.classification.label = label;
+  r.classification.label = drumseg::analysis::pattern_from(label).value();
   drumseg::analysis::FlowEntry used;
   used.estimate.q_bar.value = measured == Direction::ccw ? -20 : measured == Direction::cw ? 20 : 1;
   used.estimate.q_bar.std_error = 4;
