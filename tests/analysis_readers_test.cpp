@@ -126,30 +126,32 @@ TEST_F(Readers, Hdf5RoundTripInTheDrumFrame) {
   EXPECT_EQ(rows, 10);
 }
 
-// Flipped bytes inside one frame's chunk of positions: the Fletcher-32
-// checksum makes that frame a read error naming the dataset and the frame,
-// and the frames before and after it still read. The flips touch only the
-// lowest mantissa byte of each float (relative changes ~1e-7), which no
-// plausibility check could see.
-TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
+// Six frames, 0.01 s apart, of 50 grains whose heights rise 1 mm a frame.
+double rising_z(int k, size_t i) { return 0.005 + 0.0001 * static_cast<double>(i) + 0.001 * k; }
+void write_rising_frames(const std::string& path) {
   drumseg::sim::SimConfig c;
   c.light.count = 25;
   c.heavy.count = 25;
   const size_t n = 50;
   std::vector<int> species(n);
   for (size_t i = 0; i < n; ++i) species[i] = static_cast<int>(i % 2);
-  const std::string path = file("flipped.h5");
-  auto z_of = [](int k, size_t i) { return 0.005 + 0.0001 * static_cast<double>(i) + 0.001 * k; };
-  {
-    drumseg::sim::TrajectoryWriter w(path, c, species, std::vector<double>(n, 0.002), std::vector<double>(n, 1e-4),
-                                     false);
-    std::vector<drumseg::sim::Vec3> x(n), v(n, drumseg::sim::Vec3::Zero());
-    for (int k = 0; k < 6; ++k) {
-      for (size_t i = 0; i < n; ++i) x[i] = drumseg::sim::Vec3(0.0, 0.01, z_of(k, i));
-      w.append_frame({k, 0.01 * k, 0.0, 0.0, x, v, v});
-    }
-    w.mark_complete();
+  drumseg::sim::TrajectoryWriter w(path, c, species, std::vector<double>(n, 0.002), std::vector<double>(n, 1e-4), false);
+  std::vector<drumseg::sim::Vec3> x(n), v(n, drumseg::sim::Vec3::Zero());
+  for (int k = 0; k < 6; ++k) {
+    for (size_t i = 0; i < n; ++i) x[i] = drumseg::sim::Vec3(0.0, 0.01, rising_z(k, i));
+    w.append_frame({k, 0.01 * k, 0.0, 0.0, x, v, v});
   }
+  w.mark_complete();
+}
+
+// Flipped bytes inside one frame's chunk of positions: the Fletcher-32
+// checksum makes that frame a read error naming the dataset and the frame,
+// and the frames before and after it still read. The flips touch only the
+// lowest mantissa byte of each float (relative changes ~1e-7), which no
+// plausibility check could see.
+TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
+  const std::string path = file("flipped.h5");
+  write_rising_frames(path);
   haddr_t address = 0;
   hsize_t bytes = 0;
   {
@@ -176,7 +178,7 @@ TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
   Frame fr;
   for (int k = 0; k < 3; ++k) {
     ASSERT_TRUE(src.next(fr));
-    EXPECT_NEAR(fr.z[7], z_of(k, 7), 1e-8);
+    EXPECT_NEAR(fr.z[7], rising_z(k, 7), 1e-8);
   }
   try {
     src.next(fr);
@@ -188,7 +190,7 @@ TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
   }
   ASSERT_TRUE(src.next(fr));  // past the damage
   EXPECT_NEAR(fr.time, 0.04, 1e-12);
-  EXPECT_NEAR(fr.z[7], z_of(4, 7), 1e-8);
+  EXPECT_NEAR(fr.z[7], rising_z(4, 7), 1e-8);
   ASSERT_TRUE(src.next(fr));
   EXPECT_FALSE(src.next(fr));
 }
@@ -199,24 +201,8 @@ TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
 // The frame digest refuses frame 3 and the frames around it still read;
 // without the digest (a format-3 file) frame 3 reads as frame 4's rows.
 TEST_F(Readers, Hdf5ChunkOfAnotherFrameFailsTheFrameDigest) {
-  drumseg::sim::SimConfig c;
-  c.light.count = 25;
-  c.heavy.count = 25;
-  const size_t n = 50;
-  std::vector<int> species(n);
-  for (size_t i = 0; i < n; ++i) species[i] = static_cast<int>(i % 2);
   const std::string path = file("redirected.h5");
-  auto z_of = [](int k, size_t i) { return 0.005 + 0.0001 * static_cast<double>(i) + 0.001 * k; };
-  {
-    drumseg::sim::TrajectoryWriter w(path, c, species, std::vector<double>(n, 0.002), std::vector<double>(n, 1e-4),
-                                     false);
-    std::vector<drumseg::sim::Vec3> x(n), v(n, drumseg::sim::Vec3::Zero());
-    for (int k = 0; k < 6; ++k) {
-      for (size_t i = 0; i < n; ++i) x[i] = drumseg::sim::Vec3(0.0, 0.01, z_of(k, i));
-      w.append_frame({k, 0.01 * k, 0.0, 0.0, x, v, v});
-    }
-    w.mark_complete();
-  }
+  write_rising_frames(path);
   const auto redirect = [&] {
     H5::H5File f(path, H5F_ACC_RDWR);
     const H5::DataSet ds = f.openDataSet("/particles/grains/position/value");
@@ -241,7 +227,7 @@ TEST_F(Readers, Hdf5ChunkOfAnotherFrameFailsTheFrameDigest) {
       EXPECT_NE(what.find(path + ": frame 3: its rows do not match the frame's digest"), std::string::npos) << what;
     }
     ASSERT_TRUE(src.next(fr));
-    EXPECT_NEAR(fr.z[7], z_of(4, 7), 1e-8);
+    EXPECT_NEAR(fr.z[7], rising_z(4, 7), 1e-8);
     ASSERT_TRUE(src.next(fr));
     EXPECT_FALSE(src.next(fr));
   }
@@ -249,7 +235,7 @@ TEST_F(Readers, Hdf5ChunkOfAnotherFrameFailsTheFrameDigest) {
   Hdf5FrameSource src(path, recorder());
   Frame fr;
   for (int k = 0; k < 4; ++k) ASSERT_TRUE(src.next(fr));
-  EXPECT_NEAR(fr.z[7], z_of(4, 7), 1e-8) << "what the digest guards against: frame 3 holds frame 4's rows";
+  EXPECT_NEAR(fr.z[7], rising_z(4, 7), 1e-8) << "what the digest guards against: frame 3 holds frame 4's rows";
 }
 
 TEST_F(Readers, Hdf5NotADrumsegFile) {

@@ -11,25 +11,15 @@
 #include <stdexcept>
 
 #include "io/atomic_file.h"
+#include "scratch_file.h"
 
 namespace drumseg::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-fs::path scratch() {
-  const fs::path p = fs::temp_directory_path() / ("drumseg-atomic-" + std::to_string(::getpid()));
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
+using testing_scratch::slurp;
+fs::path scratch() { return testing_scratch::scratch_dir("atomic"); }
 
 TEST(AtomicFile, WholeOrNotAtAll) {
   const fs::path dir = scratch(), path = dir / "summary.json";

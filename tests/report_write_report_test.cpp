@@ -16,25 +16,17 @@
 
 #include "analysis_synthetic.h"
 #include "report/write_report.h"
+#include "scratch_file.h"
 
 namespace drumseg::report {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing_scratch::slurp;
 
 struct Scratch {
-  fs::path path = fs::temp_directory_path() / ("drumseg-write-report-" + std::to_string(::getpid()));
-  Scratch() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
+  fs::path path = testing_scratch::scratch_dir("write-report");
   ~Scratch() { fs::remove_all(path); }
   fs::path operator/(const std::string& name) const { return path / name; }
 };

@@ -6,6 +6,8 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,23 @@ inline std::string scratch_file(const std::string& name) {
   const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(getpid()) + "-" + name)).string();
   written().push_back(path);
   return path;
+}
+
+// A fresh directory under the temporary directory, named by `tag` and the
+// process; removed with what it holds when `remove` is set.
+inline std::filesystem::path scratch_dir(const std::string& tag) {
+  const auto p = std::filesystem::temp_directory_path() / ("drumseg-" + tag + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+// The whole content of a file ("" when it cannot be read).
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace testing_scratch
