@@ -219,9 +219,7 @@ void decide(AnalysisResult& r, const ClassifierThresholds& thresholds, const Flo
                                 r.drum.densities.light);
   const FlowRateEstimate& used = r.used_flow();
   FlowEvidence evidence;
-  evidence.q_bar.value = used.q_bar.value;
-  evidence.q_bar.std_error = used.q_bar.std_error;
-  evidence.q_bar.window_too_short = used.q_bar.window_too_short;
+  evidence.q_bar = used.q_bar;
   evidence.column_grains = used.column_grains;
   evidence.box_height = regions.height;
   evidence.source = to_string(r.flow_used);

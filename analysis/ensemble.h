@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "estimate.h"
+#include "pattern.h"
 
 namespace drumseg::analysis {
 
@@ -38,7 +39,7 @@ struct BetweenRuns {
 BetweenRuns between_runs(const std::vector<double>& values, const std::vector<double>& within_errors = {});
 
 struct EnsembleMember {
-  std::string structure;   // StructureCall::label
+  std::string structure;   // to_string(StructureCall::label) (pattern.h)
   std::string roll;        // RollSense::counted(): ccw, cw or none
   Estimate q_bar{.value = 0.0, .std_error = 0.0};    // [s^-1]
   Estimate lateral{.value = 0.0, .std_error = 0.0};  // I_x
@@ -58,7 +59,12 @@ struct Ensemble {
   BetweenRuns q_bar, q_volume_flux, q_box_mean, lateral;
 };
 
-inline const std::vector<std::string> kStructures = {"bne", "rbne", "dumpling", "two-eye", "mixed"};
+// The structures' names (pattern.h), in their order.
+inline const std::vector<std::string> kStructures = [] {
+  std::vector<std::string> names;
+  for (const Structure s : kStructureCalls) names.push_back(to_string(s));
+  return names;
+}();
 inline const std::vector<std::string> kRollSenses = {"ccw", "cw", "none"};
 
 // Throws std::invalid_argument for a structure or roll outside those lists.

@@ -103,7 +103,7 @@ sim::RunResult run_with_progress(const sim::SimConfig& config, sim::RunOptions o
     end_time = static_cast<double>(total) * config.dt;
     progress.update(step, t, end_time, n, false, total);
   };
-  options.measure_phi = measured_Phi;
+  options.measure_Phi = measured_Phi;
   options.stop = &stop_requested();
   const sim::RunResult r = sim::run_case(config, options);
   progress.update(std::lround(r.time / config.dt), r.time, end_time, grains, true);

@@ -47,7 +47,8 @@ const char* const kDatasets[] = {
     "/particles/grains/mass",             "/particles/grains/position/value",
     "/particles/grains/position/time",    "/particles/grains/position/step",
     "/particles/grains/velocity/value",   "/observables/drum_position/value",
-    "/observables/drum_phase/value",      "/observables/wall_contacts/time",
+    "/observables/drum_phase/value",      "/observables/frame_digest/value",
+    "/observables/wall_contacts/time",
     "/observables/wall_contacts/phase",   "/observables/wall_contacts/theta",
     "/observables/wall_contacts/fn",      "/observables/wall_contacts/ftau",
     "/observables/wall_contacts/grain",   "/observables/flow_rate_eulerian_lab/mean",
@@ -209,7 +210,9 @@ namespace {
 // One valid run of 4 grains, 3 frames and their wall contacts, complete.
 const std::string& valid_bytes() {
   static const std::string bytes = [] {
-    const uint8_t choices[] = {3, 2, 1};  // n = 4, frames = 3, complete
+    // FuzzedDataProvider takes integers from the end: n = 1 + 3 % 4, frames
+    // = 3 % 4, then complete = 1 & 1.
+    const uint8_t choices[] = {1, 3, 3};
     FuzzedDataProvider in(choices, sizeof choices);
     const std::string path = drumseg::fuzz::scratch_path("valid.h5");
     write_valid(path, in);

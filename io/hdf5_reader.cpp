@@ -116,8 +116,13 @@ Hdf5FrameSource::Hdf5FrameSource(const std::string& path, WarningSink warn) : pa
     step_ = file_.openDataSet(pos + "/" + layout::kStep);
     drum_position_ = file_.openDataSet(std::string(layout::kDrumPosition) + "/" + layout::kValue);
     phase_ = file_.openDataSet(std::string(layout::kDrumPhase) + "/" + layout::kValue);
+    int format = 0;
+    root.openAttribute(layout::kFormatAttr).read(PredType::NATIVE_INT, &format);
     if (file_.nameExists(layout::kFrameDigest))
       digest_ = file_.openDataSet(std::string(layout::kFrameDigest) + "/" + layout::kValue);
+    else if (format >= layout::kFirstFormatWithFrameDigests)
+      throw std::runtime_error(path + ": missing " + std::string(layout::kFrameDigest) + " (format " +
+                               std::to_string(format) + " has one per frame)");
 
     for (const H5::DataSet* ds : {&position_, &velocity_}) {
       const auto d = dims_of(*ds);

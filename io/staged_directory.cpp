@@ -1,8 +1,11 @@
 #include "staged_directory.h"
 
+#include <signal.h>
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -13,26 +16,34 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path without_trailing_slash(fs::path p) {
-  p = p.lexically_normal();
-  if (p.filename().empty() && p.has_parent_path()) p = p.parent_path();
-  return p;
-}
+constexpr const char* kStagePrefix = ".drumseg-partial-";
 
 [[noreturn]] void fail(const std::string& what, const fs::path& path, const std::error_code& ec) {
-  throw std::runtime_error("cannot " + what + " " + path.string() + ": " + ec.message());
+  throw std::runtime_error("cannot " + what + " " + path.string() + (ec ? ": " + ec.message() : ""));
+}
+
+// The stages in dir of processes that no longer run.
+void remove_dead_stages(const fs::path& dir) {
+  std::error_code ec;
+  const std::string prefix = kStagePrefix;
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) fs::remove_all(e.path(), ec);
+  }
 }
 
 }  // namespace
 
-StagedDirectory::StagedDirectory(fs::path target) : target_(without_trailing_slash(std::move(target))) {
-  if (target_.empty() || target_ == ".")
-    target_ = fs::current_path();
-  stage_ = target_.parent_path() / ("." + target_.filename().string() + ".partial-" + std::to_string(::getpid()));
+StagedDirectory::StagedDirectory(fs::path target) : target_(fs::weakly_canonical(fs::absolute(target))) {
   std::error_code ec;
-  fs::remove_all(stage_, ec);  // left by an earlier process of the same pid
-  fs::create_directories(stage_, ec);
-  if (ec) fail("create", stage_, ec);
+  fs::create_directories(target_, ec);
+  if (ec || !fs::is_directory(target_)) fail("create the directory", target_, ec);
+  remove_dead_stages(target_);
+  std::string pattern = (target_ / (kStagePrefix + std::to_string(::getpid()) + "-XXXXXX")).string();
+  if (::mkdtemp(pattern.data()) == nullptr) fail("create", pattern, std::error_code(errno, std::generic_category()));
+  stage_ = pattern;
 }
 
 StagedDirectory::~StagedDirectory() {
@@ -53,6 +64,10 @@ std::vector<fs::path> StagedDirectory::commit() {
     const auto da = std::distance(a.begin(), a.end()), db = std::distance(b.begin(), b.end());
     return da != db ? da > db : a < b;
   });
+  for (const auto& f : files) {
+    const fs::path to = target_ / f;
+    if (fs::is_directory(fs::symlink_status(to))) fail("write", to, std::make_error_code(std::errc::is_a_directory));
+  }
   for (const auto& f : files) {
     const fs::path to = target_ / f;
     fs::create_directories(to.parent_path(), ec);

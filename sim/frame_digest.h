@@ -1,10 +1,12 @@
 // The digest of one stored frame (layout::kFrameDigest): FNV-1a 64 taken
-// over 8-byte words (the last one zero-padded) of its step, time, drum
-// position and phase and then its float32 position and velocity rows, as
-// stored. HDF5 1.8's chunk index carries no checksum: a pointer redirected
-// to another valid chunk gives another frame's rows under a valid
-// Fletcher-32, which this digest refuses. Each step of the hash is a
-// bijection of the state, so one changed word always changes the digest.
+// over 8-byte words (the last one zero-padded), each first mixed by
+// splitmix64's finaliser, of its step, time, drum position and phase and
+// then its float32 position and velocity rows, as stored. HDF5 1.8's chunk
+// index carries no checksum: a pointer redirected to another valid chunk
+// gives another frame's rows under a valid Fletcher-32, which this digest
+// refuses. Each step is a bijection of the state, so one changed word
+// always changes the digest; the mixing keeps changes in two words (two
+// flipped sign bits) from cancelling.
 #pragma once
 
 #include <cstddef>
@@ -40,7 +42,12 @@ class FrameDigest {
   uint64_t value() const { return h_; }
 
  private:
-  void word(uint64_t w) { h_ = (h_ ^ w) * 1099511628211ull; }
+  static uint64_t mix(uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  }
+  void word(uint64_t w) { h_ = (h_ ^ mix(w)) * 1099511628211ull; }
   uint64_t h_ = 14695981039346656037ull;
 };
 

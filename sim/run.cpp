@@ -148,8 +148,8 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
     std::map<std::string, std::string> fill_attrs;
     FillReport fill{};
     if (config.target_Phi > 0.0) {
-      if (!o.measure_phi) throw std::invalid_argument("case.target_Phi needs a filling measure");
-      TargetFill t = fill_to_target(config, o.threads, config.target_Phi, kTargetFillTolerance, o.measure_phi,
+      if (!o.measure_Phi) throw std::invalid_argument("case.target_Phi needs a filling measure");
+      TargetFill t = fill_to_target(config, o.threads, config.target_Phi, kTargetFillTolerance, o.measure_Phi,
                                     kTargetFillAttempts, fill_note);
       config.light.count = config.heavy.count = t.count_per_species;
       fill = t.fill;
@@ -160,7 +160,7 @@ RunResult run_case(SimConfig config, const RunOptions& o) {
       simulation.emplace(config, o.threads);
       fill = pour_and_settle(*simulation, fill_note);
     }
-    if (o.measure_phi) fill_attrs["fill.measured_Phi"] = text(o.measure_phi(*simulation));
+    if (o.measure_Phi) fill_attrs["fill.measured_Phi"] = text(o.measure_Phi(*simulation));
     double z_top = 0.0;
     for (const auto& x : simulation->positions()) z_top = std::max(z_top, x.z());
     fill_attrs["fill.settle_time"] = text(fill.settle_time);

@@ -25,7 +25,7 @@ struct RunOptions {
   // the state's time for run.duration more seconds (stored: the end time).
   std::string from_state;
   // Phi of a settled bed, needed with case.target_Phi (analysis::measured_filling).
-  std::function<double(const Simulation&)> measure_phi;
+  std::function<double(const Simulation&)> measure_Phi;
   std::function<void(const std::string&)> note;                      // a line of news
   std::function<void(long step, long total, double time, int grains)> progress;  // every <= 100 steps
   const std::atomic<bool>* stop = nullptr;  // set: checkpoint and return early (during the fill: Interrupted)

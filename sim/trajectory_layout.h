@@ -79,8 +79,9 @@ inline constexpr const char* kMass = "/particles/grains/mass";
 inline constexpr const char* kBox = "/particles/grains/box";
 inline constexpr const char* kDrumPosition = "/observables/drum_position";
 inline constexpr const char* kDrumPhase = "/observables/drum_phase";
-// One uint64 per frame (sim/frame_digest.h); format 4 on. Files without it
-// are read without the check.
+// One uint64 per frame (sim/frame_digest.h); format 4 on, where readers
+// require it. Files of format 3 and before are read without the check (and
+// a run begun before it resumes as format 3, without it).
 inline constexpr const char* kFrameDigest = "/observables/frame_digest";
 inline constexpr const char* kWallContacts = "/observables/wall_contacts";
 inline constexpr const char* kFlowRateLab = "/observables/flow_rate_eulerian_lab";
@@ -103,6 +104,7 @@ inline constexpr const char* kWallColumns[] = {"time", "phase", "theta", "fn", "
 // Attributes of the root group.
 inline constexpr const char* kFormatAttr = "drumseg_format";  // = kFormatVersion
 inline constexpr int kFormatVersion = 4;  // 1: the mixed kLegacyFlowRate; 2: no wall slip; 3: no frame digest
+inline constexpr int kFirstFormatWithFrameDigests = 4;
 inline constexpr const char* kFrameAttr = "frame";            // = "drum"
 inline constexpr const char* kCompleteAttr = "complete";      // 1 when the run finished
 

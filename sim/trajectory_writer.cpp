@@ -210,6 +210,8 @@ TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& s
 
 void TrajectoryWriter::drop_frame_digests() {
   file_.unlink(layout::kFrameDigest);
+  H5::Group root = file_.openGroup("/");
+  set_attr(root, layout::kFormatAttr, layout::kFirstFormatWithFrameDigests - 1, PredType::NATIVE_INT);
   frame_digests_ = false;
 }
 

@@ -437,6 +437,12 @@ TEST(PatternWords, EveryLabelOfTheClassifierHasWordsAndReadsBack) {
     EXPECT_EQ(drumseg::analysis::pattern_from(name), p);
   }
   for (const Structure s : drumseg::analysis::kStructureCalls) EXPECT_EQ(drumseg::analysis::structure_from(to_string(s)), s);
+  // The names files and scripts read (summary.json, report.json, data/*.py).
+  const std::pair<Pattern, const char*> names[] = {{Pattern::bne, "bne"},           {Pattern::rbne, "rbne"},
+                                                   {Pattern::dumpling, "dumpling"}, {Pattern::ccw_two_eye, "ccw-two-eye"},
+                                                   {Pattern::cw_two_eye, "cw-two-eye"}, {Pattern::mixed, "mixed"}};
+  for (const auto& [p, name] : names) EXPECT_STREQ(to_string(p), name);
+  EXPECT_STREQ(to_string(Structure::two_eye), "two-eye");
   EXPECT_FALSE(drumseg::analysis::pattern_from("two-eye")) << "a structure, not a pattern";
   EXPECT_FALSE(drumseg::analysis::structure_from("ccw-two-eye")) << "a pattern, not a structure";
   EXPECT_FALSE(drumseg::analysis::pattern_from("Bne"));

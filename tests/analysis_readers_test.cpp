@@ -198,8 +198,9 @@ TEST_F(Readers, Hdf5CorruptedChunkIsAReadErrorNamingDatasetAndFrame) {
 // HDF5 1.8's chunk index carries no checksum: a chunk pointer redirected to
 // another frame's chunk reads that frame's rows under a valid Fletcher-32.
 // Made here by storing frame 4's chunk, bytes as filtered, as frame 3's.
-// The frame digest refuses frame 3 and the frames around it still read;
-// without the digest (a format-3 file) frame 3 reads as frame 4's rows.
+// The frame digest refuses frame 3 and the frames around it still read; a
+// format-4 file without its digests is refused; a format-3 file (none)
+// reads frame 3 as frame 4's rows.
 TEST_F(Readers, Hdf5ChunkOfAnotherFrameFailsTheFrameDigest) {
   const std::string path = file("redirected.h5");
   write_rising_frames(path);
@@ -232,6 +233,17 @@ TEST_F(Readers, Hdf5ChunkOfAnotherFrameFailsTheFrameDigest) {
     EXPECT_FALSE(src.next(fr));
   }
   H5::H5File(path, H5F_ACC_RDWR).unlink("/observables/frame_digest");
+  try {
+    Hdf5FrameSource lost(path, recorder());
+    ADD_FAILURE() << "a format-4 file without its digests read without an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing /observables/frame_digest"), std::string::npos) << e.what();
+  }
+  {  // as a file written before the digests
+    H5::H5File f(path, H5F_ACC_RDWR);
+    const int format = 3;
+    f.openGroup("/").openAttribute("drumseg_format").write(H5::PredType::NATIVE_INT, &format);
+  }
   Hdf5FrameSource src(path, recorder());
   Frame fr;
   for (int k = 0; k < 4; ++k) ASSERT_TRUE(src.next(fr));

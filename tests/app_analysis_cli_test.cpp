@@ -105,28 +105,19 @@ TEST_F(AnalysisCli, AnalyzeWritesSummaryAndSeriesAndRefusesToOverwrite) {
   const auto k = nlohmann::json::parse(slurp(dir_ / "res" / "summary.json"));
   EXPECT_EQ(k["frames"]["in_window"], 81);
 
-  // A dump that breaks in its middle fails after the series files have
-  // begun: the earlier results stay whole, with nothing left beside them.
-  synthetic::Spec s;
-  s.pattern = synthetic::Pattern::ccw_two_eye;
-  s.grains = 300;
-  s.duration = 8.0;
-  synthetic::Trajectory t(s);
-  synthetic::write_dump(t, (dir_ / "broken.dump").string());
-  std::string dump = slurp(dir_ / "broken.dump");
-  const size_t at = dump.find("ITEM: ATOMS", dump.size() * 3 / 5);
-  ASSERT_NE(at, std::string::npos);
-  const size_t row = dump.find('\n', at) + 1;
-  dump.replace(row, dump.find(' ', row) - row, "not-an-id");
-  std::ofstream(dir_ / "broken.dump", std::ios::binary | std::ios::trunc) << dump;
-  const std::string summary = slurp(dir_ / "res" / "summary.json"), flows_csv = slurp(dir_ / "res" / "flow_rates.csv");
-  const Result broken = run("analyze broken.dump --out res --force");
-  EXPECT_NE(broken.code, 0);
-  EXPECT_NE(broken.err.find("broken.dump"), std::string::npos) << broken.err;
-  EXPECT_EQ(slurp(dir_ / "res" / "summary.json"), summary);
-  EXPECT_EQ(slurp(dir_ / "res" / "flow_rates.csv"), flows_csv);
-  for (const auto& e : fs::directory_iterator(dir_))
-    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+  // An analysis that fails at its last file (a directory where summary.json
+  // goes) leaves the earlier results whole: flow_summary.csv, written just
+  // before it and of another window here, is not replaced.
+  const std::string summary_csv = slurp(dir_ / "res" / "flow_summary.csv");
+  fs::remove(dir_ / "res" / "summary.json");
+  fs::create_directories(dir_ / "res" / "summary.json" / "in-the-way");
+  const Result blocked = run("analyze ccw.h5 --out res --force");
+  EXPECT_NE(blocked.code, 0);
+  EXPECT_NE(blocked.err.find("summary.json"), std::string::npos) << blocked.err;
+  EXPECT_EQ(slurp(dir_ / "res" / "flow_summary.csv"), summary_csv);
+  for (const auto& e : fs::directory_iterator(dir_ / "res"))
+    EXPECT_EQ(e.path().filename().string().find(".drumseg-partial"), std::string::npos) << e.path();
+  fs::remove_all(dir_ / "res" / "summary.json");
 }
 
 TEST_F(AnalysisCli, ClassifyJsonArrayForBothFormats) {

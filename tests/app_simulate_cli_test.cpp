@@ -323,12 +323,18 @@ TEST(SimulateCli, ResumeKeepsTheFrameDigestsOrTheirAbsence) {
   for (const bool with : {true, false}) {
     const auto out = (dir / (with ? "with.h5" : "without.h5")).string();
     ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
-    if (!with) H5::H5File(out, H5F_ACC_RDWR).unlink(drumseg::sim::layout::kFrameDigest);
+    if (!with) {  // as a run begun before the digests
+      H5::H5File f(out, H5F_ACC_RDWR);
+      f.unlink(drumseg::sim::layout::kFrameDigest);
+      const int format = 3;
+      f.openGroup("/").openAttribute(drumseg::sim::layout::kFormatAttr).write(H5::PredType::NATIVE_INT, &format);
+    }
     const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.3 --out " + out);
     ASSERT_EQ(r.code, 0) << r.err;
     {
       H5::H5File f(out, H5F_ACC_RDONLY);
       ASSERT_EQ(f.nameExists(drumseg::sim::layout::kFrameDigest), with);
+      EXPECT_EQ(root_int_attr(out, drumseg::sim::layout::kFormatAttr), with ? 4 : 3);
       if (with) {
         hsize_t digests = 0, frames = 0;
         f.openDataSet(std::string(drumseg::sim::layout::kFrameDigest) + "/value").getSpace().getSimpleExtentDims(&digests);
