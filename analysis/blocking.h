@@ -41,6 +41,8 @@
 #include <limits>
 #include <vector>
 
+#include "estimate.h"
+
 namespace drumseg::analysis {
 
 struct BlockingLevel {
@@ -74,5 +76,10 @@ struct BlockingError {
 // Throws std::invalid_argument for min_blocks < 2, base_block < 1 or a
 // spacing <= 0.
 BlockingError blocking_error(const std::vector<double>& series, const BlockingOptions& options = {});
+
+// `value` with the scan's error and its fields.
+inline Estimate with_error(double value, const BlockingError& b) {
+  return {value, b.std_error, b.block_time, b.effective_samples, b.window_too_short};
+}
 
 }  // namespace drumseg::analysis

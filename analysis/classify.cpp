@@ -113,5 +113,4 @@ std::string Classification::roll_text() const {
          (claim == SignificanceClaim::significant ? std::string("below the convection floor") : to_string(claim));
 }
 
-
 }  // namespace drumseg::analysis

@@ -94,11 +94,8 @@ double block_standard_error(const std::vector<double>& series, int blocks) {
 }
 
 void set_error(FlowRateEstimate& e, const BlockingError& b) {
-  e.q_bar.std_error = b.std_error;
+  e.q_bar = with_error(e.q_bar.value, b);
   e.block_length = b.block_length;
-  e.q_bar.block_time = b.block_time;
-  e.q_bar.effective_samples = b.effective_samples;
-  e.q_bar.window_too_short = b.window_too_short;
 }
 
 void split_signs(FlowRateEstimate& e) {

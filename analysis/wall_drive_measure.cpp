@@ -186,11 +186,7 @@ WallDriveMeasure measure_wall_drive(const WallDriveSeries& series, double phi, d
   }
   m.friction.std_error = scan(f, series.block_time).std_error;
   m.gravity.std_error = scan(g, series.block_time).std_error;
-  const BlockingError total = scan(t, series.block_time);
-  m.total.std_error = total.std_error;
-  m.total.window_too_short = total.window_too_short;
-  m.total.block_time = total.block_time;
-  m.total.effective_samples = total.effective_samples;
+  m.total = with_error(m.total.value, scan(t, series.block_time));
   return m;
 }
 

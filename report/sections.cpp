@@ -231,14 +231,16 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs, doub
       "run's block time. Verdict: the measured total against the sign of Eq. 4's, undecided within " +
       sig(significance, 2) + " standard errors of zero (the report's significance threshold).");
   bool any = false;
-  auto pm = [](double v, double se) { return signed_num(v) + " ± " + (std::isfinite(se) ? sig(se, 2) : "∞"); };
+  auto pm = [](const analysis::Estimate& e) {
+    return signed_num(e.value) + " ± " + (std::isfinite(e.std_error) ? sig(e.std_error, 2) : "∞");
+  };
   for (const auto& r : runs) {
     if (!r.grain_drive.has_value()) continue;
     any = true;
     doc.h3(r.name + " — wall drive per grain (" + r.grain_drive->source + ", " + std::to_string(r.grain_drive->blocks) +
            " blocks, " + num(r.grain_drive->mean_contacts, 1) + " right-half wall contacts per step)");
     const double eq4_total = r.grain_drive->eq4.total();
-    doc.para("Measured total = " + pm(r.grain_drive->total.value, r.grain_drive->total.std_error) + " (" +
+    doc.para("Measured total = " + pm(r.grain_drive->total) + " (" +
              direction_words(analysis::measured_drive_direction(*r.grain_drive)) + "); Eq. 4 at φ = " +
              num(r.filling.phi * 180 / std::numbers::pi, 1) + "° gives " + signed_num(eq4_total) + " (" +
              direction_words(analysis::eq4_drive_direction(*r.grain_drive)) + "): " +
@@ -250,12 +252,12 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs, doub
     doc.table({"term (× φ, per wall grain, / mg)", "measured", "Eq. 4 at φ"},
               {{"friction, drum rising", signed_num(r.grain_drive->friction_rise), signed_num(r.grain_drive->eq4.lift)},
                {"friction, drum descending", signed_num(r.grain_drive->friction_descent), signed_num(r.grain_drive->eq4.push)},
-               {"friction, whole period", pm(r.grain_drive->friction.value, r.grain_drive->friction.std_error),
+               {"friction, whole period", pm(r.grain_drive->friction),
                 signed_num(r.grain_drive->eq4.lift + r.grain_drive->eq4.push)},
                {"weight −sin θ, drum rising", signed_num(r.grain_drive->gravity_rise), "—"},
                {"weight −sin θ, drum descending", signed_num(r.grain_drive->gravity_descent), signed_num(r.grain_drive->eq4.gravity)},
-               {"weight, whole period", pm(r.grain_drive->gravity.value, r.grain_drive->gravity.std_error), signed_num(r.grain_drive->eq4.gravity)},
-               {"total", pm(r.grain_drive->total.value, r.grain_drive->total.std_error), signed_num(eq4_total)}});
+               {"weight, whole period", pm(r.grain_drive->gravity), signed_num(r.grain_drive->eq4.gravity)},
+               {"total", pm(r.grain_drive->total), signed_num(eq4_total)}});
     if (!r.wall_friction.has_value()) continue;
     // The θ profile of the wall-force map; its summed column is the older measure.
     std::vector<Row> rows;
@@ -311,7 +313,7 @@ std::vector<Row> run_rows(const RunSummary& r) {
   };
   for (const auto& entry : r.flow) {
     const analysis::FlowRateEstimate& e = entry.estimate;
-    std::string text = sig(e.q_bar.value, 4) + " ± " + sig(e.q_bar.std_error, 2) + " s⁻¹ (Q̄⁺ " + sig(e.q_plus, 4) + ", Q̄⁻ " +
+    std::string text = estimate_text(e.q_bar) + " s⁻¹ (Q̄⁺ " + sig(e.q_plus, 4) + ", Q̄⁻ " +
                        sig(e.q_minus, 4) + ", " + std::to_string(e.samples) + " samples" +
                        (entry.source.empty() ? "" : ", " + entry.source) + "; " +
                        scan_text(e.q_bar.block_time, e.q_bar.effective_samples) + "; " + analysis::to_string(entry.claim) + ")";
@@ -389,7 +391,7 @@ void peer_section(Document& doc, const std::vector<RunSummary>& runs) {
         continue;
       auto strobe = [](const RunSummary& r) {
         if (const analysis::FlowEntry* e = r.flow_entry(analysis::FlowEstimator::transport))
-          return sig(e->estimate.q_bar.value, 4) + " ± " + sig(e->estimate.q_bar.std_error, 2);
+          return estimate_text(e->estimate.q_bar);
         return std::string("n/a");
       };
       auto row = [&](const RunSummary& r) {

@@ -58,10 +58,9 @@ std::string direction_words(const std::optional<theory::Direction>& d) {
   return analysis::direction_text(d);
 }
 
-std::string qbar_text(const RunSummary& r) {
-  const analysis::FlowRateEstimate& e = r.used_flow().estimate;
-  return sig(e.q_bar.value, 4) + " ± " + sig(e.q_bar.std_error, 2) + " s⁻¹";
-}
+std::string estimate_text(const analysis::Estimate& e) { return sig(e.value, 4) + " ± " + sig(e.std_error, 2); }
+
+std::string qbar_text(const RunSummary& r) { return estimate_text(r.used_flow().estimate.q_bar) + " s⁻¹"; }
 
 std::string drive_models_text(const RunSummary& r) {
   if (!r.drive_models) return "n/a (an older report.json)";

@@ -21,6 +21,8 @@ std::string file_date(const std::string& path);    // its modification time, or 
 
 // "counterclockwise (ccw)", "clockwise (cw)", "none", "n/a".
 std::string direction_words(const std::optional<theory::Direction>& d);
+// "v ± se": v to 4 significant digits, se to 2.
+std::string estimate_text(const analysis::Estimate& e);
 // "Q̄ ± se s⁻¹" of the estimate the label used.
 std::string qbar_text(const RunSummary& r);
 // The drive models' totals (RunRecord::drive_models), each marked by

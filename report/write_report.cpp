@@ -116,8 +116,6 @@ Json report_json(const Inputs& in, const ReportOptions& o, const std::string& ge
   return j;
 }
 
-
-
 // The figures an earlier report of `out` wrote that this one did not
 // (another run count, panel_*.png, long_runs_fig10.png).
 void remove_old_figures(const fs::path& out, const std::vector<fs::path>& written) {
@@ -152,8 +150,8 @@ void write_report(const std::vector<std::string>& runs, const std::string& out_d
   for (const auto& r : runs)
     if (!fs::exists(r)) throw std::invalid_argument(r + ": no such file");
 
-  // Analyse everything before writing anything; write everything beside
-  // the directory, then move it in (io/staged_directory.h).
+  // Analyse everything before writing anything; write everything into a
+  // stage, then move it in (io/staged_directory.h).
   const Inputs in = read_runs(runs, o, note);
   io::StagedDirectory staged(out);
   const fs::path stage = staged.path();

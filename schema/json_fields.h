@@ -155,7 +155,8 @@ void from_json(const nlohmann::json& j, TimeWindow& t);
 // (and block_time_s, effective_samples): the others read as unknown.
 void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e);
 void from_json(const nlohmann::json& j, FlowRateEstimate& e);
-// A difference of estimates {Qbar, std_error}.
+// A difference of two Q̄ estimates, as {Qbar, std_error} (the only Estimate
+// written alone; the others are fields of their holders).
 void to_json(nlohmann::ordered_json& j, const Estimate& d);
 void from_json(const nlohmann::json& j, Estimate& d);
 // A "flow" entry: the estimate's fields, source, claim, minus_transport
