@@ -1,6 +1,6 @@
 # The drumseg executable: a thin layer of subcommands over the libraries.
 add_executable(drumseg main.cpp cli.cpp cmd_theory.cpp cmd_simulate.cpp run_support.cpp paper_cases.cpp cmd_reproduce.cpp cmd_sweep.cpp cmd_analyze.cpp cmd_classify.cpp cmd_report.cpp cmd_state.cpp
-               cmd_plot.cpp)
+               cmd_plot.cpp cmd_verify.cpp)
 target_compile_definitions(drumseg PRIVATE DRUMSEG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(drumseg PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(drumseg PRIVATE drumseg::theory drumseg::sim drumseg::analysis drumseg::schema drumseg::plots drumseg::report Boost::program_options

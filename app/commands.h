@@ -19,5 +19,6 @@ int run_plot(const Args& args);
 int run_report(const Args& args);
 int run_export(const Args& args);
 int run_state(const Args& args);
+int run_verify(const Args& args);
 
 }  // namespace drumseg::app

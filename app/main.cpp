@@ -34,6 +34,7 @@ constexpr Command kCommands[] = {
     {"sweep", "the Q(Phi) sweep of the paper's Fig. 10", drumseg::app::run_sweep},
     {"export", "write an input deck for another code (LAMMPS)", drumseg::app::run_export},
     {"state", "save a run's newest checkpoint as a small state file (simulate --from-state)", drumseg::app::run_state},
+    {"verify", "check every frame, sample and record of runs against their checksums and digests", drumseg::app::run_verify},
 };
 
 void print_usage(std::ostream& out) {

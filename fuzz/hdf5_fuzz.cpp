@@ -12,7 +12,7 @@
 //    so scripts/fuzz.sh runs this one without leak detection; the metadata
 //    harness keeps it.
 // The readers (Hdf5FrameSource, Hdf5WallContactSource, the in-situ readers,
-// analyze) must then give a result or a std::exception; anything else (a
+// the whole-run check of `drumseg verify`, analyze) must then give a result or a std::exception; anything else (a
 // crash, a hang, a sanitizer report, an H5::Exception escaping, a label
 // from a non-finite index) is a bug.
 #include <fuzzer/FuzzedDataProvider.h>
@@ -31,6 +31,7 @@
 
 #include "analysis/analyze.h"
 #include "io/hdf5_reader.h"
+#include "io/run_check.h"
 #include "analysis/in_situ.h"
 #include "fuzz_input.h"
 #include "sim/trajectory_layout.h"
@@ -55,6 +56,9 @@ const char* const kDatasets[] = {
     "/observables/flow_rate_eulerian_lab/block_means", "/observables/flow_rate_eulerian_drum/mean",
     "/observables/flow_rate/mean",
     "/observables/wall_force_map/sum_fn", "/observables/wall_force_map/sum_ftau", "/observables/wall_force_map/count",
+    "/observables/spin_digest/value",     "/particles/grains/angular_velocity/value",
+    "/observables/wall_contacts/block_end", "/observables/wall_contacts/block_digest",
+    "/observables/wall_drive/friction",   "/observables/wall_drive/t_start",
 };
 #endif
 
@@ -173,6 +177,7 @@ void read_all(const std::string& path) {
     has_legacy_in_situ_flow_rate(path);
     read_in_situ_wall_map(path, 20.0, 1e-4, 9.8);
   });
+  drumseg::fuzz::expect_result_or_error([&] { check_run(path); });  // collects, never throws
   drumseg::fuzz::expect_result_or_error([&] {
     auto frames = open_frames(path, DumpOptions{}, [](const std::string&) {});
     auto walls = open_wall_contacts(path);

@@ -16,6 +16,7 @@ add_library(drumseg_io
   run_metadata.cpp
   atomic_file.cpp
   staged_directory.cpp
+  run_check.cpp
 )
 add_library(drumseg::io ALIAS drumseg_io)
 target_include_directories(drumseg_io PUBLIC ${PROJECT_SOURCE_DIR})

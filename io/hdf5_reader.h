@@ -65,7 +65,10 @@ class Hdf5FrameSource : public FrameSource {
   std::vector<float> buffer_;
 };
 
-// Rows of /observables/wall_contacts in blocks of `block_rows`.
+// Rows of /observables/wall_contacts in blocks of about `block_rows`. In
+// files of format 5 on, a block is whole samples (at least one), each
+// checked against its digest, and rows past the last sample with a digest
+// (a sample cut short by a kill) are not read.
 class Hdf5WallContactSource : public WallContactSource {
  public:
   explicit Hdf5WallContactSource(const std::string& path, long block_rows = 1 << 16);
@@ -79,6 +82,10 @@ class Hdf5WallContactSource : public WallContactSource {
   long rows_ = 0;
   long cursor_ = 0;
   long block_rows_;
+  bool sampled_ = false;  // the samples' ends and digests are there
+  std::vector<int64_t> sample_end_;
+  std::vector<uint64_t> sample_digest_;
+  size_t next_sample_ = 0;
 };
 
 }  // namespace drumseg::io

@@ -37,6 +37,11 @@ T attribute(const H5::Group& g, const char* name, const H5::DataType& type) {
   return v;
 }
 
+// A group of format 5 on carries a digest of its contents.
+void check_sealed(const H5::H5File& f, const H5::Group& g, const std::string& path) {
+  sim::hdf5::check_group_seal(g, path, sim::hdf5::file_format(f) >= layout::kFirstFormatWithSeriesDigests);
+}
+
 template <class F>
 auto guarded(const std::string& path, F&& f) {
   try {
@@ -63,6 +68,7 @@ std::optional<InSituFlowRecord> read_in_situ_flow_record(const std::string& path
     if (!f.nameExists(group)) return std::nullopt;
     H5::Group g = f.openGroup(group);
     if (!g.nameExists(layout::kFlowMean)) return std::nullopt;
+    check_sealed(f, g, path);
     InSituFlowRecord r;
     r.samples = attribute<long>(g, layout::kSamplesAttr, PredType::NATIVE_LONG);
     if (r.samples <= 0) return std::nullopt;
@@ -89,6 +95,7 @@ std::optional<InSituWallMapRecord> read_in_situ_wall_map_record(const std::strin
     InSituWallMapRecord m;
     m.samples = attribute<long>(grp, layout::kSamplesAttr, PredType::NATIVE_LONG);
     if (m.samples <= 0 || !grp.nameExists("count")) return std::nullopt;
+    check_sealed(f, grp, path);
     std::vector<hsize_t> dims;
     m.count = read_doubles(grp, "count", dims);
     if (dims.size() != 2) throw std::runtime_error(path + ": " + layout::kWallMap + "/count is not [theta][phase]");
@@ -123,6 +130,7 @@ std::optional<WallDriveSeries> read_in_situ_wall_drive(const std::string& path) 
     H5::H5File f(path, H5F_ACC_RDONLY);
     if (!f.nameExists(layout::kWallDrive)) return std::nullopt;
     H5::Group g = f.openGroup(layout::kWallDrive);
+    check_sealed(f, g, path);
     WallDriveSeries s;
     s.source = "in-situ";
     s.phase_bins = attribute<int>(g, "phase_bins", PredType::NATIVE_INT);

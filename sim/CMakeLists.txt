@@ -3,7 +3,7 @@
 #
 # drumseg::sim_data — what a run is and stores, without the simulation: the
 # config, the contact constants (and LAMMPS's for the same model), the in-situ accumulators (observables.h),
-# the HDF5 layout (trajectory_layout.h, frame_digest.h), its HDF5 helpers and the reader of
+# the HDF5 layout (trajectory_layout.h, content_digest.h, frame_digest.h), its HDF5 helpers and the reader of
 # /parameters. analysis/ depends on this one only.
 add_library(drumseg_sim_data
   config.cpp
@@ -27,6 +27,7 @@ add_library(drumseg_sim
   grain_store.cpp
   simulation.cpp
   initial_fill.cpp
+  fill_count_search.cpp
   run.cpp
   state.cpp
   trajectory_writer.cpp

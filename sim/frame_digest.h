@@ -1,54 +1,49 @@
-// The digest of one stored frame (layout::kFrameDigest): FNV-1a 64 taken
-// over 8-byte words (the last one zero-padded), each first mixed by
-// splitmix64's finaliser, of its step, time, drum position and phase and
-// then its float32 position and velocity rows, as stored. HDF5 1.8's chunk
-// index carries no checksum: a pointer redirected to another valid chunk
-// gives another frame's rows under a valid Fletcher-32, which this digest
-// refuses. Each step is a bijection of the state, so one changed word
-// always changes the digest; the mixing keeps changes in two words (two
-// flipped sign bits) from cancelling.
+// The digests of one stored frame (sim/content_digest.h): of its step, time,
+// drum position and phase and then its float32 position and velocity rows,
+// as stored (layout::kFrameDigest); and of its step, time and float32
+// angular-velocity rows (layout::kSpinDigest). And of one sample of wall
+// contacts (layout::kWallBlockDigest). HDF5 1.8's chunk index carries no
+// checksum: a pointer redirected to another valid chunk gives another
+// frame's rows under a valid Fletcher-32, which these refuse.
 #pragma once
 
-#include <cstddef>
 #include <cstdint>
-#include <cstring>
+#include <initializer_list>
+#include <vector>
+
+#include "content_digest.h"
 
 namespace drumseg::sim {
 
 class FrameDigest {
  public:
   FrameDigest(int64_t step, double time, double drum_position, double phase) {
-    word(static_cast<uint64_t>(step));
-    for (const double d : {time, drum_position, phase}) {
-      uint64_t w;
-      std::memcpy(&w, &d, sizeof w);
-      word(w);
-    }
+    d_.word(static_cast<uint64_t>(step));
+    for (const double v : {time, drum_position, phase}) d_.real(v);
+  }
+  // A spin digest's start.
+  FrameDigest(int64_t step, double time) {
+    d_.word(static_cast<uint64_t>(step));
+    d_.real(time);
   }
   // count floats, in the order they are stored.
-  void add(const float* values, size_t count) {
-    size_t i = 0;
-    for (; i + 2 <= count; i += 2) {
-      uint64_t w;
-      std::memcpy(&w, values + i, sizeof w);
-      word(w);
-    }
-    if (i < count) {
-      uint32_t tail;
-      std::memcpy(&tail, values + i, sizeof tail);
-      word(tail);
-    }
-  }
-  uint64_t value() const { return h_; }
+  void add(const float* values, size_t count) { d_.bytes(values, count * sizeof(float)); }
+  uint64_t value() const { return d_.value(); }
 
  private:
-  static uint64_t mix(uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    return z ^ (z >> 31);
-  }
-  void word(uint64_t w) { h_ = (h_ ^ mix(w)) * 1099511628211ull; }
-  uint64_t h_ = 14695981039346656037ull;
+  ContentDigest d_;
 };
+
+// The rows of one sample of wall contacts, column by column in the order of
+// layout::kWallColumns (float64 time, phase, theta, fn, ftau; int32 grain).
+inline uint64_t wall_block_digest(const std::vector<double>& time, const std::vector<double>& phase,
+                                  const std::vector<double>& theta, const std::vector<double>& fn,
+                                  const std::vector<double>& ftau, const std::vector<int>& grain) {
+  ContentDigest d;
+  d.word(time.size());
+  for (const auto* column : {&time, &phase, &theta, &fn, &ftau}) d.bytes(column->data(), column->size() * sizeof(double));
+  d.bytes(grain.data(), grain.size() * sizeof(int));
+  return d.value();
+}
 
 }  // namespace drumseg::sim

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "content_digest.h"
 #include "trajectory_layout.h"
 
 namespace drumseg::sim::hdf5 {
@@ -332,6 +333,83 @@ std::map<std::string, std::string> checked_parameters(const H5::Group& g, const 
     throw std::runtime_error(file + ": /parameters does not match its digest: the file is damaged (a changed byte in a "
                              "parameter's text); refusing to use its parameters");
   return kv;
+}
+
+namespace {
+
+// Bytes of `count` elements of `type`; a size no in-situ record reaches is damage.
+size_t record_bytes(const H5::DataType& type, hsize_t count, const std::string& what) {
+  constexpr hsize_t kMaxBytes = hsize_t{1} << 30;
+  const H5T_class_t c = type.getClass();
+  const bool plain = c == H5T_INTEGER || c == H5T_FLOAT || (c == H5T_STRING && !H5Tis_variable_str(type.getId()));
+  if (!plain) throw std::runtime_error(what + " is of an unexpected type");
+  const hsize_t size = type.getSize();
+  if (size == 0 || count > kMaxBytes / size) throw std::runtime_error(what + " is larger than any in-situ record");
+  return static_cast<size_t>(size * count);
+}
+
+}  // namespace
+
+std::uint64_t group_digest(const H5::Group& g) {
+  ContentDigest d;
+  const std::string group = g.getObjName();
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < g.getNumObjs(); ++i) names.push_back(g.getObjnameByIdx(i));
+  std::sort(names.begin(), names.end());
+  std::vector<unsigned char> buffer;
+  for (const std::string& name : names) {
+    if (g.childObjType(name) != H5O_TYPE_DATASET) continue;
+    const H5::DataSet ds = g.openDataSet(name);
+    const H5::DataType type = ds.getDataType();
+    const std::vector<hsize_t> dims = dims_of(ds);
+    hsize_t count = 1;
+    for (const hsize_t k : dims) count = k == 0 ? 0 : (count > (hsize_t{1} << 40) / k ? (hsize_t{1} << 40) : count * k);
+    buffer.resize(record_bytes(type, count, group + "/" + name));
+    try {
+      if (!buffer.empty()) ds.read(buffer.data(), type);
+    } catch (const H5::Exception& e) {  // named: "HDF5 error in reading /observables/wall_drive/friction: ..."
+      throw H5::DataSetIException("reading " + group + "/" + name, e.getDetailMsg());
+    }
+    d.text(name);
+    d.word(type.getSize());
+    d.word(dims.size());
+    for (const hsize_t k : dims) d.word(k);
+    d.bytes(buffer.data(), buffer.size());
+  }
+  std::vector<std::string> attrs;
+  for (int i = 0; i < g.getNumAttrs(); ++i) attrs.push_back(g.openAttribute(static_cast<unsigned>(i)).getName());
+  std::sort(attrs.begin(), attrs.end());
+  for (const std::string& name : attrs) {
+    if (name == layout::kGroupDigestAttr) continue;
+    const H5::Attribute a = g.openAttribute(name);
+    const H5::DataType type = a.getDataType();
+    buffer.resize(record_bytes(type, static_cast<hsize_t>(a.getSpace().getSimpleExtentNpoints()),
+                               group + " attribute " + name));
+    if (!buffer.empty()) a.read(type, buffer.data());
+    d.text(name);
+    d.text(std::string_view(reinterpret_cast<const char*>(buffer.data()), buffer.size()));
+  }
+  return d.value();
+}
+
+void seal_group(H5::Group& g) {
+  set_attr(g, layout::kGroupDigestAttr, group_digest(g), PredType::NATIVE_UINT64);
+}
+
+void check_group_seal(const H5::Group& g, const std::string& file, bool required) {
+  if (!g.attrExists(layout::kGroupDigestAttr)) {
+    if (!required) return;
+    throw std::runtime_error(file + ": " + g.getObjName() + " has no digest (its format has one): the file is damaged");
+  }
+  if (get_attr<std::uint64_t>(g, layout::kGroupDigestAttr, PredType::NATIVE_UINT64) != group_digest(g))
+    throw std::runtime_error(file + ": " + g.getObjName() +
+                             " does not match its digest: the file is damaged (or the run was killed while it "
+                             "was rewritten at a checkpoint: --resume writes it again)");
+}
+
+int file_format(const H5::H5File& f) {
+  const H5::Group root = f.openGroup("/");
+  return root.attrExists(layout::kFormatAttr) ? get_attr<int>(root, layout::kFormatAttr, PredType::NATIVE_INT) : 0;
 }
 
 void make_series(H5::H5File& f, const std::string& path, const H5::DataType& type, std::vector<hsize_t> inner) {

@@ -7,6 +7,7 @@
 
 #include <H5Cpp.h>
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -116,6 +117,18 @@ void seal_parameters(H5::Group& g);
 // naming `file` when the digest does not match them. A group without one (files written
 // before it) is read as it is.
 std::map<std::string, std::string> checked_parameters(const H5::Group& g, const std::string& file);
+
+// The in-situ groups (layout::kGroupDigestAttr): a digest of their
+// datasets (name, element size, shape, bytes as stored, in name order) and of
+// their other attributes (name and bytes); numbers and fixed-length text
+// only (anything else is refused as damage). seal_group (re)writes it;
+// check_group_seal throws std::runtime_error naming `file` and the group when
+// it does not match, or when it is missing and `required`.
+std::uint64_t group_digest(const H5::Group& g);
+void seal_group(H5::Group& g);
+void check_group_seal(const H5::Group& g, const std::string& file, bool required);
+// The root's layout::kFormatAttr (0 when there is none).
+int file_format(const H5::H5File& f);
 
 // An H5MD time series group at `path`: step, time and value[frames][inner...].
 void make_series(H5::H5File& f, const std::string& path, const H5::DataType& type, std::vector<hsize_t> inner);

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "fill_count_search.h"
 #include "theory/geometry.h"
 
 namespace drumseg::sim {
@@ -201,7 +202,7 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
         msg << "cannot fit " << left << " more " << (s == kLight ? "light" : "heavy") << " grains into the drum: "
             << kSparseBatches << " pour batches fitted fewer than " << sparse_size
             << " each (light.count/heavy.count too large for the drum)";
-        throw std::invalid_argument(msg.str());
+        throw DrumOverfull(msg.str(), static_cast<int>(sim.size()));
       }
       if (!batch.empty()) {
         const std::vector<double> r(radii.begin() + next, radii.begin() + next + batch.size());
@@ -262,62 +263,55 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
   auto pairs_for = [&](double area_fraction, double packing) {
     return std::max(1, static_cast<int>(std::lround(packing * area_fraction * drum_area * config.drum_thickness / v_pair)));
   };
-  // Phi(N) of a poured bed is steep and noisy near the top of the drum (a
-  // few grains more lift the highest wall grain by a layer), so the search
-  // keeps a bracket [lo, hi] of counts below and above the target and
-  // interpolates inside it once it has both ends.
-  int n = pairs_for(area_target, 0.56);
-  int lo = 0, hi = std::numeric_limits<int>::max();
-  double phi_lo = 0.0, phi_hi = 1.0, best_error = 1e9;
+  FillCountSearch search(target, pairs_for(area_target, 0.56));
+  double best_error = 1e9;
   std::optional<TargetFill> best;  // closest bed so far
   for (int attempt = 1; attempt <= max_attempts; ++attempt) {
+    const int n = search.count();
     SimConfig c = config;
     c.light.count = c.heavy.count = n;
     Simulation sim(c, threads);
-    double phi = 1.0;  // a drum that cannot take n pairs counts as overfull
+    double phi = 1.0;  // a drum that cannot take n pairs counts as full
     std::optional<FillReport> fill;
+    std::optional<int> grains_in;
     try {
       fill = pour_and_settle(sim, [&](const std::string& line) {
         if (progress) progress("attempt " + std::to_string(attempt) + ": " + line);
       });
       phi = measure(sim);
-    } catch (const std::invalid_argument& e) {
+    } catch (const DrumOverfull& e) {
+      grains_in = e.grains_in;
       if (progress) progress(std::string("target Phi: ") + e.what());
     }
     if (progress) {
       std::ostringstream msg;
-      msg << "target Phi = " << target << ": attempt " << attempt << " with " << n << " + " << n
-          << " grains settled to Phi = " << phi;
+      msg << "target Phi = " << target << ": attempt " << attempt << " with " << n << " + " << n << " grains ";
+      if (grains_in)
+        msg << "overfilled the drum (" << *grains_in << " grains went in)";
+      else
+        msg << "settled to Phi = " << phi;
       progress(msg.str());
     }
     if (fill && std::abs(phi - target) <= tolerance) return {std::move(sim), n, phi, attempt, *fill};
     if (fill && std::abs(phi - target) < best_error)
       best.emplace(TargetFill{std::move(sim), n, phi, attempt, *fill, false});
     best_error = std::min(best_error, std::abs(phi - target));
-    if (phi < target) {
-      lo = n;
-      phi_lo = phi;
-    } else {
-      hi = n;
-      phi_hi = phi;
-    }
-    const double area = theory::filled_area_fraction(theory::filling_angle(std::clamp(phi, 1e-3, 1.0)));
-    double guess = n * area_target / area;
-    if (lo > 0 && hi < std::numeric_limits<int>::max())
-      guess = lo + (hi - lo) * (target - phi_lo) / std::max(1e-9, phi_hi - phi_lo);
-    if (hi - lo <= 1) {  // no count in between: the target lies in a jump of Phi(N)
+    if (grains_in)
+      search.overfull(*grains_in);
+    else
+      search.measured(phi);
+    if (search.exhausted()) {  // no count in between: the target lies in a jump of Phi(N)
       if (!best) break;
       if (progress) {
         std::ostringstream msg;
-        msg << "target Phi = " << target << " lies in a jump of Phi(N): " << phi_lo << " at " << lo << " + " << lo
-            << " grains, " << phi_hi << " at " << hi << " + " << hi << "; keeping the closer bed (Phi = "
-            << best->measured_Phi << ")";
+        msg << "target Phi = " << target << " lies in a jump of Phi(N): " << search.phi_lo() << " at " << search.lo()
+            << " + " << search.lo() << " grains, " << search.phi_hi() << " at " << search.hi() << " + " << search.hi()
+            << "; keeping the closer bed (Phi = " << best->measured_Phi << ")";
         progress(msg.str());
       }
       best->attempts = attempt;
       return std::move(*best);
     }
-    n = static_cast<int>(std::lround(std::clamp(guess, lo + 1.0, std::min(hi - 1.0, 1e9))));
   }
   std::ostringstream msg;
   msg << "case.target_Phi = " << target << " not reached within " << tolerance << " after " << max_attempts

@@ -21,6 +21,7 @@
 
 #include <functional>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,10 +46,16 @@ struct FillReport {
   int batches;
 };
 
+// A drum that cannot take the grains asked for; grains_in went in.
+struct DrumOverfull : std::invalid_argument {
+  DrumOverfull(const std::string& what, int in) : std::invalid_argument(what), grains_in(in) {}
+  int grains_in;
+};
+
 // Pours config.light.count light and then config.heavy.count heavy grains
 // into an empty simulation and settles them. `progress` (may be empty) gets
 // a line of text now and then. A drum too small for the counts throws
-// std::invalid_argument: when 25 pour batches of 80 ms have each fitted under
+// DrumOverfull: when 25 pour batches of 80 ms have each fitted under
 // 1 % of a species' grains (a bed up to the top takes a few a batch, without end).
 FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::string&)>& progress = {});
 
@@ -57,9 +64,8 @@ FillReport pour_and_settle(Simulation& sim, const std::function<void(const std::
 // `measure` (analysis::measured_filling in the app) — is within `tolerance`
 // of `target`. The first guess takes a bed packing fraction of 0.56 (what
 // 1200 + 1200 grains of 4 mm give, reference/parameters.md); further
-// attempts scale N by the ratio of the filled area fractions
-// A(target) / A(measured) until counts below and above the target are known,
-// then interpolate between them (a pour that cannot take N counts as above).
+// attempts follow sim/fill_count_search.h (a pour that cannot take N counts
+// as above, and sets the next N from the grains that went in).
 // When two adjacent counts straddle the target (Phi(N) jumps there: near
 // the top of the drum one pair more can lift the highest wall grain by a
 // layer) the closer of the two beds is returned with reached = false.

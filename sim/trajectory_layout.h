@@ -83,6 +83,8 @@ inline constexpr const char* kDrumPhase = "/observables/drum_phase";
 // require it. Files of format 3 and before are read without the check (and
 // a run begun before it resumes as format 3, without it).
 inline constexpr const char* kFrameDigest = "/observables/frame_digest";
+// One uint64 per frame over its spins (sim/frame_digest.h); format 5 on.
+inline constexpr const char* kSpinDigest = "/observables/spin_digest";
 inline constexpr const char* kWallContacts = "/observables/wall_contacts";
 inline constexpr const char* kFlowRateLab = "/observables/flow_rate_eulerian_lab";
 inline constexpr const char* kFlowRateDrum = "/observables/flow_rate_eulerian_drum";
@@ -100,11 +102,19 @@ inline constexpr const char* kValue = "value";
 
 // Columns of /observables/wall_contacts.
 inline constexpr const char* kWallColumns[] = {"time", "phase", "theta", "fn", "ftau", "grain"};
+// Format 5 on, one row per sample of wall contacts: the row count after it
+// (int64) and the digest of its rows (uint64, sim/content_digest.h, over
+// the columns in the order above, as stored).
+inline constexpr const char* kWallBlockEnd = "block_end";
+inline constexpr const char* kWallBlockDigest = "block_digest";
 
 // Attributes of the root group.
 inline constexpr const char* kFormatAttr = "drumseg_format";  // = kFormatVersion
-inline constexpr int kFormatVersion = 4;  // 1: the mixed kLegacyFlowRate; 2: no wall slip; 3: no frame digest
+// 1: the mixed kLegacyFlowRate; 2: no wall slip; 3: no frame digest; 4: no
+// spin, wall-contact or in-situ digests.
+inline constexpr int kFormatVersion = 5;
 inline constexpr int kFirstFormatWithFrameDigests = 4;
+inline constexpr int kFirstFormatWithSeriesDigests = 5;  // spins, wall contacts, in-situ groups
 inline constexpr const char* kFrameAttr = "frame";            // = "drum"
 inline constexpr const char* kCompleteAttr = "complete";      // 1 when the run finished
 
@@ -117,6 +127,10 @@ inline constexpr const char* kSamplesAttr = "samples";
 inline constexpr const char* kFirstTimeAttr = "first_time";
 inline constexpr const char* kLastTimeAttr = "last_time";
 inline constexpr const char* kBlockTimeAttr = "block_time";
+// uint64 digest of an in-situ group's datasets and its other attributes
+// (hdf5::seal_group), format 5 on: these groups are rewritten at every
+// checkpoint and read by the report.
+inline constexpr const char* kGroupDigestAttr = "digest";
 
 // The run's own record in kParameters, beside the config keys: who made a
 // state, and what the run cost (the report's time to result, sweep.json).

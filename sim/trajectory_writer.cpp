@@ -52,6 +52,7 @@ void write_drive_results(H5::H5File& f, const WallDriveAccumulator& d) {
   set_attr(g, "phase_bins", d.phase_bins(), PredType::NATIVE_INT);
   set_attr(g, "block_time", d.block_time(), PredType::NATIVE_DOUBLE);
   set_attr(g, "g", d.g(), PredType::NATIVE_DOUBLE);
+  seal_group(g);
 }
 
 void write_flow_results(H5::H5File& f, const char* group, const FlowRateAccumulator& a) {
@@ -66,6 +67,24 @@ void write_flow_results(H5::H5File& f, const char* group, const FlowRateAccumula
   set_attr(flow, "lx", a.grid().lx, PredType::NATIVE_DOUBLE);
   set_attr(flow, "lz", a.grid().lz, PredType::NATIVE_DOUBLE);
   set_attr(flow, layout::kBlockTimeAttr, a.block_time(), PredType::NATIVE_DOUBLE);
+  seal_group(flow);
+}
+
+// The wall-contact samples' ends and digests up to the checkpoint's rows.
+void copy_wall_blocks(const H5::Group& from, H5::Group& to, long wall_rows, const std::string& path) {
+  const H5::DataSet ends = from.openDataSet(layout::kWallBlockEnd), digests = from.openDataSet(layout::kWallBlockDigest);
+  const hsize_t n = std::min(dims_of(ends).at(0), dims_of(digests).at(0));
+  // Read only to count the samples kept; copy_rows reads them again, checked.
+  std::vector<int64_t> end(dims_of(ends).at(0));
+  if (!end.empty()) ends.read(end.data(), PredType::NATIVE_INT64, H5::DataSpace::ALL, H5::DataSpace::ALL, unchecked());
+  hsize_t kept = 0;
+  while (kept < n && end[kept] <= wall_rows) ++kept;
+  if ((kept == 0 ? 0 : end[kept - 1]) != wall_rows)
+    throw std::runtime_error(path + ": the wall-contact samples do not end at the checkpoint's row " +
+                             std::to_string(wall_rows) + ": the file is damaged and cannot be resumed");
+  H5::DataSet to_ends = to.openDataSet(layout::kWallBlockEnd), to_digests = to.openDataSet(layout::kWallBlockDigest);
+  copy_rows(ends, to_ends, kept);
+  copy_rows(digests, to_digests, kept);
 }
 
 // The results of the averages, where readers look for them.
@@ -83,6 +102,7 @@ void write_results(H5::H5File& f, const Averages& a) {
   put_doubles(map, "sliding_signed_fn", a.map.sliding_signed_fn(), np);
   put_doubles(map, "slip_count", a.map.slip_count(), np);
   set_attr(map, "samples", a.map.samples(), PredType::NATIVE_LONG);
+  seal_group(map);
   write_drive_results(f, a.drive);
 }
 
@@ -136,6 +156,7 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
     make_series(file_, layout::kDrumPosition, PredType::IEEE_F64LE, {});
     make_series(file_, layout::kDrumPhase, PredType::IEEE_F64LE, {});
     make_series(file_, layout::kFrameDigest, PredType::STD_U64LE, {});
+    make_series(file_, layout::kSpinDigest, PredType::STD_U64LE, {});
 
     H5::Group grains = file_.openGroup(layout::kGrains);
     make_fixed(grains, "species", PredType::STD_I32LE, n).write(species.data(), PredType::NATIVE_INT);
@@ -145,6 +166,8 @@ TrajectoryWriter::TrajectoryWriter(const std::string& path, const SimConfig& c, 
     H5::Group walls = ensure_group(file_, layout::kWallContacts);
     for (const char* col : layout::kWallColumns)
       make_growing(walls, col, std::string(col) == "grain" ? PredType::STD_I32LE : PredType::IEEE_F64LE, {}, 4096);
+    make_growing(walls, layout::kWallBlockEnd, PredType::STD_I64LE, {}, 256);
+    make_growing(walls, layout::kWallBlockDigest, PredType::STD_U64LE, {}, 256);
 
     H5::Group params = ensure_group(file_, layout::kParameters);
     parameters_ = to_key_values(c);
@@ -192,6 +215,12 @@ TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& s
         H5::DataSet out = to.openDataSet(col);
         copy_rows(from.openDataSet(col), out, c.mark.wall_rows);
       }
+      if (old.nameExists(layout::kSpinDigest) && from.nameExists(layout::kWallBlockDigest)) {
+        copy_series(old, w->file_, layout::kSpinDigest, c.mark.frames);
+        copy_wall_blocks(from, to, c.mark.wall_rows, path);
+      } else {
+        w->drop_series_digests();
+      }
       w->wall_rows_ = c.mark.wall_rows;
       w->frame_times_ =
           read_all<double>(w->file_.openGroup(layout::kPosition).openDataSet(layout::kTime), PredType::NATIVE_DOUBLE);
@@ -215,6 +244,17 @@ void TrajectoryWriter::drop_frame_digests() {
   frame_digests_ = false;
 }
 
+void TrajectoryWriter::drop_series_digests() {
+  file_.unlink(layout::kSpinDigest);
+  H5::Group walls = file_.openGroup(layout::kWallContacts);
+  walls.unlink(layout::kWallBlockEnd);
+  walls.unlink(layout::kWallBlockDigest);
+  H5::Group root = file_.openGroup("/");
+  const int format = get_attr<int>(root, layout::kFormatAttr, PredType::NATIVE_INT);
+  set_attr(root, layout::kFormatAttr, std::min(format, layout::kFirstFormatWithSeriesDigests - 1), PredType::NATIVE_INT);
+  series_digests_ = false;
+}
+
 void TrajectoryWriter::append_frame(const Frame& fr) {
   if (static_cast<int>(fr.x.size()) != n_ || static_cast<int>(fr.v.size()) != n_ || static_cast<int>(fr.w.size()) != n_)
     throw std::invalid_argument("TrajectoryWriter: frame size differs from the number of grains");
@@ -234,6 +274,12 @@ void TrajectoryWriter::append_frame(const Frame& fr) {
       d.add(v.data(), v.size());
       const uint64_t value = d.value();
       append_series(file_, layout::kFrameDigest, step, t, &value, PredType::NATIVE_UINT64);
+    }
+    if (series_digests_) {
+      FrameDigest d(step, t);
+      d.add(w.data(), w.size());
+      const uint64_t value = d.value();
+      append_series(file_, layout::kSpinDigest, step, t, &value, PredType::NATIVE_UINT64);
     }
     frame_times_.push_back(t);
     flush();
@@ -259,6 +305,13 @@ void TrajectoryWriter::append_wall_contacts(double t, double psi, const std::vec
     }
     H5::DataSet ds = g.openDataSet("grain");
     append_rows(ds, grain.data(), k, PredType::NATIVE_INT);
+    if (series_digests_ && k > 0) {  // last: a sample cut short by a kill has none
+      const int64_t end = wall_rows_ + static_cast<int64_t>(k);
+      const uint64_t digest = wall_block_digest(time, phase, theta, fn, ftau, grain);
+      H5::DataSet ends = g.openDataSet(layout::kWallBlockEnd), digests = g.openDataSet(layout::kWallBlockDigest);
+      append_rows(ends, &end, 1, PredType::NATIVE_INT64);
+      append_rows(digests, &digest, 1, PredType::NATIVE_UINT64);
+    }
   });
   wall_rows_ += static_cast<long>(k);
 }

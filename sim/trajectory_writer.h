@@ -81,6 +81,8 @@ class TrajectoryWriter {
   void flush();
   // For a run resumed from a file without frame digests.
   void drop_frame_digests();
+  // For a run resumed from a file without spin and wall-contact digests.
+  void drop_series_digests();
 
   std::string path_;
   H5::H5File file_;
@@ -88,6 +90,7 @@ class TrajectoryWriter {
   long wall_rows_ = 0;
   long checkpoint_seq_ = 0;
   bool frame_digests_ = true;
+  bool series_digests_ = true;
   std::vector<double> frame_times_;
   std::map<std::string, std::string> parameters_;  // what /parameters holds, plus the checkpointed ones
 };

@@ -54,6 +54,7 @@ drumseg_add_test(sim_spin_barrier_test LIBS drumseg::sim)
 drumseg_add_test(sim_observables_test LIBS drumseg::sim)
 drumseg_add_test(sim_trajectory_files_test LIBS drumseg::sim drumseg_hdf5)
 drumseg_add_test(sim_target_fill_test LIBS drumseg::sim drumseg::schema)
+drumseg_add_test(sim_fill_count_search_test LIBS drumseg::sim)
 drumseg_add_test(app_simulate_cli_test LIBS drumseg::sim)
 target_compile_definitions(app_simulate_cli_test PRIVATE DRUMSEG_EXE="$<TARGET_FILE:drumseg>"
                            KILL_AT_WRITE_LIB="$<TARGET_FILE:kill_at_write>")

@@ -23,6 +23,9 @@
 #include "io/hdf5_reader.h"
 #include "io/line_reader.h"
 #include "io/open_trajectory.h"
+#include "sim/hdf5_io.h"
+#include "sim/trajectory_layout.h"
+#include "sim/trajectory_writer.h"
 #include "analysis_synthetic.h"
 
 namespace {
@@ -248,6 +251,86 @@ TEST_F(Readers, Hdf5ChunkOfAnotherFrameFailsTheFrameDigest) {
   Frame fr;
   for (int k = 0; k < 4; ++k) ASSERT_TRUE(src.next(fr));
   EXPECT_NEAR(fr.z[7], rising_z(4, 7), 1e-8) << "what the digest guards against: frame 3 holds frame 4's rows";
+}
+
+// Each sample of wall contacts carries a digest of its rows (format 5): a
+// value changed under a valid checksum (here rewritten through HDF5, which
+// computes a fresh Fletcher-32; a redirected chunk pointer does the same) is
+// refused naming the sample and its rows, the samples before it read; rows
+// past the last sample with a digest (a kill between the two) are not read;
+// a format-5 file without the digests is refused.
+TEST_F(Readers, Hdf5WallSampleChangedUnderAValidChecksumFailsItsDigest) {
+  namespace layout = drumseg::sim::layout;
+  drumseg::sim::SimConfig c;
+  c.light.count = 1;
+  c.heavy.count = 2;
+  const std::string path = file("walls.h5");
+  {
+    drumseg::sim::TrajectoryWriter w(path, c, {1, 0, 1}, {0.002, 0.002, 0.002}, {2.6e-4, 8.4e-5, 2.6e-4}, false);
+    for (int k = 0; k < 5; ++k)
+      w.append_wall_contacts(0.01 * k, 0.1 * k, {{0, 0.25, 1.5 + k, -0.5}, {2, -0.25, 1.0, 0.5}});
+    w.mark_complete();
+  }
+  const std::string walls = std::string(layout::kWallContacts) + "/";
+  const auto set_row = [&](const std::string& column, hsize_t row, double value) {
+    H5::H5File f(path, H5F_ACC_RDWR);
+    H5::DataSet ds = f.openDataSet(walls + column);
+    H5::DataSpace space = ds.getSpace();
+    const hsize_t one = 1;
+    space.selectHyperslab(H5S_SELECT_SET, &one, &row);
+    ds.write(&value, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(1, &one), space);
+  };
+  const auto read_all = [&](long block_rows, long* rows_read) {
+    Hdf5WallContactSource src(path, block_rows);
+    WallContactBlock b;
+    *rows_read = 0;
+    while (src.next(b)) *rows_read += static_cast<long>(b.size());
+    return src.rows();
+  };
+  long rows = 0;
+  EXPECT_EQ(read_all(3, &rows), 10);  // blocks of whole samples: 2 rows each
+  EXPECT_EQ(rows, 10);
+
+  set_row("fn", 5, 7.0);  // sample 2 holds rows 4-5
+  {
+    Hdf5WallContactSource src(path, 4);
+    WallContactBlock b;
+    ASSERT_TRUE(src.next(b));  // samples 0 and 1
+    EXPECT_EQ(b.size(), 4u);
+    try {
+      src.next(b);
+      ADD_FAILURE() << "a changed row read without an error";
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path + ": wall contact sample 2 (rows 4-5) does not match its digest"), std::string::npos)
+          << what;
+    }
+  }
+  set_row("fn", 5, 1.0);  // back as written: it reads again
+
+  {  // a row appended to every column, without its sample's end and digest
+    H5::H5File f(path, H5F_ACC_RDWR);
+    for (const char* col : layout::kWallColumns) {
+      H5::DataSet ds = f.openDataSet(walls + col);
+      const double value = 0.5;
+      const int grain = 1;
+      if (std::string(col) == "grain")
+        drumseg::sim::hdf5::append_rows(ds, &grain, 1, H5::PredType::NATIVE_INT);
+      else
+        drumseg::sim::hdf5::append_rows(ds, &value, 1, H5::PredType::NATIVE_DOUBLE);
+    }
+  }
+  EXPECT_EQ(read_all(4, &rows), 10);
+  EXPECT_EQ(rows, 10);
+
+  H5::H5File(path, H5F_ACC_RDWR).unlink(walls + layout::kWallBlockDigest);
+  try {
+    Hdf5WallContactSource lost(path);
+    ADD_FAILURE() << "a format-5 file without its sample digests read without an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("missing /observables/wall_contacts/block_digest"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(Readers, Hdf5NotADrumsegFile) {

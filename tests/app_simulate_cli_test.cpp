@@ -296,6 +296,74 @@ TEST(SimulateCli, AZeroedWallDriveIsAReadErrorNotZero) {
   EXPECT_NE(r.err.find("reading /observables/wall_drive/friction: "), std::string::npos) << r.err;
 }
 
+// Each in-situ group carries a digest of its contents (format 5): one value
+// changed under a valid checksum (rewritten through HDF5, which computes a
+// fresh Fletcher-32, as a redirected chunk pointer would pass) is refused by
+// the readers naming the group; before, the report read the changed value.
+TEST(SimulateCli, AnInSituValueChangedUnderAValidChecksumFailsItsGroupDigest) {
+  namespace layout = drumseg::sim::layout;
+  TempDir dir;
+  const auto run = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + run).code, 0);
+  const std::pair<const char*, const char*> places[] = {{layout::kFlowRateLab, layout::kFlowMean},
+                                                        {layout::kFlowRateDrum, layout::kFlowMean},
+                                                        {layout::kWallMap, "count"},
+                                                        {layout::kWallDrive, "friction"}};
+  int copy = 0;
+  for (const auto& [group, dataset] : places) {
+    const auto out = (dir / ("changed" + std::to_string(++copy) + ".h5")).string();
+    std::filesystem::copy_file(run, out);
+    {
+      H5::H5File f(out, H5F_ACC_RDWR);
+      H5::DataSet ds = f.openGroup(group).openDataSet(dataset);
+      std::vector<double> v(static_cast<size_t>(ds.getSpace().getSimpleExtentNpoints()));
+      ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+      v.at(0) += 1.0;
+      ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
+    }
+    const Result r = run_drumseg(dir, "analyze " + out + " --out " + (dir / "a").string() + " --force");
+    EXPECT_EQ(r.code, 1) << group << ": " << r.out;
+    EXPECT_NE(r.err.find(std::string(group) + " does not match its digest"), std::string::npos) << r.err;
+  }
+}
+
+// drumseg verify reads every record against its digest: an intact run is
+// one line, exit 0; a spin row, a wall-contact row and an in-situ value each
+// changed under a valid checksum are three findings naming them, exit 1
+// (the spins have no other reader).
+TEST(SimulateCli, VerifyNamesEachRecordChangedUnderAValidChecksum) {
+  namespace layout = drumseg::sim::layout;
+  TempDir dir;
+  const auto out = (dir / "run.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+  const Result ok = run_drumseg(dir, "verify " + out);
+  EXPECT_EQ(ok.code, 0) << ok.out << ok.err;
+  EXPECT_NE(ok.out.find(out + ": intact: format 5, complete; 21 frames, 21 with their spins;"), std::string::npos)
+      << ok.out;
+  EXPECT_NE(ok.out.find("4 in-situ groups; a valid checkpoint\n"), std::string::npos) << ok.out;
+  {
+    H5::H5File f(out, H5F_ACC_RDWR);
+    const auto add_one = [&](const std::string& dataset, size_t at) {
+      H5::DataSet ds = f.openDataSet(dataset);
+      std::vector<double> v(static_cast<size_t>(ds.getSpace().getSimpleExtentNpoints()));
+      ds.read(v.data(), H5::PredType::NATIVE_DOUBLE);
+      v.at(at) += 1.0;
+      ds.write(v.data(), H5::PredType::NATIVE_DOUBLE);
+    };
+    add_one(std::string(layout::kAngularVelocity) + "/value", 3 * 120 * 3 + 1);  // frame 3
+    add_one(std::string(layout::kWallContacts) + "/fn", 0);                      // sample 0
+    add_one(std::string(layout::kWallDrive) + "/friction", 0);
+  }
+  const Result bad = run_drumseg(dir, "verify " + out);
+  EXPECT_EQ(bad.code, 1) << bad.out;
+  EXPECT_NE(bad.out.find(out + ": damaged: 3 finding(s)"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("frame 3: its spins do not match their digest"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find("wall contact sample 0 (rows 0-"), std::string::npos) << bad.out;
+  EXPECT_NE(bad.out.find(std::string(layout::kWallDrive) + " does not match its digest"), std::string::npos)
+      << bad.out;
+  EXPECT_EQ(run_drumseg(dir, "verify " + (dir / "none.h5").string()).code, 2);
+}
+
 // A chunk damaged before the last checkpoint (one flipped byte of the first
 // frame's positions) is never copied into a resumed file with a fresh
 // checksum: the resume refuses in one line naming the dataset, and the file
@@ -314,32 +382,57 @@ TEST(SimulateCli, ResumeRefusesAChunkDamagedBeforeTheLastCheckpoint) {
   EXPECT_EQ(testing::slurp(out), before) << "the damaged file is left as it was";
 }
 
-// A run begun before the frame digests (format 3) resumes without them: its
-// copied frames have none to check, and the frames it adds carry none
-// either (a digest series shorter than the frames would be refused). A run
-// with them resumes with every frame's digest, which classify checks.
-TEST(SimulateCli, ResumeKeepsTheFrameDigestsOrTheirAbsence) {
+// A run begun before the digests resumes without them and in its own
+// format: before the frame digests (format 3) with none, before the spin,
+// wall-sample and in-situ digests (format 4) with the frame digests only.
+// Its copied rows have none to check, and the rows it adds carry none either
+// (a digest series shorter than its rows would be refused). A run with them
+// (format 5) resumes with a digest for every frame, spin row and wall
+// sample, which classify checks.
+TEST(SimulateCli, ResumeKeepsTheDigestsOrTheirAbsence) {
+  namespace layout = drumseg::sim::layout;
   TempDir dir;
-  for (const bool with : {true, false}) {
-    const auto out = (dir / (with ? "with.h5" : "without.h5")).string();
+  const auto rows = [](const H5::H5File& f, const std::string& dataset) {
+    hsize_t dims[2] = {0, 0};
+    f.openDataSet(dataset).getSpace().getSimpleExtentDims(dims);
+    return dims[0];
+  };
+  const std::string walls = std::string(layout::kWallContacts) + "/";
+  for (const int format : {5, 4, 3}) {
+    const auto out = (dir / ("format" + std::to_string(format) + ".h5")).string();
     ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
-    if (!with) {  // as a run begun before the digests
+    {
       H5::H5File f(out, H5F_ACC_RDWR);
-      f.unlink(drumseg::sim::layout::kFrameDigest);
-      const int format = 3;
-      f.openGroup("/").openAttribute(drumseg::sim::layout::kFormatAttr).write(H5::PredType::NATIVE_INT, &format);
+      EXPECT_EQ(root_int_attr(out, layout::kFormatAttr), 5);
+      if (format < 5) {  // as a run begun before the series digests
+        f.unlink(layout::kSpinDigest);
+        f.unlink(walls + layout::kWallBlockEnd);
+        f.unlink(walls + layout::kWallBlockDigest);
+        for (const char* g : {layout::kFlowRateLab, layout::kFlowRateDrum, layout::kWallMap, layout::kWallDrive})
+          f.openGroup(g).removeAttr(layout::kGroupDigestAttr);
+      }
+      if (format < 4) f.unlink(layout::kFrameDigest);
+      f.openGroup("/").openAttribute(layout::kFormatAttr).write(H5::PredType::NATIVE_INT, &format);
     }
     const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.3 --out " + out);
     ASSERT_EQ(r.code, 0) << r.err;
     {
       H5::H5File f(out, H5F_ACC_RDONLY);
-      ASSERT_EQ(f.nameExists(drumseg::sim::layout::kFrameDigest), with);
-      EXPECT_EQ(root_int_attr(out, drumseg::sim::layout::kFormatAttr), with ? 4 : 3);
-      if (with) {
-        hsize_t digests = 0, frames = 0;
-        f.openDataSet(std::string(drumseg::sim::layout::kFrameDigest) + "/value").getSpace().getSimpleExtentDims(&digests);
-        f.openDataSet("/particles/grains/position/time").getSpace().getSimpleExtentDims(&frames);
-        EXPECT_EQ(digests, frames);
+      EXPECT_EQ(root_int_attr(out, layout::kFormatAttr), format);
+      ASSERT_EQ(f.nameExists(layout::kFrameDigest), format >= 4);
+      ASSERT_EQ(f.nameExists(layout::kSpinDigest), format >= 5);
+      ASSERT_EQ(f.nameExists(walls + layout::kWallBlockDigest), format >= 5);
+      const hsize_t frames = rows(f, "/particles/grains/position/time");
+      EXPECT_EQ(frames, 31u);
+      if (format >= 4) EXPECT_EQ(rows(f, std::string(layout::kFrameDigest) + "/value"), frames);
+      if (format >= 5) {
+        EXPECT_EQ(rows(f, std::string(layout::kSpinDigest) + "/value"), frames);
+        const hsize_t samples = rows(f, walls + layout::kWallBlockDigest);
+        EXPECT_GE(samples, 50u) << "samples every 2.5 ms (of those with wall contacts)";
+        EXPECT_EQ(rows(f, walls + layout::kWallBlockEnd), samples);
+        std::vector<int64_t> end(samples);
+        f.openDataSet(walls + layout::kWallBlockEnd).read(end.data(), H5::PredType::NATIVE_INT64);
+        EXPECT_EQ(static_cast<hsize_t>(end.back()), rows(f, walls + "grain")) << "every row in a sample";
       }
     }
     const Result c = run_drumseg(dir, "classify " + out);

@@ -12,7 +12,7 @@ if(NOT ROOT)
 endif()
 
 # sim_data's headers (sim/CMakeLists.txt, drumseg_sim_data).
-set(sim_data_headers config.h contact.h frame_digest.h hdf5_io.h lammps_contact.h observables.h species.h trajectory_layout.h
+set(sim_data_headers config.h contact.h content_digest.h frame_digest.h hdf5_io.h lammps_contact.h observables.h species.h trajectory_layout.h
     trajectory_reader.h wall_contact.h)
 # What each folder may include of ours, besides its own files.
 set(allowed_theory "")
