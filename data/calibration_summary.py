@@ -41,7 +41,7 @@ WINDOW_FROM = 15.0
 LAMBDA = 1.0
 MIN_SETS_FOR_FIT = 6
 # A run's outcome when its pour cannot reach the paper's Phi: every measured field empty.
-NO_BED = {"Phi": None, "structure": "no bed", "roll": "no bed", "roll_counted": "", "Qbar": None, "Qbar_se": None,
+NO_BED = {"Phi": None, "fill_Phi": None, "fill_reached": None, "structure": "no bed", "roll": "no bed", "roll_counted": "", "Qbar": None, "Qbar_se": None,
           "structure_as_paper": 0, "roll_as_paper": 0, "both": 0,
           **{k: None for k in ("eq4", "measured_load", "slip_weighted")},
           **{f"{k}_matches": None for k in ("eq4", "measured_load", "slip_weighted")}}
@@ -51,6 +51,17 @@ def run_seconds(path):
     with h5py.File(path, "r") as f:
         p = f["parameters"].attrs
         return sum(float(p.get(k, 0) or 0) for k in ("run.wall_seconds", "fill.wall_seconds"))
+
+
+def fill_of(path):
+    """The settled bed's Phi before the shaking, and whether it met the target
+    within 0.02 (0: the closest bed the search found, e.g. a drum full at a
+    lower Phi)."""
+    with h5py.File(path, "r") as f:
+        p = f["parameters"].attrs
+        text = lambda k: p[k].decode() if isinstance(p.get(k), bytes) else p.get(k)
+        phi = text("fill.measured_Phi")
+        return (float(phi) if phi is not None else None), int(text("fill.target_reached") or 1)
 
 
 def factor_columns(design):
@@ -117,7 +128,9 @@ def main():
             significant = roll.get("claimed", False) and not undecided and counted in ("cw", "ccw")
             matches = {f"{k}_matches": (None if v is None or not significant else
                                         int((v < 0) == (counted == "cw"))) for k, v in drives.items()}
-            rows.append({**s, "case": case, "Phi": j["filling"]["Phi_measured"], "structure": structure,
+            fill_Phi, fill_reached = fill_of(path)
+            rows.append({**s, "case": case, "Phi": j["filling"]["Phi_measured"], "fill_Phi": fill_Phi,
+                         "fill_reached": fill_reached, "structure": structure,
                          "roll": roll["text"], "roll_counted": counted, "Qbar": j["Qbar"],
                          "Qbar_se": j["Qbar_std_error"], "pattern": j["pattern"],
                          "structure_as_paper": int(structure == paper_structure),
@@ -150,8 +163,10 @@ def main():
             elif r["Qbar"] is None:
                 cells.append("no bed (the pour cannot reach the paper's Φ)")
             else:
+                short = ("" if r["fill_reached"] else
+                         f" [poured to Φ {r['fill_Phi']:.3f}, the closest the pour reached]")
                 cells.append(f"{r['structure']}, {r['roll']} ({r['Qbar']:+.0f} ± {r['Qbar_se']:.0f})"
-                             f"{' ✓' if r['roll_as_paper'] else ''}")
+                             f"{' ✓' if r['roll_as_paper'] else ''}{short}")
         matched = sum(got[c]["roll_as_paper"] for c in got)
         lines.append(f"| {s['set']} | " + " | ".join(str(s[n]) for n in names) + " | " + " | ".join(cells) +
                      f" | {matched}/{len(got)} |")
