@@ -57,8 +57,7 @@ int run_verify(const Args& args) {
     for (const auto& note : c.notes) std::cerr << "verify: note: " << note << "\n";
     if (!c.intact()) {
       code = 1;
-      std::cout << run << ": damaged: " << c.damage.size() << (c.damage.size() >= 20 ? " or more" : "")
-                << " finding(s)\n";
+      std::cout << run << ": damaged: " << c.damage.size() << (c.more ? " or more" : "") << " finding(s)\n";
       for (const auto& d : c.damage) std::cout << "  " << d << "\n";
       continue;
     }

@@ -254,7 +254,7 @@ Hdf5WallContactSource::Hdf5WallContactSource(const std::string& path, long block
       columns_.push_back(g.openDataSet(col));
       lo = std::min(lo, static_cast<long>(dims_of(columns_.back()).at(0)));
     }
-    rows_ = lo;
+    rows_ = stored_rows_ = lo;
     const bool required = sim::hdf5::file_format(file_) >= layout::kFirstFormatWithSeriesDigests;
     if (!g.nameExists(layout::kWallBlockEnd) || !g.nameExists(layout::kWallBlockDigest)) {
       if (required)
@@ -262,32 +262,59 @@ Hdf5WallContactSource::Hdf5WallContactSource(const std::string& path, long block
                                  layout::kWallBlockDigest + " (its format has one per sample)");
       return;
     }
-    const H5::DataSet ends = g.openDataSet(layout::kWallBlockEnd), digests = g.openDataSet(layout::kWallBlockDigest);
-    const hsize_t samples = std::min(dims_of(ends).at(0), dims_of(digests).at(0));
-    sample_end_ = read_1d<int64_t>(ends, PredType::NATIVE_INT64, 0, samples);
-    sample_digest_ = read_1d<uint64_t>(digests, PredType::NATIVE_UINT64, 0, samples);
-    long last = 0;
-    for (size_t k = 0; k < sample_end_.size(); ++k) {
-      if (sample_end_[k] <= last || sample_end_[k] > rows_)
-        throw std::runtime_error(path + ": wall contact sample " + std::to_string(k) + " ends at row " +
-                                 std::to_string(sample_end_[k]) + " (after row " + std::to_string(last) + " of " +
-                                 std::to_string(rows_) + "): the file is damaged");
-      last = sample_end_[k];
-    }
-    rows_ = last;
-    sampled_ = true;
+    ends_ = g.openDataSet(layout::kWallBlockEnd);
+    digests_ = g.openDataSet(layout::kWallBlockDigest);
+    samples_ = static_cast<long>(std::min(dims_of(*ends_).at(0), dims_of(*digests_).at(0)));
+    // Each sample has a row at least.
+    if (samples_ > stored_rows_)
+      throw std::runtime_error(path + ": " + std::to_string(samples_) + " wall contact samples but " +
+                               std::to_string(stored_rows_) + " rows: the file is damaged");
+    rows_ = samples_ > 0 ? sample_end(samples_ - 1) : 0;
+    if (rows_ < 0 || rows_ > stored_rows_)
+      throw std::runtime_error(path + ": the last wall contact sample ends at row " + std::to_string(rows_) +
+                               " of " + std::to_string(stored_rows_) + ": the file is damaged");
   });
+}
+
+void Hdf5WallContactSource::load_samples(long k) {
+  constexpr long kSampleBlock = 4096;
+  const hsize_t first = static_cast<hsize_t>(k), count = static_cast<hsize_t>(std::min(kSampleBlock, samples_ - k));
+  with_hdf5_errors(path_, "wall contact samples from " + std::to_string(k), [&] {
+    end_buffer_ = read_1d<int64_t>(*ends_, PredType::NATIVE_INT64, first, count);
+    digest_buffer_ = read_1d<uint64_t>(*digests_, PredType::NATIVE_UINT64, first, count);
+  });
+  buffer_first_ = k;
+}
+
+int64_t Hdf5WallContactSource::sample_end(long k) {
+  if (k < buffer_first_ || k >= buffer_first_ + static_cast<long>(end_buffer_.size())) load_samples(k);
+  return end_buffer_[static_cast<size_t>(k - buffer_first_)];
+}
+
+uint64_t Hdf5WallContactSource::sample_digest(long k) {
+  if (k < buffer_first_ || k >= buffer_first_ + static_cast<long>(digest_buffer_.size())) load_samples(k);
+  return digest_buffer_[static_cast<size_t>(k - buffer_first_)];
 }
 
 bool Hdf5WallContactSource::next(WallContactBlock& b) {
   if (cursor_ >= rows_) return false;
   const hsize_t first = static_cast<hsize_t>(cursor_);
   hsize_t count = static_cast<hsize_t>(std::min(block_rows_, rows_ - cursor_));
-  size_t last_sample = next_sample_;  // samples [next_sample_, last_sample) in this block
-  if (sampled_) {
-    last_sample = next_sample_ + 1;
-    while (last_sample < sample_end_.size() && sample_end_[last_sample] - cursor_ <= block_rows_) ++last_sample;
-    count = static_cast<hsize_t>(sample_end_[last_sample - 1] - cursor_);
+  // Samples [next_sample_, last) make the block: as many as fit in
+  // block_rows, at least one, none longer than a run's grains could make.
+  constexpr int64_t kMaxSampleRows = 1 << 20;
+  std::vector<int64_t> ends;
+  if (sampled()) {
+    for (long k = next_sample_; k < samples_; ++k) {
+      const int64_t end = sample_end(k), start = ends.empty() ? cursor_ : ends.back();
+      if (end <= start || end > rows_ || end - start > kMaxSampleRows)
+        throw std::runtime_error(path_ + ": wall contact sample " + std::to_string(k) + " ends at row " +
+                                 std::to_string(end) + " after row " + std::to_string(start) + " (of " +
+                                 std::to_string(rows_) + "): the file is damaged");
+      if (!ends.empty() && end - cursor_ > block_rows_) break;
+      ends.push_back(end);
+    }
+    count = static_cast<hsize_t>(ends.back() - cursor_);
   }
   with_hdf5_errors(path_, "wall contact rows from " + std::to_string(cursor_), [&] {
     b.time = read_1d<double>(columns_[0], PredType::NATIVE_DOUBLE, first, count);
@@ -297,18 +324,19 @@ bool Hdf5WallContactSource::next(WallContactBlock& b) {
     b.ftau = read_1d<double>(columns_[4], PredType::NATIVE_DOUBLE, first, count);
     b.grain = read_1d<int>(columns_[5], PredType::NATIVE_INT, first, count);
   });
-  for (size_t k = next_sample_; k < last_sample; ++k) {
-    const auto from = static_cast<size_t>((k == 0 ? 0 : sample_end_[k - 1]) - cursor_);
-    const auto to = static_cast<size_t>(sample_end_[k] - cursor_);
+  for (size_t j = 0; j < ends.size(); ++j) {
+    const long k = next_sample_ + static_cast<long>(j);
+    const auto from = static_cast<size_t>((j == 0 ? cursor_ : ends[j - 1]) - cursor_);
+    const auto to = static_cast<size_t>(ends[j] - cursor_);
     const auto part = [&](const auto& v) { return std::vector(v.begin() + from, v.begin() + to); };
     if (sim::wall_block_digest(part(b.time), part(b.phase), part(b.theta), part(b.fn), part(b.ftau), part(b.grain)) !=
-        sample_digest_[k])
+        sample_digest(k))
       throw std::runtime_error(path_ + ": wall contact sample " + std::to_string(k) + " (rows " +
                                std::to_string(cursor_ + static_cast<long>(from)) + "-" +
                                std::to_string(cursor_ + static_cast<long>(to) - 1) +
                                ") does not match its digest: the file is damaged");
   }
-  next_sample_ = last_sample;
+  next_sample_ += static_cast<long>(ends.size());
   // A row the map and the drive cannot bin (a damaged or hostile file).
   const std::pair<const char*, const std::vector<double>*> columns[] = {
       {"time", &b.time}, {"phase", &b.phase}, {"theta", &b.theta}, {"fn", &b.fn}, {"ftau", &b.ftau}};

@@ -73,19 +73,28 @@ class Hdf5WallContactSource : public WallContactSource {
  public:
   explicit Hdf5WallContactSource(const std::string& path, long block_rows = 1 << 16);
   bool next(WallContactBlock& block) override;
-  long rows() const { return rows_; }
+  long rows() const { return rows_; }                // rows read, in whole samples from format 5
+  long stored_rows() const { return stored_rows_; }  // rows in every column
+  bool sampled() const { return ends_.has_value(); }
 
  private:
+  // Sample k's end row and digest, read in blocks as the rows are.
+  int64_t sample_end(long k);
+  uint64_t sample_digest(long k);
+  void load_samples(long k);
+
   std::string path_;
   H5::H5File file_;
   std::vector<H5::DataSet> columns_;  // in layout::kWallColumns order
-  long rows_ = 0;
+  long rows_ = 0, stored_rows_ = 0;
   long cursor_ = 0;
   long block_rows_;
-  bool sampled_ = false;  // the samples' ends and digests are there
-  std::vector<int64_t> sample_end_;
-  std::vector<uint64_t> sample_digest_;
-  size_t next_sample_ = 0;
+  std::optional<H5::DataSet> ends_, digests_;  // the samples' (format 5 on)
+  long samples_ = 0;                           // with both an end and a digest
+  long next_sample_ = 0;
+  long buffer_first_ = 0;
+  std::vector<int64_t> end_buffer_;
+  std::vector<uint64_t> digest_buffer_;
 };
 
 }  // namespace drumseg::io

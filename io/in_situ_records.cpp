@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "hdf5_reader.h"
 #include "sim/hdf5_io.h"
 #include "sim/trajectory_layout.h"
 
@@ -37,9 +38,22 @@ T attribute(const H5::Group& g, const char* name, const H5::DataType& type) {
   return v;
 }
 
-// A group of format 5 on carries a digest of its contents.
-void check_sealed(const H5::H5File& f, const H5::Group& g, const std::string& path) {
-  sim::hdf5::check_group_seal(g, path, sim::hdf5::file_format(f) >= layout::kFirstFormatWithSeriesDigests);
+// A group of format 5 on carries a digest of its contents. One that fails
+// it in a run that did not finish (killed while a checkpoint rewrote the
+// group) is read as absent, with a warning: the frames and their own
+// estimates are still there. In a finished run it is damage.
+bool sealed(const H5::H5File& f, const H5::Group& g, const std::string& path) {
+  try {
+    sim::hdf5::check_group_seal(g, path, sim::hdf5::file_format(f) >= layout::kFirstFormatWithSeriesDigests);
+    return true;
+  } catch (const std::runtime_error& e) {
+    const H5::Group root = f.openGroup("/");
+    if (root.attrExists(layout::kCompleteAttr) &&
+        sim::hdf5::get_attr<int>(root, layout::kCompleteAttr, PredType::NATIVE_INT) == 1)
+      throw;
+    stderr_warnings()(std::string(e.what()) + "; the run did not finish: its in-situ record is left out");
+    return false;
+  }
 }
 
 template <class F>
@@ -67,8 +81,7 @@ std::optional<InSituFlowRecord> read_in_situ_flow_record(const std::string& path
     H5::H5File f(path, H5F_ACC_RDONLY);
     if (!f.nameExists(group)) return std::nullopt;
     H5::Group g = f.openGroup(group);
-    if (!g.nameExists(layout::kFlowMean)) return std::nullopt;
-    check_sealed(f, g, path);
+    if (!g.nameExists(layout::kFlowMean) || !sealed(f, g, path)) return std::nullopt;
     InSituFlowRecord r;
     r.samples = attribute<long>(g, layout::kSamplesAttr, PredType::NATIVE_LONG);
     if (r.samples <= 0) return std::nullopt;
@@ -92,10 +105,10 @@ std::optional<InSituWallMapRecord> read_in_situ_wall_map_record(const std::strin
     H5::H5File f(path, H5F_ACC_RDONLY);
     if (!f.nameExists(layout::kWallMap)) return std::nullopt;
     H5::Group grp = f.openGroup(layout::kWallMap);
+    if (!sealed(f, grp, path)) return std::nullopt;
     InSituWallMapRecord m;
     m.samples = attribute<long>(grp, layout::kSamplesAttr, PredType::NATIVE_LONG);
     if (m.samples <= 0 || !grp.nameExists("count")) return std::nullopt;
-    check_sealed(f, grp, path);
     std::vector<hsize_t> dims;
     m.count = read_doubles(grp, "count", dims);
     if (dims.size() != 2) throw std::runtime_error(path + ": " + layout::kWallMap + "/count is not [theta][phase]");
@@ -130,7 +143,7 @@ std::optional<WallDriveSeries> read_in_situ_wall_drive(const std::string& path) 
     H5::H5File f(path, H5F_ACC_RDONLY);
     if (!f.nameExists(layout::kWallDrive)) return std::nullopt;
     H5::Group g = f.openGroup(layout::kWallDrive);
-    check_sealed(f, g, path);
+    if (!sealed(f, g, path)) return std::nullopt;
     WallDriveSeries s;
     s.source = "in-situ";
     s.phase_bins = attribute<int>(g, "phase_bins", PredType::NATIVE_INT);

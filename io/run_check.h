@@ -23,6 +23,7 @@ struct RunCheck {
   std::vector<std::string> unchecked;  // what this file's format has no digest for
   std::vector<std::string> notes;      // not damage: e.g. a last frame cut short by a kill
   std::vector<std::string> damage;     // one line per finding; empty: intact
+  bool more = false;                   // findings past max_findings were left out
   bool intact() const { return damage.empty(); }
 };
 

@@ -18,7 +18,12 @@ double area_of(double Phi) { return theory::filled_area_fraction(theory::filling
 FillCountSearch::FillCountSearch(double target, int first_count)
     : target_(target), area_target_(area_of(target)), n_(std::max(1, first_count)) {}
 
-void FillCountSearch::measured(double phi) {
+bool FillCountSearch::measured(double phi) {
+  const bool closest = std::abs(phi - target_) < best_error_;
+  if (closest) {
+    best_error_ = std::abs(phi - target_);
+    best_count_ = n_;
+  }
   if (phi < target_) {
     lo_ = n_;
     phi_lo_ = phi;
@@ -27,11 +32,14 @@ void FillCountSearch::measured(double phi) {
     phi_hi_ = phi;
   }
   next(n_ * area_target_ / area_of(phi));
+  return closest;
 }
 
 void FillCountSearch::overfull(int grains_in) {
   const int capacity = std::max(1, grains_in / 2);  // pairs at Phi = 1
-  hi_ = std::max(lo_ + 1, std::min(n_, capacity + 1));
+  // Above a bed that fitted, the count just past the capacity is taken as
+  // full without a pour; the poured count when the capacity is below it.
+  hi_ = capacity + 1 > lo_ ? std::min(n_, capacity + 1) : n_;
   phi_hi_ = 1.0;
   next(std::min(capacity * area_target_, capacity * (1.0 - kLeastStep)));
 }

@@ -23,8 +23,9 @@ class FillCountSearch {
  public:
   FillCountSearch(double target, int first_count);
   int count() const { return n_; }  // the count of pairs to pour next
-  // The settled bed of count() pairs has Phi = phi.
-  void measured(double phi);
+  // The settled bed of count() pairs has Phi = phi; true when it is the
+  // closest to the target so far (an overfull pour is no bed, never closest).
+  bool measured(double phi);
   // The pour of count() pairs fitted only grains_in grains.
   void overfull(int grains_in);
   // No count is left strictly between the bracket's ends.
@@ -33,6 +34,9 @@ class FillCountSearch {
   int hi() const { return hi_; }
   double phi_lo() const { return phi_lo_; }
   double phi_hi() const { return phi_hi_; }
+  // The closest bed measured: its count (0: none yet) and |Phi - target|.
+  int best_count() const { return best_count_; }
+  double best_error() const { return best_error_; }
 
  private:
   // Sets the next count from `guess`, inside the bracket.
@@ -42,6 +46,8 @@ class FillCountSearch {
   int n_;
   int lo_ = 0, hi_ = std::numeric_limits<int>::max();
   double phi_lo_ = 0.0, phi_hi_ = 1.0;
+  int best_count_ = 0;
+  double best_error_ = std::numeric_limits<double>::infinity();
 };
 
 }  // namespace drumseg::sim

@@ -264,8 +264,7 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
     return std::max(1, static_cast<int>(std::lround(packing * area_fraction * drum_area * config.drum_thickness / v_pair)));
   };
   FillCountSearch search(target, pairs_for(area_target, 0.56));
-  double best_error = 1e9;
-  std::optional<TargetFill> best;  // closest bed so far
+  std::optional<TargetFill> best;  // the closest bed so far
   for (int attempt = 1; attempt <= max_attempts; ++attempt) {
     const int n = search.count();
     SimConfig c = config;
@@ -293,20 +292,21 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
       progress(msg.str());
     }
     if (fill && std::abs(phi - target) <= tolerance) return {std::move(sim), n, phi, attempt, *fill};
-    if (fill && std::abs(phi - target) < best_error)
-      best.emplace(TargetFill{std::move(sim), n, phi, attempt, *fill, false});
-    best_error = std::min(best_error, std::abs(phi - target));
     if (grains_in)
       search.overfull(*grains_in);
-    else
-      search.measured(phi);
+    else if (search.measured(phi))
+      best.emplace(TargetFill{std::move(sim), n, phi, attempt, *fill, false});
     if (search.exhausted()) {  // no count in between: the target lies in a jump of Phi(N)
       if (!best) break;
       if (progress) {
         std::ostringstream msg;
         msg << "target Phi = " << target << " lies in a jump of Phi(N): " << search.phi_lo() << " at " << search.lo()
-            << " + " << search.lo() << " grains, " << search.phi_hi() << " at " << search.hi() << " + " << search.hi()
-            << "; keeping the closer bed (Phi = " << best->measured_Phi << ")";
+            << " + " << search.lo() << " grains, ";
+        if (search.phi_hi() >= 1.0)
+          msg << "a full drum from " << search.hi() << " + " << search.hi() << " grains";
+        else
+          msg << search.phi_hi() << " at " << search.hi() << " + " << search.hi() << " grains";
+        msg << "; keeping the closest bed (Phi = " << best->measured_Phi << ")";
         progress(msg.str());
       }
       best->attempts = attempt;
@@ -315,7 +315,11 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
   }
   std::ostringstream msg;
   msg << "case.target_Phi = " << target << " not reached within " << tolerance << " after " << max_attempts
-      << " attempts (closest: " << best_error << " away)";
+      << " attempts (";
+  if (best)
+    msg << "closest: " << search.best_error() << " away)";
+  else
+    msg << "no pour fitted its grains)";
   throw std::runtime_error(msg.str());
 }
 

@@ -31,7 +31,7 @@ std::vector<double> flatten(const std::vector<std::vector<double>>& rows) {
   return out;
 }
 
-void write_drive_results(H5::H5File& f, const WallDriveAccumulator& d) {
+void write_drive_results(H5::H5File& f, const WallDriveAccumulator& d, bool seal) {
   H5::Group g = ensure_group(f, layout::kWallDrive);
   std::vector<double> t0, t1, steps, contacts, friction, gravity;
   for (const auto& b : d.blocks()) {
@@ -52,10 +52,10 @@ void write_drive_results(H5::H5File& f, const WallDriveAccumulator& d) {
   set_attr(g, "phase_bins", d.phase_bins(), PredType::NATIVE_INT);
   set_attr(g, "block_time", d.block_time(), PredType::NATIVE_DOUBLE);
   set_attr(g, "g", d.g(), PredType::NATIVE_DOUBLE);
-  seal_group(g);
+  if (seal) seal_group(g);
 }
 
-void write_flow_results(H5::H5File& f, const char* group, const FlowRateAccumulator& a) {
+void write_flow_results(H5::H5File& f, const char* group, const FlowRateAccumulator& a, bool seal) {
   H5::Group flow = ensure_group(f, group);
   const hsize_t bins = static_cast<hsize_t>(a.grid().bins);
   set_str_attr(flow, layout::kEstimatorAttr, estimator_name(a.frame()));
@@ -67,7 +67,7 @@ void write_flow_results(H5::H5File& f, const char* group, const FlowRateAccumula
   set_attr(flow, "lx", a.grid().lx, PredType::NATIVE_DOUBLE);
   set_attr(flow, "lz", a.grid().lz, PredType::NATIVE_DOUBLE);
   set_attr(flow, layout::kBlockTimeAttr, a.block_time(), PredType::NATIVE_DOUBLE);
-  seal_group(flow);
+  if (seal) seal_group(flow);
 }
 
 // The wall-contact samples' ends and digests up to the checkpoint's rows.
@@ -77,8 +77,12 @@ void copy_wall_blocks(const H5::Group& from, H5::Group& to, long wall_rows, cons
   // Read only to count the samples kept; copy_rows reads them again, checked.
   std::vector<int64_t> end(dims_of(ends).at(0));
   if (!end.empty()) ends.read(end.data(), PredType::NATIVE_INT64, H5::DataSpace::ALL, H5::DataSpace::ALL, unchecked());
+  // The samples up to the checkpoint's rows; the rows after them may be cut.
   hsize_t kept = 0;
-  while (kept < n && end[kept] <= wall_rows) ++kept;
+  if (wall_rows > 0) {
+    while (kept < n && end[kept] < wall_rows) ++kept;
+    if (kept < n && end[kept] == wall_rows) ++kept;
+  }
   if ((kept == 0 ? 0 : end[kept - 1]) != wall_rows)
     throw std::runtime_error(path + ": the wall-contact samples do not end at the checkpoint's row " +
                              std::to_string(wall_rows) + ": the file is damaged and cannot be resumed");
@@ -87,10 +91,11 @@ void copy_wall_blocks(const H5::Group& from, H5::Group& to, long wall_rows, cons
   copy_rows(digests, to_digests, kept);
 }
 
-// The results of the averages, where readers look for them.
-void write_results(H5::H5File& f, const Averages& a) {
-  write_flow_results(f, layout::kFlowRateLab, a.flow_lab);
-  write_flow_results(f, layout::kFlowRateDrum, a.flow_drum);
+// The results of the averages, where readers look for them; each group
+// sealed by its digest when `seal` (format 5 on).
+void write_results(H5::H5File& f, const Averages& a, bool seal) {
+  write_flow_results(f, layout::kFlowRateLab, a.flow_lab, seal);
+  write_flow_results(f, layout::kFlowRateDrum, a.flow_drum, seal);
   H5::Group map = ensure_group(f, layout::kWallMap);
   const hsize_t np = static_cast<hsize_t>(a.map.phase_bins());
   put_doubles(map, "sum_fn", a.map.sum_fn(), np);
@@ -102,8 +107,8 @@ void write_results(H5::H5File& f, const Averages& a) {
   put_doubles(map, "sliding_signed_fn", a.map.sliding_signed_fn(), np);
   put_doubles(map, "slip_count", a.map.slip_count(), np);
   set_attr(map, "samples", a.map.samples(), PredType::NATIVE_LONG);
-  seal_group(map);
-  write_drive_results(f, a.drive);
+  if (seal) seal_group(map);
+  write_drive_results(f, a.drive, seal);
 }
 
 }  // namespace
@@ -204,18 +209,31 @@ TrajectoryWriter TrajectoryWriter::resume(const std::string& path, Simulation& s
       for (const char* p : {layout::kPosition, layout::kVelocity, layout::kAngularVelocity, layout::kDrumPosition,
                             layout::kDrumPhase})
         copy_series(old, w->file_, p, c.mark.frames);
-      // A run begun before the digests goes on without them (its frames have none).
-      if (old.nameExists(layout::kFrameDigest))
+      // A run goes on in its own format: one begun before the digests goes
+      // on without them (its rows have none); one of a format with them
+      // that has lost them is damaged.
+      const int format = file_format(old);
+      const auto require = [&](bool there, const char* what) {
+        if (!there)
+          throw std::runtime_error(path + ": missing " + std::string(what) + " (format " + std::to_string(format) +
+                                   " has it): the file is damaged and cannot be resumed");
+      };
+      if (format >= layout::kFirstFormatWithFrameDigests) {
+        require(old.nameExists(layout::kFrameDigest), layout::kFrameDigest);
         copy_series(old, w->file_, layout::kFrameDigest, c.mark.frames);
-      else
+      } else {
         w->drop_frame_digests();
+      }
       const H5::Group from = old.openGroup(layout::kWallContacts);
       H5::Group to = w->file_.openGroup(layout::kWallContacts);
       for (const char* col : layout::kWallColumns) {
         H5::DataSet out = to.openDataSet(col);
         copy_rows(from.openDataSet(col), out, c.mark.wall_rows);
       }
-      if (old.nameExists(layout::kSpinDigest) && from.nameExists(layout::kWallBlockDigest)) {
+      if (format >= layout::kFirstFormatWithSeriesDigests) {
+        require(old.nameExists(layout::kSpinDigest), layout::kSpinDigest);
+        require(from.nameExists(layout::kWallBlockEnd) && from.nameExists(layout::kWallBlockDigest),
+                "/observables/wall_contacts/block_end and block_digest");
         copy_series(old, w->file_, layout::kSpinDigest, c.mark.frames);
         copy_wall_blocks(from, to, c.mark.wall_rows, path);
       } else {
@@ -326,7 +344,7 @@ void TrajectoryWriter::write_checkpoint(const Simulation& sim, const Averages& a
       H5::Group g = ensure_group(file_, other);
       set_attr(g, layout::checkpoint::kSeq, -1L, PredType::NATIVE_LONG);
     }
-    write_results(file_, averages);
+    write_results(file_, averages, series_digests_);
     write_checkpoint_slot(file_, checkpoint_seq_, sim.save(), averages, OutputMark{frames(), wall_rows_}, parameters_);
   });
   ++checkpoint_seq_;

@@ -324,6 +324,16 @@ TEST(SimulateCli, AnInSituValueChangedUnderAValidChecksumFailsItsGroupDigest) {
     const Result r = run_drumseg(dir, "analyze " + out + " --out " + (dir / "a").string() + " --force");
     EXPECT_EQ(r.code, 1) << group << ": " << r.out;
     EXPECT_NE(r.err.find(std::string(group) + " does not match its digest"), std::string::npos) << r.err;
+    // In a run that did not finish (killed while a checkpoint rewrote the
+    // group) the record is left out with a warning; the frames are analysed.
+    {
+      H5::H5File f(out, H5F_ACC_RDWR);
+      const int complete = 0;
+      f.openGroup("/").openAttribute(layout::kCompleteAttr).write(H5::PredType::NATIVE_INT, &complete);
+    }
+    const Result k = run_drumseg(dir, "analyze " + out + " --out " + (dir / "a").string() + " --force");
+    EXPECT_EQ(k.code, 0) << group << ": " << k.err;
+    EXPECT_NE(k.err.find("the run did not finish: its in-situ record is left out"), std::string::npos) << k.err;
   }
 }
 
@@ -362,6 +372,21 @@ TEST(SimulateCli, VerifyNamesEachRecordChangedUnderAValidChecksum) {
   EXPECT_NE(bad.out.find(std::string(layout::kWallDrive) + " does not match its digest"), std::string::npos)
       << bad.out;
   EXPECT_EQ(run_drumseg(dir, "verify " + (dir / "none.h5").string()).code, 2);
+
+  // What a finished run lacks is damage too: spin digests cut short, an in-situ group gone.
+  const auto cut = (dir / "cut.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + cut).code, 0);
+  {
+    H5::H5File f(cut, H5F_ACC_RDWR);
+    H5::DataSet d = f.openDataSet(std::string(layout::kSpinDigest) + "/value");
+    const hsize_t fewer = 19;
+    d.extend(&fewer);
+    f.unlink(layout::kWallMap);
+  }
+  const Result lacking = run_drumseg(dir, "verify " + cut);
+  EXPECT_EQ(lacking.code, 1) << lacking.out;
+  EXPECT_NE(lacking.out.find("19 of 21 frames have their spins and spin digest"), std::string::npos) << lacking.out;
+  EXPECT_NE(lacking.out.find("missing " + std::string(layout::kWallMap)), std::string::npos) << lacking.out;
 }
 
 // A chunk damaged before the last checkpoint (one flipped byte of the first
@@ -422,6 +447,8 @@ TEST(SimulateCli, ResumeKeepsTheDigestsOrTheirAbsence) {
       ASSERT_EQ(f.nameExists(layout::kFrameDigest), format >= 4);
       ASSERT_EQ(f.nameExists(layout::kSpinDigest), format >= 5);
       ASSERT_EQ(f.nameExists(walls + layout::kWallBlockDigest), format >= 5);
+      for (const char* g : {layout::kFlowRateLab, layout::kFlowRateDrum, layout::kWallMap, layout::kWallDrive})
+        EXPECT_EQ(f.openGroup(g).attrExists(layout::kGroupDigestAttr), format >= 5) << g;
       const hsize_t frames = rows(f, "/particles/grains/position/time");
       EXPECT_EQ(frames, 31u);
       if (format >= 4) EXPECT_EQ(rows(f, std::string(layout::kFrameDigest) + "/value"), frames);
@@ -437,7 +464,16 @@ TEST(SimulateCli, ResumeKeepsTheDigestsOrTheirAbsence) {
     }
     const Result c = run_drumseg(dir, "classify " + out);
     EXPECT_EQ(c.code, 0) << c.err;
+    const Result v = run_drumseg(dir, "verify " + out);
+    EXPECT_EQ(v.code, 0) << v.out;
   }
+  // A format-5 run that has lost its spin digests is damaged, not resumed as format 4.
+  const auto out = (dir / "lost.h5").string();
+  ASSERT_EQ(run_drumseg(dir, "simulate " + kSmall + " --duration 0.2 --out " + out).code, 0);
+  H5::H5File(out, H5F_ACC_RDWR).unlink(layout::kSpinDigest);
+  const Result r = run_drumseg(dir, "simulate --quiet --resume --duration 0.3 --out " + out);
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.err.find("missing /observables/spin_digest (format 5 has it)"), std::string::npos) << r.err;
 }
 
 // A dataset whose header says another row shape (here: one grain more) is

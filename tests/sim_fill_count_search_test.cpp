@@ -62,7 +62,7 @@ TEST(FillCountSearch, AFirstGuessAboveTheCapacityFindsANearlyFullBed) {
 
 // With a band of full beds below the capacity (Phi jumps from 0.90 or less
 // to 1 at its edge) no count meets 0.95: the search brackets the jump
-// within eight attempts, where the fill keeps the closer bed.
+// within eight attempts, and the closest bed is known for the fill to keep.
 TEST(FillCountSearch, ABandOfFullBedsBelowTheCapacityIsBracketed) {
   for (const int band : {8, 20}) {
     const ModelDrum drum{1075, band};
@@ -79,6 +79,11 @@ TEST(FillCountSearch, ABandOfFullBedsBelowTheCapacityIsBracketed) {
     EXPECT_TRUE(search.exhausted()) << "band " << band;
     EXPECT_EQ(search.lo(), drum.capacity - band) << "band " << band;
     EXPECT_EQ(search.hi(), drum.capacity - band + 1) << "band " << band;
+    // The closest bed is kept although the overfull first pour was nearer
+    // (0.05 away, as Phi = 1) than any bed: a pour that overfilled is no bed.
+    EXPECT_GE(search.best_count(), drum.capacity - band) << "band " << band;
+    EXPECT_LE(search.best_count(), drum.capacity) << "band " << band;
+    EXPECT_LT(search.best_error(), 0.1) << "band " << band;
   }
 }
 
