@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "sim/fill_count_search.h"
 #include "theory/geometry.h"
@@ -25,20 +26,25 @@ double Phi_of_area(double area) {
 struct ModelDrum {
   int capacity;      // pairs
   int full_band;     // counts just below the capacity whose beds touch the top (Phi = 1)
+  // One attempt: pours search.count() pairs and tells the search; the bed's
+  // Phi, or nothing when the pour overfilled the drum.
+  std::optional<double> pour(FillCountSearch& search) const {
+    const int n = search.count();
+    if (n > capacity) {
+      search.overfull(capacity + capacity);
+      return std::nullopt;
+    }
+    const double phi = n > capacity - full_band ? 1.0 : Phi_of_area(static_cast<double>(n) / capacity);
+    search.measured(phi);
+    return phi;
+  }
   // Attempts until |Phi - target| <= tolerance, or -1 when the search ends without.
   int attempts_to(double target, double tolerance, int first, int max_attempts, double* reached) const {
     FillCountSearch search(target, first);
     for (int attempt = 1; attempt <= max_attempts; ++attempt) {
-      const int n = search.count();
-      if (n > capacity) {
-        search.overfull(capacity + capacity);
-      } else {
-        const double phi = n > capacity - full_band ? 1.0 : Phi_of_area(static_cast<double>(n) / capacity);
-        if (std::abs(phi - target) <= tolerance) {
-          *reached = phi;
-          return attempt;
-        }
-        search.measured(phi);
+      if (const auto phi = pour(search); phi && std::abs(*phi - target) <= tolerance) {
+        *reached = *phi;
+        return attempt;
       }
       if (search.exhausted()) return -1;
     }
@@ -68,14 +74,7 @@ TEST(FillCountSearch, ABandOfFullBedsBelowTheCapacityIsBracketed) {
     const ModelDrum drum{1075, band};
     FillCountSearch search(0.95, 1129);
     int attempts = 0;
-    while (!search.exhausted() && attempts < 8) {
-      ++attempts;
-      const int n = search.count();
-      if (n > drum.capacity)
-        search.overfull(2 * drum.capacity);
-      else
-        search.measured(n > drum.capacity - band ? 1.0 : Phi_of_area(static_cast<double>(n) / drum.capacity));
-    }
+    for (; !search.exhausted() && attempts < 8; ++attempts) drum.pour(search);
     EXPECT_TRUE(search.exhausted()) << "band " << band;
     EXPECT_EQ(search.lo(), drum.capacity - band) << "band " << band;
     EXPECT_EQ(search.hi(), drum.capacity - band + 1) << "band " << band;
