@@ -196,18 +196,18 @@ void wall_measures(AnalysisResult& r, io::WallContactSource* walls, const io::Ru
     r.wall_map_source = "in-situ";
   }
   const bool filled = r.filling.phi >= 0.0 && r.filling.phi <= std::numbers::pi;
-  if (r.wall_map) r.drive = wall_drive(*r.wall_map);
+  if (r.wall_map) r.drive_profile = wall_drive_profile(*r.wall_map);
   if (r.wall_map && filled) r.load_drive = wall_load_drive(*r.wall_map, r.filling.phi, r.drum.mu, mean_mass);
   if (run.wall_map && filled) r.wall_slip = wall_slip(*run.wall_map, r.filling.phi, r.drum.mu, mean_mass, drum.g);
   const double gamma = std::max(drum.gamma, 1e-12);
-  if (run.drive) {
-    r.drive_in_situ = measure_wall_drive(*run.drive, r.filling.phi, r.drum.mu, gamma, r.t_from, r.t_to);
-    if (r.drive_in_situ->blocks == 0) r.drive_in_situ.reset();
+  if (run.drive_series) {
+    r.grain_drive_in_situ = measure_wall_drive(*run.drive_series, r.filling.phi, r.drum.mu, gamma, r.t_from, r.t_to);
+    if (r.grain_drive_in_situ->blocks == 0) r.grain_drive_in_situ.reset();
   }
-  if (record_series) r.drive_record = measure_wall_drive(*record_series, r.filling.phi, r.drum.mu, gamma);
-  if (r.drive_in_situ && (r.drive_in_situ->blocks >= 2 || !r.drive_record)) {
+  if (record_series) r.grain_drive_record = measure_wall_drive(*record_series, r.filling.phi, r.drum.mu, gamma);
+  if (r.grain_drive_in_situ && (r.grain_drive_in_situ->blocks >= 2 || !r.grain_drive_record)) {
     r.drive_used = DriveSource::in_situ;
-  } else if (r.drive_record) {
+  } else if (r.grain_drive_record) {
     r.drive_used = DriveSource::wall_contacts;
   }
 }
@@ -323,8 +323,8 @@ AnalysisResult analyze_file(const std::string& path, const io::DumpOptions& dump
 }
 
 const WallDriveMeasure* used_wall_drive(const AnalysisResult& r) {
-  if (r.drive_used == DriveSource::in_situ && r.drive_in_situ) return &*r.drive_in_situ;
-  if (r.drive_used == DriveSource::wall_contacts && r.drive_record) return &*r.drive_record;
+  if (r.drive_used == DriveSource::in_situ && r.grain_drive_in_situ) return &*r.grain_drive_in_situ;
+  if (r.drive_used == DriveSource::wall_contacts && r.grain_drive_record) return &*r.grain_drive_record;
   return nullptr;
 }
 
@@ -371,7 +371,7 @@ RunRecord AnalysisResult::record() const {
   s.indices = indices;
   s.centres = centres;
   s.structure = structure;
-  if (this->drive && wall_map) s.wall_friction = WallFrictionProfile{wall_map_source, wall_map->periods(), *this->drive};
+  if (drive_profile && wall_map) s.wall_friction = WallFrictionProfile{wall_map_source, wall_map->periods(), *drive_profile};
   if (const WallDriveMeasure* m = used_wall_drive(*this)) {
     s.grain_drive = *m;
     s.grain_drive_verdict = wall_drive_verdict(*m, thresholds.significance);

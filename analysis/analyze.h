@@ -30,12 +30,12 @@
 // Gamma and the densities (densities_of); the measured direction of the
 // classifier's Q̄ and the verdict. The measured wall drive
 // per wall grain (wall_drive_measure.h), set against it like with like,
-// comes from the file's in-situ blocks in the window (drive_in_situ) and
-// from its wall-contact rows in the window (drive_record, phase_bins bins,
+// comes from the file's in-situ blocks in the window (grain_drive_in_situ) and
+// from its wall-contact rows in the window (grain_drive_record, phase_bins bins,
 // blocks of the run's block time); the one used (drive_used) is the in-situ
-// one when it has at least 2 blocks, else the record's. The summed friction
-// of `drive` (wall_forces.h) is the older measure, kept for its theta
-// profile.
+// one when it has at least 2 blocks, else the record's. The wall map's
+// friction and weight by theta bin (drive_profile, wall_forces.h) is the older
+// measure, kept for its theta profile.
 #pragma once
 
 #include <functional>
@@ -157,9 +157,9 @@ struct AnalysisResult {
   std::optional<WallForceMap> wall_map;
   std::optional<WallSlip> wall_slip;  // drumseg files of format 3 on
   std::string wall_map_source;  // "wall contacts" (rows in the window) or "in-situ" 
-  std::optional<WallDrive> drive;
+  std::optional<WallDriveProfile> drive_profile;  // the wall map's friction and weight by theta bin
   std::optional<WallLoadDrive> load_drive;  // Eq. 4 with the map's measured load (wall_load_drive.h)
-  std::optional<WallDriveMeasure> drive_in_situ, drive_record;
+  std::optional<WallDriveMeasure> grain_drive_in_situ, grain_drive_record;
   DriveSource drive_used = DriveSource::none;
   DrumParameters drum;              // mu, Gamma, frequency, g, densities
   TheoryPrediction theory;          // at the measured filling

@@ -78,7 +78,7 @@ void judge(FlowEntry& e, const std::optional<theory::Direction>& theory);
 struct WallFrictionProfile {
   std::string source;
   double periods = 0;
-  WallDrive drive;
+  WallDriveProfile profile;
 };
 
 struct RunRecord {

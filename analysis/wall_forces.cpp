@@ -86,8 +86,8 @@ void accumulate_wall_contacts(WallForceMap& m, const io::WallContactBlock& b, do
   }
 }
 
-WallDrive wall_drive(const WallForceMap& m) {
-  WallDrive d;
+WallDriveProfile wall_drive_profile(const WallForceMap& m) {
+  WallDriveProfile d;
   for (int i = 0; i < m.theta_bins; ++i) {
     const double c = m.theta_centre(i);
     if (c < 0) continue;

@@ -57,7 +57,7 @@ WallForceMap make_wall_force_map(int theta_bins, int phase_bins, double frequenc
 void accumulate_wall_contacts(WallForceMap& map, const io::WallContactBlock& block, double t_from, double t_to,
                               const std::vector<double>& mass, double g);
 
-struct WallDrive {
+struct WallDriveProfile {
   std::vector<double> theta;                // bin centres in [0, pi)
   std::vector<double> total_over_mg;        // see above
   std::vector<double> per_contact_over_mg;  // see above (NaN: empty bin)
@@ -65,6 +65,6 @@ struct WallDrive {
   double right_half_total_over_mg = 0.0;
 };
 
-WallDrive wall_drive(const WallForceMap& map);
+WallDriveProfile wall_drive_profile(const WallForceMap& map);
 
 }  // namespace drumseg::analysis

@@ -157,9 +157,9 @@ void write_wall_files(const fs::path& out_dir, const AnalysisResult& r) {
     io::AtomicFile drive_file = open_csv(out_dir / "wall_drive.csv");
     std::ofstream& drive = drive_file.stream();
     drive << "theta_rad,total_over_mg,per_contact_over_mg,rows,eq4_over_mg_at_measured_phi\n";
-    for (size_t k = 0; k < r.drive->theta.size(); ++k)
-      drive << r.drive->theta[k] << "," << r.drive->total_over_mg[k] << "," << r.drive->per_contact_over_mg[k] << ","
-            << r.drive->rows[k] << "," << r.theory.eq4_over_mg << "\n";
+    for (size_t k = 0; k < r.drive_profile->theta.size(); ++k)
+      drive << r.drive_profile->theta[k] << "," << r.drive_profile->total_over_mg[k] << "," << r.drive_profile->per_contact_over_mg[k] << ","
+            << r.drive_profile->rows[k] << "," << r.theory.eq4_over_mg << "\n";
     drive_file.commit();
   }
   if (const WallDriveMeasure* grain = used_wall_drive(r)) {

@@ -32,7 +32,7 @@ RunMetadata read_run_metadata(const std::string& path) {
   m.flow_drum = read_in_situ_flow_record(path, InSituFrame::drum);
   m.legacy_in_situ = has_legacy_in_situ_flow_rate(path);
   m.wall_map = read_in_situ_wall_map_record(path);
-  m.drive = read_in_situ_wall_drive(path);
+  m.drive_series = read_in_situ_wall_drive(path);
   return m;
 }
 

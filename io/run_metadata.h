@@ -35,7 +35,7 @@ struct RunMetadata {
   std::optional<InSituFlowRecord> flow_lab, flow_drum;
   bool legacy_in_situ = false;  // format 1's mixed in-situ flow rate is present (ignored)
   std::optional<InSituWallMapRecord> wall_map;
-  std::optional<WallDriveSeries> drive;
+  std::optional<WallDriveSeries> drive_series;
 };
 
 // The metadata of a trajectory file: a drumseg file's, or RunMetadata{} for

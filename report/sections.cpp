@@ -261,18 +261,18 @@ void wall_drive_section(Document& doc, const std::vector<RunSummary>& runs, doub
     if (!r.wall_friction.has_value()) continue;
     // The θ profile of the wall-force map; its summed column is the older measure.
     std::vector<Row> rows;
-    for (size_t k = 0; k < r.wall_friction->drive.theta.size(); ++k) {
-      if (r.wall_friction->drive.rows[k] == 0) continue;
-      const double deg = r.wall_friction->drive.theta[k] * 180 / std::numbers::pi;
-      rows.push_back({num(deg, 1), signed_num(r.wall_friction->drive.per_contact_over_mg[k]), signed_num(-std::sin(r.wall_friction->drive.theta[k])),
-                      signed_num(r.wall_friction->drive.total_over_mg[k]), std::to_string(r.wall_friction->drive.rows[k]),
-                      r.wall_friction->drive.theta[k] <= r.filling.phi ? "yes" : "no"});
+    for (size_t k = 0; k < r.wall_friction->profile.theta.size(); ++k) {
+      if (r.wall_friction->profile.rows[k] == 0) continue;
+      const double deg = r.wall_friction->profile.theta[k] * 180 / std::numbers::pi;
+      rows.push_back({num(deg, 1), signed_num(r.wall_friction->profile.per_contact_over_mg[k]), signed_num(-std::sin(r.wall_friction->profile.theta[k])),
+                      signed_num(r.wall_friction->profile.total_over_mg[k]), std::to_string(r.wall_friction->profile.rows[k]),
+                      r.wall_friction->profile.theta[k] <= r.filling.phi ? "yes" : "no"});
     }
     if (!rows.empty()) {
       doc.para("Profile over θ (wall-force map, " + r.wall_friction->source + ", " + num(r.wall_friction->periods, 1) +
                " periods). The summed friction on all wall grains of a bin (older measure, in mean grain weights) is "
                "counterclockwise from statics alone — wall friction holds the bed up against its weight — and is not "
-               "Eq. 4's quantity; its right-half sum is " + signed_num(r.wall_friction->drive.right_half_total_over_mg) + ".");
+               "Eq. 4's quantity; its right-half sum is " + signed_num(r.wall_friction->profile.right_half_total_over_mg) + ".");
       doc.table({"θ [°]", "friction per contact F_τ/(mg)", "weight −sin θ", "summed F_τ / (m̄g)", "rows",
                  "θ ≤ φ (wetted)"},
                 rows);

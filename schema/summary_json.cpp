@@ -58,8 +58,8 @@ nlohmann::ordered_json to_json(const AnalysisResult& r) {
   j["flow_field"] = flow_field_json(r.flow_field);
   // The other measure of the drive per wall grain, when the file has both, as a check.
   const WallDriveMeasure* other = nullptr;
-  if (r.drive_in_situ && r.drive_used != DriveSource::in_situ) other = &*r.drive_in_situ;
-  if (r.drive_record && r.drive_used != DriveSource::wall_contacts) other = &*r.drive_record;
+  if (r.grain_drive_in_situ && r.drive_used != DriveSource::in_situ) other = &*r.grain_drive_in_situ;
+  if (r.grain_drive_record && r.drive_used != DriveSource::wall_contacts) other = &*r.grain_drive_record;
   if (other) {
     j["wall_drive_per_grain_check"] = *other;
     j["wall_drive_per_grain_check"]["verdict"] = to_string(wall_drive_verdict(*other, r.thresholds.significance));

@@ -295,7 +295,7 @@ TEST(WallForces, MeasuredDrivePerThetaBin) {
     }
   }
   accumulate_wall_contacts(map, b, 0, 1, mass, g);
-  const WallDrive d = wall_drive(map);
+  const WallDriveProfile d = wall_drive_profile(map);
   ASSERT_EQ(d.theta.size(), 18u);
   const size_t k = static_cast<size_t>(std::floor(0.3 / (2 * kPi / 36)));
   // total = (sum F_tau per sample) / (mean mass g) = 0.5 (m + 2m) g / (1.5 m g) = 1.

@@ -67,7 +67,7 @@ TEST(RunMetadata, ADrumsegFileGivesItsConfigValuesAndInSituAverages) {
   EXPECT_FALSE(m.flow_drum.has_value()) << "no eulerian-drum sample";
   EXPECT_FALSE(m.legacy_in_situ);
   EXPECT_FALSE(m.wall_map.has_value());
-  EXPECT_FALSE(m.drive.has_value());
+  EXPECT_FALSE(m.drive_series.has_value());
   std::filesystem::remove(path);
 }
 
@@ -82,7 +82,7 @@ TEST(RunMetadata, ADumpHasNone) {
   EXPECT_EQ(m.format, io::FileFormat::lammps_dump);
   EXPECT_TRUE(std::isnan(m.wall_friction));
   EXPECT_TRUE(std::isnan(m.nominal_Phi));
-  EXPECT_FALSE(m.flow_lab || m.flow_drum || m.wall_map || m.drive);
+  EXPECT_FALSE(m.flow_lab || m.flow_drum || m.wall_map || m.drive_series);
   std::filesystem::remove(path);
   EXPECT_THROW(io::read_run_metadata(path), std::invalid_argument);
 }

@@ -146,8 +146,8 @@ TEST(ReportRunSummary, WrittenAndReadBackWritesTheSameJson) {
   EXPECT_EQ(b.measured_direction, Direction::ccw);
   EXPECT_EQ(b.verdict, Verdict::disagree);
   ASSERT_TRUE(b.wall_friction && b.grain_drive);
-  EXPECT_TRUE(std::isnan(b.wall_friction->drive.total_over_mg[1]));
-  EXPECT_EQ(b.wall_friction->drive.rows[0], 3);
+  EXPECT_TRUE(std::isnan(b.wall_friction->profile.total_over_mg[1]));
+  EXPECT_EQ(b.wall_friction->profile.rows[0], 3);
   EXPECT_TRUE(std::isinf(b.grain_drive->total.std_error));
   EXPECT_EQ(b.grain_drive_verdict, drumseg::analysis::DriveVerdict::disagree);
   EXPECT_DOUBLE_EQ(b.indices.eye_symmetry, 0.4);
