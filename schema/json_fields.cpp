@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "field_list.h"
+
 namespace drumseg::analysis {
 
 namespace {
@@ -78,72 +80,24 @@ std::vector<double> numbers(const nlohmann::json& j, const char* key) {
   return out;
 }
 
-void to_json(nlohmann::ordered_json& j, const MassCentres& c) {
-  j = {{"z_heavy", json_number(c.z_heavy)},
-       {"z_light", json_number(c.z_light)},
-       {"x_heavy", json_number(c.x_heavy)},
-       {"x_light", json_number(c.x_light)}};
-}
+void to_json(nlohmann::ordered_json& j, const MassCentres& c) { write_fields(j, c); }
 
 void from_json(const nlohmann::json& j, MassCentres& c) {
-  c.z_heavy = number(j, "z_heavy");
-  c.z_light = number(j, "z_light");
-  c.x_heavy = number(j, "x_heavy");
-  c.x_light = number(j, "x_light");
-  c.n_heavy = c.n_light = 0;
+  c = MassCentres{};  // the grain counts are not stored
+  read_fields(j, c);
 }
 
-void to_json(nlohmann::ordered_json& j, const Filling& f) {
-  j = {{"H_f_m", json_number(f.height)},
-       {"phi_rad", json_number(f.phi)},
-       {"Phi_measured", json_number(f.Phi)},
-       {"Phi_nominal", json_number(f.nominal_Phi)},
-       {"Phi_nominal_source", f.nominal_Phi_source},
-       {"wall_grains", f.wall_grains}};
-}
+void to_json(nlohmann::ordered_json& j, const Filling& f) { write_fields(j, f); }
+void from_json(const nlohmann::json& j, Filling& f) { read_fields(j, f); }
 
-void from_json(const nlohmann::json& j, Filling& f) {
-  f.height = number(j, "H_f_m");
-  f.phi = number(j, "phi_rad");
-  f.Phi = number(j, "Phi_measured");
-  f.nominal_Phi = number(j, "Phi_nominal");
-  f.nominal_Phi_source = text(j, "Phi_nominal_source");
-  f.wall_grains = integer(j, "wall_grains");
-}
+void to_json(nlohmann::ordered_json& j, const SegregationIndices& s) { write_fields(j, s); }
+void from_json(const nlohmann::json& j, SegregationIndices& s) { read_fields(j, s); }
 
-void to_json(nlohmann::ordered_json& j, const SegregationIndices& s) {
-  j = {{"vertical", json_number(s.vertical)},
-       {"radial", json_number(s.radial)},
-       {"eyes", json_number(s.eyes)},
-       {"eye_symmetry", json_number(s.eye_symmetry)}};
-}
-
-void from_json(const nlohmann::json& j, SegregationIndices& s) {
-  s.vertical = number(j, "vertical");
-  s.radial = number(j, "radial");
-  s.eyes = number(j, "eyes");
-  s.eye_symmetry = number_or(j, "eye_symmetry", std::numeric_limits<double>::quiet_NaN());
-}
-
-void to_json(nlohmann::ordered_json& j, const BlockingError& e) {
-  j = {{"mean", json_number(e.mean)},
-       {"std_error", json_se(e.std_error)},
-       {"frames", e.samples},
-       {"block_length", e.block_length},
-       {"block_time_s", json_number(e.block_time)},
-       {"effective_samples", json_number(e.effective_samples)},
-       {"window_too_short", e.window_too_short}};
-}
+void to_json(nlohmann::ordered_json& j, const BlockingError& e) { write_fields(j, e); }
 
 void from_json(const nlohmann::json& j, BlockingError& e) {
   e = BlockingError{};
-  e.mean = number(j, "mean");
-  e.std_error = number(j, "std_error");
-  e.samples = integer(j, "frames");
-  e.block_length = integer(j, "block_length");
-  e.block_time = number(j, "block_time_s");
-  e.effective_samples = number(j, "effective_samples");
-  e.window_too_short = boolean(j, "window_too_short");
+  read_fields(j, e);
 }
 
 void to_json(nlohmann::ordered_json& j, const BedStructure& s) {
@@ -327,14 +281,8 @@ void from_json(const nlohmann::json& j, FlowRateEstimate& e) {
   e.box_mean = {number_or(j, "Qbar_box_mean", kNaN), number_or(j, "Qbar_box_mean_std_error", kNaN)};
 }
 
-void to_json(nlohmann::ordered_json& j, const Estimate& d) {
-  j = {{"Qbar", json_number(d.value)}, {"std_error", json_se(d.std_error)}};
-}
-
-void from_json(const nlohmann::json& j, Estimate& d) {
-  d.value = number(j, "Qbar");
-  d.std_error = number(j, "std_error");
-}
+void to_json(nlohmann::ordered_json& j, const Estimate& d) { write_fields(j, d); }
+void from_json(const nlohmann::json& j, Estimate& d) { read_fields(j, d); }
 
 void to_json(nlohmann::ordered_json& j, const FlowEntry& e) {
   j = e.estimate;
@@ -507,14 +455,7 @@ void from_json(const nlohmann::json& j, DrumParameters& d) {
   });
 }
 
-void to_json(nlohmann::ordered_json& j, const ClassifierThresholds& t) {
-  j = {{"vertical", t.vertical},
-       {"radial", t.radial},
-       {"eyes", t.eyes},
-       {"significance", t.significance},
-       {"min_column_speed_m_s", t.min_column_speed},
-       {"min_qbar", t.min_qbar}};
-}
+void to_json(nlohmann::ordered_json& j, const ClassifierThresholds& t) { write_fields(j, t); }
 
 void to_json(nlohmann::ordered_json& j, const WallDriveMeasure& m) {
   j = {{"source", m.source},

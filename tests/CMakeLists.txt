@@ -83,6 +83,7 @@ set_tests_properties(h5md_read_by_h5py PROPERTIES FIXTURES_REQUIRED h5md_file)
 # --- analysis/ ---
 drumseg_add_test(analysis_classify_test LIBS drumseg::schema drumseg::sim ZLIB::ZLIB)
 drumseg_add_test(analysis_ensemble_test LIBS drumseg::schema)
+drumseg_add_test(schema_field_list_test LIBS drumseg::schema)
 drumseg_add_test(analysis_drive_model_scores_test LIBS drumseg::analysis)
 drumseg_add_test(analysis_steady_state_test LIBS drumseg::schema drumseg::sim)
 drumseg_add_test(analysis_in_situ_test LIBS drumseg::schema drumseg::sim)

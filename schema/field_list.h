@@ -1,0 +1,156 @@
+// A struct's JSON fields listed once: each a key and a member pointer, from
+// which write_fields and read_fields make both directions (json_fields.h's
+// rules: numbers finite or null, NaN when null; a standard error's +inf as
+// "inf"; a missing or mistyped field a FieldError naming its path; a field
+// an older file may lack read with its fallback) and json_keys the key list.
+// A struct opts in with a specialisation
+//   template <> struct JsonFields<S> { static auto list() { return std::tuple{entry("k", &S::m), ...}; } };
+#pragma once
+
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "analysis/classify.h"
+#include "analysis/estimate.h"
+#include "json_fields.h"
+
+namespace drumseg::analysis {
+
+template <class T>
+struct JsonFields;
+
+template <class T, class M>
+struct Field {
+  const char* key;
+  M T::*member;
+  bool standard_error = false;  // written with json_se
+  std::optional<M> absent{};    // the value when the key is absent; required when empty
+};
+
+template <class T, class M>
+Field<T, M> entry(const char* key, M T::*member) {
+  return {key, member};
+}
+// A standard error: +inf written "inf" (json_se).
+template <class T>
+Field<T, double> se_entry(const char* key, double T::*member) {
+  return {key, member, true};
+}
+// A field older files lack, read as `absent` there.
+template <class T, class M>
+Field<T, M> optional_entry(const char* key, M T::*member, M absent) {
+  return {key, member, false, absent};
+}
+
+namespace field_detail {
+
+inline nlohmann::ordered_json value_json(double v, bool se) { return se ? json_se(v) : json_number(v); }
+inline nlohmann::ordered_json value_json(const std::vector<double>& v, bool) { return json_numbers(v); }
+template <class M>
+nlohmann::ordered_json value_json(const M& v, bool) {
+  return nlohmann::ordered_json(v);  // integers, text, booleans and structs with their own to_json
+}
+
+inline void read_value(const nlohmann::json& j, const char* key, double& v) { v = number(j, key); }
+inline void read_value(const nlohmann::json& j, const char* key, long& v) { v = integer(j, key); }
+inline void read_value(const nlohmann::json& j, const char* key, int& v) { v = static_cast<int>(integer(j, key)); }
+inline void read_value(const nlohmann::json& j, const char* key, bool& v) { v = boolean(j, key); }
+inline void read_value(const nlohmann::json& j, const char* key, std::string& v) { v = text(j, key); }
+inline void read_value(const nlohmann::json& j, const char* key, std::vector<double>& v) { v = numbers(j, key); }
+template <class M>
+void read_value(const nlohmann::json& j, const char* key, M& v) {
+  v = analysis::field<M>(j, key);  // a struct with its own from_json
+}
+
+}  // namespace field_detail
+
+template <class T>
+void write_fields(nlohmann::ordered_json& j, const T& v) {
+  j = nlohmann::ordered_json::object();
+  std::apply([&](const auto&... f) { ((j[f.key] = field_detail::value_json(v.*(f.member), f.standard_error)), ...); },
+             JsonFields<T>::list());
+}
+
+template <class T>
+void read_fields(const nlohmann::json& j, T& v) {
+  const auto one = [&](const auto& f) {
+    if (f.absent && j.is_object() && !j.contains(f.key))
+      v.*(f.member) = *f.absent;
+    else
+      field_detail::read_value(j, f.key, v.*(f.member));
+  };
+  std::apply([&](const auto&... f) { (one(f), ...); }, JsonFields<T>::list());
+}
+
+template <class T>
+std::vector<std::string> json_keys() {
+  std::vector<std::string> keys;
+  std::apply([&](const auto&... f) { (keys.emplace_back(f.key), ...); }, JsonFields<T>::list());
+  return keys;
+}
+
+// The lists of the structs whose JSON is all plain fields (json_fields.h
+// says where each is written).
+template <>
+struct JsonFields<MassCentres> {
+  static auto list() {
+    return std::tuple{entry("z_heavy", &MassCentres::z_heavy), entry("z_light", &MassCentres::z_light),
+                      entry("x_heavy", &MassCentres::x_heavy), entry("x_light", &MassCentres::x_light)};
+  }
+};
+
+template <>
+struct JsonFields<Filling> {
+  static auto list() {
+    return std::tuple{entry("H_f_m", &Filling::height), entry("phi_rad", &Filling::phi),
+                      entry("Phi_measured", &Filling::Phi), entry("Phi_nominal", &Filling::nominal_Phi),
+                      entry("Phi_nominal_source", &Filling::nominal_Phi_source),
+                      entry("wall_grains", &Filling::wall_grains)};
+  }
+};
+
+template <>
+struct JsonFields<SegregationIndices> {
+  static auto list() {
+    return std::tuple{entry("vertical", &SegregationIndices::vertical), entry("radial", &SegregationIndices::radial),
+                      entry("eyes", &SegregationIndices::eyes),
+                      // older report.json files have none
+                      optional_entry("eye_symmetry", &SegregationIndices::eye_symmetry,
+                                     std::numeric_limits<double>::quiet_NaN())};
+  }
+};
+
+template <>
+struct JsonFields<BlockingError> {
+  static auto list() {
+    return std::tuple{entry("mean", &BlockingError::mean),
+                      se_entry("std_error", &BlockingError::std_error),
+                      entry("frames", &BlockingError::samples),
+                      entry("block_length", &BlockingError::block_length),
+                      entry("block_time_s", &BlockingError::block_time),
+                      entry("effective_samples", &BlockingError::effective_samples),
+                      entry("window_too_short", &BlockingError::window_too_short)};
+  }
+};
+
+// The differences between Q̄ estimates ({Qbar, std_error}); a drive's
+// Estimate is written through its holder's own keys.
+template <>
+struct JsonFields<Estimate> {
+  static auto list() { return std::tuple{entry("Qbar", &Estimate::value), se_entry("std_error", &Estimate::std_error)}; }
+};
+
+template <>
+struct JsonFields<ClassifierThresholds> {
+  static auto list() {
+    return std::tuple{entry("vertical", &ClassifierThresholds::vertical),
+                      entry("radial", &ClassifierThresholds::radial), entry("eyes", &ClassifierThresholds::eyes),
+                      entry("significance", &ClassifierThresholds::significance),
+                      entry("min_column_speed_m_s", &ClassifierThresholds::min_column_speed),
+                      entry("min_qbar", &ClassifierThresholds::min_qbar)};
+  }
+};
+
+}  // namespace drumseg::analysis

@@ -1,0 +1,113 @@
+// The structs whose JSON comes from one field list (schema/field_list.h):
+// each round-trips through to_json and from_json; its keys are the file
+// format's (pinned here, as summary.json and report.json carry them); a
+// missing required key is a FieldError naming it, a field older files lack
+// reads as its fallback; NaN is written null and read back NaN, an infinite
+// standard error "inf".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "schema/field_list.h"
+
+namespace drumseg::analysis {
+namespace {
+
+using Keys = std::vector<std::string>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+template <class T>
+T round_trip(const T& v) {
+  nlohmann::ordered_json j = v;
+  return nlohmann::json::parse(j.dump()).get<T>();
+}
+
+// Every key of the written object, in order.
+template <class T>
+Keys written_keys(const T& v) {
+  const nlohmann::ordered_json j = v;
+  Keys keys;
+  for (const auto& [k, _] : j.items()) keys.push_back(k);
+  return keys;
+}
+
+TEST(FieldList, MassCentresRoundTripWithTheirKeys) {
+  const MassCentres c{0.021, 0.032, -0.004, 0.0015, 600, 600};
+  const MassCentres back = round_trip(c);
+  EXPECT_EQ(back.z_heavy, c.z_heavy);
+  EXPECT_EQ(back.z_light, c.z_light);
+  EXPECT_EQ(back.x_heavy, c.x_heavy);
+  EXPECT_EQ(back.x_light, c.x_light);
+  EXPECT_EQ(back.n_heavy, 0) << "the grain counts are not stored";
+  EXPECT_EQ(written_keys(c), (Keys{"z_heavy", "z_light", "x_heavy", "x_light"}));
+  EXPECT_EQ(json_keys<MassCentres>(), written_keys(c));
+}
+
+TEST(FieldList, FillingRoundTripsAndNamesAMissingKey) {
+  const Filling f{0.48, "case.nominal_Phi", 0.5091, 1.5995, 0.0514, 17};
+  const Filling back = round_trip(f);
+  EXPECT_EQ(back.nominal_Phi, f.nominal_Phi);
+  EXPECT_EQ(back.nominal_Phi_source, f.nominal_Phi_source);
+  EXPECT_EQ(back.Phi, f.Phi);
+  EXPECT_EQ(back.phi, f.phi);
+  EXPECT_EQ(back.height, f.height);
+  EXPECT_EQ(back.wall_grains, f.wall_grains);
+  EXPECT_EQ(written_keys(f), (Keys{"H_f_m", "phi_rad", "Phi_measured", "Phi_nominal", "Phi_nominal_source", "wall_grains"}));
+  nlohmann::json j = nlohmann::ordered_json(f);
+  j.erase("Phi_measured");
+  try {
+    j.get<Filling>();
+    ADD_FAILURE() << "a filling without Phi_measured read";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "Phi_measured");
+  }
+  j = nlohmann::ordered_json(f);
+  j["wall_grains"] = "17";
+  EXPECT_THROW(j.get<Filling>(), FieldError);
+}
+
+TEST(FieldList, IndicesWithoutTheEyeSymmetryOfOlderFilesReadItAsNaN) {
+  const SegregationIndices s{0.45, 0.19, 0.15, std::numeric_limits<double>::quiet_NaN()};
+  const nlohmann::ordered_json j = s;
+  EXPECT_TRUE(j.at("eye_symmetry").is_null()) << "NaN is written null";
+  EXPECT_TRUE(std::isnan(round_trip(s).eye_symmetry));
+  nlohmann::json older = j;
+  older.erase("eye_symmetry");
+  const SegregationIndices back = older.get<SegregationIndices>();
+  EXPECT_EQ(back.vertical, 0.45);
+  EXPECT_TRUE(std::isnan(back.eye_symmetry));
+  older.erase("radial");
+  EXPECT_THROW(older.get<SegregationIndices>(), FieldError) << "only the eye symmetry may be absent";
+}
+
+TEST(FieldList, AnInfiniteStandardErrorIsWrittenInfAndReadBack) {
+  BlockingError e;
+  e.mean = 4.27;
+  e.std_error = kInf;
+  e.samples = 1;
+  e.block_length = 0;
+  e.window_too_short = true;
+  const nlohmann::ordered_json j = e;
+  EXPECT_EQ(j.at("std_error"), "inf");
+  EXPECT_TRUE(j.at("block_time_s").is_null());
+  const BlockingError back = round_trip(e);
+  EXPECT_EQ(back.std_error, kInf);
+  EXPECT_EQ(back.samples, 1);
+  EXPECT_TRUE(back.window_too_short);
+  EXPECT_EQ(written_keys(e), (Keys{"mean", "std_error", "frames", "block_length", "block_time_s", "effective_samples",
+                                   "window_too_short"}));
+
+  const Estimate d{-12.7, kInf};
+  EXPECT_EQ(nlohmann::ordered_json(d).dump(), R"({"Qbar":-12.7,"std_error":"inf"})");
+  EXPECT_EQ(round_trip(d).value, -12.7);
+}
+
+TEST(FieldList, ThresholdsAreWrittenUnderTheirOptionNames) {
+  const ClassifierThresholds t;
+  EXPECT_EQ(written_keys(t), (Keys{"vertical", "radial", "eyes", "significance", "min_column_speed_m_s", "min_qbar"}));
+  EXPECT_EQ(nlohmann::ordered_json(t).at("vertical"), 0.35);
+}
+
+}  // namespace
+}  // namespace drumseg::analysis
