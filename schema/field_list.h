@@ -7,6 +7,7 @@
 //   template <> struct JsonFields<S> { static auto list() { return std::tuple{entry("k", &S::m), ...}; } };
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -14,6 +15,7 @@
 
 #include "analysis/classify.h"
 #include "analysis/estimate.h"
+#include "analysis/theory_comparison.h"
 #include "json_fields.h"
 
 namespace drumseg::analysis {
@@ -44,6 +46,21 @@ Field<T, M> optional_entry(const char* key, M T::*member, M absent) {
   return {key, member, false, absent};
 }
 
+// A field stored as a word (an enum): written by to_text, read by
+// from_text, which throws std::invalid_argument for a word it does not know.
+template <class T, class M>
+struct WordField {
+  const char* key;
+  M T::*member;
+  std::function<std::string(const M&)> to_text;
+  std::function<M(const std::string&)> from_text;
+};
+
+template <class T, class M, class To, class From>
+WordField<T, M> word_entry(const char* key, M T::*member, To to_text, From from_text) {
+  return {key, member, to_text, from_text};
+}
+
 namespace field_detail {
 
 inline nlohmann::ordered_json value_json(double v, bool se) { return se ? json_se(v) : json_number(v); }
@@ -64,24 +81,38 @@ void read_value(const nlohmann::json& j, const char* key, M& v) {
   v = analysis::field<M>(j, key);  // a struct with its own from_json
 }
 
+template <class T, class M>
+void write_one(nlohmann::ordered_json& j, const T& v, const Field<T, M>& f) {
+  j[f.key] = value_json(v.*(f.member), f.standard_error);
+}
+template <class T, class M>
+void write_one(nlohmann::ordered_json& j, const T& v, const WordField<T, M>& f) {
+  j[f.key] = f.to_text(v.*(f.member));
+}
+
+template <class T, class M>
+void read_one(const nlohmann::json& j, T& v, const Field<T, M>& f) {
+  if (f.absent && j.is_object() && !j.contains(f.key))
+    v.*(f.member) = *f.absent;
+  else
+    read_value(j, f.key, v.*(f.member));
+}
+template <class T, class M>
+void read_one(const nlohmann::json& j, T& v, const WordField<T, M>& f) {
+  v.*(f.member) = word(j, f.key, f.from_text);
+}
+
 }  // namespace field_detail
 
 template <class T>
 void write_fields(nlohmann::ordered_json& j, const T& v) {
   j = nlohmann::ordered_json::object();
-  std::apply([&](const auto&... f) { ((j[f.key] = field_detail::value_json(v.*(f.member), f.standard_error)), ...); },
-             JsonFields<T>::list());
+  std::apply([&](const auto&... f) { (field_detail::write_one(j, v, f), ...); }, JsonFields<T>::list());
 }
 
 template <class T>
 void read_fields(const nlohmann::json& j, T& v) {
-  const auto one = [&](const auto& f) {
-    if (f.absent && j.is_object() && !j.contains(f.key))
-      v.*(f.member) = *f.absent;
-    else
-      field_detail::read_value(j, f.key, v.*(f.member));
-  };
-  std::apply([&](const auto&... f) { (one(f), ...); }, JsonFields<T>::list());
+  std::apply([&](const auto&... f) { (field_detail::read_one(j, v, f), ...); }, JsonFields<T>::list());
 }
 
 template <class T>
@@ -140,6 +171,32 @@ struct JsonFields<BlockingError> {
 template <>
 struct JsonFields<Estimate> {
   static auto list() { return std::tuple{entry("Qbar", &Estimate::value), se_entry("std_error", &Estimate::std_error)}; }
+};
+
+template <>
+struct JsonFields<TheoryPrediction> {
+  static auto list() {
+    return std::tuple{entry("eq4_drive_over_mg", &TheoryPrediction::eq4_over_mg),
+                      word_entry("direction", &TheoryPrediction::direction, direction_text, direction_from_text),
+                      entry("drive_buoyancy_ratio", &TheoryPrediction::drive_buoyancy_ratio)};
+  }
+};
+
+template <>
+struct JsonFields<Densities> {
+  static auto list() {
+    return std::tuple{entry("heavy", &Densities::heavy), entry("light", &Densities::light),
+                      entry("source", &Densities::source)};
+  }
+};
+
+template <>
+struct JsonFields<DrumParameters> {
+  static auto list() {
+    return std::tuple{entry("mu", &DrumParameters::mu), entry("Gamma", &DrumParameters::gamma),
+                      entry("frequency_hz", &DrumParameters::frequency), entry("g_m_s2", &DrumParameters::g),
+                      entry("densities_kg_m3", &DrumParameters::densities)};
+  }
 };
 
 template <>

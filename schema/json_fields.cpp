@@ -386,17 +386,8 @@ std::vector<FlowEntry> flow_from_json(const nlohmann::json& j) {
   return out;
 }
 
-void to_json(nlohmann::ordered_json& j, const TheoryPrediction& t) {
-  j = {{"eq4_drive_over_mg", json_number(t.eq4_over_mg)},
-       {"direction", direction_text(t.direction)},
-       {"drive_buoyancy_ratio", json_number(t.drive_buoyancy_ratio)}};
-}
-
-void from_json(const nlohmann::json& j, TheoryPrediction& t) {
-  t.eq4_over_mg = number(j, "eq4_drive_over_mg");
-  t.direction = word(j, "direction", direction_from_text);
-  t.drive_buoyancy_ratio = number(j, "drive_buoyancy_ratio");
-}
+void to_json(nlohmann::ordered_json& j, const TheoryPrediction& t) { write_fields(j, t); }
+void from_json(const nlohmann::json& j, TheoryPrediction& t) { read_fields(j, t); }
 
 void to_json(nlohmann::ordered_json& j, const Classification& c) {
   j = {{"pattern", to_string(c.label)},
@@ -432,28 +423,10 @@ void from_json(const nlohmann::json& j, Classification& c) {
   }
 }
 
-void to_json(nlohmann::ordered_json& j, const DrumParameters& d) {
-  j = {{"mu", d.mu},
-       {"Gamma", d.gamma},
-       {"frequency_hz", d.frequency},
-       {"g_m_s2", d.g},
-       {"densities_kg_m3",
-        {{"heavy", json_number(d.densities.heavy)},
-         {"light", json_number(d.densities.light)},
-         {"source", d.densities.source}}}};
-}
-
-void from_json(const nlohmann::json& j, DrumParameters& d) {
-  d.mu = number(j, "mu");
-  d.gamma = number(j, "Gamma");
-  d.frequency = number(j, "frequency_hz");
-  d.g = number(j, "g_m_s2");
-  within(j, "densities_kg_m3", [&](const nlohmann::json& r) {
-    d.densities.heavy = number(r, "heavy");
-    d.densities.light = number(r, "light");
-    d.densities.source = text(r, "source");
-  });
-}
+void to_json(nlohmann::ordered_json& j, const Densities& d) { write_fields(j, d); }
+void from_json(const nlohmann::json& j, Densities& d) { read_fields(j, d); }
+void to_json(nlohmann::ordered_json& j, const DrumParameters& d) { write_fields(j, d); }
+void from_json(const nlohmann::json& j, DrumParameters& d) { read_fields(j, d); }
 
 void to_json(nlohmann::ordered_json& j, const ClassifierThresholds& t) { write_fields(j, t); }
 

@@ -193,6 +193,9 @@ void from_json(const nlohmann::json& j, TheoryPrediction& t);
 // older report.json: not significant, which RunRecord's reader re-judges).
 void to_json(nlohmann::ordered_json& j, const Classification& c);
 void from_json(const nlohmann::json& j, Classification& c);
+// "densities_kg_m3" {heavy, light, source}.
+void to_json(nlohmann::ordered_json& j, const Densities& d);
+void from_json(const nlohmann::json& j, Densities& d);
 // The drum's parameters at a run object's top level: mu, Gamma,
 // frequency_hz, g_m_s2, densities_kg_m3 {heavy, light, source}.
 void to_json(nlohmann::ordered_json& j, const DrumParameters& d);

@@ -109,5 +109,46 @@ TEST(FieldList, ThresholdsAreWrittenUnderTheirOptionNames) {
   EXPECT_EQ(nlohmann::ordered_json(t).at("vertical"), 0.35);
 }
 
+TEST(FieldList, AWordFieldRoundTripsAndAnUnknownWordIsNamed) {
+  TheoryPrediction t;
+  t.eq4_over_mg = -0.164;
+  t.direction = theory::Direction::cw;
+  t.drive_buoyancy_ratio = 0.316;
+  const nlohmann::ordered_json j = t;
+  EXPECT_EQ(j.at("direction"), "cw");
+  const TheoryPrediction back = round_trip(t);
+  EXPECT_EQ(back.direction, theory::Direction::cw);
+  EXPECT_EQ(back.eq4_over_mg, -0.164);
+  EXPECT_EQ(written_keys(t), (Keys{"eq4_drive_over_mg", "direction", "drive_buoyancy_ratio"}));
+  nlohmann::json bad = j;
+  bad["direction"] = "sideways";
+  try {
+    bad.get<TheoryPrediction>();
+    ADD_FAILURE() << "an unknown direction read";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "direction");
+  }
+}
+
+TEST(FieldList, ANestedStructIsNamedByItsPath) {
+  DrumParameters d;
+  d.mu = 0.28;
+  d.gamma = 2.4;
+  d.frequency = 20;
+  d.densities = {7900, 2500, "file config"};
+  const DrumParameters back = round_trip(d);
+  EXPECT_EQ(back.densities.heavy, 7900);
+  EXPECT_EQ(back.densities.source, "file config");
+  EXPECT_EQ(written_keys(d), (Keys{"mu", "Gamma", "frequency_hz", "g_m_s2", "densities_kg_m3"}));
+  nlohmann::json j = nlohmann::ordered_json(d);
+  j["densities_kg_m3"].erase("light");
+  try {
+    j.get<DrumParameters>();
+    ADD_FAILURE() << "densities without light read";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "densities_kg_m3.light");
+  }
+}
+
 }  // namespace
 }  // namespace drumseg::analysis
