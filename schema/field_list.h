@@ -16,6 +16,7 @@
 #include "analysis/classify.h"
 #include "analysis/estimate.h"
 #include "analysis/theory_comparison.h"
+#include "analysis/wall_drive_measure.h"
 #include "json_fields.h"
 
 namespace drumseg::analysis {
@@ -44,6 +45,30 @@ Field<T, double> se_entry(const char* key, double T::*member) {
 template <class T, class M>
 Field<T, M> optional_entry(const char* key, M T::*member, M absent) {
   return {key, member, false, absent};
+}
+
+// A member of a member (e.g. a drive's friction.value) under a key of the
+// outer struct's own.
+template <class T, class O, class M>
+struct NestedField {
+  const char* key;
+  O T::*outer;
+  M O::*inner;
+  bool standard_error = false;
+  std::optional<M> absent{};
+};
+
+template <class T, class O, class M>
+NestedField<T, O, M> entry(const char* key, O T::*outer, M O::*inner) {
+  return {key, outer, inner};
+}
+template <class T, class O>
+NestedField<T, O, double> se_entry(const char* key, O T::*outer, double O::*inner) {
+  return {key, outer, inner, true};
+}
+template <class T, class O, class M>
+NestedField<T, O, M> optional_entry(const char* key, O T::*outer, M O::*inner, M absent) {
+  return {key, outer, inner, false, absent};
 }
 
 // A field stored as a word (an enum): written by to_text, read by
@@ -85,6 +110,10 @@ template <class T, class M>
 void write_one(nlohmann::ordered_json& j, const T& v, const Field<T, M>& f) {
   j[f.key] = value_json(v.*(f.member), f.standard_error);
 }
+template <class T, class O, class M>
+void write_one(nlohmann::ordered_json& j, const T& v, const NestedField<T, O, M>& f) {
+  j[f.key] = value_json(v.*(f.outer).*(f.inner), f.standard_error);
+}
 template <class T, class M>
 void write_one(nlohmann::ordered_json& j, const T& v, const WordField<T, M>& f) {
   j[f.key] = f.to_text(v.*(f.member));
@@ -96,6 +125,13 @@ void read_one(const nlohmann::json& j, T& v, const Field<T, M>& f) {
     v.*(f.member) = *f.absent;
   else
     read_value(j, f.key, v.*(f.member));
+}
+template <class T, class O, class M>
+void read_one(const nlohmann::json& j, T& v, const NestedField<T, O, M>& f) {
+  if (f.absent && j.is_object() && !j.contains(f.key))
+    v.*(f.outer).*(f.inner) = *f.absent;
+  else
+    read_value(j, f.key, v.*(f.outer).*(f.inner));
 }
 template <class T, class M>
 void read_one(const nlohmann::json& j, T& v, const WordField<T, M>& f) {
@@ -196,6 +232,41 @@ struct JsonFields<DrumParameters> {
     return std::tuple{entry("mu", &DrumParameters::mu), entry("Gamma", &DrumParameters::gamma),
                       entry("frequency_hz", &DrumParameters::frequency), entry("g_m_s2", &DrumParameters::g),
                       entry("densities_kg_m3", &DrumParameters::densities)};
+  }
+};
+
+// The per-grain wall drive (wall_drive_measure.h); the fields from
+// first_time on an older report.json lacks.
+template <>
+struct JsonFields<WallDriveMeasure> {
+  static auto list() {
+    using W = WallDriveMeasure;
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    return std::tuple{entry("source", &W::source),
+                      entry("blocks", &W::blocks),
+                      optional_entry("first_time", &W::t_first, kNaN),
+                      optional_entry("last_time", &W::t_last, kNaN),
+                      optional_entry("contacts", &W::contacts, kNaN),
+                      optional_entry("sampled_steps", &W::steps, kNaN),
+                      entry("mean_contacts", &W::mean_contacts),
+                      optional_entry("phase_bins", &W::phase_bins, 0),
+                      optional_entry("phase_bins_sampled", &W::phase_bins_sampled, 0),
+                      entry("friction_over_mg", &W::friction, &Estimate::value),
+                      se_entry("friction_std_error", &W::friction, &Estimate::std_error),
+                      entry("gravity_over_mg", &W::gravity, &Estimate::value),
+                      se_entry("gravity_std_error", &W::gravity, &Estimate::std_error),
+                      entry("total_over_mg", &W::total, &Estimate::value),
+                      se_entry("total_std_error", &W::total, &Estimate::std_error),
+                      optional_entry("total_block_time_s", &W::total, &Estimate::block_time, kNaN),
+                      optional_entry("total_effective_blocks", &W::total, &Estimate::effective_samples, kNaN),
+                      optional_entry("window_too_short", &W::total, &Estimate::window_too_short, false),
+                      entry("friction_rise_over_mg", &W::friction_rise),
+                      entry("friction_descent_over_mg", &W::friction_descent),
+                      entry("gravity_rise_over_mg", &W::gravity_rise),
+                      entry("gravity_descent_over_mg", &W::gravity_descent),
+                      entry("eq4_lift_over_mg", &W::eq4, &theory::DriveTerms::lift),
+                      entry("eq4_push_over_mg", &W::eq4, &theory::DriveTerms::push),
+                      entry("eq4_gravity_over_mg", &W::eq4, &theory::DriveTerms::gravity)};
   }
 };
 

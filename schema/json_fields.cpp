@@ -430,62 +430,11 @@ void from_json(const nlohmann::json& j, DrumParameters& d) { read_fields(j, d); 
 
 void to_json(nlohmann::ordered_json& j, const ClassifierThresholds& t) { write_fields(j, t); }
 
-void to_json(nlohmann::ordered_json& j, const WallDriveMeasure& m) {
-  j = {{"source", m.source},
-       {"blocks", m.blocks},
-       {"first_time", m.t_first},
-       {"last_time", m.t_last},
-       {"contacts", m.contacts},
-       {"sampled_steps", m.steps},
-       {"mean_contacts", json_number(m.mean_contacts)},
-       {"phase_bins", m.phase_bins},
-       {"phase_bins_sampled", m.phase_bins_sampled},
-       {"friction_over_mg", json_number(m.friction.value)},
-       {"friction_std_error", json_se(m.friction.std_error)},
-       {"gravity_over_mg", json_number(m.gravity.value)},
-       {"gravity_std_error", json_se(m.gravity.std_error)},
-       {"total_over_mg", json_number(m.total.value)},
-       {"total_std_error", json_se(m.total.std_error)},
-       {"total_block_time_s", json_number(m.total.block_time)},
-       {"total_effective_blocks", json_number(m.total.effective_samples)},
-       {"window_too_short", m.total.window_too_short},
-       {"friction_rise_over_mg", json_number(m.friction_rise)},
-       {"friction_descent_over_mg", json_number(m.friction_descent)},
-       {"gravity_rise_over_mg", json_number(m.gravity_rise)},
-       {"gravity_descent_over_mg", json_number(m.gravity_descent)},
-       {"eq4_lift_over_mg", json_number(m.eq4.lift)},
-       {"eq4_push_over_mg", json_number(m.eq4.push)},
-       {"eq4_gravity_over_mg", json_number(m.eq4.gravity)}};
-}
+void to_json(nlohmann::ordered_json& j, const WallDriveMeasure& m) { write_fields(j, m); }
 
 void from_json(const nlohmann::json& j, WallDriveMeasure& m) {
   m = WallDriveMeasure{};
-  m.source = text(j, "source");
-  m.blocks = integer(j, "blocks");
-  m.mean_contacts = number(j, "mean_contacts");
-  m.friction.value = number(j, "friction_over_mg");
-  m.friction.std_error = number(j, "friction_std_error");
-  m.gravity.value = number(j, "gravity_over_mg");
-  m.gravity.std_error = number(j, "gravity_std_error");
-  m.total.value = number(j, "total_over_mg");
-  m.total.std_error = number(j, "total_std_error");
-  m.friction_rise = number(j, "friction_rise_over_mg");
-  m.friction_descent = number(j, "friction_descent_over_mg");
-  m.gravity_rise = number(j, "gravity_rise_over_mg");
-  m.gravity_descent = number(j, "gravity_descent_over_mg");
-  m.eq4.lift = number(j, "eq4_lift_over_mg");
-  m.eq4.push = number(j, "eq4_push_over_mg");
-  m.eq4.gravity = number(j, "eq4_gravity_over_mg");
-  // Fields an older report.json did not write.
-  m.t_first = number_or(j, "first_time", kNaN);
-  m.t_last = number_or(j, "last_time", kNaN);
-  m.contacts = number_or(j, "contacts", kNaN);
-  m.steps = number_or(j, "sampled_steps", kNaN);
-  m.phase_bins = static_cast<int>(integer_or(j, "phase_bins", 0));
-  m.phase_bins_sampled = static_cast<int>(integer_or(j, "phase_bins_sampled", 0));
-  m.total.block_time = number_or(j, "total_block_time_s", kNaN);
-  m.total.effective_samples = number_or(j, "total_effective_blocks", kNaN);
-  m.total.window_too_short = boolean_or(j, "window_too_short", false);
+  read_fields(j, m);
 }
 
 void to_json(nlohmann::ordered_json& j, const WallFrictionProfile& w) {

@@ -150,5 +150,48 @@ TEST(FieldList, ANestedStructIsNamedByItsPath) {
   }
 }
 
+// Members of members under the outer struct's own keys; an older
+// report.json without the span, counts and the total's scan reads them as
+// NaN, 0 and false.
+TEST(FieldList, TheWallDriveRoundTripsAndReadsAnOlderRecord) {
+  WallDriveMeasure m;
+  m.source = "in-situ";
+  m.blocks = 120;
+  m.t_first = 15;
+  m.t_last = 40;
+  m.phase_bins = 40;
+  m.mean_contacts = 31.5;
+  m.friction = {0.42, 0.03};
+  m.gravity = {-0.61, kInf};
+  m.total = {-0.19, 0.05, 0.5, 60, false};
+  m.eq4 = {0.2, 0.1, -0.5};
+  const nlohmann::ordered_json j = m;
+  EXPECT_EQ(j.at("gravity_std_error"), "inf");
+  EXPECT_EQ(j.at("total_effective_blocks"), 60);
+  const WallDriveMeasure back = round_trip(m);
+  EXPECT_EQ(back.friction.value, 0.42);
+  EXPECT_EQ(back.gravity.std_error, kInf);
+  EXPECT_EQ(back.total.block_time, 0.5);
+  EXPECT_EQ(back.eq4.push, 0.1);
+  EXPECT_EQ(back.phase_bins, 40);
+  EXPECT_EQ(json_keys<WallDriveMeasure>().size(), 25u);
+  nlohmann::json older = j;
+  for (const char* k : {"first_time", "last_time", "contacts", "sampled_steps", "phase_bins", "phase_bins_sampled",
+                        "total_block_time_s", "total_effective_blocks", "window_too_short"})
+    older.erase(k);
+  const WallDriveMeasure old = older.get<WallDriveMeasure>();
+  EXPECT_TRUE(std::isnan(old.t_first));
+  EXPECT_EQ(old.phase_bins, 0);
+  EXPECT_FALSE(old.total.window_too_short);
+  EXPECT_EQ(old.total.value, -0.19);
+  older.erase("total_over_mg");
+  try {
+    older.get<WallDriveMeasure>();
+    ADD_FAILURE() << "a drive without its total read";
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), "total_over_mg");
+  }
+}
+
 }  // namespace
 }  // namespace drumseg::analysis
