@@ -15,6 +15,7 @@
 
 #include "analysis/classify.h"
 #include "analysis/estimate.h"
+#include "analysis/flow_rate.h"
 #include "analysis/theory_comparison.h"
 #include "analysis/wall_drive_measure.h"
 #include "json_fields.h"
@@ -69,6 +70,10 @@ NestedField<T, O, double> se_entry(const char* key, O T::*outer, double O::*inne
 template <class T, class O, class M>
 NestedField<T, O, M> optional_entry(const char* key, O T::*outer, M O::*inner, M absent) {
   return {key, outer, inner, false, absent};
+}
+template <class T, class O>
+NestedField<T, O, double> optional_se_entry(const char* key, O T::*outer, double O::*inner, double absent) {
+  return {key, outer, inner, true, absent};
 }
 
 // A field stored as a word (an enum): written by to_text, read by
@@ -232,6 +237,32 @@ struct JsonFields<DrumParameters> {
     return std::tuple{entry("mu", &DrumParameters::mu), entry("Gamma", &DrumParameters::gamma),
                       entry("frequency_hz", &DrumParameters::frequency), entry("g_m_s2", &DrumParameters::g),
                       entry("densities_kg_m3", &DrumParameters::densities)};
+  }
+};
+
+// One flow-rate estimate (flow {estimator: ...}); the fields from
+// block_length on an older report.json lacks.
+template <>
+struct JsonFields<FlowRateEstimate> {
+  static auto list() {
+    using F = FlowRateEstimate;
+    constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+    return std::tuple{entry("Qbar", &F::q_bar, &Estimate::value),
+                      entry("Qbar_plus", &F::q_plus),
+                      entry("Qbar_minus", &F::q_minus),
+                      se_entry("std_error", &F::q_bar, &Estimate::std_error),
+                      entry("samples", &F::samples),
+                      optional_entry("block_length", &F::block_length, 0L),
+                      optional_entry("block_time_s", &F::q_bar, &Estimate::block_time, kNaN),
+                      optional_entry("effective_samples", &F::q_bar, &Estimate::effective_samples, kNaN),
+                      optional_entry("window_too_short", &F::q_bar, &Estimate::window_too_short, false),
+                      optional_entry("column_grains", &F::column_grains, kNaN),
+                      optional_entry("Qbar_j", &F::mean, std::vector<double>{}),
+                      optional_entry("box_grains", &F::box_grains, std::vector<double>{}),
+                      optional_entry("Qbar_volume_flux", &F::volume_flux, &Estimate::value, kNaN),
+                      optional_se_entry("Qbar_volume_flux_std_error", &F::volume_flux, &Estimate::std_error, kNaN),
+                      optional_entry("Qbar_box_mean", &F::box_mean, &Estimate::value, kNaN),
+                      optional_se_entry("Qbar_box_mean_std_error", &F::box_mean, &Estimate::std_error, kNaN)};
   }
 };
 

@@ -243,42 +243,11 @@ FlowEntry entry_of(const nlohmann::json& v, FlowEstimator estimator) {
 
 }  // namespace
 
-void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e) {
-  j = {{"Qbar", json_number(e.q_bar.value)},
-       {"Qbar_plus", json_number(e.q_plus)},
-       {"Qbar_minus", json_number(e.q_minus)},
-       {"std_error", json_se(e.q_bar.std_error)},
-       {"samples", e.samples},
-       {"block_length", e.block_length},
-       {"block_time_s", json_number(e.q_bar.block_time)},
-       {"effective_samples", json_number(e.q_bar.effective_samples)},
-       {"window_too_short", e.q_bar.window_too_short},
-       {"column_grains", json_number(e.column_grains)},
-       {"Qbar_j", json_numbers(e.mean)},
-       {"box_grains", json_numbers(e.box_grains)},
-       {"Qbar_volume_flux", json_number(e.volume_flux.value)},
-       {"Qbar_volume_flux_std_error", json_se(e.volume_flux.std_error)},
-       {"Qbar_box_mean", json_number(e.box_mean.value)},
-       {"Qbar_box_mean_std_error", json_se(e.box_mean.std_error)}};
-}
+void to_json(nlohmann::ordered_json& j, const FlowRateEstimate& e) { write_fields(j, e); }
 
 void from_json(const nlohmann::json& j, FlowRateEstimate& e) {
   e = FlowRateEstimate{};
-  e.q_bar.value = number(j, "Qbar");
-  e.q_plus = number(j, "Qbar_plus");
-  e.q_minus = number(j, "Qbar_minus");
-  e.q_bar.std_error = number(j, "std_error");
-  e.samples = integer(j, "samples");
-  // Fields an older report.json did not write.
-  e.block_length = integer_or(j, "block_length", 0);
-  e.q_bar.block_time = number_or(j, "block_time_s", kNaN);
-  e.q_bar.effective_samples = number_or(j, "effective_samples", kNaN);
-  e.q_bar.window_too_short = boolean_or(j, "window_too_short", false);
-  e.column_grains = number_or(j, "column_grains", kNaN);
-  if (j.contains("Qbar_j")) e.mean = numbers(j, "Qbar_j");
-  if (j.contains("box_grains")) e.box_grains = numbers(j, "box_grains");
-  e.volume_flux = {number_or(j, "Qbar_volume_flux", kNaN), number_or(j, "Qbar_volume_flux_std_error", kNaN)};
-  e.box_mean = {number_or(j, "Qbar_box_mean", kNaN), number_or(j, "Qbar_box_mean_std_error", kNaN)};
+  read_fields(j, e);
 }
 
 void to_json(nlohmann::ordered_json& j, const Estimate& d) { write_fields(j, d); }

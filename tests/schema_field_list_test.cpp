@@ -193,5 +193,40 @@ TEST(FieldList, TheWallDriveRoundTripsAndReadsAnOlderRecord) {
   }
 }
 
+TEST(FieldList, AFlowEstimateRoundTripsAndReadsAnOlderRecord) {
+  FlowRateEstimate e;
+  e.mean = {1.0, -2.0, std::numeric_limits<double>::quiet_NaN()};
+  e.q_plus = 28.1;
+  e.q_minus = -23.8;
+  e.q_bar = {4.27, 9.8, 0.4, 37, false};
+  e.samples = 746;
+  e.block_length = 16;
+  e.column_grains = 120.5;
+  e.box_grains = {4, 5, 6};
+  e.volume_flux = {0.25, kInf};
+  const nlohmann::ordered_json j = e;
+  EXPECT_EQ(j.at("Qbar_volume_flux_std_error"), "inf");
+  EXPECT_TRUE(j.at("Qbar_j")[2].is_null());
+  EXPECT_TRUE(j.at("Qbar_box_mean").is_null());
+  const FlowRateEstimate back = round_trip(e);
+  EXPECT_EQ(back.q_bar.value, 4.27);
+  EXPECT_EQ(back.q_bar.effective_samples, 37);
+  EXPECT_EQ(back.block_length, 16);
+  EXPECT_EQ(back.mean.size(), 3u);
+  EXPECT_TRUE(std::isnan(back.mean[2]));
+  EXPECT_EQ(back.volume_flux.std_error, kInf);
+  nlohmann::json older = j;
+  for (const char* k : {"block_length", "block_time_s", "effective_samples", "window_too_short", "column_grains", "Qbar_j",
+                        "box_grains", "Qbar_volume_flux", "Qbar_volume_flux_std_error", "Qbar_box_mean",
+                        "Qbar_box_mean_std_error"})
+    older.erase(k);
+  const FlowRateEstimate old = older.get<FlowRateEstimate>();
+  EXPECT_EQ(old.block_length, 0);
+  EXPECT_TRUE(old.mean.empty());
+  EXPECT_TRUE(std::isnan(old.volume_flux.value));
+  EXPECT_FALSE(old.q_bar.window_too_short);
+  EXPECT_EQ(old.samples, 746);
+}
+
 }  // namespace
 }  // namespace drumseg::analysis
