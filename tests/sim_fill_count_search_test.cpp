@@ -52,18 +52,27 @@ struct ModelDrum {
   }
 };
 
-// The calibration's case: Phi = 0.95 (99.92 % of the area: only 1073 and
-// 1074 of 1075 pairs give 0.93-0.97 on this model), a first guess (1129
-// pairs) above what the pour can take (1075). Taking one pair off per
-// attempt, the search found no bed in ten; scaled from the grains that went
-// in, it finds one within five.
-TEST(FillCountSearch, AFirstGuessAboveTheCapacityFindsANearlyFullBed) {
+// Targets met within a few attempts on a drum of 1075 pairs:
+// - the calibration's case: Phi = 0.95 (99.92 % of the area: only 1073 and
+//   1074 pairs give 0.93-0.97 on this model) from a first guess (1129 pairs)
+//   above what the pour can take. Taking one pair off per attempt, the
+//   search found no bed in ten; scaled from the grains that went in, it
+//   finds one within five;
+// - far from the top the area ratio leads: a half-full drum from a guess
+//   30 % low in two or three attempts.
+TEST(FillCountSearch, TargetsAreMetWithinAFewAttempts) {
+  struct Case {
+    double target;
+    int first, most;
+  };
   const ModelDrum drum{1075, 0};
-  double phi = 0.0;
-  const int attempts = drum.attempts_to(0.95, 0.02, 1129, 10, &phi);
-  EXPECT_GE(attempts, 1);
-  EXPECT_LE(attempts, 5);
-  EXPECT_NEAR(phi, 0.95, 0.02);
+  for (const Case c : {Case{0.95, 1129, 5}, Case{0.48, 350, 3}}) {
+    double phi = 0.0;
+    const int attempts = drum.attempts_to(c.target, 0.02, c.first, 10, &phi);
+    EXPECT_GE(attempts, 1) << c.target;
+    EXPECT_LE(attempts, c.most) << c.target;
+    EXPECT_NEAR(phi, c.target, 0.02);
+  }
 }
 
 // With a band of full beds below the capacity (Phi jumps from 0.90 or less
@@ -84,17 +93,6 @@ TEST(FillCountSearch, ABandOfFullBedsBelowTheCapacityIsBracketed) {
     EXPECT_LE(search.best_count(), drum.capacity) << "band " << band;
     EXPECT_LT(search.best_error(), 0.1) << "band " << band;
   }
-}
-
-// Far from the top the area ratio leads: a half-full drum from a guess 30 %
-// low is reached in two or three attempts.
-TEST(FillCountSearch, AHalfFullDrumIsReachedInAFewAttempts) {
-  const ModelDrum drum{1075, 0};
-  double phi = 0.0;
-  const int attempts = drum.attempts_to(0.48, 0.02, 350, 10, &phi);
-  EXPECT_GE(attempts, 1);
-  EXPECT_LE(attempts, 3);
-  EXPECT_NEAR(phi, 0.48, 0.02);
 }
 
 // Two adjacent counts that straddle the target end the search: nothing is
