@@ -32,6 +32,17 @@ Keys written_keys(const T& v) {
   return keys;
 }
 
+// Reading j as T fails with a FieldError naming `field`.
+template <class T>
+void expect_field_error(const nlohmann::json& j, const std::string& field) {
+  try {
+    j.get<T>();
+    ADD_FAILURE() << "read without an error; expected one naming " << field;
+  } catch (const FieldError& e) {
+    EXPECT_EQ(e.field(), field);
+  }
+}
+
 TEST(FieldList, MassCentresRoundTripWithTheirKeys) {
   const MassCentres c{0.021, 0.032, -0.004, 0.0015, 600, 600};
   const MassCentres back = round_trip(c);
@@ -56,12 +67,7 @@ TEST(FieldList, FillingRoundTripsAndNamesAMissingKey) {
   EXPECT_EQ(written_keys(f), (Keys{"H_f_m", "phi_rad", "Phi_measured", "Phi_nominal", "Phi_nominal_source", "wall_grains"}));
   nlohmann::json j = nlohmann::ordered_json(f);
   j.erase("Phi_measured");
-  try {
-    j.get<Filling>();
-    ADD_FAILURE() << "a filling without Phi_measured read";
-  } catch (const FieldError& e) {
-    EXPECT_EQ(e.field(), "Phi_measured");
-  }
+  expect_field_error<Filling>(j, "Phi_measured");
   j = nlohmann::ordered_json(f);
   j["wall_grains"] = "17";
   EXPECT_THROW(j.get<Filling>(), FieldError);
@@ -122,12 +128,7 @@ TEST(FieldList, AWordFieldRoundTripsAndAnUnknownWordIsNamed) {
   EXPECT_EQ(written_keys(t), (Keys{"eq4_drive_over_mg", "direction", "drive_buoyancy_ratio"}));
   nlohmann::json bad = j;
   bad["direction"] = "sideways";
-  try {
-    bad.get<TheoryPrediction>();
-    ADD_FAILURE() << "an unknown direction read";
-  } catch (const FieldError& e) {
-    EXPECT_EQ(e.field(), "direction");
-  }
+  expect_field_error<TheoryPrediction>(bad, "direction");
 }
 
 TEST(FieldList, ANestedStructIsNamedByItsPath) {
@@ -142,12 +143,7 @@ TEST(FieldList, ANestedStructIsNamedByItsPath) {
   EXPECT_EQ(written_keys(d), (Keys{"mu", "Gamma", "frequency_hz", "g_m_s2", "densities_kg_m3"}));
   nlohmann::json j = nlohmann::ordered_json(d);
   j["densities_kg_m3"].erase("light");
-  try {
-    j.get<DrumParameters>();
-    ADD_FAILURE() << "densities without light read";
-  } catch (const FieldError& e) {
-    EXPECT_EQ(e.field(), "densities_kg_m3.light");
-  }
+  expect_field_error<DrumParameters>(j, "densities_kg_m3.light");
 }
 
 // Members of members under the outer struct's own keys; an older
@@ -185,12 +181,7 @@ TEST(FieldList, TheWallDriveRoundTripsAndReadsAnOlderRecord) {
   EXPECT_FALSE(old.total.window_too_short);
   EXPECT_EQ(old.total.value, -0.19);
   older.erase("total_over_mg");
-  try {
-    older.get<WallDriveMeasure>();
-    ADD_FAILURE() << "a drive without its total read";
-  } catch (const FieldError& e) {
-    EXPECT_EQ(e.field(), "total_over_mg");
-  }
+  expect_field_error<WallDriveMeasure>(older, "total_over_mg");
 }
 
 TEST(FieldList, AFlowEstimateRoundTripsAndReadsAnOlderRecord) {
