@@ -1,5 +1,5 @@
 """Which drive model predicts the roll, over every committed run that
-records the wall slip (trajectory format 3): the continued ensemble runs
+records the wall slip (trajectory format 3 on): the continued ensemble runs
 (data/results/drive_models), Fig. 10 on poured beds (data/results/fig10_poured)
 and the calibration (data/results/calibration/lhs). Reads their committed
 CSV files only; nothing is simulated.
@@ -75,7 +75,7 @@ def score(rows):
 
 def write_table(rows, path):
     sources = ["drive_models", "fig10_poured", "calibration/lhs"]
-    lines = ["# Which drive model predicts the roll: every committed format-3 run", "",
+    lines = ["# Which drive model predicts the roll: every committed run with the wall slip (format 3 on)", "",
              "Made by `/usr/bin/python3 data/drive_model_totals.py` from the committed CSV files of "
              "`drive_models/` (ensemble pours continued 25 s), `../fig10_poured/` and `../calibration/lhs/` "
              "(remade when they change). Per source, how often each model's sense is that of a significant roll "
@@ -118,7 +118,7 @@ def plot(rows, path):
     low_ax.set_ylabel("F̄τ / mg (> 0 ccw)")
     low_ax.set_xlabel("measured Φ")
     low_ax.legend(fontsize=8)
-    top_ax.set_title(f"Drive models and the transport, {len(rows)} committed format-3 runs")
+    top_ax.set_title(f"Drive models and the transport, {len(rows)} committed runs with the wall slip")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
 
