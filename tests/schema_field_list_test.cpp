@@ -78,6 +78,7 @@ TEST(FieldList, IndicesWithoutTheEyeSymmetryOfOlderFilesReadItAsNaN) {
   const nlohmann::ordered_json j = s;
   EXPECT_TRUE(j.at("eye_symmetry").is_null()) << "NaN is written null";
   EXPECT_TRUE(std::isnan(round_trip(s).eye_symmetry));
+  EXPECT_EQ(written_keys(s), (Keys{"vertical", "radial", "eyes", "eye_symmetry"}));
   nlohmann::json older = j;
   older.erase("eye_symmetry");
   const SegregationIndices back = older.get<SegregationIndices>();
@@ -141,14 +142,15 @@ TEST(FieldList, ANestedStructIsNamedByItsPath) {
   EXPECT_EQ(back.densities.heavy, 7900);
   EXPECT_EQ(back.densities.source, "file config");
   EXPECT_EQ(written_keys(d), (Keys{"mu", "Gamma", "frequency_hz", "g_m_s2", "densities_kg_m3"}));
+  EXPECT_EQ(written_keys(d.densities), (Keys{"heavy", "light", "source"}));
   nlohmann::json j = nlohmann::ordered_json(d);
   j["densities_kg_m3"].erase("light");
   expect_field_error<DrumParameters>(j, "densities_kg_m3.light");
 }
 
 // Members of members under the outer struct's own keys; an older
-// report.json without the span, counts and the total's scan reads them as
-// NaN, 0 and false.
+// report.json without the span and counts reads the span as NaN (not the
+// reset's 0).
 TEST(FieldList, TheWallDriveRoundTripsAndReadsAnOlderRecord) {
   WallDriveMeasure m;
   m.source = "in-situ";
@@ -157,28 +159,35 @@ TEST(FieldList, TheWallDriveRoundTripsAndReadsAnOlderRecord) {
   m.t_last = 40;
   m.phase_bins = 40;
   m.mean_contacts = 31.5;
-  m.friction = {0.42, 0.03};
+  m.friction = {0.42, kInf};
   m.gravity = {-0.61, kInf};
-  m.total = {-0.19, 0.05, 0.5, 60, false};
+  m.total = {-0.19, kInf, 0.5, 60, true};
   m.eq4 = {0.2, 0.1, -0.5};
   const nlohmann::ordered_json j = m;
-  EXPECT_EQ(j.at("gravity_std_error"), "inf");
+  for (const char* se : {"friction_std_error", "gravity_std_error", "total_std_error"}) EXPECT_EQ(j.at(se), "inf") << se;
   EXPECT_EQ(j.at("total_effective_blocks"), 60);
+  EXPECT_EQ(written_keys(m),
+            (Keys{"source", "blocks", "first_time", "last_time", "contacts", "sampled_steps", "mean_contacts",
+                  "phase_bins", "phase_bins_sampled", "friction_over_mg", "friction_std_error", "gravity_over_mg",
+                  "gravity_std_error", "total_over_mg", "total_std_error", "total_block_time_s",
+                  "total_effective_blocks", "window_too_short", "friction_rise_over_mg", "friction_descent_over_mg",
+                  "gravity_rise_over_mg", "gravity_descent_over_mg", "eq4_lift_over_mg", "eq4_push_over_mg",
+                  "eq4_gravity_over_mg"}));
   const WallDriveMeasure back = round_trip(m);
   EXPECT_EQ(back.friction.value, 0.42);
   EXPECT_EQ(back.gravity.std_error, kInf);
   EXPECT_EQ(back.total.block_time, 0.5);
   EXPECT_EQ(back.eq4.push, 0.1);
   EXPECT_EQ(back.phase_bins, 40);
-  EXPECT_EQ(json_keys<WallDriveMeasure>().size(), 25u);
+  EXPECT_TRUE(back.total.window_too_short);
+  EXPECT_EQ(back.total.std_error, kInf);
   nlohmann::json older = j;
   for (const char* k : {"first_time", "last_time", "contacts", "sampled_steps", "phase_bins", "phase_bins_sampled",
                         "total_block_time_s", "total_effective_blocks", "window_too_short"})
     older.erase(k);
   const WallDriveMeasure old = older.get<WallDriveMeasure>();
   EXPECT_TRUE(std::isnan(old.t_first));
-  EXPECT_EQ(old.phase_bins, 0);
-  EXPECT_FALSE(old.total.window_too_short);
+  EXPECT_TRUE(std::isnan(old.steps));
   EXPECT_EQ(old.total.value, -0.19);
   older.erase("total_over_mg");
   expect_field_error<WallDriveMeasure>(older, "total_over_mg");
@@ -189,14 +198,19 @@ TEST(FieldList, AFlowEstimateRoundTripsAndReadsAnOlderRecord) {
   e.mean = {1.0, -2.0, std::numeric_limits<double>::quiet_NaN()};
   e.q_plus = 28.1;
   e.q_minus = -23.8;
-  e.q_bar = {4.27, 9.8, 0.4, 37, false};
+  e.q_bar = {4.27, kInf, 0.4, 37, false};
   e.samples = 746;
   e.block_length = 16;
   e.column_grains = 120.5;
   e.box_grains = {4, 5, 6};
   e.volume_flux = {0.25, kInf};
   const nlohmann::ordered_json j = e;
+  EXPECT_EQ(j.at("std_error"), "inf");
   EXPECT_EQ(j.at("Qbar_volume_flux_std_error"), "inf");
+  EXPECT_EQ(written_keys(e), (Keys{"Qbar", "Qbar_plus", "Qbar_minus", "std_error", "samples", "block_length",
+                                   "block_time_s", "effective_samples", "window_too_short", "column_grains", "Qbar_j",
+                                   "box_grains", "Qbar_volume_flux", "Qbar_volume_flux_std_error", "Qbar_box_mean",
+                                   "Qbar_box_mean_std_error"}));
   EXPECT_TRUE(j.at("Qbar_j")[2].is_null());
   EXPECT_TRUE(j.at("Qbar_box_mean").is_null());
   const FlowRateEstimate back = round_trip(e);
@@ -212,10 +226,8 @@ TEST(FieldList, AFlowEstimateRoundTripsAndReadsAnOlderRecord) {
                         "Qbar_box_mean_std_error"})
     older.erase(k);
   const FlowRateEstimate old = older.get<FlowRateEstimate>();
-  EXPECT_EQ(old.block_length, 0);
-  EXPECT_TRUE(old.mean.empty());
-  EXPECT_TRUE(std::isnan(old.volume_flux.value));
-  EXPECT_FALSE(old.q_bar.window_too_short);
+  EXPECT_FALSE(old.q_bar.window_too_short) << "an older record's fallback, not the reset's true";
+  EXPECT_TRUE(std::isnan(old.column_grains)) << "an older record's fallback, not the reset's 0";
   EXPECT_EQ(old.samples, 746);
 }
 
