@@ -16,6 +16,7 @@
 #include "analysis/classify.h"
 #include "analysis/estimate.h"
 #include "analysis/flow_rate.h"
+#include "analysis/run_record.h"
 #include "analysis/theory_comparison.h"
 #include "analysis/wall_drive_measure.h"
 #include "json_fields.h"
@@ -298,6 +299,21 @@ struct JsonFields<WallDriveMeasure> {
                       entry("eq4_lift_over_mg", &W::eq4, &theory::DriveTerms::lift),
                       entry("eq4_push_over_mg", &W::eq4, &theory::DriveTerms::push),
                       entry("eq4_gravity_over_mg", &W::eq4, &theory::DriveTerms::gravity)};
+  }
+};
+
+// The wall map's friction and weight by theta bin (wall_friction).
+template <>
+struct JsonFields<WallFrictionProfile> {
+  static auto list() {
+    using W = WallFrictionProfile;
+    using P = WallDriveProfile;
+    return std::tuple{entry("source", &W::source), entry("periods", &W::periods),
+                      entry("right_half_total_over_mg", &W::profile, &P::right_half_total_over_mg),
+                      entry("theta_rad", &W::profile, &P::theta),
+                      entry("total_over_mg", &W::profile, &P::total_over_mg),
+                      entry("per_contact_over_mg", &W::profile, &P::per_contact_over_mg),
+                      entry("rows", &W::profile, &P::rows)};
   }
 };
 

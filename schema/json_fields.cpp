@@ -406,24 +406,10 @@ void from_json(const nlohmann::json& j, WallDriveMeasure& m) {
   read_fields(j, m);
 }
 
-void to_json(nlohmann::ordered_json& j, const WallFrictionProfile& w) {
-  j = {{"source", w.source},
-       {"periods", w.periods},
-       {"right_half_total_over_mg", json_number(w.profile.right_half_total_over_mg)},
-       {"theta_rad", w.profile.theta},
-       {"total_over_mg", json_numbers(w.profile.total_over_mg)},
-       {"per_contact_over_mg", json_numbers(w.profile.per_contact_over_mg)},
-       {"rows", w.profile.rows}};
-}
+void to_json(nlohmann::ordered_json& j, const WallFrictionProfile& w) { write_fields(j, w); }
 
 void from_json(const nlohmann::json& j, WallFrictionProfile& w) {
-  w.source = text(j, "source");
-  w.periods = number(j, "periods");
-  w.profile.right_half_total_over_mg = number(j, "right_half_total_over_mg");
-  w.profile.theta = numbers(j, "theta_rad");
-  w.profile.total_over_mg = numbers(j, "total_over_mg");
-  w.profile.per_contact_over_mg = numbers(j, "per_contact_over_mg");
-  w.profile.rows = field<std::vector<long>>(j, "rows");
+  read_fields(j, w);
   const size_t n = w.profile.theta.size();
   if (w.profile.total_over_mg.size() != n || w.profile.per_contact_over_mg.size() != n || w.profile.rows.size() != n)
     throw FieldError("theta_rad", "total_over_mg, per_contact_over_mg and rows must have its length");

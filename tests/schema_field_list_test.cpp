@@ -231,5 +231,27 @@ TEST(FieldList, AFlowEstimateRoundTripsAndReadsAnOlderRecord) {
   EXPECT_EQ(old.samples, 746);
 }
 
+// The wall map's profile: members of the profile under the outer keys;
+// columns of another length than theta's are refused after the list is read.
+TEST(FieldList, TheWallFrictionProfileRoundTripsAndItsColumnsMatch) {
+  WallFrictionProfile w;
+  w.source = "in-situ";
+  w.periods = 400;
+  w.profile.theta = {0.04, 0.13};
+  w.profile.total_over_mg = {1.8, 3.3};
+  w.profile.per_contact_over_mg = {1.1, std::numeric_limits<double>::quiet_NaN()};
+  w.profile.rows = {468904, 0};
+  w.profile.right_half_total_over_mg = 55.9;
+  EXPECT_EQ(written_keys(w), (Keys{"source", "periods", "right_half_total_over_mg", "theta_rad", "total_over_mg",
+                                   "per_contact_over_mg", "rows"}));
+  const WallFrictionProfile back = round_trip(w);
+  EXPECT_EQ(back.profile.rows, w.profile.rows);
+  EXPECT_TRUE(std::isnan(back.profile.per_contact_over_mg[1]));
+  EXPECT_EQ(back.profile.right_half_total_over_mg, 55.9);
+  nlohmann::json j = nlohmann::ordered_json(w);
+  j["rows"].push_back(3);
+  expect_field_error<WallFrictionProfile>(j, "theta_rad");
+}
+
 }  // namespace
 }  // namespace drumseg::analysis
