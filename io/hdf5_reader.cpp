@@ -328,7 +328,7 @@ bool Hdf5WallContactSource::next(WallContactBlock& b) {
     const long k = next_sample_ + static_cast<long>(j);
     const auto from = static_cast<size_t>((j == 0 ? cursor_ : ends[j - 1]) - cursor_);
     const auto to = static_cast<size_t>(ends[j] - cursor_);
-    const auto part = [&](const auto& v) { return std::vector(v.begin() + from, v.begin() + to); };
+    const auto part = [&](const auto& v) { return std::span(v).subspan(from, to - from); };
     if (sim::wall_block_digest(part(b.time), part(b.phase), part(b.theta), part(b.fn), part(b.ftau), part(b.grain)) !=
         sample_digest(k))
       throw std::runtime_error(path_ + ": wall contact sample " + std::to_string(k) + " (rows " +

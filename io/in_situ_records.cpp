@@ -47,10 +47,7 @@ bool sealed(const H5::H5File& f, const H5::Group& g, const std::string& path) {
     sim::hdf5::check_group_seal(g, path, sim::hdf5::file_format(f) >= layout::kFirstFormatWithSeriesDigests);
     return true;
   } catch (const std::runtime_error& e) {
-    const H5::Group root = f.openGroup("/");
-    if (root.attrExists(layout::kCompleteAttr) &&
-        sim::hdf5::get_attr<int>(root, layout::kCompleteAttr, PredType::NATIVE_INT) == 1)
-      throw;
+    if (sim::hdf5::file_complete(f)) throw;
     stderr_warnings()(std::string(e.what()) + "; the run did not finish: its in-situ record is left out");
     return false;
   }

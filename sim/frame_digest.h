@@ -9,7 +9,7 @@
 
 #include <cstdint>
 #include <initializer_list>
-#include <vector>
+#include <span>
 
 #include "content_digest.h"
 
@@ -36,13 +36,14 @@ class FrameDigest {
 
 // The rows of one sample of wall contacts, column by column in the order of
 // layout::kWallColumns (float64 time, phase, theta, fn, ftau; int32 grain).
-inline uint64_t wall_block_digest(const std::vector<double>& time, const std::vector<double>& phase,
-                                  const std::vector<double>& theta, const std::vector<double>& fn,
-                                  const std::vector<double>& ftau, const std::vector<int>& grain) {
+// Columns as spans, so that a reader digests each sample in place.
+inline uint64_t wall_block_digest(std::span<const double> time, std::span<const double> phase,
+                                  std::span<const double> theta, std::span<const double> fn,
+                                  std::span<const double> ftau, std::span<const int> grain) {
   ContentDigest d;
   d.word(time.size());
-  for (const auto* column : {&time, &phase, &theta, &fn, &ftau}) d.bytes(column->data(), column->size() * sizeof(double));
-  d.bytes(grain.data(), grain.size() * sizeof(int));
+  for (const auto column : {time, phase, theta, fn, ftau}) d.bytes(column.data(), column.size_bytes());
+  d.bytes(grain.data(), grain.size_bytes());
   return d.value();
 }
 

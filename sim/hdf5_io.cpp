@@ -407,6 +407,11 @@ void check_group_seal(const H5::Group& g, const std::string& file, bool required
                              "was rewritten at a checkpoint: --resume writes it again)");
 }
 
+bool file_complete(const H5::H5File& f) {
+  const H5::Group root = f.openGroup("/");
+  return root.attrExists(layout::kCompleteAttr) && get_attr<int>(root, layout::kCompleteAttr, PredType::NATIVE_INT) == 1;
+}
+
 int file_format(const H5::H5File& f) {
   const H5::Group root = f.openGroup("/");
   return root.attrExists(layout::kFormatAttr) ? get_attr<int>(root, layout::kFormatAttr, PredType::NATIVE_INT) : 0;

@@ -129,6 +129,8 @@ void seal_group(H5::Group& g);
 void check_group_seal(const H5::Group& g, const std::string& file, bool required);
 // The root's layout::kFormatAttr (0 when there is none).
 int file_format(const H5::H5File& f);
+// The root's layout::kCompleteAttr is 1 (the run finished).
+bool file_complete(const H5::H5File& f);
 
 // An H5MD time series group at `path`: step, time and value[frames][inner...].
 void make_series(H5::H5File& f, const std::string& path, const H5::DataType& type, std::vector<hsize_t> inner);

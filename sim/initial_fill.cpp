@@ -270,7 +270,7 @@ TargetFill fill_to_target(const SimConfig& config, int threads, double target, d
     SimConfig c = config;
     c.light.count = c.heavy.count = n;
     Simulation sim(c, threads);
-    double phi = 1.0;  // a drum that cannot take n pairs counts as full
+    double phi = 1.0;  // read only when the pour fitted its grains
     std::optional<FillReport> fill;
     std::optional<int> grains_in;
     try {

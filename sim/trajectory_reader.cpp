@@ -51,12 +51,7 @@ std::string read_creator_version(const std::string& path) {
 bool run_complete(const std::string& path) {
   try {
     H5::Exception::dontPrint();
-    H5::H5File f(path, H5F_ACC_RDONLY);
-    H5::Group root = f.openGroup("/");
-    if (!root.attrExists(layout::kCompleteAttr)) return false;
-    int complete = 0;
-    root.openAttribute(layout::kCompleteAttr).read(H5::PredType::NATIVE_INT, &complete);
-    return complete == 1;
+    return hdf5::file_complete(H5::H5File(path, H5F_ACC_RDONLY));
   } catch (const H5::Exception&) {
     H5Eclear2(H5E_DEFAULT);
     return false;
