@@ -8,7 +8,9 @@ of the outcome per case.
   /usr/bin/python3 data/calibration_summary.py WORKDIR [OUTDIR]   (default data/results/calibration/lhs)
 
 A run whose pour cannot reach the paper's Phi (NAME.failed beside it) is an
-outcome too: "no bed", not as the paper.
+outcome too: "no bed", not as the paper. A run neither in WORKDIR nor failed
+there keeps its row of the committed OUTDIR/outcomes.csv (made on another
+machine: data/kept_rows.py); a run in WORKDIR is measured afresh.
 
 OUTDIR/outcomes.csv: one row per complete run (set, case, the set's factors,
 measured Phi, structure, roll sense, Q̄ ± se, as the paper or not);
@@ -32,6 +34,7 @@ import h5py
 import numpy as np
 
 from ensemble_summary import complete  # data/: the script's own folder is on the path
+from kept_rows import committed_rows, write_rows
 
 top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 exe = os.environ.get("DRUMSEG", os.path.join(top, "build", "app", "drumseg"))
@@ -40,6 +43,9 @@ CASES = [("A", "phi048_mu028", "bne", "none"), ("B", "phi073_mu028", "two-eye", 
 WINDOW_FROM = 15.0
 LAMBDA = 1.0
 MIN_SETS_FOR_FIT = 6
+# The runs summarised on 2026-12-25 at 11:20 and their core-hours, from before
+# each row kept its own wall time (wall_s).
+EARLIER_CORE_HOURS = (38, 22.5)
 # A run's outcome when its pour cannot reach the paper's Phi: every measured field empty.
 NO_BED = {"Phi": None, "fill_Phi": None, "fill_reached": None, "structure": "no bed", "roll": "no bed", "roll_counted": "", "Qbar": None, "Qbar_se": None,
           "structure_as_paper": 0, "roll_as_paper": 0, "both": 0,
@@ -110,17 +116,22 @@ def main():
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(top, "data/results/calibration/lhs")
     with open(os.path.join(out, "design.csv")) as f:
         design = list(csv.DictReader(f))
-    rows, seconds = [], 0.0
+    committed = committed_rows(os.path.join(out, "outcomes.csv"), lambda r: (r["set"], r["case"]))
+    rows, kept = [], 0
     for s in design:
         for case, stem, paper_structure, paper_roll in CASES:
             path = os.path.join(work, f"{stem}_{s['set']}.h5")
             failed = os.path.join(work, f"{stem}_{s['set']}.failed")
             if os.path.exists(failed):  # the pour cannot reach the paper's Phi with these grains
-                rows.append({**s, **NO_BED, "case": case, "pattern": "no bed: " + open(failed).read().strip()})
+                rows.append({**s, **NO_BED, "case": case, "pattern": "no bed: " + open(failed).read().strip(),
+                             "wall_s": None})
                 continue
             if not complete(path):
+                old = committed.get((s["set"], case))
+                if old is not None:
+                    rows.append({**old, **s})
+                    kept += 1
                 continue
-            seconds += run_seconds(path)
             text = subprocess.run([exe, "classify", "--json", "--from", str(WINDOW_FROM), path], check=True,
                                   capture_output=True, text=True).stdout
             j = json.loads(text)[0]
@@ -146,14 +157,12 @@ def main():
                          "structure_as_paper": int(structure == paper_structure),
                          "roll_as_paper": int(counted == paper_roll and not undecided),
                          "both": int(structure == paper_structure and counted == paper_roll and not undecided),
-                         **drives, **matches})
+                         **drives, **matches, "wall_s": run_seconds(path)})
     if not rows:
         print("no complete run yet")
         return
-    with open(os.path.join(out, "outcomes.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(os.path.join(out, "outcomes.csv"), rows)
+    timed = [r["wall_s"] for r in rows if r.get("wall_s") is not None]
 
     names, cols = factor_columns(design)
     by_set = {}
@@ -183,8 +192,11 @@ def main():
     done_sets = [k for k, v in by_set.items() if len(v) == len(CASES)]
     all_four = [k for k in done_sets if all(by_set[k][c]["roll_as_paper"] for c, *_ in CASES)]
     head = [f"# The calibration's outcome", "",
-            f"{len(rows)} complete runs, {len(done_sets)} of {len(design)} sets with all four cases, "
-            f"{seconds / 3600:.1f} core-hours (run and fill wall time, one thread each). Window: "
+            f"{len(rows)} complete runs ({kept} of them kept from the committed table, made on another machine), "
+            f"{len(done_sets)} of {len(design)} sets with all four cases; "
+            f"{EARLIER_CORE_HOURS[1] + sum(timed) / 3600:.1f} core-hours (run and fill wall time, one thread each: "
+            f"{EARLIER_CORE_HOURS[1]} for the first {EARLIER_CORE_HOURS[0]} runs, whose rows predate their own time, "
+            f"and {sum(timed) / 3600:.1f} for the {len(timed)} since). Window: "
             f"{WINDOW_FROM:g} s to the end (40 s runs). ✓: the roll sense (counted: significant, or its sign "
             f"where the classifier counts it) as the paper's (A none, B ccw, C none, D cw); a roll whose error "
             f"found no plateau (window too short) is never counted as the paper's.", "",

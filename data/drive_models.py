@@ -31,7 +31,7 @@ def measure(path):
     out = subprocess.run([exe, "classify", "--json", path], check=True, capture_output=True, text=True).stdout
     first = json.loads(out)[0]
     end = first["time_s"]["last"]
-    out = subprocess.run([exe, "classify", "--json", path, "--from", str(end - 25.0)], check=True,
+    out = subprocess.run([exe, "classify", "--json", path, "--from", str(max(0.0, end - 25.0))], check=True,
                          capture_output=True, text=True).stdout
     r = json.loads(out)[0]
     wall = r.get("wall_drive", {})

@@ -7,13 +7,14 @@ drive at the measured filling; per mu, where each changes sign in Phi
 Phi* (where Eq. 4 changes sign). Runs are measured over the last 25 s
 (`classify --json --from END-25`, as data/drive_models.py does); only
 complete runs count, and a target with one pour has no between-pour error.
+A run not in WORKDIR keeps its row of the committed OUTDIR/runs.csv (made on
+another machine: data/kept_rows.py); a run in WORKDIR is measured afresh.
 
     /usr/bin/python3 data/fig10_ensemble_summary.py WORKDIR [OUTDIR]   (default data/results/fig10_ensemble)
 
 OUTDIR/runs.csv (one row per run), fig10.md (the table and the crossings),
 fig10.png (Q̄ against Phi, the two estimators side by side, both mu).
 """
-import csv
 import glob
 import math
 import os
@@ -23,6 +24,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from drive_models import crossing_text, measure  # noqa: E402  (one measure and one crossing rule)
 from ensemble_summary import complete  # noqa: E402  (a run file that finished)
+from kept_rows import committed_rows, write_rows  # noqa: E402
 
 top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 NAME = re.compile(r"phi(\d{3})_mu(\d{3})")
@@ -37,7 +39,8 @@ def mean_se(values):
 
 
 def main(work, out):
-    rows = []
+    key = lambda r: (r["seed_dir"], r["run"])
+    found = {}
     for path in sorted(glob.glob(os.path.join(work, "s*", "*.h5"))):
         m = NAME.match(os.path.basename(path))
         if not m or not complete(path):
@@ -46,14 +49,13 @@ def main(work, out):
         r["seed_dir"] = os.path.basename(os.path.dirname(path))
         r["target_Phi"] = int(m.group(1)) / 100
         r["mu"] = int(m.group(2)) / 100
-        rows.append(r)
+        found[key(r)] = r
+    kept = {k: r for k, r in committed_rows(os.path.join(out, "runs.csv"), key).items() if k not in found}
+    rows = [r for _, r in sorted({**kept, **found}.items())]
     if not rows:
         sys.exit(f"{work}: no complete run yet")
     os.makedirs(out, exist_ok=True)
-    with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
+    write_rows(os.path.join(out, "runs.csv"), rows)
 
     points = {}  # (mu, target) -> the means over its pours
     for key in sorted({(r["mu"], r["target_Phi"]) for r in rows}):
@@ -92,7 +94,8 @@ def main(work, out):
     with open(os.path.join(out, "fig10.md"), "w") as f:
         f.write("# Fig. 10 on poured beds, several pours per point\n\n"
                 f"Made by `/usr/bin/python3 data/fig10_ensemble_summary.py {work} {out}` from the complete runs of "
-                f"`data/run_fig10_ensemble.sh` ({len(rows)} runs, pours {', '.join(seeds)}); each over its last 25 s. "
+                f"`data/run_fig10_ensemble.sh` ({len(rows)} runs, {len(kept)} of them kept from the committed runs.csv, "
+                f"pours {', '.join(seeds)}); each over its last 25 s. "
                 "Q̄ > 0: a clockwise roll; drives over m g, positive = counterclockwise; ± the between-pour "
                 "standard error.\n\n")
         f.write("\n".join(lines) + "\n\nWhere each changes sign in Φ (counterclockwise below → clockwise above, "

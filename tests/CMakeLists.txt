@@ -148,7 +148,7 @@ if(DRUMSEG_BUILD_PYTHON)
       "DRUMSEG_H5=${CMAKE_CURRENT_BINARY_DIR}/h5md_check.h5" "MPLBACKEND=Agg")
   # -rs prints the reason of a skipped test ("SKIPPED [1] ...: pvbatch is not installed"); a file of
   # which every test was skipped exits 77 (conftest.py) and CTest reports it skipped.
-  foreach(name theory open analyze examples sweep_jobs paraview)
+  foreach(name theory open analyze examples sweep_jobs paraview data_summaries)
     add_test(NAME python_${name}
              COMMAND ${Python3_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)

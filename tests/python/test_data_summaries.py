@@ -1,0 +1,78 @@
+"""The long runs' summaries under data/ on a machine that holds only some of
+the runs: a run found in the work folder is measured afresh, a run not found
+keeps its row of the committed table, a failed pour is "no bed"."""
+import csv
+import os
+import subprocess
+
+from conftest import exe
+
+DATA = os.path.join(os.path.dirname(__file__), "..", "..", "data")
+PY = "/usr/bin/python3"
+
+
+def read(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def write(path, rows):
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(dict.fromkeys(k for r in rows for k in r)))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def summarise(script, work, out):
+    p = subprocess.run([PY, os.path.join(DATA, script), str(work), str(out)], capture_output=True, text=True,
+                       env={**os.environ, "DRUMSEG": exe()})
+    assert p.returncode == 0, p.stderr
+    return p.stdout
+
+
+def test_the_calibration_keeps_the_committed_rows_of_runs_it_does_not_hold(tmp_path):
+    lhs = os.path.join(DATA, "results", "calibration", "lhs")
+    design = read(os.path.join(lhs, "design.csv"))[:2]
+    first = design[0]["set"]
+    committed = [r for r in read(os.path.join(lhs, "outcomes.csv")) if r["set"] == first]
+    assert len(committed) == 4
+    out, work = tmp_path / "out", tmp_path / "work"
+    out.mkdir()
+    work.mkdir()
+    write(out / "design.csv", design)
+    write(out / "outcomes.csv", committed)
+    (work / f"phi073_mu028_{design[1]['set']}.failed").write_text("target Phi 0.73 not reached within 40 pours\n")
+
+    summarise("calibration_summary.py", work, out)
+
+    rows = read(out / "outcomes.csv")
+    kept = [r for r in rows if r["set"] == first]
+    assert [(r["case"], r["Qbar"], r["roll"]) for r in kept] == [(r["case"], r["Qbar"], r["roll"]) for r in committed]
+    failed = [r for r in rows if r["set"] == design[1]["set"]]
+    assert [(r["case"], r["structure"]) for r in failed] == [("B", "no bed")]
+    assert "5 complete runs (4 of them kept from the committed table" in (out / "outcomes.md").read_text()
+
+
+def test_fig10_measures_the_runs_it_holds_and_keeps_the_others(tmp_path):
+    work, out = tmp_path / "work", tmp_path / "out"
+    (work / "s1").mkdir(parents=True)
+    out.mkdir()
+    run = work / "s1" / "phi030_mu028.h5"
+    p = subprocess.run([exe(), "simulate", "--drum.radius", "0.02", "--light.count", "50", "--heavy.count", "50",
+                        "--duration", "0.1", "--output.average_from", "0.02", "--quiet", "--out", str(run)],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    stale = {"run": "phi030_mu028", "seed_dir": "s1", "Phi": 0.3, "target_Phi": 0.3, "mu": 0.28, "Qbar": 999.0,
+             "claim": "significant", "Qbar_lab": "", "eq4": 0.1, "slip_weighted": ""}
+    other = {"run": "phi040_mu028", "seed_dir": "s2", "Phi": 0.41, "target_Phi": 0.4, "mu": 0.28, "Qbar": 12.5,
+             "claim": "not significant", "Qbar_lab": 3.5, "eq4": 0.05, "slip_weighted": -0.01}
+    write(out / "runs.csv", [stale, other])
+
+    summarise("fig10_ensemble_summary.py", work, out)
+
+    rows = {(r["seed_dir"], r["run"]): r for r in read(out / "runs.csv")}
+    assert set(rows) == {("s1", "phi030_mu028"), ("s2", "phi040_mu028")}
+    fresh = rows[("s1", "phi030_mu028")]
+    assert float(fresh["Qbar"]) != 999.0 and fresh["window_s"] == "0.0-0.1"
+    assert float(rows[("s2", "phi040_mu028")]["Qbar"]) == 12.5
+    assert "2 runs, 1 of them kept from the committed runs.csv" in (out / "fig10.md").read_text()
