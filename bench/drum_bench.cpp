@@ -33,6 +33,10 @@
 //                                            uniform in d (1 +- S); state <workload>-spread<S>.state.
 //                                            Default 0: the named workloads' monodisperse
 //                                            lattice fill, as the peers' decks were made from)
+//                          [--dt S|auto] (the vibration's time step; the fill is at 1e-5 s
+//                                            either way. Default 1e-5 s; auto: the run.dt = auto
+//                                            of new runs. Also prints the grain-seconds of
+//                                            vibration per core-hour)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -205,7 +209,7 @@ PairCounts pair_counts(const SimConfig& c, int threads, long sort_interval, cons
 }  // namespace
 
 int main(int argc, char** argv) try {
-  std::string workload = "drum-2400", state_path;
+  std::string workload = "drum-2400", state_path, dt_text;
   double sim_time = 0.5, skin = -1.0, spread = 0.0;
   long steps = -1, sort_interval = -1;
   int shuffle_seed = 0, team = 0;
@@ -215,7 +219,7 @@ int main(int argc, char** argv) try {
   const char* usage =
       "usage: drum_bench [--workload drum-1200|drum-2400|drum-5k|drum-10k|drum-20k] [--time S | --steps N] "
       "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED] "
-      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS] [--spread S] [--team K]\n";
+      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS] [--spread S] [--team K] [--dt S|auto]\n";
   for (int i = 1; i < argc; i += 2) {
     // A lone or unknown word (--help) prints the usage; it never starts a run.
     const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
@@ -236,6 +240,7 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--count-pairs-from")) count_from = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--warm-up")) warm_up = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--spread")) spread = std::stod(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--dt")) dt_text = argv[i + 1];
     else if (!std::strcmp(argv[i], "--threads")) {
       thread_counts.clear();
       std::stringstream s(argv[i + 1]);
@@ -287,6 +292,14 @@ int main(int argc, char** argv) try {
   }
 
   if (shuffle_seed != 0) start = shuffled(start, shuffle_seed);
+  if (!dt_text.empty()) {  // after the fill: the cached state was settled at 1e-5 s
+    c.dt = dt_text == "auto" ? auto_time_step(c) : std::stod(dt_text);
+    if (!(c.dt > 0.0)) {
+      std::cerr << drumseg::theory::out_of_range_message("--dt", c.dt, "> 0 s, or auto") << "\n";
+      return 2;
+    }
+  }
+  std::printf("dt = %.4g s\n", c.dt);
   if (steps < 0) steps = std::lround(sim_time / c.dt);
   if (skin > 0.0) c.skin = skin;  // after the fill: the cached state does not depend on it
   if (warm_up > 0) {  // the first steps of a shaken settled bed cost more than later ones
@@ -298,7 +311,8 @@ int main(int argc, char** argv) try {
     std::printf("warmed up: %ld steps\n", warm_up);
   }
   std::ostringstream json;
-  json << "{\"workload\": \"" << w->name << "\", \"spread\": " << spread << ", \"grains\": " << start.x.size() << ", \"warm_up\": " << warm_up
+  json << "{\"workload\": \"" << w->name << "\", \"spread\": " << spread << ", \"dt\": " << c.dt
+       << ", \"grains\": " << start.x.size() << ", \"warm_up\": " << warm_up
        << ", \"steps\": " << steps
        << ", \"steps_per_run\": " << (steps_per_run > 0 ? steps_per_run : steps);
   for (int threads : thread_counts) {
@@ -322,8 +336,11 @@ int main(int argc, char** argv) try {
       std::fflush(stdout);
     }
     std::sort(rates.begin(), rates.end());
-    json << ", \"threads_" << threads << "_median\": " << rates[rates.size() / 2] << ", \"threads_" << threads
-         << "_best\": " << rates.back();
+    const double median = rates[rates.size() / 2];
+    // Vibration time per core-hour for one grain: particle-steps/s x dt x 3600 s, over the cores used.
+    json << ", \"threads_" << threads << "_median\": " << median << ", \"threads_" << threads
+         << "_best\": " << rates.back() << ", \"threads_" << threads
+         << "_grain_seconds_per_core_hour\": " << median * c.dt * 3600.0 / threads;
     if (count_from >= 0) {
       const PairCounts pairs = pair_counts(c, threads, sort_interval, start, count_from, steps);
       json << ", \"threads_" << threads << "_listed_pairs_per_grain\": " << pairs.listed << ", \"threads_" << threads

@@ -34,7 +34,7 @@ run() {
   local Phi
   Phi=$(ini_value "$top/data/cases/$case.ini" case.nominal_Phi)
   queue_run "$work" "$name" --config "$top/data/cases/$case.ini" --case.name "$name" --case.target_Phi "$Phi" \
-    --run.seed "$seed" --run.dt 1e-5 --run.duration 60 --output.frame_interval 0.05 --output.average_from 30 \
+    --run.seed "$seed" --run.dt 1e-5 --run.skin 0.0004 --run.duration 60 --output.frame_interval 0.05 --output.average_from 30 \
     --output.wall_sample_interval 0 --output.checkpoint_interval 300 --threads 1 "$@"
 }
 
