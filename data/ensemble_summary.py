@@ -9,6 +9,10 @@ OUTDIR/<case>/report.md, report.json: the report of that case's runs (its
 intervals, how often as the paper, Q̄ and I_x between pours);
 OUTDIR/runs.csv: one row per run; OUTDIR/summary.md: one row per case. The
 figures of the reports are not kept (report.md names them).
+
+A pour not in WORKDIR keeps its record of the committed OUTDIR/<case>/report.json
+(made on another machine: `drumseg report` reads runs from a report.json
+too); a pour in WORKDIR is analysed afresh.
 """
 import csv
 import glob
@@ -17,6 +21,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 import h5py
 
@@ -45,17 +50,38 @@ def number(x, digits=3):
     return "n/a" if x is None or x == "inf" else f"{x:.{digits}g}"
 
 
+def stem(path):
+    return os.path.splitext(os.path.basename(path))[0]
+
+
+def kept_report(report, present):
+    """The committed report.json (a dict) cut to the runs whose file stems are
+    not in present (those made elsewhere), or None if none is left."""
+    runs = [r for r in report["runs"] if stem(r["file"]) not in present]
+    if not runs:
+        return None
+    files = {r["file"] for r in runs}
+    return {**report, "runs": runs, "figure_data": [f for f in report.get("figure_data", []) if f.get("file") in files]}
+
+
 def main():
     work, out = sys.argv[1], sys.argv[2]
     os.makedirs(out, exist_ok=True)
     rows, summary = [], []
     for case, start in CASES:
         runs = sorted(p for p in glob.glob(f"{work}/{case}_s*.h5") if complete(p))
-        if not runs:
-            continue
         folder = os.path.join(out, case)
-        subprocess.run([exe, "report", *runs, "--from", str(start), "--out", folder, "--force", "--quiet",
-                        "--no-animation"], check=True)
+        committed = os.path.join(folder, "report.json")
+        kept = kept_report(json.load(open(committed)), {stem(p) for p in runs}) if os.path.exists(committed) else None
+        if not runs and kept is None:
+            continue
+        with tempfile.TemporaryDirectory() as tmp:
+            inputs = list(runs)
+            if kept is not None:
+                inputs.append(os.path.join(tmp, "kept.json"))
+                json.dump(kept, open(inputs[-1], "w"))
+            subprocess.run([exe, "report", *inputs, "--from", str(start), "--out", folder, "--force", "--quiet",
+                            "--no-animation"], check=True)
         shutil.rmtree(os.path.join(folder, "figures"), ignore_errors=True)
         if os.path.exists(os.path.join(folder, "report.html")):
             os.remove(os.path.join(folder, "report.html"))  # the figures embedded: MBs

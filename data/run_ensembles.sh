@@ -12,9 +12,14 @@
 # skips complete runs and resumes interrupted ones from their checkpoints
 # (every 5 min of wall time):
 #
-#   bash data/run_ensembles.sh [WORKDIR] [FILTER] [SEEDS]   (default /tmp/drumseg-ensembles, ., "1 2 3 4 5")
+#   bash data/run_ensembles.sh [WORKDIR] [FILTER] [SEEDS] [FILL]   (default /tmp/drumseg-ensembles, ., "1 2 3 4 5", phi)
 #
-# Then `/usr/bin/python3 data/ensemble_summary.py WORKDIR data/results/ensembles`.
+# FILL phi: filled to the paper's Phi (above); counts: the paper's grain
+# counts as the case files hold them (600 / 850 / 1100 / 1200 per species),
+# which settle to another Phi here: the two fills are not the same bed.
+#
+# Then `/usr/bin/python3 data/ensemble_summary.py WORKDIR data/results/ensembles`
+# (counts: data/results/ensembles_counts, e.g. WORKDIR /tmp/drumseg-ensembles-counts, SEEDS "1 2 3").
 # Frames every 0.05 s (one per period), 0.2 GB per minute of vibration.
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
@@ -22,6 +27,8 @@ exe="${DRUMSEG:-$top/build/app/drumseg}"  # DRUMSEG: a copy, so that rebuilds do
 work="${1:-/tmp/drumseg-ensembles}"
 filter="${2:-.}"
 seeds="${3:-1 2 3 4 5}"
+fill="${4:-phi}"
+[[ "$fill" =~ ^(phi|counts)$ ]] || { echo "run_ensembles.sh: FILL = $fill; allowed: phi, counts" >&2; exit 2; }
 source "$top/data/queue.sh"
 source "$top/data/case_ini.sh"
 mkdir -p "$work"
@@ -30,9 +37,9 @@ mkdir -p "$work"
 run() {
   local name=$1 case=$2 seed=$3 from=$4; shift 4
   [[ "$name" =~ $filter ]] || return 0
-  local Phi
-  Phi=$(ini_value "$top/data/cases/$case.ini" case.nominal_Phi)
-  queue_run "$work" "$name" --config "$top/data/cases/$case.ini" --case.name "$name" --case.target_Phi "$Phi" \
+  local target=()
+  [ "$fill" = phi ] && target=(--case.target_Phi "$(ini_value "$top/data/cases/$case.ini" case.nominal_Phi)")
+  queue_run "$work" "$name" --config "$top/data/cases/$case.ini" --case.name "$name" "${target[@]}" \
     --run.seed "$seed" --run.dt auto --run.duration $((from + 25)) --output.frame_interval 0.05 \
     --output.average_from "$from" --output.wall_sample_interval 0 --output.checkpoint_interval 300 --threads 1 "$@"
 }

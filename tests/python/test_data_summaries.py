@@ -2,10 +2,12 @@
 the runs: a run found in the work folder is measured afresh, a run not found
 keeps its row of the committed table, a failed pour is "no bed"."""
 import csv
+import json
 import os
 import subprocess
+import sys
 
-from conftest import exe
+from conftest import exe, run_cli
 
 DATA = os.path.join(os.path.dirname(__file__), "..", "..", "data")
 PY = "/usr/bin/python3"
@@ -76,3 +78,24 @@ def test_fig10_measures_the_runs_it_holds_and_keeps_the_others(tmp_path):
     assert float(fresh["Qbar"]) != 999.0 and fresh["window_s"] == "0.0-0.1"
     assert float(rows[("s2", "phi040_mu028")]["Qbar"]) == 12.5
     assert "2 runs, 1 of them kept from the committed runs.csv" in (out / "fig10.md").read_text()
+
+
+def test_the_ensembles_keep_the_committed_record_of_pours_made_elsewhere(tmp_path):
+    sys.path.insert(0, DATA)
+    from ensemble_summary import kept_report
+    committed = json.load(open(os.path.join(DATA, "results", "ensembles", "A", "report.json")))
+    seeds = sorted(os.path.basename(r["file"]) for r in committed["runs"])
+    assert seeds == [f"A_s{k}.h5" for k in range(1, 6)]
+    kept = kept_report(committed, {"A_s2", "A_s5"})
+    assert sorted(os.path.basename(r["file"]) for r in kept["runs"]) == ["A_s1.h5", "A_s3.h5", "A_s4.h5"]
+    assert sorted(os.path.basename(f["file"]) for f in kept["figure_data"]) == ["A_s1.h5", "A_s3.h5", "A_s4.h5"]
+    assert kept_report(committed, {f"A_s{k}" for k in range(1, 6)}) is None
+
+    # `drumseg report` of the cut record: an ensemble of the three pours it holds, each as committed.
+    (tmp_path / "kept.json").write_text(json.dumps(kept))
+    code, _, err = run_cli("report", tmp_path / "kept.json", "--out", tmp_path / "out", "--quiet", "--no-animation")
+    assert code == 0, err
+    made = json.load(open(tmp_path / "out" / "report.json"))
+    assert [e["runs"] for e in made["ensembles"]] == [3]
+    before = {r["file"]: r["Qbar"] for r in kept["runs"]}
+    assert {r["file"]: r["Qbar"] for r in made["runs"]} == before
