@@ -105,11 +105,20 @@ void NeighborList::build_rows(const std::vector<Vec3>& x, const std::vector<doub
     for (int z = std::max(cz - 1, 0); z <= std::min(cz + 1, nz_ - 1); ++z)
       for (int y = std::max(cy - 1, 0); y <= std::min(cy + 1, ny_ - 1); ++y) {
         const int row = (z * ny_ + y) * nx_;
-        for (int k = start[row + x_lo], end = start[row + x_hi + 1]; k < end; ++k) {
+        const int k0 = start[row + x_lo], k1 = start[row + x_hi + 1];
+        // Every candidate written at the end, the end moved on only for a
+        // listed one: no branch on outcomes a predictor cannot learn.
+        size_t end = partner.size();
+        partner.resize(end + static_cast<size_t>(k1 - k0));
+        int* out = partner.data();
+        for (int k = k0; k < k1; ++k) {
           const double cut = ri + rad[k];
           // The pair belongs to the row of the grain first in (slab, index) order.
-          if (key[k] > key_i && (xi - pos[k]).squaredNorm() < cut * cut) partner.push_back(items[k]);
+          const bool listed = (key[k] > key_i) & ((xi - pos[k]).squaredNorm() < cut * cut);
+          out[end] = items[k];
+          end += listed;
         }
+        partner.resize(end);
       }
     std::sort(partner.begin() + static_cast<long>(row_start), partner.end());
     // Springs from the old rows (row i sorted like the new one: one merge pass).
