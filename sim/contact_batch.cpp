@@ -43,7 +43,7 @@ struct ConstantsByContact {
 };
 }  // namespace
 
-SIMD_CLONES void ContactBatch::evaluate(const ContactMaterial* materials, double dt) {
+SIMD_CLONES void ContactBatch::evaluate(const ContactMaterial* materials, double dt, double mu_r, double rolling_dt) {
   const int m = count;
   alignas(64) double r_star[kSize], m_star[kSize];
   for (int q = 0; q < m; ++q) r_star[q] = ri[q] * rj[q] / (ri[q] + rj[q]), m_star[q] = mi[q] * mj[q] / (mi[q] + mj[q]);
@@ -67,9 +67,22 @@ SIMD_CLONES void ContactBatch::evaluate(const ContactMaterial* materials, double
     li[q] = lever_i, lj[q] = lever_j;
     fn[q] = r.normal;
   }
+  if (!(mu_r > 0.0)) return;
+  // A loop of its own, so that the common one stays as small without rolling friction.
+#if !defined(__clang__)
+#pragma GCC ivdep
+#endif
+  for (int q = 0; q < m; ++q) {
+    const Triple d{dx[q], dy[q], dz[q]};
+    const double dist = std::sqrt(dot(d, d));
+    const Triple n{d.x / dist, d.y / dist, d.z / dist};
+    const Triple w_rel{wix[q] - wjx[q], wiy[q] - wjy[q], wiz[q] - wjz[q]};
+    const Triple t = rolling_torque(n, w_rel, fn[q], r_star[q], mu_r, inv_ii[q] + inv_ij[q], rolling_dt);
+    rx[q] = t.x, ry[q] = t.y, rz[q] = t.z;
+  }
 }
 
-SIMD_CLONES void WallContactBatch::evaluate(const ContactMaterial* walls, double dt) {
+SIMD_CLONES void WallContactBatch::evaluate(const ContactMaterial* walls, double dt, double mu_r, double rolling_dt) {
   const int m = count;
   const ConstantsByContact<kSize> c(walls, pair, radius, mass, m);
 #if !defined(__clang__)
@@ -82,6 +95,15 @@ SIMD_CLONES void WallContactBatch::evaluate(const ContactMaterial* walls, double
     fx[q] = r.force.x, fy[q] = r.force.y, fz[q] = r.force.z;
     tx[q] = r.tangential.x, ty[q] = r.tangential.y, tz[q] = r.tangential.z;
     fn[q] = r.normal;
+  }
+  if (!(mu_r > 0.0)) return;
+#if !defined(__clang__)
+#pragma GCC ivdep
+#endif
+  for (int q = 0; q < m; ++q) {
+    const Triple t = rolling_torque({nx[q], ny[q], nz[q]}, {wx[q], wy[q], wz[q]}, fn[q], radius[q], mu_r, inv_i[q],
+                                    rolling_dt);
+    rx[q] = t.x, ry[q] = t.y, rz[q] = t.z;
   }
 }
 

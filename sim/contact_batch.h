@@ -30,10 +30,14 @@ struct alignas(64) ContactBatch {
   // j -l_j n x F_t), and F_n.
   alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize], li[kSize], lj[kSize];
   alignas(64) double fn[kSize];
+  // With rolling friction only: in, the grains' 1/I; out, the rolling torque
+  // on i (on j its negative; contact.h's rolling_torque).
+  alignas(64) double inv_ii[kSize], inv_ij[kSize], rx[kSize], ry[kSize], rz[kSize];
 
   // The contact law on pairs [0, count); `materials` indexed by pair[], each
-  // contact's constants from its grains' radii and masses (R*, m*).
-  void evaluate(const ContactMaterial* materials, double dt);
+  // contact's constants from its grains' radii and masses (R*, m*). With
+  // mu_r > 0 also the rolling torques, capped for a step of rolling_dt.
+  void evaluate(const ContactMaterial* materials, double dt, double mu_r = 0.0, double rolling_dt = 0.0);
 };
 
 // Grain-wall contacts in the same form: the caller fills the normal n (into
@@ -48,12 +52,15 @@ struct alignas(64) WallContactBatch {
   alignas(64) double sx[kSize], sy[kSize], sz[kSize];  // in and out
   // Out: force on the grain, its tangential part and F_n.
   alignas(64) double fx[kSize], fy[kSize], fz[kSize], tx[kSize], ty[kSize], tz[kSize], fn[kSize];
+  // With rolling friction only: in, the grain's spin and 1/I; out, its rolling torque.
+  alignas(64) double wx[kSize], wy[kSize], wz[kSize], inv_i[kSize], rx[kSize], ry[kSize], rz[kSize];
 
   // Room for the three walls of one more grain.
   bool full() const { return count > kSize - 3; }
 
-  // The contact law on contacts [0, count); `walls` indexed by pair[].
-  void evaluate(const ContactMaterial* walls, double dt);
+  // The contact law on contacts [0, count); `walls` indexed by pair[]. With
+  // mu_r > 0 also the rolling torques, capped for a step of rolling_dt.
+  void evaluate(const ContactMaterial* walls, double dt, double mu_r = 0.0, double rolling_dt = 0.0);
 };
 
 }  // namespace drumseg::sim

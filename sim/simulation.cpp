@@ -220,14 +220,14 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
 // The second loop gathers the touching pairs.
 void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
   const Vec3 *x = g_.x.data(), *v = g_.v.data(), *w = g_.w.data();
-  const double *radius = g_.radius.data(), *mass = g_.mass.data();
+  const double *radius = g_.radius.data(), *mass = g_.mass.data(), *inv_inertia = g_.inv_inertia.data();
   const int* species = g_.species.data();
   const double mu_r = config_.rolling_friction;
   const int *offset = nlist_.offsets(), *partner = nlist_.partners(), *row_of = nlist_.rows_of();
   Vec3* springs = nlist_.springs();
   ContactBatch batch;
   auto flush = [&] {
-    batch.evaluate(pair_.data(), advance ? config_.dt : 0.0);
+    batch.evaluate(pair_.data(), advance ? config_.dt : 0.0, mu_r, config_.dt);
     Vec3 *f = g_.f.data(), *torque = g_.torque.data();
     for (int q = 0; q < batch.count; ++q) {
       const int i = batch.i[q], j = batch.j[q];
@@ -238,7 +238,12 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
       torque[j] -= batch.lj[q] * tq;
       if (advance) springs[batch.entry[q]] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
     }
-    if (mu_r > 0.0) add_rolling_torques(batch);  // a loop of its own: the common one stays small
+    if (mu_r > 0.0)  // after the tangential torques: each grain's sum in a fixed order
+      for (int q = 0; q < batch.count; ++q) {
+        const Vec3 m(batch.rx[q], batch.ry[q], batch.rz[q]);
+        torque[batch.i[q]] += m;
+        torque[batch.j[q]] -= m;
+      }
     batch.count = 0;
   };
   // Evaluated once this full: the law's loop runs on at least 96 pairs.
@@ -265,6 +270,8 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
         batch.wjx[r] = wj.x(), batch.wjy[r] = wj.y(), batch.wjz[r] = wj.z();
         batch.sx[r] = s.x(), batch.sy[r] = s.y(), batch.sz[r] = s.z();
       }
+      if (mu_r > 0.0)
+        for (int r = q0; r < q; ++r) batch.inv_ii[r] = inv_inertia[batch.i[r]], batch.inv_ij[r] = inv_inertia[batch.j[r]];
       // Pairs apart lose their springs; the touching ones get theirs back from the batch.
       if (advance) std::fill(springs + chunk_begin, springs + chunk_end, Vec3::Zero());
       batch.count = q;
@@ -278,20 +285,6 @@ void Simulation::add_pair_forces(std::span<const int> rows, bool advance) {
     a = b;
   }
   flush();
-}
-
-void Simulation::add_rolling_torques(const ContactBatch& batch) {
-  const double mu_r = config_.rolling_friction;
-  for (int q = 0; q < batch.count; ++q) {
-    const int i = batch.i[q], j = batch.j[q];
-    const Vec3 d(batch.dx[q], batch.dy[q], batch.dz[q]), w_rel = g_.w[i] - g_.w[j];
-    const Vec3 n = d / d.norm();
-    const Triple m = rolling_torque({n.x(), n.y(), n.z()}, {w_rel.x(), w_rel.y(), w_rel.z()}, batch.fn[q],
-                                    reduced(g_.radius[i], g_.radius[j]), mu_r, g_.inv_inertia[i] + g_.inv_inertia[j],
-                                    config_.dt);
-    g_.torque[i] += Vec3(m.x, m.y, m.z);
-    g_.torque[j] -= Vec3(m.x, m.y, m.z);
-  }
 }
 
 void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advance) {
@@ -311,6 +304,8 @@ void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advan
     batch.radius[q] = r, batch.mass[q] = g_.mass[i];
     batch.vx[q] = v_rel.x(), batch.vy[q] = v_rel.y(), batch.vz[q] = v_rel.z();
     batch.sx[q] = spring.x(), batch.sy[q] = spring.y(), batch.sz[q] = spring.z();
+    if (config_.rolling_friction > 0.0)
+      batch.wx[q] = g_.w[i].x(), batch.wy[q] = g_.w[i].y(), batch.wz[q] = g_.w[i].z(), batch.inv_i[q] = g_.inv_inertia[i];
   };
   add(kCylinder, drum_.cylinder_overlap(xi, r, nrm));
   add(kFrontPlate, drum_.front_overlap(xi, r, nrm));
@@ -318,18 +313,14 @@ void Simulation::gather_wall_contacts(int i, WallContactBatch& batch, bool advan
 }
 
 void Simulation::add_wall_forces(WallContactBatch& batch, bool advance) {
-  batch.evaluate(wall_.data(), advance ? config_.dt : 0.0);
   const double mu_r = config_.rolling_friction;
+  batch.evaluate(wall_.data(), advance ? config_.dt : 0.0, mu_r, config_.dt);
   for (int q = 0; q < batch.count; ++q) {
     const int i = batch.grain[q], wall = batch.wall[q];
     const Vec3 nrm(batch.nx[q], batch.ny[q], batch.nz[q]), ft(batch.tx[q], batch.ty[q], batch.tz[q]);
     g_.f[i] += Vec3(batch.fx[q], batch.fy[q], batch.fz[q]);
     g_.torque[i] -= g_.radius[i] * nrm.cross(ft);
-    if (mu_r > 0.0) {
-      const Triple m = rolling_torque({nrm.x(), nrm.y(), nrm.z()}, {g_.w[i].x(), g_.w[i].y(), g_.w[i].z()}, batch.fn[q],
-                                      g_.radius[i], mu_r, g_.inv_inertia[i], config_.dt);
-      g_.torque[i] += Vec3(m.x, m.y, m.z);
-    }
+    if (mu_r > 0.0) g_.torque[i] += Vec3(batch.rx[q], batch.ry[q], batch.rz[q]);
     if (advance) g_.wall_spring[3 * i + wall] = Vec3(batch.sx[q], batch.sy[q], batch.sz[q]);
     if (wall == kCylinder && record_wall_) {
       // CCW tangent (cos theta, 0, sin theta) = (n_z, 0, -n_x) with n inward.

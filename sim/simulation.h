@@ -206,8 +206,6 @@ class Simulation {
   // Grain-pair forces of the rows of `rows`, added to both grains of each
   // pair; with `advance` the springs step on.
   void add_pair_forces(std::span<const int> rows, bool advance);
-  // The rolling torques of the batch's pairs (contact.rolling_friction > 0).
-  void add_rolling_torques(const ContactBatch& batch);
   // Grain i's wall contacts into the batch (with `advance`, springs of the
   // walls it does not touch zeroed).
   void gather_wall_contacts(int i, WallContactBatch& batch, bool advance);

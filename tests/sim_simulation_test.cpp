@@ -414,8 +414,14 @@ TEST(Simulation, TheTeamOfAChunkChangesNoBit) {
 // the contact law over every touching pair, its torque -l n x F_t. On one
 // thread (one slab, the rows in one run of batches) and on two (four slabs,
 // the rows of a slab scattered over the numbering).
-TEST(Simulation, PairForcesEqualTheContactLawOverEveryTouchingPair) {
+// The batch's gather, law and scatter against the direct sum of the contact
+// law over every touching pair, with and without rolling friction (its
+// torque pair from contact.h's rolling_torque, capped for one step).
+class PairForces : public ::testing::TestWithParam<double> {};
+
+TEST_P(PairForces, EqualTheContactLawOverEveryTouchingPair) {
   SimConfig c;
+  c.rolling_friction = GetParam();
   c.drum_radius = 0.08;  // every grain far from the walls
   const double a = c.light.diameter;
   std::mt19937 rng(5);
@@ -460,6 +466,12 @@ TEST(Simulation, PairForcesEqualTheContactLawOverEveryTouchingPair) {
       f[j] -= cf.force;
       torque[i] -= li * nrm.cross(cf.tangential);
       torque[j] -= lj * nrm.cross(cf.tangential);
+      const Vec3 w_rel = w[i] - w[j];
+      const double inv_inertia = 1.0 / (0.4 * mass(si) * ri * ri) + 1.0 / (0.4 * mass(sj) * rj * rj);
+      const Triple roll = rolling_torque({nrm.x(), nrm.y(), nrm.z()}, {w_rel.x(), w_rel.y(), w_rel.z()}, cf.normal,
+                                         ri * rj / (ri + rj), c.rolling_friction, inv_inertia, c.dt);
+      torque[i] += Vec3(roll.x, roll.y, roll.z);
+      torque[j] -= Vec3(roll.x, roll.y, roll.z);
     }
   ASSERT_GT(touching, 1000);
 
@@ -483,6 +495,7 @@ TEST(Simulation, PairForcesEqualTheContactLawOverEveryTouchingPair) {
     EXPECT_LT(t_err, 1e-12 * t_max) << threads << " threads";
   }
 }
+INSTANTIATE_TEST_SUITE_P(Simulation, PairForces, ::testing::Values(0.0, 0.05));
 
 // run(k) takes its k steps in one parallel region; it must be the same as k
 // single steps to the last bit: in the clock (at rest it is a sum of dt's),
