@@ -71,17 +71,18 @@ def fill_of(path):
 
 
 def factor_columns(design):
-    """Each factor as numbers: continuous ones as they are, two-level ones 0 / 1."""
+    """Each factor as numbers: continuous ones as they are, two-level ones 0 / 1
+    (their level names in `levels`)."""
     names = [k for k in design[0] if k != "set"]
-    cols = {}
+    cols, levels = {}, {}
     for n in names:
         values = [row[n] for row in design]
         try:
             cols[n] = np.array([float(v) for v in values])
         except ValueError:
-            levels = sorted(set(values))
-            cols[n] = np.array([float(levels.index(v)) for v in values])
-    return names, cols
+            levels[n] = sorted(set(values))
+            cols[n] = np.array([float(levels[n].index(v)) for v in values])
+    return names, cols, levels
 
 
 def fit_logistic(x, y, lam):
@@ -164,7 +165,7 @@ def main():
     write_rows(os.path.join(out, "outcomes.csv"), rows)
     timed = [r["wall_s"] for r in rows if r.get("wall_s") is not None]
 
-    names, cols = factor_columns(design)
+    names, cols, levels = factor_columns(design)
     by_set = {}
     for r in rows:
         by_set.setdefault(r["set"], {})[r["case"]] = r
@@ -251,12 +252,14 @@ def main():
                              ", ".join(f"{n} {c:+.2f}" for n, c in ranked[:4]) + " |")
             chance *= 1.0 / (1.0 + np.exp(-(w[0] + zbox @ w[1:])))
         best = int(np.argmax(chance))
-        fit["best_all_four"] = {"chance": chance[best], "factors": {n: box[best, k] for k, n in enumerate(names)}}
+        value = lambda n, v: levels[n][int(v)] if n in levels else v
+        fit["best_all_four"] = {"chance": chance[best], "factors": {n: value(n, box[best, k]) for k, n in enumerate(names)}}
         bound = "".join(f" Case {c} ({k} of {n} as the paper) enters as its upper bound {hi:.2f}, so this is at most "
                         "the chance, not a fit of it." for c, k, n, hi in unfitted if k == 0)
         fit["best_all_four"]["bounded_by"] = [c for c, k, n, hi in unfitted if k == 0]
         fit_lines += ["", f"Largest fitted chance that all four rolls match together, over the design's box: "
-                      f"{chance[best]:.2f}, at " + ", ".join(f"{n} {box[best, k]:.3g}" for k, n in enumerate(names))
+                      f"{chance[best]:.2f}, at " + ", ".join(f"{n} {levels[n][int(box[best, k])]}" if n in levels
+                                               else f"{n} {box[best, k]:.3g}" for k, n in enumerate(names))
                       + "." + bound, ""]
     else:
         fit_lines += [f"The fit waits for {MIN_SETS_FOR_FIT} sets with all four cases ({len(done_sets)} so far).", ""]
