@@ -33,6 +33,8 @@
 //                                            uniform in d (1 +- S); state <workload>-spread<S>.state.
 //                                            Default 0: the named workloads' monodisperse
 //                                            lattice fill, as the peers' decks were made from)
+//                          [--set KEY=VALUE]... (any simulate key for the vibration, after
+//                                            the fill, e.g. contact.rolling_friction=0.05)
 //                          [--dt S|auto] (the vibration's time step; the fill is at 1e-5 s
 //                                            either way. Default 1e-5 s; auto: the run.dt = auto
 //                                            of new runs. Also prints the grain-seconds of
@@ -210,6 +212,7 @@ PairCounts pair_counts(const SimConfig& c, int threads, long sort_interval, cons
 
 int main(int argc, char** argv) try {
   std::string workload = "drum-2400", state_path, dt_text;
+  std::vector<std::string> sets;
   double sim_time = 0.5, skin = -1.0, spread = 0.0;
   long steps = -1, sort_interval = -1;
   int shuffle_seed = 0, team = 0;
@@ -219,7 +222,7 @@ int main(int argc, char** argv) try {
   const char* usage =
       "usage: drum_bench [--workload drum-1200|drum-2400|drum-5k|drum-10k|drum-20k] [--time S | --steps N] "
       "[--reps K] [--threads 1,2] [--state FILE] [--skin M] [--sort STEPS] [--shuffle SEED] "
-      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS] [--spread S] [--team K] [--dt S|auto]\n";
+      "[--steps-per-run K] [--count-pairs-from STEP] [--warm-up STEPS] [--spread S] [--team K] [--set KEY=VALUE] [--dt S|auto]\n";
   for (int i = 1; i < argc; i += 2) {
     // A lone or unknown word (--help) prints the usage; it never starts a run.
     const bool help = !std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h");
@@ -241,6 +244,7 @@ int main(int argc, char** argv) try {
     else if (!std::strcmp(argv[i], "--warm-up")) warm_up = std::stol(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--spread")) spread = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--dt")) dt_text = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--set")) sets.push_back(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--threads")) {
       thread_counts.clear();
       std::stringstream s(argv[i + 1]);
@@ -292,6 +296,18 @@ int main(int argc, char** argv) try {
   }
 
   if (shuffle_seed != 0) start = shuffled(start, shuffle_seed);
+  if (!sets.empty()) {  // after the fill: the cached state does not depend on them
+    auto kv = to_key_values(c);
+    for (const auto& s : sets) {
+      const auto eq = s.find('=');
+      if (eq == std::string::npos || !kv.count(s.substr(0, eq))) {
+        std::cerr << "--set " << s << ": not KEY=VALUE with a simulate key (e.g. contact.rolling_friction=0.05)\n";
+        return 2;
+      }
+      kv[s.substr(0, eq)] = s.substr(eq + 1);
+    }
+    c = from_key_values(kv);  // validated with the dt below
+  }
   if (!dt_text.empty()) {  // after the fill: the cached state was settled at 1e-5 s
     c.dt = dt_text == "auto" ? auto_time_step(c) : std::stod(dt_text);
     if (!(c.dt > 0.0)) {
@@ -299,6 +315,7 @@ int main(int argc, char** argv) try {
       return 2;
     }
   }
+  if (!sets.empty()) validate(c);  // names the key and its range
   std::printf("dt = %.4g s\n", c.dt);
   if (steps < 0) steps = std::lround(sim_time / c.dt);
   if (skin > 0.0) c.skin = skin;  // after the fill: the cached state does not depend on it

@@ -156,26 +156,44 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, Spi
   const std::vector<Vec3>& x_ref = nlist_.reference_positions();
   const bool listed = !nlist_.stale() && static_cast<int>(x_ref.size()) == n && nlist_.slabs() == slabs;
   {
+    // No call in the pass, so that its pointers and running maximum stay in
+    // registers: the grains at a wall are listed, and their wall forces added
+    // after it (after gravity, as before).
+    std::vector<int>& at_wall = moved[t].at_wall;
+    if (static_cast<int>(at_wall.size()) < n) at_wall.resize(n);
+    int* wall_list = at_wall.data();
+    int at = 0;
+    Vec3 *x = g_.x.data(), *v = g_.v.data(), *w = g_.w.data(), *f = g_.f.data(), *torque = g_.torque.data();
+    Vec3* wall_spring = g_.wall_spring.data();
+    const Vec3* ref = x_ref.data();
+    const double *inv_mass = g_.inv_mass.data(), *inv_inertia = g_.inv_inertia.data(), *mass = g_.mass.data();
+    const double* radius = g_.radius.data();
+    double *wall_fn = g_.wall_fn.data(), *wall_ftau = g_.wall_ftau.data(), *wall_slip = g_.wall_slip.data();
+    char* wall_sliding = g_.wall_sliding.data();
+    const DrumGeometry drum = drum_;
     double move2 = 0.0;
-    WallContactBatch walls;
 #pragma omp for schedule(static) nowait
     for (int i = 0; i < n; ++i) {
       if (in_step) {
-        g_.v[i] += half * g_.inv_mass[i] * g_.f[i];
-        g_.w[i] += half * g_.inv_inertia[i] * g_.torque[i];
-        g_.x[i] += dt * g_.v[i];
+        v[i] += half * inv_mass[i] * f[i];
+        w[i] += half * inv_inertia[i] * torque[i];
+        x[i] += dt * v[i];
       }
-      if (listed) move2 = std::max(move2, (g_.x[i] - x_ref[i]).squaredNorm());
-      g_.f[i] = Vec3(0.0, 0.0, g_.mass[i] * gz);
-      g_.torque[i].setZero();
-      g_.wall_fn[i] = g_.wall_ftau[i] = g_.wall_slip[i] = 0.0;
-      g_.wall_sliding[i] = 0;
-      if (drum_.touches_wall(g_.x[i], g_.radius[i])) {
-        gather_wall_contacts(i, walls, in_step);
-        if (walls.full()) add_wall_forces(walls, in_step);
-      } else if (in_step) {  // most grains: no square root
-        for (int k = 0; k < kWallCount; ++k) g_.wall_spring[3 * i + k].setZero();
-      }
+      if (listed) move2 = std::max(move2, (x[i] - ref[i]).squaredNorm());
+      f[i] = Vec3(0.0, 0.0, mass[i] * gz);
+      torque[i].setZero();
+      wall_fn[i] = wall_ftau[i] = wall_slip[i] = 0.0;
+      wall_sliding[i] = 0;
+      const bool touches = drum.touches_wall(x[i], radius[i]);
+      wall_list[at] = i;
+      at += touches;
+      if (!touches && in_step)  // most grains: no square root
+        for (int k = 0; k < kWallCount; ++k) wall_spring[3 * i + k].setZero();
+    }
+    WallContactBatch walls;
+    for (int k = 0; k < at; ++k) {
+      gather_wall_contacts(wall_list[k], walls, in_step);
+      if (walls.full()) add_wall_forces(walls, in_step);
     }
     add_wall_forces(walls, in_step);
     moved[t].value = move2;

@@ -190,9 +190,11 @@ class Simulation {
   // on one slab of each colour.
   int slab_count() const { return active_threads() == 1 ? 1 : 2 * active_threads(); }
   double gravity_z(double t) const;  // effective gravity in the drum frame at time t
-  // A thread's largest squared move since the list build, in a cache line of its own.
+  // A thread's largest squared move since the list build and room for its
+  // grains at a wall, in a cache line of its own.
   struct alignas(64) ThreadMax {
     double value = 0.0;
+    std::vector<int> at_wall;
   };
   // Forces and torques at the current state, by the threads of the enclosing
   // team (all call it; `moved` has a slot per thread), with gravity gz. In a
