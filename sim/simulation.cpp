@@ -113,7 +113,7 @@ void Simulation::run(long steps) {
 // after each pair colour). Each step's clock is worked out by every thread,
 // so that no thread reads what another writes without a barrier between.
 void Simulation::run_on_team(long steps, int team) {
-  std::vector<ThreadMax> moved(team);
+  std::vector<ThreadScratch> moved(team);
   SpinBarrier barrier;
   const long step0 = step_;
   const double time0 = time_;
@@ -137,7 +137,7 @@ void Simulation::run_on_team(long steps, int team) {
 void Simulation::evaluate_at_rest() {
   ++version_;
   const int nt = active_threads();
-  std::vector<ThreadMax> moved(nt);
+  std::vector<ThreadScratch> moved(nt);
   SpinBarrier barrier;
 #pragma omp parallel num_threads(nt) if (nt > 1)
   evaluate_in_team(false, gravity_z(time_), moved.data(), barrier);
@@ -149,7 +149,7 @@ void Simulation::evaluate_at_rest() {
 // order: gravity, the three walls, then its pairs in the order of their rows.
 // The half kick and the next step's first pass need no barrier between them:
 // both give grain i to the same thread (the same static schedule).
-void Simulation::evaluate_in_team(bool in_step, double gz, ThreadMax* moved, SpinBarrier& barrier) {
+void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* moved, SpinBarrier& barrier) {
   const int t = omp_get_thread_num(), team = omp_get_num_threads();
   const int n = size(), slabs = slab_count();
   const double dt = config_.dt, half = 0.5 * dt;

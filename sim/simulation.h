@@ -192,7 +192,7 @@ class Simulation {
   double gravity_z(double t) const;  // effective gravity in the drum frame at time t
   // A thread's largest squared move since the list build and room for its
   // grains at a wall, in a cache line of its own.
-  struct alignas(64) ThreadMax {
+  struct alignas(64) ThreadScratch {
     double value = 0.0;
     std::vector<int> at_wall;
   };
@@ -202,7 +202,7 @@ class Simulation {
   // second half kick after, and the tangential springs advance by dt;
   // without (the set-up evaluations of add_grains and start_vibration) every
   // spring is left as it is, since no time passes.
-  void evaluate_in_team(bool in_step, double gz, ThreadMax* moved, SpinBarrier& barrier);
+  void evaluate_in_team(bool in_step, double gz, ThreadScratch* moved, SpinBarrier& barrier);
   void evaluate_at_rest();  // the set-up evaluation, on its own team
   void run_on_team(long steps, int team);  // `steps` steps on `team` threads
   // Grain-pair forces of the rows of `rows`, added to both grains of each
