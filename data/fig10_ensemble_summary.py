@@ -93,7 +93,7 @@ def main(work, out):
     seeds = sorted({r["seed_dir"] for r in rows})
     with open(os.path.join(out, "fig10.md"), "w") as f:
         f.write("# Fig. 10 on poured beds, several pours per point\n\n"
-                f"Made by `/usr/bin/python3 data/fig10_ensemble_summary.py {work} {out}` from the complete runs of "
+                f"Made by `/usr/bin/python3 data/fig10_ensemble_summary.py {work} {os.path.relpath(out, top)}` from the complete runs of "
                 f"`data/run_fig10_ensemble.sh` ({len(rows)} runs, {len(kept)} of them kept from the committed runs.csv, "
                 f"pours {', '.join(seeds)}); each over its last 25 s. "
                 "Q̄ > 0: a clockwise roll; drives over m g, positive = counterclockwise; ± the between-pour "
