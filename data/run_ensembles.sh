@@ -12,11 +12,15 @@
 # skips complete runs and resumes interrupted ones from their checkpoints
 # (every 5 min of wall time):
 #
-#   bash data/run_ensembles.sh [WORKDIR] [FILTER] [SEEDS] [FILL]   (default /tmp/drumseg-ensembles, ., "1 2 3 4 5", phi)
+#   bash data/run_ensembles.sh [WORKDIR] [FILTER] [SEEDS] [FILL] [SET]   (default /tmp/drumseg-ensembles, ., "1 2 3 4 5", phi, none)
 #
 # FILL phi: filled to the paper's Phi (above); counts: the paper's grain
 # counts as the case files hold them (600 / 850 / 1100 / 1200 per species),
 # which settle to another Phi here: the two fills are not the same bed.
+# SET: a parameter set of the calibration's design (set01 .. set24 of
+# data/results/calibration/lhs/design.txt) on top of the case files, the rim
+# kept at the case's mu, as data/run_calibration.sh runs it (a full ensemble
+# of one of the best sets; its own WORKDIR, e.g. /tmp/drumseg-ensembles-set10).
 #
 # Then `/usr/bin/python3 data/ensemble_summary.py WORKDIR data/results/ensembles`
 # (counts: data/results/ensembles_counts, e.g. WORKDIR /tmp/drumseg-ensembles-counts, SEEDS "1 2 3").
@@ -29,17 +33,28 @@ filter="${2:-.}"
 seeds="${3:-1 2 3 4 5}"
 fill="${4:-phi}"
 [[ "$fill" =~ ^(phi|counts)$ ]] || { echo "run_ensembles.sh: FILL = $fill; allowed: phi, counts" >&2; exit 2; }
+set_name="${5:-}"
 source "$top/data/queue.sh"
 source "$top/data/case_ini.sh"
+set_keys=()
+if [ -n "$set_name" ]; then
+  design="$top/data/results/calibration/lhs/design.txt"
+  line=""
+  [[ "$set_name" =~ ^set[0-9]+$ ]] && line=$(grep -v '^#' "$design" | sed -n "$((10#${set_name#set}))p")
+  [ -n "$line" ] || { echo "run_ensembles.sh: SET = $set_name; allowed: set01 .. set$(grep -vc '^#' "$design") of $design" >&2; exit 2; }
+  for kv in $line; do set_keys+=("--${kv%%=*}" "${kv#*=}"); done
+fi
 mkdir -p "$work"
 
 # run NAME CASE SEED FROM [KEYS...]: vibration to FROM + 25 s, averages from FROM
 run() {
   local name=$1 case=$2 seed=$3 from=$4; shift 4
   [[ "$name" =~ $filter ]] || return 0
-  local target=()
-  [ "$fill" = phi ] && target=(--case.target_Phi "$(ini_value "$top/data/cases/$case.ini" case.nominal_Phi)")
-  queue_run "$work" "$name" --config "$top/data/cases/$case.ini" --case.name "$name" "${target[@]}" \
+  local ini="$top/data/cases/$case.ini" target=() rim=()
+  [ "$fill" = phi ] && target=(--case.target_Phi "$(ini_value "$ini" case.nominal_Phi)")
+  # A set's grain friction is its own; the rim keeps the case's mu.
+  [ -n "$set_name" ] && rim=(--contact.wall_friction "$(ini_value "$ini" contact.friction)")
+  queue_run "$work" "$name" --config "$ini" --case.name "$name" "${target[@]}" "${set_keys[@]}" "${rim[@]}" \
     --run.seed "$seed" --run.dt auto --run.duration $((from + 25)) --output.frame_interval 0.05 \
     --output.average_from "$from" --output.wall_sample_interval 0 --output.checkpoint_interval 300 --threads 1 "$@"
 }
