@@ -8,9 +8,10 @@ of the outcome per case.
   /usr/bin/python3 data/calibration_summary.py WORKDIR [OUTDIR]   (default data/results/calibration/lhs)
 
 A run whose pour cannot reach the paper's Phi (NAME.failed beside it) is an
-outcome too: "no bed", not as the paper. A run neither in WORKDIR nor failed
-there keeps its row of the committed OUTDIR/outcomes.csv (made on another
-machine: data/kept_rows.py); a run in WORKDIR is measured afresh.
+outcome too: "no bed", not as the paper. A run without a complete file (or a
+failed pour) in WORKDIR keeps its row of the committed OUTDIR/outcomes.csv
+(made on another machine, or being made again: data/kept_rows.py); a
+complete run in WORKDIR is measured afresh.
 
 OUTDIR/outcomes.csv: one row per complete run (set, case, the set's factors,
 measured Phi, structure, roll sense, Q̄ ± se, as the paper or not);
@@ -44,7 +45,8 @@ WINDOW_FROM = 15.0
 LAMBDA = 1.0
 MIN_SETS_FOR_FIT = 6
 # The runs summarised on 2026-12-25 at 11:20 and their core-hours, from before
-# each row kept its own wall time (wall_s).
+# each row kept its own wall time (wall_s): counted when the table's rows
+# without a time are just as many.
 EARLIER_CORE_HOURS = (38, 22.5)
 # A run's outcome when its pour cannot reach the paper's Phi: every measured field empty.
 NO_BED = {"Phi": None, "fill_Phi": None, "fill_reached": None, "structure": "no bed", "roll": "no bed", "roll_counted": "", "Qbar": None, "Qbar_se": None,
@@ -114,6 +116,8 @@ def wilson95(k, n):
 
 def main():
     work = sys.argv[1]
+    if not os.path.isdir(work):
+        sys.exit(f"calibration_summary.py: WORKDIR {work} is not a folder")
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(top, "data/results/calibration/lhs")
     with open(os.path.join(out, "design.csv")) as f:
         design = list(csv.DictReader(f))
@@ -162,8 +166,20 @@ def main():
     if not rows:
         print("no complete run yet")
         return
+    if kept == len(rows):
+        print(f"calibration_summary.py: warning: no run of {work} measured afresh; the table is the committed one",
+              file=sys.stderr)
     write_rows(os.path.join(out, "outcomes.csv"), rows)
     timed = [r["wall_s"] for r in rows if r.get("wall_s") is not None]
+    untimed = len(rows) - len(timed)
+    hours = sum(timed) / 3600
+    if untimed == EARLIER_CORE_HOURS[0]:
+        hours_text = (f"{EARLIER_CORE_HOURS[1] + hours:.1f} core-hours (run and fill wall time, one thread each: "
+                      f"{EARLIER_CORE_HOURS[1]} for the first {EARLIER_CORE_HOURS[0]} runs, whose rows predate their "
+                      f"own time, and {hours:.1f} for the {len(timed)} since)")
+    else:
+        hours_text = (f"{hours:.1f} core-hours over the {len(timed)} runs that record their run and fill wall time "
+                      f"(one thread each; {untimed} without)")
 
     names, cols, levels = factor_columns(design)
     by_set = {}
@@ -193,11 +209,8 @@ def main():
     done_sets = [k for k, v in by_set.items() if len(v) == len(CASES)]
     all_four = [k for k in done_sets if all(by_set[k][c]["roll_as_paper"] for c, *_ in CASES)]
     head = [f"# The calibration's outcome", "",
-            f"{len(rows)} complete runs ({kept} of them kept from the committed table, made on another machine), "
-            f"{len(done_sets)} of {len(design)} sets with all four cases; "
-            f"{EARLIER_CORE_HOURS[1] + sum(timed) / 3600:.1f} core-hours (run and fill wall time, one thread each: "
-            f"{EARLIER_CORE_HOURS[1]} for the first {EARLIER_CORE_HOURS[0]} runs, whose rows predate their own time, "
-            f"and {sum(timed) / 3600:.1f} for the {len(timed)} since). Window: "
+            f"{len(rows)} complete runs ({kept} of them kept from the committed table), "
+            f"{len(done_sets)} of {len(design)} sets with all four cases; {hours_text}. Window: "
             f"{WINDOW_FROM:g} s to the end (40 s runs). ✓: the roll sense (counted: significant, or its sign "
             f"where the classifier counts it) as the paper's (A none, B ccw, C none, D cw); a roll whose error "
             f"found no plateau (window too short) is never counted as the paper's.", "",

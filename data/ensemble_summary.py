@@ -10,9 +10,11 @@ intervals, how often as the paper, Q̄ and I_x between pours);
 OUTDIR/runs.csv: one row per run; OUTDIR/summary.md: one row per case. The
 figures of the reports are not kept (report.md names them).
 
-A pour not in WORKDIR keeps its record of the committed OUTDIR/<case>/report.json
-(made on another machine: `drumseg report` reads runs from a report.json
-too); a pour in WORKDIR is analysed afresh.
+A pour without a complete file in WORKDIR keeps its record of the committed
+OUTDIR/<case>/report.json (made on another machine: `drumseg report` reads
+runs from a report.json too); a complete pour in WORKDIR is analysed
+afresh. Records are matched by file name (A_s1, ...): each kind of ensemble
+(data/run_ensembles.sh's FILL and SET) has its own WORKDIR and OUTDIR.
 """
 import csv
 import glob
@@ -79,7 +81,8 @@ def main():
             inputs = list(runs)
             if kept is not None:
                 inputs.append(os.path.join(tmp, "kept.json"))
-                json.dump(kept, open(inputs[-1], "w"))
+                with open(inputs[-1], "w") as f:
+                    json.dump(kept, f)
             subprocess.run([exe, "report", *inputs, "--from", str(start), "--out", folder, "--force", "--quiet",
                             "--no-animation"], check=True)
         shutil.rmtree(os.path.join(folder, "figures"), ignore_errors=True)

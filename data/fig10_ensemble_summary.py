@@ -7,8 +7,9 @@ drive at the measured filling; per mu, where each changes sign in Phi
 Phi* (where Eq. 4 changes sign). Runs are measured over the last 25 s
 (`classify --json --from END-25`, as data/drive_models.py does); only
 complete runs count, and a target with one pour has no between-pour error.
-A run not in WORKDIR keeps its row of the committed OUTDIR/runs.csv (made on
-another machine: data/kept_rows.py); a run in WORKDIR is measured afresh.
+A run without a complete file in WORKDIR keeps its row of the committed
+OUTDIR/runs.csv (made on another machine: data/kept_rows.py); a complete run
+in WORKDIR is measured afresh.
 
     /usr/bin/python3 data/fig10_ensemble_summary.py WORKDIR [OUTDIR]   (default data/results/fig10_ensemble)
 
@@ -39,6 +40,8 @@ def mean_se(values):
 
 
 def main(work, out):
+    if not os.path.isdir(work):
+        sys.exit(f"fig10_ensemble_summary.py: WORKDIR {work} is not a folder")
     key = lambda r: (r["seed_dir"], r["run"])
     found = {}
     for path in sorted(glob.glob(os.path.join(work, "s*", "*.h5"))):
@@ -52,6 +55,9 @@ def main(work, out):
         found[key(r)] = r
     kept = {k: r for k, r in committed_rows(os.path.join(out, "runs.csv"), key).items() if k not in found}
     rows = [r for _, r in sorted({**kept, **found}.items())]
+    if not found and rows:
+        print(f"fig10_ensemble_summary.py: warning: no run of {work} measured afresh; the table is the committed one",
+              file=sys.stderr)
     if not rows:
         sys.exit(f"{work}: no complete run yet")
     os.makedirs(out, exist_ok=True)

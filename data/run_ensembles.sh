@@ -12,15 +12,19 @@
 # skips complete runs and resumes interrupted ones from their checkpoints
 # (every 5 min of wall time):
 #
-#   bash data/run_ensembles.sh [WORKDIR] [FILTER] [SEEDS] [FILL] [SET]   (default /tmp/drumseg-ensembles, ., "1 2 3 4 5", phi, none)
+#   bash data/run_ensembles.sh [WORKDIR] [FILTER] [SEEDS] [FILL] [SET]   (default ., "1 2 3 4 5", phi, none)
+#
+# WORKDIR: default /tmp/drumseg-ensembles, with -counts and -SET appended for
+# those (the runs are named A_s1 ... in each: one WORKDIR, and one OUTDIR of
+# data/ensemble_summary.py, per kind of ensemble).
 #
 # FILL phi: filled to the paper's Phi (above); counts: the paper's grain
 # counts as the case files hold them (600 / 850 / 1100 / 1200 per species),
 # which settle to another Phi here: the two fills are not the same bed.
 # SET: a parameter set of the calibration's design (set01 .. set24 of
-# data/results/calibration/lhs/design.txt) on top of the case files, the rim
-# kept at the case's mu, as data/run_calibration.sh runs it (a full ensemble
-# of one of the best sets; its own WORKDIR, e.g. /tmp/drumseg-ensembles-set10).
+# data/results/calibration/lhs/design.txt), its keys on top of each case's
+# file, the rim kept at the case's mu (a full ensemble of one of the best
+# sets).
 #
 # Then `/usr/bin/python3 data/ensemble_summary.py WORKDIR data/results/ensembles`
 # (counts: data/results/ensembles_counts, e.g. WORKDIR /tmp/drumseg-ensembles-counts, SEEDS "1 2 3").
@@ -28,20 +32,23 @@
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 exe="${DRUMSEG:-$top/build/app/drumseg}"  # DRUMSEG: a copy, so that rebuilds do not touch a running queue
-work="${1:-/tmp/drumseg-ensembles}"
 filter="${2:-.}"
 seeds="${3:-1 2 3 4 5}"
 fill="${4:-phi}"
 [[ "$fill" =~ ^(phi|counts)$ ]] || { echo "run_ensembles.sh: FILL = $fill; allowed: phi, counts" >&2; exit 2; }
 set_name="${5:-}"
+default_work=/tmp/drumseg-ensembles
+[ "$fill" = counts ] && default_work+=-counts
+[ -n "$set_name" ] && default_work+=-$set_name
+work="${1:-$default_work}"
 source "$top/data/queue.sh"
 source "$top/data/case_ini.sh"
 set_keys=()
 if [ -n "$set_name" ]; then
   design="$top/data/results/calibration/lhs/design.txt"
   line=""
-  [[ "$set_name" =~ ^set[0-9]+$ ]] && line=$(grep -v '^#' "$design" | sed -n "$((10#${set_name#set}))p")
-  [ -n "$line" ] || { echo "run_ensembles.sh: SET = $set_name; allowed: set01 .. set$(grep -vc '^#' "$design") of $design" >&2; exit 2; }
+  [[ "$set_name" =~ ^set[0-9]+$ ]] && line=$(grep -v -e '^#' -e '^[[:space:]]*$' "$design" | sed -n "$((10#${set_name#set}))p")
+  [ -n "$line" ] || { echo "run_ensembles.sh: SET = $set_name; allowed: set01 .. set$(grep -vc -e '^#' -e '^[[:space:]]*$' "$design") of $design" >&2; exit 2; }
   for kv in $line; do set_keys+=("--${kv%%=*}" "${kv#*=}"); done
 fi
 mkdir -p "$work"

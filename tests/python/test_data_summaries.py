@@ -52,7 +52,9 @@ def test_the_calibration_keeps_the_committed_rows_of_runs_it_does_not_hold(tmp_p
     assert [(r["case"], r["Qbar"], r["roll"]) for r in kept] == [(r["case"], r["Qbar"], r["roll"]) for r in committed]
     failed = [r for r in rows if r["set"] == design[1]["set"]]
     assert [(r["case"], r["structure"]) for r in failed] == [("B", "no bed")]
-    assert "5 complete runs (4 of them kept from the committed table" in (out / "outcomes.md").read_text()
+    md = (out / "outcomes.md").read_text()
+    assert "5 complete runs (4 of them kept from the committed table" in md
+    assert "over the 0 runs that record their run and fill wall time (one thread each; 5 without)" in md
 
 
 def test_fig10_measures_the_runs_it_holds_and_keeps_the_others(tmp_path):
