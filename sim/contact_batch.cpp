@@ -15,6 +15,12 @@ namespace drumseg::sim {
 #else
 #define SIMD_CLONES
 #endif
+// The loops over a batch write each element once: no dependence between pairs.
+#if defined(__GNUC__) && !defined(__clang__)
+#define IVDEP _Pragma("GCC ivdep")
+#else
+#define IVDEP
+#endif
 
 namespace {
 // The constants of each contact laid out by field, so that the law's loop
@@ -48,9 +54,7 @@ SIMD_CLONES void ContactBatch::evaluate(const ContactMaterial* materials, double
   alignas(64) double r_star[kSize], m_star[kSize];
   for (int q = 0; q < m; ++q) r_star[q] = ri[q] * rj[q] / (ri[q] + rj[q]), m_star[q] = mi[q] * mj[q] / (mi[q] + mj[q]);
   const ConstantsByContact<kSize> c(materials, pair, r_star, m_star, m);
-#if !defined(__clang__)
-#pragma GCC ivdep
-#endif
+  IVDEP
   for (int q = 0; q < m; ++q) {
     const Triple d{dx[q], dy[q], dz[q]};
     const double dist = std::sqrt(dot(d, d));
@@ -69,9 +73,7 @@ SIMD_CLONES void ContactBatch::evaluate(const ContactMaterial* materials, double
   }
   if (!(mu_r > 0.0)) return;
   // A loop of its own, so that the common one stays as small without rolling friction.
-#if !defined(__clang__)
-#pragma GCC ivdep
-#endif
+  IVDEP
   for (int q = 0; q < m; ++q) {
     const Triple d{dx[q], dy[q], dz[q]};
     const double dist = std::sqrt(dot(d, d));
@@ -85,9 +87,7 @@ SIMD_CLONES void ContactBatch::evaluate(const ContactMaterial* materials, double
 SIMD_CLONES void WallContactBatch::evaluate(const ContactMaterial* walls, double dt, double mu_r, double rolling_dt) {
   const int m = count;
   const ConstantsByContact<kSize> c(walls, pair, radius, mass, m);
-#if !defined(__clang__)
-#pragma GCC ivdep
-#endif
+  IVDEP
   for (int q = 0; q < m; ++q) {
     const ContactLawResult r = contact_law({nx[q], ny[q], nz[q]}, overlap[q], {vx[q], vy[q], vz[q]},
                                            c[q], dt, {sx[q], sy[q], sz[q]});
@@ -97,9 +97,7 @@ SIMD_CLONES void WallContactBatch::evaluate(const ContactMaterial* walls, double
     fn[q] = r.normal;
   }
   if (!(mu_r > 0.0)) return;
-#if !defined(__clang__)
-#pragma GCC ivdep
-#endif
+  IVDEP
   for (int q = 0; q < m; ++q) {
     const Triple t = rolling_torque({nx[q], ny[q], nz[q]}, {wx[q], wy[q], wz[q]}, fn[q], radius[q], mu_r, inv_i[q],
                                     rolling_dt);
