@@ -4,6 +4,11 @@
 # and an interrupted one resumes from its last checkpoint.
 #
 #   queue_run WORKDIR NAME SIMULATE_ARGS...   (without --out and --resume)
+#
+# QUEUE_SKIP: names (one a line) whose results are committed already
+# (data/committed_runs.py): skipped unless their file is here, so that a
+# queue restarted on a machine that lost its work folder makes only what is
+# missing. QUEUE_REDO=1 makes them again.
 
 queue_py=/usr/bin/python3
 
@@ -16,6 +21,9 @@ queue_run() {
   local work=$1 name=$2; shift 2
   local out="$work/$name.h5"
   if queue_complete "$out"; then echo "$name: complete"; return 0; fi
+  if [ ! -e "$out" ] && [ "${QUEUE_REDO:-0}" != 1 ] && grep -qxF -- "$name" <<<"${QUEUE_SKIP:-}"; then
+    echo "$name: committed"; return 0
+  fi
   # A fill that cannot reach its target Phi is an outcome, not a failure to
   # retry: its message is kept in NAME.failed.
   if [ -e "$work/$name.failed" ]; then echo "$name: no bed ($(cat "$work/$name.failed"))"; return 0; fi

@@ -10,7 +10,8 @@
 #
 # A queue like data/queue.sh's: start the script once per free core; a run
 # being made by another copy is skipped (a lock beside it), a complete one is
-# skipped, an interrupted one resumes from its checkpoint (every 5 min):
+# skipped, an interrupted one resumes from its checkpoint (every 5 min), and
+# one whose row is committed in lhs/outcomes.csv is not made again:
 #
 #   bash data/run_calibration.sh [WORKDIR] [FILTER]   (default /tmp/drumseg-calibration, .)
 #
@@ -29,4 +30,5 @@ jobs=$("$exe" sweep --config "$top/data/cases/phi048_mu028.ini" --Phi 0.48,0.73,
   --duration 40 --average-from 15 --run.dt auto --run.seed 1 --output.frame_interval 0.05 \
   --output.checkpoint_interval 300 --threads 1 --emit-jobs --out "$work") || exit 1
 
+QUEUE_SKIP=$("$queue_py" "$top/data/committed_runs.py" calibration) || exit 1
 queue_jobs "$work" "$filter" <<<"$jobs"

@@ -16,7 +16,9 @@
 #
 # WORKDIR: default /tmp/drumseg-ensembles, with -counts and -SET appended for
 # those (the runs are named A_s1 ... in each: one WORKDIR, and one OUTDIR of
-# data/ensemble_summary.py, per kind of ensemble).
+# data/ensemble_summary.py, per kind of ensemble: data/results/ensembles,
+# with _counts and _SET appended). A pour whose record is committed in that
+# OUTDIR is not made again.
 #
 # FILL phi: filled to the paper's Phi (above); counts: the paper's grain
 # counts as the case files hold them (600 / 850 / 1100 / 1200 per species),
@@ -26,8 +28,8 @@
 # file, the rim kept at the case's mu (a full ensemble of one of the best
 # sets).
 #
-# Then `/usr/bin/python3 data/ensemble_summary.py WORKDIR data/results/ensembles`
-# (counts: data/results/ensembles_counts, e.g. WORKDIR /tmp/drumseg-ensembles-counts, SEEDS "1 2 3").
+# Then `/usr/bin/python3 data/ensemble_summary.py WORKDIR OUTDIR` (above; counts:
+# WORKDIR /tmp/drumseg-ensembles-counts, OUTDIR data/results/ensembles_counts, SEEDS "1 2 3").
 # Frames every 0.05 s (one per period), 0.2 GB per minute of vibration.
 set -uo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
@@ -37,9 +39,9 @@ seeds="${3:-1 2 3 4 5}"
 fill="${4:-phi}"
 [[ "$fill" =~ ^(phi|counts)$ ]] || { echo "run_ensembles.sh: FILL = $fill; allowed: phi, counts" >&2; exit 2; }
 set_name="${5:-}"
-default_work=/tmp/drumseg-ensembles
-[ "$fill" = counts ] && default_work+=-counts
-[ -n "$set_name" ] && default_work+=-$set_name
+default_work=/tmp/drumseg-ensembles results=data/results/ensembles
+[ "$fill" = counts ] && default_work+=-counts results+=_counts
+[ -n "$set_name" ] && default_work+=-$set_name results+=_$set_name
 work="${1:-$default_work}"
 source "$top/data/queue.sh"
 source "$top/data/case_ini.sh"
@@ -52,6 +54,8 @@ if [ -n "$set_name" ]; then
   for kv in $line; do set_keys+=("--${kv%%=*}" "${kv#*=}"); done
 fi
 mkdir -p "$work"
+# Pours whose records are committed in the summary's folder are not made again.
+QUEUE_SKIP=$("$queue_py" "$top/data/committed_runs.py" ensembles "$top/$results") || exit 1
 
 # run NAME CASE SEED FROM [KEYS...]: vibration to FROM + 25 s, averages from FROM
 run() {

@@ -9,7 +9,8 @@
 #
 # A queue like data/queue.sh's: start the script once per free core; a run
 # being made by another copy is skipped, a complete one is skipped, an
-# interrupted one resumes from its checkpoint (every 5 min):
+# interrupted one resumes from its checkpoint (every 5 min), one whose row is
+# committed in data/results/fig10_ensemble/runs.csv is not made again:
 #
 #   bash data/run_fig10_ensemble.sh [WORKDIR] [FILTER] [SEEDS]   (default /tmp/drumseg-fig10-ensemble, ., "1 2")
 #
@@ -29,5 +30,6 @@ for seed in $seeds; do
   jobs=$("$exe" sweep --out "$dir" --mu 0.28,0.1 --Phi 0.30,0.40,0.48,0.55,0.60,0.65,0.70,0.75,0.80,0.85,0.90,0.95 \
     --duration 60 --average-from 35 --threads 1 --run.dt auto --run.seed "$seed" --output.frame_interval 0.05 \
     --output.wall_sample_interval 0 --output.checkpoint_interval 300 --emit-jobs) || exit 1
+  QUEUE_SKIP=$("$queue_py" "$top/data/committed_runs.py" fig10 "s$seed") || exit 1
   queue_jobs "$dir" "$filter" <<<"$jobs"
 done

@@ -101,3 +101,18 @@ def test_the_ensembles_keep_the_committed_record_of_pours_made_elsewhere(tmp_pat
     assert [e["runs"] for e in made["ensembles"]] == [3]
     before = {r["file"]: r["Qbar"] for r in kept["runs"]}
     assert {r["file"]: r["Qbar"] for r in made["runs"]} == before
+
+
+def test_a_restarted_queue_makes_only_the_runs_not_committed(tmp_path):
+    # A stand-in for drumseg: the real one emits the jobs, each simulate is only written down.
+    fake, calls = tmp_path / "drumseg", tmp_path / "calls"
+    fake.write_text(f'#!/bin/sh\n[ "$1" = sweep ] && exec {exe()} "$@"\nfor a; do last=$a; done\necho "$last" >> {calls}\n')
+    fake.chmod(0o755)
+    work = tmp_path / "work"
+    p = subprocess.run(["bash", os.path.join(DATA, "run_calibration.sh"), str(work), "set01|set24"],
+                       capture_output=True, text=True, env={**os.environ, "DRUMSEG": str(fake)})
+    assert p.returncode == 0, p.stderr
+    committed = {f"{stem}_set01" for stem in ("phi048_mu028", "phi073_mu028", "phi087_mu028", "phi095_mu028")}
+    assert {line.split(":")[0] for line in p.stdout.splitlines() if line.endswith(": committed")} == committed
+    made = sorted(os.path.basename(line) for line in calls.read_text().split())
+    assert made == sorted(f"{stem}_set24.h5" for stem in ("phi048_mu028", "phi073_mu028", "phi087_mu028", "phi095_mu028"))
