@@ -113,7 +113,7 @@ void Simulation::run(long steps) {
 // after each pair colour). Each step's clock is worked out by every thread,
 // so that no thread reads what another writes without a barrier between.
 void Simulation::run_on_team(long steps, int team) {
-  std::vector<ThreadScratch> moved(team);
+  std::vector<ThreadScratch> scratch(team);
   SpinBarrier barrier;
   const long step0 = step_;
   const double time0 = time_;
@@ -129,7 +129,7 @@ void Simulation::run_on_team(long steps, int team) {
         time_ = t;
         ++version_;
       }
-      evaluate_in_team(true, gravity_z(t), moved.data(), barrier);
+      evaluate_in_team(true, gravity_z(t), scratch.data(), barrier);
     }
   }
 }
@@ -137,10 +137,10 @@ void Simulation::run_on_team(long steps, int team) {
 void Simulation::evaluate_at_rest() {
   ++version_;
   const int nt = active_threads();
-  std::vector<ThreadScratch> moved(nt);
+  std::vector<ThreadScratch> scratch(nt);
   SpinBarrier barrier;
 #pragma omp parallel num_threads(nt) if (nt > 1)
-  evaluate_in_team(false, gravity_z(time_), moved.data(), barrier);
+  evaluate_in_team(false, gravity_z(time_), scratch.data(), barrier);
 }
 
 // One pass per grain (first half kick, drift, gravity and walls), the
@@ -149,7 +149,7 @@ void Simulation::evaluate_at_rest() {
 // order: gravity, the three walls, then its pairs in the order of their rows.
 // The half kick and the next step's first pass need no barrier between them:
 // both give grain i to the same thread (the same static schedule).
-void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* moved, SpinBarrier& barrier) {
+void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* scratch, SpinBarrier& barrier) {
   const int t = omp_get_thread_num(), team = omp_get_num_threads();
   const int n = size(), slabs = slab_count();
   const double dt = config_.dt, half = 0.5 * dt;
@@ -159,7 +159,7 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* moved,
     // No call in the pass, so that its pointers and running maximum stay in
     // registers: the grains at a wall are listed, and their wall forces added
     // after it (after gravity, as before).
-    std::vector<int>& at_wall = moved[t].at_wall;
+    std::vector<int>& at_wall = scratch[t].at_wall;
     if (static_cast<int>(at_wall.size()) < n) at_wall.resize(n);
     int* wall_list = at_wall.data();
     int at = 0;
@@ -196,11 +196,11 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* moved,
       if (walls.full()) add_wall_forces(walls, in_step);
     }
     add_wall_forces(walls, in_step);
-    moved[t].value = move2;
+    scratch[t].moved = move2;
   }
   barrier.wait(team);
   double most = 0.0;
-  for (int s = 0; s < team; ++s) most = std::max(most, moved[s].value);
+  for (int s = 0; s < team; ++s) most = std::max(most, scratch[s].moved);
   if (!listed || most > nlist_.rebuild_distance2()) {
 #pragma omp single
     {

@@ -193,16 +193,16 @@ class Simulation {
   // A thread's largest squared move since the list build and room for its
   // grains at a wall, in a cache line of its own.
   struct alignas(64) ThreadScratch {
-    double value = 0.0;
+    double moved = 0.0;
     std::vector<int> at_wall;
   };
   // Forces and torques at the current state, by the threads of the enclosing
-  // team (all call it; `moved` has a slot per thread), with gravity gz. In a
+  // team (all call it; `scratch` has a slot per thread), with gravity gz. In a
   // step (`in_step`) also the first half kick and the drift before and the
   // second half kick after, and the tangential springs advance by dt;
   // without (the set-up evaluations of add_grains and start_vibration) every
   // spring is left as it is, since no time passes.
-  void evaluate_in_team(bool in_step, double gz, ThreadScratch* moved, SpinBarrier& barrier);
+  void evaluate_in_team(bool in_step, double gz, ThreadScratch* scratch, SpinBarrier& barrier);
   void evaluate_at_rest();  // the set-up evaluation, on its own team
   void run_on_team(long steps, int team);  // `steps` steps on `team` threads
   // Grain-pair forces of the rows of `rows`, added to both grains of each
