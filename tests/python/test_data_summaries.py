@@ -116,3 +116,29 @@ def test_a_restarted_queue_makes_only_the_runs_not_committed(tmp_path):
     assert {line.split(":")[0] for line in p.stdout.splitlines() if line.endswith(": committed")} == committed
     made = sorted(os.path.basename(line) for line in calls.read_text().split())
     assert made == sorted(f"{stem}_set24.h5" for stem in ("phi048_mu028", "phi073_mu028", "phi087_mu028", "phi095_mu028"))
+
+
+def test_the_ensembles_analyse_a_pour_they_hold_beside_the_committed_ones(tmp_path):
+    import shutil
+    out, work = tmp_path / "out", tmp_path / "work"
+    shutil.copytree(os.path.join(DATA, "results", "ensembles"), out)
+    work.mkdir()
+    # A sixth pour of case A: a tiny drum vibrated past A's window start (30 s).
+    p = subprocess.run([exe(), "simulate", "--drum.radius", "0.02", "--light.count", "50", "--heavy.count", "50",
+                        "--duration", "30.2", "--output.average_from", "30", "--output.frame_interval", "0.05",
+                        "--output.wall_sample_interval", "0", "--quiet", "--out", str(work / "A_s9.h5")],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    committed = {c: json.load(open(out / c / "report.json")) for c in "ABCD"}
+
+    summarise("ensemble_summary.py", work, out)
+
+    made = {c: json.load(open(out / c / "report.json")) for c in "ABCD"}
+    stems = lambda j: sorted(os.path.basename(r["file"]) for r in j["runs"])
+    assert stems(made["A"]) == sorted([f"A_s{k}.h5" for k in range(1, 6)] + ["A_s9.h5"])
+    # The tiny drum is another configuration: the committed five stay one ensemble, as committed.
+    assert [(e["runs"], e["Qbar_s-1"]["mean"]) for e in made["A"]["ensembles"]] == \
+        [(e["runs"], e["Qbar_s-1"]["mean"]) for e in committed["A"]["ensembles"]]
+    for c in "BCD":  # no pour of theirs here: their committed records, unchanged
+        assert {r["file"]: r["Qbar"] for r in made[c]["runs"]} == {r["file"]: r["Qbar"] for r in committed[c]["runs"]}
+    assert len(read(out / "runs.csv")) == 21
