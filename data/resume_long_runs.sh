@@ -17,6 +17,11 @@ set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 logs="${1:-/tmp/drumseg-queues}"
 [ -x "$top/build/app/drumseg" ] || { echo "resume_long_runs.sh: build first (no $top/build/app/drumseg)" >&2; exit 2; }
+# Two copies would put four runs on two cores (the locks keep them off the same run).
+if running=$(pgrep -f 'data/run_(calibration|fig10_ensemble|ensembles)\.sh'); then
+  echo "resume_long_runs.sh: queues are running already (pids $(echo $running)); stop them first" >&2
+  exit 2
+fi
 mkdir -p "$logs"
 cp "$top/build/app/drumseg" "$logs/drumseg.new" && mv "$logs/drumseg.new" "$logs/drumseg"
 export DRUMSEG="$logs/drumseg"
