@@ -12,3 +12,7 @@ target_link_libraries(drum_agreement PRIVATE drumseg::schema drumseg::sim drumse
 add_executable(core_link core_link.cpp)
 target_include_directories(core_link PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(core_link PRIVATE OpenMP::OpenMP_CXX drumseg_options drumseg::theory)
+# How many steps a binary contact needs: restitution and contact time of head-on impacts against K steps a contact.
+add_executable(time_step_scan time_step_scan.cpp)
+target_include_directories(time_step_scan PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(time_step_scan PRIVATE drumseg::sim drumseg_options)

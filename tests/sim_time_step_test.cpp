@@ -2,6 +2,7 @@
 // collision looks like at it: for every contact type, a head-on impact at
 // contact.impact_speed keeps its restitution within 1 % of e and its
 // duration within 2 % of Hertz's.
+#include "head_on_impact.h"
 #include "sim/config.h"
 #include "sim/simulation.h"
 
@@ -63,39 +64,6 @@ TEST(AutoTimeStep, IsTheLimitRoundedDownAndSamplesEveryPhase) {
   EXPECT_EQ(given.dt, 1e-5);
 }
 
-// A head-on impact at speed v of grain (species s, radius r) on a partner:
-// another grain (species t, radius rt) or, with rt = 0, the front plate.
-struct Impact {
-  double contact_time, restitution;
-};
-Impact impact(const SimConfig& base, Species s, double r, Species t, double rt, double v) {
-  SimConfig c = base;
-  c.g = 0.0;
-  c.friction = c.wall_friction = c.plate_friction = 0.0;
-  Simulation sim(c);
-  const double y0 = 0.01, gap0 = 1e-4;
-  sim.add_grains(s, {Vec3(0, y0, 0.05)}, {r}, {Vec3(0, rt > 0 ? 0.5 * v : -v, 0)});
-  if (rt > 0) sim.add_grains(t, {Vec3(0, y0 + r + rt + gap0, 0.05)}, {rt}, {Vec3(0, -0.5 * v, 0)});
-  else {  // start just off the plate
-    DynamicState st = sim.save();
-    st.x[0].y() = r + gap0;
-    sim.restore(st);
-  }
-  auto gap = [&] {
-    return rt > 0 ? (sim.positions()[1] - sim.positions()[0]).norm() - r - rt : sim.positions()[0].y() - r;
-  };
-  double prev = gap(), t_in = -1, t_out = -1;
-  for (int k = 0; k < 100000 && t_out < 0; ++k) {
-    sim.step();
-    const double g = gap(), t = sim.time() - c.dt * g / (g - prev);
-    if (prev > 0 && g <= 0) t_in = t;
-    if (prev <= 0 && g > 0) t_out = t;
-    prev = g;
-  }
-  const double v_out = rt > 0 ? sim.velocities()[0].y() - sim.velocities()[1].y() : sim.velocities()[0].y();
-  return {t_out - t_in, std::abs(v_out) / v};
-}
-
 TEST(AutoTimeStep, EveryContactTypeKeepsItsRestitutionAndHertzTime) {
   const SimConfig c = parsed({"--run.dt", "auto"});
   const double v = c.impact_speed;
@@ -129,9 +97,9 @@ TEST(AutoTimeStep, EveryContactTypeKeepsItsRestitutionAndHertzTime) {
       };
       for (const Case& k : cases) {
         const double t_hertz = 2.8683 * std::pow(k.m_star * k.m_star / (k.r_star * k.e_star * k.e_star * v), 0.2);
-        const Impact a = impact(elastic, k.s, k.r, k.t, k.rt, v);
+        const Impact a = head_on_impact(elastic, k.s, k.r, k.t, k.rt, v);
         EXPECT_NEAR(a.contact_time, t_hertz, 0.02 * t_hertz) << k.name << " at dt " << c.dt;
-        const Impact b = impact(ce, k.s, k.r, k.t, k.rt, v);
+        const Impact b = head_on_impact(ce, k.s, k.r, k.t, k.rt, v);
         EXPECT_NEAR(b.restitution, e, (e >= 0.7 ? 0.01 : 0.025) * e) << k.name << " e = " << e << " at dt " << c.dt;
       }
     }
@@ -144,10 +112,10 @@ TEST(RestitutionPerContactType, PlatesAndRimBounceWithTheirOwn) {
   c.restitution = 0.9;
   c.plate_restitution = 0.5;
   const double r = c.light.diameter / 2;
-  EXPECT_NEAR(impact(c, kLight, r, kLight, 0.0, 0.5).restitution, 0.5, 0.005);
-  EXPECT_NEAR(impact(c, kLight, r, kLight, r, 0.5).restitution, 0.9, 0.009) << "grains keep contact.restitution";
+  EXPECT_NEAR(head_on_impact(c, kLight, r, kLight, 0.0, 0.5).restitution, 0.5, 0.005);
+  EXPECT_NEAR(head_on_impact(c, kLight, r, kLight, r, 0.5).restitution, 0.9, 0.009) << "grains keep contact.restitution";
   c.plate_restitution = -1;
-  EXPECT_NEAR(impact(c, kLight, r, kLight, 0.0, 0.5).restitution, 0.9, 0.009) << "-1: contact.restitution";
+  EXPECT_NEAR(head_on_impact(c, kLight, r, kLight, 0.0, 0.5).restitution, 0.9, 0.009) << "-1: contact.restitution";
 }
 
 }  // namespace

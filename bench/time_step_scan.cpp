@@ -1,0 +1,132 @@
+// How many steps a binary contact needs: head-on impacts at
+// contact.impact_speed for every grain and plate contact type, both ends of
+// the size spread, restitutions 0.95 to 0.5, at dt = t_c / K for each K
+// asked. Prints, per K, the largest error of the restitution (e >= 0.7 and
+// e < 0.7 apart) and of the contact time against Hertz's. run.dt = auto
+// takes K = 20 (sim/config.cpp, max_time_step); bench/README.md says why.
+//
+//   build/bench/time_step_scan [--steps 24,22,20,19,18,17,16,15] [simulate options, e.g. --light.youngs 1e8]
+//
+// K scales the whole rule: K steps a normal contact and K / 2 a half period
+// of the tangential mode, whichever is shorter ("limit"). The rule refuses a
+// dt above its own limit at contact.impact_speed, so each K is set up with
+// the rule's impact speed lowered by (K / 20)^5 (t_c goes as v^(-1/5)) and
+// the impacts are run at the speed given.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+#include "head_on_impact.h"
+#include "sim/config.h"
+#include "sim/contact.h"
+
+namespace po = boost::program_options;
+using namespace drumseg::sim;
+
+namespace {
+
+SimConfig parsed(const std::vector<std::string>& args) {
+  SimConfig c;
+  po::options_description d = sim_options(c);
+  std::vector<const char*> argv{"time_step_scan"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  po::variables_map vm;
+  po::store(po::parse_command_line(static_cast<int>(argv.size()), argv.data(), d), vm);
+  po::notify(vm);
+  finish_options(c, vm);
+  return c;
+}
+
+struct Worst {
+  double e_high = 0, e_low = 0, t_c = 0;  // largest |relative error|
+  std::string e_high_at, e_low_at;
+};
+
+Worst scan(const SimConfig& c, double v) {
+  Worst w;
+  const Material plate = c.plate_material();
+  for (const double scale : {1.0 - c.light.diameter_spread, 1.0 + c.light.diameter_spread}) {
+    const double rl = scale * c.light.diameter / 2, rh = scale * c.heavy.diameter / 2;
+    const double ml = c.light.density * 4.0 / 3.0 * M_PI * rl * rl * rl;
+    const double mh = c.heavy.density * 4.0 / 3.0 * M_PI * rh * rh * rh;
+    struct Case {
+      const char* name;
+      Species s, t;
+      double r, rt, m_star, r_star, e_star;
+    };
+    const Case cases[] = {
+        {"light-light", kLight, kLight, rl, rl, ml / 2, rl / 2, effective_youngs(c.light.material, c.light.material)},
+        {"heavy-heavy", kHeavy, kHeavy, rh, rh, mh / 2, rh / 2, effective_youngs(c.heavy.material, c.heavy.material)},
+        {"light-heavy", kLight, kHeavy, rl, rh, reduced(ml, mh), reduced(rl, rh),
+         effective_youngs(c.light.material, c.heavy.material)},
+        {"light-plate", kLight, kLight, rl, 0.0, ml, rl, effective_youngs(c.light.material, plate)},
+        {"heavy-plate", kHeavy, kHeavy, rh, 0.0, mh, rh, effective_youngs(c.heavy.material, plate)},
+    };
+    for (const Case& k : cases) {
+      SimConfig elastic = c;
+      elastic.restitution = elastic.wall_restitution = elastic.plate_restitution = 1.0;
+      const double t_hertz = 2.8683 * std::pow(k.m_star * k.m_star / (k.r_star * k.e_star * k.e_star * v), 0.2);
+      w.t_c = std::max(w.t_c, std::abs(head_on_impact(elastic, k.s, k.r, k.t, k.rt, v).contact_time / t_hertz - 1));
+      for (int i = 0; i <= 9; ++i) {
+        const double e = 0.95 - 0.05 * i;
+        SimConfig ce = c;
+        ce.restitution = ce.wall_restitution = ce.plate_restitution = e;
+        const double err = std::abs(head_on_impact(ce, k.s, k.r, k.t, k.rt, v).restitution / e - 1);
+        double& worst = e >= 0.7 - 1e-9 ? w.e_high : w.e_low;
+        std::string& at = e >= 0.7 - 1e-9 ? w.e_high_at : w.e_low_at;
+        if (err > worst) {
+          worst = err;
+          std::ostringstream s;
+          s << k.name << " e " << e;
+          at = s.str();
+        }
+      }
+    }
+  }
+  return w;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<double> steps{24, 22, 20, 19, 18, 17, 16, 15};
+  std::vector<std::string> rest;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--steps" && i + 1 < argc) {
+      steps.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string item; std::getline(list, item, ',');) steps.push_back(std::stod(item));
+    } else {
+      rest.push_back(a);
+    }
+  }
+  try {
+    const SimConfig base = parsed(rest);
+    const double v = base.impact_speed;
+    std::printf("# head-on impacts at %g m/s; largest |error| over light-light, heavy-heavy, light-heavy, light-plate, "
+                "heavy-plate, both ends of a diameter spread of %g, e = 0.95 ... 0.5\n",
+                v, base.light.diameter_spread);
+    std::printf("%6s %11s %-11s %9s %-22s %9s %-22s %9s\n", "K", "dt [s]", "limit", "e>=0.7", "(where)", "e<0.7",
+                "(where)", "t_c");
+    for (const double k : steps) {
+      if (!(k > 0)) throw std::invalid_argument("--steps: every K must be > 0");
+      std::vector<std::string> args = rest;
+      args.insert(args.end(), {"--run.dt", "auto", "--contact.impact_speed", std::to_string(v * std::pow(k / 20.0, 5))});
+      const SimConfig c = parsed(args);  // its impact speed only sets dt; the impacts run at v
+      const TimeStepLimit limit = max_time_step(c);
+      const Worst w = scan(c, v);
+      std::printf("%6.1f %11.4g %-11s %8.2f%% %-22s %8.2f%% %-22s %8.2f%%\n", k, c.dt,
+                  limit.tangential ? "tangential" : "normal", 100 * w.e_high, w.e_high_at.c_str(), 100 * w.e_low,
+                  w.e_low_at.c_str(), 100 * w.t_c);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "time_step_scan: %s\n", e.what());
+    return 2;
+  }
+}
