@@ -2,8 +2,12 @@
 // contact.impact_speed for every grain and plate contact type, both ends of
 // the size spread, restitutions 0.95 to 0.5, at dt = t_c / K for each K
 // asked. Prints, per K, the largest error of the restitution (e >= 0.7 and
-// e < 0.7 apart) and of the contact time against Hertz's. run.dt = auto
-// takes K = 20 (sim/config.cpp, max_time_step); bench/README.md says why.
+// e < 0.7 apart) and of the contact time against Hertz's; then, for the
+// tangential mode, oblique impacts on the plate (tan of the incidence angle
+// 0.1 to 3, the config's friction): the rebound's tangential speed of the
+// centre and of the contact point against the same impact at dt / 10, in %
+// of the impact speed. run.dt = auto takes K = 20 (sim/config.cpp,
+// max_time_step); bench/README.md says why.
 //
 //   build/bench/time_step_scan [--steps 24,22,20,19,18,17,16,15] [simulate options, e.g. --light.youngs 1e8]
 //
@@ -91,6 +95,25 @@ Worst scan(const SimConfig& c, double v) {
   return w;
 }
 
+// Largest |rebound - reference| / v over the angles and both species' smallest grains.
+ObliqueRebound oblique_scan(const SimConfig& c, double v) {
+  SimConfig fine = c;
+  fine.dt = c.dt / 10;
+  fine.average_every = 1;  // coprime with any number of steps a period
+  ObliqueRebound worst{0, 0};
+  for (const auto* sp : {&c.light, &c.heavy}) {
+    const Species s = sp == &c.light ? kLight : kHeavy;
+    const double r = sp->smallest_diameter() / 2;
+    for (const double tan_angle : {0.1, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0}) {
+      const ObliqueRebound a = oblique_plate_impact(c, s, r, v, tan_angle);
+      const ObliqueRebound b = oblique_plate_impact(fine, s, r, v, tan_angle);
+      worst.centre = std::max(worst.centre, std::abs(a.centre - b.centre));
+      worst.contact_point = std::max(worst.contact_point, std::abs(a.contact_point - b.contact_point));
+    }
+  }
+  return worst;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,10 +133,11 @@ int main(int argc, char** argv) {
     const SimConfig base = parsed(rest);
     const double v = base.impact_speed;
     std::printf("# head-on impacts at %g m/s; largest |error| over light-light, heavy-heavy, light-heavy, light-plate, "
-                "heavy-plate, both ends of a diameter spread of %g, e = 0.95 ... 0.5\n",
-                v, base.light.diameter_spread);
-    std::printf("%6s %11s %-11s %9s %-22s %9s %-22s %9s\n", "K", "dt [s]", "limit", "e>=0.7", "(where)", "e<0.7",
-                "(where)", "t_c");
+                "heavy-plate, both ends of a diameter spread of %g, e = 0.95 ... 0.5; oblique on the plate at "
+                "friction %g\n",
+                v, base.light.diameter_spread, base.grain_plate_friction());
+    std::printf("%6s %11s %-11s %9s %-22s %9s %-22s %9s %10s %10s\n", "K", "dt [s]", "limit", "e>=0.7", "(where)",
+                "e<0.7", "(where)", "t_c", "oblique:v_t", "u_t");
     for (const double k : steps) {
       if (!(k > 0)) throw std::invalid_argument("--steps: every K must be > 0");
       std::vector<std::string> args = rest;
@@ -121,9 +145,10 @@ int main(int argc, char** argv) {
       const SimConfig c = parsed(args);  // its impact speed only sets dt; the impacts run at v
       const TimeStepLimit limit = max_time_step(c);
       const Worst w = scan(c, v);
-      std::printf("%6.1f %11.4g %-11s %8.2f%% %-22s %8.2f%% %-22s %8.2f%%\n", k, c.dt,
+      const ObliqueRebound o = oblique_scan(c, v);
+      std::printf("%6.1f %11.4g %-11s %8.2f%% %-22s %8.2f%% %-22s %8.2f%% %9.2f%% %9.2f%%\n", k, c.dt,
                   limit.tangential ? "tangential" : "normal", 100 * w.e_high, w.e_high_at.c_str(), 100 * w.e_low,
-                  w.e_low_at.c_str(), 100 * w.t_c);
+                  w.e_low_at.c_str(), 100 * w.t_c, 100 * o.centre, 100 * o.contact_point);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "time_step_scan: %s\n", e.what());

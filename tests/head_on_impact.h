@@ -3,7 +3,8 @@
 // the speed each, or, with rt = 0, the front plate. Gravity and friction
 // off; the contact's duration (crossings of zero gap, interpolated within
 // the step) and its restitution (speed out / speed in). Shared by the time
-// step's test and bench/time_step_scan.
+// step's test and bench/time_step_scan, with an oblique impact on the plate
+// below for the tangential mode.
 #pragma once
 
 #include <cmath>
@@ -43,6 +44,35 @@ inline Impact head_on_impact(const SimConfig& base, Species s, double r, Species
   }
   const double v_out = rt > 0 ? sim.velocities()[0].y() - sim.velocities()[1].y() : sim.velocities()[0].y();
   return {t_out - t_in, std::abs(v_out) / v};
+}
+
+// A grain (species s, radius r, no spin) hits the front plate at speed v,
+// tan(angle) = v_t / v_n, with the config's friction; gravity off. Its
+// rebound: the centre's tangential speed and the contact point's
+// (v_t + r w), both over v.
+struct ObliqueRebound {
+  double centre, contact_point;
+};
+
+inline ObliqueRebound oblique_plate_impact(const SimConfig& base, Species s, double r, double v, double tan_angle) {
+  SimConfig c = base;
+  c.g = 0.0;
+  Simulation sim(c);
+  const double vn = v / std::sqrt(1.0 + tan_angle * tan_angle), vt = vn * tan_angle;
+  sim.add_grains(s, {Vec3(0, 0.01, 0.05)}, {r}, {Vec3(vt, -vn, 0)});
+  DynamicState st = sim.save();
+  st.x[0].y() = r + 1e-4;
+  sim.restore(st);
+  bool touched = false;
+  for (int k = 0; k < 200000; ++k) {
+    sim.step();
+    const double gap = sim.positions()[0].y() - r;
+    if (gap <= 0) touched = true;
+    if (touched && gap > 0) break;
+  }
+  // The contact point is at -r y; its velocity v + w x (-r y) has x part v_x + r w_z.
+  const Vec3 u = sim.velocities()[0], w = sim.angular_velocities()[0];
+  return {u.x() / v, (u.x() + r * w.z()) / v};
 }
 
 }  // namespace drumseg::sim
