@@ -118,5 +118,31 @@ TEST(RestitutionPerContactType, PlatesAndRimBounceWithTheirOwn) {
   EXPECT_NEAR(head_on_impact(c, kLight, r, kLight, 0.0, 0.5).restitution, 0.9, 0.009) << "-1: contact.restitution";
 }
 
+// Oblique impacts at the auto dt against Coulomb's closed forms (a solid
+// sphere, I = 2/5 m r^2): without friction the tangential speed is kept and
+// no spin made; at a grazing angle the grain slides through the whole
+// contact, so the tangential impulse is mu times the normal one, m (1 + e) v_n:
+// the centre loses mu (1 + e) v_n, the contact point 7/2 of that. Within 1 %
+// of it: the tangential spring first loads before the grain slides (and
+// unloads as the normal force falls): the impulse is 0.75 % short with
+// mindlin's soft spring, within 0.12 % with the paper's stiff one.
+TEST(AutoTimeStep, ObliqueImpactsKeepCoulombsImpulse) {
+  for (const char* tangential : {"mindlin", "paper"}) {
+    SimConfig c = parsed({"--run.dt", "auto", "--contact.tangential", tangential});
+    const double r = c.light.diameter / 2, v = c.impact_speed, tan_angle = 3.0;
+    const double vn = v / std::sqrt(1.0 + tan_angle * tan_angle), vt = vn * tan_angle;
+    c.plate_friction = 0.0;
+    const ObliqueRebound free = oblique_plate_impact(c, kLight, r, v, tan_angle);
+    EXPECT_NEAR(free.centre, vt / v, 1e-12) << tangential;
+    EXPECT_NEAR(free.contact_point, vt / v, 1e-12) << tangential;
+    c.plate_friction = 0.1;  // slides throughout: tan_angle > 7/2 mu (1 + e)
+    const double e = head_on_impact(c, kLight, r, kLight, 0.0, vn).restitution;
+    const ObliqueRebound slid = oblique_plate_impact(c, kLight, r, v, tan_angle);
+    const double loss = 0.1 * (1.0 + e) * vn / v;
+    EXPECT_NEAR(slid.centre, vt / v - loss, 1e-2 * loss) << tangential;
+    EXPECT_NEAR(slid.contact_point, vt / v - 3.5 * loss, 3.5e-2 * loss) << tangential;
+  }
+}
+
 }  // namespace
 }  // namespace drumseg::sim
