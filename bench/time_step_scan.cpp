@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -27,7 +28,6 @@
 
 #include "head_on_impact.h"
 #include "sim/config.h"
-#include "sim/contact.h"
 
 namespace po = boost::program_options;
 using namespace drumseg::sim;
@@ -53,28 +53,11 @@ struct Worst {
 
 Worst scan(const SimConfig& c, double v) {
   Worst w;
-  const Material plate = c.plate_material();
   for (const double scale : {1.0 - c.light.diameter_spread, 1.0 + c.light.diameter_spread}) {
-    const double rl = scale * c.light.diameter / 2, rh = scale * c.heavy.diameter / 2;
-    const double ml = c.light.density * 4.0 / 3.0 * M_PI * rl * rl * rl;
-    const double mh = c.heavy.density * 4.0 / 3.0 * M_PI * rh * rh * rh;
-    struct Case {
-      const char* name;
-      Species s, t;
-      double r, rt, m_star, r_star, e_star;
-    };
-    const Case cases[] = {
-        {"light-light", kLight, kLight, rl, rl, ml / 2, rl / 2, effective_youngs(c.light.material, c.light.material)},
-        {"heavy-heavy", kHeavy, kHeavy, rh, rh, mh / 2, rh / 2, effective_youngs(c.heavy.material, c.heavy.material)},
-        {"light-heavy", kLight, kHeavy, rl, rh, reduced(ml, mh), reduced(rl, rh),
-         effective_youngs(c.light.material, c.heavy.material)},
-        {"light-plate", kLight, kLight, rl, 0.0, ml, rl, effective_youngs(c.light.material, plate)},
-        {"heavy-plate", kHeavy, kHeavy, rh, 0.0, mh, rh, effective_youngs(c.heavy.material, plate)},
-    };
-    for (const Case& k : cases) {
+    for (const ContactType& k : contact_types(c, scale)) {
       SimConfig elastic = c;
       elastic.restitution = elastic.wall_restitution = elastic.plate_restitution = 1.0;
-      const double t_hertz = 2.8683 * std::pow(k.m_star * k.m_star / (k.r_star * k.e_star * k.e_star * v), 0.2);
+      const double t_hertz = k.hertz_time(v);
       w.t_c = std::max(w.t_c, std::abs(head_on_impact(elastic, k.s, k.r, k.t, k.rt, v).contact_time / t_hertz - 1));
       for (int i = 0; i <= 9; ++i) {
         const double e = 0.95 - 0.05 * i;
@@ -117,19 +100,26 @@ ObliqueRebound oblique_scan(const SimConfig& c, double v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<double> steps{24, 22, 20, 19, 18, 17, 16, 15};
-  std::vector<std::string> rest;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--steps" && i + 1 < argc) {
+  try {
+    std::vector<double> steps{24, 22, 20, 19, 18, 17, 16, 15};
+    std::vector<std::string> rest;
+    for (int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      if (a != "--steps") {
+        rest.push_back(a);
+        continue;
+      }
+      if (i + 1 == argc) throw std::invalid_argument("--steps needs a list, e.g. --steps 24,20,16");
       steps.clear();
       std::stringstream list(argv[++i]);
-      for (std::string item; std::getline(list, item, ',');) steps.push_back(std::stod(item));
-    } else {
-      rest.push_back(a);
+      for (std::string item; std::getline(list, item, ',');) {
+        char* end = nullptr;
+        const double k = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || !(k > 0 && k <= 1000))
+          throw std::invalid_argument("--steps = " + item + " is out of range; allowed: numbers in (0, 1000]");
+        steps.push_back(k);
+      }
     }
-  }
-  try {
     const SimConfig base = parsed(rest);
     const double v = base.impact_speed;
     std::printf("# head-on impacts at %g m/s; largest |error| over light-light, heavy-heavy, light-heavy, light-plate, "
@@ -139,9 +129,11 @@ int main(int argc, char** argv) {
     std::printf("%6s %11s %-11s %9s %-22s %9s %-22s %9s %10s %10s\n", "K", "dt [s]", "limit", "e>=0.7", "(where)",
                 "e<0.7", "(where)", "t_c", "oblique:v_t", "u_t");
     for (const double k : steps) {
-      if (!(k > 0)) throw std::invalid_argument("--steps: every K must be > 0");
+      std::ostringstream speed;
+      speed.precision(17);
+      speed << v * std::pow(k / 20.0, 5);
       std::vector<std::string> args = rest;
-      args.insert(args.end(), {"--run.dt", "auto", "--contact.impact_speed", std::to_string(v * std::pow(k / 20.0, 5))});
+      args.insert(args.end(), {"--run.dt", "auto", "--contact.impact_speed", speed.str()});
       const SimConfig c = parsed(args);  // its impact speed only sets dt; the impacts run at v
       const TimeStepLimit limit = max_time_step(c);
       const Worst w = scan(c, v);

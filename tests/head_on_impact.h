@@ -8,7 +8,10 @@
 #pragma once
 
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include "sim/contact.h"
 #include "sim/simulation.h"
 
 namespace drumseg::sim {
@@ -44,6 +47,32 @@ inline Impact head_on_impact(const SimConfig& base, Species s, double r, Species
   }
   const double v_out = rt > 0 ? sim.velocities()[0].y() - sim.velocities()[1].y() : sim.velocities()[0].y();
   return {t_out - t_in, std::abs(v_out) / v};
+}
+
+// The binary contact types of a bed whose diameters are `scale` times the
+// species' own: grain pairs and grain-plate, each with Hertz's contact time
+// 2.8683 (m*^2 / (R* E*^2 v))^(1/5) at speed v.
+struct ContactType {
+  std::string name;
+  Species s, t;
+  double r, rt;  // radii; rt = 0: the plate
+  double m_star, r_star, e_star;
+  double hertz_time(double v) const { return 2.8683 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2); }
+};
+
+inline std::vector<ContactType> contact_types(const SimConfig& c, double scale) {
+  const double rl = scale * c.light.diameter / 2, rh = scale * c.heavy.diameter / 2;
+  const double ml = c.light.density * 4.0 / 3.0 * M_PI * rl * rl * rl;
+  const double mh = c.heavy.density * 4.0 / 3.0 * M_PI * rh * rh * rh;
+  const Material plate = c.plate_material();
+  return {
+      {"light-light", kLight, kLight, rl, rl, ml / 2, rl / 2, effective_youngs(c.light.material, c.light.material)},
+      {"heavy-heavy", kHeavy, kHeavy, rh, rh, mh / 2, rh / 2, effective_youngs(c.heavy.material, c.heavy.material)},
+      {"light-heavy", kLight, kHeavy, rl, rh, reduced(ml, mh), reduced(rl, rh),
+       effective_youngs(c.light.material, c.heavy.material)},
+      {"light-plate", kLight, kLight, rl, 0.0, ml, rl, effective_youngs(c.light.material, plate)},
+      {"heavy-plate", kHeavy, kHeavy, rh, 0.0, mh, rh, effective_youngs(c.heavy.material, plate)},
+  };
 }
 
 // A grain (species s, radius r, no spin) hits the front plate at speed v,

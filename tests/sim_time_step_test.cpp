@@ -67,7 +67,6 @@ TEST(AutoTimeStep, IsTheLimitRoundedDownAndSamplesEveryPhase) {
 TEST(AutoTimeStep, EveryContactTypeKeepsItsRestitutionAndHertzTime) {
   const SimConfig c = parsed({"--run.dt", "auto"});
   const double v = c.impact_speed;
-  const Material plate = c.plate_material();
   // Down to e = 0.7 (every restitution the calibration considers): within
   // 1 %. Stronger damping is resolved less well by 20 steps a contact:
   // e = 0.6 comes out 0.591-0.593 and e = 0.5 0.490-0.494 (1-2 % low), so
@@ -79,24 +78,8 @@ TEST(AutoTimeStep, EveryContactTypeKeepsItsRestitutionAndHertzTime) {
     elastic.restitution = 1.0;
     // The smallest grains have the shortest contacts: both ends of the spread.
     for (const double scale : {1.0 - c.light.diameter_spread, 1.0 + c.light.diameter_spread}) {
-      const double rl = scale * c.light.diameter / 2, rh = scale * c.heavy.diameter / 2;
-      const double ml = c.light.density * 4.0 / 3.0 * M_PI * rl * rl * rl;
-      const double mh = c.heavy.density * 4.0 / 3.0 * M_PI * rh * rh * rh;
-      struct Case {
-        const char* name;
-        Species s, t;
-        double r, rt, m_star, r_star, e_star;
-      };
-      const Case cases[] = {
-          {"light-light", kLight, kLight, rl, rl, ml / 2, rl / 2, effective_youngs(c.light.material, c.light.material)},
-          {"heavy-heavy", kHeavy, kHeavy, rh, rh, mh / 2, rh / 2, effective_youngs(c.heavy.material, c.heavy.material)},
-          {"light-heavy", kLight, kHeavy, rl, rh, reduced(ml, mh), reduced(rl, rh),
-           effective_youngs(c.light.material, c.heavy.material)},
-          {"light-plate", kLight, kLight, rl, 0.0, ml, rl, effective_youngs(c.light.material, plate)},
-          {"heavy-plate", kHeavy, kHeavy, rh, 0.0, mh, rh, effective_youngs(c.heavy.material, plate)},
-      };
-      for (const Case& k : cases) {
-        const double t_hertz = 2.8683 * std::pow(k.m_star * k.m_star / (k.r_star * k.e_star * k.e_star * v), 0.2);
+      for (const ContactType& k : contact_types(c, scale)) {
+        const double t_hertz = k.hertz_time(v);
         const Impact a = head_on_impact(elastic, k.s, k.r, k.t, k.rt, v);
         EXPECT_NEAR(a.contact_time, t_hertz, 0.02 * t_hertz) << k.name << " at dt " << c.dt;
         const Impact b = head_on_impact(ce, k.s, k.r, k.t, k.rt, v);
