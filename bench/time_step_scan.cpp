@@ -24,27 +24,12 @@
 #include <string>
 #include <vector>
 
-#include <boost/program_options.hpp>
-
 #include "head_on_impact.h"
 #include "sim/config.h"
 
-namespace po = boost::program_options;
 using namespace drumseg::sim;
 
 namespace {
-
-SimConfig parsed(const std::vector<std::string>& args) {
-  SimConfig c;
-  po::options_description d = sim_options(c);
-  std::vector<const char*> argv{"time_step_scan"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  po::variables_map vm;
-  po::store(po::parse_command_line(static_cast<int>(argv.size()), argv.data(), d), vm);
-  po::notify(vm);
-  finish_options(c, vm);
-  return c;
-}
 
 struct Worst {
   double e_high = 0, e_low = 0, t_c = 0;  // largest |relative error|
@@ -120,7 +105,7 @@ int main(int argc, char** argv) {
         steps.push_back(k);
       }
     }
-    const SimConfig base = parsed(rest);
+    const SimConfig base = config_from_options(rest);
     const double v = base.impact_speed;
     std::printf("# head-on impacts at %g m/s; largest |error| over light-light, heavy-heavy, light-heavy, light-plate, "
                 "heavy-plate, both ends of a diameter spread of %g, e = 0.95 ... 0.5; oblique on the plate at "
@@ -134,7 +119,7 @@ int main(int argc, char** argv) {
       speed << v * std::pow(k / 20.0, 5);
       std::vector<std::string> args = rest;
       args.insert(args.end(), {"--run.dt", "auto", "--contact.impact_speed", speed.str()});
-      const SimConfig c = parsed(args);  // its impact speed only sets dt; the impacts run at v
+      const SimConfig c = config_from_options(args);  // its impact speed only sets dt; the impacts run at v
       const TimeStepLimit limit = max_time_step(c);
       const Worst w = scan(c, v);
       const ObliqueRebound o = oblique_scan(c, v);

@@ -1,25 +1,44 @@
-// A head-on impact at speed v of a grain (species s, radius r) on a
-// partner: another grain (species t, radius rt) moving against it at half
-// the speed each, or, with rt = 0, the front plate. Gravity and friction
-// off; the contact's duration (crossings of zero gap, interpolated within
-// the step) and its restitution (speed out / speed in). Shared by the time
-// step's test and bench/time_step_scan, with an oblique impact on the plate
-// below for the tangential mode.
+// Binary impacts for the time step's test and bench/time_step_scan: a
+// config from simulate's options, the bed's contact types with Hertz's time,
+// a head-on impact (its duration and restitution) and an oblique one on the
+// plate (its rebound, for the tangential mode).
 #pragma once
 
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include <boost/program_options.hpp>
+
+#include "sim/config.h"
 #include "sim/contact.h"
 #include "sim/simulation.h"
 
 namespace drumseg::sim {
 
+// A config from simulate's options, as the command line finishes it (run.dt = auto resolved).
+inline SimConfig config_from_options(const std::vector<std::string>& args) {
+  namespace po = boost::program_options;
+  SimConfig c;
+  po::options_description d = sim_options(c);
+  std::vector<const char*> argv{"drumseg"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  po::variables_map vm;
+  po::store(po::parse_command_line(static_cast<int>(argv.size()), argv.data(), d), vm);
+  po::notify(vm);
+  finish_options(c, vm);
+  return c;
+}
+
 struct Impact {
   double contact_time, restitution;
 };
 
+// A head-on impact at speed v of a grain (species s, radius r) on a
+// partner: another grain (species t, radius rt) moving against it at half
+// the speed each, or, with rt = 0, the front plate. Gravity and friction
+// off; the contact's duration (crossings of zero gap, interpolated within
+// the step) and its restitution (speed out / speed in).
 inline Impact head_on_impact(const SimConfig& base, Species s, double r, Species t, double rt, double v) {
   SimConfig c = base;
   c.g = 0.0;

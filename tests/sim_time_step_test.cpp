@@ -14,27 +14,13 @@
 namespace drumseg::sim {
 namespace {
 
-namespace po = boost::program_options;
-
-SimConfig parsed(const std::vector<std::string>& args) {
-  SimConfig c;
-  po::options_description d = sim_options(c);
-  std::vector<const char*> argv{"test"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  po::variables_map vm;
-  po::store(po::parse_command_line(static_cast<int>(argv.size()), argv.data(), d), vm);
-  po::notify(vm);
-  finish_options(c, vm);
-  return c;
-}
-
 TEST(AutoTimeStep, IsTheLimitRoundedDownAndSamplesEveryPhase) {
   for (const auto& extra : {std::vector<std::string>{}, {"--contact.tangential", "paper"},
                             {"--light.youngs", "1e8", "--heavy.youngs", "1e8", "--wall.youngs", "1e8"},
                             {"--output.average_every", "11"}}) {
     std::vector<std::string> args{"--run.dt", "auto"};
     args.insert(args.end(), extra.begin(), extra.end());
-    const SimConfig c = parsed(args);
+    const SimConfig c = config_from_options(args);
     EXPECT_TRUE(c.dt_auto);
     const double limit = max_time_step(c).dt_max;
     EXPECT_LE(c.dt, limit);
@@ -44,28 +30,28 @@ TEST(AutoTimeStep, IsTheLimitRoundedDownAndSamplesEveryPhase) {
     EXPECT_NO_THROW(validate(c));
   }
   // Contacts that allow no time step in (0, 1] s are refused in one line.
-  EXPECT_THROW(parsed({"--run.dt", "auto", "--contact.impact_speed", "1e-300"}), std::exception);
+  EXPECT_THROW(config_from_options({"--run.dt", "auto", "--contact.impact_speed", "1e-300"}), std::exception);
   // A sampling stride validate refuses (0 has no coprime period) leaves the
   // limit to validate at once; so does a period too long to count in steps.
   for (const auto* every : {"0", "-6"}) {
-    const SimConfig c = parsed({"--run.dt", "auto", "--output.average_every", every});
+    const SimConfig c = config_from_options({"--run.dt", "auto", "--output.average_every", every});
     EXPECT_EQ(c.dt, max_time_step(c).dt_max) << every;
     EXPECT_THROW(validate(c), std::exception) << every;
   }
-  const SimConfig slow = parsed({"--run.dt", "auto", "--vibration.frequency", "1e-300"});
+  const SimConfig slow = config_from_options({"--run.dt", "auto", "--vibration.frequency", "1e-300"});
   EXPECT_EQ(slow.dt, max_time_step(slow).dt_max);
   // A new run without run.dt takes the auto step; a given one is kept.
-  const SimConfig fresh = parsed({});
+  const SimConfig fresh = config_from_options({});
   EXPECT_TRUE(fresh.dt_auto);
   EXPECT_EQ(fresh.dt, auto_time_step(fresh));
   EXPECT_GT(fresh.dt, 2e-5) << "the default bed's contacts allow more than 2e-5 s";
-  const SimConfig given = parsed({"--run.dt", "1e-5"});
+  const SimConfig given = config_from_options({"--run.dt", "1e-5"});
   EXPECT_FALSE(given.dt_auto);
   EXPECT_EQ(given.dt, 1e-5);
 }
 
 TEST(AutoTimeStep, EveryContactTypeKeepsItsRestitutionAndHertzTime) {
-  const SimConfig c = parsed({"--run.dt", "auto"});
+  const SimConfig c = config_from_options({"--run.dt", "auto"});
   const double v = c.impact_speed;
   // Down to e = 0.7 (every restitution the calibration considers): within
   // 1 %. Stronger damping is resolved less well by 20 steps a contact:
@@ -111,7 +97,7 @@ TEST(RestitutionPerContactType, PlatesAndRimBounceWithTheirOwn) {
 // mindlin's soft spring, within 0.12 % with the paper's stiff one.
 TEST(AutoTimeStep, ObliqueImpactsKeepCoulombsImpulse) {
   for (const char* tangential : {"mindlin", "paper"}) {
-    SimConfig c = parsed({"--run.dt", "auto", "--contact.tangential", tangential});
+    SimConfig c = config_from_options({"--run.dt", "auto", "--contact.tangential", tangential});
     const double r = c.light.diameter / 2, v = c.impact_speed, tan_angle = 3.0;
     const double vn = v / std::sqrt(1.0 + tan_angle * tan_angle), vt = vn * tan_angle;
     c.plate_friction = 0.0;
