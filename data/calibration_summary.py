@@ -24,6 +24,10 @@ separate without one), the factors ranked by |coefficient|, and the largest
 predicted chance that all four cases match together, searched over the
 design's box (the product of the four cases' fitted chances, 20000 random
 points: the fits are independent, so this is a guide, not a probability).
+Then per case a ridge linear fit of the transport Q̄ itself on the same
+factors (Q̄ > 0 clockwise): the factors that move it most, the scatter about
+the fit, and the range it predicts over the box, so that a case with no run
+as the paper (B) still says whether any corner of the box leans its way.
 """
 import csv
 import json
@@ -102,6 +106,14 @@ def fit_logistic(x, y, lam):
         if np.max(np.abs(step)) < 1e-10:
             break
     return w
+
+
+def fit_linear(x, y, lam):
+    """Ridge least squares: w (intercept first, not penalised)."""
+    X = np.hstack([np.ones((len(x), 1)), x])
+    pen = lam * np.eye(X.shape[1])
+    pen[0, 0] = 0.0
+    return np.linalg.solve(X.T @ X + pen, X.T @ y)
 
 
 def wilson95(k, n):
@@ -274,6 +286,45 @@ def main():
                       f"{chance[best]:.2f}, at " + ", ".join(f"{n} {levels[n][int(box[best, k])]}" if n in levels
                                                else f"{n} {box[best, k]:.3g}" for k, n in enumerate(names))
                       + "." + bound, ""]
+        fit_lines += ["## The transport against the factors", "",
+                      "A ridge linear fit (λ = 1) of each case's Q̄ on the standardised factors (Q̄ > 0 clockwise; "
+                      "the paper's sense: B < 0, D > 0, A and C none). Scatter: the rms of the runs about the fit; "
+                      "leave-one-out: the rms error of each run foretold by the fit of the others. Over the box: "
+                      "the fitted Q̄ at its 20000 random points (outside the runs, an extrapolation).", "",
+                      "| case | runs | factors by |coefficient| [s⁻¹ per sd] | scatter [s⁻¹] | leave-one-out error [s⁻¹] "
+                      "| fitted Q̄ over the box [s⁻¹] | share of the box with the fitted Q̄ < 0 |",
+                      "|---|---|---|---|---|---|---|"]
+        fit["transport"] = {}
+        for case, *_ in CASES:
+            rs = [r for r in rows if r["case"] == case and r["Qbar"] not in (None, "")]
+            if len(rs) < MIN_SETS_FOR_FIT:
+                continue
+            x = np.array([[z(n, cols[n][index[r["set"]]]) for n in names] for r in rs])
+            q = np.array([float(r["Qbar"]) for r in rs])
+            w = fit_linear(x, q, LAMBDA)
+            scatter = float(np.sqrt(np.mean((q - (w[0] + x @ w[1:])) ** 2)))
+            # Leave-one-out: how well the fit foretells a run it has not seen.
+            held = [q[k] - (lambda v: v[0] + x[k] @ v[1:])(fit_linear(np.delete(x, k, 0), np.delete(q, k), LAMBDA))
+                    for k in range(len(q))]
+            loo = float(np.sqrt(np.mean(np.square(held))))
+            over = w[0] + zbox @ w[1:]
+            low = int(np.argmin(over))
+            ranked = sorted(zip(names, w[1:]), key=lambda t: -abs(t[1]))
+            fit["transport"][case] = {"runs": len(rs), "intercept": w[0], "coefficients": dict(zip(names, w[1:])),
+                                      "scatter": scatter, "leave_one_out_rms": loo,
+                                      "box_min": float(over.min()), "box_max": float(over.max()),
+                                      "box_share_ccw": float(np.mean(over < 0)),
+                                      "box_min_at": {n: value(n, box[low, k]) for k, n in enumerate(names)}}
+            fit_lines.append(f"| {case} | {len(rs)} | " + ", ".join(f"{n} {c:+.0f}" for n, c in ranked[:4]) +
+                             f" | {scatter:.0f} | {loo:.0f} | {over.min():+.0f} to {over.max():+.0f} | "
+                             f"{np.mean(over < 0):.2f} |")
+        if "B" in fit["transport"]:
+            b = fit["transport"]["B"]
+            fit_lines += ["", f"B's lowest fitted Q̄ ({b['box_min']:+.0f} s⁻¹, against a leave-one-out error of "
+                          f"{b['leave_one_out_rms']:.0f}) is at " +
+                          ", ".join(f"{n} {v}" if isinstance(v, str) else f"{n} {v:.3g}" for n, v in b["box_min_at"].items()) +
+                          ": an extrapolation to a corner of the box, where a set would test it."]
+        fit_lines.append("")
     else:
         fit_lines += [f"The fit waits for {MIN_SETS_FOR_FIT} sets with all four cases ({len(done_sets)} so far).", ""]
     with open(os.path.join(out, "fit.json"), "w") as f:

@@ -142,3 +142,42 @@ def test_the_ensembles_analyse_a_pour_they_hold_beside_the_committed_ones(tmp_pa
     for c in "BCD":  # no pour of theirs here: their committed records, unchanged
         assert {r["file"]: r["Qbar"] for r in made[c]["runs"]} == {r["file"]: r["Qbar"] for r in committed[c]["runs"]}
     assert len(read(out / "runs.csv")) == 21
+
+
+def test_the_calibration_fits_the_transport_on_the_factors(tmp_path):
+    sys.path.insert(0, DATA)
+    import numpy as np
+    from calibration_summary import fit_linear
+    rng = np.random.default_rng(3)
+    x = rng.normal(size=(30, 4))
+    w = fit_linear(x, 5.0 + x @ np.array([1.0, -2.0, 0.5, 0.0]), 0.0)
+    assert np.allclose(w, [5.0, 1.0, -2.0, 0.5, 0.0], atol=1e-10)
+
+    # Twelve whole sets from the committed table, B's Q̄ made a known function
+    # of the plate friction (300 s^-1 per sd): the fit puts that factor first,
+    # with its sign, and foretells each left-out run within half of that (12
+    # runs for 10 parameters leave each run a high leverage; a fit on the
+    # wrong factor is off by about the whole 300).
+    lhs = os.path.join(DATA, "results", "calibration", "lhs")
+    design = read(os.path.join(lhs, "design.csv"))
+    sets = [d["set"] for d in design[:12]]
+    committed = [r for r in read(os.path.join(lhs, "outcomes.csv")) if r["set"] in sets]
+    plate = np.array([float(d["mu_plate"]) for d in design])
+    z = {d["set"]: (float(d["mu_plate"]) - plate.mean()) / plate.std() for d in design}
+    for r in committed:
+        if r["case"] == "B":
+            r["Qbar"] = str(100.0 - 300.0 * z[r["set"]])
+    out, work = tmp_path / "out", tmp_path / "work"
+    out.mkdir()
+    work.mkdir()
+    write(out / "design.csv", design)
+    write(out / "outcomes.csv", committed)
+
+    summarise("calibration_summary.py", work, out)
+
+    b = json.loads((out / "fit.json").read_text())["transport"]["B"]
+    ranked = sorted(b["coefficients"].items(), key=lambda t: -abs(t[1]))
+    assert ranked[0][0] == "mu_plate" and ranked[0][1] < -200.0, ranked
+    assert b["leave_one_out_rms"] < 150.0, b
+    assert b["box_min"] < 0.0 < b["box_max"] and 0.0 < b["box_share_ccw"] < 1.0, b
+    assert "## The transport against the factors" in (out / "outcomes.md").read_text()
