@@ -1,6 +1,7 @@
 """The long runs' summaries under data/ on a machine that holds only some of
 the runs: a run found in the work folder is measured afresh, a run not found
-keeps its row of the committed table, a failed pour is "no bed"."""
+keeps its row of the committed table, a failed pour is "no bed"; and the
+calibration's fit of the transport on its factors."""
 import csv
 import json
 import os
