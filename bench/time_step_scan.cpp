@@ -15,7 +15,9 @@
 // of the tangential mode, whichever is shorter ("limit"). The rule refuses a
 // dt above its own limit at contact.impact_speed, so each K is set up with
 // the rule's impact speed lowered by (K / 20)^5 (t_c goes as v^(-1/5)) and
-// the impacts are run at the speed given.
+// the impacts are run at the speed given; run.dt is the scan's, not an
+// option. Not covered: impacts on the rim (the rule checks its contact time
+// too) and oblique grain-grain impacts.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +28,7 @@
 
 #include "head_on_impact.h"
 #include "sim/config.h"
+#include "theory/number_text.h"
 
 using namespace drumseg::sim;
 
@@ -38,8 +41,8 @@ struct Worst {
 
 Worst scan(const SimConfig& c, double v) {
   Worst w;
-  for (const double scale : {1.0 - c.light.diameter_spread, 1.0 + c.light.diameter_spread}) {
-    for (const ContactType& k : contact_types(c, scale)) {
+  for (const int end : {-1, 1}) {
+    for (const ContactType& k : contact_types(c, end)) {
       SimConfig elastic = c;
       elastic.restitution = elastic.wall_restitution = elastic.plate_restitution = 1.0;
       const double t_hertz = k.hertz_time(v);
@@ -105,21 +108,36 @@ int main(int argc, char** argv) {
         steps.push_back(k);
       }
     }
+    for (const std::string& a : rest)
+      if (a == "--run.dt" || a.rfind("--run.dt=", 0) == 0)
+        throw std::invalid_argument("--run.dt: set by the scan (t_c / K for each K of --steps); leave it out");
     const SimConfig base = config_from_options(rest);
     const double v = base.impact_speed;
-    std::printf("# head-on impacts at %g m/s; largest |error| over light-light, heavy-heavy, light-heavy, light-plate, "
-                "heavy-plate, both ends of a diameter spread of %g, e = 0.95 ... 0.5; oblique on the plate at "
-                "friction %g\n",
-                v, base.light.diameter_spread, base.grain_plate_friction());
-    std::printf("%6s %11s %-11s %9s %-22s %9s %-22s %9s %10s %10s\n", "K", "dt [s]", "limit", "e>=0.7", "(where)",
-                "e<0.7", "(where)", "t_c", "oblique:v_t", "u_t");
+    // Every K's config first, so that a K the rule cannot take stops the scan before its table.
+    std::vector<SimConfig> configs;
     for (const double k : steps) {
       std::ostringstream speed;
       speed.precision(17);
       speed << v * std::pow(k / 20.0, 5);
       std::vector<std::string> args = rest;
       args.insert(args.end(), {"--run.dt", "auto", "--contact.impact_speed", speed.str()});
-      const SimConfig c = config_from_options(args);  // its impact speed only sets dt; the impacts run at v
+      try {
+        configs.push_back(config_from_options(args));  // its impact speed only sets dt; the impacts run at v
+        validate(configs.back());
+      } catch (const std::exception& e) {
+        throw std::invalid_argument("--steps " + drumseg::theory::number_text(k) + ": the rule's impact speed v (K / 20)^5 = " +
+                                    speed.str() + " m/s is refused (" + e.what() + ")");
+      }
+    }
+    std::printf("# head-on impacts at %g m/s; largest |error| over light-light, heavy-heavy, light-heavy, light-plate, "
+                "heavy-plate, both ends of a diameter spread of %g (light), e = 0.95 ... 0.5; oblique on the plate at "
+                "friction %g\n",
+                v, base.light.diameter_spread, base.grain_plate_friction());
+    std::printf("%6s %11s %-11s %9s %-22s %9s %-22s %9s %10s %10s\n", "K", "dt [s]", "limit", "e>=0.7", "(where)",
+                "e<0.7", "(where)", "t_c", "oblique:v_t", "u_t");
+    for (size_t n = 0; n < steps.size(); ++n) {
+      const double k = steps[n];
+      const SimConfig& c = configs[n];
       const TimeStepLimit limit = max_time_step(c);
       const Worst w = scan(c, v);
       const ObliqueRebound o = oblique_scan(c, v);

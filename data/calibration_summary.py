@@ -116,6 +116,15 @@ def fit_linear(x, y, lam):
     return np.linalg.solve(X.T @ X + pen, X.T @ y)
 
 
+def leave_one_out_rms(x, y, lam):
+    """The rms error of each point foretold by the ridge fit of the others."""
+    held = []
+    for k in range(len(y)):
+        w = fit_linear(np.delete(x, k, 0), np.delete(y, k), lam)
+        held.append(y[k] - (w[0] + x[k] @ w[1:]))
+    return float(np.sqrt(np.mean(np.square(held))))
+
+
 def wilson95(k, n):
     """The 95 % Wilson score interval of a chance seen k times in n."""
     if n == 0:
@@ -303,10 +312,7 @@ def main():
             q = np.array([float(r["Qbar"]) for r in rs])
             w = fit_linear(x, q, LAMBDA)
             scatter = float(np.sqrt(np.mean((q - (w[0] + x @ w[1:])) ** 2)))
-            # Leave-one-out: how well the fit foretells a run it has not seen.
-            held = [q[k] - (lambda v: v[0] + x[k] @ v[1:])(fit_linear(np.delete(x, k, 0), np.delete(q, k), LAMBDA))
-                    for k in range(len(q))]
-            loo = float(np.sqrt(np.mean(np.square(held))))
+            loo = leave_one_out_rms(x, q, LAMBDA)  # how well the fit foretells a run it has not seen
             over = w[0] + zbox @ w[1:]
             low = int(np.argmin(over))
             ranked = sorted(zip(names, w[1:]), key=lambda t: -abs(t[1]))

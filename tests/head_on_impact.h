@@ -68,9 +68,10 @@ inline Impact head_on_impact(const SimConfig& base, Species s, double r, Species
   return {t_out - t_in, std::abs(v_out) / v};
 }
 
-// The binary contact types of a bed whose diameters are `scale` times the
-// species' own: grain pairs and grain-plate, each with Hertz's contact time
-// 2.8683 (m*^2 / (R* E*^2 v))^(1/5) at speed v.
+// The binary contact types of a bed at one end of its size spreads (end -1:
+// each species' smallest grains, +1: its largest): grain pairs and
+// grain-plate, each with Hertz's contact time 2.8683 (m*^2 / (R* E*^2 v))^(1/5)
+// at speed v.
 struct ContactType {
   std::string name;
   Species s, t;
@@ -79,8 +80,9 @@ struct ContactType {
   double hertz_time(double v) const { return 2.8683 * std::pow(m_star * m_star / (r_star * e_star * e_star * v), 0.2); }
 };
 
-inline std::vector<ContactType> contact_types(const SimConfig& c, double scale) {
-  const double rl = scale * c.light.diameter / 2, rh = scale * c.heavy.diameter / 2;
+inline std::vector<ContactType> contact_types(const SimConfig& c, int end) {
+  const double rl = (1.0 + end * c.light.diameter_spread) * c.light.diameter / 2;
+  const double rh = (1.0 + end * c.heavy.diameter_spread) * c.heavy.diameter / 2;
   const double ml = c.light.density * 4.0 / 3.0 * M_PI * rl * rl * rl;
   const double mh = c.heavy.density * 4.0 / 3.0 * M_PI * rh * rh * rh;
   const Material plate = c.plate_material();
@@ -97,7 +99,7 @@ inline std::vector<ContactType> contact_types(const SimConfig& c, double scale) 
 // A grain (species s, radius r, no spin) hits the front plate at speed v,
 // tan(angle) = v_t / v_n, with the config's friction; gravity off. Its
 // rebound: the centre's tangential speed and the contact point's
-// (v_t + r w), both over v.
+// (v_t + r w), both over v; NaN if it never touched the plate.
 struct ObliqueRebound {
   double centre, contact_point;
 };
@@ -118,6 +120,7 @@ inline ObliqueRebound oblique_plate_impact(const SimConfig& base, Species s, dou
     if (gap <= 0) touched = true;
     if (touched && gap > 0) break;
   }
+  if (!touched) return {std::nan(""), std::nan("")};
   // The contact point is at -r y; its velocity v + w x (-r y) has x part v_x + r w_z.
   const Vec3 u = sim.velocities()[0], w = sim.angular_velocities()[0];
   return {u.x() / v, (u.x() + r * w.z()) / v};

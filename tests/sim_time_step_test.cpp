@@ -63,8 +63,8 @@ TEST(AutoTimeStep, EveryContactTypeKeepsItsRestitutionAndHertzTime) {
     SimConfig elastic = c;
     elastic.restitution = 1.0;
     // The smallest grains have the shortest contacts: both ends of the spread.
-    for (const double scale : {1.0 - c.light.diameter_spread, 1.0 + c.light.diameter_spread}) {
-      for (const ContactType& k : contact_types(c, scale)) {
+    for (const int end : {-1, 1}) {
+      for (const ContactType& k : contact_types(c, end)) {
         const double t_hertz = k.hertz_time(v);
         const Impact a = head_on_impact(elastic, k.s, k.r, k.t, k.rt, v);
         EXPECT_NEAR(a.contact_time, t_hertz, 0.02 * t_hertz) << k.name << " at dt " << c.dt;
@@ -88,28 +88,40 @@ TEST(RestitutionPerContactType, PlatesAndRimBounceWithTheirOwn) {
 }
 
 // Oblique impacts at the auto dt against Coulomb's closed forms (a solid
-// sphere, I = 2/5 m r^2): without friction the tangential speed is kept and
-// no spin made; at a grazing angle the grain slides through the whole
-// contact, so the tangential impulse is mu times the normal one, m (1 + e) v_n:
-// the centre loses mu (1 + e) v_n, the contact point 7/2 of that. Within 1 %
-// of it: the tangential spring first loads before the grain slides (and
-// unloads as the normal force falls): the impulse is 0.75 % short with
-// mindlin's soft spring, within 0.12 % with the paper's stiff one.
+// sphere, I = 2/5 m r^2, so a tangential impulse J changes the contact
+// point's speed 7/2 times as much as the centre's): without friction the
+// tangential speed is kept and no spin made; at a grazing angle the grain
+// slides through the whole contact, so J is mu times the normal impulse,
+// m (1 + e) v_n: the centre loses mu (1 + e) v_n, the contact point 7/2 of
+// that. Within 1 % of it: the tangential spring first loads before the grain
+// slides (and unloads as the normal force falls): the impulse is 0.75 %
+// short with mindlin's soft spring, within 0.12 % with the paper's stiff one.
+// At steep angles the grain sticks, and a passive contact point can at most
+// reverse its tangential speed (|beta| <= 1): J lies between 0 and 2/7 of
+// m (2 v_t), so the centre keeps between 3/7 and all of v_t.
 TEST(AutoTimeStep, ObliqueImpactsKeepCoulombsImpulse) {
   for (const char* tangential : {"mindlin", "paper"}) {
     SimConfig c = config_from_options({"--run.dt", "auto", "--contact.tangential", tangential});
-    const double r = c.light.diameter / 2, v = c.impact_speed, tan_angle = 3.0;
-    const double vn = v / std::sqrt(1.0 + tan_angle * tan_angle), vt = vn * tan_angle;
+    const double r = c.light.diameter / 2, v = c.impact_speed;
+    const double tan_slide = 3.0, vn = v / std::sqrt(1.0 + tan_slide * tan_slide), vt = vn * tan_slide;
     c.plate_friction = 0.0;
-    const ObliqueRebound free = oblique_plate_impact(c, kLight, r, v, tan_angle);
-    EXPECT_NEAR(free.centre, vt / v, 1e-12) << tangential;
-    EXPECT_NEAR(free.contact_point, vt / v, 1e-12) << tangential;
-    c.plate_friction = 0.1;  // slides throughout: tan_angle > 7/2 mu (1 + e)
+    const ObliqueRebound frictionless = oblique_plate_impact(c, kLight, r, v, tan_slide);
+    EXPECT_NEAR(frictionless.centre, vt / v, 1e-12) << tangential;
+    EXPECT_NEAR(frictionless.contact_point, vt / v, 1e-12) << tangential;
+    c.plate_friction = 0.1;  // slides throughout: tan_slide > 7/2 mu (1 + e)
     const double e = head_on_impact(c, kLight, r, kLight, 0.0, vn).restitution;
-    const ObliqueRebound slid = oblique_plate_impact(c, kLight, r, v, tan_angle);
+    const ObliqueRebound slid = oblique_plate_impact(c, kLight, r, v, tan_slide);
     const double loss = 0.1 * (1.0 + e) * vn / v;
     EXPECT_NEAR(slid.centre, vt / v - loss, 1e-2 * loss) << tangential;
     EXPECT_NEAR(slid.contact_point, vt / v - 3.5 * loss, 3.5e-2 * loss) << tangential;
+    c.plate_friction = 0.5;
+    for (const double tan_stick : {0.1, 0.3}) {  // sticks: tan_stick < 7/2 mu (1 + e)
+      const double t = tan_stick / std::sqrt(1.0 + tan_stick * tan_stick);  // v_t / v
+      const ObliqueRebound stuck = oblique_plate_impact(c, kLight, r, v, tan_stick);
+      EXPECT_GE(stuck.centre, 3.0 / 7.0 * t * (1.0 - 1e-9)) << tangential << " tan " << tan_stick;
+      EXPECT_LE(stuck.centre, t) << tangential << " tan " << tan_stick;
+      EXPECT_LE(std::abs(stuck.contact_point), t * (1.0 + 1e-9)) << tangential << " tan " << tan_stick;
+    }
   }
 }
 

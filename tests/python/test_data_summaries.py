@@ -148,11 +148,19 @@ def test_the_ensembles_analyse_a_pour_they_hold_beside_the_committed_ones(tmp_pa
 def test_the_calibration_fits_the_transport_on_the_factors(tmp_path):
     sys.path.insert(0, DATA)
     import numpy as np
-    from calibration_summary import fit_linear
+    from calibration_summary import fit_linear, leave_one_out_rms
     rng = np.random.default_rng(3)
     x = rng.normal(size=(30, 4))
     w = fit_linear(x, 5.0 + x @ np.array([1.0, -2.0, 0.5, 0.0]), 0.0)
     assert np.allclose(w, [5.0, 1.0, -2.0, 0.5, 0.0], atol=1e-10)
+    # Leave-one-out of a ridge fit in closed form: residual / (1 - leverage),
+    # the leverage from the hat matrix X (X'X + P)^-1 X' (intercept unpenalised).
+    y = x @ np.array([1.0, -2.0, 0.5, 0.0]) + rng.normal(scale=0.7, size=30)
+    X = np.hstack([np.ones((30, 1)), x])
+    P = 2.0 * np.diag([0.0, 1, 1, 1, 1])
+    H = X @ np.linalg.solve(X.T @ X + P, X.T)
+    closed = np.sqrt(np.mean(((y - H @ y) / (1 - np.diag(H))) ** 2))
+    assert abs(leave_one_out_rms(x, y, 2.0) - closed) < 1e-10 * closed
 
     # Twelve whole sets from the committed table, B's Q̄ made a known function
     # of the plate friction (300 s^-1 per sd): the fit puts that factor first,
