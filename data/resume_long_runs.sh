@@ -4,7 +4,8 @@
 #   core 1: the calibration (data/run_calibration.sh, nice 5);
 #   core 2: Fig. 10 on poured beds (data/run_fig10_ensemble.sh), then the
 #           ensembles at the paper's grain counts (data/run_ensembles.sh
-#           with FILL counts, seeds 1-3), nice 10.
+#           with FILL counts, seeds 1-3), then a second calibration queue
+#           beside the first (their locks keep them off the same run), nice 10.
 # Each queue skips what is complete in its work folder or committed under
 # data/results/, and resumes what was interrupted, so this is the one command
 # to go on after a machine lost its /tmp. Logs in LOGDIR/*.log; the
@@ -28,5 +29,6 @@ export DRUMSEG="$logs/drumseg"
 nohup nice -n 5 bash "$top/data/run_calibration.sh" /tmp/drumseg-calibration > "$logs/calibration.log" 2>&1 &
 echo "calibration: pid $! (log $logs/calibration.log)"
 nohup nice -n 10 bash -c "bash '$top/data/run_fig10_ensemble.sh' /tmp/drumseg-fig10-ensemble; \
-  bash '$top/data/run_ensembles.sh' /tmp/drumseg-ensembles-counts . '1 2 3' counts" > "$logs/fig10_counts.log" 2>&1 &
-echo "Fig. 10, then the grain-count ensembles: pid $! (log $logs/fig10_counts.log)"
+  bash '$top/data/run_ensembles.sh' /tmp/drumseg-ensembles-counts . '1 2 3' counts; \
+  bash '$top/data/run_calibration.sh' /tmp/drumseg-calibration" > "$logs/fig10_counts.log" 2>&1 &
+echo "Fig. 10, then the grain-count ensembles, then the calibration beside the first: pid $! (log $logs/fig10_counts.log)"
