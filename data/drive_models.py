@@ -62,9 +62,10 @@ def predicts(drive, row):
     return (drive > 0) == (row["Qbar"] < 0)
 
 
-def crossing_text(rows, value):
-    """The Φ where value(row) changes sign, from the mean per Φ (rounded to
-    0.01) of the runs that have it, interpolated linearly."""
+def sign_changes(rows, value):
+    """Where value(row) changes sign in Φ, from the mean per Φ (rounded to
+    0.01) of the runs that have it, interpolated linearly: the points (Φ,
+    mean) and a list of (Φ at the change, the mean's sign before it, Φ before, Φ after)."""
     by_phi = {}
     for r in rows:
         v = value(r)
@@ -74,11 +75,17 @@ def crossing_text(rows, value):
     found = []
     for (p0, v0), (p1, v1) in zip(points, points[1:]):
         if v0 == 0 or v0 * v1 < 0:
-            at = p0 if v0 == 0 else p0 + (p1 - p0) * v0 / (v0 - v1)
-            found.append(f"{at:.2f} ({'ccw → cw' if v0 > 0 else 'cw → ccw'}, between Φ {p0:.2f} and {p1:.2f})")
+            found.append((p0 if v0 == 0 else p0 + (p1 - p0) * v0 / (v0 - v1), 1 if v0 > 0 else -1, p0, p1))
+    return points, found
+
+
+def crossing_text(rows, value):
+    """sign_changes in words: positive values are counterclockwise."""
+    points, found = sign_changes(rows, value)
     if not found:
         return f"none over Φ {points[0][0]:.2f}-{points[-1][0]:.2f}" if points else "no runs"
-    return "; ".join(found)
+    return "; ".join(f"{at:.2f} ({'ccw → cw' if before > 0 else 'cw → ccw'}, between Φ {p0:.2f} and {p1:.2f})"
+                     for at, before, p0, p1 in found)
 
 
 def fmt(v, digits=3):

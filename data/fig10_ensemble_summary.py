@@ -14,7 +14,9 @@ in WORKDIR is measured afresh.
     /usr/bin/python3 data/fig10_ensemble_summary.py WORKDIR [OUTDIR]   (default data/results/fig10_ensemble)
 
 OUTDIR/runs.csv (one row per run), fig10.md (the table and the crossings),
-fig10.png (Q̄ against Phi, the two estimators side by side, both mu).
+fig10.png (Q̄ against Phi, the two estimators side by side, both mu, with
+Eq. 4's Phi* per mu where it falls in the measured range and the paper's four
+cases with their rolls).
 """
 import glob
 import math
@@ -23,12 +25,13 @@ import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from drive_models import crossing_text, measure  # noqa: E402  (one measure and one crossing rule)
+from drive_models import crossing_text, measure, sign_changes  # noqa: E402  (one measure and one crossing rule)
 from ensemble_summary import complete  # noqa: E402  (a run file that finished)
 from kept_rows import committed_rows, write_rows  # noqa: E402
 
 top = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 NAME = re.compile(r"phi(\d{3})_mu(\d{3})")
+PAPER_CASES = ((0.48, "A none"), (0.73, "B ccw"), (0.87, "C none"), (0.95, "D cw"))  # the paper's Φ and roll at μ 0.28
 
 
 def mean_se(values):
@@ -113,7 +116,7 @@ def main(work, out):
         import matplotlib.pyplot as plt
     except ImportError:
         return
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4.4), sharey=True)
     for ax, field, title in zip(axes, ("Qbar", "Qbar_lab"), ("transport", "eulerian-lab (Eq. 6)")):
         for mu, colour in ((0.28, "#2c7fb8"), (0.10, "#d95f0e")):
             pts = [p for p in points.values() if abs(p["mu"] - mu) < 1e-9 and p[field][0] is not None]
@@ -124,9 +127,16 @@ def main(work, out):
                         fmt="o-", color=colour, capsize=3, label=f"μ = {mu:.2f}")
             single = [r for r in rows if abs(r["mu"] - mu) < 1e-9 and r[field] is not None]
             ax.plot([r["Phi"] for r in single], [r[field] for r in single], ".", color=colour, alpha=0.4)
+            means = [{"Phi": p["Phi"], "eq4": p["eq4"][0]} for p in points.values() if abs(p["mu"] - mu) < 1e-9]
+            for k, (at, *_) in enumerate(sign_changes(means, lambda r: r["eq4"])[1]):
+                ax.axvline(at, color=colour, ls="--", lw=1, label=f"Eq. 4's Φ*, μ = {mu:.2f}" if k == 0 else None)
+        for phi, text in PAPER_CASES:
+            ax.axvline(phi, color="0.6", ls=":", lw=1)
+            ax.annotate(text, (phi, 1.0), xycoords=("data", "axes fraction"), xytext=(0, 2),
+                        textcoords="offset points", ha="center", va="bottom", fontsize=7, color="0.35")
         ax.axhline(0, color="k", lw=0.8)
-        ax.set_title(title)
-        ax.set_xlabel("Φ (measured)")
+        ax.set_title(title, pad=14)
+        ax.set_xlabel("Φ (measured over the window; dotted: the paper's cases at its Φ, at rest)", fontsize=8)
     axes[0].set_ylabel("Q̄ [s⁻¹] (+ clockwise roll)")
     axes[0].legend(fontsize=8)
     fig.tight_layout()
