@@ -4,7 +4,8 @@ Q̄ and of the eulerian-lab Q̄ (the paper's Eq. 6 estimator) with the
 between-pour standard error, the measured Phi, Eq. 4 and the slip-weighted
 drive at the measured filling; per mu, where each changes sign in Phi
 (the pours' means per target, interpolated linearly), against Eq. 4's
-Phi* (where Eq. 4 changes sign). Runs are measured over the last 25 s
+Phi* (where Eq. 4 changes sign), with how many of the transport's changes
+lie between two points that have no significant pour. Runs are measured over the last 25 s
 (`classify --json --from END-25`, as data/drive_models.py does); only
 complete runs count, and a target with one pour has no between-pour error.
 A run without a complete file in WORKDIR keeps its row of the committed
@@ -95,7 +96,12 @@ def main(work, out):
         means = [{"Phi": p["Phi"], "Qbar": p["Qbar"][0], "Qbar_lab": p["Qbar_lab"][0], "eq4": p["eq4"][0],
                   "slip_weighted": p["slip_weighted"][0]} for p in points.values() if p["mu"] == mu]
         crossings.append(f"- μ = {mu:.2f}:")
-        crossings.append("  - transport (−Q̄): " + crossing_text(means, lambda r: None if r["Qbar"] is None else -r["Qbar"]))
+        # The transport's changes between two points without a significant pour are noise until shown otherwise.
+        quiet = {round(p["Phi"], 2) for p in points.values() if p["mu"] == mu and p["significant"] == 0}
+        _, changes = sign_changes(means, lambda r: None if r["Qbar"] is None else -r["Qbar"])
+        noise = sum(p0 in quiet and p1 in quiet for _, _, p0, p1 in changes)
+        crossings.append("  - transport (−Q̄): " + crossing_text(means, lambda r: None if r["Qbar"] is None else -r["Qbar"]) +
+                         (f" ({noise} of {len(changes)} between two points without a significant pour)" if noise else ""))
         crossings.append("  - eulerian-lab (−Q̄): " + crossing_text(means, lambda r: None if r["Qbar_lab"] is None else -r["Qbar_lab"]))
         crossings.append("  - Eq. 4 (Φ*): " + crossing_text(means, lambda r: r["eq4"]))
         crossings.append("  - slip-weighted drive: " + crossing_text(means, lambda r: r["slip_weighted"]))
