@@ -14,6 +14,7 @@
 #   bash data/resume_long_runs.sh [LOGDIR]   (default /tmp/drumseg-queues)
 #
 # Pause them (e.g. for a benchmark or CI): pkill -STOP -f "$LOGDIR/drumseg simulate"; go on: -CONT.
+# Summarise what landed (every summary in one command): bash data/summarise_long_runs.sh.
 set -euo pipefail
 top="$(cd "$(dirname "$0")/.." && pwd)"
 logs="${1:-/tmp/drumseg-queues}"

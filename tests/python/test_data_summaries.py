@@ -190,3 +190,13 @@ def test_the_calibration_fits_the_transport_on_the_factors(tmp_path):
     assert b["leave_one_out_rms"] < 150.0, b
     assert b["box_min"] < 0.0 < b["box_max"] and 0.0 < b["box_share_ccw"] < 1.0, b
     assert "## The transport against the factors" in (out / "outcomes.md").read_text()
+
+
+def test_the_summaries_skip_work_folders_this_machine_does_not_hold(tmp_path):
+    before = subprocess.run(["git", "-C", DATA, "status", "--porcelain", "results"], capture_output=True, text=True).stdout
+    p = subprocess.run(["bash", os.path.join(DATA, "summarise_long_runs.sh"), str(tmp_path)], capture_output=True,
+                       text=True, env={**os.environ, "DRUMSEG": exe()})
+    assert p.returncode == 0, p.stderr
+    assert p.stdout.count("skipped:") == 4 and "0 summaries remade" in p.stdout, p.stdout
+    after = subprocess.run(["git", "-C", DATA, "status", "--porcelain", "results"], capture_output=True, text=True).stdout
+    assert after == before, "a skipped summary touched the committed results"
