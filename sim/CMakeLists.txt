@@ -28,6 +28,7 @@ add_library(drumseg_sim
   simulation.cpp
   initial_fill.cpp
   fill_count_search.cpp
+  pass_split.cpp
   run.cpp
   state.cpp
   trajectory_writer.cpp

@@ -132,6 +132,12 @@ void Simulation::run_on_team(long steps, int team) {
       evaluate_in_team(true, gravity_z(t), scratch.data(), barrier);
     }
   }
+  if (team > 1) {
+    std::vector<double> seconds(team);
+    std::vector<long> grain_steps(team);
+    for (int k = 0; k < team; ++k) seconds[k] = scratch[k].pass_seconds, grain_steps[k] = scratch[k].pass_grain_steps;
+    pass_split_.add(team, seconds, grain_steps);
+  }
 }
 
 void Simulation::evaluate_at_rest() {
@@ -148,10 +154,14 @@ void Simulation::evaluate_at_rest() {
 // by colour, and the second half kick. Grain i's force is summed in a fixed
 // order: gravity, the three walls, then its pairs in the order of their rows.
 // The half kick and the next step's first pass need no barrier between them:
-// both give grain i to the same thread (the same static schedule).
+// both give grain i to the same thread (pass_split_ moves only between regions).
 void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* scratch, SpinBarrier& barrier) {
   const int t = omp_get_thread_num(), team = omp_get_num_threads();
   const int n = size(), slabs = slab_count();
+  const auto [first, last] = pass_split_.range(t, team, n);  // this thread's grains in both passes
+  const bool timed = in_step && team > 1;
+  using Clock = std::chrono::steady_clock;
+  auto pass_started = timed ? Clock::now() : Clock::time_point{};
   const double dt = config_.dt, half = 0.5 * dt;
   const std::vector<Vec3>& x_ref = nlist_.reference_positions();
   const bool listed = !nlist_.stale() && static_cast<int>(x_ref.size()) == n && nlist_.slabs() == slabs;
@@ -172,8 +182,7 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* scratc
     char* wall_sliding = g_.wall_sliding.data();
     const DrumGeometry drum = drum_;
     double move2 = 0.0;
-#pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) {
+    for (int i = first; i < last; ++i) {
       if (in_step) {
         v[i] += half * inv_mass[i] * f[i];
         w[i] += half * inv_inertia[i] * torque[i];
@@ -198,6 +207,7 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* scratc
     add_wall_forces(walls, in_step);
     scratch[t].moved = move2;
   }
+  if (timed) scratch[t].pass_seconds += std::chrono::duration<double>(Clock::now() - pass_started).count();
   barrier.wait(team);
   double most = 0.0;
   for (int s = 0; s < team; ++s) most = std::max(most, scratch[s].moved);
@@ -218,10 +228,14 @@ void Simulation::evaluate_in_team(bool in_step, double gz, ThreadScratch* scratc
     barrier.wait(team);
   }
   if (in_step) {  // second half kick of velocity Verlet
-#pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) {
+    if (timed) pass_started = Clock::now();
+    for (int i = first; i < last; ++i) {
       g_.v[i] += half * g_.inv_mass[i] * g_.f[i];
       g_.w[i] += half * g_.inv_inertia[i] * g_.torque[i];
+    }
+    if (timed) {
+      scratch[t].pass_seconds += std::chrono::duration<double>(Clock::now() - pass_started).count();
+      scratch[t].pass_grain_steps += last - first;
     }
   }
 }

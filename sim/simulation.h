@@ -9,7 +9,8 @@
 // at a time and add forces straight into both grains of a pair, so each
 // grain's force is summed in a fixed order and a run is bitwise
 // reproducible for a given thread count, whichever team runs each chunk:
-// set_team()), grain-wall for the cylinder
+// set_team(), and however the passes over the grains are split among it:
+// pass_split.h), grain-wall for the cylinder
 // (wall.*, contact.wall_friction) and the two plates (plate.*,
 // contact.plate_friction), each wall a partner of infinite mass and radius.
 // Torques from the tangential forces, I = 2/5 m r^2; between grains they act
@@ -34,6 +35,7 @@
 #include "drum.h"
 #include "grain_store.h"
 #include "neighbor_list.h"
+#include "pass_split.h"
 #include "species.h"
 #include "spin_barrier.h"
 #include "team_chooser.h"
@@ -125,6 +127,10 @@ class Simulation {
   // process slows the team down); k > 0 fixes min(k, threads). The results
   // are the same bits either way.
   void set_team(int threads) { fixed_team_ = threads; }
+  // How the team splits the passes over the grains (pass_split.h); it moves
+  // by itself from the threads' timings, and changes no bit either.
+  const PassSplit& pass_split() const { return pass_split_; }
+  void set_pass_split(const PassSplit& split) { pass_split_ = split; }
   const TeamChooser& team_chooser() const { return chooser_; }
 
  private:
@@ -132,6 +138,7 @@ class Simulation {
   int threads_;
   int fixed_team_ = 0;
   TeamChooser chooser_{1};
+  PassSplit pass_split_;
   // Steps between two choices of team. Each chunk is a parallel region of
   // its own; beside a nice-19 busy process, 32-step chunks cost two threads
   // 40 % (the idle worker lets the neighbour in, and waking it takes long),
@@ -195,6 +202,8 @@ class Simulation {
   struct alignas(64) ThreadScratch {
     double moved = 0.0;
     std::vector<int> at_wall;
+    double pass_seconds = 0.0;  // on its passes over the grains (teams of two or more)
+    long pass_grain_steps = 0;
   };
   // Forces and torques at the current state, by the threads of the enclosing
   // team (all call it; `scratch` has a slot per thread), with gravity gz. In a

@@ -382,7 +382,8 @@ TEST(Simulation, ThreadsChangeOnlyTheSummationOrder) {
 // The team that runs a chunk changes nothing: a two-thread simulation run
 // by one thread throughout, by two, or by either chunk by chunk (as the
 // chooser does beside a busy process) gives the same bits, walls, list
-// rebuilds and renumberings included.
+// rebuilds and renumberings included; so does a split of the grain passes
+// far from even.
 TEST(Simulation, TheTeamOfAChunkChangesNoBit) {
   SimConfig c;
   c.light.count = c.heavy.count = 1000;
@@ -398,7 +399,18 @@ TEST(Simulation, TheTeamOfAChunkChangesNoBit) {
     mixed.run(30);
   }
   ASSERT_GT(two.neighbors().builds(), 1);
+  // The grain passes split two to one instead of evenly: the same bits.
+  Simulation skewed = dense_bed(c, 2000, 11, 2);
+  PassSplit split;
+  for (int k = 0; k < 30; ++k) split.add(2, {1.0, 100.0}, {PassSplit::kRebalanceGrainSteps, PassSplit::kRebalanceGrainSteps});
+  ASSERT_NEAR(split.share(0, 2), 2.0 / 3.0, 1e-6);
+  skewed.set_pass_split(split);
+  skewed.set_team(2);
+  skewed.run(300);
+  ASSERT_NEAR(skewed.pass_split().share(0, 2), 2.0 / 3.0, 0.2) << "moved by its own timings, still off even";
   for (int i = 0; i < two.size(); ++i) {
+    ASSERT_EQ(two.positions()[i], skewed.positions()[i]) << "grain " << i;
+    ASSERT_EQ(two.velocities()[i], skewed.velocities()[i]) << "grain " << i;
     ASSERT_EQ(two.positions()[i], one.positions()[i]) << "grain " << i;
     ASSERT_EQ(two.velocities()[i], one.velocities()[i]) << "grain " << i;
     ASSERT_EQ(two.angular_velocities()[i], one.angular_velocities()[i]) << "grain " << i;
