@@ -347,9 +347,10 @@ int main(int argc, char** argv) try {
       const double cpu = cpu_seconds() - cpu0;
       rates.push_back(static_cast<double>(sim.size()) * static_cast<double>(steps) / wall);
       std::printf("threads %d rep %d: %.3e particle-steps/s (%.2f s wall, %.2f s cpu, %ld neighbour builds, %ld sorts; "
-                  "chunks last measured at %.1f us/step on the team, %.1f alone)\n",
+                  "chunks last measured at %.1f us/step on the team, %.1f alone; thread 0's share of the grain passes %.3f)\n",
                   threads, r, rates.back(), wall, cpu, sim.neighbors().builds(), sim.sorts(),
-                  1e6 * sim.team_chooser().full_seconds_per_step(), 1e6 * sim.team_chooser().single_seconds_per_step());
+                  1e6 * sim.team_chooser().full_seconds_per_step(), 1e6 * sim.team_chooser().single_seconds_per_step(),
+                  sim.pass_split().share(0, threads));
       std::fflush(stdout);
     }
     std::sort(rates.begin(), rates.end());

@@ -37,7 +37,10 @@ void PassSplit::add(int team, const std::vector<double>& seconds, const std::vec
     speed[t] = seconds_[t] > 0.0 && grain_steps_[t] > 0 ? grain_steps_[t] / seconds_[t] : 0.0;
   const double total = std::accumulate(speed.begin(), speed.end(), 0.0);
   if (total > 0.0 && std::all_of(speed.begin(), speed.end(), [](double s) { return s > 0.0; })) {
-    for (int t = 0; t < team; ++t) share_[t] = 0.5 * share_[t] + 0.5 * speed[t] / total;
+    // Halfway to equal times, but by at most kLargestMove: one chunk with a
+    // thread held up by the host moves the split a little, not to its bounds.
+    for (int t = 0; t < team; ++t)
+      share_[t] += std::clamp(0.5 * (speed[t] / total - share_[t]), -kLargestMove, kLargestMove);
     // Within the bounds and summing to one: clamp and renormalise until both hold.
     for (int k = 0; k < 100; ++k) {
       for (double& s : share_) s = std::clamp(s, 1.0 / (1.5 * team), 1.5 / team);

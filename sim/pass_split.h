@@ -25,12 +25,14 @@ class PassSplit {
   // After a parallel region of `team`: thread t spent seconds[t] on its
   // passes over grain_steps[t] grain-steps. Every kRebalanceGrainSteps
   // grain-steps the shares move halfway to those that would have given each
-  // thread the same time, each kept within a factor 1.5 of the even share.
+  // thread the same time, by at most kLargestMove each, and are kept within
+  // a factor 1.5 of the even share.
   void add(int team, const std::vector<double>& seconds, const std::vector<long>& grain_steps);
   // The share of the grains thread t gets (1 / team until measured).
   double share(int t, int team) const;
 
   static constexpr long kRebalanceGrainSteps = 1'000'000;
+  static constexpr double kLargestMove = 0.02;
 
  private:
   void reset(int team);

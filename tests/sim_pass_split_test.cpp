@@ -52,6 +52,14 @@ TEST(PassSplit, MovesGrainsFromTheSlowerThreadUntilTheTimesAreEqual) {
   EXPECT_NEAR(first, std::lround(n * 1.25 / 2.25), 2);
 }
 
+TEST(PassSplit, OneChunkWithAThreadHeldUpMovesTheSplitALittle) {
+  PassSplit split;
+  run_modelled(split, {1.0, 20.0}, 2400, PassSplit::kRebalanceGrainSteps / 2400 + 1);
+  EXPECT_NEAR(split.share(0, 2), 0.5 + PassSplit::kLargestMove, 1e-12);
+  for (int k = 0; k < 30; ++k) run_modelled(split, {1.0, 1.0}, 2400, PassSplit::kRebalanceGrainSteps / 2400 + 1);
+  EXPECT_NEAR(split.share(0, 2), 0.5, 1e-6) << "and back once the threads are alike again";
+}
+
 TEST(PassSplit, KeepsEachShareWithinAFactorOneAndAHalfOfEven) {
   PassSplit split;
   for (int k = 0; k < 30; ++k) run_modelled(split, {1.0, 100.0}, 2400, PassSplit::kRebalanceGrainSteps / 2400 + 1);
