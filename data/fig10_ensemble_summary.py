@@ -98,9 +98,10 @@ def main(work, out):
         crossings.append(f"- μ = {mu:.2f}:")
         # The transport's changes between two points without a significant pour are noise until shown otherwise.
         quiet = {round(p["Phi"], 2) for p in points.values() if p["mu"] == mu and p["significant"] == 0}
-        _, changes = sign_changes(means, lambda r: None if r["Qbar"] is None else -r["Qbar"])
+        ccw_transport = lambda r: None if r["Qbar"] is None else -r["Qbar"]
+        _, changes = sign_changes(means, ccw_transport)
         noise = sum(p0 in quiet and p1 in quiet for _, _, p0, p1 in changes)
-        crossings.append("  - transport (−Q̄): " + crossing_text(means, lambda r: None if r["Qbar"] is None else -r["Qbar"]) +
+        crossings.append("  - transport (−Q̄): " + crossing_text(means, ccw_transport) +
                          (f" ({noise} of {len(changes)} between two points without a significant pour)" if noise else ""))
         crossings.append("  - eulerian-lab (−Q̄): " + crossing_text(means, lambda r: None if r["Qbar_lab"] is None else -r["Qbar_lab"]))
         crossings.append("  - Eq. 4 (Φ*): " + crossing_text(means, lambda r: r["eq4"]))

@@ -407,7 +407,7 @@ TEST(Simulation, TheTeamOfAChunkChangesNoBit) {
   skewed.set_pass_split(split);
   skewed.set_team(2);
   skewed.run(300);
-  ASSERT_NEAR(skewed.pass_split().share(0, 2), 2.0 / 3.0, 0.2) << "moved by its own timings, still off even";
+  ASSERT_NEAR(skewed.pass_split().share(0, 2), 2.0 / 3.0, 0.2) << "the run went on a split off even";
   for (int i = 0; i < two.size(); ++i) {
     ASSERT_EQ(two.positions()[i], skewed.positions()[i]) << "grain " << i;
     ASSERT_EQ(two.velocities()[i], skewed.velocities()[i]) << "grain " << i;
